@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.22)
+project(drlab VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the refinement engines are benchmarked and the CI runs the
+# full test suite in well under its time limit only with optimisation on.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DRLAB_WERROR "Treat warnings as errors" OFF)
+option(DRLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DRLAB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(DRLAB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DRLAB_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(DRLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Debug builds bracket every triangulation operation with the consistency self-check.
+add_compile_definitions($<$<CONFIG:Debug>:DRLAB_CHECK_CONSISTENCY>)
+
+find_package(CGAL REQUIRED)
+find_package(Boost REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+# The git revision is baked into run.json so that every result names the code that made it.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DRLAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT DRLAB_GIT_REVISION)
+  set(DRLAB_GIT_REVISION "unknown")
+endif()
+configure_file(engine/core/version.h.in ${CMAKE_BINARY_DIR}/generated/drlab/version.h @ONLY)
+
+# --- libraries, one per layer; arrows point one way: core <- kernel <- mesh <- ... ----------
+file(GLOB DRLAB_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp)
+add_library(drlab_core STATIC ${DRLAB_CORE_SOURCES})
+target_include_directories(drlab_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(drlab_core PUBLIC nlohmann_json::nlohmann_json)
+
+file(GLOB DRLAB_KERNEL_SOURCES CONFIGURE_DEPENDS engine/kernel/*.cpp)
+add_library(drlab_kernel STATIC ${DRLAB_KERNEL_SOURCES})
+target_link_libraries(drlab_kernel PUBLIC drlab_core PRIVATE CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR)
+target_link_libraries(drlab_kernel PUBLIC Boost::boost)
+
+file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
+add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
+target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
+
+# The verifier meets the engine only through core types: it links drlab_core and never
+# drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.
+file(GLOB DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
+add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES})
+target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP)
+
+file(GLOB DRLAB_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
+if(DRLAB_GENERATOR_SOURCES)
+  add_library(drlab_generators STATIC ${DRLAB_GENERATOR_SOURCES})
+  # Generators validate what they write through the kernel's PSLG checks.
+  target_link_libraries(drlab_generators PUBLIC drlab_core drlab_kernel)
+endif()
+
+file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(drlab ${DRLAB_CLI_SOURCES})
+target_link_libraries(drlab PRIVATE drlab_mesh drlab_verify CLI11::CLI11)
+if(TARGET drlab_generators)
+  target_link_libraries(drlab PRIVATE drlab_generators)
+endif()
+
+if(DRLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DRLAB_BUILD_BENCHMARKS)
+  add_subdirectory(experiments/bench)
+endif()

@@ -1,0 +1,49 @@
+// Triangle's file formats (https-free summary: Shewchuk's Triangle documentation of
+// .node, .ele, .poly, .edge): '#' starts a comment; blank lines are ignored; numbering
+// may start at 0 or 1 (taken from the first vertex, as Triangle does); attributes and
+// boundary markers are kept. Coordinates are written with 17 significant digits, so every
+// double round-trips exactly.
+//
+// Readers are strict and total: every problem found (bad token, NaN/inf coordinate,
+// wrong count, truncated file, absurd header count, index out of range) is reported with
+// file and line, up to a cap, and the reader throws InputError carrying all of them, so
+// nothing is ever half-loaded. Readers never allocate from a header count before the
+// lines are there (a header claiming 10^12 vertices costs nothing).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "engine/core/pslg.h"
+
+namespace drlab {
+
+// Reads a .poly file. When its vertex section says 0 vertices, vertices come from the
+// .node file beside it (same stem), as Triangle does. Throws InputError.
+Pslg read_poly(const std::string& path, SourceMap* where = nullptr);
+// Reads a .node file as a PSLG with no segments. Throws InputError.
+Pslg read_node(const std::string& path, SourceMap* where = nullptr);
+// Reads PREFIX.node and PREFIX.ele (and PREFIX.poly or PREFIX.edge for output segments
+// when present). Throws InputError.
+TriMesh read_mesh(const std::string& prefix);
+// Lower-level pieces of read_mesh.
+TriMesh read_node_ele(const std::string& node_path, const std::string& ele_path);
+
+// Parses from a stream; `name` is used in messages.
+Pslg parse_poly(std::istream& in, const std::string& name, SourceMap* where = nullptr);
+
+void write_poly(const std::string& path, const Pslg& g, const std::string& header_comment = "");
+void write_poly(std::ostream& out, const Pslg& g, const std::string& header_comment = "");
+void write_node(const std::string& path, const TriMesh& m, const std::string& header_comment = "");
+void write_ele(const std::string& path, const TriMesh& m, const std::string& header_comment = "");
+void write_edge(const std::string& path, const TriMesh& m, const std::string& header_comment = "");
+// Writes the mesh's output segments as a .poly whose vertex section is empty (refers to
+// the .node beside it), as Triangle's -p output does.
+void write_mesh_poly(const std::string& path, const TriMesh& m, const std::string& header_comment = "");
+// Writes PREFIX.node, PREFIX.ele and PREFIX.poly.
+void write_mesh(const std::string& prefix, const TriMesh& m, const std::string& header_comment = "");
+
+// "%.17g": shortest form that round-trips every double.
+std::string format_double(double v);
+
+}  // namespace drlab

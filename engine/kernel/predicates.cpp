@@ -1,0 +1,92 @@
+// Exact fallbacks of the predicates layer. CGAL's Exact_predicates_inexact_constructions
+// kernel evaluates its predicates with interval arithmetic and, when the interval cannot
+// decide, with exact multiprecision arithmetic; doubles convert exactly, so the returned
+// sign is the true sign for any finite input. Only this file includes CGAL's kernel, to
+// keep the cost of its headers out of every other translation unit.
+#include "engine/kernel/predicates.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace drlab::kernel {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+inline K::Point_2 cg(const Point2& p) { return {p.x, p.y}; }
+inline Sign from_cgal(CGAL::Sign s) {
+  return s == CGAL::POSITIVE ? Sign::Positive : (s == CGAL::NEGATIVE ? Sign::Negative : Sign::Zero);
+}
+}  // namespace
+
+PredicateCounters& predicate_counters() {
+  static PredicateCounters counters;
+  return counters;
+}
+
+namespace detail {
+
+Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().orient_exact;
+#endif
+  return from_cgal(CGAL::orientation(cg(a), cg(b), cg(c)));
+}
+
+Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().incircle_exact;
+#endif
+  // side_of_oriented_circle: ON_POSITIVE_SIDE when d is inside the circle of a
+  // counter-clockwise abc, matching our convention.
+  return from_cgal(CGAL::side_of_oriented_circle(cg(a), cg(b), cg(c), cg(d)));
+}
+
+Sign dot_exact(const Point2& a, const Point2& p, const Point2& b) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().diametral_exact;
+#endif
+  // CGAL::angle(a, p, b) is the sign of (a - p).(b - p): ACUTE > 0, RIGHT = 0, OBTUSE < 0.
+  const CGAL::Angle ang = CGAL::angle(cg(a), cg(p), cg(b));
+  return ang == CGAL::ACUTE ? Sign::Positive : (ang == CGAL::OBTUSE ? Sign::Negative : Sign::Zero);
+}
+
+}  // namespace detail
+
+bool on_segment(const Point2& a, const Point2& b, const Point2& c) {
+  if (orient2d(a, b, c) != Sign::Zero) return false;
+  // Collinear: c on the closed segment iff (a - c).(b - c) <= 0.
+  return diametral(a, c, b) != Sign::Positive;
+}
+
+bool in_segment_interior(const Point2& a, const Point2& b, const Point2& c) {
+  if (c == a || c == b) return false;
+  return on_segment(a, b, c);
+}
+
+SegmentRelation classify(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const Sign o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+  const Sign o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+  if (o1 == Sign::Zero && o2 == Sign::Zero) {
+    // Collinear: compare the overlap of the two intervals along the line exactly
+    // through the on-segment tests.
+    const bool c_in = in_segment_interior(a, b, c), d_in = in_segment_interior(a, b, d);
+    const bool a_in = in_segment_interior(c, d, a), b_in = in_segment_interior(c, d, b);
+    const int shared = (a == c) + (a == d) + (b == c) + (b == d);
+    if (shared == 2) return SegmentRelation::Overlap;  // identical segments
+    if (c_in || d_in || a_in || b_in) return SegmentRelation::Overlap;
+    if (shared == 1) return SegmentRelation::ShareEndpoint;
+    return SegmentRelation::Disjoint;
+  }
+  const bool share = a == c || a == d || b == c || b == d;
+  if (share) {
+    // Not collinear, so a shared endpoint is the only common point.
+    return SegmentRelation::ShareEndpoint;
+  }
+  if (to_int(o1) * to_int(o2) < 0 && to_int(o3) * to_int(o4) < 0) return SegmentRelation::Cross;
+  if ((o1 == Sign::Zero && in_segment_interior(a, b, c)) || (o2 == Sign::Zero && in_segment_interior(a, b, d)) ||
+      (o3 == Sign::Zero && in_segment_interior(c, d, a)) || (o4 == Sign::Zero && in_segment_interior(c, d, b))) {
+    return SegmentRelation::Touch;
+  }
+  return SegmentRelation::Disjoint;
+}
+
+}  // namespace drlab::kernel

@@ -1,0 +1,134 @@
+// The one geometric predicates layer of the engine. Every orientation, in-circle and
+// in-diametral-disc decision anywhere in engine/, generators/ (via validation) and cli/
+// goes through these functions; nothing else compares floating-point geometry.
+//
+// Each predicate is exact for all finite double inputs. The fast path is a semi-static
+// filter with Shewchuk's first-stage error bounds ("Adaptive Precision Floating-Point
+// Arithmetic and Fast Robust Geometric Predicates", 1997: ccwerrboundA, iccerrboundA);
+// when the filter cannot certify the sign (near-degenerate input, overflow to inf/NaN,
+// or magnitudes small enough that underflow could void the error analysis) the call
+// falls through to CGAL's filtered-exact predicates (interval arithmetic, then exact
+// multiprecision), so a sign is never guessed. No epsilon appears anywhere.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "engine/core/pslg.h"
+
+namespace drlab::kernel {
+
+enum class Sign : int { Negative = -1, Zero = 0, Positive = 1 };
+
+inline int to_int(Sign s) { return static_cast<int>(s); }
+
+// Counters of predicate calls and of exact fallbacks, for benchmarks and diagnostics
+// (as geogram's CDT counts its predicates). Plain globals: single-threaded engine.
+struct PredicateCounters {
+  std::uint64_t orient = 0, orient_exact = 0;
+  std::uint64_t incircle = 0, incircle_exact = 0;
+  std::uint64_t diametral = 0, diametral_exact = 0;
+};
+PredicateCounters& predicate_counters();
+
+namespace detail {
+Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
+Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+Sign dot_exact(const Point2& a, const Point2& p, const Point2& b);
+// Below this a product of rounded terms may be a denormal, where the relative error
+// analysis of the filter no longer holds; such calls go exact.
+inline constexpr double kFilterFloor = 1e-280;
+inline constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+inline constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEps) * kEps;
+inline constexpr double kIccErrBoundA = (10.0 + 96.0 * kEps) * kEps;
+inline constexpr double kDotErrBoundA = (3.0 + 16.0 * kEps) * kEps;  // same shape as orient
+}  // namespace detail
+
+// Sign of the area of triangle abc: Positive when a, b, c turn counter-clockwise.
+inline Sign orient2d(const Point2& a, const Point2& b, const Point2& c) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().orient;
+#endif
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  const double detsum = std::fabs(detleft) + std::fabs(detright);
+  const double errbound = detail::kCcwErrBoundA * detsum;
+  // NaN/inf make both comparisons false and fall through to the exact path.
+  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
+    return det > 0 ? Sign::Positive : Sign::Negative;
+  }
+  return detail::orient2d_exact(a, b, c);
+}
+
+// Positive when d lies strictly inside the circle through a, b, c (which must be
+// counter-clockwise; for clockwise abc the sign flips), Zero when cocircular.
+inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().incircle;
+#endif
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double alift = adx * adx + ady * ady;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  const double errbound = detail::kIccErrBoundA * permanent;
+  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
+    return det > 0 ? Sign::Positive : Sign::Negative;
+  }
+  return detail::incircle_exact(a, b, c, d);
+}
+
+// Sign of (a - p) . (b - p). Negative: p strictly inside the diametral circle of ab
+// (the angle apb is obtuse); Zero: p on the circle (or p equals a or b); Positive:
+// strictly outside. The thesis's "p encroaches s" (§2.3, "inside the diametral
+// circumball") is tested as diametral(a, p, b) != Positive, i.e. the closed disc; see
+// encroaches() below.
+inline Sign diametral(const Point2& a, const Point2& p, const Point2& b) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().diametral;
+#endif
+  const double t1 = (a.x - p.x) * (b.x - p.x);
+  const double t2 = (a.y - p.y) * (b.y - p.y);
+  const double det = t1 + t2;
+  const double errbound = detail::kDotErrBoundA * (std::fabs(t1) + std::fabs(t2));
+  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
+    return det > 0 ? Sign::Positive : Sign::Negative;
+  }
+  return detail::dot_exact(a, p, b);
+}
+
+// p lies in the closed diametral disc of segment ab, and is not one of its endpoints.
+inline bool encroaches(const Point2& p, const Point2& a, const Point2& b) {
+  if (p == a || p == b) return false;
+  return diametral(a, p, b) != Sign::Positive;
+}
+
+// Exact comparisons of coordinates (trivially exact, named for readability).
+inline bool lex_less(const Point2& a, const Point2& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+// Point c lies on the closed segment ab (a != b), decided exactly.
+bool on_segment(const Point2& a, const Point2& b, const Point2& c);
+// c lies strictly inside segment ab (on it and distinct from both endpoints).
+bool in_segment_interior(const Point2& a, const Point2& b, const Point2& c);
+
+// How two closed segments ab and cd meet, decided exactly.
+enum class SegmentRelation {
+  Disjoint,         // no common point
+  ShareEndpoint,    // meet only at a common endpoint (equal coordinates)
+  Cross,            // interiors cross at a single point
+  Touch,            // an endpoint of one lies in the other's interior
+  Overlap,          // collinear with a common sub-segment of positive length
+};
+SegmentRelation classify(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+
+}  // namespace drlab::kernel

@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest binary per module, mirroring the source tree. DRLAB_SHARED_DATA points
+# at ../shared/data (the public example inputs; CI has it beside the clone).
+get_filename_component(DRLAB_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(drlab_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DRLAB_SHARED_DATA="${DRLAB_SHARED_DATA}"
+    DRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    DRLAB_BINARY="$<TARGET_FILE:drlab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(module core kernel mesh verify generators cli)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(sources)
+    set(libs drlab_core)
+    if(module STREQUAL "kernel")
+      set(libs drlab_kernel)
+    elseif(module STREQUAL "mesh")
+      set(libs drlab_mesh CGAL::CGAL)
+    elseif(module STREQUAL "verify")
+      # The verifier's tests may build meshes with the engine; the verifier itself may not.
+      set(libs drlab_verify drlab_mesh)
+    elseif(module STREQUAL "generators")
+      set(libs drlab_generators drlab_verify)
+    elseif(module STREQUAL "cli")
+      set(libs drlab_core nlohmann_json::nlohmann_json)
+    endif()
+    drlab_test(test_${module} SOURCES ${sources} LIBS ${libs})
+    if(module STREQUAL "cli")
+      add_dependencies(test_cli drlab)
+    endif()
+  endif()
+endforeach()
