@@ -1,0 +1,25 @@
+// Subcommands of the single `drlab` executable. Each lives in its own cli/cmd_*.cpp and
+// registers itself on the CLI11 app; main.cpp only wires them and maps exceptions to exit
+// statuses: 0 success, 1 a check failed (verify), 2 bad input or usage (with file, line
+// and problem printed), 3 an internal error.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace drlab::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+// Each add_* registers a subcommand; the returned callback (set through the reference)
+// runs it and returns the process exit status.
+using Runner = std::function<int()>;
+void add_info_command(CLI::App& app, Runner& run);
+void add_mesh_command(CLI::App& app, Runner& run);
+void add_verify_command(CLI::App& app, Runner& run);
+void add_generate_command(CLI::App& app, Runner& run);
+
+}  // namespace drlab::cli

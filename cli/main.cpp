@@ -1,0 +1,38 @@
+// drlab: one executable, one subcommand per stage of the pipeline.
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+#include "drlab/version.h"
+#include "engine/core/diagnostics.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"drlab: a research harness for 2D Delaunay refinement (S. Pav, Delaunay Refinement Algorithms)"};
+  app.set_version_flag("--version", std::string(drlab::kVersion) + " (" + drlab::kGitRevision + ")");
+  app.require_subcommand(1);
+  std::map<std::string, drlab::cli::Runner> runners;
+  drlab::cli::add_info_command(app, runners["info"]);
+  drlab::cli::add_mesh_command(app, runners["mesh"]);
+  drlab::cli::add_verify_command(app, runners["verify"]);
+  drlab::cli::add_generate_command(app, runners["generate"]);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : drlab::cli::kExitBadInput;
+  }
+  for (auto* sub : app.get_subcommands()) {
+    auto it = runners.find(sub->get_name());
+    if (it == runners.end() || !it->second) continue;
+    try {
+      return it->second();
+    } catch (const drlab::InputError& e) {
+      std::cerr << e.what() << '\n';
+      return drlab::cli::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "drlab " << sub->get_name() << ": internal error: " << e.what() << '\n';
+      return drlab::cli::kExitInternal;
+    }
+  }
+  return drlab::cli::kExitInternal;
+}
