@@ -157,26 +157,28 @@ InsertResult Triangulation::insert_vertex(Index v, TriId hint) {
 std::vector<Index> Triangulation::insert_points(const std::vector<Point2>& pts) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const auto base = static_cast<Index>(points_.size());
-  std::vector<K::Point_2> cg;
-  cg.reserve(pts.size());
+  // A triangulation of n points has about 2n triangles (ghosts included): reserve once
+  // instead of paying for reallocation and page faults while growing.
+  points_.reserve(points_.size() + pts.size());
+  vtri_.reserve(vtri_.size() + pts.size());
+  tris_.reserve(tris_.size() + 2 * pts.size() + 8);
+  std::vector<std::pair<K::Point_2, Index>> order;
+  order.reserve(pts.size());
   for (const auto& p : pts) {
-    cg.emplace_back(p.x, p.y);
-    add_vertex(p);
+    order.emplace_back(K::Point_2(p.x, p.y), add_vertex(p));
   }
-  std::vector<std::size_t> order(pts.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  using Map = CGAL::Pointer_property_map<K::Point_2>::type;
+  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, Index>>;
   using Traits = CGAL::Spatial_sort_traits_adapter_2<K, Map>;
-  // BRIO Hilbert order (Amenta, Choi, Rote): walks stay short, and the randomised rounds
-  // keep the expected cost of Lawson flipping linear.
-  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(cg)));
+  // BRIO Hilbert order (Amenta, Choi, Rote), as CGAL's own range insertion uses: walks
+  // stay short and the randomised rounds keep the expected cost of flipping linear.
+  CGAL::spatial_sort(order.begin(), order.end(), Traits(Map()));
   std::vector<Index> ids(pts.size());
   TriId hint = last_;
-  for (std::size_t i : order) {
-    const auto v = static_cast<Index>(base + i);
+  for (const auto& [cgp, v] : order) {
+    (void)cgp;
     const InsertResult r = insert_vertex(v, hint);
-    ids[i] = r.vertex;
-    if (has_triangles() && r.vertex != kNoIndex && vtri_[r.vertex] != kNoTri) hint = vtri_[r.vertex];
+    ids[v - base] = r.vertex;
+    if (has_triangles() && vtri_[r.vertex] != kNoTri) hint = vtri_[r.vertex];
   }
   return ids;
 }
