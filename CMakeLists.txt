@@ -61,6 +61,10 @@ file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
 target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
 
+file(GLOB DRLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/engines/*.cpp)
+add_library(drlab_engines STATIC ${DRLAB_ENGINE_SOURCES})
+target_link_libraries(drlab_engines PUBLIC drlab_mesh)
+
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.
 file(GLOB DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
@@ -78,7 +82,7 @@ endif()
 
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
-target_link_libraries(drlab PRIVATE drlab_mesh CLI11::CLI11)
+target_link_libraries(drlab PRIVATE drlab_engines CLI11::CLI11)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()

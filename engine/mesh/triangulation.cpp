@@ -183,6 +183,37 @@ std::vector<Index> Triangulation::insert_points(const std::vector<Point2>& pts) 
   return ids;
 }
 
+InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
+  TriId t = kNoTri;
+  int i = -1;
+  if (!find_edge(a, b, t, i)) return {};
+  const TriId u = tris_[t].n[i];
+  const Index c = tris_[t].v[i];
+  const Index d = tris_[u].v[neighbor_index(t, i)];
+  const Point2& pa = points_[a];
+  const Point2& pb = points_[b];
+  if (p == pa || p == pb) return {};
+  // The four triangles (c,a,p), (c,p,b), (d,b,p), (d,p,a) must all be counter-clockwise;
+  // a ghost apex contributes the hull side, where p must not fall outside the hull line.
+  auto ccw = [&](Index x, const Point2& q, const Point2& r) {
+    return x == kGhost || orient2d(points_[x], q, r) == Sign::Positive;
+  };
+  if (!ccw(c, pa, p) || !ccw(c, p, pb) || !ccw(d, pb, p) || !ccw(d, p, pa)) return {};
+  if ((c == kGhost || d == kGhost) && orient2d(pa, pb, p) != Sign::Zero) {
+    // On a hull edge, a point off the line towards the inside would make the hull reflex
+    // at p (outwards is fine: the flips of legalize() restore convexity at a and b).
+    const Index apex = c == kGhost ? d : c;
+    if (orient2d(pa, pb, p) == orient2d(pa, pb, points_[apex])) return {};
+  }
+  touched_.clear();
+  const Index v = add_vertex(p);
+  insert_on_edge(t, i, v);
+  legalize(v);
+  last_ = vtri_[v];
+  debug_check("split_edge");
+  return {v, true};
+}
+
 // Splits triangle t = (a, b, c) into (a, b, p), (b, c, p), (c, a, p).
 void Triangulation::insert_in_triangle(TriId t, Index p) {
   const Tri old = tris_[t];

@@ -79,6 +79,13 @@ class Triangulation {
   InsertResult insert_vertex(Index v, TriId hint = kNoTri);
   // add_vertex + insert_vertex.
   InsertResult insert(const Point2& p, TriId hint = kNoTri);
+  // Splits the existing edge ab at p, combinatorially, even when p's rounded coordinates
+  // are not exactly on the line ab (a segment midpoint rarely is): the edge is replaced by
+  // a-p and p-b (constrained if ab was) and the result is re-legalised. Triangle splits
+  // subsegments the same way. Fails (returns inserted = false, vertex kNoIndex) when ab is
+  // not an edge or when p does not lie strictly inside the quadrilateral of ab's two
+  // triangles, so that a split would fold the mesh: the caller's precision floor.
+  InsertResult split_edge(Index a, Index b, const Point2& p);
   // Adds and triangulates many points in a spatially sorted order (Hilbert/BRIO, CGAL's
   // spatial_sort), keeping ids in input order. Returns, for each input point, its vertex
   // (the earlier vertex for a duplicate).

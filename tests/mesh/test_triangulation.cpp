@@ -289,3 +289,24 @@ TEST(Triangulation, HolesAndExteriorAreRemovedWithTriangleSemantics) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Triangulation, SplitEdgeAtRoundedMidpointKeepsTheConstraintChain) {
+  // A segment whose midpoint is not exactly representable on its line.
+  Triangulation t;
+  t.insert_points({{0.1, 0.3}, {0.7, 0.9000000000000001}, {0.0, 1.0}, {1.0, 0.0}});
+  t.insert_constraint(0, 1, 3);
+  const Point2 a = t.point(0), b = t.point(1);
+  const Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
+  const auto r = t.split_edge(0, 1, m);
+  ASSERT_TRUE(r.inserted);
+  expect_consistent(t);
+  EXPECT_TRUE(t.is_constrained_edge(0, r.vertex));
+  EXPECT_TRUE(t.is_constrained_edge(r.vertex, 1));
+  // Splitting an edge that does not exist, or at an endpoint, is refused.
+  EXPECT_FALSE(t.split_edge(2, 3, {0.5, 0.5}).inserted);
+  EXPECT_FALSE(t.split_edge(0, r.vertex, a).inserted);
+}
+
+}  // namespace

@@ -1,0 +1,43 @@
+// drlab verify INPUT.poly MESH_PREFIX --out REPORT.json: the exact verifier (verify/),
+// which shares no geometric code with the engine. Exit 0 when every check holds, 1 when
+// one fails, 2 for unreadable or invalid input.
+#include <iostream>
+
+#include "cli/commands.h"
+#include "verify/verify_cli.h"
+
+namespace drlab::cli {
+
+namespace {
+struct VerifyArgs {
+  std::string input, prefix, out;
+  verify::Options options;
+  double min_angle = -1, max_angle = -1;
+};
+}  // namespace
+
+void add_verify_command(CLI::App& app, Runner& run) {
+  auto* sub = app.add_subcommand(
+      "verify", "Check a mesh against its input with exact rational arithmetic: complex, Delaunay, conformality, "
+                "angles, holes");
+  auto args = std::make_shared<VerifyArgs>();
+  sub->add_option("input", args->input, "Input PSLG (.poly)")->required()->check(CLI::ExistingFile);
+  sub->add_option("mesh", args->prefix, "Mesh prefix: reads PREFIX.node, PREFIX.ele (and PREFIX.poly if present)")
+      ->required();
+  sub->add_option("--out", args->out, "Write the JSON report here")->required();
+  sub->add_flag("--constrained", args->options.constrained,
+                "Constrained mode: only edges off input segments must be locally Delaunay (no diametral test)");
+  sub->add_option("--min-angle", args->min_angle, "Certify that no domain angle is below DEG degrees");
+  sub->add_option("--max-angle", args->max_angle, "Certify that no domain angle is above DEG degrees");
+  sub->add_option("--segment-tol", args->options.segment_tol,
+                  "Largest allowed distance of a chain vertex from its input segment, relative to the segment's "
+                  "length (0 demands exactness)")
+      ->capture_default_str();
+  run = [args]() {
+    if (args->min_angle >= 0) args->options.min_angle_deg = args->min_angle;
+    if (args->max_angle >= 0) args->options.max_angle_deg = args->max_angle;
+    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout);
+  };
+}
+
+}  // namespace drlab::cli

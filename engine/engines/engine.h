@@ -1,0 +1,37 @@
+// The engines a user names with `drlab mesh --engine NAME`. Each engine takes a validated
+// PSLG and options and returns the mesh, a status and a JSON report; the CLI writes the
+// files. Today: `cdt`, the constrained Delaunay triangulation of the input with no Steiner
+// points (the starting point of every refinement engine, and Figure 4(o)'s picture).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/core/pslg.h"
+
+namespace drlab::engines {
+
+struct EngineOptions {
+  std::string engine = "cdt";
+  // Output the whole convex hull instead of the domain (Triangle's -c).
+  bool whole_hull = false;
+};
+
+struct EngineRun {
+  TriMesh mesh;
+  // "ok", or for bounded refinement runs "budget-exhausted" / "precision-floor".
+  std::string status = "ok";
+  nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
+};
+
+struct EngineInfo {
+  std::string name;
+  std::string description;
+};
+const std::vector<EngineInfo>& engine_list();
+
+// Throws std::invalid_argument for an unknown engine name.
+EngineRun run_engine(const Pslg& input, const EngineOptions& options);
+
+}  // namespace drlab::engines

@@ -1,0 +1,154 @@
+// End-to-end tests of the drlab executable: exit statuses, messages naming file and line,
+// the files `mesh` writes, verify's verdicts, determinism of outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(DRLAB_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("drlab_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string example(const std::string& name) const {
+    return (fs::path(DRLAB_SOURCE_DIR) / "examples" / name).string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  auto top = run("--help");
+  EXPECT_EQ(top.status, 0);
+  for (const char* sub : {"info", "mesh", "verify", "generate"}) {
+    EXPECT_NE(top.out.find(sub), std::string::npos) << sub;
+    auto r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << sub;
+  }
+}
+
+TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
+  auto r = run("info " + example("wedge-30.poly"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("schema"), "drlab.info/1");
+  EXPECT_NE(r.out.find("30"), std::string::npos);
+}
+
+TEST_F(Cli, MeshCdtWritesMeshFilesAndRunJson) {
+  const auto out = dir_ / "sq";
+  auto r = run("mesh " + example("square-with-hole.poly") + " --engine cdt --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly", "run.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+  EXPECT_EQ(j.at("engine"), "cdt");
+  EXPECT_EQ(j.at("status"), "ok");
+  EXPECT_EQ(j.at("counts").at("output_vertices"), 8);
+  // The square minus the hole, 8 vertices on two rings: the annulus needs 8 triangles.
+  EXPECT_EQ(j.at("counts").at("output_triangles"), 8);
+  EXPECT_TRUE(j.at("provenance").contains("git_revision"));
+  // The exact verifier accepts it in constrained mode.
+  auto v = run("verify " + example("square-with-hole.poly") + " " + (out / "mesh").string() + " --constrained --out " +
+               (dir_ / "report.json").string());
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_TRUE(fs::exists(dir_ / "report.json"));
+}
+
+TEST_F(Cli, MeshOutputsAreByteIdenticalAcrossRuns) {
+  const auto a = dir_ / "a", b = dir_ / "b";
+  ASSERT_EQ(run("mesh " + example("l-shape.poly") + " --engine cdt --quiet --out " + a.string()).status, 0);
+  ASSERT_EQ(run("mesh " + example("l-shape.poly") + " --engine cdt --quiet --out " + b.string()).status, 0);
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+}
+
+TEST_F(Cli, BadInputExitsTwoNamingFileAndLine) {
+  const auto bad = dir_ / "bad.poly";
+  std::ofstream(bad) << "3 2 0 0\n1 0 0\n2 1 zero\n3 0 1\n0 0\n0\n";
+  auto r = run("info " + bad.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.poly:3"), std::string::npos) << r.out;
+  auto m = run("mesh " + bad.string() + " --engine cdt --out " + (dir_ / "m").string());
+  EXPECT_EQ(m.status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "m" / "mesh.node"));  // nothing half-written
+}
+
+TEST_F(Cli, InvalidGeometryIsRejectedBeforeMeshing) {
+  const auto bad = dir_ / "cross.poly";
+  std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
+  auto r = run("mesh " + bad.string() + " --engine cdt --out " + (dir_ / "m").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cross"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, UnknownEngineIsAUsageError) {
+  auto r = run("mesh " + example("l-shape.poly") + " --engine nosuch --out " + (dir_ / "m").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, VerifyFailsOnACorruptedMeshAndRejectsMissingFiles) {
+  const auto out = dir_ / "l";
+  ASSERT_EQ(run("mesh " + example("l-shape.poly") + " --engine cdt --quiet --out " + out.string()).status, 0);
+  // Drop the last triangle from mesh.ele: a hole in the mesh.
+  std::istringstream ele(slurp(out / "mesh.ele"));
+  std::string header;
+  std::getline(ele, header);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(ele, line);) {
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  }
+  std::istringstream hs(header);
+  int n = 0, k = 0, attrs = 0;
+  hs >> n >> k >> attrs;
+  ASSERT_EQ(static_cast<int>(lines.size()), n);
+  {
+    std::ofstream w(out / "mesh.ele");
+    w << n - 1 << " 3 " << attrs << "\n";
+    for (int i = 0; i + 1 < n; ++i) w << lines[static_cast<std::size_t>(i)] << "\n";
+  }
+  auto v = run("verify " + example("l-shape.poly") + " " + (out / "mesh").string() + " --constrained --out " +
+               (dir_ / "r.json").string());
+  EXPECT_EQ(v.status, 1) << v.out;
+  auto missing = run("verify " + example("l-shape.poly") + " " + (dir_ / "nothing").string() + " --out " +
+                     (dir_ / "r2.json").string());
+  EXPECT_EQ(missing.status, 2) << missing.out;
+}
+
+}  // namespace
