@@ -3,6 +3,7 @@
 // counts, timings, status, version and git revision).
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -18,6 +19,7 @@ struct MeshArgs {
   std::string out;
   engines::EngineOptions options;
   bool quiet = false;
+  bool events = false;
 };
 }  // namespace
 
@@ -31,17 +33,45 @@ void add_mesh_command(CLI::App& app, Runner& run) {
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
                 "Write every triangle of the convex hull, not only the domain (Triangle's -c)");
+  auto& o = args->options;
+  sub->add_option("--min-angle", o.min_angle_deg, "κ in degrees (κ̂ for the adaptive engines)")->capture_default_str();
+  sub->add_option("--max-area", o.max_area, "Also attack triangles with area above A (0: no bound)");
+  sub->add_option("--max-edge", o.max_edge, "Also attack triangles with an edge longer than L (0: no bound)");
+  sub->add_option("--h", o.h, "chew: the uniform size h (default: the shortest input segment)");
+  sub->add_option("--order", o.order, "Queue of bad triangles: fifo (default, Triangle-like), lifo, worst-first")
+      ->capture_default_str();
+  sub->add_flag("--split-one", o.split_one_encroached,
+                "When a circumcenter encroaches several segments, split only the first (default: all, as Ruppert)");
+  sub->add_option("--max-steiner", o.max_steiner, "Budget: stop with budget-exhausted after N Steiner points")
+      ->capture_default_str();
+  sub->add_option("--time-limit", o.time_limit_s, "Budget: stop with budget-exhausted after S seconds")
+      ->capture_default_str();
+  sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
+  sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success");
   run = [args]() {
+    const auto& o = args->options;
     const auto t0 = std::chrono::steady_clock::now();
     const Pslg input = load_pslg(args->input);
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::filesystem::create_directories(args->out);
+    const std::string events_path = (std::filesystem::path(args->out) / "events.jsonl").string();
+    std::ofstream events;
+    if (args->events) {
+      events.open(events_path + ".tmp", std::ios::binary | std::ios::trunc);
+      if (!events) throw std::runtime_error("cannot write " + events_path);
+      args->options.events = &events;
+    }
     const auto t1 = std::chrono::steady_clock::now();
     engines::EngineRun result = engines::run_engine(input, args->options);
     const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    std::filesystem::create_directories(args->out);
+    if (args->events) {
+      events.close();
+      std::filesystem::rename(events_path + ".tmp", events_path);
+    }
     const std::string prefix = (std::filesystem::path(args->out) / "mesh").string();
-    const std::string header = "drlab " + args->options.engine + " mesh of " + std::filesystem::path(args->input).filename().string();
+    // The header names the input only, so that `drlab replay` reproduces the files exactly.
+    const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();
     const auto t2 = std::chrono::steady_clock::now();
     write_mesh(prefix, result.mesh, header);
     const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
@@ -49,7 +79,18 @@ void add_mesh_command(CLI::App& app, Runner& run) {
         {"schema", "drlab.run/1"},
         {"engine", args->options.engine},
         {"input", args->input},
-        {"parameters", {{"whole_hull", args->options.whole_hull}}},
+        {"parameters",
+         {{"whole_hull", o.whole_hull},
+          {"min_angle_deg", o.min_angle_deg},
+          {"max_area", o.max_area},
+          {"max_edge", o.max_edge},
+          {"h", o.h},
+          {"order", o.order},
+          {"split_one_encroached", o.split_one_encroached},
+          {"max_steiner", o.max_steiner},
+          {"time_limit_s", o.time_limit_s},
+          {"seed", o.seed},
+          {"events", args->events}}},
         {"status", result.status},
         {"counts",
          {{"input_points", input.points.size()},
@@ -61,7 +102,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
         {"timings_s", {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}}},
         {"peak_rss_bytes", peak_rss_bytes()},
         {"engine_report", result.report},
-        {"files", {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"}}},
+        {"files",
+         {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
+          {"events", args->events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
         {"provenance", provenance()},
     };
     write_json((std::filesystem::path(args->out) / "run.json").string(), run_json);

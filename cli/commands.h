@@ -21,5 +21,6 @@ void add_info_command(CLI::App& app, Runner& run);
 void add_mesh_command(CLI::App& app, Runner& run);
 void add_verify_command(CLI::App& app, Runner& run);
 void add_generate_command(CLI::App& app, Runner& run);
+void add_replay_command(CLI::App& app, Runner& run);
 
 }  // namespace drlab::cli

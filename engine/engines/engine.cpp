@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "engine/engines/refinement.h"
 #include "engine/mesh/triangulation.h"
 
 namespace drlab::engines {
@@ -46,12 +47,19 @@ EngineRun run_cdt(const Pslg& input, const EngineOptions& options) {
 const std::vector<EngineInfo>& engine_list() {
   static const std::vector<EngineInfo> list = {
       {"cdt", "constrained Delaunay triangulation of the input, no Steiner points"},
+      {"ruppert", "Delaunay Refinement Algorithm (§2.3): (CONFORMALITY) before (QUALITY), midpoint splits"},
+      {"ruppert-shells", "the same with Ruppert's concentric circular shells (§4.1)"},
+      {"adaptive", "Adaptive Delaunay Refinement Algorithm (§5.1): (QUALITY') skips angles opposite "
+                   "midpoint-midpoint edges across input angles <= 60°"},
+      {"adaptive-shells", "adaptive with off-center shell splits on the imaginary input (§6.1)"},
+      {"chew", "Chew's uniform baseline: segments pre-split to [h, √3 h], circumradius > h attacked"},
   };
   return list;
 }
 
 EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
   if (options.engine == "cdt") return run_cdt(input, options);
+  if (is_refinement_engine(options.engine)) return run_refinement(input, options);
   std::string known;
   for (const auto& e : engine_list()) known += (known.empty() ? "" : ", ") + e.name;
   throw std::invalid_argument("unknown engine '" + options.engine + "' (known: " + known + ")");

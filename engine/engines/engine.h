@@ -5,6 +5,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,17 @@ struct EngineOptions {
   std::string engine = "cdt";
   // Output the whole convex hull instead of the domain (Triangle's -c).
   bool whole_hull = false;
+  // Refinement engines.
+  double min_angle_deg = 20.7;    // κ (κ̂ for the adaptive engines)
+  double max_area = 0;            // 0: no area bound
+  double max_edge = 0;            // 0: no edge-length bound
+  double h = 0;                   // chew: the uniform size (0: derived from the input)
+  std::string order = "fifo";     // bad-triangle queue: fifo | lifo | worst-first
+  bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
+  std::uint64_t max_steiner = 1000000;
+  double time_limit_s = 60;
+  std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
+  std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
 };
 
 struct EngineRun {

@@ -353,8 +353,11 @@ void Triangulation::flip(TriId t, int i) {
 
 bool Triangulation::in_conflict(TriId t, Index q) const {
   if (q == kGhost) return false;
+  return in_conflict(t, points_[q]);
+}
+
+bool Triangulation::in_conflict(TriId t, const Point2& pq) const {
   const Tri& tr = tris_[t];
-  const Point2& pq = points_[q];
   for (int k = 0; k < 3; ++k) {
     if (tr.v[k] == kGhost) {
       // The circumcircle of a ghost triangle degenerates to the open half-plane beyond

@@ -143,6 +143,8 @@ class Triangulation {
   // Conflict test used by Lawson flips: is q strictly inside the circumcircle of t (for a
   // ghost triangle: strictly on the outer side of its hull edge)?
   [[nodiscard]] bool in_conflict(TriId t, Index q) const;
+  // The same for a point that is not (yet) a vertex.
+  [[nodiscard]] bool in_conflict(TriId t, const Point2& q) const;
 
  private:
   TriId new_tri(Index a, Index b, Index c);

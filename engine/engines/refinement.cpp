@@ -1,0 +1,273 @@
+// The refinement engines: each one is the single loop of engine/refine/refiner.h with a
+// split policy and a quality policy (see engine_list() for the thesis section of each).
+#include "engine/engines/refinement.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <type_traits>
+
+#include "engine/kernel/constructions.h"
+#include "engine/policies/quality_adaptive.h"
+#include "engine/policies/quality_chew.h"
+#include "engine/policies/quality_ruppert.h"
+#include "engine/policies/split_midpoint.h"
+#include "engine/policies/split_shells.h"
+#include "engine/refine/refiner.h"
+
+namespace drlab::engines {
+
+using refine::RefineState;
+using refine::VertexKind;
+
+RefinementSetup setup_refinement(const Pslg& input) {
+  RefinementSetup s;
+  const std::vector<Index> ids = s.tri.insert_points(input.points);
+  for (Index i = 0; i < ids.size(); ++i) {
+    if (ids[i] != i) throw std::invalid_argument("duplicate input point " + std::to_string(i));
+  }
+  s.state.vertices.assign(input.points.size(), refine::VertexInfo{});
+  for (const Segment& seg : input.segments) {
+    s.state.input_segments.push_back({seg.a, seg.b, seg.marker, false});
+    s.tri.insert_constraint(seg.a, seg.b, seg.marker);
+  }
+  // The domain follows Triangle's semantics (exterior and holes flagged by flood fill from
+  // the hull and the hole seeds, stopping at segments); the whole hull stays triangulated.
+  // Assumption 2.2.1(d) (the hull boundary is a union of segments) is not enforced: a
+  // circumcenter of a domain triangle that falls beyond the domain's boundary encroaches
+  // the boundary segment it crossed (Claim 2.3.1's argument applied to that segment), so it
+  // is rejected and the segment split, exactly as at the hull.
+  for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
+    const auto& in = s.state.input_segments[i];
+    const auto id = static_cast<std::uint32_t>(s.state.subsegments.size());
+    s.state.subsegments.push_back({in.a, in.b, static_cast<int>(i), 0, true});
+    s.state.subsegment_of_edge[RefineState::edge_key(in.a, in.b)] = id;
+  }
+  s.tri.mark_domain(input.holes, false);
+  return s;
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+refine::BadOrder parse_order(const std::string& s) {
+  if (s == "fifo") return refine::BadOrder::Fifo;
+  if (s == "lifo") return refine::BadOrder::Lifo;
+  if (s == "worst-first") return refine::BadOrder::WorstFirst;
+  throw std::invalid_argument("unknown --order '" + s + "' (fifo, lifo, worst-first)");
+}
+
+// Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
+// whose length L/n lies in [h, √3 h] whenever L >= h.
+template <class Sink>
+void chew_presplit(RefinementSetup& s, double h, Sink& sink, std::uint64_t& step) {
+  const std::size_t count = s.state.subsegments.size();
+  for (std::uint32_t k = 0; k < count; ++k) {
+    refine::Subsegment sub = s.state.subsegments[k];
+    const Point2 a = s.tri.point(sub.a), b = s.tri.point(sub.b);
+    const double len = kernel::distance(a, b);
+    const auto n = static_cast<std::size_t>(std::ceil(len / (std::sqrt(3.0) * h) - 1e-12));
+    Index prev = sub.a;
+    std::uint32_t cur = k;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double t = static_cast<double>(i) / static_cast<double>(n);
+      const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      refine::Subsegment piece = s.state.subsegments[cur];
+      const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
+      if (!r.inserted) break;
+      ++step;
+      s.state.vertices.resize(std::max<std::size_t>(s.state.vertices.size(), r.vertex + 1));
+      s.state.vertices[r.vertex] = {VertexKind::Augment, piece.input_segment, step};
+      s.state.subsegments[cur].alive = false;
+      s.state.subsegment_of_edge.erase(RefineState::edge_key(prev, piece.b));
+      const auto left = static_cast<std::uint32_t>(s.state.subsegments.size());
+      s.state.subsegments.push_back({prev, r.vertex, piece.input_segment, 2, true});
+      s.state.subsegment_of_edge[RefineState::edge_key(prev, r.vertex)] = left;
+      const auto right = static_cast<std::uint32_t>(s.state.subsegments.size());
+      s.state.subsegments.push_back({r.vertex, piece.b, piece.input_segment, 2, true});
+      s.state.subsegment_of_edge[RefineState::edge_key(r.vertex, piece.b)] = right;
+      if constexpr (Sink::kEnabled) {
+        refine::Event e;
+        e.step = step;
+        e.kind = refine::EventKind::Augment;
+        e.id = r.vertex;
+        e.p = p;
+        e.input_segment = piece.input_segment;
+        e.sub_a = prev;
+        e.sub_b = piece.b;
+        e.radius = 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b));
+        e.cause = refine::SplitCause::Presplit;
+        sink.record(e);
+      }
+      prev = r.vertex;
+      cur = right;
+    }
+  }
+}
+
+// Which input segments and vertices the shrinking cycle runs through, and by how much the
+// shortest subsegment shrinks per cycle.
+nlohmann::json shrink_diagnostics(const std::vector<refine::ShrinkRecord>& rec, const RefineState& st) {
+  nlohmann::json d = nlohmann::json::object();
+  if (rec.empty()) return d;
+  d["shortest_subsegment"] = {{"length", rec.back().length}, {"step", rec.back().step},
+                              {"input_segment", rec.back().input_segment}};
+  nlohmann::json samples = nlohmann::json::array();
+  const std::size_t n = rec.size(), want = 32;
+  for (std::size_t i = 0; i < std::min(n, want); ++i) {
+    const std::size_t k = n <= want ? i : (i * (n - 1)) / (want - 1);
+    samples.push_back({{"step", rec[k].step}, {"length", rec[k].length}, {"input_segment", rec[k].input_segment}});
+  }
+  d["shortest_subsegment_samples"] = samples;
+  d["new_minimum_count"] = n;
+  // The cycle: the smallest period p of the input-segment sequence over the last records.
+  const std::size_t window = std::min<std::size_t>(n, 96);
+  std::size_t period = 0;
+  for (std::size_t p = 1; p <= window / 3 && period == 0; ++p) {
+    bool ok = true;
+    for (std::size_t i = n - window + p; i < n && ok; ++i) ok = rec[i].input_segment == rec[i - p].input_segment;
+    if (ok) period = p;
+  }
+  if (period > 0 && n > period) {
+    const double ratio = std::pow(rec.back().length / rec[n - 1 - period * ((n - 1) / period)].length,
+                                  1.0 / static_cast<double>((n - 1) / period));
+    std::set<int> segs;
+    for (std::size_t i = n - period; i < n; ++i) segs.insert(rec[i].input_segment);
+    std::set<Index> verts;
+    nlohmann::json seg_list = nlohmann::json::array();
+    for (int s : segs) {
+      const auto& in = st.input_segments[static_cast<std::size_t>(s)];
+      seg_list.push_back({{"input_segment", s}, {"endpoints", {in.a, in.b}}});
+    }
+    for (int s : segs) {
+      for (int t : segs) {
+        if (s < t) {
+          const Index x = st.shared_input_endpoint(s, t);
+          if (x != kNoIndex) verts.insert(x);
+        }
+      }
+    }
+    d["cycle"] = {{"input_segments", seg_list},
+                  {"shared_input_vertices", std::vector<Index>(verts.begin(), verts.end())},
+                  {"new_minima_per_cycle", period},
+                  {"shrink_ratio_per_cycle", ratio}};
+  } else {
+    d["cycle"] = nullptr;
+  }
+  return d;
+}
+
+template <class Split, class Quality, class Sink>
+EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Quality quality, Sink& sink) {
+  EngineRun run;
+  const auto t0 = std::chrono::steady_clock::now();
+  RefinementSetup s = setup_refinement(input);
+  // Steps 0 .. n-1 are the input points; `step` is always the last step used.
+  std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
+  if constexpr (Sink::kEnabled) {
+    for (Index v = 0; v < input.points.size(); ++v) {
+      refine::Event e;
+      e.step = v;
+      e.kind = refine::EventKind::Input;
+      e.id = v;
+      e.p = input.points[v];
+      sink.record(e);
+    }
+  }
+  double h = o.h;
+  constexpr bool kChew = std::is_same_v<Quality, policies::ChewQuality>;
+  if constexpr (kChew) {
+    if (h <= 0) {
+      h = std::numeric_limits<double>::infinity();
+      for (const auto& in : s.state.input_segments) h = std::min(h, kernel::distance(input.points[in.a], input.points[in.b]));
+    }
+    quality.h = h;
+    chew_presplit(s, h, sink, step);
+  }
+  const double t_setup = seconds_since(t0);
+  refine::RefineOptions ro;
+  ro.max_steiner = o.max_steiner;
+  ro.time_limit_s = o.time_limit_s;
+  ro.order = parse_order(o.order);
+  ro.split_all_encroached = !o.split_one_encroached;
+  const auto t1 = std::chrono::steady_clock::now();
+  refine::Refiner<Split, Quality, Sink> refiner(s.tri, s.state, split, quality, sink, ro);
+  const refine::RefineStatus status = refiner.run(step);
+  const double t_refine = seconds_since(t1);
+  run.status = status.status;
+  run.mesh = s.tri.to_mesh(o.whole_hull);
+  run.mesh.has_segment_markers = true;
+  run.mesh.first_index = input.first_index;
+  // Counts by kind and the angle range over the domain's triangles.
+  std::map<std::string, std::size_t> kinds;
+  for (const auto& vi : s.state.vertices) ++kinds[refine::to_string(vi.kind)];
+  double min_angle = 180, max_angle = 0;
+  for (const auto& t : run.mesh.triangles) {
+    const Point2& a = run.mesh.points[t.v[0]];
+    const Point2& b = run.mesh.points[t.v[1]];
+    const Point2& c = run.mesh.points[t.v[2]];
+    for (double ang : {kernel::angle_at(a, b, c), kernel::angle_at(b, c, a), kernel::angle_at(c, a, b)}) {
+      min_angle = std::min(min_angle, kernel::degrees(ang));
+      max_angle = std::max(max_angle, kernel::degrees(ang));
+    }
+  }
+  nlohmann::json counts = nlohmann::json::object();
+  for (const char* k : {"input", "augment", "midpoint", "offcenter", "circumcenter"}) counts[k] = kinds[k];
+  run.report["status_detail"] = status.detail;
+  run.report["counts_by_kind"] = counts;
+  run.report["steiner_points"] = s.state.vertices.size() - input.points.size();
+  run.report["rejected_circumcenters"] = refiner.rejected_count();
+  run.report["steps"] = status.steps;
+  run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : min_angle},
+                              {"max", run.mesh.triangles.empty() ? 0.0 : max_angle}};
+  run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}};
+  if constexpr (kChew) run.report["h"] = h;
+  run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
+  run.report["diagnostics"] = shrink_diagnostics(refiner.shrink_records(), s.state);
+  return run;
+}
+
+template <class Sink>
+EngineRun dispatch(const Pslg& input, const EngineOptions& o, Sink& sink) {
+  policies::SizeBounds size{o.max_area, o.max_edge};
+  const double kappa = kernel::radians(o.min_angle_deg);
+  const std::string& e = o.engine;
+  if (e == "ruppert" || e == "ruppert-shells") {
+    policies::RuppertQuality q{kappa, size};
+    if (e == "ruppert") return refine_with(input, o, policies::MidpointSplit{}, q, sink);
+    return refine_with(input, o, policies::ShellSplit{false}, q, sink);
+  }
+  if (e == "adaptive" || e == "adaptive-shells") {
+    policies::AdaptiveQuality q{kappa, size, &input.points};
+    if (e == "adaptive") return refine_with(input, o, policies::MidpointSplit{}, q, sink);
+    return refine_with(input, o, policies::ShellSplit{true}, q, sink);
+  }
+  if (e == "chew") {
+    policies::ChewQuality q{o.h, size};
+    return refine_with(input, o, policies::MidpointSplit{}, q, sink);
+  }
+  throw std::invalid_argument("not a refinement engine: " + e);
+}
+
+}  // namespace
+
+bool is_refinement_engine(const std::string& name) {
+  return name == "ruppert" || name == "ruppert-shells" || name == "adaptive" || name == "adaptive-shells" ||
+         name == "chew";
+}
+
+EngineRun run_refinement(const Pslg& input, const EngineOptions& options) {
+  if (options.events != nullptr) {
+    refine::JsonlSink sink(*options.events);
+    return dispatch(input, options, sink);
+  }
+  refine::NullSink sink;
+  return dispatch(input, options, sink);
+}
+
+}  // namespace drlab::engines

@@ -1,0 +1,23 @@
+// The Delaunay refinement engines (ruppert, ruppert-shells, adaptive, adaptive-shells,
+// chew) and the setup they share with `drlab replay`.
+#pragma once
+
+#include "engine/engines/engine.h"
+#include "engine/mesh/triangulation.h"
+#include "engine/refine/state.h"
+
+namespace drlab::engines {
+
+// The starting point of every refinement run: the constrained Delaunay triangulation of
+// the whole convex hull with the input segments, the domain flagged (Triangle's
+// semantics), each input segment its own current segment. Replay rebuilds exactly this before re-inserting the logged points.
+struct RefinementSetup {
+  mesh::Triangulation tri;
+  refine::RefineState state;
+};
+RefinementSetup setup_refinement(const Pslg& input);
+
+bool is_refinement_engine(const std::string& name);
+EngineRun run_refinement(const Pslg& input, const EngineOptions& options);
+
+}  // namespace drlab::engines

@@ -1,0 +1,57 @@
+// (QUALITY') of §5.1, the Adaptive Delaunay Refinement Algorithm: a triangle with an
+// angle ∠acb < κ̂ is attacked "either (i) both a, b are midpoints on distinct
+// nonintersecting input segments, sharing input endpoint x, and ∠axb > π/3, or (ii) a, b
+// are not midpoints on adjoining input segments". Equivalently, the small angle is skipped
+// exactly when the opposite edge joins two midpoints on distinct input segments that share
+// an input endpoint x with ∠axb ≤ π/3. Every small angle of the triangle is examined; the
+// triangle is attacked when any one of them is not skipped. Off-center points (§6.1) are
+// not midpoints here, "even if it happens to be the midpoint of a segment".
+//
+// ∠axb is the angle between the two input segments at x, compared with π/3 in floating
+// point (cos ∠axb >= 1/2 with a relative margin of zero): inputs whose angle is within
+// rounding of exactly 60° are decided by the rounded cosine.
+#pragma once
+
+#include "engine/policies/quality.h"
+
+namespace drlab::policies {
+
+struct AdaptiveQuality {
+  static constexpr const char* kName = "adaptive";
+  double kappa_hat = 0;  // radians
+  SizeBounds size;
+  const std::vector<Point2>* points = nullptr;  // vertex coordinates (input endpoints)
+
+  // Does the angle opposite edge (a, b) get skipped under (QUALITY')?
+  [[nodiscard]] bool skipped(const refine::RefineState& st, Index a, Index b) const {
+    using refine::VertexKind;
+    const auto& ia = st.vertices[a];
+    const auto& ib = st.vertices[b];
+    if (ia.kind != VertexKind::Midpoint || ib.kind != VertexKind::Midpoint) return false;
+    if (ia.input_segment == ib.input_segment || ia.input_segment < 0 || ib.input_segment < 0) return false;
+    const Index x = st.shared_input_endpoint(ia.input_segment, ib.input_segment);
+    if (x == kNoIndex) return false;
+    const auto& sa = st.input_segments[static_cast<std::size_t>(ia.input_segment)];
+    const auto& sb = st.input_segments[static_cast<std::size_t>(ib.input_segment)];
+    const Index ya = sa.a == x ? sa.b : sa.a;
+    const Index yb = sb.a == x ? sb.b : sb.a;
+    const Point2& px = (*points)[x];
+    const Point2& pa = (*points)[ya];
+    const Point2& pb = (*points)[yb];
+    const double ux = pa.x - px.x, uy = pa.y - px.y, vx = pb.x - px.x, vy = pb.y - px.y;
+    const double dot = ux * vx + uy * vy;
+    // ∠axb <= π/3  <=>  cos >= 1/2  <=>  dot >= 0 and 4 dot^2 >= |u|^2 |v|^2.
+    return dot >= 0 && 4 * dot * dot >= (ux * ux + uy * uy) * (vx * vx + vy * vy);
+  }
+
+  [[nodiscard]] Verdict assess(const refine::RefineState& st, const TriangleView& t) const {
+    if (size.too_big(t)) return {true, t.min_corner};
+    for (int c = 0; c < 3; ++c) {
+      if (t.angle[c] >= kappa_hat) continue;
+      if (!skipped(st, t.v[(c + 1) % 3], t.v[(c + 2) % 3])) return {true, c};
+    }
+    return {false, t.min_corner};
+  }
+};
+
+}  // namespace drlab::policies

@@ -1,0 +1,27 @@
+// Splitting a current segment at its midpoint: §2.3, "adding the two half-length
+// subsegments which comprise the segment to the set of current segments, and committing to
+// the midpoint of the segment".
+#pragma once
+
+#include "engine/kernel/constructions.h"
+#include "engine/refine/state.h"
+
+namespace drlab::policies {
+
+struct SplitChoice {
+  Point2 p;
+  refine::VertexKind kind = refine::VertexKind::Midpoint;
+  double radius = 0;        // §2.3: half the subsegment; §6.1: the shorter piece
+  std::uint8_t child_stage = 0;
+};
+
+struct MidpointSplit {
+  static constexpr const char* kName = "midpoint";
+  [[nodiscard]] SplitChoice choose(const refine::RefineState&, const refine::Subsegment& s, const Point2& a,
+                                   const Point2& b) const {
+    return {kernel::midpoint(a, b), refine::VertexKind::Midpoint, 0.5 * kernel::distance(a, b),
+            static_cast<std::uint8_t>(s.stage < 2 ? s.stage + 1 : 2)};
+  }
+};
+
+}  // namespace drlab::policies

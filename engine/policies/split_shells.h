@@ -1,0 +1,53 @@
+// Ruppert's splitting on concentric circular shells, exactly as §4.1 describes it:
+// "When an input segment is first to be split, it is split at its midpoint, leaving two
+// subsegments which have one input endpoint each; when either of these two subsegments is
+// split, they are split at the point closest to their midpoint which is at a distance 2^k
+// from their input endpoint, for integer k; after this, all subsegments are split at their
+// midpoints [39]." Powers of two are in absolute units (Triangle's splitencsegs uses the
+// same shells).
+//
+// §6.1 (adaptive-shells): those first two splits are the "off-center" splits of the
+// imaginary input; off-center points are flagged so that the adaptive quality test does not
+// treat them as midpoints, "even if it happens to be the midpoint of a segment". With
+// first_split_is_offcenter = false (ruppert-shells) the first split is an ordinary midpoint.
+#pragma once
+
+#include <cmath>
+
+#include "engine/policies/split_midpoint.h"
+
+namespace drlab::policies {
+
+struct ShellSplit {
+  static constexpr const char* kName = "shells";
+  bool first_split_is_offcenter = false;
+
+  // The power of two closest to `half` (ties go to the smaller shell).
+  static double closest_power_of_two(double half) {
+    int e = 0;
+    std::frexp(half, &e);                    // half = m * 2^e, m in [0.5, 1)
+    const double lo = std::ldexp(1.0, e - 1);  // lo <= half < 2 lo
+    const double hi = 2 * lo;
+    return (half - lo) <= (hi - half) ? lo : hi;
+  }
+
+  [[nodiscard]] SplitChoice choose(const refine::RefineState& st, const refine::Subsegment& s, const Point2& a,
+                                   const Point2& b) const {
+    using refine::VertexKind;
+    const double length = kernel::distance(a, b);
+    if (s.stage == 0) {
+      return {kernel::midpoint(a, b), first_split_is_offcenter ? VertexKind::OffCenter : VertexKind::Midpoint,
+              0.5 * length, 1};
+    }
+    const bool a_input = st.is_input_vertex(s.a), b_input = st.is_input_vertex(s.b);
+    if (s.stage == 1 && a_input != b_input) {
+      const Point2& x = a_input ? a : b;
+      const Point2& y = a_input ? b : a;
+      const double d = closest_power_of_two(0.5 * length);
+      return {kernel::point_towards(x, y, d), VertexKind::OffCenter, std::fmin(d, length - d), 2};
+    }
+    return {kernel::midpoint(a, b), VertexKind::Midpoint, 0.5 * length, 2};
+  }
+};
+
+}  // namespace drlab::policies

@@ -1,0 +1,85 @@
+// The event log of a refinement run: one record per operation, in order, with enough
+// detail to re-check the lemmas of Chapters II–VI without re-running the engine (schema:
+// docs/events.md, version kEventSchema). The refinement loop is templated on the sink;
+// with NullSink every `if constexpr (Sink::kEnabled)` block compiles away, so a run without
+// --events pays nothing for the log (not even building the records).
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "engine/core/pslg.h"
+
+namespace drlab::refine {
+
+inline constexpr const char* kEventSchema = "drlab.events/1";
+
+// What a vertex is (§2.3: "midpoints" vs "circumcenters"; §6.1: off-center points; §4:
+// augmenting points).
+enum class VertexKind : std::uint8_t { Input, Augment, Midpoint, OffCenter, Circumcenter };
+const char* to_string(VertexKind k);
+
+enum class EventKind : std::uint8_t { Input, Augment, Midpoint, OffCenter, Circumcenter, Rejected };
+const char* to_string(EventKind k);
+
+// Why a subsegment was split.
+enum class SplitCause : std::uint8_t {
+  None,
+  Encroached,  // a committed point lies in its closed diametral disc (CONFORMALITY)
+  Yield,       // a circumcenter considered in (QUALITY) encroached it and was not committed
+  Augment,     // a preprocessing augmenter (Chapter IV) placed the point
+  Presplit,    // Chew's uniform pre-splitting of segments
+  NoYield,     // miller (§6.2): the circumcenter was committed, then the segment split
+};
+const char* to_string(SplitCause c);
+
+struct Event {
+  std::uint64_t step = 0;
+  EventKind kind = EventKind::Input;
+  Index id = kNoIndex;  // the committed vertex (none for Rejected)
+  Point2 p;
+  // Splits and augmenting points.
+  int input_segment = -1;
+  Index sub_a = kNoIndex, sub_b = kNoIndex;  // the subsegment split
+  double radius = 0;                         // half its length; for off-center: shorter piece
+  SplitCause cause = SplitCause::None;
+  Index cause_vertex = kNoIndex;   // Encroached: the committed point inside the disc
+  std::uint64_t cause_step = 0;    // Yield / NoYield: the step of the circumcenter event
+  // Circumcenters (committed or rejected).
+  Index tri[3] = {kNoIndex, kNoIndex, kNoIndex};
+  double circumradius = 0;
+  Index short_a = kNoIndex, short_b = kNoIndex;  // edge opposite the smallest angle
+  double min_angle_deg = 0;
+  std::vector<std::pair<Index, Index>> encroached;  // subsegments it encroached
+  std::string reject_reason;                          // Rejected: why
+  // Every committed point: the nearest previously committed point.
+  Index nearest = kNoIndex;
+  double nearest_distance = 0;
+};
+
+struct NullSink {
+  static constexpr bool kEnabled = false;
+  void record(const Event&) {}
+};
+
+// Writes one JSON object per line with 17 significant digits for coordinates.
+class JsonlSink {
+ public:
+  static constexpr bool kEnabled = true;
+  explicit JsonlSink(std::ostream& out) : out_(out) {}
+  void record(const Event& e);
+
+ private:
+  std::ostream& out_;
+};
+
+// Keeps events in memory (tests, replay checks).
+struct VectorSink {
+  static constexpr bool kEnabled = true;
+  std::vector<Event> events;
+  void record(const Event& e) { events.push_back(e); }
+};
+
+}  // namespace drlab::refine

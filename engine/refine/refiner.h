@@ -1,0 +1,462 @@
+// The one refinement loop. Every engine of the Delaunay Refinement family (§2.3, §4.1,
+// §5.1, §6.1, Chew's baseline) is this loop with a split policy, a quality policy and an
+// event sink; no engine copies it.
+//
+// Representation and why it is faithful. The thesis's mesh is the Delaunay triangulation
+// of the committed points over the convex hull Ω, with the current segments kept beside
+// it. We keep one triangulation of the whole hull in which the current segments are
+// constrained edges (holes and exterior are only flagged, never deleted, so a point across a
+// hole still counts). A current segment s = ab is then encroached by *some* committed point
+// if and only if an apex of a triangle beside it lies in its closed diametral disc, in the
+// following sense: (1) an encroaching apex is an encroaching committed point; (2) if no
+// current segment has an encroaching apex, every constrained edge has both opposite angles
+// acute and so is locally Delaunay, every other edge is locally Delaunay by construction, so
+// the triangulation is Delaunay and each segment, a Delaunay edge with acute opposite
+// angles, has an empty diametral disc. So (CONFORMALITY) always splits a truly encroached
+// segment and stops exactly when none is encroached; which encroached segment goes first is
+// the thesis's free choice (§2.3: "the heuristics involved ... are not relevant"), here FIFO.
+// During (QUALITY) the triangulation is Delaunay, and a circumcenter p encroaches segment
+// ab only if p lies in the circumcircle of a triangle beside ab (the half of the diametral
+// disc on the apex's side lies inside that circumcircle when the apex angle is acute), so
+// all segments p encroaches are found among the edges of p's Bowyer–Watson conflict
+// region, searched across constrained edges. Such a p is not committed (and a p that
+// encroaches nothing lies in the domain, by the argument of Claim 2.3.1 applied to each
+// segment), and inserting a p that encroaches nothing flips no constrained edge, so the
+// constrained insertion equals the unconstrained one.
+//
+// Budgets: every run ends with a status: ok, budget-exhausted (--max-steiner,
+// --time-limit) or precision-floor (a new point would coincide with, or land within a few
+// units in the last place of, an existing point, or a split would fold the mesh).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/kernel/constructions.h"
+#include "engine/kernel/predicates.h"
+#include "engine/mesh/triangulation.h"
+#include "engine/policies/quality.h"
+#include "engine/refine/events.h"
+#include "engine/refine/state.h"
+
+namespace drlab::refine {
+
+enum class BadOrder { Fifo, Lifo, WorstFirst };
+
+struct RefineOptions {
+  std::uint64_t max_steiner = 1000000;
+  double time_limit_s = 60;
+  BadOrder order = BadOrder::Fifo;
+  // (QUALITY): when a circumcenter encroaches several current segments, split all of them
+  // (Ruppert) or only the first found.
+  bool split_all_encroached = true;
+  // Units in the last place below which a new point is "closer to an existing point than
+  // the coordinates can resolve".
+  double precision_floor_ulps = 8;
+};
+
+struct RefineStatus {
+  std::string status = "ok";
+  std::string detail;
+  std::uint64_t steps = 0;
+};
+
+// Diagnostics of the shortest subsegment over the run: every new minimum is recorded.
+struct ShrinkRecord {
+  std::uint64_t step;
+  double length;
+  int input_segment;
+};
+
+template <class Split, class Quality, class Sink>
+class Refiner {
+ public:
+  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Sink& sink,
+          RefineOptions options)
+      : tri_(tri), st_(state), split_(split), quality_(quality), sink_(sink), opt_(options) {}
+
+  // Runs (CONFORMALITY) before (QUALITY) until neither applies or a budget ends the run.
+  // `last_step` is the step of the last event before refinement (the input points').
+  RefineStatus run(std::uint64_t last_step) {
+    step_ = last_step;
+    t0_ = std::chrono::steady_clock::now();
+    steiner_at_start_ = st_.vertices.size();
+    for (std::uint32_t s = 0; s < st_.subsegments.size(); ++s) check_subsegment(s);
+    for (mesh::TriId t = 0; t < tri_.tri_slots(); ++t) consider_triangle(t);
+    RefineStatus status;
+    for (std::uint64_t iter = 0;; ++iter) {
+      if ((iter & 63) == 0 && elapsed() > opt_.time_limit_s) {
+        status = {"budget-exhausted", "time limit of " + std::to_string(opt_.time_limit_s) + " s reached", 0};
+        break;
+      }
+      if (st_.vertices.size() - steiner_at_start_ >= opt_.max_steiner) {
+        status = {"budget-exhausted", "Steiner point limit of " + std::to_string(opt_.max_steiner) + " reached", 0};
+        break;
+      }
+      if (!floor_hit_.empty()) {
+        status = {"precision-floor", floor_hit_, 0};
+        break;
+      }
+      if (!encroached_.empty()) {
+        conformality_step();
+        continue;
+      }
+      if (!bad_empty()) {
+        quality_step();
+        continue;
+      }
+      break;
+    }
+    status.steps = step_;
+    return status;
+  }
+
+  [[nodiscard]] const std::vector<ShrinkRecord>& shrink_records() const { return shrink_; }
+  [[nodiscard]] std::uint64_t rejected_count() const { return rejected_; }
+
+ private:
+  struct PendingSplit {
+    std::uint32_t sub;
+    SplitCause cause;
+    Index by;                 // Encroached: the encroaching vertex
+    std::uint64_t cause_step; // Yield: the rejected circumcenter's step
+  };
+  struct BadEntry {
+    mesh::TriId tri;
+    Index v[3];
+    double key;          // smallest angle, for worst-first
+    std::uint64_t order; // insertion order, for deterministic ties
+    bool operator<(const BadEntry& o) const {  // priority_queue: largest first
+      if (key != o.key) return key > o.key;
+      return order > o.order;
+    }
+  };
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+  // --- encroachment -----------------------------------------------------------------
+  // An apex beside subsegment s inside its closed diametral disc, or kNoIndex.
+  Index encroacher(const Subsegment& s) const {
+    mesh::TriId left = mesh::kNoTri, right = mesh::kNoTri;
+    if (!tri_.triangles_beside(s.a, s.b, left, right)) return kNoIndex;
+    const Point2& a = tri_.point(s.a);
+    const Point2& b = tri_.point(s.b);
+    for (mesh::TriId t : {left, right}) {
+      const mesh::Tri& tr = tri_.tri(t);
+      for (Index v : tr.v) {
+        if (v == s.a || v == s.b || v == mesh::kGhost) continue;
+        if (kernel::encroaches(tri_.point(v), a, b)) return v;
+      }
+    }
+    return kNoIndex;
+  }
+
+  void check_subsegment(std::uint32_t s) {
+    const Subsegment& sub = st_.subsegments[s];
+    if (!sub.alive) return;
+    const Index by = encroacher(sub);
+    if (by != kNoIndex) encroached_.push_back({s, SplitCause::Encroached, by, 0});
+  }
+
+  // --- bad triangles -----------------------------------------------------------------
+  bool bad_empty() const { return opt_.order == BadOrder::WorstFirst ? bad_heap_.empty() : bad_fifo_.empty(); }
+
+  void consider_triangle(mesh::TriId t) {
+    const mesh::Tri& tr = tri_.tri(t);
+    if (tr.is_ghost() || tr.outside) return;
+    Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
+    const auto view = policies::TriangleView::make(tr.v, p);
+    if (!quality_.assess(st_, view).bad) return;
+    BadEntry e{t, {tr.v[0], tr.v[1], tr.v[2]}, view.min_angle(), bad_counter_++};
+    if (opt_.order == BadOrder::WorstFirst) {
+      bad_heap_.push(e);
+    } else {
+      bad_fifo_.push_back(e);
+    }
+  }
+
+  bool pop_bad(BadEntry& e) {
+    if (opt_.order == BadOrder::WorstFirst) {
+      e = bad_heap_.top();
+      bad_heap_.pop();
+    } else if (opt_.order == BadOrder::Lifo) {
+      e = bad_fifo_.back();
+      bad_fifo_.pop_back();
+    } else {
+      e = bad_fifo_.front();
+      bad_fifo_.pop_front();
+    }
+    const mesh::Tri& tr = tri_.tri(e.tri);
+    // Triangle slots are rewritten by flips: the entry is stale unless the same corners
+    // (in the same cyclic order) are still there.
+    for (int r = 0; r < 3; ++r) {
+      if (tr.v[0] == e.v[r] && tr.v[1] == e.v[(r + 1) % 3] && tr.v[2] == e.v[(r + 2) % 3]) return !tr.outside;
+    }
+    return false;
+  }
+
+  // After an insertion: re-examine what changed.
+  void after_insertion() {
+    touched_copy_ = tri_.last_touched();
+    for (mesh::TriId t : touched_copy_) {
+      const mesh::Tri& tr = tri_.tri(t);
+      for (int i = 0; i < 3; ++i) {
+        if (!tr.is_constrained(i)) continue;
+        const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
+        const int s = st_.subsegment(a, b);
+        if (s >= 0) check_subsegment(static_cast<std::uint32_t>(s));
+      }
+      consider_triangle(t);
+    }
+  }
+
+  // The nearest other vertex to v (a nearest neighbour is always a Delaunay neighbour; in
+  // the constrained triangulation it is among the neighbours whenever the triangulation is
+  // Delaunay, which holds between (CONFORMALITY) phases; otherwise this is the nearest
+  // neighbour in the mesh).
+  std::pair<Index, double> nearest_neighbour(Index v) {
+    tri_.triangles_around(v, fan_);
+    Index best = kNoIndex;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (mesh::TriId t : fan_) {
+      for (Index u : tri_.tri(t).v) {
+        if (u == v || u == mesh::kGhost) continue;
+        const double d = kernel::distance(tri_.point(u), tri_.point(v));
+        if (d < best_d || (d == best_d && u < best)) {
+          best_d = d;
+          best = u;
+        }
+      }
+    }
+    return {best, best_d};
+  }
+
+  bool below_precision_floor(const Point2& p, double d) const {
+    const double scale = std::max({std::fabs(p.x), std::fabs(p.y), std::numeric_limits<double>::min()});
+    return d <= opt_.precision_floor_ulps * std::numeric_limits<double>::epsilon() * scale;
+  }
+
+  void commit_vertex_info(Index v, VertexKind kind, int input_segment) {
+    if (st_.vertices.size() <= v) st_.vertices.resize(v + 1);
+    st_.vertices[v] = {kind, input_segment, step_};
+  }
+
+  // --- (CONFORMALITY) ----------------------------------------------------------------
+  void conformality_step() {
+    const PendingSplit job = encroached_.front();
+    encroached_.pop_front();
+    Subsegment& sub = st_.subsegments[job.sub];
+    if (!sub.alive) return;
+    Index by = job.by;
+    if (job.cause == SplitCause::Encroached) {
+      // Re-check: the encroaching point may have been separated from s since it was queued.
+      by = encroacher(sub);
+      if (by == kNoIndex) return;
+    }
+    split_subsegment(job.sub, job.cause, by, job.cause_step);
+  }
+
+  void split_subsegment(std::uint32_t s, SplitCause cause, Index by, std::uint64_t cause_step) {
+    const Subsegment sub = st_.subsegments[s];
+    const Point2 a = tri_.point(sub.a), b = tri_.point(sub.b);
+    const policies::SplitChoice choice = split_.choose(st_, sub, a, b);
+    if (choice.p == a || choice.p == b) {
+      floor_hit_ = "split point of subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
+                   " coincides with an endpoint (length " + fmt(kernel::distance(a, b)) + ")";
+      return;
+    }
+    const mesh::InsertResult r = tri_.split_edge(sub.a, sub.b, choice.p);
+    if (!r.inserted) {
+      floor_hit_ = "cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
+                   " at its rounded split point without folding the mesh";
+      return;
+    }
+    ++step_;
+    const Index m = r.vertex;
+    commit_vertex_info(m, choice.kind, sub.input_segment);
+    st_.subsegments[s].alive = false;
+    st_.subsegment_of_edge.erase(RefineState::edge_key(sub.a, sub.b));
+    for (auto [x, y] : {std::pair{sub.a, m}, std::pair{m, sub.b}}) {
+      const auto id = static_cast<std::uint32_t>(st_.subsegments.size());
+      st_.subsegments.push_back({x, y, sub.input_segment, choice.child_stage, true});
+      st_.subsegment_of_edge[RefineState::edge_key(x, y)] = id;
+    }
+    const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
+    if (shrink_.empty() || piece < shrink_.back().length) shrink_.push_back({step_, piece, sub.input_segment});
+    const auto [nearest, nd] = nearest_neighbour(m);
+    if constexpr (Sink::kEnabled) {
+      Event e;
+      e.step = step_;
+      e.kind = choice.kind == VertexKind::OffCenter ? EventKind::OffCenter : EventKind::Midpoint;
+      if (choice.kind == VertexKind::Augment) e.kind = EventKind::Augment;
+      e.id = m;
+      e.p = choice.p;
+      e.input_segment = sub.input_segment;
+      e.sub_a = sub.a;
+      e.sub_b = sub.b;
+      e.radius = choice.radius;
+      e.cause = cause;
+      e.cause_vertex = by;
+      e.cause_step = cause_step;
+      e.nearest = nearest;
+      e.nearest_distance = nd;
+      sink_.record(e);
+    }
+    if (below_precision_floor(choice.p, nd)) {
+      floor_hit_ = "split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest);
+    }
+    after_insertion();
+  }
+
+  // --- (QUALITY) ---------------------------------------------------------------------
+  void quality_step() {
+    BadEntry e{};
+    if (!pop_bad(e)) return;
+    const mesh::Tri tr = tri_.tri(e.tri);
+    Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
+    const auto view = policies::TriangleView::make(tr.v, p);
+    const policies::Verdict verdict = quality_.assess(st_, view);
+    if (!verdict.bad) return;
+    const Point2 c = kernel::circumcenter(p[0], p[1], p[2]);
+    const mesh::Location loc = tri_.locate(c, e.tri);
+    encroached_by_point(c, loc, found_);
+    const int k = verdict.corner;
+    const Index sa = tr.v[(k + 1) % 3], sb = tr.v[(k + 2) % 3];
+    const double radius = kernel::distance(c, p[0]);
+    std::string reject;
+    if (!found_.empty()) {
+      reject = "encroaches";
+    } else if (loc.kind == mesh::Location::Kind::Outside || loc.kind == mesh::Location::Kind::Empty) {
+      reject = "outside-hull";
+    } else if (loc.kind == mesh::Location::Kind::OnVertex) {
+      reject = "precision";  // the circumcenter rounds onto an existing vertex
+    } else if (tri_.tri(loc.tri).outside) {
+      reject = "outside-domain";
+    }
+    if (!reject.empty()) {
+      ++step_;
+      ++rejected_;
+      if constexpr (Sink::kEnabled) {
+        Event ev = circumcenter_event(EventKind::Rejected, kNoIndex, c, tr, radius, sa, sb, view.angle[k]);
+        ev.reject_reason = reject;
+        for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
+        sink_.record(ev);
+      }
+      if (reject == "precision") {
+        floor_hit_ = "circumcenter of triangle " + std::to_string(tr.v[0]) + "," + std::to_string(tr.v[1]) + "," +
+                     std::to_string(tr.v[2]) + " rounds onto an existing vertex";
+        return;
+      }
+      if (!found_.empty()) {
+        const std::size_t n = opt_.split_all_encroached ? found_.size() : 1;
+        for (std::size_t i = 0; i < n; ++i) encroached_.push_back({found_[i], SplitCause::Yield, kNoIndex, step_});
+        // The triangle is reconsidered once the segments are split (§2.3, Figure 4(l)).
+        consider_triangle(e.tri);
+      }
+      return;
+    }
+    const mesh::InsertResult r = tri_.insert(c, loc.tri);
+    if (!r.inserted) {
+      floor_hit_ = "circumcenter rounds onto vertex " + std::to_string(r.vertex);
+      return;
+    }
+    ++step_;
+    commit_vertex_info(r.vertex, VertexKind::Circumcenter, -1);
+    const auto [nearest, nd] = nearest_neighbour(r.vertex);
+    if constexpr (Sink::kEnabled) {
+      Event ev = circumcenter_event(EventKind::Circumcenter, r.vertex, c, tr, radius, sa, sb, view.angle[k]);
+      ev.nearest = nearest;
+      ev.nearest_distance = nd;
+      sink_.record(ev);
+    }
+    if (below_precision_floor(c, nd)) {
+      floor_hit_ = "circumcenter " + std::to_string(r.vertex) + " is " + fmt(nd) + " from vertex " +
+                   std::to_string(nearest);
+    }
+    after_insertion();
+  }
+
+  Event circumcenter_event(EventKind kind, Index id, const Point2& c, const mesh::Tri& tr, double radius, Index sa,
+                           Index sb, double angle) const {
+    Event ev;
+    ev.step = step_;
+    ev.kind = kind;
+    ev.id = id;
+    ev.p = c;
+    for (int i = 0; i < 3; ++i) ev.tri[i] = tr.v[i];
+    ev.circumradius = radius;
+    ev.short_a = sa;
+    ev.short_b = sb;
+    ev.min_angle_deg = kernel::degrees(angle);
+    return ev;
+  }
+
+  // Every current segment whose closed diametral disc contains c, searched over the
+  // conflict region of c (all triangles whose circumcircle strictly contains c, reached
+  // across any edge, constrained or not; see the header comment for why that suffices).
+  void encroached_by_point(const Point2& c, const mesh::Location& loc, std::vector<std::uint32_t>& out) {
+    out.clear();
+    if (loc.kind == mesh::Location::Kind::Empty) return;
+    stack_.clear();
+    visited_.clear();
+    stack_.push_back(loc.tri);
+    visited_.push_back(loc.tri);
+    while (!stack_.empty()) {
+      const mesh::TriId t = stack_.back();
+      stack_.pop_back();
+      const mesh::Tri& tr = tri_.tri(t);
+      for (int i = 0; i < 3; ++i) {
+        const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
+        if (tr.is_constrained(i)) {
+          const int s = st_.subsegment(a, b);
+          if (s >= 0 && kernel::encroaches(c, tri_.point(a), tri_.point(b)) &&
+              std::find(out.begin(), out.end(), static_cast<std::uint32_t>(s)) == out.end()) {
+            out.push_back(static_cast<std::uint32_t>(s));
+          }
+        }
+        const mesh::TriId u = tr.n[i];
+        if (std::find(visited_.begin(), visited_.end(), u) != visited_.end()) continue;
+        if (!tri_.in_conflict(u, c)) continue;
+        visited_.push_back(u);
+        stack_.push_back(u);
+      }
+    }
+  }
+
+  static std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+  }
+
+  mesh::Triangulation& tri_;
+  RefineState& st_;
+  Split split_;
+  Quality quality_;
+  Sink& sink_;
+  RefineOptions opt_;
+  std::uint64_t step_ = 0;
+  std::size_t steiner_at_start_ = 0;
+  std::uint64_t rejected_ = 0;
+  std::chrono::steady_clock::time_point t0_;
+  std::deque<PendingSplit> encroached_;
+  std::deque<BadEntry> bad_fifo_;
+  std::priority_queue<BadEntry> bad_heap_;
+  std::uint64_t bad_counter_ = 0;
+  std::string floor_hit_;
+  std::vector<ShrinkRecord> shrink_;
+  std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
+  std::vector<std::uint32_t> found_;
+};
+
+}  // namespace drlab::refine
