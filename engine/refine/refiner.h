@@ -328,6 +328,12 @@ class Refiner {
     const policies::Verdict verdict = quality_.assess(st_, view);
     if (!verdict.bad) return;
     const Point2 c = kernel::circumcenter(p[0], p[1], p[2]);
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
+      // The triangle is so small or so flat that its circumcenter over- or underflows.
+      floor_hit_ = "circumcenter of triangle " + std::to_string(tr.v[0]) + "," + std::to_string(tr.v[1]) + "," +
+                   std::to_string(tr.v[2]) + " is not representable";
+      return;
+    }
     const mesh::Location loc = tri_.locate(c, e.tri);
     encroached_by_point(c, loc, found_);
     const int k = verdict.corner;
