@@ -3,9 +3,15 @@
 namespace drlab {
 
 std::string Diagnostic::str() const {
+  // Appended piece by piece: `":" + std::to_string(line)` trips GCC 12's -Wrestrict
+  // false positive (a known libstdc++ issue).
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  s += ": " + message;
+  if (line > 0) {
+    s.push_back(':');
+    s.append(std::to_string(line));
+  }
+  s.append(": ");
+  s.append(message);
   return s;
 }
 

@@ -43,7 +43,13 @@ void write_mesh_poly(const std::string& path, const TriMesh& m, const std::strin
 // Writes PREFIX.node, PREFIX.ele and PREFIX.poly.
 void write_mesh(const std::string& prefix, const TriMesh& m, const std::string& header_comment = "");
 
-// "%.17g": shortest form that round-trips every double.
+// "%.17g": 17 significant digits, enough for every double to read back exactly
+// (0.1 prints as 0.10000000000000001).
 std::string format_double(double v);
+
+// Parses a .node from a stream as a PSLG with no segments; `name` is used in messages.
+// (parse_poly, for a .poly whose vertex section is empty, takes `name` as the .poly's
+// path and reads the .node beside it, as read_poly does.) Throws InputError.
+Pslg parse_node(std::istream& in, const std::string& name, SourceMap* where = nullptr);
 
 }  // namespace drlab

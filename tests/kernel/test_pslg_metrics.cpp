@@ -1,0 +1,232 @@
+// `drlab info` measurements (engine/kernel/pslg_metrics.h): the documented minimum input
+// angles of the shared inputs, hand-checkable small cases, robustness on invalid input,
+// and speed on a 50,000-segment coastline.
+#include "engine/kernel/pslg_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "engine/core/io.h"
+
+namespace drlab::kernel {
+namespace {
+
+std::string shared(const std::string& name) { return std::string(DRLAB_SHARED_DATA) + "/" + name; }
+
+Pslg in_memory(std::vector<Point2> points, std::vector<Segment> segments, int first_index = 1) {
+  Pslg g;
+  g.points = std::move(points);
+  g.segments = std::move(segments);
+  g.first_index = first_index;
+  return g;
+}
+
+Pslg coastline(std::size_t n) {
+  Pslg g;
+  g.first_index = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+    const double r = 1 + 0.3 * std::sin(7 * t) + 0.05 * std::sin(131 * t) + 0.01 * std::sin(1031 * t);
+    g.points.push_back({r * std::cos(t), r * std::sin(t)});
+    g.segments.push_back({static_cast<Index>(k), static_cast<Index>((k + 1) % n), 0});
+  }
+  return g;
+}
+
+// Minimum angles as shared/data/PROVENANCE.md prints them, to that many decimals. The
+// documented figures are corners of the meshed domain (min_domain_angle); theta* in the
+// brief's sense (min_input_angle, any two segments at a vertex) agrees with them for
+// superior and la, and is smaller for A and face, whose smallest angles face holes.
+struct Documented {
+  const char* file;
+  double domain_degrees;  // PROVENANCE.md
+  double theta_star;      // measured: the angle between two segments, whichever side
+  int decimals;
+};
+
+double rounded(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
+}
+
+TEST(PslgInfo, SharedInputsHaveTheDocumentedMinimumAngle) {
+  for (const Documented& doc : {Documented{"superior.poly", 15.02, 15.02, 2}, Documented{"A.poly", 90, 45, 0},
+                                Documented{"face.poly", 94.8, 26.6, 1}, Documented{"la.poly", 4.09, 4.09, 2}}) {
+    const nlohmann::json info = pslg_info(read_poly(shared(doc.file)));
+    ASSERT_TRUE(info["min_domain_angle"].is_object()) << doc.file;
+    ASSERT_TRUE(info["min_input_angle"].is_object()) << doc.file;
+    const double domain = info["min_domain_angle"]["degrees"];
+    const double theta = info["min_input_angle"]["degrees"];
+    EXPECT_EQ(rounded(domain, doc.decimals), doc.domain_degrees) << doc.file << ": " << domain;
+    EXPECT_EQ(rounded(theta, doc.decimals), doc.theta_star) << doc.file << ": " << theta;
+    EXPECT_LE(theta, domain) << doc.file;
+  }
+}
+
+TEST(PslgInfo, WhereTheSmallAnglesOfAAndFaceAre) {
+  // A.poly: theta* 45.38 at the apex (vertex 28) of the triangular hole 26-27-28; the
+  // domain's smallest corners are the right angles of the serifs.
+  const nlohmann::json a = pslg_info(read_poly(shared("A.poly")));
+  EXPECT_EQ(a["min_input_angle"]["vertex"], 28);
+  EXPECT_NEAR(a["min_input_angle"]["degrees"].get<double>(), 45.38, 0.005);
+  EXPECT_NEAR(a["min_domain_angle"]["degrees"].get<double>(), 90.0, 1e-9);
+  // face.poly: theta* 26.57 = atan(1/2) in an eye (a hole); the domain's smallest corner is
+  // at (100, 50) on the outer octagon, vertex 2, between segments 1 and 2.
+  const nlohmann::json face = pslg_info(read_poly(shared("face.poly")));
+  EXPECT_NEAR(face["min_input_angle"]["degrees"].get<double>(), std::atan(0.5) * 180 / std::numbers::pi, 1e-9);
+  EXPECT_EQ(face["min_domain_angle"]["vertex"], 2);
+  EXPECT_EQ(face["min_domain_angle"]["segments"], nlohmann::json({1, 2}));
+}
+
+TEST(PslgInfo, DomainAngleSeesHolesExteriorAndIslands) {
+  // A lake: the square (0,0)-(4,4) around an island made of the square (1,1)-(3,3) and the
+  // triangle (3,1) (3.5,2) (3,3) on its right side. The triangle's corners are 26.57 (at
+  // (3,1) and (3,3): atan(1/2)), 26.57 and 126.87 degrees; both squares' are 90. Seen from
+  // the lake, the island's corners are reflex (243.43 to 306.87 degrees).
+  Pslg g = in_memory({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {3, 1}, {3, 3}, {1, 3}, {3.5, 2}},
+                     {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {5, 8}, {8, 6}}, 0);
+  const double sliver = std::atan(0.5) * 180 / std::numbers::pi;
+  auto domain_angle = [&](std::vector<Point2> holes) {
+    g.holes = std::move(holes);
+    return pslg_info(g)["min_domain_angle"];
+  };
+  EXPECT_NEAR(pslg_info(g)["min_input_angle"]["degrees"].get<double>(), sliver, 1e-12);
+  // No holes: every bounded face is meshed, the triangle's corner is the smallest.
+  EXPECT_NEAR(domain_angle({})["degrees"].get<double>(), sliver, 1e-12);
+  // The island's square and triangle holed: only the lake is left; its smallest corners
+  // are the outer square's.
+  EXPECT_NEAR(domain_angle({{2, 2}, {3.25, 2}})["degrees"].get<double>(), 90.0, 1e-12);
+  // The triangle alone holed: the squares' right angles.
+  EXPECT_NEAR(domain_angle({{3.25, 2}})["degrees"].get<double>(), 90.0, 1e-12);
+  // The lake holed: the island's faces remain, and the triangle's corner with them.
+  const nlohmann::json island = domain_angle({{0.5, 0.5}});
+  EXPECT_NEAR(island["degrees"].get<double>(), sliver, 1e-12);
+  EXPECT_EQ(island["vertex"], 5);
+  EXPECT_EQ(island["segments"], nlohmann::json({5, 8}));
+  // Everything holed: no corner is meshed.
+  EXPECT_TRUE(domain_angle({{0.5, 0.5}, {2, 2}, {3.25, 2}}).is_null());
+  // A seed outside everything changes nothing (the exterior is never meshed).
+  EXPECT_NEAR(domain_angle({{9, 9}})["degrees"].get<double>(), sliver, 1e-12);
+}
+
+TEST(PslgInfo, DomainAngleOfAnOpenPolylineIsNull) {
+  // No bounded face: Triangle would mesh nothing, so there is no domain corner.
+  EXPECT_TRUE(pslg_info(in_memory({{0, 0}, {1, 0}, {1, 1}}, {{0, 1}, {1, 2}}))["min_domain_angle"].is_null());
+}
+
+TEST(PslgInfo, SuperiorCountsBoxAndWhereThetaStarIs) {
+  const nlohmann::json info = pslg_info(read_poly(shared("superior.poly")));
+  EXPECT_EQ(info["schema"], "drlab.info/1");
+  EXPECT_EQ(info["first_index"], 1);
+  EXPECT_EQ(info["points"], 518);
+  EXPECT_EQ(info["segments"], 518);
+  EXPECT_EQ(info["holes"], 6);
+  EXPECT_EQ(info["regions"], 0);
+  EXPECT_EQ(info["bounding_box"]["xmin"], 0.1);
+  EXPECT_EQ(info["bounding_box"]["xmax"], 0.9);
+  EXPECT_EQ(info["bounding_box"]["ymin"], -0.69454);
+  EXPECT_EQ(info["bounding_box"]["ymax"], -0.30546);
+  EXPECT_EQ(info["min_input_angle"]["vertex"], 126);  // PROVENANCE.md: "at vertex 126"
+  EXPECT_EQ(info["max_degree"]["degree"], 2);         // disjoint closed loops
+  EXPECT_GT(info["min_feature_distance"]["distance"].get<double>(), 0.0);
+}
+
+TEST(PslgInfo, SquareWithADiagonal) {
+  // (0,0) (1,0) (1,1) (0,1), the four sides and the diagonal 1-3.
+  const Pslg g = in_memory({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 2}});
+  const nlohmann::json info = pslg_info(g);
+  EXPECT_NEAR(info["min_input_angle"]["degrees"].get<double>(), 45.0, 1e-12);
+  EXPECT_EQ(info["min_input_angle"]["vertex"], 1);
+  EXPECT_EQ(info["min_input_angle"]["segments"], nlohmann::json({1, 5}));  // side 1-2 and the diagonal
+  EXPECT_EQ(info["max_degree"]["degree"], 3);
+  EXPECT_EQ(info["max_degree"]["vertex"], 1);
+  // Nearest disjoint features: a corner off the diagonal and the diagonal, sqrt(2)/2 apart
+  // (closer than any two vertices, which are at least 1 apart).
+  const nlohmann::json& near = info["min_feature_distance"];
+  EXPECT_EQ(near["kind"], "vertex-segment");
+  EXPECT_NEAR(near["distance"].get<double>(), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(near["segment"], 5);
+  EXPECT_EQ(near["vertex"], 2);
+}
+
+TEST(PslgInfo, AnglesAtAVertexUseTheClosestPairOnly) {
+  // A star at the origin with rays at 0, 100, 170 and 300 degrees: the smallest angle is
+  // 60 degrees, between 300 and 0 (across the wrap-around), not 70 or 100.
+  std::vector<Point2> pts = {{0, 0}};
+  std::vector<Segment> segs;
+  for (double deg : {0.0, 100.0, 170.0, 300.0}) {
+    const double t = deg * std::numbers::pi / 180;
+    pts.push_back({std::cos(t), std::sin(t)});
+    segs.push_back({0, static_cast<Index>(pts.size() - 1)});
+  }
+  const nlohmann::json info = pslg_info(in_memory(pts, segs, 0));
+  EXPECT_NEAR(info["min_input_angle"]["degrees"].get<double>(), 60.0, 1e-9);
+  EXPECT_EQ(info["min_input_angle"]["vertex"], 0);
+  EXPECT_EQ(info["min_input_angle"]["segments"], nlohmann::json({0, 3}));
+  EXPECT_EQ(info["max_degree"]["degree"], 4);
+  // A straight path: 180 degrees. A tiny angle is measured accurately (atan2, not acos).
+  EXPECT_NEAR(pslg_info(in_memory({{0, 0}, {1, 0}, {2, 0}}, {{0, 1}, {1, 2}}))["min_input_angle"]["degrees"].get<double>(),
+              180.0, 1e-12);
+  const double tiny = 1e-9;
+  const nlohmann::json sliver = pslg_info(in_memory({{0, 0}, {1, 0}, {1, tiny}}, {{0, 1}, {0, 2}}));
+  EXPECT_NEAR(sliver["min_input_angle"]["degrees"].get<double>(), std::atan(tiny) * 180 / std::numbers::pi, 1e-20);
+}
+
+TEST(PslgInfo, FeatureDistanceBetweenVertices) {
+  const nlohmann::json info = pslg_info(in_memory({{0, 0}, {10, 0}, {3, 4}, {3, 4.5}}, {{0, 1}}));
+  const nlohmann::json& near = info["min_feature_distance"];
+  EXPECT_EQ(near["kind"], "vertex-vertex");
+  EXPECT_DOUBLE_EQ(near["distance"].get<double>(), 0.5);
+  EXPECT_EQ(near["vertex"], 3);
+  EXPECT_EQ(near["other_vertex"], 4);
+}
+
+TEST(PslgInfo, NullsWhenThereIsNothingToMeasure) {
+  const nlohmann::json empty = pslg_info(Pslg{});
+  EXPECT_TRUE(empty["bounding_box"].is_null());
+  EXPECT_TRUE(empty["min_input_angle"].is_null());
+  EXPECT_TRUE(empty["min_feature_distance"].is_null());
+  EXPECT_EQ(empty["max_degree"]["degree"], 0);
+  EXPECT_TRUE(empty["max_degree"]["vertex"].is_null());
+  // One segment: no vertex has two segments, and its endpoints are each other's only neighbours.
+  const nlohmann::json one = pslg_info(in_memory({{0, 0}, {3, 4}}, {{0, 1}}));
+  EXPECT_TRUE(one["min_input_angle"].is_null());
+  EXPECT_EQ(one["min_feature_distance"]["kind"], "vertex-vertex");
+  EXPECT_DOUBLE_EQ(one["min_feature_distance"]["distance"].get<double>(), 5.0);
+  EXPECT_EQ(one["bounding_box"], nlohmann::json({{"xmin", 0.0}, {"ymin", 0.0}, {"xmax", 3.0}, {"ymax", 4.0}}));
+}
+
+TEST(PslgInfo, InvalidInputIsMeasuredNotTrusted) {
+  // A NaN vertex, a missing endpoint and a zero-length segment are skipped, not fatal.
+  const Pslg g = in_memory({{0, 0}, {1, 0}, {std::nan(""), 0}, {0, 1}}, {{0, 1}, {1, 2}, {0, 9}, {3, 3}, {0, 3}});
+  const nlohmann::json info = pslg_info(g);
+  EXPECT_EQ(info["points"], 4);
+  EXPECT_EQ(info["bounding_box"]["xmax"], 1.0);
+  EXPECT_NEAR(info["min_input_angle"]["degrees"].get<double>(), 90.0, 1e-12);
+  EXPECT_EQ(info["max_degree"]["degree"], 2);
+}
+
+TEST(PslgInfo, FiftyThousandSegmentCoastlineIsFast) {
+  const Pslg g = coastline(50000);
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json info = pslg_info(g);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)  // the bound is for optimised, uninstrumented builds
+  EXPECT_LT(seconds, 1.0);
+#endif
+  RecordProperty("info_seconds", std::to_string(seconds));
+  EXPECT_EQ(info["segments"], 50000);
+  EXPECT_EQ(info["max_degree"]["degree"], 2);
+  // The finest wiggle (sin 1031t, sampled 48 times per period) turns the curve by under
+  // 100 degrees at a vertex; the domain is its inside.
+  EXPECT_GT(info["min_input_angle"]["degrees"].get<double>(), 60.0);
+  EXPECT_GE(info["min_domain_angle"]["degrees"].get<double>(), info["min_input_angle"]["degrees"].get<double>());
+  EXPECT_GT(info["min_feature_distance"]["distance"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace drlab::kernel
