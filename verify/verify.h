@@ -1,0 +1,84 @@
+// drlab's exact verifier: a second opinion on a mesh, independent of the engine.
+//
+// It sees the input PSLG and the output mesh only as engine/core values (or the files of
+// io.h), never the engine's kernel or triangulation, and decides every geometric question
+// in exact rational arithmetic (GMP) on the coordinates exactly as written; angle bounds
+// are certified with MPFR brackets (verify/angle_bound.h). A check never passes something
+// it could not decide.
+//
+// Checks (thesis Assumption 2.2.2; section 2.1 for Delaunay):
+//   complex       (a) the triangles form a simplicial complex covering exactly the domain
+//   delaunay      (b) locally Delaunay edges; empty closed diametral discs of subsegments
+//                     (conforming mode) or only non-segment edges (constrained mode)
+//   conformality  (c) every input segment is a chain of mesh edges (its subsegments)
+//   angles        (d) smallest / largest angle, certified against optional bounds
+//   holes             no hole seed in a closed triangle; mesh boundary = subsegments
+//
+// Why complex + holes + conformality certify that the mesh is a triangulation of the
+// domain: for a generic point x let deg(x) be the number of triangles containing it.
+// With all triangles counter-clockwise, deg(x) is the winding number of the mesh's
+// boundary chain around x (interior edges cancel when shared by two oppositely oriented
+// triangles). Every boundary edge is a subsegment (holes), so deg is constant on each face
+// of the input PSLG; it is >= 1 on every domain face because each subsegment has a
+// triangle on the side facing the domain (complex, "domain sides"), and the area of the
+// triangles equals the area of the domain (complex, "area"): so deg = 1 on the domain and
+// 0 elsewhere. No overlap, no gap; the fan windings and T-junction tests then locate any
+// defect vertex by vertex.
+//
+// Numbering: ids in witnesses are as in the files (0- or 1-based, from first_index).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/pslg.h"
+
+namespace drlab::verify {
+
+// Insertion-ordered, so a report reads top-down: schema, verdict, context, then each check
+// as name, what, status, summary, worst, witness, details.
+using Json = nlohmann::ordered_json;
+
+struct Options {
+  // Constrained mode: only edges not on input segments must be locally Delaunay, and
+  // subsegments' diametral discs are not tested (a constrained Delaunay triangulation).
+  bool constrained = false;
+  // Largest allowed distance of a chain vertex from its input segment, relative to the
+  // segment's length (0 demands that every Steiner point lies exactly on its segment).
+  // The area of the mesh may then differ from the domain's by at most
+  // segment_tol * sum over input segments of |s|^2 (each segment's chain deviates from it
+  // by at most segment_tol * |s| over a length |s|).
+  double segment_tol = 1e-12;
+  std::optional<double> min_angle_deg;  // in [0, 180]
+  std::optional<double> max_angle_deg;  // in [0, 180]
+};
+
+struct CheckResult {
+  std::string name;          // "complex", "delaunay", ...
+  std::string what;          // one line: what the check establishes
+  bool passed = false;
+  std::string summary;       // one line: the worst value, for the human summary
+  Json worst;      // the worst value(s) found, exact where it matters
+  Json witness;    // where: triangle / vertex / segment ids and coordinates
+  Json details;    // counts, and the parts a check is made of
+  [[nodiscard]] Json to_json() const;
+};
+
+struct Report {
+  std::vector<CheckResult> checks;     // complex, delaunay, conformality, angles, holes
+  Json context;              // options, sizes, input problems
+  [[nodiscard]] bool passed() const;
+  [[nodiscard]] const CheckResult* find(const std::string& name) const;
+  // {"schema": "drlab.verify/1", "passed", "context", "checks": [...]}
+  [[nodiscard]] Json to_json() const;
+};
+
+inline constexpr const char* kReportSchema = "drlab.verify/1";
+
+// Verifies `mesh` against the PSLG it was made from. Never throws on a bad mesh (every
+// defect is a failed check); throws std::invalid_argument for options out of range.
+Report verify_mesh(const Pslg& input, const TriMesh& mesh, const Options& options);
+
+}  // namespace drlab::verify

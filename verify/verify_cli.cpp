@@ -1,0 +1,62 @@
+#include "verify/verify_cli.h"
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+
+#include "engine/core/diagnostics.h"
+#include "engine/core/io.h"
+
+namespace drlab::verify {
+
+void print_summary(const Report& report, std::ostream& out) {
+  for (const CheckResult& c : report.checks) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%-13s", c.name.c_str());
+    out << (c.passed ? "PASS  " : "FAIL  ") << name << ' ' << c.summary << '\n';
+  }
+  out << (report.passed() ? "verify: all checks passed" : "verify: FAILED") << '\n';
+}
+
+int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
+                       const std::string& out_json, std::ostream& log) {
+  Pslg input;
+  TriMesh mesh;
+  try {
+    input = read_poly(input_poly);
+    mesh = read_mesh(mesh_prefix);
+  } catch (const InputError& e) {
+    log << e.what() << '\n';
+    return 2;
+  }
+  Report report;
+  try {
+    report = verify_mesh(input, mesh, options);
+  } catch (const std::invalid_argument& e) {
+    log << "verify: " << e.what() << '\n';
+    return 2;
+  }
+  if (!out_json.empty()) {
+    const std::string tmp = out_json + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << report.to_json().dump(2) << '\n';
+      out.flush();
+      if (!out) {
+        log << "verify: cannot write " << tmp << '\n';
+        std::remove(tmp.c_str());
+        return 3;
+      }
+    }
+    if (std::rename(tmp.c_str(), out_json.c_str()) != 0) {
+      log << "verify: cannot rename " << tmp << " to " << out_json << '\n';
+      std::remove(tmp.c_str());
+      return 3;
+    }
+  }
+  print_summary(report, log);
+  return report.passed() ? 0 : 1;
+}
+
+}  // namespace drlab::verify

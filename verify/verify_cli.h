@@ -1,0 +1,24 @@
+// The body of `drlab verify INPUT.poly MESH_PREFIX [--constrained] [--min-angle DEG]
+// [--max-angle DEG] [--segment-tol T] --out REPORT.json`, kept in verify/ so that the CLI
+// only parses arguments: reads the input (read_poly) and the mesh (read_mesh), runs
+// verify_mesh, writes the JSON report atomically (OUT.tmp, then rename, so a reader never
+// sees half a report) and prints one line per check.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "verify/verify.h"
+
+namespace drlab::verify {
+
+// Exit statuses, as in cli/commands.h: 0 every check passed, 1 a check failed, 2 the
+// input, the mesh or the options could not be used (message printed to `log`), 3 the
+// report could not be written.
+int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
+                       const std::string& out_json, std::ostream& log);
+
+// The human summary: one line per check, "PASS|FAIL  name  summary".
+void print_summary(const Report& report, std::ostream& out);
+
+}  // namespace drlab::verify
