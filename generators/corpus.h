@@ -1,0 +1,40 @@
+// The random corpus: `drlab generate corpus --count N --seed S --out DIR` writes N inputs of the
+// random families (random-polygon, random-segments, small-angle-fan, lake, in rotation), each
+// with parameters drawn from (S, its index), for the engines' and experiments' tests.
+//
+//   DIR/NNNN-<family>.poly, DIR/NNNN-<family>.json   one generated input and its sidecar
+//   DIR/corpus.json                                 the manifest (schema "drlab.corpus/1"):
+//       {"schema", "count", "seed", "drlab_version",
+//        "items": [{"index", "file", "family", "params", "seed", "counts", "theta_star_deg",
+//                   "command"}]}
+// Everything is a function of (N, S) only. Parameter draws that a family refuses (e.g. a
+// segment count that does not pack) are redrawn from the item's next sub-stream.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace drlab::generators {
+
+struct CorpusItem {
+  std::size_t index = 0;
+  std::string family;
+  std::map<std::string, std::string> settings;
+  std::uint64_t seed = 0;
+  std::string name;  // "NNNN-<family>" (the file stem)
+};
+
+// The families in the corpus, in rotation order.
+const std::vector<std::string>& corpus_families();
+
+// The parameters of item `index`, draw number `redraw` (0 first).
+CorpusItem corpus_item(std::uint64_t seed, std::size_t index, int redraw = 0);
+
+// Generates and writes the corpus into `dir` (created if missing); returns the manifest, also
+// written as DIR/corpus.json. Throws ParameterError if an item cannot be generated in 16 draws.
+nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint64_t seed);
+
+}  // namespace drlab::generators
