@@ -18,6 +18,10 @@ option(DRLAB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DRLAB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Byte-identical outputs on every machine: never let the compiler fuse a*b+c into an FMA
+# (GCC does so by default whenever the target has FMA), which would change rounded
+# constructions and so the coordinates of Steiner points and generated inputs.
+add_compile_options(-ffp-contract=off)
 if(DRLAB_WERROR)
   add_compile_options(-Werror)
 endif()

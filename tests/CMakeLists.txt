@@ -13,10 +13,10 @@ function(drlab_test name)
     DRLAB_SHARED_DATA="${DRLAB_SHARED_DATA}"
     DRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     DRLAB_BINARY="$<TARGET_FILE:drlab>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(module core kernel mesh verify generators cli)
+foreach(module core kernel mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(sources)
     set(libs drlab_core)
@@ -25,10 +25,12 @@ foreach(module core kernel mesh verify generators cli)
     elseif(module STREQUAL "mesh")
       set(libs drlab_mesh CGAL::CGAL)
     elseif(module STREQUAL "verify")
-      # The verifier's tests may build meshes with the engine; the verifier itself may not.
-      set(libs drlab_verify drlab_mesh)
+      # Linked without any engine library: the verifier's independence is enforced at link time.
+      set(libs drlab_verify)
     elseif(module STREQUAL "generators")
       set(libs drlab_generators drlab_verify)
+    elseif(module STREQUAL "engines")
+      set(libs drlab_engines drlab_generators drlab_verify)
     elseif(module STREQUAL "cli")
       set(libs drlab_core nlohmann_json::nlohmann_json)
     endif()

@@ -226,6 +226,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : min_angle},
                               {"max", run.mesh.triangles.empty() ? 0.0 : max_angle}};
   run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}};
+  if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
   if constexpr (kChew) run.report["h"] = h;
   run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
   run.report["diagnostics"] = shrink_diagnostics(refiner.shrink_records(), s.state);

@@ -129,10 +129,14 @@ TEST_F(Cli, VerifyFailsOnACorruptedMeshAndRejectsMissingFiles) {
   // Drop the last triangle from mesh.ele: a hole in the mesh.
   std::istringstream ele(slurp(out / "mesh.ele"));
   std::string header;
-  std::getline(ele, header);
   std::vector<std::string> lines;
   for (std::string line; std::getline(ele, line);) {
-    if (!line.empty() && line[0] != '#') lines.push_back(line);
+    if (line.empty() || line[0] == '#') continue;
+    if (header.empty()) {
+      header = line;
+    } else {
+      lines.push_back(line);
+    }
   }
   std::istringstream hs(header);
   int n = 0, k = 0, attrs = 0;

@@ -1,0 +1,162 @@
+// The refinement engines end to end: every run ends with a status, `ok` outputs pass the
+// independent exact verifier, the event log replays to the same mesh, reruns are
+// byte-identical, and the failure inputs of §2.4 behave as measured (see the notes of the
+// engines issue for the claims of the thesis this does or does not reproduce).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/core/io.h"
+#include "engine/engines/engine.h"
+#include "engine/engines/replay.h"
+#include "generators/registry.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Pslg;
+using drlab::engines::EngineOptions;
+using drlab::engines::run_engine;
+namespace fs = std::filesystem;
+
+Pslg family(const std::string& name) { return drlab::generators::generate(name, {}).pslg; }
+
+std::string mesh_text(const drlab::TriMesh& m) {
+  const fs::path dir = fs::temp_directory_path() / ("drlab_mt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  drlab::write_mesh((dir / "m").string(), m, "t");
+  std::string all;
+  for (const char* ext : {".node", ".ele", ".poly"}) {
+    std::ifstream in(dir / ("m" + std::string(ext)), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    all += ss.str();
+  }
+  fs::remove_all(dir);
+  return all;
+}
+
+bool verified(const Pslg& in, const drlab::TriMesh& m, bool constrained, std::optional<double> min_angle = {},
+              std::optional<double> max_angle = {}) {
+  drlab::verify::Options vo;
+  vo.constrained = constrained;
+  vo.min_angle_deg = min_angle;
+  vo.max_angle_deg = max_angle;
+  const auto report = drlab::verify::verify_mesh(in, m, vo);
+  if (!report.passed()) ADD_FAILURE() << report.to_json().dump(1).substr(0, 3000);
+  return report.passed();
+}
+
+const char* kDelaunayEngines[] = {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "chew"};
+
+TEST(Refinement, EveryEngineMeshesTheSquareWithAHoleAndPassesTheVerifier) {
+  const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
+  for (const char* e : kDelaunayEngines) {
+    EngineOptions o;
+    o.engine = e;
+    o.max_area = 0.01;  // force real refinement
+    const auto run = run_engine(in, o);
+    EXPECT_EQ(run.status, "ok") << e;
+    EXPECT_GT(run.mesh.points.size(), in.points.size()) << e;
+    EXPECT_TRUE(verified(in, run.mesh, false, std::string(e) == "chew" ? std::optional<double>{} : 20.7)) << e;
+  }
+}
+
+TEST(Refinement, ReplayOfTheEventLogEqualsTheEngineOutputAndRerunsAreIdentical) {
+  const fs::path dir = fs::temp_directory_path() / ("drlab_replay_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const Pslg in = family("recursion-2");
+  for (const char* e : kDelaunayEngines) {
+    EngineOptions o;
+    o.engine = e;
+    o.min_angle_deg = 25;
+    const std::string log = (dir / (std::string(e) + ".jsonl")).string();
+    std::string first_log;
+    drlab::engines::EngineRun run;
+    for (int rep = 0; rep < 2; ++rep) {
+      std::ofstream events(log, std::ios::binary | std::ios::trunc);
+      o.events = &events;
+      run = run_engine(in, o);
+      events.close();
+      std::ifstream back(log, std::ios::binary);
+      std::stringstream ss;
+      ss << back.rdbuf();
+      if (rep == 0) {
+        first_log = ss.str();
+      } else {
+        EXPECT_EQ(first_log, ss.str()) << e << ": event logs of two runs differ";
+      }
+    }
+    const auto replayed = drlab::engines::replay_events(in, log, false);
+    EXPECT_EQ(mesh_text(run.mesh), mesh_text(replayed.mesh)) << e;
+    EXPECT_EQ(replayed.committed + in.points.size(), run.mesh.points.size()) << e;
+    // The log costs nothing in the result: the same mesh without it.
+    EngineOptions quiet = o;
+    quiet.events = nullptr;
+    EXPECT_EQ(mesh_text(run_engine(in, quiet).mesh), mesh_text(run.mesh)) << e;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Refinement, PingPongAndSpiralEndCleanlyWithTheShrinkingCycleInTheDiagnostics) {
+  for (const char* name : {"ping-pong", "spiral"}) {
+    const Pslg in = family(name);
+    EngineOptions o;
+    o.engine = "ruppert";
+    o.time_limit_s = 2;
+    const auto run = run_engine(in, o);
+    EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << name << " " << run.status;
+    const auto& cycle = run.report.at("diagnostics").at("cycle");
+    ASSERT_FALSE(cycle.is_null()) << name;
+    // Each cycle scales the figure by one half (§2.4).
+    EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << name;
+  }
+}
+
+TEST(Refinement, ShellSplittingTerminatesOnTheFailureInputs) {
+  for (const char* name : {"ping-pong", "spiral", "recursion-1", "recursion-2"}) {
+    const Pslg in = family(name);
+    for (const char* e : {"ruppert-shells", "adaptive-shells"}) {
+      EngineOptions o;
+      o.engine = e;
+      o.time_limit_s = 10;
+      const auto run = run_engine(in, o);
+      EXPECT_EQ(run.status, "ok") << name << " " << e;
+      if (run.status == "ok") {
+        EXPECT_TRUE(verified(in, run.mesh, false)) << name << " " << e;
+      }
+    }
+  }
+}
+
+TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
+  const Pslg in = family("recursion-2");
+  EngineOptions o;
+  o.engine = "ruppert";
+  o.time_limit_s = 2;
+  o.min_angle_deg = 31;
+  const auto bad = run_engine(in, o);
+  EXPECT_TRUE(bad.status == "budget-exhausted" || bad.status == "precision-floor") << bad.status;
+  o.min_angle_deg = 20;
+  const auto good = run_engine(in, o);
+  EXPECT_EQ(good.status, "ok");
+  EXPECT_TRUE(verified(in, good.mesh, false, 20.0));
+}
+
+TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
+  const std::string path = std::string(DRLAB_SHARED_DATA) + "/superior.poly";
+  if (!fs::exists(path)) GTEST_SKIP() << "no " << path;
+  const Pslg in = drlab::read_poly(path);
+  EngineOptions o;
+  o.engine = "adaptive-shells";
+  o.min_angle_deg = 26.45;
+  const auto run = run_engine(in, o);
+  ASSERT_EQ(run.status, "ok");
+  // §5.5: no angle below arctan(sin θ*/(2 − cos θ*)) = 14.07° for θ* = 15.02°, none above
+  // 137.06° (Corollary after Lemma 5.5.3), certified by the exact verifier.
+  EXPECT_TRUE(verified(in, run.mesh, false, 14.07, 137.06));
+}
+
+}  // namespace
