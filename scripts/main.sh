@@ -1,36 +1,64 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, then mesh and verify the small example
-# inputs this repository contains (examples/*.poly), writing JSON under results/.
-# Needs nothing outside the repository.
+# The main job: install what is missing, build, then mesh and verify inputs this repository
+# contains or generates (examples/*.poly and a few generator families), writing JSON under
+# results/main/. Needs nothing outside the repository.
+#
+# For every (input, engine) pair: DIR/run.json (status, counts, timings), DIR/mesh.*,
+# DIR/events.jsonl, DIR/verify.json (the exact verifier's report; constrained mode for cdt,
+# conforming mode for the Delaunay refinement engines). results/main/summary.json lists
+# them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 DRLAB=build/drlab
 OUT=results/main
-mkdir -p "$OUT"
-status=0
-summary="$OUT/summary.json"
-echo "[" > "$summary.tmp"
-first=1
-for poly in examples/*.poly; do
-  name=$(basename "$poly" .poly)
-  for engine in cdt; do
-    dir="$OUT/$name/$engine"
-    echo "== $name ($engine)"
-    mkdir -p "$OUT/$name"
-    "$DRLAB" info "$poly" --out "$OUT/$name/info.json" >/dev/null
-    "$DRLAB" mesh "$poly" --engine "$engine" --out "$dir"
-    rc=0
-    "$DRLAB" verify "$poly" "$dir/mesh" --constrained --out "$dir/verify.json" || rc=$?
-    [ "$rc" -eq 0 ] || status=1
-    [ $first -eq 1 ] || echo "," >> "$summary.tmp"
-    first=0
-    printf '  {"input": "%s", "engine": "%s", "run": "%s", "verify": "%s", "verify_exit": %d}' \
-      "$poly" "$engine" "$dir/run.json" "$dir/verify.json" "$rc" >> "$summary.tmp"
-  done
+rm -rf "$OUT"
+mkdir -p "$OUT/inputs"
+
+# Inputs: the repository's examples and the thesis's figures from the generators.
+inputs=(examples/*.poly)
+for family in ping-pong spiral recursion-2 lake; do
+  "$DRLAB" generate "$family" --out "$OUT/inputs/$family.poly" >/dev/null
+  inputs+=("$OUT/inputs/$family.poly")
 done
-printf '\n]\n' >> "$summary.tmp"
-mv "$summary.tmp" "$summary"
-echo "results written under $OUT (summary: $summary)"
-exit $status
+
+failed=0
+rows=()
+run_one() {  # input engine extra-args...
+  local poly=$1 engine=$2; shift 2
+  local name; name=$(basename "$poly" .poly)
+  local dir="$OUT/$name/$engine"
+  mkdir -p "$dir"
+  "$DRLAB" mesh "$poly" --engine "$engine" --events --time-limit 10 --out "$dir" "$@"
+  local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
+  local mode=()
+  [ "$engine" = cdt ] && mode=(--constrained)
+  local rc=0
+  "$DRLAB" verify "$poly" "$dir/mesh" "${mode[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
+  if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir"; fi
+  rows+=("{\"input\": \"$poly\", \"engine\": \"$engine\", \"status\": \"$status\", \"verify_exit\": $rc, \"dir\": \"$dir\"}")
+}
+
+for poly in "${inputs[@]}"; do
+  name=$(basename "$poly" .poly)
+  mkdir -p "$OUT/$name"
+  "$DRLAB" info "$poly" --out "$OUT/$name/info.json" >/dev/null
+  echo "== $name"
+  run_one "$poly" cdt
+  run_one "$poly" ruppert --min-angle 20.7
+  run_one "$poly" adaptive-shells --min-angle 26.45
+done
+
+{
+  echo "{\"schema\": \"drlab.main-summary/1\", \"runs\": ["
+  for i in "${!rows[@]}"; do
+    [ "$i" -gt 0 ] && echo ","
+    printf '  %s' "${rows[$i]}"
+  done
+  echo ""
+  echo "]}"
+} > "$OUT/summary.json.tmp"
+mv "$OUT/summary.json.tmp" "$OUT/summary.json"
+echo "results under $OUT (summary: $OUT/summary.json)"
+exit $failed
