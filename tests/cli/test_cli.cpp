@@ -156,3 +156,50 @@ TEST_F(Cli, VerifyFailsOnACorruptedMeshAndRejectsMissingFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Cli, GenerateWritesValidatedInputWithSidecarAndRefusesBadParameters) {
+  const auto a = dir_ / "pp.poly", b = dir_ / "pp2.poly";
+  auto r = run("generate ping-pong --out " + a.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(run("generate ping-pong --out " + b.string()).status, 0);
+  EXPECT_EQ(slurp(a), slurp(b));  // byte-identical
+  const auto side = nlohmann::json::parse(slurp(dir_ / "pp.json"));
+  EXPECT_EQ(side.at("family"), "ping-pong");
+  // The written file is a valid input for the other subcommands.
+  EXPECT_EQ(run("info " + a.string()).status, 0);
+  auto bad = run("generate ping-pong --set angle=abc --out " + (dir_ / "x.poly").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("angle"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(dir_ / "x.poly"));
+  auto unknown = run("generate no-such-family --out " + (dir_ / "y.poly").string());
+  EXPECT_EQ(unknown.status, 2) << unknown.out;
+  auto list = run("generate --list");
+  EXPECT_EQ(list.status, 0);
+  for (const char* f : {"ping-pong", "spiral", "recursion-1", "recursion-2", "fan", "sliver-pair", "small-angle-fan",
+                        "lake", "spiral-mesh", "augment-demo", "random-polygon", "random-segments", "grid"}) {
+    EXPECT_NE(list.out.find(f), std::string::npos) << f;
+  }
+}
+
+TEST_F(Cli, ReplayRebuildsTheMeshByteForByte) {
+  const auto poly = dir_ / "lake.poly";
+  ASSERT_EQ(run("generate lake --set vertices=120 --set islands=2 --out " + poly.string()).status, 0);
+  const auto out = dir_ / "run", again = dir_ / "again";
+  auto m = run("mesh " + poly.string() + " --engine adaptive-shells --min-angle 26.45 --events --quiet --out " +
+               out.string());
+  ASSERT_EQ(m.status, 0) << m.out;
+  auto r = run("replay " + poly.string() + " " + (out / "events.jsonl").string() + " --out " + again.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(out / f), slurp(again / f)) << f;
+  // A log that does not belong to the input is refused with the events file's line.
+  const auto other = dir_ / "other.poly";
+  ASSERT_EQ(run("generate ping-pong --out " + other.string()).status, 0);
+  auto wrong = run("replay " + other.string() + " " + (out / "events.jsonl").string() + " --out " +
+                   (dir_ / "w").string());
+  EXPECT_EQ(wrong.status, 2) << wrong.out;
+  EXPECT_NE(wrong.out.find("events.jsonl:"), std::string::npos) << wrong.out;
+}
+
+}  // namespace
