@@ -60,6 +60,9 @@ file(GLOB DRLAB_KERNEL_SOURCES CONFIGURE_DEPENDS engine/kernel/*.cpp)
 add_library(drlab_kernel STATIC ${DRLAB_KERNEL_SOURCES})
 target_link_libraries(drlab_kernel PUBLIC drlab_core PRIVATE CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR)
 target_link_libraries(drlab_kernel PUBLIC Boost::boost)
+# Boost 1.74's Geometry includes one of Boost's own deprecated headers (a #pragma message,
+# not our code); silence that note so that the build output shows only our diagnostics.
+target_compile_definitions(drlab_kernel PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 
 file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
