@@ -40,21 +40,23 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
-# The git revision is baked into run.json so that every result names the code that made it.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE DRLAB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT DRLAB_GIT_REVISION)
-  set(DRLAB_GIT_REVISION "unknown")
-endif()
-configure_file(engine/core/version.h.in ${CMAKE_BINARY_DIR}/generated/drlab/version.h @ONLY)
+# The git revision is baked into run.json so that every result names the code that made it;
+# cmake/version.cmake refreshes it at every build.
+set(DRLAB_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/drlab/version.h)
+add_custom_target(drlab_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${DRLAB_VERSION_HEADER}
+  COMMENT "drlab version header")
+execute_process(COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
+                -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
 
 # --- libraries, one per layer; arrows point one way: core <- kernel <- mesh <- ... ----------
 file(GLOB DRLAB_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp)
 add_library(drlab_core STATIC ${DRLAB_CORE_SOURCES})
 target_include_directories(drlab_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(drlab_core PUBLIC nlohmann_json::nlohmann_json)
+add_dependencies(drlab_core drlab_version)
 
 file(GLOB DRLAB_KERNEL_SOURCES CONFIGURE_DEPENDS engine/kernel/*.cpp)
 add_library(drlab_kernel STATIC ${DRLAB_KERNEL_SOURCES})

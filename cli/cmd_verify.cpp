@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/common.h"
 #include "verify/verify_cli.h"
 
 namespace drlab::cli {
@@ -34,6 +35,10 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "length (0 demands exactness)")
       ->capture_default_str();
   run = [args]() {
+    // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
+    // caught by the same exact validation every subcommand applies before it starts. The
+    // verifier's own geometry stays independent: this check only decides whether to run it.
+    (void)load_pslg(args->input);
     if (args->min_angle >= 0) args->options.min_angle_deg = args->min_angle;
     if (args->max_angle >= 0) args->options.max_angle_deg = args->max_angle;
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout);

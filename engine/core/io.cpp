@@ -300,7 +300,7 @@ class IndexCheck {
     } else if (v != n_.first + i && v != expected_) {
       src.error(r.line, item_at(kind_, n_, i).str() + ": index " + std::to_string(v) + " is out of sequence (expected " +
                             std::to_string(n_.first + i) + "; numbering starts at " + std::to_string(n_.first) +
-                            " and is consecutive)");
+                            " and is consecutive; or the section header's count is larger than its number of lines)");
     }
     expected_ = v + 1;
   }
@@ -490,7 +490,13 @@ bool read_segment_section(LineSource& src, const char* kind, const char* plural,
   Record r;
   if (!next_header(src, r, kind)) return false;
   const std::string what = std::string(kind) + " header";
-  if (!expect_fields(src, r, what, 2, std::string("#") + plural + " #boundary-markers")) return false;
+  // A header with the wrong shape is most often a line of the previous section that its
+  // header's count did not announce: say so, since that is the mistake to fix.
+  if (!expect_fields(src, r, what, 2,
+                     std::string("#") + plural + " #boundary-markers; if this line belongs to the previous section, " +
+                         "that section's header count is smaller than its number of lines")) {
+    return false;
+  }
   const auto count = read_count(src, r.line, std::string(kind) + " count", r.fields[0]);
   const auto markers = read_flag(src, r.line, "boundary marker count", r.fields[1]);
   if (!count || !markers) return false;

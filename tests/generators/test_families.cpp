@@ -240,10 +240,19 @@ TEST(generatorsFamilies, GridIsALattice) {
   const Generated g = generators::generate("grid", {{"k", "5"}});
   EXPECT_EQ(g.pslg.points.size(), 4u + 25u);
   EXPECT_EQ(g.pslg.segments.size(), 4u);
-  // Every unit square of the lattice is an exactly cocircular quadruple.
-  const Point2 a{1, 1}, b{2, 1}, c{2, 2}, d{1, 2};
-  EXPECT_EQ(kernel::incircle(a, b, c, d), kernel::Sign::Zero);
-  for (const Point2& p : g.pslg.points) EXPECT_EQ(p.x, std::round(p.x));
+  // Every unit cell of the generated lattice is an exactly cocircular quadruple: find each
+  // cell's four corners among the generated points and test them exactly.
+  std::set<std::pair<double, double>> pts;
+  for (const Point2& p : g.pslg.points) pts.insert({p.x, p.y});
+  int cells = 0;
+  for (const Point2& p : g.pslg.points) {
+    const double s = 1.0;  // the default spacing
+    const Point2 b{p.x + s, p.y}, c{p.x + s, p.y + s}, d{p.x, p.y + s};
+    if (!pts.count({b.x, b.y}) || !pts.count({c.x, c.y}) || !pts.count({d.x, d.y})) continue;
+    EXPECT_EQ(kernel::incircle(p, b, c, d), kernel::Sign::Zero);
+    ++cells;
+  }
+  EXPECT_GE(cells, 16);  // the 5x5 lattice has 4x4 unit cells
   const Generated h = generators::generate("grid", {{"k", "5"}, {"boundary_points", "true"}});
   EXPECT_EQ(h.pslg.points.size(), 49u);
   EXPECT_EQ(h.pslg.segments.size(), 24u);

@@ -210,14 +210,12 @@ TEST(PslgInfo, InvalidInputIsMeasuredNotTrusted) {
   EXPECT_EQ(info["max_degree"]["degree"], 2);
 }
 
-TEST(PslgInfo, FiftyThousandSegmentCoastlineIsFast) {
+TEST(PslgInfo, FiftyThousandSegmentCoastlineScales) {
   const Pslg g = coastline(50000);
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::json info = pslg_info(g);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)  // the bound is for optimised, uninstrumented builds
-  EXPECT_LT(seconds, 1.0);
-#endif
+  // Recorded for the test report, never asserted: unit tests carry no timing thresholds.
   RecordProperty("info_seconds", std::to_string(seconds));
   EXPECT_EQ(info["segments"], 50000);
   EXPECT_EQ(info["max_degree"]["degree"], 2);

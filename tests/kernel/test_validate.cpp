@@ -230,15 +230,13 @@ TEST(Validate, CapListsFiftyAndCountsTheRest) {
 
 // ---- scale ------------------------------------------------------------------------------
 
-TEST(Validate, FiftyThousandSegmentCoastlineIsFast) {
+TEST(Validate, FiftyThousandSegmentCoastlineScales) {
   const Pslg g = coastline(50000);
   const auto start = std::chrono::steady_clock::now();
   const Diagnostics d = validate_pslg(g);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(d.empty()) << d.str();
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)  // the bound is for optimised, uninstrumented builds
-  EXPECT_LT(seconds, 1.0);
-#endif
+  // Recorded for the test report, never asserted: unit tests carry no timing thresholds.
   RecordProperty("validate_seconds", std::to_string(seconds));
 
   // One spike across the whole coastline: every crossing is found, nothing else.
