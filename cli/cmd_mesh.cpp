@@ -29,7 +29,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
   std::string engines_help = "Engine:";
   for (const auto& e : engines::engine_list()) engines_help += "\n  " + e.name + ": " + e.description;
   sub->add_option("input", args->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--engine", args->options.engine, engines_help)->capture_default_str();
+  std::vector<std::string> names;
+  for (const auto& e : engines::engine_list()) names.push_back(e.name);
+  sub->add_option("--engine", args->options.engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
                 "Write every triangle of the convex hull, not only the domain (Triangle's -c)");

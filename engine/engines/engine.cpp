@@ -52,6 +52,8 @@ const std::vector<EngineInfo>& engine_list() {
       {"adaptive", "Adaptive Delaunay Refinement Algorithm (§5.1): (QUALITY') skips angles opposite "
                    "midpoint-midpoint edges across input angles <= 60°"},
       {"adaptive-shells", "adaptive with off-center shell splits on the imaginary input (§6.1)"},
+      {"miller", "the runtime-analyzable variant (§6.2): constrained Delaunay throughout, visible encroachment, "
+                 "(QUALITY') with the yield conditions of Figure 31, shell splits for Assumption 5.4.1"},
       {"chew", "Chew's uniform baseline: segments pre-split to [h, √3 h], circumradius > h attacked"},
   };
   return list;

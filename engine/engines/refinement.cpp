@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "engine/kernel/constructions.h"
+#include "engine/policies/encroachment.h"
 #include "engine/policies/quality_adaptive.h"
 #include "engine/policies/quality_chew.h"
 #include "engine/policies/quality_ruppert.h"
@@ -162,8 +163,9 @@ nlohmann::json shrink_diagnostics(const std::vector<refine::ShrinkRecord>& rec, 
   return d;
 }
 
-template <class Split, class Quality, class Sink>
-EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Quality quality, Sink& sink) {
+template <class Split, class Quality, class Encroach, class Sink>
+EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Quality quality, Encroach encroach,
+                      Sink& sink) {
   EngineRun run;
   const auto t0 = std::chrono::steady_clock::now();
   RefinementSetup s = setup_refinement(input);
@@ -196,7 +198,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   ro.order = parse_order(o.order);
   ro.split_all_encroached = !o.split_one_encroached;
   const auto t1 = std::chrono::steady_clock::now();
-  refine::Refiner<Split, Quality, Sink> refiner(s.tri, s.state, split, quality, sink, ro);
+  refine::Refiner<Split, Quality, Encroach, Sink> refiner(s.tri, s.state, split, quality, encroach, sink, ro);
   const refine::RefineStatus status = refiner.run(step);
   const double t_refine = seconds_since(t1);
   run.status = status.status;
@@ -225,7 +227,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["steps"] = status.steps;
   run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : min_angle},
                               {"max", run.mesh.triangles.empty() ? 0.0 : max_angle}};
-  run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}};
+  run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}, {"encroachment", Encroach::kName}};
   if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
   if constexpr (kChew) run.report["h"] = h;
   run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
@@ -238,19 +240,25 @@ EngineRun dispatch(const Pslg& input, const EngineOptions& o, Sink& sink) {
   policies::SizeBounds size{o.max_area, o.max_edge};
   const double kappa = kernel::radians(o.min_angle_deg);
   const std::string& e = o.engine;
+  const policies::DelaunayEncroachment delaunay;
   if (e == "ruppert" || e == "ruppert-shells") {
     policies::RuppertQuality q{kappa, size};
-    if (e == "ruppert") return refine_with(input, o, policies::MidpointSplit{}, q, sink);
-    return refine_with(input, o, policies::ShellSplit{false}, q, sink);
+    if (e == "ruppert") return refine_with(input, o, policies::MidpointSplit{}, q, delaunay, sink);
+    return refine_with(input, o, policies::ShellSplit{false}, q, delaunay, sink);
   }
-  if (e == "adaptive" || e == "adaptive-shells") {
+  if (e == "adaptive" || e == "adaptive-shells" || e == "miller") {
     policies::AdaptiveQuality q{kappa, size, &input.points};
-    if (e == "adaptive") return refine_with(input, o, policies::MidpointSplit{}, q, sink);
-    return refine_with(input, o, policies::ShellSplit{true}, q, sink);
+    if (e == "adaptive") return refine_with(input, o, policies::MidpointSplit{}, q, delaunay, sink);
+    if (e == "adaptive-shells") return refine_with(input, o, policies::ShellSplit{true}, q, delaunay, sink);
+    // §6.2.1: "We assume that the input conforms to Assumption 5.4.1. This can be enforced
+    // with an augmenting preprocessor, or the augments can be integrated with the
+    // algorithm." We integrate them as §6.1 does, with off-center shell splits; with
+    // --augment the preprocessing route becomes available as well.
+    return refine_with(input, o, policies::ShellSplit{true}, q, policies::VisibleEncroachment{}, sink);
   }
   if (e == "chew") {
     policies::ChewQuality q{o.h, size};
-    return refine_with(input, o, policies::MidpointSplit{}, q, sink);
+    return refine_with(input, o, policies::MidpointSplit{}, q, delaunay, sink);
   }
   throw std::invalid_argument("not a refinement engine: " + e);
 }
@@ -259,7 +267,7 @@ EngineRun dispatch(const Pslg& input, const EngineOptions& o, Sink& sink) {
 
 bool is_refinement_engine(const std::string& name) {
   return name == "ruppert" || name == "ruppert-shells" || name == "adaptive" || name == "adaptive-shells" ||
-         name == "chew";
+         name == "miller" || name == "chew";
 }
 
 EngineRun run_refinement(const Pslg& input, const EngineOptions& options) {

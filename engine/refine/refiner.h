@@ -76,10 +76,10 @@ struct ShrinkRecord {
   int input_segment;
 };
 
-template <class Split, class Quality, class Sink>
+template <class Split, class Quality, class Encroach, class Sink>
 class Refiner {
  public:
-  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Sink& sink,
+  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Encroach, Sink& sink,
           RefineOptions options)
       : tri_(tri), st_(state), split_(split), quality_(quality), sink_(sink), opt_(options) {}
 
@@ -340,7 +340,19 @@ class Refiner {
     const Index sa = tr.v[(k + 1) % 3], sb = tr.v[(k + 2) % 3];
     const double radius = kernel::distance(c, p[0]);
     std::string reject;
-    if (!found_.empty()) {
+    bool commit_then_split = false;
+    if constexpr (Encroach::kYieldRule) {
+      if (!found_.empty()) {
+        // §6.2: reject only when the triangle yields to one of the encroached segments.
+        bool yields = false;
+        for (std::uint32_t s : found_) {
+          const Subsegment& sub = st_.subsegments[s];
+          yields = yields || Encroach::yields(p[0], p[1], p[2], c, tri_.point(sub.a), tri_.point(sub.b));
+        }
+        commit_then_split = !yields;
+      }
+    }
+    if (!found_.empty() && !commit_then_split) {
       reject = "encroaches";
     } else if (loc.kind == mesh::Location::Kind::Outside || loc.kind == mesh::Location::Kind::Empty) {
       reject = "outside-hull";
@@ -381,10 +393,13 @@ class Refiner {
     const auto [nearest, nd] = nearest_neighbour(r.vertex);
     if constexpr (Sink::kEnabled) {
       Event ev = circumcenter_event(EventKind::Circumcenter, r.vertex, c, tr, radius, sa, sb, view.angle[k]);
+      for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
       ev.nearest = nearest;
       ev.nearest_distance = nd;
       sink_.record(ev);
     }
+    // §6.2, no yield: "commit to p, and then split every segment" it encroaches.
+    for (std::uint32_t s : found_) encroached_.push_back({s, SplitCause::NoYield, kNoIndex, step_});
     if (below_precision_floor(c, nd)) {
       floor_hit_ = "circumcenter " + std::to_string(r.vertex) + " is " + fmt(nd) + " from vertex " +
                    std::to_string(nearest);
@@ -429,6 +444,8 @@ class Refiner {
               std::find(out.begin(), out.end(), static_cast<std::uint32_t>(s)) == out.end()) {
             out.push_back(static_cast<std::uint32_t>(s));
           }
+          // Only visible segments count for §6.2: the search does not look past a segment.
+          if (!Encroach::kSearchAcrossSegments) continue;
         }
         const mesh::TriId u = tr.n[i];
         if (std::find(visited_.begin(), visited_.end(), u) != visited_.end()) continue;

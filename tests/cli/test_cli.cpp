@@ -109,6 +109,17 @@ TEST_F(Cli, BadInputExitsTwoNamingFileAndLine) {
   EXPECT_FALSE(fs::exists(dir_ / "m" / "mesh.node"));  // nothing half-written
 }
 
+TEST_F(Cli, VerifyRejectsAnInvalidInputWithExitTwo) {
+  const auto ok = dir_ / "ok.poly";
+  std::ofstream(ok) << "3 2 0 0\n1 0 0\n2 1 1\n3 0 1\n2 0\n1 1 2\n2 3 1\n0\n";
+  ASSERT_EQ(run("mesh " + ok.string() + " --engine cdt --quiet --out " + (dir_ / "m").string()).status, 0);
+  const auto bad = dir_ / "cross.poly";
+  std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
+  auto r = run("verify " + bad.string() + " " + (dir_ / "m" / "mesh").string() + " --out " + (dir_ / "r.json").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("cross.poly:7"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, InvalidGeometryIsRejectedBeforeMeshing) {
   const auto bad = dir_ / "cross.poly";
   std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
@@ -119,7 +130,7 @@ TEST_F(Cli, InvalidGeometryIsRejectedBeforeMeshing) {
 
 TEST_F(Cli, UnknownEngineIsAUsageError) {
   auto r = run("mesh " + example("l-shape.poly") + " --engine nosuch --out " + (dir_ / "m").string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
 }
 

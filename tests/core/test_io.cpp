@@ -1,6 +1,7 @@
 // Triangle-format readers and writers (engine/core/io.h): exact round trips, the shared
 // example inputs, and every malformed-input case named in io.h, each asserted on its
 // message and line.
+#include "tests/shared_data.h"
 #include "engine/core/io.h"
 
 #include <gtest/gtest.h>
@@ -271,6 +272,7 @@ TEST(PolyRoundTrip, RandomDoublesAreExact) {
 }
 
 TEST(PolyRoundTrip, SharedInputs) {
+  DRLAB_REQUIRE_SHARED_DATA();
   for (const char* name : {"superior.poly", "A.poly", "face.poly", "la.poly"}) {
     SCOPED_TRACE(name);
     TempDir dir;
@@ -280,6 +282,7 @@ TEST(PolyRoundTrip, SharedInputs) {
 }
 
 TEST(SharedInputs, LoadWithDocumentedCounts) {
+  DRLAB_REQUIRE_SHARED_DATA();
   const Pslg superior = read_poly(shared("superior.poly"));
   EXPECT_EQ(superior.points.size(), 518u);
   EXPECT_EQ(superior.segments.size(), 518u);

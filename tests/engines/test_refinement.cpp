@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/core/io.h"
+#include "tests/shared_data.h"
 #include "engine/engines/engine.h"
 #include "engine/engines/replay.h"
 #include "generators/registry.h"
@@ -115,17 +116,18 @@ TEST(Refinement, PingPongAndSpiralEndCleanlyWithTheShrinkingCycleInTheDiagnostic
   }
 }
 
-TEST(Refinement, ShellSplittingTerminatesOnTheFailureInputs) {
+TEST(Refinement, ShellsAndMillerTerminateOnTheFailureInputs) {
   for (const char* name : {"ping-pong", "spiral", "recursion-1", "recursion-2"}) {
     const Pslg in = family(name);
-    for (const char* e : {"ruppert-shells", "adaptive-shells"}) {
+    for (const char* e : {"ruppert-shells", "adaptive-shells", "miller"}) {
       EngineOptions o;
       o.engine = e;
       o.time_limit_s = 10;
       const auto run = run_engine(in, o);
       EXPECT_EQ(run.status, "ok") << name << " " << e;
       if (run.status == "ok") {
-        EXPECT_TRUE(verified(in, run.mesh, false)) << name << " " << e;
+        // miller keeps a constrained Delaunay triangulation (§6.2): constrained mode.
+        EXPECT_TRUE(verified(in, run.mesh, std::string(e) == "miller")) << name << " " << e;
       }
     }
   }
@@ -146,8 +148,8 @@ TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
 }
 
 TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
+  DRLAB_REQUIRE_SHARED_DATA();
   const std::string path = std::string(DRLAB_SHARED_DATA) + "/superior.poly";
-  if (!fs::exists(path)) GTEST_SKIP() << "no " << path;
   const Pslg in = drlab::read_poly(path);
   EngineOptions o;
   o.engine = "adaptive-shells";

@@ -1,6 +1,7 @@
 // `drlab info` measurements (engine/kernel/pslg_metrics.h): the documented minimum input
 // angles of the shared inputs, hand-checkable small cases, robustness on invalid input,
 // and speed on a 50,000-segment coastline.
+#include "tests/shared_data.h"
 #include "engine/kernel/pslg_metrics.h"
 
 #include <gtest/gtest.h>
@@ -54,6 +55,7 @@ double rounded(double v, int decimals) {
 }
 
 TEST(PslgInfo, SharedInputsHaveTheDocumentedMinimumAngle) {
+  DRLAB_REQUIRE_SHARED_DATA();
   for (const Documented& doc : {Documented{"superior.poly", 15.02, 15.02, 2}, Documented{"A.poly", 90, 45, 0},
                                 Documented{"face.poly", 94.8, 26.6, 1}, Documented{"la.poly", 4.09, 4.09, 2}}) {
     const nlohmann::json info = pslg_info(read_poly(shared(doc.file)));
@@ -68,6 +70,7 @@ TEST(PslgInfo, SharedInputsHaveTheDocumentedMinimumAngle) {
 }
 
 TEST(PslgInfo, WhereTheSmallAnglesOfAAndFaceAre) {
+  DRLAB_REQUIRE_SHARED_DATA();
   // A.poly: theta* 45.38 at the apex (vertex 28) of the triangular hole 26-27-28; the
   // domain's smallest corners are the right angles of the serifs.
   const nlohmann::json a = pslg_info(read_poly(shared("A.poly")));
@@ -119,6 +122,7 @@ TEST(PslgInfo, DomainAngleOfAnOpenPolylineIsNull) {
 }
 
 TEST(PslgInfo, SuperiorCountsBoxAndWhereThetaStarIs) {
+  DRLAB_REQUIRE_SHARED_DATA();
   const nlohmann::json info = pslg_info(read_poly(shared("superior.poly")));
   EXPECT_EQ(info["schema"], "drlab.info/1");
   EXPECT_EQ(info["first_index"], 1);

@@ -1,6 +1,7 @@
 // PSLG validation (engine/kernel/validate.h): each defect named with file, line and items;
 // exact decisions on near-degenerate input; the shared inputs validate clean; and a
 // 50,000-segment coastline validates in well under a second.
+#include "tests/shared_data.h"
 #include "engine/kernel/validate.h"
 
 #include <gtest/gtest.h>
@@ -60,6 +61,7 @@ Pslg coastline(std::size_t n) {
 // ---- clean inputs ----------------------------------------------------------------------
 
 TEST(Validate, SharedInputsAreClean) {
+  DRLAB_REQUIRE_SHARED_DATA();
   for (const char* name : {"superior.poly", "A.poly", "face.poly", "la.poly"}) {
     SourceMap where;
     const Pslg g = read_poly(shared(name), &where);

@@ -1,5 +1,6 @@
 // The domain is computed from the input PSLG alone: faces by exact angular tracing, nesting
 // by exact point-in-polygon, hole seeds removing the face that contains them.
+#include "tests/shared_data.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,6 +55,7 @@ TEST(verifyDomain, SeedOnASegmentIsAnInputProblem) {
 }
 
 TEST(verifyDomain, LakeSuperiorAreaMatchesShoelace) {
+  DRLAB_REQUIRE_SHARED_DATA();
   // superior.poly: an outer loop and six island loops, each with a hole seed. The domain
   // is the outer loop's area minus the islands'.
   const Pslg g = read_poly(std::string(DRLAB_SHARED_DATA) + "/superior.poly");
