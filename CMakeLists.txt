@@ -70,9 +70,9 @@ file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
 target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
 
-file(GLOB DRLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/engines/*.cpp engine/refine/*.cpp)
+file(GLOB DRLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/engines/*.cpp engine/engines/cgal/*.cpp engine/refine/*.cpp)
 add_library(drlab_engines STATIC ${DRLAB_ENGINE_SOURCES})
-target_link_libraries(drlab_engines PUBLIC drlab_mesh)
+target_link_libraries(drlab_engines PUBLIC drlab_mesh PRIVATE CGAL::CGAL)
 
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.

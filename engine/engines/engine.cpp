@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "engine/engines/cgal/cgal_engine.h"
 #include "engine/engines/refinement.h"
 #include "engine/mesh/triangulation.h"
 
@@ -54,6 +55,7 @@ const std::vector<EngineInfo>& engine_list() {
       {"adaptive-shells", "adaptive with off-center shell splits on the imaginary input (§6.1)"},
       {"miller", "the runtime-analyzable variant (§6.2): constrained Delaunay throughout, visible encroachment, "
                  "(QUALITY') with the yield conditions of Figure 31, shell splits for Assumption 5.4.1"},
+      {"cgal", "reference peer: CGAL's Delaunay_mesher_2 driven step by step, B = sin²κ, size bound --max-edge"},
       {"chew", "Chew's uniform baseline: segments pre-split to [h, √3 h], circumradius > h attacked"},
   };
   return list;
@@ -62,6 +64,7 @@ const std::vector<EngineInfo>& engine_list() {
 EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
   if (options.engine == "cdt") return run_cdt(input, options);
   if (is_refinement_engine(options.engine)) return run_refinement(input, options);
+  if (options.engine == "cgal") return run_cgal(input, options);
   std::string known;
   for (const auto& e : engine_list()) known += (known.empty() ? "" : ", ") + e.name;
   throw std::invalid_argument("unknown engine '" + options.engine + "' (known: " + known + ")");

@@ -56,7 +56,7 @@ TEST(RefinementCorpus, EveryEngineEndsCleanlyAndEveryOkOutputVerifies) {
   ASSERT_GE(items.size(), 200u);
   std::map<std::string, std::map<std::string, int>> tally;
   for (const auto& item : items) {
-    for (const char* e : {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "miller", "chew"}) {
+    for (const char* e : {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "miller", "chew", "cgal"}) {
       EngineOptions o;
       o.engine = e;
       const bool adaptive = std::string(e).rfind("adaptive", 0) == 0;
@@ -69,7 +69,7 @@ TEST(RefinementCorpus, EveryEngineEndsCleanlyAndEveryOkOutputVerifies) {
           << item.label << " " << e << " " << run.status;
       if (run.status != "ok") continue;
       drlab::verify::Options vo;
-      vo.constrained = std::string(e) == "miller";
+      vo.constrained = std::string(e) == "miller" || std::string(e) == "cgal";
       if (std::string(e) == "ruppert" && item.theta_deg >= 60) vo.min_angle_deg = 20.7;
       if (adaptive) {
         vo.min_angle_deg = std::min(26.45, lemma_553_bound(item.theta_deg)) - 1e-9;

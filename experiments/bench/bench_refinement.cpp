@@ -1,0 +1,80 @@
+// Refinement engines against CGAL's mesher (the `cgal` engine: Delaunay_mesher_2 driven
+// step by step) in the same process on the same inputs:
+//  - the unit square refined with a size bound to about 10^6 triangles
+//    (`--max-edge` 1/450 for drlab, CGAL's size bound the same length);
+//  - a 50,000-vertex Lake-Superior-like coastline (`drlab generate lake`) at κ = 20.7°;
+//  - ruppert with and without the event log (written to a discarding stream), for its cost.
+// Report ratios of real times (ruppert / cgal) and triangles per second.
+#include <benchmark/benchmark.h>
+
+#include <ostream>
+#include <streambuf>
+
+#include "engine/engines/engine.h"
+#include "generators/registry.h"
+
+namespace {
+
+using drlab::engines::EngineOptions;
+
+drlab::Pslg unit_square() {
+  drlab::Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 1}, {1, 2, 1}, {2, 3, 1}, {3, 0, 1}};
+  return g;
+}
+
+const drlab::Pslg& coastline() {
+  static const drlab::Pslg g =
+      drlab::generators::generate("lake", {{"vertices", "50000"}, {"islands", "20"}}, 7).pslg;
+  return g;
+}
+
+struct NullBuf : std::streambuf {
+  int overflow(int c) override { return c; }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+void run(benchmark::State& state, const drlab::Pslg& in, EngineOptions o, bool events) {
+  NullBuf buf;
+  std::ostream sink(&buf);
+  if (events) o.events = &sink;
+  std::size_t triangles = 0;
+  std::string status;
+  for (auto _ : state) {
+    auto r = drlab::engines::run_engine(in, o);
+    triangles = r.mesh.triangles.size();
+    status = r.status;
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["triangles_per_s"] =
+      benchmark::Counter(static_cast<double>(triangles), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(status);
+}
+
+EngineOptions opts(const char* engine, double max_edge) {
+  EngineOptions o;
+  o.engine = engine;
+  o.max_edge = max_edge;
+  o.max_steiner = 5000000;
+  o.time_limit_s = 600;
+  return o;
+}
+
+void BM_square_ruppert(benchmark::State& s) { run(s, unit_square(), opts("ruppert", 1.0 / s.range(0)), false); }
+void BM_square_ruppert_events(benchmark::State& s) { run(s, unit_square(), opts("ruppert", 1.0 / s.range(0)), true); }
+void BM_square_cgal(benchmark::State& s) { run(s, unit_square(), opts("cgal", 1.0 / s.range(0)), false); }
+void BM_coast_ruppert(benchmark::State& s) { run(s, coastline(), opts("ruppert", 0), false); }
+void BM_coast_ruppert_events(benchmark::State& s) { run(s, coastline(), opts("ruppert", 0), true); }
+void BM_coast_cgal(benchmark::State& s) { run(s, coastline(), opts("cgal", 0), false); }
+
+}  // namespace
+
+// range(0) = 1 / max_edge; 450 gives about 10^6 triangles on the unit square.
+BENCHMARK(BM_square_ruppert)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_square_ruppert_events)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_square_cgal)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_MAIN();
