@@ -48,6 +48,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   sub->add_option("--time-limit", o.time_limit_s, "Budget: stop with budget-exhausted after S seconds")
       ->capture_default_str();
+  sub->add_option("--augment", o.augment,
+                  "Chapter IV preprocessing augmenter: bra (Alg. 1), bra-all (Alg. 2), fsa (Alg. 3), fsa-all (Alg. 4)")
+      ->check(CLI::IsMember({"", "none", "bra", "bra-all", "fsa", "fsa-all"}));
   sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success");
@@ -92,6 +95,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
           {"max_steiner", o.max_steiner},
           {"time_limit_s", o.time_limit_s},
           {"seed", o.seed},
+          {"augment", o.augment.empty() ? "none" : o.augment},
           {"events", args->events}}},
         {"status", result.status},
         {"counts",

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "engine/engines/augment.h"
 #include "engine/engines/cgal/cgal_engine.h"
 #include "engine/engines/refinement.h"
 #include "engine/mesh/triangulation.h"
@@ -62,9 +63,11 @@ const std::vector<EngineInfo>& engine_list() {
 }
 
 EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
-  if (options.engine == "cdt") return run_cdt(input, options);
   if (is_refinement_engine(options.engine)) return run_refinement(input, options);
-  if (options.engine == "cgal") return run_cgal(input, options);
+  // cdt and cgal mesh the augmented PSLG itself (Chapter IV), when an augmenter is named.
+  const Pslg augmented = augmented_pslg(input, plan_augmentation(input, options.augment));
+  if (options.engine == "cdt") return run_cdt(augmented, options);
+  if (options.engine == "cgal") return run_cgal(augmented, options);
   std::string known;
   for (const auto& e : engine_list()) known += (known.empty() ? "" : ", ") + e.name;
   throw std::invalid_argument("unknown engine '" + options.engine + "' (known: " + known + ")");

@@ -27,6 +27,7 @@ struct EngineOptions {
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
+  std::string augment;            // Chapter IV preprocessing: bra | bra-all | fsa | fsa-all ("": none)
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
 };
 

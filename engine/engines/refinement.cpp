@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "engine/engines/augment.h"
 #include "engine/kernel/constructions.h"
 #include "engine/policies/encroachment.h"
 #include "engine/policies/quality_adaptive.h"
@@ -31,7 +32,7 @@ RefinementSetup setup_refinement(const Pslg& input) {
   }
   s.state.vertices.assign(input.points.size(), refine::VertexInfo{});
   for (const Segment& seg : input.segments) {
-    s.state.input_segments.push_back({seg.a, seg.b, seg.marker, false});
+    s.state.input_segments.push_back({seg.a, seg.b, seg.marker, static_cast<int>(s.state.input_segments.size())});
     s.tri.insert_constraint(seg.a, seg.b, seg.marker);
   }
   // The domain follows Triangle's semantics (exterior and holes flagged by flood fill from
@@ -61,6 +62,61 @@ refine::BadOrder parse_order(const std::string& s) {
   if (s == "lifo") return refine::BadOrder::Lifo;
   if (s == "worst-first") return refine::BadOrder::WorstFirst;
   throw std::invalid_argument("unknown --order '" + s + "' (fifo, lifo, worst-first)");
+}
+
+// Chapter IV augmentation before refinement: split each input segment at its planned
+// augmenting points, then make the pieces the input the loop refines (§5.7: the augmented
+// input is "fed to" the algorithm). Pieces keep the index of their original segment.
+template <class Sink>
+std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, Sink& sink, std::uint64_t& step) {
+  if (plan.empty()) return 0;
+  std::vector<refine::InputSegment> pieces;
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
+    const refine::InputSegment in = s.state.input_segments[i];
+    const Point2 a = s.tri.point(in.a);
+    std::vector<std::pair<double, Point2>> cuts;  // distance from a, point
+    const double len = kernel::distance(a, s.tri.point(in.b));
+    for (const AugmentPoint& ap : plan) {
+      if (ap.input_segment != static_cast<int>(i)) continue;
+      cuts.emplace_back(ap.from == in.a ? ap.distance : len - ap.distance, ap.p);
+    }
+    std::sort(cuts.begin(), cuts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    Index prev = in.a;
+    for (const auto& [d, p] : cuts) {
+      (void)d;
+      const mesh::InsertResult r = s.tri.split_edge(prev, in.b, p);
+      if (!r.inserted) throw std::runtime_error("augmenter: cannot place a point on input segment " + std::to_string(i));
+      ++step;
+      ++added;
+      s.state.vertices.resize(std::max<std::size_t>(s.state.vertices.size(), r.vertex + 1));
+      s.state.vertices[r.vertex] = {VertexKind::Augment, static_cast<int>(i), step};
+      if constexpr (Sink::kEnabled) {
+        refine::Event e;
+        e.step = step;
+        e.kind = refine::EventKind::Augment;
+        e.id = r.vertex;
+        e.p = s.tri.point(r.vertex);
+        e.input_segment = static_cast<int>(i);
+        e.sub_a = prev;
+        e.sub_b = in.b;
+        e.radius = 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b));
+        e.cause = refine::SplitCause::Augment;
+        sink.record(e);
+      }
+      pieces.push_back({prev, r.vertex, in.marker, static_cast<int>(i)});
+      prev = r.vertex;
+    }
+    pieces.push_back({prev, in.b, in.marker, static_cast<int>(i)});
+  }
+  s.state.input_segments = pieces;
+  s.state.subsegments.clear();
+  s.state.subsegment_of_edge.clear();
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    s.state.subsegments.push_back({pieces[i].a, pieces[i].b, static_cast<int>(i), 0, true});
+    s.state.subsegment_of_edge[RefineState::edge_key(pieces[i].a, pieces[i].b)] = static_cast<std::uint32_t>(i);
+  }
+  return added;
 }
 
 // Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
@@ -97,7 +153,7 @@ void chew_presplit(RefinementSetup& s, double h, Sink& sink, std::uint64_t& step
         e.step = step;
         e.kind = refine::EventKind::Augment;
         e.id = r.vertex;
-        e.p = p;
+        e.p = s.tri.point(r.vertex);
         e.input_segment = piece.input_segment;
         e.sub_a = prev;
         e.sub_b = piece.b;
@@ -181,6 +237,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
       sink.record(e);
     }
   }
+  const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), sink, step);
   double h = o.h;
   constexpr bool kChew = std::is_same_v<Quality, policies::ChewQuality>;
   if constexpr (kChew) {
@@ -223,6 +280,9 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["status_detail"] = status.detail;
   run.report["counts_by_kind"] = counts;
   run.report["steiner_points"] = s.state.vertices.size() - input.points.size();
+  run.report["augment"] = {{"augmenter", o.augment.empty() ? "none" : o.augment},
+                           {"points", augmented},
+                           {"augmented_segments", s.state.input_segments.size()}};
   run.report["rejected_circumcenters"] = refiner.rejected_count();
   run.report["steps"] = status.steps;
   run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : min_angle},

@@ -6,6 +6,7 @@
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <stdexcept>
 
@@ -138,9 +139,20 @@ InsertResult Triangulation::insert_vertex(Index v, TriId hint) {
   switch (loc.kind) {
     case Location::Kind::OnVertex:
       return {tris_[loc.tri].v[loc.index], false};
-    case Location::Kind::OnEdge:
-      insert_on_edge(loc.tri, loc.index, v);
+    case Location::Kind::OnEdge: {
+      // Split from the side with the smaller slot, whichever side the walk arrived from:
+      // the slot layout (and so the order of triangles in the output) must not depend on
+      // the walk's hint, or a replay from the event log could number triangles differently.
+      TriId t = loc.tri;
+      int i = loc.index;
+      const TriId u = tris_[t].n[i];
+      if (u < t && !tris_[u].is_ghost()) {
+        i = neighbor_index(t, i);
+        t = u;
+      }
+      insert_on_edge(t, i, v);
       break;
+    }
     case Location::Kind::InTriangle:
     case Location::Kind::Outside:  // a ghost triangle splits like any other
       insert_in_triangle(loc.tri, v);
@@ -192,21 +204,48 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   const Index d = tris_[u].v[neighbor_index(t, i)];
   const Point2& pa = points_[a];
   const Point2& pb = points_[b];
-  if (p == pa || p == pb) return {};
+  if (p == pa || p == pb) return {};  // a split point on an endpoint: nothing to split
   // The four triangles (c,a,p), (c,p,b), (d,b,p), (d,p,a) must all be counter-clockwise;
   // a ghost apex contributes the hull side, where p must not fall outside the hull line.
   auto ccw = [&](Index x, const Point2& q, const Point2& r) {
     return x == kGhost || orient2d(points_[x], q, r) == Sign::Positive;
   };
-  if (!ccw(c, pa, p) || !ccw(c, p, pb) || !ccw(d, pb, p) || !ccw(d, p, pa)) return {};
-  if ((c == kGhost || d == kGhost) && orient2d(pa, pb, p) != Sign::Zero) {
-    // On a hull edge, a point off the line towards the inside would make the hull reflex
-    // at p (outwards is fine: the flips of legalize() restore convexity at a and b).
-    const Index apex = c == kGhost ? d : c;
-    if (orient2d(pa, pb, p) == orient2d(pa, pb, points_[apex])) return {};
+  auto acceptable = [&](const Point2& q) {
+    if (q == pa || q == pb) return false;
+    if (!ccw(c, pa, q) || !ccw(c, q, pb) || !ccw(d, pb, q) || !ccw(d, q, pa)) return false;
+    if ((c == kGhost || d == kGhost) && orient2d(pa, pb, q) != Sign::Zero) {
+      // On a hull edge, a point off the line towards the inside would make the hull reflex
+      // at q (outwards is fine: the flips of legalize() restore convexity at a and b).
+      const Index apex = c == kGhost ? d : c;
+      if (orient2d(pa, pb, q) == orient2d(pa, pb, points_[apex])) return false;
+    }
+    return true;
+  };
+  Point2 q = p;
+  if (!acceptable(q)) {
+    // Rounding put p on the wrong side of a hull edge (or of a flat neighbour): take the
+    // nearest double point within two units in the last place that is acceptable, in a
+    // fixed order so that the choice is deterministic. The move is below the rounding
+    // error of the construction itself.
+    bool found = false;
+    for (int r = 1; r <= 2 && !found; ++r) {
+      for (int dx = -r; dx <= r && !found; ++dx) {
+        for (int dy = -r; dy <= r && !found; ++dy) {
+          if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
+          Point2 t = p;
+          for (int k = 0; k < std::abs(dx); ++k) t.x = std::nextafter(t.x, dx > 0 ? HUGE_VAL : -HUGE_VAL);
+          for (int k = 0; k < std::abs(dy); ++k) t.y = std::nextafter(t.y, dy > 0 ? HUGE_VAL : -HUGE_VAL);
+          if (acceptable(t)) {
+            q = t;
+            found = true;
+          }
+        }
+      }
+    }
+    if (!found) return {};
   }
   touched_.clear();
-  const Index v = add_vertex(p);
+  const Index v = add_vertex(q);
   insert_on_edge(t, i, v);
   legalize(v);
   last_ = vtri_[v];

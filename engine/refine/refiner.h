@@ -300,7 +300,7 @@ class Refiner {
       e.kind = choice.kind == VertexKind::OffCenter ? EventKind::OffCenter : EventKind::Midpoint;
       if (choice.kind == VertexKind::Augment) e.kind = EventKind::Augment;
       e.id = m;
-      e.p = choice.p;
+      e.p = tri_.point(m);  // as committed (split_edge may move a rounded point by an ulp)
       e.input_segment = sub.input_segment;
       e.sub_a = sub.a;
       e.sub_b = sub.b;
@@ -312,7 +312,7 @@ class Refiner {
       e.nearest_distance = nd;
       sink_.record(e);
     }
-    if (below_precision_floor(choice.p, nd)) {
+    if (below_precision_floor(tri_.point(m), nd)) {
       floor_hit_ = "split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest);
     }
     after_insertion();

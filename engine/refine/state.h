@@ -33,7 +33,7 @@ struct Subsegment {
 struct InputSegment {
   Index a = kNoIndex, b = kNoIndex;  // input vertex ids
   int marker = 0;
-  bool added_hull = false;           // added to close the hull (Assumption 2.2.1(d))
+  int original = -1;                 // with --augment: the input segment this piece is on
 };
 
 // Everything a policy may look at; owned by the refinement loop.
@@ -51,7 +51,10 @@ struct RefineState {
     const auto it = subsegment_of_edge.find(edge_key(a, b));
     return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
   }
-  [[nodiscard]] bool is_input_vertex(Index v) const { return vertices[v].kind == VertexKind::Input; }
+  // An endpoint of the (possibly augmented, Chapter IV) input the loop refines.
+  [[nodiscard]] bool is_input_vertex(Index v) const {
+    return vertices[v].kind == VertexKind::Input || vertices[v].kind == VertexKind::Augment;
+  }
   // Both endpoints of input segments sa and sb, if they share one: the common vertex.
   [[nodiscard]] Index shared_input_endpoint(int sa, int sb) const {
     const InputSegment& s = input_segments[static_cast<std::size_t>(sa)];

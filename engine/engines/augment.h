@@ -1,0 +1,42 @@
+// The preprocessing augmenters of Chapter IV, usable with any engine (`--augment NAME`):
+//   bra      Algorithm 1 (BOUNDEDREDUCTIONAUGMENT): at each point x with at least two
+//            segments, partition its segments into maximal collections whose members are
+//            chained by angles no greater than π/3; on each segment (x, y) of a collection
+//            with more than one segment put p with 0.2|x−y| <= |x−p| <= 0.4|x−y|, all the new
+//            pieces (x, p) at x of equal length modulo a power of two.
+//   bra-all  Algorithm 2 (BOUNDEDREDUCTIONAUGMENT'): the same on every segment at every x
+//            of degree at least two (Assumption 5.4.1).
+//   fsa      Algorithm 3 (FEATURESIZEAUGMENT): per collection with more than one segment,
+//            l = its shortest segment, and |x−p| = 2l/(1+√13) on each of its segments.
+//   fsa-all  Algorithm 4 (FEATURESIZEAUGMENT'): l = the shortest segment at x, the same
+//            distance on every segment at x.
+// Choice left open by Algorithms 1–2 (which length in [0.2|x−y|, 0.4|x−y|]): we take the
+// largest power of two (absolute units) in that closed interval, which always exists since
+// the interval spans a factor of two; all pieces at x are then powers of two, equal modulo
+// a power of two as required — Ruppert's concentric shells, placed up front.
+// Each segment gets at most one point near each end, so at most 2|S| points in all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/pslg.h"
+
+namespace drlab::engines {
+
+struct AugmentPoint {
+  int input_segment = -1;  // the input segment the point goes on
+  Index from = kNoIndex;   // the endpoint x it is measured from
+  double distance = 0;     // |x − p|
+  Point2 p;
+};
+
+// Throws std::invalid_argument for an unknown augmenter name. "" or "none": no points.
+std::vector<AugmentPoint> plan_augmentation(const Pslg& input, const std::string& augmenter);
+
+// The augmented PSLG (P', S') itself: the planned points appended after the input's, each
+// input segment replaced by its pieces. The engines without an event log (cdt, cgal) mesh
+// this; the refinement engines insert the same points as logged `augment` operations.
+Pslg augmented_pslg(const Pslg& input, const std::vector<AugmentPoint>& plan);
+
+}  // namespace drlab::engines
