@@ -59,6 +59,10 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const auto t0 = std::chrono::steady_clock::now();
     const Pslg input = load_pslg(args->input);
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (args->events && (o.engine == "cdt" || o.engine == "cgal")) {
+      std::cerr << "drlab mesh: engine " << o.engine << " has no event log (--events is for the refinement engines)\n";
+      return kExitBadInput;
+    }
     std::filesystem::create_directories(args->out);
     const std::string events_path = (std::filesystem::path(args->out) / "events.jsonl").string();
     std::ofstream events;

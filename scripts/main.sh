@@ -4,8 +4,8 @@
 # results/main/. Needs nothing outside the repository.
 #
 # For every (input, engine) pair: DIR/run.json (status, counts, timings), DIR/mesh.*,
-# DIR/events.jsonl, DIR/verify.json (the exact verifier's report; constrained mode for cdt,
-# conforming mode for the Delaunay refinement engines). results/main/summary.json lists
+# DIR/events.jsonl (refinement engines), DIR/verify.json (the exact verifier's report;
+# constrained mode for cdt, miller and cgal, conforming mode for the Delaunay engines). results/main/summary.json lists
 # them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,10 +30,12 @@ run_one() {  # input engine extra-args...
   local name; name=$(basename "$poly" .poly)
   local dir="$OUT/$name/$engine"
   mkdir -p "$dir"
-  "$DRLAB" mesh "$poly" --engine "$engine" --events --time-limit 10 --out "$dir" "$@"
+  local log=(--events)
+  case "$engine" in cdt|cgal) log=() ;; esac
+  "$DRLAB" mesh "$poly" --engine "$engine" "${log[@]}" --time-limit 10 --out "$dir" "$@"
   local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
   local mode=()
-  [ "$engine" = cdt ] && mode=(--constrained)
+  case "$engine" in cdt|miller|cgal) mode=(--constrained) ;; esac
   local rc=0
   "$DRLAB" verify "$poly" "$dir/mesh" "${mode[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
   if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir"; fi
@@ -48,6 +50,8 @@ for poly in "${inputs[@]}"; do
   run_one "$poly" cdt
   run_one "$poly" ruppert --min-angle 20.7
   run_one "$poly" adaptive-shells --min-angle 26.45
+  run_one "$poly" miller --min-angle 26.45
+  run_one "$poly" cgal --min-angle 20.7
 done
 
 {

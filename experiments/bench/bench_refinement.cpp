@@ -7,6 +7,7 @@
 // Report ratios of real times (ruppert / cgal) and triangles per second.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <ostream>
 #include <streambuf>
 
@@ -24,10 +25,19 @@ drlab::Pslg unit_square() {
   return g;
 }
 
-const drlab::Pslg& coastline() {
-  static const drlab::Pslg g =
-      drlab::generators::generate("lake", {{"vertices", "50000"}, {"islands", "20"}}, 7).pslg;
-  return g;
+// The lake family at 50,000 vertices: with its default θ* = 15.02° (Lake Superior's) and,
+// as a second input, with θ* = 60°, where Ruppert's algorithm at κ = 20.7° is guaranteed to
+// terminate (§3.2); at 15.02° it may not, and the run then ends at a budget or the floor.
+const drlab::Pslg& coastline(const char* theta) {
+  static std::map<std::string, drlab::Pslg> cache;
+  auto it = cache.find(theta);
+  if (it == cache.end()) {
+    it = cache.emplace(theta, drlab::generators::generate(
+                                  "lake", {{"vertices", "50000"}, {"islands", "20"}, {"theta", theta}}, 7)
+                                  .pslg)
+             .first;
+  }
+  return it->second;
 }
 
 struct NullBuf : std::streambuf {
@@ -64,9 +74,12 @@ EngineOptions opts(const char* engine, double max_edge) {
 void BM_square_ruppert(benchmark::State& s) { run(s, unit_square(), opts("ruppert", 1.0 / s.range(0)), false); }
 void BM_square_ruppert_events(benchmark::State& s) { run(s, unit_square(), opts("ruppert", 1.0 / s.range(0)), true); }
 void BM_square_cgal(benchmark::State& s) { run(s, unit_square(), opts("cgal", 1.0 / s.range(0)), false); }
-void BM_coast_ruppert(benchmark::State& s) { run(s, coastline(), opts("ruppert", 0), false); }
-void BM_coast_ruppert_events(benchmark::State& s) { run(s, coastline(), opts("ruppert", 0), true); }
-void BM_coast_cgal(benchmark::State& s) { run(s, coastline(), opts("cgal", 0), false); }
+void BM_coast15_ruppert(benchmark::State& s) { run(s, coastline("15.02"), opts("ruppert", 0), false); }
+void BM_coast15_ruppert_events(benchmark::State& s) { run(s, coastline("15.02"), opts("ruppert", 0), true); }
+void BM_coast15_cgal(benchmark::State& s) { run(s, coastline("15.02"), opts("cgal", 0), false); }
+void BM_coast60_ruppert(benchmark::State& s) { run(s, coastline("60"), opts("ruppert", 0), false); }
+void BM_coast60_ruppert_events(benchmark::State& s) { run(s, coastline("60"), opts("ruppert", 0), true); }
+void BM_coast60_cgal(benchmark::State& s) { run(s, coastline("60"), opts("cgal", 0), false); }
 
 }  // namespace
 
@@ -74,7 +87,10 @@ void BM_coast_cgal(benchmark::State& s) { run(s, coastline(), opts("cgal", 0), f
 BENCHMARK(BM_square_ruppert)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_square_ruppert_events)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_square_cgal)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast15_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast15_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast15_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast60_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast60_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_coast60_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_MAIN();
