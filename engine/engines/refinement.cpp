@@ -238,6 +238,9 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
     }
   }
   const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), sink, step);
+  // A policy that measures input angles reads the mesh's vertices: with an augmenter, the
+  // endpoints of the (augmented) input segments include the augmenting points.
+  if constexpr (requires { quality.points; }) quality.points = &s.tri.points();
   double h = o.h;
   constexpr bool kChew = std::is_same_v<Quality, policies::ChewQuality>;
   if constexpr (kChew) {
@@ -307,7 +310,7 @@ EngineRun dispatch(const Pslg& input, const EngineOptions& o, Sink& sink) {
     return refine_with(input, o, policies::ShellSplit{false}, q, delaunay, sink);
   }
   if (e == "adaptive" || e == "adaptive-shells" || e == "miller") {
-    policies::AdaptiveQuality q{kappa, size, &input.points};
+    policies::AdaptiveQuality q{kappa, size, nullptr};  // points: set once the mesh exists
     if (e == "adaptive") return refine_with(input, o, policies::MidpointSplit{}, q, delaunay, sink);
     if (e == "adaptive-shells") return refine_with(input, o, policies::ShellSplit{true}, q, delaunay, sink);
     // §6.2.1: "We assume that the input conforms to Assumption 5.4.1. This can be enforced

@@ -20,7 +20,7 @@ struct AdaptiveQuality {
   static constexpr const char* kName = "adaptive";
   double kappa_hat = 0;  // radians
   SizeBounds size;
-  const std::vector<Point2>* points = nullptr;  // vertex coordinates (input endpoints)
+  const std::vector<Point2>* points = nullptr;  // the mesh's vertex coordinates (set by the engine)
 
   // Does the angle opposite edge (a, b) get skipped under (QUALITY')?
   [[nodiscard]] bool skipped(const refine::RefineState& st, Index a, Index b) const {

@@ -72,7 +72,7 @@ TEST(Augmenters, EveryEngineAcceptsAnAugmenterAndStillVerifies) {
       const bool adaptive_test = std::string(e).rfind("adaptive", 0) == 0 || std::string(e) == "miller";
       o.min_angle_deg = adaptive_test ? 26.45 : 20.7;
       const auto run = drlab::engines::run_engine(g, o);
-      ASSERT_EQ(run.status, "ok") << e << " " << a;
+      ASSERT_EQ(run.status, "ok") << e << " " << a << " " << run.report.dump().substr(0, 600);
       drlab::verify::Options vo;
       vo.constrained = std::string(e) == "cdt" || std::string(e) == "miller" || std::string(e) == "cgal";
       const auto report = drlab::verify::verify_mesh(g, run.mesh, vo);
