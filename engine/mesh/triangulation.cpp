@@ -253,6 +253,18 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   return {v, true};
 }
 
+void Triangulation::rewrite(TriId x, Index v0, Index v1, Index v2, TriId m0, TriId m1, TriId m2, bool k0, bool k1,
+                            bool k2) {
+  Tri& tr = tris_[x];
+  tr.v[0] = v0;
+  tr.v[1] = v1;
+  tr.v[2] = v2;
+  tr.n[0] = m0;
+  tr.n[1] = m1;
+  tr.n[2] = m2;
+  tr.constrained = static_cast<std::uint8_t>((k0 ? 1 : 0) | (k1 ? 2 : 0) | (k2 ? 4 : 0));
+}
+
 // Splits triangle t = (a, b, c) into (a, b, p), (b, c, p), (c, a, p).
 void Triangulation::insert_in_triangle(TriId t, Index p) {
   const Tri old = tris_[t];
@@ -311,22 +323,12 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
   const TriId u2 = new_tri(d, p, a);
   touched_.push_back(t);
   touched_.push_back(u);
-  auto set = [this](TriId x, Index v0, Index v1, Index v2, TriId m0, TriId m1, TriId m2, bool k0, bool k1,
-                    bool k2, std::uint8_t outside) {
-    Tri& tr = tris_[x];
-    tr.v[0] = v0;
-    tr.v[1] = v1;
-    tr.v[2] = v2;
-    tr.n[0] = m0;
-    tr.n[1] = m1;
-    tr.n[2] = m2;
-    tr.constrained = static_cast<std::uint8_t>((k0 ? 1 : 0) | (k1 ? 2 : 0) | (k2 ? 4 : 0));
-    tr.outside = outside;
-  };
-  set(t, c, a, p, u2, t2, n_ca, split_constrained, false, c_ca, ot.outside);
-  set(t2, c, p, b, u, n_bc, t, split_constrained, c_bc, false, ot.outside);
-  set(u, d, b, p, t2, u2, n_db, split_constrained, false, c_db, ou.outside);
-  set(u2, d, p, a, t, n_ad, u, split_constrained, c_ad, false, ou.outside);
+  rewrite(t, c, a, p, u2, t2, n_ca, split_constrained, false, c_ca);
+  rewrite(t2, c, p, b, u, n_bc, t, split_constrained, c_bc, false);
+  rewrite(u, d, b, p, t2, u2, n_db, split_constrained, false, c_db);
+  rewrite(u2, d, p, a, t, n_ad, u, split_constrained, c_ad, false);
+  tris_[t].outside = tris_[t2].outside = ot.outside;
+  tris_[u].outside = tris_[u2].outside = ou.outside;
   tris_[n_bc].n[neighbor_index_raw(n_bc, c, b)] = t2;
   tris_[n_ad].n[neighbor_index_raw(n_ad, d, a)] = u2;
   link_vertices(t);
@@ -366,22 +368,10 @@ void Triangulation::flip(TriId t, int i) {
   const bool c_pa = ot.is_constrained(prev3(i)), c_bp = ot.is_constrained(next3(i));
   const TriId n_aq = ou.n[next3(j)], n_qb = ou.n[prev3(j)];  // ou = (q, b, a)
   const bool c_aq = ou.is_constrained(next3(j)), c_qb = ou.is_constrained(prev3(j));
-  Tri& nt = tris_[t];
-  nt.v[0] = p;
-  nt.v[1] = a;
-  nt.v[2] = q;
-  nt.n[0] = n_aq;
-  nt.n[1] = u;
-  nt.n[2] = n_pa;
-  nt.constrained = static_cast<std::uint8_t>((c_aq ? 1 : 0) | (c_pa ? 4 : 0));
-  Tri& nu = tris_[u];
-  nu.v[0] = p;
-  nu.v[1] = q;
-  nu.v[2] = b;
-  nu.n[0] = n_qb;
-  nu.n[1] = n_bp;
-  nu.n[2] = t;
-  nu.constrained = static_cast<std::uint8_t>((c_qb ? 1 : 0) | (c_bp ? 2 : 0));
+  // The two triangles of a flipped edge lie in one region (the edge was not constrained),
+  // so their `outside` flags agree and stay as they are.
+  rewrite(t, p, a, q, n_aq, u, n_pa, c_aq, false, c_pa);
+  rewrite(u, p, q, b, n_qb, n_bp, t, c_qb, c_bp, false);
   tris_[n_aq].n[neighbor_index_raw(n_aq, q, a)] = t;
   tris_[n_bp].n[neighbor_index_raw(n_bp, p, b)] = u;
   link_vertices(t);

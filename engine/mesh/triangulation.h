@@ -154,6 +154,8 @@ class Triangulation {
   }
   [[nodiscard]] int neighbor_index(TriId t, int i) const;  // index in n[i] of the edge shared with t
   void build_first_triangle(Index a, Index b, Index c);
+  // Sets triangle x's corners, neighbours and constrained flags (edge i opposite v[i]).
+  void rewrite(TriId x, Index v0, Index v1, Index v2, TriId m0, TriId m1, TriId m2, bool k0, bool k1, bool k2);
   void insert_in_triangle(TriId t, Index p);
   void insert_on_edge(TriId t, int i, Index p);
   void flip(TriId t, int i);

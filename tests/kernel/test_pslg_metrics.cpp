@@ -1,6 +1,7 @@
 // `drlab info` measurements (engine/kernel/pslg_metrics.h): the documented minimum input
 // angles of the shared inputs, hand-checkable small cases, robustness on invalid input,
 // and speed on a 50,000-segment coastline.
+#include "tests/kernel/fixtures.h"
 #include "tests/shared_data.h"
 #include "engine/kernel/pslg_metrics.h"
 
@@ -16,27 +17,12 @@
 namespace drlab::kernel {
 namespace {
 
+using testing::coastline;
+using testing::in_memory;
+
 std::string shared(const std::string& name) { return std::string(DRLAB_SHARED_DATA) + "/" + name; }
 
-Pslg in_memory(std::vector<Point2> points, std::vector<Segment> segments, int first_index = 1) {
-  Pslg g;
-  g.points = std::move(points);
-  g.segments = std::move(segments);
-  g.first_index = first_index;
-  return g;
-}
 
-Pslg coastline(std::size_t n) {
-  Pslg g;
-  g.first_index = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-    const double r = 1 + 0.3 * std::sin(7 * t) + 0.05 * std::sin(131 * t) + 0.01 * std::sin(1031 * t);
-    g.points.push_back({r * std::cos(t), r * std::sin(t)});
-    g.segments.push_back({static_cast<Index>(k), static_cast<Index>((k + 1) % n), 0});
-  }
-  return g;
-}
 
 // Minimum angles as shared/data/PROVENANCE.md prints them, to that many decimals. The
 // documented figures are corners of the meshed domain (min_domain_angle); theta* in the

@@ -1,6 +1,7 @@
 // PSLG validation (engine/kernel/validate.h): each defect named with file, line and items;
 // exact decisions on near-degenerate input; the shared inputs validate clean; and a
 // 50,000-segment coastline validates in well under a second.
+#include "tests/kernel/fixtures.h"
 #include "tests/shared_data.h"
 #include "engine/kernel/validate.h"
 
@@ -17,6 +18,9 @@
 
 namespace drlab::kernel {
 namespace {
+
+using testing::coastline;
+using testing::in_memory;
 
 std::string shared(const std::string& name) { return std::string(DRLAB_SHARED_DATA) + "/" + name; }
 
@@ -36,27 +40,7 @@ Diagnostics validate_text(const std::string& text, const std::string& name = "te
   return validate_pslg(g, where);
 }
 
-Pslg in_memory(std::vector<Point2> points, std::vector<Segment> segments, int first_index = 1) {
-  Pslg g;
-  g.points = std::move(points);
-  g.segments = std::move(segments);
-  g.first_index = first_index;
-  return g;
-}
 
-// A star-shaped (so simple) polygon of n vertices with a wiggly radius, like a coastline.
-Pslg coastline(std::size_t n) {
-  Pslg g;
-  g.first_index = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-    const double r = 1 + 0.3 * std::sin(7 * t) + 0.05 * std::sin(131 * t) + 0.01 * std::sin(1031 * t);
-    g.points.push_back({r * std::cos(t), r * std::sin(t)});
-    g.segments.push_back({static_cast<Index>(k), static_cast<Index>((k + 1) % n), 0});
-  }
-  g.holes.push_back({0.0, 0.0});
-  return g;
-}
 
 // ---- clean inputs ----------------------------------------------------------------------
 
