@@ -182,8 +182,10 @@ nlohmann::json shrink_diagnostics(const std::vector<refine::ShrinkRecord>& rec, 
   }
   d["shortest_subsegment_samples"] = samples;
   d["new_minimum_count"] = n;
-  // The cycle: the smallest period p of the input-segment sequence over the last records.
-  const std::size_t window = std::min<std::size_t>(n, 96);
+  // The cycle: the smallest period p of the input-segment sequence over the last records
+  // (at most 96, and only the later half of a short run, so that the transient before the
+  // cycle sets in, e.g. a first cascade over every segment, is not part of the test).
+  const std::size_t window = std::min<std::size_t>(n / 2, 96);
   std::size_t period = 0;
   for (std::size_t p = 1; p <= window / 3 && period == 0; ++p) {
     bool ok = true;
@@ -191,8 +193,10 @@ nlohmann::json shrink_diagnostics(const std::vector<refine::ShrinkRecord>& rec, 
     if (ok) period = p;
   }
   if (period > 0 && n > period) {
-    const double ratio = std::pow(rec.back().length / rec[n - 1 - period * ((n - 1) / period)].length,
-                                  1.0 / static_cast<double>((n - 1) / period));
+    // Measured over the window's whole periods, where the cycle is known to run.
+    const std::size_t cycles = (window - 1) / period;
+    const double ratio =
+        std::pow(rec.back().length / rec[n - 1 - period * cycles].length, 1.0 / static_cast<double>(cycles));
     std::set<int> segs;
     for (std::size_t i = n - period; i < n; ++i) segs.insert(rec[i].input_segment);
     std::set<Index> verts;
@@ -268,14 +272,16 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   // Counts by kind and the angle range over the domain's triangles.
   std::map<std::string, std::size_t> kinds;
   for (const auto& vi : s.state.vertices) ++kinds[refine::to_string(vi.kind)];
-  double min_angle = 180, max_angle = 0;
+  // The running extremes are compared by filtered cosines (kernel::compare_angle) and an
+  // angle's atan2 value is computed only when it may beat one, which gives the values a
+  // full atan2 scan would.
+  kernel::AngleBound min_angle(kernel::kPi), max_angle(0);
   for (const auto& t : run.mesh.triangles) {
-    const Point2& a = run.mesh.points[t.v[0]];
-    const Point2& b = run.mesh.points[t.v[1]];
-    const Point2& c = run.mesh.points[t.v[2]];
-    for (double ang : {kernel::angle_at(a, b, c), kernel::angle_at(b, c, a), kernel::angle_at(c, a, b)}) {
-      min_angle = std::min(min_angle, kernel::degrees(ang));
-      max_angle = std::max(max_angle, kernel::degrees(ang));
+    const Point2 q[3] = {run.mesh.points[t.v[0]], run.mesh.points[t.v[1]], run.mesh.points[t.v[2]]};
+    for (int i = 0; i < 3; ++i) {
+      const Point2 &a = q[i], &b = q[(i + 1) % 3], &c = q[(i + 2) % 3];
+      if (kernel::compare_angle(a, b, c, min_angle) < 0) min_angle = kernel::AngleBound(kernel::angle_at(a, b, c));
+      if (kernel::compare_angle(a, b, c, max_angle) > 0) max_angle = kernel::AngleBound(kernel::angle_at(a, b, c));
     }
   }
   nlohmann::json counts = nlohmann::json::object();
@@ -288,8 +294,8 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
                            {"augmented_segments", s.state.input_segments.size()}};
   run.report["rejected_circumcenters"] = refiner.rejected_count();
   run.report["steps"] = status.steps;
-  run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : min_angle},
-                              {"max", run.mesh.triangles.empty() ? 0.0 : max_angle}};
+  run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(min_angle.radians)},
+                              {"max", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(max_angle.radians)}};
   run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}, {"encroachment", Encroach::kName}};
   if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
   if constexpr (kChew) run.report["h"] = h;
@@ -301,7 +307,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
 template <class Sink>
 EngineRun dispatch(const Pslg& input, const EngineOptions& o, Sink& sink) {
   policies::SizeBounds size{o.max_area, o.max_edge};
-  const double kappa = kernel::radians(o.min_angle_deg);
+  const kernel::AngleBound kappa(kernel::radians(o.min_angle_deg));
   const std::string& e = o.engine;
   const policies::DelaunayEncroachment delaunay;
   if (e == "ruppert" || e == "ruppert-shells") {

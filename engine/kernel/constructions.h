@@ -41,6 +41,36 @@ inline double angle_at(const Point2& a, const Point2& b, const Point2& c) {
   return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
 }
 
+// A bound on an angle, with its cosine precomputed for compare_angle().
+struct AngleBound {
+  double radians = 0;
+  double cosine = 1;
+  AngleBound() = default;
+  explicit AngleBound(double r) : radians(r), cosine(std::cos(r)) {}
+};
+
+// Sign of angle_at(a, b, c) - bound.radians: the same answer as comparing the atan2 value
+// itself, but without calling atan2 unless the angle is within about 1e-9 rad of the
+// bound. Why it agrees: the computed cosine u.v / sqrt(|u|^2 |v|^2) and the computed atan2
+// each lie within a few units in the last place (relative to |u||v|, so within ~1e-15
+// absolutely) of the true cosine and angle, and |d cos / d theta| <= 1, so a cosine more
+// than 1e-9 from cos(bound) puts both the true and the atan2 angle on the same side of
+// the bound. When the product of squared lengths is not a normal double (overflow,
+// underflow, NaN) the filter declines and atan2 decides. This is a measurement used by
+// the quality policies, not a topological predicate (see the header comment).
+inline int compare_angle(const Point2& a, const Point2& b, const Point2& c, const AngleBound& bound) {
+  constexpr double kMargin = 1e-9;
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+  const double nn = (ux * ux + uy * uy) * (vx * vx + vy * vy);
+  if (std::isnormal(nn)) {
+    const double cosine = (ux * vx + uy * vy) / std::sqrt(nn);
+    if (cosine > bound.cosine + kMargin) return -1;  // larger cosine: smaller angle
+    if (cosine < bound.cosine - kMargin) return 1;
+  }
+  const double angle = std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+  return angle < bound.radians ? -1 : (angle > bound.radians ? 1 : 0);
+}
+
 inline double triangle_area(const Point2& a, const Point2& b, const Point2& c) {
   return 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
 }

@@ -49,6 +49,11 @@ Sign dot_exact(const Point2& a, const Point2& p, const Point2& b) {
   return ang == CGAL::ACUTE ? Sign::Positive : (ang == CGAL::OBTUSE ? Sign::Negative : Sign::Zero);
 }
 
+Sign distance_exact(const Point2& p, const Point2& q, const Point2& r) {
+  const CGAL::Comparison_result c = CGAL::compare_distance_to_point(cg(p), cg(q), cg(r));
+  return c == CGAL::SMALLER ? Sign::Negative : (c == CGAL::LARGER ? Sign::Positive : Sign::Zero);
+}
+
 }  // namespace detail
 
 bool on_segment(const Point2& a, const Point2& b, const Point2& c) {

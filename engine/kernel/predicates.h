@@ -35,6 +35,7 @@ namespace detail {
 Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
 Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 Sign dot_exact(const Point2& a, const Point2& p, const Point2& b);
+Sign distance_exact(const Point2& p, const Point2& q, const Point2& r);
 // Below this a product of rounded terms may be a denormal, where the relative error
 // analysis of the filter no longer holds; such calls go exact.
 inline constexpr double kFilterFloor = 1e-280;
@@ -42,6 +43,7 @@ inline constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
 inline constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEps) * kEps;
 inline constexpr double kIccErrBoundA = (10.0 + 96.0 * kEps) * kEps;
 inline constexpr double kDotErrBoundA = (3.0 + 16.0 * kEps) * kEps;  // same shape as orient
+inline constexpr double kDistErrBoundA = 8.0 * kEps;
 }  // namespace detail
 
 // Sign of the area of triangle abc: Positive when a, b, c turn counter-clockwise.
@@ -103,6 +105,20 @@ inline Sign diametral(const Point2& a, const Point2& p, const Point2& b) {
     return det > 0 ? Sign::Positive : Sign::Negative;
   }
   return detail::dot_exact(a, p, b);
+}
+
+// Sign of |pq|^2 - |pr|^2: Negative when q is strictly nearer to p than r is.
+inline Sign compare_distance(const Point2& p, const Point2& q, const Point2& r) {
+  const double qx = q.x - p.x, qy = q.y - p.y, rx = r.x - p.x, ry = r.y - p.y;
+  const double dq = qx * qx + qy * qy, dr = rx * rx + ry * ry;
+  const double det = dq - dr;
+  // Each squared distance carries a relative error below 4 eps (a rounded difference,
+  // squared, summed with non-negative terms); 8 eps of their sum bounds both with room.
+  const double errbound = detail::kDistErrBoundA * (dq + dr);
+  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
+    return det > 0 ? Sign::Positive : Sign::Negative;
+  }
+  return detail::distance_exact(p, q, r);
 }
 
 // p lies in the closed diametral disc of segment ab, and is not one of its endpoints.

@@ -11,25 +11,49 @@
 
 namespace drlab::policies {
 
+// A triangle as the quality policies see it. Its angles (atan2, radians) are computed
+// only when asked for: most triangles the loop examines are good, and angle_below() settles
+// those with a filtered cosine comparison that gives the same answer as the atan2 value
+// (kernel::compare_angle), so the policies' decisions are those of the exact-as-computed
+// angles at a fraction of the cost.
 struct TriangleView {
   Index v[3];
   Point2 p[3];
-  double angle[3];  // angle at corner i, radians
-  int min_corner;   // corner of the smallest angle
-  [[nodiscard]] double min_angle() const { return angle[min_corner]; }
   static TriangleView make(const Index v[3], const Point2 p[3]) {
     TriangleView t{};
     for (int i = 0; i < 3; ++i) {
       t.v[i] = v[i];
       t.p[i] = p[i];
     }
-    for (int i = 0; i < 3; ++i) t.angle[i] = kernel::angle_at(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
-    t.min_corner = 0;
-    for (int i = 1; i < 3; ++i) {
-      if (t.angle[i] < t.angle[t.min_corner]) t.min_corner = i;
-    }
     return t;
   }
+  // Is the angle at corner i below the bound?
+  [[nodiscard]] bool angle_below(int i, const kernel::AngleBound& bound) const {
+    return kernel::compare_angle(p[i], p[(i + 1) % 3], p[(i + 2) % 3], bound) < 0;
+  }
+  // The angle at corner i.
+  [[nodiscard]] double angle(int i) const { return angles()[i]; }
+  // The corner of the smallest angle (the first of equal ones).
+  [[nodiscard]] int min_corner() const {
+    const double* a = angles();
+    int m = 0;
+    for (int i = 1; i < 3; ++i) {
+      if (a[i] < a[m]) m = i;
+    }
+    return m;
+  }
+  [[nodiscard]] double min_angle() const { return angle(min_corner()); }
+
+ private:
+  const double* angles() const {
+    if (!have_angles_) {
+      for (int i = 0; i < 3; ++i) angle_[i] = kernel::angle_at(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
+      have_angles_ = true;
+    }
+    return angle_;
+  }
+  mutable double angle_[3] = {0, 0, 0};  // a cache of the atan2 values, filled on first use
+  mutable bool have_angles_ = false;
 };
 
 struct SizeBounds {
@@ -49,7 +73,9 @@ struct SizeBounds {
 
 struct Verdict {
   bool bad = false;
-  int corner = -1;  // the angle that made it bad (or the smallest angle)
+  // For a bad triangle: the corner whose angle made it bad, or -1 for "its smallest angle"
+  // (resolved with TriangleView::min_corner() only when the event log asks for it).
+  int corner = -1;
 };
 
 }  // namespace drlab::policies

@@ -18,7 +18,7 @@ namespace drlab::policies {
 
 struct AdaptiveQuality {
   static constexpr const char* kName = "adaptive";
-  double kappa_hat = 0;  // radians
+  kernel::AngleBound kappa_hat;
   SizeBounds size;
   const std::vector<Point2>* points = nullptr;  // the mesh's vertex coordinates (set by the engine)
 
@@ -45,12 +45,12 @@ struct AdaptiveQuality {
   }
 
   [[nodiscard]] Verdict assess(const refine::RefineState& st, const TriangleView& t) const {
-    if (size.too_big(t)) return {true, t.min_corner};
+    if (size.too_big(t)) return {true, -1};
     for (int c = 0; c < 3; ++c) {
-      if (t.angle[c] >= kappa_hat) continue;
+      if (!t.angle_below(c, kappa_hat)) continue;
       if (!skipped(st, t.v[(c + 1) % 3], t.v[(c + 2) % 3])) return {true, c};
     }
-    return {false, t.min_corner};
+    return {false, -1};
   }
 };
 

@@ -18,11 +18,12 @@ struct ChewQuality {
     // which is the best conditioned.
     int big = 0;
     for (int i = 1; i < 3; ++i) {
-      if (t.angle[i] > t.angle[big]) big = i;
+      if (t.angle(i) > t.angle(big)) big = i;
     }
     const double opposite = kernel::distance(t.p[(big + 1) % 3], t.p[(big + 2) % 3]);
-    const double r = opposite / (2 * std::sin(t.angle[big]));
-    return {r > h || size.too_big(t), t.min_corner};
+    const double r = opposite / (2 * std::sin(t.angle(big)));
+    const bool bad = r > h || size.too_big(t);
+    return {bad, -1};
   }
 };
 

@@ -8,10 +8,12 @@ namespace drlab::policies {
 
 struct RuppertQuality {
   static constexpr const char* kName = "ruppert";
-  double kappa = 0;  // radians
+  kernel::AngleBound kappa;
   SizeBounds size;
+  // Bad when its smallest angle is below κ, i.e. when any angle is; or too big.
   [[nodiscard]] Verdict assess(const refine::RefineState&, const TriangleView& t) const {
-    return {t.min_angle() < kappa || size.too_big(t), t.min_corner};
+    const bool bad = t.angle_below(0, kappa) || t.angle_below(1, kappa) || t.angle_below(2, kappa) || size.too_big(t);
+    return {bad, -1};
   }
 };
 

@@ -177,8 +177,9 @@ class Refiner {
     Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
     const auto view = policies::TriangleView::make(tr.v, p);
     if (!quality_.assess(st_, view).bad) return;
-    BadEntry e{t, {tr.v[0], tr.v[1], tr.v[2]}, view.min_angle(), bad_counter_++};
+    BadEntry e{t, {tr.v[0], tr.v[1], tr.v[2]}, 0, bad_counter_++};
     if (opt_.order == BadOrder::WorstFirst) {
+      e.key = view.min_angle();  // only this order needs the angle itself
       bad_heap_.push(e);
     } else {
       bad_fifo_.push_back(e);
@@ -205,7 +206,9 @@ class Refiner {
     return false;
   }
 
-  // After an insertion: re-examine what changed.
+  // After an insertion: re-examine what changed. A constrained edge of a touched triangle
+  // is queued when an apex on either side encroaches it (what check_subsegment decides,
+  // read off the two triangles at hand instead of looking the edge up again).
   void after_insertion() {
     touched_copy_ = tri_.last_touched();
     for (mesh::TriId t : touched_copy_) {
@@ -213,8 +216,18 @@ class Refiner {
       for (int i = 0; i < 3; ++i) {
         if (!tr.is_constrained(i)) continue;
         const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
+        const Point2& pa = tri_.point(a);
+        const Point2& pb = tri_.point(b);
+        const mesh::Tri& across = tri_.tri(tr.n[i]);
+        const Index other = across.v[0] != a && across.v[0] != b   ? across.v[0]
+                            : across.v[1] != a && across.v[1] != b ? across.v[1]
+                                                                   : across.v[2];
+        const bool encroached = (tr.v[i] != mesh::kGhost && kernel::encroaches(tri_.point(tr.v[i]), pa, pb)) ||
+                                (other != mesh::kGhost && kernel::encroaches(tri_.point(other), pa, pb));
+        if (!encroached) continue;
         const int s = st_.subsegment(a, b);
-        if (s >= 0) check_subsegment(static_cast<std::uint32_t>(s));
+        // The queued encroacher is only a hint: conformality_step looks it up again.
+        if (s >= 0) encroached_.push_back({static_cast<std::uint32_t>(s), SplitCause::Encroached, kNoIndex, 0});
       }
       consider_triangle(t);
     }
@@ -223,22 +236,26 @@ class Refiner {
   // The nearest other vertex to v (a nearest neighbour is always a Delaunay neighbour; in
   // the constrained triangulation it is among the neighbours whenever the triangulation is
   // Delaunay, which holds between (CONFORMALITY) phases; otherwise this is the nearest
-  // neighbour in the mesh).
+  // neighbour in the mesh). Chosen by exact distance comparison, the smaller id among
+  // equally near ones: a circumcenter is all but equidistant from its triangle's corners,
+  // and rounded distances would make the choice among them a rounding accident.
   std::pair<Index, double> nearest_neighbour(Index v) {
     tri_.triangles_around(v, fan_);
+    const Point2& pv = tri_.point(v);
     Index best = kNoIndex;
-    double best_d = std::numeric_limits<double>::infinity();
     for (mesh::TriId t : fan_) {
       for (Index u : tri_.tri(t).v) {
-        if (u == v || u == mesh::kGhost) continue;
-        const double d = kernel::distance(tri_.point(u), tri_.point(v));
-        if (d < best_d || (d == best_d && u < best)) {
-          best_d = d;
+        if (u == v || u == mesh::kGhost || u == best) continue;
+        if (best == kNoIndex) {
           best = u;
+          continue;
         }
+        const kernel::Sign s = kernel::compare_distance(pv, tri_.point(u), tri_.point(best));
+        if (s == kernel::Sign::Negative || (s == kernel::Sign::Zero && u < best)) best = u;
       }
     }
-    return {best, best_d};
+    if (best == kNoIndex) return {kNoIndex, std::numeric_limits<double>::infinity()};
+    return {best, kernel::distance(tri_.point(best), pv)};
   }
 
   bool below_precision_floor(const Point2& p, double d) const {
@@ -336,9 +353,6 @@ class Refiner {
     }
     const mesh::Location loc = tri_.locate(c, e.tri);
     encroached_by_point(c, loc, found_);
-    const int k = verdict.corner;
-    const Index sa = tr.v[(k + 1) % 3], sb = tr.v[(k + 2) % 3];
-    const double radius = kernel::distance(c, p[0]);
     std::string reject;
     bool commit_then_split = false;
     if constexpr (Encroach::kYieldRule) {
@@ -365,7 +379,7 @@ class Refiner {
       ++step_;
       ++rejected_;
       if constexpr (Sink::kEnabled) {
-        Event ev = circumcenter_event(EventKind::Rejected, kNoIndex, c, tr, radius, sa, sb, view.angle[k]);
+        Event ev = circumcenter_event(EventKind::Rejected, kNoIndex, c, tr, view, verdict.corner);
         ev.reject_reason = reject;
         for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
         sink_.record(ev);
@@ -392,7 +406,7 @@ class Refiner {
     commit_vertex_info(r.vertex, VertexKind::Circumcenter, -1);
     const auto [nearest, nd] = nearest_neighbour(r.vertex);
     if constexpr (Sink::kEnabled) {
-      Event ev = circumcenter_event(EventKind::Circumcenter, r.vertex, c, tr, radius, sa, sb, view.angle[k]);
+      Event ev = circumcenter_event(EventKind::Circumcenter, r.vertex, c, tr, view, verdict.corner);
       for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
       ev.nearest = nearest;
       ev.nearest_distance = nd;
@@ -407,18 +421,21 @@ class Refiner {
     after_insertion();
   }
 
-  Event circumcenter_event(EventKind kind, Index id, const Point2& c, const mesh::Tri& tr, double radius, Index sa,
-                           Index sb, double angle) const {
+  // `corner`: the verdict's corner (-1: the smallest angle). Only the event log needs the
+  // angle and the edge opposite it, so only it pays for their atan2s.
+  Event circumcenter_event(EventKind kind, Index id, const Point2& c, const mesh::Tri& tr,
+                           const policies::TriangleView& view, int corner) const {
+    const int k = corner >= 0 ? corner : view.min_corner();
     Event ev;
     ev.step = step_;
     ev.kind = kind;
     ev.id = id;
     ev.p = c;
     for (int i = 0; i < 3; ++i) ev.tri[i] = tr.v[i];
-    ev.circumradius = radius;
-    ev.short_a = sa;
-    ev.short_b = sb;
-    ev.min_angle_deg = kernel::degrees(angle);
+    ev.circumradius = kernel::distance(c, view.p[0]);
+    ev.short_a = tr.v[(k + 1) % 3];
+    ev.short_b = tr.v[(k + 2) % 3];
+    ev.min_angle_deg = kernel::degrees(view.angle(k));
     return ev;
   }
 
@@ -439,10 +456,11 @@ class Refiner {
       for (int i = 0; i < 3; ++i) {
         const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
         if (tr.is_constrained(i)) {
-          const int s = st_.subsegment(a, b);
-          if (s >= 0 && kernel::encroaches(c, tri_.point(a), tri_.point(b)) &&
-              std::find(out.begin(), out.end(), static_cast<std::uint32_t>(s)) == out.end()) {
-            out.push_back(static_cast<std::uint32_t>(s));
+          if (kernel::encroaches(c, tri_.point(a), tri_.point(b))) {
+            const int s = st_.subsegment(a, b);
+            if (s >= 0 && std::find(out.begin(), out.end(), static_cast<std::uint32_t>(s)) == out.end()) {
+              out.push_back(static_cast<std::uint32_t>(s));
+            }
           }
           // Only visible segments count for §6.2: the search does not look past a segment.
           if (!Encroach::kSearchAcrossSegments) continue;
