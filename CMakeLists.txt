@@ -72,7 +72,9 @@ target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
 
 file(GLOB DRLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/engines/*.cpp engine/engines/cgal/*.cpp engine/refine/*.cpp)
 add_library(drlab_engines STATIC ${DRLAB_ENGINE_SOURCES})
-target_link_libraries(drlab_engines PUBLIC drlab_mesh PRIVATE CGAL::CGAL)
+# Threads: the event log formats and writes on a writer thread (engine/refine/events.h).
+find_package(Threads REQUIRED)
+target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE CGAL::CGAL)
 
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.

@@ -1,8 +1,7 @@
 #include "engine/refine/events.h"
 
-#include <nlohmann/json.hpp>
-
-#include "engine/core/io.h"
+#include <charconv>
+#include <string_view>
 
 namespace drlab::refine {
 
@@ -42,44 +41,112 @@ const char* to_string(SplitCause c) {
 }
 
 namespace {
-// Doubles are written as JSON numbers with 17 significant digits, so that they round-trip.
-void put_num(std::ostream& out, double v) { out << format_double(v); }
-}  // namespace
+// One event line, built in a reused buffer and written with a single call: the log costs a
+// few hundred nanoseconds an event rather than a stream insertion per field.
+class Line {
+ public:
+  explicit Line(std::string& buf) : buf_(buf) { buf_.clear(); }
+  Line& raw(std::string_view s) {
+    buf_.append(s);
+    return *this;
+  }
+  template <class Int>
+  Line& integer(Int v) {
+    char tmp[24];
+    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+    buf_.append(tmp, r.ptr);
+    return *this;
+  }
+  // 17 significant digits (std::to_chars with a precision prints as printf's %.17g), so
+  // that doubles round-trip; the same text as format_double.
+  Line& real(double v) {
+    char tmp[32];
+    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 17);
+    buf_.append(tmp, r.ptr);
+    return *this;
+  }
+  Line& pair(Index a, Index b) { return raw("[").integer(a).raw(",").integer(b).raw("]"); }
 
-void JsonlSink::record(const Event& e) {
-  std::ostream& o = out_;
-  o << "{\"step\":" << e.step << ",\"kind\":\"" << to_string(e.kind) << "\"";
-  if (e.id != kNoIndex) o << ",\"id\":" << e.id;
-  o << ",\"x\":";
-  put_num(o, e.p.x);
-  o << ",\"y\":";
-  put_num(o, e.p.y);
+ private:
+  std::string& buf_;
+};
+
+void format_event(const Event& e, std::string& line) {
+  Line o(line);
+  o.raw("{\"step\":").integer(e.step).raw(",\"kind\":\"").raw(to_string(e.kind)).raw("\"");
+  if (e.id != kNoIndex) o.raw(",\"id\":").integer(e.id);
+  o.raw(",\"x\":").real(e.p.x).raw(",\"y\":").real(e.p.y);
   const bool split = e.kind == EventKind::Midpoint || e.kind == EventKind::OffCenter || e.kind == EventKind::Augment;
   if (split) {
-    o << ",\"input_segment\":" << e.input_segment << ",\"subsegment\":[" << e.sub_a << "," << e.sub_b << "]";
-    o << ",\"radius\":";
-    put_num(o, e.radius);
-    o << ",\"cause\":\"" << to_string(e.cause) << "\"";
-    if (e.cause == SplitCause::Encroached && e.cause_vertex != kNoIndex) o << ",\"encroached_by\":" << e.cause_vertex;
-    if (e.cause == SplitCause::Yield || e.cause == SplitCause::NoYield) o << ",\"yield_to_step\":" << e.cause_step;
+    o.raw(",\"input_segment\":").integer(e.input_segment).raw(",\"subsegment\":").pair(e.sub_a, e.sub_b);
+    o.raw(",\"radius\":").real(e.radius);
+    o.raw(",\"cause\":\"").raw(to_string(e.cause)).raw("\"");
+    if (e.cause == SplitCause::Encroached && e.cause_vertex != kNoIndex) {
+      o.raw(",\"encroached_by\":").integer(e.cause_vertex);
+    }
+    if (e.cause == SplitCause::Yield || e.cause == SplitCause::NoYield) o.raw(",\"yield_to_step\":").integer(e.cause_step);
   }
   if (e.kind == EventKind::Circumcenter || e.kind == EventKind::Rejected) {
-    o << ",\"triangle\":[" << e.tri[0] << "," << e.tri[1] << "," << e.tri[2] << "],\"circumradius\":";
-    put_num(o, e.circumradius);
-    o << ",\"short_edge\":[" << e.short_a << "," << e.short_b << "],\"min_angle_deg\":";
-    put_num(o, e.min_angle_deg);
-    o << ",\"encroached\":[";
+    o.raw(",\"triangle\":[").integer(e.tri[0]).raw(",").integer(e.tri[1]).raw(",").integer(e.tri[2]);
+    o.raw("],\"circumradius\":").real(e.circumradius);
+    o.raw(",\"short_edge\":").pair(e.short_a, e.short_b).raw(",\"min_angle_deg\":").real(e.min_angle_deg);
+    o.raw(",\"encroached\":[");
     for (std::size_t i = 0; i < e.encroached.size(); ++i) {
-      o << (i ? "," : "") << "[" << e.encroached[i].first << "," << e.encroached[i].second << "]";
+      if (i) o.raw(",");
+      o.pair(e.encroached[i].first, e.encroached[i].second);
     }
-    o << "]";
-    if (!e.reject_reason.empty()) o << ",\"reason\":\"" << e.reject_reason << "\"";
+    o.raw("]");
+    if (!e.reject_reason.empty()) o.raw(",\"reason\":\"").raw(e.reject_reason).raw("\"");
   }
-  if (e.nearest != kNoIndex) {
-    o << ",\"nearest\":" << e.nearest << ",\"nearest_distance\":";
-    put_num(o, e.nearest_distance);
+  if (e.nearest != kNoIndex) o.raw(",\"nearest\":").integer(e.nearest).raw(",\"nearest_distance\":").real(e.nearest_distance);
+  o.raw("}\n");
+}
+
+}  // namespace
+
+JsonlSink::JsonlSink(std::ostream& out) : out_(out), writer_([this] { write_loop(); }) { batch_.reserve(kBatch); }
+
+JsonlSink::~JsonlSink() {
+  if (!batch_.empty()) hand_off();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
   }
-  o << "}\n";
+  changed_.notify_all();
+  writer_.join();
+}
+
+// Waits until the writer has taken the previous batch, then hands over this one.
+void JsonlSink::hand_off() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return !has_pending_; });
+  pending_.swap(batch_);
+  has_pending_ = true;
+  lock.unlock();
+  changed_.notify_all();
+  batch_.clear();
+}
+
+void JsonlSink::write_loop() {
+  std::vector<Event> work;
+  std::string text, line;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return has_pending_ || done_; });
+      if (!has_pending_) return;  // done, and nothing left
+      work.swap(pending_);
+      has_pending_ = false;
+    }
+    changed_.notify_all();
+    text.clear();
+    for (const Event& e : work) {
+      format_event(e, line);
+      text += line;
+    }
+    out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+    work.clear();
+  }
 }
 
 }  // namespace drlab::refine

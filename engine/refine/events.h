@@ -5,9 +5,12 @@
 // --events pays nothing for the log (not even building the records).
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "engine/core/pslg.h"
@@ -64,15 +67,37 @@ struct NullSink {
   void record(const Event&) {}
 };
 
-// Writes one JSON object per line with 17 significant digits for coordinates.
+// Writes one JSON object per line with 17 significant digits for doubles. Formatting a
+// line costs about half a microsecond (five doubles at 17 digits), as much as the loop
+// spends on the operation it describes, so the refinement loop only copies each event
+// into a batch and a writer thread formats and writes full batches while the loop goes
+// on. One writer, batches in order: the file is the same byte for byte as a synchronous
+// write. The stream must not be touched by anyone else until the sink is destroyed,
+// which writes what is left and joins the writer.
 class JsonlSink {
  public:
   static constexpr bool kEnabled = true;
-  explicit JsonlSink(std::ostream& out) : out_(out) {}
-  void record(const Event& e);
+  explicit JsonlSink(std::ostream& out);
+  ~JsonlSink();
+  JsonlSink(const JsonlSink&) = delete;
+  JsonlSink& operator=(const JsonlSink&) = delete;
+  void record(const Event& e) {
+    batch_.push_back(e);
+    if (batch_.size() >= kBatch) hand_off();
+  }
 
  private:
+  static constexpr std::size_t kBatch = 4096;
+  void hand_off();
+  void write_loop();
   std::ostream& out_;
+  std::vector<Event> batch_;    // filled by the refinement loop
+  std::vector<Event> pending_;  // handed to the writer
+  bool has_pending_ = false;
+  bool done_ = false;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::thread writer_;
 };
 
 // Keeps events in memory (tests, replay checks).
