@@ -34,7 +34,10 @@ void add_mesh_command(CLI::App& app, Runner& run) {
   sub->add_option("--engine", args->options.engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
-                "Write every triangle of the convex hull, not only the domain (Triangle's -c)");
+                "Write every triangle of the convex hull, not only the domain");
+  sub->add_flag("--convex-hull", args->options.convex_hull,
+                "Mesh the convex hull: its boundary edges become segments (marker 1), as the thesis assumes "
+                "(Assumption 2.2.1(d)) and Triangle's -c does");
   auto& o = args->options;
   sub->add_option("--min-angle", o.min_angle_deg, "κ in degrees (κ̂ for the adaptive engines)")->capture_default_str();
   sub->add_option("--max-area", o.max_area, "Also attack triangles with area above A (0: no bound)");
@@ -90,6 +93,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
         {"input", args->input},
         {"parameters",
          {{"whole_hull", o.whole_hull},
+          {"convex_hull", o.convex_hull},
           {"min_angle_deg", o.min_angle_deg},
           {"max_area", o.max_area},
           {"max_edge", o.max_edge},

@@ -7,6 +7,7 @@
 #include "cli/common.h"
 #include "engine/core/io.h"
 #include "engine/engines/replay.h"
+#include "engine/kernel/hull.h"
 
 namespace drlab::cli {
 
@@ -14,6 +15,7 @@ namespace {
 struct ReplayArgs {
   std::string input, events, out;
   bool whole_hull = false;
+  bool convex_hull = false;
 };
 }  // namespace
 
@@ -24,8 +26,13 @@ void add_replay_command(CLI::App& app, Runner& run) {
   sub->add_option("events", args->events, "The run's events.jsonl")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", args->out, "Output directory: DIR/mesh.{node,ele,poly}")->required();
   sub->add_flag("--whole-hull", args->whole_hull, "Write the whole convex hull, as mesh --whole-hull does");
+  sub->add_flag("--convex-hull", args->convex_hull, "The run closed the convex hull, as mesh --convex-hull does");
   run = [args]() {
-    const Pslg input = load_pslg(args->input);
+    Pslg input = load_pslg(args->input);
+    if (args->convex_hull) {
+      kernel::HullClosure closed = kernel::close_convex_hull(input);
+        input = std::move(closed.pslg);
+    }
     const engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
     std::filesystem::create_directories(args->out);
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();

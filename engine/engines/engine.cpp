@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/engines/augment.h"
+#include "engine/kernel/hull.h"
 #include "engine/engines/cgal/cgal_engine.h"
 #include "engine/engines/refinement.h"
 #include "engine/mesh/triangulation.h"
@@ -63,6 +64,14 @@ const std::vector<EngineInfo>& engine_list() {
 }
 
 EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
+  if (options.convex_hull) {
+    kernel::HullClosure closed = kernel::close_convex_hull(input);
+    EngineOptions rest = options;
+    rest.convex_hull = false;
+    EngineRun run = run_engine(closed.pslg, rest);
+    run.report["convex_hull"] = {{"segments_added", closed.added}, {"marker", 1}};
+    return run;
+  }
   if (is_refinement_engine(options.engine)) return run_refinement(input, options);
   // cdt and cgal mesh the augmented PSLG itself (Chapter IV), when an augmenter is named.
   const Pslg augmented = augmented_pslg(input, plan_augmentation(input, options.augment));

@@ -15,8 +15,11 @@ namespace drlab::engines {
 
 struct EngineOptions {
   std::string engine = "cdt";
-  // Output the whole convex hull instead of the domain (Triangle's -c).
+  // Write every triangle of the convex hull, not only the domain's.
   bool whole_hull = false;
+  // Mesh the convex hull Ω with its boundary edges made segments, as the thesis assumes
+  // (Assumption 2.2.1(d)) and as Triangle's -c does: see kernel/hull.h.
+  bool convex_hull = false;
   // Refinement engines.
   double min_angle_deg = 20.7;    // κ (κ̂ for the adaptive engines)
   double max_area = 0;            // 0: no area bound

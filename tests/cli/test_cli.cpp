@@ -213,4 +213,26 @@ TEST_F(Cli, ReplayRebuildsTheMeshByteForByte) {
   EXPECT_NE(wrong.out.find("events.jsonl:"), std::string::npos) << wrong.out;
 }
 
+// --convex-hull: a bare fan of segments has no enclosed domain; closed by its hull edges
+// (marker 1) it is meshed over the hull, and replay closes it the same way.
+TEST_F(Cli, ConvexHullClosesABareFanAndReplays) {
+  const auto poly = dir_ / "fan.poly";
+  ASSERT_EQ(run("generate fan --set box=false --out " + poly.string()).status, 0);
+  const auto bare = dir_ / "bare", closed = dir_ / "closed", again = dir_ / "again";
+  ASSERT_EQ(run("mesh " + poly.string() + " --engine cdt --quiet --out " + bare.string()).status, 0);
+  auto m = run("mesh " + poly.string() + " --engine ruppert --convex-hull --events --quiet --out " + closed.string());
+  ASSERT_EQ(m.status, 0) << m.out;
+  const auto bare_json = nlohmann::json::parse(slurp(bare / "run.json"));
+  const auto json = nlohmann::json::parse(slurp(closed / "run.json"));
+  EXPECT_EQ(bare_json.at("counts").at("output_triangles").get<int>(), 0);
+  EXPECT_GT(json.at("counts").at("output_triangles").get<int>(), 0);
+  EXPECT_TRUE(json.at("parameters").at("convex_hull").get<bool>());
+  EXPECT_GT(json.at("engine_report").at("convex_hull").at("segments_added").get<int>(), 0);
+  EXPECT_NE(slurp(closed / "mesh.poly").find(" 1\n"), std::string::npos);  // marker-1 hull segments
+  auto r = run("replay " + poly.string() + " " + (closed / "events.jsonl").string() + " --convex-hull --out " +
+               again.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(closed / f), slurp(again / f)) << f;
+}
+
 }  // namespace
