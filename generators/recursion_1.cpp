@@ -28,7 +28,11 @@ FamilyInfo recursion_1_family() {
       "\"Consider 7 input segments, {S_i}_{i=0}^6, each separated by pi/4, (except S_6 and S_0, which are "
       "separated by pi/2.), and such that the length of S_0 is 1 and the length of S_i is 2^{-i/2} + epsilon, "
       "for i = 1, 2, ..., 6, and some epsilon > 0.\" (section 2.4, Refinement Recursion (I))";
-  f.params = {real_param("eps", "1e-3", 0, 0.1, true, false, "epsilon added to |S_i|, i >= 1 (a length)")};
+  f.params = {real_param("eps", "1e-3", 0, 0.1, true, false, "epsilon added to |S_i|, i >= 1 (a length)"),
+              bool_param("s0_midpoint", "false",
+                         "give S0's midpoint as an input point (S0 as two segments): the premise of the thesis's "
+                         "chain, \"If the midpoint of S_0 is added to the mesh\", which nothing in the figure "
+                         "itself triggers at kappa = 7 degrees")};
   for (auto& s : box_params()) f.params.push_back(s);
   f.make = make_recursion_1;
   return f;
@@ -48,6 +52,13 @@ Built make_recursion_1(const Params& p, std::uint64_t) {
     b.pslg.points.push_back(ends.back());
     b.pslg.segments.push_back({0, static_cast<Index>(i + 1), 0});
     lengths.push_back(len);
+  }
+  if (p.boolean("s0_midpoint")) {
+    // S0 = (origin, ends[0]) becomes (origin, m) and (m, ends[0]); m = (1/2, 0) exactly.
+    b.pslg.points.push_back(0.5 * ends[0]);
+    const auto m = static_cast<Index>(b.pslg.points.size() - 1);
+    b.pslg.segments[0] = {0, m, 0};
+    b.pslg.segments.push_back({m, 1, 0});
   }
   bool chain = true;
   for (int i = 0; i + 1 <= 6; ++i) chain = chain && kernel::encroaches(0.5 * ends[i], o, ends[i + 1]);

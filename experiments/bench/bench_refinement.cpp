@@ -81,16 +81,21 @@ void BM_coast60_ruppert(benchmark::State& s) { run(s, coastline("60"), opts("rup
 void BM_coast60_ruppert_events(benchmark::State& s) { run(s, coastline("60"), opts("ruppert", 0), true); }
 void BM_coast60_cgal(benchmark::State& s) { run(s, coastline("60"), opts("cgal", 0), false); }
 
+// Each run is repeated and the median reported: on this class of machine (a VM whose page
+// faults are dear) the first run of a process and background load move single timings by
+// 20% or more.
+constexpr int kRepetitions = 5;
+
 }  // namespace
 
 // range(0) = 1 / max_edge; 450 gives about 10^6 triangles on the unit square.
-BENCHMARK(BM_square_ruppert)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_square_ruppert_events)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_square_cgal)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast15_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast15_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast15_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast60_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast60_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_coast60_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_square_ruppert)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_square_ruppert_events)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_square_cgal)->Arg(100)->Arg(450)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast15_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast15_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast15_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast60_ruppert)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast60_ruppert_events)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+BENCHMARK(BM_coast60_cgal)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
 BENCHMARK_MAIN();

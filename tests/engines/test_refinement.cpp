@@ -147,6 +147,105 @@ TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
   EXPECT_TRUE(verified(in, good.mesh, false, 20.0));
 }
 
+// Figure 7, refinement recursion (I). The thesis's cycle starts "If the midpoint of S0 is
+// added to the mesh". These tests pin down what starts it and what does not (the issue's
+// note has the analysis):
+//  - the figure in its default box: ruppert at 7° ends ok and never splits S0 … S6;
+//  - the figure closed by its hull edges (Assumption 2.2.1(d), --convex-hull): the closing
+//    edge meets S0 at arctan(|S6|) = 7.18°, which ping-pongs at any κ, 2.5° included;
+//  - with S0's midpoint given (the thesis's premise): the cycle at 7°, not at 6.9° or 2.5°.
+std::size_t splits_on_figure_segments(const drlab::engines::EngineRun& run, const Pslg& in) {
+  // Mesh vertices beyond the input's that lie on the origin's spokes (S0 … S6).
+  std::size_t n = 0;
+  for (std::size_t v = in.points.size(); v < run.mesh.points.size(); ++v) {
+    const drlab::Point2 p = run.mesh.points[v];
+    for (std::size_t s = 0; s < 7; ++s) {
+      const drlab::Point2 a = in.points[in.segments[s].a], b = in.points[in.segments[s].b];
+      const double cross = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      if (std::fabs(cross) <= 1e-12 && (p.x - a.x) * (b.x - a.x) + (p.y - a.y) * (b.y - a.y) > 0) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(Refinement, RecursionOneInItsBoxEndsOkAtSevenDegreesWithoutSplittingAFigureSegment) {
+  const Pslg in = family("recursion-1");
+  EngineOptions o;
+  o.engine = "ruppert";
+  o.min_angle_deg = 7;
+  o.time_limit_s = 2;
+  const auto run = run_engine(in, o);
+  EXPECT_EQ(run.status, "ok");
+  EXPECT_EQ(splits_on_figure_segments(run, in), 0u);
+  EXPECT_TRUE(verified(in, run.mesh, false, 7.0));
+}
+
+TEST(Refinement, RecursionOneClosedByItsHullPingPongsAtAnyAngle) {
+  const Pslg in = drlab::generators::generate("recursion-1", {{"box", "false"}}).pslg;
+  for (double kappa : {2.5, 7.0}) {
+    EngineOptions o;
+    o.engine = "ruppert";
+    o.convex_hull = true;
+    o.min_angle_deg = kappa;
+    o.time_limit_s = 2;
+    const auto run = run_engine(in, o);
+    EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << kappa << " " << run.status;
+    EXPECT_EQ(run.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
+    const auto& cycle = run.report.at("diagnostics").at("cycle");
+    ASSERT_FALSE(cycle.is_null()) << kappa;
+    EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << kappa;
+  }
+}
+
+TEST(Refinement, RecursionOneCyclesAtSevenDegreesOnceS0sMidpointIsCommitted) {
+  const Pslg in = drlab::generators::generate("recursion-1", {{"s0_midpoint", "true"}}).pslg;
+  EngineOptions o;
+  o.engine = "ruppert";
+  o.time_limit_s = 2;
+  o.min_angle_deg = 7;
+  const auto bad = run_engine(in, o);
+  EXPECT_TRUE(bad.status == "budget-exhausted" || bad.status == "precision-floor") << bad.status;
+  const auto& cycle = bad.report.at("diagnostics").at("cycle");
+  ASSERT_FALSE(cycle.is_null());
+  EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01);
+  EXPECT_GT(bad.report.at("rejected_circumcenters").get<std::size_t>(), 100u);  // one per cycle
+  for (double kappa : {2.5, 6.9}) {
+    o.min_angle_deg = kappa;
+    const auto good = run_engine(in, o);
+    EXPECT_EQ(good.status, "ok") << kappa;
+    EXPECT_TRUE(verified(in, good.mesh, false, kappa)) << kappa;
+  }
+}
+
+// More events than the sink's batches hold: the writer thread's file is complete, in
+// order, and replays to the engine's mesh.
+TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
+  const fs::path dir = fs::temp_directory_path() / ("drlab_batches_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
+  EngineOptions o;
+  o.engine = "ruppert";
+  o.max_area = 2e-5;
+  const std::string log = (dir / "events.jsonl").string();
+  std::ofstream events(log, std::ios::binary | std::ios::trunc);
+  o.events = &events;
+  const auto run = run_engine(in, o);
+  events.close();
+  ASSERT_EQ(run.status, "ok");
+  std::ifstream back(log);
+  std::string line;
+  std::uint64_t expected_step = 0;
+  while (std::getline(back, line)) {
+    const auto e = nlohmann::json::parse(line);
+    ASSERT_EQ(e.at("step").get<std::uint64_t>(), expected_step);
+    ++expected_step;
+  }
+  EXPECT_EQ(expected_step, run.report.at("steps").get<std::uint64_t>() + 1);
+  EXPECT_GT(expected_step, 3u * 4096u);
+  EXPECT_EQ(mesh_text(drlab::engines::replay_events(in, log, false).mesh), mesh_text(run.mesh));
+  fs::remove_all(dir);
+}
+
 TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
   DRLAB_REQUIRE_SHARED_DATA();
   const std::string path = std::string(DRLAB_SHARED_DATA) + "/superior.poly";
