@@ -88,4 +88,30 @@ TEST(RefinementCorpus, EveryEngineEndsCleanlyAndEveryOkOutputVerifies) {
   }
 }
 
+// Plain `adaptive` (midpoint splits) ends at the precision floor on corpus inputs with small
+// angles (ping-pong below 45°, §2.4): its theorem assumes input that conforms to Assumption
+// 5.4.1, which Chapter IV's augmenters establish. With Algorithm 1 (bra) or 3 (fsa) in
+// front, every corpus input must terminate and meet the §5.5 bounds.
+TEST(RefinementCorpus, AdaptiveAfterAnAugmenterTerminatesOnEveryInputWithTheSectionFiveBounds) {
+  const auto items = corpus();
+  for (const auto& item : items) {
+    for (const char* augmenter : {"bra", "fsa"}) {
+      EngineOptions o;
+      o.engine = "adaptive";
+      o.augment = augmenter;
+      o.min_angle_deg = 26.45;
+      o.max_steiner = 20000;
+      o.time_limit_s = 5;
+      const auto run = drlab::engines::run_engine(item.pslg, o);
+      ASSERT_EQ(run.status, "ok") << item.label << " " << augmenter;
+      drlab::verify::Options vo;
+      vo.min_angle_deg = std::min(26.45, lemma_553_bound(item.theta_deg)) - 1e-9;
+      vo.max_angle_deg = 137.06;
+      const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, vo);
+      EXPECT_TRUE(report.passed()) << item.label << " " << augmenter << " θ*=" << item.theta_deg << "\n"
+                                   << report.to_json().dump(1).substr(0, 2500);
+    }
+  }
+}
+
 }  // namespace
