@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, then mesh and verify inputs this repository
 # contains or generates (examples/*.poly and a few generator families), writing JSON under
-# results/main/. Needs nothing outside the repository.
+# results/main/, and the §2.4 claims table into results/failure-inputs/. Needs nothing outside
+# the repository.
 #
 # For every (input, engine) pair: DIR/run.json (status, counts, timings), DIR/mesh.*,
 # DIR/events.jsonl (refinement engines), DIR/verify.json (the exact verifier's report;
@@ -65,4 +66,9 @@ done
 } > "$OUT/summary.json.tmp"
 mv "$OUT/summary.json.tmp" "$OUT/summary.json"
 echo "results under $OUT (summary: $OUT/summary.json)"
+
+# The section 2.4 claims table (README, "The engines against the thesis's claims").
+mkdir -p results/failure-inputs
+python3 experiments/failure_inputs.py --drlab "$DRLAB" --out results/failure-inputs > results/failure-inputs/table.md
+echo "failure-input claims: results/failure-inputs/table.md"
 exit $failed
