@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>  // isatty: progress by default on a terminal
+
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/io.h"
@@ -20,6 +22,7 @@ struct MeshArgs {
   engines::EngineOptions options;
   bool quiet = false;
   bool events = false;
+  bool progress = false;
 };
 }  // namespace
 
@@ -56,7 +59,10 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"", "none", "bra", "bra-all", "fsa", "fsa-all"}));
   sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
-  sub->add_flag("--quiet", args->quiet, "Print nothing on success");
+  sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
+  sub->add_flag("--progress", args->progress,
+                "Print a progress line to stderr about every second of refinement (default: when stderr is a "
+                "terminal and not --quiet)");
   run = [args]() {
     const auto& o = args->options;
     const auto t0 = std::chrono::steady_clock::now();
@@ -74,6 +80,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       if (!events) throw std::runtime_error("cannot write " + events_path);
       args->options.events = &events;
     }
+    if (args->progress || (!args->quiet && ::isatty(STDERR_FILENO) == 1)) args->options.progress = &std::cerr;
     const auto t1 = std::chrono::steady_clock::now();
     engines::EngineRun result = engines::run_engine(input, args->options);
     const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -32,6 +32,8 @@ struct EngineOptions {
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
   std::string augment;            // Chapter IV preprocessing: bra | bra-all | fsa | fsa-all ("": none)
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
+  std::ostream* progress = nullptr;  // when set, a progress line every progress_interval_s of refinement
+  double progress_interval_s = 1.0;
 };
 
 struct EngineRun {

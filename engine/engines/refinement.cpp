@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <ostream>
 #include <set>
 #include <stdexcept>
 #include <type_traits>
@@ -261,6 +263,17 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   ro.time_limit_s = o.time_limit_s;
   ro.order = parse_order(o.order);
   ro.split_all_encroached = !o.split_one_encroached;
+  if (o.progress != nullptr) {
+    ro.progress_interval_s = o.progress_interval_s;
+    ro.progress = [&o](const refine::RefineProgress& p) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s: %.0f s, step %llu, %zu vertices, %zu splits and %zu triangles queued, shortest subsegment %.3g\n",
+                    o.engine.c_str(), p.elapsed_s, static_cast<unsigned long long>(p.steps), p.vertices,
+                    p.queued_splits, p.queued_triangles, p.shortest_subsegment);
+      *o.progress << line << std::flush;
+    };
+  }
   const auto t1 = std::chrono::steady_clock::now();
   refine::Refiner<Split, Quality, Encroach, Sink> refiner(s.tri, s.state, split, quality, encroach, sink, ro);
   const refine::RefineStatus status = refiner.run(step);

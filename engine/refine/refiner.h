@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <string>
@@ -51,6 +52,16 @@ namespace drlab::refine {
 
 enum class BadOrder { Fifo, Lifo, WorstFirst };
 
+// A snapshot for progress reports on long runs (`drlab mesh --progress`).
+struct RefineProgress {
+  std::uint64_t steps = 0;
+  std::size_t vertices = 0;
+  std::size_t queued_splits = 0;     // encroached subsegments waiting for (CONFORMALITY)
+  std::size_t queued_triangles = 0;  // bad triangles waiting for (QUALITY), stale ones included
+  double shortest_subsegment = 0;    // 0 before the first split
+  double elapsed_s = 0;
+};
+
 struct RefineOptions {
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
@@ -61,6 +72,9 @@ struct RefineOptions {
   // Units in the last place below which a new point is "closer to an existing point than
   // the coordinates can resolve".
   double precision_floor_ulps = 8;
+  // Called about every progress_interval_s seconds of the run when set (never otherwise).
+  std::function<void(const RefineProgress&)> progress;
+  double progress_interval_s = 1.0;
 };
 
 struct RefineStatus {
@@ -92,10 +106,20 @@ class Refiner {
     for (std::uint32_t s = 0; s < st_.subsegments.size(); ++s) check_subsegment(s);
     for (mesh::TriId t = 0; t < tri_.tri_slots(); ++t) consider_triangle(t);
     RefineStatus status;
+    double next_progress = opt_.progress_interval_s;
     for (std::uint64_t iter = 0;; ++iter) {
-      if ((iter & 63) == 0 && elapsed() > opt_.time_limit_s) {
-        status = {"budget-exhausted", "time limit of " + std::to_string(opt_.time_limit_s) + " s reached", 0};
-        break;
+      if ((iter & 63) == 0) {
+        const double t = elapsed();
+        if (t > opt_.time_limit_s) {
+          status = {"budget-exhausted", "time limit of " + std::to_string(opt_.time_limit_s) + " s reached", 0};
+          break;
+        }
+        if (opt_.progress && t >= next_progress) {
+          opt_.progress({step_, st_.vertices.size(), encroached_.size(),
+                         opt_.order == BadOrder::WorstFirst ? bad_heap_.size() : bad_fifo_.size(),
+                         shrink_.empty() ? 0.0 : shrink_.back().length, t});
+          next_progress = t + opt_.progress_interval_s;
+        }
       }
       if (st_.vertices.size() - steiner_at_start_ >= opt_.max_steiner) {
         status = {"budget-exhausted", "Steiner point limit of " + std::to_string(opt_.max_steiner) + " reached", 0};
@@ -294,8 +318,8 @@ class Refiner {
     }
     const mesh::InsertResult r = tri_.split_edge(sub.a, sub.b, choice.p);
     if (!r.inserted) {
-      floor_hit_ = "cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
-                   " at its rounded split point without folding the mesh";
+      floor_hit_ = "cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) + " (length " +
+                   fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh";
       return;
     }
     ++step_;

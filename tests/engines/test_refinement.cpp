@@ -246,6 +246,25 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
   fs::remove_all(dir);
 }
 
+// Progress lines on a long run (here every check, so that a short run reports too); the
+// mesh is the same with them as without.
+TEST(Refinement, ProgressReportsDoNotChangeTheRun) {
+  const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
+  for (const char* e : {"ruppert", "cgal"}) {
+    EngineOptions o;
+    o.engine = e;
+    o.max_edge = 0.01;
+    const auto quiet = run_engine(in, o);
+    std::ostringstream lines;
+    o.progress = &lines;
+    o.progress_interval_s = 0;
+    const auto loud = run_engine(in, o);
+    EXPECT_NE(lines.str().find(std::string(e) + ": "), std::string::npos) << e;
+    EXPECT_NE(lines.str().find(" vertices"), std::string::npos) << e;
+    EXPECT_EQ(mesh_text(quiet.mesh), mesh_text(loud.mesh)) << e;
+  }
+}
+
 TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
   DRLAB_REQUIRE_SHARED_DATA();
   const std::string path = std::string(DRLAB_SHARED_DATA) + "/superior.poly";

@@ -54,17 +54,26 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
   const std::size_t start_vertices = cdt.number_of_vertices();
   run.status = "ok";
   std::uint64_t steps = 0;
+  double next_progress = o.progress_interval_s;
   while (!mesher.is_refinement_done()) {
     if (cdt.number_of_vertices() - start_vertices >= o.max_steiner) {
       run.status = "budget-exhausted";
       run.report["status_detail"] = "Steiner point limit reached";
       break;
     }
-    if ((steps & 63) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() > o.time_limit_s) {
-      run.status = "budget-exhausted";
-      run.report["status_detail"] = "time limit reached";
-      break;
+    if ((steps & 63) == 0) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      if (t > o.time_limit_s) {
+        run.status = "budget-exhausted";
+        run.report["status_detail"] = "time limit reached";
+        break;
+      }
+      if (o.progress != nullptr && t >= next_progress) {
+        *o.progress << "cgal: " << static_cast<long long>(t) << " s, step " << steps << ", "
+                    << cdt.number_of_vertices() << " vertices\n"
+                    << std::flush;
+        next_progress = t + o.progress_interval_s;
+      }
     }
     mesher.step_by_step_refine_mesh();
     ++steps;
