@@ -5,7 +5,7 @@
 # the repository.
 #
 # For every (input, engine) pair: DIR/run.json (status, counts, timings), DIR/mesh.*,
-# DIR/events.jsonl (refinement engines), DIR/verify.json (the exact verifier's report;
+# DIR/events.jsonl (refinement engines), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report;
 # constrained mode for cdt, miller and cgal, conforming mode for the Delaunay engines). results/main/summary.json lists
 # them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
@@ -41,6 +41,10 @@ run_one() {  # input engine extra-args...
   "$DRLAB" verify "$poly" "$dir/mesh" "${mode[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
   if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir"; fi
   rows+=("{\"input\": \"$poly\", \"engine\": \"$engine\", \"status\": \"$status\", \"verify_exit\": $rc, \"dir\": \"$dir\"}")
+  case "$engine" in
+    ruppert|miller)  # a picture of the mesh, vertices coloured by kind (plots/mesh.py)
+      /usr/bin/python3 plots/mesh.py "$dir/mesh" --events "$dir/events.jsonl" --out "$dir/mesh.png" >/dev/null ;;
+  esac
 }
 
 for poly in "${inputs[@]}"; do

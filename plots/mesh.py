@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Draw a mesh that `drlab mesh` (or `drlab replay`) wrote, for looking rather than reading.
+
+  /usr/bin/python3 plots/mesh.py DIR/mesh --out mesh.png [--events DIR/events.jsonl]
+        [--min-angle DEG] [--window=X0,Y0,X1,Y1] [--title TEXT]
+
+Reads DIR/mesh.node, DIR/mesh.ele and DIR/mesh.poly (Triangle's formats, as drlab writes
+them); draws triangles thin, segments thick. With --events, vertices are coloured by the
+kind that committed them (input, augment, midpoint, off-center, circumcenter). With
+--min-angle, triangles with an angle below DEG are filled. --window zooms (a failure
+cycle's picture repeats at smaller and smaller scales; zoom where the diagnostics of run.json
+say the shortest subsegment is). The output format follows the file's extension (.png, .svg,
+.pdf). Uses Debian's python3-matplotlib (scripts/install-deps.sh), hence /usr/bin/python3.
+"""
+import argparse
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
+
+KIND_COLOURS = {"input": "black", "augment": "tab:purple", "midpoint": "tab:blue", "offcenter": "tab:green",
+                "circumcenter": "tab:orange"}
+
+
+def rows(path):
+    """The non-comment, non-blank lines of a Triangle file, split into words."""
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].split()
+            if line:
+                yield line
+
+
+def read_mesh(prefix):
+    it = rows(prefix + ".node")
+    head = next(it)
+    n = int(head[0])
+    ids, pts = [], []
+    for _ in range(n):
+        r = next(it)
+        ids.append(int(r[0]))
+        pts.append((float(r[1]), float(r[2])))
+    first = min(ids) if ids else 0
+    it = rows(prefix + ".ele")
+    m = int(next(it)[0])
+    tris = [[int(v) - first for v in next(it)[1:4]] for _ in range(m)]
+    segs = []
+    try:
+        it = rows(prefix + ".poly")
+        head = next(it)
+        if int(head[0]) != 0:  # points listed in the .poly itself: skip them
+            for _ in range(int(head[0])):
+                next(it)
+        k = int(next(it)[0])
+        segs = [[int(v) - first for v in next(it)[1:3]] for _ in range(k)]
+    except (FileNotFoundError, StopIteration):
+        pass
+    return pts, tris, segs
+
+
+def min_angle_deg(a, b, c):
+    def ang(p, q, r):
+        ux, uy, vx, vy = q[0] - p[0], q[1] - p[1], r[0] - p[0], r[1] - p[1]
+        return math.degrees(math.atan2(abs(ux * vy - uy * vx), ux * vx + uy * vy))
+    return min(ang(a, b, c), ang(b, c, a), ang(c, a, b))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("prefix", help="mesh prefix: PREFIX.node, PREFIX.ele, PREFIX.poly")
+    ap.add_argument("--out", required=True, help="output image (.png, .svg, .pdf)")
+    ap.add_argument("--events", help="events.jsonl of the run: colour vertices by kind")
+    ap.add_argument("--min-angle", type=float, help="fill triangles with an angle below this (degrees)")
+    ap.add_argument("--window", help="X0,Y0,X1,Y1: the region to draw (write --window=... when X0 is negative)")
+    ap.add_argument("--title", default=None)
+    a = ap.parse_args(argv)
+    try:
+        pts, tris, segs = read_mesh(a.prefix)
+    except (OSError, ValueError, IndexError, StopIteration) as e:
+        print(f"plots/mesh.py: cannot read mesh {a.prefix}.*: {e}", file=sys.stderr)
+        return 2
+    fig, ax = plt.subplots(figsize=(8, 8))
+    polys = [[pts[v] for v in t] for t in tris]
+    ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
+    if a.min_angle is not None:
+        bad = [p for p in polys if min_angle_deg(*p) < a.min_angle]
+        ax.add_collection(PolyCollection(bad, facecolors="tab:red", edgecolors="none", alpha=0.5))
+    ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
+    if a.events:
+        kinds = {}
+        with open(a.events) as f:
+            for line in f:
+                e = json.loads(line)
+                if "id" in e and e.get("kind") != "rejected":
+                    kinds[e["id"]] = e["kind"]
+        for kind, colour in KIND_COLOURS.items():
+            xy = [pts[v] for v, k in kinds.items() if k == kind and v < len(pts)]
+            if xy:
+                ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=4, color=colour, label=kind, zorder=3)
+        ax.legend(loc="upper right", fontsize=8, markerscale=3)
+    if a.window:
+        x0, y0, x1, y1 = (float(v) for v in a.window.split(","))
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+    elif pts:
+        ax.autoscale_view()
+    ax.set_aspect("equal")
+    ax.set_title(a.title or f"{a.prefix}: {len(pts)} vertices, {len(tris)} triangles", fontsize=10)
+    fig.savefig(a.out, dpi=150, bbox_inches="tight")
+    print(f"wrote {a.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
