@@ -12,6 +12,8 @@
 // rounding of exactly 60° are decided by the rounded cosine.
 #pragma once
 
+#include <algorithm>
+
 #include "engine/policies/quality.h"
 
 namespace drlab::policies {
@@ -46,7 +48,13 @@ struct AdaptiveQuality {
 
   [[nodiscard]] Verdict assess(const refine::RefineState& st, const TriangleView& t) const {
     if (size.too_big(t)) return {true, -1};
-    for (int c = 0; c < 3; ++c) {
+    // Corners from the smallest angle up (opposite the shortest edge first), so that the
+    // corner reported is the smallest angle (QUALITY') does not skip.
+    double len2[3];
+    for (int c = 0; c < 3; ++c) len2[c] = kernel::squared_distance(t.p[(c + 1) % 3], t.p[(c + 2) % 3]);
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int x, int y) { return len2[x] < len2[y] || (len2[x] == len2[y] && x < y); });
+    for (int c : order) {
       if (!t.angle_below(c, kappa_hat)) continue;
       if (!skipped(st, t.v[(c + 1) % 3], t.v[(c + 2) % 3])) return {true, c};
     }

@@ -90,6 +90,9 @@ void format_event(const Event& e, std::string& line) {
     o.raw(",\"triangle\":[").integer(e.tri[0]).raw(",").integer(e.tri[1]).raw(",").integer(e.tri[2]);
     o.raw("],\"circumradius\":").real(e.circumradius);
     o.raw(",\"short_edge\":").pair(e.short_a, e.short_b).raw(",\"min_angle_deg\":").real(e.min_angle_deg);
+    if (e.bad_a != kNoIndex) {
+      o.raw(",\"bad_edge\":").pair(e.bad_a, e.bad_b).raw(",\"bad_angle_deg\":").real(e.bad_angle_deg);
+    }
     o.raw(",\"encroached\":[");
     for (std::size_t i = 0; i < e.encroached.size(); ++i) {
       if (i) o.raw(",");

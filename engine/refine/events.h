@@ -55,6 +55,10 @@ struct Event {
   double circumradius = 0;
   Index short_a = kNoIndex, short_b = kNoIndex;  // edge opposite the smallest angle
   double min_angle_deg = 0;
+  // When the angle that made the triangle bad is not its smallest ((QUALITY') of §5.1 skips
+  // small angles opposite midpoint pairs): the edge opposite it and that angle.
+  Index bad_a = kNoIndex, bad_b = kNoIndex;
+  double bad_angle_deg = 0;
   std::vector<std::pair<Index, Index>> encroached;  // subsegments it encroached
   std::string reject_reason;                          // Rejected: why
   // Every committed point: the nearest previously committed point.

@@ -445,11 +445,12 @@ class Refiner {
     after_insertion();
   }
 
-  // `corner`: the verdict's corner (-1: the smallest angle). Only the event log needs the
-  // angle and the edge opposite it, so only it pays for their atan2s.
+  // `corner`: the verdict's corner (-1: the smallest angle). The event names the smallest
+  // angle and the edge opposite it, and also the angle that made the triangle bad when that
+  // is another one. Only the event log needs these angles, so only it pays for the atan2s.
   Event circumcenter_event(EventKind kind, Index id, const Point2& c, const mesh::Tri& tr,
                            const policies::TriangleView& view, int corner) const {
-    const int k = corner >= 0 ? corner : view.min_corner();
+    const int k = view.min_corner();
     Event ev;
     ev.step = step_;
     ev.kind = kind;
@@ -460,6 +461,11 @@ class Refiner {
     ev.short_a = tr.v[(k + 1) % 3];
     ev.short_b = tr.v[(k + 2) % 3];
     ev.min_angle_deg = kernel::degrees(view.angle(k));
+    if (corner >= 0 && corner != k && view.angle(corner) > view.angle(k)) {
+      ev.bad_a = tr.v[(corner + 1) % 3];
+      ev.bad_b = tr.v[(corner + 2) % 3];
+      ev.bad_angle_deg = kernel::degrees(view.angle(corner));
+    }
     return ev;
   }
 

@@ -4,6 +4,7 @@
 // engines issue for the claims of the thesis this does or does not reproduce).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -244,6 +245,44 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
   EXPECT_GT(expected_step, 3u * 4096u);
   EXPECT_EQ(mesh_text(drlab::engines::replay_events(in, log, false).mesh), mesh_text(run.mesh));
   fs::remove_all(dir);
+}
+
+// Circumcenter events name the triangle's smallest angle and the edge opposite it; under
+// (QUALITY') the angle that made the triangle bad may be a larger one (the smallest skipped
+// as opposite a midpoint pair), and then it is named too: below κ̂, above the smallest.
+TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTriangleBad) {
+  const Pslg in = drlab::generators::generate("lake", {{"vertices", "2000"}}, 4).pslg;
+  EngineOptions o;
+  o.engine = "adaptive-shells";
+  o.min_angle_deg = 26.45;
+  std::ostringstream log;
+  o.events = &log;
+  const auto run = run_engine(in, o);
+  ASSERT_EQ(run.status, "ok");
+  std::istringstream lines(log.str());
+  std::string line;
+  std::size_t circumcenters = 0, with_bad = 0;
+  while (std::getline(lines, line)) {
+    const auto e = nlohmann::json::parse(line);
+    const std::string kind = e.at("kind");
+    if (kind != "circumcenter" && kind != "rejected") continue;
+    ++circumcenters;
+    const auto tri = e.at("triangle").get<std::vector<drlab::Index>>();
+    const auto in_tri = [&](drlab::Index v) { return std::find(tri.begin(), tri.end(), v) != tri.end(); };
+    EXPECT_TRUE(in_tri(e.at("short_edge")[0]) && in_tri(e.at("short_edge")[1])) << line;
+    const double smallest = e.at("min_angle_deg");
+    if (e.contains("bad_edge")) {
+      ++with_bad;
+      const double bad = e.at("bad_angle_deg");
+      EXPECT_GT(bad, smallest) << line;
+      EXPECT_LT(bad, 26.45) << line;
+      EXPECT_TRUE(in_tri(e.at("bad_edge")[0]) && in_tri(e.at("bad_edge")[1])) << line;
+    } else {
+      EXPECT_LT(smallest, 26.45) << line;
+    }
+  }
+  EXPECT_GT(circumcenters, 100u);
+  EXPECT_GT(with_bad, 0u);  // the adaptive test does skip angles on this input
 }
 
 // Progress lines on a long run (here every check, so that a short run reports too); the
