@@ -140,6 +140,9 @@ class Triangulation {
   // in debug builds (DRLAB_CHECK_CONSISTENCY).
   [[nodiscard]] std::vector<std::string> check_consistency() const;
 
+  // The corner of t's neighbour across edge i that is not on that edge (kGhost beyond the hull).
+  [[nodiscard]] Index apex_across(TriId t, int i) const { return tris_[tris_[t].n[i]].v[neighbor_index(t, i)]; }
+
   // Conflict test used by Lawson flips: is q strictly inside the circumcircle of t (for a
   // ghost triangle: strictly on the outer side of its hull edge)?
   [[nodiscard]] bool in_conflict(TriId t, Index q) const;

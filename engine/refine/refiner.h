@@ -242,10 +242,7 @@ class Refiner {
         const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
         const Point2& pa = tri_.point(a);
         const Point2& pb = tri_.point(b);
-        const mesh::Tri& across = tri_.tri(tr.n[i]);
-        const Index other = across.v[0] != a && across.v[0] != b   ? across.v[0]
-                            : across.v[1] != a && across.v[1] != b ? across.v[1]
-                                                                   : across.v[2];
+        const Index other = tri_.apex_across(t, i);
         const bool encroached = (tr.v[i] != mesh::kGhost && kernel::encroaches(tri_.point(tr.v[i]), pa, pb)) ||
                                 (other != mesh::kGhost && kernel::encroaches(tri_.point(other), pa, pb));
         if (!encroached) continue;
