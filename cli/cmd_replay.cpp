@@ -30,8 +30,7 @@ void add_replay_command(CLI::App& app, Runner& run) {
   run = [args]() {
     Pslg input = load_pslg(args->input);
     if (args->convex_hull) {
-      kernel::HullClosure closed = kernel::close_convex_hull(input);
-        input = std::move(closed.pslg);
+      input = kernel::close_convex_hull(input).pslg;
     }
     const engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
     std::filesystem::create_directories(args->out);

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "engine/engines/augment.h"
-#include "engine/kernel/hull.h"
 #include "engine/engines/cgal/cgal_engine.h"
 #include "engine/engines/refinement.h"
+#include "engine/kernel/hull.h"
 #include "engine/mesh/triangulation.h"
 
 namespace drlab::engines {
