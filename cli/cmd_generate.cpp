@@ -57,6 +57,12 @@ int run_generate(const GenerateOptions& o) {
     if (o.name == "corpus") {
       if (!o.sets.empty()) return usage_error("corpus takes no --set (its parameters are drawn from the seed)");
       if (!o.count_given) return usage_error("corpus needs --count N");
+      // A corpus goes into a new or empty folder: files of an older corpus beside the new
+      // manifest would be taken for part of it.
+      std::error_code ec;
+      if (std::filesystem::is_directory(o.out, ec) && !std::filesystem::is_empty(o.out, ec)) {
+        return usage_error(o.out + " is not empty: write a corpus into a new or empty folder");
+      }
       nlohmann::json manifest;
       try {
         manifest = gen::write_corpus(o.out, o.count, o.seed);

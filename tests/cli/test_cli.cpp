@@ -213,6 +213,20 @@ TEST_F(Cli, ReplayRebuildsTheMeshByteForByte) {
   EXPECT_NE(wrong.out.find("events.jsonl:"), std::string::npos) << wrong.out;
 }
 
+// A corpus is written into a new or empty folder; into a used one it is refused (exit 2),
+// so that no file of an older corpus sits beside the new manifest.
+TEST_F(Cli, CorpusIntoANonEmptyFolderIsRefused) {
+  const auto dir = dir_ / "corpus";
+  auto first = run("generate corpus --count 3 --seed 1 --out " + dir.string());
+  ASSERT_EQ(first.status, 0) << first.out;
+  EXPECT_TRUE(fs::exists(dir / "corpus.json"));
+  const std::string manifest = slurp(dir / "corpus.json");
+  auto again = run("generate corpus --count 2 --seed 2 --out " + dir.string());
+  EXPECT_EQ(again.status, 2) << again.out;
+  EXPECT_NE(again.out.find("not empty"), std::string::npos) << again.out;
+  EXPECT_EQ(slurp(dir / "corpus.json"), manifest);  // nothing overwritten
+}
+
 // plots/mesh.py draws what `drlab mesh` wrote (Debian's python3 with python3-matplotlib).
 TEST_F(Cli, MeshPictureIsAPngAndAMissingMeshIsExitTwo) {
   const auto out = dir_ / "m";
