@@ -53,6 +53,25 @@ bool verified(const Pslg& in, const drlab::TriMesh& m, bool constrained, std::op
 
 const char* kDelaunayEngines[] = {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "chew"};
 
+// ruppert at κ under the bound of 2 s for the failure inputs.
+drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false) {
+  EngineOptions o;
+  o.engine = "ruppert";
+  o.min_angle_deg = kappa;
+  o.time_limit_s = 2;
+  o.convex_hull = convex_hull;
+  return run_engine(in, o);
+}
+
+// A run that did not terminate, ended by a budget or the floor, with the shrinking cycle
+// in its diagnostics: each cycle scales the figure by one half (§2.4).
+void expect_halving_cycle(const drlab::engines::EngineRun& run, const std::string& what) {
+  EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << what << " " << run.status;
+  const auto& cycle = run.report.at("diagnostics").at("cycle");
+  ASSERT_FALSE(cycle.is_null()) << what;
+  EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << what;
+}
+
 TEST(Refinement, EveryEngineMeshesTheSquareWithAHoleAndPassesTheVerifier) {
   const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
   for (const char* e : kDelaunayEngines) {
@@ -104,16 +123,9 @@ TEST(Refinement, ReplayOfTheEventLogEqualsTheEngineOutputAndRerunsAreIdentical) 
 
 TEST(Refinement, PingPongAndSpiralEndCleanlyWithTheShrinkingCycleInTheDiagnostics) {
   for (const char* name : {"ping-pong", "spiral"}) {
-    const Pslg in = family(name);
-    EngineOptions o;
-    o.engine = "ruppert";
-    o.time_limit_s = 2;
-    const auto run = run_engine(in, o);
-    EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << name << " " << run.status;
-    const auto& cycle = run.report.at("diagnostics").at("cycle");
-    ASSERT_FALSE(cycle.is_null()) << name;
-    // Each cycle scales the figure by one half (§2.4).
-    EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << name;
+    for (double kappa : {5.0, 20.7, 30.0}) {  // "at any κ"
+      expect_halving_cycle(ruppert(family(name), kappa), std::string(name) + " κ=" + std::to_string(kappa));
+    }
   }
 }
 
@@ -136,14 +148,8 @@ TEST(Refinement, ShellsAndMillerTerminateOnTheFailureInputs) {
 
 TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
   const Pslg in = family("recursion-2");
-  EngineOptions o;
-  o.engine = "ruppert";
-  o.time_limit_s = 2;
-  o.min_angle_deg = 31;
-  const auto bad = run_engine(in, o);
-  EXPECT_TRUE(bad.status == "budget-exhausted" || bad.status == "precision-floor") << bad.status;
-  o.min_angle_deg = 20;
-  const auto good = run_engine(in, o);
+  expect_halving_cycle(ruppert(in, 31), "recursion-2 at 31°");
+  const auto good = ruppert(in, 20);
   EXPECT_EQ(good.status, "ok");
   EXPECT_TRUE(verified(in, good.mesh, false, 20.0));
 }
@@ -171,11 +177,7 @@ std::size_t splits_on_figure_segments(const drlab::engines::EngineRun& run, cons
 
 TEST(Refinement, RecursionOneInItsBoxEndsOkAtSevenDegreesWithoutSplittingAFigureSegment) {
   const Pslg in = family("recursion-1");
-  EngineOptions o;
-  o.engine = "ruppert";
-  o.min_angle_deg = 7;
-  o.time_limit_s = 2;
-  const auto run = run_engine(in, o);
+  const auto run = ruppert(in, 7);
   EXPECT_EQ(run.status, "ok");
   EXPECT_EQ(splits_on_figure_segments(run, in), 0u);
   EXPECT_TRUE(verified(in, run.mesh, false, 7.0));
@@ -184,35 +186,19 @@ TEST(Refinement, RecursionOneInItsBoxEndsOkAtSevenDegreesWithoutSplittingAFigure
 TEST(Refinement, RecursionOneClosedByItsHullPingPongsAtAnyAngle) {
   const Pslg in = drlab::generators::generate("recursion-1", {{"box", "false"}}).pslg;
   for (double kappa : {2.5, 7.0}) {
-    EngineOptions o;
-    o.engine = "ruppert";
-    o.convex_hull = true;
-    o.min_angle_deg = kappa;
-    o.time_limit_s = 2;
-    const auto run = run_engine(in, o);
-    EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << kappa << " " << run.status;
+    const auto run = ruppert(in, kappa, true);
+    expect_halving_cycle(run, "closed recursion-1 κ=" + std::to_string(kappa));
     EXPECT_EQ(run.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
-    const auto& cycle = run.report.at("diagnostics").at("cycle");
-    ASSERT_FALSE(cycle.is_null()) << kappa;
-    EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << kappa;
   }
 }
 
 TEST(Refinement, RecursionOneCyclesAtSevenDegreesOnceS0sMidpointIsCommitted) {
   const Pslg in = drlab::generators::generate("recursion-1", {{"s0_midpoint", "true"}}).pslg;
-  EngineOptions o;
-  o.engine = "ruppert";
-  o.time_limit_s = 2;
-  o.min_angle_deg = 7;
-  const auto bad = run_engine(in, o);
-  EXPECT_TRUE(bad.status == "budget-exhausted" || bad.status == "precision-floor") << bad.status;
-  const auto& cycle = bad.report.at("diagnostics").at("cycle");
-  ASSERT_FALSE(cycle.is_null());
-  EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01);
+  const auto bad = ruppert(in, 7);
+  expect_halving_cycle(bad, "recursion-1 with S0's midpoint at 7°");
   EXPECT_GT(bad.report.at("rejected_circumcenters").get<std::size_t>(), 100u);  // one per cycle
   for (double kappa : {2.5, 6.9}) {
-    o.min_angle_deg = kappa;
-    const auto good = run_engine(in, o);
+    const auto good = ruppert(in, kappa);
     EXPECT_EQ(good.status, "ok") << kappa;
     EXPECT_TRUE(verified(in, good.mesh, false, kappa)) << kappa;
   }
