@@ -69,6 +69,23 @@ refine::BadOrder parse_order(const std::string& s) {
 // Chapter IV augmentation before refinement: split each input segment at its planned
 // augmenting points, then make the pieces the input the loop refines (§5.7: the augmented
 // input is "fed to" the algorithm). Pieces keep the index of their original segment.
+// The event of a point placed on subsegment (a, b) before refinement (an augmenting point
+// of Chapter IV, or chew's pre-split): logged with kind `augment` and its cause.
+refine::Event preprocessing_split(const RefinementSetup& s, std::uint64_t step, Index v, int input_segment, Index a,
+                                  Index b, refine::SplitCause cause) {
+  refine::Event e;
+  e.step = step;
+  e.kind = refine::EventKind::Augment;
+  e.id = v;
+  e.p = s.tri.point(v);
+  e.input_segment = input_segment;
+  e.sub_a = a;
+  e.sub_b = b;
+  e.radius = 0.5 * kernel::distance(s.tri.point(a), s.tri.point(b));
+  e.cause = cause;
+  return e;
+}
+
 template <class Sink>
 std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, Sink& sink, std::uint64_t& step) {
   if (plan.empty()) return 0;
@@ -94,17 +111,7 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, S
       s.state.vertices.resize(std::max<std::size_t>(s.state.vertices.size(), r.vertex + 1));
       s.state.vertices[r.vertex] = {VertexKind::Augment, static_cast<int>(i), step};
       if constexpr (Sink::kEnabled) {
-        refine::Event e;
-        e.step = step;
-        e.kind = refine::EventKind::Augment;
-        e.id = r.vertex;
-        e.p = s.tri.point(r.vertex);
-        e.input_segment = static_cast<int>(i);
-        e.sub_a = prev;
-        e.sub_b = in.b;
-        e.radius = 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b));
-        e.cause = refine::SplitCause::Augment;
-        sink.record(e);
+        sink.record(preprocessing_split(s, step, r.vertex, static_cast<int>(i), prev, in.b, refine::SplitCause::Augment));
       }
       pieces.push_back({prev, r.vertex, in.marker, static_cast<int>(i)});
       prev = r.vertex;
@@ -151,17 +158,8 @@ void chew_presplit(RefinementSetup& s, double h, Sink& sink, std::uint64_t& step
       s.state.subsegments.push_back({r.vertex, piece.b, piece.input_segment, 2, true});
       s.state.subsegment_of_edge[RefineState::edge_key(r.vertex, piece.b)] = right;
       if constexpr (Sink::kEnabled) {
-        refine::Event e;
-        e.step = step;
-        e.kind = refine::EventKind::Augment;
-        e.id = r.vertex;
-        e.p = s.tri.point(r.vertex);
-        e.input_segment = piece.input_segment;
-        e.sub_a = prev;
-        e.sub_b = piece.b;
-        e.radius = 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b));
-        e.cause = refine::SplitCause::Presplit;
-        sink.record(e);
+        sink.record(preprocessing_split(s, step, r.vertex, piece.input_segment, prev, piece.b,
+                                        refine::SplitCause::Presplit));
       }
       prev = r.vertex;
       cur = right;
