@@ -19,12 +19,13 @@
 #include "engine/policies/quality_ruppert.h"
 #include "engine/policies/split_midpoint.h"
 #include "engine/policies/split_shells.h"
+#include "engine/policies/steiner_circumcenter.h"
 #include "engine/refine/refiner.h"
 
 namespace drlab::engines {
 
-using refine::RefineState;
-using refine::VertexKind;
+using state::RefineState;
+using state::VertexKind;
 
 RefinementSetup setup_refinement(const Pslg& input) {
   RefinementSetup s;
@@ -32,7 +33,7 @@ RefinementSetup setup_refinement(const Pslg& input) {
   for (Index i = 0; i < ids.size(); ++i) {
     if (ids[i] != i) throw std::invalid_argument("duplicate input point " + std::to_string(i));
   }
-  s.state.vertices.assign(input.points.size(), refine::VertexInfo{});
+  s.state.vertices.assign(input.points.size(), state::VertexInfo{});
   for (const Segment& seg : input.segments) {
     s.state.input_segments.push_back({seg.a, seg.b, seg.marker, static_cast<int>(s.state.input_segments.size())});
     s.tri.insert_constraint(seg.a, seg.b, seg.marker);
@@ -45,9 +46,7 @@ RefinementSetup setup_refinement(const Pslg& input) {
   // is rejected and the segment split, exactly as at the hull.
   for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
     const auto& in = s.state.input_segments[i];
-    const auto id = static_cast<std::uint32_t>(s.state.subsegments.size());
-    s.state.subsegments.push_back({in.a, in.b, static_cast<int>(i), 0, true});
-    s.state.subsegment_of_edge[RefineState::edge_key(in.a, in.b)] = id;
+    s.state.add_subsegment(in.a, in.b, static_cast<int>(i));
   }
   s.tri.mark_domain(input.holes, false);
   return s;
@@ -60,39 +59,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 refine::BadOrder parse_order(const std::string& s) {
-  if (s == "fifo") return refine::BadOrder::Fifo;
-  if (s == "lifo") return refine::BadOrder::Lifo;
-  if (s == "worst-first") return refine::BadOrder::WorstFirst;
-  throw std::invalid_argument("unknown --order '" + s + "' (fifo, lifo, worst-first)");
+  if (const auto o = parse_name(refine::kBadOrderNames, s)) return *o;
+  throw std::invalid_argument("unknown --order '" + s + "' (" + name_list(refine::kBadOrderNames) + ")");
 }
 
 // Chapter IV augmentation before refinement: split each input segment at its planned
 // augmenting points, then make the pieces the input the loop refines (§5.7: the augmented
 // input is "fed to" the algorithm). Pieces keep the index of their original segment.
-// The event of a point placed on subsegment (a, b) before refinement (an augmenting point
-// of Chapter IV, or chew's pre-split): logged with kind `augment` and its cause.
-refine::Event preprocessing_split(const RefinementSetup& s, std::uint64_t step, Index v, int input_segment, Index a,
-                                  Index b, refine::SplitCause cause) {
-  refine::Event e;
-  e.step = step;
-  e.kind = refine::EventKind::Augment;
-  e.id = v;
-  e.p = s.tri.point(v);
-  e.input_segment = input_segment;
-  e.sub_a = a;
-  e.sub_b = b;
-  e.radius = 0.5 * kernel::distance(s.tri.point(a), s.tri.point(b));
-  e.cause = cause;
-  return e;
-}
-
 template <class Sink>
-std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, Sink& sink, std::uint64_t& step) {
+std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, refine::RunObserver<Sink>& obs,
+                    std::uint64_t& step) {
   if (plan.empty()) return 0;
-  std::vector<refine::InputSegment> pieces;
+  std::vector<state::InputSegment> pieces;
   std::size_t added = 0;
   for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
-    const refine::InputSegment in = s.state.input_segments[i];
+    const state::InputSegment in = s.state.input_segments[i];
     const Point2 a = s.tri.point(in.a);
     std::vector<std::pair<double, Point2>> cuts;  // distance from a, point
     const double len = kernel::distance(a, s.tri.point(in.b));
@@ -108,11 +89,10 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, S
       if (!r.inserted) throw std::runtime_error("augmenter: cannot place a point on input segment " + std::to_string(i));
       ++step;
       ++added;
-      s.state.vertices.resize(std::max<std::size_t>(s.state.vertices.size(), r.vertex + 1));
-      s.state.vertices[r.vertex] = {VertexKind::Augment, static_cast<int>(i), step};
-      if constexpr (Sink::kEnabled) {
-        sink.record(preprocessing_split(s, step, r.vertex, static_cast<int>(i), prev, in.b, refine::SplitCause::Augment));
-      }
+      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i), step);
+      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, static_cast<int>(i), prev,
+                              in.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b)),
+                              refine::SplitCause::Augment);
       pieces.push_back({prev, r.vertex, in.marker, static_cast<int>(i)});
       prev = r.vertex;
     }
@@ -121,20 +101,17 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, S
   s.state.input_segments = pieces;
   s.state.subsegments.clear();
   s.state.subsegment_of_edge.clear();
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    s.state.subsegments.push_back({pieces[i].a, pieces[i].b, static_cast<int>(i), 0, true});
-    s.state.subsegment_of_edge[RefineState::edge_key(pieces[i].a, pieces[i].b)] = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) s.state.add_subsegment(pieces[i].a, pieces[i].b, static_cast<int>(i));
   return added;
 }
 
 // Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
 // whose length L/n lies in [h, √3 h] whenever L >= h.
 template <class Sink>
-void chew_presplit(RefinementSetup& s, double h, Sink& sink, std::uint64_t& step) {
+void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs, std::uint64_t& step) {
   const std::size_t count = s.state.subsegments.size();
   for (std::uint32_t k = 0; k < count; ++k) {
-    refine::Subsegment sub = s.state.subsegments[k];
+    const state::Subsegment sub = s.state.subsegments[k];
     const Point2 a = s.tri.point(sub.a), b = s.tri.point(sub.b);
     const double len = kernel::distance(a, b);
     const auto n = static_cast<std::size_t>(std::ceil(len / (std::sqrt(3.0) * h) - 1e-12));
@@ -143,105 +120,32 @@ void chew_presplit(RefinementSetup& s, double h, Sink& sink, std::uint64_t& step
     for (std::size_t i = 1; i < n; ++i) {
       const double t = static_cast<double>(i) / static_cast<double>(n);
       const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-      refine::Subsegment piece = s.state.subsegments[cur];
+      const state::Subsegment piece = s.state.subsegments[cur];
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
       if (!r.inserted) break;
       ++step;
-      s.state.vertices.resize(std::max<std::size_t>(s.state.vertices.size(), r.vertex + 1));
-      s.state.vertices[r.vertex] = {VertexKind::Augment, piece.input_segment, step};
-      s.state.subsegments[cur].alive = false;
-      s.state.subsegment_of_edge.erase(RefineState::edge_key(prev, piece.b));
-      const auto left = static_cast<std::uint32_t>(s.state.subsegments.size());
-      s.state.subsegments.push_back({prev, r.vertex, piece.input_segment, 2, true});
-      s.state.subsegment_of_edge[RefineState::edge_key(prev, r.vertex)] = left;
-      const auto right = static_cast<std::uint32_t>(s.state.subsegments.size());
-      s.state.subsegments.push_back({r.vertex, piece.b, piece.input_segment, 2, true});
-      s.state.subsegment_of_edge[RefineState::edge_key(r.vertex, piece.b)] = right;
-      if constexpr (Sink::kEnabled) {
-        sink.record(preprocessing_split(s, step, r.vertex, piece.input_segment, prev, piece.b,
-                                        refine::SplitCause::Presplit));
-      }
+      s.state.set_vertex(r.vertex, VertexKind::Augment, piece.input_segment, step);
+      cur = s.state.split_subsegment(cur, r.vertex, 2, false).second;
+      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, piece.input_segment, prev,
+                              piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),
+                              refine::SplitCause::Presplit);
       prev = r.vertex;
-      cur = right;
     }
   }
-}
-
-// Which input segments and vertices the shrinking cycle runs through, and by how much the
-// shortest subsegment shrinks per cycle.
-nlohmann::json shrink_diagnostics(const std::vector<refine::ShrinkRecord>& rec, const RefineState& st) {
-  nlohmann::json d = nlohmann::json::object();
-  if (rec.empty()) return d;
-  d["shortest_subsegment"] = {{"length", rec.back().length}, {"step", rec.back().step},
-                              {"input_segment", rec.back().input_segment}};
-  nlohmann::json samples = nlohmann::json::array();
-  const std::size_t n = rec.size(), want = 32;
-  for (std::size_t i = 0; i < std::min(n, want); ++i) {
-    const std::size_t k = n <= want ? i : (i * (n - 1)) / (want - 1);
-    samples.push_back({{"step", rec[k].step}, {"length", rec[k].length}, {"input_segment", rec[k].input_segment}});
-  }
-  d["shortest_subsegment_samples"] = samples;
-  d["new_minimum_count"] = n;
-  // The cycle: the smallest period p of the input-segment sequence over the last records
-  // (at most 96, and only the later half of a short run, so that the transient before the
-  // cycle sets in, e.g. a first cascade over every segment, is not part of the test).
-  const std::size_t window = std::min<std::size_t>(n / 2, 96);
-  std::size_t period = 0;
-  for (std::size_t p = 1; p <= window / 3 && period == 0; ++p) {
-    bool ok = true;
-    for (std::size_t i = n - window + p; i < n && ok; ++i) ok = rec[i].input_segment == rec[i - p].input_segment;
-    if (ok) period = p;
-  }
-  if (period > 0 && n > period) {
-    // Measured over the window's whole periods, where the cycle is known to run.
-    const std::size_t cycles = (window - 1) / period;
-    const double ratio =
-        std::pow(rec.back().length / rec[n - 1 - period * cycles].length, 1.0 / static_cast<double>(cycles));
-    std::set<int> segs;
-    for (std::size_t i = n - period; i < n; ++i) segs.insert(rec[i].input_segment);
-    std::set<Index> verts;
-    nlohmann::json seg_list = nlohmann::json::array();
-    for (int s : segs) {
-      const auto& in = st.input_segments[static_cast<std::size_t>(s)];
-      seg_list.push_back({{"input_segment", s}, {"endpoints", {in.a, in.b}}});
-    }
-    for (int s : segs) {
-      for (int t : segs) {
-        if (s < t) {
-          const Index x = st.shared_input_endpoint(s, t);
-          if (x != kNoIndex) verts.insert(x);
-        }
-      }
-    }
-    d["cycle"] = {{"input_segments", seg_list},
-                  {"shared_input_vertices", std::vector<Index>(verts.begin(), verts.end())},
-                  {"new_minima_per_cycle", period},
-                  {"shrink_ratio_per_cycle", ratio}};
-  } else {
-    d["cycle"] = nullptr;
-  }
-  return d;
 }
 
 template <class Split, class Quality, class Encroach, class Sink>
 EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Quality quality, Encroach encroach,
                       Sink& sink) {
+  using Steiner = policies::CircumcenterPoint;
+  refine::RunObserver<Sink> obs(sink);
   EngineRun run;
   const auto t0 = std::chrono::steady_clock::now();
   RefinementSetup s = setup_refinement(input);
   // Steps 0 .. n-1 are the input points; `step` is always the last step used.
   std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
-  if constexpr (Sink::kEnabled) {
-    for (Index v = 0; v < input.points.size(); ++v) {
-      refine::Event e;
-      e.step = v;
-      e.kind = refine::EventKind::Input;
-      e.id = v;
-      e.p = input.points[v];
-      sink.record(e);
-    }
-  }
-  const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), sink, step);
+  for (Index v = 0; v < input.points.size(); ++v) obs.input_point(v, v, input.points[v]);
+  const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), obs, step);
   // A policy that measures input angles reads the mesh's vertices: with an augmenter, the
   // endpoints of the (augmented) input segments include the augmenting points.
   if constexpr (requires { quality.points; }) quality.points = &s.tri.points();
@@ -253,7 +157,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
       for (const auto& in : s.state.input_segments) h = std::min(h, kernel::distance(input.points[in.a], input.points[in.b]));
     }
     quality.h = h;
-    chew_presplit(s, h, sink, step);
+    chew_presplit(s, h, obs, step);
   }
   const double t_setup = seconds_since(t0);
   refine::RefineOptions ro;
@@ -273,16 +177,17 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
     };
   }
   const auto t1 = std::chrono::steady_clock::now();
-  refine::Refiner<Split, Quality, Encroach, Sink> refiner(s.tri, s.state, split, quality, encroach, sink, ro);
+  refine::Refiner<Split, Quality, Steiner, Encroach, Sink> refiner(s.tri, s.state, split, quality, Steiner{}, encroach,
+                                                                   obs, ro);
   const refine::RefineStatus status = refiner.run(step);
   const double t_refine = seconds_since(t1);
-  run.status = status.status;
+  run.status = std::string(to_string(status.status));
   run.mesh = s.tri.to_mesh(o.whole_hull);
   run.mesh.has_segment_markers = true;
   run.mesh.first_index = input.first_index;
   // Counts by kind and the angle range over the domain's triangles.
   std::map<std::string, std::size_t> kinds;
-  for (const auto& vi : s.state.vertices) ++kinds[refine::to_string(vi.kind)];
+  for (const auto& vi : s.state.vertices) ++kinds[std::string(state::to_string(vi.kind))];
   // The running extremes are compared by filtered cosines (kernel::compare_angle) and an
   // angle's atan2 value is computed only when it may beat one, which gives the values a
   // full atan2 scan would.
@@ -311,7 +216,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
   if constexpr (kChew) run.report["h"] = h;
   run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
-  run.report["diagnostics"] = shrink_diagnostics(refiner.shrink_records(), s.state);
+  run.report["diagnostics"] = obs.shrink().diagnostics(s.state);
   return run;
 }
 

@@ -4,7 +4,7 @@
 
 #include "engine/engines/engine.h"
 #include "engine/mesh/triangulation.h"
-#include "engine/refine/state.h"
+#include "engine/state/refine_state.h"
 
 namespace drlab::engines {
 
@@ -13,7 +13,7 @@ namespace drlab::engines {
 // semantics), each input segment its own current segment. Replay rebuilds exactly this before re-inserting the logged points.
 struct RefinementSetup {
   mesh::Triangulation tri;
-  refine::RefineState state;
+  state::RefineState state;
 };
 RefinementSetup setup_refinement(const Pslg& input);
 

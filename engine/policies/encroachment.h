@@ -14,23 +14,60 @@
 // of the set is split. (CONFORMALITY') — split only for visible encroaching points — is the
 // loop's apex test, which in a constrained Delaunay triangulation finds exactly the visible
 // encroachers.
+//
+// The decision is a value the loop acts on, in the spirit of CGAL Mesh_2's
+// Mesher_level::test_point_conflict (NO_CONFLICT / CONFLICT_BUT_ELEMENT_CAN_BE_RECONSIDERED /
+// CONFLICT_AND_ELEMENT_SHOULD_BE_DROPPED): the policy says what to do with the point, the loop
+// does it and never asks which rule decided.
 #pragma once
+
+#include <cstdint>
+#include <span>
 
 #include "engine/kernel/constructions.h"
 #include "engine/kernel/predicates.h"
 
 namespace drlab::policies {
 
+enum class EncroachDecision : std::uint8_t {
+  // No current segment is encroached: commit the point (CGAL: NO_CONFLICT).
+  Commit,
+  // Do not commit; split the encroached segments and reconsider the triangle once they are
+  // split (§2.3, Figure 4(l); CGAL: CONFLICT_BUT_ELEMENT_CAN_BE_RECONSIDERED).
+  RejectAndSplit,
+  // §6.2, the triangle does not yield: "commit to p, and then split every segment" it
+  // encroaches (no CGAL counterpart: CGAL never commits an encroaching point).
+  CommitThenSplit,
+};
+
+// The segments a candidate point encroaches, as the policy sees them.
+struct EncroachedSegment {
+  Point2 a, b;
+};
+
 struct DelaunayEncroachment {
   static constexpr const char* kName = "delaunay";
   static constexpr bool kSearchAcrossSegments = true;
-  static constexpr bool kYieldRule = false;
+
+  [[nodiscard]] static EncroachDecision decide(const Point2 (&)[3], const Point2&,
+                                               std::span<const EncroachedSegment> encroached) {
+    return encroached.empty() ? EncroachDecision::Commit : EncroachDecision::RejectAndSplit;
+  }
 };
 
 struct VisibleEncroachment {
   static constexpr const char* kName = "visible-yield";
   static constexpr bool kSearchAcrossSegments = false;
-  static constexpr bool kYieldRule = true;
+
+  // Figure 31: the triangle yields to one of the segments -> reject; otherwise commit and split.
+  [[nodiscard]] static EncroachDecision decide(const Point2 (&t)[3], const Point2& c,
+                                               std::span<const EncroachedSegment> encroached) {
+    if (encroached.empty()) return EncroachDecision::Commit;
+    for (const EncroachedSegment& s : encroached) {
+      if (yields(t[0], t[1], t[2], c, s.a, s.b)) return EncroachDecision::RejectAndSplit;
+    }
+    return EncroachDecision::CommitThenSplit;
+  }
 
   // Does triangle (t0, t1, t2) with circumcenter c yield to segment (a, b)? (Figure 31.)
   static bool yields(const Point2& t0, const Point2& t1, const Point2& t2, const Point2& c, const Point2& a,

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "engine/kernel/constructions.h"
-#include "engine/refine/state.h"
+#include "engine/state/refine_state.h"
 
 namespace drlab::policies {
 

@@ -25,8 +25,8 @@ struct AdaptiveQuality {
   const std::vector<Point2>* points = nullptr;  // the mesh's vertex coordinates (set by the engine)
 
   // Does the angle opposite edge (a, b) get skipped under (QUALITY')?
-  [[nodiscard]] bool skipped(const refine::RefineState& st, Index a, Index b) const {
-    using refine::VertexKind;
+  [[nodiscard]] bool skipped(const state::RefineState& st, Index a, Index b) const {
+    using state::VertexKind;
     const auto& ia = st.vertices[a];
     const auto& ib = st.vertices[b];
     if (ia.kind != VertexKind::Midpoint || ib.kind != VertexKind::Midpoint) return false;
@@ -46,7 +46,7 @@ struct AdaptiveQuality {
     return dot >= 0 && 4 * dot * dot >= (ux * ux + uy * uy) * (vx * vx + vy * vy);
   }
 
-  [[nodiscard]] Verdict assess(const refine::RefineState& st, const TriangleView& t) const {
+  [[nodiscard]] Verdict assess(const state::RefineState& st, const TriangleView& t) const {
     if (size.too_big(t)) return {true, -1};
     // Corners from the smallest angle up (opposite the shortest edge first), so that the
     // corner reported is the smallest angle (QUALITY') does not skip.

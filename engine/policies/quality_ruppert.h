@@ -11,7 +11,7 @@ struct RuppertQuality {
   kernel::AngleBound kappa;
   SizeBounds size;
   // Bad when its smallest angle is below κ, i.e. when any angle is; or too big.
-  [[nodiscard]] Verdict assess(const refine::RefineState&, const TriangleView& t) const {
+  [[nodiscard]] Verdict assess(const state::RefineState&, const TriangleView& t) const {
     const bool bad = t.angle_below(0, kappa) || t.angle_below(1, kappa) || t.angle_below(2, kappa) || size.too_big(t);
     return {bad, -1};
   }

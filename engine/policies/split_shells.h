@@ -31,22 +31,22 @@ struct ShellSplit {
     return (half - lo) <= (hi - half) ? lo : hi;
   }
 
-  [[nodiscard]] SplitChoice choose(const refine::RefineState& st, const refine::Subsegment& s, const Point2& a,
+  [[nodiscard]] SplitChoice choose(const state::RefineState& st, const state::Subsegment& s, const Point2& a,
                                    const Point2& b) const {
-    using refine::VertexKind;
+    using state::VertexKind;
     const double length = kernel::distance(a, b);
     if (s.stage == 0) {
-      return {kernel::midpoint(a, b), first_split_is_offcenter ? VertexKind::OffCenter : VertexKind::Midpoint,
-              0.5 * length, 1};
+      return {kernel::midpoint(a, b), first_split_is_offcenter ? VertexKind::SegmentOffCenter : VertexKind::Midpoint,
+              0.5 * length, 1, first_split_is_offcenter && s.imaginary};
     }
     const bool a_input = st.is_input_vertex(s.a), b_input = st.is_input_vertex(s.b);
     if (s.stage == 1 && a_input != b_input) {
       const Point2& x = a_input ? a : b;
       const Point2& y = a_input ? b : a;
       const double d = closest_power_of_two(0.5 * length);
-      return {kernel::point_towards(x, y, d), VertexKind::OffCenter, std::fmin(d, length - d), 2};
+      return {kernel::point_towards(x, y, d), VertexKind::SegmentOffCenter, std::fmin(d, length - d), 2, s.imaginary};
     }
-    return {kernel::midpoint(a, b), VertexKind::Midpoint, 0.5 * length, 2};
+    return {kernel::midpoint(a, b), VertexKind::Midpoint, 0.5 * length, 2, false};
   }
 };
 

@@ -5,41 +5,6 @@
 
 namespace drlab::refine {
 
-const char* to_string(VertexKind k) {
-  switch (k) {
-    case VertexKind::Input: return "input";
-    case VertexKind::Augment: return "augment";
-    case VertexKind::Midpoint: return "midpoint";
-    case VertexKind::OffCenter: return "offcenter";
-    case VertexKind::Circumcenter: return "circumcenter";
-  }
-  return "?";
-}
-
-const char* to_string(EventKind k) {
-  switch (k) {
-    case EventKind::Input: return "input";
-    case EventKind::Augment: return "augment";
-    case EventKind::Midpoint: return "midpoint";
-    case EventKind::OffCenter: return "offcenter";
-    case EventKind::Circumcenter: return "circumcenter";
-    case EventKind::Rejected: return "rejected";
-  }
-  return "?";
-}
-
-const char* to_string(SplitCause c) {
-  switch (c) {
-    case SplitCause::None: return "none";
-    case SplitCause::Encroached: return "encroached";
-    case SplitCause::Yield: return "yield";
-    case SplitCause::Augment: return "augment";
-    case SplitCause::Presplit: return "presplit";
-    case SplitCause::NoYield: return "no-yield";
-  }
-  return "?";
-}
-
 namespace {
 // One event line, built in a reused buffer and written with a single call: the log costs a
 // few hundred nanoseconds an event rather than a stream insertion per field.
@@ -76,8 +41,7 @@ void format_event(const Event& e, std::string& line) {
   o.raw("{\"step\":").integer(e.step).raw(",\"kind\":\"").raw(to_string(e.kind)).raw("\"");
   if (e.id != kNoIndex) o.raw(",\"id\":").integer(e.id);
   o.raw(",\"x\":").real(e.p.x).raw(",\"y\":").real(e.p.y);
-  const bool split = e.kind == EventKind::Midpoint || e.kind == EventKind::OffCenter || e.kind == EventKind::Augment;
-  if (split) {
+  if (is_split(e.kind)) {
     o.raw(",\"input_segment\":").integer(e.input_segment).raw(",\"subsegment\":").pair(e.sub_a, e.sub_b);
     o.raw(",\"radius\":").real(e.radius);
     o.raw(",\"cause\":\"").raw(to_string(e.cause)).raw("\"");
@@ -99,7 +63,7 @@ void format_event(const Event& e, std::string& line) {
       o.pair(e.encroached[i].first, e.encroached[i].second);
     }
     o.raw("]");
-    if (!e.reject_reason.empty()) o.raw(",\"reason\":\"").raw(e.reject_reason).raw("\"");
+    if (e.kind == EventKind::Rejected) o.raw(",\"reason\":\"").raw(to_string(e.reject_reason)).raw("\"");
   }
   if (e.nearest != kNoIndex) o.raw(",\"nearest\":").integer(e.nearest).raw(",\"nearest_distance\":").real(e.nearest_distance);
   o.raw("}\n");

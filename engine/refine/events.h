@@ -13,19 +13,59 @@
 #include <thread>
 #include <vector>
 
+#include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
+#include "engine/state/refine_state.h"
 
 namespace drlab::refine {
 
 inline constexpr const char* kEventSchema = "drlab.events/1";
 
-// What a vertex is (§2.3: "midpoints" vs "circumcenters"; §6.1: off-center points; §4:
-// augmenting points).
-enum class VertexKind : std::uint8_t { Input, Augment, Midpoint, OffCenter, Circumcenter };
-const char* to_string(VertexKind k);
+using state::VertexKind;
 
-enum class EventKind : std::uint8_t { Input, Augment, Midpoint, OffCenter, Circumcenter, Rejected };
-const char* to_string(EventKind k);
+// An operation of the log: a committed point of some kind, or a rejected candidate.
+enum class EventKind : std::uint8_t { Input, Augment, Midpoint, SegmentOffCenter, Circumcenter, Rejected };
+inline constexpr EnumName<EventKind> kEventKindNames[] = {
+    {EventKind::Input, "input"},
+    {EventKind::Augment, "augment"},
+    {EventKind::Midpoint, "midpoint"},
+    {EventKind::SegmentOffCenter, "offcenter"},
+    {EventKind::Circumcenter, "circumcenter"},
+    {EventKind::Rejected, "rejected"},
+};
+constexpr std::string_view to_string(EventKind k) { return name_of(kEventKindNames, k); }
+// The event that commits a point of kind k.
+constexpr EventKind event_kind(VertexKind k) {
+  switch (k) {
+    case VertexKind::Input: return EventKind::Input;
+    case VertexKind::Augment: return EventKind::Augment;
+    case VertexKind::Midpoint: return EventKind::Midpoint;
+    case VertexKind::SegmentOffCenter: return EventKind::SegmentOffCenter;
+    case VertexKind::Circumcenter: return EventKind::Circumcenter;
+  }
+  return EventKind::Input;
+}
+// Is it a point placed on a subsegment (and so logged with the split's fields)?
+constexpr bool is_split(EventKind k) {
+  return k == EventKind::Augment || k == EventKind::Midpoint || k == EventKind::SegmentOffCenter;
+}
+
+// Why (QUALITY) did not commit a candidate point.
+enum class RejectReason : std::uint8_t {
+  None,
+  Encroaches,     // it encroaches current segments, which are split instead (§2.3)
+  OutsideHull,    // it lies outside Ω's triangulation (cannot happen under Assumption 2.2.1(d))
+  OutsideDomain,  // it lies in a hole or the exterior (Triangle's domain semantics)
+  Precision,      // it rounds onto an existing vertex: the precision floor
+};
+inline constexpr EnumName<RejectReason> kRejectReasonNames[] = {
+    {RejectReason::None, "none"},
+    {RejectReason::Encroaches, "encroaches"},
+    {RejectReason::OutsideHull, "outside-hull"},
+    {RejectReason::OutsideDomain, "outside-domain"},
+    {RejectReason::Precision, "precision"},
+};
+constexpr std::string_view to_string(RejectReason r) { return name_of(kRejectReasonNames, r); }
 
 // Why a subsegment was split.
 enum class SplitCause : std::uint8_t {
@@ -36,7 +76,11 @@ enum class SplitCause : std::uint8_t {
   Presplit,    // Chew's uniform pre-splitting of segments
   NoYield,     // miller (§6.2): the circumcenter was committed, then the segment split
 };
-const char* to_string(SplitCause c);
+inline constexpr EnumName<SplitCause> kSplitCauseNames[] = {
+    {SplitCause::None, "none"},         {SplitCause::Encroached, "encroached"}, {SplitCause::Yield, "yield"},
+    {SplitCause::Augment, "augment"},   {SplitCause::Presplit, "presplit"},     {SplitCause::NoYield, "no-yield"},
+};
+constexpr std::string_view to_string(SplitCause c) { return name_of(kSplitCauseNames, c); }
 
 struct Event {
   std::uint64_t step = 0;
@@ -60,7 +104,7 @@ struct Event {
   Index bad_a = kNoIndex, bad_b = kNoIndex;
   double bad_angle_deg = 0;
   std::vector<std::pair<Index, Index>> encroached;  // subsegments it encroached
-  std::string reject_reason;                          // Rejected: why
+  RejectReason reject_reason = RejectReason::None;    // Rejected: why
   // Every committed point: the nearest previously committed point.
   Index nearest = kNoIndex;
   double nearest_distance = 0;

@@ -1,6 +1,11 @@
 // The one refinement loop. Every engine of the Delaunay Refinement family (§2.3, §4.1,
-// §5.1, §6.1, Chew's baseline) is this loop with a split policy, a quality policy and an
-// event sink; no engine copies it.
+// §5.1, §6.1, §6.2) is this loop with four policies — how a segment is split
+// (engine/policies/split_*.h), which triangles are bad (quality_*.h), which point a bad
+// triangle proposes (steiner_*.h), what an encroached segment makes of that point
+// (encroachment.h) — and an observer of what it does (engine/refine/observer.h: the event
+// log, which costs nothing when unused, and the shrinking-subsegment diagnostics); no engine
+// copies it. Each step returns how the run must end if it must (the precision floor is a
+// value returned by the step that hits it, never a flag left for later).
 //
 // Representation and why it is faithful. The thesis's mesh is the Delaunay triangulation
 // of the committed points over the convex hull Ω, with the current segments kept beside
@@ -24,33 +29,42 @@
 // segment), and inserting a p that encroaches nothing flips no constrained edge, so the
 // constrained insertion equals the unconstrained one.
 //
-// Budgets: every run ends with a status: ok, budget-exhausted (--max-steiner,
-// --time-limit) or precision-floor (a new point would coincide with, or land within a few
-// units in the last place of, an existing point, or a split would fold the mesh).
+// Budgets: every run ends with a status (engine/core/status.h): ok, budget-exhausted
+// (--max-steiner, --time-limit) or precision-floor (a new point would coincide with, or land
+// within a few units in the last place of, an existing point, or a split would fold the
+// mesh).
 #pragma once
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "engine/core/status.h"
 #include "engine/kernel/constructions.h"
 #include "engine/kernel/predicates.h"
 #include "engine/mesh/triangulation.h"
+#include "engine/policies/encroachment.h"
 #include "engine/policies/quality.h"
 #include "engine/refine/events.h"
-#include "engine/refine/state.h"
+#include "engine/refine/observer.h"
+#include "engine/state/refine_state.h"
 
 namespace drlab::refine {
 
+using state::RefineState;
+using state::Subsegment;
+
 enum class BadOrder { Fifo, Lifo, WorstFirst };
+inline constexpr EnumName<BadOrder> kBadOrderNames[] = {
+    {BadOrder::Fifo, "fifo"}, {BadOrder::Lifo, "lifo"}, {BadOrder::WorstFirst, "worst-first"}};
 
 // A snapshot for progress reports on long runs (`drlab mesh --progress`).
 struct RefineProgress {
@@ -77,25 +91,24 @@ struct RefineOptions {
   double progress_interval_s = 1.0;
 };
 
+// Why a run stopped before its termination condition.
+struct Stop {
+  RunStatus status;
+  std::string detail;
+};
+
 struct RefineStatus {
-  std::string status = "ok";
+  RunStatus status = RunStatus::Ok;
   std::string detail;
   std::uint64_t steps = 0;
 };
 
-// Diagnostics of the shortest subsegment over the run: every new minimum is recorded.
-struct ShrinkRecord {
-  std::uint64_t step;
-  double length;
-  int input_segment;
-};
-
-template <class Split, class Quality, class Encroach, class Sink>
+template <class Split, class Quality, class Steiner, class Encroach, class Sink>
 class Refiner {
  public:
-  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Encroach, Sink& sink,
-          RefineOptions options)
-      : tri_(tri), st_(state), split_(split), quality_(quality), sink_(sink), opt_(options) {}
+  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Steiner steiner, Encroach,
+          RunObserver<Sink>& observer, RefineOptions options)
+      : tri_(tri), st_(state), split_(split), quality_(quality), steiner_(steiner), obs_(observer), opt_(options) {}
 
   // Runs (CONFORMALITY) before (QUALITY) until neither applies or a budget ends the run.
   // `last_step` is the step of the last event before refinement (the input points').
@@ -111,39 +124,37 @@ class Refiner {
       if ((iter & 63) == 0) {
         const double t = elapsed();
         if (t > opt_.time_limit_s) {
-          status = {"budget-exhausted", "time limit of " + std::to_string(opt_.time_limit_s) + " s reached", 0};
+          status = {RunStatus::BudgetExhausted, "time limit of " + std::to_string(opt_.time_limit_s) + " s reached"};
           break;
         }
         if (opt_.progress && t >= next_progress) {
           opt_.progress({step_, st_.vertices.size(), encroached_.size(),
                          opt_.order == BadOrder::WorstFirst ? bad_heap_.size() : bad_fifo_.size(),
-                         shrink_.empty() ? 0.0 : shrink_.back().length, t});
+                         obs_.shrink().shortest(), t});
           next_progress = t + opt_.progress_interval_s;
         }
       }
       if (st_.vertices.size() - steiner_at_start_ >= opt_.max_steiner) {
-        status = {"budget-exhausted", "Steiner point limit of " + std::to_string(opt_.max_steiner) + " reached", 0};
+        status = {RunStatus::BudgetExhausted, "Steiner point limit of " + std::to_string(opt_.max_steiner) + " reached"};
         break;
       }
-      if (!floor_hit_.empty()) {
-        status = {"precision-floor", floor_hit_, 0};
-        break;
-      }
+      std::optional<Stop> stop;
       if (!encroached_.empty()) {
-        conformality_step();
-        continue;
+        stop = conformality_step();
+      } else if (!bad_empty()) {
+        stop = quality_step();
+      } else {
+        break;
       }
-      if (!bad_empty()) {
-        quality_step();
-        continue;
+      if (stop) {
+        status = {stop->status, std::move(stop->detail)};
+        break;
       }
-      break;
     }
     status.steps = step_;
     return status;
   }
 
-  [[nodiscard]] const std::vector<ShrinkRecord>& shrink_records() const { return shrink_; }
   [[nodiscard]] std::uint64_t rejected_count() const { return rejected_; }
 
  private:
@@ -167,6 +178,8 @@ class Refiner {
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
+
+  static Stop floor(std::string detail) { return {RunStatus::PrecisionFloor, std::move(detail)}; }
 
   // --- encroachment -----------------------------------------------------------------
   // An apex beside subsegment s inside its closed diametral disc, or kNoIndex.
@@ -284,131 +297,84 @@ class Refiner {
     return d <= opt_.precision_floor_ulps * std::numeric_limits<double>::epsilon() * scale;
   }
 
-  void commit_vertex_info(Index v, VertexKind kind, int input_segment) {
-    if (st_.vertices.size() <= v) st_.vertices.resize(v + 1);
-    st_.vertices[v] = {kind, input_segment, step_};
-  }
-
   // --- (CONFORMALITY) ----------------------------------------------------------------
-  void conformality_step() {
+  std::optional<Stop> conformality_step() {
     const PendingSplit job = encroached_.front();
     encroached_.pop_front();
-    Subsegment& sub = st_.subsegments[job.sub];
-    if (!sub.alive) return;
+    const Subsegment& sub = st_.subsegments[job.sub];
+    if (!sub.alive) return std::nullopt;
     Index by = job.by;
     if (job.cause == SplitCause::Encroached) {
       // Re-check: the encroaching point may have been separated from s since it was queued.
       by = encroacher(sub);
-      if (by == kNoIndex) return;
+      if (by == kNoIndex) return std::nullopt;
     }
-    split_subsegment(job.sub, job.cause, by, job.cause_step);
+    return split_subsegment(job.sub, job.cause, by, job.cause_step);
   }
 
-  void split_subsegment(std::uint32_t s, SplitCause cause, Index by, std::uint64_t cause_step) {
+  std::optional<Stop> split_subsegment(std::uint32_t s, SplitCause cause, Index by, std::uint64_t cause_step) {
     const Subsegment sub = st_.subsegments[s];
     const Point2 a = tri_.point(sub.a), b = tri_.point(sub.b);
     const policies::SplitChoice choice = split_.choose(st_, sub, a, b);
     if (choice.p == a || choice.p == b) {
-      floor_hit_ = "split point of subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
-                   " coincides with an endpoint (length " + fmt(kernel::distance(a, b)) + ")";
-      return;
+      return floor("split point of subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
+                   " coincides with an endpoint (length " + fmt(kernel::distance(a, b)) + ")");
     }
     const mesh::InsertResult r = tri_.split_edge(sub.a, sub.b, choice.p);
     if (!r.inserted) {
-      floor_hit_ = "cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) + " (length " +
-                   fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh";
-      return;
+      return floor("cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) + " (length " +
+                   fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh");
     }
     ++step_;
     const Index m = r.vertex;
-    commit_vertex_info(m, choice.kind, sub.input_segment);
-    st_.subsegments[s].alive = false;
-    st_.subsegment_of_edge.erase(RefineState::edge_key(sub.a, sub.b));
-    for (auto [x, y] : {std::pair{sub.a, m}, std::pair{m, sub.b}}) {
-      const auto id = static_cast<std::uint32_t>(st_.subsegments.size());
-      st_.subsegments.push_back({x, y, sub.input_segment, choice.child_stage, true});
-      st_.subsegment_of_edge[RefineState::edge_key(x, y)] = id;
-    }
-    const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
-    if (shrink_.empty() || piece < shrink_.back().length) shrink_.push_back({step_, piece, sub.input_segment});
+    st_.set_vertex(m, choice.kind, sub.input_segment, step_);
+    st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary);
     const auto [nearest, nd] = nearest_neighbour(m);
-    if constexpr (Sink::kEnabled) {
-      Event e;
-      e.step = step_;
-      e.kind = choice.kind == VertexKind::OffCenter ? EventKind::OffCenter : EventKind::Midpoint;
-      if (choice.kind == VertexKind::Augment) e.kind = EventKind::Augment;
-      e.id = m;
-      e.p = tri_.point(m);  // as committed (split_edge may move a rounded point by an ulp)
-      e.input_segment = sub.input_segment;
-      e.sub_a = sub.a;
-      e.sub_b = sub.b;
-      e.radius = choice.radius;
-      e.cause = cause;
-      e.cause_vertex = by;
-      e.cause_step = cause_step;
-      e.nearest = nearest;
-      e.nearest_distance = nd;
-      sink_.record(e);
-    }
+    const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
+    obs_.split({step_, m, tri_.point(m), choice.kind, sub, choice.radius, piece, cause, by, cause_step, nearest, nd});
     if (below_precision_floor(tri_.point(m), nd)) {
-      floor_hit_ = "split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest);
+      return floor("split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest));
     }
     after_insertion();
+    return std::nullopt;
   }
 
   // --- (QUALITY) ---------------------------------------------------------------------
-  void quality_step() {
+  std::optional<Stop> quality_step() {
     BadEntry e{};
-    if (!pop_bad(e)) return;
+    if (!pop_bad(e)) return std::nullopt;
     const mesh::Tri tr = tri_.tri(e.tri);
     Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
     const auto view = policies::TriangleView::make(tr.v, p);
     const policies::Verdict verdict = quality_.assess(st_, view);
-    if (!verdict.bad) return;
-    const Point2 c = kernel::circumcenter(p[0], p[1], p[2]);
+    if (!verdict.bad) return std::nullopt;
+    const Point2 c = steiner_.choose(view);
     if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
-      // The triangle is so small or so flat that its circumcenter over- or underflows.
-      floor_hit_ = "circumcenter of triangle " + std::to_string(tr.v[0]) + "," + std::to_string(tr.v[1]) + "," +
-                   std::to_string(tr.v[2]) + " is not representable";
-      return;
+      // The triangle is so small or so flat that its point over- or underflows.
+      return floor("circumcenter of triangle " + triangle_name(tr) + " is not representable");
     }
     const mesh::Location loc = tri_.locate(c, e.tri);
     encroached_by_point(c, loc, found_);
-    std::string reject;
-    bool commit_then_split = false;
-    if constexpr (Encroach::kYieldRule) {
-      if (!found_.empty()) {
-        // §6.2: reject only when the triangle yields to one of the encroached segments.
-        bool yields = false;
-        for (std::uint32_t s : found_) {
-          const Subsegment& sub = st_.subsegments[s];
-          yields = yields || Encroach::yields(p[0], p[1], p[2], c, tri_.point(sub.a), tri_.point(sub.b));
-        }
-        commit_then_split = !yields;
-      }
-    }
-    if (!found_.empty() && !commit_then_split) {
-      reject = "encroaches";
+    found_segments_.clear();
+    for (std::uint32_t s : found_) found_segments_.push_back({tri_.point(st_.subsegments[s].a), tri_.point(st_.subsegments[s].b)});
+    const policies::EncroachDecision decision = Encroach::decide(p, c, found_segments_);
+    RejectReason reject = RejectReason::None;
+    if (decision == policies::EncroachDecision::RejectAndSplit) {
+      reject = RejectReason::Encroaches;
     } else if (loc.kind == mesh::Location::Kind::Outside || loc.kind == mesh::Location::Kind::Empty) {
-      reject = "outside-hull";
+      reject = RejectReason::OutsideHull;
     } else if (loc.kind == mesh::Location::Kind::OnVertex) {
-      reject = "precision";  // the circumcenter rounds onto an existing vertex
+      reject = RejectReason::Precision;  // the point rounds onto an existing vertex
     } else if (tri_.tri(loc.tri).outside) {
-      reject = "outside-domain";
+      reject = RejectReason::OutsideDomain;
     }
-    if (!reject.empty()) {
+    const TrianglePointFacts facts{step_ + 1, kNoIndex, c, tr.v, view, verdict.corner, found_};
+    if (reject != RejectReason::None) {
       ++step_;
       ++rejected_;
-      if constexpr (Sink::kEnabled) {
-        Event ev = circumcenter_event(EventKind::Rejected, kNoIndex, c, tr, view, verdict.corner);
-        ev.reject_reason = reject;
-        for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
-        sink_.record(ev);
-      }
-      if (reject == "precision") {
-        floor_hit_ = "circumcenter of triangle " + std::to_string(tr.v[0]) + "," + std::to_string(tr.v[1]) + "," +
-                     std::to_string(tr.v[2]) + " rounds onto an existing vertex";
-        return;
+      obs_.rejected(facts, reject, st_);
+      if (reject == RejectReason::Precision) {
+        return floor("circumcenter of triangle " + triangle_name(tr) + " rounds onto an existing vertex");
       }
       if (!found_.empty()) {
         const std::size_t n = opt_.split_all_encroached ? found_.size() : 1;
@@ -416,54 +382,27 @@ class Refiner {
         // The triangle is reconsidered once the segments are split (§2.3, Figure 4(l)).
         consider_triangle(e.tri);
       }
-      return;
+      return std::nullopt;
     }
     const mesh::InsertResult r = tri_.insert(c, loc.tri);
-    if (!r.inserted) {
-      floor_hit_ = "circumcenter rounds onto vertex " + std::to_string(r.vertex);
-      return;
-    }
+    if (!r.inserted) return floor("circumcenter rounds onto vertex " + std::to_string(r.vertex));
     ++step_;
-    commit_vertex_info(r.vertex, VertexKind::Circumcenter, -1);
+    st_.set_vertex(r.vertex, Steiner::kKind, -1, step_);
     const auto [nearest, nd] = nearest_neighbour(r.vertex);
-    if constexpr (Sink::kEnabled) {
-      Event ev = circumcenter_event(EventKind::Circumcenter, r.vertex, c, tr, view, verdict.corner);
-      for (std::uint32_t s : found_) ev.encroached.emplace_back(st_.subsegments[s].a, st_.subsegments[s].b);
-      ev.nearest = nearest;
-      ev.nearest_distance = nd;
-      sink_.record(ev);
-    }
-    // §6.2, no yield: "commit to p, and then split every segment" it encroaches.
+    TrianglePointFacts committed = facts;
+    committed.vertex = r.vertex;
+    committed.nearest = nearest;
+    committed.nearest_distance = nd;
+    obs_.triangle_point(committed, Steiner::kKind, st_);
+    // CommitThenSplit (§6.2, no yield): "commit to p, and then split every segment" it
+    // encroaches; for Commit the list is empty.
     for (std::uint32_t s : found_) encroached_.push_back({s, SplitCause::NoYield, kNoIndex, step_});
     if (below_precision_floor(c, nd)) {
-      floor_hit_ = "circumcenter " + std::to_string(r.vertex) + " is " + fmt(nd) + " from vertex " +
-                   std::to_string(nearest);
+      return floor("circumcenter " + std::to_string(r.vertex) + " is " + fmt(nd) + " from vertex " +
+                   std::to_string(nearest));
     }
     after_insertion();
-  }
-
-  // `corner`: the verdict's corner (-1: the smallest angle). The event names the smallest
-  // angle and the edge opposite it, and also the angle that made the triangle bad when that
-  // is another one. Only the event log needs these angles, so only it pays for the atan2s.
-  Event circumcenter_event(EventKind kind, Index id, const Point2& c, const mesh::Tri& tr,
-                           const policies::TriangleView& view, int corner) const {
-    const int k = view.min_corner();
-    Event ev;
-    ev.step = step_;
-    ev.kind = kind;
-    ev.id = id;
-    ev.p = c;
-    for (int i = 0; i < 3; ++i) ev.tri[i] = tr.v[i];
-    ev.circumradius = kernel::distance(c, view.p[0]);
-    ev.short_a = tr.v[(k + 1) % 3];
-    ev.short_b = tr.v[(k + 2) % 3];
-    ev.min_angle_deg = kernel::degrees(view.angle(k));
-    if (corner >= 0 && corner != k && view.angle(corner) > view.angle(k)) {
-      ev.bad_a = tr.v[(corner + 1) % 3];
-      ev.bad_b = tr.v[(corner + 2) % 3];
-      ev.bad_angle_deg = kernel::degrees(view.angle(corner));
-    }
-    return ev;
+    return std::nullopt;
   }
 
   // Every current segment whose closed diametral disc contains c, searched over the
@@ -501,6 +440,10 @@ class Refiner {
     }
   }
 
+  static std::string triangle_name(const mesh::Tri& tr) {
+    return std::to_string(tr.v[0]) + "," + std::to_string(tr.v[1]) + "," + std::to_string(tr.v[2]);
+  }
+
   static std::string fmt(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", v);
@@ -511,7 +454,8 @@ class Refiner {
   RefineState& st_;
   Split split_;
   Quality quality_;
-  Sink& sink_;
+  Steiner steiner_;
+  RunObserver<Sink>& obs_;
   RefineOptions opt_;
   std::uint64_t step_ = 0;
   std::size_t steiner_at_start_ = 0;
@@ -521,10 +465,9 @@ class Refiner {
   std::deque<BadEntry> bad_fifo_;
   std::priority_queue<BadEntry> bad_heap_;
   std::uint64_t bad_counter_ = 0;
-  std::string floor_hit_;
-  std::vector<ShrinkRecord> shrink_;
   std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
   std::vector<std::uint32_t> found_;
+  std::vector<policies::EncroachedSegment> found_segments_;
 };
 
 }  // namespace drlab::refine

@@ -1,0 +1,25 @@
+// How a run ended. Every engine run ends with exactly one of these, and each is a claim
+// (README, "A status is a claim"): `ok` — the engine's termination condition was reached
+// (and `drlab verify` is expected to agree); `budget-exhausted` — --max-steiner or
+// --time-limit stopped it first; `precision-floor` — the next point could not be resolved
+// by double coordinates (it coincides with, or lies within a few ulps of, a committed
+// point, or a split would fold the mesh).
+#pragma once
+
+#include <string_view>
+
+#include "engine/core/enum_table.h"
+
+namespace drlab {
+
+enum class RunStatus { Ok, BudgetExhausted, PrecisionFloor };
+
+inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
+    {RunStatus::Ok, "ok"},
+    {RunStatus::BudgetExhausted, "budget-exhausted"},
+    {RunStatus::PrecisionFloor, "precision-floor"},
+};
+
+constexpr std::string_view to_string(RunStatus s) { return name_of(kRunStatusNames, s); }
+
+}  // namespace drlab

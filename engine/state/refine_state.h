@@ -1,0 +1,116 @@
+// The vocabulary of Delaunay refinement that the policies and the loop share, below both
+// (core ← kernel ← mesh ← state ← policies ← refine ← engines): what kind of point a vertex
+// is, the current segments ("subsegments") and what the loop knows about each vertex beyond
+// the triangulation: its kind and, for a point on a segment, its input segment and that
+// segment's input endpoints (§5.1: "the algorithm maintains, for every midpoint, a pointer
+// to the two input points which are endpoints of the input segment containing the
+// midpoint").
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "engine/core/enum_table.h"
+#include "engine/core/pslg.h"
+
+namespace drlab::state {
+
+// What a committed point is. §2.3 distinguishes midpoints from circumcenters; §6.1 adds
+// off-center points on segments of the imaginary input ("not to be treated as a midpoint,
+// even if it happens to be the midpoint of a segment"); Chapter IV adds augmenting points.
+// SegmentOffCenter is §6.1's point on a segment, named so that "off-center" stays free for
+// Üngör's off-centers of triangles.
+enum class VertexKind : std::uint8_t { Input, Augment, Midpoint, SegmentOffCenter, Circumcenter };
+
+inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
+    {VertexKind::Input, "input"},
+    {VertexKind::Augment, "augment"},
+    {VertexKind::Midpoint, "midpoint"},
+    {VertexKind::SegmentOffCenter, "offcenter"},
+    {VertexKind::Circumcenter, "circumcenter"},
+};
+constexpr std::string_view to_string(VertexKind k) { return name_of(kVertexKindNames, k); }
+
+struct VertexInfo {
+  VertexKind kind = VertexKind::Input;
+  int input_segment = -1;  // the input segment a segment vertex lies on
+  std::uint64_t step = 0;  // the event step that committed it
+};
+
+// A current segment of §2.3 ("the set of current segments, initialized as the input").
+struct Subsegment {
+  Index a = kNoIndex, b = kNoIndex;
+  int input_segment = -1;
+  // How often its lineage has been split (0 for a whole input segment, saturating at 2):
+  // the shell policy (§4.1) tells a first split, a shell split and later midpoint splits
+  // apart by it.
+  std::uint8_t stage = 0;
+  // §6.1: this subsegment is a segment of the imaginary input — an input segment, or a
+  // piece of one made by off-center splits only. A midpoint split "finishes" it: its halves
+  // are no longer imaginary input segments.
+  bool imaginary = true;
+  bool alive = true;
+};
+
+struct InputSegment {
+  Index a = kNoIndex, b = kNoIndex;  // input vertex ids
+  int marker = 0;
+  int original = -1;                 // with --augment: the input segment this piece is on
+};
+
+// Everything a policy may look at; owned by the refinement loop.
+struct RefineState {
+  std::vector<VertexInfo> vertices;
+  std::vector<Subsegment> subsegments;
+  std::vector<InputSegment> input_segments;
+  std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
+
+  static std::uint64_t edge_key(Index a, Index b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+  }
+  [[nodiscard]] int subsegment(Index a, Index b) const {
+    const auto it = subsegment_of_edge.find(edge_key(a, b));
+    return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
+  }
+  // Adds the current segment (a, b) on input segment `input_segment`; returns its id.
+  std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage = 0, bool imaginary = true) {
+    const auto id = static_cast<std::uint32_t>(subsegments.size());
+    subsegments.push_back({a, b, input_segment, stage, imaginary, true});
+    subsegment_of_edge[edge_key(a, b)] = id;
+    return id;
+  }
+  // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
+  // (m, b) become current segments, on the same input segment. Returns their ids.
+  std::pair<std::uint32_t, std::uint32_t> split_subsegment(std::uint32_t s, Index m, std::uint8_t child_stage,
+                                                           bool children_imaginary) {
+    const Subsegment old = subsegments[s];
+    subsegments[s].alive = false;
+    subsegment_of_edge.erase(edge_key(old.a, old.b));
+    const std::uint32_t left = add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary);
+    const std::uint32_t right = add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary);
+    return {left, right};
+  }
+  // Records what vertex v is (growing the table when v is new).
+  void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step) {
+    if (vertices.size() <= v) vertices.resize(static_cast<std::size_t>(v) + 1);
+    vertices[v] = {kind, input_segment, step};
+  }
+  // An endpoint of the (possibly augmented, Chapter IV) input the loop refines.
+  [[nodiscard]] bool is_input_vertex(Index v) const {
+    return vertices[v].kind == VertexKind::Input || vertices[v].kind == VertexKind::Augment;
+  }
+  // Both endpoints of input segments sa and sb, if they share one: the common vertex.
+  [[nodiscard]] Index shared_input_endpoint(int sa, int sb) const {
+    const InputSegment& s = input_segments[static_cast<std::size_t>(sa)];
+    const InputSegment& t = input_segments[static_cast<std::size_t>(sb)];
+    if (s.a == t.a || s.a == t.b) return s.a;
+    if (s.b == t.a || s.b == t.b) return s.b;
+    return kNoIndex;
+  }
+};
+
+}  // namespace drlab::state
