@@ -6,7 +6,7 @@
 
 Reads DIR/mesh.node, DIR/mesh.ele and DIR/mesh.poly (Triangle's formats, as drlab writes
 them); draws triangles thin, segments thick. With --events, vertices are coloured by the
-kind that committed them (input, augment, midpoint, off-center, circumcenter). With
+kind that committed them (input, augment, presplit, midpoint, segment off-center, circumcenter). With
 --min-angle, triangles with an angle below DEG are filled. --window zooms (a failure
 cycle's picture repeats at smaller and smaller scales; zoom where the diagnostics of run.json
 say the shortest subsegment is). The output format follows the file's extension (.png, .svg,
@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
-KIND_COLOURS = {"input": "black", "augment": "tab:purple", "midpoint": "tab:blue", "offcenter": "tab:green",
+KIND_COLOURS = {"input": "black", "augment": "tab:purple", "midpoint": "tab:blue", "segment-offcenter": "tab:green", "presplit": "tab:brown",
                 "circumcenter": "tab:orange"}
 
 

@@ -124,9 +124,9 @@ void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs,
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
       if (!r.inserted) break;
       ++step;
-      s.state.set_vertex(r.vertex, VertexKind::Augment, piece.input_segment, step);
+      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step);
       cur = s.state.split_subsegment(cur, r.vertex, 2, false).second;
-      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, piece.input_segment, prev,
+      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
                               piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),
                               refine::SplitCause::Presplit);
       prev = r.vertex;
@@ -201,7 +201,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
     }
   }
   nlohmann::json counts = nlohmann::json::object();
-  for (const char* k : {"input", "augment", "midpoint", "offcenter", "circumcenter"}) counts[k] = kinds[k];
+  for (const auto& row : state::kVertexKindNames) counts[std::string(row.name)] = kinds[std::string(row.name)];
   run.report["status_detail"] = status.detail;
   run.report["counts_by_kind"] = counts;
   run.report["steiner_points"] = s.state.vertices.size() - input.points.size();

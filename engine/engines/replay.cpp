@@ -5,6 +5,7 @@
 
 #include "engine/core/diagnostics.h"
 #include "engine/engines/refinement.h"
+#include "engine/refine/events.h"
 
 namespace drlab::engines {
 
@@ -43,12 +44,13 @@ ReplayResult replay_events(const Pslg& input, const std::string& path, bool whol
     const Point2 p{e["x"].get<double>(), e["y"].get<double>()};
     const auto id = e["id"].get<Index>();
     mesh::InsertResult r;
-    if (kind == "midpoint" || kind == "offcenter" || kind == "augment") {
+    const auto k = parse_name(refine::kEventKindNames, kind);
+    if (k && refine::is_split(*k)) {
       if (!e.contains("subsegment")) fail("split event without subsegment");
       const auto a = e["subsegment"][0].get<Index>(), b = e["subsegment"][1].get<Index>();
       r = s.tri.split_edge(a, b, p);
       if (!r.inserted) fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " cannot be split here");
-    } else if (kind == "circumcenter") {
+    } else if (k == refine::EventKind::Circumcenter) {
       r = s.tri.insert(p);
       if (!r.inserted) fail("circumcenter coincides with vertex " + std::to_string(r.vertex));
     } else {

@@ -44,6 +44,7 @@ void format_event(const Event& e, std::string& line) {
   if (is_split(e.kind)) {
     o.raw(",\"input_segment\":").integer(e.input_segment).raw(",\"subsegment\":").pair(e.sub_a, e.sub_b);
     o.raw(",\"radius\":").real(e.radius);
+    if (e.imaginary) o.raw(",\"imaginary\":true");
     o.raw(",\"cause\":\"").raw(to_string(e.cause)).raw("\"");
     if (e.cause == SplitCause::Encroached && e.cause_vertex != kNoIndex) {
       o.raw(",\"encroached_by\":").integer(e.cause_vertex);

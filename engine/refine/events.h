@@ -19,17 +19,20 @@
 
 namespace drlab::refine {
 
-inline constexpr const char* kEventSchema = "drlab.events/1";
+// drlab.events/2: §6.1's points on segments are `segment-offcenter` (was `offcenter`), and
+// Chew's pre-split points `presplit` (were `augment`).
+inline constexpr const char* kEventSchema = "drlab.events/2";
 
 using state::VertexKind;
 
 // An operation of the log: a committed point of some kind, or a rejected candidate.
-enum class EventKind : std::uint8_t { Input, Augment, Midpoint, SegmentOffCenter, Circumcenter, Rejected };
+enum class EventKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter, Rejected };
 inline constexpr EnumName<EventKind> kEventKindNames[] = {
     {EventKind::Input, "input"},
     {EventKind::Augment, "augment"},
+    {EventKind::Presplit, "presplit"},
     {EventKind::Midpoint, "midpoint"},
-    {EventKind::SegmentOffCenter, "offcenter"},
+    {EventKind::SegmentOffCenter, "segment-offcenter"},
     {EventKind::Circumcenter, "circumcenter"},
     {EventKind::Rejected, "rejected"},
 };
@@ -39,6 +42,7 @@ constexpr EventKind event_kind(VertexKind k) {
   switch (k) {
     case VertexKind::Input: return EventKind::Input;
     case VertexKind::Augment: return EventKind::Augment;
+    case VertexKind::Presplit: return EventKind::Presplit;
     case VertexKind::Midpoint: return EventKind::Midpoint;
     case VertexKind::SegmentOffCenter: return EventKind::SegmentOffCenter;
     case VertexKind::Circumcenter: return EventKind::Circumcenter;
@@ -47,7 +51,8 @@ constexpr EventKind event_kind(VertexKind k) {
 }
 // Is it a point placed on a subsegment (and so logged with the split's fields)?
 constexpr bool is_split(EventKind k) {
-  return k == EventKind::Augment || k == EventKind::Midpoint || k == EventKind::SegmentOffCenter;
+  return k == EventKind::Augment || k == EventKind::Presplit || k == EventKind::Midpoint ||
+         k == EventKind::SegmentOffCenter;
 }
 
 // Why (QUALITY) did not commit a candidate point.
@@ -91,6 +96,7 @@ struct Event {
   int input_segment = -1;
   Index sub_a = kNoIndex, sub_b = kNoIndex;  // the subsegment split
   double radius = 0;                         // half its length; for off-center: shorter piece
+  bool imaginary = false;                    // §6.1: the split subsegment was an imaginary input segment
   SplitCause cause = SplitCause::None;
   Index cause_vertex = kNoIndex;   // Encroached: the committed point inside the disc
   std::uint64_t cause_step = 0;    // Yield / NoYield: the step of the circumcenter event

@@ -52,6 +52,7 @@ struct SplitFacts {
   const state::Subsegment& sub;
   double radius;
   double shorter_piece;
+  bool imaginary_split;     // §6.1: an off-center split of an imaginary input segment
   SplitCause cause;
   Index cause_vertex;       // Encroached: the encroaching vertex
   std::uint64_t cause_step; // Yield / NoYield: the circumcenter's step
@@ -119,6 +120,7 @@ class RunObserver {
       e.sub_a = f.sub.a;
       e.sub_b = f.sub.b;
       e.radius = f.radius;
+      e.imaginary = f.imaginary_split;
       e.cause = f.cause;
       e.cause_vertex = f.cause_vertex;
       e.cause_step = f.cause_step;

@@ -331,7 +331,9 @@ class Refiner {
     st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary);
     const auto [nearest, nd] = nearest_neighbour(m);
     const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
-    obs_.split({step_, m, tri_.point(m), choice.kind, sub, choice.radius, piece, cause, by, cause_step, nearest, nd});
+    const bool imaginary_split = sub.imaginary && choice.kind == state::VertexKind::SegmentOffCenter;
+    obs_.split({step_, m, tri_.point(m), choice.kind, sub, choice.radius, piece, imaginary_split, cause, by, cause_step,
+                nearest, nd});
     if (below_precision_floor(tri_.point(m), nd)) {
       return floor("split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest));
     }

@@ -20,16 +20,19 @@ namespace drlab::state {
 
 // What a committed point is. §2.3 distinguishes midpoints from circumcenters; §6.1 adds
 // off-center points on segments of the imaginary input ("not to be treated as a midpoint,
-// even if it happens to be the midpoint of a segment"); Chapter IV adds augmenting points.
-// SegmentOffCenter is §6.1's point on a segment, named so that "off-center" stays free for
-// Üngör's off-centers of triangles.
-enum class VertexKind : std::uint8_t { Input, Augment, Midpoint, SegmentOffCenter, Circumcenter };
+// even if it happens to be the midpoint of a segment"); Chapter IV adds augmenting points;
+// Chew's algorithm pre-splits segments into pieces of uniform length before refining (its
+// points are neither Chapter IV's augmenting points nor midpoints). SegmentOffCenter is
+// §6.1's point on a segment, named so that "off-center" stays free for Üngör's off-centers
+// of triangles.
+enum class VertexKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter };
 
 inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
     {VertexKind::Input, "input"},
     {VertexKind::Augment, "augment"},
+    {VertexKind::Presplit, "presplit"},
     {VertexKind::Midpoint, "midpoint"},
-    {VertexKind::SegmentOffCenter, "offcenter"},
+    {VertexKind::SegmentOffCenter, "segment-offcenter"},
     {VertexKind::Circumcenter, "circumcenter"},
 };
 constexpr std::string_view to_string(VertexKind k) { return name_of(kVertexKindNames, k); }
