@@ -11,11 +11,33 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/io.h"
+#include "engine/core/guarantees.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
+#include "engine/kernel/hull.h"
+#include "engine/kernel/pslg_metrics.h"
 
 namespace drlab::cli {
 
 namespace {
+
+// The output-angle theorem that applies to this run (engine/core/guarantees.h), with the
+// input's θ* it was evaluated at: the claim `drlab verify --min-angle/--max-angle` checks on
+// an `ok` run. θ* is measured on the PSLG the engine meshes (with --convex-hull, the closed
+// hull's).
+nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& input) {
+  const Pslg meshed = o.convex_hull ? kernel::close_convex_hull(input).pslg : input;
+  const nlohmann::json theta = kernel::pslg_info(meshed).at("min_input_angle");
+  const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
+  const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg);
+  return {{"theorem", to_string(row.guarantee)},
+          {"theta_star_deg", theta_deg},
+          {"min_angle_deg", b.min_deg ? nlohmann::json(*b.min_deg) : nlohmann::json(nullptr)},
+          {"max_angle_deg", b.max_deg ? nlohmann::json(*b.max_deg) : nlohmann::json(nullptr)},
+          {"why", b.why},
+          {"verify_mode", row.output == engines::OutputKind::ConstrainedDelaunay ? "constrained" : "conforming"}};
+}
+
 struct MeshArgs {
   std::string input;
   std::string out;
@@ -29,11 +51,13 @@ struct MeshArgs {
 void add_mesh_command(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("mesh", "Mesh a PSLG with one engine; writes DIR/mesh.{node,ele,poly} and DIR/run.json");
   auto args = std::make_shared<MeshArgs>();
-  std::string engines_help = "Engine:";
-  for (const auto& e : engines::engine_list()) engines_help += "\n  " + e.name + ": " + e.description;
-  sub->add_option("input", args->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
+  std::string engines_help = "Engine (drlab engines lists them with their policies and guarantees):";
   std::vector<std::string> names;
-  for (const auto& e : engines::engine_list()) names.push_back(e.name);
+  for (const auto& e : engines::engine_registry()) {
+    engines_help += "\n  " + std::string(e.name) + " (" + std::string(e.section) + "): " + std::string(e.description);
+    names.emplace_back(e.name);
+  }
+  sub->add_option("input", args->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
   sub->add_option("--engine", args->options.engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
@@ -68,7 +92,8 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const auto t0 = std::chrono::steady_clock::now();
     const Pslg input = load_pslg(args->input);
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (args->events && (o.engine == "cdt" || o.engine == "cgal")) {
+    const engines::EngineRow& row = *engines::find_engine(o.engine);  // CLI11 checked the name
+    if (args->events && !row.event_log) {
       std::cerr << "drlab mesh: engine " << o.engine << " has no event log (--events is for the refinement engines)\n";
       return kExitBadInput;
     }
@@ -113,6 +138,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
           {"augment", o.augment.empty() ? "none" : o.augment},
           {"events", args->events}}},
         {"status", result.status},
+        {"guarantee", guarantee_json(row, o, input)},
         {"counts",
          {{"input_points", input.points.size()},
           {"input_segments", input.segments.size()},

@@ -22,5 +22,6 @@ void add_mesh_command(CLI::App& app, Runner& run);
 void add_verify_command(CLI::App& app, Runner& run);
 void add_generate_command(CLI::App& app, Runner& run);
 void add_replay_command(CLI::App& app, Runner& run);
+void add_engines_command(CLI::App& app, Runner& run);
 
 }  // namespace drlab::cli

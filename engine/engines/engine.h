@@ -1,7 +1,6 @@
-// The engines a user names with `drlab mesh --engine NAME`. Each engine takes a validated
-// PSLG and options and returns the mesh, a status and a JSON report; the CLI writes the
-// files. Today: `cdt`, the constrained Delaunay triangulation of the input with no Steiner
-// points (the starting point of every refinement engine, and Figure 4(o)'s picture).
+// What every engine takes and returns. An engine (one row of engine/engines/registry.h,
+// named with `drlab mesh --engine NAME`) takes a validated PSLG and options and returns the
+// mesh, a status and a JSON report; the CLI writes the files.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -43,13 +42,7 @@ struct EngineRun {
   nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
 };
 
-struct EngineInfo {
-  std::string name;
-  std::string description;
-};
-const std::vector<EngineInfo>& engine_list();
-
-// Throws std::invalid_argument for an unknown engine name.
+// Runs the registry's engine options.engine. Throws std::invalid_argument for an unknown name.
 EngineRun run_engine(const Pslg& input, const EngineOptions& options);
 
 }  // namespace drlab::engines

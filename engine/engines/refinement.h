@@ -1,5 +1,4 @@
-// The Delaunay refinement engines (ruppert, ruppert-shells, adaptive, adaptive-shells,
-// chew) and the setup they share with `drlab replay`.
+// The setup every refinement engine (engine/engines/registry.cpp) shares with `drlab replay`.
 #pragma once
 
 #include "engine/engines/engine.h"
@@ -16,8 +15,5 @@ struct RefinementSetup {
   state::RefineState state;
 };
 RefinementSetup setup_refinement(const Pslg& input);
-
-bool is_refinement_engine(const std::string& name);
-EngineRun run_refinement(const Pslg& input, const EngineOptions& options);
 
 }  // namespace drlab::engines

@@ -71,6 +71,14 @@ struct SizeBounds {
   }
 };
 
+// What the engine's options give the policies: κ (κ̂), the size bounds, Chew's h. Each
+// policy that needs them is built by its static from(params).
+struct PolicyParams {
+  kernel::AngleBound kappa{0};
+  SizeBounds size;
+  double h = 0;
+};
+
 struct Verdict {
   bool bad = false;
   // For a bad triangle: the corner whose angle made it bad, or -1 for "its smallest angle"

@@ -23,6 +23,7 @@ struct AdaptiveQuality {
   kernel::AngleBound kappa_hat;
   SizeBounds size;
   const std::vector<Point2>* points = nullptr;  // the mesh's vertex coordinates (set by the engine)
+  static AdaptiveQuality from(const PolicyParams& p) { return {p.kappa, p.size, nullptr}; }
 
   // Does the angle opposite edge (a, b) get skipped under (QUALITY')?
   [[nodiscard]] bool skipped(const state::RefineState& st, Index a, Index b) const {

@@ -13,6 +13,7 @@ struct ChewQuality {
   static constexpr const char* kName = "chew";
   double h = 0;
   SizeBounds size;
+  static ChewQuality from(const PolicyParams& p) { return {p.h, p.size}; }
   [[nodiscard]] Verdict assess(const state::RefineState&, const TriangleView& t) const {
     // R = |bc| / (2 sin A) for the angle A at any corner; use the largest angle's sine,
     // which is the best conditioned.

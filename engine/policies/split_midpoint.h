@@ -4,19 +4,9 @@
 #pragma once
 
 #include "engine/kernel/constructions.h"
-#include "engine/state/refine_state.h"
+#include "engine/policies/split.h"
 
 namespace drlab::policies {
-
-struct SplitChoice {
-  Point2 p;
-  state::VertexKind kind = state::VertexKind::Midpoint;
-  double radius = 0;        // §2.3: half the subsegment; §6.1: the shorter piece
-  std::uint8_t child_stage = 0;
-  // §6.1: the pieces stay segments of the imaginary input only when an off-center point
-  // split an imaginary input segment; a midpoint "finishes" it.
-  bool children_imaginary = false;
-};
 
 struct MidpointSplit {
   static constexpr const char* kName = "midpoint";

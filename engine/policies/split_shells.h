@@ -8,8 +8,9 @@
 //
 // §6.1 (adaptive-shells): those first two splits are the "off-center" splits of the
 // imaginary input; off-center points are flagged so that the adaptive quality test does not
-// treat them as midpoints, "even if it happens to be the midpoint of a segment". With
-// first_split_is_offcenter = false (ruppert-shells) the first split is an ordinary midpoint.
+// treat them as midpoints, "even if it happens to be the midpoint of a segment":
+// OffCenterShellSplit. ConcentricShellSplit (ruppert-shells) makes the first split an
+// ordinary midpoint, as §4.1 does.
 #pragma once
 
 #include <cmath>
@@ -18,9 +19,10 @@
 
 namespace drlab::policies {
 
+template <bool kFirstSplitIsOffCenter>
 struct ShellSplit {
   static constexpr const char* kName = "shells";
-  bool first_split_is_offcenter = false;
+  static constexpr bool first_split_is_offcenter = kFirstSplitIsOffCenter;
 
   // The power of two closest to `half` (ties go to the smaller shell).
   static double closest_power_of_two(double half) {
@@ -49,5 +51,8 @@ struct ShellSplit {
     return {kernel::midpoint(a, b), VertexKind::Midpoint, 0.5 * length, 2, false};
   }
 };
+
+using ConcentricShellSplit = ShellSplit<false>;  // §4.1
+using OffCenterShellSplit = ShellSplit<true>;    // §6.1
 
 }  // namespace drlab::policies

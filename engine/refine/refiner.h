@@ -53,6 +53,7 @@
 #include "engine/mesh/triangulation.h"
 #include "engine/policies/encroachment.h"
 #include "engine/policies/quality.h"
+#include "engine/policies/split.h"
 #include "engine/refine/events.h"
 #include "engine/refine/observer.h"
 #include "engine/state/refine_state.h"

@@ -25,6 +25,7 @@
 
 #include "engine/core/io.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "generators/registry.h"
 
 namespace {
@@ -82,25 +83,21 @@ struct GoldenCase {
   }
 };
 
-const std::vector<std::string>& all_engines() {
-  static const std::vector<std::string> e = {"cdt",   "ruppert", "ruppert-shells", "adaptive", "adaptive-shells",
-                                             "miller", "chew",    "cgal"};
-  return e;
-}
+bool has_event_log(const std::string& engine) { return drlab::engines::find_engine(engine)->event_log; }
 
-bool has_event_log(const std::string& engine) { return engine != "cdt" && engine != "cgal"; }
-
-// κ as the engine is normally run: 20.7° for Ruppert's bound, κ̂ = 26.45° for the adaptive
-// engines (§5.5).
+// κ as the engine is normally run (the registry's value its theorem is stated for): 20.7°
+// for Ruppert's bound, κ̂ = 26.45° for the adaptive engines (§5.5).
 double natural_kappa(const std::string& engine) {
-  return engine == "adaptive" || engine == "adaptive-shells" || engine == "miller" ? 26.45 : 20.7;
+  return drlab::engines::find_engine(engine)->natural_min_angle_deg;
 }
 
 std::vector<GoldenCase> golden_cases(const std::vector<GoldenInput>& inputs) {
   std::vector<GoldenCase> cases;
   // Every input × every engine at its natural κ.
   for (const auto& in : inputs) {
-    for (const auto& e : all_engines()) cases.push_back({in.name, e, natural_kappa(e)});
+    for (const auto& row : drlab::engines::engine_registry()) {
+      cases.push_back({in.name, std::string(row.name), row.natural_min_angle_deg});
+    }
   }
   // κ: Ruppert's loop on both sides of its 30° threshold and at a small angle; the adaptive
   // engines below and above their usual κ̂.
@@ -112,11 +109,11 @@ std::vector<GoldenCase> golden_cases(const std::vector<GoldenInput>& inputs) {
     }
     cases.push_back({in, "cgal", 30.0});
   }
-  // --order: every queue for the loop's main variants.
+  // --order: every queue for every engine of the loop (those that log events).
   for (const char* in : {"square-with-hole", "wedge-30", "spiral", "random-segments-s4", "lake-60-s5"}) {
     for (const char* order : {"lifo", "worst-first"}) {
-      for (const char* e : {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "miller", "chew"}) {
-        cases.push_back({in, e, natural_kappa(e), order});
+      for (const auto& row : drlab::engines::engine_registry()) {
+        if (row.event_log) cases.push_back({in, std::string(row.name), row.natural_min_angle_deg, order});
       }
     }
   }
@@ -244,7 +241,7 @@ TEST(Golden, CasesCoverEveryEngineOrderAugmenterAndStatus) {
     orders.insert(c.order);
     augments.insert(c.augment);
   }
-  for (const auto& e : drlab::engines::engine_list()) EXPECT_TRUE(engines.count(e.name)) << e.name;
+  for (const auto& e : drlab::engines::engine_registry()) EXPECT_TRUE(engines.count(std::string(e.name))) << e.name;
   EXPECT_EQ(orders, (std::set<std::string>{"fifo", "lifo", "worst-first"}));
   EXPECT_EQ(augments, (std::set<std::string>{"none", "bra", "bra-all", "fsa", "fsa-all"}));
   const fs::path dir = fs::path(DRLAB_SOURCE_DIR) / "tests" / "engines" / "golden";

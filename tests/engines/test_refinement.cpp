@@ -12,6 +12,7 @@
 #include "engine/core/io.h"
 #include "tests/shared_data.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "engine/engines/replay.h"
 #include "generators/registry.h"
 #include "verify/verify.h"
@@ -51,7 +52,14 @@ bool verified(const Pslg& in, const drlab::TriMesh& m, bool constrained, std::op
   return report.passed();
 }
 
-const char* kDelaunayEngines[] = {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "chew"};
+// The registry's refinement engines whose output is a conforming Delaunay triangulation.
+std::vector<std::string> delaunay_refinement_engines() {
+  std::vector<std::string> out;
+  for (const auto& row : drlab::engines::engine_registry()) {
+    if (row.event_log && row.output == drlab::engines::OutputKind::ConformingDelaunay) out.emplace_back(row.name);
+  }
+  return out;
+}
 
 // ruppert at κ under the bound of 2 s for the failure inputs.
 drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false) {
@@ -74,14 +82,18 @@ void expect_halving_cycle(const drlab::engines::EngineRun& run, const std::strin
 
 TEST(Refinement, EveryEngineMeshesTheSquareWithAHoleAndPassesTheVerifier) {
   const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
-  for (const char* e : kDelaunayEngines) {
+  const auto engines = delaunay_refinement_engines();
+  ASSERT_GE(engines.size(), 5u);
+  for (const std::string& e : engines) {
     EngineOptions o;
     o.engine = e;
     o.max_area = 0.01;  // force real refinement
     const auto run = run_engine(in, o);
     EXPECT_EQ(run.status, "ok") << e;
     EXPECT_GT(run.mesh.points.size(), in.points.size()) << e;
-    EXPECT_TRUE(verified(in, run.mesh, false, std::string(e) == "chew" ? std::optional<double>{} : 20.7)) << e;
+    // κ = 20.7° (the default) is below every angle engine's bound; chew attacks size only.
+    const bool has_angle_test = drlab::engines::find_engine(e)->min_angle != drlab::engines::MinAngleMeaning::Unused;
+    EXPECT_TRUE(verified(in, run.mesh, false, has_angle_test ? std::optional<double>{20.7} : std::nullopt)) << e;
   }
 }
 
@@ -89,7 +101,7 @@ TEST(Refinement, ReplayOfTheEventLogEqualsTheEngineOutputAndRerunsAreIdentical) 
   const fs::path dir = fs::temp_directory_path() / ("drlab_replay_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const Pslg in = family("recursion-2");
-  for (const char* e : kDelaunayEngines) {
+  for (const std::string& e : delaunay_refinement_engines()) {
     EngineOptions o;
     o.engine = e;
     o.min_angle_deg = 25;

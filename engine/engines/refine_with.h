@@ -1,0 +1,231 @@
+// How a refinement engine runs: the input triangulated (setup_refinement), Chapter IV's
+// augmenting points or Chew's pre-split placed, then the one loop of engine/refine/refiner.h
+// with the engine's four policies, and the report every refinement engine writes. An engine
+// of the registry (engine/engines/registry.cpp) is run_refined<Split, Quality, Steiner,
+// Encroach>; this header is included only there.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "engine/engines/augment.h"
+#include "engine/engines/refinement.h"
+#include "engine/kernel/constructions.h"
+#include "engine/policies/quality.h"
+#include "engine/policies/quality_chew.h"
+#include "engine/refine/events.h"
+#include "engine/refine/observer.h"
+#include "engine/refine/refiner.h"
+
+namespace drlab::engines::detail {
+
+using state::RefineState;
+using state::VertexKind;
+
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+inline refine::BadOrder parse_order(const std::string& s) {
+  if (const auto o = parse_name(refine::kBadOrderNames, s)) return *o;
+  throw std::invalid_argument("unknown --order '" + s + "' (" + name_list(refine::kBadOrderNames) + ")");
+}
+
+// Chapter IV augmentation before refinement: split each input segment at its planned
+// augmenting points, then make the pieces the input the loop refines (§5.7: the augmented
+// input is "fed to" the algorithm). Pieces keep the index of their original segment.
+template <class Sink>
+std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, refine::RunObserver<Sink>& obs,
+                    std::uint64_t& step) {
+  if (plan.empty()) return 0;
+  std::vector<state::InputSegment> pieces;
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
+    const state::InputSegment in = s.state.input_segments[i];
+    const Point2 a = s.tri.point(in.a);
+    std::vector<std::pair<double, Point2>> cuts;  // distance from a, point
+    const double len = kernel::distance(a, s.tri.point(in.b));
+    for (const AugmentPoint& ap : plan) {
+      if (ap.input_segment != static_cast<int>(i)) continue;
+      cuts.emplace_back(ap.from == in.a ? ap.distance : len - ap.distance, ap.p);
+    }
+    std::sort(cuts.begin(), cuts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    Index prev = in.a;
+    for (const auto& [d, p] : cuts) {
+      (void)d;
+      const mesh::InsertResult r = s.tri.split_edge(prev, in.b, p);
+      if (!r.inserted) throw std::runtime_error("augmenter: cannot place a point on input segment " + std::to_string(i));
+      ++step;
+      ++added;
+      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i), step);
+      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, static_cast<int>(i), prev,
+                              in.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b)),
+                              refine::SplitCause::Augment);
+      pieces.push_back({prev, r.vertex, in.marker, static_cast<int>(i)});
+      prev = r.vertex;
+    }
+    pieces.push_back({prev, in.b, in.marker, static_cast<int>(i)});
+  }
+  s.state.input_segments = pieces;
+  s.state.subsegments.clear();
+  s.state.subsegment_of_edge.clear();
+  for (std::size_t i = 0; i < pieces.size(); ++i) s.state.add_subsegment(pieces[i].a, pieces[i].b, static_cast<int>(i));
+  return added;
+}
+
+// Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
+// whose length L/n lies in [h, √3 h] whenever L >= h.
+template <class Sink>
+void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs, std::uint64_t& step) {
+  const std::size_t count = s.state.subsegments.size();
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const state::Subsegment sub = s.state.subsegments[k];
+    const Point2 a = s.tri.point(sub.a), b = s.tri.point(sub.b);
+    const double len = kernel::distance(a, b);
+    const auto n = static_cast<std::size_t>(std::ceil(len / (std::sqrt(3.0) * h) - 1e-12));
+    Index prev = sub.a;
+    std::uint32_t cur = k;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double t = static_cast<double>(i) / static_cast<double>(n);
+      const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      const state::Subsegment piece = s.state.subsegments[cur];
+      const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
+      if (!r.inserted) break;
+      ++step;
+      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step);
+      cur = s.state.split_subsegment(cur, r.vertex, 2, false).second;
+      obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
+                              piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),
+                              refine::SplitCause::Presplit);
+      prev = r.vertex;
+    }
+  }
+}
+
+template <class Split, class Quality, class Steiner, class Encroach, class Sink>
+EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Quality quality, Steiner steiner,
+                      Encroach encroach, Sink& sink) {
+  refine::RunObserver<Sink> obs(sink);
+  EngineRun run;
+  const auto t0 = std::chrono::steady_clock::now();
+  RefinementSetup s = setup_refinement(input);
+  // Steps 0 .. n-1 are the input points; `step` is always the last step used.
+  std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
+  for (Index v = 0; v < input.points.size(); ++v) obs.input_point(v, v, input.points[v]);
+  const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), obs, step);
+  // A policy that measures input angles reads the mesh's vertices: with an augmenter, the
+  // endpoints of the (augmented) input segments include the augmenting points.
+  if constexpr (requires { quality.points; }) quality.points = &s.tri.points();
+  double h = o.h;
+  constexpr bool kChew = std::is_same_v<Quality, policies::ChewQuality>;
+  if constexpr (kChew) {
+    if (h <= 0) {
+      h = std::numeric_limits<double>::infinity();
+      for (const auto& in : s.state.input_segments) h = std::min(h, kernel::distance(input.points[in.a], input.points[in.b]));
+    }
+    quality.h = h;
+    chew_presplit(s, h, obs, step);
+  }
+  const double t_setup = seconds_since(t0);
+  refine::RefineOptions ro;
+  ro.max_steiner = o.max_steiner;
+  ro.time_limit_s = o.time_limit_s;
+  ro.order = parse_order(o.order);
+  ro.split_all_encroached = !o.split_one_encroached;
+  if (o.progress != nullptr) {
+    ro.progress_interval_s = o.progress_interval_s;
+    ro.progress = [&o](const refine::RefineProgress& p) {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s: %.0f s, step %llu, %zu vertices, %zu splits and %zu triangles queued, shortest subsegment %.3g\n",
+                    o.engine.c_str(), p.elapsed_s, static_cast<unsigned long long>(p.steps), p.vertices,
+                    p.queued_splits, p.queued_triangles, p.shortest_subsegment);
+      *o.progress << line << std::flush;
+    };
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  refine::Refiner<Split, Quality, Steiner, Encroach, Sink> refiner(s.tri, s.state, split, quality, steiner, encroach,
+                                                                   obs, ro);
+  const refine::RefineStatus status = refiner.run(step);
+  const double t_refine = seconds_since(t1);
+  run.status = std::string(to_string(status.status));
+  run.mesh = s.tri.to_mesh(o.whole_hull);
+  run.mesh.has_segment_markers = true;
+  run.mesh.first_index = input.first_index;
+  // Counts by kind and the angle range over the domain's triangles.
+  std::map<std::string, std::size_t> kinds;
+  for (const auto& vi : s.state.vertices) ++kinds[std::string(state::to_string(vi.kind))];
+  // The running extremes are compared by filtered cosines (kernel::compare_angle) and an
+  // angle's atan2 value is computed only when it may beat one, which gives the values a
+  // full atan2 scan would.
+  kernel::AngleBound min_angle(kernel::kPi), max_angle(0);
+  for (const auto& t : run.mesh.triangles) {
+    const Point2 q[3] = {run.mesh.points[t.v[0]], run.mesh.points[t.v[1]], run.mesh.points[t.v[2]]};
+    for (int i = 0; i < 3; ++i) {
+      const Point2 &a = q[i], &b = q[(i + 1) % 3], &c = q[(i + 2) % 3];
+      if (kernel::compare_angle(a, b, c, min_angle) < 0) min_angle = kernel::AngleBound(kernel::angle_at(a, b, c));
+      if (kernel::compare_angle(a, b, c, max_angle) > 0) max_angle = kernel::AngleBound(kernel::angle_at(a, b, c));
+    }
+  }
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& row : state::kVertexKindNames) counts[std::string(row.name)] = kinds[std::string(row.name)];
+  run.report["status_detail"] = status.detail;
+  run.report["counts_by_kind"] = counts;
+  run.report["steiner_points"] = s.state.vertices.size() - input.points.size();
+  run.report["augment"] = {{"augmenter", o.augment.empty() ? "none" : o.augment},
+                           {"points", augmented},
+                           {"augmented_segments", s.state.input_segments.size()}};
+  run.report["rejected_circumcenters"] = refiner.rejected_count();
+  run.report["steps"] = status.steps;
+  run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(min_angle.radians)},
+                              {"max", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(max_angle.radians)}};
+  run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}, {"encroachment", Encroach::kName}};
+  if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
+  if constexpr (kChew) run.report["h"] = h;
+  run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
+  run.report["diagnostics"] = obs.shrink().diagnostics(s.state);
+  return run;
+}
+
+
+// A policy with parameters is built by its static from(params); one without, by default.
+template <class Policy>
+Policy make_policy(const policies::PolicyParams& p) {
+  if constexpr (requires { Policy::from(p); }) {
+    return Policy::from(p);
+  } else {
+    return Policy{};
+  }
+}
+
+}  // namespace drlab::engines::detail
+
+namespace drlab::engines {
+
+// One refinement engine: the loop with these four policies, the event log written when
+// options.events is set (JsonlSink) and compiled away otherwise (NullSink).
+template <class Split, class Quality, class Steiner, class Encroach>
+EngineRun run_refined(const Pslg& input, const EngineOptions& o) {
+  const policies::PolicyParams params{kernel::AngleBound(kernel::radians(o.min_angle_deg)),
+                                      policies::SizeBounds{o.max_area, o.max_edge}, o.h};
+  const auto split = detail::make_policy<Split>(params);
+  const auto quality = detail::make_policy<Quality>(params);
+  const auto steiner = detail::make_policy<Steiner>(params);
+  const auto encroach = detail::make_policy<Encroach>(params);
+  if (o.events != nullptr) {
+    refine::JsonlSink sink(*o.events);
+    return detail::refine_with(input, o, split, quality, steiner, encroach, sink);
+  }
+  refine::NullSink sink;
+  return detail::refine_with(input, o, split, quality, steiner, encroach, sink);
+}
+
+}  // namespace drlab::engines
