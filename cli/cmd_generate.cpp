@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "engine/core/atomic_file.h"
 #include "generators/corpus.h"
 #include "generators/output.h"
 #include "generators/registry.h"
@@ -67,6 +68,8 @@ int run_generate(const GenerateOptions& o) {
       try {
         manifest = gen::write_corpus(o.out, o.count, o.seed);
       } catch (const std::filesystem::filesystem_error& e) {
+        return usage_error(std::string("cannot write the corpus: ") + e.what());
+      } catch (const OutputError& e) {
         return usage_error(std::string("cannot write the corpus: ") + e.what());
       }
       std::cout << "wrote " << manifest["items"].size() << " inputs and " << o.out << "/corpus.json (seed " << o.seed

@@ -3,13 +3,14 @@
 // counts, timings, status, version and git revision).
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <unistd.h>  // isatty: progress by default on a terminal
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/io.h"
 #include "engine/engines/engine.h"
 
@@ -74,20 +75,19 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     }
     std::filesystem::create_directories(args->out);
     const std::string events_path = (std::filesystem::path(args->out) / "events.jsonl").string();
-    std::ofstream events;
+    // The writer thread of the event log (engine/refine/events.h) writes into the atomic
+    // file's stream; the log appears under its name only once the run has ended and every
+    // line is written, so a crashed or failed run leaves no partial events.jsonl.
+    std::optional<AtomicFile> events;
     if (args->events) {
-      events.open(events_path + ".tmp", std::ios::binary | std::ios::trunc);
-      if (!events) throw std::runtime_error("cannot write " + events_path);
-      args->options.events = &events;
+      events.emplace(events_path);
+      args->options.events = &events->stream();
     }
     if (args->progress || (!args->quiet && ::isatty(STDERR_FILENO) == 1)) args->options.progress = &std::cerr;
     const auto t1 = std::chrono::steady_clock::now();
     engines::EngineRun result = engines::run_engine(input, args->options);
     const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    if (args->events) {
-      events.close();
-      std::filesystem::rename(events_path + ".tmp", events_path);
-    }
+    if (events) events->commit();
     const std::string prefix = (std::filesystem::path(args->out) / "mesh").string();
     // The header names the input only, so that `drlab replay` reproduces the files exactly.
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();

@@ -3,10 +3,9 @@
 #include <sys/resource.h>
 
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 #include "drlab/version.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 #include "engine/core/io.h"
 #include "engine/kernel/validate.h"
@@ -27,19 +26,12 @@ Pslg load_pslg(const std::string& path) {
   return g;
 }
 
-void write_json(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    out << j.dump(2) << '\n';
-    if (!out.flush()) throw std::runtime_error("cannot write " + path);
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 nlohmann::json provenance() {
   return {{"drlab_version", kVersion}, {"git_revision", kGitRevision}};
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  write_file_atomically(path, j.dump(2) + "\n");
 }
 
 long long peak_rss_bytes() {

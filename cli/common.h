@@ -13,7 +13,8 @@ namespace drlab::cli {
 // Reads a .poly (or .node) file and validates it; throws InputError listing every problem.
 Pslg load_pslg(const std::string& path);
 
-// Writes `j` (pretty, 2-space indent, trailing newline) to path.tmp, then renames.
+// Writes `j` (pretty, 2-space indent, trailing newline) through AtomicFile
+// (engine/core/atomic_file.h). Throws OutputError.
 void write_json(const std::string& path, const nlohmann::json& j);
 
 // {"drlab_version", "git_revision"}: which code produced a result.

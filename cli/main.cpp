@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "drlab/version.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
     } catch (const drlab::InputError& e) {
       std::cerr << e.what() << '\n';
       return drlab::cli::kExitBadInput;
+    } catch (const drlab::OutputError& e) {
+      // An output that could not be written (a missing or read-only directory, a full disk):
+      // the message names the file and the reason; nothing half-written is left behind.
+      std::cerr << "drlab " << sub->get_name() << ": " << e.what() << '\n';
+      return drlab::cli::kExitInternal;
     } catch (const std::exception& e) {
       std::cerr << "drlab " << sub->get_name() << ": internal error: " << e.what() << '\n';
       return drlab::cli::kExitInternal;

@@ -4,10 +4,9 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 #include "drlab/version.h"
+#include "engine/core/atomic_file.h"
 #include "generators/output.h"
 #include "generators/random.h"
 #include "generators/registry.h"
@@ -114,10 +113,7 @@ nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint
                              {"families", corpus_families()},
                              {"items", items}};
   const std::string path = (std::filesystem::path(dir) / "corpus.json").string();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << manifest.dump(2) << '\n';
-  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  write_file_atomically(path, manifest.dump(2) + "\n");
   return manifest;
 }
 

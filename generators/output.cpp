@@ -1,11 +1,10 @@
 #include "generators/output.h"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 #include "drlab/version.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/io.h"
 
 namespace drlab::generators {
@@ -89,12 +88,7 @@ std::vector<std::string> write_generated(const Generated& g, const std::string& 
     suffixes = {".poly", ".json"};
   }
   const std::string json_path = stem + ".json";
-  {
-    std::ofstream out(json_path, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + json_path);
-    out << sidecar(g, suffixes).dump(2) << '\n';
-    if (!out.flush()) throw std::runtime_error("cannot write " + json_path);
-  }
+  write_file_atomically(json_path, sidecar(g, suffixes).dump(2) + "\n");
   std::vector<std::string> paths;
   for (const auto& s : suffixes) paths.push_back(stem + s);
   return paths;

@@ -1,10 +1,10 @@
 #include "verify/verify_cli.h"
 
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 #include <stdexcept>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 #include "engine/core/io.h"
 
@@ -38,20 +38,10 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
     return 2;
   }
   if (!out_json.empty()) {
-    const std::string tmp = out_json + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << report.to_json().dump(2) << '\n';
-      out.flush();
-      if (!out) {
-        log << "verify: cannot write " << tmp << '\n';
-        std::remove(tmp.c_str());
-        return 3;
-      }
-    }
-    if (std::rename(tmp.c_str(), out_json.c_str()) != 0) {
-      log << "verify: cannot rename " << tmp << " to " << out_json << '\n';
-      std::remove(tmp.c_str());
+    try {
+      write_file_atomically(out_json, report.to_json().dump(2) + "\n");
+    } catch (const OutputError& e) {
+      log << "verify: " << e.what() << '\n';
       return 3;
     }
   }

@@ -1,8 +1,8 @@
 // The body of `drlab verify INPUT.poly MESH_PREFIX [--constrained] [--min-angle DEG]
 // [--max-angle DEG] [--segment-tol T] --out REPORT.json`, kept in verify/ so that the CLI
 // only parses arguments: reads the input (read_poly) and the mesh (read_mesh), runs
-// verify_mesh, writes the JSON report atomically (OUT.tmp, then rename, so a reader never
-// sees half a report) and prints one line per check.
+// verify_mesh, writes the JSON report atomically (engine/core/atomic_file.h, so a reader
+// never sees half a report) and prints one line per check.
 #pragma once
 
 #include <iosfwd>

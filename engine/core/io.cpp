@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 
 namespace drlab {
@@ -889,35 +890,13 @@ void write_poly_text(std::ostream& out, const Pslg& g, const std::string& header
   }
 }
 
-// Writes through PATH.tmp and renames, so PATH is either the old file or the complete
-// new one, never a torn write. The rename is atomic within one directory (POSIX).
+// Every writer goes through AtomicFile (atomic_file.h): PATH is either the old file or the
+// complete new one, never a torn write, and a failure leaves no temporary behind.
 template <class Body>
 void write_atomically(const std::string& path, Body&& body) {
-  const std::string tmp = path + ".tmp";
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot write " + path + ": " + why);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::string("cannot create ") + tmp + ": " + std::strerror(errno));
-    try {
-      body(out);
-    } catch (...) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw;
-    }
-    out.flush();
-    if (!out) fail("I/O error while writing " + tmp);
-    out.close();
-    if (!out) fail("I/O error while closing " + tmp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) fail("cannot rename " + tmp + ": " + ec.message());
+  AtomicFile file(path);
+  body(file.stream());
+  file.commit();
 }
 
 std::optional<Triangles> read_ele_file(const std::string& path, Diagnostics& diag, Numbering n, long long nverts) {

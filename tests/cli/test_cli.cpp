@@ -91,6 +91,42 @@ TEST_F(Cli, MeshCdtWritesMeshFilesAndRunJson) {
   EXPECT_TRUE(fs::exists(dir_ / "report.json"));
 }
 
+// Every file drlab writes goes through the atomic writer (engine/core/atomic_file.h): an
+// output that cannot be written is an error naming the file, and neither it nor a temporary
+// is left behind.
+bool has_temporary(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename().string().find(".drlab-tmp-") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST_F(Cli, UnwritableOutputsAreErrorsThatLeaveNothing) {
+  const std::string info_out = (dir_ / "missing" / "info.json").string();
+  auto info = run("info " + example("wedge-30.poly") + " --out " + info_out);
+  EXPECT_EQ(info.status, 3) << info.out;
+  EXPECT_NE(info.out.find("cannot write " + info_out), std::string::npos) << info.out;
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+
+  // run.json cannot replace the non-empty directory in its place: the mesh files and the
+  // event log, committed before it, are whole; run.json is absent; no temporary is left.
+  const auto out = dir_ / "m";
+  fs::create_directories(out / "run.json" / "occupied");
+  auto mesh = run("mesh " + example("l-shape.poly") + " --engine ruppert --events --quiet --out " + out.string());
+  EXPECT_EQ(mesh.status, 3) << mesh.out;
+  EXPECT_NE(mesh.out.find("run.json"), std::string::npos) << mesh.out;
+  EXPECT_TRUE(fs::is_directory(out / "run.json" / "occupied"));
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly", "events.jsonl"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+
+  std::ofstream(dir_ / "plain") << "a file where a directory should be\n";
+  auto gen = run("generate ping-pong --out " + (dir_ / "plain" / "pp.poly").string());
+  EXPECT_EQ(gen.status, 2) << gen.out;
+  auto ver = run("verify " + example("l-shape.poly") + " " + (out / "mesh").string() + " --out " +
+                 (dir_ / "plain" / "v.json").string());
+  EXPECT_EQ(ver.status, 3) << ver.out;
+  EXPECT_FALSE(has_temporary(dir_));
+}
+
 TEST_F(Cli, MeshOutputsAreByteIdenticalAcrossRuns) {
   const auto a = dir_ / "a", b = dir_ / "b";
   ASSERT_EQ(run("mesh " + example("l-shape.poly") + " --engine cdt --quiet --out " + a.string()).status, 0);

@@ -53,6 +53,14 @@ class TempDir {
   fs::path path_;
 };
 
+// Whether a writer left one of AtomicFile's temporaries (".NAME.drlab-tmp-...") in `dir`.
+bool has_temporary(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".drlab-tmp-") != std::string::npos) return true;
+  }
+  return false;
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -514,7 +522,7 @@ TEST(MeshIo, RoundTripThroughNodeElePoly) {
     const Pslg g = read_poly(dir.file("m.1.poly"));
     EXPECT_EQ(g.points, m.points);
     EXPECT_EQ(g.segments, m.segments);
-    EXPECT_FALSE(fs::exists(dir.file("m.1.node.tmp")));
+    EXPECT_FALSE(has_temporary(dir.file("")));
   }
 }
 
@@ -596,7 +604,7 @@ TEST(Writers, RefuseWhatNoReaderWouldAccept) {
   g.points[2].y = std::nan("");
   EXPECT_THROW(write_poly(dir.file("nan.poly"), g), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir.file("nan.poly")));
-  EXPECT_FALSE(fs::exists(dir.file("nan.poly.tmp")));
+  EXPECT_FALSE(has_temporary(dir.file("")));
   g = sample_pslg(1);
   g.segments[0].b = 99;
   std::ostringstream out;
@@ -609,7 +617,7 @@ TEST(Writers, ReplaceAnExistingFileWhole) {
   const std::string path = dir.write("old.poly", "garbage that is not a poly\n");
   write_poly(path, sample_pslg(0));
   expect_equal(sample_pslg(0), read_poly(path));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(has_temporary(dir.file("")));
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ TEST(verifyCli, CleanMeshPassesAndWritesTheReport) {
   const int status = run_verify_command((dir / "in.poly").string(), (dir / "out").string(), o,
                                         (dir / "report.json").string(), log);
   EXPECT_EQ(status, 0) << log.str();
-  EXPECT_FALSE(fs::exists(dir / "report.json.tmp"));
+  for (const auto& e : fs::directory_iterator(dir)) {  // no temporary of the atomic writer is left
+    EXPECT_EQ(e.path().filename().string().find(".drlab-tmp-"), std::string::npos) << e.path();
+  }
   const auto j = read_json(dir / "report.json");
   EXPECT_EQ(j.at("schema"), "drlab.verify/1");
   EXPECT_TRUE(j.at("passed"));
@@ -87,6 +89,22 @@ TEST(verifyCli, UnreadableInputExitsTwo) {
   EXPECT_EQ(run_verify_command((dir / "good.poly").string(), (dir / "out").string(), bad,
                                (dir / "report.json").string(), log3),
             2);
+}
+
+
+TEST(verifyCli, UnwritableReportExitsThreeAndLeavesNothing) {
+  const fs::path dir = fresh_dir("unwritable");
+  const testing::Case c = testing::ring_with_bar();
+  write_poly((dir / "in.poly").string(), c.input);
+  write_mesh((dir / "out").string(), c.mesh);
+  std::ostringstream log;
+  const fs::path report = dir / "no-such-dir" / "report.json";
+  EXPECT_EQ(run_verify_command((dir / "in.poly").string(), (dir / "out").string(), Options{}, report.string(), log),
+            3);
+  EXPECT_NE(log.str().find(report.string()), std::string::npos) << log.str();
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  EXPECT_EQ(n, 4u);  // in.poly, out.node, out.ele, out.poly: no report, no temporary
 }
 
 }  // namespace
