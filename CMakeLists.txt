@@ -40,16 +40,32 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
-# The git revision is baked into run.json so that every result names the code that made it;
-# cmake/version.cmake refreshes it at every build.
+# The git revision, the compiler and the flags are baked into every JSON output's context
+# (engine/core/envelope.h) so that every result names the code that made it and how it was
+# compiled; cmake/version.cmake refreshes the revision at every build. The compiler and flags
+# are known at configure time and handed to it in build_info.cmake (bracket-quoted, so that
+# flags with quotes or semicolons pass through unchanged).
 set(DRLAB_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/drlab/version.h)
+set(DRLAB_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cmake)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(drlab_compile_options COMPILE_OPTIONS)
+string(JOIN " " drlab_cxx_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${drlab_compile_options})
+string(STRIP "${drlab_cxx_flags}" drlab_cxx_flags)
+file(CONFIGURE OUTPUT ${DRLAB_BUILD_INFO} CONTENT
+"set(DRLAB_CXX_COMPILER_ID [==[${CMAKE_CXX_COMPILER_ID}]==])
+set(DRLAB_CXX_COMPILER_VERSION [==[${CMAKE_CXX_COMPILER_VERSION}]==])
+set(DRLAB_BUILD_TYPE [==[${CMAKE_BUILD_TYPE}]==])
+set(DRLAB_CXX_FLAGS [==[${drlab_cxx_flags}]==])
+" @ONLY)
 add_custom_target(drlab_version ALL
   COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
-          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_INFO=${DRLAB_BUILD_INFO}
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${DRLAB_VERSION_HEADER}
   COMMENT "drlab version header")
 execute_process(COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
-                -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
+                -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_INFO=${DRLAB_BUILD_INFO}
+                -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
 
 # --- libraries, one per layer; arrows point one way: core <- kernel <- mesh <- ... ----------
 file(GLOB DRLAB_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp)

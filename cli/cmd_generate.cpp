@@ -137,7 +137,7 @@ void add_generate_command(CLI::App& app, Runner& run) {
     o->count_given = true;
   });
   sub->add_flag("--list", o->list, "List every family with its parameters, defaults, ranges and thesis figure");
-  sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/1)");
+  sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/2)");
   sub->footer("Families: " + family_names() +
               ".\nExamples:\n  drlab generate ping-pong --out pp.poly\n"
               "  drlab generate spiral --set k=8 --out spiral8.poly\n"

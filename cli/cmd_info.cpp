@@ -1,10 +1,12 @@
-// drlab info INPUT.poly: what the input is, as JSON (counts, bounding box, the minimum
+// drlab info INPUT.poly: what the input is, as JSON in the envelope of
+// engine/core/envelope.h (counts, bounding box, the minimum
 // input angle θ* of Assumption 2.2.1 and where it is, the largest vertex degree, the
 // smallest distance between disjoint features).
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "engine/core/envelope.h"
 #include "engine/kernel/pslg_metrics.h"
 
 namespace drlab::cli {
@@ -18,9 +20,9 @@ void add_info_command(CLI::App& app, Runner& run) {
   sub->add_option("--out", *out, "Also write the JSON to this file");
   run = [input, out]() {
     const Pslg g = load_pslg(*input);
-    nlohmann::json j = kernel::pslg_info(g);
+    nlohmann::json j = envelope(kernel::kInfoSchema);
     j["input"] = *input;
-    j["provenance"] = provenance();
+    j.update(kernel::pslg_info(g));
     std::cout << j.dump(2) << '\n';
     if (!out->empty()) write_json(*out, j);
     return kExitOk;

@@ -1,6 +1,6 @@
 // drlab mesh INPUT.poly --engine NAME --out DIR: runs one engine and writes DIR/mesh.node,
 // DIR/mesh.ele, DIR/mesh.poly (output segments) and DIR/run.json (engine, parameters,
-// counts, timings, status, version and git revision).
+// counts, timings, status; the context of engine/core/envelope.h).
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -11,12 +11,16 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
 #include "engine/core/io.h"
 #include "engine/engines/engine.h"
 
 namespace drlab::cli {
 
 namespace {
+// docs/run-json.md. Version 2: the provenance block became the envelope's `context`.
+constexpr const char* kRunSchema = "drlab.run/2";
+
 struct MeshArgs {
   std::string input;
   std::string out;
@@ -94,8 +98,8 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const auto t2 = std::chrono::steady_clock::now();
     write_mesh(prefix, result.mesh, header);
     const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    nlohmann::json run_json = {
-        {"schema", "drlab.run/1"},
+    nlohmann::json run_json = envelope(kRunSchema);
+    run_json.update({
         {"engine", args->options.engine},
         {"input", args->input},
         {"parameters",
@@ -126,8 +130,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
         {"files",
          {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
           {"events", args->events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
-        {"provenance", provenance()},
-    };
+    });
     write_json((std::filesystem::path(args->out) / "run.json").string(), run_json);
     if (!args->quiet) {
       std::cout << args->options.engine << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 
-#include "drlab/version.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 #include "engine/core/io.h"
@@ -24,10 +23,6 @@ Pslg load_pslg(const std::string& path) {
   Diagnostics problems = kernel::validate_pslg(g, where);
   if (!problems.empty()) throw InputError(std::move(problems));
   return g;
-}
-
-nlohmann::json provenance() {
-  return {{"drlab_version", kVersion}, {"git_revision", kGitRevision}};
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {

@@ -1,6 +1,6 @@
 // Shared plumbing of the subcommands: loading a PSLG (read + exact validation, all
-// problems reported, nothing half-loaded), writing JSON atomically, and the provenance
-// block every JSON output carries.
+// problems reported, nothing half-loaded) and writing JSON atomically. The envelope every
+// JSON output opens with is engine/core/envelope.h.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,9 +16,6 @@ Pslg load_pslg(const std::string& path);
 // Writes `j` (pretty, 2-space indent, trailing newline) through AtomicFile
 // (engine/core/atomic_file.h). Throws OutputError.
 void write_json(const std::string& path, const nlohmann::json& j);
-
-// {"drlab_version", "git_revision"}: which code produced a result.
-nlohmann::json provenance();
 
 // Peak resident set size of this process in bytes (getrusage).
 long long peak_rss_bytes();

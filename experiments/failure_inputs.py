@@ -5,7 +5,8 @@ the shrink ratio per cycle the diagnostics measure. Optionally Lake Superior (Fi
 
 Writes results/failure-inputs/summary.json (schema drlab.failure-inputs/1) and prints the
 same rows as a Markdown table. Every number comes from the runs' run.json files; nothing is
-typed in. Usage:
+typed in. The summary carries the `context` of the drlab that made the runs (taken from their
+run.json, schema drlab.run/2: version, revision, compiler, host, date). Usage:
 
   python3 experiments/failure_inputs.py [--drlab build/drlab] [--out results/failure-inputs]
                                         [--superior ../shared/data/superior.poly]
@@ -83,6 +84,7 @@ def main():
             rows.append(summarize("Lake Superior" + (" --augment bra-all" if extra else ""), engine, kappa, d))
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump({"schema": "drlab.failure-inputs/1",
+                   "context": run_context(rows[0]["dir"]) if rows else None,
                    "description": "thesis failure inputs (section 2.4) through the engines; one row per run",
                    "rows": rows}, f, indent=1)
         f.write("\n")
@@ -92,6 +94,11 @@ def main():
         ratio = "—" if r["shrink_ratio_per_cycle"] is None else f"{r['shrink_ratio_per_cycle']:.3f}"
         print(f"| {r['input']} | {r['engine']} | {r['kappa_deg']} | {r['status']} | {r['vertices']} | "
               f"{r['engine_seconds']:.3f} | {ratio} | {r['min_angle_deg']:.2f}° |")
+
+
+def run_context(d):
+    """The envelope context of a run's run.json (drlab.run/2 onwards; None before)."""
+    return json.load(open(os.path.join(d, "run.json"))).get("context")
 
 
 def summarize(label, engine, kappa, d):

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "drlab/version.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
 #include "generators/output.h"
 #include "generators/random.h"
 #include "generators/registry.h"
@@ -106,12 +106,8 @@ nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint
     if (!done)
       throw ParameterError("corpus: item " + std::to_string(i) + " could not be generated in 16 draws: " + last_error);
   }
-  nlohmann::json manifest = {{"schema", "drlab.corpus/1"},
-                             {"count", count},
-                             {"seed", seed},
-                             {"drlab_version", kVersion},
-                             {"families", corpus_families()},
-                             {"items", items}};
+  nlohmann::json manifest = envelope(kCorpusSchema);
+  manifest.update({{"count", count}, {"seed", seed}, {"families", corpus_families()}, {"items", items}});
   const std::string path = (std::filesystem::path(dir) / "corpus.json").string();
   write_file_atomically(path, manifest.dump(2) + "\n");
   return manifest;

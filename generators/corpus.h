@@ -3,11 +3,12 @@
 // with parameters drawn from (S, its index), for the engines' and experiments' tests.
 //
 //   DIR/NNNN-<family>.poly, DIR/NNNN-<family>.json   one generated input and its sidecar
-//   DIR/corpus.json                                 the manifest (schema "drlab.corpus/1"):
-//       {"schema", "count", "seed", "drlab_version",
+//   DIR/corpus.json                                 the manifest (schema "drlab.corpus/2"):
+//       {"schema", "context" (engine/core/envelope.h; version 2: it holds what version 1
+//        called "drlab_version"), "count", "seed", "families",
 //        "items": [{"index", "file", "family", "params", "seed", "counts", "theta_star_deg",
 //                   "command"}]}
-// Everything is a function of (N, S) only. Parameter draws that a family refuses (e.g. a
+// Everything but each JSON's "context" is a function of (N, S) only. Parameter draws that a family refuses (e.g. a
 // segment count that does not pack) are redrawn from the item's next sub-stream.
 #pragma once
 
@@ -18,6 +19,8 @@
 #include <vector>
 
 namespace drlab::generators {
+
+inline constexpr const char* kCorpusSchema = "drlab.corpus/2";
 
 struct CorpusItem {
   std::size_t index = 0;

@@ -5,6 +5,7 @@
 
 #include "drlab/version.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
 #include "engine/core/io.h"
 
 namespace drlab::generators {
@@ -55,8 +56,7 @@ std::string header_comment(const Generated& g) {
 
 nlohmann::json sidecar(const Generated& g, const std::vector<std::string>& files) {
   const FamilyInfo* info = find_family(g.family);
-  nlohmann::json j = nlohmann::json::object();
-  j["schema"] = "drlab.generate/1";
+  nlohmann::json j = envelope(kSidecarSchema);
   j["family"] = g.family;
   j["figure"] = g.figure;
   j["thesis_sentence"] = info ? info->thesis_sentence : "";
@@ -72,7 +72,6 @@ nlohmann::json sidecar(const Generated& g, const std::vector<std::string>& files
   j["theta_star_deg"] = g.properties.at("theta_star_deg");
   j["properties"] = g.properties;
   j["outputs"] = files;
-  j["drlab_version"] = kVersion;
   j["command"] = command_line(g);
   return j;
 }
@@ -119,7 +118,7 @@ std::string family_list_text() {
 }
 
 nlohmann::json family_list_json() {
-  nlohmann::json j = {{"schema", "drlab.generate-list/1"}, {"drlab_version", kVersion}};
+  nlohmann::json j = envelope(kListSchema);
   nlohmann::json fams = nlohmann::json::array();
   for (const FamilyInfo& f : families()) {
     nlohmann::json params = nlohmann::json::array();

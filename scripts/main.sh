@@ -59,8 +59,12 @@ for poly in "${inputs[@]}"; do
   run_one "$poly" cgal --min-angle 20.7
 done
 
+# The summary carries the context (engine/core/envelope.h) of the drlab that made the runs,
+# taken from one of their run.json files.
+context=$(python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))['context']))" \
+  "$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['dir'])" "${rows[0]}")/run.json")
 {
-  echo "{\"schema\": \"drlab.main-summary/1\", \"runs\": ["
+  echo "{\"schema\": \"drlab.main-summary/1\", \"context\": $context, \"runs\": ["
   for i in "${!rows[@]}"; do
     [ "$i" -gt 0 ] && echo ","
     printf '  %s' "${rows[$i]}"

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "engine/core/envelope.h"
 #include "verify/angle_bound.h"
 #include "verify/exact.h"
 #include "verify/input_domain.h"
@@ -1032,7 +1033,7 @@ Report Verifier::run() {
     }
   }
 
-  // Wall-clock seconds per phase, reported in the context (what a 10^6-triangle run
+  // Wall-clock seconds per phase, reported in the setup (what a 10^6-triangle run
   // spends where).
   json timings = json::object();
   auto clock = start_;
@@ -1070,7 +1071,7 @@ Report Verifier::run() {
                {"segment_tol", opt_.segment_tol},
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
                {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)}};
-  report.context = json{
+  report.setup = json{
       {"options", options},
       {"arithmetic",
        "exact, on the coordinates as written: GMP rationals for every reported value, GMP integers over a common "
@@ -1118,13 +1119,14 @@ const CheckResult* Report::find(const std::string& name) const {
 json Report::to_json() const {
   json cs = json::array();
   for (const auto& c : checks) cs.push_back(c.to_json());
-  return json{{"schema", kReportSchema},
-              {"what",
-               "exact verification of a triangle mesh against its input PSLG (thesis Assumption 2.2.2: complex, "
-               "Delaunay, conformality, quality), independent of the meshing engine"},
-              {"passed", passed()},
-              {"context", context},
-              {"checks", cs}};
+  json j = envelope<json>(kReportSchema);
+  j["what"] =
+      "exact verification of a triangle mesh against its input PSLG (thesis Assumption 2.2.2: complex, "
+      "Delaunay, conformality, quality), independent of the meshing engine";
+  j["passed"] = passed();
+  j["setup"] = setup;
+  j["checks"] = cs;
+  return j;
 }
 
 Report verify_mesh(const Pslg& input, const TriMesh& mesh, const Options& options) {

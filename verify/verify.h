@@ -37,7 +37,7 @@
 
 namespace drlab::verify {
 
-// Insertion-ordered, so a report reads top-down: schema, verdict, context, then each check
+// Insertion-ordered, so a report reads top-down: schema, context, verdict, setup, then each check
 // as name, what, status, summary, worst, witness, details.
 using Json = nlohmann::ordered_json;
 
@@ -68,14 +68,16 @@ struct CheckResult {
 
 struct Report {
   std::vector<CheckResult> checks;     // complex, delaunay, conformality, angles, holes
-  Json context;              // options, sizes, input problems
+  Json setup;                // options, arithmetic, sizes, input problems, timings
   [[nodiscard]] bool passed() const;
   [[nodiscard]] const CheckResult* find(const std::string& name) const;
-  // {"schema": "drlab.verify/1", "passed", "context", "checks": [...]}
+  // {"schema": "drlab.verify/2", "context" (engine/core/envelope.h), "what", "passed",
+  //  "setup", "checks": [...]}. Version 2: what version 1 called "context" (the options,
+  //  sizes and timings of this verification) is "setup"; "context" is the envelope's.
   [[nodiscard]] Json to_json() const;
 };
 
-inline constexpr const char* kReportSchema = "drlab.verify/1";
+inline constexpr const char* kReportSchema = "drlab.verify/2";
 
 // Verifies `mesh` against the PSLG it was made from. Never throws on a bad mesh (every
 // defect is a failed check); throws std::invalid_argument for options out of range.

@@ -448,7 +448,6 @@ nlohmann::json pslg_info(const Pslg& g) {
   const Usable u = usable_items(g);
   const Rotation rot = rotation(g, u);
   nlohmann::json j;
-  j["schema"] = "drlab.info/1";
   j["first_index"] = g.first_index;
   j["points"] = g.points.size();
   j["segments"] = g.segments.size();

@@ -4,8 +4,13 @@
 // an input is acceptable; on an invalid PSLG these measurements skip the items validation
 // would reject (missing or non-finite endpoints, zero-length segments) and still return.
 //
-// The JSON object, schema "drlab.info/1" (consumers should ignore unknown fields):
-//   "schema"          "drlab.info/1"
+// The JSON object of `drlab info`, schema "drlab.info/2" (consumers should ignore unknown
+// fields). pslg_info returns the measurements; drlab info puts them in the envelope of
+// engine/core/envelope.h beside "input", the path as given. Version 2: the provenance
+// block became the envelope's "context".
+//   "schema"          "drlab.info/2"
+//   "context"         engine/core/envelope.h
+//   "input"           the input path as given
 //   "first_index"     numbering of every vertex/segment id below: as in the file (0 or 1)
 //   "points"          number of input points
 //   "segments"        number of input segments
@@ -48,6 +53,9 @@
 
 namespace drlab::kernel {
 
+inline constexpr const char* kInfoSchema = "drlab.info/2";
+
+// The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);
 
 }  // namespace drlab::kernel

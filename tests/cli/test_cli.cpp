@@ -4,11 +4,13 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -68,7 +70,9 @@ TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("schema"), "drlab.info/1");
+  EXPECT_EQ(j.at("schema"), "drlab.info/2");
+  EXPECT_TRUE(j.at("context").contains("git_revision"));
+  EXPECT_EQ(j.at("input"), example("wedge-30.poly"));
   EXPECT_NE(r.out.find("30"), std::string::npos);
 }
 
@@ -83,7 +87,7 @@ TEST_F(Cli, MeshCdtWritesMeshFilesAndRunJson) {
   EXPECT_EQ(j.at("counts").at("output_vertices"), 8);
   // The square minus the hole, 8 vertices on two rings: the annulus needs 8 triangles.
   EXPECT_EQ(j.at("counts").at("output_triangles"), 8);
-  EXPECT_TRUE(j.at("provenance").contains("git_revision"));
+  EXPECT_EQ(j.at("schema"), "drlab.run/2");
   // The exact verifier accepts it in constrained mode.
   auto v = run("verify " + example("square-with-hole.poly") + " " + (out / "mesh").string() + " --constrained --out " +
                (dir_ / "report.json").string());
@@ -125,6 +129,68 @@ TEST_F(Cli, UnwritableOutputsAreErrorsThatLeaveNothing) {
                  (dir_ / "plain" / "v.json").string());
   EXPECT_EQ(ver.status, 3) << ver.out;
   EXPECT_FALSE(has_temporary(dir_));
+}
+
+// Every JSON drlab writes opens with the envelope of engine/core/envelope.h: a versioned
+// schema and the context it was made in (version, revision, compiler, flags, host, date).
+TEST_F(Cli, EveryJsonCarriesTheEnvelope) {
+  const auto poly = dir_ / "pp.poly", out = dir_ / "m";
+  ASSERT_EQ(run("generate ping-pong --out " + poly.string()).status, 0);
+  ASSERT_EQ(run("info " + poly.string() + " --out " + (dir_ / "info.json").string()).status, 0);
+  ASSERT_EQ(run("mesh " + poly.string() + " --engine cdt --quiet --out " + out.string()).status, 0);
+  const int verified = run("verify " + poly.string() + " " + (out / "mesh").string() + " --constrained --out " +
+                           (dir_ / "v.json").string())
+                           .status;
+  ASSERT_TRUE(verified == 0 || verified == 1) << verified;  // the report is written either way
+  ASSERT_EQ(run("generate corpus --count 2 --out " + (dir_ / "corpus").string()).status, 0);
+  const auto list = run("generate --list --json");
+  ASSERT_EQ(list.status, 0);
+  const std::vector<std::pair<std::string, nlohmann::json>> outputs = {
+      {"drlab.generate/2", nlohmann::json::parse(slurp(dir_ / "pp.json"))},
+      {"drlab.info/2", nlohmann::json::parse(slurp(dir_ / "info.json"))},
+      {"drlab.run/2", nlohmann::json::parse(slurp(out / "run.json"))},
+      {"drlab.verify/2", nlohmann::json::parse(slurp(dir_ / "v.json"))},
+      {"drlab.corpus/2", nlohmann::json::parse(slurp(dir_ / "corpus" / "corpus.json"))},
+      {"drlab.generate/2", nlohmann::json::parse(slurp(dir_ / "corpus" / "0000-random-polygon.json"))},
+      {"drlab.generate-list/2", nlohmann::json::parse(list.out)},
+  };
+  for (const auto& [schema, j] : outputs) {
+    SCOPED_TRACE(schema);
+    EXPECT_EQ(j.at("schema"), schema);
+    const auto& c = j.at("context");
+    for (const char* key : {"drlab_version", "git_revision", "build_type", "cxx_flags", "host_name", "date"}) {
+      EXPECT_FALSE(c.at(key).get<std::string>().empty()) << key;
+    }
+    EXPECT_FALSE(c.at("compiler").at("id").get<std::string>().empty());
+    EXPECT_FALSE(c.at("compiler").at("version").get<std::string>().empty());
+    EXPECT_TRUE(c.at("num_cpus").is_number_unsigned());
+    // ISO 8601 in UTC, to the second: 2024-05-01T12:34:56Z.
+    const std::string date = c.at("date");
+    ASSERT_EQ(date.size(), 20u) << date;
+    EXPECT_EQ(date[10], 'T');
+    EXPECT_EQ(date.back(), 'Z');
+    EXPECT_FALSE(j.contains("provenance"));
+    EXPECT_FALSE(j.contains("drlab_version"));
+  }
+  // The flags the outputs' bytes rest on are recorded.
+  EXPECT_NE(outputs[2].second.at("context").at("cxx_flags").get<std::string>().find("-ffp-contract=off"),
+            std::string::npos);
+}
+
+// SOURCE_DATE_EPOCH (reproducible-builds.org) fixes the date, and then the whole info JSON
+// of two runs is byte-identical: the date is the only part of a context that varies.
+TEST_F(Cli, SourceDateEpochFixesTheDate) {
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  const auto a = run("info " + example("wedge-30.poly"));
+  const auto b = run("info " + example("wedge-30.poly"));
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  ASSERT_EQ(a.status, 0) << a.out;
+  EXPECT_EQ(a.out, b.out);
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j.at("context").at("date"), "2023-11-14T22:13:20Z");
+  EXPECT_EQ(j.at("context").at("date_source"), "SOURCE_DATE_EPOCH");
+  const auto now = nlohmann::json::parse(run("info " + example("wedge-30.poly")).out);
+  EXPECT_EQ(now.at("context").at("date_source"), "clock");
 }
 
 TEST_F(Cli, MeshOutputsAreByteIdenticalAcrossRuns) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "drlab/version.h"
+#include "engine/core/envelope.h"
 #include "engine/core/io.h"
 #include "engine/kernel/validate.h"
 #include "generators/corpus.h"
@@ -45,14 +46,22 @@ class TempDir {
   fs::path path_;
 };
 
-// Every file of `a` has an identical twin in `b`, and vice versa.
+// Every file of `a` has an identical twin in `b`, and vice versa: byte for byte, except the
+// "context" of a JSON (engine/core/envelope.h: it holds the date), which is left out of the
+// comparison of .json files and of nothing else.
 void expect_same_tree(const fs::path& a, const fs::path& b) {
   std::size_t n = 0;
   for (const auto& e : fs::directory_iterator(a)) {
     ++n;
     const fs::path twin = b / e.path().filename();
     ASSERT_TRUE(fs::exists(twin)) << twin;
-    EXPECT_EQ(slurp(e.path()), slurp(twin)) << e.path().filename();
+    if (e.path().extension() == ".json") {
+      const auto ja = nlohmann::json::parse(slurp(e.path())), jb = nlohmann::json::parse(slurp(twin));
+      ASSERT_TRUE(ja.contains("context")) << e.path().filename();
+      EXPECT_EQ(without_context(ja).dump(), without_context(jb).dump()) << e.path().filename();
+    } else {
+      EXPECT_EQ(slurp(e.path()), slurp(twin)) << e.path().filename();
+    }
   }
   std::size_t m = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(b)) ++m;
@@ -106,7 +115,7 @@ TEST(generatorsOutput, HeaderAndSidecarRecordFamilyParametersAndSeed) {
                       "--set box_margin=1 --seed 77\n"),
             std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(slurp(d.path() / "s.json"));
-  EXPECT_EQ(j["schema"], "drlab.generate/1");
+  EXPECT_EQ(j["schema"], "drlab.generate/2");
   EXPECT_EQ(j["family"], "spiral");
   EXPECT_EQ(j["figure"], "Figure 6 (section 2.4)");
   EXPECT_EQ(j["seed"], 77);
@@ -117,7 +126,8 @@ TEST(generatorsOutput, HeaderAndSidecarRecordFamilyParametersAndSeed) {
   EXPECT_EQ(j["counts"]["segments"], 9 + 4);
   EXPECT_NEAR(j["theta_star_deg"].get<double>(), 40.0, 1e-9);
   EXPECT_TRUE(j["properties"]["last_endpoint_encroaches_s0"].get<bool>());
-  EXPECT_EQ(j["drlab_version"], kVersion);
+  EXPECT_EQ(j["context"]["drlab_version"], kVersion);
+  EXPECT_EQ(j["context"]["git_revision"], kGitRevision);
   // The file reads back as exactly the generated PSLG and validates.
   const Pslg back = read_poly((d.path() / "s.poly").string());
   EXPECT_EQ(back.points, g.pslg.points);
@@ -207,7 +217,8 @@ TEST(generatorsOutput, CorpusIsMixedValidAndDeterministic) {
   const nlohmann::json manifest = write_corpus(a.path().string(), 24, 2024);
   write_corpus(b.path().string(), 24, 2024);
   expect_same_tree(a.path(), b.path());
-  EXPECT_EQ(manifest["schema"], "drlab.corpus/1");
+  EXPECT_EQ(manifest["schema"], "drlab.corpus/2");
+  EXPECT_EQ(manifest["context"]["drlab_version"], kVersion);
   ASSERT_EQ(manifest["items"].size(), 24u);
   std::map<std::string, int> per_family;
   for (const auto& item : manifest["items"]) {
@@ -237,6 +248,8 @@ TEST(generatorsOutput, ListNamesEveryFamilyWithItsParameters) {
     for (const ParamSpec& s : f.params) EXPECT_NE(text.find(s.name), std::string::npos) << f.name << " " << s.name;
   }
   const nlohmann::json j = family_list_json();
+  EXPECT_EQ(j["schema"], "drlab.generate-list/2");
+  EXPECT_TRUE(j["context"].contains("git_revision"));
   EXPECT_EQ(j["families"].size(), families().size());
   EXPECT_EQ(j["families"][0]["params"][0]["name"], "angle");
   EXPECT_EQ(j["families"][0]["params"][0]["default"], "27");

@@ -110,7 +110,6 @@ TEST(PslgInfo, DomainAngleOfAnOpenPolylineIsNull) {
 TEST(PslgInfo, SuperiorCountsBoxAndWhereThetaStarIs) {
   DRLAB_REQUIRE_SHARED_DATA();
   const nlohmann::json info = pslg_info(read_poly(shared("superior.poly")));
-  EXPECT_EQ(info["schema"], "drlab.info/1");
   EXPECT_EQ(info["first_index"], 1);
   EXPECT_EQ(info["points"], 518);
   EXPECT_EQ(info["segments"], 518);

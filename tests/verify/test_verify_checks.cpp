@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "drlab/version.h"
 #include "tests/verify/mesh_builders.h"
 #include "verify/verify.h"
 
@@ -280,7 +281,7 @@ TEST(verifyChecks, ReportExplainsItself) {
   Options o;
   o.min_angle_deg = 30;
   const Json j = verify_mesh(c.input, c.mesh, o).to_json();
-  EXPECT_EQ(j.at("schema"), "drlab.verify/1");
+  EXPECT_EQ(j.at("schema"), "drlab.verify/2");
   EXPECT_TRUE(j.at("passed"));
   ASSERT_EQ(j.at("checks").size(), 5u);
   const std::vector<std::string> names = {"complex", "delaunay", "conformality", "angles", "holes"};
@@ -291,8 +292,9 @@ TEST(verifyChecks, ReportExplainsItself) {
     EXPECT_EQ(ch.at("status"), "PASS");
     for (const char* key : {"passed", "summary", "worst", "witness", "details"}) EXPECT_TRUE(ch.contains(key)) << key;
   }
-  EXPECT_EQ(j.at("context").at("options").at("min_angle_deg"), 30.0);
-  EXPECT_EQ(j.at("context").at("mesh").at("triangles"), 120);
+  EXPECT_EQ(j.at("setup").at("options").at("min_angle_deg"), 30.0);
+  EXPECT_EQ(j.at("setup").at("mesh").at("triangles"), 120);
+  EXPECT_EQ(j.at("context").at("drlab_version"), std::string(kVersion));
 }
 
 TEST(verifyChecks, OptionsOutOfRangeThrow) {

@@ -42,7 +42,7 @@ TEST(verifyCli, CleanMeshPassesAndWritesTheReport) {
     EXPECT_EQ(e.path().filename().string().find(".drlab-tmp-"), std::string::npos) << e.path();
   }
   const auto j = read_json(dir / "report.json");
-  EXPECT_EQ(j.at("schema"), "drlab.verify/1");
+  EXPECT_EQ(j.at("schema"), "drlab.verify/2");
   EXPECT_TRUE(j.at("passed"));
   EXPECT_NE(log.str().find("PASS  complex"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("PASS  angles"), std::string::npos);
