@@ -82,6 +82,13 @@ target_link_libraries(drlab_kernel PUBLIC Boost::boost)
 # not our code); silence that note so that the build output shows only our diagnostics.
 target_compile_definitions(drlab_kernel PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 
+# Descriptive measurements of inputs (drlab info) above the kernel, which keeps predicates and
+# constructions only.
+file(GLOB DRLAB_INSPECT_SOURCES CONFIGURE_DEPENDS engine/inspect/*.cpp)
+add_library(drlab_inspect STATIC ${DRLAB_INSPECT_SOURCES})
+target_link_libraries(drlab_inspect PUBLIC drlab_kernel)
+target_compile_definitions(drlab_inspect PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # as for drlab_kernel
+
 file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
 target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
@@ -109,7 +116,7 @@ endif()
 
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
-target_link_libraries(drlab PRIVATE drlab_engines CLI11::CLI11)
+target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect CLI11::CLI11)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()

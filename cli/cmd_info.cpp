@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/envelope.h"
-#include "engine/kernel/pslg_metrics.h"
+#include "engine/inspect/pslg_metrics.h"
 
 namespace drlab::cli {
 
@@ -20,9 +20,9 @@ void add_info_command(CLI::App& app, Runner& run) {
   sub->add_option("--out", *out, "Also write the JSON to this file");
   run = [input, out]() {
     const Pslg g = load_pslg(*input);
-    nlohmann::json j = envelope(kernel::kInfoSchema);
+    nlohmann::json j = envelope(inspect::kInfoSchema);
     j["input"] = *input;
-    j.update(kernel::pslg_info(g));
+    j.update(inspect::pslg_info(g));
     std::cout << j.dump(2) << '\n';
     if (!out->empty()) write_json(*out, j);
     return kExitOk;

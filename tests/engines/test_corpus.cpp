@@ -11,7 +11,7 @@
 #include <map>
 
 #include "engine/engines/engine.h"
-#include "engine/kernel/pslg_metrics.h"
+#include "engine/inspect/pslg_metrics.h"
 #include "generators/registry.h"
 #include "verify/verify.h"
 
@@ -31,7 +31,7 @@ std::vector<Item> corpus() {
   for (std::uint64_t seed = 1; seed <= 70; ++seed) {
     const auto add = [&](const std::string& family, const std::map<std::string, std::string>& set) {
       auto g = drlab::generators::generate(family, set, seed);
-      const auto info = drlab::kernel::pslg_info(g.pslg);
+      const auto info = drlab::inspect::pslg_info(g.pslg);
       const auto& m = info.at("min_input_angle");
       const double theta = m.is_null() ? 90.0 : m.at("degrees").get<double>();
       out.push_back({family + "#" + std::to_string(seed), std::move(g.pslg), theta});

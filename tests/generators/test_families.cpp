@@ -6,7 +6,7 @@
 #include <set>
 
 #include "engine/kernel/predicates.h"
-#include "engine/kernel/pslg_metrics.h"
+#include "engine/inspect/pslg_metrics.h"
 #include "engine/kernel/validate.h"
 #include "generators/geometry.h"
 #include "generators/registry.h"
@@ -167,7 +167,7 @@ TEST(generatorsFamilies, LakeDefaultReproducesSuperiorStatistics) {
   EXPECT_GT(deg(other), 15.02);
   EXPECT_NEAR(g.properties["theta_star_deg"].get<double>(), 15.02, 1e-9);
   // A second measurement, by the kernel's own (independent) code for `drlab info`.
-  EXPECT_NEAR(kernel::pslg_info(g.pslg)["min_input_angle"]["degrees"].get<double>(), 15.02, 1e-9);
+  EXPECT_NEAR(inspect::pslg_info(g.pslg)["min_input_angle"]["degrees"].get<double>(), 15.02, 1e-9);
   expect_valid(g.pslg);  // in particular no crossing
 }
 

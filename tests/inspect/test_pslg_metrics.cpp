@@ -1,9 +1,9 @@
-// `drlab info` measurements (engine/kernel/pslg_metrics.h): the documented minimum input
+// `drlab info` measurements (engine/inspect/pslg_metrics.h): the documented minimum input
 // angles of the shared inputs, hand-checkable small cases, robustness on invalid input,
 // and speed on a 50,000-segment coastline.
+#include "engine/inspect/pslg_metrics.h"
 #include "tests/kernel/fixtures.h"
 #include "tests/shared_data.h"
-#include "engine/kernel/pslg_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -14,11 +14,11 @@
 
 #include "engine/core/io.h"
 
-namespace drlab::kernel {
+namespace drlab::inspect {
 namespace {
 
-using testing::coastline;
-using testing::in_memory;
+using kernel::testing::coastline;
+using kernel::testing::in_memory;
 
 std::string shared(const std::string& name) { return std::string(DRLAB_SHARED_DATA) + "/" + name; }
 
@@ -216,4 +216,4 @@ TEST(PslgInfo, FiftyThousandSegmentCoastlineScales) {
 }
 
 }  // namespace
-}  // namespace drlab::kernel
+}  // namespace drlab::inspect

@@ -1,4 +1,7 @@
-// Descriptive measurements of an input PSLG, for `drlab info`. These are reported
+// Descriptive measurements of an input PSLG, for `drlab info`. They live above the kernel
+// (engine/inspect/, library drlab_inspect), which keeps the predicates and constructions
+// only: this layer uses the kernel's exact predicates and adds nothing the engine decides
+// on. These are reported
 // numbers, not decisions: angles and distances are computed in double (atan2, hypot) and
 // nothing in the engine branches on them. Validation (validate.h) is what decides whether
 // an input is acceptable; on an invalid PSLG these measurements skip the items validation
@@ -51,11 +54,11 @@
 
 #include "engine/core/pslg.h"
 
-namespace drlab::kernel {
+namespace drlab::inspect {
 
 inline constexpr const char* kInfoSchema = "drlab.info/2";
 
 // The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);
 
-}  // namespace drlab::kernel
+}  // namespace drlab::inspect

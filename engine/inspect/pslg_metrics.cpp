@@ -1,5 +1,5 @@
 // Measurements for `drlab info` (see pslg_metrics.h for the JSON fields).
-#include "engine/kernel/pslg_metrics.h"
+#include "engine/inspect/pslg_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,11 @@
 
 #include "engine/kernel/predicates.h"
 
-namespace drlab::kernel {
+namespace drlab::inspect {
+
+using kernel::lex_less;
+using kernel::orient2d;
+using kernel::Sign;
 
 namespace {
 
@@ -464,4 +468,4 @@ nlohmann::json pslg_info(const Pslg& g) {
   return j;
 }
 
-}  // namespace drlab::kernel
+}  // namespace drlab::inspect
