@@ -83,8 +83,12 @@ namespace {
 
 std::string temp_name_beside(const std::string& path, unsigned long serial) {
   const std::filesystem::path p(path);
-  const std::string name = "." + p.filename().string() + ".drlab-tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(serial);
+  std::string name(1, '.');  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + s
+  name += p.filename().string();
+  name += ".drlab-tmp-";
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(serial);
   return (p.parent_path() / name).string();
 }
 

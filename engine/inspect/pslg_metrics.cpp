@@ -72,13 +72,19 @@ nlohmann::json bounding_box(const Pslg& g, const Usable& u) {
 // h is segment h/2 traversed a->b (h even) or b->a (h odd); a spoke is a half-edge seen from
 // its tail. Sector j is the angle swept counter-clockwise from spoke j to the next spoke at
 // the same vertex; the sectors at a vertex are the corners of the faces around it.
+//
+// The order is decided exactly (direction_before below), never by atan2 of the rounded
+// differences: at large coordinates two spokes whose directions differ by less than the
+// rounding of dx, dy get equal or even swapped atan2 values, and a swapped rotation traces
+// faces that do not exist. The faces decide which corners are in the domain, and so which
+// corner drlab info reports, so they rest on the exact orient2d, as every decision does.
 
 Index tail(const Pslg& g, Index h) { return h % 2 == 0 ? g.segments[h / 2].a : g.segments[h / 2].b; }
 Index head(const Pslg& g, Index h) { return h % 2 == 0 ? g.segments[h / 2].b : g.segments[h / 2].a; }
 
 struct Spoke {
-  double angle;  // atan2 direction, in (-pi, pi]
-  double dx, dy;
+  Point2 to;       // the head, for the exact order
+  double dx, dy;   // rounded direction, for the reported angles only
   Index half_edge;
 };
 
@@ -115,15 +121,18 @@ Rotation rotation(const Pslg& g, const Usable& u) {
   for (Index h = 0; h < 2 * g.segments.size(); ++h) {
     if (!u.segment[h / 2]) continue;
     const Point2 &from = g.points[tail(g, h)], &to = g.points[head(g, h)];
-    const double dx = to.x - from.x, dy = to.y - from.y;
-    rot.spokes[fill[tail(g, h)]++] = {std::atan2(dy, dx), dx, dy, h};
+    rot.spokes[fill[tail(g, h)]++] = {to, to.x - from.x, to.y - from.y, h};
   }
   rot.slot.assign(2 * g.segments.size(), 0);
   for (Index v = 0; v < g.points.size(); ++v) {
     const auto first = rot.spokes.begin() + static_cast<std::ptrdiff_t>(rot.offset[v]);
     const auto last = rot.spokes.begin() + static_cast<std::ptrdiff_t>(rot.offset[v + 1]);
-    std::sort(first, last, [](const Spoke& a, const Spoke& b) {
-      return a.angle < b.angle || (a.angle == b.angle && a.half_edge < b.half_edge);
+    const Point2& from = g.points[v];
+    // Equal directions (overlapping segments, which validation rejects) keep half-edge order.
+    std::sort(first, last, [&from](const Spoke& a, const Spoke& b) {
+      if (direction_before(from, a.to, b.to)) return true;
+      if (direction_before(from, b.to, a.to)) return false;
+      return a.half_edge < b.half_edge;
     });
     for (std::size_t j = rot.offset[v]; j < rot.offset[v + 1]; ++j) {
       rot.slot[rot.spokes[j].half_edge] = j;
@@ -141,14 +150,23 @@ double angle_between(const Spoke& a, const Spoke& b) {
   return std::atan2(std::fabs(a.dx * b.dy - a.dy * b.dx), a.dx * b.dx + a.dy * b.dy) * kDegrees;
 }
 
-// Sector j swept counter-clockwise, in degrees, in [0, 360].
-double sector_degrees(const Rotation& rot, std::size_t j) {
+// Sector j swept counter-clockwise, in degrees, in [0, 360]. Whether the sweep is below or
+// above a half turn is decided exactly; only its size is measured in double.
+double sector_degrees(const Pslg& g, const Rotation& rot, std::size_t j) {
   const std::size_t k = rot.next_slot(j);
   if (k == j) return 360.0;  // a vertex with one segment
-  double sweep = rot.spokes[k].angle - rot.spokes[j].angle;
-  if (k < j) sweep += 2 * std::numbers::pi;  // the sector across the direction (-1, 0)
-  const double narrow = angle_between(rot.spokes[j], rot.spokes[k]);
-  return sweep <= std::numbers::pi ? narrow : 360.0 - narrow;
+  const Spoke &a = rot.spokes[j], &b = rot.spokes[k];
+  const double narrow = angle_between(a, b);
+  const Point2& v = g.points[rot.vertex_of[j]];
+  switch (orient2d(v, a.to, b.to)) {
+    case Sign::Positive: return narrow;           // b turns left of a: a sweep below pi
+    case Sign::Negative: return 360.0 - narrow;  // right: above pi
+    case Sign::Zero: break;
+  }
+  // On one line: opposite directions sweep exactly pi; equal ones sweep 0, or the full turn
+  // when the sector wraps past the direction (-1, 0) (every spoke then has that direction).
+  const bool opposite = direction_before(v, a.to, b.to) || direction_before(v, b.to, a.to);
+  return opposite || k > j ? narrow : 360.0 - narrow;
 }
 
 // The smallest corner found so far, and where.
@@ -308,7 +326,8 @@ class Domain {
 
   void find_outer_cycles() {
     // The lowest vertex of each component (lexicographic, exact) has every neighbour at an
-    // angle in (-pi/2, pi/2], so its last sector faces (-1, 0): the outside.
+    // angle in (-pi/2, pi/2]; the rotation runs over (-pi, pi] (direction_before), so its
+    // last sector faces (-1, 0): the outside.
     std::vector<Index> lowest(g_.points.size(), kNoIndex);
     for (Index v = 0; v < g_.points.size(); ++v) {
       if (rot_.degree(v) == 0) continue;
@@ -373,7 +392,9 @@ nlohmann::json min_domain_angle(const Pslg& g, const Usable& u, const Rotation& 
   for (Index v = 0; v < g.points.size(); ++v) {
     if (rot.degree(v) < 2) continue;
     for (std::size_t j = rot.offset[v]; j < rot.offset[v + 1]; ++j) {
-      if (domain.contains_sector(j)) best.consider(sector_degrees(rot, j), v, rot.spokes[j], rot.spokes[rot.next_slot(j)]);
+      if (domain.contains_sector(j)) {
+        best.consider(sector_degrees(g, rot, j), v, rot.spokes[j], rot.spokes[rot.next_slot(j)]);
+      }
     }
   }
   return best.json(g);
@@ -447,6 +468,17 @@ nlohmann::json min_feature_distance(const Pslg& g, const Usable& u) {
 }
 
 }  // namespace
+
+bool direction_before(const Point2& from, const Point2& a, const Point2& b) {
+  // The half-turn (-pi, 0] -- below `from`, or level with it and to its right -- comes
+  // first; the coordinates themselves are compared, exactly.
+  const auto lower = [&from](const Point2& p) { return p.y < from.y || (p.y == from.y && p.x > from.x); };
+  const bool la = lower(a), lb = lower(b);
+  if (la != lb) return la;
+  // Within one half-turn two directions are less than pi apart, so b comes after a exactly
+  // when from, a, b turn counter-clockwise.
+  return orient2d(from, a, b) == Sign::Positive;
+}
 
 nlohmann::json pslg_info(const Pslg& g) {
   const Usable u = usable_items(g);

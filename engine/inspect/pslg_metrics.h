@@ -61,4 +61,11 @@ inline constexpr const char* kInfoSchema = "drlab.info/2";
 // The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);
 
+// The order of the rotation system the faces are traced with: whether the direction from
+// `from` to `a` comes strictly before the direction from `from` to `b` counter-clockwise,
+// starting just past (-1, 0) -- atan2's range (-pi, pi] -- decided exactly (coordinate
+// comparisons and the kernel's orient2d), never by atan2 of rounded differences. a and b
+// differ from `from`; equal directions are not ordered (false both ways).
+bool direction_before(const Point2& from, const Point2& a, const Point2& b);
+
 }  // namespace drlab::inspect

@@ -11,8 +11,10 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "engine/core/io.h"
+#include "engine/kernel/predicates.h"
 
 namespace drlab::inspect {
 namespace {
@@ -213,6 +215,45 @@ TEST(PslgInfo, FiftyThousandSegmentCoastlineScales) {
   EXPECT_GT(info["min_input_angle"]["degrees"].get<double>(), 60.0);
   EXPECT_GE(info["min_domain_angle"]["degrees"].get<double>(), info["min_input_angle"]["degrees"].get<double>());
   EXPECT_GT(info["min_feature_distance"]["distance"].get<double>(), 0.0);
+}
+
+
+// The rotation system orders spokes exactly. From F = (2^54 + 4, 3 * 2^52) the directions to
+// A = (2, 6) and B = (0, 3) differ by less than the rounding of F's coordinates differences:
+// atan2 of the rounded dx, dy puts B first, but B lies counter-clockwise of A (orient2d is
+// positive), so A comes first.
+TEST(PslgInfo, SpokesAreOrderedExactlyWhereAtan2OfRoundedDifferencesIsWrong) {
+  const Point2 f{18014398509481988.0, 13510798882111488.0}, a{2, 6}, b{0, 3};
+  ASSERT_EQ(f.x, std::ldexp(1.0, 54) + 4);
+  ASSERT_EQ(f.y, 3 * std::ldexp(1.0, 52));
+  EXPECT_GT(std::atan2(a.y - f.y, a.x - f.x), std::atan2(b.y - f.y, b.x - f.x));  // the misorder
+  EXPECT_EQ(kernel::orient2d(f, a, b), kernel::Sign::Positive);
+  EXPECT_TRUE(direction_before(f, a, b));
+  EXPECT_FALSE(direction_before(f, b, a));
+  // The order starts just past (-1, 0), as atan2's range (-pi, pi]: straight down, right,
+  // up, then left, last.
+  const Point2 o{0, 0}, left{-1, 0}, down{0, -1}, right{1, 0}, up{0, 1}, up_left{-1, 1e-300};
+  const std::vector<Point2> ccw = {down, right, up, up_left, left};
+  for (std::size_t i = 0; i < ccw.size(); ++i) {
+    EXPECT_FALSE(direction_before(o, ccw[i], ccw[i])) << i;
+    for (std::size_t k = i + 1; k < ccw.size(); ++k) {
+      EXPECT_TRUE(direction_before(o, ccw[i], ccw[k])) << i << " " << k;
+      EXPECT_FALSE(direction_before(o, ccw[k], ccw[i])) << i << " " << k;
+    }
+  }
+  EXPECT_FALSE(direction_before(o, right, Point2{2, 0}));  // one direction: no order
+  EXPECT_FALSE(direction_before(o, Point2{2, 0}, right));
+
+  // The thin triangle F, A, B with a dangling segment from F straight up. Traced with the
+  // exact rotation, the domain is the triangle and its smallest corner is the sliver at F
+  // between FA and FB.
+  const Point2 c{f.x, f.y + std::ldexp(1.0, 52)};
+  const Pslg g = in_memory({f, a, b, c}, {{0, 1}, {1, 2}, {2, 0}, {0, 3}});
+  const nlohmann::json corner = pslg_info(g)["min_domain_angle"];
+  ASSERT_FALSE(corner.is_null());
+  EXPECT_EQ(corner["vertex"], 1);  // F (numbered from 1)
+  EXPECT_EQ(corner["segments"], nlohmann::json::parse("[1, 3]"));
+  EXPECT_LT(corner["degrees"].get<double>(), 1e-12);
 }
 
 }  // namespace
