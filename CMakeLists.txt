@@ -40,16 +40,32 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
-# The git revision is baked into run.json so that every result names the code that made it;
-# cmake/version.cmake refreshes it at every build.
+# The git revision, the compiler and the flags are baked into every JSON output's context
+# (engine/core/envelope.h) so that every result names the code that made it and how it was
+# compiled; cmake/version.cmake refreshes the revision at every build. The compiler and flags
+# are known at configure time and handed to it in build_info.cmake (bracket-quoted, so that
+# flags with quotes or semicolons pass through unchanged).
 set(DRLAB_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/drlab/version.h)
+set(DRLAB_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cmake)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(drlab_compile_options COMPILE_OPTIONS)
+string(JOIN " " drlab_cxx_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${drlab_compile_options})
+string(STRIP "${drlab_cxx_flags}" drlab_cxx_flags)
+file(CONFIGURE OUTPUT ${DRLAB_BUILD_INFO} CONTENT
+"set(DRLAB_CXX_COMPILER_ID [==[${CMAKE_CXX_COMPILER_ID}]==])
+set(DRLAB_CXX_COMPILER_VERSION [==[${CMAKE_CXX_COMPILER_VERSION}]==])
+set(DRLAB_BUILD_TYPE [==[${CMAKE_BUILD_TYPE}]==])
+set(DRLAB_CXX_FLAGS [==[${drlab_cxx_flags}]==])
+" @ONLY)
 add_custom_target(drlab_version ALL
   COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
-          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_INFO=${DRLAB_BUILD_INFO}
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${DRLAB_VERSION_HEADER}
   COMMENT "drlab version header")
 execute_process(COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DOUT_FILE=${DRLAB_VERSION_HEADER}
-                -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
+                -DPROJECT_VERSION=${PROJECT_VERSION} -DBUILD_INFO=${DRLAB_BUILD_INFO}
+                -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
 
 # --- libraries, one per layer; arrows point one way: core <- kernel <- mesh <- ... ----------
 file(GLOB DRLAB_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp)
@@ -65,6 +81,13 @@ target_link_libraries(drlab_kernel PUBLIC Boost::boost)
 # Boost 1.74's Geometry includes one of Boost's own deprecated headers (a #pragma message,
 # not our code); silence that note so that the build output shows only our diagnostics.
 target_compile_definitions(drlab_kernel PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+
+# Descriptive measurements of inputs (drlab info) above the kernel, which keeps predicates and
+# constructions only.
+file(GLOB DRLAB_INSPECT_SOURCES CONFIGURE_DEPENDS engine/inspect/*.cpp)
+add_library(drlab_inspect STATIC ${DRLAB_INSPECT_SOURCES})
+target_link_libraries(drlab_inspect PUBLIC drlab_kernel)
+target_compile_definitions(drlab_inspect PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # as for drlab_kernel
 
 file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
@@ -93,7 +116,7 @@ endif()
 
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
-target_link_libraries(drlab PRIVATE drlab_engines CLI11::CLI11)
+target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect CLI11::CLI11)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()

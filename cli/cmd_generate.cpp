@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "engine/core/atomic_file.h"
 #include "generators/corpus.h"
 #include "generators/output.h"
 #include "generators/registry.h"
@@ -67,6 +68,8 @@ int run_generate(const GenerateOptions& o) {
       try {
         manifest = gen::write_corpus(o.out, o.count, o.seed);
       } catch (const std::filesystem::filesystem_error& e) {
+        return usage_error(std::string("cannot write the corpus: ") + e.what());
+      } catch (const OutputError& e) {
         return usage_error(std::string("cannot write the corpus: ") + e.what());
       }
       std::cout << "wrote " << manifest["items"].size() << " inputs and " << o.out << "/corpus.json (seed " << o.seed
@@ -134,7 +137,7 @@ void add_generate_command(CLI::App& app, Runner& run) {
     o->count_given = true;
   });
   sub->add_flag("--list", o->list, "List every family with its parameters, defaults, ranges and thesis figure");
-  sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/1)");
+  sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/2)");
   sub->footer("Families: " + family_names() +
               ".\nExamples:\n  drlab generate ping-pong --out pp.poly\n"
               "  drlab generate spiral --set k=8 --out spiral8.poly\n"

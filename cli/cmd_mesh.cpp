@@ -1,21 +1,23 @@
 // drlab mesh INPUT.poly --engine NAME --out DIR: runs one engine and writes DIR/mesh.node,
 // DIR/mesh.ele, DIR/mesh.poly (output segments) and DIR/run.json (engine, parameters,
-// counts, timings, status, version and git revision).
+// counts, timings, status; the context of engine/core/envelope.h).
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <unistd.h>  // isatty: progress by default on a terminal
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
 #include "engine/core/io.h"
 #include "engine/core/guarantees.h"
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
 #include "engine/kernel/hull.h"
-#include "engine/kernel/pslg_metrics.h"
+#include "engine/inspect/pslg_metrics.h"
 
 namespace drlab::cli {
 
@@ -27,7 +29,7 @@ namespace {
 // hull's).
 nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& input) {
   const Pslg meshed = o.convex_hull ? kernel::close_convex_hull(input).pslg : input;
-  const nlohmann::json theta = kernel::pslg_info(meshed).at("min_input_angle");
+  const nlohmann::json theta = inspect::pslg_info(meshed).at("min_input_angle");
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
   const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg);
   return {{"theorem", to_string(row.guarantee)},
@@ -37,6 +39,9 @@ nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::Engi
           {"why", b.why},
           {"verify_mode", row.output == engines::OutputKind::ConstrainedDelaunay ? "constrained" : "conforming"}};
 }
+
+// docs/run-json.md. Version 2: the provenance block became the envelope's `context`.
+constexpr const char* kRunSchema = "drlab.run/2";
 
 struct MeshArgs {
   std::string input;
@@ -99,28 +104,27 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     }
     std::filesystem::create_directories(args->out);
     const std::string events_path = (std::filesystem::path(args->out) / "events.jsonl").string();
-    std::ofstream events;
+    // The writer thread of the event log (engine/refine/events.h) writes into the atomic
+    // file's stream; the log appears under its name only once the run has ended and every
+    // line is written, so a crashed or failed run leaves no partial events.jsonl.
+    std::optional<AtomicFile> events;
     if (args->events) {
-      events.open(events_path + ".tmp", std::ios::binary | std::ios::trunc);
-      if (!events) throw std::runtime_error("cannot write " + events_path);
-      args->options.events = &events;
+      events.emplace(events_path);
+      args->options.events = &events->stream();
     }
     if (args->progress || (!args->quiet && ::isatty(STDERR_FILENO) == 1)) args->options.progress = &std::cerr;
     const auto t1 = std::chrono::steady_clock::now();
     engines::EngineRun result = engines::run_engine(input, args->options);
     const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    if (args->events) {
-      events.close();
-      std::filesystem::rename(events_path + ".tmp", events_path);
-    }
+    if (events) events->commit();
     const std::string prefix = (std::filesystem::path(args->out) / "mesh").string();
     // The header names the input only, so that `drlab replay` reproduces the files exactly.
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();
     const auto t2 = std::chrono::steady_clock::now();
     write_mesh(prefix, result.mesh, header);
     const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    nlohmann::json run_json = {
-        {"schema", "drlab.run/1"},
+    nlohmann::json run_json = envelope(kRunSchema);
+    run_json.update({
         {"engine", args->options.engine},
         {"input", args->input},
         {"parameters",
@@ -152,8 +156,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
         {"files",
          {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
           {"events", args->events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
-        {"provenance", provenance()},
-    };
+    });
     write_json((std::filesystem::path(args->out) / "run.json").string(), run_json);
     if (!args->quiet) {
       std::cout << args->options.engine << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "

@@ -1,11 +1,11 @@
 #include "generators/output.h"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 #include "drlab/version.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
 #include "engine/core/io.h"
 
 namespace drlab::generators {
@@ -56,8 +56,7 @@ std::string header_comment(const Generated& g) {
 
 nlohmann::json sidecar(const Generated& g, const std::vector<std::string>& files) {
   const FamilyInfo* info = find_family(g.family);
-  nlohmann::json j = nlohmann::json::object();
-  j["schema"] = "drlab.generate/1";
+  nlohmann::json j = envelope(kSidecarSchema);
   j["family"] = g.family;
   j["figure"] = g.figure;
   j["thesis_sentence"] = info ? info->thesis_sentence : "";
@@ -73,7 +72,6 @@ nlohmann::json sidecar(const Generated& g, const std::vector<std::string>& files
   j["theta_star_deg"] = g.properties.at("theta_star_deg");
   j["properties"] = g.properties;
   j["outputs"] = files;
-  j["drlab_version"] = kVersion;
   j["command"] = command_line(g);
   return j;
 }
@@ -89,12 +87,7 @@ std::vector<std::string> write_generated(const Generated& g, const std::string& 
     suffixes = {".poly", ".json"};
   }
   const std::string json_path = stem + ".json";
-  {
-    std::ofstream out(json_path, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + json_path);
-    out << sidecar(g, suffixes).dump(2) << '\n';
-    if (!out.flush()) throw std::runtime_error("cannot write " + json_path);
-  }
+  write_file_atomically(json_path, sidecar(g, suffixes).dump(2) + "\n");
   std::vector<std::string> paths;
   for (const auto& s : suffixes) paths.push_back(stem + s);
   return paths;
@@ -125,7 +118,7 @@ std::string family_list_text() {
 }
 
 nlohmann::json family_list_json() {
-  nlohmann::json j = {{"schema", "drlab.generate-list/1"}, {"drlab_version", kVersion}};
+  nlohmann::json j = envelope(kListSchema);
   nlohmann::json fams = nlohmann::json::array();
   for (const FamilyInfo& f : families()) {
     nlohmann::json params = nlohmann::json::array();

@@ -1,11 +1,19 @@
-// Descriptive measurements of an input PSLG, for `drlab info`. These are reported
+// Descriptive measurements of an input PSLG, for `drlab info`. They live above the kernel
+// (engine/inspect/, library drlab_inspect), which keeps the predicates and constructions
+// only: this layer uses the kernel's exact predicates and adds nothing the engine decides
+// on. These are reported
 // numbers, not decisions: angles and distances are computed in double (atan2, hypot) and
 // nothing in the engine branches on them. Validation (validate.h) is what decides whether
 // an input is acceptable; on an invalid PSLG these measurements skip the items validation
 // would reject (missing or non-finite endpoints, zero-length segments) and still return.
 //
-// The JSON object, schema "drlab.info/1" (consumers should ignore unknown fields):
-//   "schema"          "drlab.info/1"
+// The JSON object of `drlab info`, schema "drlab.info/2" (consumers should ignore unknown
+// fields). pslg_info returns the measurements; drlab info puts them in the envelope of
+// engine/core/envelope.h beside "input", the path as given. Version 2: the provenance
+// block became the envelope's "context".
+//   "schema"          "drlab.info/2"
+//   "context"         engine/core/envelope.h
+//   "input"           the input path as given
 //   "first_index"     numbering of every vertex/segment id below: as in the file (0 or 1)
 //   "points"          number of input points
 //   "segments"        number of input segments
@@ -46,8 +54,18 @@
 
 #include "engine/core/pslg.h"
 
-namespace drlab::kernel {
+namespace drlab::inspect {
 
+inline constexpr const char* kInfoSchema = "drlab.info/2";
+
+// The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);
 
-}  // namespace drlab::kernel
+// The order of the rotation system the faces are traced with: whether the direction from
+// `from` to `a` comes strictly before the direction from `from` to `b` counter-clockwise,
+// starting just past (-1, 0) -- atan2's range (-pi, pi] -- decided exactly (coordinate
+// comparisons and the kernel's orient2d), never by atan2 of rounded differences. a and b
+// differ from `from`; equal directions are not ordered (false both ways).
+bool direction_before(const Point2& from, const Point2& a, const Point2& b);
+
+}  // namespace drlab::inspect
