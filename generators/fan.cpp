@@ -1,5 +1,5 @@
 // fan: n + 1 segments from the origin to (cos i theta, sin i theta), theta = pi/n, plus the
-// point p = (1/2 + eps, -eps) (thesis section 5.4.1, Figure 22; the issue files it under 5.2).
+// point p = (1/2 + eps, -eps) (thesis section 5.4.1, Figure 22).
 //
 // Thesis, followed exactly: "Given n large, let theta = pi/n, and let the input consist of the
 // following points: o, the origin, v_i = (cos i theta, sin i theta), for i = 0, 1, ..., n, and a

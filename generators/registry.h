@@ -48,7 +48,7 @@ struct FamilyInfo {
   FamilyFn make = nullptr;
 };
 
-// Every family, in the order of the table.
+// Every family, in the order of generators/README.md's table.
 const std::vector<FamilyInfo>& families();
 // nullptr when there is no such family.
 const FamilyInfo* find_family(const std::string& name);

@@ -1,5 +1,5 @@
 // sliver-pair: two segments (x, y), (x, z) meeting at a small angle theta* (thesis section 5.8,
-// Figure 29; the issue cites 5.5).
+// Figure 29; its θ* is the one §5.5's angle bounds are stated for).
 //
 // Thesis, followed exactly: "The input consists of the two segments (x, y), (x, z), with
 // theta* = angle yxz small, as shown in Figure 29(a)." The lengths are not given; "two segments

@@ -23,7 +23,7 @@ FamilyInfo small_angle_fan_family() {
   f.figure = "";
   f.description = "m segments from one vertex with chosen or random angles (and lengths) between them, in a box";
   f.thesis_sentence =
-      "No figure: the general small-angle stress family of the issue (segments meeting at angles below pi/3 about "
+      "No figure: a general small-angle stress family (segments meeting at angles below pi/3 about "
       "one input point, the setting of Assumption 3.3.3 / 5.4.1 and the augmenters of Chapter IV).";
   f.params = {
       int_param("m", "6", 1, 1000, "number of segments"),

@@ -55,7 +55,7 @@ inline double max_angle_crossover_deg() { return deg(std::asin((std::sqrt(3.0) -
 }  // namespace guarantees
 
 // theta_star_deg: the input's smallest angle between two segments at a common endpoint
-// (90 when no two segments meet). Bounds are the theorem's values, not rounded; a checker
+// (90 when no two segments meet; anything above 60 is read as π/3, as the thesis does). Bounds are the theorem's values, not rounded; a checker
 // comparing measured angles with them should allow for the rounding of the bound itself.
 inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double theta_star_deg) {
   using namespace guarantees;
@@ -79,7 +79,10 @@ inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double 
         b.why = "kappa-hat above arcsin 2^(-7/6) = 26.45 deg: no guarantee (section 5.5)";
         return b;
       }
-      b.min_deg = std::fmin(kappa_deg, lemma_553_deg(theta_star_deg));
+      // The thesis's θ* is a lower bound with 0 < θ* ≤ π/3 (Assumption 2.2.1: "asserting a
+      // larger lower bound does not give any better results"), and arctan(sin θ/(2 − cos θ))
+      // is largest, 30°, at θ = π/3: an input whose smallest angle exceeds π/3 has θ* = π/3.
+      b.min_deg = std::fmin(kappa_deg, lemma_553_deg(std::fmin(theta_star_deg, 60.0)));
       b.max_deg = 180.0 - 2.0 * std::fmin(kappa_deg, max_angle_crossover_deg());
       b.why = "section 5.5: min(kappa-hat, arctan(sin theta*/(2 - cos theta*))) <= angles <= "
               "pi - 2 min(kappa-hat, arcsin((sqrt 3 - 1)/2))";

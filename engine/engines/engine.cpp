@@ -4,6 +4,7 @@
 
 #include "engine/engines/registry.h"
 #include "engine/kernel/hull.h"
+#include "engine/kernel/predicates.h"
 
 namespace drlab::engines {
 
@@ -20,7 +21,16 @@ EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
   if (row == nullptr) {
     throw std::invalid_argument("unknown engine '" + options.engine + "' (known: " + engine_names() + ")");
   }
-  return row->run(input, options);
+  const kernel::PredicateCounters before = kernel::predicate_counters();
+  EngineRun run = row->run(input, options);
+  const kernel::PredicateCounters& after = kernel::predicate_counters();
+  run.report["predicates"] = {{"orient", after.orient - before.orient},
+                              {"orient_exact", after.orient_exact - before.orient_exact},
+                              {"incircle", after.incircle - before.incircle},
+                              {"incircle_exact", after.incircle_exact - before.incircle_exact},
+                              {"diametral", after.diametral - before.diametral},
+                              {"diametral_exact", after.diametral_exact - before.diametral_exact}};
+  return run;
 }
 
 }  // namespace drlab::engines

@@ -82,7 +82,9 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, r
 }
 
 // Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
-// whose length L/n lies in [h, √3 h] whenever L >= h.
+// whose length L/n lies in [h, √3 h] whenever L >= h. When the rounded quotient lands just
+// above an integer, n − 1 pieces of length ≤ √3 h already suffice (checked directly on the
+// rounded values, no tolerance).
 template <class Sink>
 void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs, std::uint64_t& step) {
   const std::size_t count = s.state.subsegments.size();
@@ -90,7 +92,9 @@ void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs,
     const state::Subsegment sub = s.state.subsegments[k];
     const Point2 a = s.tri.point(sub.a), b = s.tri.point(sub.b);
     const double len = kernel::distance(a, b);
-    const auto n = static_cast<std::size_t>(std::ceil(len / (std::sqrt(3.0) * h) - 1e-12));
+    const double most = std::sqrt(3.0) * h;  // the longest piece allowed
+    auto n = static_cast<std::size_t>(std::ceil(len / most));
+    if (n > 1 && len / static_cast<double>(n - 1) <= most) --n;
     Index prev = sub.a;
     std::uint32_t cur = k;
     for (std::size_t i = 1; i < n; ++i) {

@@ -18,7 +18,7 @@ inline Sign from_cgal(CGAL::Sign s) {
 }  // namespace
 
 PredicateCounters& predicate_counters() {
-  static PredicateCounters counters;
+  thread_local PredicateCounters counters;
   return counters;
 }
 

@@ -22,8 +22,11 @@ enum class Sign : int { Negative = -1, Zero = 0, Positive = 1 };
 
 inline int to_int(Sign s) { return static_cast<int>(s); }
 
-// Counters of predicate calls and of exact fallbacks, for benchmarks and diagnostics
-// (as geogram's CDT counts its predicates). Plain globals: single-threaded engine.
+// Counters of predicate calls and of exact fallbacks (as geogram's CDT counts its
+// predicates), always on — an increment beside a filter's dozen flops — and per thread, so
+// that runs on different threads do not mix. run_engine reports a run's counts in
+// run.json's engine_report.predicates: how often the filter failed is how near-degenerate
+// the run's geometry was.
 struct PredicateCounters {
   std::uint64_t orient = 0, orient_exact = 0;
   std::uint64_t incircle = 0, incircle_exact = 0;

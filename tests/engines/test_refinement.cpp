@@ -61,7 +61,7 @@ std::vector<std::string> delaunay_refinement_engines() {
   return out;
 }
 
-// ruppert at κ under the issue's bound of 2 s for the failure inputs.
+// ruppert at κ with a 2 s budget, enough for every failure input of §2.4 to reach its end.
 drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false) {
   EngineOptions o;
   o.engine = "ruppert";
@@ -167,8 +167,8 @@ TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
 }
 
 // Figure 7, refinement recursion (I). The thesis's cycle starts "If the midpoint of S0 is
-// added to the mesh". These tests pin down what starts it and what does not (the issue's
-// note has the analysis):
+// added to the mesh". These tests pin down what starts it and what does not (README,
+// "The engines against the thesis's claims", has the analysis):
 //  - the figure in its default box: ruppert at 7° ends ok and never splits S0 … S6;
 //  - the figure closed by its hull edges (Assumption 2.2.1(d), --convex-hull): the closing
 //    edge meets S0 at arctan(|S6|) = 7.18°, which ping-pongs at any κ, 2.5° included;
