@@ -1,14 +1,22 @@
 // A corpus of 210 seeded random PSLGs (polygons with holes, segment sets in a box, fans with
-// angles from 2° to 120°) through every refinement engine: each run ends `ok` or with a clean
-// budget status, and every `ok` output passes the exact verifier; on inputs with θ* >= 60°
-// ruppert at κ = 20.7° leaves no angle below 20.7°, and adaptive / adaptive-shells at
-// κ̂ = 26.45° leave no angle below min(κ̂, arctan(sin θ*/(2 − cos θ*))) and none above
-// 137.06° (§5.5), certified by the verifier.
+// angles from 2° to 120°) through every refinement engine. The README's tallies of which
+// engines end `ok` are asserted exactly, every `ok` output must pass the exact verifier, and
+// the angle bounds an engine's theorem guarantees under the input's θ* are certified by the
+// verifier: ruppert at κ = 20.7° (θ* >= 60°, Ruppert), cgal at κ = 20.7° (θ* >= 60°, CGAL's
+// MeshingCriteria_2 documentation: "in the presence of input angles smaller than 60 degrees,
+// some bad shaped triangles can appear"), adaptive / adaptive-shells / miller at κ̂ = 26.45°:
+// no angle below min(κ̂, arctan(sin θ*/(2 − cos θ*))) and none above 137.06° (§5.5; §6.2 for
+// miller: "the minimum and maximum angle guarantees of Section 5.5 apply").
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "engine/engines/engine.h"
 #include "engine/kernel/pslg_metrics.h"
@@ -51,41 +59,131 @@ double lemma_553_bound(double theta_deg) {
   return std::atan(std::sin(t) / (2 - std::cos(t))) * 180.0 / M_PI;
 }
 
-TEST(RefinementCorpus, EveryEngineEndsCleanlyAndEveryOkOutputVerifies) {
+// The §5.5 bounds for κ̂ = 26.45° under θ* (the -1e-9 absorbs the rounding of the double
+// bound itself; the verifier's comparison with it is exact).
+drlab::verify::Options section_55_bounds(double theta_deg) {
+  drlab::verify::Options vo;
+  vo.min_angle_deg = std::min(26.45, lemma_553_bound(theta_deg)) - 1e-9;
+  vo.max_angle_deg = 137.06;
+  return vo;
+}
+
+// How an engine runs in the corpus, and which bounds its theorem gives it under θ*.
+struct EngineCase {
+  const char* name;
+  double kappa;
+  bool constrained;  // a constrained Delaunay output (verified in constrained mode)
+  // The bounds guaranteed under θ* (none: only the verifier's structural checks).
+  std::optional<drlab::verify::Options> (*bounds)(double theta_deg);
+};
+
+std::optional<drlab::verify::Options> no_bound(double) { return std::nullopt; }
+std::optional<drlab::verify::Options> kappa_20_7_above_60(double theta_deg) {
+  if (theta_deg < 60) return std::nullopt;
+  drlab::verify::Options vo;
+  vo.min_angle_deg = 20.7;
+  return vo;
+}
+std::optional<drlab::verify::Options> section_55(double theta_deg) { return section_55_bounds(theta_deg); }
+
+const std::vector<EngineCase>& engine_cases() {
+  static const std::vector<EngineCase> cases = {
+      {"ruppert", 20.7, false, kappa_20_7_above_60},  {"ruppert-shells", 20.7, false, no_bound},
+      {"adaptive", 26.45, false, section_55},         {"adaptive-shells", 26.45, false, section_55},
+      {"miller", 26.45, true, section_55},            {"chew", 20.7, false, no_bound},
+      {"cgal", 20.7, true, kappa_20_7_above_60},
+  };
+  return cases;
+}
+
+struct Tally {
+  std::map<std::string, int> statuses;
+  std::vector<double> non_ok_theta;  // θ* of the inputs that did not end `ok`
+  int bounded = 0;                   // `ok` runs checked against a guaranteed angle bound
+  double worst_run_s = 0;
+};
+
+double angle_of(const drlab::verify::Report& r, const char* which) {
+  const auto* a = r.find("angles");
+  if (a == nullptr || !a->worst.contains(which) || a->worst.at(which).is_null()) return NAN;
+  return a->worst.at(which).get<double>();
+}
+
+// The README ("The corpus test ..."): adaptive-shells, miller and cgal `ok` on all 210;
+// ruppert 172 `ok` and 38 `precision-floor`; ruppert-shells 187/23; adaptive 174/36; chew
+// 176/34; plain adaptive stops at the floor only on inputs with θ* below 45°.
+const std::map<std::string, std::pair<int, int>> kReadmeOkFloor = {
+    {"ruppert", {172, 38}}, {"ruppert-shells", {187, 23}}, {"adaptive", {174, 36}}, {"adaptive-shells", {210, 0}},
+    {"miller", {210, 0}},   {"chew", {176, 34}},           {"cgal", {210, 0}},
+};
+
+TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsItsBounds) {
   const auto items = corpus();
-  ASSERT_GE(items.size(), 200u);
-  std::map<std::string, std::map<std::string, int>> tally;
+  ASSERT_EQ(items.size(), 210u);
+  std::map<std::string, Tally> tally;
   for (const auto& item : items) {
-    for (const char* e : {"ruppert", "ruppert-shells", "adaptive", "adaptive-shells", "miller", "chew", "cgal"}) {
+    for (const auto& ec : engine_cases()) {
       EngineOptions o;
-      o.engine = e;
-      const bool adaptive = std::string(e).rfind("adaptive", 0) == 0;
-      o.min_angle_deg = adaptive ? 26.45 : 20.7;
+      o.engine = ec.name;
+      o.min_angle_deg = ec.kappa;
       o.max_steiner = 20000;
-      o.time_limit_s = 5;
+      // Generous, so that no status depends on the machine's speed: the slowest run ends at
+      // the precision floor in under 3 s here, and the floor and the Steiner budget are
+      // deterministic.
+      o.time_limit_s = 30;
+      const auto t0 = std::chrono::steady_clock::now();
       const auto run = drlab::engines::run_engine(item.pslg, o);
-      ++tally[e][run.status];
-      ASSERT_TRUE(run.status == "ok" || run.status == "budget-exhausted" || run.status == "precision-floor")
-          << item.label << " " << e << " " << run.status;
-      if (run.status != "ok") continue;
-      drlab::verify::Options vo;
-      vo.constrained = std::string(e) == "miller" || std::string(e) == "cgal";
-      if (std::string(e) == "ruppert" && item.theta_deg >= 60) vo.min_angle_deg = 20.7;
-      if (adaptive) {
-        vo.min_angle_deg = std::min(26.45, lemma_553_bound(item.theta_deg)) - 1e-9;
-        vo.max_angle_deg = 137.06;
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      Tally& t = tally[ec.name];
+      ++t.statuses[run.status];
+      t.worst_run_s = std::max(t.worst_run_s, secs);
+      if (run.status != "ok") {
+        t.non_ok_theta.push_back(item.theta_deg);
+        continue;
       }
+      const auto bound = ec.bounds(item.theta_deg);
+      drlab::verify::Options vo = bound.value_or(drlab::verify::Options{});
+      vo.constrained = ec.constrained;
+      if (bound) ++t.bounded;
       const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, vo);
-      EXPECT_TRUE(report.passed()) << item.label << " " << e << " θ*=" << item.theta_deg << "\n"
+      EXPECT_TRUE(report.passed()) << item.label << " " << ec.name << " θ*=" << item.theta_deg
+                                   << " min=" << angle_of(report, "min_angle_deg")
+                                   << " max=" << angle_of(report, "max_angle_deg") << "\n"
                                    << report.to_json().dump(1).substr(0, 2500);
     }
   }
-  for (const auto& [engine, statuses] : tally) {
-    std::string line = engine + ":";
-    for (const auto& [status, n] : statuses) line += " " + status + "=" + std::to_string(n);
-    RecordProperty(engine, line);
+  for (const auto& ec : engine_cases()) {
+    const Tally& t = tally[ec.name];
+    std::string line = std::string(ec.name) + ":";
+    for (const auto& [status, n] : t.statuses) line += " " + status + "=" + std::to_string(n);
+    line += " bounded=" + std::to_string(t.bounded);
+    if (!t.non_ok_theta.empty()) {
+      const auto [lo, hi] = std::minmax_element(t.non_ok_theta.begin(), t.non_ok_theta.end());
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " non-ok θ* in [%.2f, %.2f]", *lo, *hi);
+      line += buf;
+    }
+    char buf[48];
+    std::snprintf(buf, sizeof buf, " slowest run %.2f s", t.worst_run_s);
+    line += buf;
+    RecordProperty(ec.name, line);
     std::printf("[ corpus  ] %s\n", line.c_str());
+
+    const auto [ok, floor] = kReadmeOkFloor.at(ec.name);
+    auto count = [&](const char* s) { return t.statuses.count(s) ? t.statuses.at(s) : 0; };
+    EXPECT_EQ(count("ok"), ok) << line;
+    EXPECT_EQ(count("precision-floor"), floor) << line;
+    EXPECT_EQ(count("ok") + count("precision-floor"), 210) << "a status other than ok / precision-floor: " << line;
   }
+  // Plain adaptive stops at the floor only below the 45° where ping-pong becomes possible.
+  for (const double theta : tally["adaptive"].non_ok_theta) EXPECT_LT(theta, 45.0);
+  // The angle bounds were exercised, not vacuous: every ok run of the §5.5 engines, and
+  // (README) ruppert and cgal on all 102 corpus inputs with θ* >= 60°.
+  for (const char* e : {"adaptive", "adaptive-shells", "miller"}) EXPECT_EQ(tally[e].bounded, tally[e].statuses["ok"]) << e;
+  const auto wide = std::count_if(items.begin(), items.end(), [](const Item& i) { return i.theta_deg >= 60; });
+  EXPECT_EQ(wide, 102);
+  EXPECT_EQ(tally["ruppert"].bounded, 102);
+  EXPECT_EQ(tally["cgal"].bounded, 102);
 }
 
 // Plain `adaptive` (midpoint splits) ends at the precision floor on corpus inputs with small
@@ -101,13 +199,10 @@ TEST(RefinementCorpus, AdaptiveAfterAnAugmenterTerminatesOnEveryInputWithTheSect
       o.augment = augmenter;
       o.min_angle_deg = 26.45;
       o.max_steiner = 20000;
-      o.time_limit_s = 5;
+      o.time_limit_s = 30;
       const auto run = drlab::engines::run_engine(item.pslg, o);
       ASSERT_EQ(run.status, "ok") << item.label << " " << augmenter;
-      drlab::verify::Options vo;
-      vo.min_angle_deg = std::min(26.45, lemma_553_bound(item.theta_deg)) - 1e-9;
-      vo.max_angle_deg = 137.06;
-      const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, vo);
+      const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, section_55_bounds(item.theta_deg));
       EXPECT_TRUE(report.passed()) << item.label << " " << augmenter << " θ*=" << item.theta_deg << "\n"
                                    << report.to_json().dump(1).substr(0, 2500);
     }
