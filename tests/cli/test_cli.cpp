@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -56,11 +58,14 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpOnEverySubcommand) {
   auto top = run("--help");
   EXPECT_EQ(top.status, 0);
-  for (const char* sub : {"info", "mesh", "verify", "generate"}) {
+  // Each subcommand's help lists an option only that subcommand has (every help has --help).
+  const std::map<std::string, std::string> own_option = {
+      {"info", "--out"}, {"mesh", "--engine"}, {"verify", "--constrained"}, {"generate", "--set"}};
+  for (const auto& [sub, option] : own_option) {
     EXPECT_NE(top.out.find(sub), std::string::npos) << sub;
-    auto r = run(std::string(sub) + " --help");
+    auto r = run(sub + " --help");
     EXPECT_EQ(r.status, 0) << sub;
-    EXPECT_NE(r.out.find("--"), std::string::npos) << sub;
+    EXPECT_NE(r.out.find(option), std::string::npos) << sub << "\n" << r.out;
   }
 }
 
@@ -69,7 +74,18 @@ TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("schema"), "drlab.info/1");
-  EXPECT_NE(r.out.find("30"), std::string::npos);
+  EXPECT_EQ(j.at("points"), 7);
+  EXPECT_EQ(j.at("segments"), 6);
+  EXPECT_EQ(j.at("holes"), 0);
+  // θ* is the 30° wedge at vertex 5 between segments 5 (5-6) and 6 (5-7); vertex 6 is
+  // (cos 30°, sin 30°) rounded to doubles, hence the tolerance. The box's corners are 90°.
+  const auto& theta = j.at("min_input_angle");
+  EXPECT_NEAR(theta.at("degrees").get<double>(), 30.0, 1e-9) << theta;
+  EXPECT_EQ(theta.at("vertex"), 5) << theta;
+  EXPECT_EQ(theta.at("segments"), nlohmann::json::array({5, 6})) << theta;
+  EXPECT_DOUBLE_EQ(j.at("bounding_box").at("xmin").get<double>(), -1.0);
+  EXPECT_DOUBLE_EQ(j.at("bounding_box").at("xmax").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j.at("bounding_box").at("ymax").get<double>(), 1.5);
 }
 
 TEST_F(Cli, MeshCdtWritesMeshFilesAndRunJson) {
@@ -103,7 +119,9 @@ TEST_F(Cli, BadInputExitsTwoNamingFileAndLine) {
   std::ofstream(bad) << "3 2 0 0\n1 0 0\n2 1 zero\n3 0 1\n0 0\n0\n";
   auto r = run("info " + bad.string());
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("bad.poly:3"), std::string::npos) << r.out;
+  // FILE:LINE: then what is wrong on that line (a coordinate that is not a number).
+  EXPECT_NE(r.out.find(bad.string() + ":3: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(":3: vertex 2: y coordinate 'zero' is not a number"), std::string::npos) << r.out;
   auto m = run("mesh " + bad.string() + " --engine cdt --out " + (dir_ / "m").string());
   EXPECT_EQ(m.status, 2);
   EXPECT_FALSE(fs::exists(dir_ / "m" / "mesh.node"));  // nothing half-written
@@ -113,25 +131,35 @@ TEST_F(Cli, VerifyRejectsAnInvalidInputWithExitTwo) {
   const auto ok = dir_ / "ok.poly";
   std::ofstream(ok) << "3 2 0 0\n1 0 0\n2 1 1\n3 0 1\n2 0\n1 1 2\n2 3 1\n0\n";
   ASSERT_EQ(run("mesh " + ok.string() + " --engine cdt --quiet --out " + (dir_ / "m").string()).status, 0);
-  const auto bad = dir_ / "cross.poly";
+  // Segment 1 (vertices 1-2, line 7) and segment 2 (vertices 3-4, line 8) are the two
+  // diagonals of the unit square: they cross at (0.5, 0.5).
+  const auto bad = dir_ / "input.poly";
   std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
   auto r = run("verify " + bad.string() + " " + (dir_ / "m" / "mesh").string() + " --out " + (dir_ / "r.json").string());
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("cross.poly:7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":7: segment 1 (vertices 1-2) crosses segment 2 (vertices 3-4, line 8)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "r.json"));
 }
 
 TEST_F(Cli, InvalidGeometryIsRejectedBeforeMeshing) {
-  const auto bad = dir_ / "cross.poly";
+  const auto bad = dir_ / "input.poly";
   std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
   auto r = run("mesh " + bad.string() + " --engine cdt --out " + (dir_ / "m").string());
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("cross"), std::string::npos) << r.out;
+  // The line of the first segment, both segments by number and vertices, and the problem.
+  EXPECT_NE(r.out.find(bad.string() + ":7: segment 1 (vertices 1-2) crosses segment 2 (vertices 3-4, line 8)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "m" / "mesh.node"));
 }
 
 TEST_F(Cli, UnknownEngineIsAUsageError) {
   auto r = run("mesh " + example("l-shape.poly") + " --engine nosuch --out " + (dir_ / "m").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("nosuch"), std::string::npos) << r.out;
+  // The error lists the engines there are (the name itself is only echoed).
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("not in \\{([a-z-]+,)*ruppert(,[a-z-]+)*\\}"))) << r.out;
 }
 
 TEST_F(Cli, VerifyFailsOnACorruptedMeshAndRejectsMissingFiles) {
@@ -182,7 +210,7 @@ TEST_F(Cli, GenerateWritesValidatedInputWithSidecarAndRefusesBadParameters) {
   EXPECT_EQ(run("info " + a.string()).status, 0);
   auto bad = run("generate ping-pong --set angle=abc --out " + (dir_ / "x.poly").string());
   EXPECT_EQ(bad.status, 2) << bad.out;
-  EXPECT_NE(bad.out.find("angle"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("angle=abc: not a finite number"), std::string::npos) << bad.out;
   EXPECT_FALSE(fs::exists(dir_ / "x.poly"));
   auto unknown = run("generate no-such-family --out " + (dir_ / "y.poly").string());
   EXPECT_EQ(unknown.status, 2) << unknown.out;
@@ -210,7 +238,8 @@ TEST_F(Cli, ReplayRebuildsTheMeshByteForByte) {
   auto wrong = run("replay " + other.string() + " " + (out / "events.jsonl").string() + " --out " +
                    (dir_ / "w").string());
   EXPECT_EQ(wrong.status, 2) << wrong.out;
-  EXPECT_NE(wrong.out.find("events.jsonl:"), std::string::npos) << wrong.out;
+  // EVENTS:LINE: with the line of the first event that does not apply to this input.
+  EXPECT_TRUE(std::regex_search(wrong.out, std::regex("events\\.jsonl:[1-9][0-9]*: \\S"))) << wrong.out;
 }
 
 // A corpus is written into a new or empty folder; into a used one it is refused (exit 2),
