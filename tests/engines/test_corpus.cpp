@@ -59,11 +59,13 @@ double lemma_553_bound(double theta_deg) {
   return std::atan(std::sin(t) / (2 - std::cos(t))) * 180.0 / M_PI;
 }
 
-// The §5.5 bounds for κ̂ = 26.45° under θ* (the -1e-9 absorbs the rounding of the double
-// bound itself; the verifier's comparison with it is exact).
+// The §5.5 bounds for κ̂ = 26.45° under θ*: Lemma 5.5.3's small angles arise only at input
+// angles below 60°, so for θ* >= 60° the lower bound is κ̂ (scripts/main.sh does the same).
+// The -1e-9 absorbs the rounding of the double bound itself; the verifier's comparison with
+// it is exact.
 drlab::verify::Options section_55_bounds(double theta_deg) {
   drlab::verify::Options vo;
-  vo.min_angle_deg = std::min(26.45, lemma_553_bound(theta_deg)) - 1e-9;
+  vo.min_angle_deg = (theta_deg >= 60 ? 26.45 : std::min(26.45, lemma_553_bound(theta_deg))) - 1e-9;
   vo.max_angle_deg = 137.06;
   return vo;
 }
