@@ -2,7 +2,7 @@
 """Draw a mesh that `drlab mesh` (or `drlab replay`) wrote, for looking rather than reading.
 
   /usr/bin/python3 plots/mesh.py DIR/mesh --out mesh.png [--events DIR/events.jsonl]
-        [--min-angle DEG] [--window=X0,Y0,X1,Y1] [--title TEXT]
+        [--min-angle DEG] [--window=X0,Y0,X1,Y1] [--title TEXT] [--summary-json FILE]
 
 Reads DIR/mesh.node, DIR/mesh.ele and DIR/mesh.poly (Triangle's formats, as drlab writes
 them); draws triangles thin, segments thick. With --events, vertices are coloured by the
@@ -11,6 +11,10 @@ kind that committed them (input, augment, midpoint, off-center, circumcenter). W
 cycle's picture repeats at smaller and smaller scales; zoom where the diagnostics of run.json
 say the shortest subsegment is). The output format follows the file's extension (.png, .svg,
 .pdf). Uses Debian's python3-matplotlib (scripts/install-deps.sh), hence /usr/bin/python3.
+
+--summary-json FILE writes what was drawn, read back from the figure's artists (schema
+drlab.mesh-plot/1): triangles drawn, the .ele numbers of the filled small-angle triangles,
+segments, vertices drawn per kind, the axes' limits and the triangles inside them.
 """
 import argparse
 import json
@@ -22,7 +26,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 
+SMALL_ANGLE_FILL = "tab:red"
 KIND_COLOURS = {"input": "black", "augment": "tab:purple", "midpoint": "tab:blue", "offcenter": "tab:green",
                 "circumcenter": "tab:orange"}
 
@@ -48,7 +54,11 @@ def read_mesh(prefix):
     first = min(ids) if ids else 0
     it = rows(prefix + ".ele")
     m = int(next(it)[0])
-    tris = [[int(v) - first for v in next(it)[1:4]] for _ in range(m)]
+    tri_ids, tris = [], []
+    for _ in range(m):
+        r = next(it)
+        tri_ids.append(int(r[0]))
+        tris.append([int(v) - first for v in r[1:4]])
     segs = []
     try:
         it = rows(prefix + ".poly")
@@ -60,7 +70,7 @@ def read_mesh(prefix):
         segs = [[int(v) - first for v in next(it)[1:3]] for _ in range(k)]
     except (FileNotFoundError, StopIteration):
         pass
-    return pts, tris, segs
+    return pts, tris, segs, tri_ids
 
 
 def min_angle_deg(a, b, c):
@@ -78,19 +88,23 @@ def main(argv=None):
     ap.add_argument("--min-angle", type=float, help="fill triangles with an angle below this (degrees)")
     ap.add_argument("--window", help="X0,Y0,X1,Y1: the region to draw (write --window=... when X0 is negative)")
     ap.add_argument("--title", default=None)
+    ap.add_argument("--summary-json", help="also write what was drawn to this JSON file")
     a = ap.parse_args(argv)
     try:
-        pts, tris, segs = read_mesh(a.prefix)
+        pts, tris, segs, tri_ids = read_mesh(a.prefix)
     except (OSError, ValueError, IndexError, StopIteration) as e:
         print(f"plots/mesh.py: cannot read mesh {a.prefix}.*: {e}", file=sys.stderr)
         return 2
     fig, ax = plt.subplots(figsize=(8, 8))
     polys = [[pts[v] for v in t] for t in tris]
-    ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
+    mesh_art = ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
+    bad_ids, bad_art = [], None
     if a.min_angle is not None:
-        bad = [p for p in polys if min_angle_deg(*p) < a.min_angle]
-        ax.add_collection(PolyCollection(bad, facecolors="tab:red", edgecolors="none", alpha=0.5))
-    ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
+        bad_ids = [i for i, p in enumerate(polys) if min_angle_deg(*p) < a.min_angle]
+        bad_art = ax.add_collection(PolyCollection([polys[i] for i in bad_ids], facecolors=SMALL_ANGLE_FILL,
+                                                   edgecolors="none", alpha=0.5))
+    seg_art = ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
+    kind_arts = {}
     if a.events:
         kinds = {}
         with open(a.events) as f:
@@ -101,7 +115,8 @@ def main(argv=None):
         for kind, colour in KIND_COLOURS.items():
             xy = [pts[v] for v, k in kinds.items() if k == kind and v < len(pts)]
             if xy:
-                ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=4, color=colour, label=kind, zorder=3)
+                kind_arts[kind] = ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=4, color=colour, label=kind,
+                                             zorder=3)
         ax.legend(loc="upper right", fontsize=8, markerscale=3)
     if a.window:
         x0, y0, x1, y1 = (float(v) for v in a.window.split(","))
@@ -112,6 +127,31 @@ def main(argv=None):
     ax.set_aspect("equal")
     ax.set_title(a.title or f"{a.prefix}: {len(pts)} vertices, {len(tris)} triangles", fontsize=10)
     fig.savefig(a.out, dpi=150, bbox_inches="tight")
+    if a.summary_json:
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+
+        view = Bbox.from_extents(min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1))
+
+        def inside(path):  # the (filled) triangle meets the axes' window
+            return path.intersects_bbox(view, filled=True)
+
+        summary = {
+            "schema": "drlab.mesh-plot/1",
+            "mesh": a.prefix,
+            "out": a.out,
+            "triangles_drawn": len(mesh_art.get_paths()),
+            "triangles_in_window": sum(1 for p in mesh_art.get_paths() if inside(p)),
+            "min_angle_deg": a.min_angle,
+            "small_angle_fill": SMALL_ANGLE_FILL,
+            "small_angle_triangles_filled": 0 if bad_art is None else len(bad_art.get_paths()),
+            "small_angle_triangles": [tri_ids[i] for i in bad_ids],  # numbered as in .ele
+            "segments_drawn": len(seg_art.get_segments()),
+            "vertices_drawn_by_kind": {k: len(art.get_offsets()) for k, art in kind_arts.items()},
+            "window": {"xmin": x0, "xmax": x1, "ymin": y0, "ymax": y1},
+        }
+        with open(a.summary_json, "w") as f:
+            json.dump(summary, f, indent=1)
+            f.write("\n")
     print(f"wrote {a.out}")
     return 0
 

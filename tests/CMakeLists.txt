@@ -40,3 +40,10 @@ foreach(module core kernel mesh verify generators engines cli)
     endif()
   endif()
 endforeach()
+
+# plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
+# (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).
+add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_mesh_plot.py -v)
+set_tests_properties(plots.mesh PROPERTIES
+  ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  TIMEOUT 300)

@@ -256,24 +256,8 @@ TEST_F(Cli, CorpusIntoANonEmptyFolderIsRefused) {
   EXPECT_EQ(slurp(dir / "corpus.json"), manifest);  // nothing overwritten
 }
 
-// plots/mesh.py draws what `drlab mesh` wrote (Debian's python3 with python3-matplotlib).
-TEST_F(Cli, MeshPictureIsAPngAndAMissingMeshIsExitTwo) {
-  const auto out = dir_ / "m";
-  ASSERT_EQ(run("mesh " + example("square-with-hole.poly") + " --engine ruppert --events --quiet --out " + out.string()).status,
-            0);
-  const std::string script = std::string(DRLAB_SOURCE_DIR) + "/plots/mesh.py";
-  const auto png = dir_ / "m.png";
-  const std::string cmd = "/usr/bin/python3 " + script + " " + (out / "mesh").string() + " --events " +
-                          (out / "events.jsonl").string() + " --min-angle 25 --out " + png.string() + " > /dev/null";
-  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
-  const std::string bytes = slurp(png);
-  ASSERT_GT(bytes.size(), 1000u);
-  EXPECT_EQ(bytes.substr(1, 3), "PNG");
-  const std::string missing = "/usr/bin/python3 " + script + " " + (dir_ / "nothing").string() + " --out " +
-                              (dir_ / "n.png").string() + " > /dev/null 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(missing.c_str())), 2);
-  EXPECT_FALSE(fs::exists(dir_ / "n.png"));
-}
+// plots/mesh.py (what it draws, from its --summary-json and the PNG's pixels) is tested by
+// tests/plots/test_mesh_plot.py, registered with ctest as plots.mesh.
 
 // --convex-hull: a bare fan of segments has no enclosed domain; closed by its hull edges
 // (marker 1) it is meshed over the hull, and replay closes it the same way.
