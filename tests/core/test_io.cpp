@@ -586,7 +586,8 @@ TEST(Writers, IoFailureNamesThePath) {
     write_poly(path, sample_pslg(1));
     FAIL() << "expected std::runtime_error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    // The path, and what went wrong with it (not only the echoed path).
+    EXPECT_EQ(std::string(e.what()).rfind("cannot write " + path + ": ", 0), 0u) << e.what();
   }
 }
 

@@ -76,7 +76,7 @@ TEST(verifyCli, UnreadableInputExitsTwo) {
   EXPECT_EQ(run_verify_command((dir / "good.poly").string(), (dir / "nothing").string(), Options{},
                                (dir / "report.json").string(), log2),
             2);
-  EXPECT_NE(log2.str().find("nothing.node"), std::string::npos) << log2.str();
+  EXPECT_NE(log2.str().find((dir / "nothing").string() + ".node: cannot open file"), std::string::npos) << log2.str();
 
   // Options out of range: 2 as well (the CLI's usage error).
   const testing::Case c = testing::ring_with_bar();
