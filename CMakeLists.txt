@@ -110,7 +110,8 @@ endif()
 file(GLOB DRLAB_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
 if(DRLAB_GENERATOR_SOURCES)
   add_library(drlab_generators STATIC ${DRLAB_GENERATOR_SOURCES})
-  # Generators validate what they write through the kernel's PSLG checks.
+  # Generators use the kernel only: its exact predicates and the PSLG validation drlab applies to
+  # every input (README, "Layout"); nothing above it.
   target_link_libraries(drlab_generators PUBLIC drlab_core drlab_kernel)
 endif()
 

@@ -46,6 +46,8 @@ constexpr const char* kRunSchema = "drlab.run/2";
 struct MeshArgs {
   std::string input;
   std::string out;
+  std::string engine = "cdt";   // a row name of the registry (CLI11 checks it)
+  std::string augment = "none"; // a name of engines::kAugmenterNames
   engines::EngineOptions options;
   bool quiet = false;
   bool events = false;
@@ -63,7 +65,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     names.emplace_back(e.name);
   }
   sub->add_option("input", args->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--engine", args->options.engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
+  sub->add_option("--engine", args->engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
                 "Write every triangle of the convex hull, not only the domain");
@@ -83,9 +85,12 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   sub->add_option("--time-limit", o.time_limit_s, "Budget: stop with budget-exhausted after S seconds")
       ->capture_default_str();
-  sub->add_option("--augment", o.augment,
-                  "Chapter IV preprocessing augmenter: bra (Alg. 1), bra-all (Alg. 2), fsa (Alg. 3), fsa-all (Alg. 4)")
-      ->check(CLI::IsMember({"", "none", "bra", "bra-all", "fsa", "fsa-all"}));
+  std::vector<std::string> augmenters;
+  for (const auto& a : engines::kAugmenterNames) augmenters.emplace_back(a.name);
+  sub->add_option("--augment", args->augment,
+                  "Chapter IV preprocessing augmenter: none, bra (Alg. 1), bra-all (Alg. 2), fsa (Alg. 3), fsa-all (Alg. 4)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(augmenters));
   sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
@@ -97,9 +102,11 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const auto t0 = std::chrono::steady_clock::now();
     const Pslg input = load_pslg(args->input);
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const engines::EngineRow& row = *engines::find_engine(o.engine);  // CLI11 checked the name
+    args->options.engine = engines::engine_id(args->engine);  // CLI11 checked the names
+    args->options.augment = engines::parse_augmenter(args->augment);
+    const engines::EngineRow& row = engines::engine_row(o.engine);
     if (args->events && !row.event_log) {
-      std::cerr << "drlab mesh: engine " << o.engine << " has no event log (--events is for the refinement engines)\n";
+      std::cerr << "drlab mesh: engine " << row.name << " has no event log (--events is for the refinement engines)\n";
       return kExitBadInput;
     }
     std::filesystem::create_directories(args->out);
@@ -125,7 +132,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
     nlohmann::json run_json = envelope(kRunSchema);
     run_json.update({
-        {"engine", args->options.engine},
+        {"engine", row.name},
         {"input", args->input},
         {"parameters",
          {{"whole_hull", o.whole_hull},
@@ -139,9 +146,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
           {"max_steiner", o.max_steiner},
           {"time_limit_s", o.time_limit_s},
           {"seed", o.seed},
-          {"augment", o.augment.empty() ? "none" : o.augment},
+          {"augment", to_string(o.augment)},
           {"events", args->events}}},
-        {"status", result.status},
+        {"status", to_string(result.status)},
         {"guarantee", guarantee_json(row, o, input)},
         {"counts",
          {{"input_points", input.points.size()},
@@ -159,7 +166,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     });
     write_json((std::filesystem::path(args->out) / "run.json").string(), run_json);
     if (!args->quiet) {
-      std::cout << args->options.engine << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
+      std::cout << row.name << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
                 << result.mesh.triangles.size() << " triangles -> " << args->out << '\n';
     }
     return kExitOk;

@@ -4,21 +4,12 @@
 # results/main/, and the §2.4 claims table into results/failure-inputs/. Needs nothing outside
 # the repository.
 #
-# For every (input, engine) pair: DIR/run.json (status, counts, timings), DIR/mesh.*,
-# DIR/events.jsonl (refinement engines), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report;
-# constrained mode for cdt, miller and cgal, conforming mode for the Delaunay engines). results/main/summary.json lists
-# them all. Exits non-zero when a run that ended `ok` fails verification.
-#
-# verify also certifies the angle bounds each engine guarantees under the input's θ* (drlab info's
-# min_input_angle; none when no two segments meet, which constrains nothing), and only those:
-#   ruppert at κ = 20.7: no angle below 20.7° when θ* >= 60° (Ruppert's theorem);
-#   cgal at κ = 20.7: the same, when θ* >= 60° (CGAL's MeshingCriteria_2: termination for bounds up to
-#     20.7°, but "in the presence of input angles smaller than 60 degrees, some bad shaped triangles can
-#     appear ... in the neighboring of small angles");
-#   adaptive-shells and miller at κ̂ = 26.45: no angle below min(κ̂, arctan(sin θ*/(2 − cos θ*))) and
-#     none above 137.06° (Lemma 5.5.3 and Corollary 5.6.1; §6.2 for miller). Lemma 5.5.3's small
-#     angles occur only at input angles below 60°, so for θ* >= 60° the bound is κ̂;
-#   cdt: no angle bound.
+# For every input and every engine of the registry (`drlab engines --json`, at the κ its theorem
+# is stated for): DIR/run.json (status, counts, timings, and the "guarantee" the engine's
+# theorem gives under the input's θ*), DIR/mesh.*, DIR/events.jsonl (engines with an event
+# log), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report, in the
+# verify mode of the engine's row, certifying the guarantee's angle bounds). results/main/
+# summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -35,50 +26,47 @@ for family in ping-pong spiral recursion-2 lake; do
   inputs+=("$OUT/inputs/$family.poly")
 done
 
-# The verify options bounding the angles ENGINE at KAPPA guarantees on the input of INFO.json (see above).
-angle_bounds() {  # info.json engine kappa
-  python3 - "$@" <<'PY'
-import json, math, sys
-info, engine, kappa = sys.argv[1], sys.argv[2], float(sys.argv[3])
-m = json.load(open(info))["min_input_angle"]
-theta = None if m is None else m["degrees"]  # None: no two segments meet
-wide = theta is None or theta >= 60
-if engine in ("ruppert", "cgal") and kappa == 20.7 and wide:
-    print("--min-angle 20.7")
-elif engine in ("adaptive-shells", "miller") and kappa == 26.45:
-    if wide:
-        lo = kappa
-    else:
-        t = math.radians(theta)
-        lo = min(kappa, math.degrees(math.atan(math.sin(t) / (2 - math.cos(t)))))
-    # 1e-9 below: the double bound's own rounding; the verifier's comparison with it is exact.
-    print(f"--min-angle {lo - 1e-9!r} --max-angle 137.06")
+# The engines: one line "name kappa event_log" per registry row.
+mapfile -t engines < <("$DRLAB" engines --json | python3 -c '
+import json, sys
+for e in json.load(sys.stdin)["engines"]:
+    print(e["name"], e["natural_min_angle_deg"], int(e["event_log"]))')
+
+# The verify arguments a run's guarantee (run.json) asks for: its verify mode and the angle
+# bounds its theorem gives under θ* (1e-9 of slack for the rounding of the double bound itself;
+# the verifier's comparison with it is exact).
+verify_args() {  # run.json
+  python3 - "$1" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))["guarantee"]
+args = ["--constrained"] if g["verify_mode"] == "constrained" else []
+if g["min_angle_deg"] is not None:
+    args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
+if g["max_angle_deg"] is not None:
+    args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
+print(" ".join(args))
 PY
 }
 
 failed=0
 rows=()
-run_one() {  # input kappa engine extra-args...
-  local poly=$1 kappa=$2 engine=$3; shift 3
+run_one() {  # input engine kappa event_log
+  local poly=$1 engine=$2 kappa=$3 event_log=$4
   local name; name=$(basename "$poly" .poly)
   local dir="$OUT/$name/$engine"
   mkdir -p "$dir"
-  local log=(--events)
-  case "$engine" in cdt|cgal) log=() ;; esac
-  local kappa_arg=()
-  [ "$kappa" = - ] || kappa_arg=(--min-angle "$kappa")
-  "$DRLAB" mesh "$poly" --engine "$engine" "${log[@]}" "${kappa_arg[@]}" --time-limit 10 --out "$dir" "$@"
+  local log=()
+  if [ "$event_log" = 1 ]; then log=(--events); fi
+  "$DRLAB" mesh "$poly" --engine "$engine" "${log[@]}" --min-angle "$kappa" --time-limit 10 --out "$dir"
   local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
-  local mode=()
-  case "$engine" in cdt|miller|cgal) mode=(--constrained) ;; esac
-  local bounds=()
-  [ "$kappa" = - ] || read -r -a bounds <<<"$(angle_bounds "$OUT/$name/info.json" "$engine" "$kappa")"
+  local args=()
+  read -r -a args <<<"$(verify_args "$dir/run.json")"
   local rc=0
-  "$DRLAB" verify "$poly" "$dir/mesh" "${mode[@]}" "${bounds[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
-  if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir ${bounds[*]}"; fi
-  local bounds_json; bounds_json=$(printf '"%s",' "${bounds[@]}"); bounds_json="[${bounds_json%,}]"
-  if [ ${#bounds[@]} -eq 0 ]; then bounds_json="[]"; fi
-  rows+=("{\"input\": \"$poly\", \"engine\": \"$engine\", \"status\": \"$status\", \"verify_args\": $bounds_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}")
+  "$DRLAB" verify "$poly" "$dir/mesh" "${args[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
+  if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir ${args[*]}"; fi
+  local args_json="[]"
+  if [ ${#args[@]} -gt 0 ]; then args_json=$(printf '"%s",' "${args[@]}"); args_json="[${args_json%,}]"; fi
+  rows+=("{\"input\": \"$poly\", \"engine\": \"$engine\", \"status\": \"$status\", \"verify_args\": $args_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}")
   case "$engine" in
     ruppert|miller)  # a picture of the mesh, vertices coloured by kind (plots/mesh.py)
       /usr/bin/python3 plots/mesh.py "$dir/mesh" --events "$dir/events.jsonl" --out "$dir/mesh.png" >/dev/null ;;
@@ -90,11 +78,10 @@ for poly in "${inputs[@]}"; do
   mkdir -p "$OUT/$name"
   "$DRLAB" info "$poly" --out "$OUT/$name/info.json" >/dev/null
   echo "== $name"
-  run_one "$poly" - cdt
-  run_one "$poly" 20.7 ruppert
-  run_one "$poly" 26.45 adaptive-shells
-  run_one "$poly" 26.45 miller
-  run_one "$poly" 20.7 cgal
+  for line in "${engines[@]}"; do
+    read -r engine kappa event_log <<<"$line"
+    run_one "$poly" "$engine" "$kappa" "$event_log"
+  done
 done
 
 # The summary carries the context (engine/core/envelope.h) of the drlab that made the runs,

@@ -23,12 +23,17 @@ enum class AngleGuarantee {
   // κ̂ ≤ arcsin 2^(−7/6) ≈ 26.45°: no angle below min(κ̂, arctan(sin θ*/(2 − cos θ*))), and
   // none above π − 2 min(κ̂, arcsin((√3 − 1)/2)) (≈ 137.1° at κ̂ = 26.45°).
   Adaptive,
+  // CGAL's documentation of Delaunay_mesher_2 (MeshingCriteria_2): termination for shape
+  // bounds up to B = 1/8 (κ ≈ 20.7°), but "in the presence of input angles smaller than 60
+  // degrees, some bad shaped triangles can appear": κ when κ <= 20.7° and θ* >= π/3.
+  CgalDocumented,
 };
 
 inline constexpr EnumName<AngleGuarantee> kAngleGuaranteeNames[] = {
     {AngleGuarantee::None, "none"},
     {AngleGuarantee::Ruppert, "ruppert"},
     {AngleGuarantee::Adaptive, "adaptive"},
+    {AngleGuarantee::CgalDocumented, "cgal-documented"},
 };
 constexpr std::string_view to_string(AngleGuarantee g) { return name_of(kAngleGuaranteeNames, g); }
 
@@ -72,6 +77,14 @@ inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double 
       } else {
         b.min_deg = kappa_deg;
         b.why = "kappa <= 20.7 deg and theta* >= pi/3 (section 1.1, Lemma 2.5.4)";
+      }
+      return b;
+    case AngleGuarantee::CgalDocumented:
+      if (kappa_deg > ruppert_kappa_max_deg() || theta_star_deg < 60.0) {
+        b.why = "CGAL documents its shape bound for B <= 1/8 (kappa <= 20.7 deg) away from input angles below 60 deg";
+      } else {
+        b.min_deg = kappa_deg;
+        b.why = "CGAL's Delaunay_mesher_2 documentation: kappa <= 20.7 deg, input angles >= 60 deg";
       }
       return b;
     case AngleGuarantee::Adaptive:

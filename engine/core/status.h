@@ -6,6 +6,7 @@
 // point, or a split would fold the mesh).
 #pragma once
 
+#include <ostream>
 #include <string_view>
 
 #include "engine/core/enum_table.h"
@@ -21,5 +22,6 @@ inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
 };
 
 constexpr std::string_view to_string(RunStatus s) { return name_of(kRunStatusNames, s); }
+inline std::ostream& operator<<(std::ostream& out, RunStatus s) { return out << to_string(s); }
 
 }  // namespace drlab

@@ -60,13 +60,15 @@ double power_of_two_below(double hi) {
 
 }  // namespace
 
-std::vector<AugmentPoint> plan_augmentation(const Pslg& g, const std::string& name) {
-  if (name.empty() || name == "none") return {};
-  const bool bounded = name == "bra" || name == "bra-all";
-  const bool all = name == "bra-all" || name == "fsa-all";
-  if (!bounded && name != "fsa" && name != "fsa-all") {
-    throw std::invalid_argument("unknown augmenter '" + name + "' (bra, bra-all, fsa, fsa-all)");
-  }
+Augmenter parse_augmenter(std::string_view name) {
+  if (const auto a = parse_name(kAugmenterNames, name)) return *a;
+  throw std::invalid_argument("unknown augmenter '" + std::string(name) + "' (" + name_list(kAugmenterNames) + ")");
+}
+
+std::vector<AugmentPoint> plan_augmentation(const Pslg& g, Augmenter augmenter) {
+  if (augmenter == Augmenter::None) return {};
+  const bool bounded = augmenter == Augmenter::Bra || augmenter == Augmenter::BraAll;
+  const bool all = augmenter == Augmenter::BraAll || augmenter == Augmenter::FsaAll;
   std::vector<std::vector<Incident>> at(g.points.size());
   for (std::size_t s = 0; s < g.segments.size(); ++s) {
     const Segment& seg = g.segments[s];

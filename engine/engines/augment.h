@@ -18,11 +18,22 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
 
 namespace drlab::engines {
+
+enum class Augmenter { None, Bra, BraAll, Fsa, FsaAll };
+inline constexpr EnumName<Augmenter> kAugmenterNames[] = {
+    {Augmenter::None, "none"}, {Augmenter::Bra, "bra"},         {Augmenter::BraAll, "bra-all"},
+    {Augmenter::Fsa, "fsa"},   {Augmenter::FsaAll, "fsa-all"},
+};
+constexpr std::string_view to_string(Augmenter a) { return name_of(kAugmenterNames, a); }
+// Throws std::invalid_argument naming the accepted names.
+Augmenter parse_augmenter(std::string_view name);
 
 struct AugmentPoint {
   int input_segment = -1;  // the input segment the point goes on
@@ -31,8 +42,8 @@ struct AugmentPoint {
   Point2 p;
 };
 
-// Throws std::invalid_argument for an unknown augmenter name. "" or "none": no points.
-std::vector<AugmentPoint> plan_augmentation(const Pslg& input, const std::string& augmenter);
+// Augmenter::None: no points.
+std::vector<AugmentPoint> plan_augmentation(const Pslg& input, Augmenter augmenter);
 
 // The augmented PSLG (P', S') itself: the planned points appended after the input's, each
 // input segment replaced by its pieces. The engines without an event log (cdt, cgal) mesh

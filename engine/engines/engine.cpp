@@ -1,6 +1,5 @@
 #include "engine/engines/engine.h"
 
-#include <stdexcept>
 
 #include "engine/engines/registry.h"
 #include "engine/kernel/hull.h"
@@ -17,10 +16,7 @@ EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
     run.report["convex_hull"] = {{"segments_added", closed.added}, {"marker", 1}};
     return run;
   }
-  const EngineRow* row = find_engine(options.engine);
-  if (row == nullptr) {
-    throw std::invalid_argument("unknown engine '" + options.engine + "' (known: " + engine_names() + ")");
-  }
+  const EngineRow* row = &engine_row(options.engine);
   const kernel::PredicateCounters before = kernel::predicate_counters();
   EngineRun run = row->run(input, options);
   const kernel::PredicateCounters& after = kernel::predicate_counters();

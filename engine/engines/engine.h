@@ -9,11 +9,17 @@
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "engine/core/status.h"
+#include "engine/engines/augment.h"
 
 namespace drlab::engines {
 
+// The engines; each one's name, and everything else about it, is its row in the registry
+// (engine/engines/registry.h), which is this enum's string table.
+enum class EngineId { Cdt, Ruppert, RuppertShells, Adaptive, AdaptiveShells, Miller, Chew, Cgal };
+
 struct EngineOptions {
-  std::string engine = "cdt";
+  EngineId engine = EngineId::Cdt;
   // Write every triangle of the convex hull, not only the domain's.
   bool whole_hull = false;
   // Mesh the convex hull Ω with its boundary edges made segments, as the thesis assumes
@@ -29,7 +35,7 @@ struct EngineOptions {
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
-  std::string augment;            // Chapter IV preprocessing: bra | bra-all | fsa | fsa-all ("": none)
+  Augmenter augment = Augmenter::None;  // Chapter IV preprocessing (engine/engines/augment.h)
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
   std::ostream* progress = nullptr;  // when set, a progress line every progress_interval_s of refinement
   double progress_interval_s = 1.0;
@@ -37,12 +43,12 @@ struct EngineOptions {
 
 struct EngineRun {
   TriMesh mesh;
-  // "ok", or for bounded refinement runs "budget-exhausted" / "precision-floor".
-  std::string status = "ok";
+  // ok, or for bounded refinement runs budget-exhausted / precision-floor (engine/core/status.h).
+  RunStatus status = RunStatus::Ok;
   nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
 };
 
-// Runs the registry's engine options.engine. Throws std::invalid_argument for an unknown name.
+// Runs the registry's engine options.engine.
 EngineRun run_engine(const Pslg& input, const EngineOptions& options);
 
 }  // namespace drlab::engines

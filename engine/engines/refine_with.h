@@ -17,6 +17,7 @@
 
 #include "engine/engines/augment.h"
 #include "engine/engines/refinement.h"
+#include "engine/engines/registry.h"
 #include "engine/kernel/constructions.h"
 #include "engine/policies/quality.h"
 #include "engine/policies/quality_chew.h"
@@ -150,7 +151,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
       char line[256];
       std::snprintf(line, sizeof line,
                     "%s: %.0f s, step %llu, %zu vertices, %zu splits and %zu triangles queued, shortest subsegment %.3g\n",
-                    o.engine.c_str(), p.elapsed_s, static_cast<unsigned long long>(p.steps), p.vertices,
+                    std::string(engine_row(o.engine).name).c_str(), p.elapsed_s, static_cast<unsigned long long>(p.steps), p.vertices,
                     p.queued_splits, p.queued_triangles, p.shortest_subsegment);
       *o.progress << line << std::flush;
     };
@@ -160,7 +161,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
                                                                    obs, ro);
   const refine::RefineStatus status = refiner.run(step);
   const double t_refine = seconds_since(t1);
-  run.status = std::string(to_string(status.status));
+  run.status = status.status;
   run.mesh = s.tri.to_mesh(o.whole_hull);
   run.mesh.has_segment_markers = true;
   run.mesh.first_index = input.first_index;
@@ -184,7 +185,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["status_detail"] = status.detail;
   run.report["counts_by_kind"] = counts;
   run.report["steiner_points"] = s.state.vertices.size() - input.points.size();
-  run.report["augment"] = {{"augmenter", o.augment.empty() ? "none" : o.augment},
+  run.report["augment"] = {{"augmenter", to_string(o.augment)},
                            {"points", augmented},
                            {"augmented_segments", s.state.input_segments.size()}};
   run.report["rejected_circumcenters"] = refiner.rejected_count();

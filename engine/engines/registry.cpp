@@ -91,7 +91,7 @@ std::vector<EngineRow> make_rows() {
       {EngineId::Cgal, "cgal", "reference peer",
        "CGAL's Delaunay_mesher_2 driven one point at a time under the same budgets, shape bound B = sin²κ, size "
        "bound --max-edge, hole seeds passed",
-       &on_augmented<&run_cgal>, {}, false, CgalShapeBound, 20.7, ConstrainedDelaunay, AngleGuarantee::None},
+       &on_augmented<&run_cgal>, {}, false, CgalShapeBound, 20.7, ConstrainedDelaunay, AngleGuarantee::CgalDocumented},
   };
 }
 
@@ -114,6 +114,11 @@ const EngineRow& engine_row(EngineId id) {
     if (r.id == id) return r;
   }
   throw std::logic_error("engine id without a registry row");
+}
+
+EngineId engine_id(std::string_view name) {
+  if (const EngineRow* row = find_engine(name)) return row->id;
+  throw std::invalid_argument("unknown engine '" + std::string(name) + "' (known: " + engine_names() + ")");
 }
 
 std::string engine_names() {

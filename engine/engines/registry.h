@@ -21,7 +21,6 @@
 
 namespace drlab::engines {
 
-enum class EngineId { Cdt, Ruppert, RuppertShells, Adaptive, AdaptiveShells, Miller, Chew, Cgal };
 
 // What --min-angle sets for an engine.
 enum class MinAngleMeaning { Kappa, KappaHat, CgalShapeBound, Unused };
@@ -62,6 +61,8 @@ const std::vector<EngineRow>& engine_registry();
 // nullptr when there is no such engine.
 const EngineRow* find_engine(std::string_view name);
 const EngineRow& engine_row(EngineId id);
+// The id of the engine named `name`; throws std::invalid_argument naming the known engines.
+EngineId engine_id(std::string_view name);
 // "cdt, ruppert, …"
 std::string engine_names();
 

@@ -12,6 +12,7 @@
 #include <streambuf>
 
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "generators/registry.h"
 
 namespace {
@@ -54,7 +55,7 @@ void run(benchmark::State& state, const drlab::Pslg& in, EngineOptions o, bool e
   for (auto _ : state) {
     auto r = drlab::engines::run_engine(in, o);
     triangles = r.mesh.triangles.size();
-    status = r.status;
+    status = std::string(drlab::to_string(r.status));
   }
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["triangles_per_s"] =
@@ -64,7 +65,7 @@ void run(benchmark::State& state, const drlab::Pslg& in, EngineOptions o, bool e
 
 EngineOptions opts(const char* engine, double max_edge) {
   EngineOptions o;
-  o.engine = engine;
+  o.engine = drlab::engines::engine_id(engine);
   o.max_edge = max_edge;
   o.max_steiner = 5000000;
   o.time_limit_s = 600;

@@ -8,6 +8,7 @@
 
 #include "engine/engines/augment.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "engine/kernel/constructions.h"
 #include "generators/registry.h"
 #include "verify/verify.h"
@@ -27,7 +28,7 @@ TEST(Augmenters, PositionsCountsAndPowersOfTwoFollowChapterFour) {
   for (const char* family : {"augment-demo", "spiral", "recursion-1", "fan"}) {
     const drlab::Pslg g = drlab::generators::generate(family, {}).pslg;
     for (const char* name : {"bra", "bra-all", "fsa", "fsa-all"}) {
-      const auto plan = plan_augmentation(g, name);
+      const auto plan = plan_augmentation(g, drlab::engines::parse_augmenter(name));
       EXPECT_LE(plan.size(), 2 * g.segments.size()) << family << " " << name;
       EXPECT_FALSE(plan.empty()) << family << " " << name;
       std::map<drlab::Index, std::vector<double>> at;
@@ -65,14 +66,14 @@ TEST(Augmenters, EveryEngineAcceptsAnAugmenterAndStillVerifies) {
   for (const char* e : {"cdt", "ruppert-shells", "adaptive", "adaptive-shells", "miller", "cgal"}) {
     for (const char* a : {"bra", "bra-all", "fsa", "fsa-all"}) {
       drlab::engines::EngineOptions o;
-      o.engine = e;
-      o.augment = a;
+      o.engine = drlab::engines::engine_id(e);
+      o.augment = drlab::engines::parse_augmenter(a);
       // κ̂ = 26.45° for the adaptive tests; Ruppert's own test and CGAL at 20.7°, below
       // arctan(sin θ*/(2 − cos θ*)) = 21.1° for this input's θ* = 25° (§5.4).
       const bool adaptive_test = std::string(e).rfind("adaptive", 0) == 0 || std::string(e) == "miller";
       o.min_angle_deg = adaptive_test ? 26.45 : 20.7;
       const auto run = drlab::engines::run_engine(g, o);
-      ASSERT_EQ(run.status, "ok") << e << " " << a << " " << run.report.dump().substr(0, 600);
+      ASSERT_EQ(run.status, drlab::RunStatus::Ok) << e << " " << a << " " << run.report.dump().substr(0, 600);
       drlab::verify::Options vo;
       vo.constrained = std::string(e) == "cdt" || std::string(e) == "miller" || std::string(e) == "cgal";
       const auto report = drlab::verify::verify_mesh(g, run.mesh, vo);

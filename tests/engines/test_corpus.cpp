@@ -2,7 +2,8 @@
 // angles from 2° to 120°) through every refinement engine. The README's tallies of which
 // engines end `ok` are asserted exactly, every `ok` output must pass the exact verifier, and
 // the angle bounds an engine's theorem guarantees under the input's θ* are certified by the
-// verifier: ruppert at κ = 20.7° (θ* >= 60°, Ruppert), cgal at κ = 20.7° (θ* >= 60°, CGAL's
+// verifier (engine/core/guarantees.h, read off each engine's registry row): ruppert and
+// ruppert-shells at κ = 20.7° (θ* >= 60°, Ruppert), cgal at κ = 20.7° (θ* >= 60°, CGAL's
 // MeshingCriteria_2 documentation: "in the presence of input angles smaller than 60 degrees,
 // some bad shaped triangles can appear"), adaptive / adaptive-shells / miller at κ̂ = 26.45°:
 // no angle below min(κ̂, arctan(sin θ*/(2 − cos θ*))) and none above 137.06° (§5.5; §6.2 for
@@ -18,7 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/guarantees.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "engine/inspect/pslg_metrics.h"
 #include "generators/registry.h"
 #include "verify/verify.h"
@@ -54,48 +57,25 @@ std::vector<Item> corpus() {
   return out;
 }
 
-double lemma_553_bound(double theta_deg) {
-  const double t = theta_deg * M_PI / 180.0;
-  return std::atan(std::sin(t) / (2 - std::cos(t))) * 180.0 / M_PI;
-}
-
-// The §5.5 bounds for κ̂ = 26.45° under θ*: Lemma 5.5.3's small angles arise only at input
-// angles below 60°, so for θ* >= 60° the lower bound is κ̂ (scripts/main.sh does the same).
-// The -1e-9 absorbs the rounding of the double bound itself; the verifier's comparison with
-// it is exact.
-drlab::verify::Options section_55_bounds(double theta_deg) {
+// The bounds an engine's theorem guarantees under θ* (engine/core/guarantees.h, the same
+// function run.json's "guarantee" comes from), as verifier options. The -1e-9 absorbs the
+// rounding of the double bound itself; the verifier's comparison with it is exact.
+std::optional<drlab::verify::Options> guaranteed(drlab::AngleGuarantee g, double kappa, double theta_deg) {
+  const drlab::AngleBounds b = drlab::guaranteed_angles(g, kappa, theta_deg);
+  if (!b.min_deg && !b.max_deg) return std::nullopt;
   drlab::verify::Options vo;
-  vo.min_angle_deg = (theta_deg >= 60 ? 26.45 : std::min(26.45, lemma_553_bound(theta_deg))) - 1e-9;
-  vo.max_angle_deg = 137.06;
+  if (b.min_deg) vo.min_angle_deg = *b.min_deg - 1e-9;
+  if (b.max_deg) vo.max_angle_deg = *b.max_deg + 1e-9;
   return vo;
 }
 
-// How an engine runs in the corpus, and which bounds its theorem gives it under θ*.
-struct EngineCase {
-  const char* name;
-  double kappa;
-  bool constrained;  // a constrained Delaunay output (verified in constrained mode)
-  // The bounds guaranteed under θ* (none: only the verifier's structural checks).
-  std::optional<drlab::verify::Options> (*bounds)(double theta_deg);
-};
-
-std::optional<drlab::verify::Options> no_bound(double) { return std::nullopt; }
-std::optional<drlab::verify::Options> kappa_20_7_above_60(double theta_deg) {
-  if (theta_deg < 60) return std::nullopt;
-  drlab::verify::Options vo;
-  vo.min_angle_deg = 20.7;
-  return vo;
-}
-std::optional<drlab::verify::Options> section_55(double theta_deg) { return section_55_bounds(theta_deg); }
-
-const std::vector<EngineCase>& engine_cases() {
-  static const std::vector<EngineCase> cases = {
-      {"ruppert", 20.7, false, kappa_20_7_above_60},  {"ruppert-shells", 20.7, false, no_bound},
-      {"adaptive", 26.45, false, section_55},         {"adaptive-shells", 26.45, false, section_55},
-      {"miller", 26.45, true, section_55},            {"chew", 20.7, false, no_bound},
-      {"cgal", 20.7, true, kappa_20_7_above_60},
-  };
-  return cases;
+// Every engine of the registry that refines (all but cdt), at the κ its theorem is stated for.
+std::vector<const drlab::engines::EngineRow*> refining_engines() {
+  std::vector<const drlab::engines::EngineRow*> out;
+  for (const auto& row : drlab::engines::engine_registry()) {
+    if (row.id != drlab::engines::EngineId::Cdt) out.push_back(&row);
+  }
+  return out;
 }
 
 struct Tally {
@@ -124,10 +104,11 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
   ASSERT_EQ(items.size(), 210u);
   std::map<std::string, Tally> tally;
   for (const auto& item : items) {
-    for (const auto& ec : engine_cases()) {
+    for (const auto* row : refining_engines()) {
+      const std::string name(row->name);
       EngineOptions o;
-      o.engine = ec.name;
-      o.min_angle_deg = ec.kappa;
+      o.engine = drlab::engines::engine_id(name);
+      o.min_angle_deg = row->natural_min_angle_deg;
       o.max_steiner = 20000;
       // Generous, so that no status depends on the machine's speed: the slowest run ends at
       // the precision floor in under 3 s here, and the floor and the Steiner budget are
@@ -136,27 +117,28 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
       const auto t0 = std::chrono::steady_clock::now();
       const auto run = drlab::engines::run_engine(item.pslg, o);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      Tally& t = tally[ec.name];
-      ++t.statuses[run.status];
+      Tally& t = tally[name];
+      ++t.statuses[std::string(to_string(run.status))];
       t.worst_run_s = std::max(t.worst_run_s, secs);
-      if (run.status != "ok") {
+      if (run.status != drlab::RunStatus::Ok) {
         t.non_ok_theta.push_back(item.theta_deg);
         continue;
       }
-      const auto bound = ec.bounds(item.theta_deg);
+      const auto bound = guaranteed(row->guarantee, row->natural_min_angle_deg, item.theta_deg);
       drlab::verify::Options vo = bound.value_or(drlab::verify::Options{});
-      vo.constrained = ec.constrained;
+      vo.constrained = row->output == drlab::engines::OutputKind::ConstrainedDelaunay;
       if (bound) ++t.bounded;
       const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, vo);
-      EXPECT_TRUE(report.passed()) << item.label << " " << ec.name << " θ*=" << item.theta_deg
+      EXPECT_TRUE(report.passed()) << item.label << " " << name << " θ*=" << item.theta_deg
                                    << " min=" << angle_of(report, "min_angle_deg")
                                    << " max=" << angle_of(report, "max_angle_deg") << "\n"
                                    << report.to_json().dump(1).substr(0, 2500);
     }
   }
-  for (const auto& ec : engine_cases()) {
-    const Tally& t = tally[ec.name];
-    std::string line = std::string(ec.name) + ":";
+  for (const auto* row : refining_engines()) {
+    const std::string name(row->name);
+    const Tally& t = tally[name];
+    std::string line = name + ":";
     for (const auto& [status, n] : t.statuses) line += " " + status + "=" + std::to_string(n);
     line += " bounded=" + std::to_string(t.bounded);
     if (!t.non_ok_theta.empty()) {
@@ -168,10 +150,11 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
     char buf[48];
     std::snprintf(buf, sizeof buf, " slowest run %.2f s", t.worst_run_s);
     line += buf;
-    RecordProperty(ec.name, line);
+    RecordProperty(name, line);
     std::printf("[ corpus  ] %s\n", line.c_str());
 
-    const auto [ok, floor] = kReadmeOkFloor.at(ec.name);
+    ASSERT_TRUE(kReadmeOkFloor.count(name)) << "no README tally for engine " << name;
+    const auto [ok, floor] = kReadmeOkFloor.at(name);
     auto count = [&](const char* s) { return t.statuses.count(s) ? t.statuses.at(s) : 0; };
     EXPECT_EQ(count("ok"), ok) << line;
     EXPECT_EQ(count("precision-floor"), floor) << line;
@@ -185,6 +168,7 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
   const auto wide = std::count_if(items.begin(), items.end(), [](const Item& i) { return i.theta_deg >= 60; });
   EXPECT_EQ(wide, 102);
   EXPECT_EQ(tally["ruppert"].bounded, 102);
+  EXPECT_EQ(tally["ruppert-shells"].bounded, 102);
   EXPECT_EQ(tally["cgal"].bounded, 102);
 }
 
@@ -197,14 +181,16 @@ TEST(RefinementCorpus, AdaptiveAfterAnAugmenterTerminatesOnEveryInputWithTheSect
   for (const auto& item : items) {
     for (const char* augmenter : {"bra", "fsa"}) {
       EngineOptions o;
-      o.engine = "adaptive";
-      o.augment = augmenter;
+      o.engine = drlab::engines::EngineId::Adaptive;
+      o.augment = drlab::engines::parse_augmenter(augmenter);
       o.min_angle_deg = 26.45;
       o.max_steiner = 20000;
       o.time_limit_s = 30;
       const auto run = drlab::engines::run_engine(item.pslg, o);
-      ASSERT_EQ(run.status, "ok") << item.label << " " << augmenter;
-      const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, section_55_bounds(item.theta_deg));
+      ASSERT_EQ(run.status, drlab::RunStatus::Ok) << item.label << " " << augmenter;
+      const auto bounds = guaranteed(drlab::AngleGuarantee::Adaptive, 26.45, item.theta_deg);
+      ASSERT_TRUE(bounds.has_value());
+      const auto report = drlab::verify::verify_mesh(item.pslg, run.mesh, *bounds);
       EXPECT_TRUE(report.passed()) << item.label << " " << augmenter << " θ*=" << item.theta_deg << "\n"
                                    << report.to_json().dump(1).substr(0, 2500);
     }

@@ -161,10 +161,10 @@ class TempDir {
 // The files one case produces: extension -> bytes.
 std::map<std::string, std::string> run_case(const GoldenCase& c, const Pslg& input, const fs::path& scratch) {
   EngineOptions o;
-  o.engine = c.engine;
+  o.engine = drlab::engines::engine_id(c.engine);
   o.min_angle_deg = c.kappa;
   o.order = c.order;
-  o.augment = c.augment == "none" ? "" : c.augment;
+  o.augment = drlab::engines::parse_augmenter(c.augment);
   o.max_steiner = c.max_steiner;
   o.time_limit_s = 1e6;  // never the reason a golden run stops
   std::ostringstream events;
@@ -177,7 +177,7 @@ std::map<std::string, std::string> run_case(const GoldenCase& c, const Pslg& inp
   if (has_event_log(c.engine)) files[".events.jsonl"] = events.str();
   nlohmann::json report = run.report;
   strip_timings(report);
-  files[".report.json"] = nlohmann::json{{"status", run.status}, {"engine_report", report}}.dump(1) + "\n";
+  files[".report.json"] = nlohmann::json{{"status", to_string(run.status)}, {"engine_report", report}}.dump(1) + "\n";
   return files;
 }
 

@@ -10,6 +10,7 @@
 
 #include "engine/core/io.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
 #include "engine/kernel/constructions.h"
 #include "tests/shared_data.h"
 
@@ -27,11 +28,11 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
   const drlab::Pslg in = drlab::read_poly(std::string(DRLAB_SHARED_DATA) + "/superior.poly");
   std::stringstream log;
   drlab::engines::EngineOptions o;
-  o.engine = "adaptive-shells";
+  o.engine = drlab::engines::EngineId::AdaptiveShells;
   o.min_angle_deg = 26.45;
   o.events = &log;
   const auto run = drlab::engines::run_engine(in, o);
-  ASSERT_EQ(run.status, "ok");
+  ASSERT_EQ(run.status, drlab::RunStatus::Ok);
   // kind and input segment of every vertex, from the log
   std::vector<std::string> kind(run.mesh.points.size(), "input");
   std::vector<int> seg(run.mesh.points.size(), -1);

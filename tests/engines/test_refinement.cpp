@@ -64,7 +64,7 @@ std::vector<std::string> delaunay_refinement_engines() {
 // ruppert at κ with a 2 s budget, enough for every failure input of §2.4 to reach its end.
 drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false) {
   EngineOptions o;
-  o.engine = "ruppert";
+  o.engine = drlab::engines::EngineId::Ruppert;
   o.min_angle_deg = kappa;
   o.time_limit_s = 2;
   o.convex_hull = convex_hull;
@@ -74,7 +74,7 @@ drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull
 // A run that did not terminate, ended by a budget or the floor, with the shrinking cycle
 // in its diagnostics: each cycle scales the figure by one half (§2.4).
 void expect_halving_cycle(const drlab::engines::EngineRun& run, const std::string& what) {
-  EXPECT_TRUE(run.status == "budget-exhausted" || run.status == "precision-floor") << what << " " << run.status;
+  EXPECT_TRUE(run.status == drlab::RunStatus::BudgetExhausted || run.status == drlab::RunStatus::PrecisionFloor) << what << " " << run.status;
   const auto& cycle = run.report.at("diagnostics").at("cycle");
   ASSERT_FALSE(cycle.is_null()) << what;
   EXPECT_NEAR(cycle.at("shrink_ratio_per_cycle").get<double>(), 0.5, 0.01) << what;
@@ -86,10 +86,10 @@ TEST(Refinement, EveryEngineMeshesTheSquareWithAHoleAndPassesTheVerifier) {
   ASSERT_GE(engines.size(), 5u);
   for (const std::string& e : engines) {
     EngineOptions o;
-    o.engine = e;
+    o.engine = drlab::engines::engine_id(e);
     o.max_area = 0.01;  // force real refinement
     const auto run = run_engine(in, o);
-    EXPECT_EQ(run.status, "ok") << e;
+    EXPECT_EQ(run.status, drlab::RunStatus::Ok) << e;
     EXPECT_GT(run.mesh.points.size(), in.points.size()) << e;
     // κ = 20.7° (the default) is below every angle engine's bound; chew attacks size only.
     const bool has_angle_test = drlab::engines::find_engine(e)->min_angle != drlab::engines::MinAngleMeaning::Unused;
@@ -103,7 +103,7 @@ TEST(Refinement, ReplayOfTheEventLogEqualsTheEngineOutputAndRerunsAreIdentical) 
   const Pslg in = family("recursion-2");
   for (const std::string& e : delaunay_refinement_engines()) {
     EngineOptions o;
-    o.engine = e;
+    o.engine = drlab::engines::engine_id(e);
     o.min_angle_deg = 25;
     const std::string log = (dir / (std::string(e) + ".jsonl")).string();
     std::string first_log;
@@ -146,11 +146,11 @@ TEST(Refinement, ShellsAndMillerTerminateOnTheFailureInputs) {
     const Pslg in = family(name);
     for (const char* e : {"ruppert-shells", "adaptive-shells", "miller"}) {
       EngineOptions o;
-      o.engine = e;
+      o.engine = drlab::engines::engine_id(e);
       o.time_limit_s = 10;
       const auto run = run_engine(in, o);
-      EXPECT_EQ(run.status, "ok") << name << " " << e;
-      if (run.status == "ok") {
+      EXPECT_EQ(run.status, drlab::RunStatus::Ok) << name << " " << e;
+      if (run.status == drlab::RunStatus::Ok) {
         // miller keeps a constrained Delaunay triangulation (§6.2): constrained mode.
         EXPECT_TRUE(verified(in, run.mesh, std::string(e) == "miller")) << name << " " << e;
       }
@@ -162,7 +162,7 @@ TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
   const Pslg in = family("recursion-2");
   expect_halving_cycle(ruppert(in, 31), "recursion-2 at 31°");
   const auto good = ruppert(in, 20);
-  EXPECT_EQ(good.status, "ok");
+  EXPECT_EQ(good.status, drlab::RunStatus::Ok);
   EXPECT_TRUE(verified(in, good.mesh, false, 20.0));
 }
 
@@ -190,7 +190,7 @@ std::size_t splits_on_figure_segments(const drlab::engines::EngineRun& run, cons
 TEST(Refinement, RecursionOneInItsBoxEndsOkAtSevenDegreesWithoutSplittingAFigureSegment) {
   const Pslg in = family("recursion-1");
   const auto run = ruppert(in, 7);
-  EXPECT_EQ(run.status, "ok");
+  EXPECT_EQ(run.status, drlab::RunStatus::Ok);
   EXPECT_EQ(splits_on_figure_segments(run, in), 0u);
   EXPECT_TRUE(verified(in, run.mesh, false, 7.0));
 }
@@ -211,7 +211,7 @@ TEST(Refinement, RecursionOneCyclesAtSevenDegreesOnceS0sMidpointIsCommitted) {
   EXPECT_GT(bad.report.at("rejected_circumcenters").get<std::size_t>(), 100u);  // one per cycle
   for (double kappa : {2.5, 6.9}) {
     const auto good = ruppert(in, kappa);
-    EXPECT_EQ(good.status, "ok") << kappa;
+    EXPECT_EQ(good.status, drlab::RunStatus::Ok) << kappa;
     EXPECT_TRUE(verified(in, good.mesh, false, kappa)) << kappa;
   }
 }
@@ -223,14 +223,14 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
   fs::create_directories(dir);
   const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
   EngineOptions o;
-  o.engine = "ruppert";
+  o.engine = drlab::engines::EngineId::Ruppert;
   o.max_area = 2e-5;
   const std::string log = (dir / "events.jsonl").string();
   std::ofstream events(log, std::ios::binary | std::ios::trunc);
   o.events = &events;
   const auto run = run_engine(in, o);
   events.close();
-  ASSERT_EQ(run.status, "ok");
+  ASSERT_EQ(run.status, drlab::RunStatus::Ok);
   std::ifstream back(log);
   std::string line;
   std::uint64_t expected_step = 0;
@@ -251,12 +251,12 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
 TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTriangleBad) {
   const Pslg in = drlab::generators::generate("lake", {{"vertices", "2000"}}, 4).pslg;
   EngineOptions o;
-  o.engine = "adaptive-shells";
+  o.engine = drlab::engines::EngineId::AdaptiveShells;
   o.min_angle_deg = 26.45;
   std::ostringstream log;
   o.events = &log;
   const auto run = run_engine(in, o);
-  ASSERT_EQ(run.status, "ok");
+  ASSERT_EQ(run.status, drlab::RunStatus::Ok);
   std::istringstream lines(log.str());
   std::string line;
   std::size_t circumcenters = 0, with_bad = 0;
@@ -289,7 +289,7 @@ TEST(Refinement, ProgressReportsDoNotChangeTheRun) {
   const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
   for (const char* e : {"ruppert", "cgal"}) {
     EngineOptions o;
-    o.engine = e;
+    o.engine = drlab::engines::engine_id(e);
     o.max_edge = 0.01;
     const auto quiet = run_engine(in, o);
     std::ostringstream lines;
@@ -307,10 +307,10 @@ TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
   const std::string path = std::string(DRLAB_SHARED_DATA) + "/superior.poly";
   const Pslg in = drlab::read_poly(path);
   EngineOptions o;
-  o.engine = "adaptive-shells";
+  o.engine = drlab::engines::EngineId::AdaptiveShells;
   o.min_angle_deg = 26.45;
   const auto run = run_engine(in, o);
-  ASSERT_EQ(run.status, "ok");
+  ASSERT_EQ(run.status, drlab::RunStatus::Ok);
   // §5.5: no angle below arctan(sin θ*/(2 − cos θ*)) = 14.07° for θ* = 15.02°, none above
   // 137.06° (Corollary after Lemma 5.5.3), certified by the exact verifier.
   EXPECT_TRUE(verified(in, run.mesh, false, 14.07, 137.06));

@@ -44,7 +44,7 @@ TEST(Registry, NamesAreUniqueAndResolve) {
     EXPECT_EQ(row.event_log, !row.policies.split.empty()) << row.name;
   }
   EXPECT_EQ(find_engine("no-such-engine"), nullptr);
-  EXPECT_THROW(run_engine(drlab::Pslg{}, EngineOptions{.engine = "no-such-engine"}), std::invalid_argument);
+  EXPECT_THROW(engine_id("no-such-engine"), std::invalid_argument);
 }
 
 // Each row's flags describe its engine: an engine said to log events writes a log (and one
@@ -55,7 +55,7 @@ TEST(Registry, RowsDescribeWhatTheirEnginesDo) {
   for (const EngineRow& row : engine_registry()) {
     SCOPED_TRACE(std::string(row.name));
     EngineOptions o;
-    o.engine = std::string(row.name);
+    o.engine = drlab::engines::engine_id(std::string(row.name));
     o.min_angle_deg = row.natural_min_angle_deg;
     std::ostringstream events;
     o.events = &events;

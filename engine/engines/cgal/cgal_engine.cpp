@@ -52,19 +52,19 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
   const double t_init = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t start_vertices = cdt.number_of_vertices();
-  run.status = "ok";
+  run.status = RunStatus::Ok;
   std::uint64_t steps = 0;
   double next_progress = o.progress_interval_s;
   while (!mesher.is_refinement_done()) {
     if (cdt.number_of_vertices() - start_vertices >= o.max_steiner) {
-      run.status = "budget-exhausted";
+      run.status = RunStatus::BudgetExhausted;
       run.report["status_detail"] = "Steiner point limit reached";
       break;
     }
     if ((steps & 63) == 0) {
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       if (t > o.time_limit_s) {
-        run.status = "budget-exhausted";
+        run.status = RunStatus::BudgetExhausted;
         run.report["status_detail"] = "time limit reached";
         break;
       }
