@@ -3,6 +3,7 @@
 // its thesis section.
 #include "engine/engines/registry.h"
 
+#include "engine/core/envelope.h"
 #include "engine/engines/augment.h"
 #include "engine/engines/cdt.h"
 #include "engine/engines/cgal/cgal_engine.h"
@@ -148,7 +149,9 @@ nlohmann::json engine_registry_json() {
                     {"verify_mode", r.output == OutputKind::ConstrainedDelaunay ? "constrained" : "conforming"},
                     {"angle_guarantee", to_string(r.guarantee)}});
   }
-  return {{"schema", "drlab.engines/1"}, {"engines", rows}};
+  nlohmann::json j = envelope("drlab.engines/1");
+  j["engines"] = rows;
+  return j;
 }
 
 std::string engine_table_markdown() {

@@ -81,6 +81,7 @@ TEST(Registry, ReadmeEngineTableIsTheGeneratedOne) {
 TEST(Registry, JsonListsEveryRow) {
   const nlohmann::json j = engine_registry_json();
   EXPECT_EQ(j.at("schema"), "drlab.engines/1");
+  EXPECT_TRUE(j.at("context").contains("git_revision"));
   ASSERT_EQ(j.at("engines").size(), engine_registry().size());
   for (std::size_t i = 0; i < engine_registry().size(); ++i) {
     const EngineRow& row = engine_registry()[i];
