@@ -21,7 +21,7 @@ namespace drlab::policies {
 
 template <bool kFirstSplitIsOffCenter>
 struct ShellSplit {
-  static constexpr const char* kName = "shells";
+  static constexpr const char* kName = kFirstSplitIsOffCenter ? "offcenter-shells" : "concentric-shells";
   static constexpr bool first_split_is_offcenter = kFirstSplitIsOffCenter;
 
   // The power of two closest to `half` (ties go to the smaller shell).
