@@ -76,9 +76,7 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, r
     pieces.push_back({prev, in.b, in.marker, static_cast<int>(i)});
   }
   s.state.input_segments = pieces;
-  s.state.subsegments.clear();
-  s.state.subsegment_of_edge.clear();
-  for (std::size_t i = 0; i < pieces.size(); ++i) s.state.add_subsegment(pieces[i].a, pieces[i].b, static_cast<int>(i));
+  s.state.start_from_input_segments();
   return added;
 }
 
@@ -105,7 +103,7 @@ void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs,
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
       if (!r.inserted) break;
       ++step;
-      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step);
+      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step, piece.imaginary_segment);
       cur = s.state.split_subsegment(cur, r.vertex, 2, false).second;
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
                               piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),

@@ -23,10 +23,7 @@ RefinementSetup setup_refinement(const Pslg& input) {
   // circumcenter of a domain triangle that falls beyond the domain's boundary encroaches
   // the boundary segment it crossed (Claim 2.3.1's argument applied to that segment), so it
   // is rejected and the segment split, exactly as at the hull.
-  for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
-    const auto& in = s.state.input_segments[i];
-    s.state.add_subsegment(in.a, in.b, static_cast<int>(i));
-  }
+  s.state.start_from_input_segments();
   s.tri.mark_domain(input.holes, false);
   return s;
 }

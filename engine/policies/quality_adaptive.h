@@ -4,8 +4,16 @@
 // are not midpoints on adjoining input segments". Equivalently, the small angle is skipped
 // exactly when the opposite edge joins two midpoints on distinct input segments that share
 // an input endpoint x with ∠axb ≤ π/3. Every small angle of the triangle is examined; the
-// triangle is attacked when any one of them is not skipped. Off-center points (§6.1) are
-// not midpoints here, "even if it happens to be the midpoint of a segment".
+// triangle is attacked when any one of them is not skipped.
+//
+// §6.1 restates the test on the imaginary input: "(i) both a, b are midpoints (not
+// off-center points) on distinct non-disjoint *imaginary* input segments, sharing input
+// endpoint x … or (ii) a, b are not midpoints on adjoining *imaginary* input segments". We
+// test §6.1's form always: without off-center splits the imaginary input is the input (the
+// augmented input after Chapter IV), so for the midpoint engines it is §5.1's test; with
+// off-center splits, two midpoints on pieces of adjoining input segments that do not share
+// an imaginary input point are not skipped. Off-center points are not midpoints here, "even
+// if it happens to be the midpoint of a segment".
 //
 // ∠axb is the angle between the two input segments at x, compared with π/3 in floating
 // point (cos ∠axb >= 1/2 with a relative margin of zero): inputs whose angle is within
@@ -31,11 +39,12 @@ struct AdaptiveQuality {
     const auto& ia = st.vertices[a];
     const auto& ib = st.vertices[b];
     if (ia.kind != VertexKind::Midpoint || ib.kind != VertexKind::Midpoint) return false;
-    if (ia.input_segment == ib.input_segment || ia.input_segment < 0 || ib.input_segment < 0) return false;
-    const Index x = st.shared_input_endpoint(ia.input_segment, ib.input_segment);
+    const int ja = ia.imaginary_segment, jb = ib.imaginary_segment;
+    if (ja == jb || ja < 0 || jb < 0) return false;
+    const Index x = st.shared_imaginary_endpoint(ja, jb);
     if (x == kNoIndex) return false;
-    const auto& sa = st.input_segments[static_cast<std::size_t>(ia.input_segment)];
-    const auto& sb = st.input_segments[static_cast<std::size_t>(ib.input_segment)];
+    const auto& sa = st.imaginary_segments[static_cast<std::size_t>(ja)];
+    const auto& sb = st.imaginary_segments[static_cast<std::size_t>(jb)];
     const Index ya = sa.a == x ? sa.b : sa.a;
     const Index yb = sb.a == x ? sb.b : sb.a;
     const Point2& px = (*points)[x];

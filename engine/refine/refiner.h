@@ -328,7 +328,7 @@ class Refiner {
     }
     ++step_;
     const Index m = r.vertex;
-    st_.set_vertex(m, choice.kind, sub.input_segment, step_);
+    st_.set_vertex(m, choice.kind, sub.input_segment, step_, sub.imaginary_segment);
     st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary);
     const auto [nearest, nd] = nearest_neighbour(m);
     const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));

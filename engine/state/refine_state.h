@@ -41,6 +41,8 @@ struct VertexInfo {
   VertexKind kind = VertexKind::Input;
   int input_segment = -1;  // the input segment a segment vertex lies on
   std::uint64_t step = 0;  // the event step that committed it
+  // §6.1: the imaginary input segment a point on a segment lies on (when it was committed).
+  int imaginary_segment = -1;
 };
 
 // A current segment of §2.3 ("the set of current segments, initialized as the input").
@@ -56,6 +58,18 @@ struct Subsegment {
   // are no longer imaginary input segments.
   bool imaginary = true;
   bool alive = true;
+  // The imaginary input segment (RefineState::imaginary_segments) this subsegment lies on.
+  int imaginary_segment = -1;
+};
+
+// A segment of §6.1's imaginary input: "initialized as the input, and occasionally modified
+// by an augmenting procedure" — an off-center split of an imaginary input segment splits it
+// in the imaginary input too, and the off-center point becomes an imaginary input point; a
+// midpoint split does not split it ("rather it becomes finished"). Without off-center splits
+// the imaginary input is the input (after Chapter IV's augmenting, the augmented input).
+struct ImaginarySegment {
+  Index a = kNoIndex, b = kNoIndex;  // imaginary input points (input or off-center vertices)
+  int input_segment = -1;
 };
 
 struct InputSegment {
@@ -69,6 +83,7 @@ struct RefineState {
   std::vector<VertexInfo> vertices;
   std::vector<Subsegment> subsegments;
   std::vector<InputSegment> input_segments;
+  std::vector<ImaginarySegment> imaginary_segments;
   std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
 
   static std::uint64_t edge_key(Index a, Index b) {
@@ -79,32 +94,64 @@ struct RefineState {
     const auto it = subsegment_of_edge.find(edge_key(a, b));
     return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
   }
+  // Makes every input segment a current segment and an imaginary input segment (§2.3: "the
+  // set of current segments, initialized as the input"; §6.1: the imaginary input likewise).
+  void start_from_input_segments() {
+    subsegments.clear();
+    subsegment_of_edge.clear();
+    imaginary_segments.clear();
+    for (std::size_t i = 0; i < input_segments.size(); ++i) {
+      const InputSegment& in = input_segments[i];
+      imaginary_segments.push_back({in.a, in.b, static_cast<int>(i)});
+      add_subsegment(in.a, in.b, static_cast<int>(i), 0, true, static_cast<int>(i));
+    }
+  }
   // Adds the current segment (a, b) on input segment `input_segment`; returns its id.
-  std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage = 0, bool imaginary = true) {
+  std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage, bool imaginary,
+                               int imaginary_segment) {
     const auto id = static_cast<std::uint32_t>(subsegments.size());
-    subsegments.push_back({a, b, input_segment, stage, imaginary, true});
+    subsegments.push_back({a, b, input_segment, stage, imaginary, true, imaginary_segment});
     subsegment_of_edge[edge_key(a, b)] = id;
     return id;
   }
   // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
-  // (m, b) become current segments, on the same input segment. Returns their ids.
+  // (m, b) become current segments, on the same input segment. When the pieces stay
+  // imaginary input segments (an off-center split of an imaginary input segment, §6.1), the
+  // imaginary input segment is split at m as well; otherwise they lie on s's.
   std::pair<std::uint32_t, std::uint32_t> split_subsegment(std::uint32_t s, Index m, std::uint8_t child_stage,
                                                            bool children_imaginary) {
     const Subsegment old = subsegments[s];
     subsegments[s].alive = false;
     subsegment_of_edge.erase(edge_key(old.a, old.b));
-    const std::uint32_t left = add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary);
-    const std::uint32_t right = add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary);
+    int left_imaginary = old.imaginary_segment, right_imaginary = old.imaginary_segment;
+    if (children_imaginary && old.imaginary && old.imaginary_segment >= 0) {
+      left_imaginary = static_cast<int>(imaginary_segments.size());
+      imaginary_segments.push_back({old.a, m, old.input_segment});
+      right_imaginary = static_cast<int>(imaginary_segments.size());
+      imaginary_segments.push_back({m, old.b, old.input_segment});
+    }
+    const std::uint32_t left =
+        add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary, left_imaginary);
+    const std::uint32_t right =
+        add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary, right_imaginary);
     return {left, right};
   }
   // Records what vertex v is (growing the table when v is new).
-  void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step) {
+  void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step, int imaginary_segment = -1) {
     if (vertices.size() <= v) vertices.resize(static_cast<std::size_t>(v) + 1);
-    vertices[v] = {kind, input_segment, step};
+    vertices[v] = {kind, input_segment, step, imaginary_segment};
   }
   // An endpoint of the (possibly augmented, Chapter IV) input the loop refines.
   [[nodiscard]] bool is_input_vertex(Index v) const {
     return vertices[v].kind == VertexKind::Input || vertices[v].kind == VertexKind::Augment;
+  }
+  // The endpoint imaginary input segments sa and sb share, or kNoIndex.
+  [[nodiscard]] Index shared_imaginary_endpoint(int sa, int sb) const {
+    const ImaginarySegment& s = imaginary_segments[static_cast<std::size_t>(sa)];
+    const ImaginarySegment& t = imaginary_segments[static_cast<std::size_t>(sb)];
+    if (s.a == t.a || s.a == t.b) return s.a;
+    if (s.b == t.a || s.b == t.b) return s.b;
+    return kNoIndex;
   }
   // Both endpoints of input segments sa and sb, if they share one: the common vertex.
   [[nodiscard]] Index shared_input_endpoint(int sa, int sb) const {
