@@ -16,6 +16,7 @@ option(DRLAB_WERROR "Treat warnings as errors" OFF)
 option(DRLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DRLAB_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(DRLAB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(DRLAB_COUNT_PREDICATES "Count predicate calls and exact fallbacks (run.json engine_report.predicates)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Byte-identical outputs on every machine: never let the compiler fuse a*b+c into an FMA
@@ -28,6 +29,9 @@ endif()
 if(DRLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(DRLAB_COUNT_PREDICATES)
+  add_compile_definitions(DRLAB_COUNT_PREDICATES)
 endif()
 # Debug builds bracket every triangulation operation with the consistency self-check.
 add_compile_definitions($<$<CONFIG:Debug>:DRLAB_CHECK_CONSISTENCY>)

@@ -48,6 +48,7 @@ struct MeshArgs {
   std::string out;
   std::string engine = "cdt";   // a row name of the registry (CLI11 checks it)
   std::string augment = "none"; // a name of engines::kAugmenterNames
+  std::string disc = "open";    // a name of kernel::kDiametralDiscNames
   engines::EngineOptions options;
   bool quiet = false;
   bool events = false;
@@ -91,6 +92,11 @@ void add_mesh_command(CLI::App& app, Runner& run) {
                   "Chapter IV preprocessing augmenter: none, bra (Alg. 1), bra-all (Alg. 2), fsa (Alg. 3), fsa-all (Alg. 4)")
       ->capture_default_str()
       ->check(CLI::IsMember(augmenters));
+  sub->add_option("--disc", args->disc,
+                  "What encroaches a segment: a point in its open diametral disc (the thesis's, section 2.3) or in "
+                  "its closed one (Triangle's and CGAL's); refinement engines only")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"open", "closed"}));
   sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
@@ -104,6 +110,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     args->options.engine = engines::engine_id(args->engine);  // CLI11 checked the names
     args->options.augment = engines::parse_augmenter(args->augment);
+    args->options.disc = *parse_name(kernel::kDiametralDiscNames, args->disc);
     const engines::EngineRow& row = engines::engine_row(o.engine);
     if (args->events && !row.event_log) {
       std::cerr << "drlab mesh: engine " << row.name << " has no event log (--events is for the refinement engines)\n";
@@ -147,6 +154,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
           {"time_limit_s", o.time_limit_s},
           {"seed", o.seed},
           {"augment", to_string(o.augment)},
+          {"disc", name_of(kernel::kDiametralDiscNames, o.disc)},
           {"events", args->events}}},
         {"status", to_string(result.status)},
         {"guarantee", guarantee_json(row, o, input)},

@@ -14,6 +14,7 @@ struct VerifyArgs {
   std::string input, prefix, out;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
+  std::string disc = "open";
 };
 }  // namespace
 
@@ -28,6 +29,11 @@ void add_verify_command(CLI::App& app, Runner& run) {
   sub->add_option("--out", args->out, "Write the JSON report here")->required();
   sub->add_flag("--constrained", args->options.constrained,
                 "Constrained mode: only edges off input segments must be locally Delaunay (no diametral test)");
+  sub->add_option("--disc", args->disc,
+                  "Conforming mode: the diametral disc no vertex may lie in, open (the thesis's; on the circle is "
+                  "allowed) or closed; give the mesh's engine's --disc")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"open", "closed"}));
   sub->add_option("--min-angle", args->min_angle, "Certify that no domain angle is below DEG degrees");
   sub->add_option("--max-angle", args->max_angle, "Certify that no domain angle is above DEG degrees");
   sub->add_option("--segment-tol", args->options.segment_tol,
@@ -39,6 +45,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
     (void)load_pslg(args->input);
+    args->options.disc = args->disc == "closed" ? verify::Disc::Closed : verify::Disc::Open;
     if (args->min_angle >= 0) args->options.min_angle_deg = args->min_angle;
     if (args->max_angle >= 0) args->options.max_angle_deg = args->max_angle;
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout);

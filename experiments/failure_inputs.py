@@ -23,6 +23,10 @@ INPUTS = [
     ("spiral (Fig. 6)", "spiral", [], []),
     ("recursion-1 (Fig. 7), in its box", "recursion-1", [], []),
     ("recursion-1, hull closed by segments", "recursion-1", ["box=false"], ["--convex-hull"]),
+    # The same under the closed diametral disc: the origin lies exactly on the closing edge's
+    # diametral circle (S6 is perpendicular to S0), so only this disc sees it as encroaching.
+    ("recursion-1, hull closed by segments, closed disc", "recursion-1", ["box=false"],
+     ["--convex-hull", "--disc", "closed"]),
     ("recursion-1, S0's midpoint given", "recursion-1", ["s0_midpoint=true"], []),
     ("recursion-2 (Fig. 8)", "recursion-2", [], []),
 ]
@@ -34,7 +38,9 @@ RUNS = [
 ] + [
     ("recursion-1 (Fig. 7)", "ruppert", k) for k in (2.5, 7)
 ] + [
-    ("recursion-1, hull", "ruppert", k) for k in (2.5, 7)
+    ("recursion-1, hull closed by segments", "ruppert", k) for k in (2.5, 7)
+] + [
+    ("recursion-1, hull closed by segments, closed disc", "ruppert", k) for k in (2.5, 7)
 ] + [
     ("recursion-1, S0", "ruppert", k) for k in (2.5, 6.9, 7)
 ] + [
@@ -70,7 +76,7 @@ def main():
         polys[label] = (path, flags)
     rows = []
     for prefix, engine, kappa in RUNS:
-        label = next(l for l in polys if l.startswith(prefix))
+        label = prefix if prefix in polys else next(l for l in polys if l.startswith(prefix))
         path, flags = polys[label]
         d = os.path.join(a.out, "runs", f"{os.path.basename(path)[:-5]}-{engine}-{kappa}")
         run([a.drlab, "mesh", path, "--engine", engine, "--min-angle", str(kappa), "--time-limit", a.time_limit,

@@ -50,8 +50,8 @@ Built make_ping_pong(const Params& p, std::uint64_t) {
   b.pslg.segments = {{0, 1, 0}, {0, 2, 0}};
   const Point2 m0{len[0] / 2, 0};
   b.properties["angle_deg"] = degrees(angle_at(x, y, z));
-  b.properties["s1_endpoint_encroaches_s0"] = kernel::encroaches(z, x, y);
-  b.properties["s0_midpoint_encroaches_s1"] = kernel::encroaches(m0, x, z);
+  b.properties["s1_endpoint_encroaches_s0"] = kernel::encroaches(z, x, y, kernel::DiametralDisc::Open);
+  b.properties["s0_midpoint_encroaches_s1"] = kernel::encroaches(m0, x, z, kernel::DiametralDisc::Open);
   apply_box(b, p);
   return b;
 }

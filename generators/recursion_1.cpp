@@ -61,7 +61,7 @@ Built make_recursion_1(const Params& p, std::uint64_t) {
     b.pslg.segments.push_back({m, 1, 0});
   }
   bool chain = true;
-  for (int i = 0; i + 1 <= 6; ++i) chain = chain && kernel::encroaches(0.5 * ends[i], o, ends[i + 1]);
+  for (int i = 0; i + 1 <= 6; ++i) chain = chain && kernel::encroaches(0.5 * ends[i], o, ends[i + 1], kernel::DiametralDisc::Open);
   b.properties["lengths"] = lengths;
   b.properties["midpoint_chain_encroaches"] = chain;
   // Figure 7(b): the skinny triangle has an angle below arcsin((1 + 8 eps)/sqrt 73); kappa must

@@ -47,7 +47,7 @@ Built make_recursion_2(const Params& p, std::uint64_t) {
   b.properties["length_ratio"] = distance(o, y) / distance(o, z);
   b.properties["angle_opposite_s1_deg"] = degrees(angle_at(y, o, z));
   b.properties["circumcenter"] = {cc.x, cc.y};
-  b.properties["circumcenter_encroaches_s0"] = kernel::encroaches(cc, o, y);
+  b.properties["circumcenter_encroaches_s0"] = kernel::encroaches(cc, o, y, kernel::DiametralDisc::Open);
   apply_box(b, p);
   return b;
 }

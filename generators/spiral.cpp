@@ -79,10 +79,10 @@ Built make_spiral(const Params& p, std::uint64_t) {
     len *= r;  // repeated IEEE multiplication: deterministic, unlike std::pow
   }
   // Exact re-check of both conditions on the generated doubles (halving is exact).
-  const bool last_encroaches_first = kernel::encroaches(ends[k - 1], o, ends[0]);
+  const bool last_encroaches_first = kernel::encroaches(ends[k - 1], o, ends[0], kernel::DiametralDisc::Open);
   bool chain = true;
-  for (int i = 0; i + 1 < k; ++i) chain = chain && kernel::encroaches(0.5 * ends[i], o, ends[i + 1]);
-  chain = chain && kernel::encroaches(0.5 * ends[k - 1], o, 0.5 * ends[0]);
+  for (int i = 0; i + 1 < k; ++i) chain = chain && kernel::encroaches(0.5 * ends[i], o, ends[i + 1], kernel::DiametralDisc::Open);
+  chain = chain && kernel::encroaches(0.5 * ends[k - 1], o, 0.5 * ends[0], kernel::DiametralDisc::Open);
   if (!last_encroaches_first)
     refuse("spiral", "ratio=" + shortest(r) + ": the endpoint of S_{k-1} does not encroach S_0 in the rounded "
                      "coordinates (ratio too close to cos(2pi/k)^(1/(k-1)))");

@@ -38,8 +38,9 @@ for e in json.load(sys.stdin)["engines"]:
 verify_args() {  # run.json
   python3 - "$1" <<'PY'
 import json, sys
-g = json.load(open(sys.argv[1]))["guarantee"]
-args = ["--constrained"] if g["verify_mode"] == "constrained" else []
+run = json.load(open(sys.argv[1]))
+g = run["guarantee"]
+args = ["--constrained"] if g["verify_mode"] == "constrained" else ["--disc", run["parameters"]["disc"]]
 if g["min_angle_deg"] is not None:
     args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
 if g["max_angle_deg"] is not None:

@@ -661,8 +661,13 @@ CheckResult Verifier::delaunay() {
   local.extra["segment_edges_not_tested"] = segment_edges;
   local.extra["edges_beside_non_ccw_triangles"] = not_ccw;
 
-  Part disc{"diametral_discs",
-            "no mesh vertex other than its endpoints in a subsegment's closed diametral disc, wherever it lies"};
+  const bool open_disc = opt_.disc == Disc::Open;
+  Part disc{"diametral_discs", open_disc
+                                   ? "no mesh vertex other than its endpoints in a subsegment's open diametral disc "
+                                     "(on the circle is allowed), wherever it lies"
+                                   : "no mesh vertex other than its endpoints in a subsegment's closed diametral "
+                                     "disc, wherever it lies"};
+  std::size_t on_circle = 0;
   Rational worst_depth = -1;
   json worst_disc;
   std::size_t subsegments = 0;
@@ -678,7 +683,12 @@ CheckResult Verifier::delaunay() {
         json w;
         grid_all_->for_each_in_box(box.xlo, box.xhi, box.ylo, box.yhi, [&](Index p) {
           if (p == a || p == b) return;
-          if (exact::diametral_sign(P_[a], P_[b], P_[p]) > 0) return;
+          const int side = exact::diametral_sign(P_[a], P_[b], P_[p]);
+          if (side > 0) return;
+          if (side == 0 && open_disc) {
+            ++on_circle;
+            return;
+          }
           exact::diametral(P_[a], P_[b], P_[p], dd);
           // Depth 1 at the midpoint, 0 on the circle: -4 (a - p).(b - p) / |ab|^2.
           exact::squared_distance(P_[a], P_[b], len2);
@@ -702,6 +712,8 @@ CheckResult Verifier::delaunay() {
     }
   }
   disc.extra["subsegments_tested"] = subsegments;
+  disc.extra["disc"] = open_disc ? "open" : "closed";
+  disc.extra["vertices_on_a_diametral_circle"] = on_circle;
   disc.extra["segments_without_chain_not_tested"] = segments_without_chain_;
   if (opt_.constrained) disc.extra["skipped"] = "constrained mode";
 

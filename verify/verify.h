@@ -41,10 +41,16 @@ namespace drlab::verify {
 // as name, what, status, summary, worst, witness, details.
 using Json = nlohmann::ordered_json;
 
+// Which diametral disc a vertex must stay out of in conforming mode: the open disc (the
+// thesis's "inside the diametral circumball", §2.3; a vertex exactly on the circle is allowed,
+// a cocircular tie) or the closed one (Triangle's and CGAL's). The engines' --disc.
+enum class Disc { Open, Closed };
+
 struct Options {
   // Constrained mode: only edges not on input segments must be locally Delaunay, and
   // subsegments' diametral discs are not tested (a constrained Delaunay triangulation).
   bool constrained = false;
+  Disc disc = Disc::Open;
   // Largest allowed distance of a chain vertex from its input segment, relative to the
   // segment's length (0 demands that every Steiner point lies exactly on its segment).
   // The area of the mesh may then differ from the domain's by at most

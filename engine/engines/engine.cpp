@@ -17,8 +17,11 @@ EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
     return run;
   }
   const EngineRow* row = &engine_row(options.engine);
+#ifdef DRLAB_COUNT_PREDICATES
   const kernel::PredicateCounters before = kernel::predicate_counters();
+#endif
   EngineRun run = row->run(input, options);
+#ifdef DRLAB_COUNT_PREDICATES
   const kernel::PredicateCounters& after = kernel::predicate_counters();
   run.report["predicates"] = {{"orient", after.orient - before.orient},
                               {"orient_exact", after.orient_exact - before.orient_exact},
@@ -26,6 +29,7 @@ EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
                               {"incircle_exact", after.incircle_exact - before.incircle_exact},
                               {"diametral", after.diametral - before.diametral},
                               {"diametral_exact", after.diametral_exact - before.diametral_exact}};
+#endif
   return run;
 }
 

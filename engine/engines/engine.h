@@ -11,6 +11,7 @@
 #include "engine/core/pslg.h"
 #include "engine/core/status.h"
 #include "engine/engines/augment.h"
+#include "engine/kernel/predicates.h"
 
 namespace drlab::engines {
 
@@ -36,6 +37,9 @@ struct EngineOptions {
   double time_limit_s = 60;
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
   Augmenter augment = Augmenter::None;  // Chapter IV preprocessing (engine/engines/augment.h)
+  // What "encroaches" means for the refinement engines: the open diametral disc (the
+  // thesis's, §2.3) or the closed one (Triangle's, CGAL's). See kernel/predicates.h.
+  kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
   std::ostream* progress = nullptr;  // when set, a progress line every progress_interval_s of refinement
   double progress_interval_s = 1.0;

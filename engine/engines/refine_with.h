@@ -191,6 +191,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["angles_deg"] = {{"min", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(min_angle.radians)},
                               {"max", run.mesh.triangles.empty() ? 0.0 : kernel::degrees(max_angle.radians)}};
   run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}, {"encroachment", Encroach::kName}};
+  if constexpr (requires { encroach.disc; }) run.report["diametral_disc"] = name_of(kernel::kDiametralDiscNames, encroach.disc);
   if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
   if constexpr (kChew) run.report["h"] = h;
   run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
@@ -218,7 +219,7 @@ namespace drlab::engines {
 template <class Split, class Quality, class Steiner, class Encroach>
 EngineRun run_refined(const Pslg& input, const EngineOptions& o) {
   const policies::PolicyParams params{kernel::AngleBound(kernel::radians(o.min_angle_deg)),
-                                      policies::SizeBounds{o.max_area, o.max_edge}, o.h};
+                                      policies::SizeBounds{o.max_area, o.max_edge}, o.h, o.disc};
   const auto split = detail::make_policy<Split>(params);
   const auto quality = detail::make_policy<Quality>(params);
   const auto steiner = detail::make_policy<Steiner>(params);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
 
 namespace drlab::kernel {
@@ -23,10 +24,11 @@ enum class Sign : int { Negative = -1, Zero = 0, Positive = 1 };
 inline int to_int(Sign s) { return static_cast<int>(s); }
 
 // Counters of predicate calls and of exact fallbacks (as geogram's CDT counts its
-// predicates), always on — an increment beside a filter's dozen flops — and per thread, so
-// that runs on different threads do not mix. run_engine reports a run's counts in
-// run.json's engine_report.predicates: how often the filter failed is how near-degenerate
-// the run's geometry was.
+// predicates), per thread so that runs on different threads do not mix. They count only in
+// a build configured with -DDRLAB_COUNT_PREDICATES=ON (an increment in the hottest code is
+// not free, and the default build is the one benchmarked); such a build reports a run's
+// counts in run.json's engine_report.predicates — how often the filter failed is how
+// near-degenerate the run's geometry was.
 struct PredicateCounters {
   std::uint64_t orient = 0, orient_exact = 0;
   std::uint64_t incircle = 0, incircle_exact = 0;
@@ -93,9 +95,8 @@ inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Po
 
 // Sign of (a - p) . (b - p). Negative: p strictly inside the diametral circle of ab
 // (the angle apb is obtuse); Zero: p on the circle (or p equals a or b); Positive:
-// strictly outside. The thesis's "p encroaches s" (§2.3, "inside the diametral
-// circumball") is tested as diametral(a, p, b) != Positive, i.e. the closed disc; see
-// encroaches() below.
+// strictly outside. "p encroaches s" is tested by encroaches() below, on the open or the
+// closed disc.
 inline Sign diametral(const Point2& a, const Point2& p, const Point2& b) {
 #ifdef DRLAB_COUNT_PREDICATES
   ++predicate_counters().diametral;
@@ -124,10 +125,20 @@ inline Sign compare_distance(const Point2& p, const Point2& q, const Point2& r) 
   return detail::distance_exact(p, q, r);
 }
 
-// p lies in the closed diametral disc of segment ab, and is not one of its endpoints.
-inline bool encroaches(const Point2& p, const Point2& a, const Point2& b) {
+// Which diametral disc "encroaches" means. The thesis's definition (§2.3: "p is inside the
+// diametral circumball of the segment") and its proofs (Claim 3.1.2's strict inequality
+// |x − a| < |x − p| cos θ) use the open disc; Triangle and CGAL treat a point on the circle
+// as encroaching, the closed disc. Both are decided exactly; the engines take the choice as
+// an option (--disc), the thesis's by default.
+enum class DiametralDisc : std::uint8_t { Open, Closed };
+inline constexpr EnumName<DiametralDisc> kDiametralDiscNames[] = {{DiametralDisc::Open, "open"},
+                                                                  {DiametralDisc::Closed, "closed"}};
+
+// p lies in the (open or closed) diametral disc of segment ab, and is not one of its endpoints.
+inline bool encroaches(const Point2& p, const Point2& a, const Point2& b, DiametralDisc disc) {
   if (p == a || p == b) return false;
-  return diametral(a, p, b) != Sign::Positive;
+  const Sign s = diametral(a, p, b);
+  return disc == DiametralDisc::Closed ? s != Sign::Positive : s == Sign::Negative;
 }
 
 // Exact comparisons of coordinates (trivially exact, named for readability).

@@ -26,6 +26,7 @@
 
 #include "engine/kernel/constructions.h"
 #include "engine/kernel/predicates.h"
+#include "engine/policies/quality.h"
 
 namespace drlab::policies {
 
@@ -45,12 +46,19 @@ struct EncroachedSegment {
   Point2 a, b;
 };
 
+// Both policies carry the diametral disc "encroaches" is decided on (kernel::DiametralDisc:
+// open, the thesis's, by default).
 struct DelaunayEncroachment {
   static constexpr const char* kName = "delaunay";
   static constexpr bool kSearchAcrossSegments = true;
+  kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
+  static DelaunayEncroachment from(const PolicyParams& p) { return {p.disc}; }
 
-  [[nodiscard]] static EncroachDecision decide(const Point2 (&)[3], const Point2&,
-                                               std::span<const EncroachedSegment> encroached) {
+  [[nodiscard]] bool encroaches(const Point2& p, const Point2& a, const Point2& b) const {
+    return kernel::encroaches(p, a, b, disc);
+  }
+  [[nodiscard]] EncroachDecision decide(const Point2 (&)[3], const Point2&,
+                                        std::span<const EncroachedSegment> encroached) const {
     return encroached.empty() ? EncroachDecision::Commit : EncroachDecision::RejectAndSplit;
   }
 };
@@ -58,10 +66,15 @@ struct DelaunayEncroachment {
 struct VisibleEncroachment {
   static constexpr const char* kName = "visible-yield";
   static constexpr bool kSearchAcrossSegments = false;
+  kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
+  static VisibleEncroachment from(const PolicyParams& p) { return {p.disc}; }
 
+  [[nodiscard]] bool encroaches(const Point2& p, const Point2& a, const Point2& b) const {
+    return kernel::encroaches(p, a, b, disc);
+  }
   // Figure 31: the triangle yields to one of the segments -> reject; otherwise commit and split.
-  [[nodiscard]] static EncroachDecision decide(const Point2 (&t)[3], const Point2& c,
-                                               std::span<const EncroachedSegment> encroached) {
+  [[nodiscard]] EncroachDecision decide(const Point2 (&t)[3], const Point2& c,
+                                        std::span<const EncroachedSegment> encroached) const {
     if (encroached.empty()) return EncroachDecision::Commit;
     for (const EncroachedSegment& s : encroached) {
       if (yields(t[0], t[1], t[2], c, s.a, s.b)) return EncroachDecision::RejectAndSplit;
@@ -70,11 +83,13 @@ struct VisibleEncroachment {
   }
 
   // Does triangle (t0, t1, t2) with circumcenter c yield to segment (a, b)? (Figure 31.)
-  static bool yields(const Point2& t0, const Point2& t1, const Point2& t2, const Point2& c, const Point2& a,
-                     const Point2& b) {
+  // (a) is "inside the circumcircle", strictly (a midpoint on the circle does not make the
+  // triangle yield); (b) is encroachment of a half, on the policy's disc.
+  [[nodiscard]] bool yields(const Point2& t0, const Point2& t1, const Point2& t2, const Point2& c, const Point2& a,
+                            const Point2& b) const {
     const Point2 m = kernel::midpoint(a, b);
     if (kernel::incircle(t0, t1, t2, m) == kernel::Sign::Positive) return true;  // (a)
-    return kernel::encroaches(c, a, m) || kernel::encroaches(c, m, b);          // (b)
+    return encroaches(c, a, m) || encroaches(c, m, b);                          // (b)
   }
 };
 

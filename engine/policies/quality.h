@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "engine/kernel/constructions.h"
+#include "engine/kernel/predicates.h"
 #include "engine/state/refine_state.h"
 
 namespace drlab::policies {
@@ -77,6 +78,7 @@ struct PolicyParams {
   kernel::AngleBound kappa{0};
   SizeBounds size;
   double h = 0;
+  kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
 };
 
 struct Verdict {

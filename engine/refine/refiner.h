@@ -12,12 +12,15 @@
 // it. We keep one triangulation of the whole hull in which the current segments are
 // constrained edges (holes and exterior are only flagged, never deleted, so a point across a
 // hole still counts). A current segment s = ab is then encroached by *some* committed point
-// if and only if an apex of a triangle beside it lies in its closed diametral disc, in the
-// following sense: (1) an encroaching apex is an encroaching committed point; (2) if no
-// current segment has an encroaching apex, every constrained edge has both opposite angles
-// acute and so is locally Delaunay, every other edge is locally Delaunay by construction, so
-// the triangulation is Delaunay and each segment, a Delaunay edge with acute opposite
-// angles, has an empty diametral disc. So (CONFORMALITY) always splits a truly encroached
+// if and only if an apex of a triangle beside it lies in its diametral disc (open or closed,
+// the encroachment policy's choice, kernel::DiametralDisc), in the following sense: (1) an
+// encroaching apex is an encroaching committed point; (2) if no current segment has an
+// encroaching apex, every constrained edge has both opposite angles below π/2 (closed disc)
+// or at most π/2 (open disc) and so is locally Delaunay, every other edge is locally Delaunay
+// by construction, so the triangulation is Delaunay; and each segment, a Delaunay edge whose
+// opposite angles are so bounded, has an empty diametral disc of the same kind (on each side
+// the half-disc lies inside the circumcircle of the triangle there, and that circumcircle is
+// empty). So (CONFORMALITY) always splits a truly encroached
 // segment and stops exactly when none is encroached; which encroached segment goes first is
 // the thesis's free choice (§2.3: "the heuristics involved ... are not relevant"), here FIFO.
 // During (QUALITY) the triangulation is Delaunay, and a circumcenter p encroaches segment
@@ -107,9 +110,16 @@ struct RefineStatus {
 template <class Split, class Quality, class Steiner, class Encroach, class Sink>
 class Refiner {
  public:
-  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Steiner steiner, Encroach,
-          RunObserver<Sink>& observer, RefineOptions options)
-      : tri_(tri), st_(state), split_(split), quality_(quality), steiner_(steiner), obs_(observer), opt_(options) {}
+  Refiner(mesh::Triangulation& tri, RefineState& state, Split split, Quality quality, Steiner steiner,
+          Encroach encroach, RunObserver<Sink>& observer, RefineOptions options)
+      : tri_(tri),
+        st_(state),
+        split_(split),
+        quality_(quality),
+        steiner_(steiner),
+        encroach_(encroach),
+        obs_(observer),
+        opt_(options) {}
 
   // Runs (CONFORMALITY) before (QUALITY) until neither applies or a budget ends the run.
   // `last_step` is the step of the last event before refinement (the input points').
@@ -183,7 +193,7 @@ class Refiner {
   static Stop floor(std::string detail) { return {RunStatus::PrecisionFloor, std::move(detail)}; }
 
   // --- encroachment -----------------------------------------------------------------
-  // An apex beside subsegment s inside its closed diametral disc, or kNoIndex.
+  // An apex beside subsegment s inside its diametral disc (the policy's), or kNoIndex.
   Index encroacher(const Subsegment& s) const {
     mesh::TriId left = mesh::kNoTri, right = mesh::kNoTri;
     if (!tri_.triangles_beside(s.a, s.b, left, right)) return kNoIndex;
@@ -193,7 +203,7 @@ class Refiner {
       const mesh::Tri& tr = tri_.tri(t);
       for (Index v : tr.v) {
         if (v == s.a || v == s.b || v == mesh::kGhost) continue;
-        if (kernel::encroaches(tri_.point(v), a, b)) return v;
+        if (encroach_.encroaches(tri_.point(v), a, b)) return v;
       }
     }
     return kNoIndex;
@@ -257,8 +267,8 @@ class Refiner {
         const Point2& pa = tri_.point(a);
         const Point2& pb = tri_.point(b);
         const Index other = tri_.apex_across(t, i);
-        const bool encroached = (tr.v[i] != mesh::kGhost && kernel::encroaches(tri_.point(tr.v[i]), pa, pb)) ||
-                                (other != mesh::kGhost && kernel::encroaches(tri_.point(other), pa, pb));
+        const bool encroached = (tr.v[i] != mesh::kGhost && encroach_.encroaches(tri_.point(tr.v[i]), pa, pb)) ||
+                                (other != mesh::kGhost && encroach_.encroaches(tri_.point(other), pa, pb));
         if (!encroached) continue;
         const int s = st_.subsegment(a, b);
         // The queued encroacher is only a hint: conformality_step looks it up again.
@@ -360,7 +370,7 @@ class Refiner {
     encroached_by_point(c, loc, found_);
     found_segments_.clear();
     for (std::uint32_t s : found_) found_segments_.push_back({tri_.point(st_.subsegments[s].a), tri_.point(st_.subsegments[s].b)});
-    const policies::EncroachDecision decision = Encroach::decide(p, c, found_segments_);
+    const policies::EncroachDecision decision = encroach_.decide(p, c, found_segments_);
     RejectReason reject = RejectReason::None;
     if (decision == policies::EncroachDecision::RejectAndSplit) {
       reject = RejectReason::Encroaches;
@@ -408,7 +418,7 @@ class Refiner {
     return std::nullopt;
   }
 
-  // Every current segment whose closed diametral disc contains c, searched over the
+  // Every current segment whose diametral disc (the policy's) contains c, searched over the
   // conflict region of c (all triangles whose circumcircle strictly contains c, reached
   // across any edge, constrained or not; see the header comment for why that suffices).
   void encroached_by_point(const Point2& c, const mesh::Location& loc, std::vector<std::uint32_t>& out) {
@@ -425,7 +435,7 @@ class Refiner {
       for (int i = 0; i < 3; ++i) {
         const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
         if (tr.is_constrained(i)) {
-          if (kernel::encroaches(c, tri_.point(a), tri_.point(b))) {
+          if (encroach_.encroaches(c, tri_.point(a), tri_.point(b))) {
             const int s = st_.subsegment(a, b);
             if (s >= 0 && std::find(out.begin(), out.end(), static_cast<std::uint32_t>(s)) == out.end()) {
               out.push_back(static_cast<std::uint32_t>(s));
@@ -458,6 +468,7 @@ class Refiner {
   Split split_;
   Quality quality_;
   Steiner steiner_;
+  Encroach encroach_;
   RunObserver<Sink>& obs_;
   RefineOptions opt_;
   std::uint64_t step_ = 0;

@@ -62,12 +62,14 @@ std::vector<std::string> delaunay_refinement_engines() {
 }
 
 // ruppert at κ with a 2 s budget, enough for every failure input of §2.4 to reach its end.
-drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false) {
+drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull = false,
+                                  drlab::kernel::DiametralDisc disc = drlab::kernel::DiametralDisc::Open) {
   EngineOptions o;
   o.engine = drlab::engines::EngineId::Ruppert;
   o.min_angle_deg = kappa;
   o.time_limit_s = 2;
   o.convex_hull = convex_hull;
+  o.disc = disc;
   return run_engine(in, o);
 }
 
@@ -170,8 +172,9 @@ TEST(Refinement, RecursionTwoCyclesAboveThirtyDegreesAndTerminatesAtTwenty) {
 // added to the mesh". These tests pin down what starts it and what does not (README,
 // "The engines against the thesis's claims", has the analysis):
 //  - the figure in its default box: ruppert at 7° ends ok and never splits S0 … S6;
-//  - the figure closed by its hull edges (Assumption 2.2.1(d), --convex-hull): the closing
-//    edge meets S0 at arctan(|S6|) = 7.18°, which ping-pongs at any κ, 2.5° included;
+//  - the figure closed by its hull edges (Assumption 2.2.1(d), --convex-hull): ok without a
+//    Steiner point under the thesis's open disc; under the closed disc the origin, exactly
+//    on the closing edge's diametral circle, starts a ping-pong at any κ, 2.5° included;
 //  - with S0's midpoint given (the thesis's premise): the cycle at 7°, not at 6.9° or 2.5°.
 std::size_t splits_on_figure_segments(const drlab::engines::EngineRun& run, const Pslg& in) {
   // Mesh vertices beyond the input's that lie on the origin's spokes (S0 … S6).
@@ -195,12 +198,21 @@ TEST(Refinement, RecursionOneInItsBoxEndsOkAtSevenDegreesWithoutSplittingAFigure
   EXPECT_TRUE(verified(in, run.mesh, false, 7.0));
 }
 
-TEST(Refinement, RecursionOneClosedByItsHullPingPongsAtAnyAngle) {
+// Closing the bare figure's hull adds the segment from S6's end (0, −|S6|) to S0's end
+// (1, 0); S6 ⟂ S0, so the origin lies exactly on that segment's diametral circle (Thales).
+// Under the thesis's open disc nothing is encroached and the hull's triangulation, whose
+// smallest angle is arctan(|S6|/|S0|) = 7.18°, is the output at κ = 2.5° and 7°; under the
+// closed disc the origin encroaches the closing segment, and its split starts a ping-pong
+// with S0 at any κ.
+TEST(Refinement, RecursionOneClosedByItsHullTerminatesUnderTheOpenDiscAndPingPongsUnderTheClosed) {
   const Pslg in = drlab::generators::generate("recursion-1", {{"box", "false"}}).pslg;
   for (double kappa : {2.5, 7.0}) {
-    const auto run = ruppert(in, kappa, true);
-    expect_halving_cycle(run, "closed recursion-1 κ=" + std::to_string(kappa));
-    EXPECT_EQ(run.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
+    const auto open = ruppert(in, kappa, true);
+    EXPECT_EQ(open.status, drlab::RunStatus::Ok) << kappa;
+    EXPECT_EQ(open.mesh.points.size(), in.points.size()) << kappa;  // no Steiner point
+    EXPECT_EQ(open.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
+    const auto closed = ruppert(in, kappa, true, drlab::kernel::DiametralDisc::Closed);
+    expect_halving_cycle(closed, "closed recursion-1, closed disc, κ=" + std::to_string(kappa));
   }
 }
 

@@ -141,3 +141,25 @@ TEST(Registry, ANewEngineIsOneRowAndReproducesTheGoldenFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+// Predicate counters are a build option: a counting build reports how many predicates a run
+// evaluated (and they are not all zero); the default build reports nothing rather than zeros.
+TEST(PredicateCounters, ReportedExactlyWhenTheBuildCountsThem) {
+  const drlab::Pslg in =
+      drlab::read_poly((fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly").string());
+  EngineOptions o;
+  o.engine = EngineId::Ruppert;
+  const EngineRun run = run_engine(in, o);
+#ifdef DRLAB_COUNT_PREDICATES
+  ASSERT_TRUE(run.report.contains("predicates"));
+  EXPECT_GT(run.report.at("predicates").at("orient").get<std::uint64_t>(), 0u);
+  EXPECT_GT(run.report.at("predicates").at("incircle").get<std::uint64_t>(), 0u);
+  EXPECT_GT(run.report.at("predicates").at("diametral").get<std::uint64_t>(), 0u);
+#else
+  EXPECT_FALSE(run.report.contains("predicates"));
+#endif
+}
+
+}  // namespace

@@ -40,11 +40,11 @@ TEST(generatorsFamilies, PingPongEndpointEncroachesFirstSegment) {
   EXPECT_EQ(distance(x, y), 1.0);
   EXPECT_NEAR(distance(x, z), 0.7, 1e-15);
   // Figure 5(b): the endpoint of S1 encroaches S0 (exact predicate, closed diametral disc) ...
-  EXPECT_TRUE(kernel::encroaches(z, x, y));
+  EXPECT_TRUE(kernel::encroaches(z, x, y, kernel::DiametralDisc::Open));
   EXPECT_EQ(kernel::diametral(x, z, y), kernel::Sign::Negative);  // strictly inside
   // ... and Figure 5(c): the midpoint of S0 encroaches S1; then the picture is halved.
-  EXPECT_TRUE(kernel::encroaches(0.5 * y, x, z));
-  EXPECT_TRUE(kernel::encroaches(0.5 * z, x, 0.5 * y));
+  EXPECT_TRUE(kernel::encroaches(0.5 * y, x, z, kernel::DiametralDisc::Open));
+  EXPECT_TRUE(kernel::encroaches(0.5 * z, x, 0.5 * y, kernel::DiametralDisc::Open));
   EXPECT_TRUE(g.properties["hull_condition"].get<bool>());  // the box is on by default
   EXPECT_EQ(g.pslg.segments.size(), 6u);
 }
@@ -53,7 +53,7 @@ TEST(generatorsFamilies, PingPongWithoutBoxIsTheBareFigure) {
   const Generated g = generators::generate("ping-pong", {{"box", "false"}});
   EXPECT_EQ(g.pslg.points.size(), 3u);
   EXPECT_EQ(g.pslg.segments.size(), 2u);
-  EXPECT_TRUE(kernel::encroaches(g.pslg.points[2], g.pslg.points[0], g.pslg.points[1]));
+  EXPECT_TRUE(kernel::encroaches(g.pslg.points[2], g.pslg.points[0], g.pslg.points[1], kernel::DiametralDisc::Open));
 }
 
 TEST(generatorsFamilies, SpiralLastEndpointEncroachesFirstSegment) {
@@ -73,10 +73,10 @@ TEST(generatorsFamilies, SpiralLastEndpointEncroachesFirstSegment) {
   }
   EXPECT_GT(2 * kPi / k, kPi / 4);
   // Figure 6(b): an endpoint of S6 encroaches S0 (exact).
-  EXPECT_TRUE(kernel::encroaches(P[k], o, P[1]));
+  EXPECT_TRUE(kernel::encroaches(P[k], o, P[1], kernel::DiametralDisc::Open));
   // The cycle: the midpoint of S_i encroaches S_{i+1}; that of S6 the half of S0.
-  for (int i = 0; i + 1 < k; ++i) EXPECT_TRUE(kernel::encroaches(0.5 * P[1 + i], o, P[2 + i])) << i;
-  EXPECT_TRUE(kernel::encroaches(0.5 * P[k], o, 0.5 * P[1]));
+  for (int i = 0; i + 1 < k; ++i) EXPECT_TRUE(kernel::encroaches(0.5 * P[1 + i], o, P[2 + i], kernel::DiametralDisc::Open)) << i;
+  EXPECT_TRUE(kernel::encroaches(0.5 * P[k], o, 0.5 * P[1], kernel::DiametralDisc::Open));
   EXPECT_TRUE(g.properties["hull_condition"].get<bool>());
 }
 
@@ -94,7 +94,7 @@ TEST(generatorsFamilies, RecursionOneAnglesAndLengths) {
   for (int i = 1; i < 6; ++i)
     EXPECT_NEAR((distance(o, P[1 + i]) - eps) / (distance(o, P[2 + i]) - eps), std::sqrt(2.0), 1e-12) << i;
   // The midpoint chain of Figure 7(a), exactly.
-  for (int i = 0; i < 6; ++i) EXPECT_TRUE(kernel::encroaches(0.5 * P[1 + i], o, P[2 + i])) << i;
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(kernel::encroaches(0.5 * P[1 + i], o, P[2 + i], kernel::DiametralDisc::Open)) << i;
   EXPECT_NEAR(g.properties["skinny_angle_bound_deg"].get<double>(), deg(std::asin((1 + 8 * eps) / std::sqrt(73.0))),
               1e-12);
 }
@@ -109,7 +109,7 @@ TEST(generatorsFamilies, RecursionTwoAngleAndRatio) {
   // The angle opposite S1 is pi/6 + O(eps), and the circumcenter encroaches the longer S0.
   EXPECT_NEAR(angle_at(y, o, z), kPi / 6, 10 * eps);
   EXPECT_GT(distance(o, y), distance(o, z));
-  EXPECT_TRUE(kernel::encroaches(circumcenter(o, y, z), o, y));
+  EXPECT_TRUE(kernel::encroaches(circumcenter(o, y, z), o, y, kernel::DiametralDisc::Open));
   EXPECT_TRUE(g.properties["circumcenter_encroaches_s0"].get<bool>());
 }
 

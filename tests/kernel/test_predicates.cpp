@@ -164,9 +164,14 @@ TEST(Diametral, ThalesRightAngleIsExactlyZero) {
     EXPECT_EQ(diametral(sa, sp, sb), Sign::Zero) << e;
     EXPECT_EQ(dot_truth(sa, sp, sb), Sign::Zero);
   }
-  EXPECT_TRUE(encroaches({3, 4}, a, b));  // the closed disc
-  EXPECT_FALSE(encroaches(a, a, b));      // an endpoint does not encroach its own segment
-  EXPECT_FALSE(encroaches({3, 4.5}, a, b));
+  // (3, 4) is on the circle: in the closed disc, not in the open one.
+  EXPECT_TRUE(encroaches({3, 4}, a, b, DiametralDisc::Closed));
+  EXPECT_FALSE(encroaches({3, 4}, a, b, DiametralDisc::Open));
+  EXPECT_TRUE(encroaches({3, std::nextafter(4.0, 0.0)}, a, b, DiametralDisc::Open));  // just inside
+  for (const DiametralDisc d : {DiametralDisc::Open, DiametralDisc::Closed}) {
+    EXPECT_FALSE(encroaches(a, a, b, d));  // an endpoint does not encroach its own segment
+    EXPECT_FALSE(encroaches({3, 4.5}, a, b, d));
+  }
 }
 
 TEST(Diametral, AgainstExactRationalsNearTheCircle) {
