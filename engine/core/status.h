@@ -3,7 +3,10 @@
 // (and `drlab verify` is expected to agree); `budget-exhausted` — --max-steiner or
 // --time-limit stopped it first; `precision-floor` — the next point could not be resolved
 // by double coordinates (it coincides with, or lies within a few ulps of, a committed
-// point, or a split would fold the mesh).
+// point, or a split would fold the mesh); `peer-failed` — a reference peer run as a black
+// box (the cgal engine, engine/engines/cgal/) crashed (a signal), threw, ran out of its
+// memory limit or overran the time budget, and was stopped: there is no mesh, and
+// engine_report says why (status_detail, peer).
 #pragma once
 
 #include <ostream>
@@ -13,12 +16,13 @@
 
 namespace drlab {
 
-enum class RunStatus { Ok, BudgetExhausted, PrecisionFloor };
+enum class RunStatus { Ok, BudgetExhausted, PrecisionFloor, PeerFailed };
 
 inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
     {RunStatus::Ok, "ok"},
     {RunStatus::BudgetExhausted, "budget-exhausted"},
     {RunStatus::PrecisionFloor, "precision-floor"},
+    {RunStatus::PeerFailed, "peer-failed"},
 };
 
 constexpr std::string_view to_string(RunStatus s) { return name_of(kRunStatusNames, s); }

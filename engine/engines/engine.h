@@ -34,6 +34,9 @@ struct EngineOptions {
   bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
+  // The cgal peer's memory limit: its child process may grow its address space by this
+  // much beyond what it inherited (setrlimit RLIMIT_AS).
+  std::uint64_t peer_memory_bytes = 8ULL << 30;
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
   Augmenter augment = Augmenter::None;  // Chapter IV preprocessing (engine/engines/augment.h)
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
@@ -43,7 +46,8 @@ struct EngineOptions {
 
 struct EngineRun {
   TriMesh mesh;
-  // ok, or for bounded refinement runs budget-exhausted / precision-floor (engine/core/status.h).
+  // ok, or for bounded refinement runs budget-exhausted / precision-floor, or for the cgal
+  // peer peer-failed (engine/core/status.h).
   RunStatus status = RunStatus::Ok;
   nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
 };
