@@ -49,21 +49,28 @@ class LineSource {
   LineSource(std::istream& in, std::string name, Diagnostics& diag)
       : in_(in), name_(std::move(name)), diag_(diag) {}
 
-  // Next non-blank, non-comment line; false at end of input. The returned fields stay
-  // valid until the next call.
+  // Next non-blank, non-comment line; false at end of input, or once an input limit
+  // (kMaxLineBytes, kMaxInputBytes: io.h) was exceeded, which is reported. The returned
+  // fields stay valid until the next call.
   bool next(Record& r) {
-    while (std::getline(in_, buffer_)) {
+    while (read_line()) {
       ++line_;
       if (line_ == 1 && buffer_.starts_with("\xEF\xBB\xBF")) buffer_.erase(0, 3);  // UTF-8 BOM
       split(r);
       if (!r.fields.empty()) {
         r.line = line_;
+        seen_content_ = true;
         return true;
       }
     }
-    if (in_.bad()) error(line_, "read error");
+    if (in_.bad() && !stopped_) error(line_, "read error");
     return false;
   }
+
+  // True once a limit stopped the reading (callers then add no "truncated" message).
+  [[nodiscard]] bool stopped() const { return stopped_; }
+  // True once a line with content was returned.
+  [[nodiscard]] bool seen_content() const { return seen_content_; }
 
   [[nodiscard]] int last_line() const { return line_; }
   [[nodiscard]] const std::string& name() const { return name_; }
@@ -87,11 +94,46 @@ class LineSource {
     }
   }
 
+  // One line into buffer_ (without its newline), never more than kMaxLineBytes + 1 bytes
+  // read for it: a file without newlines (/dev/zero) stops after 1 MiB, not at the end of
+  // memory. istream::getline into a fixed buffer sets failbit when the line does not fit.
+  bool read_line() {
+    if (stopped_) return false;
+    buffer_.resize(kMaxLineBytes + 2);
+    in_.getline(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    const auto got = static_cast<std::size_t>(in_.gcount());
+    if (got == 0 && (in_.eof() || in_.fail())) {
+      buffer_.clear();
+      return false;
+    }
+    bytes_ += got;
+    // The newline was extracted (and counted) unless the line ended at end of file or did
+    // not fit.
+    const std::size_t stored = (in_.eof() || in_.fail()) ? got : got - 1;
+    if (stored > kMaxLineBytes) {
+      error(line_ + 1, "line " + std::to_string(line_ + 1) + " is longer than " + std::to_string(kMaxLineBytes) +
+                           " bytes, the input line limit (engine/core/io.h)");
+      stopped_ = true;
+      return false;
+    }
+    if (bytes_ > kMaxInputBytes) {
+      error(line_ + 1, "the file is larger than " + std::to_string(kMaxInputBytes) +
+                           " bytes, the input size limit (engine/core/io.h)");
+      stopped_ = true;
+      return false;
+    }
+    buffer_.resize(stored);
+    return true;
+  }
+
   std::istream& in_;
   std::string name_;
   Diagnostics& diag_;
   std::string buffer_;
   int line_ = 0;
+  std::uint64_t bytes_ = 0;
+  bool stopped_ = false;
+  bool seen_content_ = false;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -344,6 +386,7 @@ struct SectionHeader {
 // ends first.
 bool next_item(LineSource& src, Record& r, const SectionHeader& h, const char* plural, long long i) {
   if (src.next(r)) return true;
+  if (src.stopped()) return false;
   src.error(src.last_line(), "truncated: header of line " + std::to_string(h.line) + " promises " +
                                  std::to_string(h.count) + " " + plural + ", file ends after " + std::to_string(i));
   return false;
@@ -352,15 +395,23 @@ bool next_item(LineSource& src, Record& r, const SectionHeader& h, const char* p
 // Reads a section header; false (after reporting) when the file ends first.
 bool next_header(LineSource& src, Record& r, const char* section) {
   if (src.next(r)) return true;
+  if (src.stopped()) return false;
+  if (src.last_line() == 0 || !src.seen_content()) {
+    // Nothing but blank lines and comments (or nothing at all): name it as such, on line 1.
+    src.error(std::max(src.last_line(), 1), std::string("empty file: no ") + section + " header (" +
+                                                std::to_string(src.last_line()) + " lines, none with content)");
+    return false;
+  }
   src.error(src.last_line(), std::string("truncated: file ends before the ") + section + " header");
   return false;
 }
 
-// Items are appended one line at a time; this bound only keeps 0-based indices
-// representable in Index (it is never used to allocate).
+// Items are appended one line at a time; this bound (io.h) keeps memory bounded and 0-based
+// indices representable in Index (it is never used to allocate).
 bool too_many(LineSource& src, const Record& r, const char* plural, long long i) {
-  if (i < static_cast<long long>(kNoIndex)) return false;
-  src.error(r.line, std::string("too many ") + plural + " (at most " + std::to_string(kNoIndex - 1) + " supported)");
+  if (i < static_cast<long long>(kMaxSectionItems)) return false;
+  src.error(r.line, std::string("too many ") + plural + " (at most " + std::to_string(kMaxSectionItems) +
+                        " per section, the input size limit of engine/core/io.h)");
   return true;
 }
 

@@ -9,14 +9,24 @@
 // file and line, up to a cap, and the reader throws InputError carrying all of them, so
 // nothing is ever half-loaded. Readers never allocate from a header count before the
 // lines are there (a header claiming 10^12 vertices costs nothing).
+//
+// Input limits (README, "The contract"): a file is read up to kMaxInputBytes, a line up to
+// kMaxLineBytes (a file without newlines, such as /dev/zero, stops there), and a section
+// holds at most kMaxSectionItems items; beyond any of them the reader reports the limit
+// by name and stops, so reading is bounded in time and memory whatever the file.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
 #include "engine/core/pslg.h"
 
 namespace drlab {
+
+inline constexpr std::uint64_t kMaxInputBytes = 1ULL << 30;  // 1 GiB per file
+inline constexpr std::size_t kMaxLineBytes = 1 << 20;        // 1 MiB per line
+inline constexpr std::size_t kMaxSectionItems = 1 << 24;     // 16,777,216 vertices, segments, triangles, ...
 
 // Reads a .poly file. When its vertex section says 0 vertices, vertices come from the
 // .node file beside it (same stem), as Triangle does. Throws InputError.

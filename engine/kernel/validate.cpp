@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <iterator>
 #include <string>
@@ -223,6 +224,21 @@ void check_duplicate_segments(const Pslg& g, std::vector<char>& proper, Reporter
   }
 }
 
+// Counts exact tests and consults the clock every 4096 of them (a clock read costs about as
+// much as a few predicate calls).
+class DeadlineCheck {
+ public:
+  explicit DeadlineCheck(const Deadline& d) : deadline_(d) {}
+  void tick() {
+    if (!deadline_.set() || (++ticks_ & 4095) != 0) return;
+    if (deadline_.expired()) throw TimeBudgetExceeded("validate", deadline_.elapsed_s());
+  }
+
+ private:
+  const Deadline& deadline_;
+  std::uint64_t ticks_ = 0;
+};
+
 BBox box_of(const Point2& a, const Point2& b) {
   return BBox(BPoint(std::min(a.x, b.x), std::min(a.y, b.y)), BPoint(std::max(a.x, b.x), std::max(a.y, b.y)));
 }
@@ -239,7 +255,7 @@ std::string touch_detail(const Pslg& g, Index s, Index t, const Reporter& rep) {
 }
 
 // 7. Every pair of proper segments whose boxes meet, decided exactly by classify().
-void check_segment_pairs(const Pslg& g, const std::vector<char>& proper, Reporter& rep) {
+void check_segment_pairs(const Pslg& g, const std::vector<char>& proper, Reporter& rep, DeadlineCheck& clock) {
   std::vector<BoxEntry> entries;
   for (Index s = 0; s < g.segments.size(); ++s) {
     if (proper[s]) entries.emplace_back(box_of(g.points[g.segments[s].a], g.points[g.segments[s].b]), s);
@@ -258,6 +274,7 @@ void check_segment_pairs(const Pslg& g, const std::vector<char>& proper, Reporte
     std::sort(partners.begin(), partners.end());
     const Segment& a = g.segments[s];
     for (Index t : partners) {
+      clock.tick();
       const Segment& b = g.segments[t];
       const Point2 &p = g.points[a.a], &q = g.points[a.b], &r = g.points[b.a], &u = g.points[b.b];
       const int line = rep.segment_line(s);
@@ -287,7 +304,7 @@ void check_segment_pairs(const Pslg& g, const std::vector<char>& proper, Reporte
 // such a point lying inside another segment makes the two segments touch or overlap,
 // which check 7 has reported already.
 void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, const std::vector<char>& proper,
-                              Reporter& rep) {
+                              Reporter& rep, DeadlineCheck& clock) {
   std::vector<char> is_endpoint(g.points.size(), 0);
   for (Index s = 0; s < g.segments.size(); ++s) {
     if (proper[s]) is_endpoint[g.segments[s].a] = is_endpoint[g.segments[s].b] = 1;
@@ -308,6 +325,7 @@ void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, co
     tree.query(bgi::intersects(box_of(a, b)), std::back_inserter(hits));
     inside.clear();
     for (const auto& hit : hits) {
+      clock.tick();
       if (in_segment_interior(a, b, g.points[hit.second])) inside.push_back(hit.second);
     }
     std::sort(inside.begin(), inside.end());
@@ -320,16 +338,17 @@ void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, co
 
 }  // namespace
 
-Diagnostics validate_pslg(const Pslg& g, const SourceMap& where) {
+Diagnostics validate_pslg(const Pslg& g, const SourceMap& where, const Deadline& deadline) {
   Diagnostics out;
+  DeadlineCheck clock(deadline);
   Reporter rep(g, where, out);
   check_arrays(g, rep);
   const std::vector<char> usable = check_finite(g, rep);
   std::vector<char> proper = check_segment_ends(g, usable, rep);
   check_duplicate_points(g, usable, rep);
   check_duplicate_segments(g, proper, rep);
-  check_segment_pairs(g, proper, rep);
-  check_points_on_segments(g, usable, proper, rep);
+  check_segment_pairs(g, proper, rep, clock);
+  check_points_on_segments(g, usable, proper, rep, clock);
   return out;
 }
 

@@ -22,6 +22,7 @@
 // a box is a min/max of coordinates, no arithmetic), so 50,000 segments take milliseconds.
 #pragma once
 
+#include "engine/core/budget.h"
 #include "engine/core/diagnostics.h"
 #include "engine/core/pslg.h"
 
@@ -30,6 +31,11 @@ namespace drlab::kernel {
 // Every problem of g, up to the Diagnostics cap (beyond it, problems are only counted).
 // An empty result means g is a valid PSLG. `where.file` names the file in messages;
 // when empty, "<in-memory PSLG>" is used.
-Diagnostics validate_pslg(const Pslg& g, const SourceMap& where = SourceMap{});
+//
+// With a deadline set, the pair tests of 7 and 8 (quadratic in the worst case: a fan of n
+// spokes puts n^2/4 segment pairs in overlapping boxes) check it every few thousand
+// predicate calls and throw TimeBudgetExceeded("validate") once it has passed, so the
+// command's --time-limit covers validation (README, "The contract").
+Diagnostics validate_pslg(const Pslg& g, const SourceMap& where = SourceMap{}, const Deadline& deadline = Deadline{});
 
 }  // namespace drlab::kernel

@@ -371,7 +371,24 @@ TEST(PolyErrors, TruncatedLaterSections) {
   EXPECT_TRUE(has_problem(parse_problems("2 2 0 0\n1 0 0\n2 1 0\n"), 3, "file ends before the segment header"));
   EXPECT_TRUE(has_problem(parse_problems("2 2 0 0\n1 0 0\n2 1 0\n0 0\n2\n1 0.5 0.5\n"), 6,
                           "truncated: header of line 5 promises 2 holes, file ends after 1"));
-  EXPECT_TRUE(has_problem(parse_problems(""), 0, "file ends before the vertex header"));
+}
+
+// An empty file (or one of comments and blank lines) is named as such, on line 1, so the
+// message reads "file:1: empty file ..." like every other input problem.
+TEST(PolyErrors, EmptyFileHasALineNumberAndSaysEmptyFile) {
+  EXPECT_TRUE(has_problem(parse_problems(""), 1, "empty file: no vertex header"));
+  EXPECT_TRUE(has_problem(parse_problems("# only a comment\n\n"), 2, "empty file: no vertex header"));
+}
+
+// The input limits of io.h: a line longer than kMaxLineBytes (a file without newlines,
+// /dev/zero) stops the reader at once with a message naming the limit.
+TEST(PolyErrors, OverlongLineStopsAtTheLineLimit) {
+  const std::string zeros(kMaxLineBytes + 10, '\0');
+  const Diagnostics d = parse_problems(zeros);
+  EXPECT_TRUE(has_problem(d, 1, "is longer than 1048576 bytes, the input line limit")) << d.str();
+  EXPECT_EQ(d.items().size(), 1u) << d.str();
+  const std::string digits = "1 2 0 0\n1 0 " + std::string(kMaxLineBytes, '0') + "\n";
+  EXPECT_TRUE(has_problem(parse_problems(digits), 2, "the input line limit"));
 }
 
 TEST(PolyErrors, ContentAfterTheLastSection) {
