@@ -34,6 +34,11 @@ ReplayResult replay_events(const Pslg& input, const std::string& path, bool whol
     } catch (const nlohmann::json::exception& ex) {
       fail(std::string("not a JSON object: ") + ex.what());
     }
+    if (e.is_object() && e.contains("truncated")) {
+      // The marker line of the event log's size budget (docs/events.md).
+      fail("the log was cut by its size budget (drlab mesh --max-events-bytes) after " +
+           std::to_string(lineno - 1) + " events: a truncated log cannot rebuild the mesh");
+    }
     if (!e.is_object() || !e.contains("kind")) fail("event without a kind");
     const std::string kind = e["kind"].get<std::string>();
     if (kind == "input" || kind == "rejected") {

@@ -1,6 +1,8 @@
 #include "engine/refine/events.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <string_view>
 
 namespace drlab::refine {
@@ -95,9 +97,47 @@ void JsonlSink::hand_off() {
   batch_.clear();
 }
 
+std::streamsize EventLogBudget::xsputn(const char* s, std::streamsize n) {
+  if (exhausted()) return n;  // dropped: the log is over budget
+  const auto size = static_cast<std::uint64_t>(n);
+  std::uint64_t take = size;
+  if (bytes_ + size > max_bytes_) {
+    // Whole lines only: up to the last newline that still fits.
+    const std::uint64_t room = max_bytes_ - bytes_;
+    take = 0;
+    for (std::uint64_t i = room; i > 0; --i) {
+      if (s[i - 1] == '\n') {
+        take = i;
+        break;
+      }
+    }
+    exhausted_.store(true, std::memory_order_relaxed);
+  }
+  if (take > 0) {
+    target_.write(s, static_cast<std::streamsize>(take));
+    bytes_ += take;
+    lines_ += static_cast<std::uint64_t>(std::count(s, s + take, '\n'));
+  }
+  return n;
+}
+
+EventLogBudget::int_type EventLogBudget::overflow(int_type c) {
+  if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+  const char ch = traits_type::to_char_type(c);
+  xsputn(&ch, 1);
+  return c;
+}
+
+void EventLogBudget::finish() {
+  if (!exhausted()) return;
+  target_ << "{\"truncated\":true,\"reason\":\"event-log budget\",\"max_events_bytes\":" << max_bytes_
+          << ",\"events_written\":" << lines_ << "}\n";
+}
+
 void JsonlSink::write_loop() {
   std::vector<Event> work;
   std::string text, line;
+  auto* budget = dynamic_cast<EventLogBudget*>(out_.rdbuf());
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -107,6 +147,10 @@ void JsonlSink::write_loop() {
       has_pending_ = false;
     }
     changed_.notify_all();
+    if (budget != nullptr && budget->exhausted()) {  // over the log's budget: nothing more is kept
+      work.clear();
+      continue;
+    }
     text.clear();
     for (const Event& e : work) {
       format_event(e, line);

@@ -5,10 +5,12 @@
 // --events pays nothing for the log (not even building the records).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <ostream>
+#include <streambuf>
 #include <string>
 #include <thread>
 #include <vector>
@@ -152,6 +154,38 @@ class JsonlSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::thread writer_;
+};
+
+// The event log's size budget (`drlab mesh --max-events-bytes`, docs/events.md): a stream
+// buffer in front of the log's file that passes whole lines through until the next would
+// take the log over max_bytes, and from then on drops everything. finish() then appends one
+// marker line, {"truncated":true,...}, so a reader can tell a cut log from a complete one:
+// the log is complete up to the event before the marker. The run itself is not stopped
+// (its status stays what the refinement reached). JsonlSink sees the budget through its
+// stream's rdbuf() and stops formatting events once it is exhausted, so a cut log costs no
+// more time than a short one.
+class EventLogBudget : public std::streambuf {
+ public:
+  EventLogBudget(std::ostream& target, std::uint64_t max_bytes) : target_(target), max_bytes_(max_bytes) {}
+  // Bytes and lines passed through (the marker not included).
+  [[nodiscard]] std::uint64_t bytes() const { return bytes_; }
+  [[nodiscard]] std::uint64_t lines() const { return lines_; }
+  [[nodiscard]] bool exhausted() const { return exhausted_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint64_t max_bytes() const { return max_bytes_; }
+  // Appends the marker line when the budget cut the log; call after the sink is gone.
+  void finish();
+
+ protected:
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+  int_type overflow(int_type c) override;
+  int sync() override { return target_.flush() ? 0 : -1; }
+
+ private:
+  std::ostream& target_;
+  std::uint64_t max_bytes_;
+  std::uint64_t bytes_ = 0;
+  std::uint64_t lines_ = 0;
+  std::atomic<bool> exhausted_{false};
 };
 
 // Keeps events in memory (tests, replay checks).
