@@ -562,13 +562,28 @@ CheckResult Verifier::conformality() {
   }
   segments_without_chain_ = failed;
 
-  // Informational: the mesh's own list of output segments, compared with the chains.
-  std::size_t declared_not_chain = 0;
-  for (const Segment& sg : mesh_.segments) {
-    if (sg.a >= P_.size() || sg.b >= P_.size() || !is_subsegment(sg.a, sg.b)) ++declared_not_chain;
+  // The mesh's own list of output segments (mesh.poly), compared with the mesh and the
+  // chains: a declared segment that is not an edge of the mesh (or names a vertex that does
+  // not exist) is a false claim about the output and fails the check; one that is an edge
+  // but not a subsegment of an input segment is only counted.
+  std::size_t declared_not_chain = 0, declared_not_edge = 0;
+  json not_edge_witness = json::array();
+  for (std::size_t i = 0; i < mesh_.segments.size(); ++i) {
+    const Segment& sg = mesh_.segments[i];
+    const bool exists = sg.a < P_.size() && sg.b < P_.size();
+    if (!exists || !is_subsegment(sg.a, sg.b)) ++declared_not_chain;
+    if (!exists || topo_.find_edge(sg.a, sg.b) == kNoIndex) {
+      ++declared_not_edge;
+      if (not_edge_witness.size() < 10) {
+        not_edge_witness.push_back(json{{"output_segment", static_cast<long long>(i) + mesh_.first_index},
+                                        {"vertices",
+                                         {static_cast<long long>(sg.a) + mesh_.first_index,
+                                          static_cast<long long>(sg.b) + mesh_.first_index}}});
+      }
+    }
   }
 
-  r.passed = failed == 0 && exceeded == 0;
+  r.passed = failed == 0 && exceeded == 0 && declared_not_edge == 0;
   if (worst_rel2.sign() >= 0) {
     r.worst = json{{"relative_distance", std::sqrt(exact::approx(worst_rel2))},
                    {"relative_distance_squared", rational_json(worst_rel2)}};
@@ -584,11 +599,14 @@ CheckResult Verifier::conformality() {
                    {"chain_vertices_off_segment", chain_vertices_off_},
                    {"segment_tol", opt_.segment_tol},
                    {"declared_output_segments", mesh_.segments.size()},
-                   {"declared_output_segments_not_subsegments", declared_not_chain}};
+                   {"declared_output_segments_not_subsegments", declared_not_chain},
+                   {"declared_output_segments_not_mesh_edges", declared_not_edge}};
   if (!failures.empty()) r.details["failures"] = failures;
+  if (declared_not_edge > 0) r.details["declared_output_segments_not_mesh_edges_witness"] = not_edge_witness;
   if (!r.passed) {
     r.summary = std::to_string(failed) + " segment(s) without chain, " + std::to_string(exceeded) +
                 " beyond tolerance";
+    if (declared_not_edge > 0) r.summary += ", " + std::to_string(declared_not_edge) + " output segment(s) not mesh edges";
   } else {
     r.summary = std::to_string(subsegments) + " subsegments";
   }
@@ -1001,8 +1019,14 @@ CheckResult Verifier::complex_finish() {
     if (!p.passed()) {
       r.passed = false;
       if (r.witness.is_null() && !p.witnesses.empty()) {
-        r.witness = p.witnesses[0];
-        r.witness["part"] = p.name;
+        // A part's witness is an object (a triangle, an edge) or, for duplicate vertices, the
+        // array of the vertices that coincide; the check's witness names the part either way.
+        if (p.witnesses[0].is_object()) {
+          r.witness = p.witnesses[0];
+          r.witness["part"] = p.name;
+        } else {
+          r.witness = json{{"part", p.name}, {"items", p.witnesses[0]}};
+        }
       }
       failed += (failed.empty() ? "" : ", ") + p.name + " " + std::to_string(p.count);
       if (p.undecidable) failed += " (+undetermined)";

@@ -10,7 +10,8 @@
 //   complex       (a) the triangles form a simplicial complex covering exactly the domain
 //   delaunay      (b) locally Delaunay edges; empty closed diametral discs of subsegments
 //                     (conforming mode) or only non-segment edges (constrained mode)
-//   conformality  (c) every input segment is a chain of mesh edges (its subsegments)
+//   conformality  (c) every input segment is a chain of mesh edges (its subsegments), and
+//                     every output segment the mesh declares (mesh.poly) is a mesh edge
 //   angles        (d) smallest / largest angle, certified against optional bounds
 //   holes             no hole seed in a closed triangle; mesh boundary = subsegments
 //

@@ -20,29 +20,29 @@ void print_summary(const Report& report, std::ostream& out) {
 }
 
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
-                       const std::string& out_json, std::ostream& log) {
+                       const std::string& out_json, std::ostream& log, std::ostream& errors) {
   Pslg input;
   TriMesh mesh;
   try {
     input = read_poly(input_poly);
     mesh = read_mesh(mesh_prefix);
   } catch (const InputError& e) {
-    log << e.what() << '\n';
+    errors << e.what() << '\n';
     return 2;
   }
   Report report;
   try {
     report = verify_mesh(input, mesh, options);
   } catch (const std::invalid_argument& e) {
-    log << "verify: " << e.what() << '\n';
+    errors << "verify: " << e.what() << '\n';
     return 2;
   }
   if (!out_json.empty()) {
     try {
       write_file_atomically(out_json, report.to_json().dump(2) + "\n");
     } catch (const OutputError& e) {
-      log << "verify: " << e.what() << '\n';
-      return 3;
+      errors << "verify: " << e.what() << '\n';
+      return 2;
     }
   }
   print_summary(report, log);

@@ -13,10 +13,10 @@
 namespace drlab::verify {
 
 // Exit statuses, as in cli/commands.h: 0 every check passed, 1 a check failed, 2 the
-// input, the mesh or the options could not be used (message printed to `log`), 3 the
-// report could not be written.
+// input, the mesh or the options could not be used, or the report could not be written
+// (the message, naming the file, goes to `errors`). The per-check summary goes to `log`.
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
-                       const std::string& out_json, std::ostream& log);
+                       const std::string& out_json, std::ostream& log, std::ostream& errors);
 
 // The human summary: one line per check, "PASS|FAIL  name  summary".
 void print_summary(const Report& report, std::ostream& out);

@@ -5,6 +5,7 @@
 #include "engine/core/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -98,6 +99,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   static std::atomic<unsigned long> serial{0};
   if (path_.empty() || std::filesystem::path(path_).filename().empty()) {
     throw OutputError("cannot write '" + path_ + "': not a file name");
+  }
+  // rename(2) would replace whatever PATH is: a device such as /dev/null must not become a
+  // regular file, and a directory cannot be replaced by one.
+  if (struct stat st {}; ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw OutputError("cannot write " + path_ + ": " +
+                      (S_ISDIR(st.st_mode) ? "it is a directory" : "it is not a regular file"));
   }
   int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {

@@ -135,12 +135,32 @@ TEST(AtomicFile, NonWritableDirectoryIsAnErrorThatLeavesNothing) {
 
 TEST(AtomicFile, FailedRenameRemovesTheTemporary) {
   TempDir dir;
-  fs::create_directories(dir.path() / "taken");
+  // The directory appears after the temporary was made (a directory there from the start is
+  // refused by the constructor, below), so the rename itself fails.
+  AtomicFile file(dir.file("taken"));
+  file.stream() << "x";
   fs::create_directories(dir.path() / "taken" / "inside");  // a non-empty directory cannot be replaced
-  const std::string what = error_of([&] { write_file_atomically(dir.file("taken"), "x"); });
+  std::string what;
+  try {
+    file.commit();
+  } catch (const OutputError& e) {
+    what = e.what();
+  }
   EXPECT_NE(what.find("cannot rename"), std::string::npos) << what;
   EXPECT_EQ(entries(dir.path()), std::set<std::string>{"taken"});
   EXPECT_TRUE(fs::is_directory(dir.path() / "taken" / "inside"));
+}
+
+// rename(2) would replace a device node such as /dev/null with a regular file: a target that
+// exists and is not a regular file is refused before anything is created.
+TEST(AtomicFile, ATargetThatIsNotARegularFileIsRefused) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "a-directory");
+  const std::string what = error_of([&] { write_file_atomically(dir.file("a-directory"), "x"); });
+  EXPECT_NE(what.find("it is a directory"), std::string::npos) << what;
+  EXPECT_EQ(entries(dir.path()), std::set<std::string>{"a-directory"});
+  EXPECT_NE(error_of([&] { AtomicFile f("/dev/null"); }).find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(AtomicFile, AThrowingBodyKeepsTheOldFileWhole) {

@@ -36,7 +36,7 @@ TEST(verifyCli, CleanMeshPassesAndWritesTheReport) {
   Options o;
   o.min_angle_deg = 45;
   const int status = run_verify_command((dir / "in.poly").string(), (dir / "out").string(), o,
-                                        (dir / "report.json").string(), log);
+                                        (dir / "report.json").string(), log, log);
   EXPECT_EQ(status, 0) << log.str();
   for (const auto& e : fs::directory_iterator(dir)) {  // no temporary of the atomic writer is left
     EXPECT_EQ(e.path().filename().string().find(".drlab-tmp-"), std::string::npos) << e.path();
@@ -56,10 +56,23 @@ TEST(verifyCli, FailedCheckExitsOne) {
   write_mesh((dir / "out").string(), c.mesh);
   std::ostringstream log;
   const int status = run_verify_command((dir / "in.poly").string(), (dir / "out").string(), Options{},
-                                        (dir / "report.json").string(), log);
+                                        (dir / "report.json").string(), log, log);
   EXPECT_EQ(status, 1);
   EXPECT_NE(log.str().find("FAIL  delaunay"), std::string::npos) << log.str();
   EXPECT_FALSE(read_json(dir / "report.json").at("passed"));
+}
+
+// Problems go to the error stream, the per-check summary to the log: `drlab verify`
+// passes stderr and stdout.
+TEST(verifyCli, MessagesGoToTheErrorStream) {
+  const fs::path dir = fresh_dir("streams");
+  std::ofstream(dir / "in.poly") << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 nonsense\n0 0\n0\n";
+  std::ostringstream log, errors;
+  EXPECT_EQ(run_verify_command((dir / "in.poly").string(), (dir / "nothing").string(), Options{},
+                               (dir / "report.json").string(), log, errors),
+            2);
+  EXPECT_TRUE(log.str().empty()) << log.str();
+  EXPECT_NE(errors.str().find("in.poly:5:"), std::string::npos) << errors.str();
 }
 
 TEST(verifyCli, UnreadableInputExitsTwo) {
@@ -67,7 +80,7 @@ TEST(verifyCli, UnreadableInputExitsTwo) {
   std::ofstream(dir / "in.poly") << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 nonsense\n0 0\n0\n";
   std::ostringstream log;
   EXPECT_EQ(run_verify_command((dir / "in.poly").string(), (dir / "nothing").string(), Options{},
-                               (dir / "report.json").string(), log),
+                               (dir / "report.json").string(), log, log),
             2);
   EXPECT_FALSE(log.str().empty());
   EXPECT_FALSE(fs::exists(dir / "report.json"));
@@ -76,7 +89,7 @@ TEST(verifyCli, UnreadableInputExitsTwo) {
   write_poly((dir / "good.poly").string(), testing::ring_with_bar().input);
   std::ostringstream log2;
   EXPECT_EQ(run_verify_command((dir / "good.poly").string(), (dir / "nothing").string(), Options{},
-                               (dir / "report.json").string(), log2),
+                               (dir / "report.json").string(), log2, log2),
             2);
   EXPECT_NE(log2.str().find((dir / "nothing").string() + ".node: cannot open file"), std::string::npos) << log2.str();
 
@@ -87,20 +100,20 @@ TEST(verifyCli, UnreadableInputExitsTwo) {
   bad.min_angle_deg = 181;
   std::ostringstream log3;
   EXPECT_EQ(run_verify_command((dir / "good.poly").string(), (dir / "out").string(), bad,
-                               (dir / "report.json").string(), log3),
+                               (dir / "report.json").string(), log3, log3),
             2);
 }
 
 
-TEST(verifyCli, UnwritableReportExitsThreeAndLeavesNothing) {
+TEST(verifyCli, UnwritableReportExitsTwoAndLeavesNothing) {
   const fs::path dir = fresh_dir("unwritable");
   const testing::Case c = testing::ring_with_bar();
   write_poly((dir / "in.poly").string(), c.input);
   write_mesh((dir / "out").string(), c.mesh);
   std::ostringstream log;
   const fs::path report = dir / "no-such-dir" / "report.json";
-  EXPECT_EQ(run_verify_command((dir / "in.poly").string(), (dir / "out").string(), Options{}, report.string(), log),
-            3);
+  EXPECT_EQ(run_verify_command((dir / "in.poly").string(), (dir / "out").string(), Options{}, report.string(), log, log),
+            2);
   EXPECT_NE(log.str().find(report.string()), std::string::npos) << log.str();
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
