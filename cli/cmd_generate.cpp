@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/common.h"
 #include "engine/core/atomic_file.h"
 #include "generators/corpus.h"
 #include "generators/output.h"
@@ -39,11 +40,6 @@ int usage_error(const std::string& message) {
   return kExitBadInput;
 }
 
-void make_parent_directory(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-}
-
 int run_generate(const GenerateOptions& o) {
   namespace gen = drlab::generators;
   if (o.list) {
@@ -53,7 +49,7 @@ int run_generate(const GenerateOptions& o) {
   }
   if (o.json) return usage_error("--json is only for --list");
   if (o.name.empty()) return usage_error("give a family name, or corpus, or --list (see drlab generate --help)");
-  if (o.out.empty()) return usage_error("--out is required (FILE.poly, or DIR for corpus)");
+  if (o.out.empty()) return usage_error("cannot write '': --out is required and not empty (FILE.poly, or DIR for corpus)");
   try {
     if (o.name == "corpus") {
       if (!o.sets.empty()) return usage_error("corpus takes no --set (its parameters are drawn from the seed)");
@@ -81,11 +77,26 @@ int run_generate(const GenerateOptions& o) {
     // The input is generated and valid; what can still fail is the output path (a missing
     // permission, a directory in the way): a usage problem, not an internal error.
     std::vector<std::string> files;
+    const std::string stem = gen::output_stem(o.out);
+    // The files a family may write: one that did not exist before and is there after a
+    // failed write (the .poly written, then the disk full for the .json) is removed, so a
+    // failure leaves nothing half-written under a final name.
+    std::vector<std::string> fresh;
+    for (const char* suffix : {".poly", ".node", ".ele", ".json"}) {
+      std::error_code ec;
+      if (!std::filesystem::exists(stem + suffix, ec)) fresh.push_back(stem + suffix);
+    }
     try {
-      make_parent_directory(o.out);
-      files = gen::write_generated(g, gen::output_stem(o.out));
+      check_output_file(stem + ".poly", /*create_parent=*/true);
+      check_output_file(o.out);  // --out itself: not a device (/dev/null) nor a directory
+      check_output_file(stem + ".json");
+      files = gen::write_generated(g, stem);
     } catch (const std::exception& e) {
-      return usage_error(std::string("cannot write ") + o.out + ": " + e.what());
+      for (const auto& f : fresh) {
+        std::error_code ec;
+        std::filesystem::remove(f, ec);
+      }
+      return usage_error(std::string("cannot write '") + o.out + "': " + e.what());
     }
     std::cout << "wrote";
     for (const auto& f : files) std::cout << ' ' << f;
@@ -121,21 +132,13 @@ void add_generate_command(CLI::App& app, Runner& run) {
       ->allow_extra_args(false)  // one key=value per --set, so `--set k=9 spiral` keeps the name
       ->take_all();
   // strtoull would read "-1" as 2^64 - 1; a seed is written as decimal digits only.
-  const CLI::Validator digits(
-      [](std::string& s) {
-        std::uint64_t v = 0;
-        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-        const bool ok = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos &&
-                        r.ec == std::errc() && r.ptr == s.data() + s.size();
-        return ok ? std::string() : "the seed must be a non-negative integer below 2^64, got '" + s + "'";
-      },
-      "UINT64");
-  sub->add_option("--seed", o->seed, "Seed of the random families (recorded for all; default 0)")->check(digits);
+  sub->add_option("--seed", o->seed, "Seed of the random families (recorded for all; default 0)")
+      ->check(uint64_digits());
   sub->add_option("--out", o->out,
                   "Output FILE.poly (FILE.json beside it; spiral-mesh also FILE.node, FILE.ele), or DIR for corpus");
-  sub->add_option("--count", o->count, "Number of inputs in the corpus")->each([o](const std::string&) {
-    o->count_given = true;
-  });
+  sub->add_option("--count", o->count, "Number of inputs in the corpus")
+      ->transform(count_in(kMaxCorpusCount))
+      ->each([o](const std::string&) { o->count_given = true; });
   sub->add_flag("--list", o->list, "List every family with its parameters, defaults, ranges and thesis figure");
   sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/2)");
   sub->footer("Families: " + family_names() +
@@ -143,7 +146,8 @@ void add_generate_command(CLI::App& app, Runner& run) {
               "  drlab generate spiral --set k=8 --out spiral8.poly\n"
               "  drlab generate lake --seed 7 --set theta=10 --set corners=3 --out lake.poly\n"
               "  drlab generate corpus --count 100 --seed 1 --out corpus/\n"
-              "Exit status: 0 written, 2 bad parameters (the message names family, key and constraint).");
+              "Exit status: 0 written, 2 bad parameters (the message names family, key and constraint) or an unusable "
+              "--out (the message names it; nothing is left half-written).");
   run = [o]() { return run_generate(*o); };
 }
 

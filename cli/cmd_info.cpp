@@ -17,14 +17,17 @@ void add_info_command(CLI::App& app, Runner& run) {
   auto input = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   sub->add_option("input", *input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--out", *out, "Also write the JSON to this file");
-  run = [input, out]() {
+  CLI::Option* out_option = sub->add_option("--out", *out, "Also write the JSON to this file");
+  sub->footer("Exit status: 0 printed (and written); 2 bad input or an unusable --out (the message names it).");
+  run = [input, out, out_option]() {
+    const bool write = out_option->count() > 0;
+    if (write) check_output_file(*out);  // an unusable --out is exit 2 before any work
     const Pslg g = load_pslg(*input);
     nlohmann::json j = envelope(inspect::kInfoSchema);
     j["input"] = *input;
     j.update(inspect::pslg_info(g));
     std::cout << j.dump(2) << '\n';
-    if (!out->empty()) write_json(*out, j);
+    if (write) write_json(*out, j);
     return kExitOk;
   };
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include <unistd.h>  // isatty: progress by default on a terminal
@@ -18,6 +19,8 @@
 #include "engine/engines/registry.h"
 #include "engine/kernel/hull.h"
 #include "engine/inspect/pslg_metrics.h"
+#include "engine/refine/events.h"
+#include "verify/verify.h"
 
 namespace drlab::cli {
 
@@ -52,7 +55,180 @@ struct MeshArgs {
   bool quiet = false;
   bool events = false;
   bool progress = false;
+  std::uint64_t max_events_bytes = kDefaultMaxEventsBytes;
 };
+}  // namespace
+
+namespace {
+
+nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
+  const auto& o = args.options;
+  return {{"whole_hull", o.whole_hull},
+          {"convex_hull", o.convex_hull},
+          {"min_angle_deg", o.min_angle_deg},
+          {"max_area", o.max_area},
+          {"max_edge", o.max_edge},
+          {"h", o.h},
+          {"order", o.order},
+          {"split_one_encroached", o.split_one_encroached},
+          {"max_steiner", o.max_steiner},
+          {"time_limit_s", time_limit_s},
+          {"max_events_bytes", args.max_events_bytes},
+          {"seed", o.seed},
+          {"augment", to_string(o.augment)},
+          {"events", args.events}};
+}
+
+// The time budget ran out before the engine could start (reading or validating a large
+// input): run.json says budget-exhausted and which phase, and there is no mesh (README,
+// "The contract"; docs/run-json.md).
+int write_unstarted_run(const MeshArgs& args, const engines::EngineRow& row, const TimeBudgetExceeded& e,
+                        double time_limit_s) {
+  StagedOutput out(args.out);
+  nlohmann::json run_json = envelope(kRunSchema);
+  run_json.update({
+      {"engine", row.name},
+      {"input", args.input},
+      {"parameters", parameters_json(args, time_limit_s)},
+      {"status", to_string(RunStatus::BudgetExhausted)},
+      {"guarantee", nullptr},
+      {"counts", nullptr},
+      {"timings_s", {{"load_and_validate", e.elapsed_s()}}},
+      {"peak_rss_bytes", peak_rss_bytes()},
+      {"engine_report",
+       {{"status_detail", "time limit of " + format_double(time_limit_s) + " s reached in the " + e.phase() +
+                              " phase, before the engine started; no mesh was made"},
+        {"phase", e.phase()}}},
+      {"files", {{"node", nullptr}, {"ele", nullptr}, {"poly", nullptr}, {"events", nullptr}}},
+  });
+  write_json(out.staged("run.json"), run_json);
+  out.commit({"run.json"});
+  if (!args.quiet) std::cout << row.name << ": budget-exhausted in the " << e.phase() << " phase -> " << args.out << '\n';
+  return kExitOk;
+}
+
+// A reference peer's output is compared against, so run.json says whether the exact
+// verifier accepts it, in the row's verify mode (the status stays what the peer reported).
+nlohmann::json verify_peer_output(const engines::EngineRow& row, const Pslg& meshed, const TriMesh& mesh) {
+  verify::Options vo;
+  vo.constrained = row.output == engines::OutputKind::ConstrainedDelaunay;
+  const verify::Report report = verify::verify_mesh(meshed, mesh, vo);
+  nlohmann::json failed = nlohmann::json::array();
+  for (const auto& c : report.checks) {
+    if (!c.passed) failed.push_back(c.name);
+  }
+  return {{"verifies", report.passed()}, {"failed_checks", failed}};
+}
+
+int run_mesh(MeshArgs& args) {
+  auto& o = args.options;
+  const double time_limit_s = o.time_limit_s;
+  const Deadline deadline(program_start(), time_limit_s);
+  o.engine = engines::engine_id(args.engine);  // CLI11 checked the names
+  o.augment = engines::parse_augmenter(args.augment);
+  const engines::EngineRow& row = engines::engine_row(o.engine);
+  // Usage problems first: nothing is read or written for a command that cannot run.
+  if (args.events && !row.event_log) {
+    std::cerr << "drlab mesh: engine " << row.name << " has no event log (--events is for the refinement engines)\n";
+    return kExitBadInput;
+  }
+  if (o.engine == engines::EngineId::Cgal && o.max_area > 0) {
+    std::cerr << "drlab mesh: --max-area is not supported by engine cgal (CGAL's size bound is on edge length: "
+                 "use --max-edge); nothing written\n";
+    return kExitBadInput;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Pslg input;
+  try {
+    input = load_pslg(args.input, deadline);
+  } catch (const TimeBudgetExceeded& e) {
+    return write_unstarted_run(args, row, e, time_limit_s);
+  }
+  const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Every file goes to a staging directory inside --out and is renamed into place only when
+  // all of them are complete: an unusable --out fails here (exit 2) before the engine runs,
+  // and a full disk later leaves --out as it was.
+  StagedOutput out(args.out);
+  // The writer thread of the event log (engine/refine/events.h) writes into the atomic
+  // file's stream through the log's size budget.
+  std::optional<AtomicFile> events;
+  std::optional<refine::EventLogBudget> events_budget;
+  std::optional<std::ostream> events_stream;
+  if (args.events) {
+    events.emplace(out.staged("events.jsonl"));
+    events_budget.emplace(events->stream(), args.max_events_bytes);
+    events_stream.emplace(&*events_budget);
+    o.events = &*events_stream;
+  }
+  if (args.progress || (!args.quiet && ::isatty(STDERR_FILENO) == 1)) o.progress = &std::cerr;
+  // The engine gets the time that is left of the command's budget.
+  o.time_limit_s = deadline.remaining_s();
+  const auto t1 = std::chrono::steady_clock::now();
+  engines::EngineRun result = engines::run_engine(input, o);
+  const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  o.time_limit_s = time_limit_s;
+  nlohmann::json events_json = nullptr;
+  if (events) {
+    events_stream->flush();
+    events_budget->finish();
+    events->commit();
+    events_json = {{"bytes", events_budget->bytes()},
+                   {"events", events_budget->lines()},
+                   {"truncated", events_budget->exhausted()},
+                   {"max_events_bytes", args.max_events_bytes}};
+  }
+  nlohmann::json peer_check = nullptr;
+  double t_verify = 0;
+  if (row.id == engines::EngineId::Cgal && result.status != RunStatus::PeerFailed) {
+    const auto tv = std::chrono::steady_clock::now();
+    peer_check = verify_peer_output(row, o.convex_hull ? kernel::close_convex_hull(input).pslg : input, result.mesh);
+    t_verify = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+  }
+  // The header names the input only, so that `drlab replay` reproduces the files exactly.
+  const std::string header = "drlab mesh of " + std::filesystem::path(args.input).filename().string();
+  const auto t2 = std::chrono::steady_clock::now();
+  write_mesh(out.staged("mesh"), result.mesh, header);
+  const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  nlohmann::json timings = {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}};
+  if (!peer_check.is_null()) timings["verify_peer_output"] = t_verify;
+  nlohmann::json run_json = envelope(kRunSchema);
+  run_json.update({
+      {"engine", row.name},
+      {"input", args.input},
+      {"parameters", parameters_json(args, time_limit_s)},
+      {"status", to_string(result.status)},
+      {"guarantee", guarantee_json(row, o, input)},
+      {"counts",
+       {{"input_points", input.points.size()},
+        {"input_segments", input.segments.size()},
+        {"holes", input.holes.size()},
+        {"output_vertices", result.mesh.points.size()},
+        {"output_triangles", result.mesh.triangles.size()},
+        {"output_segments", result.mesh.segments.size()}}},
+      {"timings_s", timings},
+      {"peak_rss_bytes", peak_rss_bytes()},
+      {"engine_report", result.report},
+      {"files",
+       {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
+        {"events", args.events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
+  });
+  if (!events_json.is_null()) run_json["events_log"] = events_json;
+  if (!peer_check.is_null()) {
+    run_json["peer_output_verifies"] = peer_check.at("verifies");
+    run_json["peer_output_failed_checks"] = peer_check.at("failed_checks");
+  }
+  write_json(out.staged("run.json"), run_json);
+  std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly"};
+  if (args.events) files.push_back("events.jsonl");
+  files.push_back("run.json");
+  out.commit(files);
+  if (!args.quiet) {
+    std::cout << row.name << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
+              << result.mesh.triangles.size() << " triangles -> " << args.out << '\n';
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 void add_mesh_command(CLI::App& app, Runner& run) {
@@ -73,104 +249,53 @@ void add_mesh_command(CLI::App& app, Runner& run) {
                 "Mesh the convex hull: its boundary edges become segments (marker 1), as the thesis assumes "
                 "(Assumption 2.2.1(d)) and Triangle's -c does");
   auto& o = args->options;
-  sub->add_option("--min-angle", o.min_angle_deg, "κ in degrees (κ̂ for the adaptive engines)")->capture_default_str();
-  sub->add_option("--max-area", o.max_area, "Also attack triangles with area above A (0: no bound)");
-  sub->add_option("--max-edge", o.max_edge, "Also attack triangles with an edge longer than L (0: no bound)");
-  sub->add_option("--h", o.h, "chew: the uniform size h (default: the shortest input segment)");
+  sub->add_option("--min-angle", o.min_angle_deg, "κ in degrees (κ̂ for the adaptive engines)")
+      ->capture_default_str()
+      ->check(real_in(0, kMaxMinAngleDeg));
+  sub->add_option("--max-area", o.max_area, "Also attack triangles with area above A (0: no bound)")
+      ->check(real_in(0, std::numeric_limits<double>::max()));
+  sub->add_option("--max-edge", o.max_edge, "Also attack triangles with an edge longer than L (0: no bound)")
+      ->check(real_in(0, std::numeric_limits<double>::max()));
+  sub->add_option("--h", o.h, "chew: the uniform size h (default: the shortest input segment)")
+      ->check(real_in(0, std::numeric_limits<double>::max()));
   sub->add_option("--order", o.order, "Queue of bad triangles: fifo (default, Triangle-like), lifo, worst-first")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fifo", "lifo", "worst-first"}));
   sub->add_flag("--split-one", o.split_one_encroached,
                 "When a circumcenter encroaches several segments, split only the first (default: all, as Ruppert)");
   sub->add_option("--max-steiner", o.max_steiner, "Budget: stop with budget-exhausted after N Steiner points")
-      ->capture_default_str();
-  sub->add_option("--time-limit", o.time_limit_s, "Budget: stop with budget-exhausted after S seconds")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(count_in(kMaxSteinerLimit));
+  sub->add_option("--time-limit", o.time_limit_s,
+                  "Budget: the whole command (reading, validating, meshing) ends within S seconds, the run with "
+                  "budget-exhausted (peer-failed for a peer that overruns)")
+      ->capture_default_str()
+      ->check(real_in(0, kMaxTimeLimitS));
+  sub->add_option("--max-events-bytes", args->max_events_bytes,
+                  "Budget of the event log: past N bytes it is cut after the last whole event and ends with a "
+                  "{\"truncated\":true,...} line (docs/events.md)")
+      ->capture_default_str()
+      ->transform(count_in(kMaxEventsBytesLimit));
+  sub->add_option("--peer-memory", o.peer_memory_bytes,
+                  "cgal: the peer's child process may grow its address space by at most N bytes (RLIMIT_AS); "
+                  "beyond it the run ends peer-failed")
+      ->capture_default_str()
+      ->transform(count_in(kMaxEventsBytesLimit));
   std::vector<std::string> augmenters;
   for (const auto& a : engines::kAugmenterNames) augmenters.emplace_back(a.name);
   sub->add_option("--augment", args->augment,
                   "Chapter IV preprocessing augmenter: none, bra (Alg. 1), bra-all (Alg. 2), fsa (Alg. 3), fsa-all (Alg. 4)")
       ->capture_default_str()
       ->check(CLI::IsMember(augmenters));
-  sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)");
+  sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)")->check(uint64_digits());
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
   sub->add_flag("--progress", args->progress,
                 "Print a progress line to stderr about every second of refinement (default: when stderr is a "
                 "terminal and not --quiet)");
-  run = [args]() {
-    const auto& o = args->options;
-    const auto t0 = std::chrono::steady_clock::now();
-    const Pslg input = load_pslg(args->input);
-    const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    args->options.engine = engines::engine_id(args->engine);  // CLI11 checked the names
-    args->options.augment = engines::parse_augmenter(args->augment);
-    const engines::EngineRow& row = engines::engine_row(o.engine);
-    if (args->events && !row.event_log) {
-      std::cerr << "drlab mesh: engine " << row.name << " has no event log (--events is for the refinement engines)\n";
-      return kExitBadInput;
-    }
-    std::filesystem::create_directories(args->out);
-    const std::string events_path = (std::filesystem::path(args->out) / "events.jsonl").string();
-    // The writer thread of the event log (engine/refine/events.h) writes into the atomic
-    // file's stream; the log appears under its name only once the run has ended and every
-    // line is written, so a crashed or failed run leaves no partial events.jsonl.
-    std::optional<AtomicFile> events;
-    if (args->events) {
-      events.emplace(events_path);
-      args->options.events = &events->stream();
-    }
-    if (args->progress || (!args->quiet && ::isatty(STDERR_FILENO) == 1)) args->options.progress = &std::cerr;
-    const auto t1 = std::chrono::steady_clock::now();
-    engines::EngineRun result = engines::run_engine(input, args->options);
-    const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    if (events) events->commit();
-    const std::string prefix = (std::filesystem::path(args->out) / "mesh").string();
-    // The header names the input only, so that `drlab replay` reproduces the files exactly.
-    const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();
-    const auto t2 = std::chrono::steady_clock::now();
-    write_mesh(prefix, result.mesh, header);
-    const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    nlohmann::json run_json = envelope(kRunSchema);
-    run_json.update({
-        {"engine", row.name},
-        {"input", args->input},
-        {"parameters",
-         {{"whole_hull", o.whole_hull},
-          {"convex_hull", o.convex_hull},
-          {"min_angle_deg", o.min_angle_deg},
-          {"max_area", o.max_area},
-          {"max_edge", o.max_edge},
-          {"h", o.h},
-          {"order", o.order},
-          {"split_one_encroached", o.split_one_encroached},
-          {"max_steiner", o.max_steiner},
-          {"time_limit_s", o.time_limit_s},
-          {"seed", o.seed},
-          {"augment", to_string(o.augment)},
-          {"events", args->events}}},
-        {"status", to_string(result.status)},
-        {"guarantee", guarantee_json(row, o, input)},
-        {"counts",
-         {{"input_points", input.points.size()},
-          {"input_segments", input.segments.size()},
-          {"holes", input.holes.size()},
-          {"output_vertices", result.mesh.points.size()},
-          {"output_triangles", result.mesh.triangles.size()},
-          {"output_segments", result.mesh.segments.size()}}},
-        {"timings_s", {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}}},
-        {"peak_rss_bytes", peak_rss_bytes()},
-        {"engine_report", result.report},
-        {"files",
-         {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
-          {"events", args->events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
-    });
-    write_json((std::filesystem::path(args->out) / "run.json").string(), run_json);
-    if (!args->quiet) {
-      std::cout << row.name << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
-                << result.mesh.triangles.size() << " triangles -> " << args->out << '\n';
-    }
-    return kExitOk;
-  };
+  sub->footer("Exit status: 0 a run.json was written (its status says how the run ended: ok, budget-exhausted, "
+              "precision-floor, peer-failed); 2 bad input, option or --out (nothing written); 3 internal error.");
+  run = [args]() { return run_mesh(*args); };
 }
 
 }  // namespace drlab::cli

@@ -32,10 +32,11 @@ void add_replay_command(CLI::App& app, Runner& run) {
     if (args->convex_hull) {
       input = kernel::close_convex_hull(input).pslg;
     }
+    StagedOutput out(args->out);  // an unusable --out is exit 2 before the replay
     const engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
-    std::filesystem::create_directories(args->out);
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();
-    write_mesh((std::filesystem::path(args->out) / "mesh").string(), r.mesh, header);
+    write_mesh(out.staged("mesh"), r.mesh, header);
+    out.commit({"mesh.node", "mesh.ele", "mesh.poly"});
     std::cout << "replayed " << r.committed << " committed points (" << r.rejected << " rejected circumcenters) -> "
               << args->out << '\n';
     return kExitOk;

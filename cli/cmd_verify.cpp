@@ -26,22 +26,28 @@ void add_verify_command(CLI::App& app, Runner& run) {
   sub->add_option("mesh", args->prefix, "Mesh prefix: reads PREFIX.node, PREFIX.ele (and PREFIX.poly if present)")
       ->required();
   sub->add_option("--out", args->out, "Write the JSON report here")->required();
+  sub->footer("Exit status: 0 every check passed; 1 a check failed; 2 bad input, mesh, option or --out (the "
+              "message, on stderr, names the file and line or the option and its range).");
   sub->add_flag("--constrained", args->options.constrained,
                 "Constrained mode: only edges off input segments must be locally Delaunay (no diametral test)");
-  sub->add_option("--min-angle", args->min_angle, "Certify that no domain angle is below DEG degrees");
-  sub->add_option("--max-angle", args->max_angle, "Certify that no domain angle is above DEG degrees");
+  auto* min_angle = sub->add_option("--min-angle", args->min_angle, "Certify that no domain angle is below DEG degrees")
+                        ->check(real_in(0, 180));
+  auto* max_angle = sub->add_option("--max-angle", args->max_angle, "Certify that no domain angle is above DEG degrees")
+                        ->check(real_in(0, 180));
   sub->add_option("--segment-tol", args->options.segment_tol,
                   "Largest allowed distance of a chain vertex from its input segment, relative to the segment's "
                   "length (0 demands exactness)")
-      ->capture_default_str();
-  run = [args]() {
+      ->capture_default_str()
+      ->check(real_in(0, 1));
+  run = [args, min_angle, max_angle]() {
+    check_output_file(args->out);  // an unusable --out is exit 2 before any work
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
     (void)load_pslg(args->input);
-    if (args->min_angle >= 0) args->options.min_angle_deg = args->min_angle;
-    if (args->max_angle >= 0) args->options.max_angle_deg = args->max_angle;
-    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout);
+    if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
+    if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
+    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr);
   };
 }
 

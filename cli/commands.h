@@ -1,8 +1,9 @@
 // Subcommands of the single `drlab` executable. Each lives in its own cli/cmd_*.cpp and
 // registers itself on the CLI11 app; main.cpp only wires them and maps exceptions to exit
 // statuses: 0 success, 1 a check failed (verify), 2 bad input or usage (with file, line
-// and problem printed), 3 an internal error or an output that could not be written (the
-// message names the file; nothing half-written is left, engine/core/atomic_file.h).
+// and problem printed; an option out of its range; an --out that cannot be written, the
+// message naming the path; nothing half-written is left, engine/core/atomic_file.h),
+// 3 an internal error. README, "The contract".
 #pragma once
 
 #include <CLI/CLI.hpp>

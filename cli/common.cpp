@@ -1,7 +1,14 @@
 #include "cli/common.h"
 
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "engine/core/atomic_file.h"
@@ -11,16 +18,19 @@
 
 namespace drlab::cli {
 
-Pslg load_pslg(const std::string& path) {
+namespace fs = std::filesystem;
+
+Pslg load_pslg(const std::string& path, const Deadline& deadline) {
   SourceMap where;
   Pslg g;
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = fs::path(path).extension().string();
   if (ext == ".node") {
     g = read_node(path, &where);
   } else {
     g = read_poly(path, &where);
   }
-  Diagnostics problems = kernel::validate_pslg(g, where);
+  if (deadline.expired()) throw TimeBudgetExceeded("load", deadline.elapsed_s());
+  Diagnostics problems = kernel::validate_pslg(g, where, deadline);
   if (!problems.empty()) throw InputError(std::move(problems));
   return g;
 }
@@ -33,6 +43,171 @@ long long peak_rss_bytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+namespace {
+std::chrono::steady_clock::time_point& start_slot() {
+  static std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  return start;
+}
+
+// Shortest text that reads back as the same double ("60", "1e-300").
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// A number as CLI11 would read it (leading '+' allowed); false when it is not one.
+bool parse_real(std::string s, double& v) {
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  if (s.empty()) return false;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == s.data() + s.size()) {
+    v = std::nan("");  // beyond what a double holds: outside every range
+    return true;
+  }
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+}  // namespace
+
+std::chrono::steady_clock::time_point program_start() { return start_slot(); }
+void set_program_start() { start_slot() = std::chrono::steady_clock::now(); }
+
+CLI::Validator real_in(double lo, double hi) {
+  const std::string range = "[" + shortest(lo) + ", " + shortest(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        double v = 0;
+        if (!parse_real(s, v)) return "'" + s + "' is not a number (expected a finite number in " + range + ")";
+        if (!std::isfinite(v) || v < lo || v > hi) return s + " is not in " + range;
+        return {};
+      },
+      "FLOAT in " + range);
+}
+
+CLI::Validator count_in(std::uint64_t hi) {
+  const std::string range = "[0, " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [hi, range](std::string& s) -> std::string {
+        const std::string bad = s + " is not an integer in " + range;
+        std::uint64_t n = 0;
+        const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+        if (digits) {
+          const auto r = std::from_chars(s.data(), s.data() + s.size(), n);
+          if (r.ec != std::errc() || n > hi) return bad;
+        } else {
+          double v = 0;
+          // An integer written as a number ("1e9"): exact when below 2^53, and hi is below that.
+          if (!parse_real(s, v) || !std::isfinite(v) || v < 0 || v > static_cast<double>(hi) || v != std::floor(v)) {
+            return bad;
+          }
+          n = static_cast<std::uint64_t>(v);
+        }
+        s = std::to_string(n);
+        return {};
+      },
+      "INT in " + range);
+}
+
+CLI::Validator uint64_digits() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        const bool ok = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos &&
+                        r.ec == std::errc() && r.ptr == s.data() + s.size();
+        return ok ? std::string() : "'" + s + "' is not an integer in [0, 18446744073709551615]";
+      },
+      "INT in [0, 2^64-1]");
+}
+
+// ---------------------------------------------------------------------------------------
+// Output paths
+// ---------------------------------------------------------------------------------------
+
+namespace {
+[[noreturn]] void unusable(const std::string& path, const std::string& why) {
+  throw OutputError("cannot write '" + path + "': " + why);
+}
+
+// Creating and removing a temporary beside `file` (AtomicFile's own first step) is the
+// only faithful test that the directory takes new files: access(2) says yes to root on a
+// read-only file system.
+void probe(const std::string& file) { AtomicFile probe_file(file); }
+
+void check_not_special(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    unusable(path, S_ISDIR(st.st_mode) ? "it is a directory" : "it is not a regular file");
+  }
+}
+}  // namespace
+
+void check_output_file(const std::string& path, bool create_parent) {
+  if (path.empty()) unusable(path, "the path is empty");
+  check_not_special(path);
+  const fs::path parent = fs::path(path).parent_path();
+  if (create_parent && !parent.empty()) {
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) unusable(path, "cannot create the directory " + parent.string() + ": " + ec.message());
+  }
+  try {
+    probe(path);
+  } catch (const OutputError& e) {
+    std::string reason = e.what();
+    const std::string said = "cannot write " + path + ": ";  // AtomicFile's own prefix
+    if (reason.starts_with(said)) reason.erase(0, said.size());
+    unusable(path, reason);
+  }
+}
+
+void check_output_directory(const std::string& path) {
+  if (path.empty()) unusable(path, "the path is empty");
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) unusable(path, "cannot create the directory: " + ec.message());
+  if (!fs::is_directory(path, ec)) unusable(path, "it is not a directory");
+  const std::string file = (fs::path(path) / "run.json").string();
+  try {
+    probe(file);
+  } catch (const OutputError& e) {
+    std::string reason = e.what();
+    const std::string said = "cannot write " + file + ": ";
+    if (reason.starts_with(said)) reason.erase(0, said.size());
+    unusable(path, file + ": " + reason);
+  }
+}
+
+StagedOutput::StagedOutput(const std::string& dir) : dir_(dir) {
+  check_output_directory(dir);
+  staging_ = (fs::path(dir) / (".drlab-staging-" + std::to_string(::getpid()))).string();
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec) || ec) {
+    unusable(dir, "cannot create the staging directory " + staging_ + ": " + ec.message());
+  }
+}
+
+StagedOutput::~StagedOutput() {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+std::string StagedOutput::staged(const std::string& name) const { return (fs::path(staging_) / name).string(); }
+
+void StagedOutput::commit(const std::vector<std::string>& names) {
+  // Every target is checked before the first rename, so a directory in the way of run.json
+  // leaves the mesh files of this run out of DIR too.
+  for (const std::string& name : names) check_not_special((fs::path(dir_) / name).string());
+  for (const std::string& name : names) {
+    const std::string target = (fs::path(dir_) / name).string();
+    if (std::rename(staged(name).c_str(), target.c_str()) != 0) {
+      unusable(target, std::string("cannot rename it into place: ") + std::strerror(errno));
+    }
+  }
+  committed_ = true;
 }
 
 }  // namespace drlab::cli

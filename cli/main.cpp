@@ -1,13 +1,19 @@
 // drlab: one executable, one subcommand per stage of the pipeline.
+#include <csignal>
 #include <iostream>
 #include <map>
 
 #include "cli/commands.h"
+#include "cli/common.h"
 #include "drlab/version.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 
 int main(int argc, char** argv) {
+  drlab::cli::set_program_start();  // --time-limit counts from here (cli/common.h)
+  // A write beyond RLIMIT_FSIZE then fails with EFBIG, which the atomic writer reports as
+  // an unusable output (exit 2), instead of killing drlab with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"drlab: a research harness for 2D Delaunay refinement (S. Pav, Delaunay Refinement Algorithms)"};
   app.set_version_flag("--version", std::string(drlab::kVersion) + " (" + drlab::kGitRevision + ")");
   app.require_subcommand(1);
@@ -33,10 +39,11 @@ int main(int argc, char** argv) {
       std::cerr << e.what() << '\n';
       return drlab::cli::kExitBadInput;
     } catch (const drlab::OutputError& e) {
-      // An output that could not be written (a missing or read-only directory, a full disk):
-      // the message names the file and the reason; nothing half-written is left behind.
+      // An output that could not be written (a missing or read-only directory, a file where
+      // a directory is wanted, a device, a full disk): a usage problem, exit 2; the message
+      // names the path and the reason; nothing half-written is left behind.
       std::cerr << "drlab " << sub->get_name() << ": " << e.what() << '\n';
-      return drlab::cli::kExitInternal;
+      return drlab::cli::kExitBadInput;
     } catch (const std::exception& e) {
       std::cerr << "drlab " << sub->get_name() << ": internal error: " << e.what() << '\n';
       return drlab::cli::kExitInternal;

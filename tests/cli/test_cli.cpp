@@ -124,26 +124,30 @@ bool has_temporary(const fs::path& dir) {
 TEST_F(Cli, UnwritableOutputsAreErrorsThatLeaveNothing) {
   const std::string info_out = (dir_ / "missing" / "info.json").string();
   auto info = run("info " + example("wedge-30.poly") + " --out " + info_out);
-  EXPECT_EQ(info.status, 3) << info.out;
-  EXPECT_NE(info.out.find("cannot write " + info_out), std::string::npos) << info.out;
+  EXPECT_EQ(info.status, 2) << info.out;
+  EXPECT_NE(info.out.find("cannot write '" + info_out + "'"), std::string::npos) << info.out;
   EXPECT_FALSE(fs::exists(dir_ / "missing"));
 
-  // run.json cannot replace the non-empty directory in its place: the mesh files and the
-  // event log, committed before it, are whole; run.json is absent; no temporary is left.
+  // run.json cannot replace the non-empty directory in its place: the run's files are
+  // committed together (cli/common.h, StagedOutput), so none of them is put in place, and no
+  // temporary or staging directory is left.
   const auto out = dir_ / "m";
   fs::create_directories(out / "run.json" / "occupied");
   auto mesh = run("mesh " + example("l-shape.poly") + " --engine ruppert --events --quiet --out " + out.string());
-  EXPECT_EQ(mesh.status, 3) << mesh.out;
+  EXPECT_EQ(mesh.status, 2) << mesh.out;
   EXPECT_NE(mesh.out.find("run.json"), std::string::npos) << mesh.out;
   EXPECT_TRUE(fs::is_directory(out / "run.json" / "occupied"));
-  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly", "events.jsonl"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly", "events.jsonl"}) EXPECT_FALSE(fs::exists(out / f)) << f;
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 1u);  // run.json/occupied only
 
   std::ofstream(dir_ / "plain") << "a file where a directory should be\n";
   auto gen = run("generate ping-pong --out " + (dir_ / "plain" / "pp.poly").string());
   EXPECT_EQ(gen.status, 2) << gen.out;
   auto ver = run("verify " + example("l-shape.poly") + " " + (out / "mesh").string() + " --out " +
                  (dir_ / "plain" / "v.json").string());
-  EXPECT_EQ(ver.status, 3) << ver.out;
+  EXPECT_EQ(ver.status, 2) << ver.out;
   EXPECT_FALSE(has_temporary(dir_));
 }
 
