@@ -183,6 +183,20 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& row : state::kVertexKindNames) counts[std::string(row.name)] = kinds[std::string(row.name)];
   run.report["status_detail"] = status.detail;
+  if (status.status == RunStatus::PrecisionFloor) {
+    // The floor as numbers, beside the input's size: a true floor has a length within a few
+    // units in the last place of the coordinates, far below the bounding box's diagonal.
+    double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
+    for (const Point2& q : input.points) {
+      lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x), lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
+    }
+    nlohmann::json f = {{"what", std::string(status.floor.what)},
+                        {"length", status.floor.length},
+                        {"bbox_diagonal", input.points.empty() ? 0.0 : std::hypot(hi_x - lo_x, hi_y - lo_y)}};
+    if (status.floor.what == "split") f["subsegment_length"] = status.floor.length;
+    if (status.floor.nearest_distance >= 0) f["nearest_distance"] = status.floor.nearest_distance;
+    run.report["precision_floor"] = f;
+  }
   run.report["counts_by_kind"] = counts;
   run.report["steiner_points"] = s.state.vertices.size() - input.points.size();
   run.report["augment"] = {{"augmenter", to_string(o.augment)},

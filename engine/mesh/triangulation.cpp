@@ -205,52 +205,157 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   const Point2& pa = points_[a];
   const Point2& pb = points_[b];
   if (p == pa || p == pb) return {};  // a split point on an endpoint: nothing to split
-  // The four triangles (c,a,p), (c,p,b), (d,b,p), (d,p,a) must all be counter-clockwise;
-  // a ghost apex contributes the hull side, where p must not fall outside the hull line.
+  // The common case: the four triangles (c,a,p), (c,p,b), (d,b,p), (d,p,a) are all
+  // counter-clockwise (a ghost apex contributes the hull side) and, on a hull edge, p is not
+  // inside the hull line (outwards is fine: the flips of legalize() restore convexity at a
+  // and b). Then the split is the plain edge split followed by Lawson's flips.
   auto ccw = [&](Index x, const Point2& q, const Point2& r) {
     return x == kGhost || orient2d(points_[x], q, r) == Sign::Positive;
   };
-  auto acceptable = [&](const Point2& q) {
-    if (q == pa || q == pb) return false;
-    if (!ccw(c, pa, q) || !ccw(c, q, pb) || !ccw(d, pb, q) || !ccw(d, q, pa)) return false;
-    if ((c == kGhost || d == kGhost) && orient2d(pa, pb, q) != Sign::Zero) {
-      // On a hull edge, a point off the line towards the inside would make the hull reflex
-      // at q (outwards is fine: the flips of legalize() restore convexity at a and b).
-      const Index apex = c == kGhost ? d : c;
-      if (orient2d(pa, pb, q) == orient2d(pa, pb, points_[apex])) return false;
-    }
-    return true;
-  };
-  Point2 q = p;
-  if (!acceptable(q)) {
-    // Rounding put p on the wrong side of a hull edge (or of a flat neighbour): take the
-    // nearest double point within two units in the last place that is acceptable, in a
-    // fixed order so that the choice is deterministic. The move is below the rounding
-    // error of the construction itself.
-    bool found = false;
-    for (int r = 1; r <= 2 && !found; ++r) {
-      for (int dx = -r; dx <= r && !found; ++dx) {
-        for (int dy = -r; dy <= r && !found; ++dy) {
-          if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
-          Point2 t = p;
-          for (int k = 0; k < std::abs(dx); ++k) t.x = std::nextafter(t.x, dx > 0 ? HUGE_VAL : -HUGE_VAL);
-          for (int k = 0; k < std::abs(dy); ++k) t.y = std::nextafter(t.y, dy > 0 ? HUGE_VAL : -HUGE_VAL);
-          if (acceptable(t)) {
-            q = t;
-            found = true;
-          }
-        }
-      }
-    }
-    if (!found) return {};
+  bool plain = ccw(c, pa, p) && ccw(c, p, pb) && ccw(d, pb, p) && ccw(d, p, pa);
+  if (plain && (c == kGhost || d == kGhost)) {
+    const Sign side = orient2d(pa, pb, p);
+    const Index apex = c == kGhost ? d : c;
+    if (side != Sign::Zero && side == orient2d(pa, pb, points_[apex])) plain = false;
   }
   touched_.clear();
-  const Index v = add_vertex(q);
+  flip_stack_.clear();
+  if (plain) {
+    const Index v = add_vertex(p);
+    insert_on_edge(t, i, v);
+    legalize(v);
+    last_ = vtri_[v];
+    debug_check("split_edge");
+    return {v, true};
+  }
+  // The rounded point is off the line ab on the wrong side of a flat (or near-flat)
+  // neighbour, or inside a hull edge. The split is still made combinatorially at p (it is
+  // on the segment by construction, up to its rounding), and the star of p is then
+  // repaired by flips decided by exact orientations (repair_star); a repair that cannot
+  // succeed without crossing a constrained edge is undone, and only then does the split
+  // fail. Rare, so the undo is a plain copy.
+  const std::vector<Tri> saved_tris = tris_;
+  const std::vector<TriId> saved_vtri = vtri_;
+  const bool was_constrained = tris_[t].is_constrained(i);
+  const auto marker_it = constraint_marker_.find(edge_key(a, b));
+  const int marker = marker_it == constraint_marker_.end() ? 0 : marker_it->second;
+  const bool had_marker = marker_it != constraint_marker_.end();
+  const Index v = add_vertex(p);
   insert_on_edge(t, i, v);
-  legalize(v);
+  flip_stack_.clear();
+  if (!repair_flat()) {
+    tris_ = saved_tris;
+    vtri_ = saved_vtri;
+    points_.pop_back();
+    if (was_constrained) {
+      constraint_marker_.erase(edge_key(a, v));
+      constraint_marker_.erase(edge_key(v, b));
+      if (had_marker) constraint_marker_[edge_key(a, b)] = marker;
+    }
+    touched_.clear();
+    return {};
+  }
+  // Only edges of triangles the split and the repair rewrote can have lost the
+  // (constrained) Delaunay property: Lawson's flips over them, as after insert_constraint.
+  std::vector<std::pair<Index, Index>> edges;
+  for (TriId r : touched_) {
+    for (int k = 0; k < 3; ++k) edges.emplace_back(edge_from(tris_[r], k), edge_to(tris_[r], k));
+  }
+  legalize_edges(edges);
   last_ = vtri_[v];
-  debug_check("split_edge");
+  debug_check("split_edge (repaired)");
   return {v, true};
+}
+
+// Makes the triangulation valid again after a combinatorial split whose point is off its
+// edge's line: every finite triangle the split (or this repair) rewrote counter-clockwise,
+// and the hull convex at every ghost triangle it rewrote. Each defect is removed by one
+// flip, decided by exact predicates only:
+//  - a finite triangle that is clockwise or flat is nearly flat (its corners are within a
+//    rounding of a line): its longest edge (exact distance comparisons), the one opposite
+//    the corner that lies between the other two, is flipped, which puts that corner into
+//    the triangle beyond; if that edge is constrained, the next longest unconstrained one;
+//  - a hull reflex at a vertex r (the next hull vertex strictly beyond the hull edge
+//    into r) means r lies inside the hull: the edge from r to the ghost vertex is flipped,
+//    which makes a flat triangle outside the domain (Lawson's convexity repair).
+// Never flips a constrained edge; false when a defect is left whose edges are all
+// constrained (a point would have to cross a segment: the coordinates cannot resolve it)
+// or after a bounded number of flips.
+bool Triangulation::repair_flat() {
+  for (int flips = 0; flips < 512; ++flips) {
+    bool defect = false;
+    bool fixed = false;
+    for (std::size_t q = 0; q < touched_.size() && !fixed; ++q) {
+      const TriId f = touched_[q];
+      const Tri tr = tris_[f];
+      const int g = tr.index_of(kGhost);
+      if (g >= 0) {
+        // Ghost (w, r, kGhost) rotated: its edges to the ghost vertex are opposite w and r.
+        for (int e : {next3(g), prev3(g)}) {
+          if (!in_conflict(f, apex_across(f, e))) continue;
+          defect = true;
+          flip(f, e);
+          fixed = true;
+          break;
+        }
+        continue;
+      }
+      const Point2* c[3] = {&points_[tr.v[0]], &points_[tr.v[1]], &points_[tr.v[2]]};
+      if (orient2d(*c[0], *c[1], *c[2]) == Sign::Positive) continue;
+      defect = true;
+      // Edges by decreasing length (edge k joins corners k+1 and k+2).
+      int order[3] = {0, 1, 2};
+      auto longer = [&](int e1, int e2) {
+        // Edges e1 and e2 share corner s; edge e1 runs from s to corner e2, e2 from s to e1.
+        if (e1 == e2) return false;
+        const int shared = 3 - e1 - e2;
+        return kernel::compare_distance(*c[shared], *c[e2], *c[e1]) == Sign::Positive;
+      };
+      std::sort(order, order + 3, [&](int x, int y) { return longer(x, y) || (!longer(y, x) && x < y); });
+      for (int e : order) {
+        if (tr.is_constrained(e)) continue;
+        const TriId nb = tr.n[e];
+        const bool ghost_beyond = tris_[nb].is_ghost();
+        const std::uint8_t ghost_flag = tris_[nb].outside;
+        flip(f, e);
+        if (ghost_beyond) {
+          // A hull edge flipped: both triangles are ghosts now, outside as ghosts are.
+          tris_[f].outside = ghost_flag;
+          tris_[nb].outside = ghost_flag;
+        }
+        fixed = true;
+        break;
+      }
+    }
+    if (!defect) return true;
+    if (!fixed) return false;
+  }
+  return false;
+}
+
+// Lawson's flips until every listed edge (and every edge a flip creates) is locally
+// (constrained) Delaunay from both sides.
+void Triangulation::legalize_edges(std::vector<std::pair<Index, Index>>& edges) {
+  while (!edges.empty()) {
+    auto [x, y] = edges.back();
+    edges.pop_back();
+    TriId e_t = kNoTri;
+    int e_i = -1;
+    if (x == kGhost || !find_edge(x, y, e_t, e_i)) {
+      if (y == kGhost || !find_edge(y, x, e_t, e_i)) continue;  // flipped away meanwhile
+      std::swap(x, y);
+    }
+    if (tris_[e_t].is_constrained(e_i)) continue;
+    const TriId e_u = tris_[e_t].n[e_i];
+    const Index q = tris_[e_u].v[neighbor_index(e_t, e_i)];
+    const Index p = tris_[e_t].v[e_i];
+    if (!in_conflict(e_t, q) && !in_conflict(e_u, p)) continue;
+    flip(e_t, e_i);
+    edges.emplace_back(p, x);
+    edges.emplace_back(x, q);
+    edges.emplace_back(q, y);
+    edges.emplace_back(y, p);
+  }
 }
 
 void Triangulation::rewrite(TriId x, Index v0, Index v1, Index v2, TriId m0, TriId m1, TriId m2, bool k0, bool k1,

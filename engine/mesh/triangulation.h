@@ -82,9 +82,14 @@ class Triangulation {
   // Splits the existing edge ab at p, combinatorially, even when p's rounded coordinates
   // are not exactly on the line ab (a segment midpoint rarely is): the edge is replaced by
   // a-p and p-b (constrained if ab was) and the result is re-legalised. Triangle splits
-  // subsegments the same way. Fails (returns inserted = false, vertex kNoIndex) when ab is
-  // not an edge or when p does not lie strictly inside the quadrilateral of ab's two
-  // triangles, so that a split would fold the mesh: the caller's precision floor.
+  // subsegments the same way. When rounding puts p beyond a flat neighbour of ab or inside
+  // a hull edge, the star of p is repaired by flips decided by exact orientations (a
+  // clockwise triangle around p has its far edge flipped; a hull reflex at p has its ghost
+  // edge flipped, leaving a flat triangle outside the domain), so p is used as it is, never
+  // moved. Fails (returns inserted = false, vertex kNoIndex, the triangulation unchanged)
+  // only when ab is not an edge, p is an endpoint, or the repair would have to cross a
+  // constrained edge (p's coordinates put it on the other side of another segment): the
+  // caller's precision floor.
   InsertResult split_edge(Index a, Index b, const Point2& p);
   // Adds and triangulates many points in a spatially sorted order (Hilbert/BRIO, CGAL's
   // spatial_sort), keeping ids in input order. Returns, for each input point, its vertex
@@ -163,6 +168,8 @@ class Triangulation {
   void insert_on_edge(TriId t, int i, Index p);
   void flip(TriId t, int i);
   void legalize(Index p);
+  bool repair_flat();  // see split_edge
+  void legalize_edges(std::vector<std::pair<Index, Index>>& edges);
   void link_vertices(TriId t);
   [[nodiscard]] int neighbor_index_raw(TriId x, Index from, Index to) const;
   [[nodiscard]] static std::uint64_t edge_key(Index a, Index b) {

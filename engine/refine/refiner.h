@@ -45,6 +45,7 @@
 #include <optional>
 #include <queue>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/status.h"
@@ -92,16 +93,27 @@ struct RefineOptions {
   double progress_interval_s = 1.0;
 };
 
+// What a precision floor could not resolve, as numbers (run.json's "precision_floor"):
+// the length of the subsegment being split (or, for a triangle's point, the triangle's
+// shortest edge) and, when the new point was placed, its distance to the nearest vertex.
+struct FloorFacts {
+  std::string_view what;  // "split" or "circumcenter"
+  double length = 0;
+  double nearest_distance = -1;  // -1: the point was not placed
+};
+
 // Why a run stopped before its termination condition.
 struct Stop {
   RunStatus status;
   std::string detail;
+  FloorFacts floor{};
 };
 
 struct RefineStatus {
   RunStatus status = RunStatus::Ok;
   std::string detail;
   std::uint64_t steps = 0;
+  FloorFacts floor{};  // set when status is precision-floor
 };
 
 template <class Split, class Quality, class Steiner, class Encroach, class Sink>
@@ -148,7 +160,7 @@ class Refiner {
         break;
       }
       if (stop) {
-        status = {stop->status, std::move(stop->detail)};
+        status = {stop->status, std::move(stop->detail), 0, stop->floor};
         break;
       }
     }
@@ -180,7 +192,12 @@ class Refiner {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
 
-  static Stop floor(std::string detail) { return {RunStatus::PrecisionFloor, std::move(detail)}; }
+  static Stop floor(std::string detail, FloorFacts facts) {
+    return {RunStatus::PrecisionFloor, std::move(detail), facts};
+  }
+  static double shortest_edge(const Point2 (&p)[3]) {
+    return std::min({kernel::distance(p[0], p[1]), kernel::distance(p[1], p[2]), kernel::distance(p[2], p[0])});
+  }
 
   // --- encroachment -----------------------------------------------------------------
   // An apex beside subsegment s inside its closed diametral disc, or kNoIndex.
@@ -319,12 +336,14 @@ class Refiner {
     const policies::SplitChoice choice = split_.choose(st_, sub, a, b);
     if (choice.p == a || choice.p == b) {
       return floor("split point of subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
-                   " coincides with an endpoint (length " + fmt(kernel::distance(a, b)) + ")");
+                   " coincides with an endpoint (length " + fmt(kernel::distance(a, b)) + ")",
+                   {"split", kernel::distance(a, b)});
     }
     const mesh::InsertResult r = tri_.split_edge(sub.a, sub.b, choice.p);
     if (!r.inserted) {
       return floor("cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) + " (length " +
-                   fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh");
+                   fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh",
+                   {"split", kernel::distance(a, b)});
     }
     ++step_;
     const Index m = r.vertex;
@@ -336,7 +355,8 @@ class Refiner {
     obs_.split({step_, m, tri_.point(m), choice.kind, sub, choice.radius, piece, imaginary_split, cause, by, cause_step,
                 nearest, nd});
     if (below_precision_floor(tri_.point(m), nd)) {
-      return floor("split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest));
+      return floor("split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest),
+                   {"split", kernel::distance(a, b), nd});
     }
     after_insertion();
     return std::nullopt;
@@ -354,7 +374,8 @@ class Refiner {
     const Point2 c = steiner_.choose(view);
     if (!std::isfinite(c.x) || !std::isfinite(c.y)) {
       // The triangle is so small or so flat that its point over- or underflows.
-      return floor("circumcenter of triangle " + triangle_name(tr) + " is not representable");
+      return floor("circumcenter of triangle " + triangle_name(tr) + " is not representable",
+                   {"circumcenter", shortest_edge(p)});
     }
     const mesh::Location loc = tri_.locate(c, e.tri);
     encroached_by_point(c, loc, found_);
@@ -377,7 +398,8 @@ class Refiner {
       ++rejected_;
       obs_.rejected(facts, reject, st_);
       if (reject == RejectReason::Precision) {
-        return floor("circumcenter of triangle " + triangle_name(tr) + " rounds onto an existing vertex");
+        return floor("circumcenter of triangle " + triangle_name(tr) + " rounds onto an existing vertex",
+                     {"circumcenter", shortest_edge(p)});
       }
       if (!found_.empty()) {
         const std::size_t n = opt_.split_all_encroached ? found_.size() : 1;
@@ -388,7 +410,9 @@ class Refiner {
       return std::nullopt;
     }
     const mesh::InsertResult r = tri_.insert(c, loc.tri);
-    if (!r.inserted) return floor("circumcenter rounds onto vertex " + std::to_string(r.vertex));
+    if (!r.inserted) {
+      return floor("circumcenter rounds onto vertex " + std::to_string(r.vertex), {"circumcenter", shortest_edge(p)});
+    }
     ++step_;
     st_.set_vertex(r.vertex, Steiner::kKind, -1, step_);
     const auto [nearest, nd] = nearest_neighbour(r.vertex);
@@ -402,7 +426,8 @@ class Refiner {
     for (std::uint32_t s : found_) encroached_.push_back({s, SplitCause::NoYield, kNoIndex, step_});
     if (below_precision_floor(c, nd)) {
       return floor("circumcenter " + std::to_string(r.vertex) + " is " + fmt(nd) + " from vertex " +
-                   std::to_string(nearest));
+                       std::to_string(nearest),
+                   {"circumcenter", shortest_edge(p), nd});
     }
     after_insertion();
     return std::nullopt;

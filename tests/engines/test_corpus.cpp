@@ -83,6 +83,7 @@ struct Tally {
   std::vector<double> non_ok_theta;  // θ* of the inputs that did not end `ok`
   int bounded = 0;                   // `ok` runs checked against a guaranteed angle bound
   double worst_run_s = 0;
+  double floor_length = 0;  // the largest floor length, relative to the bounding box's diagonal
 };
 
 double angle_of(const drlab::verify::Report& r, const char* which) {
@@ -92,11 +93,15 @@ double angle_of(const drlab::verify::Report& r, const char* which) {
 }
 
 // The README ("The corpus test ..."): adaptive-shells, miller and cgal `ok` on all 210;
-// ruppert 172 `ok` and 38 `precision-floor`; ruppert-shells 187/23; adaptive 174/36; chew
-// 176/34; plain adaptive stops at the floor only on inputs with θ* below 45°.
-const std::map<std::string, std::pair<int, int>> kReadmeOkFloor = {
-    {"ruppert", {172, 38}}, {"ruppert-shells", {187, 23}}, {"adaptive", {174, 36}}, {"adaptive-shells", {210, 0}},
-    {"miller", {210, 0}},   {"chew", {176, 34}},           {"cgal", {210, 0}},
+// ruppert 172 `ok`, 36 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
+// ping-pong inputs whose runs a false floor used to stop); ruppert-shells 187/23/0; adaptive
+// 174/34/2; chew 176/32/2; plain adaptive stops only on inputs with θ* below 45°.
+struct Tallies {
+  int ok, floor, budget;
+};
+const std::map<std::string, Tallies> kReadmeOkFloor = {
+    {"ruppert", {172, 36, 2}}, {"ruppert-shells", {187, 23, 0}}, {"adaptive", {174, 34, 2}},
+    {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {176, 32, 2}}, {"cgal", {210, 0, 0}},
 };
 
 TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsItsBounds) {
@@ -120,6 +125,15 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
       Tally& t = tally[name];
       ++t.statuses[std::string(to_string(run.status))];
       t.worst_run_s = std::max(t.worst_run_s, secs);
+      if (run.status == drlab::RunStatus::PrecisionFloor) {
+        // No false floor: the subsegment (or the triangle's shortest edge) the floor names is
+        // below the coordinates' resolution, far below the input's size.
+        const auto& f = run.report.at("precision_floor");
+        const double diag = f.at("bbox_diagonal").get<double>();
+        EXPECT_LT(f.at("length").get<double>(), 1e-6 * diag)
+            << item.label << " " << name << ": " << run.report.at("status_detail").get<std::string>();
+        t.floor_length = std::max(t.floor_length, f.at("length").get<double>() / diag);
+      }
       if (run.status != drlab::RunStatus::Ok) {
         t.non_ok_theta.push_back(item.theta_deg);
         continue;
@@ -147,18 +161,20 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
       std::snprintf(buf, sizeof buf, " non-ok θ* in [%.2f, %.2f]", *lo, *hi);
       line += buf;
     }
-    char buf[48];
-    std::snprintf(buf, sizeof buf, " slowest run %.2f s", t.worst_run_s);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " largest floor length %.2g of the diagonal, slowest run %.2f s", t.floor_length,
+                  t.worst_run_s);
     line += buf;
     RecordProperty(name, line);
     std::printf("[ corpus  ] %s\n", line.c_str());
 
     ASSERT_TRUE(kReadmeOkFloor.count(name)) << "no README tally for engine " << name;
-    const auto [ok, floor] = kReadmeOkFloor.at(name);
+    const auto [ok, floor, budget] = kReadmeOkFloor.at(name);
     auto count = [&](const char* s) { return t.statuses.count(s) ? t.statuses.at(s) : 0; };
     EXPECT_EQ(count("ok"), ok) << line;
     EXPECT_EQ(count("precision-floor"), floor) << line;
-    EXPECT_EQ(count("ok") + count("precision-floor"), 210) << "a status other than ok / precision-floor: " << line;
+    EXPECT_EQ(count("budget-exhausted"), budget) << line;
+    EXPECT_EQ(count("ok") + count("precision-floor") + count("budget-exhausted"), 210) << "another status: " << line;
   }
   // Plain adaptive stops at the floor only below the 45° where ping-pong becomes possible.
   for (const double theta : tally["adaptive"].non_ok_theta) EXPECT_LT(theta, 45.0);

@@ -199,7 +199,24 @@ TEST(Refinement, RecursionOneClosedByItsHullPingPongsAtAnyAngle) {
   const Pslg in = drlab::generators::generate("recursion-1", {{"box", "false"}}).pslg;
   for (double kappa : {2.5, 7.0}) {
     const auto run = ruppert(in, kappa, true);
-    expect_halving_cycle(run, "closed recursion-1 κ=" + std::to_string(kappa));
+    // The ping-pong runs down to a true precision floor (a subsegment of 1.4e-14, 1e-14 of
+    // the diagonal). Finding: since a hull split point beside a flat triangle is used as it
+    // is (no longer moved by an ulp), the sequence of input segments holding each new
+    // shortest subsegment has no exact period over the diagnostics' window, so `cycle` is
+    // null here; the shortest subsegment still shrinks sample by sample (on S0, input
+    // segment 0, by powers of two: 0.125, 0.0625, ..., 7.1e-15).
+    EXPECT_EQ(run.status, drlab::RunStatus::PrecisionFloor) << kappa;
+    const auto& f = run.report.at("precision_floor");
+    EXPECT_LT(f.at("length").get<double>(), 1e-13 * f.at("bbox_diagonal").get<double>()) << kappa;
+    const auto& samples = run.report.at("diagnostics").at("shortest_subsegment_samples");
+    ASSERT_GE(samples.size(), 8u);
+    for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+      EXPECT_LT(samples[i + 1].at("length").get<double>(), samples[i].at("length").get<double>()) << kappa << " " << i;
+      if (samples[i].at("input_segment").get<int>() == 0) {
+        int e = 0;
+        EXPECT_EQ(std::frexp(samples[i].at("length").get<double>(), &e), 0.5) << kappa << " " << i;
+      }
+    }
     EXPECT_EQ(run.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
   }
 }
@@ -314,6 +331,68 @@ TEST(Refinement, LakeSuperiorAdaptiveShellsAtTheThesisAngle) {
   // §5.5: no angle below arctan(sin θ*/(2 − cos θ*)) = 14.07° for θ* = 15.02°, none above
   // 137.06° (Corollary after Lemma 5.5.3), certified by the exact verifier.
   EXPECT_TRUE(verified(in, run.mesh, false, 14.07, 137.06));
+}
+
+}  // namespace
+
+namespace {
+
+// A simple 8-vertex polygon (θ* = 20.8°) on which a rounded hull split point used to land
+// beyond a flat triangle outside the domain and stop adaptive-shells at a false precision
+// floor (a subsegment of length 1.96), although Corollary 6.1.6 promises termination.
+Pslg octagon() {
+  Pslg p;
+  p.points = {{0.89675971325917658, 0.083803740856419812}, {0.79562382518888242, 0.630000667848716},
+              {0.10739115069196764, 0.95217960659089307},  {-3.4917983814534308, 2.5069891372148971},
+              {-0.92355749105225482, 0.010750680215196892}, {-0.6846767959566068, -0.67149895882094546},
+              {-0.086086540853212337, -0.92397090667787263}, {0.8000553328655764, -0.65041229166703862}};
+  for (drlab::Index i = 0; i < 8; ++i) p.segments.push_back({i, static_cast<drlab::Index>((i + 1) % 8), 0});
+  return p;
+}
+
+double bbox_diagonal(const Pslg& p) {
+  double lx = HUGE_VAL, ly = HUGE_VAL, hx = -HUGE_VAL, hy = -HUGE_VAL;
+  for (const auto& q : p.points) lx = std::min(lx, q.x), hx = std::max(hx, q.x), ly = std::min(ly, q.y), hy = std::max(hy, q.y);
+  return std::hypot(hx - lx, hy - ly);
+}
+
+// A precision floor is true only when the subsegment (or the triangle's shortest edge) it
+// names is within the coordinates' resolution: far below the input's size.
+void expect_true_floor(const drlab::engines::EngineRun& run, const Pslg& in, const std::string& what) {
+  if (run.status != drlab::RunStatus::PrecisionFloor) return;
+  ASSERT_TRUE(run.report.contains("precision_floor")) << what;
+  const auto& f = run.report.at("precision_floor");
+  EXPECT_DOUBLE_EQ(f.at("bbox_diagonal").get<double>(), bbox_diagonal(in)) << what;
+  EXPECT_LT(f.at("length").get<double>(), 1e-6 * bbox_diagonal(in)) << what << " " << run.report.at("status_detail");
+}
+
+TEST(Refinement, FaceAndTheOctagonEndOkWhereTerminationIsPromisedAndNoFloorIsFalse) {
+  DRLAB_REQUIRE_SHARED_DATA();
+  const Pslg face = drlab::read_poly(DRLAB_SHARED_DATA "/face.poly");
+  const Pslg oct = octagon();
+  for (const auto& row : drlab::engines::engine_registry()) {
+    const std::string name(row.name);
+    for (const auto& [label, in] : {std::pair<std::string, const Pslg&>{"face", face}, {"octagon", oct}}) {
+      EngineOptions o;
+      o.engine = row.id;
+      o.min_angle_deg = row.natural_min_angle_deg;
+      o.time_limit_s = 30;
+      const auto run = run_engine(in, o);
+      const std::string what = name + " on " + label + ": " + std::string(to_string(run.status)) + " " +
+                               run.report.value("status_detail", std::string());
+      expect_true_floor(run, in, what);
+      // face.poly (θ* = 26.6°): every engine terminates. The octagon (θ* = 20.8°):
+      // Corollary 6.1.6 (adaptive-shells) and §6.2 (miller) promise termination on any input;
+      // ruppert-shells, cgal and cdt terminate too (measured, asserted so that a change shows).
+      const bool expect_ok = label == "face" || name == "adaptive-shells" || name == "miller" ||
+                             name == "ruppert-shells" || name == "cgal" || name == "cdt";
+      if (!expect_ok) continue;
+      EXPECT_EQ(run.status, drlab::RunStatus::Ok) << what;
+      if (run.status == drlab::RunStatus::Ok) {
+        EXPECT_TRUE(verified(in, run.mesh, row.output == drlab::engines::OutputKind::ConstrainedDelaunay)) << what;
+      }
+    }
+  }
 }
 
 }  // namespace

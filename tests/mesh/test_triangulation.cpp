@@ -310,3 +310,60 @@ TEST(Triangulation, SplitEdgeAtRoundedMidpointKeepsTheConstraintChain) {
 }
 
 }  // namespace
+
+namespace {
+
+// A hull segment z-a-m whose middle vertex a lies 2^-60 inside the hull line zm (so the
+// hull edge is z-m and a flat triangle (z, m, a) fills the pocket outside the chain), with
+// an apex c above. A split point of a-m off its line on the far side of zm makes the
+// triangle (z, m, p) of the plain edge split clockwise; no double within a few units in
+// the last place of p lies inside the sliver. The split is made at p as it is and repaired.
+TEST(Triangulation, SplitEdgeBesideAFlatTriangleIsRepairedNotRefused) {
+  const double tiny = std::ldexp(1.0, -60);
+  Triangulation t;
+  t.insert_points({{0, 0}, {1, tiny}, {2, 0}, {1, 1}});
+  t.insert_constraint(0, 1);
+  t.insert_constraint(1, 2);
+  t.insert_constraint(2, 3);
+  t.insert_constraint(3, 0);
+  t.mark_domain({}, false);
+  expect_consistent(t);
+  for (const Point2 p : {Point2{1.5, -std::ldexp(1.0, -70)}, Point2{1.5, 0.0}, Point2{1.5, std::ldexp(1.0, -59)}}) {
+    Triangulation u = t;
+    const auto r = u.split_edge(1, 2, p);
+    ASSERT_TRUE(r.inserted) << p.y;
+    expect_consistent(u);
+    EXPECT_EQ(u.point(r.vertex), p);  // used as it is, never moved
+    EXPECT_TRUE(u.is_constrained_edge(1, r.vertex));
+    EXPECT_TRUE(u.is_constrained_edge(r.vertex, 2));
+    // The domain is still the quadrilateral's three triangles' worth: nothing outside the
+    // chain was added to it, nothing inside lost.
+    std::size_t inside = 0;
+    for (drlab::mesh::TriId k = 0; k < u.tri_slots(); ++k) inside += !u.tri(k).is_ghost() && !u.tri(k).outside;
+    EXPECT_EQ(inside, 3u) << p.y;
+  }
+}
+
+// A split point that rounding would put across another segment cannot be resolved: the
+// split is refused and the triangulation is left exactly as it was.
+TEST(Triangulation, SplitEdgeAcrossAnotherSegmentIsRefusedAndUndone) {
+  const double below = -std::ldexp(1.0, -200);
+  Triangulation t;
+  t.insert_points({{0, 0}, {2, 0}, {0.5, below}, {1.5, below}, {1, 1}, {1, -1}});
+  t.insert_constraint(0, 1);
+  t.insert_constraint(2, 3);
+  expect_consistent(t);
+  const auto before = t.to_mesh(true);
+  const auto r = t.split_edge(0, 1, {1, 2 * below});
+  EXPECT_FALSE(r.inserted);
+  expect_consistent(t);
+  const auto after = t.to_mesh(true);
+  EXPECT_EQ(after.points.size(), before.points.size());
+  ASSERT_EQ(after.triangles.size(), before.triangles.size());
+  for (std::size_t k = 0; k < after.triangles.size(); ++k) {
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(after.triangles[k].v[j], before.triangles[k].v[j]);
+  }
+  EXPECT_TRUE(t.is_constrained_edge(0, 1));
+}
+
+}  // namespace
