@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -30,6 +31,15 @@ constexpr std::size_t kMaxListed = 20;
 // segment, or 2 * segment_tol if that is larger: far enough to find and report badly
 // placed Steiner points, near enough to keep a failed search local.
 constexpr double kChainSearchCap = 1e-2;
+
+// The spacing of doubles at |x| (x >= 0): 2^(e - 52) for 2^e <= x < 2^(e+1), the smallest
+// subnormal below the normal range.
+double ulp_of(double x) {
+  if (!(x >= std::numeric_limits<double>::min())) return std::numeric_limits<double>::denorm_min();
+  int e = 0;
+  std::frexp(x, &e);  // x = m 2^e, m in [0.5, 1)
+  return std::ldexp(1.0, e - 53);
+}
 
 std::uint64_t edge_key(Index a, Index b) {
   if (a > b) std::swap(a, b);
@@ -533,9 +543,23 @@ CheckResult Verifier::conformality() {
 
     Index worst_v = kNoIndex;
     Rational worst_c = 0;
+    bool beyond = false;      // some chain vertex beyond both allowances
+    Index beyond_v = kNoIndex;
+    const Rational rel_allow2 = tol2 * len2 * len2;  // c^2 <= this: within segment_tol * |s|
     for (std::size_t i = 1; i + 1 < ch.size(); ++i) {
       const VertexInfo& vi = info_of(ch[i]);
       if (vi.c.sign() != 0) ++chain_vertices_off_;
+      if (vi.c.sign() != 0 && !beyond) {
+        const Rational c2 = vi.c * vi.c;
+        if (c2 > rel_allow2) {
+          const Point2& w = P_[ch[i]];
+          const Rational u(opt_.segment_ulps * ulp_of(std::max(std::fabs(w.x), std::fabs(w.y))));
+          if (c2 > u * u * len2) {  // distance c / |s| > segment_ulps ulps
+            beyond = true;
+            beyond_v = ch[i];
+          }
+        }
+      }
       if (worst_v == kNoIndex || vi.c > worst_c) {
         worst_c = vi.c;
         worst_v = ch[i];
@@ -543,13 +567,13 @@ CheckResult Verifier::conformality() {
     }
     // Exact squared relative distance cross^2 / |s|^4.
     const Rational rel2 = worst_c * worst_c / (len2 * len2);
-    if (rel2 > tol2) {
+    if (beyond) {
       ++exceeded;
       if (failures.size() < kMaxListed) {
         json w = segment_json(s);
-        w["problem"] = "a chain vertex is farther from the segment than segment_tol";
+        w["problem"] = "a chain vertex is farther from the segment than segment_tol * |s| and segment_ulps ulps";
         w["relative_distance"] = std::sqrt(exact::approx(rel2));
-        w["vertex"] = vertex_json(worst_v);
+        w["vertex"] = vertex_json(beyond_v);
         failures.push_back(std::move(w));
       }
     }
@@ -583,6 +607,7 @@ CheckResult Verifier::conformality() {
                    {"subsegments", subsegments},
                    {"chain_vertices_off_segment", chain_vertices_off_},
                    {"segment_tol", opt_.segment_tol},
+                   {"segment_ulps", opt_.segment_ulps},
                    {"declared_output_segments", mesh_.segments.size()},
                    {"declared_output_segments_not_subsegments", declared_not_chain}};
   if (!failures.empty()) r.details["failures"] = failures;
@@ -970,7 +995,20 @@ CheckResult Verifier::complex_finish() {
   const Rational diff = mesh_area - domain_area;
   const bool exact_expected = segments_without_chain_ == 0 && chain_vertices_off_ == 0;
   Rational tolerance = 0;
-  if (!exact_expected) tolerance = Rational(opt_.segment_tol) * dom_.sum_squared_lengths;
+  if (!exact_expected) {
+    tolerance = Rational(opt_.segment_tol) * dom_.sum_squared_lengths;
+    // The ulps allowance of the conformality check, over every input segment's length
+    // (|dx| + |dy| >= |s|), at the ulp of the mesh's largest coordinate.
+    double big = 0;
+    for (const Point2& q : P_) big = std::max({big, std::fabs(q.x), std::fabs(q.y)});
+    Rational l1 = 0;
+    for (const Segment& sg : in_.segments) {
+      if (sg.a >= in_.points.size() || sg.b >= in_.points.size()) continue;
+      l1 += Rational(std::fabs(in_.points[sg.a].x - in_.points[sg.b].x)) * 2;  // the difference rounded: x2 covers it
+      l1 += Rational(std::fabs(in_.points[sg.a].y - in_.points[sg.b].y)) * 2;
+    }
+    tolerance += Rational(opt_.segment_ulps * ulp_of(big)) * l1;
+  }
   const Rational abs_diff = diff.sign() < 0 ? Rational(-diff) : diff;
   if (abs_diff > tolerance) {
     area.add([&] { return json{{"difference", rational_json(diff)}, {"tolerance", rational_json(tolerance)}}; });
@@ -980,7 +1018,8 @@ CheckResult Verifier::complex_finish() {
   area.extra["difference"] = rational_json(diff);
   area.extra["rule"] = exact_expected
                            ? "exact: every chain vertex lies on its segment, so the difference must be 0"
-                           : "rounded Steiner points: |difference| <= segment_tol * sum |s|^2 over input segments";
+                           : "rounded Steiner points: |difference| <= segment_tol * sum |s|^2 + segment_ulps * "
+                             "ulp(largest coordinate) * sum 2 (|dx| + |dy|) over input segments";
   area.extra["tolerance"] = rational_json(tolerance);
   area.extra["domain_faces"] = dom_.faces.size();
   area.extra["domain_faces_meshed"] =
@@ -1023,6 +1062,9 @@ CheckResult Verifier::complex_finish() {
 // =========================================================================================
 
 Report Verifier::run() {
+  if (!std::isfinite(opt_.segment_ulps) || opt_.segment_ulps < 0) {
+    throw std::invalid_argument("segment_ulps must be a finite number >= 0");
+  }
   if (!std::isfinite(opt_.segment_tol) || opt_.segment_tol < 0) {
     throw std::invalid_argument("segment_tol must be a finite number >= 0");
   }
@@ -1069,6 +1111,7 @@ Report Verifier::run() {
   for (const auto& e : topo_.edges()) boundary += e.kind == MeshTopology::EdgeKind::Boundary;
   json options{{"constrained", opt_.constrained},
                {"segment_tol", opt_.segment_tol},
+               {"segment_ulps", opt_.segment_ulps},
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
                {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)}};
   report.setup = json{

@@ -46,11 +46,19 @@ struct Options {
   // subsegments' diametral discs are not tested (a constrained Delaunay triangulation).
   bool constrained = false;
   // Largest allowed distance of a chain vertex from its input segment, relative to the
-  // segment's length (0 demands that every Steiner point lies exactly on its segment).
+  // segment's length (0, with segment_ulps = 0, demands that every Steiner point lies exactly
+  // on its segment).
   // The area of the mesh may then differ from the domain's by at most
   // segment_tol * sum over input segments of |s|^2 (each segment's chain deviates from it
   // by at most segment_tol * |s| over a length |s|).
   double segment_tol = 1e-12;
+  // ... or, whichever is larger, this many units in the last place of the chain vertex's
+  // largest coordinate (ulp(x) = 2^(e - 52) for 2^e <= |x| < 2^(e+1)): the correctly rounded
+  // image of a point of the segment lies within √2/2 ulp of it, so 1 accepts every such
+  // split point however short its segment, and nothing farther. The area tolerance grows
+  // accordingly (segment_ulps * U * sum over input segments of |dx| + |dy|, U the ulp of the
+  // mesh's largest coordinate).
+  double segment_ulps = 1;
   std::optional<double> min_angle_deg;  // in [0, 180]
   std::optional<double> max_angle_deg;  // in [0, 180]
 };

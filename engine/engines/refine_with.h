@@ -99,14 +99,16 @@ void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs,
     Index prev = sub.a;
     std::uint32_t cur = k;
     for (std::size_t i = 1; i < n; ++i) {
-      const double t = static_cast<double>(i) / static_cast<double>(n);
-      const Point2 p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      // The point at i/n of the segment, exactly, rounded once (kernel::point_on_segment).
+      const kernel::SegmentParam t =
+          sub.t0 + (sub.t1 - sub.t0) * kernel::SegmentParam(static_cast<long>(i), static_cast<long>(n));
+      const Point2 p = s.state.point_on_input(sub.input_segment, t);
       const state::Subsegment piece = s.state.subsegments[cur];
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
       if (!r.inserted) break;
       ++step;
       s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step);
-      cur = s.state.split_subsegment(cur, r.vertex, 2, false).second;
+      cur = s.state.split_subsegment(cur, r.vertex, 2, false, t).second;
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
                               piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),
                               refine::SplitCause::Presplit);
@@ -122,6 +124,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   EngineRun run;
   const auto t0 = std::chrono::steady_clock::now();
   RefinementSetup s = setup_refinement(input);
+  s.state.points = &s.tri.points();
   // Steps 0 .. n-1 are the input points; `step` is always the last step used.
   std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
   for (Index v = 0; v < input.points.size(); ++v) obs.input_point(v, v, input.points[v]);

@@ -3,7 +3,10 @@
 // mesh's topology never use these numbers; they go through predicates.h.
 #pragma once
 
+#include <CGAL/Gmpq.h>
+
 #include <cmath>
+#include <cstdint>
 
 #include "engine/core/pslg.h"
 
@@ -23,6 +26,21 @@ inline Point2 point_towards(const Point2& a, const Point2& b, double d) {
   const double t = d / len;
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
 }
+
+// An exact parameter t along a segment ab, the point a + t (b - a): a GMP rational. The
+// refinement loop keeps one for each end of every subsegment, on its input segment
+// (engine/state/refine_state.h): midpoint splits make dyadic rationals, Chew's pre-split
+// i/n, the shells' off-center splits a double (itself a dyadic rational).
+using SegmentParam = CGAL::Gmpq;
+
+// The correctly rounded image of the exact point a + t (b - a): each coordinate computed
+// exactly (GMP) and rounded once, to nearest with ties to even (MPFR), for results in the
+// range of normal doubles (a subnormal result may be rounded twice). A split point made so
+// from its input segment's endpoints lies within half a unit in the last place, in each
+// coordinate, of a point of that segment, however deep the split.
+Point2 point_on_segment(const Point2& a, const Point2& b, const SegmentParam& t);
+// The same for t = t_num / 2^t_den_pow2.
+Point2 point_on_segment(const Point2& a, const Point2& b, std::int64_t t_num, int t_den_pow2);
 
 // Circumcenter of triangle abc, computed relative to a (Shewchuk's formulation in
 // Triangle's findcircumcenter, which keeps the rounding error proportional to the

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "engine/core/pslg.h"
+#include "engine/kernel/constructions.h"
 #include "engine/state/refine_state.h"
 
 namespace drlab::policies {
@@ -21,6 +22,9 @@ struct SplitChoice {
   // §6.1: the pieces stay segments of the imaginary input only when an off-center point
   // split an imaginary input segment; a midpoint "finishes" it.
   bool children_imaginary = false;
+  // Where p lies on the subsegment's input segment, exactly (state::Subsegment::t0, t1):
+  // p is the correctly rounded point at this parameter, computed from the input endpoints.
+  kernel::SegmentParam t{};
 };
 
 }  // namespace drlab::policies

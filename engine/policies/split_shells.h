@@ -6,6 +6,12 @@
 // midpoints [39]." Powers of two are in absolute units (Triangle's splitencsegs uses the
 // same shells).
 //
+// Every split point is computed from the input segment's endpoints at an exact parameter
+// (state::Subsegment::t0, t1; kernel::point_on_segment): a midpoint at the mean of the ends'
+// parameters; a shell point at distance d = 2^k from the input endpoint at the parameter
+// u = d / |input segment| rounded to a double (so 0 + u or 1 - u, exactly), which puts the
+// exact point on the segment at distance d (1 + δ), |δ| <= 2^-52, from its input endpoint.
+//
 // §6.1 (adaptive-shells): those first two splits are the "off-center" splits of the
 // imaginary input; off-center points are flagged so that the adaptive quality test does not
 // treat them as midpoints, "even if it happens to be the midpoint of a segment":
@@ -38,17 +44,22 @@ struct ShellSplit {
     using state::VertexKind;
     const double length = kernel::distance(a, b);
     if (s.stage == 0) {
-      return {kernel::midpoint(a, b), first_split_is_offcenter ? VertexKind::SegmentOffCenter : VertexKind::Midpoint,
-              0.5 * length, 1, first_split_is_offcenter && s.imaginary};
+      kernel::SegmentParam t = (s.t0 + s.t1) / 2;
+      const Point2 p = st.point_on_input(s.input_segment, t);
+      return {p, first_split_is_offcenter ? VertexKind::SegmentOffCenter : VertexKind::Midpoint, 0.5 * length, 1,
+              first_split_is_offcenter && s.imaginary, std::move(t)};
     }
     const bool a_input = st.is_input_vertex(s.a), b_input = st.is_input_vertex(s.b);
     if (s.stage == 1 && a_input != b_input) {
-      const Point2& x = a_input ? a : b;
-      const Point2& y = a_input ? b : a;
       const double d = closest_power_of_two(0.5 * length);
-      return {kernel::point_towards(x, y, d), VertexKind::SegmentOffCenter, std::fmin(d, length - d), 2, s.imaginary};
+      const kernel::SegmentParam u(d / st.input_length(s.input_segment));
+      kernel::SegmentParam t = a_input ? s.t0 + u : s.t1 - u;
+      const Point2 p = st.point_on_input(s.input_segment, t);
+      return {p, VertexKind::SegmentOffCenter, std::fmin(d, length - d), 2, s.imaginary, std::move(t)};
     }
-    return {kernel::midpoint(a, b), VertexKind::Midpoint, 0.5 * length, 2, false};
+    kernel::SegmentParam t = (s.t0 + s.t1) / 2;
+    const Point2 p = st.point_on_input(s.input_segment, t);
+    return {p, VertexKind::Midpoint, 0.5 * length, 2, false, std::move(t)};
   }
 };
 

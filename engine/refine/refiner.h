@@ -348,7 +348,7 @@ class Refiner {
     ++step_;
     const Index m = r.vertex;
     st_.set_vertex(m, choice.kind, sub.input_segment, step_);
-    st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary);
+    st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary, choice.t);
     const auto [nearest, nd] = nearest_neighbour(m);
     const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
     const bool imaginary_split = sub.imaginary && choice.kind == state::VertexKind::SegmentOffCenter;

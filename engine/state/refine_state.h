@@ -7,6 +7,7 @@
 // midpoint").
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string_view>
 #include <unordered_map>
@@ -15,6 +16,7 @@
 
 #include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
+#include "engine/kernel/constructions.h"
 
 namespace drlab::state {
 
@@ -56,6 +58,12 @@ struct Subsegment {
   // are no longer imaginary input segments.
   bool imaginary = true;
   bool alive = true;
+  // Where a and b lie on the input segment, exactly: the parameters t0 (of a) and t1 (of b)
+  // of the point A + t (B - A) of its input endpoints A, B (0 and 1 for a whole input
+  // segment). A split point is computed from them and the input endpoints, never from the
+  // rounded endpoints of the subsegment, so that rounding does not accumulate with depth
+  // (kernel::point_on_segment).
+  kernel::SegmentParam t0{0}, t1{1};
 };
 
 struct InputSegment {
@@ -70,6 +78,20 @@ struct RefineState {
   std::vector<Subsegment> subsegments;
   std::vector<InputSegment> input_segments;
   std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
+  // The triangulation's vertex coordinates (set by the engine before refining).
+  const std::vector<Point2>* points = nullptr;
+
+  // The correctly rounded point at exact parameter t on input segment i.
+  [[nodiscard]] Point2 point_on_input(int i, const kernel::SegmentParam& t) const {
+    const InputSegment& in = input_segments[static_cast<std::size_t>(i)];
+    return kernel::point_on_segment((*points)[in.a], (*points)[in.b], t);
+  }
+  [[nodiscard]] double input_length(int i) const {
+    const InputSegment& in = input_segments[static_cast<std::size_t>(i)];
+    const Point2& a = (*points)[in.a];
+    const Point2& b = (*points)[in.b];
+    return std::hypot(a.x - b.x, a.y - b.y);
+  }
 
   static std::uint64_t edge_key(Index a, Index b) {
     if (a > b) std::swap(a, b);
@@ -80,21 +102,24 @@ struct RefineState {
     return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
   }
   // Adds the current segment (a, b) on input segment `input_segment`; returns its id.
-  std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage = 0, bool imaginary = true) {
+  std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage = 0, bool imaginary = true,
+                               const kernel::SegmentParam& t0 = kernel::SegmentParam(0),
+                               const kernel::SegmentParam& t1 = kernel::SegmentParam(1)) {
     const auto id = static_cast<std::uint32_t>(subsegments.size());
-    subsegments.push_back({a, b, input_segment, stage, imaginary, true});
+    subsegments.push_back({a, b, input_segment, stage, imaginary, true, t0, t1});
     subsegment_of_edge[edge_key(a, b)] = id;
     return id;
   }
   // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
-  // (m, b) become current segments, on the same input segment. Returns their ids.
+  // (m, b) become current segments, on the same input segment; m is at parameter t on it.
+  // Returns their ids.
   std::pair<std::uint32_t, std::uint32_t> split_subsegment(std::uint32_t s, Index m, std::uint8_t child_stage,
-                                                           bool children_imaginary) {
+                                                           bool children_imaginary, const kernel::SegmentParam& t) {
     const Subsegment old = subsegments[s];
     subsegments[s].alive = false;
     subsegment_of_edge.erase(edge_key(old.a, old.b));
-    const std::uint32_t left = add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary);
-    const std::uint32_t right = add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary);
+    const std::uint32_t left = add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary, old.t0, t);
+    const std::uint32_t right = add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary, t, old.t1);
     return {left, right};
   }
   // Records what vertex v is (growing the table when v is new).

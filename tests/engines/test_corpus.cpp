@@ -93,15 +93,15 @@ double angle_of(const drlab::verify::Report& r, const char* which) {
 }
 
 // The README ("The corpus test ..."): adaptive-shells, miller and cgal `ok` on all 210;
-// ruppert 172 `ok`, 36 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
+// ruppert 171 `ok`, 37 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
 // ping-pong inputs whose runs a false floor used to stop); ruppert-shells 187/23/0; adaptive
-// 174/34/2; chew 176/32/2; plain adaptive stops only on inputs with θ* below 45°.
+// 173/35/2; chew 175/33/2; plain adaptive stops only on inputs with θ* below 45°.
 struct Tallies {
   int ok, floor, budget;
 };
 const std::map<std::string, Tallies> kReadmeOkFloor = {
-    {"ruppert", {172, 36, 2}}, {"ruppert-shells", {187, 23, 0}}, {"adaptive", {174, 34, 2}},
-    {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {176, 32, 2}}, {"cgal", {210, 0, 0}},
+    {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 23, 0}}, {"adaptive", {173, 35, 2}},
+    {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {175, 33, 2}}, {"cgal", {210, 0, 0}},
 };
 
 TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsItsBounds) {

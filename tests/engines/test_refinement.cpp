@@ -396,3 +396,28 @@ TEST(Refinement, FaceAndTheOctagonEndOkWhereTerminationIsPromisedAndNoFloorIsFal
 }
 
 }  // namespace
+
+namespace {
+
+// Split points as exact as doubles allow: on a lake of 10^5 vertices every split point is
+// the correctly rounded image of a point of its input segment (kernel::point_on_segment
+// from the input endpoints and the exact parameter), so the verifier accepts the chains
+// with no relative allowance at all, within 1 ulp of each vertex's largest coordinate.
+// Measured (Release, 2 cores): adaptive-shells 2.8 s + 8 s verify; miller also passes; the
+// previous construction (midpoint of the rounded subsegment ends) left 16 segments beyond
+// 1 ulp, cgal's own midpoints 51 (it passes only the default 1e-12 relative allowance).
+TEST(Refinement, LakeOfAHundredThousandVerticesHasSplitPointsWithinAnUlpOfTheirSegments) {
+  const Pslg in = drlab::generators::generate("lake", {{"vertices", "100000"}}).pslg;
+  EngineOptions o;
+  o.engine = drlab::engines::EngineId::AdaptiveShells;
+  o.min_angle_deg = 26.45;
+  const auto run = run_engine(in, o);
+  ASSERT_EQ(run.status, drlab::RunStatus::Ok);
+  drlab::verify::Options vo;
+  vo.segment_tol = 0;
+  vo.segment_ulps = 1;
+  const auto report = drlab::verify::verify_mesh(in, run.mesh, vo);
+  EXPECT_TRUE(report.passed()) << report.to_json().dump(1).substr(0, 3000);
+}
+
+}  // namespace

@@ -102,9 +102,18 @@ TEST(verifyChecks, SteinerPointOneUlpOffItsSegment) {
   // The area is no longer exact, and that is allowed within segment_tol * sum |s|^2.
   EXPECT_NE(check(r, "complex").worst.at("area_difference").at("exact"), "0");
 
-  // segment_tol = 0 demands exactness: conformality fails (and so does the area).
+  // segment_tol = 0 leaves the ulps allowance: one ulp of the vertex's coordinate is allowed
+  // (the correctly rounded image of a point of the segment lies within √2/2 ulp of it).
+  Options ulps_only;
+  ulps_only.segment_tol = 0;
+  EXPECT_TRUE(check(verify_mesh(c.input, c.mesh, ulps_only), "conformality").passed);
+  ulps_only.segment_ulps = 0.5;
+  EXPECT_FALSE(check(verify_mesh(c.input, c.mesh, ulps_only), "conformality").passed);
+
+  // segment_tol = 0 and segment_ulps = 0 demand exactness: conformality fails (and so does the area).
   Options exact_only;
   exact_only.segment_tol = 0;
+  exact_only.segment_ulps = 0;
   const Report r0 = verify_mesh(c.input, c.mesh, exact_only);
   EXPECT_FALSE(check(r0, "conformality").passed);
   EXPECT_FALSE(part(r0, "complex", "area").at("passed"));
