@@ -96,7 +96,8 @@ TEST(DiametralDisc, LShapeCornerOnTheCircleSplitsOnlyUnderTheClosedDisc) {
 
 TEST(DiametralDisc, FacePolyOnTheCircle) {
   DRLAB_REQUIRE_SHARED_DATA();
-  expect_policy_holds(drlab::read_poly(DRLAB_SHARED_DATA "/face.poly"), "face.poly", {EngineId::Ruppert});
+  expect_policy_holds(drlab::read_poly(DRLAB_SHARED_DATA "/face.poly"), "face.poly",
+                      {EngineId::Ruppert, EngineId::RuppertShells, EngineId::AdaptiveShells, EngineId::Miller});
 }
 
 TEST(DiametralDisc, DefaultIsTheThesisOpenDisc) {
