@@ -344,8 +344,10 @@ void Verifier::complex_local() {
     first.reserve(P_.size());
     for (Index v = 0; v < P_.size(); ++v) {
       if (!topo_.vertex_used(v)) continue;
-      const auto [it, fresh] = first.try_emplace({bits(P_[v].x), bits(P_[v].y)}, v);
-      if (!fresh) dups.add([&] { return json::array({vertex_json(it->second), vertex_json(v)}); });
+      // Not a structured binding: clang before 16 cannot capture one in a lambda (P1091).
+      const auto emplaced = first.try_emplace({bits(P_[v].x), bits(P_[v].y)}, v);
+      const Index earlier = emplaced.first->second;
+      if (!emplaced.second) dups.add([&] { return json::array({vertex_json(earlier), vertex_json(v)}); });
     }
   }
   complex_parts_.push_back(std::move(dups));
