@@ -157,9 +157,11 @@ InputDomain build_input_domain(const Pslg& in) {
       if (ua != ub) return ua;
       return exact::orient(pv, a, b) > 0;
     });
-    for (auto* it = first; it + 1 < last; ++it) {
-      const Point2& a = in.points[dst(*it)];
-      const Point2& b = in.points[dst(*(it + 1))];
+    // Indices, not `it + 1 < last`: with no segment at all out.data() is null, and null + 1
+    // is undefined behaviour (UBSan, on a PSLG of a single point).
+    for (Index i = out_start[v]; i + 1 < out_start[v + 1]; ++i) {
+      const Point2& a = in.points[dst(out[i])];
+      const Point2& b = in.points[dst(out[i + 1])];
       if (exact::upper_half(pv, a) == exact::upper_half(pv, b) && exact::orient(pv, a, b) == 0) {
         add_problem(d, "two input segments overlap along a ray from point " + std::to_string(v + in.first_index));
       }

@@ -334,8 +334,10 @@ void Verifier::complex_local() {
     first.reserve(P_.size());
     for (Index v = 0; v < P_.size(); ++v) {
       if (!topo_.vertex_used(v)) continue;
-      const auto [it, fresh] = first.try_emplace({bits(P_[v].x), bits(P_[v].y)}, v);
-      if (!fresh) dups.add([&] { return json::array({vertex_json(it->second), vertex_json(v)}); });
+      // Not a structured binding: clang before 16 cannot capture one in a lambda (P1091).
+      const auto emplaced = first.try_emplace({bits(P_[v].x), bits(P_[v].y)}, v);
+      const Index earlier = emplaced.first->second;
+      if (!emplaced.second) dups.add([&] { return json::array({vertex_json(earlier), vertex_json(v)}); });
     }
   }
   complex_parts_.push_back(std::move(dups));
@@ -1001,7 +1003,10 @@ CheckResult Verifier::complex_finish() {
     if (!p.passed()) {
       r.passed = false;
       if (r.witness.is_null() && !p.witnesses.empty()) {
-        r.witness = p.witnesses[0];
+        // A part's witness is an object or, for a pair of duplicate vertices, an array of
+        // two: the part's name goes beside it, not into an array.
+        const json& w = p.witnesses[0];
+        r.witness = w.is_object() ? w : json{{"items", w}};
         r.witness["part"] = p.name;
       }
       failed += (failed.empty() ? "" : ", ") + p.name + " " + std::to_string(p.count);
