@@ -86,7 +86,7 @@ inline std::string put_file(const std::string& name, const std::string& text, bo
 }
 
 // The readers' contract (engine/core/io.h): every problem is reported with the file it is in
-// and, for a problem on a line, that line. An InputError with no problem, or a problem naming
+// and a line (all but "cannot open"). An InputError with no problem, or a problem naming
 // no file, is a violation; `files` are the paths the reader may name.
 inline void check_input_error(const InputError& e, std::initializer_list<std::string_view> files) {
   const Diagnostics& d = e.diagnostics();
@@ -95,7 +95,9 @@ inline void check_input_error(const InputError& e, std::initializer_list<std::st
     bool known = false;
     for (std::string_view f : files) known = known || p.file == f;
     if (!known) violated("a problem names a file that was not read: '" + p.file + "'", p.str());
-    if (p.line < 0) violated("a problem with a negative line number", p.str());
+    // A file that cannot be opened is the one problem that has no line.
+    const bool unopened = p.message.starts_with("cannot open");
+    if (p.line < 1 && !unopened) violated("a problem without a line number (file:line)", p.str());
     if (p.message.empty()) violated("a problem without a message", p.str());
   }
 }

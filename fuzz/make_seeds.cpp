@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
       o.max_steiner = 200;
       o.time_limit_s = 1;
       const engines::EngineRun run = engines::run_engine(pslg, o);
-      if (run.mesh.points.size() > 300) continue;  // keep seeds small
+      if (run.mesh.points.size() > 200) continue;  // keep seeds small (scripts/fuzz.sh: -max_len)
       const MeshText m = mesh_text(run.mesh, scratch);
       const std::string tag = name + (id == engines::EngineId::Cdt ? "-cdt" : "-ruppert");
       // Readers: the mesh's .poly (empty vertex section) over its .node and .ele.

@@ -46,9 +46,12 @@ for t in "${TARGETS[@]}"; do
   stamp="$BUILD_DIR/artifacts/$t.started"
   touch "$stamp"
   # -timeout: one input may take at most 20 s (the mesh target runs seven engines under
-  # ASan); -max_len: small inputs, so that every execution takes milliseconds.
+  # ASan); -max_len: small inputs, so that every execution takes milliseconds (a mesh of the
+  # verify target's seeds, a .poly and a .node and an .ele, needs more room).
+  max_len=4096
+  [ "$t" = fuzz_verify ] && max_len=20000
   if (cd "$BUILD_DIR" && "$BUILD_DIR/fuzz/$t" -max_total_time="$SECONDS_PER_TARGET" -timeout=20 -rss_limit_mb=2048 \
-        -max_len=4096 -dict="$ROOT/fuzz/triangle.dict" -artifact_prefix="$artifacts/" -print_final_stats=1 \
+        -max_len="$max_len" -dict="$ROOT/fuzz/triangle.dict" -artifact_prefix="$artifacts/" -print_final_stats=1 \
         "${fork[@]}" "$corpus" "$BUILD_DIR/seeds/$t" "${extra[@]}") >"$log" 2>&1; then
     echo "fuzz: $t: $(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}') inputs, no violation"
   else

@@ -8,6 +8,9 @@ packages=(
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
+  # The fuzz targets (scripts/fuzz.sh): clang 14, its libFuzzer and sanitizer runtimes, and
+  # llvm-symbolizer (in llvm-14, only recommended by clang) for file:line in their stacks.
+  clang libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do

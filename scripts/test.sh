@@ -1,8 +1,32 @@
 #!/usr/bin/env bash
-# The tests: install what is missing, build, run every GoogleTest suite through ctest.
-# Exits non-zero on any failure.
+# The tests: install what is missing, build, run every GoogleTest suite through ctest; then the
+# same suites built with AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/), and
+# each libFuzzer target of fuzz/ for a bounded time (scripts/fuzz.sh, build-fuzz/).
+# Exits non-zero on any failure, sanitizer report or fuzzer finding.
+#
+#   DRLAB_FUZZ_SECONDS=N   seconds per fuzz target (default 45; 0 skips fuzzing)
+#   DRLAB_SKIP_ASAN=1      skip the sanitizer build of the suites
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+start=$SECONDS
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "${JOBS:-$(nproc)}"
+echo "test: normal build and suites: $((SECONDS - start)) s"
+
+if [ "${DRLAB_SKIP_ASAN:-0}" != 1 ]; then
+  start=$SECONDS
+  # RelWithDebInfo: file:line in every sanitizer stack. The benchmarks are not tests.
+  BUILD_DIR=build-asan bash scripts/build.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRLAB_SANITIZE=ON \
+    -DDRLAB_BUILD_BENCHMARKS=OFF
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j "${JOBS:-$(nproc)}"
+  echo "test: sanitizer build and suites: $((SECONDS - start)) s"
+fi
+
+if [ "${DRLAB_FUZZ_SECONDS:-45}" != 0 ]; then
+  start=$SECONDS
+  bash scripts/fuzz.sh "${DRLAB_FUZZ_SECONDS:-45}"
+  echo "test: fuzzing: $((SECONDS - start)) s"
+fi
