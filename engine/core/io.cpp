@@ -66,6 +66,9 @@ class LineSource {
   }
 
   [[nodiscard]] int last_line() const { return line_; }
+  // Where a file that ends too early is reported: its last line, or line 1 of an empty file
+  // (where the missing header belongs), so that every problem reads file:line.
+  [[nodiscard]] int end_line() const { return line_ > 0 ? line_ : 1; }
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] Diagnostics& diagnostics() { return diag_; }
   void error(int line, std::string message) { diag_.add(name_, line, std::move(message)); }
@@ -344,7 +347,7 @@ struct SectionHeader {
 // ends first.
 bool next_item(LineSource& src, Record& r, const SectionHeader& h, const char* plural, long long i) {
   if (src.next(r)) return true;
-  src.error(src.last_line(), "truncated: header of line " + std::to_string(h.line) + " promises " +
+  src.error(src.end_line(), "truncated: header of line " + std::to_string(h.line) + " promises " +
                                  std::to_string(h.count) + " " + plural + ", file ends after " + std::to_string(i));
   return false;
 }
@@ -352,7 +355,7 @@ bool next_item(LineSource& src, Record& r, const SectionHeader& h, const char* p
 // Reads a section header; false (after reporting) when the file ends first.
 bool next_header(LineSource& src, Record& r, const char* section) {
   if (src.next(r)) return true;
-  src.error(src.last_line(), std::string("truncated: file ends before the ") + section + " header");
+  src.error(src.end_line(), std::string("truncated: file ends before the ") + section + " header");
   return false;
 }
 
@@ -653,9 +656,9 @@ Pslg to_pslg(PolyResult&& res) {
 void fill_source_map(SourceMap* where, const std::string& name, const PolyResult& res) {
   if (!where) return;
   where->file = name;
-  // Vertices read from the .node beside the .poly have lines in another file, which a
-  // SourceMap (one file) cannot name; 0 means "no line".
-  where->point_lines = res.vertices_from_node ? std::vector<int>(res.vertices.points.size(), 0) : res.vertices.lines;
+  // Vertices read from the .node beside the .poly have their lines in that file.
+  where->point_file = res.vertices_from_node ? node_beside(name) : std::string();
+  where->point_lines = res.vertices.lines;
   where->segment_lines = res.body.segment_lines;
   where->hole_lines = res.body.hole_lines;
 }

@@ -55,7 +55,10 @@ struct Pslg {
 // Where each item of a Pslg was read from, so that validation can name file and line.
 struct SourceMap {
   std::string file;
-  std::vector<int> point_lines;    // 1-based line numbers, one per point
+  // The file the points were read from when it is not `file`: a .poly with an empty vertex
+  // section takes them from the .node beside it (Triangle's rule). Empty: `file`.
+  std::string point_file;
+  std::vector<int> point_lines;    // 1-based line numbers (of point_file's lines), one per point
   std::vector<int> segment_lines;  // one per segment
   std::vector<int> hole_lines;     // one per hole
 };

@@ -49,7 +49,11 @@ bool finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); 
 class Reporter {
  public:
   Reporter(const Pslg& g, const SourceMap& where, Diagnostics& out)
-      : g_(g), where_(where), out_(out), file_(where.file.empty() ? "<in-memory PSLG>" : where.file) {}
+      : g_(g),
+        where_(where),
+        out_(out),
+        file_(where.file.empty() ? "<in-memory PSLG>" : where.file),
+        point_file_(where.point_file.empty() ? file_ : where.point_file) {}
 
   int point_line(Index i) const { return line_of(where_.point_lines, i); }
   int segment_line(Index s) const { return line_of(where_.segment_lines, s); }
@@ -65,7 +69,15 @@ class Reporter {
     if (with_line) text += line_suffix(segment_line(s));
     return text + ")";
   }
-  // "vertex 3 (line 5)" for a second item
+  // The same in a message reported at a point (report_point): when the points came from
+  // another file, the segment's line says which file it is in.
+  std::string segment_from_point_file(Index s) const {
+    if (point_file_ == file_ || segment_line(s) <= 0) return segment(s, true);
+    const Segment& seg = g_.segments[s];
+    return "segment " + id(s) + " (vertices " + endpoint_id(seg.a) + "-" + endpoint_id(seg.b) + ", " + file_ + " line " +
+           std::to_string(segment_line(s)) + ")";
+  }
+  // "vertex 3 (line 5)" for a second item, in a message reported at a point (report_point)
   std::string vertex_with_line(Index v) const {
     const int line = point_line(v);
     return line > 0 ? vertex(v) + " (line " + std::to_string(line) + ")" : vertex(v);
@@ -74,21 +86,32 @@ class Reporter {
   // Building a message costs more than checking; past the cap problems are only counted.
   template <class MakeMessage>
   void report(int line, MakeMessage&& make_message) {
-    if (out_.full()) {
-      out_.add(file_, line, std::string());
-    } else {
-      out_.add(file_, line, make_message());
-    }
+    report_in(file_, line, make_message);
+  }
+  // A problem located at a point: named at the point's line of the file it was read from.
+  template <class MakeMessage>
+  void report_point(Index v, MakeMessage&& make_message) {
+    report_in(point_file_, point_line(v), make_message);
   }
 
  private:
   static int line_of(const std::vector<int>& lines, std::size_t i) { return i < lines.size() ? lines[i] : 0; }
   static std::string line_suffix(int line) { return line > 0 ? ", line " + std::to_string(line) : ""; }
 
+  template <class MakeMessage>
+  void report_in(const std::string& file, int line, MakeMessage& make_message) {
+    if (out_.full()) {
+      out_.add(file, line, std::string());
+    } else {
+      out_.add(file, line, make_message());
+    }
+  }
+
   const Pslg& g_;
   const SourceMap& where_;
   Diagnostics& out_;
   std::string file_;
+  std::string point_file_;
 };
 
 // 1. Arrays that must agree in length (a generator bug, never a file problem).
@@ -114,7 +137,7 @@ std::vector<char> check_finite(const Pslg& g, Reporter& rep) {
   for (Index i = 0; i < g.points.size(); ++i) {
     if (finite(g.points[i])) continue;
     usable[i] = 0;
-    rep.report(rep.point_line(i), [&] { return rep.vertex(i) + ": coordinates " + coords(g.points[i]) + " are not finite"; });
+    rep.report_point(i, [&] { return rep.vertex(i) + ": coordinates " + coords(g.points[i]) + " are not finite"; });
   }
   for (Index h = 0; h < g.holes.size(); ++h) {
     if (finite(g.holes[h])) continue;
@@ -189,7 +212,7 @@ void check_duplicate_points(const Pslg& g, const std::vector<char>& usable, Repo
   }
   std::sort(dups.begin(), dups.end());
   for (const auto& [later, earlier] : dups) {
-    rep.report(rep.point_line(later), [&, later = later, earlier = earlier] {
+    rep.report_point(later, [&, later = later, earlier = earlier] {
       return rep.vertex(later) + " has the same coordinates " + coords(g.points[later]) + " as " +
              rep.vertex_with_line(earlier);
     });
@@ -312,8 +335,8 @@ void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, co
     }
     std::sort(inside.begin(), inside.end());
     for (Index v : inside) {
-      rep.report(rep.point_line(v),
-                 [&] { return rep.vertex(v) + " lies in the interior of " + rep.segment(s, true); });
+      rep.report_point(v,
+                 [&] { return rep.vertex(v) + " lies in the interior of " + rep.segment_from_point_file(s); });
     }
   }
 }

@@ -6,7 +6,9 @@
 // for exact arithmetic, whatever the coordinates.
 //
 // Problems are reported, not thrown: each names the file and the line of the offending
-// item (from the SourceMap; 0 when unknown, e.g. for a PSLG built in memory) and the items
+// item (from the SourceMap; 0 when unknown, e.g. for a PSLG built in memory; a problem at a
+// point names the file the points came from, the .node beside a .poly whose vertex section
+// is empty) and the items
 // involved, numbered as in the file (first_index-based):
 //   "file.poly:40: segment 7 (vertices 3-9) crosses segment 12 (vertices 5-6, line 45)"
 // The order is deterministic: by kind of problem, in the order listed below, then by item.

@@ -225,8 +225,10 @@ TEST(PolyRead, EmptyVertexSectionReadsNodeBeside) {
   EXPECT_EQ(g.points, (std::vector<Point2>{{0, 0}, {4, 0}, {0, 3}}));
   EXPECT_EQ(g.point_markers, (std::vector<int>{5, 6, 7}));
   EXPECT_EQ(g.segments[1], (Segment{1, 2, 9}));
-  // The vertex lines are in another file, which a SourceMap cannot name: no line.
-  EXPECT_EQ(where.point_lines, (std::vector<int>{0, 0, 0}));
+  // The vertex lines are those of the .node, which the SourceMap names (fuzz_readers: a
+  // validation problem at such a vertex had no line).
+  EXPECT_EQ(where.point_file, dir.file("shape.node"));
+  EXPECT_EQ(where.point_lines, (std::vector<int>{3, 4, 5}));
   EXPECT_EQ(where.segment_lines, (std::vector<int>{3, 4, 5}));
 }
 
@@ -371,7 +373,12 @@ TEST(PolyErrors, TruncatedLaterSections) {
   EXPECT_TRUE(has_problem(parse_problems("2 2 0 0\n1 0 0\n2 1 0\n"), 3, "file ends before the segment header"));
   EXPECT_TRUE(has_problem(parse_problems("2 2 0 0\n1 0 0\n2 1 0\n0 0\n2\n1 0.5 0.5\n"), 6,
                           "truncated: header of line 5 promises 2 holes, file ends after 1"));
-  EXPECT_TRUE(has_problem(parse_problems(""), 0, "file ends before the vertex header"));
+}
+
+// fuzz_readers: an empty file's one problem had line 0, so it printed without file:line.
+TEST(PolyErrors, AnEmptyFileIsReportedAtLineOne) {
+  EXPECT_TRUE(has_problem(parse_problems(""), 1, "truncated: file ends before the vertex header"));
+  EXPECT_TRUE(has_problem(parse_problems("# only a comment\n\n"), 2, "truncated: file ends before the vertex header"));
 }
 
 TEST(PolyErrors, ContentAfterTheLastSection) {

@@ -8,11 +8,15 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>  // getpid: a directory of this process
 
 #include "engine/core/io.h"
 
@@ -234,6 +238,25 @@ TEST(Validate, FiftyThousandSegmentCoastlineScales) {
   const Diagnostics s = validate_pslg(spiked);
   EXPECT_EQ(s.items().size(), 2u) << s.str();  // it crosses the closed curve twice
   for (const auto& item : s.items()) EXPECT_NE(item.message.find("crosses segment 50000"), std::string::npos);
+}
+
+// fuzz_readers: a .poly whose vertex section is empty takes its vertices from the .node
+// beside it; a problem at one of those vertices had line 0 in the .poly. It is named at its
+// line of the .node, and a segment's problem stays in the .poly.
+TEST(Validate, AProblemAtAVertexFromTheNodeBesideThePolyNamesTheNodesLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("drlab_validate_node_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string node = (dir / "in.node").string(), poly = (dir / "in.poly").string();
+  std::ofstream(node) << "# points\n4 2 0 0\n1 0 0\n2 4 0\n3 2 0\n4 2 0\n";
+  std::ofstream(poly) << "0 2 0 0\n1 0\n1 1 2\n0\n";
+  SourceMap where;
+  const Pslg g = read_poly(poly, &where);
+  const Diagnostics d = validate_pslg(g, where);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(d.items().size(), 3u) << d.str();
+  EXPECT_EQ(d.items()[0].str(), node + ":6: vertex 4 has the same coordinates (2, 0) as vertex 3 (line 5)");
+  EXPECT_EQ(d.items()[1].str(), node + ":5: vertex 3 lies in the interior of segment 1 (vertices 1-2, " + poly + " line 3)");
+  for (const Diagnostic& p : d.items()) EXPECT_GE(p.line, 1) << p.str();
 }
 
 }  // namespace
