@@ -55,12 +55,22 @@ inline const KnownViolation kKnownViolations[] = {
        return o.exception.find("insert_constraint: endpoint is not a triangulated vertex") != std::string_view::npos &&
               all_points_collinear(o.input);
      }},
-    {"empty-domain",
-     "a domain that is empty — segments that enclose nothing, or a hole seed whose region is everything — ends ok "
-     "with no triangle, and the verifier fails it (segments without chain; with the hole, a domain of non-zero area)",
+    {"hole-empties-the-domain",
+     "a hole seed whose region is the whole domain: the run ends ok with no triangle, and the verifier's domain "
+     "has non-zero area",
+     [](const Outcome& o) { return o.mesh != nullptr && o.mesh->triangles.empty() && !o.input.holes.empty(); }},
+    {"segments-bounding-no-domain",
+     "segments with the domain on neither side (enclosing nothing, or between two removed regions): the engine "
+     "leaves them out and ends ok, the verifier's domain has the mesh's area but it wants every segment as a "
+     "chain of mesh edges, so conformality fails (and the complex check cannot orient their sides)",
      [](const Outcome& o) {
-       return o.mesh != nullptr && o.mesh->triangles.empty() &&
-              (!o.input.holes.empty() || o.failed_checks.find("area difference 0 (exact)") != std::string_view::npos);
+       const std::string_view f = o.failed_checks;
+       const auto has = [&](std::string_view t) { return f.find(t) != std::string_view::npos; };
+       // The complex check fails only in its domain sides, undetermined (so its area part passes,
+       // within the tolerance for rounded Steiner points); conformality only for missing chains.
+       return o.mesh != nullptr && f.starts_with(" complex (defects: domain_sides 0 (+undetermined); area difference ") &&
+              has(") conformality (") && has(" segment(s) without chain, 0 beyond tolerance") && !has(" delaunay (") &&
+              !has(" angles (") && !has(" holes (");
      }},
 };
 
