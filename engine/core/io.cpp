@@ -413,7 +413,9 @@ void parse_vertex(LineSource& src, const Record& r, long long i, Vertices& v, In
   const std::size_t nattr = static_cast<std::size_t>(v.attributes_per_point);
   const std::size_t expected = 3 + nattr + (v.has_markers ? 1 : 0);
   if (!expect_fields(src, r, item, expected, layout)) {
-    v.attributes.resize(v.attributes.size() + nattr);
+    // No padding of the attributes: the problem is reported, so nothing read is handed out,
+    // and padding by the header's count (up to 2^31 - 1 per line) would allocate from the
+    // header before the values are there (fuzz_mesh: 3.4 GB for "3 2 429497296 0").
     if (v.has_markers) v.markers.push_back(0);
     return;
   }
@@ -716,9 +718,7 @@ std::optional<Triangles> read_ele_stream(std::istream& in, const std::string& na
         t.attributes.push_back(read_real(src, r.line, item, "attribute", r.fields[1 + static_cast<std::size_t>(*nodes) + k],
                                          static_cast<int>(k + 1)));
       }
-    } else {
-      t.attributes.resize(t.attributes.size() + nattr);
-    }
+    }  // else reported: no padding of the attributes, as for a vertex (parse_vertex)
     t.triangles.push_back(tri);
   }
   expect_end(src, "the last triangle");

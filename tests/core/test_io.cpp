@@ -389,6 +389,20 @@ TEST(PolyErrors, ContentAfterTheLastSection) {
   EXPECT_TRUE(has_problem(problems_of([&] { read_node(node); }), 3, "unexpected content after the last vertex"));
 }
 
+// fuzz_mesh (out of memory): a line with too few fields was padded with the header's
+// attribute count, 3.4 GB for "3 2 429497296 0"; it is a problem and allocates nothing.
+TEST(PolyErrors, AnAbsurdAttributeCountOnShortLinesAllocatesNothing) {
+  const Diagnostics d = parse_problems("3 2 2000000000 0\n1 0 0\n2 1 0\n3 1 1\n0 0\n0\n");
+  EXPECT_TRUE(has_problem(d, 2, "vertex 1: expected 2000000003 fields (index x y attributes), found 3"));
+  EXPECT_TRUE(has_problem(d, 4, "vertex 3: expected 2000000003 fields"));
+  TempDir dir;
+  dir.write("m.node", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n");
+  dir.write("m.ele", "2 3 2000000000\n1 1 2 3\n2 1 2 3\n");
+  const Diagnostics e = problems_of([&] { read_mesh(dir.file("m")); });
+  EXPECT_TRUE(has_problem(e, 2, "expected 2000000004 fields")) << e.str();
+  EXPECT_TRUE(has_problem(e, 3, "expected 2000000004 fields")) << e.str();
+}
+
 TEST(PolyErrors, AbsurdCountFailsAtEndOfFileWithoutAllocating) {
   // Reserving from the header would throw std::length_error or std::bad_alloc (10^12
   // points are 16 TB), which is not InputError and would fail this test.
