@@ -225,8 +225,10 @@ TEST(PolyRead, EmptyVertexSectionReadsNodeBeside) {
   EXPECT_EQ(g.points, (std::vector<Point2>{{0, 0}, {4, 0}, {0, 3}}));
   EXPECT_EQ(g.point_markers, (std::vector<int>{5, 6, 7}));
   EXPECT_EQ(g.segments[1], (Segment{1, 2, 9}));
-  // The vertex lines are in another file, which a SourceMap cannot name: no line.
-  EXPECT_EQ(where.point_lines, (std::vector<int>{0, 0, 0}));
+  // The vertex lines are those of the .node, which the SourceMap names (fuzz_readers: a
+  // validation problem at such a vertex had no line).
+  EXPECT_EQ(where.point_file, dir.file("shape.node"));
+  EXPECT_EQ(where.point_lines, (std::vector<int>{3, 4, 5}));
   EXPECT_EQ(where.segment_lines, (std::vector<int>{3, 4, 5}));
 }
 
@@ -397,6 +399,20 @@ TEST(PolyErrors, ContentAfterTheLastSection) {
   TempDir dir;
   const std::string node = dir.write("x.node", "1 2 0 0\n1 0 0\n1 0 0\n");
   EXPECT_TRUE(has_problem(problems_of([&] { read_node(node); }), 3, "unexpected content after the last vertex"));
+}
+
+// fuzz_mesh (out of memory): a line with too few fields was padded with the header's
+// attribute count, 3.4 GB for "3 2 429497296 0"; it is a problem and allocates nothing.
+TEST(PolyErrors, AnAbsurdAttributeCountOnShortLinesAllocatesNothing) {
+  const Diagnostics d = parse_problems("3 2 2000000000 0\n1 0 0\n2 1 0\n3 1 1\n0 0\n0\n");
+  EXPECT_TRUE(has_problem(d, 2, "vertex 1: expected 2000000003 fields (index x y attributes), found 3"));
+  EXPECT_TRUE(has_problem(d, 4, "vertex 3: expected 2000000003 fields"));
+  TempDir dir;
+  dir.write("m.node", "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n");
+  dir.write("m.ele", "2 3 2000000000\n1 1 2 3\n2 1 2 3\n");
+  const Diagnostics e = problems_of([&] { read_mesh(dir.file("m")); });
+  EXPECT_TRUE(has_problem(e, 2, "expected 2000000004 fields")) << e.str();
+  EXPECT_TRUE(has_problem(e, 3, "expected 2000000004 fields")) << e.str();
 }
 
 TEST(PolyErrors, AbsurdCountFailsAtEndOfFileWithoutAllocating) {
