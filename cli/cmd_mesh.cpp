@@ -17,7 +17,7 @@
 #include "engine/core/guarantees.h"
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
-#include "engine/kernel/hull.h"
+#include "engine/engines/domain.h"
 #include "engine/inspect/pslg_metrics.h"
 #include "engine/refine/events.h"
 #include "verify/verify.h"
@@ -28,10 +28,9 @@ namespace {
 
 // The output-angle theorem that applies to this run (engine/core/guarantees.h), with the
 // input's θ* it was evaluated at: the claim `drlab verify --min-angle/--max-angle` checks on
-// an `ok` run. θ* is measured on the PSLG the engine meshes (with --convex-hull, the closed
-// hull's).
-nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& input) {
-  const Pslg meshed = o.convex_hull ? kernel::close_convex_hull(input).pslg : input;
+// an `ok` run. θ* is measured on the PSLG the engine meshes (DIR/domain.poly: with --box or
+// --domain hull, not the input's).
+nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& meshed) {
   const nlohmann::json theta = inspect::pslg_info(meshed).at("min_input_angle");
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
   const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg);
@@ -52,6 +51,8 @@ struct MeshArgs {
   std::string engine = "cdt";   // a row name of the registry (CLI11 checks it)
   std::string augment = "none"; // a name of engines::kAugmenterNames
   std::string disc = "open";    // a name of kernel::kDiametralDiscNames
+  std::string domain = "regions";  // a name of engines::kDomainKindNames
+  bool convex_hull = false;        // the older spelling of --domain hull
   engines::EngineOptions options;
   bool quiet = false;
   bool events = false;
@@ -65,7 +66,8 @@ namespace {
 nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
   const auto& o = args.options;
   return {{"whole_hull", o.whole_hull},
-          {"convex_hull", o.convex_hull},
+          {"domain", name_of(engines::kDomainKindNames, o.domain.kind)},
+          {"box_margin", o.domain.box_margin},
           {"min_angle_deg", o.min_angle_deg},
           {"max_area", o.max_area},
           {"max_edge", o.max_edge},
@@ -129,6 +131,7 @@ int run_mesh(MeshArgs& args) {
   o.engine = engines::engine_id(args.engine);  // CLI11 checked the names
   o.augment = engines::parse_augmenter(args.augment);
   o.disc = *parse_name(kernel::kDiametralDiscNames, args.disc);
+  o.domain.kind = args.convex_hull ? engines::DomainKind::Hull : *parse_name(engines::kDomainKindNames, args.domain);
   const engines::EngineRow& row = engines::engine_row(o.engine);
   // Usage problems first: nothing is read or written for a command that cannot run.
   if (args.events && !row.event_log) {
@@ -142,11 +145,21 @@ int run_mesh(MeshArgs& args) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   Pslg input;
+  // The PSLG the engine meshes (the domain choice applied, engine/engines/domain.h), checked
+  // for an empty domain before anything is written: that is an input error, exit 2.
+  engines::MeshedPslg meshed;
+  engines::DomainCheck domain_check;
   try {
-    input = load_pslg(args.input, deadline);
+    SourceMap where;
+    input = load_pslg(args.input, deadline, &where);
+    meshed = engines::meshed_pslg(input, o.domain);
+    domain_check = engines::check_domain(meshed.pslg, where);
+    if (!domain_check.problems.empty()) throw InputError(domain_check.problems);
+    if (deadline.expired()) throw TimeBudgetExceeded("validate", deadline.elapsed_s());
   } catch (const TimeBudgetExceeded& e) {
     return write_unstarted_run(args, row, e, time_limit_s);
   }
+  meshed.report["segments_outside_domain"] = domain_check.segments_outside_domain;
   const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Every file goes to a staging directory inside --out and is renamed into place only when
   // all of them are complete: an unusable --out fails here (exit 2) before the engine runs,
@@ -167,7 +180,10 @@ int run_mesh(MeshArgs& args) {
   // The engine gets the time that is left of the command's budget.
   o.time_limit_s = deadline.remaining_s();
   const auto t1 = std::chrono::steady_clock::now();
-  engines::EngineRun result = engines::run_engine(input, o);
+  // meshed.pslg has the domain choice applied already: the engine meshes it as it is.
+  engines::EngineOptions engine_options = o;
+  engine_options.domain = engines::DomainSpec{};
+  engines::EngineRun result = engines::run_engine(meshed.pslg, engine_options);
   const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   o.time_limit_s = time_limit_s;
   nlohmann::json events_json = nullptr;
@@ -184,13 +200,16 @@ int run_mesh(MeshArgs& args) {
   double t_verify = 0;
   if (row.id == engines::EngineId::Cgal && result.status != RunStatus::PeerFailed) {
     const auto tv = std::chrono::steady_clock::now();
-    peer_check = verify_peer_output(row, o.convex_hull ? kernel::close_convex_hull(input).pslg : input, result.mesh);
+    peer_check = verify_peer_output(row, meshed.pslg, result.mesh);
     t_verify = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
   }
   // The header names the input only, so that `drlab replay` reproduces the files exactly.
   const std::string header = "drlab mesh of " + std::filesystem::path(args.input).filename().string();
   const auto t2 = std::chrono::steady_clock::now();
   write_mesh(out.staged("mesh"), result.mesh, header);
+  write_poly(out.staged("domain.poly"), meshed.pslg, "drlab mesh: the PSLG meshed (" +
+                                                         std::string(name_of(engines::kDomainKindNames, o.domain.kind)) +
+                                                         " domain) of " + std::filesystem::path(args.input).filename().string());
   const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   nlohmann::json timings = {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}};
   if (!peer_check.is_null()) timings["verify_peer_output"] = t_verify;
@@ -200,7 +219,8 @@ int run_mesh(MeshArgs& args) {
       {"input", args.input},
       {"parameters", parameters_json(args, time_limit_s)},
       {"status", to_string(result.status)},
-      {"guarantee", guarantee_json(row, o, input)},
+      {"domain", meshed.report},
+      {"guarantee", guarantee_json(row, o, meshed.pslg)},
       {"counts",
        {{"input_points", input.points.size()},
         {"input_segments", input.segments.size()},
@@ -212,7 +232,7 @@ int run_mesh(MeshArgs& args) {
       {"peak_rss_bytes", peak_rss_bytes()},
       {"engine_report", result.report},
       {"files",
-       {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"},
+       {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"}, {"domain", "domain.poly"},
         {"events", args.events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
   });
   if (!events_json.is_null()) run_json["events_log"] = events_json;
@@ -221,7 +241,7 @@ int run_mesh(MeshArgs& args) {
     run_json["peer_output_failed_checks"] = peer_check.at("failed_checks");
   }
   write_json(out.staged("run.json"), run_json);
-  std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly"};
+  std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly", "domain.poly"};
   if (args.events) files.push_back("events.jsonl");
   files.push_back("run.json");
   out.commit(files);
@@ -248,9 +268,17 @@ void add_mesh_command(CLI::App& app, Runner& run) {
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
                 "Write every triangle of the convex hull, not only the domain");
-  sub->add_flag("--convex-hull", args->options.convex_hull,
-                "Mesh the convex hull: its boundary edges become segments (marker 1), as the thesis assumes "
-                "(Assumption 2.2.1(d)) and Triangle's -c does");
+  sub->add_option("--domain", args->domain,
+                  "What is meshed: regions (Triangle's: what segments enclose, minus hole seeds' regions) or hull "
+                  "(the thesis's Ω: the convex hull, its boundary made segments, hole seeds ignored); "
+                  "DIR/domain.poly is the PSLG meshed")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"regions", "hull"}));
+  sub->add_flag("--convex-hull", args->convex_hull, "The same as --domain hull");
+  sub->add_option("--box", args->options.domain.box_margin,
+                  "Surround the input by a rectangle first, MARGIN times the larger side of its bounding box away "
+                  "(as the generators' box; Figure 30's Lake Superior); 0: none")
+      ->check(real_in(0, 1000));
   auto& o = args->options;
   sub->add_option("--min-angle", o.min_angle_deg, "κ in degrees (κ̂ for the adaptive engines)")
       ->capture_default_str()

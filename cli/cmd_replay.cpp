@@ -7,7 +7,7 @@
 #include "cli/common.h"
 #include "engine/core/io.h"
 #include "engine/engines/replay.h"
-#include "engine/kernel/hull.h"
+#include "engine/engines/domain.h"
 
 namespace drlab::cli {
 
@@ -16,6 +16,8 @@ struct ReplayArgs {
   std::string input, events, out;
   bool whole_hull = false;
   bool convex_hull = false;
+  std::string domain = "regions";
+  double box_margin = 0;
 };
 }  // namespace
 
@@ -26,12 +28,17 @@ void add_replay_command(CLI::App& app, Runner& run) {
   sub->add_option("events", args->events, "The run's events.jsonl")->required()->check(CLI::ExistingFile);
   sub->add_option("--out", args->out, "Output directory: DIR/mesh.{node,ele,poly}")->required();
   sub->add_flag("--whole-hull", args->whole_hull, "Write the whole convex hull, as mesh --whole-hull does");
-  sub->add_flag("--convex-hull", args->convex_hull, "The run closed the convex hull, as mesh --convex-hull does");
+  sub->add_option("--domain", args->domain, "The run's --domain (regions or hull)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"regions", "hull"}));
+  sub->add_flag("--convex-hull", args->convex_hull, "The same as --domain hull");
+  sub->add_option("--box", args->box_margin, "The run's --box margin (0: none)")->check(real_in(0, 1000));
   run = [args]() {
-    Pslg input = load_pslg(args->input);
-    if (args->convex_hull) {
-      input = kernel::close_convex_hull(input).pslg;
-    }
+    // The PSLG the run meshed: its input with the run's domain choice (engine/engines/domain.h).
+    engines::DomainSpec spec;
+    spec.kind = args->convex_hull ? engines::DomainKind::Hull : *parse_name(engines::kDomainKindNames, args->domain);
+    spec.box_margin = args->box_margin;
+    const Pslg input = engines::meshed_pslg(load_pslg(args->input), spec).pslg;
     StagedOutput out(args->out);  // an unusable --out is exit 2 before the replay
     const engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();

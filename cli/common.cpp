@@ -20,7 +20,7 @@ namespace drlab::cli {
 
 namespace fs = std::filesystem;
 
-Pslg load_pslg(const std::string& path, const Deadline& deadline) {
+Pslg load_pslg(const std::string& path, const Deadline& deadline, SourceMap* where_out) {
   SourceMap where;
   Pslg g;
   const std::string ext = fs::path(path).extension().string();
@@ -32,6 +32,7 @@ Pslg load_pslg(const std::string& path, const Deadline& deadline) {
   if (deadline.expired()) throw TimeBudgetExceeded("load", deadline.elapsed_s());
   Diagnostics problems = kernel::validate_pslg(g, where, deadline);
   if (!problems.empty()) throw InputError(std::move(problems));
+  if (where_out != nullptr) *where_out = std::move(where);
   return g;
 }
 

@@ -18,7 +18,8 @@ namespace drlab::cli {
 
 // Reads a .poly (or .node) file and validates it; throws InputError listing every problem,
 // or TimeBudgetExceeded (engine/core/budget.h) when `deadline` passes first.
-Pslg load_pslg(const std::string& path, const Deadline& deadline = Deadline{});
+// `where`, when given, receives the file's lines of every item (for later input checks).
+Pslg load_pslg(const std::string& path, const Deadline& deadline = Deadline{}, SourceMap* where = nullptr);
 
 // Writes `j` (pretty, 2-space indent, trailing newline) through AtomicFile
 // (engine/core/atomic_file.h). Throws OutputError.

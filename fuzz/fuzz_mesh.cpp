@@ -22,6 +22,7 @@
 #include "engine/core/guarantees.h"
 #include "engine/core/io.h"
 #include "engine/engines/engine.h"
+#include "engine/engines/domain.h"
 #include "engine/engines/registry.h"
 #include "engine/inspect/pslg_metrics.h"
 #include "engine/kernel/validate.h"
@@ -78,6 +79,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (input.points.size() > kMaxPoints || input.segments.size() > kMaxPoints) return 0;
+  // drlab mesh refuses an empty domain before any engine runs (exit 2; engine/engines/domain.h).
+  if (!engines::check_domain(input, SourceMap{}).problems.empty()) return 0;
 
   const nlohmann::json theta = inspect::pslg_info(input).at("min_input_angle");
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();

@@ -9,10 +9,13 @@
 // Contract (verify.h: "never throws on a bad mesh (every defect is a failed check)"; README:
 // `drlab verify` exits 0 or 1 with a report, or 2 on unreadable files): a mesh that reads is
 // verified in both modes and the report, pass or fail, serialises to JSON; a mesh that does
-// not read is an InputError with file:line problems. Never another exception, a crash,
-// undefined behaviour or a hang.
+// not read is an InputError with file:line problems. An input the verifier does not judge
+// (an empty domain; verify.h) is refused with std::invalid_argument saying so, whatever the
+// mesh (drlab verify exits 2). Never another exception, a crash, undefined behaviour or a hang.
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "engine/core/io.h"
 #include "engine/kernel/validate.h"
@@ -33,6 +36,9 @@ void verify_in(const Pslg& input, const TriMesh& mesh, const verify::Options& o,
     if (report.passed() != json.at("passed").get<bool>()) {
       violated(std::string("the report's JSON does not say what passed() says, ") + mode);
     }
+  } catch (const std::invalid_argument& e) {
+    if (std::string_view(e.what()).starts_with("the input's domain is empty")) return;
+    violated(std::string("verify_mesh threw on a mesh that reads, ") + mode, e.what());
   } catch (const std::exception& e) {
     violated(std::string("verify_mesh threw on a mesh that reads, ") + mode, e.what());
   }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -34,45 +35,18 @@ struct Outcome {
   std::string_view failed_checks; // the verifier's failed checks, with their summaries
 };
 
-inline bool all_points_collinear(const Pslg& g) {
-  for (std::size_t i = 2; i < g.points.size(); ++i) {
-    if (kernel::orient2d(g.points[0], g.points[1], g.points[i]) != kernel::Sign::Zero) return false;
-  }
-  return true;
-}
-
 struct KnownViolation {
   const char* name;   // as in README's "Fuzzing"
   const char* what;
   bool (*matches)(const Outcome&);
 };
 
-inline const KnownViolation kKnownViolations[] = {
-    {"collinear-input",
-     "every input point on one line, with segments: the triangulation throws 'insert_constraint: endpoint is not "
-     "a triangulated vertex' (drlab mesh exits 3), for every engine",
-     [](const Outcome& o) {
-       return o.exception.find("insert_constraint: endpoint is not a triangulated vertex") != std::string_view::npos &&
-              all_points_collinear(o.input);
-     }},
-    {"hole-empties-the-domain",
-     "a hole seed whose region is the whole domain: the run ends ok with no triangle, and the verifier's domain "
-     "has non-zero area",
-     [](const Outcome& o) { return o.mesh != nullptr && o.mesh->triangles.empty() && !o.input.holes.empty(); }},
-    {"segments-bounding-no-domain",
-     "segments with the domain on neither side (enclosing nothing, or between two removed regions): the engine "
-     "leaves them out and ends ok, the verifier's domain has the mesh's area but it wants every segment as a "
-     "chain of mesh edges, so conformality fails (and the complex check cannot orient their sides)",
-     [](const Outcome& o) {
-       const std::string_view f = o.failed_checks;
-       const auto has = [&](std::string_view t) { return f.find(t) != std::string_view::npos; };
-       // The complex check fails only in its domain sides, undetermined (so its area part passes,
-       // within the tolerance for rounded Steiner points); conformality only for missing chains.
-       return o.mesh != nullptr && f.starts_with(" complex (defects: domain_sides 0 (+undetermined); area difference ") &&
-              has(") conformality (") && has(" segment(s) without chain, 0 beyond tolerance") && !has(" delaunay (") &&
-              !has(" angles (") && !has(" holes (");
-     }},
-};
+// Empty: the last entries (collinear-input, hole-empties-the-domain,
+// segments-bounding-no-domain) were fixed by the domain check of engine/engines/domain.h
+// (an empty domain is an input error, exit 2) and by leaving segments with the domain on
+// neither side out of the output and out of the verifier's conformality; their seeds stay in
+// fuzz/seeds/fuzz_mesh/ as regression inputs. An entry needs a committed seed and a README line.
+inline constexpr std::array<KnownViolation, 0> kKnownViolations{};
 
 inline bool strict_mode() {
   static const bool strict = [] {

@@ -140,19 +140,6 @@ std::optional<double> smallest_input_angle(const Pslg& g) {
   return best;
 }
 
-void add_bounding_box(Pslg& g, double margin) {
-  const Box b = bounding_box(g.points);
-  double d = std::max(b.xmax - b.xmin, b.ymax - b.ymin);
-  if (!(d > 0)) d = 1.0;
-  const double m = margin * d;
-  const Index first = static_cast<Index>(g.points.size());
-  g.points.push_back({b.xmin - m, b.ymin - m});
-  g.points.push_back({b.xmax + m, b.ymin - m});
-  g.points.push_back({b.xmax + m, b.ymax + m});
-  g.points.push_back({b.xmin - m, b.ymax + m});
-  for (Index i = 0; i < 4; ++i) g.segments.push_back({first + i, first + (i + 1) % 4, 0});
-}
-
 bool hull_is_union_of_segments(const Pslg& g) {
   using kernel::Sign;
   const std::size_t n = g.points.size();

@@ -75,12 +75,8 @@ std::optional<double> smallest_input_angle(const Pslg& g);
 // For every vertex of degree >= 2, the smallest angle between two of its segments.
 std::vector<AngleAt> vertex_angles(const Pslg& g);
 
-// Appends an axis-parallel rectangle (4 points, 4 segments, counter-clockwise) around the
-// current points: their bounding box grown by margin * D on every side, where D is the larger
-// side of that bounding box (1 if the points are a single point). margin >= 0.75 keeps every
-// box vertex outside the diametral disc of every segment inside (a segment of length l has its
-// disc within l/2 <= D*sqrt(2)/2 of the bounding box).
-void add_bounding_box(Pslg& g, double margin);
+// The bounding rectangle of the generators' `box` is kernel::add_bounding_box (kernel/hull.h),
+// the one `drlab mesh --box` adds.
 
 // Assumption 2.2.1(d): the boundary of the convex hull of the points is a union of segments.
 // Decided exactly (orientation and on-segment predicates).

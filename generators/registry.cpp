@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "engine/kernel/hull.h"
 #include "engine/kernel/validate.h"
 #include "generators/families.h"
 #include "generators/geometry.h"
@@ -20,7 +21,7 @@ void apply_box(Built& b, const Params& p) {
   const bool on = p.boolean("box");
   if (on) {
     const auto figure_points = b.pslg.points.size();
-    add_bounding_box(b.pslg, p.real("box_margin"));
+    kernel::add_bounding_box(b.pslg, p.real("box_margin"));
     b.properties["box_points"] = {figure_points, figure_points + 3};  // indices (0-based) of the rectangle
   }
   b.properties["box"] = on;

@@ -146,6 +146,8 @@ class Verifier {
   std::unordered_map<std::uint64_t, Index> subsegment_of_;  // mesh edge -> input segment
   std::size_t chain_vertices_off_ = 0;
   std::size_t segments_without_chain_ = 0;
+  std::size_t segments_outside_domain_ = 0;  // no chain, and the domain on neither side
+  [[nodiscard]] bool face_in_domain(int f) const { return f >= 0 && dom_.faces[f].in_domain; }
 
   std::vector<Part> complex_parts_;
 };
@@ -533,6 +535,12 @@ CheckResult Verifier::conformality() {
       }
     }
     if (!found) {
+      // A segment with the domain on neither side (computed from the input: inside a hole,
+      // between two removed regions) bounds nothing that is meshed; no chain is asked of it.
+      if (!face_in_domain(seg.left_face) && !face_in_domain(seg.right_face)) {
+        ++segments_outside_domain_;
+        continue;
+      }
       fail("no chain of mesh edges from one endpoint to the other near the segment");
       continue;
     }
@@ -620,6 +628,7 @@ CheckResult Verifier::conformality() {
                                                 dom_.segments.begin(), dom_.segments.end(),
                                                 [](const auto& g) { return !g.usable; }))},
                    {"segments_without_chain", failed},
+                   {"segments_outside_domain", segments_outside_domain_},
                    {"segments_beyond_tolerance", exceeded},
                    {"subsegments", subsegments},
                    {"chain_vertices_off_segment", chain_vertices_off_},
@@ -992,10 +1001,9 @@ CheckResult Verifier::complex_finish() {
     const auto& seg = dom_.segments[s];
     if (!seg.usable) continue;
     if (chain_[s].empty()) {
-      ++undetermined;
+      if (face_in_domain(seg.left_face) || face_in_domain(seg.right_face)) ++undetermined;
       continue;
     }
-    const auto face_in_domain = [&](int f) { return f >= 0 && dom_.faces[f].in_domain; };
     const bool want_left = face_in_domain(seg.left_face), want_right = face_in_domain(seg.right_face);
     const auto& ch = chain_[s];
     for (std::size_t i = 0; i + 1 < ch.size(); ++i) {
@@ -1125,6 +1133,21 @@ Report Verifier::run() {
   lap("mesh_topology");
   dom_ = build_input_domain(in_);
   lap("input_domain");
+  // What the input does not define, the verifier does not judge (README "The contract"): a
+  // hole seed on a segment or an input point removes an undefined side, and an empty domain
+  // has nothing to cover. Both are input errors (drlab verify exits 2), as they are for
+  // drlab mesh, decided here from the input alone.
+  for (std::size_t h = 0; h < dom_.hole_face.size(); ++h) {
+    if (dom_.hole_face[h] == InputDomain::kOnSegment) {
+      throw std::invalid_argument("hole " + std::to_string(static_cast<long long>(h) + in_.first_index) +
+                                  " of the input lies on a segment or an input point: which side it removes is "
+                                  "undefined");
+    }
+  }
+  if (dom_.domain_area2.sign() == 0) {
+    throw std::invalid_argument("the input's domain is empty (its area, computed from the input, is 0): there is "
+                                "nothing for a mesh to cover");
+  }
   compute_orientations();
   index_vertices();
   build_grid();

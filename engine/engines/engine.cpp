@@ -2,18 +2,17 @@
 
 
 #include "engine/engines/registry.h"
-#include "engine/kernel/hull.h"
 #include "engine/kernel/predicates.h"
 
 namespace drlab::engines {
 
 EngineRun run_engine(const Pslg& input, const EngineOptions& options) {
-  if (options.convex_hull) {
-    kernel::HullClosure closed = kernel::close_convex_hull(input);
+  if (options.domain.changes_input()) {
+    const MeshedPslg meshed = meshed_pslg(input, options.domain);
     EngineOptions rest = options;
-    rest.convex_hull = false;
-    EngineRun run = run_engine(closed.pslg, rest);
-    run.report["convex_hull"] = {{"segments_added", closed.added}, {"marker", 1}};
+    rest.domain = DomainSpec{};
+    EngineRun run = run_engine(meshed.pslg, rest);
+    run.report["domain"] = meshed.report;
     return run;
   }
   const EngineRow* row = &engine_row(options.engine);

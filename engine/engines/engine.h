@@ -11,6 +11,7 @@
 #include "engine/core/pslg.h"
 #include "engine/core/status.h"
 #include "engine/engines/augment.h"
+#include "engine/engines/domain.h"
 #include "engine/kernel/predicates.h"
 
 namespace drlab::engines {
@@ -23,9 +24,10 @@ struct EngineOptions {
   EngineId engine = EngineId::Cdt;
   // Write every triangle of the convex hull, not only the domain's.
   bool whole_hull = false;
-  // Mesh the convex hull Ω with its boundary edges made segments, as the thesis assumes
-  // (Assumption 2.2.1(d)) and as Triangle's -c does: see kernel/hull.h.
-  bool convex_hull = false;
+  // Which region is meshed: Triangle's regions (default) or the thesis's Ω, the convex hull,
+  // optionally inside a bounding rectangle (engine/engines/domain.h). run_engine meshes
+  // meshed_pslg(input, domain) and reports the choice as report["domain"].
+  DomainSpec domain;
   // Refinement engines.
   double min_angle_deg = 20.7;    // κ (κ̂ for the adaptive engines)
   double max_area = 0;            // 0: no area bound

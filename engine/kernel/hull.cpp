@@ -1,6 +1,7 @@
 #include "engine/kernel/hull.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <unordered_set>
@@ -58,6 +59,23 @@ HullClosure close_convex_hull(const Pslg& input, int marker) {
   }
   out.pslg.has_segment_markers = input.has_segment_markers || out.added > 0;
   return out;
+}
+
+void add_bounding_box(Pslg& g, double margin) {
+  double xmin = HUGE_VAL, ymin = HUGE_VAL, xmax = -HUGE_VAL, ymax = -HUGE_VAL;
+  for (const Point2& p : g.points) {
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  }
+  if (g.points.empty()) xmin = xmax = ymin = ymax = 0;
+  double d = std::max(xmax - xmin, ymax - ymin);
+  if (!(d > 0)) d = 1.0;
+  const double m = margin * d;
+  const auto first = static_cast<Index>(g.points.size());
+  g.points.push_back({xmin - m, ymin - m});
+  g.points.push_back({xmax + m, ymin - m});
+  g.points.push_back({xmax + m, ymax + m});
+  g.points.push_back({xmin - m, ymax + m});
+  for (Index i = 0; i < 4; ++i) g.segments.push_back({first + i, first + (i + 1) % 4, 0});
 }
 
 }  // namespace drlab::kernel

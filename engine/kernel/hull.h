@@ -31,4 +31,14 @@ struct HullClosure {
 // segment along the hull boundary joins consecutive boundary points.
 HullClosure close_convex_hull(const Pslg& input, int marker = 1);
 
+// Appends an axis-parallel rectangle (4 points, 4 segments of marker 0, counter-clockwise)
+// around the current points: their bounding box grown by margin * D on every side, where D is
+// the larger side of that bounding box (1 if the points are a single point). The thesis's
+// Lake Superior (Figure 30, "522 vertices and 522 segments") is the coastline in such a
+// rectangle. margin >= 0.75 keeps every box vertex outside the diametral disc of every
+// segment inside (a segment of length l has its disc within l/2 <= D*sqrt(2)/2 of the
+// bounding box); any margin > 0 keeps the rectangle clear of every point. The generators'
+// `box` and `drlab mesh --box` both call this.
+void add_bounding_box(Pslg& g, double margin);
+
 }  // namespace drlab::kernel

@@ -359,6 +359,63 @@ void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, co
   }
 }
 
+// 9. Hole seeds on a segment (its interior or an endpoint) or at an input point. A seed
+// removes the region bounded by segments that contains it; on a segment it lies in no
+// region, or in two, and which side it removes is a property of the triangulation the
+// engine happens to build (the triangle its point location returns), not of the input.
+// Engines and the verifier would disagree (issue #10: a seed on a dangling interior segment
+// made cdt, ruppert and cgal remove the whole square, the verifier nothing), so the input is
+// rejected and the message says to move the seed into the region it means.
+void check_hole_seeds(const Pslg& g, const std::vector<char>& usable, const std::vector<char>& proper, Reporter& rep,
+                      DeadlineCheck& clock) {
+  if (g.holes.empty()) return;
+  std::vector<BoxEntry> entries;
+  for (Index s = 0; s < g.segments.size(); ++s) {
+    if (proper[s]) entries.emplace_back(box_of(g.points[g.segments[s].a], g.points[g.segments[s].b]), s);
+  }
+  const bgi::rtree<BoxEntry, bgi::rstar<16>> segments(entries.begin(), entries.end());
+  std::vector<PointEntry> point_entries;
+  for (Index i = 0; i < g.points.size(); ++i) {
+    if (usable[i]) point_entries.emplace_back(BPoint(g.points[i].x, g.points[i].y), i);
+  }
+  const bgi::rtree<PointEntry, bgi::rstar<16>> points(point_entries.begin(), point_entries.end());
+  std::vector<BoxEntry> hits;
+  std::vector<PointEntry> point_hits;
+  for (Index h = 0; h < g.holes.size(); ++h) {
+    const Point2& seed = g.holes[h];
+    if (!finite(seed)) continue;  // reported by check 3
+    const BPoint at(seed.x, seed.y);
+    point_hits.clear();
+    points.query(bgi::intersects(at), std::back_inserter(point_hits));
+    Index vertex = kNoIndex;
+    for (const auto& hit : point_hits) {
+      if (g.points[hit.second] == seed) vertex = std::min(vertex, hit.second);
+    }
+    if (vertex != kNoIndex) {
+      rep.report(rep.hole_line(h), [&] {
+        return "hole " + rep.id(h) + ": seed " + coords(seed) + " is " + rep.vertex_with_line(vertex) +
+               ", on the boundary of every region there: which one it removes is undefined; move it inside the "
+               "region to remove";
+      });
+      continue;
+    }
+    hits.clear();
+    segments.query(bgi::intersects(at), std::back_inserter(hits));
+    Index on = kNoIndex;
+    for (const auto& hit : hits) {
+      clock.tick();
+      const Segment& sg = g.segments[hit.second];
+      if (in_segment_interior(g.points[sg.a], g.points[sg.b], seed)) on = std::min(on, hit.second);
+    }
+    if (on != kNoIndex) {
+      rep.report(rep.hole_line(h), [&] {
+        return "hole " + rep.id(h) + ": seed " + coords(seed) + " lies on " + rep.segment(on, true) +
+               ": which side it removes is undefined; move it inside the region to remove";
+      });
+    }
+  }
+}
+
 }  // namespace
 
 Diagnostics validate_pslg(const Pslg& g, const SourceMap& where, const Deadline& deadline) {
@@ -372,6 +429,7 @@ Diagnostics validate_pslg(const Pslg& g, const SourceMap& where, const Deadline&
   check_duplicate_segments(g, proper, rep);
   check_segment_pairs(g, proper, rep, clock);
   check_points_on_segments(g, usable, proper, rep, clock);
+  check_hole_seeds(g, usable, proper, rep, clock);
   return out;
 }
 

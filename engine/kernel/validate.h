@@ -20,6 +20,7 @@
 //   6. duplicate segments (same two vertices)
 //   7. crossing, touching and overlapping segments
 //   8. input points inside a segment's interior
+//   9. hole seeds on a segment or at an input point (the side they remove is undefined)
 // Candidate pairs for 7 and 8 come from Boost.Geometry R-trees over bounding boxes (exact:
 // a box is a min/max of coordinates, no arithmetic), so 50,000 segments take milliseconds.
 #pragma once

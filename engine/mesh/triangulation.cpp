@@ -835,7 +835,18 @@ TriMesh Triangulation::to_mesh(bool whole_hull) const {
   std::sort(edges.begin(), edges.end());
   m.has_segment_markers = true;
   for (const auto& [key, marker] : edges) {
-    m.segments.push_back({static_cast<Index>(key >> 32), static_cast<Index>(key & 0xFFFFFFFFU), marker});
+    const auto a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xFFFFFFFFU);
+    if (!whole_hull) {
+      // A subsegment with the domain on neither side (inside a hole, between two removed
+      // regions) bounds nothing that is written: it is not an output segment (README
+      // "Domains"; the verifier asks no chain of such a segment either).
+      TriId left = kNoTri, right = kNoTri;
+      if (triangles_beside(a, b, left, right)) {
+        const auto in_domain = [&](TriId t) { return t != kNoTri && !tris_[t].is_ghost() && !tris_[t].outside; };
+        if (!in_domain(left) && !in_domain(right)) continue;
+      }
+    }
+    m.segments.push_back({a, b, marker});
   }
   return m;
 }

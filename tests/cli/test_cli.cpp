@@ -235,7 +235,7 @@ TEST_F(Cli, BadInputExitsTwoNamingFileAndLine) {
 
 TEST_F(Cli, VerifyRejectsAnInvalidInputWithExitTwo) {
   const auto ok = dir_ / "ok.poly";
-  std::ofstream(ok) << "3 2 0 0\n1 0 0\n2 1 1\n3 0 1\n2 0\n1 1 2\n2 3 1\n0\n";
+  std::ofstream(ok) << "3 2 0 0\n1 0 0\n2 1 1\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
   ASSERT_EQ(run("mesh " + ok.string() + " --engine cdt --quiet --out " + (dir_ / "m").string()).status, 0);
   // Segment 1 (vertices 1-2, line 7) and segment 2 (vertices 3-4, line 8) are the two
   // diagonals of the unit square: they cross at (0.5, 0.5).
@@ -371,15 +371,18 @@ TEST_F(Cli, ConvexHullClosesABareFanAndReplays) {
   const auto poly = dir_ / "fan.poly";
   ASSERT_EQ(run("generate fan --set box=false --out " + poly.string()).status, 0);
   const auto bare = dir_ / "bare", closed = dir_ / "closed", again = dir_ / "again";
-  ASSERT_EQ(run("mesh " + poly.string() + " --engine cdt --quiet --out " + bare.string()).status, 0);
+  // Bare segments enclose no region: under the regions domain that is an empty domain, an
+  // input error (exit 2) that writes nothing.
+  const auto b = run("mesh " + poly.string() + " --engine cdt --quiet --out " + bare.string());
+  EXPECT_EQ(b.status, 2) << b.out;
+  EXPECT_NE(b.out.find("the domain is empty: no region is bounded by segments"), std::string::npos) << b.out;
+  EXPECT_FALSE(std::filesystem::exists(bare));
   auto m = run("mesh " + poly.string() + " --engine ruppert --convex-hull --events --quiet --out " + closed.string());
   ASSERT_EQ(m.status, 0) << m.out;
-  const auto bare_json = nlohmann::json::parse(slurp(bare / "run.json"));
   const auto json = nlohmann::json::parse(slurp(closed / "run.json"));
-  EXPECT_EQ(bare_json.at("counts").at("output_triangles").get<int>(), 0);
   EXPECT_GT(json.at("counts").at("output_triangles").get<int>(), 0);
-  EXPECT_TRUE(json.at("parameters").at("convex_hull").get<bool>());
-  EXPECT_GT(json.at("engine_report").at("convex_hull").at("segments_added").get<int>(), 0);
+  EXPECT_EQ(json.at("parameters").at("domain").get<std::string>(), "hull");
+  EXPECT_GT(json.at("domain").at("hull_segments_added").get<int>(), 0);
   EXPECT_NE(slurp(closed / "mesh.poly").find(" 1\n"), std::string::npos);  // marker-1 hull segments
   auto r = run("replay " + poly.string() + " " + (closed / "events.jsonl").string() + " --convex-hull --out " +
                again.string());

@@ -245,7 +245,6 @@ TEST_F(Contract, CgalPeerCrashInputsEndWithACleanStatusWithinTheBudget) {
   const std::vector<PeerCase> cases = {
       {"diagonal-and-a-point-one-ulp-off",
        "5 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.5 0.50000000000000011\n5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n0\n", ""},
-      {"single-point", "1 2 0 0\n1 0 0\n0 0\n0\n", ""},
       {"sliver-triangle", triangle_poly("0 0", "1 0", "0.5 1e-12"), ""},
       {"near-1e200", triangle_poly("1e200 1e200", "1.0000000000000002e200 1e200", "1e200 1.0000000000000002e200"), ""},
       {"scaled-1e300", triangle_poly("0 0", "1e300 0", "0.5e300 1e300"), ""},
@@ -253,6 +252,18 @@ TEST_F(Contract, CgalPeerCrashInputsEndWithACleanStatusWithinTheBudget) {
       {"square-1e150-max-edge-1e149", square_poly(1e150), "--max-edge 1e149"},
       {"subnormal-triangle", triangle_poly("0 0", "1 0", "0.5 4.94e-324"), ""},
   };
+  // A single input point (SIGSEGV in CGAL's mesher) has an empty domain: an input error for
+  // every engine, exit 2 before any engine runs, nothing written.
+  {
+    const fs::path in = write("single-point.poly", "1 2 0 0\n1 0 0\n0 0\n0\n");
+    const Result r = run("mesh " + q(in) + " --engine cgal --time-limit 2 --quiet --out " + q(dir_ / "single-point"));
+    EXPECT_EQ(r.signal, 0) << r.out;
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("single-point.poly:2: the domain is empty: every input point lies on one line"),
+              std::string::npos)
+        << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "single-point"));
+  }
   for (const PeerCase& c : cases) {
     SCOPED_TRACE(c.name);
     const fs::path in = write(c.name + ".poly", c.poly);

@@ -68,7 +68,7 @@ drlab::engines::EngineRun ruppert(const Pslg& in, double kappa, bool convex_hull
   o.engine = drlab::engines::EngineId::Ruppert;
   o.min_angle_deg = kappa;
   o.time_limit_s = 2;
-  o.convex_hull = convex_hull;
+  if (convex_hull) o.domain.kind = drlab::engines::DomainKind::Hull;
   o.disc = disc;
   return run_engine(in, o);
 }
@@ -210,7 +210,7 @@ TEST(Refinement, RecursionOneClosedByItsHullTerminatesUnderTheOpenDiscAndPingPon
     const auto open = ruppert(in, kappa, true);
     EXPECT_EQ(open.status, drlab::RunStatus::Ok) << kappa;
     EXPECT_EQ(open.mesh.points.size(), in.points.size()) << kappa;  // no Steiner point
-    EXPECT_EQ(open.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
+    EXPECT_EQ(open.report.at("domain").at("hull_segments_added").get<std::size_t>(), 7u);
     const auto closed = ruppert(in, kappa, true, drlab::kernel::DiametralDisc::Closed);
     const auto& run = closed;
     // Under the closed disc the ping-pong runs down to a true precision floor (a subsegment of 1.4e-14, 1e-14 of
@@ -231,7 +231,7 @@ TEST(Refinement, RecursionOneClosedByItsHullTerminatesUnderTheOpenDiscAndPingPon
         EXPECT_EQ(std::frexp(samples[i].at("length").get<double>(), &e), 0.5) << kappa << " " << i;
       }
     }
-    EXPECT_EQ(run.report.at("convex_hull").at("segments_added").get<std::size_t>(), 7u);
+    EXPECT_EQ(run.report.at("domain").at("hull_segments_added").get<std::size_t>(), 7u);
   }
 }
 

@@ -157,7 +157,7 @@ TEST(Validate, DecisionsAreExactNotEpsilon) {
 TEST(Validate, NonFiniteCoordinatesAndSeeds) {
   Pslg g = in_memory({{0, 0}, {std::nan(""), 0}, {1, std::numeric_limits<double>::infinity()}, {1, 1}},
                      {{0, 1}, {0, 3}});
-  g.holes = {{0.5, 0.5}, {std::nan(""), 1}};
+  g.holes = {{0.25, 0.5}, {std::nan(""), 1}};
   g.regions = {{{0.25, std::nan("")}, 1, -1}};
   const Diagnostics d = validate_pslg(g);
   EXPECT_TRUE(has_problem(d, 0, "vertex 2: coordinates (nan, 0) are not finite"));
@@ -165,6 +165,27 @@ TEST(Validate, NonFiniteCoordinatesAndSeeds) {
   EXPECT_TRUE(has_problem(d, 0, "hole 2: seed (nan, 1) is not finite"));
   EXPECT_TRUE(has_problem(d, 0, "region 1: seed (0.25, nan) is not finite"));
   EXPECT_EQ(d.items().size(), 4u) << d.str();  // segment 1 (to the NaN vertex) is not tested further
+}
+
+// Check 9 (issue #10): a hole seed on a segment or at an input point removes an undefined
+// side (a seed on a dangling segment made cdt, ruppert and cgal remove the whole square, the
+// verifier nothing); it is reported at the hole's line. One ulp off the segment is fine.
+TEST(Validate, HoleSeedOnASegmentOrAtAVertexIsAProblemAtItsLine) {
+  const std::string square_with_slit =
+      "6 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.25 0.5\n6 0.75 0.5\n"
+      "5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n";
+  const Diagnostics on = validate_text(square_with_slit + "1\n1 0.5 0.5\n");
+  EXPECT_TRUE(has_problem(on, 15, "hole 1: seed (0.5, 0.5) lies on segment 5 (vertices 5-6, line 13)")) << on.str();
+  EXPECT_EQ(on.items().size(), 1u) << on.str();
+  const Diagnostics at = validate_text(square_with_slit + "1\n1 0.75 0.5\n");
+  EXPECT_TRUE(has_problem(at, 15, "hole 1: seed (0.75, 0.5) is vertex 6 (line 7)")) << at.str();
+  const Diagnostics boundary = validate_text(square_with_slit + "1\n1 0.5 0\n");
+  EXPECT_TRUE(has_problem(boundary, 15, "lies on segment 1 (vertices 1-2, line 9)")) << boundary.str();
+  const double off = std::nextafter(0.5, 1.0);
+  std::ostringstream near;
+  near.precision(17);
+  near << square_with_slit << "1\n1 0.5 " << off << "\n";
+  EXPECT_TRUE(validate_text(near.str()).empty()) << validate_text(near.str()).str();
 }
 
 TEST(Validate, InconsistentArraysOfAnInMemoryPslg) {

@@ -208,8 +208,11 @@ TEST(verifyChecks, FanWindingTwiceFailsComplex) {
   const double pi = 3.14159265358979323846;
   for (int k = 0; k < 5; ++k) m.points.push_back({std::cos(k * 0.8 * pi), std::sin(k * 0.8 * pi)});
   for (Index k = 0; k < 5; ++k) m.triangles.push_back({{0, 1 + k, 1 + (k + 1) % 5}});
+  // The input: the convex pentagon of the five outer points (in angular order 1, 4, 2, 5, 3),
+  // so that the domain has area and the verifier judges the mesh.
   Pslg input;
   input.points = m.points;
+  input.segments = {{1, 4, 0}, {4, 2, 0}, {2, 5, 0}, {5, 3, 0}, {3, 1, 0}};
   const Report r = verify_mesh(input, m, Options{});
   const auto fans = part(r, "complex", "vertex_fans");
   EXPECT_FALSE(fans.at("passed"));

@@ -2,6 +2,9 @@
 // shows. The reproducers are tiny, so the meshes are written out here rather than built.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "engine/core/pslg.h"
 #include "verify/verify.h"
 
@@ -45,16 +48,38 @@ TEST(VerifyFuzzFindings, ATriangleOnADuplicateOfAnotherVertexFailsTheComplexChec
 
 // fuzz_mesh (UndefinedBehaviorSanitizer): the input domain's per-vertex sweep formed
 // `null + 1` on a PSLG without segments (an empty vector's data()). A single point has no
-// domain to mesh: an empty mesh of it is reported, and every check has a verdict.
-TEST(VerifyFuzzFindings, APslgOfOnePointAndNoSegmentIsVerifiedWithoutUndefinedBehaviour) {
+// domain: the sweep runs (under the sanitizer in scripts/test.sh) and the verifier then
+// refuses to judge a mesh of an empty domain, an input error (issue #10: `ok` with no
+// triangle is no longer a run drlab mesh makes).
+TEST(VerifyFuzzFindings, APslgOfOnePointIsAnEmptyDomainRefusedWithoutUndefinedBehaviour) {
   Pslg g;
   g.points = {{0, 0}};
   g.first_index = 1;
   TriMesh m;
   m.points = {{0, 0}};
+  try {
+    (void)drlab::verify::verify_mesh(g, m, {});
+    ADD_FAILURE() << "verify_mesh judged a mesh of an empty domain";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the input's domain is empty"), std::string::npos) << e.what();
+  }
+}
+
+// A hole seed on a segment removes an undefined side: the verifier refuses the input rather
+// than pick one (drlab mesh refuses it at validation, kernel/validate.h check 9).
+TEST(VerifyFuzzFindings, AHoleSeedOnASegmentIsRefused) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}, {0, 2, 0}};
+  g.holes = {{0.5, 0.5}};
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  EXPECT_THROW((void)drlab::verify::verify_mesh(g, m, {}), std::invalid_argument);
+  g.holes = {{0.75, 0.25}};  // inside triangle 0-1-2: its region is removed, the other kept
+  m.triangles = {{{0, 2, 3}}};
   const drlab::verify::Report r = drlab::verify::verify_mesh(g, m, {});
-  EXPECT_EQ(r.checks.size(), 5u);
-  EXPECT_NO_THROW((void)r.to_json().dump());
+  EXPECT_TRUE(r.passed()) << r.to_json().dump(1);
 }
 
 }  // namespace

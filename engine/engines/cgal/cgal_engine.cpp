@@ -122,6 +122,10 @@ static EngineRun run_cgal_here(const Pslg& input, const EngineOptions& o) {
   }
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
     if (!cdt.is_constrained(*e)) continue;
+    // As for drlab's engines (Triangulation::to_mesh): a constrained edge with the domain on
+    // neither side is not an output segment.
+    const auto in_domain = [&](CDT::Face_handle f) { return !cdt.is_infinite(f) && f->is_in_domain(); };
+    if (!o.whole_hull && !in_domain(e->first) && !in_domain(e->first->neighbor(e->second))) continue;
     const Index a = id.at(e->first->vertex(CDT::cw(e->second)));
     const Index b = id.at(e->first->vertex(CDT::ccw(e->second)));
     run.mesh.segments.push_back({std::min(a, b), std::max(a, b), 0});
