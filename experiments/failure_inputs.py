@@ -22,11 +22,11 @@ INPUTS = [
     ("ping-pong (Fig. 5)", "ping-pong", [], []),
     ("spiral (Fig. 6)", "spiral", [], []),
     ("recursion-1 (Fig. 7), in its box", "recursion-1", [], []),
-    ("recursion-1, hull closed by segments", "recursion-1", ["box=false"], ["--convex-hull"]),
+    ("recursion-1, hull closed by segments", "recursion-1", ["box=false"], ["--domain", "hull"]),
     # The same under the closed diametral disc: the origin lies exactly on the closing edge's
     # diametral circle (S6 is perpendicular to S0), so only this disc sees it as encroaching.
     ("recursion-1, hull closed by segments, closed disc", "recursion-1", ["box=false"],
-     ["--convex-hull", "--disc", "closed"]),
+     ["--domain", "hull", "--disc", "closed"]),
     ("recursion-1, S0's midpoint given", "recursion-1", ["s0_midpoint=true"], []),
     ("recursion-2 (Fig. 8)", "recursion-2", [], []),
 ]
@@ -63,6 +63,9 @@ def main():
     ap.add_argument("--drlab", default="build/drlab")
     ap.add_argument("--out", default="results/failure-inputs")
     ap.add_argument("--superior", help="path to superior.poly (Lake Superior, Figure 30); optional")
+    ap.add_argument("--superior-box", default="0.1",
+                    help="Lake Superior is meshed as the thesis does, in a rectangle (--domain hull --box M); "
+                         "its margin is not given there: experiments/lake_superior_domains.py sweeps it")
     ap.add_argument("--time-limit", default="1", help="budget per run, seconds (every failure input reaches its end well within 2 s)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -85,9 +88,10 @@ def main():
     if a.superior:
         for engine, kappa, extra in (("adaptive-shells", 26.45, []), ("adaptive", 26.45, ["--augment", "bra-all"])):
             d = os.path.join(a.out, "runs", f"superior-{engine}-{'-'.join(extra) or 'plain'}")
-            run([a.drlab, "mesh", a.superior, "--engine", engine, "--min-angle", str(kappa), "--quiet", "--out", d]
-                + extra)
-            rows.append(summarize("Lake Superior" + (" --augment bra-all" if extra else ""), engine, kappa, d))
+            run([a.drlab, "mesh", a.superior, "--engine", engine, "--min-angle", str(kappa), "--quiet", "--out", d,
+                 "--domain", "hull", "--box", a.superior_box] + extra)
+            rows.append(summarize(f"Lake Superior in a box of margin {a.superior_box} (--domain hull)"
+                                  + (" --augment bra-all" if extra else ""), engine, kappa, d))
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump({"schema": "drlab.failure-inputs/1",
                    "context": run_context(rows[0]["dir"]) if rows else None,

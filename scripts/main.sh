@@ -63,7 +63,9 @@ run_one() {  # input engine kappa event_log
   local args=()
   read -r -a args <<<"$(verify_args "$dir/run.json")"
   local rc=0
-  "$DRLAB" verify "$poly" "$dir/mesh" "${args[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
+  # Verified against DIR/domain.poly, the PSLG the engine meshed (the input, unless --box or
+  # --domain hull changed it).
+  "$DRLAB" verify "$dir/domain.poly" "$dir/mesh" "${args[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
   if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir ${args[*]}"; fi
   local args_json="[]"
   if [ ${#args[@]} -gt 0 ]; then args_json=$(printf '"%s",' "${args[@]}"); args_json="[${args_json%,}]"; fi
