@@ -45,6 +45,11 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "length (0 demands exactness)")
       ->capture_default_str()
       ->check(real_in(0, 1));
+  sub->add_option("--segment-ulps", args->options.segment_ulps,
+                  "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
+                  "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")
+      ->capture_default_str()
+      ->check(real_in(0, 1e6));
   run = [args, min_angle, max_angle]() {
     check_output_file(args->out);  // an unusable --out is exit 2 before any work
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,

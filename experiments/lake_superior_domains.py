@@ -103,7 +103,24 @@ def main():
     table = "\n".join(lines) + "\n"
     with open(os.path.join(a.out, "table.md"), "w") as f:
         f.write(table)
+    # The same vertex counts, one row per run and domain, one column per margin (README).
+    heads = ["no box"] + [f"box {m:g}" for m in margins]
+    compact = ["| vertices (κ̂ = 26.45°) | domain | " + " | ".join(heads) + " | thesis |",
+               "| --- | --- | " + " | ".join("---" for _ in heads) + " | --- |"]
+    for label, engine, extra, thesis in ENGINES:
+        for kind in ("regions", "hull"):
+            cells = []
+            for m in [None] + margins:
+                r = next(r for r in rows if r["figure"] == label and r["domain"] == kind and r["box_margin"] == m)
+                cell = str(r["vertices"]) + ("" if r["status"] == "ok" else f" ({r['status']})")
+                cells.append(cell + ("" if r["verifies"] else " NOT VERIFIED"))
+            compact.append(f"| {label} | {kind} | " + " | ".join(cells) + f" | {thesis} |")
+    compact_text = "\n".join(compact) + "\n"
+    with open(os.path.join(a.out, "table_compact.md"), "w") as f:
+        f.write(compact_text)
     print(table, end="")
+    print()
+    print(compact_text, end="")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,8 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/core/io.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -388,6 +390,40 @@ TEST_F(Cli, ConvexHullClosesABareFanAndReplays) {
                again.string());
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(closed / f), slurp(again / f)) << f;
+}
+
+// --domain hull --box M: run.json says what was meshed, DIR/domain.poly is that PSLG (the
+// input's points first, then the rectangle's), the mesh verifies against it and not against
+// the input (whose regions domain is smaller), and the same options replay byte for byte.
+TEST_F(Cli, DomainHullInABoxIsRecordedWrittenAndVerifiedAgainstItsDomainPoly) {
+  const auto poly = dir_ / "lake.poly";
+  ASSERT_EQ(run("generate lake --set vertices=120 --set islands=2 --out " + poly.string()).status, 0);
+  const auto box = dir_ / "box", again = dir_ / "again";
+  auto m = run("mesh " + poly.string() + " --engine adaptive-shells --domain hull --box 0.25 --events --quiet --out " +
+               box.string());
+  ASSERT_EQ(m.status, 0) << m.out;
+  const auto json = nlohmann::json::parse(slurp(box / "run.json"));
+  ASSERT_EQ(json.at("status"), "ok");
+  EXPECT_EQ(json.at("domain").at("holes_ignored").get<int>(), 2);
+  EXPECT_EQ(json.at("parameters").at("domain"), "hull");
+  EXPECT_EQ(json.at("parameters").at("box_margin").get<double>(), 0.25);
+  EXPECT_EQ(json.at("domain").at("box_points_added").get<int>(), 4);
+  EXPECT_EQ(json.at("files").at("domain"), "domain.poly");
+  const drlab::Pslg input = drlab::read_poly(poly.string());
+  const drlab::Pslg meshed = drlab::read_poly((box / "domain.poly").string());
+  ASSERT_EQ(meshed.points.size(), input.points.size() + 4);
+  for (std::size_t i = 0; i < input.points.size(); ++i) EXPECT_EQ(meshed.points[i], input.points[i]) << i;
+  EXPECT_TRUE(meshed.holes.empty());
+  const auto ok = run("verify " + (box / "domain.poly").string() + " " + (box / "mesh").string() + " --out " +
+                      (dir_ / "v.json").string());
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  const auto against_input = run("verify " + poly.string() + " " + (box / "mesh").string() + " --out " +
+                                 (dir_ / "w.json").string());
+  EXPECT_EQ(against_input.status, 1) << against_input.out;  // the ring around the lake is not its domain
+  auto r = run("replay " + poly.string() + " " + (box / "events.jsonl").string() +
+               " --domain hull --box 0.25 --out " + again.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(box / f), slurp(again / f)) << f;
 }
 
 }  // namespace
