@@ -426,4 +426,28 @@ TEST_F(Cli, DomainHullInABoxIsRecordedWrittenAndVerifiedAgainstItsDomainPoly) {
   for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(box / f), slurp(again / f)) << f;
 }
 
+// drlab lfs: exact values as rationals of the squares, with their features; a bad point in a
+// points file is exit 2 at its line.
+TEST_F(Cli, LfsPrintsExactSquaresAndTheFeaturesThatRealiseThem) {
+  const auto sq = dir_ / "square.poly";
+  std::ofstream(sq) << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n";
+  const auto pts = dir_ / "points.txt";
+  std::ofstream(pts) << "# corner, then a quarter of the bottom side\n0 0\n0.25,0\n";
+  const auto r = run("lfs " + sq.string() + " 0.5,0.5 --points " + pts.string() + " --out " + (dir_ / "l.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(dir_ / "l.json"));
+  EXPECT_EQ(j.at("schema"), "drlab.lfs/1");
+  ASSERT_EQ(j.at("points").size(), 3u);
+  EXPECT_EQ(j.at("points")[0].at("lfs_squared"), "1/4");
+  EXPECT_EQ(j.at("points")[0].at("lfs").get<double>(), 0.5);
+  EXPECT_EQ(j.at("points")[1].at("lfs_squared"), "1");
+  EXPECT_EQ(j.at("points")[2].at("lfs_squared"), "9/16");
+  EXPECT_EQ(j.at("points")[2].at("d1_squared"), "1/16");
+  EXPECT_EQ(j.at("points")[1].at("lfs_features").size(), 2u);
+  std::ofstream(pts) << "0 0\n1 2 3\n";
+  const auto bad = run("lfs " + sq.string() + " --points " + pts.string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find(pts.string() + ":2: not a point"), std::string::npos) << bad.out;
+}
+
 }  // namespace

@@ -1,0 +1,150 @@
+// drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--out J]: the local feature size lfs(x)
+// (Definition 2.5.1) and the distinct input distance d1(x) (Definition 2.5.5) at each point,
+// computed exactly by the verifier's own geometry (verify/lfs.h), each as a decimal and as
+// the exact rational of its square, with the features that realise it.
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "engine/core/diagnostics.h"
+#include "engine/core/envelope.h"
+#include "engine/core/io.h"
+#include "verify/lfs.h"
+
+namespace drlab::cli {
+
+namespace {
+
+constexpr const char* kLfsSchema = "drlab.lfs/1";
+
+// "x,y" or "x y" (one point); false when it is not two finite numbers.
+bool parse_point(std::string text, Point2& p) {
+  for (char& c : text) {
+    if (c == ',' || c == '\t') c = ' ';
+  }
+  const char* b = text.data();
+  const char* e = b + text.size();
+  double v[2];
+  for (double& d : v) {
+    while (b < e && *b == ' ') ++b;
+    const auto r = std::from_chars(b, e, d);
+    if (r.ec != std::errc() || !std::isfinite(d)) return false;
+    b = r.ptr;
+  }
+  while (b < e && *b == ' ') ++b;
+  if (b != e) return false;
+  p = {v[0], v[1]};
+  return true;
+}
+
+// One point per line ("x y" or "x,y"); '#' starts a comment; blank lines are skipped.
+std::vector<Point2> read_points(const std::string& path) {
+  std::ifstream in(path);
+  Diagnostics problems;
+  if (!in) {
+    problems.add(path, 0, "cannot open file");
+    throw InputError(problems);
+  }
+  std::vector<Point2> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    Point2 p;
+    if (!parse_point(line, p)) {
+      problems.add(path, n, "not a point (two finite numbers, 'x y' or 'x,y'): '" + line + "'");
+      if (problems.full()) break;
+      continue;
+    }
+    if (out.size() >= kMaxSectionItems) {
+      problems.add(path, n, "more than " + std::to_string(kMaxSectionItems) + " points, the input limit");
+      break;
+    }
+    out.push_back(p);
+  }
+  if (!problems.empty()) throw InputError(problems);
+  return out;
+}
+
+nlohmann::json feature_json(const Pslg& g, const verify::Feature& f) {
+  const long long id = static_cast<long long>(f.index) + g.first_index;
+  if (!f.segment) return {{"kind", "point"}, {"id", id}, {"at", {g.points[f.index].x, g.points[f.index].y}}};
+  const Segment& s = g.segments[f.index];
+  return {{"kind", "segment"},
+          {"id", id},
+          {"vertices", {static_cast<long long>(s.a) + g.first_index, static_cast<long long>(s.b) + g.first_index}}};
+}
+
+}  // namespace
+
+void add_lfs_command(CLI::App& app, Runner& run) {
+  auto* sub = app.add_subcommand("lfs", "Exact local feature size (Definition 2.5.1) and distinct input distance d1 "
+                                        "(Definition 2.5.5) at given points, as JSON");
+  struct Args {
+    std::string input, points_file, out;
+    std::vector<std::string> points;
+  };
+  auto a = std::make_shared<Args>();
+  sub->add_option("input", a->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
+  sub->add_option("point", a->points, "Query points X,Y (as many as wanted)");
+  sub->add_option("--points", a->points_file, "A file of query points, one 'x y' or 'x,y' per line ('#' comments)")
+      ->check(CLI::ExistingFile);
+  CLI::Option* out_option = sub->add_option("--out", a->out, "Also write the JSON to this file");
+  sub->footer("Exit status: 0 printed (and written); 2 bad input, a bad point (file:line) or an unusable --out.");
+  run = [a, out_option]() {
+    const bool write = out_option->count() > 0;
+    if (write) check_output_file(a->out);
+    const Pslg g = load_pslg(a->input);
+    std::vector<Point2> queries;
+    for (const std::string& text : a->points) {
+      Point2 p;
+      if (!parse_point(text, p)) {
+        std::cerr << "drlab lfs: point '" << text << "' is not X,Y with two finite numbers\n";
+        return kExitBadInput;
+      }
+      queries.push_back(p);
+    }
+    if (!a->points_file.empty()) {
+      const std::vector<Point2> more = read_points(a->points_file);
+      queries.insert(queries.end(), more.begin(), more.end());
+    }
+    const verify::LfsIndex index(g);
+    nlohmann::json rows = nlohmann::json::array();
+    for (const Point2& x : queries) {
+      const verify::LfsValue v = index.query(x);
+      nlohmann::json row = {{"x", x.x}, {"y", x.y}};
+      if (v.has_lfs) {
+        row["lfs"] = verify::sqrt_approx(v.lfs2);
+        row["lfs_squared"] = verify::exact::str(v.lfs2);
+        row["lfs_features"] = {feature_json(g, v.lfs_pair[0]), feature_json(g, v.lfs_pair[1])};
+      } else {
+        row["lfs"] = nullptr;  // no two disjoint features: a single input point
+      }
+      if (v.has_d1) {
+        row["d1"] = verify::sqrt_approx(v.d1_2);
+        row["d1_squared"] = verify::exact::str(v.d1_2);
+        row["d1_feature"] = feature_json(g, v.d1_feature);
+      } else {
+        row["d1"] = nullptr;
+      }
+      row["features_visited"] = v.features_visited;
+      rows.push_back(std::move(row));
+    }
+    nlohmann::json j = envelope(kLfsSchema);
+    j["input"] = a->input;
+    j["definition"] = "lfs(x): radius of the smallest closed disc about x meeting two disjoint features (input points, "
+                      "closed input segments), Definition 2.5.1; d1(x): distance to the nearest feature not containing x, "
+                      "Definition 2.5.5. *_squared are exact rationals; lfs and d1 are their square roots in double.";
+    j["features"] = index.feature_count();
+    j["points"] = rows;
+    std::cout << j.dump(2) << '\n';
+    if (write) write_json(a->out, j);
+    return kExitOk;
+  };
+}
+
+}  // namespace drlab::cli

@@ -1,0 +1,189 @@
+#include "verify/lfs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <optional>
+#include <utility>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+namespace drlab::verify {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using BBox = bg::model::box<BPoint>;
+using Entry = std::pair<BBox, Feature>;
+
+struct LfsIndex::Tree {
+  bgi::rtree<Entry, bgi::rstar<16>> rtree;
+};
+
+namespace {
+
+BBox box_of(const Point2& a, const Point2& b) {
+  return BBox(BPoint(std::min(a.x, b.x), std::min(a.y, b.y)), BPoint(std::max(a.x, b.x), std::max(a.y, b.y)));
+}
+
+}  // namespace
+
+LfsIndex::LfsIndex(const Pslg& input) : input_(input), tree_(std::make_unique<Tree>()) {
+  std::vector<Entry> entries;
+  entries.reserve(feature_count());
+  for (Index i = 0; i < input.points.size(); ++i) {
+    entries.emplace_back(box_of(input.points[i], input.points[i]), Feature{false, i});
+  }
+  for (Index s = 0; s < input.segments.size(); ++s) {
+    entries.emplace_back(box_of(input.points[input.segments[s].a], input.points[input.segments[s].b]), Feature{true, s});
+  }
+  tree_->rtree = bgi::rtree<Entry, bgi::rstar<16>>(entries.begin(), entries.end());  // bulk loading
+}
+
+LfsIndex::~LfsIndex() = default;
+
+void LfsIndex::squared_distance(const Point2& x, const Feature& f, Rational& out) const {
+  if (!f.segment) {
+    exact::squared_distance(x, input_.points[f.index], out);
+    return;
+  }
+  const Point2& a = input_.points[input_.segments[f.index].a];
+  const Point2& b = input_.points[input_.segments[f.index].b];
+  // The nearest point of the closed segment: an endpoint, or the foot of the perpendicular
+  // when the projection parameter t = (x - a).(b - a) / |b - a|^2 lies in (0, 1).
+  Rational t, len2;
+  exact::dot(a, b, x, t);
+  if (t.sign() <= 0) {
+    exact::squared_distance(x, a, out);
+    return;
+  }
+  exact::squared_distance(a, b, len2);
+  if (t >= len2) {
+    exact::squared_distance(x, b, out);
+    return;
+  }
+  Rational c;
+  exact::cross(a, b, x, c);
+  out = c * c / len2;
+}
+
+bool LfsIndex::disjoint(const Feature& f, const Feature& g) const {
+  if (!f.segment && !g.segment) return f.index != g.index;
+  if (f.segment && g.segment) {
+    if (f.index == g.index) return false;
+    const Segment& s = input_.segments[f.index];
+    const Segment& t = input_.segments[g.index];
+    return s.a != t.a && s.a != t.b && s.b != t.a && s.b != t.b;
+  }
+  const Feature& p = f.segment ? g : f;
+  const Segment& s = input_.segments[(f.segment ? f : g).index];
+  return p.index != s.a && p.index != s.b;
+}
+
+LfsValue LfsIndex::query(const Point2& x) const {
+  // Search boxes about x of half-width r, doubled until both answers are at most r: a
+  // feature whose bounding box misses the square [x - r, x + r]^2 is farther than r in the
+  // maximum norm, so farther than r, and cannot change an lfs or a d1 that is <= r. The
+  // square's corners are rounded outward (one ulp), so it contains the exact one. The
+  // first r comes from the 8 nearest boxes (their distances in double are only a start).
+  const BPoint at(x.x, x.y);
+  double r = 0;
+  {
+    std::vector<Entry> near;
+    tree_->rtree.query(bgi::nearest(at, 8), std::back_inserter(near));
+    for (const Entry& e : near) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
+  }
+  const double scale = std::max({std::fabs(x.x), std::fabs(x.y), 1e-300});
+  r = std::max(r, scale * 0x1p-30);
+  std::vector<Entry> candidates;
+  std::vector<std::pair<Feature, Rational>> visited;
+  Rational d2, r2;
+  for (;;) {
+    LfsValue v;
+    std::optional<Rational> lfs2, d1_2;
+    const BBox window(BPoint(std::nextafter(x.x - r, -HUGE_VAL), std::nextafter(x.y - r, -HUGE_VAL)),
+                      BPoint(std::nextafter(x.x + r, HUGE_VAL), std::nextafter(x.y + r, HUGE_VAL)));
+    candidates.clear();
+    tree_->rtree.query(bgi::intersects(window), std::back_inserter(candidates));
+    // A deterministic order (points, then segments, by index): the witnesses do not depend
+    // on the R-tree's internal order.
+    std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
+      return a.second.segment != b.second.segment ? !a.second.segment : a.second.index < b.second.index;
+    });
+    // Exact distances, then the features in increasing distance (ties: the order above):
+    // lfs is the distance of the first feature disjoint from some feature before it (any
+    // disjoint pair's larger distance is that of its later member), and d1 the first
+    // nonzero distance. Only the features incident to one another are passed over, so this
+    // is O(k log k) for k candidates, not the k^2 of all pairs.
+    visited.clear();
+    for (const Entry& e : candidates) {
+      squared_distance(x, e.second, d2);
+      visited.emplace_back(e.second, d2);
+    }
+    std::stable_sort(visited.begin(), visited.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    for (std::size_t i = 0; i < visited.size(); ++i) {
+      const auto& [f, df2] = visited[i];
+      if (!d1_2 && df2.sign() > 0) {  // d = 0: f contains x
+        d1_2 = df2;
+        v.d1_feature = f;
+      }
+      if (!lfs2) {
+        for (std::size_t k = 0; k < i; ++k) {
+          if (!disjoint(visited[k].first, f)) continue;
+          lfs2 = df2;
+          v.lfs_pair[0] = visited[k].first;
+          v.lfs_pair[1] = f;
+          break;
+        }
+      }
+      if (lfs2 && d1_2) break;
+    }
+    v.features_visited = candidates.size();
+    r2 = Rational(r) * Rational(r);
+    const bool all_inside = candidates.size() == feature_count();
+    if (all_inside || (lfs2 && d1_2 && *lfs2 <= r2 && *d1_2 <= r2)) {
+      v.has_lfs = lfs2.has_value();
+      v.has_d1 = d1_2.has_value();
+      if (lfs2) v.lfs2 = *lfs2;
+      if (d1_2) v.d1_2 = *d1_2;
+      return v;
+    }
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;  // the whole plane: the next window holds everything
+  }
+}
+
+LfsValue lfs_brute_force(const LfsIndex& index, const Pslg& input, const Point2& x) {
+  std::vector<std::pair<Feature, Rational>> all;
+  for (Index i = 0; i < input.points.size(); ++i) all.emplace_back(Feature{false, i}, Rational());
+  for (Index s = 0; s < input.segments.size(); ++s) all.emplace_back(Feature{true, s}, Rational());
+  for (auto& [f, d2] : all) index.squared_distance(x, f, d2);
+  LfsValue v;
+  std::optional<Rational> lfs2, d1_2;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].second.sign() > 0 && (!d1_2 || all[i].second < *d1_2)) {
+      d1_2 = all[i].second;
+      v.d1_feature = all[i].first;
+    }
+    for (std::size_t j = i + 1; j < all.size(); ++j) {
+      if (!index.disjoint(all[i].first, all[j].first)) continue;
+      const Rational& m = all[i].second > all[j].second ? all[i].second : all[j].second;
+      if (!lfs2 || m < *lfs2) {
+        lfs2 = m;
+        v.lfs_pair[0] = all[i].first;
+        v.lfs_pair[1] = all[j].first;
+      }
+    }
+  }
+  v.features_visited = all.size();
+  v.has_lfs = lfs2.has_value();
+  v.has_d1 = d1_2.has_value();
+  if (lfs2) v.lfs2 = *lfs2;
+  if (d1_2) v.d1_2 = *d1_2;
+  return v;
+}
+
+double sqrt_approx(const Rational& r) { return std::sqrt(exact::approx(r)); }
+
+}  // namespace drlab::verify

@@ -1,0 +1,80 @@
+// Local feature size, exactly (Definition 2.5.1), and the distinct input distance d1
+// (Definition 2.5.5), relative to an input PSLG — the verifier's own (verify/ includes only
+// engine/core: this is a second opinion, not the engine's geometry).
+//
+// Features are the input points and the closed input segments. Two features are disjoint
+// when they share no point: a segment and its endpoint are not, two segments with a common
+// endpoint are not (the input is a valid PSLG: segments meet only at common endpoints, and
+// no point lies inside a segment). For a point x with double (so rational) coordinates the
+// squared distance d_f(x)^2 to every feature is an exact rational, and
+//
+//   lfs(x)^2 = min over disjoint features f, g of max(d_f^2, d_g^2)
+//            (the smallest closed disc about x that meets two disjoint features),
+//   d1(x)^2  = min over features f that do not contain x of d_f^2,
+//
+// both exact rationals. Queries take the features whose bounding boxes meet a square window
+// about x from a Boost.Geometry R-tree, doubling the window until both answers are within
+// its half-width (a feature outside is farther, so it cannot change them; the window is
+// rounded outward): every answer is decided by exact arithmetic over every feature that
+// matters. tests/verify/test_lfs.cpp compares with the brute force over all pairs.
+//
+// Designed for the proof checks: lfs at output vertices, at segment midpoints and on
+// integration cells (issue #11), and at every logged event of a run (issue #12), so one
+// LfsIndex is built per input and queried many times.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "engine/core/pslg.h"
+#include "verify/exact.h"
+
+namespace drlab::verify {
+
+// A feature: input point i (segment == false) or input segment i (segment == true).
+struct Feature {
+  bool segment = false;
+  Index index = kNoIndex;
+  friend bool operator==(const Feature&, const Feature&) = default;
+};
+
+struct LfsValue {
+  bool has_lfs = false;   // false when the input has no two disjoint features (one point)
+  bool has_d1 = false;    // false when every feature contains x
+  Rational lfs2;          // lfs(x)^2
+  Feature lfs_pair[2];    // two disjoint features the disc of radius lfs(x) meets
+  Rational d1_2;          // d1(x)^2
+  Feature d1_feature;     // the nearest feature that does not contain x
+  std::size_t features_visited = 0;
+};
+
+class LfsIndex {
+ public:
+  // `input` must be a valid PSLG (kernel/validate.h's rules); it is kept by reference.
+  explicit LfsIndex(const Pslg& input);
+  ~LfsIndex();
+  LfsIndex(const LfsIndex&) = delete;
+  LfsIndex& operator=(const LfsIndex&) = delete;
+
+  [[nodiscard]] LfsValue query(const Point2& x) const;
+
+  // Exact squared distance from x to a feature, and whether the feature contains x.
+  void squared_distance(const Point2& x, const Feature& f, Rational& out) const;
+  [[nodiscard]] bool disjoint(const Feature& f, const Feature& g) const;
+  [[nodiscard]] std::size_t feature_count() const { return input_.points.size() + input_.segments.size(); }
+
+ private:
+  struct Tree;
+  const Pslg& input_;
+  std::unique_ptr<Tree> tree_;
+};
+
+// The same by brute force over every feature and every pair (for tests: quadratic).
+LfsValue lfs_brute_force(const LfsIndex& index, const Pslg& input, const Point2& x);
+
+// "3.25" style decimal of sqrt(r) (r >= 0), correctly rounded to double then printed
+// shortest: for reading only.
+double sqrt_approx(const Rational& r);
+
+}  // namespace drlab::verify
