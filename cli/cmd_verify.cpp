@@ -45,6 +45,10 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "length (0 demands exactness)")
       ->capture_default_str()
       ->check(real_in(0, 1));
+  sub->add_option("--theorems", args->options.theorems,
+                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6 (README, "
+                  "\"Theorem checks\")")
+      ->delimiter(',');
   sub->add_option("--segment-ulps", args->options.segment_ulps,
                   "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")

@@ -81,7 +81,7 @@ bool LfsIndex::disjoint(const Feature& f, const Feature& g) const {
   return p.index != s.a && p.index != s.b;
 }
 
-LfsValue LfsIndex::query(const Point2& x) const {
+LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
   // Search boxes about x of half-width r, doubled until both answers are at most r: a
   // feature whose bounding box misses the square [x - r, x + r]^2 is farther than r in the
   // maximum norm, so farther than r, and cannot change an lfs or a d1 that is <= r. The
@@ -117,10 +117,17 @@ LfsValue LfsIndex::query(const Point2& x) const {
     // nonzero distance. Only the features incident to one another are passed over, so this
     // is O(k log k) for k candidates, not the k^2 of all pairs.
     visited.clear();
+    bool on_seen = false;
     for (const Entry& e : candidates) {
+      if (on != nullptr && e.second == *on) {
+        visited.emplace_back(e.second, Rational(0));
+        on_seen = true;
+        continue;
+      }
       squared_distance(x, e.second, d2);
       visited.emplace_back(e.second, d2);
     }
+    if (on != nullptr && !on_seen) visited.emplace_back(*on, Rational(0));
     std::stable_sort(visited.begin(), visited.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     for (std::size_t i = 0; i < visited.size(); ++i) {
       const auto& [f, df2] = visited[i];

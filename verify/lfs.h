@@ -57,7 +57,11 @@ class LfsIndex {
   LfsIndex(const LfsIndex&) = delete;
   LfsIndex& operator=(const LfsIndex&) = delete;
 
-  [[nodiscard]] LfsValue query(const Point2& x) const;
+  // `on`, when given, names a feature x lies on by the mesh's claim although its rounded
+  // coordinates may miss it by an ulp (a split point on its input segment, within the
+  // conformality check's tolerance): that feature's distance is taken as 0, so it contains
+  // x for d1 and is not disjoint-far for lfs, as for the exact point the engine meant.
+  [[nodiscard]] LfsValue query(const Point2& x, const Feature* on = nullptr) const;
 
   // Exact squared distance from x to a feature, and whether the feature contains x.
   void squared_distance(const Point2& x, const Feature& f, Rational& out) const;

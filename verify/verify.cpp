@@ -18,6 +18,7 @@
 #include "verify/input_domain.h"
 #include "verify/mesh_topology.h"
 #include "verify/point_grid.h"
+#include "verify/theorems.h"
 
 namespace drlab::verify {
 
@@ -1114,6 +1115,8 @@ Report Verifier::run() {
   if (!std::isfinite(opt_.segment_tol) || opt_.segment_tol < 0) {
     throw std::invalid_argument("segment_tol must be a finite number >= 0");
   }
+  // Unknown theorem names and bad angle bounds throw std::invalid_argument before any work.
+  const std::vector<const TheoremCheck*> theorems = select_theorems(opt_.theorems);
   // AngleBound validates the bounds (throws std::invalid_argument): fail before any work.
   for (const auto& bound : {opt_.min_angle_deg, opt_.max_angle_deg}) {
     if (bound) {
@@ -1167,6 +1170,21 @@ Report Verifier::run() {
 
   Report report;
   report.checks = {std::move(cpx), std::move(del), std::move(conf), std::move(ang), std::move(hol)};
+  if (!theorems.empty()) {
+    const LfsIndex lfs(in_);
+    lap("lfs_index");
+    std::vector<Index> on_segment(P_.size(), kNoIndex);
+    for (std::size_t s = 0; s < chain_.size(); ++s) {
+      for (std::size_t i = 1; i + 1 < chain_[s].size(); ++i) on_segment[chain_[s][i]] = static_cast<Index>(s);
+    }
+    const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment};
+    std::vector<CheckResult> results;
+    for (const TheoremCheck* t : theorems) {
+      results.push_back(t->run(ti));
+      lap(std::string(t->name).c_str());
+    }
+    for (CheckResult& c : results) report.checks.push_back(std::move(c));
+  }
   std::size_t used = 0, boundary = 0;
   for (Index v = 0; v < P_.size(); ++v) used += topo_.vertex_used(v);
   for (const auto& e : topo_.edges()) boundary += e.kind == MeshTopology::EdgeKind::Boundary;
@@ -1174,7 +1192,8 @@ Report Verifier::run() {
                {"segment_tol", opt_.segment_tol},
                {"segment_ulps", opt_.segment_ulps},
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
-               {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)}};
+               {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)},
+               {"theorems", opt_.theorems}};
   report.setup = json{
       {"options", options},
       {"arithmetic",

@@ -68,6 +68,9 @@ struct Options {
   double segment_ulps = 1;
   std::optional<double> min_angle_deg;  // in [0, 180]
   std::optional<double> max_angle_deg;  // in [0, 180]
+  // Theorem checks to run after the basic ones (verify/theorems.h: names of its table, or
+  // "output" for all); each adds a CheckResult.
+  std::vector<std::string> theorems;
 };
 
 struct CheckResult {

@@ -1,0 +1,101 @@
+// Theorem checks on finished meshes (verify/theorems.h): each passes on a mesh that meets its
+// hypotheses, reports itself not applicable (and passes vacuously) where a hypothesis fails,
+// and its measurement fails on a configuration that breaks the claim.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "verify/theorems.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Pslg;
+using drlab::TriMesh;
+using drlab::verify::Options;
+using drlab::verify::Rational;
+
+const drlab::verify::CheckResult& find(const drlab::verify::Report& r, const std::string& name) {
+  const auto* c = r.find(name);
+  if (c == nullptr) throw std::logic_error("no check " + name);
+  return *c;
+}
+
+TEST(Theorems, Lemma256HoldsOnAConformingDelaunayMeshOfTheSquare) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  m.segments = g.segments;
+  Options o;
+  o.theorems = {"output"};
+  const drlab::verify::Report r = drlab::verify::verify_mesh(g, m, o);
+  ASSERT_TRUE(r.passed()) << r.to_json().dump(1);
+  const auto& c = find(r, "lemma-2.5.6");
+  EXPECT_TRUE(c.details.at("applicable").get<bool>());
+  EXPECT_EQ(c.details.at("items"), 4);
+  // Each corner: the nearest vertex is 1 away and d1 = 1, so |p - q|^2 / (2 d1^2) = 1/2.
+  EXPECT_EQ(c.worst.at("ratio_exact"), "1/2");
+}
+
+// A free input point 1/8 above a segment's midpoint: its d1 is 1/8 (the segment) while its
+// nearest other point is an endpoint sqrt(17/64) away, so the ratio is 17/2 > 1: the
+// measurement fails. The lemma does not apply (the point lies in the segment's diametral
+// circle), so on a mesh the check says so and passes vacuously.
+TEST(Theorems, Lemma256MeasurementFailsWhereItsClaimIsBrokenAndTheCheckSaysNotApplicable) {
+  Pslg h;
+  h.points = {{0, 0}, {1, 0}, {0.5, 0.125}};
+  h.segments = {{0, 1, 0}};
+  const drlab::verify::LfsIndex lfs_h(h);
+  const auto bad = drlab::verify::lemma_2_5_6_ratios(h.points, lfs_h);
+  ASSERT_EQ(bad.items, 3u);
+  EXPECT_EQ(bad.above_bound, 1u);
+  EXPECT_EQ(bad.worst_point, 2u);
+  // |p - q|^2 = 0.25 + 1/64 = 17/64, d1^2 = 1/64: ratio 17/2.
+  EXPECT_EQ(bad.worst, Rational(17, 2));
+
+  // A mesh of the triangle 0-1-2 (its sides made segments): the point 2 lies in the bottom
+  // side's diametral circle, so in conforming mode the delaunay check fails and the lemma
+  // does not apply; the check passes vacuously, says why, and still reports the measurement.
+  TriMesh mesh;
+  mesh.points = h.points;
+  mesh.triangles = {{{0, 1, 2}}};
+  Pslg closed = h;
+  closed.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  mesh.segments = closed.segments;
+  Options o;
+  o.theorems = {"lemma-2.5.6"};
+  const auto r = drlab::verify::verify_mesh(closed, mesh, o);
+  const auto& c = find(r, "lemma-2.5.6");
+  EXPECT_FALSE(c.details.at("applicable").get<bool>()) << c.details.dump(1);
+  EXPECT_TRUE(c.passed);
+  EXPECT_EQ(c.details.at("points_above_bound"), 1);
+  Pslg square_and_point;
+  square_and_point.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.0625}};
+  square_and_point.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+  TriMesh sm;
+  sm.points = square_and_point.points;
+  sm.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  sm.segments = square_and_point.segments;
+  const auto rs = drlab::verify::verify_mesh(square_and_point, sm, o);
+  const auto& cs = find(rs, "lemma-2.5.6");
+  EXPECT_FALSE(cs.details.at("applicable").get<bool>()) << cs.details.dump(1);
+  EXPECT_TRUE(cs.passed);  // vacuously, and it says why
+  EXPECT_NE(cs.details.at("hypothesis_not_met").get<std::string>().find("diametral"), std::string::npos);
+  EXPECT_GE(cs.details.at("points_above_bound").get<int>(), 1);  // the measurement still sees it
+}
+
+TEST(Theorems, AnUnknownTheoremNameIsRefusedNamingTheKnownOnes) {
+  try {
+    (void)drlab::verify::select_theorems({"lemma-9.9.9"});
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lemma-2.5.6"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(drlab::verify::select_theorems({"output", "lemma-2.5.6"}).size(),
+            drlab::verify::theorem_checks().size());
+}
+
+}  // namespace

@@ -1,0 +1,65 @@
+// Theorem checks on a finished mesh (issue #11, "Output theorems"): each claim of the thesis
+// about an output, checked exactly against the input and the mesh, after the basic checks
+// of verify.h (which decide the hypotheses most theorems share: a conforming Delaunay mesh,
+// empty diametral circles). `drlab verify --theorems NAME[,NAME...]` or `--theorems output`
+// (every check of this table) runs them; each becomes one more CheckResult of the report.
+//
+// A theorem check reports, in its details: `theorem` (where the thesis states it),
+// `applicable` and, when not, `hypothesis_not_met` (the hypothesis that fails, so the claim
+// says nothing: the check then passes, vacuously, and says so); `items` checked; `worst`
+// beside `bound` with a `witness`. It fails only when its hypotheses hold and the claim does
+// not: drlab verify then exits 1. Per-event checks along a run (issue #12) will reuse the
+// same table shape and the same prepared values (verify/lfs.h's index).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/pslg.h"
+#include "verify/lfs.h"
+#include "verify/verify.h"
+
+namespace drlab::verify {
+
+// What every theorem check reads: the input, the mesh, the basic checks' results (for the
+// hypotheses) and the exact lfs / d1 of the input, computed once.
+struct TheoremInput {
+  const Pslg& input;
+  const TriMesh& mesh;
+  const Report& basic;   // complex, delaunay, conformality, angles, holes
+  const Options& options;
+  const LfsIndex& lfs;
+  // Per mesh vertex: the input segment whose chain (conformality check) it lies inside, or
+  // kNoIndex. Such a vertex is on that segment for lfs and d1 (LfsIndex::query's `on`).
+  const std::vector<Index>& on_segment;
+};
+
+struct TheoremCheck {
+  std::string_view name;     // as on the command line: "lemma-2.5.6"
+  std::string_view theorem;  // "Lemma 2.5.6"
+  std::string_view what;     // one line: the claim
+  CheckResult (*run)(const TheoremInput&);
+};
+
+// Every theorem check, in the order `--theorems output` runs them.
+const std::vector<TheoremCheck>& theorem_checks();
+
+// The named checks ("output" expands to all); throws std::invalid_argument naming an
+// unknown one and the known names.
+std::vector<const TheoremCheck*> select_theorems(const std::vector<std::string>& names);
+
+// Lemma 2.5.6's measurement, without its hypotheses: for every point p of `points`, the
+// nearest other point q and the exact ratio |p - q|^2 / (2 d1(p)^2) (the lemma claims <= 1;
+// d1 relative to the input of `lfs`). Points with no d1 are skipped. For the check above and
+// for tests that show the measurement fails on a configuration that breaks the claim.
+struct NearestNeighbourRatio {
+  std::size_t items = 0;
+  Rational worst = -1;          // the largest ratio (-1: no item)
+  Index worst_point = kNoIndex, worst_neighbour = kNoIndex;
+  std::size_t above_bound = 0;  // points with ratio > 1
+};
+NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, const LfsIndex& lfs,
+                                         const std::vector<Index>& on_segment = {});
+
+}  // namespace drlab::verify
