@@ -30,11 +30,15 @@ namespace {
 // input's θ* it was evaluated at: the claim `drlab verify --min-angle/--max-angle` checks on
 // an `ok` run. θ* is measured on the PSLG the engine meshes (with --convex-hull, the closed
 // hull's).
-nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& input) {
+// For chew the theorem also needs Chew's hypotheses, which the run checked on its pre-split
+// input (engine_report.chew.hypotheses_hold).
+nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& input,
+                              const nlohmann::json& report) {
   const Pslg meshed = o.convex_hull ? kernel::close_convex_hull(input).pslg : input;
   const nlohmann::json theta = inspect::pslg_info(meshed).at("min_input_angle");
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
-  const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg);
+  const bool chew_hypotheses = report.contains("chew") && report.at("chew").value("hypotheses_hold", false);
+  const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg, chew_hypotheses);
   return {{"theorem", to_string(row.guarantee)},
           {"theta_star_deg", theta_deg},
           {"min_angle_deg", b.min_deg ? nlohmann::json(*b.min_deg) : nlohmann::json(nullptr)},
@@ -200,7 +204,7 @@ int run_mesh(MeshArgs& args) {
       {"input", args.input},
       {"parameters", parameters_json(args, time_limit_s)},
       {"status", to_string(result.status)},
-      {"guarantee", guarantee_json(row, o, input)},
+      {"guarantee", guarantee_json(row, o, input, result.report)},
       {"counts",
        {{"input_points", input.points.size()},
         {"input_segments", input.segments.size()},

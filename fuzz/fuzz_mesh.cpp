@@ -83,7 +83,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
 
   for (const engines::EngineRow* row : rows) {
-    if (fuzz::chew_presplit_exceeds_budget(row->name, input, kMaxSteiner)) continue;
     engines::EngineOptions o;
     o.engine = row->id;
     o.min_angle_deg = row->natural_min_angle_deg;
@@ -105,7 +104,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (run.status != RunStatus::Ok) continue;
 
-    const AngleBounds b = guaranteed_angles(row->guarantee, o.min_angle_deg, theta_deg);
+    // chew's theorem also needs Chew's hypotheses, which the run checked (engine_report.chew).
+    const bool chew_hypotheses = run.report.contains("chew") && run.report.at("chew").value("hypotheses_hold", false);
+    const AngleBounds b = guaranteed_angles(row->guarantee, o.min_angle_deg, theta_deg, chew_hypotheses);
     verify::Options vo;
     vo.constrained = row->output == engines::OutputKind::ConstrainedDelaunay;
     // As in the corpus test: the margin absorbs the rounding of the double bound itself.

@@ -90,27 +90,6 @@ inline void report_known_once(const char* name, const char* what, const std::str
   }
 }
 
-// A known violation that is a hang, so it must be recognised before the run: Chew's
-// pre-split (section 1.2: every segment cut into pieces of length in [h, sqrt 3 h], h the
-// shortest input segment by default) places its points before the refinement loop and so
-// outside --max-steiner and --time-limit; on a 10^12 x 1 rectangle that is 10^12 points.
-// True when the pre-split alone would exceed the Steiner budget (then chew is not run).
-inline bool chew_presplit_exceeds_budget(std::string_view engine, const Pslg& g, std::uint64_t max_steiner) {
-  if (engine != "chew" || g.segments.empty() || strict_mode()) return false;
-  const auto length = [&](const Segment& s) {
-    return std::hypot(g.points[s.b].x - g.points[s.a].x, g.points[s.b].y - g.points[s.a].y);
-  };
-  double h = INFINITY;
-  for (const Segment& s : g.segments) h = std::min(h, length(s));
-  double points = 0;
-  for (const Segment& s : g.segments) points += std::ceil(length(s) / (std::sqrt(3.0) * h)) - 1;
-  if (!(points > static_cast<double>(max_steiner))) return false;
-  report_known_once("chew-presplit-unbounded",
-                    "chew's pre-split ignores --max-steiner and --time-limit: an input whose longest segment is "
-                    "many times its shortest runs without end", "predicted pre-split points: " + std::to_string(points));
-  return true;
-}
-
 // Returns when `o` is a known violation (after reporting it, once per name), else traps.
 inline void known_or_violated(const Outcome& o, const std::string& contract, const std::string& detail) {
   if (!strict_mode()) {

@@ -27,6 +27,12 @@ enum class AngleGuarantee {
   // bounds up to B = 1/8 (κ ≈ 20.7°), but "in the presence of input angles smaller than 60
   // degrees, some bad shaped triangles can appear": κ when κ <= 20.7° and θ* >= π/3.
   CgalDocumented,
+  // Chew's first algorithm (§1.2; L. P. Chew, TR 89-983, 1989): every triangle has
+  // circumradius <= h and every edge length >= h, so every angle is >= arcsin(1/2) = 30° and
+  // <= 180° − 2·30° = 120°. It holds when θ* >= 30° (a smaller input angle is an output
+  // angle) and Chew's hypotheses hold on the pre-split input: pieces in [h, √3 h] and no two
+  // vertices closer than h but the two ends of a corner (engine_report.chew.hypotheses_hold).
+  Chew,
 };
 
 inline constexpr EnumName<AngleGuarantee> kAngleGuaranteeNames[] = {
@@ -34,6 +40,7 @@ inline constexpr EnumName<AngleGuarantee> kAngleGuaranteeNames[] = {
     {AngleGuarantee::Ruppert, "ruppert"},
     {AngleGuarantee::Adaptive, "adaptive"},
     {AngleGuarantee::CgalDocumented, "cgal-documented"},
+    {AngleGuarantee::Chew, "chew"},
 };
 constexpr std::string_view to_string(AngleGuarantee g) { return name_of(kAngleGuaranteeNames, g); }
 
@@ -62,7 +69,10 @@ inline double max_angle_crossover_deg() { return deg(std::asin((std::sqrt(3.0) -
 // theta_star_deg: the input's smallest angle between two segments at a common endpoint
 // (90 when no two segments meet; anything above 60 is read as π/3, as the thesis does). Bounds are the theorem's values, not rounded; a checker
 // comparing measured angles with them should allow for the rounding of the bound itself.
-inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double theta_star_deg) {
+// chew_hypotheses: for AngleGuarantee::Chew, whether the run found Chew's hypotheses to hold
+// on its pre-split input (engine_report.chew.hypotheses_hold); ignored otherwise.
+inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double theta_star_deg,
+                                     bool chew_hypotheses = true) {
   using namespace guarantees;
   AngleBounds b;
   switch (g) {
@@ -85,6 +95,17 @@ inline AngleBounds guaranteed_angles(AngleGuarantee g, double kappa_deg, double 
       } else {
         b.min_deg = kappa_deg;
         b.why = "CGAL's Delaunay_mesher_2 documentation: kappa <= 20.7 deg, input angles >= 60 deg";
+      }
+      return b;
+    case AngleGuarantee::Chew:
+      if (theta_star_deg < 30.0) {
+        b.why = "theta* below 30 deg: no guarantee (Chew 1989)";
+      } else if (!chew_hypotheses) {
+        b.why = "Chew's hypotheses fail after the pre-split (vertices closer than h, or pieces outside [h, sqrt 3 h])";
+      } else {
+        b.min_deg = 30.0;
+        b.max_deg = 120.0;
+        b.why = "Chew 1989 (section 1.2): circumradius <= h and edges >= h give angles in [30, 120] deg";
       }
       return b;
     case AngleGuarantee::Adaptive:

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <type_traits>
@@ -19,6 +20,7 @@
 #include "engine/engines/refinement.h"
 #include "engine/engines/registry.h"
 #include "engine/kernel/constructions.h"
+#include "engine/kernel/uniform.h"
 #include "engine/policies/quality.h"
 #include "engine/policies/quality_chew.h"
 #include "engine/refine/events.h"
@@ -80,31 +82,93 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, r
   return added;
 }
 
-// Chew's pre-splitting: each segment of length L into n = ceil(L / (√3 h)) equal pieces,
-// whose length L/n lies in [h, √3 h] whenever L >= h. When the rounded quotient lands just
-// above an integer, n − 1 pieces of length ≤ √3 h already suffice (checked directly on the
-// rounded values, no tolerance).
+// Chew's pre-split (§1.2; Chew 1989): every segment cut into n equal pieces of length in
+// [h, √3 h], before the loop, which never splits a segment again. The piece counts are
+// decided exactly (kernel::uniform_pieces: n is the smallest with L/n <= √3 h) and the points
+// are the correctly rounded points at i/n of their input segment (state.point_on_input).
+//
+// h. Given (--h > 0): used as given. Otherwise the default rule (kernel::largest_uniform_h):
+// the largest h no longer than the shortest segment for which EVERY segment allows pieces in
+// [h, √3 h] — a segment of length L does iff h <= L/2 or L/√3 <= h <= L (the gap (L/2, L/√3)
+// is where one piece is too long and two too short). The shortest segment itself is that h
+// unless some segment's length lies in (√3 L_min, 2 L_min); then h drops to a smaller
+// candidate (some L_i / 2, at worst L_min / 2). Candidates are rounded down to doubles and
+// tested exactly.
+//
+// A given h that some segment does not allow (L < h, or L in (√3 h, 2 h)): that segment
+// gets the fallback n = the smallest count with pieces <= √3 h (the bound Chew's lemma on
+// circumcenters needs; engine/policies/encroachment_chew.h), its pieces shorter than h; the
+// number of such segments is run.json's engine_report.chew.segments_outside_range.
+struct ChewPlan {
+  double h = 0;
+  bool default_h = false;
+  double shortest_segment = 0;
+  std::vector<kernel::UniformPieces> pieces;  // per current subsegment, in order
+  std::uint64_t points = 0;                   // Σ (n − 1), saturating at 2^63
+  bool saturated = false;
+  std::size_t outside_range = 0;
+};
+
+inline ChewPlan plan_chew_presplit(const RefinementSetup& s, double h_option) {
+  ChewPlan plan;
+  std::vector<CGAL::Gmpq> lengths;
+  for (const state::Subsegment& sub : s.state.subsegments) {
+    lengths.push_back(kernel::squared_distance_exact(s.tri.point(sub.a), s.tri.point(sub.b)));
+  }
+  if (!lengths.empty()) {
+    plan.shortest_segment = kernel::sqrt_down(*std::min_element(lengths.begin(), lengths.end()));
+  }
+  plan.default_h = !(h_option > 0);
+  plan.h = plan.default_h ? kernel::largest_uniform_h(lengths) : h_option;
+  if (!(plan.h > 0)) return plan;  // no segments: nothing to pre-split, and no size
+  constexpr std::uint64_t kCap = std::uint64_t{1} << 63;
+  for (const CGAL::Gmpq& l2 : lengths) {
+    const kernel::UniformPieces p = kernel::uniform_pieces(l2, plan.h);
+    plan.pieces.push_back(p);
+    if (!p.within) ++plan.outside_range;
+    if (p.saturated || plan.points > kCap - p.n) {
+      plan.saturated = true;
+      plan.points = kCap;
+    } else if (!plan.saturated) {
+      plan.points += p.n - 1;
+    }
+  }
+  return plan;
+}
+
+// Places the planned points. The time limit is checked every 256 points; returns the stop
+// (budget-exhausted on time, precision-floor when a rounded point cannot be placed) or none.
 template <class Sink>
-void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs, std::uint64_t& step) {
+std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& plan, refine::RunObserver<Sink>& obs,
+                                          std::uint64_t& step, std::chrono::steady_clock::time_point t0,
+                                          double time_limit_s, std::uint64_t& placed) {
   const std::size_t count = s.state.subsegments.size();
   for (std::uint32_t k = 0; k < count; ++k) {
     const state::Subsegment sub = s.state.subsegments[k];
-    const Point2 a = s.tri.point(sub.a), b = s.tri.point(sub.b);
-    const double len = kernel::distance(a, b);
-    const double most = std::sqrt(3.0) * h;  // the longest piece allowed
-    auto n = static_cast<std::size_t>(std::ceil(len / most));
-    if (n > 1 && len / static_cast<double>(n - 1) <= most) --n;
+    const std::uint64_t n = plan.pieces[k].n;
     Index prev = sub.a;
     std::uint32_t cur = k;
-    for (std::size_t i = 1; i < n; ++i) {
+    for (std::uint64_t i = 1; i < n; ++i) {
+      if ((placed & 255) == 0 && seconds_since(t0) > time_limit_s) {
+        return refine::Stop{RunStatus::BudgetExhausted,
+                            "time limit of " + std::to_string(time_limit_s) + " s reached during chew's pre-split, after " +
+                                std::to_string(placed) + " of " + std::to_string(plan.points) + " points"};
+      }
       // The point at i/n of the segment, exactly, rounded once (kernel::point_on_segment).
       const kernel::SegmentParam t =
           sub.t0 + (sub.t1 - sub.t0) * kernel::SegmentParam(static_cast<long>(i), static_cast<long>(n));
       const Point2 p = s.state.point_on_input(sub.input_segment, t);
       const state::Subsegment piece = s.state.subsegments[cur];
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
-      if (!r.inserted) break;
+      if (!r.inserted) {
+        const double len = kernel::distance(s.tri.point(prev), s.tri.point(piece.b));
+        return refine::Stop{RunStatus::PrecisionFloor,
+                            "chew's pre-split point " + std::to_string(i) + "/" + std::to_string(n) + " of segment " +
+                                std::to_string(sub.input_segment) + " cannot be placed at its rounded coordinates",
+                            {"split", len}};
+      }
       ++step;
+      ++placed;
       s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step, piece.imaginary_segment);
       cur = s.state.split_subsegment(cur, r.vertex, 2, false, t).second;
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
@@ -113,6 +177,30 @@ void chew_presplit(RefinementSetup& s, double h, refine::RunObserver<Sink>& obs,
       prev = r.vertex;
     }
   }
+  return std::nullopt;
+}
+
+// Chew's hypotheses on the triangulation the loop starts from (encroachment_chew.h): every
+// pre-split piece in [h, √3 h] and every edge of the domain at least h long, except an edge
+// that closes a corner triangle (its other two edges are segment pieces at a common input
+// vertex: at an input angle below 60° the first pieces' far ends are closer than h, Chew's
+// corner case, and the 30° bound is the input angle's). Decided exactly.
+inline bool chew_hypotheses_hold(const mesh::Triangulation& tri, const ChewPlan& plan) {
+  if (plan.outside_range > 0) return false;
+  const CGAL::Gmpq h2 = CGAL::Gmpq(plan.h) * CGAL::Gmpq(plan.h);
+  std::map<std::pair<Index, Index>, bool> short_edges;  // edge -> exempt
+  for (mesh::TriId t = 0; t < tri.tri_slots(); ++t) {
+    const mesh::Tri& tr = tri.tri(t);
+    if (tr.is_ghost() || tr.outside) continue;
+    for (int i = 0; i < 3; ++i) {
+      const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
+      if (kernel::squared_distance_exact(tri.point(a), tri.point(b)) >= h2) continue;
+      const bool corner = tr.is_constrained(mesh::next3(i)) && tr.is_constrained(mesh::prev3(i));
+      auto [it, fresh] = short_edges.try_emplace({std::min(a, b), std::max(a, b)}, corner);
+      if (!fresh) it->second = it->second || corner;
+    }
+  }
+  return std::all_of(short_edges.begin(), short_edges.end(), [](const auto& e) { return e.second; });
 }
 
 template <class Split, class Quality, class Steiner, class Encroach, class Sink>
@@ -132,18 +220,34 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   if constexpr (requires { quality.points; }) quality.points = &s.tri.points();
   double h = o.h;
   constexpr bool kChew = std::is_same_v<Quality, policies::ChewQuality>;
+  ChewPlan chew;
+  std::uint64_t presplit_placed = 0;
+  bool chew_hypotheses = false;
+  std::optional<refine::Stop> early;  // a pre-split that ended the run before the loop
   if constexpr (kChew) {
-    if (h <= 0) {
-      h = std::numeric_limits<double>::infinity();
-      for (const auto& in : s.state.input_segments) h = std::min(h, kernel::distance(input.points[in.a], input.points[in.b]));
-    }
+    chew = plan_chew_presplit(s, o.h);
+    h = chew.h;
     quality.h = h;
-    chew_presplit(s, h, obs, step);
+    if (chew.saturated || chew.points > o.max_steiner) {
+      // Bounded before any point is placed: the count is known exactly from the plan.
+      early = refine::Stop{RunStatus::BudgetExhausted,
+                           "chew's pre-split needs " + (chew.saturated ? std::string("more than 2^62") : std::to_string(chew.points)) +
+                               " points at h = " + std::to_string(h) + ", more than the Steiner point limit of " +
+                               std::to_string(o.max_steiner) + "; none placed"};
+    } else {
+      early = chew_presplit(s, chew, obs, step, t0, o.time_limit_s, presplit_placed);
+    }
+    if (!early) chew_hypotheses = chew_hypotheses_hold(s.tri, chew);
   }
   const double t_setup = seconds_since(t0);
   refine::RefineOptions ro;
   ro.max_steiner = o.max_steiner;
   ro.time_limit_s = o.time_limit_s;
+  if constexpr (kChew) {
+    // --max-steiner and --time-limit bound the pre-split and the loop together.
+    ro.max_steiner = o.max_steiner - presplit_placed;
+    ro.time_limit_s = std::max(0.0, o.time_limit_s - t_setup);
+  }
   ro.order = parse_order(o.order);
   ro.split_all_encroached = !o.split_one_encroached;
   if (o.progress != nullptr) {
@@ -160,7 +264,12 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   const auto t1 = std::chrono::steady_clock::now();
   refine::Refiner<Split, Quality, Steiner, Encroach, Sink> refiner(s.tri, s.state, split, quality, steiner, encroach,
                                                                    obs, ro);
-  const refine::RefineStatus status = refiner.run(step);
+  refine::RefineStatus status;
+  if (early) {
+    status = {early->status, std::move(early->detail), step, early->floor};
+  } else {
+    status = refiner.run(step);
+  }
   const double t_refine = seconds_since(t1);
   run.status = status.status;
   run.mesh = s.tri.to_mesh(o.whole_hull);
@@ -210,7 +319,37 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.report["policies"] = {{"split", Split::kName}, {"quality", Quality::kName}, {"encroachment", Encroach::kName}};
   if constexpr (requires { encroach.disc; }) run.report["diametral_disc"] = name_of(kernel::kDiametralDiscNames, encroach.disc);
   if constexpr (Sink::kEnabled) run.report["event_schema"] = refine::kEventSchema;
-  if constexpr (kChew) run.report["h"] = h;
+  if constexpr (kChew) {
+    run.report["h"] = h;
+    // Domain triangles of the output whose circumradius still exceeds h (exact): 0 unless a
+    // circumcenter was hidden from its triangle or a budget ended the run.
+    std::size_t above_h = 0;
+    for (const auto& t : run.mesh.triangles) {
+      if (kernel::compare_circumradius(run.mesh.points[t.v[0]], run.mesh.points[t.v[1]], run.mesh.points[t.v[2]], h) ==
+          kernel::Sign::Positive) {
+        ++above_h;
+      }
+    }
+    nlohmann::json rejected = nlohmann::json::object();
+    for (const auto& row : refine::kRejectReasonNames) {
+      if (row.value != refine::RejectReason::None) rejected[std::string(row.name)] = refiner.rejected_count(row.value);
+    }
+    run.report["chew"] = {{"h", h},
+                          {"h_rule", chew.default_h ? "default" : "given"},
+                          {"shortest_segment", chew.shortest_segment},
+                          {"presplit_points", presplit_placed},
+                          {"presplit_planned", chew.saturated ? nlohmann::json(nullptr) : nlohmann::json(chew.points)},
+                          {"segments_outside_range", chew.outside_range},
+                          {"hypotheses_hold", chew_hypotheses},
+                          {"hidden_committed", refiner.hidden_committed_count()},
+                          {"rejected", rejected},
+                          {"triangles_above_h", above_h}};
+    if (status.status == RunStatus::Ok && above_h > 0) {
+      run.report["status_detail"] = std::to_string(above_h) +
+                                    " triangles keep a circumradius above h: their circumcenters lay beyond a segment "
+                                    "(Chew's hypotheses fail on this input; engine_report.chew)";
+    }
+  }
   run.report["timings_s"] = {{"setup", t_setup}, {"refine", t_refine}};
   run.report["diagnostics"] = obs.shrink().diagnostics(s.state);
   return run;

@@ -9,10 +9,12 @@
 #include "engine/engines/cgal/cgal_engine.h"
 #include "engine/engines/refine_with.h"
 #include "engine/policies/encroachment.h"
+#include "engine/policies/encroachment_chew.h"
 #include "engine/policies/quality_adaptive.h"
 #include "engine/policies/quality_chew.h"
 #include "engine/policies/quality_ruppert.h"
 #include "engine/policies/split_midpoint.h"
+#include "engine/policies/split_none.h"
 #include "engine/policies/split_shells.h"
 #include "engine/policies/steiner_circumcenter.h"
 
@@ -85,10 +87,13 @@ std::vector<EngineRow> make_rows() {
           "visible encroaching points only, (QUALITY') with the yield conditions of Figure 31; shell splits "
           "integrate the augmenting that §6.2.1's Assumption 5.4.1 requires",
           KappaHat, 26.45, ConstrainedDelaunay, AngleGuarantee::Adaptive),
-      refinement_row<MidpointSplit, ChewQuality, CircumcenterPoint, DelaunayEncroachment>(
+      refinement_row<NoSplit, ChewQuality, CircumcenterPoint, NoEncroachment>(
           EngineId::Chew, "chew", "§1.2",
-          "Chew's uniform baseline: segments pre-split to [h, √3 h], circumradius > h attacked", Unused, 20.7,
-          ConformingDelaunay, AngleGuarantee::None),
+          "Chew's first algorithm (1989): segments pre-split into pieces of length in [h, √3 h], then the "
+          "circumcenter of every triangle of circumradius > h inserted into a constrained Delaunay triangulation; no "
+          "encroachment, no later segment split, no rejection. Promises edges in [h, 2h] and angles in [30°, 120°] "
+          "on inputs with θ* >= 30° and no vertices closer than h (engine_report.chew)",
+          Unused, 20.7, ConstrainedDelaunay, AngleGuarantee::Chew),
       {EngineId::Cgal, "cgal", "reference peer",
        "CGAL's Delaunay_mesher_2 driven one point at a time under the same budgets, shape bound B = sin²κ, size "
        "bound --max-edge, hole seeds passed",

@@ -64,6 +64,7 @@ enum class RejectReason : std::uint8_t {
   OutsideHull,    // it lies outside Ω's triangulation (cannot happen under Assumption 2.2.1(d))
   OutsideDomain,  // it lies in a hole or the exterior (Triangle's domain semantics)
   Precision,      // it rounds onto an existing vertex: the precision floor
+  OnSegment,      // it lies exactly on a constrained edge (chew; the others reject it as Encroaches)
 };
 inline constexpr EnumName<RejectReason> kRejectReasonNames[] = {
     {RejectReason::None, "none"},
@@ -71,6 +72,7 @@ inline constexpr EnumName<RejectReason> kRejectReasonNames[] = {
     {RejectReason::OutsideHull, "outside-hull"},
     {RejectReason::OutsideDomain, "outside-domain"},
     {RejectReason::Precision, "precision"},
+    {RejectReason::OnSegment, "on-segment"},
 };
 constexpr std::string_view to_string(RejectReason r) { return name_of(kRejectReasonNames, r); }
 

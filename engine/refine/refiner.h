@@ -44,6 +44,7 @@
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -179,6 +180,11 @@ class Refiner {
   }
 
   [[nodiscard]] std::uint64_t rejected_count() const { return rejected_; }
+  // Rejected circumcenters by reason (indexed by RejectReason).
+  [[nodiscard]] std::uint64_t rejected_count(RejectReason r) const { return rejected_by_[static_cast<int>(r)]; }
+  // Encroachment policies with kReportHidden (chew): circumcenters committed although their
+  // triangle is not in their constrained conflict region (see encroachment_chew.h).
+  [[nodiscard]] std::uint64_t hidden_committed_count() const { return hidden_committed_; }
 
  private:
   struct PendingSplit {
@@ -401,11 +407,25 @@ class Refiner {
       reject = RejectReason::Precision;  // the point rounds onto an existing vertex
     } else if (tri_.tri(loc.tri).outside) {
       reject = RejectReason::OutsideDomain;
+    } else if (loc.kind == mesh::Location::Kind::OnEdge && tri_.tri(loc.tri).is_constrained(loc.index)) {
+      // Inserting it would split a segment outside the split policy. The engines that
+      // reject encroaching points never get here (a point inside a segment is inside its
+      // diametral disc, open or closed); for chew it is a hidden circumcenter that cannot
+      // be committed (encroachment_chew.h).
+      reject = RejectReason::OnSegment;
+    }
+    bool hidden = false;
+    if constexpr (requires { Encroach::kReportHidden; }) {
+      // The search above stopped at constrained edges, so visited_ is the conflict region
+      // of the constrained insertion of c: the triangle is hidden from c when not in it.
+      hidden = loc.kind != mesh::Location::Kind::Empty &&
+               std::find(visited_.begin(), visited_.end(), e.tri) == visited_.end();
     }
     const TrianglePointFacts facts{step_ + 1, kNoIndex, c, tr.v, view, verdict.corner, found_};
     if (reject != RejectReason::None) {
       ++step_;
       ++rejected_;
+      ++rejected_by_[static_cast<int>(reject)];
       obs_.rejected(facts, reject, st_);
       if (reject == RejectReason::Precision) {
         return floor("circumcenter of triangle " + triangle_name(tr) + " rounds onto an existing vertex",
@@ -424,6 +444,7 @@ class Refiner {
       return floor("circumcenter rounds onto vertex " + std::to_string(r.vertex), {"circumcenter", shortest_edge(p)});
     }
     ++step_;
+    if (hidden) ++hidden_committed_;
     st_.set_vertex(r.vertex, Steiner::kKind, -1, step_);
     const auto [nearest, nd] = nearest_neighbour(r.vertex);
     TrianglePointFacts committed = facts;
@@ -499,6 +520,8 @@ class Refiner {
   std::uint64_t step_ = 0;
   std::size_t steiner_at_start_ = 0;
   std::uint64_t rejected_ = 0;
+  std::uint64_t rejected_by_[std::size(kRejectReasonNames)] = {};
+  std::uint64_t hidden_committed_ = 0;
   std::chrono::steady_clock::time_point t0_;
   std::deque<PendingSplit> encroached_;
   std::deque<BadEntry> bad_fifo_;
