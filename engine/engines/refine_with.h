@@ -181,10 +181,12 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
 }
 
 // Chew's hypotheses on the triangulation the loop starts from (encroachment_chew.h): every
-// pre-split piece in [h, √3 h] and every edge of the domain at least h long, except an edge
-// that closes a corner triangle (its other two edges are segment pieces at a common input
-// vertex: at an input angle below 60° the first pieces' far ends are closer than h, Chew's
-// corner case, and the 30° bound is the input angle's). Decided exactly.
+// pre-split piece in [h, √3 h] — as planned, in exact parameters: the rounding of its ends
+// may bring a piece of exactly h (the default h is a right end of an allowed interval) an
+// ulp below h, so pieces are not re-measured — and every other edge of the domain at least
+// h long, decided exactly, except an edge that closes a corner triangle (its other two edges
+// are segment pieces at a common input vertex: at an input angle below 60° the first pieces'
+// far ends are closer than h, Chew's corner case, where the 30° bound is the input angle's).
 inline bool chew_hypotheses_hold(const mesh::Triangulation& tri, const ChewPlan& plan) {
   if (plan.outside_range > 0) return false;
   const CGAL::Gmpq h2 = CGAL::Gmpq(plan.h) * CGAL::Gmpq(plan.h);
@@ -193,6 +195,7 @@ inline bool chew_hypotheses_hold(const mesh::Triangulation& tri, const ChewPlan&
     const mesh::Tri& tr = tri.tri(t);
     if (tr.is_ghost() || tr.outside) continue;
     for (int i = 0; i < 3; ++i) {
+      if (tr.is_constrained(i)) continue;  // a pre-split piece, in range by the plan
       const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
       if (kernel::squared_distance_exact(tri.point(a), tri.point(b)) >= h2) continue;
       const bool corner = tr.is_constrained(mesh::next3(i)) && tr.is_constrained(mesh::prev3(i));
