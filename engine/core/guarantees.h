@@ -31,7 +31,9 @@ enum class AngleGuarantee {
   // circumradius <= h and every edge length >= h, so every angle is >= arcsin(1/2) = 30° and
   // <= 180° − 2·30° = 120°. It holds when θ* >= 30° (a smaller input angle is an output
   // angle) and Chew's hypotheses hold on the pre-split input: pieces in [h, √3 h] and no two
-  // vertices closer than h but the two ends of a corner (engine_report.chew.hypotheses_hold).
+  // vertices closer than h (engine_report.chew.hypotheses_hold; at an input corner below
+  // 60° the first pre-split points can be closer than h, and then the corpus finds angles
+  // down to 26°, so there is no exemption for corners).
   Chew,
 };
 

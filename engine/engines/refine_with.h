@@ -184,26 +184,25 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
 // pre-split piece in [h, √3 h] — as planned, in exact parameters: the rounding of its ends
 // may bring a piece of exactly h (the default h is a right end of an allowed interval) an
 // ulp below h, so pieces are not re-measured — and every other edge of the domain at least
-// h long, decided exactly, except an edge that closes a corner triangle (its other two edges
-// are segment pieces at a common input vertex: at an input angle below 60° the first pieces'
-// far ends are closer than h, Chew's corner case, where the 30° bound is the input angle's).
+// h long, decided exactly (the nearest visible neighbour of a vertex is a neighbour in the
+// constrained Delaunay triangulation, so this is "no two vertices that see each other are
+// closer than h"). There is no exemption for corners: at an input angle below 60° the first
+// two pre-split points may be closer than h, and the corpus shows what follows — angles down
+// to 26° at θ* ≈ 32° and circumcenters beyond segments — so such an input does not meet
+// the hypotheses and run.json claims no guarantee for it.
 inline bool chew_hypotheses_hold(const mesh::Triangulation& tri, const ChewPlan& plan) {
   if (plan.outside_range > 0) return false;
   const CGAL::Gmpq h2 = CGAL::Gmpq(plan.h) * CGAL::Gmpq(plan.h);
-  std::map<std::pair<Index, Index>, bool> short_edges;  // edge -> exempt
   for (mesh::TriId t = 0; t < tri.tri_slots(); ++t) {
     const mesh::Tri& tr = tri.tri(t);
     if (tr.is_ghost() || tr.outside) continue;
     for (int i = 0; i < 3; ++i) {
       if (tr.is_constrained(i)) continue;  // a pre-split piece, in range by the plan
       const Index a = tr.v[mesh::next3(i)], b = tr.v[mesh::prev3(i)];
-      if (kernel::squared_distance_exact(tri.point(a), tri.point(b)) >= h2) continue;
-      const bool corner = tr.is_constrained(mesh::next3(i)) && tr.is_constrained(mesh::prev3(i));
-      auto [it, fresh] = short_edges.try_emplace({std::min(a, b), std::max(a, b)}, corner);
-      if (!fresh) it->second = it->second || corner;
+      if (kernel::squared_distance_exact(tri.point(a), tri.point(b)) < h2) return false;
     }
   }
-  return std::all_of(short_edges.begin(), short_edges.end(), [](const auto& e) { return e.second; });
+  return true;
 }
 
 template <class Split, class Quality, class Steiner, class Encroach, class Sink>

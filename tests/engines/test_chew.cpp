@@ -91,6 +91,7 @@ std::vector<Case> wide_angle_inputs() {
   out.push_back({"unit square, h = 0.037", polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), 0.037});
   out.push_back({"regular 12-gon, h = side / 7", regular(12, 1.0), 2 * std::sin(M_PI / 12) / 7});
   out.push_back({"regular hexagon, default h then a fifth of it", regular(6, 1.0), 0.2});
+  out.push_back({"equilateral triangle, h = 0.05", polygon({{0, 0}, {1, 0}, {0.5, std::sqrt(0.75)}}), 0.05});
   out.push_back({"rectangle 3 x 1, h = 0.3", polygon({{0, 0}, {3, 0}, {3, 1}, {0, 1}}), 0.3});
   // Lake-like coastlines (the lake generator) with θ* = 40° and 35°, no islands.
   for (const auto& [theta, seed] : {std::pair{"40", 3}, std::pair{"35", 7}}) {
@@ -113,7 +114,10 @@ TEST(Chew, OnWideAngleInputsEveryRunIsOkWithRadiiAtMostHAndEdgesBetweenHAnd2H) {
     ASSERT_GT(h, 0);
     EXPECT_EQ(chew.at("triangles_above_h").get<int>(), 0);
     EXPECT_EQ(chew.at("segments_outside_range").get<int>(), 0);
-    EXPECT_TRUE(chew.at("hypotheses_hold").get<bool>());
+    // Chew's hypotheses (no two vertices closer than h) hold whenever θ* >= 60°; below, the
+    // first pre-split points at a corner may be closer than h (the lakes' 35° and 40° corners).
+    const bool hypotheses = chew.at("hypotheses_hold").get<bool>();
+    if (theta >= 60.0) EXPECT_TRUE(hypotheses);
     EXPECT_EQ(chew.at("hidden_committed").get<int>(), 0);
     const auto circumcenters = run.report.at("counts_by_kind").at("circumcenter").get<std::size_t>();
     EXPECT_GT(circumcenters, 0u) << "the input must need refinement for this test to say anything";
@@ -147,13 +151,16 @@ TEST(Chew, OnWideAngleInputsEveryRunIsOkWithRadiiAtMostHAndEdgesBetweenHAnd2H) {
       EXPECT_EQ(short_input_edges, 0) << "θ* >= 60°: no corner brings pre-split points closer than h";
     }
     // Chew's theorem as run.json states it, certified by the exact verifier in the
-    // constrained mode: angles in [30°, 120°].
-    const auto bounds = drlab::guaranteed_angles(drlab::AngleGuarantee::Chew, 0, theta, true);
-    ASSERT_TRUE(bounds.min_deg && bounds.max_deg);
+    // constrained mode: angles in [30°, 120°] when the hypotheses hold; otherwise the mesh is
+    // still verified as the constrained Delaunay triangulation, without an angle claim.
+    const auto bounds = drlab::guaranteed_angles(drlab::AngleGuarantee::Chew, 0, theta, hypotheses);
+    ASSERT_EQ(bounds.min_deg.has_value(), hypotheses);
     drlab::verify::Options vo;
     vo.constrained = true;
-    vo.min_angle_deg = *bounds.min_deg - 1e-9;
-    vo.max_angle_deg = *bounds.max_deg + 1e-9;
+    if (hypotheses) {
+      vo.min_angle_deg = *bounds.min_deg - 1e-9;
+      vo.max_angle_deg = *bounds.max_deg + 1e-9;
+    }
     const auto report = drlab::verify::verify_mesh(c.pslg, run.mesh, vo);
     EXPECT_TRUE(report.passed()) << report.to_json().dump(1).substr(0, 2000);
   }
