@@ -60,8 +60,9 @@ std::vector<Item> corpus() {
 // The bounds an engine's theorem guarantees under θ* (engine/core/guarantees.h, the same
 // function run.json's "guarantee" comes from), as verifier options. The -1e-9 absorbs the
 // rounding of the double bound itself; the verifier's comparison with it is exact.
-std::optional<drlab::verify::Options> guaranteed(drlab::AngleGuarantee g, double kappa, double theta_deg) {
-  const drlab::AngleBounds b = drlab::guaranteed_angles(g, kappa, theta_deg);
+std::optional<drlab::verify::Options> guaranteed(drlab::AngleGuarantee g, double kappa, double theta_deg,
+                                                bool chew_hypotheses = true) {
+  const drlab::AngleBounds b = drlab::guaranteed_angles(g, kappa, theta_deg, chew_hypotheses);
   if (!b.min_deg && !b.max_deg) return std::nullopt;
   drlab::verify::Options vo;
   if (b.min_deg) vo.min_angle_deg = *b.min_deg - 1e-9;
@@ -84,6 +85,9 @@ struct Tally {
   int bounded = 0;                   // `ok` runs checked against a guaranteed angle bound
   double worst_run_s = 0;
   double floor_length = 0;  // the largest floor length, relative to the bounding box's diagonal
+  int chew_hypotheses = 0;  // chew: `ok` runs whose pre-split input meets Chew's hypotheses
+  int chew_above_h = 0;     // chew: `ok` runs left with a triangle of circumradius > h
+  double chew_above_h_theta_max = 0;  // the largest θ* among those
 };
 
 double angle_of(const drlab::verify::Report& r, const char* which) {
@@ -92,16 +96,24 @@ double angle_of(const drlab::verify::Report& r, const char* which) {
   return a->worst.at(which).get<double>();
 }
 
-// The README ("The corpus test ..."): adaptive-shells, miller and cgal `ok` on all 210;
+// The README ("The corpus test ..."): adaptive-shells, miller, chew and cgal `ok` on all 210;
 // ruppert 171 `ok`, 37 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
 // ping-pong inputs whose runs a false floor used to stop); ruppert-shells 187/23/0; adaptive
-// 173/35/2; chew 175/33/2; plain adaptive stops only on inputs with θ* below 45°.
+// 173/35/2; plain adaptive stops only on inputs with θ* below 45°. (chew was 175/33/2 while it
+// ran Ruppert's loop after its pre-split; Chew's first algorithm never splits a segment in
+// its loop, so it cannot ping-pong.) chew's inputs that meet Chew's hypotheses after the
+// pre-split, each verified with angles in [30°, 120°], and its `ok` runs left with a triangle
+// of circumradius > h (a circumcenter beyond a segment; the hypotheses fail on all of them).
+struct ChewTallies {
+  int hypotheses, above_h;
+};
+const ChewTallies kReadmeChew = {83, 52};
 struct Tallies {
   int ok, floor, budget;
 };
 const std::map<std::string, Tallies> kReadmeOkFloor = {
     {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 23, 0}}, {"adaptive", {173, 35, 2}},
-    {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {175, 33, 2}}, {"cgal", {210, 0, 0}},
+    {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {210, 0, 0}}, {"cgal", {210, 0, 0}},
 };
 
 TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsItsBounds) {
@@ -138,7 +150,24 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
         t.non_ok_theta.push_back(item.theta_deg);
         continue;
       }
-      const auto bound = guaranteed(row->guarantee, row->natural_min_angle_deg, item.theta_deg);
+      // chew's theorem needs Chew's hypotheses too, which the run checked on its pre-split input.
+      const bool chew_hypotheses =
+          run.report.contains("chew") && run.report.at("chew").value("hypotheses_hold", false);
+      if (row->id == drlab::engines::EngineId::Chew) {
+        // Chew's loop ends with no triangle of circumradius > h unless a circumcenter was
+        // hidden from its triangle by a segment, which his lemma rules out under the hypotheses.
+        const auto& c = run.report.at("chew");
+        if (chew_hypotheses) {
+          EXPECT_EQ(c.at("triangles_above_h").get<int>(), 0) << item.label;
+          EXPECT_EQ(c.at("hidden_committed").get<int>(), 0) << item.label;
+        }
+        if (c.at("triangles_above_h").get<int>() > 0) {
+          ++t.chew_above_h;
+          t.chew_above_h_theta_max = std::max(t.chew_above_h_theta_max, item.theta_deg);
+        }
+        if (chew_hypotheses) ++t.chew_hypotheses;
+      }
+      const auto bound = guaranteed(row->guarantee, row->natural_min_angle_deg, item.theta_deg, chew_hypotheses);
       drlab::verify::Options vo = bound.value_or(drlab::verify::Options{});
       vo.constrained = row->output == drlab::engines::OutputKind::ConstrainedDelaunay;
       if (bound) ++t.bounded;
@@ -155,6 +184,12 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
     std::string line = name + ":";
     for (const auto& [status, n] : t.statuses) line += " " + status + "=" + std::to_string(n);
     line += " bounded=" + std::to_string(t.bounded);
+    if (row->id == drlab::engines::EngineId::Chew) {
+      char c[96];
+      std::snprintf(c, sizeof c, " hypotheses=%d above-h=%d (θ* up to %.2f)", t.chew_hypotheses, t.chew_above_h,
+                    t.chew_above_h_theta_max);
+      line += c;
+    }
     if (!t.non_ok_theta.empty()) {
       const auto [lo, hi] = std::minmax_element(t.non_ok_theta.begin(), t.non_ok_theta.end());
       char buf[96];
@@ -176,6 +211,9 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
     EXPECT_EQ(count("budget-exhausted"), budget) << line;
     EXPECT_EQ(count("ok") + count("precision-floor") + count("budget-exhausted"), 210) << "another status: " << line;
   }
+  EXPECT_EQ(tally["chew"].chew_hypotheses, kReadmeChew.hypotheses);
+  EXPECT_EQ(tally["chew"].bounded, tally["chew"].chew_hypotheses);
+  EXPECT_EQ(tally["chew"].chew_above_h, kReadmeChew.above_h);
   // Plain adaptive stops at the floor only below the 45° where ping-pong becomes possible.
   for (const double theta : tally["adaptive"].non_ok_theta) EXPECT_LT(theta, 45.0);
   // The angle bounds were exercised, not vacuous: every ok run of the §5.5 engines, and

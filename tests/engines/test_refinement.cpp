@@ -52,11 +52,16 @@ bool verified(const Pslg& in, const drlab::TriMesh& m, bool constrained, std::op
   return report.passed();
 }
 
-// The registry's refinement engines whose output is a conforming Delaunay triangulation.
+// The registry's refinement engines whose output is a conforming Delaunay triangulation, and chew.
 std::vector<std::string> delaunay_refinement_engines() {
   std::vector<std::string> out;
   for (const auto& row : drlab::engines::engine_registry()) {
-    if (row.event_log && row.output == drlab::engines::OutputKind::ConformingDelaunay) out.emplace_back(row.name);
+    // chew keeps a constrained Delaunay triangulation (Chew's first algorithm, §1.2) but is
+    // otherwise one of the loop's engines as these tests use them.
+    if (row.event_log &&
+        (row.output == drlab::engines::OutputKind::ConformingDelaunay || row.id == drlab::engines::EngineId::Chew)) {
+      out.emplace_back(row.name);
+    }
   }
   return out;
 }
@@ -95,7 +100,9 @@ TEST(Refinement, EveryEngineMeshesTheSquareWithAHoleAndPassesTheVerifier) {
     EXPECT_GT(run.mesh.points.size(), in.points.size()) << e;
     // κ = 20.7° (the default) is below every angle engine's bound; chew attacks size only.
     const bool has_angle_test = drlab::engines::find_engine(e)->min_angle != drlab::engines::MinAngleMeaning::Unused;
-    EXPECT_TRUE(verified(in, run.mesh, false, has_angle_test ? std::optional<double>{20.7} : std::nullopt)) << e;
+    const bool constrained =
+        drlab::engines::find_engine(e)->output == drlab::engines::OutputKind::ConstrainedDelaunay;
+    EXPECT_TRUE(verified(in, run.mesh, constrained, has_angle_test ? std::optional<double>{20.7} : std::nullopt)) << e;
   }
 }
 

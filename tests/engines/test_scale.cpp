@@ -48,7 +48,7 @@ TEST(Scale, EveryEngineCommutesWithScalingByAPowerOfTwo) {
       for (const double f : {std::ldexp(1.0, -3), std::ldexp(1.0, 5)}) {
         const std::string what = std::string(row.name) + " on " + label + " scaled by " + std::to_string(f);
         const auto run = drlab::engines::run_engine(scaled(base, f), o);
-        // Finding: scaling is exact only among normal doubles. Ruppert, adaptive and chew
+        // Finding: scaling is exact only among normal doubles. Ruppert and adaptive
         // ping-pong on ping-pong towards its shared vertex at the origin until the precision
         // floor, at subsegments of about 1e-322 (subnormal, where halving loses bits): there
         // the scaled runs end a few points apart. Counted and asserted, not skipped silently.
@@ -78,8 +78,10 @@ TEST(Scale, EveryEngineCommutesWithScalingByAPowerOfTwo) {
       }
     }
   }
-  // ruppert, adaptive and chew on ping-pong, each scaled by both factors (measured).
-  EXPECT_EQ(subnormal_floors, 6);
+  // ruppert and adaptive on ping-pong, each scaled by both factors (measured). chew, which
+  // ping-ponged too while it ran Ruppert's loop, never splits a segment after its pre-split
+  // (Chew's first algorithm) and now commutes with scaling there as well.
+  EXPECT_EQ(subnormal_floors, 4);
 }
 
 // The converse, measured rather than assumed: scaling by 3 (not a power of two) moves the
