@@ -1,6 +1,7 @@
 #include "engine/kernel/uniform.h"
 
 #include <CGAL/Interval_nt.h>
+#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
@@ -46,7 +47,16 @@ CGAL::Gmpq squared_distance_exact(const Point2& a, const Point2& b) {
 
 double sqrt_down(const CGAL::Gmpq& q) {
   if (CGAL::sign(q) <= 0) return 0;
-  double d = std::sqrt(CGAL::to_double(q));
+  // A start within an ulp or two below the answer, whatever q's magnitude (q may be far
+  // beyond the doubles, 10^400 for a square of side 10^200, where to_double is infinite):
+  // q rounded down to 53 bits, then its square root rounded down (MPFR); the loops below
+  // settle the last ulp exactly.
+  mpfr_t r;
+  mpfr_init2(r, 53);
+  mpfr_set_q(r, q.mpq(), MPFR_RNDD);
+  mpfr_sqrt(r, r, MPFR_RNDD);
+  double d = mpfr_get_d(r, MPFR_RNDD);
+  mpfr_clear(r);
   if (!std::isfinite(d)) d = std::numeric_limits<double>::max();
   while (d > 0 && sq(Q(d)) > q) d = std::nextafter(d, 0.0);
   for (;;) {
@@ -62,7 +72,9 @@ UniformPieces uniform_pieces(const CGAL::Gmpq& squared_length, double h) {
   const Q H = sq(Q(h));
   if (CGAL::sign(H) <= 0) return out;  // no size: one piece (callers pass h > 0)
   constexpr std::uint64_t kMax = std::uint64_t{1} << 62;
-  const double approx = std::ceil(std::sqrt(CGAL::to_double(squared_length)) / (std::sqrt(3.0) * h));
+  // L / (√3 h) from the ratio of the squares, which is well scaled whatever the magnitudes
+  // (L² itself overflows a double for coordinates beyond 10^154).
+  const double approx = std::ceil(std::sqrt(CGAL::to_double(squared_length / (Q(3) * H))));
   if (!(approx < static_cast<double>(kMax))) {
     out.n = kMax;
     out.saturated = true;

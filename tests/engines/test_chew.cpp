@@ -117,7 +117,9 @@ TEST(Chew, OnWideAngleInputsEveryRunIsOkWithRadiiAtMostHAndEdgesBetweenHAnd2H) {
     // Chew's hypotheses (no two vertices closer than h) hold whenever θ* >= 60°; below, the
     // first pre-split points at a corner may be closer than h (the lakes' 35° and 40° corners).
     const bool hypotheses = chew.at("hypotheses_hold").get<bool>();
-    if (theta >= 60.0) EXPECT_TRUE(hypotheses);
+    if (theta >= 60.0) {
+      EXPECT_TRUE(hypotheses);
+    }
     EXPECT_EQ(chew.at("hidden_committed").get<int>(), 0);
     const auto circumcenters = run.report.at("counts_by_kind").at("circumcenter").get<std::size_t>();
     EXPECT_GT(circumcenters, 0u) << "the input must need refinement for this test to say anything";
@@ -251,6 +253,35 @@ TEST(Chew, PreSplitOfTheTenToTheTwelveRectangleEndsBudgetExhaustedAtOnce) {
   EXPECT_LT(secs1, 5.0);
   EXPECT_GT(timed.report.at("chew").at("presplit_points").get<int>(), 0);
   EXPECT_NE(timed.report.at("status_detail").get<std::string>().find("time limit"), std::string::npos);
+}
+
+// Found by running chew on the fuzz seeds: at coordinates of 10^200 the squared lengths are
+// beyond the doubles (10^400), and the default h's square root once walked down from the
+// largest double one ulp at a time. The rule is exact at any magnitude, and the run scales.
+TEST(Chew, DefaultHAndPreSplitWorkBeyondTheRangeOfSquaredDoubles) {
+  const double side = 0x1p664;  // ~1.2e200, the seed square-1e200.poly's magnitude
+  const Pslg huge = polygon({{0, 0}, {side, 0}, {side, side}, {0, side}});
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto run = run_chew(huge, 0, 200, 0.2);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  // h is the side; the two triangles have circumradius side/√2 < h: nothing to refine.
+  EXPECT_EQ(run.status, drlab::RunStatus::Ok);
+  EXPECT_EQ(run.report.at("chew").at("h").get<double>(), side);
+  EXPECT_EQ(drlab::kernel::sqrt_down(drlab::kernel::squared_distance_exact({0, 0}, {side, side}) / 2), side);
+  // A pre-split of 10 pieces per side there, 36 points (16 / √3 = 9.2; the circumcenters themselves would overflow the
+  // double construction at this magnitude, as in every engine: the refinement is compared at
+  // 2^300 instead, where it commutes with the scaling exactly).
+  EXPECT_EQ(run_chew(huge, side / 16, 200, 0.2).report.at("chew").at("presplit_points").get<int>(), 36);
+  const Pslg unit = polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  const Pslg big = polygon({{0, 0}, {0x1p300, 0}, {0x1p300, 0x1p300}, {0, 0x1p300}});
+  const auto a = run_chew(unit, 0.1), b = run_chew(big, 0x1p300 * 0.1);
+  ASSERT_EQ(a.status, drlab::RunStatus::Ok);
+  ASSERT_EQ(b.status, drlab::RunStatus::Ok);
+  ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  for (std::size_t i = 0; i < a.mesh.points.size(); ++i) {
+    EXPECT_EQ(a.mesh.points[i].x * 0x1p300, b.mesh.points[i].x);
+    EXPECT_EQ(a.mesh.points[i].y * 0x1p300, b.mesh.points[i].y);
+  }
 }
 
 TEST(Chew, PreSplitPointsCountTowardsTheSteinerBudget) {
