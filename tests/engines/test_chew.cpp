@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/core/guarantees.h"
@@ -281,6 +282,38 @@ TEST(Chew, DefaultHAndPreSplitWorkBeyondTheRangeOfSquaredDoubles) {
   for (std::size_t i = 0; i < a.mesh.points.size(); ++i) {
     EXPECT_EQ(a.mesh.points[i].x * 0x1p300, b.mesh.points[i].x);
     EXPECT_EQ(a.mesh.points[i].y * 0x1p300, b.mesh.points[i].y);
+  }
+}
+
+// Inputs that break Chew's hypotheses (segment endpoints closer than h to other segments):
+// a circumcenter beyond a segment is committed when it lies in the domain, refused beyond
+// the hull, and counted either way; nothing is split, the run ends `ok`, the triangles left
+// with circumradius > h are counted (and recounted here), no angle bound is claimed, and the
+// mesh is still the constrained Delaunay triangulation the verifier expects.
+TEST(Chew, CircumcentersBeyondASegmentAreCountedNeverASegmentSplit) {
+  for (const auto& [seed, committed, refused] : {std::tuple{2, 1, 0}, std::tuple{4, 0, 1}}) {
+    SCOPED_TRACE(seed);
+    const Pslg in = drlab::generators::generate("random-segments", {{"count", "12"}}, seed).pslg;
+    const auto run = run_chew(in, 0);
+    ASSERT_EQ(run.status, drlab::RunStatus::Ok);
+    const auto& chew = run.report.at("chew");
+    const double h = chew.at("h").get<double>();
+    EXPECT_FALSE(chew.at("hypotheses_hold").get<bool>());
+    EXPECT_EQ(chew.at("hidden_committed").get<int>(), committed);
+    EXPECT_EQ(chew.at("rejected").at("outside-hull").get<int>(), refused);
+    EXPECT_EQ(run.report.at("counts_by_kind").at("midpoint").get<int>(), 0);
+    int above = 0;
+    for (const auto& t : run.mesh.triangles) {
+      above += drlab::kernel::compare_circumradius(run.mesh.points[t.v[0]], run.mesh.points[t.v[1]],
+                                                   run.mesh.points[t.v[2]], h) == Sign::Positive;
+    }
+    EXPECT_GT(above, 0);
+    EXPECT_EQ(chew.at("triangles_above_h").get<int>(), above);
+    EXPECT_NE(run.report.at("status_detail").get<std::string>().find("circumradius above h"), std::string::npos);
+    EXPECT_FALSE(drlab::guaranteed_angles(drlab::AngleGuarantee::Chew, 0, theta_star(in), false).min_deg);
+    drlab::verify::Options vo;
+    vo.constrained = true;
+    EXPECT_TRUE(drlab::verify::verify_mesh(in, run.mesh, vo).passed());
   }
 }
 
