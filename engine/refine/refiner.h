@@ -32,6 +32,13 @@
 // segment), and inserting a p that encroaches nothing flips no constrained edge, so the
 // constrained insertion equals the unconstrained one.
 //
+// Chew's first algorithm (§1.2; engine/policies/encroachment_chew.h) is this loop with an
+// encroachment policy under which nothing encroaches: (CONFORMALITY) never runs, every
+// circumcenter is committed into the constrained Delaunay triangulation, and the argument
+// above that a committed point lies in the domain is replaced by Chew's lemma; a circumcenter
+// its triangle does not reach (beyond a segment) is counted (kReportHidden), committed when
+// it lies in the domain and rejected otherwise, on a segment included (RejectReason::OnSegment).
+//
 // Budgets: every run ends with a status (engine/core/status.h): ok, budget-exhausted
 // (--max-steiner, --time-limit) or precision-floor (a new point would coincide with, or land
 // within a few units in the last place of, an existing point, or a split would fold the
