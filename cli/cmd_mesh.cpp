@@ -30,10 +30,14 @@ namespace {
 // input's θ* it was evaluated at: the claim `drlab verify --min-angle/--max-angle` checks on
 // an `ok` run. θ* is measured on the PSLG the engine meshes (DIR/domain.poly: with --box or
 // --domain hull, not the input's).
-nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& meshed) {
+// For chew the theorem also needs Chew's hypotheses, which the run checked on its pre-split
+// input (engine_report.chew.hypotheses_hold).
+nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& meshed,
+                              const nlohmann::json& report) {
   const nlohmann::json theta = inspect::pslg_info(meshed).at("min_input_angle");
   const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
-  const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg);
+  const bool chew_hypotheses = report.contains("chew") && report.at("chew").value("hypotheses_hold", false);
+  const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg, chew_hypotheses);
   return {{"theorem", to_string(row.guarantee)},
           {"theta_star_deg", theta_deg},
           {"min_angle_deg", b.min_deg ? nlohmann::json(*b.min_deg) : nlohmann::json(nullptr)},
@@ -220,7 +224,7 @@ int run_mesh(MeshArgs& args) {
       {"parameters", parameters_json(args, time_limit_s)},
       {"status", to_string(result.status)},
       {"domain", meshed.report},
-      {"guarantee", guarantee_json(row, o, meshed.pslg)},
+      {"guarantee", guarantee_json(row, o, meshed.pslg, result.report)},
       {"counts",
        {{"input_points", input.points.size()},
         {"input_segments", input.segments.size()},
