@@ -25,5 +25,6 @@ void add_verify_command(CLI::App& app, Runner& run);
 void add_generate_command(CLI::App& app, Runner& run);
 void add_replay_command(CLI::App& app, Runner& run);
 void add_engines_command(CLI::App& app, Runner& run);
+void add_constants_command(CLI::App& app, Runner& run);
 
 }  // namespace drlab::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   drlab::cli::add_generate_command(app, runners["generate"]);
   drlab::cli::add_replay_command(app, runners["replay"]);
   drlab::cli::add_engines_command(app, runners["engines"]);
+  drlab::cli::add_constants_command(app, runners["constants"]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
