@@ -64,13 +64,53 @@ TEST_F(Cli, HelpOnEverySubcommand) {
   EXPECT_EQ(top.status, 0);
   // Each subcommand's help lists an option only that subcommand has (every help has --help).
   const std::map<std::string, std::string> own_option = {
-      {"info", "--out"}, {"mesh", "--engine"}, {"verify", "--constrained"}, {"generate", "--set"}};
+      {"info", "--out"}, {"mesh", "--engine"}, {"verify", "--constrained"}, {"generate", "--set"},
+      {"constants", "--theta-star"}};
   for (const auto& [sub, option] : own_option) {
     EXPECT_NE(top.out.find(sub), std::string::npos) << sub;
     auto r = run(sub + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find(option), std::string::npos) << sub << "\n" << r.out;
   }
+}
+
+// drlab constants (verify/constants.h, docs/constants.md): JSON drlab.constants/1 with every
+// constant's section and, when a hypothesis fails, a null value or applies=false with why_not;
+// an option outside its range is exit 2 naming the range; --out writes the same JSON.
+TEST_F(Cli, ConstantsPrintsSchemaAndRejectsOutOfRange) {
+  auto r = run("constants --theta-star 15.02 --kappa 26.45");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("schema"), "drlab.constants/1");
+  EXPECT_TRUE(j.contains("context"));
+  EXPECT_EQ(j.at("parameters").at("theta_star_deg"), 15.02);
+  ASSERT_TRUE(j.at("constants").is_array());
+  std::map<std::string, nlohmann::json> by_name;
+  for (const auto& c : j.at("constants")) {
+    for (const char* field : {"name", "symbol", "value", "section", "formula", "applies"}) {
+      EXPECT_TRUE(c.contains(field)) << c.dump();
+    }
+    if (c.at("value").is_null() || !c.at("applies").get<bool>()) EXPECT_TRUE(c.contains("why_not")) << c.dump();
+    by_name[c.at("name")] = c;
+  }
+  EXPECT_NEAR(by_name.at("min_output_angle").at("value").get<double>(), 14.07, 0.005);
+  EXPECT_EQ(by_name.at("min_output_angle").at("section"), "Lemma 5.5.3, Corollary 5.6.1");
+  // κ = 26.45° is far above Theorem 3.3.8's threshold at θ* = 15.02°: C₂ is undefined.
+  EXPECT_TRUE(by_name.at("C2_lengths").at("value").is_null());
+  EXPECT_FALSE(by_name.at("C2_lengths").at("applies").get<bool>());
+  EXPECT_EQ(r.out.find("NaN"), std::string::npos);
+
+  auto bad = run("constants --theta-star 15.02 --kappa 200");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("[0, 60]"), std::string::npos) << bad.out;
+  EXPECT_EQ(run("constants --theta-star -1 --kappa 20").status, 2);
+  EXPECT_EQ(run("constants --theta-star 30").status, 2);  // --kappa is required
+
+  const auto file = dir_ / "constants.json";
+  auto w = run("constants --theta-star 15.02 --kappa 26.45 --out " + file.string());
+  ASSERT_EQ(w.status, 0) << w.out;
+  const auto jf = nlohmann::json::parse(slurp(file));
+  EXPECT_EQ(jf.at("constants"), j.at("constants"));
 }
 
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
