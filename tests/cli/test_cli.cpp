@@ -25,8 +25,12 @@ struct Result {
   std::string out;  // stdout and stderr together
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DRLAB_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line; Result::out is its stdout (and stderr when the line redirects it).
+Result run_command(const std::string& cmd);
+
+Result run(const std::string& args) { return run_command(std::string(DRLAB_BINARY) + " " + args + " 2>&1"); }
+
+Result run_command(const std::string& cmd) {
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -111,6 +115,22 @@ TEST_F(Cli, ConstantsPrintsSchemaAndRejectsOutOfRange) {
   ASSERT_EQ(w.status, 0) << w.out;
   const auto jf = nlohmann::json::parse(slurp(file));
   EXPECT_EQ(jf.at("constants"), j.at("constants"));
+}
+
+// The README's "Constants" table is what experiments/constants_table.py prints from this
+// drlab's `constants` JSON (regenerate it with that command when a formula changes).
+TEST_F(Cli, ReadmeConstantsTableIsCurrent) {
+  const std::string script = (fs::path(DRLAB_SOURCE_DIR) / "experiments" / "constants_table.py").string();
+  auto r = run_command("/usr/bin/python3 " + script + " " + std::string(DRLAB_BINARY));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+  const std::string begin = "<!-- constants:begin (python3 experiments/constants_table.py build/drlab) -->\n";
+  const std::string end = "<!-- constants:end -->";
+  const auto b = readme.find(begin);
+  const auto e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
 }
 
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
