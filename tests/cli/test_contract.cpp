@@ -140,6 +140,13 @@ TEST_F(Contract, EveryOutOfRangeOptionIsExitTwoNamingTheOptionAndItsRange) {
        "[0, 1]"},
       {"generate corpus --count -1 --out " + q(dir_ / "c"), "--count", "[0, 1000000]"},
       {"generate fan --seed 1e3 --out " + q(dir_ / "f.poly"), "--seed", "[0, 18446744073709551615]"},
+      {"constants --theta-star 30 --kappa 200", "--kappa", "[0, 60]"},
+      {"constants --theta-star 30 --kappa nan", "--kappa", "[0, 60]"},
+      {"constants --theta-star inf --kappa 20", "--theta-star", "[0, 180]"},
+      {"constants --theta-star -1 --kappa 20", "--theta-star", "[0, 180]"},
+      {"constants --theta-star 30 --kappa 20 --gamma -1", "--gamma", "[0, 1e+06]"},
+      {"constants --theta-star 30 --kappa 20 --degree 65", "--degree", "[0, 64]"},
+      {"constants --theta-star 30 --kappa 20 --degree 2.5", "--degree", "[0, 64]"},
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);
@@ -165,6 +172,10 @@ TEST_F(Contract, HelpStatesTheRangeOfEveryNumericOption) {
   }
   EXPECT_NE(run("verify --help").out.find("FLOAT in [0, 180]"), std::string::npos);
   EXPECT_NE(run("generate --help").out.find("INT in [0, 1000000]"), std::string::npos);
+  const Result constants = run("constants --help");
+  for (const char* text : {"FLOAT in [0, 180]", "FLOAT in [0, 60]", "INT in [0, 64]", "FLOAT in [0, 1e+06]"}) {
+    EXPECT_NE(constants.out.find(text), std::string::npos) << text << "\n" << constants.out;
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -352,6 +363,7 @@ TEST_F(Contract, UnusableOutIsExitTwoNamingThePathForEveryCommand) {
         "info " + in + " --out " + q(o.path),
         "verify " + in + " " + q(prefix) + " --constrained --out " + q(o.path),
         "generate fan --out " + q(o.path),
+        "constants --theta-star 30 --kappa 20 --out " + q(o.path),
     };
     for (const std::string& cmd : commands) {
       const Result r = run(cmd);
