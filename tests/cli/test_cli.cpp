@@ -94,7 +94,9 @@ TEST_F(Cli, ConstantsPrintsSchemaAndRejectsOutOfRange) {
     for (const char* field : {"name", "symbol", "value", "section", "formula", "applies"}) {
       EXPECT_TRUE(c.contains(field)) << c.dump();
     }
-    if (c.at("value").is_null() || !c.at("applies").get<bool>()) EXPECT_TRUE(c.contains("why_not")) << c.dump();
+    if (c.at("value").is_null() || !c.at("applies").get<bool>()) {
+      EXPECT_TRUE(c.contains("why_not")) << c.dump();
+    }
     by_name[c.at("name")] = c;
   }
   EXPECT_NEAR(by_name.at("min_output_angle").at("value").get<double>(), 14.07, 0.005);
