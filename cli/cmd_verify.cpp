@@ -14,6 +14,7 @@ struct VerifyArgs {
   std::string input, prefix, out;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
+  double kappa_hat = 0;  // 0: not given
   std::string disc = "open";
 };
 }  // namespace
@@ -46,9 +47,12 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(real_in(0, 1));
   sub->add_option("--theorems", args->options.theorems,
-                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6 (README, "
+                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6, lemma-5.5.3 (README, "
                   "\"Theorem checks\")")
       ->delimiter(',');
+  sub->add_option("--kappa-hat", args->kappa_hat,
+                  "The adaptive run's kappa-hat in degrees: the mesh is such a run's output (Lemma 5.5.3's check)")
+      ->check(real_in(0, 60));
   sub->add_option("--segment-ulps", args->options.segment_ulps,
                   "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")
@@ -63,6 +67,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
     args->options.disc = args->disc == "closed" ? verify::Disc::Closed : verify::Disc::Open;
     if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
+    if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr);
   };
 }

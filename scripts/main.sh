@@ -8,7 +8,8 @@
 # is stated for): DIR/run.json (status, counts, timings, and the "guarantee" the engine's
 # theorem gives under the input's θ*), DIR/mesh.*, DIR/events.jsonl (engines with an event
 # log), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report, in the
-# verify mode of the engine's row, certifying the guarantee's angle bounds). results/main/
+# verify mode of the engine's row, certifying the guarantee's angle bounds, with the theorem
+# checks of --theorems output; results/main/theorems.md tabulates them). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,6 +46,9 @@ if g["min_angle_deg"] is not None:
     args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
 if g["max_angle_deg"] is not None:
     args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
+args += ["--theorems", "output"]  # the theorem checks of verify/theorems.h (README, "Theorem checks")
+if g["theorem"] == "adaptive":  # Lemma 5.5.3 is about an adaptive engine's output at its kappa-hat
+    args += ["--kappa-hat", repr(run["parameters"]["min_angle_deg"])]
 print(" ".join(args))
 PY
 }
@@ -102,6 +106,10 @@ context=$(python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[
 } > "$OUT/summary.json.tmp"
 mv "$OUT/summary.json.tmp" "$OUT/summary.json"
 echo "results under $OUT (summary: $OUT/summary.json)"
+
+# The theorem checks' table (README, "Theorem checks"), from the verify.json files.
+python3 experiments/theorems_table.py "$OUT/summary.json" > "$OUT/theorems.md"
+echo "theorem checks: $OUT/theorems.md"
 
 # The section 2.4 claims table (README, "The engines against the thesis's claims").
 mkdir -p results/failure-inputs

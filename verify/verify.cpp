@@ -1193,7 +1193,8 @@ Report Verifier::run() {
                {"segment_ulps", opt_.segment_ulps},
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
                {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)},
-               {"theorems", opt_.theorems}};
+               {"theorems", opt_.theorems},
+               {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)}};
   report.setup = json{
       {"options", options},
       {"arithmetic",

@@ -71,6 +71,9 @@ struct Options {
   // Theorem checks to run after the basic ones (verify/theorems.h: names of its table, or
   // "output" for all); each adds a CheckResult.
   std::vector<std::string> theorems;
+  // κ̂ of the adaptive run whose output this is (degrees, in (0, 60]): Lemma 5.5.3's check
+  // applies only to such an output and is reported not applicable without it.
+  std::optional<double> kappa_hat_deg;
 };
 
 struct CheckResult {

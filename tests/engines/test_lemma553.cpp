@@ -13,6 +13,7 @@
 #include "engine/engines/registry.h"
 #include "engine/kernel/constructions.h"
 #include "tests/shared_data.h"
+#include "verify/verify.h"
 
 namespace {
 
@@ -72,6 +73,36 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
   }
   RecordProperty("angles_below_kappa_hat", small);
   std::printf("[ lemma   ] %d angles below 26.45°, smallest margin above the bound %.3g°\n", small, worst_margin);
+}
+
+// The verifier's exact check of the same lemma (verify/theorems.h, lemma-5.5.3) on the
+// adaptive outputs of the shared inputs: it applies, finds the small angles case (b), and
+// passes; Lake Superior after Algorithm 2 has one angle 1.9e-12 degrees below its tight
+// bound, which the check counts as within rounding (README, "Theorem checks").
+TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {
+  DRLAB_REQUIRE_SHARED_DATA();
+  for (const char* name : {"superior.poly", "la.poly", "face.poly"}) {
+    const drlab::Pslg in = drlab::read_poly(std::string(DRLAB_SHARED_DATA) + "/" + name);
+    for (auto engine : {drlab::engines::EngineId::AdaptiveShells, drlab::engines::EngineId::Adaptive}) {
+      for (auto aug : {drlab::engines::Augmenter::None, drlab::engines::Augmenter::BraAll}) {
+        drlab::engines::EngineOptions o;
+        o.engine = engine;
+        o.min_angle_deg = 26.45;
+        o.augment = aug;
+        const auto run = drlab::engines::run_engine(in, o);
+        if (run.status != drlab::RunStatus::Ok) continue;  // plain adaptive may floor (Assumption 5.4.1)
+        drlab::verify::Options vo;
+        vo.theorems = {"lemma-5.5.3"};
+        vo.kappa_hat_deg = 26.45;
+        const auto r = drlab::verify::verify_mesh(in, run.mesh, vo);
+        const auto* c = r.find("lemma-5.5.3");
+        ASSERT_NE(c, nullptr);
+        EXPECT_TRUE(c->details.at("applicable").get<bool>()) << name;
+        EXPECT_TRUE(c->passed) << name << " " << c->summary;
+        EXPECT_LE(c->details.at("worst_deficit_within_rounding_deg").get<double>(), 1e-11) << name;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -87,6 +87,37 @@ TEST(Theorems, Lemma256MeasurementFailsWhereItsClaimIsBrokenAndTheCheckSaysNotAp
   EXPECT_GE(cs.details.at("points_above_bound").get<int>(), 1);  // the measurement still sees it
 }
 
+// Lemma 5.5.3 on a thin acute triangle meshed as itself (a conforming Delaunay mesh): its
+// 11.4-degree corner lies opposite two input vertices, not two midpoints, so an adaptive run
+// could not have left it. Without --kappa-hat the check does not apply; with it, it fails
+// and names the corner.
+TEST(Theorems, Lemma553FailsOnASmallAngleOppositeTwoInputVerticesAndNeedsKappaHat) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0.1}, {1, -0.1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 2, 1}}};
+  m.segments = g.segments;
+  Options o;
+  o.theorems = {"lemma-5.5.3"};
+  const auto without = drlab::verify::verify_mesh(g, m, o);
+  ASSERT_TRUE(find(without, "delaunay").passed) << without.to_json().dump(1);
+  EXPECT_FALSE(find(without, "lemma-5.5.3").details.at("applicable").get<bool>());
+  EXPECT_TRUE(find(without, "lemma-5.5.3").passed);
+  o.kappa_hat_deg = 26.45;
+  const auto with = drlab::verify::verify_mesh(g, m, o);
+  const auto& c = find(with, "lemma-5.5.3");
+  EXPECT_TRUE(c.details.at("applicable").get<bool>());
+  EXPECT_FALSE(c.passed);
+  EXPECT_EQ(c.details.at("angles_at_most_kappa_hat"), 1);
+  EXPECT_EQ(c.witness.at("corner").at("vertex"), m.first_index);  // vertex 0, numbered as the file would
+  EXPECT_FALSE(with.passed());
+  // At kappa-hat = 11 degrees the corner (11.42 degrees) is case (a): nothing to check.
+  o.kappa_hat_deg = 11;
+  EXPECT_TRUE(find(drlab::verify::verify_mesh(g, m, o), "lemma-5.5.3").passed);
+}
+
 TEST(Theorems, AnUnknownTheoremNameIsRefusedNamingTheKnownOnes) {
   try {
     (void)drlab::verify::select_theorems({"lemma-9.9.9"});

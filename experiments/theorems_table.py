@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The theorem checks of the main job's verifications (drlab verify --theorems output) as a
+Markdown table: one row per input and theorem, one cell per engine — the worst value beside
+the bound when the check applied ("holds 1.319 ≤ 1.414", "FAILS ..."), or "n/a" with the
+run's status when a hypothesis was not met. Every number comes from the verify.json files
+the summary lists. Usage:
+
+  python3 experiments/theorems_table.py results/main/summary.json > results/main/theorems.md
+"""
+import json
+import os
+import sys
+
+
+def cell(verify_json, name):
+    if not os.path.exists(verify_json):
+        return "—"
+    report = json.load(open(verify_json))
+    c = next((c for c in report["checks"] if c["name"] == name), None)
+    if c is None:
+        return "—"
+    d = c["details"]
+    if not d.get("applicable", False):
+        return "n/a"
+    worst = c.get("worst") or {}
+    if name == "lemma-2.5.6":
+        v = worst.get("distance_over_d1")
+        text = "—" if v is None else f"{v:.3f} ≤ 1.414"
+    elif name == "lemma-5.5.3":
+        text = f"{d['angles_at_most_kappa_hat']} angles ≤ κ̂, {d['case_b']} case (b)"
+        if d.get("below_bound_within_rounding"):
+            text += f", {d['below_bound_within_rounding']} within {d['rounding_slack_deg']:g}° by rounding"
+    else:
+        text = json.dumps(worst)
+    return ("holds " if c["passed"] else "**FAILS** ") + text
+
+
+def main():
+    summary = json.load(open(sys.argv[1]))
+    runs = summary["runs"]
+    engines = []
+    for r in runs:
+        if r["engine"] not in engines:
+            engines.append(r["engine"])
+    inputs = []
+    for r in runs:
+        if r["input"] not in inputs:
+            inputs.append(r["input"])
+    names = set()
+    for r in runs:
+        vj = os.path.join(r["dir"], "verify.json")
+        if os.path.exists(vj):
+            for c in json.load(open(vj))["checks"]:
+                if "theorem" in c.get("details", {}):
+                    names.add(c["name"])
+    print("| input | check | " + " | ".join(engines) + " |")
+    print("| --- | --- | " + " | ".join("---" for _ in engines) + " |")
+    for name in sorted(names):
+        for inp in inputs:
+            cells = []
+            for e in engines:
+                r = next((r for r in runs if r["input"] == inp and r["engine"] == e), None)
+                if r is None:
+                    cells.append("—")
+                    continue
+                c = cell(os.path.join(r["dir"], "verify.json"), name)
+                if r["status"] != "ok":
+                    c += f" ({r['status']})"
+                cells.append(c)
+            print(f"| {os.path.basename(inp)[:-5]} | `{name}` | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
