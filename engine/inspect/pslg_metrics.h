@@ -7,11 +7,13 @@
 // an input is acceptable; on an invalid PSLG these measurements skip the items validation
 // would reject (missing or non-finite endpoints, zero-length segments) and still return.
 //
-// The JSON object of `drlab info`, schema "drlab.info/2" (consumers should ignore unknown
+// The JSON object of `drlab info`, schema "drlab.info/3" (consumers should ignore unknown
 // fields). pslg_info returns the measurements; drlab info puts them in the envelope of
-// engine/core/envelope.h beside "input", the path as given. Version 2: the provenance
-// block became the envelope's "context".
-//   "schema"          "drlab.info/2"
+// engine/core/envelope.h beside "input", the path as given, and adds "assumptions", the
+// verifier's classification of the thesis's input assumptions (verify/assumptions.h; not
+// computed here: engine/inspect does not depend on the verifier). Version 2: the provenance
+// block became the envelope's "context". Version 3: the "assumptions" block.
+//   "schema"          "drlab.info/3"
 //   "context"         engine/core/envelope.h
 //   "input"           the input path as given
 //   "first_index"     numbering of every vertex/segment id below: as in the file (0 or 1)
@@ -48,6 +50,10 @@
 //                     {"distance", "kind": "vertex-vertex" | "vertex-segment",
 //                      "vertex": v, and "other_vertex": w or "segment": s}; null when
 //                     there is no such pair (fewer than two points)
+//   "assumptions"     (added by drlab info, not by pslg_info) verify/assumptions.h:
+//                     {"theta_star_deg", "theta_star", "max_degree", "assumptions": [one object
+//                      per assumption with "name", "holds", "exact", "parts"], "theorems"};
+//                     README.md "Input assumptions"
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -56,7 +62,7 @@
 
 namespace drlab::inspect {
 
-inline constexpr const char* kInfoSchema = "drlab.info/2";
+inline constexpr const char* kInfoSchema = "drlab.info/3";
 
 // The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);

@@ -139,7 +139,7 @@ TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("schema"), "drlab.info/2");
+  EXPECT_EQ(j.at("schema"), "drlab.info/3");
   EXPECT_TRUE(j.at("context").contains("git_revision"));
   EXPECT_EQ(j.at("input"), example("wedge-30.poly"));
   EXPECT_EQ(j.at("points"), 7);
@@ -231,7 +231,7 @@ TEST_F(Cli, EveryJsonCarriesTheEnvelope) {
   ASSERT_EQ(list.status, 0);
   const std::vector<std::pair<std::string, nlohmann::json>> outputs = {
       {"drlab.generate/2", nlohmann::json::parse(slurp(dir_ / "pp.json"))},
-      {"drlab.info/2", nlohmann::json::parse(slurp(dir_ / "info.json"))},
+      {"drlab.info/3", nlohmann::json::parse(slurp(dir_ / "info.json"))},
       {"drlab.run/2", nlohmann::json::parse(slurp(out / "run.json"))},
       {"drlab.verify/2", nlohmann::json::parse(slurp(dir_ / "v.json"))},
       {"drlab.corpus/2", nlohmann::json::parse(slurp(dir_ / "corpus" / "corpus.json"))},
