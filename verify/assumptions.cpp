@@ -496,6 +496,7 @@ class Classifier {
     json w = nullptr;
     long bad = 0, pairs = 0, exempt = 0;
     long double worst = -1;
+    json worst_item = nullptr;
     for (Index x = 0; x < vertex_.size(); ++x) {
       const auto& sp = vertex_[x].spokes;
       for (std::size_t i = 0; i < sp.size(); ++i)
@@ -509,20 +510,19 @@ class Classifier {
           // log2(|S1|/|S2|) = j + log2(xi); the deviation is the distance to the nearest integer.
           const long double l = static_cast<long double>(e.j) + 0.5L * std::log2(ld(e.xi2));
           const long double dev = std::fabs(l - std::round(l));
-          if (dev > worst) {
-            worst = dev;
-            w = {{"vertex", vid(x)}, {"segments", {sid(sp[i].segment), sid(sp[j].segment)}},
-                 {"length_ratio", static_cast<double>(std::sqrt(ld(p.lu / p.lv)))},
-                 {"squared_ratio_exact", exact::str(p.lu / p.lv)},
-                 {"log2_ratio", static_cast<double>(l)}, {"deviation", static_cast<double>(dev)}};
-          }
+          const json item = {{"vertex", vid(x)}, {"segments", {sid(sp[i].segment), sid(sp[j].segment)}},
+                             {"length_ratio", static_cast<double>(std::sqrt(ld(p.lu / p.lv)))},
+                             {"squared_ratio_exact", exact::str(p.lu / p.lv)},
+                             {"log2_ratio", static_cast<double>(l)}, {"deviation", static_cast<double>(dev)}};
+          if (bad == 1) w = item;  // the first violation
+          if (dev > worst) { worst = dev; worst_item = item; }  // the largest deviation (a reading)
         }
     }
     json p = part("(a) adjoining segments meeting at an angle other than pi have |S1|/|S2| = 2^k", bad == 0, w);
     p["pairs"] = pairs;
     p["exempt_straight_pairs"] = exempt;
     p["violations"] = bad;
-    if (bad > 0) p["witness_is"] = "the pair with the largest deviation";
+    p["max_deviation"] = worst_item;
     return assumption("Assumption 5.4.1", kLine541, json::array({inherited(ok221), p}));
   }
 
