@@ -135,6 +135,42 @@ TEST_F(Cli, ReadmeConstantsTableIsCurrent) {
   EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
 }
 
+// The README's "Input assumptions" table is what experiments/assumptions_table.py prints from
+// this drlab's `info` JSON over examples/*.poly.
+TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
+  const std::string script = (fs::path(DRLAB_SOURCE_DIR) / "experiments" / "assumptions_table.py").string();
+  auto r = run_command("/usr/bin/python3 " + script + " " + std::string(DRLAB_BINARY));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+  const std::string begin = "<!-- assumptions:begin (python3 experiments/assumptions_table.py build/drlab) -->\n";
+  const std::string end = "<!-- assumptions:end -->";
+  const auto b = readme.find(begin);
+  const auto e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
+}
+
+// drlab info's "assumptions" block (verify/assumptions.h) on the 30-degree wedge: theta* = 30
+// at vertex 5 between segments 5 and 6, so Assumption 3.2.1 fails at (a) with that witness.
+TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
+  auto r = run("info " + example("wedge-30.poly"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto a = nlohmann::json::parse(r.out).at("assumptions");
+  EXPECT_NEAR(a.at("theta_star_deg").get<double>(), 30.0, 1e-6);
+  EXPECT_EQ(a.at("max_degree").at("degree"), 2);
+  const auto& list = a.at("assumptions");
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[1].at("name"), "Assumption 3.2.1");
+  EXPECT_FALSE(list[1].at("holds").get<bool>());
+  const auto& pa = list[1].at("parts")[1];
+  EXPECT_EQ(pa.at("condition").get<std::string>().substr(0, 3), "(a)");
+  EXPECT_FALSE(pa.at("holds").get<bool>());
+  EXPECT_EQ(pa.at("witness").at("vertex"), 5);
+  EXPECT_EQ(pa.at("witness").at("segments"), nlohmann::json({5, 6}));
+  EXPECT_FALSE(a.at("theorems")[0].at("input_hypotheses_hold").get<bool>());  // Theorem 3.2.7
+}
+
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
