@@ -23,7 +23,12 @@ def witness(w):
     out = []
     for k in keys:
         v = w[k]
-        out.append(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}")
+        if isinstance(v, float):
+            short = f"{v:.4g}"
+            # an essential ratio a rounding away from 1 must not read as 1
+            out.append(f"{k} {short if float(short) == v or short not in ('1', '2') else repr(v)}")
+        else:
+            out.append(f"{k} {v}")
     return " (" + ", ".join(out) + ")"
 
 

@@ -152,7 +152,8 @@ TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
 }
 
 // drlab info's "assumptions" block (verify/assumptions.h) on the 30-degree wedge: theta* = 30
-// at vertex 5 between segments 5 and 6, so Assumption 3.2.1 fails at (a) with that witness.
+// at vertex 5 between segments 6 and 5 (counter-clockwise from direction (1, 0): segment 6 runs
+// to (1, 0), segment 5 to (cos 30, sin 30)), so Assumption 3.2.1 fails at (a) with that witness.
 TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
@@ -167,7 +168,7 @@ TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
   EXPECT_EQ(pa.at("condition").get<std::string>().substr(0, 3), "(a)");
   EXPECT_FALSE(pa.at("holds").get<bool>());
   EXPECT_EQ(pa.at("witness").at("vertex"), 5);
-  EXPECT_EQ(pa.at("witness").at("segments"), nlohmann::json({5, 6}));
+  EXPECT_EQ(pa.at("witness").at("segments"), nlohmann::json({6, 5}));
   EXPECT_FALSE(a.at("theorems")[0].at("input_hypotheses_hold").get<bool>());  // Theorem 3.2.7
 }
 
