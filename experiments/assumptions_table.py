@@ -19,7 +19,9 @@ def witness(w):
     if not w:
         return ""
     keys = [k for k in ("vertex", "segments", "segment", "uncovered", "degrees", "degree", "product", "ess",
-                        "deviation") if k in w]
+                        "ess_minus_1", "two_minus_ess", "deviation") if k in w]
+    if "ess" in w:  # the nearer power of two only
+        keys.remove("two_minus_ess" if w["ess"] < 1.5 else "ess_minus_1")
     out = []
     for k in keys:
         v = w[k]

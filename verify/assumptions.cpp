@@ -477,6 +477,11 @@ class Classifier {
           w = {{"vertex", vid(x)}, {"segments", {sid(s.segment), sid(t.segment)}},
                {"degrees", degrees(p.dot, p.cross)}, {"case", which},
                {"ess", static_cast<double>(std::sqrt(ld(e.xi2)))}, {"ess_squared_exact", exact::str(e.xi2)}};
+          // How far ess is from 1 (from below 2, the same power of two): readings of the exact
+          // xi^2 - 1 and 4 - xi^2, since ess itself may round to 1 or 2.
+          const long double xi = std::sqrt(ld(e.xi2));
+          w["ess_minus_1"] = static_cast<double>(ld(e.xi2 - 1) / (xi + 1));
+          w["two_minus_ess"] = static_cast<double>(ld(4 - e.xi2) / (xi + 2));
           if (which == "(b)") {
             const long double c = std::sqrt(ld(p.dot * p.dot / p.prod()));
             w["allowed"] = {static_cast<double>(2 * c), static_cast<double>(1 / c)};

@@ -259,6 +259,8 @@ TEST(Assumptions, A333CaseCSmallAngleNeedsEssentialRatioOne) {
   // ess(4, sqrt 17) squared = (16/17) * 4 = 64/17.
   EXPECT_EQ(a.at("witness").at("ess_squared_exact"), "64/17");
   EXPECT_NEAR(a.at("witness").at("ess").get<double>(), std::sqrt(64.0 / 17), 1e-12);
+  EXPECT_NEAR(a.at("witness").at("ess_minus_1").get<double>(), std::sqrt(64.0 / 17) - 1, 1e-12);
+  EXPECT_NEAR(a.at("witness").at("two_minus_ess").get<double>(), 2 - std::sqrt(64.0 / 17), 1e-12);
   EXPECT_FALSE(theorem(bad, "Theorem 3.3.8"));
 }
 
