@@ -172,6 +172,27 @@ TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
   EXPECT_FALSE(a.at("theorems")[0].at("input_hypotheses_hold").get<bool>());  // Theorem 3.2.7
 }
 
+// Two independent computations of theta* and the largest degree in one `drlab info`: engine/inspect's
+// (min_input_angle, max_degree: kernel predicates, atan2) and the verifier's (assumptions:
+// exact rationals, verify/assumptions.h). They must name the same vertex and agree on the value.
+TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
+  std::vector<std::string> inputs = {example("wedge-30.poly"), example("l-shape.poly")};
+  for (const char* f : {"superior", "A", "face", "la"}) {
+    const std::string path = std::string(DRLAB_SHARED_DATA) + "/" + f + ".poly";
+    if (fs::exists(path)) inputs.push_back(path);
+  }
+  for (const auto& in : inputs) {
+    SCOPED_TRACE(in);
+    auto r = run("info " + in);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& a = j.at("assumptions");
+    EXPECT_NEAR(j.at("min_input_angle").at("degrees").get<double>(), a.at("theta_star_deg").get<double>(), 1e-9);
+    EXPECT_EQ(j.at("min_input_angle").at("vertex"), a.at("theta_star").at("vertex"));
+    EXPECT_EQ(j.at("max_degree"), a.at("max_degree"));
+  }
+}
+
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;

@@ -361,4 +361,22 @@ TEST(Assumptions, SuperiorFailsAssumption321AtTheAngle) {
   EXPECT_FALSE(theorem(r, "Theorem 3.2.7"));
 }
 
+TEST(Assumptions, LaSatisfies221AndFails321AtTheAngle) {
+  DRLAB_REQUIRE_SHARED_DATA();
+  const json r = drlab::verify::classify_assumptions(drlab::read_poly(DRLAB_SHARED_DATA "/la.poly"));
+  // PROVENANCE.md: minimum input angle 4.09 degrees; the file has its outer boundary, so 2.2.1 holds.
+  EXPECT_NEAR(r.at("theta_star_deg").get<double>(), 4.09, 0.005);
+  EXPECT_EQ(r.at("theta_star").at("vertex"), 10);
+  EXPECT_EQ(r.at("max_degree").at("degree"), 4);
+  EXPECT_TRUE(assumption(r, "Assumption 2.2.1").at("holds").get<bool>());
+  EXPECT_FALSE(holds(r, "Assumption 3.2.1", "(a)"));
+  EXPECT_TRUE(holds(r, "Assumption 3.2.1", "(b)"));
+  EXPECT_FALSE(holds(r, "Assumption 3.3.3", "(a)"));
+  EXPECT_EQ(part(r, "Assumption 3.3.3", "(a)").at("witness").at("case"), "(c)");
+  EXPECT_FALSE(holds(r, "Assumption 5.4.1", "(a)"));
+  EXPECT_TRUE(theorem(r, "Corollary 5.7.3"));
+  EXPECT_TRUE(theorem(r, "Corollary 6.1.6"));
+  EXPECT_FALSE(theorem(r, "Theorem 3.3.8"));
+}
+
 }  // namespace
