@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -191,6 +192,30 @@ TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
     EXPECT_EQ(j.at("min_input_angle").at("vertex"), a.at("theta_star").at("vertex"));
     EXPECT_EQ(j.at("max_degree"), a.at("max_degree"));
   }
+}
+
+// The thesis on Assumption 3.2.1 (c), l. 547: "The spiral recursion of Figure 6 shows that it
+// needn't hold for k = 7 ... Note that the input shown in Figure 7 does conform to these
+// assumptions." The generators' Figures 6 and 7, through drlab info.
+TEST_F(Cli, InfoFigure6SpiralFails321cAndFigure7Conforms) {
+  auto parts = [&](const std::string& name) {
+    const auto poly = dir_ / (name + ".poly");
+    EXPECT_EQ(run("generate " + name + " --out " + poly.string()).status, 0);
+    auto r = run("info " + poly.string());
+    EXPECT_EQ(r.status, 0) << r.out;
+    const auto a = nlohmann::json::parse(r.out).at("assumptions").at("assumptions")[1];
+    EXPECT_EQ(a.at("name"), "Assumption 3.2.1");
+    return a;
+  };
+  const auto spiral = parts("spiral");
+  EXPECT_FALSE(spiral.at("holds").get<bool>());
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(spiral.at("parts")[i].at("holds").get<bool>()) << i;  // 2.2.1, (a), (b)
+  const auto& c = spiral.at("parts")[3];
+  EXPECT_FALSE(c.at("holds").get<bool>());
+  EXPECT_EQ(c.at("witness").at("degree"), 7);
+  // (2 cos(2 pi / 7))^7 = 4.688
+  EXPECT_NEAR(c.at("witness").at("product").get<double>(), std::pow(2 * std::cos(2 * M_PI / 7), 7), 1e-9);
+  EXPECT_TRUE(parts("recursion-1").at("holds").get<bool>());
 }
 
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
