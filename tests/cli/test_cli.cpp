@@ -194,7 +194,7 @@ TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
   }
 }
 
-// The thesis on Assumption 3.2.1 (c), l. 547: "The spiral recursion of Figure 6 shows that it
+// The thesis on Assumption 3.2.1 (c), l. 535: "The spiral recursion of Figure 6 shows that it
 // needn't hold for k = 7 ... Note that the input shown in Figure 7 does conform to these
 // assumptions." The generators' Figures 6 and 7, through drlab info.
 TEST_F(Cli, InfoFigure6SpiralFails321cAndFigure7Conforms) {
