@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -135,11 +136,93 @@ TEST_F(Cli, ReadmeConstantsTableIsCurrent) {
   EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
 }
 
+// The README's "Input assumptions" table is what experiments/assumptions_table.py prints from
+// this drlab's `info` JSON over examples/*.poly.
+TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
+  const std::string script = (fs::path(DRLAB_SOURCE_DIR) / "experiments" / "assumptions_table.py").string();
+  auto r = run_command("/usr/bin/python3 " + script + " " + std::string(DRLAB_BINARY));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+  const std::string begin = "<!-- assumptions:begin (python3 experiments/assumptions_table.py build/drlab) -->\n";
+  const std::string end = "<!-- assumptions:end -->";
+  const auto b = readme.find(begin);
+  const auto e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
+}
+
+// drlab info's "assumptions" block (verify/assumptions.h) on the 30-degree wedge: theta* = 30
+// at vertex 5 between segments 6 and 5 (counter-clockwise from direction (1, 0): segment 6 runs
+// to (1, 0), segment 5 to (cos 30, sin 30)), so Assumption 3.2.1 fails at (a) with that witness.
+TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
+  auto r = run("info " + example("wedge-30.poly"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto a = nlohmann::json::parse(r.out).at("assumptions");
+  EXPECT_NEAR(a.at("theta_star_deg").get<double>(), 30.0, 1e-6);
+  EXPECT_EQ(a.at("max_degree").at("degree"), 2);
+  const auto& list = a.at("assumptions");
+  ASSERT_EQ(list.size(), 4u);
+  EXPECT_EQ(list[1].at("name"), "Assumption 3.2.1");
+  EXPECT_FALSE(list[1].at("holds").get<bool>());
+  const auto& pa = list[1].at("parts")[1];
+  EXPECT_EQ(pa.at("condition").get<std::string>().substr(0, 3), "(a)");
+  EXPECT_FALSE(pa.at("holds").get<bool>());
+  EXPECT_EQ(pa.at("witness").at("vertex"), 5);
+  EXPECT_EQ(pa.at("witness").at("segments"), nlohmann::json({6, 5}));
+  EXPECT_FALSE(a.at("theorems")[0].at("input_hypotheses_hold").get<bool>());  // Theorem 3.2.7
+}
+
+// Two independent computations of theta* and the largest degree in one `drlab info`: engine/inspect's
+// (min_input_angle, max_degree: kernel predicates, atan2) and the verifier's (assumptions:
+// exact rationals, verify/assumptions.h). They must name the same vertex and agree on the value.
+TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
+  std::vector<std::string> inputs = {example("wedge-30.poly"), example("l-shape.poly")};
+  for (const char* f : {"superior", "A", "face", "la"}) {
+    const std::string path = std::string(DRLAB_SHARED_DATA) + "/" + f + ".poly";
+    if (fs::exists(path)) inputs.push_back(path);
+  }
+  for (const auto& in : inputs) {
+    SCOPED_TRACE(in);
+    auto r = run("info " + in);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& a = j.at("assumptions");
+    EXPECT_NEAR(j.at("min_input_angle").at("degrees").get<double>(), a.at("theta_star_deg").get<double>(), 1e-9);
+    EXPECT_EQ(j.at("min_input_angle").at("vertex"), a.at("theta_star").at("vertex"));
+    EXPECT_EQ(j.at("max_degree"), a.at("max_degree"));
+  }
+}
+
+// The thesis on Assumption 3.2.1 (c), l. 535: "The spiral recursion of Figure 6 shows that it
+// needn't hold for k = 7 ... Note that the input shown in Figure 7 does conform to these
+// assumptions." The generators' Figures 6 and 7, through drlab info.
+TEST_F(Cli, InfoFigure6SpiralFails321cAndFigure7Conforms) {
+  auto parts = [&](const std::string& name) {
+    const auto poly = dir_ / (name + ".poly");
+    EXPECT_EQ(run("generate " + name + " --out " + poly.string()).status, 0);
+    auto r = run("info " + poly.string());
+    EXPECT_EQ(r.status, 0) << r.out;
+    const auto a = nlohmann::json::parse(r.out).at("assumptions").at("assumptions")[1];
+    EXPECT_EQ(a.at("name"), "Assumption 3.2.1");
+    return a;
+  };
+  const auto spiral = parts("spiral");
+  EXPECT_FALSE(spiral.at("holds").get<bool>());
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(spiral.at("parts")[i].at("holds").get<bool>()) << i;  // 2.2.1, (a), (b)
+  const auto& c = spiral.at("parts")[3];
+  EXPECT_FALSE(c.at("holds").get<bool>());
+  EXPECT_EQ(c.at("witness").at("degree"), 7);
+  // (2 cos(2 pi / 7))^7 = 4.688
+  EXPECT_NEAR(c.at("witness").at("product").get<double>(), std::pow(2 * std::cos(2 * M_PI / 7), 7), 1e-9);
+  EXPECT_TRUE(parts("recursion-1").at("holds").get<bool>());
+}
+
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
   auto r = run("info " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("schema"), "drlab.info/2");
+  EXPECT_EQ(j.at("schema"), "drlab.info/3");
   EXPECT_TRUE(j.at("context").contains("git_revision"));
   EXPECT_EQ(j.at("input"), example("wedge-30.poly"));
   EXPECT_EQ(j.at("points"), 7);
@@ -231,7 +314,7 @@ TEST_F(Cli, EveryJsonCarriesTheEnvelope) {
   ASSERT_EQ(list.status, 0);
   const std::vector<std::pair<std::string, nlohmann::json>> outputs = {
       {"drlab.generate/2", nlohmann::json::parse(slurp(dir_ / "pp.json"))},
-      {"drlab.info/2", nlohmann::json::parse(slurp(dir_ / "info.json"))},
+      {"drlab.info/3", nlohmann::json::parse(slurp(dir_ / "info.json"))},
       {"drlab.run/2", nlohmann::json::parse(slurp(out / "run.json"))},
       {"drlab.verify/2", nlohmann::json::parse(slurp(dir_ / "v.json"))},
       {"drlab.corpus/2", nlohmann::json::parse(slurp(dir_ / "corpus" / "corpus.json"))},
