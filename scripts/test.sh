@@ -14,6 +14,11 @@ bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "${JOBS:-$(nproc)}"
 echo "test: normal build and suites: $((SECONDS - start)) s"
 
+# The corpus tallies are left out of the sanitizer run: its runs have a time budget (ping-pong
+# inputs end at the floor or at the budget), and at the sanitizers' slowdown (11 minutes for
+# the test) some reach the budget first, so its counts would measure the build, not the
+# engines. Its code paths run in the other suites under the sanitizers; the normal run above
+# checks the tallies.
 if [ "${DRLAB_SKIP_ASAN:-0}" != 1 ]; then
   start=$SECONDS
   # RelWithDebInfo: file:line in every sanitizer stack. The benchmarks are not tests.
@@ -21,7 +26,8 @@ if [ "${DRLAB_SKIP_ASAN:-0}" != 1 ]; then
     -DDRLAB_BUILD_BENCHMARKS=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "${JOBS:-$(nproc)}"
+    ctest --test-dir build-asan --output-on-failure -j "${JOBS:-$(nproc)}" \
+      -E 'RefinementCorpus.EveryEngineEndsAsTheReadmeTallies'
   echo "test: sanitizer build and suites: $((SECONDS - start)) s"
 fi
 

@@ -47,8 +47,10 @@ TEST(ImaginaryInput, OffCenterSplitsTheImaginarySegmentAndAMidpointFinishesIt) {
   ASSERT_EQ(f.st.imaginary_segments.size(), 2u);
   const Index o = f.split(0, {0.5, 0}, VertexKind::SegmentOffCenter);
   ASSERT_EQ(f.st.imaginary_segments.size(), 4u);  // (x, o) and (o, y0) added
-  const auto& left = f.st.subsegments[2];
-  const auto& right = f.st.subsegments[3];
+  // Copies: the next split appends to subsegments, which may move them (ASan found the
+  // references dangling).
+  const auto left = f.st.subsegments[2];
+  const auto right = f.st.subsegments[3];
   EXPECT_TRUE(left.imaginary);
   EXPECT_EQ(f.st.imaginary_segments[static_cast<std::size_t>(left.imaginary_segment)].b, o);
   EXPECT_EQ(f.st.imaginary_segments[static_cast<std::size_t>(right.imaginary_segment)].a, o);
