@@ -6,28 +6,21 @@
 #include <optional>
 #include <utility>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
+#include "verify/rtree.h"
 
 namespace drlab::verify {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
+namespace bg = rtree::bg;
+namespace bgi = rtree::bgi;
+using rtree::BBox;
+using rtree::BPoint;
+using rtree::box_of;
 using Entry = std::pair<BBox, Feature>;
 
 struct LfsIndex::Tree {
   bgi::rtree<Entry, bgi::rstar<16>> rtree;
 };
 
-namespace {
-
-BBox box_of(const Point2& a, const Point2& b) {
-  return BBox(BPoint(std::min(a.x, b.x), std::min(a.y, b.y)), BPoint(std::max(a.x, b.x), std::max(a.y, b.y)));
-}
-
-}  // namespace
 
 LfsIndex::LfsIndex(const Pslg& input) : input_(input), tree_(std::make_unique<Tree>()) {
   std::vector<Entry> entries;
@@ -102,8 +95,7 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
   for (;;) {
     LfsValue v;
     std::optional<Rational> lfs2, d1_2;
-    const BBox window(BPoint(std::nextafter(x.x - r, -HUGE_VAL), std::nextafter(x.y - r, -HUGE_VAL)),
-                      BPoint(std::nextafter(x.x + r, HUGE_VAL), std::nextafter(x.y + r, HUGE_VAL)));
+    const BBox window = rtree::outward_window(x, r);
     candidates.clear();
     tree_->rtree.query(bgi::intersects(window), std::back_inserter(candidates));
     // A deterministic order (points, then segments, by index): the witnesses do not depend

@@ -8,17 +8,16 @@
 #include <stdexcept>
 #include <string>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
+#include "verify/rtree.h"
 
 namespace drlab::verify {
 
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
+namespace bg = rtree::bg;
+namespace bgi = rtree::bgi;
+using rtree::BBox;
+using rtree::BPoint;
 using PointEntry = std::pair<BPoint, Index>;
 
 Json point_json(const std::vector<Point2>& pts, Index v, int first_index) {
@@ -253,8 +252,7 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
     for (const auto& h : hits) r = std::max(r, std::sqrt(bg::comparable_distance(at, h.first)));
     if (hits.size() < 2) continue;  // a single point: no q
     r = r * (1 + 0x1p-30) + 1e-300;
-    const BBox window(BPoint(std::nextafter(points[p].x - r, -HUGE_VAL), std::nextafter(points[p].y - r, -HUGE_VAL)),
-                      BPoint(std::nextafter(points[p].x + r, HUGE_VAL), std::nextafter(points[p].y + r, HUGE_VAL)));
+    const BBox window = rtree::outward_window(points[p], r);
     hits.clear();
     tree.query(bgi::intersects(window), std::back_inserter(hits));
     Index q = kNoIndex;
