@@ -1,7 +1,8 @@
-// drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--out J]: the local feature size lfs(x)
-// (Definition 2.5.1) and the distinct input distance d1(x) (Definition 2.5.5) at each point,
-// computed exactly by the verifier's own geometry (verify/lfs.h), each as a decimal and as
-// the exact rational of its square, with the features that realise it.
+// drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--integrals [--gap G]] [--out J]: the local
+// feature size lfs(x) (Definition 2.5.1) and the distinct input distance d1(x) (Definition
+// 2.5.5) at each point, computed exactly by the verifier's own geometry (verify/lfs.h), each
+// as a decimal and as the exact rational of its square, with the features that realise it;
+// and, with --integrals, certified intervals of the thesis's lfs integrals (verify/integrals.h).
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -12,13 +13,14 @@
 #include "engine/core/diagnostics.h"
 #include "engine/core/envelope.h"
 #include "engine/core/io.h"
+#include "verify/integrals.h"
 #include "verify/lfs.h"
 
 namespace drlab::cli {
 
 namespace {
 
-constexpr const char* kLfsSchema = "drlab.lfs/1";
+constexpr const char* kLfsSchema = "drlab.lfs/2";
 
 // "x,y" or "x y" (one point); false when it is not two finite numbers.
 bool parse_point(std::string text, Point2& p) {
@@ -79,6 +81,11 @@ nlohmann::json feature_json(const Pslg& g, const verify::Feature& f) {
           {"vertices", {static_cast<long long>(s.a) + g.first_index, static_cast<long long>(s.b) + g.first_index}}};
 }
 
+nlohmann::json integral_json(const verify::CertifiedIntegral& r) {
+  return {{"lower", r.lower},      {"upper", r.upper}, {"relative_gap", r.relative_gap()}, {"status", r.status},
+          {"cells", r.cells},      {"lfs_queries", r.lfs_queries}, {"seconds", r.seconds}};
+}
+
 }  // namespace
 
 void add_lfs_command(CLI::App& app, Runner& run) {
@@ -87,12 +94,29 @@ void add_lfs_command(CLI::App& app, Runner& run) {
   struct Args {
     std::string input, points_file, out;
     std::vector<std::string> points;
+    bool integrals = false;
+    double gap = 0.01;
+    std::size_t max_cells = verify::IntegralOptions{}.max_cells;
+    double time_limit = 600;
   };
   auto a = std::make_shared<Args>();
   sub->add_option("input", a->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
   sub->add_option("point", a->points, "Query points X,Y (as many as wanted)");
   sub->add_option("--points", a->points_file, "A file of query points, one 'x y' or 'x,y' per line ('#' comments)")
       ->check(CLI::ExistingFile);
+  sub->add_flag("--integrals", a->integrals,
+                "Certified intervals of the integral of lfs^-2 over the domain and of lfs^-1 along each input segment "
+                "(verify/integrals.h)");
+  sub->add_option("--gap", a->gap, "Relative gap (upper - lower) / lower at which the integrals stop")
+      ->check(CLI::Range(1e-6, 10.0))
+      ->capture_default_str();
+  sub->add_option("--max-cells", a->max_cells, "Cell budget of the area integral (segment pieces: half of it)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32))
+      ->capture_default_str();
+  sub->add_option("--time-limit", a->time_limit, "Seconds for the integrals; at the limit the intervals stay "
+                                                 "certified, only wider, with status time-budget")
+      ->check(CLI::Range(0.001, 1e6))
+      ->capture_default_str();
   CLI::Option* out_option = sub->add_option("--out", a->out, "Also write the JSON to this file");
   sub->footer("Exit status: 0 printed (and written); 2 bad input, a bad point (file:line) or an unusable --out.");
   run = [a, out_option]() {
@@ -107,6 +131,10 @@ void add_lfs_command(CLI::App& app, Runner& run) {
         return kExitBadInput;
       }
       queries.push_back(p);
+    }
+    if (queries.empty() && a->points_file.empty() && !a->integrals) {
+      std::cerr << "drlab lfs: give query points (X,Y or --points FILE) or --integrals\n";
+      return kExitBadInput;
     }
     if (!a->points_file.empty()) {
       const std::vector<Point2> more = read_points(a->points_file);
@@ -141,6 +169,31 @@ void add_lfs_command(CLI::App& app, Runner& run) {
                       "Definition 2.5.5. *_squared are exact rationals; lfs and d1 are their square roots in double.";
     j["features"] = index.feature_count();
     j["points"] = rows;
+    if (a->integrals) {
+      verify::IntegralOptions io;
+      io.gap = a->gap;
+      io.max_cells = a->max_cells;
+      io.max_pieces = std::max<std::size_t>(1, a->max_cells / 2);
+      io.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                            std::chrono::duration<double>(a->time_limit));
+      const verify::CertifiedIntegral area = verify::integrate_area_lfs_inverse_squared(g, index, io);
+      const verify::SegmentIntegrals segs = verify::integrate_segments_lfs_inverse(g, index, io);
+      nlohmann::json per = nlohmann::json::array();
+      for (std::size_t i = 0; i < segs.per_segment.size(); ++i) {
+        nlohmann::json row = integral_json(segs.per_segment[i]);
+        row["segment"] = static_cast<long long>(i) + g.first_index;
+        per.push_back(std::move(row));
+      }
+      j["integrals"] = {
+          {"definition",
+           "Certified intervals: lower <= integral <= upper, rigorously (lfs is 1-Lipschitz; adaptive subdivision until "
+           "(upper - lower) <= gap * lower or a budget; status says which). area: integral over the domain (Triangle's "
+           "-p semantics: holes and the exterior excluded exactly) of lfs^-2, the measure of Corollary 2.5.7 (1) and "
+           "Corollary 5.6.1 (8). segments: integral of lfs^-1 along each input segment, Corollary 5.6.1 (7)."},
+          {"gap", a->gap},
+          {"area", integral_json(area)},
+          {"segments", {{"total", integral_json(segs.total)}, {"per_segment", per}}}};
+    }
     std::cout << j.dump(2) << '\n';
     if (write) write_json(a->out, j);
     return kExitOk;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "verify/outward.h"
 #include "verify/rtree.h"
 
 namespace drlab::verify {
@@ -150,6 +151,83 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
     }
     r *= 2;
     if (!std::isfinite(r)) r = HUGE_VAL;  // the whole plane: the next window holds everything
+  }
+}
+
+std::pair<double, double> LfsIndex::enclose_lfs(const Point2& x, double r_start) const {
+  using outward::Interval;
+  // The squared distance to each feature as an interval. To a segment ab: the distance to its
+  // line is a lower bound always and exact when the projection falls inside; the endpoints'
+  // distances are upper bounds always and exact otherwise. When the enclosure of the
+  // projection parameter does not decide the branch, the bound is the hull of both.
+  const auto point_d2 = [&](const Point2& p) {
+    return outward::square(Interval{x.x, x.x} - Interval{p.x, p.x}) +
+           outward::square(Interval{x.y, x.y} - Interval{p.y, p.y});
+  };
+  const auto feature_d2 = [&](const Feature& f) -> Interval {
+    if (!f.segment) return point_d2(input_.points[f.index]);
+    const Point2& a = input_.points[input_.segments[f.index].a];
+    const Point2& b = input_.points[input_.segments[f.index].b];
+    const Interval da = point_d2(a), db = point_d2(b);
+    const Interval ux = Interval{b.x, b.x} - Interval{a.x, a.x}, uy = Interval{b.y, b.y} - Interval{a.y, a.y};
+    const Interval vx = Interval{x.x, x.x} - Interval{a.x, a.x}, vy = Interval{x.y, x.y} - Interval{a.y, a.y};
+    const Interval t = ux * vx + uy * vy;
+    const Interval len2 = outward::square(ux) + outward::square(uy);
+    const Interval c = ux * vy - uy * vx;
+    const Interval line = outward::divide_by_positive(outward::square(c), len2);
+    const bool before = t.hi <= 0, after = t.lo >= len2.hi, inside = t.lo > 0 && t.hi < len2.lo;
+    if (before) return da;
+    if (after) return db;
+    if (inside) return {std::max(0.0, line.lo), line.hi};
+    return {std::max(0.0, line.lo), std::min(da.hi, db.hi)};
+  };
+  const BPoint at(x.x, x.y);
+  // Reused across calls (the integrals make millions): no allocation per query.
+  thread_local std::vector<Entry> candidates;
+  thread_local std::vector<std::pair<Feature, Interval>> d2;
+  thread_local std::vector<std::pair<double, Feature>> order;
+  double r = r_start > 0 && std::isfinite(r_start) ? r_start : 0;
+  if (r == 0) {
+    candidates.clear();
+    tree_->rtree.query(bgi::nearest(at, 8), std::back_inserter(candidates));
+    for (const Entry& e : candidates) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
+  }
+  const double scale = std::max({std::fabs(x.x), std::fabs(x.y), 1e-300});
+  r = std::max(r, scale * 0x1p-30);
+  // min over disjoint pairs of max(d_f^2, d_g^2), on the lower ends and on the upper ends
+  // separately (min and max are monotone, so the two bracket the exact value): in increasing
+  // order of the chosen end, the first feature disjoint from one before it.
+  const auto min_max = [&](bool upper) {
+    order.clear();
+    for (const auto& [f, iv] : d2) order.emplace_back(upper ? iv.hi : iv.lo, f);
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      for (std::size_t k = 0; k < i; ++k) {
+        if (disjoint(order[k].second, order[i].second)) return order[i].first;
+      }
+    }
+    return outward::kInf;
+  };
+  for (;;) {
+    candidates.clear();
+    tree_->rtree.query(bgi::intersects(rtree::outward_window(x, r)), std::back_inserter(candidates));
+    std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
+      return a.second.segment != b.second.segment ? !a.second.segment : a.second.index < b.second.index;
+    });
+    d2.clear();
+    for (const Entry& e : candidates) d2.emplace_back(e.second, feature_d2(e.second));
+    const double hi2 = min_max(true);
+    const bool all_inside = candidates.size() == feature_count();
+    // Every feature outside the window is farther than r: when the upper end is <= r^2 (in
+    // round-down, so surely), no pair with such a feature can be below the exact value.
+    if (all_inside || hi2 <= outward::down(r * r)) {
+      const double lo2 = min_max(false);
+      if (hi2 == outward::kInf) return {outward::kInf, outward::kInf};
+      const outward::Interval l = outward::sqrt({lo2, hi2});
+      return {l.lo, l.hi};
+    }
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;
   }
 }
 

@@ -25,6 +25,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "engine/core/pslg.h"
@@ -62,6 +63,15 @@ class LfsIndex {
   // conformality check's tolerance): that feature's distance is taken as 0, so it contains
   // x for d1 and is not disjoint-far for lfs, as for the exact point the engine meant.
   [[nodiscard]] LfsValue query(const Point2& x, const Feature* on = nullptr) const;
+
+  // A rigorous enclosure [lo, hi] of lfs(x) (not squared), about 1e-15 wide, computed with
+  // outward-rounded doubles (verify/outward.h) over the same candidate search as query():
+  // for the integrals, which need lfs at millions of cell centers and only to within their
+  // gap, at a fraction of the exact query's cost. lo = hi = +inf when there are no two
+  // disjoint features. `r_start` > 0, an upper bound of lfs(x) known to the caller (a
+  // neighbouring cell's, plus the distance: lfs is 1-Lipschitz), replaces the nearest-box
+  // search that otherwise sizes the first window; the answer is the same either way.
+  [[nodiscard]] std::pair<double, double> enclose_lfs(const Point2& x, double r_start = 0) const;
 
   // Exact squared distance from x to a feature, and whether the feature contains x.
   void squared_distance(const Point2& x, const Feature& f, Rational& out) const;

@@ -91,6 +91,25 @@ TEST(Lfs, IndexedQueryEqualsTheBruteForceExactly) {
   EXPECT_LT(visited * 3, total) << visited << " of " << total << " over " << queries << " queries";
 }
 
+// The fast enclosure the integrals use brackets the exact value (decided on rationals: lo^2 <=
+// lfs^2 <= hi^2) and is tight, on the same random PSLGs and query points.
+TEST(Lfs, DoubleEnclosureBracketsTheExactValue) {
+  std::mt19937_64 rng(7);
+  double worst = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Pslg g = random_pslg(rng, 8 + 7 * trial, 3 + trial, 2 + trial);
+    const LfsIndex index(g);
+    for (const Point2& x : query_points(g, rng, 60)) {
+      const drlab::verify::LfsValue v = index.query(x);
+      const auto [lo, hi] = index.enclose_lfs(x);
+      ASSERT_LE(Rational(lo) * Rational(lo), v.lfs2) << trial << " at (" << x.x << ", " << x.y << ")";
+      ASSERT_GE(Rational(hi) * Rational(hi), v.lfs2) << trial << " at (" << x.x << ", " << x.y << ")";
+      worst = std::max(worst, (hi - lo) / hi);
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 // lfs(x) <= |x - y| + lfs(y), decided exactly on the squares: with A = lfs(x)^2, B =
 // lfs(y)^2, D = |x - y|^2, it holds iff A <= B, or A + B - D <= 0, or (A + B - D)^2 <= 4AB.
 TEST(Lfs, IsOneLipschitzExactlyOnSampledPairs) {

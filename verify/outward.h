@@ -1,0 +1,51 @@
+// Outward-rounded double intervals for the verifier's enclosures (verify/integrals.h and the
+// fast lfs enclosure of verify/lfs.h): each operation is done in the default rounding (to
+// nearest, error at most half an ulp) and its result moved one ulp outward, which contains
+// the exact result of the operation on the exact endpoints.
+//
+// Why not Boost.Interval: it switches the FPU's rounding mode, which is sound only when every
+// translation unit that inlines it is compiled with -frounding-math (GCC otherwise folds and
+// reorders across the mode switches). One ulp of width is nothing beside the 1e-2 gaps these
+// enclosures serve; decisions that must be exact still use verify/exact.h.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace drlab::verify::outward {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline double down(double x) { return std::nextafter(x, -kInf); }
+inline double up(double x) { return std::nextafter(x, kInf); }
+
+// [lo, hi] with lo <= hi; lo may be -inf and hi +inf.
+struct Interval {
+  double lo = 0, hi = 0;
+};
+
+inline Interval point(double x) { return {x, x}; }
+inline Interval operator+(Interval a, Interval b) { return {down(a.lo + b.lo), up(a.hi + b.hi)}; }
+inline Interval operator-(Interval a, Interval b) { return {down(a.lo - b.hi), up(a.hi - b.lo)}; }
+inline Interval operator*(Interval a, Interval b) {
+  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
+}
+inline Interval square(Interval a) {
+  if (a.lo >= 0) return {std::max(0.0, down(a.lo * a.lo)), up(a.hi * a.hi)};
+  if (a.hi <= 0) return {std::max(0.0, down(a.hi * a.hi)), up(a.lo * a.lo)};
+  return {0, up(std::max(a.lo * a.lo, a.hi * a.hi))};
+}
+// a / b for b > 0 (b.lo > 0; otherwise the quotient is unbounded above).
+inline Interval divide_by_positive(Interval a, Interval b) {
+  if (b.lo <= 0) return {-kInf, kInf};
+  const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+  return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
+}
+// sqrt of a nonnegative interval (IEEE sqrt is correctly rounded).
+inline Interval sqrt(Interval a) {
+  return {a.lo > 0 ? std::max(0.0, down(std::sqrt(a.lo))) : 0.0, up(std::sqrt(std::max(0.0, a.hi)))};
+}
+
+}  // namespace drlab::verify::outward
