@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "verify/theorems.h"
 #include "verify/verify_cli.h"
 
 namespace drlab::cli {
@@ -15,6 +16,7 @@ struct VerifyArgs {
   verify::Options options;
   double min_angle = -1, max_angle = -1;
   double kappa_hat = 0;  // 0: not given
+  double kappa = 0;      // 0: not given
   std::string disc = "open";
 };
 }  // namespace
@@ -46,13 +48,23 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "length (0 demands exactness)")
       ->capture_default_str()
       ->check(real_in(0, 1));
+  std::string theorem_names = "output (all)";
+  for (const verify::TheoremCheck& t : verify::theorem_checks()) theorem_names += ", " + std::string(t.name);
   sub->add_option("--theorems", args->options.theorems,
-                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6, lemma-5.5.3 (README, "
-                  "\"Theorem checks\")")
+                  "Theorem checks after the basic ones, comma-separated: " + theorem_names +
+                      " (README, \"Theorem checks\")")
       ->delimiter(',');
   sub->add_option("--kappa-hat", args->kappa_hat,
                   "The adaptive run's kappa-hat in degrees: the mesh is such a run's output (Lemma 5.5.3's check)")
       ->check(real_in(0, 60));
+  sub->add_option("--kappa", args->kappa,
+                  "The Delaunay Refinement Algorithm run's kappa in degrees: the mesh is such a run's output "
+                  "(Corollary 2.5.7's count check)")
+      ->check(real_in(0, 60));
+  sub->add_option("--integral-gap", args->options.integral_gap,
+                  "Relative gap of the certified lfs integrals the count checks read (verify/integrals.h)")
+      ->capture_default_str()
+      ->check(real_in(1e-6, 10));
   sub->add_option("--segment-ulps", args->options.segment_ulps,
                   "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")
@@ -68,6 +80,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
     if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
     if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
+    if (args->kappa > 0) args->options.kappa_deg = args->kappa;
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr);
   };
 }

@@ -131,11 +131,18 @@ class AreaIntegrator {
         out.status = "time-budget";
         break;
       }
-      if (approx_done() && alive_ >= next_check_) {
+      // The running sums add and subtract bounds of very different sizes (a cell's first
+      // upper bound can be 1e30 where lfs(c) barely exceeds its radius), so they drift: they
+      // only say when to recount, and are reset to the certified sum at every recount (at
+      // most every 1.5% of growth, so the O(cells) recount costs O(1) per cell).
+      if (alive_ >= next_check_) {
         const Enc s = certified_sum();
         if (s.hi != kInf && s.hi - s.lo <= o_.gap * s.lo) break;
         resync(s);
-        next_check_ = alive_ + alive_ / 64 + 1;  // the O(cells) recount at most every 1.5% growth
+        next_check_ = alive_ + alive_ / 64 + 1;
+      } else if (approx_done()) {
+        next_check_ = alive_;  // recount now
+        continue;
       }
       if (alive_ >= o_.max_cells) {
         out.status = "cell-budget";
@@ -309,7 +316,7 @@ CertifiedIntegral integrate_lipschitz_1d(const Point2& a, const Point2& b, const
   const Rational ax(a.x), ay(a.y), dx = Rational(b.x) - ax, dy = Rational(b.y) - ay;
   std::vector<Piece> pieces;
   std::priority_queue<std::pair<double, std::size_t>> heap;
-  std::size_t alive = 0, infinite = 0;
+  std::size_t alive = 0, infinite = 0, next_check = 0;
   double sum_lower = 0, sum_upper = 0;
   Rational xe, ye, ex, ey, delta2;
   // A piece [t0, t1] of the parameter: its exact midpoint x_e, the double x_r nearest it,
@@ -359,11 +366,13 @@ CertifiedIntegral integrate_lipschitz_1d(const Point2& a, const Point2& b, const
       out.status = "time-budget";
       break;
     }
-    if (infinite == 0 && sum_upper - sum_lower <= o.gap * sum_lower) {
+    // As in the area integral: the running sums drift, so they only say when to recount.
+    if (alive >= next_check || (infinite == 0 && sum_upper - sum_lower <= o.gap * sum_lower)) {
       const Enc s = certified();
-      if (s.hi - s.lo <= o.gap * s.lo) break;
+      if (s.hi != kInf && s.hi - s.lo <= o.gap * s.lo) break;
       sum_lower = s.lo;
-      sum_upper = s.hi;
+      sum_upper = s.hi == kInf ? 0 : s.hi;
+      next_check = alive + alive / 64 + 1;
     }
     if (budget && *budget < 2) {
       out.status = "cell-budget";

@@ -88,6 +88,46 @@ using Enclosure = std::function<std::pair<double, double>(const Point2&)>;
 CertifiedIntegral integrate_lipschitz_1d(const Point2& a, const Point2& b, const Enclosure& f,
                                          const IntegralOptions& options, std::size_t* pieces_budget = nullptr);
 
+// The integrals of one input, computed at most once and only when a check asks (the theorem
+// checks of verify/theorems_counts.cpp share them: the area integral is the costly one).
+class IntegralCache {
+ public:
+  IntegralCache(const Pslg& input, const LfsIndex& lfs, IntegralOptions options)
+      : input_(input), lfs_(lfs), options_(options) {}
+  // At the options' gap, or at a coarser `gap` when a check can decide with less (the
+  // thesis's bounds have factors in the hundreds: a 50% interval usually decides them, at a
+  // hundredth of the cells of a 5% one). A result at a gap at least as tight is reused.
+  const CertifiedIntegral& area(std::optional<double> gap = std::nullopt) {
+    const double g = gap.value_or(options_.gap);
+    if (!area_ || area_gap_ > g) {
+      IntegralOptions o = options_;
+      o.gap = g;
+      area_ = integrate_area_lfs_inverse_squared(input_, lfs_, o);
+      area_gap_ = g;
+    }
+    return *area_;
+  }
+  const SegmentIntegrals& segments(std::optional<double> gap = std::nullopt) {
+    const double g = gap.value_or(options_.gap);
+    if (!segments_ || segments_gap_ > g) {
+      IntegralOptions o = options_;
+      o.gap = g;
+      segments_ = integrate_segments_lfs_inverse(input_, lfs_, o);
+      segments_gap_ = g;
+    }
+    return *segments_;
+  }
+  [[nodiscard]] const IntegralOptions& options() const { return options_; }
+
+ private:
+  const Pslg& input_;
+  const LfsIndex& lfs_;
+  IntegralOptions options_;
+  std::optional<CertifiedIntegral> area_;
+  std::optional<SegmentIntegrals> segments_;
+  double area_gap_ = 0, segments_gap_ = 0;
+};
+
 // An enclosure of sqrt(r) for an exact r >= 0 (for an f given by exact squares).
 std::pair<double, double> sqrt_enclosure(const Rational& r);
 

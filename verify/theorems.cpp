@@ -1,4 +1,5 @@
 #include "verify/theorems.h"
+#include "verify/theorems_counts.h"
 
 #include "verify/angle_bound.h"
 
@@ -284,6 +285,16 @@ const std::vector<TheoremCheck>& theorem_checks() {
        "every angle <= kappa-hat is opposite two midpoints on adjoining segments at theta < 60 degrees, and at least "
        "arctan(sin theta / (2 - cos theta))",
        &lemma_5_5_3},
+      {"corollary-5.5.4", "Corollary 5.5.4", "no angle above max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)}",
+       &corollary_5_5_4},
+      {"corollary-5.6.1-angles", "Corollary 5.6.1", "every angle in [alpha, the maximum of Corollary 5.5.4]",
+       &corollary_5_6_1_angles},
+      {"corollary-2.5.7", "Corollary 2.5.7 (1)", "|P' \\ P| <= 2(2(beta + C1) + 3)^2/pi * integral of lfs^-2",
+       &corollary_2_5_7},
+      {"corollary-5.6.1-counts", "Corollary 5.6.1 (7), (8)",
+       "|P_m| <= 1.02(mu + 1) * integral of 1/lfs along S; |P_t| <= (2 mu + 3)^2/pi * integral of lfs^-2",
+       &corollary_5_6_1_counts},
+      {"mitchell-11", "Mitchell's Theorem 11", "|P'| (21.5/alpha + 11.9) >= integral of lfs^-2", &mitchell_11},
   };
   return table;
 }

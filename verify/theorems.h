@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "verify/integrals.h"
 #include "verify/lfs.h"
 #include "verify/verify.h"
 
@@ -33,6 +34,9 @@ struct TheoremInput {
   // Per mesh vertex: the input segment whose chain (conformality check) it lies inside, or
   // kNoIndex. Such a vertex is on that segment for lfs and d1 (LfsIndex::query's `on`).
   const std::vector<Index>& on_segment;
+  // The certified lfs integrals of the input (Corollaries 2.5.7 and 5.6.1, Mitchell's
+  // Theorem 11), computed on first use at Options::integral_gap.
+  IntegralCache& integrals;
 };
 
 struct TheoremCheck {

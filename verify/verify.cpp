@@ -1177,7 +1177,12 @@ Report Verifier::run() {
     for (std::size_t s = 0; s < chain_.size(); ++s) {
       for (std::size_t i = 1; i + 1 < chain_[s].size(); ++i) on_segment[chain_[s][i]] = static_cast<Index>(s);
     }
-    const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment};
+    IntegralOptions io;
+    io.gap = opt_.integral_gap;
+    io.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(opt_.integral_seconds));
+    IntegralCache integrals(in_, lfs, io);
+    const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment, integrals};
     std::vector<CheckResult> results;
     for (const TheoremCheck* t : theorems) {
       results.push_back(t->run(ti));
@@ -1194,7 +1199,9 @@ Report Verifier::run() {
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
                {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)},
                {"theorems", opt_.theorems},
-               {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)}};
+               {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)},
+               {"kappa_deg", opt_.kappa_deg ? json(*opt_.kappa_deg) : json(nullptr)},
+               {"integral_gap", opt_.integral_gap}};
   report.setup = json{
       {"options", options},
       {"arithmetic",

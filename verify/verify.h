@@ -74,6 +74,14 @@ struct Options {
   // κ̂ of the adaptive run whose output this is (degrees, in (0, 60]): Lemma 5.5.3's check
   // applies only to such an output and is reported not applicable without it.
   std::optional<double> kappa_hat_deg;
+  // κ of a run of the Delaunay Refinement Algorithm (Ruppert's, §2.3; degrees): Corollary
+  // 2.5.7's count check applies only to such an output and is reported not applicable without.
+  std::optional<double> kappa_deg;
+  // Tightest relative gap, and seconds, of the certified integrals the count checks read
+  // (verify/integrals.h). A check starts at a 50% gap and tightens (x1/5) only while its
+  // claim is undecided: the bounds are so loose that a coarse interval decides them.
+  double integral_gap = 0.02;
+  double integral_seconds = 300;
 };
 
 struct CheckResult {

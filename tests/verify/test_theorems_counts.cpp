@@ -1,0 +1,202 @@
+// The count, angle and Mitchell checks of verify/theorems_counts.h: each holds on a mesh that
+// meets its claim, fails on a hand-built mesh that breaks exactly its bound (the others still
+// hold), comes close to its bound on a tight example, and is not applicable without its
+// hypotheses. Meshes are square grids with "/" diagonals (mesh_builders.h), never the engine's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/verify/mesh_builders.h"
+#include "verify/constants.h"
+#include "verify/theorems.h"
+#include "verify/theorems_counts.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Pslg;
+using drlab::TriMesh;
+using drlab::verify::CheckResult;
+using drlab::verify::Options;
+using drlab::verify::Report;
+namespace T = drlab::verify::testing;
+
+const CheckResult& find(const Report& r, const std::string& name) {
+  const auto* c = r.find(name);
+  if (c == nullptr) throw std::logic_error("no check " + name);
+  return *c;
+}
+
+// The square [0, s]^2 as four input segments, meshed by an n x n grid of cells (w x h cells
+// when the grid is stretched: then the square is [0, n w] x [0, n h]).
+struct Grid {
+  Pslg input;
+  TriMesh mesh;
+};
+Grid grid(int n, double w = 1, double h = 1) {
+  std::vector<T::Row> rows;
+  std::vector<double> xs;
+  for (int i = 0; i <= n; ++i) xs.push_back(i * w);
+  for (int j = 0; j <= n; ++j) rows.push_back({j * h, xs});
+  Grid g;
+  g.mesh = T::row_mesh(rows);
+  T::PslgBuilder b;
+  b.polygon({{0, 0}, {n * w, 0}, {n * w, n * h}, {0, n * h}});
+  g.input = b.g;
+  return g;
+}
+
+Report verify_with(const Grid& g, Options o) {
+  o.theorems = {"output"};
+  return drlab::verify::verify_mesh(g.input, g.mesh, o);
+}
+
+// Corollary 2.5.7 (1) on the unit square (θ* = 90°, d = 2: Assumption 3.2.1 with ρ = 0, β = 3,
+// so the factor is 2(2·3 + 3)²/π = 51.57) and ∫ lfs⁻² = 8(1 - ln 2) = 2.455 (test_integrals):
+// the bound is 126.6 Steiner points at any κ. A 6 x 6 grid has 45 (passes, 0.36 of the bound),
+// a 12 x 12 one 165 (fails: too many points for the theorem, whatever the run).
+TEST(TheoremCounts, Corollary257BoundsTheSteinerPointsOfTheSquare) {
+  Options o;
+  o.kappa_deg = 20;
+  {
+    const Grid g = grid(6);
+    const Report r = verify_with(g, o);
+    const auto& c = find(r, "corollary-2.5.7");
+    ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("steiner_points"), 45);
+    EXPECT_NEAR(c.details.at("factor").get<double>(), 2 * 81 / M_PI, 1e-9);
+  }
+  {
+    const Grid g = grid(12);
+    const Report r = verify_with(g, o);
+    const auto& c = find(r, "corollary-2.5.7");
+    EXPECT_FALSE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("verdict"), "fails");
+    EXPECT_TRUE(find(r, "mitchell-11").passed);  // only the count's bound is broken
+    EXPECT_TRUE(find(r, "lemma-2.5.6").passed);
+  }
+  // Without κ the corollary is about no known run: not applicable, vacuously passing.
+  const Report r = verify_with(grid(12), Options{});
+  EXPECT_FALSE(find(r, "corollary-2.5.7").details.at("applicable").get<bool>());
+  EXPECT_TRUE(find(r, "corollary-2.5.7").passed);
+}
+
+// Corollary 5.6.1 (7) on the unit square at κ̂ = 20°: μ = 4η(1 + 1/sin 90°), η = 1 + √2/(1 - 2 sin 20°),
+// and ∫_S lfs⁻¹ = 8 ln 2. An n x n grid has 4(n - 1) midpoints and (n - 1)² circumcenters: at
+// n = 60 the midpoints are close to their bound and hold; at n = 72 they exceed it while the
+// circumcenters stay below (8): exactly (7) fails.
+TEST(TheoremCounts, Corollary561MidpointBoundIsTightOnAFineGridAndBreaksOnAFiner) {
+  namespace K = drlab::verify::constants;
+  const double mu = *K::mu_5_4_3(M_PI / 2, K::rad(20));
+  const double bound_m = 1.02 * (mu + 1) * 8 * std::log(2.0);
+  const double bound_t = (2 * mu + 3) * (2 * mu + 3) / M_PI * 8 * (1 - std::log(2.0));
+  ASSERT_LT(4 * 59, bound_m);
+  ASSERT_GT(4 * 71, bound_m * 1.03);
+  ASSERT_LT(71 * 71, bound_t);
+  Options o;
+  o.kappa_hat_deg = 20;
+  {
+    const Report r = verify_with(grid(60), o);
+    const auto& c = find(r, "corollary-5.6.1-counts");
+    ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("midpoints").at("count"), 4 * 59);
+    EXPECT_GT(c.worst.at("midpoints_over_bound").get<double>(), 0.85);  // tight
+  }
+  {
+    const Report r = verify_with(grid(72), o);
+    const auto& c = find(r, "corollary-5.6.1-counts");
+    EXPECT_FALSE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("midpoints").at("verdict"), "fails");
+    EXPECT_EQ(c.details.at("circumcenters").at("verdict"), "holds");
+  }
+}
+
+// A grid of 0.3 x 1 cells on the square [0, 3]^2: conforming Delaunay (the subsegments' discs are
+// empty), Assumption 5.4.1 holds (equal sides), and its smallest angle arctan 0.3 = 16.7° is below
+// Corollary 5.6.1's α = min{20°, 30°}: the angle check fails, Corollary 5.5.4's maximum (140°)
+// holds. The square grid has 45° and passes both.
+TEST(TheoremCounts, Corollary561AnglesFailBelowAlphaAndCorollary554Holds) {
+  Options o;
+  o.kappa_hat_deg = 20;
+  // 10 x 3 cells of 0.3 x 1 make the square [0, 3] x [0, 3].
+  std::vector<T::Row> rows;
+  std::vector<double> xs;
+  for (int i = 0; i <= 10; ++i) xs.push_back(i * 0.3);
+  xs.back() = 3;
+  for (int j = 0; j <= 3; ++j) rows.push_back({static_cast<double>(j), xs});
+  Grid g;
+  g.mesh = T::row_mesh(rows);
+  T::PslgBuilder b;
+  b.polygon({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
+  g.input = b.g;
+  const Report r = verify_with(g, o);
+  ASSERT_TRUE(find(r, "delaunay").passed) << find(r, "delaunay").summary;
+  const auto& a = find(r, "corollary-5.6.1-angles");
+  ASSERT_TRUE(a.details.at("applicable").get<bool>()) << a.summary;
+  EXPECT_FALSE(a.passed) << a.summary;
+  EXPECT_GT(a.details.at("below_min").get<int>(), 0);
+  EXPECT_EQ(a.details.at("above_max"), 0);
+  EXPECT_NEAR(a.worst.at("min_angle_deg").get<double>(), std::atan(0.3) * 180 / M_PI, 1e-9);
+  EXPECT_TRUE(find(r, "corollary-5.5.4").passed);
+  const Report ok = verify_with(grid(4), o);
+  EXPECT_TRUE(find(ok, "corollary-5.6.1-angles").passed) << find(ok, "corollary-5.6.1-angles").summary;
+}
+
+// The maximum-angle and Mitchell claims are theorems about every valid mesh, so no valid mesh
+// breaks them; their measurements are shown to fail by giving the checks a TheoremInput whose
+// basic checks are declared passed: a triangle with a 152° angle (Corollary 5.5.4's 140° broken)
+// and a 3-vertex "mesh" of an input with a tiny feature (∫ lfs⁻² huge against 3 (21.5/α + 11.9)).
+drlab::verify::Report passing_basics() {
+  Report r;
+  for (const char* n : {"complex", "delaunay", "conformality", "angles", "holes"}) {
+    CheckResult c;
+    c.name = n;
+    c.passed = true;
+    r.checks.push_back(c);
+  }
+  return r;
+}
+
+TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBroken) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {0.5, 0.13}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}};
+  m.segments = g.segments;
+  Options o;
+  o.kappa_hat_deg = 20;
+  const Report basic = passing_basics();
+  const drlab::verify::LfsIndex lfs(g);
+  const std::vector<drlab::Index> on(3, drlab::kNoIndex);
+  drlab::verify::IntegralCache integrals(g, lfs, {});
+  const drlab::verify::TheoremInput in{g, m, basic, o, lfs, on, integrals};
+  const CheckResult c = drlab::verify::corollary_5_5_4(in);
+  EXPECT_FALSE(c.passed) << c.summary;
+  EXPECT_EQ(c.details.at("above_max"), 1);
+  EXPECT_NEAR(c.worst.at("max_angle_deg").get<double>(), 2 * std::atan(0.5 / 0.13) * 180 / M_PI, 1e-9);
+
+  // A triangle with 21 x 21 free input points 0.015 apart inside it, which the "mesh" (the
+  // triangle alone) ignores: lfs is about the spacing there, so ∫ lfs⁻² is in the hundreds
+  // against 3 (21.5/α + 11.9) ≈ 100.
+  Pslg h;
+  h.points = {{0, 0}, {1, 0}, {0.5, 0.8}};
+  h.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 20; ++j) h.points.push_back({0.35 + 0.015 * i, 0.05 + 0.015 * j});
+  }
+  TriMesh mh;
+  mh.points = {h.points[0], h.points[1], h.points[2]};
+  mh.triangles = {{{0, 1, 2}}};
+  const drlab::verify::LfsIndex lh(h);
+  drlab::verify::IntegralCache ih(h, lh, {});
+  const drlab::verify::TheoremInput hin{h, mh, basic, Options{}, lh, on, ih};
+  const CheckResult mc = drlab::verify::mitchell_11(hin);
+  EXPECT_FALSE(mc.passed) << mc.summary;
+  EXPECT_EQ(mc.details.at("verdict"), "fails");
+}
+
+}  // namespace
