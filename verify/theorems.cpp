@@ -9,6 +9,7 @@
 #include <string>
 
 #include "verify/rtree.h"
+#include "verify/theorems_ch7.h"
 
 namespace drlab::verify {
 
@@ -284,6 +285,9 @@ const std::vector<TheoremCheck>& theorem_checks() {
        "every angle <= kappa-hat is opposite two midpoints on adjoining segments at theta < 60 degrees, and at least "
        "arctan(sin theta / (2 - cos theta))",
        &lemma_5_5_3},
+      {"lemma-7.0.5", "Lemma 7.0.5", "edges e, f at a vertex have |e|/|f| <= (2 cos alpha)^(angle ef / alpha)", &lemma_7_0_5},
+      {"theorem-7.2.2", "Theorem 7.2.2", "every half-edge has int_p^m 1/lfs_T <= min{(18), (19)}", &theorem_7_2_2},
+      {"theorem-7.3.2", "Theorem 7.3.2", "spiral mesh: int_p^q_i 1/lfs_T >= (1 - eps) ln 2 (1/alpha) ln(1/alpha)", &theorem_7_3_2},
   };
   return table;
 }
