@@ -1,0 +1,230 @@
+// Chapter VII checks (verify/theorems_ch7.h) and lfs_T (verify/lfs_t.h): lfs_T by the index
+// equals the definition by brute force; each check passes on a triangulation that meets it; each
+// measurement fails where its claim is broken (a larger alpha than the mesh's, a non-maximal T,
+// the bounds of a larger n); the spiral mesh meets Mitchell's lemma with equality.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "tests/verify/mesh_builders.h"
+#include "verify/constants.h"
+#include "verify/lfs_t.h"
+#include "verify/theorems_ch7.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Index;
+using drlab::Point2;
+using drlab::Pslg;
+using drlab::TriMesh;
+using drlab::verify::Options;
+using drlab::verify::Rational;
+namespace vt = drlab::verify::testing;
+namespace constants = drlab::verify::constants;
+
+const drlab::verify::CheckResult& find(const drlab::verify::Report& r, const std::string& name) {
+  const auto* c = r.find(name);
+  if (c == nullptr) throw std::logic_error("no check " + name);
+  return *c;
+}
+
+// Every edge of the mesh as an input segment: T is then its own PSLG (what `drlab generate
+// spiral-mesh` writes), verified in constrained mode (Chapter VII needs no diametral circles).
+Pslg edges_as_pslg(const TriMesh& m) {
+  Pslg g;
+  g.first_index = m.first_index;
+  g.points = m.points;
+  const drlab::verify::LfsT t(m);
+  for (const auto& [u, v] : t.edges()) g.segments.push_back({u, v, 0});
+  return g;
+}
+
+drlab::verify::Report verify(const TriMesh& m, const std::vector<std::string>& theorems) {
+  Options o;
+  o.constrained = true;
+  o.theorems = theorems;
+  return drlab::verify::verify_mesh(edges_as_pslg(m), m, o);
+}
+
+// The square [0, k]^2 of unit cells with "/" diagonals: minimum angle 45 degrees, maximal.
+TriMesh grid(int k) {
+  std::vector<vt::Row> rows;
+  for (int j = 0; j <= k; ++j) rows.push_back({static_cast<double>(j), vt::range(0, k, 1)});
+  return vt::row_mesh(rows);
+}
+
+// Definition 7.3.1's spiral mesh on n, written here independently of generators/: p = origin,
+// q_i = (alpha i, (2 cos alpha)^-i) in polar coordinates, triangles p q_i q_{i+1}, with the
+// spoke (p, q_n) (needed for the last triangle).
+TriMesh spiral(int n) {
+  TriMesh m;
+  m.first_index = 0;
+  const double alpha = constants::kPi / n;
+  m.points.push_back({0, 0});
+  for (int i = 0; i <= n; ++i) {
+    const double r = std::pow(2 * std::cos(alpha), -i);
+    m.points.push_back({r * std::cos(alpha * i), r * std::sin(alpha * i)});
+  }
+  m.points[n + 1].y = 0;  // q_n at angle pi exactly (p, q_0, q_n collinear, as the definition has it)
+  for (int i = 0; i < n; ++i) m.triangles.push_back({{0, static_cast<Index>(i + 1), static_cast<Index>(i + 2)}});
+  return m;
+}
+
+// A random triangulation: rows of random x's between 0 and 8 (strips merged Delaunay-wise).
+TriMesh random_rows(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  std::vector<vt::Row> rows;
+  for (int j = 0; j <= 5; ++j) {
+    std::vector<double> xs{0};
+    while (xs.back() < 7) xs.push_back(xs.back() + 0.25 + u(rng));
+    xs.push_back(8);
+    rows.push_back({j * 1.5 + (j > 0 ? u(rng) * 0.5 : 0), xs});
+  }
+  return vt::row_mesh(rows);
+}
+
+TEST(LfsT, IndexedEqualsBruteForceOnRandomTriangulations) {
+  std::mt19937_64 rng(20240611);
+  std::uniform_int_distribution<int> k(0, 64);
+  std::size_t compared = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const TriMesh m = random_rows(rng);
+    const drlab::verify::LfsT lfs(m);
+    for (std::size_t e = 0; e < lfs.edges().size(); e += 3) {
+      const auto [a, b] = lfs.edges()[e];
+      for (const Rational& t : {Rational(0), Rational(1, 2), Rational(k(rng), 64), Rational(1, 3)}) {
+        const auto z = lfs.on_segment(a, b, t);
+        const auto fast = lfs.query(z);
+        const auto slow = drlab::verify::lfs_t_brute_force(lfs, z);
+        ASSERT_TRUE(fast.has_lfs && slow.has_lfs);
+        ASSERT_EQ(fast.lfs2, slow.lfs2) << "edge " << a << "-" << b << " t = " << t;
+        ASSERT_TRUE(lfs.disjoint(fast.pair[0], fast.pair[1]));
+        ++compared;
+      }
+    }
+    // Points off the edges, too (lfs_T is defined everywhere).
+    std::uniform_real_distribution<double> x(-1, 9);
+    for (int i = 0; i < 40; ++i) {
+      const drlab::verify::RationalPoint z{Rational(x(rng)), Rational(x(rng))};
+      ASSERT_EQ(lfs.query(z).lfs2, drlab::verify::lfs_t_brute_force(lfs, z).lfs2);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 500u);
+}
+
+TEST(LfsT, ExactValuesOnTheGrid) {
+  const TriMesh m = grid(2);
+  const drlab::verify::LfsT lfs(m);
+  // z = (1/2, 0), the midpoint of the bottom edge (0,0)-(1,0): the two vertices (0,0) and (1,0)
+  // are disjoint features 1/2 away, and every feature nearer than 1/2 contains z (only the edge
+  // itself): lfs_T(z)^2 = 1/4 exactly.
+  const auto v = lfs.query(lfs.on_segment(vt::vertex_at(m, 0, 0), vt::vertex_at(m, 1, 0), Rational(1, 2)));
+  EXPECT_EQ(v.lfs2, Rational(1, 4));
+  const auto c = lfs.query(drlab::verify::RationalPoint{Rational(1), Rational(1)});
+  EXPECT_EQ(c.lfs2, drlab::verify::lfs_t_brute_force(lfs, drlab::verify::RationalPoint{Rational(1), Rational(1)}).lfs2);
+}
+
+// The integral's enclosure contains the value computed by hand: on the two stacked unit squares
+// below, along the bottom square's top edge lfs_T = delta exactly (the top square's bottom edge
+// is delta away, disjoint), so int over half the edge is (1/2)/delta.
+TriMesh stacked_squares(double delta) {
+  TriMesh m;
+  m.first_index = 0;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 1 + delta}, {1, 1 + delta}, {1, 2 + delta}, {0, 2 + delta}};
+  m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}, {{4, 5, 6}}, {{4, 6, 7}}};
+  return m;
+}
+
+TEST(Theorem722, TheIntegralEnclosureContainsTheExactValue) {
+  const TriMesh m = stacked_squares(1.0 / 64);
+  const drlab::verify::LfsT lfs(m);
+  const auto I = drlab::verify::integrate_inverse_lfs_t(
+      lfs, 3, 2, Rational(0), Rational(1, 2), [](double lo, double hi) { return hi - lo < 1e-2 * lo; }, 1 << 13);
+  EXPECT_LE(I.lo, 32.0);
+  EXPECT_GE(I.hi, 32.0);
+  EXPECT_LT(I.hi - I.lo, 0.32);
+}
+
+TEST(Lemma705, HoldsOnTheGridWithEqualityAndTheMeasurementFailsAtALargerAlpha) {
+  const TriMesh m = grid(4);
+  const auto r = verify(m, {"lemma-7.0.5"});
+  const auto& c = find(r, "lemma-7.0.5");
+  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  EXPECT_TRUE(c.passed) << c.summary;
+  EXPECT_NEAR(c.details.at("alpha_deg").get<double>(), 45, 1e-12);
+  // Legs 1 and sqrt 2 at 45 degrees: sqrt 2 = 2 cos 45 degrees, the bound exactly.
+  EXPECT_NEAR(c.worst.at("log_ratio_over_bound").get<double>(), 1, 1e-12);
+  EXPECT_GT(c.details.at("within_rounding").get<int>(), 0);
+  // At 50 degrees (more than the grid's 45) the claim is false for the grid: the measurement says so.
+  const auto bad = drlab::verify::lemma_7_0_5_measure(m, constants::rad(50));
+  EXPECT_GT(bad.fails, 0u);
+  EXPECT_NE(bad.fail_vertex, drlab::kNoIndex);
+}
+
+TEST(Lemma705, TheSpiralMeshIsTight) {
+  const TriMesh m = spiral(24);
+  const auto r = verify(m, {"lemma-7.0.5"});
+  const auto& c = find(r, "lemma-7.0.5");
+  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  EXPECT_TRUE(c.passed) << c.summary;
+  // |p q_0| / |p q_i| = (2 cos alpha)^i with angle alpha i: every spoke pair is on the bound.
+  EXPECT_NEAR(c.worst.at("log_ratio_over_bound").get<double>(), 1, 1e-9);
+  EXPECT_NEAR(c.details.at("alpha_deg").get<double>(), 180.0 / 24, 1e-9);
+}
+
+TEST(Theorem722, HoldsOnTheGridAndTheSpiral) {
+  for (const TriMesh& m : {grid(3), spiral(16)}) {
+    const auto r = verify(m, {"theorem-7.2.2"});
+    const auto& c = find(r, "theorem-7.2.2");
+    ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("undecided"), 0);
+    EXPECT_LT(c.worst.at("integral_hi").get<double>(), c.worst.at("bound").get<double>());
+    EXPECT_GT(c.worst.at("integral_lo").get<double>(), 0);
+  }
+}
+
+// Two unit squares delta apart: minimum angle 45 degrees, but not maximal (two boundary loops),
+// and along the facing edges lfs_T = delta, so int_p^m 1/lfs_T = 1/(2 delta) = 32 far above
+// min{(18), (19)} at 45 degrees (3.71): the measurement breaks the bound, and the check, whose
+// hypothesis (maximality, Lemma 7.2.1's fan) fails, says not applicable.
+TEST(Theorem722, TheMeasurementBreaksTheBoundOnANonMaximalTriangulationAndTheCheckSaysWhy) {
+  const TriMesh m = stacked_squares(1.0 / 64);
+  const double bound = std::min(constants::whirl_bound_18(constants::rad(45)), constants::whirl_bound_19(constants::rad(45)));
+  const drlab::verify::LfsT lfs(m);
+  const auto I = drlab::verify::integrate_inverse_lfs_t(
+      lfs, 3, 2, Rational(0), Rational(1, 2), [&](double lo, double) { return lo > bound; }, 1 << 12);
+  EXPECT_GT(I.lo, bound);
+  const auto r = verify(m, {"theorem-7.2.2"});
+  const auto& c = find(r, "theorem-7.2.2");
+  EXPECT_FALSE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  EXPECT_TRUE(c.passed);
+  EXPECT_NE(c.details.at("hypothesis_not_met").get<std::string>().find("maximal"), std::string::npos);
+}
+
+TEST(Theorem732, HoldsOnTheSpiralMeshAndTheMeasurementFailsAgainstALargerN) {
+  const int n = 40;
+  const TriMesh m = spiral(n);
+  const auto r = verify(m, {"theorem-7.3.2"});
+  const auto& c = find(r, "theorem-7.3.2");
+  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  EXPECT_TRUE(c.passed) << c.summary;
+  EXPECT_EQ(c.details.at("n"), n);
+  EXPECT_EQ(c.details.at("items"), n / 2 + 1);
+  const double smallest = c.worst.at("integral_lo").get<double>();
+  EXPECT_GE(smallest, drlab::verify::spiral_lower_bounds(n).proof_23);
+  // The bounds for n = 160 (alpha four times smaller) are above this mesh's integrals: against
+  // them the measurement fails -- the check can fail.
+  const auto big = drlab::verify::spiral_lower_bounds(160);
+  EXPECT_LT(c.worst.at("integral_hi").get<double>(), big.proof_23);
+  // Not a spiral mesh: not applicable, and it says why.
+  const auto g = verify(grid(2), {"theorem-7.3.2"});
+  EXPECT_FALSE(find(g, "theorem-7.3.2").details.at("applicable").get<bool>());
+  EXPECT_TRUE(find(g, "theorem-7.3.2").passed);
+}
+
+}  // namespace
