@@ -235,14 +235,22 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
     out.hi = hi;
     out.cells = cells.size();
     if (stop(out.lo, out.hi) || cells.size() >= max_cells) return out;
-    // Bisect the widest quarter of the cells (by enclosure width; unresolved first).
-    std::vector<std::size_t> order(cells.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const std::size_t batch = std::max<std::size_t>(1, std::min(cells.size() / 4, max_cells - cells.size()));
-    std::partial_sort(order.begin(), order.begin() + batch, order.end(), [&](std::size_t x, std::size_t y) {
-      const double wx = cells[x].hi - cells[x].lo, wy = cells[y].hi - cells[y].lo;
-      return wx != wy ? wx > wy : x < y;
-    });
+    // Bisect the cells that dominate the enclosure's width: every cell with no lower bound on
+    // mu yet if there is one (near a vertex whose lfs_T is tiny: one cell per halving), else
+    // every cell at least as wide as the mean. Deterministic (index order).
+    std::vector<std::size_t> order;
+    bool unresolved = false;
+    double width = 0;
+    for (const Cell& c : cells) {
+      unresolved = unresolved || !std::isfinite(c.hi);
+      width += c.hi - c.lo;
+    }
+    const double mean = width / static_cast<double>(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const bool split = unresolved ? !std::isfinite(cells[i].hi) : cells[i].hi - cells[i].lo >= mean;
+      if (split) order.push_back(i);
+    }
+    const std::size_t batch = std::max<std::size_t>(1, std::min(order.size(), max_cells - cells.size()));
     for (std::size_t j = 0; j < batch; ++j) {
       Cell& c = cells[order[j]];
       const Rational mid = (knots[c.a].t + knots[c.b].t) / 2;
@@ -404,6 +412,7 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
     Index p = kNoIndex, q = kNoIndex;
     EdgeIntegral I;
   } worst;
+  std::vector<Worst> halves;
   Json failed = Json::array();
   const Rational zero(0), half(1, 2);
   const auto decide = [&](double lo, double hi) { return hi <= B.lo || lo > B.hi; };
@@ -421,13 +430,31 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
                                 {"integral_lo", I.lo}, {"integral_hi", I.hi}, {"decided", fail}});
         }
       }
-      if (worst.p == kNoIndex || I.hi > worst.I.hi) worst = {p, q, I};
+      halves.push_back({p, q, I});
     }
   }
-  // The worst half-edge, refined to 1e-3 relative for the report (never changes a decision).
-  if (worst.p != kNoIndex) {
-    worst.I = integrate_inverse_lfs_t(
-        lfs, worst.p, worst.q, zero, half, [](double lo, double hi) { return hi - lo <= 1e-3 * lo; }, 1 << 14);
+  // The largest integral, for the report: refine the half-edge with the largest upper end to
+  // 1e-3 relative until it stays the largest (at most 8 rounds). Then max I lies in
+  // [lo of the chosen half-edge, max over half-edges of hi], both rigorous. Never changes a decision.
+  std::vector<char> refined(halves.size(), 0);
+  const auto by_hi = [](const Worst& a, const Worst& b) { return a.I.hi < b.I.hi; };
+  for (int round = 0; round < 8 && !halves.empty(); ++round) {
+    const std::size_t i = static_cast<std::size_t>(std::max_element(halves.begin(), halves.end(), by_hi) - halves.begin());
+    if (refined[i]) break;
+    const EdgeIntegral I = integrate_inverse_lfs_t(
+        lfs, halves[i].p, halves[i].q, zero, half, [](double lo, double hi) { return hi - lo <= 1e-3 * lo; }, 1 << 14);
+    halves[i].I.lo = std::max(halves[i].I.lo, I.lo);
+    halves[i].I.hi = std::min(halves[i].I.hi, I.hi);
+    refined[i] = 1;
+  }
+  if (!halves.empty()) {
+    const double max_hi = std::max_element(halves.begin(), halves.end(), by_hi)->I.hi;
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < halves.size(); ++i) {
+      if (halves[i].I.lo > halves[best].I.lo) best = i;
+    }
+    worst = halves[best];
+    worst.I.hi = max_hi;  // [largest lower end, largest upper end] encloses max I
     r.worst = Json{{"integral_lo", worst.I.lo}, {"integral_hi", worst.I.hi}, {"bound", whirl_bound(alpha)},
                    {"integral_over_bound", worst.I.hi / whirl_bound(alpha)}};
     r.witness = Json{{"p", vertex_json(in.mesh, worst.p)}, {"q", vertex_json(in.mesh, worst.q)}};
@@ -585,20 +612,37 @@ CheckResult theorem_7_3_2(const TheoremInput& in) {
     fails_23 += f23;
     undecided += (!thm_fail && !thm_holds) || (!f23 && !h23);
     spokes.push_back(Json{{"i", i}, {"lo", I.lo}, {"hi", I.hi}, {"cells", I.cells}});
-    if (I.hi < min_hi) {
+    if (I.lo < min_lo || (I.lo == min_lo && I.hi < min_hi)) {  // the worst: smallest lower end
       min_hi = I.hi;
       min_lo = I.lo;
       min_i = i;
     }
   }
-  {
-    // The smallest spoke to 1% (never changes a decision: the enclosure only narrows).
-    const EdgeIntegral I = integrate_inverse_lfs_t(
-        lfs, s.p, s.q[min_i], zero, one, [](double lo, double hi) { return hi - lo <= 0.01 * lo; }, kMaxCells732);
-    queries += I.queries;
-    min_lo = std::max(min_lo, I.lo);
-    min_hi = std::min(min_hi, I.hi);
+  // The smallest integral, for the report: refine the spoke with the smallest lower end to 1%
+  // until that spoke stays the smallest (at most 8 rounds). Then min_i I_i lies in
+  // [min over spokes of lo, hi of the chosen spoke], both rigorous. Never changes a decision.
+  std::vector<double> lo_of(items), hi_of(items);
+  std::vector<char> refined(items, 0);
+  for (std::size_t i = 0; i < items; ++i) {
+    lo_of[i] = spokes[i]["lo"].get<double>();
+    hi_of[i] = spokes[i]["hi"].get<double>();
   }
+  for (int round = 0; round < 8; ++round) {
+    const std::size_t i = static_cast<std::size_t>(std::min_element(lo_of.begin(), lo_of.end()) - lo_of.begin());
+    if (refined[i]) break;
+    const EdgeIntegral I = integrate_inverse_lfs_t(
+        lfs, s.p, s.q[i], zero, one, [](double lo, double hi) { return hi - lo <= 0.01 * lo; }, kMaxCells732);
+    queries += I.queries;
+    lo_of[i] = std::max(lo_of[i], I.lo);
+    hi_of[i] = std::min(hi_of[i], I.hi);
+    refined[i] = 1;
+  }
+  min_i = static_cast<std::size_t>(std::min_element(hi_of.begin(), hi_of.end()) - hi_of.begin());
+  for (std::size_t i = 0; i < items; ++i) {
+    if (refined[i] && hi_of[i] <= hi_of[min_i]) min_i = i;
+  }
+  min_lo = *std::min_element(lo_of.begin(), lo_of.end());
+  min_hi = hi_of[min_i];
   details["items"] = items;
   details["failures_theorem"] = fails_thm;
   details["failures_23"] = fails_23;
