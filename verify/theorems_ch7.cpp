@@ -250,7 +250,14 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
       const bool split = unresolved ? !std::isfinite(cells[i].hi) : cells[i].hi - cells[i].lo >= mean;
       if (split) order.push_back(i);
     }
-    const std::size_t batch = std::max<std::size_t>(1, std::min(order.size(), max_cells - cells.size()));
+    if (order.empty()) {  // equal widths whose rounded mean exceeds them all: split the widest
+      std::size_t w = 0;
+      for (std::size_t i = 1; i < cells.size(); ++i) {
+        if (cells[i].hi - cells[i].lo > cells[w].hi - cells[w].lo) w = i;
+      }
+      order.push_back(w);
+    }
+    const std::size_t batch = std::min(order.size(), max_cells - cells.size());
     for (std::size_t j = 0; j < batch; ++j) {
       Cell& c = cells[order[j]];
       const Rational mid = (knots[c.a].t + knots[c.b].t) / 2;
@@ -618,8 +625,8 @@ CheckResult theorem_7_3_2(const TheoremInput& in) {
       min_i = i;
     }
   }
-  // The smallest integral, for the report: refine the spoke with the smallest lower end to 1%
-  // until that spoke stays the smallest (at most 8 rounds). Then min_i I_i lies in
+  // The smallest integral, for the report: refine the spoke with the smallest lower end to 3%
+  // until that spoke stays the smallest. Then min_i I_i lies in
   // [min over spokes of lo, hi of the chosen spoke], both rigorous. Never changes a decision.
   std::vector<double> lo_of(items), hi_of(items);
   std::vector<char> refined(items, 0);
@@ -627,11 +634,11 @@ CheckResult theorem_7_3_2(const TheoremInput& in) {
     lo_of[i] = spokes[i]["lo"].get<double>();
     hi_of[i] = spokes[i]["hi"].get<double>();
   }
-  for (int round = 0; round < 8; ++round) {
+  for (std::size_t round = 0; round < items; ++round) {
     const std::size_t i = static_cast<std::size_t>(std::min_element(lo_of.begin(), lo_of.end()) - lo_of.begin());
     if (refined[i]) break;
     const EdgeIntegral I = integrate_inverse_lfs_t(
-        lfs, s.p, s.q[i], zero, one, [](double lo, double hi) { return hi - lo <= 0.01 * lo; }, kMaxCells732);
+        lfs, s.p, s.q[i], zero, one, [](double lo, double hi) { return hi - lo <= 0.03 * lo; }, kMaxCells732);
     queries += I.queries;
     lo_of[i] = std::max(lo_of[i], I.lo);
     hi_of[i] = std::min(hi_of[i], I.hi);
