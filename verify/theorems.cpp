@@ -10,6 +10,7 @@
 #include <string>
 
 #include "verify/rtree.h"
+#include "verify/theorems_ch7.h"
 
 namespace drlab::verify {
 
@@ -295,6 +296,9 @@ const std::vector<TheoremCheck>& theorem_checks() {
        "|P_m| <= 1.02(mu + 1) * integral of 1/lfs along S; |P_t| <= (2 mu + 3)^2/pi * integral of lfs^-2",
        &corollary_5_6_1_counts},
       {"mitchell-11", "Mitchell's Theorem 11", "|P'| (21.5/alpha + 11.9) >= integral of lfs^-2", &mitchell_11},
+      {"lemma-7.0.5", "Lemma 7.0.5", "edges e, f at a vertex have |e|/|f| <= (2 cos alpha)^(angle ef / alpha)", &lemma_7_0_5},
+      {"theorem-7.2.2", "Theorem 7.2.2", "every half-edge has int_p^m 1/lfs_T <= min{(18), (19)}", &theorem_7_2_2},
+      {"theorem-7.3.2", "Theorem 7.3.2", "spiral mesh: int_p^q_i 1/lfs_T >= (1 - eps) ln 2 (1/alpha) ln(1/alpha)", &theorem_7_3_2},
   };
   return table;
 }
