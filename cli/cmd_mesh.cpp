@@ -1,6 +1,7 @@
 // drlab mesh INPUT.poly --engine NAME --out DIR: runs one engine and writes DIR/mesh.node,
 // DIR/mesh.ele, DIR/mesh.poly (output segments) and DIR/run.json (engine, parameters,
-// counts, timings, status; the context of engine/core/envelope.h).
+// counts, timings, status; the context of engine/core/envelope.h); with --augment, also
+// DIR/augmented.poly, the augmented PSLG (P', S') of Chapter IV that the engine meshed.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -214,6 +215,16 @@ int run_mesh(MeshArgs& args) {
   write_poly(out.staged("domain.poly"), meshed.pslg, "drlab mesh: the PSLG meshed (" +
                                                          std::string(name_of(engines::kDomainKindNames, o.domain.kind)) +
                                                          " domain) of " + std::filesystem::path(args.input).filename().string());
+  // With an augmenter, the augmented PSLG (P', S') the engine meshed (engine/engines/augment.h:
+  // the same plan the engine computes from the same domain PSLG, so the same points), for the
+  // Chapter IV checks (`drlab verify --augmented`, `drlab lfs --augmented`).
+  const bool augmented = o.augment != engines::Augmenter::None;
+  if (augmented) {
+    write_poly(out.staged("augmented.poly"),
+               engines::augmented_pslg(meshed.pslg, engines::plan_augmentation(meshed.pslg, o.augment)),
+               "drlab mesh: the augmented PSLG (" + std::string(engines::to_string(o.augment)) + ", Chapter IV) of " +
+                   std::filesystem::path(args.input).filename().string());
+  }
   const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   nlohmann::json timings = {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}};
   if (!peer_check.is_null()) timings["verify_peer_output"] = t_verify;
@@ -237,6 +248,7 @@ int run_mesh(MeshArgs& args) {
       {"engine_report", result.report},
       {"files",
        {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"}, {"domain", "domain.poly"},
+        {"augmented", augmented ? nlohmann::json("augmented.poly") : nlohmann::json(nullptr)},
         {"events", args.events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
   });
   if (!events_json.is_null()) run_json["events_log"] = events_json;
@@ -246,6 +258,7 @@ int run_mesh(MeshArgs& args) {
   }
   write_json(out.staged("run.json"), run_json);
   std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly", "domain.poly"};
+  if (augmented) files.push_back("augmented.poly");
   if (args.events) files.push_back("events.jsonl");
   files.push_back("run.json");
   out.commit(files);
