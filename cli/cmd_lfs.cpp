@@ -1,11 +1,14 @@
-// drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--out J]: the local feature size lfs(x)
+// drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--augmented AUG.poly] [--out J]: the local feature size lfs(x)
 // (Definition 2.5.1) and the distinct input distance d1(x) (Definition 2.5.5) at each point,
 // computed exactly by the verifier's own geometry (verify/lfs.h), each as a decimal and as
-// the exact rational of its square, with the features that realise it.
+// the exact rational of its square, with the features that realise it. With --augmented
+// AUG.poly also lfs'(x), the local feature size relative to the augmented PSLG (P', S') of
+// Chapter IV (Theorems 4.1.2 / 4.2.2 compare the two): the same LfsIndex built on AUG.poly.
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -18,7 +21,9 @@ namespace drlab::cli {
 
 namespace {
 
-constexpr const char* kLfsSchema = "drlab.lfs/1";
+// Version 2: "augmented" (the --augmented file or null) and, with it, per point "lfs_prime",
+// "lfs_prime_squared" and "lfs_prime_features" (features of the augmented PSLG).
+constexpr const char* kLfsSchema = "drlab.lfs/2";
 
 // "x,y" or "x y" (one point); false when it is not two finite numbers.
 bool parse_point(std::string text, Point2& p) {
@@ -85,7 +90,7 @@ void add_lfs_command(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("lfs", "Exact local feature size (Definition 2.5.1) and distinct input distance d1 "
                                         "(Definition 2.5.5) at given points, as JSON");
   struct Args {
-    std::string input, points_file, out;
+    std::string input, points_file, out, augmented;
     std::vector<std::string> points;
   };
   auto a = std::make_shared<Args>();
@@ -93,12 +98,18 @@ void add_lfs_command(CLI::App& app, Runner& run) {
   sub->add_option("point", a->points, "Query points X,Y (as many as wanted)");
   sub->add_option("--points", a->points_file, "A file of query points, one 'x y' or 'x,y' per line ('#' comments)")
       ->check(CLI::ExistingFile);
+  sub->add_option("--augmented", a->augmented,
+                  "An augmented PSLG (P', S') of INPUT (Chapter IV; drlab mesh --augment writes DIR/augmented.poly): "
+                  "also print lfs'(x) relative to it")
+      ->check(CLI::ExistingFile);
   CLI::Option* out_option = sub->add_option("--out", a->out, "Also write the JSON to this file");
   sub->footer("Exit status: 0 printed (and written); 2 bad input, a bad point (file:line) or an unusable --out.");
   run = [a, out_option]() {
     const bool write = out_option->count() > 0;
     if (write) check_output_file(a->out);
     const Pslg g = load_pslg(a->input);
+    // Validated like the input (exit 2 naming file and line): LfsIndex needs a valid PSLG.
+    const std::optional<Pslg> aug = a->augmented.empty() ? std::nullopt : std::optional<Pslg>(load_pslg(a->augmented));
     std::vector<Point2> queries;
     for (const std::string& text : a->points) {
       Point2 p;
@@ -113,6 +124,8 @@ void add_lfs_command(CLI::App& app, Runner& run) {
       queries.insert(queries.end(), more.begin(), more.end());
     }
     const verify::LfsIndex index(g);
+    std::optional<verify::LfsIndex> index_prime;
+    if (aug) index_prime.emplace(*aug);
     nlohmann::json rows = nlohmann::json::array();
     for (const Point2& x : queries) {
       const verify::LfsValue v = index.query(x);
@@ -131,14 +144,26 @@ void add_lfs_command(CLI::App& app, Runner& run) {
       } else {
         row["d1"] = nullptr;
       }
+      if (index_prime) {
+        const verify::LfsValue w = index_prime->query(x);
+        if (w.has_lfs) {
+          row["lfs_prime"] = verify::sqrt_approx(w.lfs2);
+          row["lfs_prime_squared"] = verify::exact::str(w.lfs2);
+          row["lfs_prime_features"] = {feature_json(*aug, w.lfs_pair[0]), feature_json(*aug, w.lfs_pair[1])};
+        } else {
+          row["lfs_prime"] = nullptr;
+        }
+      }
       row["features_visited"] = v.features_visited;
       rows.push_back(std::move(row));
     }
     nlohmann::json j = envelope(kLfsSchema);
     j["input"] = a->input;
+    j["augmented"] = aug ? nlohmann::json(a->augmented) : nlohmann::json(nullptr);
     j["definition"] = "lfs(x): radius of the smallest closed disc about x meeting two disjoint features (input points, "
                       "closed input segments), Definition 2.5.1; d1(x): distance to the nearest feature not containing x, "
-                      "Definition 2.5.5. *_squared are exact rationals; lfs and d1 are their square roots in double.";
+                      "Definition 2.5.5; lfs_prime(x): lfs relative to the augmented PSLG (--augmented, Chapter IV). *_squared are "
+                      "exact rationals; lfs, d1 and lfs_prime are their square roots in double.";
     j["features"] = index.feature_count();
     j["points"] = rows;
     std::cout << j.dump(2) << '\n';
