@@ -11,7 +11,7 @@ namespace drlab::cli {
 
 namespace {
 struct VerifyArgs {
-  std::string input, prefix, out;
+  std::string input, prefix, out, augmented;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
   double kappa_hat = 0;  // 0: not given
@@ -47,9 +47,17 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(real_in(0, 1));
   sub->add_option("--theorems", args->options.theorems,
-                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6, lemma-5.5.3 (README, "
+                  "Theorem checks after the basic ones, comma-separated: output (all), lemma-2.5.6, lemma-5.5.3, theorem-4.1.2, theorem-4.2.2 (README, "
                   "\"Theorem checks\")")
       ->delimiter(',');
+  sub->add_option("--augmented", args->augmented,
+                  "The augmented PSLG (P', S') of INPUT the mesh was made from (drlab mesh --augment writes "
+                  "DIR/augmented.poly): the Chapter IV checks theorem-4.1.2 and theorem-4.2.2 apply to it")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--augmenter", args->options.augmenter,
+                  "The augmenter that made --augmented (bra, bra-all, fsa, fsa-all): its claimed gamma (5, or "
+                  "(3 + sqrt 13)/2 by Claim 4.2.3) is checked too")
+      ->check(CLI::IsMember({"bra", "bra-all", "fsa", "fsa-all"}));
   sub->add_option("--kappa-hat", args->kappa_hat,
                   "The adaptive run's kappa-hat in degrees: the mesh is such a run's output (Lemma 5.5.3's check)")
       ->check(real_in(0, 60));
@@ -64,11 +72,13 @@ void add_verify_command(CLI::App& app, Runner& run) {
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
     (void)load_pslg(args->input);
+    if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
     args->options.disc = args->disc == "closed" ? verify::Disc::Closed : verify::Disc::Open;
     if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
     if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
-    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr);
+    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr,
+                                       args->augmented);
   };
 }
 

@@ -18,6 +18,8 @@ endfunction()
 
 foreach(module core kernel inspect mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  # Built apart (below): it makes its inputs with the engines' augmenters.
+  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$")
   if(sources)
     set(libs drlab_core)
     if(module STREQUAL "kernel")
@@ -42,6 +44,12 @@ foreach(module core kernel inspect mesh verify generators engines cli)
     endif()
   endif()
 endforeach()
+
+# Chapter IV's theorem checks (verify/theorems_augment.h) on the engines' augmenter outputs:
+# the engines and generators only make the PSLGs the checks read; drlab_verify itself still
+# links no engine code (test_verify above proves that at link time).
+drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_theorems_augment.cpp
+           LIBS drlab_verify drlab_engines drlab_generators)
 
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
 # (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "verify/rtree.h"
+#include "verify/theorems_augment.h"
 
 namespace drlab::verify {
 
@@ -227,6 +228,15 @@ CheckResult lemma_5_5_3(const TheoremInput& in) {
   return r;
 }
 
+// Theorems 4.1.2 and 4.2.2 (verify/theorems_augment.h): about the augmented PSLG the mesh was
+// made from (Options::augmented), not about the mesh.
+CheckResult theorem_4_1_2(const TheoremInput& in) {
+  return augment_theorem_check(AugmentTheorem::BoundedReduction, in.input, in.options.augmented, in.lfs, in.options);
+}
+CheckResult theorem_4_2_2(const TheoremInput& in) {
+  return augment_theorem_check(AugmentTheorem::FeatureSize, in.input, in.options.augmented, in.lfs, in.options);
+}
+
 }  // namespace
 
 NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, const LfsIndex& lfs,
@@ -284,6 +294,8 @@ const std::vector<TheoremCheck>& theorem_checks() {
        "every angle <= kappa-hat is opposite two midpoints on adjoining segments at theta < 60 degrees, and at least "
        "arctan(sin theta / (2 - cos theta))",
        &lemma_5_5_3},
+      {"theorem-4.1.2", "Theorem 4.1.2", "lfs' >= sin(theta*)/(2 gamma - 1) lfs for a gamma-bounded reduction augmenter", &theorem_4_1_2},
+      {"theorem-4.2.2", "Theorem 4.2.2", "lfs' >= sin(theta*)/(2 gamma + 3) lfs for a gamma-feature size augmenter", &theorem_4_2_2},
   };
   return table;
 }

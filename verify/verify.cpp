@@ -19,6 +19,7 @@
 #include "verify/mesh_topology.h"
 #include "verify/point_grid.h"
 #include "verify/theorems.h"
+#include "verify/theorems_augment.h"
 
 namespace drlab::verify {
 
@@ -1117,6 +1118,9 @@ Report Verifier::run() {
   }
   // Unknown theorem names and bad angle bounds throw std::invalid_argument before any work.
   const std::vector<const TheoremCheck*> theorems = select_theorems(opt_.theorems);
+  if (!known_augmenter(opt_.augmenter)) {
+    throw std::invalid_argument("unknown augmenter '" + opt_.augmenter + "' (bra, bra-all, fsa, fsa-all)");
+  }
   // AngleBound validates the bounds (throws std::invalid_argument): fail before any work.
   for (const auto& bound : {opt_.min_angle_deg, opt_.max_angle_deg}) {
     if (bound) {
@@ -1194,7 +1198,9 @@ Report Verifier::run() {
                {"min_angle_deg", opt_.min_angle_deg ? json(*opt_.min_angle_deg) : json(nullptr)},
                {"max_angle_deg", opt_.max_angle_deg ? json(*opt_.max_angle_deg) : json(nullptr)},
                {"theorems", opt_.theorems},
-               {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)}};
+               {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)},
+               {"augmented", opt_.augmented != nullptr},
+               {"augmenter", opt_.augmenter.empty() ? json(nullptr) : json(opt_.augmenter)}};
   report.setup = json{
       {"options", options},
       {"arithmetic",

@@ -74,6 +74,13 @@ struct Options {
   // κ̂ of the adaptive run whose output this is (degrees, in (0, 60]): Lemma 5.5.3's check
   // applies only to such an output and is reported not applicable without it.
   std::optional<double> kappa_hat_deg;
+  // Chapter IV (verify/theorems_augment.h): the augmented PSLG (P', S') of the input that the
+  // mesh was made from (drlab verify --augmented AUG.poly; not owned, must outlive the call).
+  // Theorems 4.1.2 / 4.2.2 apply only with it (they are about it, not about the mesh).
+  const Pslg* augmented = nullptr;
+  // The augmenter that made it ("" unknown; bra, bra-all, fsa, fsa-all as drlab mesh
+  // --augment): its claimed γ (5; (3 + √13)/2 by Claim 4.2.3) is then checked as well.
+  std::string augmenter;
 };
 
 struct CheckResult {

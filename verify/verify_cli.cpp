@@ -20,19 +20,25 @@ void print_summary(const Report& report, std::ostream& out) {
 }
 
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
-                       const std::string& out_json, std::ostream& log, std::ostream& errors) {
-  Pslg input;
+                       const std::string& out_json, std::ostream& log, std::ostream& errors,
+                       const std::string& augmented_poly) {
+  Pslg input, augmented;
   TriMesh mesh;
+  Options opts = options;
   try {
     input = read_poly(input_poly);
     mesh = read_mesh(mesh_prefix);
+    if (!augmented_poly.empty()) {
+      augmented = read_poly(augmented_poly);
+      opts.augmented = &augmented;
+    }
   } catch (const InputError& e) {
     errors << e.what() << '\n';
     return 2;
   }
   Report report;
   try {
-    report = verify_mesh(input, mesh, options);
+    report = verify_mesh(input, mesh, opts);
   } catch (const std::invalid_argument& e) {
     errors << "verify: " << e.what() << '\n';
     return 2;

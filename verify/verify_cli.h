@@ -1,5 +1,5 @@
 // The body of `drlab verify INPUT.poly MESH_PREFIX [--constrained] [--min-angle DEG]
-// [--max-angle DEG] [--segment-tol T] --out REPORT.json`, kept in verify/ so that the CLI
+// [--max-angle DEG] [--segment-tol T] [--augmented AUG.poly] --out REPORT.json`, kept in verify/ so that the CLI
 // only parses arguments: reads the input (read_poly) and the mesh (read_mesh), runs
 // verify_mesh, writes the JSON report atomically (engine/core/atomic_file.h, so a reader
 // never sees half a report) and prints one line per check.
@@ -15,8 +15,10 @@ namespace drlab::verify {
 // Exit statuses, as in cli/commands.h: 0 every check passed, 1 a check failed, 2 the
 // input, the mesh or the options could not be used, or the report could not be written
 // (the message, naming the file, goes to `errors`). The per-check summary goes to `log`.
+// `augmented_poly`, when not empty, is read as the augmented PSLG of Options::augmented.
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
-                       const std::string& out_json, std::ostream& log, std::ostream& errors);
+                       const std::string& out_json, std::ostream& log, std::ostream& errors,
+                       const std::string& augmented_poly = "");
 
 // The human summary: one line per check, "PASS|FAIL  name  summary".
 void print_summary(const Report& report, std::ostream& out);

@@ -571,6 +571,60 @@ TEST_F(Cli, DomainHullInABoxIsRecordedWrittenAndVerifiedAgainstItsDomainPoly) {
   for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) EXPECT_EQ(slurp(box / f), slurp(again / f)) << f;
 }
 
+// drlab mesh --augment writes the augmented PSLG it meshed to DIR/augmented.poly (named in
+// run.json); drlab lfs --augmented gives lfs' relative to it and drlab verify --augmented runs
+// Chapter IV's checks on it. Without --augment there is no such file.
+TEST_F(Cli, MeshAugmentWritesTheAugmentedPslgForLfsAndVerify) {
+  const auto plain = dir_ / "plain";
+  ASSERT_EQ(run("mesh " + example("wedge-30.poly") + " --engine cdt --quiet --out " + plain.string()).status, 0);
+  EXPECT_FALSE(fs::exists(plain / "augmented.poly"));
+  EXPECT_TRUE(nlohmann::json::parse(slurp(plain / "run.json")).at("files").at("augmented").is_null());
+  const auto out = dir_ / "aug";
+  auto r = run("mesh " + example("wedge-30.poly") + " --engine cdt --augment bra --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out / "run.json"));
+  EXPECT_EQ(j.at("files").at("augmented"), "augmented.poly");
+  ASSERT_TRUE(fs::exists(out / "augmented.poly"));
+  // cdt adds no points of its own: the extra mesh vertices are the augmenting points.
+  EXPECT_GT(j.at("counts").at("output_vertices").get<int>(), j.at("counts").at("input_points").get<int>());
+  // lfs' beside lfs (lfs' <= lfs: disjoint input features contain disjoint pieces).
+  r = run("lfs " + (out / "domain.poly").string() + " 0.5,0.1 --augmented " + (out / "augmented.poly").string() +
+          " --out " + (dir_ / "l.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto l = nlohmann::json::parse(slurp(dir_ / "l.json"));
+  EXPECT_EQ(l.at("schema"), "drlab.lfs/2");
+  ASSERT_TRUE(l.at("points")[0].contains("lfs_prime_squared"));
+  EXPECT_LE(l.at("points")[0].at("lfs_prime").get<double>(), l.at("points")[0].at("lfs").get<double>());
+  // verify: both Chapter IV checks apply and hold on Algorithm 1's output.
+  r = run("verify " + (out / "domain.poly").string() + " " + (out / "mesh").string() +
+          " --constrained --theorems theorem-4.1.2,theorem-4.2.2 --augmented " + (out / "augmented.poly").string() +
+          " --augmenter bra --out " + (dir_ / "v.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto v = nlohmann::json::parse(slurp(dir_ / "v.json"));
+  int seen = 0;
+  for (const auto& c : v.at("checks")) {
+    if (c.at("name") == "theorem-4.1.2" || c.at("name") == "theorem-4.2.2") {
+      ++seen;
+      EXPECT_TRUE(c.at("details").at("applicable").get<bool>()) << c.dump(1);
+      EXPECT_TRUE(c.at("passed").get<bool>()) << c.dump(1);
+    }
+  }
+  EXPECT_EQ(seen, 2);
+  // Given the input itself as the "augmented" PSLG of another input: not an augmentation, exit 1.
+  r = run("verify " + (out / "domain.poly").string() + " " + (out / "mesh").string() +
+          " --constrained --theorems theorem-4.1.2 --augmented " + example("square-with-hole.poly") +
+          " --out " + (dir_ / "v2.json").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("not an augmentation"), std::string::npos) << r.out;
+  // An invalid augmented file is a usage error, exit 2, naming the file.
+  const auto bad = dir_ / "bad.poly";
+  std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";
+  r = run("verify " + (out / "domain.poly").string() + " " + (out / "mesh").string() + " --constrained --augmented " +
+          bad.string() + " --out " + (dir_ / "v3.json").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
+}
+
 // drlab lfs: exact values as rationals of the squares, with their features; a bad point in a
 // points file is exit 2 at its line.
 TEST_F(Cli, LfsPrintsExactSquaresAndTheFeaturesThatRealiseThem) {
@@ -581,7 +635,9 @@ TEST_F(Cli, LfsPrintsExactSquaresAndTheFeaturesThatRealiseThem) {
   const auto r = run("lfs " + sq.string() + " 0.5,0.5 --points " + pts.string() + " --out " + (dir_ / "l.json").string());
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(slurp(dir_ / "l.json"));
-  EXPECT_EQ(j.at("schema"), "drlab.lfs/1");
+  EXPECT_EQ(j.at("schema"), "drlab.lfs/2");
+  EXPECT_TRUE(j.at("augmented").is_null());
+  EXPECT_FALSE(j.at("points")[0].contains("lfs_prime"));
   ASSERT_EQ(j.at("points").size(), 3u);
   EXPECT_EQ(j.at("points")[0].at("lfs_squared"), "1/4");
   EXPECT_EQ(j.at("points")[0].at("lfs").get<double>(), 0.5);

@@ -1,0 +1,158 @@
+// Chapter IV's theorem checks (verify/theorems_augment.h): they hold on the engines'
+// augmenter outputs for generated inputs, and FAIL on hand-built "augmented" PSLGs that break
+// the claimed γ, the corollary's σ, or are no augmentation at all. One example is exactly
+// tight (Theorem 4.1.2's X = Y case with equality), which only exact arithmetic passes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "engine/engines/augment.h"
+#include "generators/registry.h"
+#include "verify/theorems_augment.h"
+
+namespace {
+
+using drlab::Pslg;
+using drlab::verify::AugmentTheorem;
+using drlab::verify::CheckResult;
+using drlab::verify::LfsIndex;
+using drlab::verify::Options;
+
+CheckResult check(AugmentTheorem which, const Pslg& in, const Pslg& aug, const std::string& augmenter) {
+  const LfsIndex lfs(in);
+  Options o;
+  o.augmenter = augmenter;
+  return drlab::verify::augment_theorem_check(which, in, &aug, lfs, o);
+}
+
+// The unit segment (0,0)-(1,0), "augmented" by points at the given x.
+Pslg unit_segment() {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}};
+  g.segments = {{0, 1, 0}};
+  return g;
+}
+Pslg cut_unit_segment(std::initializer_list<double> xs) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}};
+  drlab::Index prev = 0;
+  for (double x : xs) {
+    g.points.push_back({x, 0});
+    g.segments.push_back({prev, static_cast<drlab::Index>(g.points.size() - 1), 0});
+    prev = static_cast<drlab::Index>(g.points.size() - 1);
+  }
+  g.segments.push_back({prev, 1, 0});
+  return g;
+}
+
+TEST(TheoremsAugment, HoldOnTheEngineAugmentersOutputs) {
+  for (const char* family : {"augment-demo", "spiral", "ping-pong", "recursion-1"}) {
+    const Pslg g = drlab::generators::generate(family, {}).pslg;
+    for (const char* name : {"bra", "bra-all", "fsa", "fsa-all"}) {
+      const Pslg aug = drlab::engines::augmented_pslg(g, drlab::engines::plan_augmentation(g, drlab::engines::parse_augmenter(name)));
+      ASSERT_GT(aug.points.size(), g.points.size()) << family << " " << name;
+      for (AugmentTheorem t : {AugmentTheorem::BoundedReduction, AugmentTheorem::FeatureSize}) {
+        const CheckResult r = check(t, g, aug, name);
+        EXPECT_TRUE(r.details.at("applicable").get<bool>());
+        EXPECT_TRUE(r.details.at("augmentation").at("is_augmentation").get<bool>()) << r.summary;
+        EXPECT_TRUE(r.passed) << family << " " << name << " " << r.name << ": " << r.summary << "\n"
+                              << r.details.dump(1);
+        EXPECT_GT(r.details.at("items").get<std::size_t>(), aug.points.size());
+        // The worst ratio is a measured value beside the bound, not a vacuous pass.
+        EXPECT_GE(r.worst.at("ratio").get<double>(), r.details.at("sigma").get<double>());
+      }
+    }
+  }
+}
+
+// Theorem 4.1.2's X = Y case is tight: one point p at 0.18 on the unit segment gives
+// γ = 1/0.18, and at the midpoint x = 0.09 of (0, p), lfs'(x) = 0.09 (the points 0 and p)
+// while lfs(x) = 0.91 (the endpoint 1): the proof's chain lfs <= r + (γ − 1)|ab|/γ is an
+// equality, and lfs'/lfs = 0.09/0.91 = σ = 1/(2γ − 1) exactly. The check passes (equality is
+// allowed) without --augmenter; told the PSLG is Algorithm 1's, it fails both the claimed
+// γ = 5 (γ = 5.56) and the corollary's σ = 1/9 (0.0989 < 0.111).
+TEST(TheoremsAugment, TightBoundedReductionExamplePassesExactlyAndFailsTheClaimedGamma) {
+  const Pslg in = unit_segment();
+  const Pslg aug = cut_unit_segment({0.18});
+  const CheckResult plain = check(AugmentTheorem::BoundedReduction, in, aug, "");
+  ASSERT_TRUE(plain.passed) << plain.summary << plain.details.dump(1);
+  EXPECT_EQ(plain.worst.at("ratio_squared_exact").get<std::string>(),
+            drlab::verify::exact::str(drlab::verify::Rational(0.09) * drlab::verify::Rational(0.09) /
+                                      ((1 - drlab::verify::Rational(0.09)) * (1 - drlab::verify::Rational(0.09)))));
+  EXPECT_EQ(plain.details.at("points_below_bound"), 0);
+  const CheckResult named = check(AugmentTheorem::BoundedReduction, in, aug, "bra");
+  EXPECT_FALSE(named.passed) << named.summary;
+  EXPECT_FALSE(named.details.at("gamma").at("claim_holds").get<bool>());
+  EXPECT_GT(named.details.at("points_below_sigma_at_claimed_gamma").get<std::size_t>(), 0u);
+  // Inside the claim (γ = 4): the named check holds.
+  const CheckResult at_claim = check(AugmentTheorem::BoundedReduction, in, cut_unit_segment({0.25}), "bra");
+  EXPECT_TRUE(at_claim.passed) << at_claim.summary;
+}
+
+// Theorem 4.2.2 with Algorithm 3's claimed γ = (3 + √13)/2: a point at 0.05 makes the piece
+// (0, 0.05) carry lfs up to 0.95 / 0.05 = 19 times its length (γ > 3.30), and lfs'/lfs at its
+// midpoint is 0.025/0.975 < 1/(6 + √13): both fail. Without the name the theorem itself holds.
+TEST(TheoremsAugment, FeatureSizeClaimFailsOnAShortPiece) {
+  const Pslg in = unit_segment();
+  const Pslg aug = cut_unit_segment({0.05});
+  const CheckResult named = check(AugmentTheorem::FeatureSize, in, aug, "fsa");
+  EXPECT_FALSE(named.passed) << named.summary;
+  EXPECT_FALSE(named.details.at("gamma").at("claim_holds").get<bool>());
+  EXPECT_GT(named.details.at("gamma").at("gamma_lower").get<double>(), 18.9);
+  EXPECT_GT(named.details.at("points_below_sigma_at_claimed_gamma").get<std::size_t>(), 0u);
+  const CheckResult plain = check(AugmentTheorem::FeatureSize, in, aug, "");
+  EXPECT_TRUE(plain.passed) << plain.summary;
+}
+
+// The finding: Claim 4.2.3 (Algorithms 3–4 are (3 + √13)/2-Feature Size Augmenters) fails on
+// three collinear segments c-a-b-d with |ab| = 1 shortest: Algorithm 4 puts p, q at
+// r = 2/(1 + √13) from a and b, the middle piece (p, q) has length 1 − 2r, and lfs(p) =
+// |p − b| = 1 − r (the points a and b; nothing nearer), so γ >= (1 − r)/(1 − 2r) =
+// (5 + √13)/2 = 4.3028 > 3.3028: the claim's third case bounds |x − a| ∨ |x − b| by r,
+// below |a − b|/2. Theorem 4.2.2 and the stated σ = 1/(6 + √13) still hold here.
+TEST(TheoremsAugment, Claim423FailsOnAMiddlePieceButTheTheoremHolds) {
+  Pslg g;
+  g.points = {{-3, 0}, {0, 0}, {1, 0}, {4, 0}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}};
+  const Pslg aug = drlab::engines::augmented_pslg(g, drlab::engines::plan_augmentation(g, drlab::engines::Augmenter::FsaAll));
+  const CheckResult r = check(AugmentTheorem::FeatureSize, g, aug, "fsa-all");
+  EXPECT_TRUE(r.passed) << r.summary << r.details.dump(1);
+  const auto& gamma = r.details.at("gamma");
+  EXPECT_FALSE(gamma.at("claim_holds").get<bool>());
+  EXPECT_GT(gamma.at("gamma_lower").get<double>(), (5 + std::sqrt(13.0)) / 2 - 1e-9);
+  EXPECT_LT(gamma.at("gamma_lower").get<double>(), (5 + std::sqrt(13.0)) / 2 + 1e-9);
+  EXPECT_NE(r.summary.find("Claim 4.2.3 does not hold"), std::string::npos) << r.summary;
+  EXPECT_EQ(r.details.at("points_below_sigma_at_claimed_gamma"), 0);
+}
+
+TEST(TheoremsAugment, NotAnAugmentationFailsWithTheReason) {
+  const Pslg in = unit_segment();
+  // A point 1e-6 off the segment: beyond the tolerance (segment_tol 1e-12 of |s|, 1 ulp).
+  Pslg off = cut_unit_segment({0.5});
+  off.points[2].y = 1e-6;
+  CheckResult r = check(AugmentTheorem::BoundedReduction, in, off, "");
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.summary.find("not an augmentation"), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("(b) input segment 1"), std::string::npos) << r.summary;
+  // An input point missing.
+  Pslg missing = cut_unit_segment({0.5});
+  missing.points[1] = {2, 0};
+  r = check(AugmentTheorem::FeatureSize, in, missing, "");
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.summary.find("(a) input point 2"), std::string::npos) << r.summary;
+  // A stray augmented segment off the input.
+  Pslg stray = cut_unit_segment({0.5});
+  stray.points.push_back({0.5, 1});
+  stray.segments.push_back({2, 3, 0});
+  r = check(AugmentTheorem::BoundedReduction, in, stray, "");
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.summary.find("(c) segment"), std::string::npos) << r.summary;
+  // Without an augmented PSLG: not applicable, vacuously passed.
+  const LfsIndex lfs(in);
+  const CheckResult na = drlab::verify::augment_theorem_check(AugmentTheorem::FeatureSize, in, nullptr, lfs, Options{});
+  EXPECT_TRUE(na.passed);
+  EXPECT_FALSE(na.details.at("applicable").get<bool>());
+}
+
+}  // namespace
