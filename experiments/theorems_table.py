@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The theorem checks of the main job's verifications (drlab verify --theorems output) as a
 Markdown table: one row per input and theorem, one cell per engine — the worst value beside
-the bound when the check applied ("holds 1.319 ≤ 1.414", "FAILS ..."), or "n/a" with the
+the bound when the check applied ("holds 1.319 ≤ 1.414", "FAILS ..."; for Theorems 4.1.2 / 4.2.2
+the worst lfs'/lfs beside σ, the γ it was evaluated at and the σ the thesis states for the named
+augmenter, with "claimed γ ... exceeded" where the augmenter's claimed γ is not met), or "n/a" with the
 run's status when a hypothesis was not met. Every number comes from the verify.json files
 the summary lists. Usage:
 
@@ -30,6 +32,25 @@ def cell(verify_json, name):
         text = f"{d['angles_at_most_kappa_hat']} angles ≤ κ̂, {d['case_b']} case (b)"
         if d.get("below_bound_within_rounding"):
             text += f", {d['below_bound_within_rounding']} within {d['rounding_slack_deg']:g}° by rounding"
+    elif name in ("theorem-4.1.2", "theorem-4.2.2"):
+        g = d.get("gamma", {})
+        gamma = g.get("gamma_used") if name == "theorem-4.1.2" else g.get("gamma_upper")
+        if "ratio" not in worst:
+            text = d.get("augmentation", {}).get("problem", "—")
+        else:
+            # 4.1.2: γ = max{2, max |S|/|S'|} exactly; 4.2.2: the upper end of γ's enclosure.
+            rel = "" if name == "theorem-4.1.2" else "≤ "
+            text = f"{worst['ratio']:.3g} ≥ σ {d['sigma']:.3g} (γ {rel}{gamma:.3g}"
+            if "sigma_at_claimed_gamma" in d:
+                text += f"; claimed σ {d['sigma_at_claimed_gamma']:.3g}"
+            text += ")"
+        if g.get("claim_holds") is False:  # the named algorithm's claimed gamma: a finding
+            if g.get("pieces_exceeding_claim") or "gamma_squared_exact" in g:
+                text += f"; claimed γ {g.get('claimed_gamma', 5):.4g} exceeded"
+            else:
+                text += f"; claimed γ {g.get('claimed_gamma', 5):.4g} undecided on {g.get('pieces_undecided')} pieces"
+        if d.get("failures"):
+            text += "; " + d["failures"][0]
     else:
         text = json.dumps(worst)
     return ("holds " if c["passed"] else "**FAILS** ") + text

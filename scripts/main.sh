@@ -9,7 +9,9 @@
 # theorem gives under the input's θ*), DIR/mesh.*, DIR/events.jsonl (engines with an event
 # log), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report, in the
 # verify mode of the engine's row, certifying the guarantee's angle bounds, with the theorem
-# checks of --theorems output; results/main/theorems.md tabulates them). results/main/
+# checks of --theorems output; results/main/theorems.md tabulates them); and for each Chapter IV
+# augmenter AUG, cdt after it in DIR = results/main/INPUT/cdt+AUG (with DIR/augmented.poly,
+# verified with --augmented and --augmenter for Theorems 4.1.2 / 4.2.2). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,20 +51,26 @@ if g["max_angle_deg"] is not None:
 args += ["--theorems", "output"]  # the theorem checks of verify/theorems.h (README, "Theorem checks")
 if g["theorem"] == "adaptive":  # Lemma 5.5.3 is about an adaptive engine's output at its kappa-hat
     args += ["--kappa-hat", repr(run["parameters"]["min_angle_deg"])]
+if run["files"].get("augmented"):  # Theorems 4.1.2 / 4.2.2 read the augmented PSLG it meshed
+    import os
+    args += ["--augmented", os.path.join(os.path.dirname(sys.argv[1]), run["files"]["augmented"]),
+             "--augmenter", run["parameters"]["augment"]]
 print(" ".join(args))
 PY
 }
 
 failed=0
 rows=()
-run_one() {  # input engine kappa event_log
-  local poly=$1 engine=$2 kappa=$3 event_log=$4
+run_one() {  # input engine kappa event_log [augmenter]
+  local poly=$1 engine=$2 kappa=$3 event_log=$4 augment=${5:-}
   local name; name=$(basename "$poly" .poly)
-  local dir="$OUT/$name/$engine"
+  local label=$engine aug=()
+  if [ -n "$augment" ]; then label="$engine+$augment"; aug=(--augment "$augment"); fi
+  local dir="$OUT/$name/$label"
   mkdir -p "$dir"
   local log=()
   if [ "$event_log" = 1 ]; then log=(--events); fi
-  "$DRLAB" mesh "$poly" --engine "$engine" "${log[@]}" --min-angle "$kappa" --time-limit 10 --out "$dir"
+  "$DRLAB" mesh "$poly" --engine "$engine" "${aug[@]}" "${log[@]}" --min-angle "$kappa" --time-limit 10 --out "$dir"
   local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
   local args=()
   read -r -a args <<<"$(verify_args "$dir/run.json")"
@@ -73,7 +81,7 @@ run_one() {  # input engine kappa event_log
   if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir ${args[*]}"; fi
   local args_json="[]"
   if [ ${#args[@]} -gt 0 ]; then args_json=$(printf '"%s",' "${args[@]}"); args_json="[${args_json%,}]"; fi
-  rows+=("{\"input\": \"$poly\", \"engine\": \"$engine\", \"status\": \"$status\", \"verify_args\": $args_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}")
+  rows+=("{\"input\": \"$poly\", \"engine\": \"$label\", \"status\": \"$status\", \"verify_args\": $args_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}")
   case "$engine" in
     ruppert|miller)  # a picture of the mesh, vertices coloured by kind (plots/mesh.py)
       /usr/bin/python3 plots/mesh.py "$dir/mesh" --events "$dir/events.jsonl" --out "$dir/mesh.png" >/dev/null ;;
@@ -88,6 +96,12 @@ for poly in "${inputs[@]}"; do
   for line in "${engines[@]}"; do
     read -r engine kappa event_log <<<"$line"
     run_one "$poly" "$engine" "$kappa" "$event_log"
+    if [ "$engine" = cdt ]; then cdt_kappa=$kappa; fi
+  done
+  # Chapter IV: each augmenter in front of cdt (the cheapest mesh the verifier accepts; the
+  # checks theorem-4.1.2 and theorem-4.2.2 read DIR/augmented.poly, not the mesh).
+  for augment in bra bra-all fsa fsa-all; do
+    run_one "$poly" cdt "$cdt_kappa" 0 "$augment"
   done
 done
 
