@@ -32,7 +32,9 @@
 //       proofs' worst cases (the X = Y case: a piece's midpoint; Figures 15/17's segment-
 //       segment case: midway between an augmenting point p on (a, b) and the nearest point of
 //       each other input segment (a, c), and midway between p and each augmenting point on
-//       (a, c)), and a deterministic seeded sample inside the input's convex hull. With a
+//       (a, c)), and a deterministic seeded sample inside the input's convex hull (an
+//       augmenting point counts as on its input segment for lfs, LfsIndex::query's `on`, as
+//       a split point does for the conformality check: the engine meant it there). With a
 //       named augmenter also at the σ the thesis states for it ("lfs' >= sin θ*/9 lfs" after
 //       Algorithm 1; sin θ*/(6 + √13) after Algorithm 3; sin θ*/13 for Theorem 4.2.2 after
 //       Algorithms 1–2). Either inequality failing somewhere FAILS the check, with a witness.
