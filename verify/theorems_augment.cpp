@@ -404,7 +404,7 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
     }
   } else {
     // The enclosure per piece at kFsaSubdivisions; pieces whose enclosure straddles the
-    // claimed γ are refined (64, then 512 subdivisions) before any verdict.
+    // claimed γ are refined (64, 512, then 4096 subdivisions) before any verdict.
     const double claim_d = alg_fsa ? (3 + std::sqrt(13.0)) / 2 : 5;
     const auto above = [&](const Rational& g) { return alg_fsa ? !at_most_claim_fsa(g) : g > 5; };
     Rational lo_max = 0, hi_max = 0;
@@ -415,7 +415,7 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
       const Point2& v = aug->points[aug->segments[j].b];
       auto [lo, hi] = fsa_piece(lfs, u, v, kFsaSubdivisions);
       if (!o.augmenter.empty()) {
-        for (int n : {64, 512}) {
+        for (int n : {64, 512, 4096}) {
           if (!(above(hi) && !above(lo))) break;
           ++refined;
           std::tie(lo, hi) = fsa_piece(lfs, u, v, n);
@@ -458,7 +458,7 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
                            std::to_string(exceeding) + " pieces exceed the claimed gamma " + std::to_string(claim_d) +
                            " of " + o.augmenter + " (gamma >= " + std::to_string(exact::approx(lo_max)) + ")");
       } else if (undecided > 0) {
-        findings.push_back(std::to_string(undecided) + " pieces not decided against the claimed gamma after 512 "
+        findings.push_back(std::to_string(undecided) + " pieces not decided against the claimed gamma after 4096 "
                            "subdivisions");
       }
     }

@@ -79,7 +79,7 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& input, const
 // The augmenter names Options::augmenter accepts ("" = not said): bra, bra-all, fsa, fsa-all.
 bool known_augmenter(const std::string& name);
 
-// Subdivisions of each S' for Definition 4.2.1's enclosure (refined to 64 and 512 on the
+// Subdivisions of each S' for Definition 4.2.1's enclosure (refined to 64, 512 and 4096 on the
 // pieces whose enclosure straddles a claimed γ), and the seeded hull sample.
 inline constexpr int kFsaSubdivisions = 8;
 inline constexpr std::size_t kHullSamples = 256;
