@@ -11,6 +11,7 @@
 
 #include "verify/rtree.h"
 #include "verify/theorems_ch7.h"
+#include "verify/theorems_augment.h"
 
 namespace drlab::verify {
 
@@ -229,6 +230,15 @@ CheckResult lemma_5_5_3(const TheoremInput& in) {
   return r;
 }
 
+// Theorems 4.1.2 and 4.2.2 (verify/theorems_augment.h): about the augmented PSLG the mesh was
+// made from (Options::augmented), not about the mesh.
+CheckResult theorem_4_1_2(const TheoremInput& in) {
+  return augment_theorem_check(AugmentTheorem::BoundedReduction, in.input, in.options.augmented, in.lfs, in.options);
+}
+CheckResult theorem_4_2_2(const TheoremInput& in) {
+  return augment_theorem_check(AugmentTheorem::FeatureSize, in.input, in.options.augmented, in.lfs, in.options);
+}
+
 }  // namespace
 
 NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, const LfsIndex& lfs,
@@ -299,6 +309,8 @@ const std::vector<TheoremCheck>& theorem_checks() {
       {"lemma-7.0.5", "Lemma 7.0.5", "edges e, f at a vertex have |e|/|f| <= (2 cos alpha)^(angle ef / alpha)", &lemma_7_0_5},
       {"theorem-7.2.2", "Theorem 7.2.2", "every half-edge has int_p^m 1/lfs_T <= min{(18), (19)}", &theorem_7_2_2},
       {"theorem-7.3.2", "Theorem 7.3.2", "spiral mesh: int_p^q_i 1/lfs_T >= (1 - eps) ln 2 (1/alpha) ln(1/alpha)", &theorem_7_3_2},
+      {"theorem-4.1.2", "Theorem 4.1.2", "lfs' >= sin(theta*)/(2 gamma - 1) lfs for a gamma-bounded reduction augmenter", &theorem_4_1_2},
+      {"theorem-4.2.2", "Theorem 4.2.2", "lfs' >= sin(theta*)/(2 gamma + 3) lfs for a gamma-feature size augmenter", &theorem_4_2_2},
   };
   return table;
 }

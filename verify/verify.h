@@ -82,6 +82,13 @@ struct Options {
   // claim is undecided: the bounds are so loose that a coarse interval decides them.
   double integral_gap = 0.02;
   double integral_seconds = 300;
+  // Chapter IV (verify/theorems_augment.h): the augmented PSLG (P', S') of the input that the
+  // mesh was made from (drlab verify --augmented AUG.poly; not owned, must outlive the call).
+  // Theorems 4.1.2 / 4.2.2 apply only with it (they are about it, not about the mesh).
+  const Pslg* augmented = nullptr;
+  // The augmenter that made it ("" unknown; bra, bra-all, fsa, fsa-all as drlab mesh
+  // --augment): its claimed γ (5; (3 + √13)/2 by Claim 4.2.3) is then checked as well.
+  std::string augmenter;
 };
 
 struct CheckResult {
