@@ -51,6 +51,20 @@ def cell(verify_json, name):
                 text += f"; claimed γ {g.get('claimed_gamma', 5):.4g} undecided on {g.get('pieces_undecided')} pieces"
         if d.get("failures"):
             text += "; " + d["failures"][0]
+    elif name == "corollary-2.5.7":
+        b = d["bound"]
+        text = f"{d['steiner_points']} ≤ {b['lower']:.4g} ({d['verdict']}; count/bound ≤ {worst['count_over_bound']:.3g})"
+    elif name == "corollary-5.6.1-counts":
+        m, t = d["midpoints"], d["circumcenters"]
+        text = (f"P_m {m['count']}/bound ≤ {worst['midpoints_over_bound']:.3g}, "
+                f"P_t {t['count']}/bound ≤ {worst['circumcenters_over_bound']:.3g} (μ {d['mu']:.3g})")
+    elif name in ("corollary-5.5.4", "corollary-5.6.1-angles"):
+        b = d["bound"]
+        lo = "" if b["min_angle_deg"] is None else f"{b['min_angle_deg']:.4g}° ≤ "
+        text = f"{lo}[{worst['min_angle_deg']:.4g}°, {worst['max_angle_deg']:.4g}°] ≤ {b['max_angle_deg']:.4g}°"
+    elif name == "mitchell-11":
+        text = (f"∫ ≤ {d['integral_lfs_inverse_squared']['upper']:.4g} ≤ {d['left_side']:.4g} "
+                f"(ratio ≤ {worst['integral_over_left_side']:.3g}, α {d['alpha_deg']:.3g}°)")
     else:
         text = json.dumps(worst)
     return ("holds " if c["passed"] else "**FAILS** ") + text

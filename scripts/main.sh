@@ -51,6 +51,10 @@ if g["max_angle_deg"] is not None:
 args += ["--theorems", "output"]  # the theorem checks of verify/theorems.h (README, "Theorem checks")
 if g["theorem"] == "adaptive":  # Lemma 5.5.3 is about an adaptive engine's output at its kappa-hat
     args += ["--kappa-hat", repr(run["parameters"]["min_angle_deg"])]
+# Corollary 2.5.7 is about the Delaunay Refinement Algorithm itself (midpoint splitting, no
+# augmenter) at its kappa.
+if run["engine"] == "ruppert" and run["parameters"]["augment"] in (None, "none"):
+    args += ["--kappa", repr(run["parameters"]["min_angle_deg"])]
 if run["files"].get("augmented"):  # Theorems 4.1.2 / 4.2.2 read the augmented PSLG it meshed
     import os
     args += ["--augmented", os.path.join(os.path.dirname(sys.argv[1]), run["files"]["augmented"]),

@@ -70,10 +70,11 @@ void finish(CheckResult& r, const std::vector<const char*>& verdicts, const std:
               "; " + text;
 }
 
-// The gaps a count check tries in turn, coarse first, down to Options::integral_gap.
+// The gaps a count check tries in turn, coarse first (8: the upper bound 9x the lower; the
+// thesis's factors are so loose that this usually decides), down to Options::integral_gap.
 std::vector<double> gap_ladder(const TheoremInput& in) {
   std::vector<double> g;
-  for (double x = 0.5; x > in.options.integral_gap; x /= 5) g.push_back(x);
+  for (double x = 8; x > in.options.integral_gap; x /= 4) g.push_back(x);
   g.push_back(in.options.integral_gap);
   return g;
 }

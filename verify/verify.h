@@ -78,8 +78,8 @@ struct Options {
   // 2.5.7's count check applies only to such an output and is reported not applicable without.
   std::optional<double> kappa_deg;
   // Tightest relative gap, and seconds, of the certified integrals the count checks read
-  // (verify/integrals.h). A check starts at a 50% gap and tightens (x1/5) only while its
-  // claim is undecided: the bounds are so loose that a coarse interval decides them.
+  // (verify/integrals.h). A check starts at a gap of 8 (upper <= 9 x lower) and tightens (x1/4)
+  // only while its claim is undecided: the bounds are so loose that a coarse interval decides.
   double integral_gap = 0.02;
   double integral_seconds = 300;
   // Chapter IV (verify/theorems_augment.h): the augmented PSLG (P', S') of the input that the

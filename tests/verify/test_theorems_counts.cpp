@@ -46,8 +46,10 @@ Grid grid(int n, double w = 1, double h = 1) {
   return g;
 }
 
+// The checks of this file and Lemma 2.5.6 (not Chapter VII's, which cost seconds on a 72 x 72 grid).
 Report verify_with(const Grid& g, Options o) {
-  o.theorems = {"output"};
+  o.theorems = {"lemma-2.5.6",           "corollary-2.5.7", "corollary-5.6.1-counts",
+                "corollary-5.6.1-angles", "corollary-5.5.4", "mitchell-11"};
   return drlab::verify::verify_mesh(g.input, g.mesh, o);
 }
 
