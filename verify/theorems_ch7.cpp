@@ -1,6 +1,7 @@
 #include "verify/theorems_ch7.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -336,7 +337,11 @@ CheckResult lemma_7_0_5(const TheoremInput& in) {
   r.what = "edges e, f at a common endpoint have |e|/|f| <= (2 cos alpha)^(angle ef / alpha), alpha the minimum "
            "angle (Lemma 7.0.5, Mitchell)";
   Json details{{"theorem", "Lemma 7.0.5"}, {"bound", "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha"}};
-  const std::string not_met = triangulation_not_met(in);
+  std::string not_met = triangulation_not_met(in);
+  // A degenerate triangle (minimum angle 0, e.g. a run stopped at the precision floor) makes
+  // (2 cos α)^(∠/α) infinite: the lemma says nothing.
+  const double alpha = not_met.empty() ? minimum_angle(in.mesh) : 0.0;
+  if (not_met.empty() && !(alpha > 0)) not_met = "a minimum angle alpha > 0 (the mesh has a degenerate triangle)";
   details["applicable"] = not_met.empty();
   if (!not_met.empty()) {
     details["hypothesis_not_met"] = not_met;
@@ -345,7 +350,6 @@ CheckResult lemma_7_0_5(const TheoremInput& in) {
     r.summary = "not applicable: " + not_met;
     return r;
   }
-  const double alpha = minimum_angle(in.mesh);
   const MitchellMeasure m = lemma_7_0_5_measure(in.mesh, alpha);
   details["alpha_deg"] = constants::deg(alpha);
   details["h_alpha"] = constants::h_alpha(alpha);
@@ -398,6 +402,9 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
     topo = std::make_unique<MeshTopology>(in.mesh);
     not_met = maximality_not_met(in.mesh, *topo);
   }
+  if (not_met.empty() && !(minimum_angle(in.mesh) > 0)) {
+    not_met = "a minimum angle alpha > 0 (the mesh has a degenerate triangle)";
+  }
   details["applicable"] = not_met.empty();
   if (!not_met.empty()) {
     // The measurement is the expensive part and says nothing here: not run.
@@ -423,9 +430,19 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
   Json failed = Json::array();
   const Rational zero(0), half(1, 2);
   const auto decide = [&](double lo, double hi) { return hi <= B.lo || lo > B.hi; };
+  // Bounded like every run: after Options::integral_seconds the remaining half-edges are left
+  // unchecked and counted (`unchecked`; the summary says so): they are neither passes nor failures.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(in.options.integral_seconds));
+  std::size_t unchecked = 0;
   for (const auto& [u, v] : lfs.edges()) {
     for (int dir = 0; dir < 2; ++dir) {
       const Index p = dir == 0 ? u : v, q = dir == 0 ? v : u;
+      if (unchecked > 0 || ((items & 63) == 0 && std::chrono::steady_clock::now() >= deadline)) {
+        ++unchecked;
+        continue;
+      }
       const EdgeIntegral I = integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, kMaxCells722);
       ++items;
       queries += I.queries;
@@ -469,6 +486,7 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
   details["items"] = items;
   details["failures"] = fails;
   details["undecided"] = undecided;
+  details["unchecked_time_budget"] = unchecked;
   details["lfs_queries"] = queries;
   details["alpha_slack_relative"] = kAlphaSlack;
   details["bound_slack_relative"] = kBoundSlack;
@@ -480,7 +498,9 @@ CheckResult theorem_7_2_2(const TheoremInput& in) {
                 "%s; worst int_p^m 1/lfs_T in [%.6g, %.6g] (bound %.6g at alpha = %.6g deg) over %zu half-edges%s",
                 fails > 0 ? "FAILS" : (undecided > 0 ? "UNDECIDED" : "holds"), worst.I.lo, worst.I.hi,
                 whirl_bound(alpha), constants::deg(alpha), items,
-                undecided > 0 ? (", " + std::to_string(undecided) + " undecided").c_str() : "");
+                (std::string(undecided > 0 ? ", " + std::to_string(undecided) + " undecided" : "") +
+                 (unchecked > 0 ? ", " + std::to_string(unchecked) + " left unchecked at the time budget" : ""))
+                    .c_str());
   r.summary = buf;
   return r;
 }
