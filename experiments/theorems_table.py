@@ -53,7 +53,7 @@ def cell(verify_json, name):
             text += "; " + d["failures"][0]
     elif name == "corollary-2.5.7":
         b = d["bound"]
-        text = f"{d['steiner_points']} ≤ {b['lower']:.4g} ({d['verdict']}; count/bound ≤ {worst['count_over_bound']:.3g})"
+        text = f"{d['steiner_points']} ≤ {b['lower']:.4g} (count/bound ≤ {worst['count_over_bound']:.3g})"
     elif name == "corollary-5.6.1-counts":
         m, t = d["midpoints"], d["circumcenters"]
         text = (f"P_m {m['count']}/bound ≤ {worst['midpoints_over_bound']:.3g}, "
