@@ -12,6 +12,7 @@
 // The cgal peer is not run: CGAL's mesher crashes inside its own code on valid inputs (README,
 // "Fuzzing"), which takes the fuzzing process down with it; DRLAB_FUZZ_ENGINES=name,name,...
 // chooses the engines to run (for example to fuzz cgal alone once it runs out of process).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -113,8 +114,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     verify::Options vo;
     vo.constrained = row->output == engines::OutputKind::ConstrainedDelaunay;
     // As in the corpus test: the margin absorbs the rounding of the double bound itself.
-    if (b.min_deg) vo.min_angle_deg = *b.min_deg - 1e-9;
-    if (b.max_deg) vo.max_angle_deg = *b.max_deg + 1e-9;
+    // Clamped to [0, 180]: at θ* of 1e-10° (a flat triangle) the guaranteed minimum is below
+    // the margin, and the verifier rightly refuses a negative bound.
+    if (b.min_deg) vo.min_angle_deg = std::max(0.0, *b.min_deg - 1e-9);
+    if (b.max_deg) vo.max_angle_deg = std::min(180.0, *b.max_deg + 1e-9);
     verify::Report report;
     try {
       report = verify::verify_mesh(input, run.mesh, vo);
