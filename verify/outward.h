@@ -10,6 +10,8 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -17,8 +19,18 @@ namespace drlab::verify::outward {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
-inline double down(double x) { return std::nextafter(x, -kInf); }
-inline double up(double x) { return std::nextafter(x, kInf); }
+// One ulp toward +inf / -inf, as std::nextafter, but inline: the integrals round millions of
+// operations and libm's nextafter was a sixth of the theorem checks' time. On the IEEE
+// binary64 encoding the next double toward +inf of a finite nonzero x is the bit pattern
+// plus one for x > 0 and minus one for x < 0 (this also takes -inf to -DBL_MAX); zero goes to
+// the least subnormal; NaN and +inf stay.
+inline double up(double x) {
+  if (!(x < kInf)) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  const auto b = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);
+}
+inline double down(double x) { return -up(-x); }
 
 // [lo, hi] with lo <= hi; lo may be -inf and hi +inf.
 struct Interval {

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
@@ -55,7 +56,7 @@ class LineSource {
   bool next(Record& r) {
     while (read_line()) {
       ++line_;
-      if (line_ == 1 && buffer_.starts_with("\xEF\xBB\xBF")) buffer_.erase(0, 3);  // UTF-8 BOM
+      if (line_ == 1 && buffer_.starts_with("\xEF\xBB\xBF")) buffer_.remove_prefix(3);  // UTF-8 BOM
       split(r);
       if (!r.fields.empty()) {
         r.line = line_;
@@ -97,13 +98,16 @@ class LineSource {
   // One line into buffer_ (without its newline), never more than kMaxLineBytes + 1 bytes
   // read for it: a file without newlines (/dev/zero) stops after 1 MiB, not at the end of
   // memory. istream::getline into a fixed buffer sets failbit when the line does not fit.
+  // The buffer is allocated once per file and never cleared: resizing a string to 1 MiB per
+  // line zero-filled it each time, which was most of the cost of reading a 100,000-vertex
+  // mesh.
   bool read_line() {
     if (stopped_) return false;
-    buffer_.resize(kMaxLineBytes + 2);
-    in_.getline(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    if (!raw_) raw_ = std::make_unique<char[]>(kRawBytes);
+    in_.getline(raw_.get(), static_cast<std::streamsize>(kRawBytes));
     const auto got = static_cast<std::size_t>(in_.gcount());
     if (got == 0 && (in_.eof() || in_.fail())) {
-      buffer_.clear();
+      buffer_ = {};
       return false;
     }
     bytes_ += got;
@@ -122,14 +126,16 @@ class LineSource {
       stopped_ = true;
       return false;
     }
-    buffer_.resize(stored);
+    buffer_ = std::string_view(raw_.get(), stored);
     return true;
   }
 
+  static constexpr std::size_t kRawBytes = kMaxLineBytes + 2;
   std::istream& in_;
   std::string name_;
   Diagnostics& diag_;
-  std::string buffer_;
+  std::unique_ptr<char[]> raw_;
+  std::string_view buffer_;  // the current line, in raw_
   int line_ = 0;
   std::uint64_t bytes_ = 0;
   bool stopped_ = false;
