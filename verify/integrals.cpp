@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
 #include <iterator>
 #include <limits>
 #include <queue>
@@ -109,13 +112,71 @@ class AreaIntegrator {
     any_domain_ = d.domain_area2 > 0;
   }
 
-  CertifiedIntegral run() {
+  // Refines until the interval's relative gap is at most `gap`, or `decided` says the caller
+  // has what it needs, or a budget ends it; a later call continues from the same cells.
+  CertifiedIntegral refine(double gap, const std::function<bool(const CertifiedIntegral&)>& decided) {
     const auto t0 = std::chrono::steady_clock::now();
-    CertifiedIntegral out;
-    if (!any_domain_ || in_.points.empty()) {
-      out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return out;  // Ω is empty: the integral is 0, exactly
+    gap_ = gap;
+    if (!started_) {
+      started_ = true;
+      if (!any_domain_ || in_.points.empty()) stopped_ = "converged";  // Ω is empty: the integral is 0, exactly
+      else start();
     }
+    const auto result = [&](const Enc& s) {
+      CertifiedIntegral out;
+      out.lower = s.lo;
+      out.upper = s.hi;
+      out.cells = alive_;
+      out.lfs_queries = queries_;
+      out.status = stopped_.empty() ? "converged" : stopped_;
+      return out;
+    };
+    std::size_t iterations = 0;
+    next_check_ = 0;  // a recount on entry: the gap or the verdict may already be met
+    while (stopped_.empty() && !heap_.empty()) {
+      if (++iterations % 256 == 0 && deadline_passed(o_)) {
+        stopped_ = "time-budget";
+        break;
+      }
+      // The running sums add and subtract bounds of very different sizes (a cell's first
+      // upper bound can be 1e30 where lfs(c) barely exceeds its radius), so they drift: they
+      // only say when to recount, and are reset to the certified sum at every recount (at
+      // most every 1.5% of growth, so the O(cells) recount costs O(1) per cell).
+      if (alive_ >= next_check_) {
+        const Enc s = certified_sum();
+        if (s.hi != kInf && s.hi - s.lo <= gap_ * s.lo) break;
+        if (decided && decided(result(s))) {
+          CertifiedIntegral out = result(s);
+          out.status = "decided";
+          seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          out.seconds = seconds_;
+          return out;
+        }
+        resync(s);
+        next_check_ = alive_ + alive_ / 64 + 1;
+      } else if (approx_done()) {
+        next_check_ = alive_;  // recount now
+        continue;
+      }
+      if (alive_ >= o_.max_cells) {
+        stopped_ = "cell-budget";
+        break;
+      }
+      const auto [g, id] = heap_.top();
+      heap_.pop();
+      if (!split(id)) {
+        stopped_ = "precision";
+        break;
+      }
+    }
+    CertifiedIntegral out = result(certified_sum());
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.seconds = seconds_;
+    return out;
+  }
+
+ private:
+  void start() {
     double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
     for (const auto& [a, b] : boundary_) {
       for (const Point2& p : {in_.points[a], in_.points[b]}) {
@@ -125,47 +186,8 @@ class AreaIntegrator {
     // Ω lies within the box of its boundary. A square root cell keeps the cells square.
     const double side = std::max(x1 - x0, y1 - y0);
     add(Cell{x0, y0, up(x0 + side), up(y0 + side), Where::Mixed});
-    std::size_t iterations = 0;
-    while (!heap_.empty()) {
-      if (++iterations % 256 == 0 && deadline_passed(o_)) {
-        out.status = "time-budget";
-        break;
-      }
-      // The running sums add and subtract bounds of very different sizes (a cell's first
-      // upper bound can be 1e30 where lfs(c) barely exceeds its radius), so they drift: they
-      // only say when to recount, and are reset to the certified sum at every recount (at
-      // most every 1.5% of growth, so the O(cells) recount costs O(1) per cell).
-      if (alive_ >= next_check_) {
-        const Enc s = certified_sum();
-        if (s.hi != kInf && s.hi - s.lo <= o_.gap * s.lo) break;
-        resync(s);
-        next_check_ = alive_ + alive_ / 64 + 1;
-      } else if (approx_done()) {
-        next_check_ = alive_;  // recount now
-        continue;
-      }
-      if (alive_ >= o_.max_cells) {
-        out.status = "cell-budget";
-        break;
-      }
-      const auto [g, id] = heap_.top();
-      heap_.pop();
-      if (!split(id)) {
-        out.status = "precision";
-        break;
-      }
-    }
-    const Enc s = certified_sum();
-    out.lower = s.lo;
-    out.upper = s.hi;
-    out.cells = alive_;
-    out.lfs_queries = queries_;
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return out;
   }
-
- private:
-  bool approx_done() const { return infinite_ == 0 && sum_upper_ - sum_lower_ <= o_.gap * sum_lower_; }
+  bool approx_done() const { return infinite_ == 0 && sum_upper_ - sum_lower_ <= gap_ * sum_lower_; }
   Enc certified_sum() const {
     return outward_sum(cells_, [](const Cell& c) { return c.lower; }, [](const Cell& c) { return c.upper; });
   }
@@ -255,9 +277,10 @@ class AreaIntegrator {
     else sum_upper_ -= parent.upper;
     sum_lower_ -= parent.lower;
     const double xs[3] = {parent.x0, mx, parent.x1}, ys[3] = {parent.y0, my, parent.y1};
-    // lfs at a child's center is at most the parent's plus the distance between the centers
-    // (at most half the parent's diagonal, rounded up twice over).
-    const double r_start = up(parent.lfs_hi + up(up(parent.x1 - parent.x0) + up(parent.y1 - parent.y0)));
+    // lfs at a child's center is at most the parent's plus the distance between the centers,
+    // a quarter of the parent's diagonal, at most (w + h) / 4 (rounded up).
+    const double r_start =
+        up(parent.lfs_hi + up(up(up(parent.x1 - parent.x0) + up(parent.y1 - parent.y0)) * 0.25));
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 2; ++j) {
         Cell c{xs[i], ys[j], xs[i + 1], ys[j + 1], Where::Inside};
@@ -274,7 +297,11 @@ class AreaIntegrator {
 
   const Pslg& in_;
   const LfsIndex& lfs_;
-  const IntegralOptions& o_;
+  const IntegralOptions o_;
+  double gap_ = 0;
+  bool started_ = false;
+  std::string stopped_;  // empty while refinement can go on; else the final status
+  double seconds_ = 0;   // over all calls
   std::vector<std::pair<Index, Index>> boundary_;  // segments of ∂Ω (one side in, one out)
   SegTree tree_;
   bool any_domain_ = false;
@@ -294,9 +321,22 @@ struct Piece {
 
 }  // namespace
 
+struct AreaIntegral::State {
+  AreaIntegrator integrator;
+};
+
+AreaIntegral::AreaIntegral(const Pslg& input, const LfsIndex& lfs, IntegralOptions options)
+    : state_(std::make_unique<State>(State{AreaIntegrator(input, lfs, options)})) {}
+AreaIntegral::~AreaIntegral() = default;
+
+const CertifiedIntegral& AreaIntegral::refine(double gap, const Decided& decided) {
+  result_ = state_->integrator.refine(gap, decided);
+  return result_;
+}
+
 CertifiedIntegral integrate_area_lfs_inverse_squared(const Pslg& input, const LfsIndex& lfs,
                                                      const IntegralOptions& options) {
-  return AreaIntegrator(input, lfs, options).run();
+  return AreaIntegral(input, lfs, options).refine(options.gap);
 }
 
 std::pair<double, double> sqrt_enclosure(const Rational& r) {

@@ -37,6 +37,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -55,8 +56,9 @@ struct IntegralOptions {
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
-// How a certified integral ended: `converged` (the gap was reached), or a budget
-// (`cell-budget`, `time-budget`), or `precision` (a cell can no longer be halved in doubles).
+// How a certified integral ended: `converged` (the gap was reached), `decided` (the check
+// that asked had its verdict: AreaIntegral::refine), or a budget (`cell-budget`,
+// `time-budget`), or `precision` (a cell can no longer be halved in doubles).
 struct CertifiedIntegral {
   double lower = 0, upper = 0;  // lower <= the integral <= upper, rigorously
   std::size_t cells = 0;        // leaves (area) or pieces (segments) at the end
@@ -88,25 +90,41 @@ using Enclosure = std::function<std::pair<double, double>(const Point2&)>;
 CertifiedIntegral integrate_lipschitz_1d(const Point2& a, const Point2& b, const Enclosure& f,
                                          const IntegralOptions& options, std::size_t* pieces_budget = nullptr);
 
-// The integrals of one input, computed at most once and only when a check asks (the theorem
-// checks of verify/theorems_counts.cpp share them: the area integral is the costly one).
+// The area integral refined on demand. A check asks for the interval at a gap, or until its
+// verdict is decided (`decided` returns true on an interval that settles it: the thesis's
+// bounds are so loose that an interval 10x wide usually does, at a fraction of the cells of
+// a tight one); each request continues from the cells the last one left, so the checks that
+// share the integral pay for the finest of their needs once, not for each.
+class AreaIntegral {
+ public:
+  using Decided = std::function<bool(const CertifiedIntegral&)>;
+  AreaIntegral(const Pslg& input, const LfsIndex& lfs, IntegralOptions options);
+  ~AreaIntegral();
+  AreaIntegral(const AreaIntegral&) = delete;
+  AreaIntegral& operator=(const AreaIntegral&) = delete;
+  // Refines until the relative gap is at most `gap` or `decided` holds (checked at each
+  // recount of the certified sum, every 1.5 % of growth) or a budget of the options ends it.
+  const CertifiedIntegral& refine(double gap, const Decided& decided = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  CertifiedIntegral result_;
+};
+
+// The integrals of one input, computed only when a check asks and shared by the checks of
+// verify/theorems_counts.cpp (the area integral is the costly one).
 class IntegralCache {
  public:
   IntegralCache(const Pslg& input, const LfsIndex& lfs, IntegralOptions options)
       : input_(input), lfs_(lfs), options_(options) {}
-  // At the options' gap, or at a coarser `gap` when a check can decide with less (the
-  // thesis's bounds have factors in the hundreds: a 50% interval usually decides them, at a
-  // hundredth of the cells of a 5% one). A result at a gap at least as tight is reused.
-  const CertifiedIntegral& area(std::optional<double> gap = std::nullopt) {
-    const double g = gap.value_or(options_.gap);
-    if (!area_ || area_gap_ > g) {
-      IntegralOptions o = options_;
-      o.gap = g;
-      area_ = integrate_area_lfs_inverse_squared(input_, lfs_, o);
-      area_gap_ = g;
-    }
-    return *area_;
+  // Refined until `decided` holds, or to the options' gap.
+  const CertifiedIntegral& area_until(const AreaIntegral::Decided& decided) {
+    if (!area_) area_ = std::make_unique<AreaIntegral>(input_, lfs_, options_);
+    return area_->refine(options_.gap, decided);
   }
+  // At the options' gap, or at a coarser `gap` when a check can decide with less. A result
+  // at a gap at least as tight is reused.
   const SegmentIntegrals& segments(std::optional<double> gap = std::nullopt) {
     const double g = gap.value_or(options_.gap);
     if (!segments_ || segments_gap_ > g) {
@@ -123,9 +141,9 @@ class IntegralCache {
   const Pslg& input_;
   const LfsIndex& lfs_;
   IntegralOptions options_;
-  std::optional<CertifiedIntegral> area_;
+  std::unique_ptr<AreaIntegral> area_;
   std::optional<SegmentIntegrals> segments_;
-  double area_gap_ = 0, segments_gap_ = 0;
+  double segments_gap_ = 0;
 };
 
 // An enclosure of sqrt(r) for an exact r >= 0 (for an f given by exact squares).

@@ -154,68 +154,86 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
   }
 }
 
+namespace {
+
+using outward::Interval;
+
+Interval point_d2(const Point2& x, const Point2& p) { return outward::squared_distance(x.x, x.y, p.x, p.y); }
+
+}  // namespace
+
+// The squared distance to a feature as an interval. To a segment ab: the distance to its line
+// is a lower bound always and exact when the projection falls inside; the endpoints'
+// distances are upper bounds always and exact otherwise. When the enclosure of the
+// projection parameter does not decide the branch, the bound is the hull of both.
+outward::Interval LfsIndex::enclose_squared_distance(const Point2& x, const Feature& f) const {
+  if (!f.segment) return point_d2(x, input_.points[f.index]);
+  const Point2& a = input_.points[input_.segments[f.index].a];
+  const Point2& b = input_.points[input_.segments[f.index].b];
+  const Interval da = point_d2(x, a), db = point_d2(x, b);
+  const Interval ux = Interval{b.x, b.x} - Interval{a.x, a.x}, uy = Interval{b.y, b.y} - Interval{a.y, a.y};
+  const Interval vx = Interval{x.x, x.x} - Interval{a.x, a.x}, vy = Interval{x.y, x.y} - Interval{a.y, a.y};
+  const Interval t = ux * vx + uy * vy;
+  const Interval len2 = outward::square(ux) + outward::square(uy);
+  if (t.hi <= 0) return da;
+  if (t.lo >= len2.hi) return db;
+  const Interval c = ux * vy - uy * vx;
+  const Interval line = outward::divide_by_positive(outward::square(c), len2);
+  if (t.lo > 0 && t.hi < len2.lo) return {std::max(0.0, line.lo), line.hi};
+  return {std::max(0.0, line.lo), std::min(da.hi, db.hi)};
+}
+
+double LfsIndex::first_window(const Point2& x, double r_start) const {
+  double r = r_start > 0 && std::isfinite(r_start) ? r_start : 0;
+  if (r == 0) {
+    thread_local std::vector<Entry> near;
+    near.clear();
+    const BPoint at(x.x, x.y);
+    tree_->rtree.query(bgi::nearest(at, 8), std::back_inserter(near));
+    for (const Entry& e : near) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
+  }
+  const double scale = std::max({std::fabs(x.x), std::fabs(x.y), 1e-300});
+  return std::max(r, scale * 0x1p-30);
+}
+
 std::pair<double, double> LfsIndex::enclose_lfs(const Point2& x, double r_start) const {
-  using outward::Interval;
-  // The squared distance to each feature as an interval. To a segment ab: the distance to its
-  // line is a lower bound always and exact when the projection falls inside; the endpoints'
-  // distances are upper bounds always and exact otherwise. When the enclosure of the
-  // projection parameter does not decide the branch, the bound is the hull of both.
-  const auto point_d2 = [&](const Point2& p) {
-    return outward::square(Interval{x.x, x.x} - Interval{p.x, p.x}) +
-           outward::square(Interval{x.y, x.y} - Interval{p.y, p.y});
-  };
-  const auto feature_d2 = [&](const Feature& f) -> Interval {
-    if (!f.segment) return point_d2(input_.points[f.index]);
-    const Point2& a = input_.points[input_.segments[f.index].a];
-    const Point2& b = input_.points[input_.segments[f.index].b];
-    const Interval da = point_d2(a), db = point_d2(b);
-    const Interval ux = Interval{b.x, b.x} - Interval{a.x, a.x}, uy = Interval{b.y, b.y} - Interval{a.y, a.y};
-    const Interval vx = Interval{x.x, x.x} - Interval{a.x, a.x}, vy = Interval{x.y, x.y} - Interval{a.y, a.y};
-    const Interval t = ux * vx + uy * vy;
-    const Interval len2 = outward::square(ux) + outward::square(uy);
-    const Interval c = ux * vy - uy * vx;
-    const Interval line = outward::divide_by_positive(outward::square(c), len2);
-    const bool before = t.hi <= 0, after = t.lo >= len2.hi, inside = t.lo > 0 && t.hi < len2.lo;
-    if (before) return da;
-    if (after) return db;
-    if (inside) return {std::max(0.0, line.lo), line.hi};
-    return {std::max(0.0, line.lo), std::min(da.hi, db.hi)};
-  };
-  const BPoint at(x.x, x.y);
   // Reused across calls (the integrals make millions): no allocation per query.
   thread_local std::vector<Entry> candidates;
   thread_local std::vector<std::pair<Feature, Interval>> d2;
-  thread_local std::vector<std::pair<double, Feature>> order;
-  double r = r_start > 0 && std::isfinite(r_start) ? r_start : 0;
-  if (r == 0) {
-    candidates.clear();
-    tree_->rtree.query(bgi::nearest(at, 8), std::back_inserter(candidates));
-    for (const Entry& e : candidates) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
-  }
-  const double scale = std::max({std::fabs(x.x), std::fabs(x.y), 1e-300});
-  r = std::max(r, scale * 0x1p-30);
+  thread_local std::vector<std::size_t> near_first;
+  double r = first_window(x, r_start);
   // min over disjoint pairs of max(d_f^2, d_g^2), on the lower ends and on the upper ends
-  // separately (min and max are monotone, so the two bracket the exact value): in increasing
-  // order of the chosen end, the first feature disjoint from one before it.
+  // separately (min and max are monotone, so the two bracket the exact value). In O(k), not
+  // by sorting: with f1 the nearest feature, every g disjoint from f1 gives max = d_g, so A =
+  // min over such g of d_g is attained; a pair that beats A has neither member disjoint from
+  // f1 (that member alone would be >= A), so only the few features incident to f1 (its
+  // endpoints, the segments at them) with d < A remain to pair among themselves.
   const auto min_max = [&](bool upper) {
-    order.clear();
-    for (const auto& [f, iv] : d2) order.emplace_back(upper ? iv.hi : iv.lo, f);
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      for (std::size_t k = 0; k < i; ++k) {
-        if (disjoint(order[k].second, order[i].second)) return order[i].first;
+    const auto v = [&](std::size_t i) { return upper ? d2[i].second.hi : d2[i].second.lo; };
+    if (d2.empty()) return outward::kInf;
+    std::size_t f1 = 0;
+    for (std::size_t i = 1; i < d2.size(); ++i) {
+      if (v(i) < v(f1)) f1 = i;
+    }
+    double a = outward::kInf;
+    near_first.clear();
+    for (std::size_t i = 0; i < d2.size(); ++i) {
+      if (disjoint(d2[f1].first, d2[i].first)) a = std::min(a, v(i));
+      else near_first.push_back(i);
+    }
+    for (std::size_t i : near_first) {
+      if (!(v(i) < a)) continue;
+      for (std::size_t k : near_first) {
+        if (v(k) < a && disjoint(d2[i].first, d2[k].first)) a = std::min(a, std::max(v(i), v(k)));
       }
     }
-    return outward::kInf;
+    return a;
   };
   for (;;) {
     candidates.clear();
     tree_->rtree.query(bgi::intersects(rtree::outward_window(x, r)), std::back_inserter(candidates));
-    std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
-      return a.second.segment != b.second.segment ? !a.second.segment : a.second.index < b.second.index;
-    });
     d2.clear();
-    for (const Entry& e : candidates) d2.emplace_back(e.second, feature_d2(e.second));
+    for (const Entry& e : candidates) d2.emplace_back(e.second, enclose_squared_distance(x, e.second));
     const double hi2 = min_max(true);
     const bool all_inside = candidates.size() == feature_count();
     // Every feature outside the window is farther than r: when the upper end is <= r^2 (in
@@ -226,6 +244,38 @@ std::pair<double, double> LfsIndex::enclose_lfs(const Point2& x, double r_start)
       const outward::Interval l = outward::sqrt({lo2, hi2});
       return {l.lo, l.hi};
     }
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;
+  }
+}
+
+D1Enclosure LfsIndex::enclose_d1_squared(const Point2& x, const Feature* on, double r_start) const {
+  thread_local std::vector<Entry> candidates;
+  double r = first_window(x, r_start);
+  for (;;) {
+    candidates.clear();
+    tree_->rtree.query(bgi::intersects(rtree::outward_window(x, r)), std::back_inserter(candidates));
+    D1Enclosure e;
+    e.lo2 = e.hi2 = outward::kInf;
+    for (const Entry& c : candidates) {
+      const Feature& f = c.second;
+      if (on != nullptr && f == *on) continue;  // contains x by the mesh's claim
+      // Whether f contains x: a point when it is x, a segment when x is an endpoint (exact
+      // double comparisons) or, with the distance not bounded away from 0, by the exact
+      // query (the caller's fallback).
+      if (!f.segment && input_.points[f.index] == x) continue;
+      if (f.segment && (input_.points[input_.segments[f.index].a] == x || input_.points[input_.segments[f.index].b] == x))
+        continue;
+      const Interval d = enclose_squared_distance(x, f);
+      if (!(d.lo > 0)) {
+        e.undecided = true;
+        return e;
+      }
+      e.has_d1 = true;
+      e.lo2 = std::min(e.lo2, d.lo);
+      e.hi2 = std::min(e.hi2, d.hi);
+    }
+    if (candidates.size() == feature_count() || (e.has_d1 && e.hi2 <= outward::down(r * r))) return e;
     r *= 2;
     if (!std::isfinite(r)) r = HUGE_VAL;
   }

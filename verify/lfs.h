@@ -30,6 +30,7 @@
 
 #include "engine/core/pslg.h"
 #include "verify/exact.h"
+#include "verify/outward.h"
 
 namespace drlab::verify {
 
@@ -48,6 +49,13 @@ struct LfsValue {
   Rational d1_2;          // d1(x)^2
   Feature d1_feature;     // the nearest feature that does not contain x
   std::size_t features_visited = 0;
+};
+
+// A rigorous enclosure of d1(x)^2 from outward-rounded doubles (LfsIndex::enclose_d1_squared).
+struct D1Enclosure {
+  bool undecided = false;  // a feature's distance is not bounded away from 0: use query()
+  bool has_d1 = false;     // false when every feature contains x
+  double lo2 = 0, hi2 = 0; // lo2 <= d1(x)^2 <= hi2
 };
 
 class LfsIndex {
@@ -73,12 +81,24 @@ class LfsIndex {
   // search that otherwise sizes the first window; the answer is the same either way.
   [[nodiscard]] std::pair<double, double> enclose_lfs(const Point2& x, double r_start = 0) const;
 
+  // The same for d1(x)^2, with query()'s `on`: `undecided` when x may lie on a feature it is
+  // not known to lie on (its distance's enclosure reaches 0), which only the exact query
+  // decides. For the checks that read d1 at every output vertex (Lemma 2.5.6): the exact
+  // query is then needed only where the enclosure does not decide.
+  [[nodiscard]] D1Enclosure enclose_d1_squared(const Point2& x, const Feature* on = nullptr,
+                                               double r_start = 0) const;
+
+  // An enclosure of the squared distance from x to f, in outward-rounded doubles.
+  [[nodiscard]] outward::Interval enclose_squared_distance(const Point2& x, const Feature& f) const;
+
   // Exact squared distance from x to a feature, and whether the feature contains x.
   void squared_distance(const Point2& x, const Feature& f, Rational& out) const;
   [[nodiscard]] bool disjoint(const Feature& f, const Feature& g) const;
   [[nodiscard]] std::size_t feature_count() const { return input_.points.size() + input_.segments.size(); }
 
  private:
+  // The first search radius: r_start when given, else from the 8 nearest boxes.
+  [[nodiscard]] double first_window(const Point2& x, double r_start) const;
   struct Tree;
   const Pslg& input_;
   std::unique_ptr<Tree> tree_;

@@ -60,4 +60,9 @@ inline Interval sqrt(Interval a) {
   return {a.lo > 0 ? std::max(0.0, down(std::sqrt(a.lo))) : 0.0, up(std::sqrt(std::max(0.0, a.hi)))};
 }
 
+// |a - b|^2 for the exact points a, b.
+inline Interval squared_distance(double ax, double ay, double bx, double by) {
+  return square(Interval{ax, ax} - Interval{bx, bx}) + square(Interval{ay, ay} - Interval{by, by});
+}
+
 }  // namespace drlab::verify::outward

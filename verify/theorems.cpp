@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <stdexcept>
 #include <string>
 
+#include "verify/outward.h"
 #include "verify/rtree.h"
 #include "verify/theorems_ch7.h"
 #include "verify/theorems_augment.h"
@@ -241,6 +243,13 @@ CheckResult theorem_4_2_2(const TheoremInput& in) {
 
 }  // namespace
 
+// Every decision and every reported value is exact; doubles only choose where exactness is
+// needed. Per point p: an enclosure of d1(p)^2 (LfsIndex::enclose_d1_squared) and of the
+// nearest distance^2 (the minimum of the candidates' outward-rounded squared distances, whose
+// lower and upper ends bracket the exact minimum) bracket the ratio; the exact computation
+// runs where the bracket does not decide ratio <= 1, and for the points whose bracket reaches
+// the largest lower end seen (only they can hold the worst ratio, which is reported exactly,
+// first point first on ties as before).
 NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, const LfsIndex& lfs,
                                          const std::vector<Index>& on_segment) {
   NearestNeighbourRatio out;
@@ -250,24 +259,29 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
   const bgi::rtree<PointEntry, bgi::rstar<16>> tree(entries.begin(), entries.end());
   std::vector<PointEntry> hits;
   Rational d2, best, ratio;
-  for (Index p = 0; p < points.size(); ++p) {
-    const Feature seg{true, p < on_segment.size() ? on_segment[p] : kNoIndex};
-    const LfsValue v = lfs.query(points[p], seg.index == kNoIndex ? nullptr : &seg);
-    if (!v.has_d1) continue;
-    // The nearest other point, exactly: the second nearest in double gives a radius r just
-    // above the true nearest distance; every point outside the window [p ± r] (rounded
-    // outward) is farther, so the exact minimum over the window is the nearest.
+  // The nearest other point of p in a window that surely holds it: the second nearest in
+  // double gives a radius r just above the true nearest distance; every point outside the
+  // window [p ± r] (rounded outward) is farther. False when p is the only point.
+  const auto window = [&](Index p) {
     const BPoint at(points[p].x, points[p].y);
     hits.clear();
     tree.query(bgi::nearest(at, 2), std::back_inserter(hits));
     double r = 0;
     for (const auto& h : hits) r = std::max(r, std::sqrt(bg::comparable_distance(at, h.first)));
-    if (hits.size() < 2) continue;  // a single point: no q
+    if (hits.size() < 2) return false;
     r = r * (1 + 0x1p-30) + 1e-300;
-    const BBox window = rtree::outward_window(points[p], r);
     hits.clear();
-    tree.query(bgi::intersects(window), std::back_inserter(hits));
-    Index q = kNoIndex;
+    tree.query(bgi::intersects(rtree::outward_window(points[p], r)), std::back_inserter(hits));
+    return true;
+  };
+  const auto feature_on = [&](Index p) { return Feature{true, p < on_segment.size() ? on_segment[p] : kNoIndex}; };
+  // The exact ratio of p (false: no d1 or no q).
+  Index q = kNoIndex;
+  const auto exact_ratio = [&](Index p) {
+    const Feature seg = feature_on(p);
+    const LfsValue v = lfs.query(points[p], seg.index == kNoIndex ? nullptr : &seg);
+    if (!v.has_d1 || !window(p)) return false;
+    q = kNoIndex;
     for (const auto& h : hits) {
       if (h.second == p) continue;
       exact::squared_distance(points[p], points[h.second], d2);
@@ -276,10 +290,60 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
         q = h.second;
       }
     }
-    if (q == kNoIndex) continue;
-    ++out.items;
+    if (q == kNoIndex) return false;
     ratio = best / (2 * v.d1_2);
-    if (ratio > 1) ++out.above_bound;
+    return true;
+  };
+  struct Bracket {
+    Index p;
+    double hi;
+  };
+  std::vector<Bracket> open;  // points decided by their bracket, with its upper end
+  std::vector<Index> exact_points;
+  double worst_lo = -1;
+  for (Index p = 0; p < points.size(); ++p) {
+    const Feature seg = feature_on(p);
+    const D1Enclosure d1 = lfs.enclose_d1_squared(points[p], seg.index == kNoIndex ? nullptr : &seg);
+    if (!d1.undecided && !d1.has_d1) continue;
+    double nn_lo = outward::kInf, nn_hi = outward::kInf;
+    if (!d1.undecided) {
+      if (!window(p)) continue;
+      bool other = false;
+      for (const auto& h : hits) {
+        if (h.second == p) continue;
+        other = true;
+        const outward::Interval d = outward::squared_distance(points[p].x, points[p].y, points[h.second].x, points[h.second].y);
+        nn_lo = std::min(nn_lo, d.lo);
+        nn_hi = std::min(nn_hi, d.hi);
+      }
+      if (!other) continue;
+    }
+    const double den_lo = outward::down(2 * d1.lo2), den_hi = outward::up(2 * d1.hi2);
+    const double lo = d1.undecided ? 0 : outward::down(nn_lo / den_hi);
+    const double hi = d1.undecided || !(den_lo > 0) ? outward::kInf : outward::up(nn_hi / den_lo);
+    if (hi <= 1 || lo > 1) {
+      ++out.items;
+      if (lo > 1) ++out.above_bound;
+      open.push_back({p, hi});
+      worst_lo = std::max(worst_lo, lo);
+    } else {
+      exact_points.push_back(p);
+    }
+  }
+  // The exact ratios: of the undecided points, and of the decided ones that may be the worst.
+  for (const Bracket& b : open) {
+    if (b.hi >= worst_lo) exact_points.push_back(b.p);
+  }
+  std::sort(exact_points.begin(), exact_points.end());
+  std::vector<std::uint8_t> counted(points.size(), 0);
+  for (const Bracket& b : open) counted[b.p] = 1;
+  for (Index p : exact_points) {
+    const bool decided = counted[p] != 0;
+    if (!exact_ratio(p)) continue;
+    if (!decided) {
+      ++out.items;
+      if (ratio > 1) ++out.above_bound;
+    }
     if (ratio > out.worst) {
       out.worst = ratio;
       out.worst_point = p;

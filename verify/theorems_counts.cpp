@@ -70,8 +70,10 @@ void finish(CheckResult& r, const std::vector<const char*>& verdicts, const std:
               "; " + text;
 }
 
-// The gaps a count check tries in turn, coarse first (8: the upper bound 9x the lower; the
-// thesis's factors are so loose that this usually decides), down to Options::integral_gap.
+// The gaps the segment-integral check tries in turn, coarse first (8: the upper bound 9x the
+// lower; the thesis's factors are so loose that this usually decides), down to
+// Options::integral_gap. (The area integral refines until the verdict is decided instead:
+// IntegralCache::area_until.)
 std::vector<double> gap_ladder(const TheoremInput& in) {
   std::vector<double> g;
   for (double x = 8; x > in.options.integral_gap; x /= 4) g.push_back(x);
@@ -145,14 +147,9 @@ CheckResult corollary_2_5_7(const TheoremInput& in) {
   }
   const SteinerCounts c = steiner_counts(in);
   const double steiner = static_cast<double>(c.midpoints + c.circumcenters);
-  const CertifiedIntegral* ap = nullptr;
-  const char* v = "undecided";
-  for (double g : gap_ladder(in)) {
-    ap = &in.integrals.area(g);
-    v = decide_at_most(steiner, *factor, *ap);
-    if (std::string_view(v) != "undecided" || !ap->converged()) break;
-  }
-  const CertifiedIntegral& area = *ap;
+  const CertifiedIntegral& area = in.integrals.area_until(
+      [&](const CertifiedIntegral& i) { return std::string_view(decide_at_most(steiner, *factor, i)) != "undecided"; });
+  const char* v = decide_at_most(steiner, *factor, area);
   details["applicable"] = true;
   details["items"] = c.vertices;
   details["steiner_points"] = c.midpoints + c.circumcenters;
@@ -206,11 +203,10 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in) {
     vm = decide_at_most(static_cast<double>(c.midpoints), fm, *sp);
     if (std::string_view(vm) != "undecided" || !sp->converged()) break;
   }
-  for (double g : gap_ladder(in)) {
-    ap = &in.integrals.area(g);
-    vt = decide_at_most(static_cast<double>(c.circumcenters), ft, *ap);
-    if (std::string_view(vt) != "undecided" || !ap->converged()) break;
-  }
+  ap = &in.integrals.area_until([&](const CertifiedIntegral& i) {
+    return std::string_view(decide_at_most(static_cast<double>(c.circumcenters), ft, i)) != "undecided";
+  });
+  vt = decide_at_most(static_cast<double>(c.circumcenters), ft, *ap);
   const CertifiedIntegral& seg = *sp;
   const CertifiedIntegral& area = *ap;
   details["applicable"] = true;
@@ -368,14 +364,13 @@ CheckResult mitchell_11(const TheoremInput& in) {
   const double alpha = s.min_deg * K::kPi / 180 * (1 - 1e-12);
   const double n = static_cast<double>(in.mesh.points.size());
   const double lhs = outward::down(outward::down(n * outward::down(outward::down(21.5 / alpha) + 11.9)));
-  const CertifiedIntegral* ap = nullptr;
-  const char* v = "undecided";
-  for (double g : gap_ladder(in)) {
-    ap = &in.integrals.area(g);
-    v = ap->upper <= lhs ? "holds" : ap->lower > outward::up(n * (21.5 / alpha + 11.9)) * (1 + 1e-12) ? "fails" : "undecided";
-    if (std::string_view(v) != "undecided" || !ap->converged()) break;
-  }
-  const CertifiedIntegral& area = *ap;
+  const double rhs = outward::up(n * (21.5 / alpha + 11.9)) * (1 + 1e-12);
+  const auto verdict = [&](const CertifiedIntegral& i) {
+    return i.upper <= lhs ? "holds" : i.lower > rhs ? "fails" : "undecided";
+  };
+  const CertifiedIntegral& area =
+      in.integrals.area_until([&](const CertifiedIntegral& i) { return std::string_view(verdict(i)) != "undecided"; });
+  const char* v = verdict(area);
   details["applicable"] = true;
   details["items"] = in.mesh.points.size();
   details["alpha_deg"] = s.min_deg;

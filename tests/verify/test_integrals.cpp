@@ -164,3 +164,33 @@ TEST(CertifiedIntegrals, ABudgetLeavesACertifiedWiderInterval) {
 }
 
 }  // namespace
+
+namespace {
+
+// The area integral refined on demand (AreaIntegral, IntegralCache::area_until): a request
+// that names its verdict stops as soon as the interval settles it ("decided", fewer cells than
+// the gap needs), a later request continues from those cells to the gap, and every interval
+// on the way contains the closed form 8 (1 - ln 2) of the unit square.
+TEST(CertifiedIntegrals, RefinementOnDemandStopsAtTheVerdictAndContinuesFromThere) {
+  const Pslg g = polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  const LfsIndex lfs(g);
+  const double exact = 8 * (1 - std::log(2.0));
+  IntegralOptions o;
+  o.gap = 0.01;
+  drlab::verify::IntegralCache cache(g, lfs, o);
+  // "Is the integral at most 100?": decided once the upper bound is finite and below 100.
+  const CertifiedIntegral a = cache.area_until([](const CertifiedIntegral& i) { return i.upper <= 100; });
+  EXPECT_EQ(a.status, "decided");
+  EXPECT_LE(a.upper, 100);
+  EXPECT_TRUE(a.lower <= exact && exact <= a.upper) << a.lower << " " << a.upper;
+  // Never decided: refined to the options' gap, from where the first request stopped.
+  const CertifiedIntegral b = cache.area_until([](const CertifiedIntegral&) { return false; });
+  expect_contains(b, exact, 0.01);
+  EXPECT_GT(b.cells, a.cells);
+  // The same as integrating to the gap from scratch.
+  const CertifiedIntegral c = drlab::verify::integrate_area_lfs_inverse_squared(g, lfs, o);
+  expect_contains(c, exact, 0.01);
+  EXPECT_LT(a.cells, c.cells / 4);
+}
+
+}  // namespace

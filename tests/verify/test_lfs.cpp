@@ -110,6 +110,52 @@ TEST(Lfs, DoubleEnclosureBracketsTheExactValue) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// The double enclosure of d1^2 (LfsIndex::enclose_d1_squared) brackets the exact value,
+// says "no d1" exactly when the exact query does, and gives up ("undecided") only where x may
+// lie on a feature: the points exactly on the square's sides (unless `on` names the side),
+// the rounded midpoints of segments, and points an ulp off a segment.
+TEST(Lfs, D1EnclosureBracketsTheExactValueAndDefersOnlyOnFeatures) {
+  std::mt19937_64 rng(11);
+  std::size_t decided = 0, undecided = 0, near_features = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Pslg g = random_pslg(rng, 8 + 7 * trial, 3 + trial, 2 + trial);
+    const LfsIndex index(g);
+    const Index bottom = static_cast<Index>(g.segments.size() - 4);  // the square's side y = -0.5
+    near_features += g.segments.size() + 40 + 10;
+    std::vector<Point2> q = query_points(g, rng, 60);
+    std::uniform_real_distribution<double> t(0, 1);
+    for (int i = 0; i < 10; ++i) {  // one ulp above the side: on no feature, distance 2^-54
+      q.push_back({2 + t(rng), std::nextafter(-0.5, 0.0)});
+    }
+    for (const Point2& x : q) {
+      const drlab::verify::LfsValue v = index.query(x);
+      const drlab::verify::D1Enclosure e = index.enclose_d1_squared(x);
+      if (e.undecided) {
+        ++undecided;
+        continue;
+      }
+      ++decided;
+      ASSERT_EQ(e.has_d1, v.has_d1) << trial << " at (" << x.x << ", " << x.y << ")";
+      if (!e.has_d1) continue;
+      ASSERT_LE(Rational(e.lo2), v.d1_2) << trial << " at (" << x.x << ", " << x.y << ")";
+      ASSERT_GE(Rational(e.hi2), v.d1_2) << trial << " at (" << x.x << ", " << x.y << ")";
+    }
+    // On the bottom side, named: decided, and d1 is the exact query's with the same `on`.
+    const Feature side{true, bottom};
+    for (int i = 0; i < 10; ++i) {
+      const Point2 x{2 + t(rng), -0.5};
+      const drlab::verify::D1Enclosure e = index.enclose_d1_squared(x, &side);
+      ASSERT_FALSE(e.undecided);
+      const drlab::verify::LfsValue v = index.query(x, &side);
+      ASSERT_TRUE(e.has_d1 && v.has_d1);
+      ASSERT_LE(Rational(e.lo2), v.d1_2);
+      ASSERT_GE(Rational(e.hi2), v.d1_2);
+    }
+  }
+  EXPECT_LE(undecided, near_features);
+  EXPECT_GE(decided, 6u * 60u);  // at least the random points
+}
+
 // lfs(x) <= |x - y| + lfs(y), decided exactly on the squares: with A = lfs(x)^2, B =
 // lfs(y)^2, D = |x - y|^2, it holds iff A <= B, or A + B - D <= 0, or (A + B - D)^2 <= 4AB.
 TEST(Lfs, IsOneLipschitzExactlyOnSampledPairs) {

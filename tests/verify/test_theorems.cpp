@@ -3,7 +3,12 @@
 // and its measurement fails on a configuration that breaks the claim.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <stdexcept>
+
+#include "verify/exact.h"
+#include "verify/lfs.h"
 
 #include "verify/theorems.h"
 #include "verify/verify.h"
@@ -38,6 +43,67 @@ TEST(Theorems, Lemma256HoldsOnAConformingDelaunayMeshOfTheSquare) {
   EXPECT_EQ(c.details.at("items"), 4);
   // Each corner: the nearest vertex is 1 away and d1 = 1, so |p - q|^2 / (2 d1^2) = 1/2.
   EXPECT_EQ(c.worst.at("ratio_exact"), "1/2");
+}
+
+// lemma_2_5_6_ratios decides most points with double enclosures and computes exactly only
+// where they do not decide: it must give what the plain exact computation gives — the same
+// items, the same count above the bound, the same worst ratio (exactly) at the same point and
+// neighbour — here on random points around a PSLG, with points exactly on its segments (named
+// as on them, as for a mesh), one ulp off a segment (not named), at its vertices, and a
+// cluster of near-coincident points.
+TEST(Theorems, Lemma256RatiosEqualTheExactReference) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    Pslg g;
+    g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.4, 0.55}, {0.6, 0.5}};
+    g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}, {4, 5, 0}};
+    std::vector<drlab::Point2> pts = g.points;
+    std::vector<drlab::Index> on(pts.size(), drlab::kNoIndex);
+    for (int i = 0; i < 40 + 20 * trial; ++i) {
+      pts.push_back({u(rng), u(rng)});
+      on.push_back(drlab::kNoIndex);
+    }
+    for (int i = 0; i < 10; ++i) {
+      pts.push_back({u(rng), 0.0});  // on the bottom side, named
+      on.push_back(0);
+      pts.push_back({1.0, u(rng)});  // on the right side, not named
+      on.push_back(drlab::kNoIndex);
+      pts.push_back({u(rng), std::nextafter(1.0, 2.0)});  // one ulp above the top side
+      on.push_back(drlab::kNoIndex);
+    }
+    for (int i = 0; i < 5; ++i) {
+      pts.push_back({0.25 + i * 0x1p-40, 0.75});  // near-coincident
+      on.push_back(drlab::kNoIndex);
+    }
+    const drlab::verify::LfsIndex lfs(g);
+    const auto got = drlab::verify::lemma_2_5_6_ratios(pts, lfs, on);
+    // The reference: exact d1 from the exact query, nearest point by brute force (lowest index
+    // on ties), exact ratio, first point first on ties.
+    drlab::verify::NearestNeighbourRatio want;
+    Rational d2, best;
+    for (drlab::Index p = 0; p < pts.size(); ++p) {
+      const drlab::verify::Feature seg{true, on[p]};
+      const drlab::verify::LfsValue v = lfs.query(pts[p], on[p] == drlab::kNoIndex ? nullptr : &seg);
+      if (!v.has_d1) continue;
+      drlab::Index q = drlab::kNoIndex;
+      for (drlab::Index k = 0; k < pts.size(); ++k) {
+        if (k == p) continue;
+        drlab::verify::exact::squared_distance(pts[p], pts[k], d2);
+        if (q == drlab::kNoIndex || d2 < best) best = d2, q = k;
+      }
+      ++want.items;
+      const Rational ratio = best / (2 * v.d1_2);
+      if (ratio > 1) ++want.above_bound;
+      if (ratio > want.worst) want.worst = ratio, want.worst_point = p, want.worst_neighbour = q;
+    }
+    EXPECT_EQ(got.items, want.items) << trial;
+    EXPECT_EQ(got.above_bound, want.above_bound) << trial;
+    EXPECT_GT(want.above_bound, 0u) << trial;  // the random points break the claim somewhere
+    EXPECT_EQ(got.worst, want.worst) << trial;
+    EXPECT_EQ(got.worst_point, want.worst_point) << trial;
+    EXPECT_EQ(got.worst_neighbour, want.worst_neighbour) << trial;
+  }
 }
 
 // A free input point 1/8 above a segment's midpoint: its d1 is 1/8 (the segment) while its
