@@ -118,7 +118,7 @@ target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE C
 file(GLOB DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
 if(DRLAB_VERIFY_SOURCES)
   add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES})
-  target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR)
+  target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR Threads::Threads)
   target_compile_definitions(drlab_verify PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # Boost.Geometry, as for drlab_kernel
 endif()
 

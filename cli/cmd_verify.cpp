@@ -73,6 +73,15 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "Relative gap of the certified lfs integrals the count checks read (verify/integrals.h)")
       ->capture_default_str()
       ->check(real_in(1e-6, 10));
+  sub->add_option("--integral-seconds", args->options.integral_seconds,
+                  "Seconds each integrating check (the count checks, theorem-7.2.2) may spend on its integrals; at "
+                  "the limit the intervals stay certified, only wider, and an undecided claim fails")
+      ->capture_default_str()
+      ->check(real_in(1e-3, 1e6));
+  sub->add_option("--threads", args->options.threads,
+                  "Threads for the theorem checks (0: the hardware's); the report is the same for every value")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 64u));
   sub->add_option("--segment-ulps", args->options.segment_ulps,
                   "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")

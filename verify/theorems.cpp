@@ -4,6 +4,9 @@
 #include "verify/angle_bound.h"
 
 #include <algorithm>
+#include <chrono>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -365,11 +368,11 @@ const std::vector<TheoremCheck>& theorem_checks() {
       {"corollary-5.6.1-angles", "Corollary 5.6.1", "every angle in [alpha, the maximum of Corollary 5.5.4]",
        &corollary_5_6_1_angles},
       {"corollary-2.5.7", "Corollary 2.5.7 (1)", "|P' \\ P| <= 2(2(beta + C1) + 3)^2/pi * integral of lfs^-2",
-       &corollary_2_5_7},
+       &corollary_2_5_7, true},
       {"corollary-5.6.1-counts", "Corollary 5.6.1 (7), (8)",
        "|P_m| <= 1.02(mu + 1) * integral of 1/lfs along S; |P_t| <= (2 mu + 3)^2/pi * integral of lfs^-2",
-       &corollary_5_6_1_counts},
-      {"mitchell-11", "Mitchell's Theorem 11", "|P'| (21.5/alpha + 11.9) >= integral of lfs^-2", &mitchell_11},
+       &corollary_5_6_1_counts, true},
+      {"mitchell-11", "Mitchell's Theorem 11", "|P'| (21.5/alpha + 11.9) >= integral of lfs^-2", &mitchell_11, true},
       {"lemma-7.0.5", "Lemma 7.0.5", "edges e, f at a vertex have |e|/|f| <= (2 cos alpha)^(angle ef / alpha)", &lemma_7_0_5},
       {"theorem-7.2.2", "Theorem 7.2.2", "every half-edge has int_p^m 1/lfs_T <= min{(18), (19)}", &theorem_7_2_2},
       {"theorem-7.3.2", "Theorem 7.3.2", "spiral mesh: int_p^q_i 1/lfs_T >= (1 - eps) ln 2 (1/alpha) ln(1/alpha)", &theorem_7_3_2},
@@ -377,6 +380,48 @@ const std::vector<TheoremCheck>& theorem_checks() {
       {"theorem-4.2.2", "Theorem 4.2.2", "lfs' >= sin(theta*)/(2 gamma + 3) lfs for a gamma-feature size augmenter", &theorem_4_2_2},
   };
   return table;
+}
+
+std::vector<std::pair<CheckResult, double>> run_theorem_checks(const std::vector<const TheoremCheck*>& checks,
+                                                               const TheoremInput& in, unsigned threads) {
+  std::vector<std::pair<CheckResult, double>> out(checks.size());
+  const auto run = [&](bool integrals) {
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      if (checks[i]->reads_integrals != integrals) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      out[i].first = checks[i]->run(in);
+      out[i].second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads < 2) {
+    // One thread: in the given order (the integral checks' relative order is the same).
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      out[i].first = checks[i]->run(in);
+      out[i].second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return out;
+  }
+  // A check that throws (std::bad_alloc) rethrows here, after both threads are joined.
+  std::exception_ptr failure;
+  std::thread integral_thread([&] {
+    try {
+      run(true);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  std::exception_ptr own;
+  try {
+    run(false);
+  } catch (...) {
+    own = std::current_exception();
+  }
+  integral_thread.join();
+  if (own) std::rethrow_exception(own);
+  if (failure) std::rethrow_exception(failure);
+  return out;
 }
 
 std::vector<const TheoremCheck*> select_theorems(const std::vector<std::string>& names) {

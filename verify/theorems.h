@@ -44,10 +44,22 @@ struct TheoremCheck {
   std::string_view theorem;  // "Lemma 2.5.6"
   std::string_view what;     // one line: the claim
   CheckResult (*run)(const TheoremInput&);
+  // Reads TheoremInput::integrals (refined on demand, in the order the checks ask): such
+  // checks run one after another in table order, whatever the threads (run_theorem_checks).
+  bool reads_integrals = false;
 };
 
 // Every theorem check, in the order `--theorems output` runs them.
 const std::vector<TheoremCheck>& theorem_checks();
+
+// Runs `checks` on `in` and returns their results in the order given, each with its seconds.
+// With `threads` >= 2 the checks that read the integrals run in one thread, in the given
+// order, and the others in a second thread: every check reads only `in` (the LfsIndex is
+// safe to query from several threads) and the integrals see the same sequence of requests as
+// with one thread, so the results are the same (tests/verify/test_theorems.cpp); only the
+// wall clock differs. 0 means std::thread::hardware_concurrency().
+std::vector<std::pair<CheckResult, double>> run_theorem_checks(const std::vector<const TheoremCheck*>& checks,
+                                                               const TheoremInput& in, unsigned threads);
 
 // The named checks ("output" expands to all); throws std::invalid_argument naming an
 // unknown one and the known names.

@@ -130,7 +130,10 @@ CheckResult corollary_2_5_7(const TheoremInput& in) {
                           {"assumption_holds", holds},
                           {"rho", rho},
                           {"beta", beta},
-                          {"kappa_max_deg", K::deg(K::kappa_max_generic(rho))},
+                          // arcsin(1/(2 rho sqrt 2)) is undefined for rho < 1/(2 sqrt 2): no bound on kappa
+                          {"kappa_max_deg", std::isfinite(K::kappa_max_generic(rho))
+                                                ? Json(K::deg(K::kappa_max_generic(rho)))
+                                                : Json(nullptr)},
                           {"factor", f ? Json(*f) : Json(nullptr)}});
     if (f && (!factor || *f < *factor)) factor = f;
   };

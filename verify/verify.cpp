@@ -1187,12 +1187,12 @@ Report Verifier::run() {
                                                           std::chrono::duration<double>(opt_.integral_seconds));
     IntegralCache integrals(in_, lfs, io);
     const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment, integrals};
-    std::vector<CheckResult> results;
-    for (const TheoremCheck* t : theorems) {
-      results.push_back(t->run(ti));
-      lap(std::string(t->name).c_str());
+    auto results = run_theorem_checks(theorems, ti, opt_.threads);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      timings[std::string(theorems[i]->name)] = results[i].second;
+      report.checks.push_back(std::move(results[i].first));
     }
-    for (CheckResult& c : results) report.checks.push_back(std::move(c));
+    lap("theorem_checks");
   }
   std::size_t used = 0, boundary = 0;
   for (Index v = 0; v < P_.size(); ++v) used += topo_.vertex_used(v);
@@ -1206,6 +1206,7 @@ Report Verifier::run() {
                {"kappa_hat_deg", opt_.kappa_hat_deg ? json(*opt_.kappa_hat_deg) : json(nullptr)},
                {"kappa_deg", opt_.kappa_deg ? json(*opt_.kappa_deg) : json(nullptr)},
                {"integral_gap", opt_.integral_gap},
+               {"integral_seconds", opt_.integral_seconds},
 
                {"augmented", opt_.augmented != nullptr},
                {"augmenter", opt_.augmenter.empty() ? json(nullptr) : json(opt_.augmenter)}};

@@ -82,6 +82,9 @@ struct Options {
   // only while its claim is undecided: the bounds are so loose that a coarse interval decides.
   double integral_gap = 0.02;
   double integral_seconds = 120;  // per check that integrates (the count checks, theorem-7.2.2)
+  // Threads for the theorem checks (verify/theorems.h run_theorem_checks; 0: the hardware's):
+  // the report is the same for every value, only the wall clock differs.
+  unsigned threads = 0;
   // Chapter IV (verify/theorems_augment.h): the augmented PSLG (P', S') of the input that the
   // mesh was made from (drlab verify --augmented AUG.poly; not owned, must outlive the call).
   // Theorems 4.1.2 / 4.2.2 apply only with it (they are about it, not about the mesh).

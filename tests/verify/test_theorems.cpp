@@ -106,6 +106,51 @@ TEST(Theorems, Lemma256RatiosEqualTheExactReference) {
   }
 }
 
+// The theorem checks give the same report on one thread and on two (run_theorem_checks runs
+// the integral checks in one thread in table order): every check, every value.
+TEST(Theorems, OneThreadAndTwoGiveTheSameReport) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  m.segments = g.segments;
+  Options o;
+  o.theorems = {"output"};
+  o.kappa_deg = 20;
+  o.kappa_hat_deg = 20;
+  o.threads = 1;
+  // Without the "seconds" the integrals report (wall clock, as the report's timings_s).
+  const auto without_seconds = [](drlab::verify::Json j) {
+    const auto strip = [](auto& self, drlab::verify::Json& x) -> void {
+      if (x.is_object()) {
+        x.erase("seconds");
+        for (auto& [k, v] : x.items()) self(self, v);
+      } else if (x.is_array()) {
+        for (auto& v : x) self(self, v);
+      }
+    };
+    strip(strip, j);
+    return j;
+  };
+  const auto one = without_seconds(drlab::verify::verify_mesh(g, m, o).to_json());
+  o.threads = 2;
+  const auto two = without_seconds(drlab::verify::verify_mesh(g, m, o).to_json());
+  ASSERT_EQ(one.at("checks").size(), two.at("checks").size());
+  for (std::size_t i = 0; i < one.at("checks").size(); ++i) {
+    EXPECT_EQ(one.at("checks")[i].dump(), two.at("checks")[i].dump());
+  }
+  EXPECT_EQ(one.at("setup").at("options"), two.at("setup").at("options"));
+  EXPECT_EQ(one.at("checks").size(), 5 + drlab::verify::theorem_checks().size());
+  // The integral checks were applicable and read an integral (not a vacuous pass).
+  bool integrated = false;
+  for (const auto& c : one.at("checks")) {
+    integrated |= c.at("name") == "mitchell-11" && c.at("details").at("applicable").get<bool>();
+  }
+  EXPECT_TRUE(integrated);
+}
+
 // A free input point 1/8 above a segment's midpoint: its d1 is 1/8 (the segment) while its
 // nearest other point is an endpoint sqrt(17/64) away, so the ratio is 17/2 > 1: the
 // measurement fails. The lemma does not apply (the point lies in the segment's diametral
