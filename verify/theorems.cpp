@@ -15,6 +15,7 @@
 
 #include "verify/outward.h"
 #include "verify/rtree.h"
+#include "verify/theorem_support.h"
 #include "verify/theorems_ch7.h"
 #include "verify/theorems_augment.h"
 
@@ -94,26 +95,14 @@ CheckResult lemma_5_5_3(const TheoremInput& in) {
   r.what = "every angle at most kappa-hat lies opposite two midpoints on adjoining segments meeting at theta < 60 "
            "degrees and is at least arctan(sin theta / (2 - cos theta)) (Lemma 5.5.3)";
   Json details{{"theorem", "Lemma 5.5.3"}};
-  std::string not_met;
-  if (!in.options.kappa_hat_deg) {
-    not_met = "the mesh is the output of an adaptive run with a known kappa-hat (give --kappa-hat)";
-  } else {
-    for (const char* name : {"complex", "delaunay", "conformality"}) {
-      const CheckResult* c = in.basic.find(name);
-      if (c == nullptr || !c->passed) {
-        not_met = std::string("a conforming Delaunay triangulation of the domain (the ") + name + " check failed)";
-        break;
-      }
-    }
-  }
-  details["applicable"] = not_met.empty();
+  const std::string not_met =
+      !in.options.kappa_hat_deg ? "the mesh is the output of an adaptive run with a known kappa-hat (give --kappa-hat)"
+                                : basic_not_met(in, {"complex", "delaunay", "conformality"});
   if (!not_met.empty()) {
-    details["hypothesis_not_met"] = not_met;
-    r.details = details;
-    r.passed = true;
-    r.summary = "not applicable: " + not_met;
+    set_not_applicable(r, details, not_met);
     return r;
   }
+  details["applicable"] = true;
   const AngleBound kappa(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
   // Input segments by endpoint, to find the common endpoint of two segments.

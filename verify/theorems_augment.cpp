@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "verify/theorem_support.h"
+
 namespace drlab::verify {
 
 namespace {
@@ -329,11 +331,8 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
   details["bound"] = bra ? "lfs'/lfs >= sin(theta* ^ pi/2) / (2 max{2, gamma} - 1)"
                          : "lfs'/lfs >= sin(theta* ^ pi/2) / (2 gamma_upper + 3)";
   if (aug == nullptr) {
-    details["applicable"] = false;
-    details["hypothesis_not_met"] = "the augmented PSLG (P', S') is given (drlab verify --augmented AUG.poly)";
-    r.details = details;
-    r.passed = true;
-    r.summary = "not applicable: no augmented PSLG (--augmented)";
+    set_not_applicable(r, details, "the augmented PSLG (P', S') is given (drlab verify --augmented AUG.poly)",
+                       "no augmented PSLG (--augmented)");
     return r;
   }
   details["applicable"] = true;

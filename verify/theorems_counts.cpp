@@ -8,6 +8,7 @@
 #include "verify/assumptions.h"
 #include "verify/constants.h"
 #include "verify/outward.h"
+#include "verify/theorem_support.h"
 
 namespace drlab::verify {
 
@@ -15,29 +16,6 @@ namespace {
 
 
 namespace K = constants;
-
-// The hypothesis every check here shares: the mesh is a conforming Delaunay triangulation of
-// the domain, as the basic checks decide. Empty when it holds.
-std::string basic_not_met(const TheoremInput& in) {
-  for (const char* name : {"complex", "delaunay", "conformality", "holes"}) {
-    const CheckResult* c = in.basic.find(name);
-    if (c == nullptr || !c->passed) return std::string("a conforming Delaunay triangulation of the domain (the ") +
-                                          name + " check failed)";
-  }
-  return {};
-}
-
-CheckResult not_applicable(std::string name, std::string what, Json details, const std::string& why) {
-  CheckResult r;
-  r.name = std::move(name);
-  r.what = std::move(what);
-  details["applicable"] = false;
-  details["hypothesis_not_met"] = why;
-  r.details = std::move(details);
-  r.passed = true;
-  r.summary = "not applicable: " + why;
-  return r;
-}
 
 bool assumption_holds(const Json& a, const char* name) {
   for (const Json& x : a.at("assumptions")) {
