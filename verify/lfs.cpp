@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "verify/feature_pairs.h"
 #include "verify/outward.h"
 #include "verify/rtree.h"
 
@@ -104,11 +105,8 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
     std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
       return a.second.segment != b.second.segment ? !a.second.segment : a.second.index < b.second.index;
     });
-    // Exact distances, then the features in increasing distance (ties: the order above):
-    // lfs is the distance of the first feature disjoint from some feature before it (any
-    // disjoint pair's larger distance is that of its later member), and d1 the first
-    // nonzero distance. Only the features incident to one another are passed over, so this
-    // is O(k log k) for k candidates, not the k^2 of all pairs.
+    // Exact distances; lfs by verify/feature_pairs.h (in increasing distance, ties in the
+    // order above), and d1 the first nonzero distance in the same order.
     visited.clear();
     bool on_seen = false;
     for (const Entry& e : candidates) {
@@ -121,23 +119,18 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
       visited.emplace_back(e.second, d2);
     }
     if (on != nullptr && !on_seen) visited.emplace_back(*on, Rational(0));
-    std::stable_sort(visited.begin(), visited.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    for (std::size_t i = 0; i < visited.size(); ++i) {
-      const auto& [f, df2] = visited[i];
-      if (!d1_2 && df2.sign() > 0) {  // d = 0: f contains x
+    const auto pair = nearest_disjoint_pair(visited, [&](const Feature& f, const Feature& g) { return disjoint(f, g); });
+    if (pair) {
+      lfs2 = visited[pair->second].second;
+      v.lfs_pair[0] = visited[pair->first].first;
+      v.lfs_pair[1] = visited[pair->second].first;
+    }
+    for (const auto& [f, df2] : visited) {
+      if (df2.sign() > 0) {  // d = 0: f contains x
         d1_2 = df2;
         v.d1_feature = f;
+        break;
       }
-      if (!lfs2) {
-        for (std::size_t k = 0; k < i; ++k) {
-          if (!disjoint(visited[k].first, f)) continue;
-          lfs2 = df2;
-          v.lfs_pair[0] = visited[k].first;
-          v.lfs_pair[1] = f;
-          break;
-        }
-      }
-      if (lfs2 && d1_2) break;
     }
     v.features_visited = candidates.size();
     r2 = Rational(r) * Rational(r);

@@ -1,5 +1,7 @@
 #include "verify/lfs_t.h"
 
+#include "verify/feature_pairs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -143,19 +145,14 @@ LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
       squared_distance(z, e.second, d2);
       visited.emplace_back(e.second, d2);
     }
-    std::stable_sort(visited.begin(), visited.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    // In increasing distance, lfs_T is the distance of the first feature disjoint from some
-    // feature before it (a disjoint pair's larger distance is that of its later member).
     LfsTValue v;
     std::optional<Rational> lfs2;
-    for (std::size_t i = 0; i < visited.size() && !lfs2; ++i) {
-      for (std::size_t k = 0; k < i; ++k) {
-        if (!disjoint(visited[k].first, visited[i].first)) continue;
-        lfs2 = visited[i].second;
-        v.pair[0] = visited[k].first;
-        v.pair[1] = visited[i].first;
-        break;
-      }
+    const auto pair =
+        nearest_disjoint_pair(visited, [&](const TFeature& f, const TFeature& g) { return disjoint(f, g); });
+    if (pair) {
+      lfs2 = visited[pair->second].second;
+      v.pair[0] = visited[pair->first].first;
+      v.pair[1] = visited[pair->second].first;
     }
     v.features_visited = candidates.size();
     r2 = Rational(r) * Rational(r);
