@@ -18,6 +18,7 @@
 #include "engine/core/envelope.h"
 #include "engine/core/io.h"
 #include "verify/integrals.h"
+#include "verify/integrals_edges.h"
 #include "verify/lfs.h"
 
 namespace drlab::cli {
@@ -98,7 +99,7 @@ void add_lfs_command(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("lfs", "Exact local feature size (Definition 2.5.1) and distinct input distance d1 "
                                         "(Definition 2.5.5) at given points, as JSON");
   struct Args {
-    std::string input, points_file, out, augmented;
+    std::string input, points_file, out, augmented, mesh;
     std::vector<std::string> points;
     bool integrals = false;
     double gap = 0.01;
@@ -127,6 +128,9 @@ void add_lfs_command(CLI::App& app, Runner& run) {
                   "An augmented PSLG (P', S') of INPUT (Chapter IV; drlab mesh --augment writes DIR/augmented.poly): "
                   "also print lfs'(x) relative to it")
       ->check(CLI::ExistingFile);
+  sub->add_option("--mesh", a->mesh,
+                  "With --integrals: also the integral of 1/lfs_T along every edge of this mesh (PREFIX.node, "
+                  "PREFIX.ele; lfs_T of Chapter VII, the mesh's own local feature size)");
   CLI::Option* out_option = sub->add_option("--out", a->out, "Also write the JSON to this file");
   sub->footer("Exit status: 0 printed (and written); 2 bad input, a bad point (file:line) or an unusable --out.");
   run = [a, out_option]() {
@@ -144,9 +148,27 @@ void add_lfs_command(CLI::App& app, Runner& run) {
       }
       queries.push_back(p);
     }
+    if (!a->mesh.empty() && !a->integrals) {
+      std::cerr << "drlab lfs: --mesh takes --integrals (the integral of 1/lfs_T along the mesh's edges)\n";
+      return kExitBadInput;
+    }
     if (queries.empty() && a->points_file.empty() && !a->integrals) {
       std::cerr << "drlab lfs: give query points (X,Y or --points FILE) or --integrals\n";
       return kExitBadInput;
+    }
+    std::optional<TriMesh> mesh;
+    if (!a->mesh.empty()) {
+      mesh = read_mesh(a->mesh);
+      for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
+        for (const Index v : mesh->triangles[t].v) {
+          if (v >= mesh->points.size()) {
+            std::cerr << a->mesh << ".ele: triangle " << static_cast<long long>(t) + mesh->first_index
+                      << " has a corner outside the " << mesh->points.size() << " vertices of " << a->mesh
+                      << ".node\n";
+            return kExitBadInput;
+          }
+        }
+      }
     }
     if (!a->points_file.empty()) {
       const std::vector<Point2> more = read_points(a->points_file);
@@ -219,6 +241,24 @@ void add_lfs_command(CLI::App& app, Runner& run) {
           {"gap", a->gap},
           {"area", integral_json(area)},
           {"segments", {{"total", integral_json(segs.total)}, {"per_segment", per}}}};
+      if (mesh) {
+        const verify::EdgeLfsTIntegrals e = verify::integrate_edges_lfs_t_inverse(*mesh, io);
+        nlohmann::json block = integral_json(e.total);
+        block["definition"] =
+            "integral of 1/lfs_T ds along every edge of the mesh, summed (each edge once); lfs_T(z) is the radius of "
+            "the smallest closed disc about z meeting two disjoint features of the mesh itself (its vertices and "
+            "closed edges), Chapter VII eq. (10); each edge integrated to the gap (verify/integrals_edges.h)";
+        block["mesh"] = a->mesh;
+        block["edges"] = e.edges;
+        block["edges_unfinished"] = e.edges_unfinished;
+        if (e.widest_p != kNoIndex) {
+          block["widest_edge"] = {{"p", static_cast<long long>(e.widest_p) + mesh->first_index},
+                                  {"q", static_cast<long long>(e.widest_q) + mesh->first_index},
+                                  {"lower", e.widest_lower},
+                                  {"upper", e.widest_upper}};
+        }
+        j["integrals"]["mesh_edges"] = std::move(block);
+      }
     }
     std::cout << j.dump(2) << '\n';
     if (write) write_json(a->out, j);

@@ -651,4 +651,32 @@ TEST_F(Cli, LfsPrintsExactSquaresAndTheFeaturesThatRealiseThem) {
   EXPECT_NE(bad.out.find(pts.string() + ":2: not a point"), std::string::npos) << bad.out;
 }
 
+// drlab lfs --integrals --mesh: the integral of 1/lfs_T along the mesh's edges as a certified
+// interval (the right triangle's closed form, tests/verify/test_integrals.cpp); --mesh without
+// --integrals, or a triangle with a corner beyond the vertices, is exit 2.
+TEST_F(Cli, LfsIntegratesInverseLfsTAlongTheEdgesOfAGivenMesh) {
+  const auto tri = dir_ / "tri.poly";
+  std::ofstream(tri) << "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
+  std::ofstream(dir_ / "t.node") << "3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n";
+  std::ofstream(dir_ / "t.ele") << "1 3 0\n1 1 2 3\n";
+  const auto r = run("lfs " + tri.string() + " --integrals --gap 0.01 --mesh " + (dir_ / "t").string() + " --out " +
+                     (dir_ / "l.json").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(dir_ / "l.json"));
+  const auto& e = j.at("integrals").at("mesh_edges");
+  EXPECT_EQ(e.at("edges"), 3);
+  EXPECT_EQ(e.at("status"), "converged");
+  const double r2 = std::sqrt(2.0);
+  const double exact = -4 * r2 * std::log(2 - r2) + 4 * std::log(1 + r2) - 2 * std::log(2.0);
+  EXPECT_LE(e.at("lower").get<double>(), exact);
+  EXPECT_GE(e.at("upper").get<double>(), exact);
+  EXPECT_LE(e.at("upper").get<double>() - e.at("lower").get<double>(), 0.01 * exact * (1 + 1e-9));
+  const auto no_integrals = run("lfs " + tri.string() + " --mesh " + (dir_ / "t").string());
+  EXPECT_EQ(no_integrals.status, 2) << no_integrals.out;
+  EXPECT_NE(no_integrals.out.find("--mesh takes --integrals"), std::string::npos) << no_integrals.out;
+  std::ofstream(dir_ / "t.ele") << "1 3 0\n1 1 2 4\n";
+  const auto bad = run("lfs " + tri.string() + " --integrals --mesh " + (dir_ / "t").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+}
+
 }  // namespace

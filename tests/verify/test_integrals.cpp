@@ -194,3 +194,36 @@ TEST(CertifiedIntegrals, RefinementOnDemandStopsAtTheVerdictAndContinuesFromTher
 }
 
 }  // namespace
+
+#include "verify/integrals_edges.h"
+
+namespace {
+
+// ∫_E lfs_T⁻¹ over the right triangle A = (0,0), B = (1,0), C = (0,1) (one triangle, three
+// edges). Features: the three vertices and the three closed edges; edges pairwise share a
+// vertex, so the disjoint pairs are two vertices or a vertex and its opposite edge. On AB at
+// (t, 0) the smallest is A with BC: lfs_T = max(t, (1 - t)/√2); on BC at (1 - s, s), s <= 1/2,
+// it is B with CA: max(s√2, 1 - s) (and symmetric). With t* = s* = √2 - 1 where the two
+// meet: ∫_AB = √2 ln(1/(2 - √2)) + ln(1 + √2) (the same on CA) and ∫_BC = 2√2 ln(1/(2 - √2))
+// + 2 ln((1 + √2)/2), in all −4√2 ln(2 − √2) + 4 ln(1 + √2) − 2 ln 2 ≈ 5.1645.
+TEST(CertifiedIntegrals, EdgeIntegralOfInverseLfsTOnARightTriangle) {
+  drlab::TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {0, 1}};
+  m.triangles = {{{0, 1, 2}}};
+  const double r2 = std::sqrt(2.0);
+  const double exact = -4 * r2 * std::log(2 - r2) + 4 * std::log(1 + r2) - 2 * std::log(2.0);
+  IntegralOptions coarse, fine;
+  coarse.gap = 0.1;
+  fine.gap = 1e-3;
+  const auto a = drlab::verify::integrate_edges_lfs_t_inverse(m, coarse);
+  const auto b = drlab::verify::integrate_edges_lfs_t_inverse(m, fine);
+  EXPECT_EQ(a.edges, 3u);
+  expect_contains(a.total, exact, 0.1);
+  expect_contains(b.total, exact, 1e-3);
+  EXPECT_LT(b.total.upper - b.total.lower, 0.05 * (a.total.upper - a.total.lower));
+  // The widest edge is the hypotenuse (its integral is the largest of the three).
+  EXPECT_EQ(std::min(b.widest_p, b.widest_q), 1u);
+  EXPECT_EQ(std::max(b.widest_p, b.widest_q), 2u);
+}
+
+}  // namespace
