@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "verify/exact.h"
 #include "verify/lfs.h"
@@ -26,7 +27,8 @@ const drlab::verify::CheckResult& find(const drlab::verify::Report& r, const std
   return *c;
 }
 
-TEST(Theorems, Lemma256HoldsOnAConformingDelaunayMeshOfTheSquare) {
+// The unit square as input, and its mesh of two triangles (a conforming Delaunay mesh).
+std::pair<Pslg, TriMesh> unit_square_mesh() {
   Pslg g;
   g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
@@ -34,6 +36,11 @@ TEST(Theorems, Lemma256HoldsOnAConformingDelaunayMeshOfTheSquare) {
   m.points = g.points;
   m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
   m.segments = g.segments;
+  return {g, m};
+}
+
+TEST(Theorems, Lemma256HoldsOnAConformingDelaunayMeshOfTheSquare) {
+  const auto [g, m] = unit_square_mesh();
   Options o;
   o.theorems = {"output"};
   const drlab::verify::Report r = drlab::verify::verify_mesh(g, m, o);
@@ -109,13 +116,7 @@ TEST(Theorems, Lemma256RatiosEqualTheExactReference) {
 // The theorem checks give the same report on one thread and on two (run_theorem_checks runs
 // the integral checks in one thread in table order): every check, every value.
 TEST(Theorems, OneThreadAndTwoGiveTheSameReport) {
-  Pslg g;
-  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
-  TriMesh m;
-  m.points = g.points;
-  m.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
-  m.segments = g.segments;
+  const auto [g, m] = unit_square_mesh();
   Options o;
   o.theorems = {"output"};
   o.kappa_deg = 20;
