@@ -159,12 +159,42 @@ class Classifier {
     for (std::size_t i = 0; i < count; ++i) f(sp[i], sp[(i + 1) % k]);
   }
 
+  // The angle between two spokes at x in double, within kAngleError radians of the exact
+  // angle, or NaN where that is not guaranteed. Why the bound holds: with u = s - x, v = t - x,
+  // each coordinate difference is rounded once (relative error <= 2^-53), each product and
+  // the sum once more, so dot and cross are each within 3 * 2^-53 (|ux vx| + |uy vy|) <= 5 *
+  // 2^-53 |u||v| of their exact values (plus underflow, excluded by requiring |u|^2, |v|^2
+  // in [2^-900, 2^900]); moving (dot, cross) by at most d moves atan2's angle by at most
+  // d / |(dot, cross)| = d / (|u||v|), so 5 * 2^-53 ≈ 5.6e-16, and atan2 adds its own ~1 ulp
+  // of a result below 4 (4.4e-16). 1e-12 is far above both.
+  static constexpr double kAngleError = 1e-12;
+  double approx_angle(Index x, const Spoke& s, const Spoke& t) const {
+    const Point2 &c = g_.points[x], &p = g_.points[s.other], &q = g_.points[t.other];
+    const double ux = p.x - c.x, uy = p.y - c.y, vx = q.x - c.x, vy = q.y - c.y;
+    const double lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+    if (!(lu >= 0x1p-900 && lu <= 0x1p900 && lv >= 0x1p-900 && lv <= 0x1p900)) return std::nan("");
+    return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+  }
+
   void theta_star(json& out) {
     std::size_t best_degree = 0;
     Index best_vertex = kNoIndex;
+    // The smallest angle in double first: only pairs within twice the error of it (or whose
+    // double angle is not guaranteed) can be the exact minimum, and only they are compared
+    // exactly, in the same order as a full exact pass, so the answer (and its witness, the
+    // first pair attaining it) is the same.
+    double min_approx = HUGE_VAL;
+    for (Index x = 0; x < vertex_.size(); ++x) {
+      for_consecutive(x, [&](const Spoke& s, const Spoke& t) {
+        const double a = approx_angle(x, s, t);
+        if (a == a) min_approx = std::min(min_approx, a);
+      });
+    }
     for (Index x = 0; x < vertex_.size(); ++x) {
       if (vertex_[x].spokes.size() > best_degree) { best_degree = vertex_[x].spokes.size(); best_vertex = x; }
       for_consecutive(x, [&](const Spoke& s, const Spoke& t) {
+        const double a = approx_angle(x, s, t);
+        if (a == a && a > min_approx + 2 * kAngleError) return;  // surely larger than the minimum
         const Pair p = pair_of(g_, x, s, t);
         if (!min_pair_ || angle_less(p, *min_pair_)) {
           min_pair_ = p;

@@ -171,6 +171,24 @@ TEST(Assumptions, A321aAWedgeBelowPiOver4) {
   EXPECT_FALSE(theorem(r, "Theorem 3.2.7"));
 }
 
+// theta* is searched in double first and compared exactly only near the double minimum: the
+// witness must still be the exact smallest angle when two angles differ by far less than the
+// double search could tell. Two triangles, the first with its smallest angle atan(1/4) at
+// (0, 0), the second (later in the order) with its apex one ulp lower, so its angle at (10, 0)
+// smaller by about 1e-17 radians.
+TEST(Assumptions, ThetaStarIsTheExactMinimumAmongAnglesCloserThanDoublesTell) {
+  Pslg g = polygon({{0, 0}, {4, 0}, {4, 1}});
+  const auto second = static_cast<drlab::Index>(g.points.size());
+  g.points.insert(g.points.end(), {{10, 0}, {14, 0}, {14, std::nextafter(1.0, 0.0)}});
+  for (drlab::Index i = 0; i < 3; ++i) g.segments.push_back({second + i, second + (i + 1) % 3, 0});
+  const json r = drlab::verify::classify_assumptions(g);
+  EXPECT_EQ(r.at("theta_star").at("vertex"), static_cast<long long>(second) + 1);  // (10, 0), 1-based
+  // And with the second one ulp larger, the first triangle's angle is the minimum.
+  g.points[second + 2].y = std::nextafter(1.0, 2.0);
+  const json r2 = drlab::verify::classify_assumptions(g);
+  EXPECT_EQ(r2.at("theta_star").at("vertex"), 1);  // (0, 0)
+}
+
 TEST(Assumptions, A321aExactlyPiOver4Holds) {
   // The right isosceles triangle: 45 degrees exactly at (1,1) (2 dot^2 = |u|^2 |v|^2), decided exactly.
   const json r = drlab::verify::classify_assumptions(polygon({{0, 0}, {1, 0}, {1, 1}}));
