@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "verify/outward.h"
+
 namespace drlab::verify {
 
 namespace {
@@ -123,6 +125,53 @@ AngleBound::Order AngleBound::compare(const Integer& dot, const Integer& len2) c
     // separate them unless they are closer than the last precision can see.
   }
   return Order::Undecided;
+}
+
+void AngleBound::enclose(const Signed2& r, double& lo, double& hi) {
+  if (r.sign == 0) {
+    lo = hi = 0;
+    return;
+  }
+  // r^2 = num/den between two doubles, then the correctly rounded sqrt stepped one ulp out.
+  const Rational q(r.num, r.den);
+  const double a = exact::approx(q);
+  const double q_lo = Rational(a) > q ? outward::down(a) : a;
+  const double q_hi = Rational(a) < q ? outward::up(a) : a;
+  const double s_lo = q_lo > 0 ? outward::down(std::sqrt(q_lo)) : 0.0;
+  const double s_hi = outward::up(std::sqrt(q_hi));
+  if (r.sign > 0) {
+    lo = s_lo;
+    hi = s_hi;
+  } else {
+    lo = -s_hi;
+    hi = -s_lo;
+  }
+}
+
+std::optional<AngleBound::Order> AngleBound::compare_enclosure(double cos_lo, double cos_hi) const {
+  if (!enclosure_ready_) {
+    double lo = 0, hi = 0;
+    if (exact_) {
+      enclose(cos_, lo, hi);
+    } else {
+      const Bracket& b = bracket(0);
+      double unused = 0;
+      enclose(b.lo, lo, unused);
+      enclose(b.hi, unused, hi);
+    }
+    enclosure_lo_ = lo;
+    enclosure_hi_ = hi;
+    enclosure_ready_ = true;
+  }
+  // Exact bound: cos theta >= cos_lo > hi >= cos(bound) means compare_cosine > 0: Below; and
+  // cos theta <= cos_hi < lo <= cos(bound): Above. First bracket [b.lo, b.hi] (lo <= b.lo,
+  // b.hi <= hi): cos theta > b.hi is compare()'s first test at level 0 (Below); cos theta < b.lo
+  // fails that test and passes the second (Above). Anything else: let compare() decide.
+  std::optional<Order> o;
+  if (cos_lo > enclosure_hi_) o = Order::Below;
+  else if (cos_hi < enclosure_lo_) o = Order::Above;
+  if (o && !exact_ && kPrecisions[0] > max_precision_used_) max_precision_used_ = kPrecisions[0];
+  return o;
 }
 
 std::string AngleBound::certification() const {

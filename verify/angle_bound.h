@@ -18,6 +18,7 @@
 // count as a failure, never as a pass.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ class AngleBound {
   // Where the angle with cos = dot / sqrt(len2) lies relative to the bound; len2 > 0.
   [[nodiscard]] Order compare(const Integer& dot, const Integer& len2) const;
   [[nodiscard]] Order compare(const Rational& dot, const Rational& len2) const;
+
+  // The fast path of compare: given doubles cos_lo <= cos theta <= cos_hi (a rigorous
+  // enclosure, e.g. verify/rounded.h cosine_enclosure), the Order that compare() returns for
+  // that angle when the enclosure alone decides it, and nullopt when it does not (then call
+  // compare). Never Equal or Undecided. cos(bound) is enclosed in doubles too: for the exact
+  // bounds from their cos^2, for the others from the 64-bit MPFR bracket, so a decision here is
+  // the one compare() takes at its first precision level (max_precision_used is updated alike).
+  [[nodiscard]] std::optional<Order> compare_enclosure(double cos_lo, double cos_hi) const;
 
   [[nodiscard]] double degrees() const { return degrees_; }
   // One line saying how cos(bound) is known ("exact: cos^2 = 1/2" or "MPFR bracket").
@@ -57,12 +66,17 @@ class AngleBound {
   const Bracket& bracket(std::size_t level) const;
   static int compare_cosine(const Integer& dot, const Integer& len2, const Signed2& r);
   static Signed2 signed_square(const Rational& r);
+  // Doubles lo <= sign(r) sqrt(r^2) <= hi.
+  static void enclose(const Signed2& r, double& lo, double& hi);
 
   double degrees_;
   bool exact_ = false;
   Signed2 cos_;       // cos(bound) when exact_
   mutable std::vector<Bracket> brackets_;  // filled lazily, one per precision level
   mutable int max_precision_used_ = 0;
+  // Doubles enclosing cos(bound) (exact_) or the first bracket [lo, hi]; filled lazily.
+  mutable bool enclosure_ready_ = false;
+  mutable double enclosure_lo_ = 0, enclosure_hi_ = 0;
 };
 
 }  // namespace drlab::verify

@@ -11,6 +11,8 @@
 
 #include "verify/constants.h"
 #include "verify/mesh_topology.h"
+#include "verify/outward.h"
+#include "verify/rounded.h"
 
 namespace drlab::verify {
 
@@ -33,8 +35,10 @@ constexpr double kLogSlack = 1e-9;
 constexpr double kAlphaSlack = 1e-12;
 constexpr double kBoundSlack = 1e-9;
 
-double down(double x) { return std::nextafter(x, -kInf); }
-double up(double x) { return std::nextafter(x, kInf); }
+// One ulp down / up: verify/outward.h's inline bit-pattern step (the same doubles as
+// std::nextafter toward -inf / +inf, without the libm call).
+using outward::down;
+using outward::up;
 
 // A double <= r (resp. >= r), exactly.
 double rational_down(const Rational& r) {
@@ -52,12 +56,9 @@ Json vertex_json(const TriMesh& m, Index v) {
   return Json{{"vertex", static_cast<long long>(v) + m.first_index}, {"at", {m.points[v].x, m.points[v].y}}};
 }
 
-double corner_angle(const Point2& r, const Point2& p, const Point2& q) {
-  Rational c, d;
-  exact::cross(r, p, q, c);
-  exact::dot(r, p, q, d);
-  return std::atan2(std::fabs(exact::approx(c)), exact::approx(d));
-}
+// atan2(|approx(cross)|, approx(dot)) of the exact cross and dot products at r, bit for bit:
+// verify/rounded.h computes the exact values correctly rounded without GMP.
+double corner_angle(const Point2& r, const Point2& p, const Point2& q) { return rounded::corner_angle(r, p, q); }
 
 // The first hypothesis every Chapter VII statement shares: T is a triangulation (the basic
 // complex check: a simplicial complex of counter-clockwise triangles covering the domain).
@@ -285,15 +286,13 @@ MitchellMeasure lemma_7_0_5_measure(const TriMesh& mesh, double alpha) {
   MitchellMeasure m;
   const MeshTopology topo(mesh);
   const double h = constants::h_alpha(alpha);
-  Rational len2;
   for (Index v = 0; v < mesh.points.size(); ++v) {
     if (!topo.vertex_used(v)) continue;
     for (const Fan& fan : fans_of(topo, v)) {
       const std::size_t k = fan.spokes.size();
       std::vector<double> log_len(k), sweep(k, 0.0);
       for (std::size_t i = 0; i < k; ++i) {
-        exact::squared_distance(mesh.points[v], mesh.points[fan.spokes[i]], len2);
-        log_len[i] = 0.5 * std::log(exact::approx(len2));
+        log_len[i] = 0.5 * std::log(rounded::squared_distance(mesh.points[v], mesh.points[fan.spokes[i]]));
         if (i > 0) sweep[i] = sweep[i - 1] + corner_angle(mesh.points[v], mesh.points[fan.spokes[i - 1]], mesh.points[fan.spokes[i]]);
       }
       const std::size_t distinct = k;  // each spoke once (a closed fan does not repeat its first)

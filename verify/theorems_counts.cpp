@@ -8,6 +8,7 @@
 #include "verify/assumptions.h"
 #include "verify/constants.h"
 #include "verify/outward.h"
+#include "verify/rounded.h"
 
 namespace drlab::verify {
 
@@ -256,33 +257,49 @@ AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_deg, std:
   if (lo_deg) lo.emplace(std::max(0.0, *lo_deg - kSlackDeg));
   if (hi_deg) hi.emplace(std::min(180.0, *hi_deg + kSlackDeg));
   const auto& P = in.mesh.points;
-  Rational dot, la, lb, cross;
+  Rational dot, la, lb, len2;
   for (std::size_t t = 0; t < in.mesh.triangles.size(); ++t) {
     const auto& tri = in.mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const Index r = tri.v[k], p = tri.v[(k + 1) % 3], q = tri.v[(k + 2) % 3];
-      exact::dot(P[r], P[p], P[q], dot);
-      exact::squared_distance(P[r], P[p], la);
-      exact::squared_distance(P[r], P[q], lb);
       ++s.corners;
+      // The bounds: decided from a rigorous double enclosure of the cosine when it clears the
+      // bound (AngleBound::compare_enclosure: the same Order compare() gives), else exactly.
+      std::optional<AngleBound::Order> o_lo, o_hi;
+      if (lo || hi) {
+        double c_lo, c_hi;
+        if (rounded::cosine_enclosure(P[r], P[p], P[q], c_lo, c_hi)) {
+          if (lo) o_lo = lo->compare_enclosure(c_lo, c_hi);
+          if (hi) o_hi = hi->compare_enclosure(c_lo, c_hi);
+        }
+        if ((lo && !o_lo) || (hi && !o_hi)) {
+          exact::dot(P[r], P[p], P[q], dot);
+          exact::squared_distance(P[r], P[p], la);
+          exact::squared_distance(P[r], P[q], lb);
+          len2 = la * lb;
+          if (lo && !o_lo) o_lo = lo->compare(dot, len2);
+          if (hi && !o_hi) o_hi = hi->compare(dot, len2);
+        }
+      }
       if (lo) {
-        const auto o = lo->compare(dot, la * lb);
-        if (o == AngleBound::Order::Below) ++s.below;
-        if (o == AngleBound::Order::Undecided) ++s.undecided;
+        if (*o_lo == AngleBound::Order::Below) ++s.below;
+        if (*o_lo == AngleBound::Order::Undecided) ++s.undecided;
       }
       if (hi) {
-        const auto o = hi->compare(dot, la * lb);
-        if (o == AngleBound::Order::Above) ++s.above;
-        if (o == AngleBound::Order::Undecided) ++s.undecided;
+        if (*o_hi == AngleBound::Order::Above) ++s.above;
+        if (*o_hi == AngleBound::Order::Undecided) ++s.undecided;
       }
-      exact::cross(P[r], P[p], P[q], cross);
-      const double deg = std::atan2(std::fabs(exact::approx(cross)), exact::approx(dot)) * 180 / K::kPi;
-      const Json w{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
-                   {"corner", static_cast<long long>(r) + in.mesh.first_index},
-                   {"at", {P[r].x, P[r].y}},
-                   {"angle_deg", deg}};
-      if (deg < s.min_deg) s.min_deg = deg, s.min_witness = w;
-      if (deg > s.max_deg) s.max_deg = deg, s.max_witness = w;
+      // atan2(|approx(cross)|, approx(dot)) bit for bit (verify/rounded.h: the exact values
+      // correctly rounded, as exact::approx rounds them).
+      const double deg = rounded::corner_angle(P[r], P[p], P[q]) * 180 / K::kPi;
+      if (deg < s.min_deg || deg > s.max_deg) {
+        const Json w{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
+                     {"corner", static_cast<long long>(r) + in.mesh.first_index},
+                     {"at", {P[r].x, P[r].y}},
+                     {"angle_deg", deg}};
+        if (deg < s.min_deg) s.min_deg = deg, s.min_witness = w;
+        if (deg > s.max_deg) s.max_deg = deg, s.max_witness = w;
+      }
     }
   }
   return s;
