@@ -78,6 +78,10 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "the limit the intervals stay certified, only wider, and an undecided claim fails")
       ->capture_default_str()
       ->check(real_in(1e-3, 1e6));
+  sub->add_flag("--integral-to-gap", args->options.integral_to_gap,
+               "Refine the count checks' area integral to --integral-gap even when their verdict is decided sooner "
+               "(the reported ratios are then the tightest the gap gives; by default they are the bound at the "
+               "moment of decision)");
   sub->add_option("--threads", args->options.threads,
                   "Threads for the theorem checks (0: the hardware's); the report is the same for every value")
       ->capture_default_str()

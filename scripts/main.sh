@@ -49,6 +49,9 @@ if g["min_angle_deg"] is not None:
 if g["max_angle_deg"] is not None:
     args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
 args += ["--theorems", "output"]  # the theorem checks of verify/theorems.h (README, "Theorem checks")
+# The count checks' ratios refined to a 100 % gap (upper <= 2 x lower) even where the verdict
+# is decided sooner: the table reports how far the counts are from the bounds.
+args += ["--integral-to-gap", "--integral-gap", "1"]
 if g["theorem"] == "adaptive":  # Lemma 5.5.3 is about an adaptive engine's output at its kappa-hat
     args += ["--kappa-hat", repr(run["parameters"]["min_angle_deg"])]
 # Corollary 2.5.7 is about the Delaunay Refinement Algorithm itself (midpoint splitting, no

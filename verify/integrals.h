@@ -118,11 +118,12 @@ class IntegralCache {
  public:
   IntegralCache(const Pslg& input, const LfsIndex& lfs, IntegralOptions options)
       : input_(input), lfs_(lfs), options_(options) {}
-  // Refined until `decided` holds, or to the options' gap.
+  // Refined until `decided` holds, or to the options' gap; with `to_gap`, to the gap always.
   const CertifiedIntegral& area_until(const AreaIntegral::Decided& decided) {
     if (!area_) area_ = std::make_unique<AreaIntegral>(input_, lfs_, options_);
-    return area_->refine(options_.gap, decided);
+    return to_gap_ ? area_->refine(options_.gap) : area_->refine(options_.gap, decided);
   }
+  void set_to_gap(bool to_gap) { to_gap_ = to_gap; }
   // At the options' gap, or at a coarser `gap` when a check can decide with less. A result
   // at a gap at least as tight is reused.
   const SegmentIntegrals& segments(std::optional<double> gap = std::nullopt) {
@@ -142,6 +143,7 @@ class IntegralCache {
   const LfsIndex& lfs_;
   IntegralOptions options_;
   std::unique_ptr<AreaIntegral> area_;
+  bool to_gap_ = false;
   std::optional<SegmentIntegrals> segments_;
   double segments_gap_ = 0;
 };

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "verify/assumptions.h"
 #include "verify/theorems.h"
 
 namespace drlab::verify {
@@ -43,6 +44,11 @@ inline CheckResult not_applicable(std::string name, std::string what, Json detai
   r.what = std::move(what);
   set_not_applicable(r, std::move(details), why);
   return r;
+}
+
+// The input's classification (verify/assumptions.h), shared when the caller prepared it.
+inline nlohmann::json input_assumptions(const TheoremInput& in) {
+  return in.assumptions != nullptr ? in.assumptions->get() : classify_assumptions(in.input);
 }
 
 }  // namespace drlab::verify

@@ -12,11 +12,13 @@
 // same table shape and the same prepared values (verify/lfs.h's index).
 #pragma once
 
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "verify/assumptions.h"
 #include "verify/integrals.h"
 #include "verify/lfs.h"
 #include "verify/verify.h"
@@ -25,6 +27,22 @@ namespace drlab::verify {
 
 // What every theorem check reads: the input, the mesh, the basic checks' results (for the
 // hypotheses) and the exact lfs / d1 of the input, computed once.
+// The input's assumptions (verify/assumptions.h), classified once, on first use, by whichever
+// check asks first (thread-safe: the checks run on two threads), and read by all.
+class InputAssumptions {
+ public:
+  explicit InputAssumptions(const Pslg& input) : input_(input) {}
+  [[nodiscard]] const nlohmann::json& get() const {
+    std::call_once(once_, [this] { value_ = classify_assumptions(input_); });
+    return value_;
+  }
+
+ private:
+  const Pslg& input_;
+  mutable std::once_flag once_;
+  mutable nlohmann::json value_;
+};
+
 struct TheoremInput {
   const Pslg& input;
   const TriMesh& mesh;
@@ -37,6 +55,8 @@ struct TheoremInput {
   // The certified lfs integrals of the input (Corollaries 2.5.7 and 5.6.1, Mitchell's
   // Theorem 11), computed on first use at Options::integral_gap.
   IntegralCache& integrals;
+  // Shared classification of the input's assumptions; null: each check classifies itself.
+  const InputAssumptions* assumptions = nullptr;
 };
 
 struct TheoremCheck {

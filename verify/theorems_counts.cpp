@@ -95,7 +95,7 @@ CheckResult corollary_2_5_7(const TheoremInput& in) {
                           "the mesh is the output of the Delaunay Refinement Algorithm at a known kappa (give --kappa)");
   }
   if (const std::string b = basic_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
-  const Json a = classify_assumptions(in.input);
+  const Json a = input_assumptions(in);
   const double theta = K::rad(a.at("theta_star_deg").get<double>());
   const int degree = a.at("max_degree").at("degree").get<int>();
   const double kappa = K::rad(*in.options.kappa_deg);
@@ -163,7 +163,7 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in) {
                           "the mesh is the output of an adaptive run with a known kappa-hat (give --kappa-hat)");
   }
   if (const std::string b = basic_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
-  const Json a = classify_assumptions(in.input);
+  const Json a = input_assumptions(in);
   const double theta = K::rad(a.at("theta_star_deg").get<double>());
   const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
@@ -333,7 +333,7 @@ CheckResult corollary_5_6_1_angles(const TheoremInput& in) {
                           "the mesh is the output of an adaptive run with a known kappa-hat (give --kappa-hat)");
   }
   if (const std::string b = basic_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
-  const Json a = classify_assumptions(in.input);
+  const Json a = input_assumptions(in);
   const double theta = K::rad(a.at("theta_star_deg").get<double>());
   const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;

@@ -1174,6 +1174,7 @@ Report Verifier::run() {
 
   Report report;
   report.checks = {std::move(cpx), std::move(del), std::move(conf), std::move(ang), std::move(hol)};
+  json input_assumptions = nullptr;  // with theorem checks: the input's classification
   if (!theorems.empty()) {
     const LfsIndex lfs(in_);
     lap("lfs_index");
@@ -1186,12 +1187,26 @@ Report Verifier::run() {
     io.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                           std::chrono::duration<double>(opt_.integral_seconds));
     IntegralCache integrals(in_, lfs, io);
-    const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment, integrals};
+    integrals.set_to_gap(opt_.integral_to_gap);
+    const InputAssumptions assumptions(in_);
+    const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment, integrals, &assumptions};
     auto results = run_theorem_checks(theorems, ti, opt_.threads);
     for (std::size_t i = 0; i < results.size(); ++i) {
       timings[std::string(theorems[i]->name)] = results[i].second;
       report.checks.push_back(std::move(results[i].first));
     }
+    // The hypotheses about the input that the checks read, in the report (drlab info has the
+    // witnesses): theta*, the largest degree, each assumption and the theorems they open.
+    const nlohmann::json& a = assumptions.get();
+    json held = json::object();
+    for (const auto& x : a.at("assumptions")) held[x.at("name").get<std::string>()] = x.at("holds");
+    json opened = json::object();
+    for (const auto& t : a.at("theorems")) opened[t.at("name").get<std::string>()] = t.at("input_hypotheses_hold");
+    input_assumptions = json{{"theta_star_deg", a.at("theta_star_deg")},
+                             {"max_degree", a.at("max_degree").at("degree")},
+                             {"assumptions_hold", held},
+                             {"theorems_input_hypotheses_hold", opened},
+                             {"witnesses", "drlab info INPUT (its \"assumptions\" block)"}};
     lap("theorem_checks");
   }
   std::size_t used = 0, boundary = 0;
@@ -1207,6 +1222,7 @@ Report Verifier::run() {
                {"kappa_deg", opt_.kappa_deg ? json(*opt_.kappa_deg) : json(nullptr)},
                {"integral_gap", opt_.integral_gap},
                {"integral_seconds", opt_.integral_seconds},
+               {"integral_to_gap", opt_.integral_to_gap},
 
                {"augmented", opt_.augmented != nullptr},
                {"augmenter", opt_.augmenter.empty() ? json(nullptr) : json(opt_.augmenter)}};
@@ -1229,6 +1245,7 @@ Report Verifier::run() {
         {"faces", dom_.faces.size()},
         {"domain_area", rational_json(dom_.domain_area2 / 2)},
         {"problems", dom_.problems}}},
+      {"input_assumptions", input_assumptions},
       {"timings_s", timings}};
   return report;
 }

@@ -82,6 +82,10 @@ struct Options {
   // only while its claim is undecided: the bounds are so loose that a coarse interval decides.
   double integral_gap = 0.02;
   double integral_seconds = 120;  // per check that integrates (the count checks, theorem-7.2.2)
+  // A count check refines the area integral only until its verdict is decided, so the ratio
+  // it reports (count / bound, integral / left side) is the bound at that moment; true refines
+  // to integral_gap whatever the verdict, for the tightest ratio the gap gives.
+  bool integral_to_gap = false;
   // Threads for the theorem checks (verify/theorems.h run_theorem_checks; 0: the hardware's):
   // the report is the same for every value, only the wall clock differs.
   unsigned threads = 0;
