@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 namespace drlab::verify::exact {
 
@@ -18,13 +19,20 @@ struct Dyadic {
 };
 Dyadic decompose(double x) {
   if (x == 0.0) return {};
-  int ex = 0;
-  const double f = std::frexp(x, &ex);  // x = f * 2^ex, 0.5 <= |f| < 1
-  std::int64_t m = static_cast<std::int64_t>(std::ldexp(f, 53));
-  long e = static_cast<long>(ex) - 53;
-  const int tz = std::countr_zero(static_cast<std::uint64_t>(m < 0 ? -m : m));
-  m /= (std::int64_t{1} << tz);  // exact: m is a multiple of 2^tz
-  return {m, e + tz};
+  // From the bit pattern (the same m and e as frexp / ldexp, without the library calls):
+  // a normal x is (2^52 + fraction) 2^(exponent - 1075), a subnormal fraction 2^-1074.
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  std::uint64_t mag = bits & ((std::uint64_t{1} << 52) - 1);
+  long e = -1074;
+  if (biased != 0) {
+    mag |= std::uint64_t{1} << 52;
+    e = biased - 1075;
+  }
+  const int tz = std::countr_zero(mag);  // mag != 0: x != 0
+  mag >>= tz;
+  const std::int64_t m = static_cast<std::int64_t>(mag);
+  return {(bits >> 63) != 0 ? -m : m, e + tz};
 }
 
 // Up to eight coordinates as integers over their common power of two: X[i] = x[i] *
@@ -98,9 +106,192 @@ void differences(const Point2& a, const Point2& b, const Point2& c, RScratch& s)
   s.cy -= s.ay;
 }
 
+
+// --- floating-point filters -------------------------------------------------------------
+//
+// Each sign below is first evaluated in double precision with a forward error bound; when
+// the computed value is farther from 0 than the bound, its sign is the exact sign and is
+// returned; otherwise the exact integer computation decides. The answer is therefore always
+// the exact one: the filter only skips GMP when the double value cannot be wrong.
+//
+// The bounds are J. R. Shewchuk's, "Adaptive Precision Floating-Point Arithmetic and Fast
+// Robust Geometric Predicates", Discrete & Computational Geometry 18:305-363 (1997),
+// section 4 and predicates.c (orient2d, incircle: the "A" error bounds of the first,
+// non-adaptive stage), with eps = 2^-53 the unit roundoff of IEEE binary64 round-to-nearest:
+//
+//   orient2d: det = (ax - cx)(by - cy) - (ay - cy)(bx - cx) computed as
+//     detleft = fl(fl(ax - cx) * fl(by - cy)), detright = fl(fl(ay - cy) * fl(bx - cx)),
+//     det = fl(detleft - detright):
+//     |det - DET| <= (3 + 16 eps) eps * (|detleft| + |detright|)   (ccwerrboundA)
+//     (each of the two products carries 3 roundings -- two differences and the product --
+//     the final difference one more; the 16 eps term covers the second-order terms and the
+//     rounding of computing the bound itself, Shewchuk section 4.3).
+//   incircle: det = alift (bdx cdy - cdx bdy) + blift (cdx ady - adx cdy)
+//                   + clift (adx bdy - bdx ady), with adx = ax - dx etc. and
+//     alift = adx^2 + ady^2, and permanent = (|bdx cdy| + |cdx bdy|) alift + ... :
+//     |det - DET| <= (10 + 96 eps) eps * permanent                 (iccerrboundA)
+//   diametral: (ax - px)(bx - px) + (ay - py)(by - py) has exactly orient2d's shape (two
+//     products of two differences, then one addition instead of a subtraction; a rounding
+//     error bound depends only on magnitudes, not on the sign of the terms), so orient2d's
+//     derivation and constant apply verbatim with |p1| + |p2|.
+//
+// Shewchuk's analysis assumes that no operation overflows and that no nonzero product is
+// subnormal (the relative error model fl(x op y) = (x op y)(1 + d), |d| <= eps; additions
+// and subtractions are exact when their result is subnormal, products are not). That is
+// guaranteed here by admitting only coordinates that are 0 or have magnitude in
+// [2^-150, 2^150]; anything else (subnormal, huge, infinite, NaN) goes straight to the exact
+// computation. Why that suffices: every such coordinate is an integer multiple of
+// 2^(-150-52), so every nonzero difference of two of them, and every nonzero rounded
+// product of k such differences, is at least 2^(-202k) in magnitude (a product of
+// multiples of g1, g2 is a multiple of g1 g2, and rounding a multiple of g that is >= g to
+// 53 bits keeps it a multiple of g), and the same holds for differences of such products:
+// the smallest nonzero degree-4 term of incircle is >= 2^-808 and its bound >= 2^-808 *
+// 10 * 2^-53, both far inside the normal range (>= 2^-1022). At the other end differences
+// are <= 2^151 and the largest degree-4 quantity is below 2^(4*151 + 4): finite.
+// The evaluation order is fixed (the build uses -ffp-contract=off, so no fused
+// multiply-add changes the rounding) and the rounding mode is the default round-to-nearest
+// (nothing in the verifier changes it).
+namespace filter {
+
+constexpr double kEps = 0x1p-53;
+constexpr double kOrientBound = (3.0 + 16.0 * kEps) * kEps;
+constexpr double kIncircleBound = (10.0 + 96.0 * kEps) * kEps;
+
+inline bool admissible(double v) {
+  const double m = std::fabs(v);
+  return v == 0.0 || (m >= 0x1p-150 && m <= 0x1p150);  // false for NaN and infinities
+}
+inline bool admissible(const Point2& p) { return admissible(p.x) && admissible(p.y); }
+
+// The sign of l - r, l = fl(l1 * l2), r = fl(r1 * r2) the rounded products of rounded
+// differences, or kUncertain.
+inline int difference_of_products(double l, double r) {
+  const double det = l - r;
+  // Opposite (or zero) signs: no cancellation, the sign of det is exact (no underflow).
+  if (l > 0.0) {
+    if (r <= 0.0) return 1;
+  } else if (l < 0.0) {
+    if (r >= 0.0) return -1;
+  } else {
+    return r > 0.0 ? -1 : (r < 0.0 ? 1 : 0);  // l = 0 exactly: det = -r
+  }
+  const double bound = kOrientBound * (std::fabs(l) + std::fabs(r));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return kUncertain;
+}
+
+}  // namespace filter
+
 }  // namespace
 
+int orient_filter(const Point2& a, const Point2& b, const Point2& c) {
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(c)) return kUncertain;
+  // Shewchuk's orient2d with c as the origin: the same determinant as (b - a) x (c - a).
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  return filter::difference_of_products(detleft, detright);
+}
+
+int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(c) || !filter::admissible(d)) {
+    return kUncertain;
+  }
+  // Shewchuk's incircle, first stage, term by term the polynomial of incircle() below.
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double alift = adx * adx + ady * ady;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  const double bound = filter::kIncircleBound * permanent;
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return kUncertain;
+}
+
+int diametral_filter(const Point2& a, const Point2& b, const Point2& p) {
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(p)) return kUncertain;
+  const double p1 = (a.x - p.x) * (b.x - p.x);
+  const double p2 = (a.y - p.y) * (b.y - p.y);
+  return filter::difference_of_products(p1, -p2);  // p1 + p2; negation is exact
+}
+
+int dot_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(c) || !filter::admissible(d)) {
+    return kUncertain;
+  }
+  const double p1 = (b.x - a.x) * (d.x - c.x);
+  const double p2 = (b.y - a.y) * (d.y - c.y);
+  return filter::difference_of_products(p1, -p2);
+}
+
+int cross_vs_len2_filter(const Point2& a, const Point2& b, const Point2& w, double k) {
+  const double km = std::fabs(k);
+  if (!(k >= 0.0) || !(k == 0.0 || (km >= 0x1p-150 && km <= 0x1p150))) return kUncertain;
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(w)) return kUncertain;
+  // C = (b - a) x (w - a) as in orient2d: |c - C| <= E (Shewchuk's ccwerrboundA).
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double l = dx * (w.y - a.y), r = dy * (w.x - a.x);
+  const double c = std::fabs(l - r);
+  const double e = filter::kOrientBound * (std::fabs(l) + std::fabs(r));
+  // L = |b - a|^2: dx, dy carry one rounding each, the squares one more, the sum one:
+  // |len2 - L| <= ((1 + eps)^4 - 1) L < 4.0001 eps L.
+  const double len2 = dx * dx + dy * dy;
+  // Conservative ends, every rounding of their own computation included:
+  //  hi = fl(fl(k len2) (1 + 2^-40)) >= k len2 (1 + 2^-40)(1 - eps)^2 > k L, and
+  //  lo = fl(fl(k len2) (1 - 2^-40)) <= k len2 (1 - 2^-40)(1 + eps)^2 < k L (when k L > 0);
+  //  c_lo = fl(c - 2e) <= c - e <= |C| when positive, c_hi = fl(c + 2e) >= c + e >= |C|
+  //  (the rounding of c -+ 2e is at most eps (c + 2e) <= e: e >= 3 eps (|l| + |r|) and
+  //  c <= (1 + eps)(|l| + |r|)).
+  const double kl = k * len2;
+  const double hi = kl * (1.0 + 0x1p-40), lo = kl * (1.0 - 0x1p-40);
+  const double c_lo = c - 2.0 * e, c_hi = c + 2.0 * e;
+  if (c_lo > hi) return 1;
+  if (c_hi < lo) return -1;
+  return kUncertain;
+}
+
+bool cosines_filter(const Point2& a, const Point2& b, const Point2& c, double cos[3]) {
+  if (!filter::admissible(a) || !filter::admissible(b) || !filter::admissible(c)) return false;
+  // Edge k = v[k+2] - v[k+1] (opposite corner k), as AngleFrame; corner k's vectors are
+  // u = edge k+2 and w = -edge k+1. The error of cos[k] against the exact cos(u, w):
+  //  * the computed edges û, ŵ have componentwise relative error <= eps, so |û - u| <= eps |u|
+  //    and the direction of û is within asin(eps) < 1.01 eps of u's (same for w): the angle
+  //    moves by < 2.02 eps and its cosine by as much (|d cos| <= |d angle|);
+  //  * D = fl(ûx ŵx + ûy ŵy) is within 2 eps / (1 - 2 eps) (|ûx ŵx| + |ûy ŵy|) <=
+  //    2.01 eps |û| |ŵ| of û.ŵ (Cauchy-Schwarz); fl(|û|^2), fl(|ŵ|^2) carry 2 roundings each,
+  //    their product 1 more, the square root halves those and adds 1, the division 1 more:
+  //    a relative error < 4.6 eps on |cos| <= 1.
+  //  Total < 2.02 eps + 2.01 eps + 4.6 eps + O(eps^2) < 9 eps < 2^-49 = kCosineError.
+  //  No operation overflows or is subnormal: nonzero edge components are >= 2^-202 (see
+  //  above), squared lengths >= 2^-404 and their products >= 2^-808; all <= 2^606.
+  const Point2* p[3] = {&a, &b, &c};
+  double ex[3], ey[3], len2[3];
+  for (int k = 0; k < 3; ++k) {
+    const Point2& from = *p[(k + 1) % 3];
+    const Point2& to = *p[(k + 2) % 3];
+    ex[k] = to.x - from.x;
+    ey[k] = to.y - from.y;
+    len2[k] = ex[k] * ex[k] + ey[k] * ey[k];
+    if (len2[k] == 0.0) return false;  // exactly: coincident corners
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 2) % 3, j = (k + 1) % 3;
+    const double d = -(ex[i] * ex[j] + ey[i] * ey[j]);
+    cos[k] = d / std::sqrt(len2[j] * len2[i]);
+  }
+  return true;
+}
+
 int orient(const Point2& a, const Point2& b, const Point2& c) {
+  if (const int s = orient_filter(a, b, c); s != kUncertain) return s;
   Frame& f = frame();
   const double x[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
   f.load(x, 6);
@@ -111,6 +302,7 @@ int orient(const Point2& a, const Point2& b, const Point2& c) {
 int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   // The lifted 3x3 determinant after translating d to the origin:
   // | adx ady adx^2+ady^2 ; bdx bdy ... ; cdx cdy ... |.
+  if (const int s = incircle_filter(a, b, c, d); s != kUncertain) return s;
   Frame& f = frame();
   const double x[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
   f.load(x, 8);
@@ -140,6 +332,7 @@ int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
 }
 
 int diametral_sign(const Point2& a, const Point2& b, const Point2& p) {
+  if (const int s = diametral_filter(a, b, p); s != kUncertain) return s;
   Frame& f = frame();
   const double x[6] = {a.x, a.y, b.x, b.y, p.x, p.y};
   f.load(x, 6);
@@ -147,6 +340,20 @@ int diametral_sign(const Point2& a, const Point2& b, const Point2& p) {
   mpz_sub(f.t[1], f.X[2], f.X[4]);
   mpz_sub(f.t[2], f.X[1], f.X[5]);
   mpz_sub(f.t[3], f.X[3], f.X[5]);
+  mpz_mul(f.t[4], f.t[0], f.t[1]);
+  mpz_addmul(f.t[4], f.t[2], f.t[3]);
+  return mpz_sgn(f.t[4]);
+}
+
+int dot_sign(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  if (const int s = dot_filter(a, b, c, d); s != kUncertain) return s;
+  Frame& f = frame();
+  const double x[8] = {a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y};
+  f.load(x, 8);
+  mpz_sub(f.t[0], f.X[2], f.X[0]);
+  mpz_sub(f.t[1], f.X[6], f.X[4]);
+  mpz_sub(f.t[2], f.X[3], f.X[1]);
+  mpz_sub(f.t[3], f.X[7], f.X[5]);
   mpz_mul(f.t[4], f.t[0], f.t[1]);
   mpz_addmul(f.t[4], f.t[2], f.t[3]);
   return mpz_sgn(f.t[4]);

@@ -1,7 +1,10 @@
 // Exact geometry for the verifier: every finite double is a dyadic rational m * 2^e, so
-// nothing below ever rounds, and every sign and value is the true one for the points as
-// written in the files. This is deliberately NOT engine/kernel: no floating-point filter,
-// no shared code, so the verifier is a second opinion on the engine, not a mirror of it.
+// every sign and value below is the true one for the points as written in the files. This
+// is deliberately NOT engine/kernel: no shared code, so the verifier is a second opinion on
+// the engine, not a mirror of it. The signs try a floating-point filter with a proven
+// forward error bound first (exact.cpp, after Shewchuk): it answers only when the double
+// value cannot have the wrong sign, and the exact computation decides everything else, so
+// the answer is the exact one either way.
 //
 // Two exact representations, one meaning:
 //  * Rational (GMP mpq via Boost.Multiprecision) for every value that is reported or
@@ -38,6 +41,28 @@ int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
 // Sign of (a - p) . (b - p): <= 0 exactly when p lies in the CLOSED disc with diameter ab
 // (Thales: the angle apb is at least 90 degrees).
 int diametral_sign(const Point2& a, const Point2& b, const Point2& p);
+
+// Sign of (b - a) . (d - c).
+int dot_sign(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+
+// The floating-point filters the signs above try first (exact.cpp: the error bounds, after
+// Shewchuk, and why overflow and underflow cannot break them): the exact sign when the
+// double evaluation certifies it, kUncertain otherwise (then the integer path decides).
+// Exposed for the tests; the signs above are exact either way.
+inline constexpr int kUncertain = 2;
+int orient_filter(const Point2& a, const Point2& b, const Point2& c);
+int incircle_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+int diametral_filter(const Point2& a, const Point2& b, const Point2& p);
+int dot_filter(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+// Sign of |(b - a) x (w - a)| - k |b - a|^2 for k >= 0 (a point's distance from line ab
+// against k |b - a|), or kUncertain; the caller decides the uncertain cases exactly.
+int cross_vs_len2_filter(const Point2& a, const Point2& b, const Point2& w, double k);
+// The cosines of the corners of triangle abc in double precision, each within
+// kCosineError of the exact cosine (exact.cpp proves the bound), or false when a
+// coordinate is outside the filters' range or two corners coincide. For choosing which
+// triangles an exact angle comparison is needed for; never itself a decision.
+inline constexpr double kCosineError = 0x1p-49;
+bool cosines_filter(const Point2& a, const Point2& b, const Point2& c, double cos[3]);
 
 // --- values (Rational) --------------------------------------------------------------
 // (b - a) x (c - a) (twice the signed area of abc).
