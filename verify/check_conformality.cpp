@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <queue>
 
 namespace drlab::verify::basic {
 
@@ -30,14 +29,22 @@ CheckResult Verifier::conformality() {
   json worst_witness;
   json failures = json::array();
 
-  // Per-vertex exact quantities of one search: t = (w - a).(b - a), c = |(b - a) x (w - a)|.
-  struct VertexInfo {
-    Rational t, c;
-  };
+  // The search's exact quantity per vertex is c = |(b - a) x (w - a)| (|s| times its distance
+  // from the segment's line), computed only for the vertices the search may step to; the
+  // order along the segment, t = (w - a).(b - a), is only ever compared, by the sign of a dot
+  // product of differences (t_w - t_u = (b - a).(w - u)). Every decision is exact; the
+  // filters of verify/exact.h only make most of them cheap.
   struct Node {
     Index v;
     Rational dev;  // largest |c| on the best path to v
   };
+  // Per-segment state, reused (cleared) from segment to segment.
+  std::unordered_map<Index, Rational> info;  // c per vertex
+  std::unordered_map<Index, Rational> best;
+  std::unordered_map<Index, Index> parent;
+  std::vector<Node> nodes;
+  std::vector<std::size_t> open;  // a binary heap, as std::priority_queue keeps it
+  Rational len2, limit, rel_allow2, cw2, du, worst_c, rel2, c2, ulps;
 
   for (std::size_t s = 0; s < S; ++s) {
     const auto& seg = dom_.segments[s];
@@ -57,64 +64,80 @@ CheckResult Verifier::conformality() {
     }
     const Point2& pa = P_[A];
     const Point2& pb = P_[B];
-    Rational len2;
-    exact::squared_distance(pa, pb, len2);
-    const Rational limit = cap2 * len2 * len2;  // c^2 <= limit  <=>  relative distance <= cap
+    // |s|^2 and what depends on it, exactly, only when needed.
+    bool have_len2 = false;
+    const auto need_len2 = [&] {
+      if (have_len2) return;
+      exact::squared_distance(pa, pb, len2);
+      limit = cap2 * len2 * len2;       // c^2 <= limit  <=>  relative distance <= cap
+      rel_allow2 = tol2 * len2 * len2;  // c^2 <= this: within segment_tol * |s|
+      have_len2 = true;
+    };
 
     // Best-first search minimising the largest deviation along the path (a bottleneck
     // shortest path), over mesh edges whose far end strictly progresses toward B: t
     // increases, so the search graph is acyclic. Ties prefer the vertex nearer to B.
-    std::unordered_map<Index, VertexInfo> info;
-    std::unordered_map<Index, Rational> best;
-    std::unordered_map<Index, Index> parent;
-    const auto info_of = [&](Index w) -> const VertexInfo& {
+    info.clear();
+    best.clear();
+    parent.clear();
+    nodes.clear();
+    open.clear();
+    const auto info_of = [&](Index w) -> const Rational& {  // references stay valid on rehash
       auto it = info.find(w);
       if (it != info.end()) return it->second;
-      VertexInfo vi;
-      exact::dot(pa, pb, P_[w], vi.t);
-      exact::cross(pa, pb, P_[w], vi.c);
-      if (vi.c.sign() < 0) vi.c = -vi.c;
-      return info.emplace(w, std::move(vi)).first->second;
+      Rational& c = info[w];
+      exact::cross(pa, pb, P_[w], c);
+      if (c.sign() < 0) c = -c;
+      return c;
     };
-    std::vector<Node> nodes;
     const auto later = [&](std::size_t i, std::size_t j) {  // heap order: smallest dev on top
       const int c = nodes[i].dev.compare(nodes[j].dev);
       if (c != 0) return c > 0;
-      return info_of(nodes[i].v).t < info_of(nodes[j].v).t;
+      // t_i < t_j  <=>  (b - a) . (v_j - v_i) > 0
+      return exact::dot_sign(pa, pb, P_[nodes[i].v], P_[nodes[j].v]) > 0;
     };
-    std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> open(later);
     nodes.push_back({A, Rational(0)});
     best[A] = 0;
-    open.push(0);
+    open.push_back(0);
+    std::push_heap(open.begin(), open.end(), later);
     bool found = false;
-    Rational cw2;
     while (!open.empty()) {
-      const std::size_t ni = open.top();
-      open.pop();
+      const std::size_t ni = open.front();
+      std::pop_heap(open.begin(), open.end(), later);
+      open.pop_back();
       const Index u = nodes[ni].v;
       if (nodes[ni].dev > best[u]) continue;  // superseded
       if (u == B) {
         found = true;
         break;
       }
-      const Rational tu = info_of(u).t;
-      const Rational du = nodes[ni].dev;
+      du = nodes[ni].dev;  // a copy: nodes grows below
       for (const Index* it = topo_.adj_begin(u); it != topo_.adj_end(u); ++it) {
         const Index w = *it;
-        const VertexInfo& vi = info_of(w);
-        if (vi.t <= tu) continue;
+        // t_w <= t_u  <=>  (b - a) . (w - u) <= 0: no progress toward B.
+        if (exact::dot_sign(pa, pb, P_[u], P_[w]) <= 0) continue;
         if (w != B) {
-          if (vi.t >= len2) continue;
-          cw2 = vi.c * vi.c;
-          if (cw2 > limit) continue;
+          // t_w >= |s|^2  <=>  (b - a) . (w - b) >= 0: not before B.
+          if (exact::dot_sign(pa, pb, pb, P_[w]) >= 0) continue;
+          // c^2 > limit  <=>  |c| > cap |s|^2: too far from the segment.
+          int far = exact::cross_vs_len2_filter(pa, pb, P_[w], cap);
+          if (far == exact::kUncertain) {
+            need_len2();
+            const Rational& c = info_of(w);
+            cw2 = c * c;
+            far = cw2 > limit ? 1 : -1;
+          }
+          if (far > 0) continue;
         }
-        const Rational& nd = vi.c > du ? vi.c : du;
+        const Rational& cw = info_of(w);
+        const Rational& nd = cw > du ? cw : du;
         const auto bt = best.find(w);
         if (bt != best.end() && bt->second <= nd) continue;
         best[w] = nd;
         parent[w] = u;
         nodes.push_back({w, nd});
-        open.push(nodes.size() - 1);
+        open.push_back(nodes.size() - 1);
+        std::push_heap(open.begin(), open.end(), later);
       }
     }
     if (!found) {
@@ -135,31 +158,37 @@ CheckResult Verifier::conformality() {
     for (std::size_t i = 0; i + 1 < ch.size(); ++i) subsegment_of_.try_emplace(edge_key(ch[i], ch[i + 1]), s);
 
     Index worst_v = kNoIndex;
-    Rational worst_c = 0;
+    worst_c = 0;
     bool beyond = false;      // some chain vertex beyond both allowances
     Index beyond_v = kNoIndex;
-    const Rational rel_allow2 = tol2 * len2 * len2;  // c^2 <= this: within segment_tol * |s|
     for (std::size_t i = 1; i + 1 < ch.size(); ++i) {
-      const VertexInfo& vi = info_of(ch[i]);
-      if (vi.c.sign() != 0) ++chain_vertices_off_;
-      if (vi.c.sign() != 0 && !beyond) {
-        const Rational c2 = vi.c * vi.c;
+      const Rational& c = info_of(ch[i]);
+      if (c.sign() != 0) ++chain_vertices_off_;
+      if (c.sign() != 0 && !beyond) {
+        need_len2();
+        c2 = c * c;
         if (c2 > rel_allow2) {
           const Point2& w = P_[ch[i]];
-          const Rational u(opt_.segment_ulps * ulp_of(std::max(std::fabs(w.x), std::fabs(w.y))));
-          if (c2 > u * u * len2) {  // distance c / |s| > segment_ulps ulps
+          ulps = opt_.segment_ulps * ulp_of(std::max(std::fabs(w.x), std::fabs(w.y)));
+          if (c2 > ulps * ulps * len2) {  // distance c / |s| > segment_ulps ulps
             beyond = true;
             beyond_v = ch[i];
           }
         }
       }
-      if (worst_v == kNoIndex || vi.c > worst_c) {
-        worst_c = vi.c;
+      if (worst_v == kNoIndex || c > worst_c) {
+        worst_c = c;
         worst_v = ch[i];
       }
     }
-    // Exact squared relative distance cross^2 / |s|^4.
-    const Rational rel2 = worst_c * worst_c / (len2 * len2);
+    // Exact squared relative distance cross^2 / |s|^4 (0 without |s| when every chain vertex
+    // is on the segment).
+    if (worst_c.sign() == 0) {
+      rel2 = 0;
+    } else {
+      need_len2();
+      rel2 = worst_c * worst_c / (len2 * len2);
+    }
     if (beyond) {
       ++exceeded;
       if (failures.size() < kMaxListed) {
