@@ -4,6 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <utility>
+
+#include <mpfr.h>
+
+#include <limits>
 
 #include "verify/angle_bound.h"
 
@@ -33,6 +38,27 @@ double degrees_of(const Integer& dot, const Integer& len2) {
   return std::atan2(y, x) * (180.0 / 3.14159265358979323846);
 }
 
+// A bracket lo <= cos(degrees) <= hi in doubles, with MPFR's directed rounding: cos is
+// decreasing on [0, pi], so rounding the angle up (down) and its cosine down (up) bounds
+// it. (At 180 degrees the angle rounded up passes pi by < 2^-120, where cos is off its
+// monotone bound by < 2^-240: the caller's margins are 2^-42.)
+std::pair<double, double> cos_bracket(double degrees) {
+  mpfr_t pi, rad, c;
+  mpfr_inits2(128, pi, rad, c, static_cast<mpfr_ptr>(nullptr));
+  mpfr_const_pi(pi, MPFR_RNDU);
+  mpfr_mul_d(rad, pi, degrees, MPFR_RNDU);
+  mpfr_div_ui(rad, rad, 180, MPFR_RNDU);
+  mpfr_cos(c, rad, MPFR_RNDD);
+  const double lo = mpfr_get_d(c, MPFR_RNDD);
+  mpfr_const_pi(pi, MPFR_RNDD);
+  mpfr_mul_d(rad, pi, degrees, MPFR_RNDD);
+  mpfr_div_ui(rad, rad, 180, MPFR_RNDD);
+  mpfr_cos(c, rad, MPFR_RNDU);
+  const double hi = mpfr_get_d(c, MPFR_RNDU);
+  mpfr_clears(pi, rad, c, static_cast<mpfr_ptr>(nullptr));
+  return {lo, hi};
+}
+
 }  // namespace
 
 CheckResult Verifier::angles() {
@@ -54,12 +80,41 @@ CheckResult Verifier::angles() {
   Integer dmin, dmax, lmin, lmax;
   Integer best_min_dot, best_min_len, best_max_dot, best_max_len;
   Index best_min_t = kNoIndex, best_max_t = kNoIndex, best_min_corner = 0, best_max_corner = 0;
+
+  // Most triangles change nothing: their angles are neither a new extreme nor near a bound.
+  // Those are recognised from double cosines (exact::cosines_filter, each within
+  // e = kCosineError of the exact one) and skipped; every other triangle takes the exact
+  // path below, so every decision and reported value is the exact one. A skip needs,
+  // computed in doubles, max cos < (best min-angle cosine) - kMargin and
+  // min cos > (best max-angle cosine) + kMargin, and the same against the bounds' cosines:
+  // the exact cosines then differ by more than kMargin - 2 e - (the rounding of the
+  // subtraction, <= 2^-52, the operands being <= 2 in magnitude) > 0, in the right
+  // direction: the triangle is not strictly more extreme (angle_less false), and the bound
+  // comparisons would come out Above (min bound) / Below (max bound) at the first MPFR
+  // level (its bracket is far narrower than kMargin), so max_mpfr_bits_used is unchanged
+  // too: every triangle that could need a finer level takes the exact path, and the first
+  // measured triangle always does (no best yet: NaN compares false).
+  constexpr double kMargin = 0x1p-42;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double best_min_cos = nan, best_max_cos = nan;  // the bests' double cosines, NaN unknown
+  const double lo_cos = lo ? cos_bracket(lo->degrees()).first : nan;   // <= cos(min bound)
+  const double hi_cos = hi ? cos_bracket(hi->degrees()).second : nan;  // >= cos(max bound)
+  double cs[3];
   for (Index t = 0; t < mesh_.triangles.size(); ++t) {
     if (!topo_.triangle_valid(t)) {
       ++unmeasured;
       continue;
     }
     const auto& v = mesh_.triangles[t].v;
+    const bool approx = exact::cosines_filter(P_[v[0]], P_[v[1]], P_[v[2]], cs);
+    if (approx) {
+      const double cmax = std::max({cs[0], cs[1], cs[2]}), cmin = std::min({cs[0], cs[1], cs[2]});
+      if (cmax < best_min_cos - kMargin && cmin > best_max_cos + kMargin && (!lo || cmax < lo_cos - kMargin) &&
+          (!hi || cmin > hi_cos + kMargin)) {
+        ++measured;  // no coincident corners: cosines_filter checked
+        continue;
+      }
+    }
     f.load(P_[v[0]], P_[v[1]], P_[v[2]]);
     if (f.len2[0].sign() == 0 || f.len2[1].sign() == 0 || f.len2[2].sign() == 0) {
       ++unmeasured;  // coincident corners: no angle
@@ -83,12 +138,14 @@ CheckResult Verifier::angles() {
       best_min_len = lmin;
       best_min_t = t;
       best_min_corner = static_cast<Index>(ks);
+      best_min_cos = approx ? cs[ks] : nan;
     }
     if (best_max_t == kNoIndex || exact::angle_less(best_max_dot, best_max_len, dmax, lmax)) {
       best_max_dot = dmax;
       best_max_len = lmax;
       best_max_t = t;
       best_max_corner = static_cast<Index>(kl);
+      best_max_cos = approx ? cs[kl] : nan;
     }
     const auto witness = [&](int corner, const Integer& d, const Integer& len) {
       return [&, corner] {
