@@ -37,16 +37,38 @@ MeshTopology::MeshTopology(const TriMesh& mesh)
 
   // Edges by sorting (key, half-edge) pairs: O(n log n), deterministic, and groups of
   // equal keys show at once how many triangles use an edge and in which directions.
+  // The pairs are distinct (h is), so the sorted order is unique: it is made by a counting
+  // sort on the key's high half (the smaller vertex) and then a sort of each vertex's few
+  // pairs, the same order as one std::sort of them all, in linear time.
   std::vector<std::pair<std::uint64_t, Index>> hs;
-  hs.reserve(3 * num_triangles_);
-  for (std::size_t t = 0; t < num_triangles_; ++t) {
-    if (!triangle_valid_[t]) continue;
-    for (Index k = 0; k < 3; ++k) {
-      const Index h = static_cast<Index>(3 * t + k);
-      hs.emplace_back(edge_key(origin(h), dest(h)), h);
+  {
+    std::vector<std::size_t> start(n + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t t = 0; t < num_triangles_; ++t) {
+      if (!triangle_valid_[t]) continue;
+      for (Index k = 0; k < 3; ++k) {
+        const Index h = static_cast<Index>(3 * t + k);
+        ++start[std::min(origin(h), dest(h)) + 1];
+        ++total;
+      }
+    }
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+    hs.resize(total);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < num_triangles_; ++t) {
+      if (!triangle_valid_[t]) continue;
+      for (Index k = 0; k < 3; ++k) {
+        const Index h = static_cast<Index>(3 * t + k);
+        hs[fill[std::min(origin(h), dest(h))]++] = {edge_key(origin(h), dest(h)), h};
+      }
+    }
+    for (std::size_t v = 0; v < n; ++v) {
+      std::sort(hs.begin() + static_cast<std::ptrdiff_t>(start[v]),
+                hs.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
     }
   }
-  std::sort(hs.begin(), hs.end());
+  edges_.reserve(hs.size() / 2 + 1);
+  edge_keys_.reserve(hs.size() / 2 + 1);
   twin_.assign(3 * num_triangles_, kNoIndex);
   for (std::size_t i = 0; i < hs.size();) {
     std::size_t j = i;
