@@ -86,6 +86,10 @@ CheckResult Verifier::delaunay() {
         json w;
         grid_all_->for_each_in_box(box.xlo, box.xhi, box.ylo, box.yhi, [&](Index p) {
           if (p == a || p == b) return;
+          // Outside the box that contains the closed disc: certainly outside (exact, no
+          // arithmetic). The grid's cells only roughly cover the box.
+          const Point2& q = P_[p];
+          if (q.x < box.xlo || q.x > box.xhi || q.y < box.ylo || q.y > box.yhi) return;
           const int side = exact::diametral_sign(P_[a], P_[b], P_[p]);
           if (side > 0) return;
           if (side == 0 && open_disc) {
