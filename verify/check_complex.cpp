@@ -150,14 +150,27 @@ void Verifier::complex_local() {
 
   Part dups{"duplicate_vertices", "no two vertices of triangles at the same point"};
   {
-    std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, Index, PointKeyHash> first;
-    first.reserve(P_.size());
+    // Each used vertex whose coordinates an earlier used vertex has, with the first such
+    // vertex, in vertex order: found by sorting (coordinates' bits, index) instead of a hash
+    // map of every vertex.
+    std::vector<std::pair<std::pair<std::uint64_t, std::uint64_t>, Index>> keyed;
+    keyed.reserve(P_.size());
     for (Index v = 0; v < P_.size(); ++v) {
-      if (!topo_.vertex_used(v)) continue;
-      // Not a structured binding: clang before 16 cannot capture one in a lambda (P1091).
-      const auto emplaced = first.try_emplace({bits(P_[v].x), bits(P_[v].y)}, v);
-      const Index earlier = emplaced.first->second;
-      if (!emplaced.second) dups.add([&] { return json::array({vertex_json(earlier), vertex_json(v)}); });
+      if (topo_.vertex_used(v)) keyed.push_back({{bits(P_[v].x), bits(P_[v].y)}, v});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::pair<Index, Index>> repeats;  // (vertex, the first vertex at its point)
+    for (std::size_t i = 1, g = 0; i < keyed.size(); ++i) {  // g: start of i's group
+      if (keyed[i].first != keyed[g].first) {
+        g = i;
+        continue;
+      }
+      repeats.emplace_back(keyed[i].second, keyed[g].second);
+    }
+    std::sort(repeats.begin(), repeats.end());
+    for (const auto& [v, earlier] : repeats) {
+      const Index vv = v, ee = earlier;  // not structured bindings in the lambda (clang < 16, P1091)
+      dups.add([&] { return json::array({vertex_json(ee), vertex_json(vv)}); });
     }
   }
   complex_parts_.push_back(std::move(dups));
