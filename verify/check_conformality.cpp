@@ -86,6 +86,8 @@ CheckResult Verifier::conformality() {
       auto it = info.find(w);
       if (it != info.end()) return it->second;
       Rational& c = info[w];
+      // On the segment's line (most chain vertices): 0 without rational arithmetic.
+      if (exact::orient(pa, pb, P_[w]) == 0) return c;  // a fresh Rational is 0
       exact::cross(pa, pb, P_[w], c);
       if (c.sign() < 0) c = -c;
       return c;
