@@ -178,7 +178,7 @@ InputDomain build_input_domain(const Pslg& in) {
     const int w = static_cast<int>(walk_points.size());
     walk_points.emplace_back();
     walk_first_vertex.push_back(org(h0));
-    Rational area2, c;
+    exact::AreaAccumulator area2;  // exact, as an integer over a power of two
     Index h = h0;
     do {
       walk_of[h] = w;
@@ -186,14 +186,13 @@ InputDomain build_input_domain(const Pslg& in) {
       const Point2& b = in.points[dst(h)];
       walk_points.back().push_back(a);
       // a.x * b.y - b.x * a.y, the shoelace term, exactly.
-      exact::cross(Point2{0, 0}, a, b, c);
-      area2 += c;
+      area2.add_cross(Point2{0, 0}, a, b);
       const Index v = dst(h);
       const Index deg = out_start[v + 1] - out_start[v];
       const Index r = h ^ 1;  // v -> a
       h = out[out_start[v] + (pos[r] + deg - 1) % deg];
     } while (h != h0);
-    d.walk_area2.push_back(area2);
+    d.walk_area2.push_back(area2.value());
   }
   const std::size_t nw = walk_points.size();
 
