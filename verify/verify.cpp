@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "verify/angle_bound.h"
@@ -34,6 +35,22 @@ Report Verifier::run() {
     if (bound) {
       [[maybe_unused]] const AngleBound check(*bound);
     }
+  }
+
+  // With theorem checks on more than one thread, the input's assumptions (a function of the
+  // input alone, which several checks read) are classified on a second thread while the basic
+  // checks run; a check that asks first waits for it (InputAssumptions::get is call_once). An
+  // exception there leaves the flag unset, so the check that asks computes (and throws) again.
+  const InputAssumptions assumptions(in_);
+  const unsigned threads = opt_.threads == 0 ? std::thread::hardware_concurrency() : opt_.threads;
+  std::jthread prefetch;
+  if (!theorems.empty() && threads >= 2) {
+    prefetch = std::jthread([&assumptions] {
+      try {
+        (void)assumptions.get();
+      } catch (...) {
+      }
+    });
   }
 
   // Wall-clock seconds per phase, reported in the setup (what a 10^6-triangle run
@@ -96,7 +113,6 @@ Report Verifier::run() {
                                                           std::chrono::duration<double>(opt_.integral_seconds));
     IntegralCache integrals(in_, lfs, io);
     integrals.set_to_gap(opt_.integral_to_gap);
-    const InputAssumptions assumptions(in_);
     const TheoremInput ti{in_, mesh_, report, opt_, lfs, on_segment, integrals, &assumptions};
     auto results = run_theorem_checks(theorems, ti, opt_.threads);
     for (std::size_t i = 0; i < results.size(); ++i) {
