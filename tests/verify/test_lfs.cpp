@@ -216,4 +216,27 @@ TEST(Lfs, HandComputedValuesInTheUnitSquareAndBetweenTwoParallelSegments) {
   EXPECT_EQ(parallel.query({3, 0.5}).lfs2, Rational(17, 4));  // both segments at sqrt(4 + 1/4)
 }
 
+// Figure 9's configurations (the figure draws circles of radius lfs about points u, ..., z of
+// an input; u is an input point): two parallel segments A = (0,0)-(4,0), B = (0,2)-(4,2) and
+// a free input point u = (2,1). At u its own disc of radius 0 already meets u, and A is
+// disjoint from u: lfs(u) = 1. At v on A, A and u: 1. At w between u and B, both 1/2 away: 1/2.
+// At x below A's endpoint (0,0), the endpoint and A are not disjoint, so the disc must grow to
+// u (sqrt 8 < 3, the distance to B). At y beyond the right ends, the two endpoints (4,0), (4,2)
+// (disjoint points) at sqrt 5. At z far above, B's two endpoints at sqrt 68 come before u (9).
+TEST(Lfs, Figure9ConfigurationsGiveTheirValues) {
+  Pslg g;
+  g.points = {{0, 0}, {4, 0}, {0, 2}, {4, 2}, {2, 1}};
+  g.segments = {{0, 1, 0}, {2, 3, 0}};
+  const LfsIndex index(g);
+  const std::vector<std::pair<Point2, Rational>> want = {{{2, 1}, Rational(1)},      {{2, 0}, Rational(1)},
+                                                         {{2, 1.5}, Rational(1, 4)}, {{0, -1}, Rational(8)},
+                                                         {{6, 1}, Rational(5)},      {{2, 10}, Rational(68)}};
+  for (const auto& [x, lfs2] : want) {
+    EXPECT_EQ(index.query(x).lfs2, lfs2) << "(" << x.x << ", " << x.y << ")";
+    EXPECT_EQ(drlab::verify::lfs_brute_force(index, g, x).lfs2, lfs2) << "(" << x.x << ", " << x.y << ")";
+  }
+  // u is an input point: d1(u) is the distance to the nearest feature not containing it.
+  EXPECT_EQ(index.query({2, 1}).d1_2, Rational(1));
+}
+
 }  // namespace
