@@ -1,10 +1,13 @@
 // drlab verify INPUT.poly MESH_PREFIX --out REPORT.json: the exact verifier (verify/),
 // which shares no geometric code with the engine. Exit 0 when every check holds, 1 when
 // one fails, 2 for unreadable or invalid input.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "engine/core/diagnostics.h"
 #include "verify/theorems.h"
 #include "verify/verify_cli.h"
 
@@ -12,13 +15,24 @@ namespace drlab::cli {
 
 namespace {
 struct VerifyArgs {
-  std::string input, prefix, out, augmented;
+  std::string input, prefix, out, augmented, events, run_json;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
   double kappa_hat = 0;  // 0: not given
   double kappa = 0;      // 0: not given
   std::string disc = "open";
 };
+// run.json, read for the engine and its parameters; unreadable or not JSON: exit 2 (InputError).
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  nlohmann::json j = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nlohmann::json();
+  if (!in || j.is_discarded() || !j.is_object()) {
+    Diagnostics d;
+    d.add(path, 0, "not a run.json (cannot be read as a JSON object)");
+    throw InputError(std::move(d));
+  }
+  return j;
+}
 }  // namespace
 
 void add_verify_command(CLI::App& app, Runner& run) {
@@ -62,6 +76,16 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "The augmenter that made --augmented (bra, bra-all, fsa, fsa-all): its claimed gamma (5, or "
                   "(3 + sqrt 13)/2 by Claim 4.2.3) is checked too")
       ->check(CLI::IsMember({"bra", "bra-all", "fsa", "fsa-all"}));
+  sub->add_option("--events", args->events,
+                  "The run's event log (drlab mesh --events writes DIR/events.jsonl): replayed exactly (the check "
+                  "event-replay), and the per-event checks of --theorems events|all|NAME run on it; the engine, kappa "
+                  "and disc come from DIR/run.json unless given")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--run", args->run_json,
+                  "The run.json of the run that made the mesh (default: run.json beside --events, when present)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--engine", args->options.engine,
+                  "The engine that made the mesh and the log (drlab engines), when not read from run.json");
   sub->add_option("--kappa-hat", args->kappa_hat,
                   "The adaptive run's kappa-hat in degrees: the mesh is such a run's output (Lemma 5.5.3's check)")
       ->check(real_in(0, 60));
@@ -91,20 +115,44 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")
       ->capture_default_str()
       ->check(real_in(0, 1e6));
-  run = [args, min_angle, max_angle]() {
+  auto* disc_option = sub->get_option("--disc");
+  run = [args, min_angle, max_angle, disc_option]() {
     check_output_file(args->out);  // an unusable --out is exit 2 before any work
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
     (void)load_pslg(args->input);
     if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
+    // The run's own record (run.json) says which engine made the mesh, at which angle and with
+    // which diametral disc: what the per-event checks' hypotheses need. Options given on the
+    // command line win.
+    std::string run_json = args->run_json;
+    if (run_json.empty() && !args->events.empty()) {
+      const auto beside = std::filesystem::path(args->events).parent_path() / "run.json";
+      if (std::filesystem::exists(beside)) run_json = beside.string();
+    }
+    if (!run_json.empty()) {
+      const nlohmann::json run = read_json_file(run_json);
+      const std::string engine = run.value("engine", "");
+      if (args->options.engine.empty()) args->options.engine = engine;
+      const auto& par = run.contains("parameters") ? run.at("parameters") : nlohmann::json::object();
+      if (par.contains("min_angle_deg") && par.at("min_angle_deg").is_number()) {
+        const double angle = par.at("min_angle_deg").get<double>();
+        const bool adaptive = engine.rfind("adaptive", 0) == 0 || engine == "miller";
+        if (adaptive && args->kappa_hat == 0) args->kappa_hat = angle;
+        if (!adaptive && args->kappa == 0 && engine.rfind("ruppert", 0) == 0) args->kappa = angle;
+      }
+      if (disc_option->count() == 0 && par.contains("disc") && par.at("disc").is_string()) {
+        args->disc = par.at("disc").get<std::string>();
+      }
+    }
     args->options.disc = args->disc == "closed" ? verify::Disc::Closed : verify::Disc::Open;
     if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
     if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
     if (args->kappa > 0) args->options.kappa_deg = args->kappa;
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr,
-                                       args->augmented);
+                                       args->augmented, args->events);
   };
 }
 

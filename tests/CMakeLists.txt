@@ -19,7 +19,7 @@ endfunction()
 foreach(module core kernel inspect mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   # Built apart (below): it makes its inputs with the engines' augmenters.
-  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$")
   if(sources)
     set(libs drlab_core)
     if(module STREQUAL "kernel")
@@ -49,6 +49,10 @@ endforeach()
 # the engines and generators only make the PSLGs the checks read; drlab_verify itself still
 # links no engine code (test_verify above proves that at link time).
 drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_theorems_augment.cpp
+           LIBS drlab_verify drlab_engines drlab_generators)
+# The event log's replay and the per-event checks (issue #12): hand-made logs, and the engines'
+# own logs (the engines make them; the replay and the checks are drlab_verify's alone).
+drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_event_checks.cpp
            LIBS drlab_verify drlab_engines drlab_generators)
 
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels

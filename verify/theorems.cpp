@@ -1,4 +1,6 @@
 #include "verify/theorems.h"
+
+#include "verify/event_checks.h"
 #include "verify/theorems_counts.h"
 
 #include "verify/angle_bound.h"
@@ -419,15 +421,17 @@ std::vector<const TheoremCheck*> select_theorems(const std::vector<std::string>&
     if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
   };
   for (const std::string& n : names) {
-    if (n == "output") {
+    if (n == "output" || n == "all") {
       for (const TheoremCheck& t : theorem_checks()) add(&t);
       continue;
     }
+    if (is_event_check_name(n)) continue;  // verify/event_checks.h's
     const auto it = std::find_if(theorem_checks().begin(), theorem_checks().end(),
                                  [&](const TheoremCheck& t) { return t.name == n; });
     if (it == theorem_checks().end()) {
-      std::string known = "output";
+      std::string known = "output, events, all";
       for (const TheoremCheck& t : theorem_checks()) known += ", " + std::string(t.name);
+      for (const EventCheck& t : event_checks()) known += ", " + std::string(t.name);
       throw std::invalid_argument("unknown theorem check '" + n + "' (known: " + known + ")");
     }
     add(&*it);

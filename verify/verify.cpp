@@ -1,6 +1,7 @@
 #include "verify/verify.h"
 
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,9 @@
 #include <vector>
 
 #include "verify/angle_bound.h"
+#include "verify/event_checks.h"
+#include "verify/event_log.h"
+#include "verify/event_replay.h"
 #include "verify/theorems.h"
 #include "verify/theorems_augment.h"
 #include "verify/verifier.h"
@@ -27,6 +31,11 @@ Report Verifier::run() {
   }
   // Unknown theorem names and bad angle bounds throw std::invalid_argument before any work.
   const std::vector<const TheoremCheck*> theorems = select_theorems(opt_.theorems);
+  const std::vector<const EventCheck*> event_theorems = select_event_checks(opt_.theorems);
+  if (!event_theorems.empty() && opt_.events == nullptr) {
+    throw std::invalid_argument("the per-event checks (--theorems events, " + std::string(event_theorems[0]->name) +
+                                ", ...) need the run's event log (--events DIR/events.jsonl)");
+  }
   if (!known_augmenter(opt_.augmenter)) {
     throw std::invalid_argument("unknown augmenter '" + opt_.augmenter + "' (bra, bra-all, fsa, fsa-all)");
   }
@@ -44,7 +53,7 @@ Report Verifier::run() {
   const InputAssumptions assumptions(in_);
   const unsigned threads = opt_.threads == 0 ? std::thread::hardware_concurrency() : opt_.threads;
   std::jthread prefetch;
-  if (!theorems.empty() && threads >= 2) {
+  if ((!theorems.empty() || !event_theorems.empty()) && threads >= 2) {
     prefetch = std::jthread([&assumptions] {
       try {
         (void)assumptions.get();
@@ -100,9 +109,13 @@ Report Verifier::run() {
   Report report;
   report.checks = {std::move(cpx), std::move(del), std::move(conf), std::move(ang), std::move(hol)};
   json input_assumptions = nullptr;  // with theorem checks: the input's classification
-  if (!theorems.empty()) {
-    const LfsIndex lfs(in_);
+  std::unique_ptr<LfsIndex> lfs_index;
+  if (!theorems.empty() || !event_theorems.empty()) {
+    lfs_index = std::make_unique<LfsIndex>(in_);
     lap("lfs_index");
+  }
+  if (!theorems.empty()) {
+    const LfsIndex& lfs = *lfs_index;
     std::vector<Index> on_segment(P_.size(), kNoIndex);
     for (std::size_t s = 0; s < chain_.size(); ++s) {
       for (std::size_t i = 1; i + 1 < chain_[s].size(); ++i) on_segment[chain_[s][i]] = static_cast<Index>(s);
@@ -133,6 +146,21 @@ Report Verifier::run() {
                              {"witnesses", "drlab info INPUT (its \"assumptions\" block)"}};
     lap("theorem_checks");
   }
+  // Issue #12: the event log, replayed with the verifier's own structures, then the per-event
+  // checks on the replay (verify/event_checks.h).
+  if (opt_.events != nullptr) {
+    const EventReplay replay = replay_event_log(in_, mesh_, *opt_.events, opt_);
+    lap("event_replay");
+    if (!lfs_index) lfs_index = std::make_unique<LfsIndex>(in_);
+    const EventCheckInput ei{in_, mesh_, report, opt_, *lfs_index, *opt_.events, replay, assumptions};
+    report.checks.push_back(replay.check);
+    for (const EventCheck* c : event_theorems) {
+      const auto t0 = std::chrono::steady_clock::now();
+      report.checks.push_back(c->run(ei));
+      timings[std::string(c->name)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    lap("event_checks");
+  }
   std::size_t used = 0, boundary = 0;
   for (Index v = 0; v < P_.size(); ++v) used += topo_.vertex_used(v);
   for (const auto& e : topo_.edges()) boundary += e.kind == MeshTopology::EdgeKind::Boundary;
@@ -149,6 +177,8 @@ Report Verifier::run() {
                {"integral_to_gap", opt_.integral_to_gap},
 
                {"augmented", opt_.augmented != nullptr},
+               {"events", opt_.events != nullptr},
+               {"engine", opt_.engine.empty() ? json(nullptr) : json(opt_.engine)},
                {"augmenter", opt_.augmenter.empty() ? json(nullptr) : json(opt_.augmenter)}};
   report.setup = json{
       {"options", options},

@@ -47,6 +47,8 @@ using Json = nlohmann::ordered_json;
 // a cocircular tie) or the closed one (Triangle's and CGAL's). The engines' --disc.
 enum class Disc { Open, Closed };
 
+struct EventLog;  // verify/event_log.h
+
 struct Options {
   // Constrained mode: only edges not on input segments must be locally Delaunay, and
   // subsegments' diametral discs are not tested (a constrained Delaunay triangulation).
@@ -96,6 +98,14 @@ struct Options {
   // The augmenter that made it ("" unknown; bra, bra-all, fsa, fsa-all as drlab mesh
   // --augment): its claimed γ (5; (3 + √13)/2 by Claim 4.2.3) is then checked as well.
   std::string augmenter;
+  // Issue #12: the run's event log (verify/event_log.h; drlab verify --events; not owned, must
+  // outlive the call). With it the check "event-replay" replays the log (verify/event_replay.h),
+  // and the per-event checks of `theorems` (verify/event_checks.h: "events", "all" or their
+  // names) run on the replay.
+  const EventLog* events = nullptr;
+  // The registry name of the engine that made the mesh and the log (drlab verify --engine, or
+  // the run.json beside the log): the per-event checks' hypotheses name the algorithm.
+  std::string engine;
 };
 
 struct CheckResult {

@@ -7,6 +7,7 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
 #include "engine/core/io.h"
+#include "verify/event_log.h"
 
 namespace drlab::verify {
 
@@ -21,8 +22,9 @@ void print_summary(const Report& report, std::ostream& out) {
 
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
-                       const std::string& augmented_poly) {
+                       const std::string& augmented_poly, const std::string& events_jsonl) {
   Pslg input, augmented;
+  EventLog events;
   TriMesh mesh;
   Options opts = options;
   try {
@@ -31,6 +33,10 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
     if (!augmented_poly.empty()) {
       augmented = read_poly(augmented_poly);
       opts.augmented = &augmented;
+    }
+    if (!events_jsonl.empty()) {
+      events = read_event_log(events_jsonl);
+      opts.events = &events;
     }
   } catch (const InputError& e) {
     errors << e.what() << '\n';

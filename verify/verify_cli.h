@@ -15,10 +15,12 @@ namespace drlab::verify {
 // Exit statuses, as in cli/commands.h: 0 every check passed, 1 a check failed, 2 the
 // input, the mesh or the options could not be used, or the report could not be written
 // (the message, naming the file, goes to `errors`). The per-check summary goes to `log`.
-// `augmented_poly`, when not empty, is read as the augmented PSLG of Options::augmented.
+// `augmented_poly`, when not empty, is read as the augmented PSLG of Options::augmented;
+// `events_jsonl` as the event log of Options::events (verify/event_log.h: a malformed line is
+// exit 2 naming the file and line).
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
-                       const std::string& augmented_poly = "");
+                       const std::string& augmented_poly = "", const std::string& events_jsonl = "");
 
 // The human summary: one line per check, "PASS|FAIL  name  summary".
 void print_summary(const Report& report, std::ostream& out);

@@ -1,0 +1,309 @@
+// Issue #12: the verifier's replay of an event log (verify/event_replay.h) and the per-event
+// grading checks on it (verify/event_checks.h). Hand-made logs on the unit square break one
+// claim each and must fail exactly the matching part or check; the shipped engines' own logs
+// must replay without a false claim and pass every applicable check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/engines/domain.h"
+#include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
+#include "generators/registry.h"
+#include "verify/event_checks.h"
+#include "verify/event_log.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Index;
+using drlab::Point2;
+using drlab::Pslg;
+using drlab::TriMesh;
+using drlab::verify::CheckResult;
+using drlab::verify::EventLog;
+using drlab::verify::Options;
+using drlab::verify::Report;
+using nlohmann::json;
+
+Pslg unit_square() {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+  g.first_index = 0;
+  return g;
+}
+
+// A hand-made run on the unit square: the bottom segment's piece at the corner (0,0) is
+// halved k times, each time because a circumcenter (rejected) inside its diametral disc
+// yielded to it. The midpoints end at x = 2^-k, where lfs is about 1 (the corner is a right
+// angle): lfs(p)/r grows like 2^k, so for large k the run breaks Lemma 5.4.3 and Lemma 2.5.4.
+struct HandRun {
+  Pslg input = unit_square();
+  TriMesh mesh;
+  std::vector<json> lines;
+  [[nodiscard]] std::string text() const {
+    std::string s;
+    for (const json& j : lines) s += j.dump() + "\n";
+    return s;
+  }
+};
+
+double dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+HandRun corner_run(int k) {
+  HandRun r;
+  std::vector<Point2> pts = r.input.points;
+  std::uint64_t step = 0;
+  for (Index i = 0; i < 4; ++i) {
+    r.lines.push_back({{"step", step++}, {"kind", "input"}, {"id", i}, {"x", pts[i].x}, {"y", pts[i].y}});
+  }
+  Index far = 1;  // the current piece is [0, far]
+  for (int i = 0; i < k; ++i) {
+    const double len = pts[far].x;
+    const Point2 c{len / 2, len / 4};  // inside the diametral disc of [0, far]
+    const std::uint64_t rejected_step = step;
+    r.lines.push_back({{"step", step++}, {"kind", "rejected"}, {"x", c.x}, {"y", c.y}, {"triangle", {0, far, 3}},
+                       {"circumradius", 1.0}, {"short_edge", {0, far}}, {"min_angle_deg", 10.0},
+                       {"encroached", json::array({json::array({0, far})})}, {"reason", "encroaches"}});
+    const Point2 m{len / 2, 0};
+    const Index id = static_cast<Index>(pts.size());
+    // The nearest committed point: (0,0) and the previous piece's end are equally near; the
+    // smaller id wins.
+    r.lines.push_back({{"step", step++}, {"kind", "midpoint"}, {"id", id}, {"x", m.x}, {"y", m.y},
+                       {"input_segment", 0}, {"subsegment", {0, far}}, {"radius", len / 2}, {"cause", "yield"},
+                       {"yield_to_step", rejected_step}, {"nearest", 0}, {"nearest_distance", dist(m, pts[0])}});
+    pts.push_back(m);
+    far = id;
+  }
+  r.mesh.points = pts;
+  r.mesh.first_index = 0;
+  // A fan from (0,1) over the bottom side's pieces, and the triangle at (1,1).
+  std::vector<Index> bottom{0};
+  for (Index v = static_cast<Index>(pts.size()) - 1; v >= 4; --v) bottom.push_back(v);
+  bottom.push_back(1);
+  for (std::size_t i = 0; i + 1 < bottom.size(); ++i) r.mesh.triangles.push_back({{bottom[i], bottom[i + 1], 3}});
+  r.mesh.triangles.push_back({{1, 2, 3}});
+  return r;
+}
+
+Report verify(const HandRun& run, const std::string& engine, std::vector<std::string> theorems = {"events"}) {
+  static EventLog log;  // Options::events must outlive the call
+  log = drlab::verify::parse_event_log(run.text(), "hand.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = engine;
+  o.theorems = std::move(theorems);
+  o.kappa_deg = 20.7;
+  o.kappa_hat_deg = 20;
+  return drlab::verify::verify_mesh(run.input, run.mesh, o);
+}
+
+CheckResult check(const Report& r, const std::string& name) {  // a copy: callers pass temporaries
+  const CheckResult* c = r.find(name);
+  if (c == nullptr) throw std::runtime_error("no check " + name);
+  return *c;
+}
+bool part_passed(const CheckResult& c, const std::string& part) {
+  for (const auto& p : c.details.at("parts")) {
+    if (p.at("part") == part) return p.at("passed").get<bool>();
+  }
+  throw std::runtime_error("no part " + part);
+}
+std::vector<std::string> failed_parts(const CheckResult& c) {
+  std::vector<std::string> out;
+  for (const auto& p : c.details.at("parts")) {
+    if (!p.at("passed").get<bool>()) out.push_back(p.at("part").get<std::string>());
+  }
+  return out;
+}
+bool applicable(const CheckResult& c) { return c.details.at("applicable").get<bool>(); }
+
+TEST(EventReplay, AHandMadeRunReplaysWithoutAFalseClaim) {
+  const Report r = verify(corner_run(3), "adaptive");
+  const CheckResult& replay = check(r, "event-replay");
+  EXPECT_TRUE(replay.passed) << replay.details.dump(1);
+  EXPECT_EQ(replay.details.at("events").get<int>(), 4 + 2 * 3);
+  EXPECT_TRUE(check(r, "complex").passed) << check(r, "complex").summary;
+}
+
+TEST(EventReplay, AWrongNearestPointFailsTheNearestPartOnly) {
+  HandRun run = corner_run(3);
+  run.lines[5]["nearest"] = 1;  // the first midpoint (0.5, 0): (0,0) and (1,0) tie, 0 is logged
+  const CheckResult& replay = check(verify(run, "adaptive"), "event-replay");
+  EXPECT_FALSE(replay.passed);
+  EXPECT_EQ(failed_parts(replay), std::vector<std::string>{"nearest"});
+}
+
+TEST(EventReplay, AFakeEncroachmentClaimFailsExactlyThatPart) {
+  HandRun run = corner_run(3);
+  run.lines[4]["y"] = 0.6;  // the rejected circumcenter (0.5, 0.6) is outside the disc of [0, 1]
+  const Report r = verify(run, "adaptive");
+  const CheckResult& replay = check(r, "event-replay");
+  EXPECT_FALSE(replay.passed);
+  EXPECT_EQ(failed_parts(replay), std::vector<std::string>{"rejected_encroaches"});
+  // With a false claim in the log, the grading checks say nothing (and say why).
+  EXPECT_FALSE(applicable(check(r, "lemma-5.4.3")));
+  EXPECT_TRUE(check(r, "lemma-5.4.3").passed);
+}
+
+TEST(EventReplay, AnEncroachingPointOutsideTheDiscFailsExactlyThatPart) {
+  HandRun run = corner_run(2);
+  // The second split claims (1,1) encroached [0, 4]: it does not.
+  run.lines[7]["cause"] = "encroached";
+  run.lines[7]["encroached_by"] = 2;
+  run.lines[7].erase("yield_to_step");
+  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+  run.lines[7]["encroached_by"] = 5;  // not yet committed
+  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+  run.lines[7]["encroached_by"] = 0;  // (0,0) is on the diametral circle of [0, 4]: closed disc only
+  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+}
+
+TEST(EventReplay, ASplitOfASubsegmentThatIsNotCurrentFails) {
+  HandRun run = corner_run(2);
+  run.lines[7]["subsegment"] = {0, 1};  // [0, 1] was split at step 5
+  EXPECT_FALSE(part_passed(check(verify(run, "adaptive"), "event-replay"), "subsegment"));
+}
+
+TEST(EventReplay, AFinalPointSetOtherThanTheMeshsFails) {
+  HandRun run = corner_run(2);
+  run.mesh.points.back().x *= 1.5;
+  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"final_set"});
+}
+
+TEST(EventReplay, AMalformedLineIsAnInputErrorNamingTheLine) {
+  const std::string text = corner_run(1).text() + "{\"step\": 6, \"kind\": \"midpoint\"}\n";
+  try {
+    (void)drlab::verify::parse_event_log(text, "bad.jsonl");
+    FAIL() << "no error";
+  } catch (const drlab::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.jsonl:7:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoTheCorner) {
+  const CheckResult& ok = check(verify(corner_run(1), "adaptive"), "lemma-5.4.3");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.summary;
+  const CheckResult& bad = check(verify(corner_run(12), "adaptive"), "lemma-5.4.3");
+  ASSERT_TRUE(applicable(bad));
+  EXPECT_FALSE(bad.passed);
+  // The worst midpoint is the last: x = 2^-12, r = 2^-13, lfs about 1.
+  const json& c = bad.details.at("cases")[0];
+  EXPECT_GT(c.at("empirical_constant").get<double>(), 4000);
+  EXPECT_EQ(c.at("worst_step").get<int>(), 4 + 2 * 12 - 1);
+  EXPECT_GT(c.at("violations").get<int>(), 0);
+}
+
+TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
+  const CheckResult& ok = check(verify(corner_run(1), "ruppert"), "lemma-2.5.4");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.summary;
+  const CheckResult& bad = check(verify(corner_run(12), "ruppert"), "lemma-2.5.4");
+  EXPECT_FALSE(bad.passed);
+  // q = (0,0), an input point: the second case.
+  EXPECT_GT(bad.details.at("cases")[1].at("violations").get<int>(), 0);
+  EXPECT_EQ(bad.details.at("cases")[0].at("events").get<int>(), 0);
+  // The rejected circumcenters are attempts: the third case saw them.
+  EXPECT_EQ(bad.details.at("cases")[2].at("events").get<int>(), 12);
+}
+
+TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
+  const Report r = verify(corner_run(12), "ruppert-shells");
+  for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
+    const CheckResult& c = check(r, name);
+    EXPECT_FALSE(applicable(c)) << name;
+    EXPECT_TRUE(c.passed) << name;
+    EXPECT_FALSE(c.details.at("hypothesis_not_met").get<std::string>().empty());
+  }
+}
+
+TEST(EventChecks, Claim231FailsForACommittedCircumcenterOutsideTheDomain) {
+  HandRun run = corner_run(2);
+  EXPECT_TRUE(check(verify(run, "adaptive"), "claim-2.3.1").passed);
+  const Point2 c{2, 2};
+  const Index id = static_cast<Index>(run.mesh.points.size());
+  // Its nearest committed point is (1,1), id 2.
+  run.lines.push_back({{"step", run.lines.size()}, {"kind", "circumcenter"}, {"id", id}, {"x", c.x}, {"y", c.y},
+                       {"triangle", {1, 2, 3}}, {"circumradius", 1.0}, {"short_edge", {1, 2}},
+                       {"min_angle_deg", 10.0}, {"encroached", json::array()}, {"nearest", 2},
+                       {"nearest_distance", std::sqrt(2.0)}});
+  run.mesh.points.push_back(c);  // a vertex of no triangle: the mesh still covers the square
+  const Report r = verify(run, "adaptive");
+  EXPECT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  EXPECT_TRUE(check(r, "complex").passed);
+  const CheckResult& claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim));
+  EXPECT_FALSE(claim.passed);
+  EXPECT_EQ(claim.witness.at("id").get<int>(), static_cast<int>(id));
+}
+
+// ---- the shipped engines' own logs ----------------------------------------------------------
+
+struct EngineLog {
+  Pslg meshed;
+  TriMesh mesh;
+  EventLog log;
+};
+
+EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle) {
+  drlab::engines::EngineOptions o;
+  o.engine = engine;
+  o.min_angle_deg = angle;
+  // Small budgets: a run that ends at the budget has a complete log of what it did, and the
+  // ping-pong-like inputs (fan) would otherwise run to the precision floor.
+  o.max_steiner = 3000;
+  std::ostringstream events;
+  o.events = &events;
+  EngineLog out;
+  out.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
+  out.mesh = drlab::engines::run_engine(input, o).mesh;
+  out.log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
+  return out;
+}
+
+TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
+  using drlab::engines::EngineId;
+  struct Engine {
+    EngineId id;
+    const char* name;
+    double angle;
+    bool closed_disc_constrained;
+  };
+  const Engine engines[] = {{EngineId::Ruppert, "ruppert", 20.7, false},
+                            {EngineId::RuppertShells, "ruppert-shells", 20.7, false},
+                            {EngineId::Adaptive, "adaptive", 26.45, false},
+                            {EngineId::AdaptiveShells, "adaptive-shells", 26.45, false},
+                            {EngineId::Miller, "miller", 26.45, true},
+                            {EngineId::Chew, "chew", 30, false}};
+  std::size_t applicable_checks = 0;
+  for (const char* family : {"recursion-2", "lake", "grid", "fan", "spiral", "augment-demo"}) {
+    const Pslg g = drlab::generators::generate(family, {}).pslg;
+    for (const Engine& e : engines) {
+      const EngineLog run = run_with_log(g, e.id, e.angle);
+      Options o;
+      o.events = &run.log;
+      o.engine = e.name;
+      o.theorems = {"events"};
+      o.constrained = e.closed_disc_constrained;
+      if (std::string(e.name).rfind("ruppert", 0) == 0) o.kappa_deg = e.angle;
+      else o.kappa_hat_deg = e.angle;
+      const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+      const CheckResult& replay = check(r, "event-replay");
+      EXPECT_TRUE(replay.passed) << family << " " << e.name << ": " << replay.summary << "\n" << replay.details.dump(1);
+      for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
+        const CheckResult& res = check(r, std::string(c.name));
+        EXPECT_TRUE(res.passed) << family << " " << e.name << " " << c.name << ": " << res.summary;
+        applicable_checks += applicable(res);
+      }
+    }
+  }
+  EXPECT_GT(applicable_checks, 0u);
+}
+
+}  // namespace

@@ -1,0 +1,455 @@
+#include "verify/event_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+
+#include "verify/constants.h"
+#include "verify/exact.h"
+#include "verify/outward.h"
+#include "verify/theorem_support.h"
+#include "verify/verifier.h"
+
+namespace drlab::verify {
+
+namespace {
+
+namespace K = constants;
+using basic::Part;
+
+bool assumption_holds(const nlohmann::json& a, const char* name) {
+  for (const auto& x : a.at("assumptions")) {
+    if (x.at("name") == name) return x.at("holds").get<bool>();
+  }
+  return false;
+}
+
+// One case of an inequality lfs(p) <= C * rhs(p), observed at each event it covers.
+struct Case {
+  std::string name;      // "midpoint provoked by an adjoining midpoint"
+  std::string claim;     // "lfs(p) <= (beta + C1) |p - q|"
+  double constant = 0;   // the thesis's C
+  std::size_t items = 0, violations = 0, exact_decisions = 0;
+  double empirical = -1;  // the largest lfs(p) / rhs(p) seen (a lower end of its enclosure)
+  std::uint64_t worst_step = 0;
+  Json worst_witness;
+  Json witnesses = Json::array();
+
+  // lfs(p) in `lfs`, rhs(p) in `rhs` (enclosures, not squared); `exact` gives
+  // (lfs(p)^2, rhs(p)^2) when the enclosures cannot decide.
+  void observe(const LoggedEvent& e, outward::Interval lfs, outward::Interval rhs,
+               const std::function<std::pair<Rational, Rational>()>& exact, const std::function<Json()>& witness) {
+    ++items;
+    const outward::Interval ratio = rhs.lo > 0 ? outward::divide_by_positive(lfs, rhs) : outward::Interval{lfs.lo > 0 ? outward::kInf : 0, outward::kInf};
+    bool violated = false;
+    if (ratio.hi <= constant) {
+      violated = false;
+    } else if (ratio.lo > constant) {
+      violated = true;
+    } else {
+      ++exact_decisions;
+      const auto [l2, r2] = exact();
+      violated = l2 > Rational(constant) * Rational(constant) * r2;
+    }
+    if (ratio.lo > empirical) {
+      empirical = ratio.lo;
+      worst_step = e.step;
+      worst_witness = witness();
+    }
+    if (violated) {
+      ++violations;
+      if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
+    }
+  }
+  [[nodiscard]] Json to_json() const {
+    Json j{{"case", name}, {"claim", claim}, {"events", items}, {"violations", violations},
+           {"thesis_constant", constant}};
+    j["empirical_constant"] = items > 0 ? Json(empirical) : Json(nullptr);
+    j["worst_ratio"] = items > 0 ? Json(empirical / constant) : Json(nullptr);
+    j["worst_step"] = items > 0 ? Json(worst_step) : Json(nullptr);
+    if (items > 0) j["worst"] = worst_witness;
+    j["exact_decisions"] = exact_decisions;
+    if (!witnesses.empty()) j["violation_witnesses"] = witnesses;
+    return j;
+  }
+};
+
+// What every per-event check requires of the run: a replay whose claims are all true, of the
+// whole log. Empty when it holds.
+std::string replay_not_met(const EventCheckInput& in) {
+  if (!in.replay.complete) return "the whole event log replayed (it was cut or stopped early)";
+  if (!in.replay.check.passed) return "an event log whose claims are true (the event-replay check failed)";
+  return {};
+}
+
+outward::Interval sqrt_of(outward::Interval d2) { return outward::sqrt(d2); }
+
+outward::Interval lfs_of(const EventCheckInput& in, const Point2& p) {
+  const auto [lo, hi] = in.lfs.enclose_lfs(p);
+  return {lo, hi};
+}
+Rational exact_lfs2(const EventCheckInput& in, const Point2& p) { return in.lfs.query(p).lfs2; }
+
+Json point_json(const EventReplay& r, Index v) {
+  return Json{{"id", v}, {"x", r.points[v].x}, {"y", r.points[v].y}, {"kind", to_string(r.kind[v])},
+              {"step", r.step[v]}};
+}
+Json event_witness(const LoggedEvent& e, const outward::Interval& lfs) {
+  return Json{{"step", e.step}, {"line", e.line}, {"kind", to_string(e.kind)}, {"x", e.p.x}, {"y", e.p.y},
+              {"lfs", lfs.lo}};
+}
+
+// The common shape of a per-event result.
+CheckResult finish(const char* name, const char* what, Json details, const std::vector<Case>& cases,
+                   std::vector<Part*> parts = {}) {
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  std::size_t items = 0, violations = 0;
+  Json cj = Json::array();
+  double worst = -1;
+  const Case* worst_case = nullptr;
+  for (const Case& c : cases) {
+    items += c.items;
+    violations += c.violations;
+    cj.push_back(c.to_json());
+    if (c.items > 0 && c.empirical / c.constant > worst) {
+      worst = c.empirical / c.constant;
+      worst_case = &c;
+    }
+  }
+  bool parts_ok = true;
+  Json pj = Json::array();
+  for (Part* p : parts) {
+    parts_ok = parts_ok && p->passed();
+    violations += p->count;
+    pj.push_back(p->to_json());
+  }
+  details["applicable"] = true;
+  details["events_checked"] = items;
+  details["cases"] = cj;
+  if (!parts.empty()) details["parts"] = pj;
+  r.details = std::move(details);
+  r.passed = violations == 0 && parts_ok;
+  if (worst_case != nullptr) {
+    r.worst = Json{{"ratio", worst}, {"case", worst_case->name}, {"step", worst_case->worst_step},
+                   {"empirical_constant", worst_case->empirical}, {"thesis_constant", worst_case->constant}};
+    r.witness = worst_case->violations > 0 ? worst_case->witnesses[0] : worst_case->worst_witness;
+  }
+  for (const Case& c : cases) {
+    if (c.violations > 0) r.witness = c.witnesses[0];
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
+                items, violations, worst);
+  r.summary = buf;
+  return r;
+}
+
+bool is_circumcenter_attempt(const LoggedEvent& e) {
+  // (QUALITY) commits p, or attempts to and yields: a circumcenter rejected for another reason
+  // (outside the domain, at the precision floor) was never an attempt of the thesis's algorithm.
+  return e.kind == LoggedKind::Circumcenter || (e.kind == LoggedKind::Rejected && e.reason == "encroaches");
+}
+
+// ---- Claim 2.3.1 ---------------------------------------------------------------------------
+
+CheckResult claim_2_3_1(const EventCheckInput& in) {
+  const char* name = "claim-2.3.1";
+  const char* what = "every committed circumcenter lies in the domain";
+  Json details{{"theorem", "Claim 2.3.1"}};
+  if (const std::string b = replay_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  for (const char* c : {"complex", "holes"}) {
+    const CheckResult* r = in.basic.find(c);
+    if (r == nullptr || !r->passed) {
+      return not_applicable(name, what, details,
+                            std::string("a mesh that covers exactly the domain (the ") + c + " check failed)");
+    }
+  }
+  // The mesh covers exactly the domain (complex + holes): a vertex lies in the closed domain
+  // when a mesh triangle uses it, and a committed point no triangle uses is outside it (the
+  // engines keep every committed point as a vertex: the final_set part of the replay).
+  std::vector<std::uint8_t> used(in.mesh.points.size(), 0);
+  for (const TriMesh::Triangle& t : in.mesh.triangles) {
+    for (Index v : t.v) {
+      if (v < used.size()) used[v] = 1;
+    }
+  }
+  Part part{"in_domain", "each committed circumcenter is a vertex of a triangle of the mesh, which covers exactly the "
+                         "domain"};
+  std::size_t items = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    if (e.kind != LoggedKind::Circumcenter) continue;
+    ++items;
+    if (e.id >= used.size() || used[e.id] == 0) {
+      part.add([&] { return Json{{"step", e.step}, {"line", e.line}, {"id", e.id}, {"x", e.p.x}, {"y", e.p.y}}; });
+    }
+  }
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  r.passed = part.passed();
+  details["applicable"] = true;
+  details["events_checked"] = items;
+  details["parts"] = Json::array({part.to_json()});
+  r.details = std::move(details);
+  r.worst = Json{{"outside", part.count}};
+  if (!part.witnesses.empty()) r.witness = part.witnesses[0];
+  r.summary = std::string(r.passed ? "holds" : "FAILS") + ": " + std::to_string(part.count) + " of " +
+              std::to_string(items) + " committed circumcenters outside the domain";
+  return r;
+}
+
+// ---- Lemma 2.5.4 ---------------------------------------------------------------------------
+
+CheckResult lemma_2_5_4(const EventCheckInput& in) {
+  const char* name = "lemma-2.5.4";
+  const char* what = "lfs(p) <= (beta + C1)|p - q|, (1 + sqrt2 C2)|p - q| or C2 |p - q| for each committed or "
+                     "attempted point p and its nearest predecessor q, by case";
+  Json details{{"theorem", "Lemma 2.5.4"}};
+  if (const std::string b = replay_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
+  if (in.options.engine != "ruppert") {
+    return not_applicable(name, what, details,
+                          "a run of the Delaunay Refinement Algorithm with midpoint splitting (engine ruppert: "
+                          "Chapter III proves the Encroachment Sequence Bound Hypothesis for it)");
+  }
+  if (!in.options.kappa_deg) return not_applicable(name, what, details, "the run's kappa (run.json or --kappa)");
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return not_applicable(name, what, details, "an input angle (theta*)");
+  const double theta = K::rad(a.at("theta_star_deg").get<double>());
+  const int degree = a.at("max_degree").at("degree").get<int>();
+  const double kappa = K::rad(*in.options.kappa_deg);
+  details["kappa_deg"] = *in.options.kappa_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  // ρ, β from each route whose hypothesis holds at this κ; both claims must hold, so the
+  // check uses the smaller constant of each case.
+  std::optional<double> c_provoked, c_other, c_circ;
+  Json routes = Json::array();
+  const auto route = [&](const char* theorem, const char* assumption, double rho, double beta) {
+    const bool holds = assumption_holds(a, assumption);
+    const std::optional<double> c1 = K::c1_generic(beta, rho, kappa), c2 = K::c2_generic(beta, rho, kappa);
+    Json j{{"theorem", theorem}, {"assumption", assumption}, {"assumption_holds", holds}, {"rho", rho}, {"beta", beta}};
+    j["kappa_max_deg"] = std::isfinite(K::kappa_max_generic(rho)) ? Json(K::deg(K::kappa_max_generic(rho))) : Json(nullptr);
+    j["C1"] = c1 ? Json(*c1) : Json(nullptr);
+    j["C2"] = c2 ? Json(*c2) : Json(nullptr);
+    routes.push_back(j);
+    if (!holds || !c1 || !c2) return;
+    const auto take = [](std::optional<double>& c, double v) { c = c ? std::min(*c, v) : v; };
+    take(c_provoked, beta + *c1);
+    take(c_other, 1 + std::sqrt(2.0) * *c2);
+    take(c_circ, *c2);
+  };
+  const double rho_c = K::rho_cosines(theta, std::max(1, degree));
+  route("Theorem 3.2.7", "Assumption 3.2.1", rho_c, 3 + 2 * rho_c);
+  route("Theorem 3.3.8", "Assumption 3.3.3", K::rho_lengths(theta), K::beta_lengths(theta));
+  details["routes"] = routes;
+  if (!c_provoked) {
+    return not_applicable(name, what, details,
+                          "Assumption 3.2.1 or 3.3.3 with kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence "
+                          "Bound Hypothesis through Theorem 3.2.7 or 3.3.8)");
+  }
+  std::vector<Case> cases(3);
+  cases[0] = {"midpoint, q a midpoint on an adjoining input segment that encroached its subsegment",
+              "lfs(p) <= (beta + C1) |p - q|", *c_provoked};
+  cases[1] = {"midpoint, q not such a midpoint", "lfs(p) <= (1 + sqrt2 C2) |p - q|", *c_other};
+  cases[2] = {"circumcenter (committed, or rejected because it encroaches)", "lfs(p) <= C2 |p - q|", *c_circ};
+  Part radius{"nearest_within_radius", "for a midpoint of a subsegment of radius r, |p - q| <= r (the lemma's second "
+                                       "inequality)"};
+  const EventReplay& r = in.replay;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    const bool midpoint = e.kind == LoggedKind::Midpoint;
+    if ((!midpoint && !is_circumcenter_attempt(e)) || x.nearest == kNoIndex) continue;
+    Case& c = !midpoint ? cases[2]
+              : provokes_as_adjoining_midpoint(in.input, r, x.nearest, e.input_segment, e.sub_a, e.sub_b) ? cases[0]
+                                                                                                         : cases[1];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const Index q = x.nearest;
+    c.observe(
+        e, lfs, sqrt_of(x.nearest_d2),
+        [&] {
+          Rational d2;
+          exact::squared_distance(e.p, r.points[q], d2);
+          return std::pair{exact_lfs2(in, e.p), d2};
+        },
+        [&] {
+          Json w = event_witness(e, lfs);
+          w["q"] = point_json(r, q);
+          w["distance"] = sqrt_of(x.nearest_d2).lo;
+          return w;
+        });
+    if (midpoint) {
+      Rational d2, l2;
+      exact::squared_distance(e.p, r.points[q], d2);
+      exact::squared_distance(r.points[e.sub_a], r.points[e.sub_b], l2);
+      if (4 * d2 > l2) radius.add([&] { return event_witness(e, lfs); });
+    }
+  }
+  return finish(name, what, std::move(details), cases, {&radius});
+}
+
+// ---- Chapter V: Lemma 5.4.3 and Theorem 5.4.4 ------------------------------------------------
+
+// The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
+// (QUALITY')) at κ̂ <= arcsin 2^(-7/6) on an input under Assumption 5.4.1. Sets mu; empty when
+// they hold.
+std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu) {
+  if (const std::string b = replay_not_met(in); !b.empty()) return b;
+  details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
+  if (in.options.engine != "adaptive") {
+    return "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive: midpoint splitting, (QUALITY') of "
+           "Section 5.1)";
+  }
+  if (!in.options.kappa_hat_deg) return "the run's kappa-hat (run.json or --kappa-hat)";
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
+  theta = K::rad(a.at("theta_star_deg").get<double>());
+  kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+  details["kappa_hat_max_deg"] = K::deg(limit);
+  if (!assumption_holds(a, "Assumption 5.4.1")) return "Assumption 5.4.1";
+  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
+  const std::optional<double> m = K::mu_5_4_3(theta, kappa_hat);
+  if (!m) return "kappa-hat < 30 degrees (eta finite)";
+  mu = *m;
+  details["mu"] = mu;
+  return {};
+}
+
+CheckResult lemma_5_4_3(const EventCheckInput& in) {
+  const char* name = "lemma-5.4.3";
+  const char* what = "lfs(p) <= mu r for every committed midpoint p of a subsegment of radius r";
+  Json details{{"theorem", "Lemma 5.4.3"}};
+  double theta = 0, kappa_hat = 0, mu = 0;
+  if (const std::string b = chapter5_not_met(in, details, theta, kappa_hat, mu); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  std::vector<Case> cases(1);
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = 4 eta (1 + 1/sin theta*)", mu};
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = outward::sqrt(outward::squared_distance(a.x, a.y, b.x, b.y)) * outward::point(0.5);
+    cases[0].observe(
+        e, lfs, radius,
+        [&] {
+          Rational l2;
+          exact::squared_distance(a, b, l2);
+          return std::pair{exact_lfs2(in, e.p), Rational(l2 / 4)};
+        },
+        [&] {
+          Json w = event_witness(e, lfs);
+          w["radius"] = radius.lo;
+          return w;
+        });
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+CheckResult theorem_5_4_4(const EventCheckInput& in) {
+  const char* name = "theorem-5.4.4";
+  const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
+                     "point p and every previously committed q, by case";
+  Json details{{"theorem", "Theorem 5.4.4"}};
+  double theta = 0, kappa_hat = 0, mu = 0;
+  if (const std::string b = chapter5_not_met(in, details, theta, kappa_hat, mu); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  const double c = K::c_5_4_4(kappa_hat, mu);
+  details["C"] = c;
+  std::vector<Case> cases(3);
+  cases[0] = {"midpoint, q an adjoining midpoint that encroached its subsegment (the nearest such q)",
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
+  cases[1] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
+  cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+  const EventReplay& r = in.replay;
+  // The nearest q of a case gives its largest lfs(p)/|p - q|: checking it checks every q.
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    if (e.kind == LoggedKind::Midpoint) {
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+        k.observe(
+            e, lfs, outward::sqrt(d2),
+            [&] {
+              Rational dd;
+              exact::squared_distance(e.p, r.points[q], dd);
+              return std::pair{exact_lfs2(in, e.p), dd};
+            },
+            [&] {
+              Json w = event_witness(e, lfs);
+              w["q"] = point_json(r, q);
+              return w;
+            });
+      };
+      if (x.nearest != kNoIndex && x.nearest != x.nearest_unprovoking) observe(cases[0], x.nearest, x.nearest_d2);
+      if (x.nearest_unprovoking != kNoIndex) observe(cases[1], x.nearest_unprovoking, x.unprovoking_d2);
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = outward::sqrt(outward::squared_distance(e.p.x, e.p.y, corner.x, corner.y));
+      cases[2].observe(
+          e, lfs, radius,
+          [&] {
+            Rational r2;
+            exact::squared_distance(e.p, corner, r2);
+            return std::pair{exact_lfs2(in, e.p), r2};
+          },
+          [&] {
+            Json w = event_witness(e, lfs);
+            w["circumradius"] = radius.lo;
+            return w;
+          });
+    }
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+}  // namespace
+
+const std::vector<EventCheck>& event_checks() {
+  static const std::vector<EventCheck> table = {
+      {"claim-2.3.1", "Claim 2.3.1", "every committed circumcenter lies in the domain", &claim_2_3_1},
+      {"lemma-2.5.4", "Lemma 2.5.4", "lfs(p) / |p - q| bounded by case for each committed or attempted point (ruppert)",
+       &lemma_2_5_4},
+      {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},
+      {"theorem-5.4.4", "Theorem 5.4.4", "lfs(p) / |p - q| and lfs(p) / r bounded by case (adaptive)", &theorem_5_4_4},
+  };
+  return table;
+}
+
+bool is_event_check_name(const std::string& name) {
+  if (name == "events") return true;
+  return std::any_of(event_checks().begin(), event_checks().end(), [&](const EventCheck& c) { return c.name == name; });
+}
+
+std::vector<const EventCheck*> select_event_checks(const std::vector<std::string>& names) {
+  std::vector<const EventCheck*> out;
+  const auto add = [&](const EventCheck* c) {
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  };
+  for (const std::string& n : names) {
+    if (n == "events" || n == "all") {
+      for (const EventCheck& c : event_checks()) add(&c);
+      continue;
+    }
+    for (const EventCheck& c : event_checks()) {
+      if (c.name == n) add(&c);
+    }
+  }
+  return out;
+}
+
+}  // namespace drlab::verify

@@ -1,0 +1,54 @@
+// Issue #12, requirement 2: the grading lemmas checked at every logged event of a run. Each
+// check reads the replay (verify/event_replay.h: the committed point set, the exact nearest
+// previously committed point, the current subsegments), the exact lfs of the input
+// (verify/lfs.h) and the input's classification (verify/assumptions.h), decides whether the
+// thesis's hypotheses hold for this run (the engine, its κ or κ̂, the input's assumptions, a
+// replay whose claims are all true) and, when they do, checks the inequality at every event it
+// is about. The result has the shape of the output theorems' (verify/theorems.h): applicable
+// or the hypothesis that fails, events checked, pass/fail, and per case of the claim the worst
+// observed ratio (left side / right side) with its step, the empirical constant (the largest
+// left/right-without-the-constant seen) beside the thesis's constant.
+//
+// `drlab verify INPUT MESH --events DIR/events.jsonl --theorems events|all|NAME,...`; the
+// engine and its angle parameter come from DIR/run.json (or --engine, --kappa, --kappa-hat).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/pslg.h"
+#include "verify/event_log.h"
+#include "verify/event_replay.h"
+#include "verify/lfs.h"
+#include "verify/theorems.h"
+#include "verify/verify.h"
+
+namespace drlab::verify {
+
+struct EventCheckInput {
+  const Pslg& input;
+  const TriMesh& mesh;
+  const Report& basic;
+  const Options& options;  // engine, kappa_deg / kappa_hat_deg
+  const LfsIndex& lfs;
+  const EventLog& log;
+  const EventReplay& replay;
+  const InputAssumptions& assumptions;
+};
+
+struct EventCheck {
+  std::string_view name;     // "lemma-2.5.4"
+  std::string_view theorem;  // "Lemma 2.5.4"
+  std::string_view what;
+  CheckResult (*run)(const EventCheckInput&);
+};
+
+// Every per-event check, in the order `--theorems events` runs them.
+const std::vector<EventCheck>& event_checks();
+// Is `name` a per-event check or the group "events"?
+bool is_event_check_name(const std::string& name);
+// The per-event checks among `names` ("events" and "all" expand to every one).
+std::vector<const EventCheck*> select_event_checks(const std::vector<std::string>& names);
+
+}  // namespace drlab::verify
