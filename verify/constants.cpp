@@ -81,9 +81,20 @@ std::optional<double> cardinality_2_5_7(double beta, double rho, double kappa) {
   return 2.0 * k * k / kPi;
 }
 
-double rho_cosines(double theta_star, int degree) { return std::pow(2.0 * std::cos(theta_star), degree - 1); }
-double rho_lengths(double theta_star) { return 1.0 / (2.0 * std::sin(theta_star / 2.0)); }
-double beta_lengths(double theta_star) { return 1.0 + rho_lengths(theta_star) * (1.0 + 4.0 / std::sin(theta_star)); }
+// Definition 2.5.3 asks for 1 <= rho: both formulas are read with theta* at most pi/3, the
+// largest lower bound the thesis asserts (Assumption 3.2.1 (a), "theta* <= pi/3": an input
+// with larger angles also has them all >= pi/3, and a larger bound "does not give any better
+// results"), where each is exactly 1. Read at an obtuse theta* the cosine formula would give
+// a negative or meaningless rho and the lengths formula one below 1, and Lemma 2.5.4's C1, C2
+// with them would be no bound at all (a corpus polygon with theta* = 140.5 degrees gave
+// C2 = -0.06; test_verify.Constants.RhoIsReadAtThetaStarAtMostPiOver3).
+double rho_cosines(double theta_star, int degree) {
+  return std::pow(2.0 * std::cos(std::min(theta_star, kPi / 3.0)), degree - 1);
+}
+double rho_lengths(double theta_star) { return 1.0 / (2.0 * std::sin(std::min(theta_star, kPi / 3.0) / 2.0)); }
+double beta_lengths(double theta_star) {
+  return 1.0 + rho_lengths(theta_star) * (1.0 + 4.0 / std::sin(std::min(theta_star, kPi / 3.0)));  // θ* ∧ π/3, as ρ
+}
 
 // ---- Chapter IV ---------------------------------------------------------------------------------
 double sigma_bounded_reduction(double theta_star, double gamma) { return std::sin(theta_star) / (2.0 * gamma - 1.0); }

@@ -46,7 +46,8 @@ std::optional<double> c2_generic(double beta, double rho, double kappa);
 std::optional<double> c1_generic(double beta, double rho, double kappa);
 // Corollary 2.5.7 (1): |P' \ P| ≤ 2(2(β + C₁) + 3)²/π ∫ 1/lfs².
 std::optional<double> cardinality_2_5_7(double beta, double rho, double kappa);
-// Theorem 3.2.7 (Corollary 3.2.6): ρ = (2 cos θ*)^(d−1), β = 3 + 2ρ.
+// Theorem 3.2.7 (Corollary 3.2.6): ρ = (2 cos θ*)^(d−1), β = 3 + 2ρ; both ρ's read θ* ∧ π/3
+// (Definition 2.5.3's 1 <= ρ; constants.cpp says why).
 double rho_cosines(double theta_star, int degree);
 // Theorem 3.3.8 (Lemma 3.3.7): ρ = 1/(2 sin(θ*/2)), β = 1 + ρ(1 + 4/sin θ*).
 double rho_lengths(double theta_star);

@@ -315,12 +315,14 @@ std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& t
   details["theta_star_deg"] = K::deg(theta);
   const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
   details["kappa_hat_max_deg"] = K::deg(limit);
-  if (!assumption_holds(a, "Assumption 5.4.1")) return "Assumption 5.4.1";
   if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
   const std::optional<double> m = K::mu_5_4_3(theta, kappa_hat);
   if (!m) return "kappa-hat < 30 degrees (eta finite)";
   mu = *m;
   details["mu"] = mu;
+  // Last, so that mu is known when only the input's assumption fails (Lemma 5.4.3 then
+  // still measures, without a verdict: Figure 22's fan breaks (a) by rounding alone).
+  if (!assumption_holds(a, "Assumption 5.4.1")) return "Assumption 5.4.1";
   return {};
 }
 
@@ -329,9 +331,12 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
   const char* what = "lfs(p) <= mu r for every committed midpoint p of a subsegment of radius r";
   Json details{{"theorem", "Lemma 5.4.3"}};
   double theta = 0, kappa_hat = 0, mu = 0;
-  if (const std::string b = chapter5_not_met(in, details, theta, kappa_hat, mu); !b.empty()) {
-    return not_applicable(name, what, details, b);
-  }
+  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu);
+  // When only the input's assumption fails, the ratios are still measured and reported under
+  // `measured_without_hypothesis` (no verdict): how lfs(m)/r behaves where the lemma says
+  // nothing (§5.4.1's fan, Figure 22: it grows like 1/theta*).
+  const bool measure_only = why == "Assumption 5.4.1";
+  if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
   std::vector<Case> cases(1);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = 4 eta (1 + 1/sin theta*)", mu};
   const EventReplay& r = in.replay;
@@ -353,6 +358,10 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
           w["radius"] = radius.lo;
           return w;
         });
+  }
+  if (measure_only) {
+    details["measured_without_hypothesis"] = cases[0].to_json();
+    return not_applicable(name, what, details, why);
   }
   return finish(name, what, std::move(details), cases);
 }

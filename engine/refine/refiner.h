@@ -308,28 +308,59 @@ class Refiner {
     }
   }
 
-  // The nearest other vertex to v (a nearest neighbour is always a Delaunay neighbour; in
-  // the constrained triangulation it is among the neighbours whenever the triangulation is
-  // Delaunay, which holds between (CONFORMALITY) phases; otherwise this is the nearest
-  // neighbour in the mesh). Chosen by exact distance comparison, the smaller id among
-  // equally near ones: a circumcenter is all but equidistant from its triangle's corners,
-  // and rounded distances would make the choice among them a rounding accident.
+  // The nearest other vertex to v, as the event log states it (docs/events.md: the insertion
+  // radius of §2.5, and what drlab verify's replay recomputes). Chosen by exact distance
+  // comparison, the smaller id among equally near ones: a circumcenter is all but equidistant
+  // from its triangle's corners, and rounded distances would make the choice among them a
+  // rounding accident.
+  //
+  // A nearest neighbour is a Delaunay neighbour, but the triangulation is only constrained
+  // Delaunay: while a subsegment is encroached (before (CONFORMALITY) has split it), and
+  // always for chew, a nearer vertex can hide behind a constrained edge, outside v's fan
+  // (verify's replay found such logs). So the fan's nearest only bounds the distance d; the
+  // search then visits every triangle that meets the closed disc of radius d about v, crossing
+  // constrained edges too (the triangles meeting a disc form a connected set inside the hull),
+  // and takes the exact nearest of their corners. In a Delaunay triangulation that is the fan
+  // and a few triangles beyond it.
   std::pair<Index, double> nearest_neighbour(Index v) {
     tri_.triangles_around(v, fan_);
     const Point2& pv = tri_.point(v);
     Index best = kNoIndex;
-    for (mesh::TriId t : fan_) {
-      for (Index u : tri_.tri(t).v) {
-        if (u == v || u == mesh::kGhost || u == best) continue;
-        if (best == kNoIndex) {
-          best = u;
-          continue;
-        }
-        const kernel::Sign s = kernel::compare_distance(pv, tri_.point(u), tri_.point(best));
-        if (s == kernel::Sign::Negative || (s == kernel::Sign::Zero && u < best)) best = u;
+    const auto consider = [&](Index u) {
+      if (u == v || u == mesh::kGhost || u == best) return;
+      if (best == kNoIndex) {
+        best = u;
+        return;
       }
+      const kernel::Sign s = kernel::compare_distance(pv, tri_.point(u), tri_.point(best));
+      if (s == kernel::Sign::Negative || (s == kernel::Sign::Zero && u < best)) best = u;
+    };
+    for (mesh::TriId t : fan_) {
+      for (Index u : tri_.tri(t).v) consider(u);
     }
     if (best == kNoIndex) return {kNoIndex, std::numeric_limits<double>::infinity()};
+    // Candidates only (the choice above is exact): an edge is crossed when its distance from
+    // v, in doubles, is within a relative 1e-9 of d.
+    const double reach = kernel::distance(tri_.point(best), pv) * (1 + 1e-9);
+    const auto edge_meets_disc = [&](const Point2& a, const Point2& b) {
+      const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+      double t = len2 > 0 ? ((pv.x - a.x) * dx + (pv.y - a.y) * dy) / len2 : 0;
+      t = std::clamp(t, 0.0, 1.0);
+      return std::hypot(a.x + t * dx - pv.x, a.y + t * dy - pv.y) <= reach;
+    };
+    near_visit_.assign(fan_.begin(), fan_.end());
+    for (std::size_t k = 0; k < near_visit_.size(); ++k) {
+      const mesh::Tri& tr = tri_.tri(near_visit_[k]);
+      for (int i = 0; i < 3; ++i) {
+        const Index a = tr.v[(i + 1) % 3], b = tr.v[(i + 2) % 3];
+        if (a == mesh::kGhost || b == mesh::kGhost) continue;
+        const mesh::TriId u = tr.n[i];
+        if (tri_.tri(u).is_ghost() || std::find(near_visit_.begin(), near_visit_.end(), u) != near_visit_.end()) continue;
+        if (!edge_meets_disc(tri_.point(a), tri_.point(b))) continue;
+        near_visit_.push_back(u);
+        for (Index w : tri_.tri(u).v) consider(w);
+      }
+    }
     return {best, kernel::distance(tri_.point(best), pv)};
   }
 
@@ -535,6 +566,7 @@ class Refiner {
   std::priority_queue<BadEntry> bad_heap_;
   std::uint64_t bad_counter_ = 0;
   std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
+  std::vector<mesh::TriId> near_visit_;  // nearest_neighbour: the triangles meeting its disc
   std::vector<std::uint32_t> found_;
   std::vector<policies::EncroachedSegment> found_segments_;
 };

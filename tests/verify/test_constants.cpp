@@ -102,6 +102,17 @@ TEST(Constants, LengthsThresholdIsTheTerminatorBound) {
   }
 }
 
+// Definition 2.5.3 needs rho >= 1: above pi/3 both formulas are read at theta* = pi/3, where
+// each is 1 (not the negative (2 cos 140.5 deg)^2-ish values an obtuse theta* would give).
+TEST(Constants, RhoIsReadAtThetaStarAtMostPiOver3) {
+  for (double td : {60.0, 75.0, 90.0, 140.5, 179.0}) {
+    for (int d = 1; d <= 7; ++d) EXPECT_NEAR(c::rho_cosines(rad(td), d), 1.0, 1e-12) << td << " " << d;
+    EXPECT_NEAR(c::rho_lengths(rad(td)), 1.0, 1e-12) << td;
+  }
+  EXPECT_GT(c::rho_lengths(rad(50)), 1.0);
+  EXPECT_NEAR(c::rho_cosines(rad(50), 3), std::pow(2 * std::cos(rad(50)), 2), 1e-12);
+}
+
 // l. 434 (Corollary 2.5.7's proof): "β + C₁ ≤ (β + ρ(1 + √2))/(1 − 2ρ√2 sin κ)" (it is an
 // equality for the C₁, C₂ of Lemma 2.5.4) and l. 372/418: max{β + C₁, 1 + √2 C₂, C₂} = β + C₁.
 TEST(Constants, Corollary257Algebra) {

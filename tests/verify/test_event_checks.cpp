@@ -13,6 +13,8 @@
 #include "engine/engines/domain.h"
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
+#include "generators/corpus.h"
+#include "generators/params.h"
 #include "generators/registry.h"
 #include "verify/event_checks.h"
 #include "verify/event_log.h"
@@ -201,20 +203,23 @@ TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoThe
 }
 
 TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
+  // The square (θ* = 90°, read as 60°: ρ = 1) at κ = 20.7°, just below arcsin(1/(2√2)) =
+  // 20.705°: C₂ is about 2.3e4, so it takes x = 2^-20 (lfs(p)/|p - q| about 1e6) to break it.
   const CheckResult& ok = check(verify(corner_run(1), "ruppert"), "lemma-2.5.4");
   ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
   EXPECT_TRUE(ok.passed) << ok.summary;
-  const CheckResult& bad = check(verify(corner_run(12), "ruppert"), "lemma-2.5.4");
+  EXPECT_TRUE(check(verify(corner_run(12), "ruppert"), "lemma-2.5.4").passed);
+  const CheckResult& bad = check(verify(corner_run(20), "ruppert"), "lemma-2.5.4");
   EXPECT_FALSE(bad.passed);
   // q = (0,0), an input point: the second case.
   EXPECT_GT(bad.details.at("cases")[1].at("violations").get<int>(), 0);
   EXPECT_EQ(bad.details.at("cases")[0].at("events").get<int>(), 0);
   // The rejected circumcenters are attempts: the third case saw them.
-  EXPECT_EQ(bad.details.at("cases")[2].at("events").get<int>(), 12);
+  EXPECT_EQ(bad.details.at("cases")[2].at("events").get<int>(), 20);
 }
 
 TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
-  const Report r = verify(corner_run(12), "ruppert-shells");
+  const Report r = verify(corner_run(20), "ruppert-shells");
   for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
     const CheckResult& c = check(r, name);
     EXPECT_FALSE(applicable(c)) << name;
@@ -251,13 +256,14 @@ struct EngineLog {
   EventLog log;
 };
 
-EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle) {
+EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle,
+                       std::uint64_t max_steiner = 3000) {
   drlab::engines::EngineOptions o;
   o.engine = engine;
   o.min_angle_deg = angle;
   // Small budgets: a run that ends at the budget has a complete log of what it did, and the
   // ping-pong-like inputs (fan) would otherwise run to the precision floor.
-  o.max_steiner = 3000;
+  o.max_steiner = max_steiner;
   std::ostringstream events;
   o.events = &events;
   EngineLog out;
@@ -304,6 +310,92 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
     }
   }
   EXPECT_GT(applicable_checks, 0u);
+}
+
+// Figure 22 (§5.4.1): on the fan of n segments, theta = pi/n, the adaptive algorithm's midpoints
+// percolate around the fan, and the last ones have lfs(m) about 1/2 but radius about theta:
+// the worst lfs(m)/r over committed midpoints grows in proportion to n. The fan breaks
+// Assumption 5.4.1 (a) by rounding alone (unit spokes from cos, sin are not exactly of equal
+// length), so Lemma 5.4.3 is measured without a verdict.
+double worst_midpoint_ratio(int n) {
+  const Pslg g = drlab::generators::generate("fan", {{"n", std::to_string(n)}}).pslg;
+  const EngineLog run = run_with_log(g, drlab::engines::EngineId::Adaptive, 26.45);
+  Options o;
+  o.events = &run.log;
+  o.engine = "adaptive";
+  o.kappa_hat_deg = 26.45;
+  o.theorems = {"lemma-5.4.3"};
+  const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+  EXPECT_TRUE(check(r, "event-replay").passed) << n;
+  const CheckResult c = check(r, "lemma-5.4.3");
+  EXPECT_EQ(c.details.at("hypothesis_not_met").get<std::string>(), "Assumption 5.4.1");
+  return c.details.at("measured_without_hypothesis").at("empirical_constant").get<double>();
+}
+
+TEST(EventChecks, Figure22FanMidpointLfsOverRadiusGrowsInProportionToN) {
+  std::vector<std::pair<int, double>> worst;
+  for (int n : {32, 64, 128, 256}) worst.emplace_back(n, worst_midpoint_ratio(n));
+  for (std::size_t i = 1; i < worst.size(); ++i) {
+    // Doubling n (halving theta) at least multiplies the worst ratio by 1.5 ...
+    EXPECT_GE(worst[i].second, 1.5 * worst[i - 1].second) << worst[i].first;
+    // ... and it stays above a fixed fraction of n: Omega(1/theta).
+    EXPECT_GE(worst[i].second, 0.2 * worst[i].first) << worst[i].first;
+  }
+  for (const auto& [n, w] : worst) std::printf("fan n = %d: worst lfs(m)/r = %.4g\n", n, w);
+}
+
+// Requirement 4 of issue #12: every shipped engine with an event log passes every applicable
+// per-event check on a seeded corpus of 200 inputs (drlab generate corpus --count 200 --seed 12).
+TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
+  using drlab::engines::EngineId;
+  const std::pair<EngineId, const char*> engines[] = {{EngineId::Ruppert, "ruppert"},
+                                                      {EngineId::RuppertShells, "ruppert-shells"},
+                                                      {EngineId::Adaptive, "adaptive"},
+                                                      {EngineId::AdaptiveShells, "adaptive-shells"},
+                                                      {EngineId::Miller, "miller"},
+                                                      {EngineId::Chew, "chew"}};
+  std::size_t inputs = 0, runs = 0, applicable_results = 0, events = 0;
+  for (std::size_t i = 0; i < 200; ++i) {
+    Pslg g;
+    bool made = false;
+    for (int redraw = 0; redraw < 16 && !made; ++redraw) {
+      const drlab::generators::CorpusItem item = drlab::generators::corpus_item(12, i, redraw);
+      try {
+        g = drlab::generators::generate(item.family, item.settings, item.seed).pslg;
+        made = true;
+      } catch (const drlab::generators::ParameterError&) {
+      }
+    }
+    ASSERT_TRUE(made) << i;
+    ++inputs;
+    for (const auto& [id, name] : engines) {
+      const std::string engine = name;
+      const double angle = engine.rfind("ruppert", 0) == 0 ? 20.7 : engine == "chew" ? 30 : 26.45;
+      const EngineLog run = run_with_log(g, id, angle, 1000);
+      Options o;
+      o.events = &run.log;
+      o.engine = engine;
+      o.theorems = {"events"};
+      o.constrained = engine == "miller" || engine == "chew";
+      if (engine.rfind("ruppert", 0) == 0) o.kappa_deg = angle;
+      else o.kappa_hat_deg = angle;
+      const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+      ++runs;
+      events += run.log.events.size();
+      const CheckResult replay = check(r, "event-replay");
+      ASSERT_TRUE(replay.passed) << "corpus item " << i << " " << engine << ": " << replay.summary << "\n"
+                                 << replay.details.dump(1);
+      for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
+        const CheckResult res = check(r, std::string(c.name));
+        EXPECT_TRUE(res.passed) << "corpus item " << i << " " << engine << " " << c.name << ": " << res.summary;
+        applicable_results += applicable(res);
+      }
+    }
+  }
+  std::printf("%zu inputs, %zu runs, %zu events, %zu applicable per-event results\n", inputs, runs, events,
+              applicable_results);
+  EXPECT_EQ(inputs, 200u);
+  EXPECT_GT(applicable_results, 0u);
 }
 
 }  // namespace

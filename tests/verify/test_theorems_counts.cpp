@@ -53,13 +53,20 @@ Report verify_with(const Grid& g, Options o) {
   return drlab::verify::verify_mesh(g.input, g.mesh, o);
 }
 
-// Corollary 2.5.7 (1) on the unit square (θ* = 90°, d = 2: Assumption 3.2.1 with ρ = 0, β = 3,
-// so the factor is 2(2·3 + 3)²/π = 51.57) and ∫ lfs⁻² = 8(1 - ln 2) = 2.455 (test_integrals):
-// the bound is 126.6 Steiner points at any κ. A 6 x 6 grid has 45 (passes, 0.36 of the bound),
-// a 12 x 12 one 165 (fails: too many points for the theorem, whatever the run).
+// Corollary 2.5.7 (1) on the unit square (θ* = 90°, d = 2), read at θ* ∧ π/3 (Definition
+// 2.5.3's ρ >= 1, verify/constants.cpp): Theorem 3.2.7's ρ = 1, β = 5 and Theorem 3.3.8's
+// ρ = 1, β = 1 + 5.62 both apply, the first gives the smaller factor. At κ = 5°:
+// C₂ = (1 + 12 sin κ)/(1 − 2√2 sin κ) = 2.715, C₁ = 1 + √2 C₂ = 4.840, factor
+// 2(2(β + C₁) + 3)²/π = 327.5, and ∫ lfs⁻² = 8(1 - ln 2) = 2.455 (test_integrals): the bound is
+// 804 Steiner points. A 6 x 6 grid has 45 (passes), a 30 x 30 one 957 (fails: too many points
+// for the theorem, whatever the run).
 TEST(TheoremCounts, Corollary257BoundsTheSteinerPointsOfTheSquare) {
   Options o;
-  o.kappa_deg = 20;
+  o.kappa_deg = 5;
+  const double sk = std::sin(5 * M_PI / 180);
+  const double c2 = (1 + 2 * (5 + 1) * sk) / (1 - 2 * std::sqrt(2.0) * sk);
+  const double c1 = 1 + std::sqrt(2.0) * c2;
+  const double factor = 2 * std::pow(2 * (5 + c1) + 3, 2) / M_PI;
   {
     const Grid g = grid(6);
     const Report r = verify_with(g, o);
@@ -67,12 +74,14 @@ TEST(TheoremCounts, Corollary257BoundsTheSteinerPointsOfTheSquare) {
     ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
     EXPECT_TRUE(c.passed) << c.summary;
     EXPECT_EQ(c.details.at("steiner_points"), 45);
-    EXPECT_NEAR(c.details.at("factor").get<double>(), 2 * 81 / M_PI, 1e-9);
+    EXPECT_NEAR(c.details.at("factor").get<double>(), factor, 1e-9 * factor);
   }
   {
-    const Grid g = grid(12);
+    const Grid g = grid(30);
     const Report r = verify_with(g, o);
     const auto& c = find(r, "corollary-2.5.7");
+    EXPECT_EQ(c.details.at("steiner_points"), 957);
+    EXPECT_GT(957, factor * 8 * (1 - std::log(2.0)));
     EXPECT_FALSE(c.passed) << c.summary;
     EXPECT_EQ(c.details.at("verdict"), "fails");
     EXPECT_TRUE(find(r, "mitchell-11").passed);  // only the count's bound is broken
