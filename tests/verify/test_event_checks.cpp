@@ -218,6 +218,28 @@ TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
   EXPECT_EQ(bad.details.at("cases")[2].at("events").get<int>(), 20);
 }
 
+TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointSplit) {
+  const CheckResult ok = check(verify(corner_run(6), "ruppert"), "claim-3.3.4");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.summary;
+  EXPECT_EQ(ok.details.at("events_checked").get<int>(), 12);
+  EXPECT_EQ(ok.details.at("exact_lengths").get<int>(), 12);
+  EXPECT_EQ(ok.details.at("deepest_k").get<int>(), 6);
+  // The claim as printed ("zero or an integral power of two") already fails here: split i >= 2
+  // makes [0, 2^-i] and [2^-i, 2^-(i-1)], each with an endpoint 2^i - 1 piece lengths from
+  // y = (1, 0): two pieces for each of the splits 2..6. The integer form the proof uses holds.
+  EXPECT_EQ(ok.details.at("printed_form").at("pieces_breaking_it").get<int>(), 10);
+  HandRun run = corner_run(1);
+  run.lines[5]["x"] = 0.3;  // split [0, 1] at 0.3, not at its midpoint
+  run.lines[5]["nearest_distance"] = 0.3;
+  run.mesh.points[4].x = 0.3;
+  const Report r = verify(run, "ruppert");
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult bad = check(r, "claim-3.3.4");
+  EXPECT_FALSE(bad.passed);
+  EXPECT_EQ(failed_parts(bad), std::vector<std::string>{"lengths"});
+}
+
 TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   const Report r = verify(corner_run(20), "ruppert-shells");
   for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
