@@ -15,7 +15,7 @@ namespace drlab::cli {
 
 namespace {
 struct VerifyArgs {
-  std::string input, prefix, out, augmented, events, run_json;
+  std::string input, prefix, out, augmented, events, run_json, reproducer;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
   double kappa_hat = 0;  // 0: not given
@@ -40,10 +40,14 @@ void add_verify_command(CLI::App& app, Runner& run) {
       "verify", "Check a mesh against its input with exact rational arithmetic: complex, Delaunay, conformality, "
                 "angles, holes");
   auto args = std::make_shared<VerifyArgs>();
-  sub->add_option("input", args->input, "Input PSLG (.poly)")->required()->check(CLI::ExistingFile);
-  sub->add_option("mesh", args->prefix, "Mesh prefix: reads PREFIX.node, PREFIX.ele (and PREFIX.poly if present)")
-      ->required();
-  sub->add_option("--out", args->out, "Write the JSON report here")->required();
+  // INPUT, MESH and --out are required except with --reproducer (checked in the run below).
+  sub->add_option("input", args->input, "Input PSLG (.poly)")->check(CLI::ExistingFile);
+  sub->add_option("mesh", args->prefix, "Mesh prefix: reads PREFIX.node, PREFIX.ele (and PREFIX.poly if present)");
+  auto* out_option = sub->add_option("--out", args->out, "Write the JSON report here");
+  sub->add_option("--reproducer", args->reproducer,
+                  "Re-check a violation reproducer that a failed per-event check wrote beside its report "
+                  "(REPORT.CHECK.reproducer.json), exactly and on its own; INPUT and MESH are then not read")
+      ->check(CLI::ExistingFile);
   sub->footer("Exit status: 0 every check passed; 1 a check failed; 2 bad input, mesh, option or --out (the "
               "message, on stderr, names the file and line or the option and its range).");
   sub->add_flag("--constrained", args->options.constrained,
@@ -116,7 +120,18 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(real_in(0, 1e6));
   auto* disc_option = sub->get_option("--disc");
-  run = [args, min_angle, max_angle, disc_option]() {
+  run = [args, min_angle, max_angle, disc_option, out_option]() {
+    // --out given (even as ''): checked like every command's output path, exit 2 naming it.
+    const bool out_given = out_option->count() > 0;
+    if (!args->reproducer.empty()) {
+      if (out_given) check_output_file(args->out);
+      return verify::run_reproducer_command(args->reproducer, args->out, std::cout, std::cerr);
+    }
+    if (args->input.empty() || args->prefix.empty() || !out_given) {
+      Diagnostics d;
+      d.add("drlab verify", 0, "INPUT, MESH and --out are required (or --reproducer FILE)");
+      throw InputError(std::move(d));
+    }
     check_output_file(args->out);  // an unusable --out is exit 2 before any work
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The

@@ -86,7 +86,8 @@ def main():
         vj = os.path.join(r["dir"], "verify.json")
         if os.path.exists(vj):
             for c in json.load(open(vj))["checks"]:
-                if "theorem" in c.get("details", {}):
+                # The per-event checks have their own table (experiments/events_table.py).
+                if "theorem" in c.get("details", {}) and not c["details"].get("per_event"):
                     names.add(c["name"])
     print("| input | check | " + " | ".join(engines) + " |")
     print("| --- | --- | " + " | ".join("---" for _ in engines) + " |")

@@ -9,7 +9,8 @@
 # theorem gives under the input's θ*), DIR/mesh.*, DIR/events.jsonl (engines with an event
 # log), DIR/mesh.png (ruppert, miller), DIR/verify.json (the exact verifier's report, in the
 # verify mode of the engine's row, certifying the guarantee's angle bounds, with the theorem
-# checks of --theorems output; results/main/theorems.md tabulates them); and for each Chapter IV
+# checks of --theorems output, and with an event log the per-event checks; results/main/theorems.md
+# and results/main/events.md tabulate them); and for each Chapter IV
 # augmenter AUG, cdt after it in DIR = results/main/INPUT/cdt+AUG (with DIR/augmented.poly,
 # verified with --augmented and --augmenter for Theorems 4.1.2 / 4.2.2). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
@@ -40,7 +41,7 @@ for e in json.load(sys.stdin)["engines"]:
 # the verifier's comparison with it is exact).
 verify_args() {  # run.json
   python3 - "$1" <<'PY'
-import json, sys
+import json, os, sys
 run = json.load(open(sys.argv[1]))
 g = run["guarantee"]
 args = ["--constrained"] if g["verify_mode"] == "constrained" else ["--disc", run["parameters"]["disc"]]
@@ -48,7 +49,14 @@ if g["min_angle_deg"] is not None:
     args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
 if g["max_angle_deg"] is not None:
     args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
-args += ["--theorems", "output"]  # the theorem checks of verify/theorems.h (README, "Theorem checks")
+# The theorem checks of verify/theorems.h (README, "Theorem checks"); with an event log, the
+# per-event checks of verify/event_checks.h too (README, "Per-event checks"; engine, kappa and
+# disc read from run.json beside the log; results/main/events.md tabulates them).
+events = os.path.join(os.path.dirname(sys.argv[1]), "events.jsonl")
+if os.path.exists(events):
+    args += ["--theorems", "all", "--events", events]
+else:
+    args += ["--theorems", "output"]
 # The count checks' ratios refined to a 100 % gap (upper <= 2 x lower) even where the verdict
 # is decided sooner: the table reports how far the counts are from the bounds.
 args += ["--integral-to-gap", "--integral-gap", "1"]
@@ -59,7 +67,6 @@ if g["theorem"] == "adaptive":  # Lemma 5.5.3 is about an adaptive engine's outp
 if run["engine"] == "ruppert" and run["parameters"]["augment"] in (None, "none"):
     args += ["--kappa", repr(run["parameters"]["min_angle_deg"])]
 if run["files"].get("augmented"):  # Theorems 4.1.2 / 4.2.2 read the augmented PSLG it meshed
-    import os
     args += ["--augmented", os.path.join(os.path.dirname(sys.argv[1]), run["files"]["augmented"]),
              "--augmenter", run["parameters"]["augment"]]
 print(" ".join(args))
@@ -131,6 +138,10 @@ echo "results under $OUT (summary: $OUT/summary.json)"
 # The theorem checks' table (README, "Theorem checks"), from the verify.json files.
 python3 experiments/theorems_table.py "$OUT/summary.json" > "$OUT/theorems.md"
 echo "theorem checks: $OUT/theorems.md"
+
+# The per-event checks' table per engine (issue #12; README, "Per-event checks").
+python3 experiments/events_table.py "$OUT/summary.json" --json "$OUT/events.json" > "$OUT/events.md"
+echo "per-event checks: $OUT/events.md (and events.json)"
 
 # The section 2.4 claims table (README, "The engines against the thesis's claims").
 mkdir -p results/failure-inputs

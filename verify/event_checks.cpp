@@ -27,6 +27,12 @@ bool assumption_holds(const nlohmann::json& a, const char* name) {
   return false;
 }
 
+// The right side's geometry: rhs(p) = |a - b|, halved when `half` (a subsegment's radius).
+struct RhsSpec {
+  Point2 a, b;
+  bool half = false;
+};
+
 // One case of an inequality lfs(p) <= C * rhs(p), observed at each event it covers.
 struct Case {
   std::string name;      // "midpoint provoked by an adjoining midpoint"
@@ -38,10 +44,11 @@ struct Case {
   Json worst_witness;
   Json witnesses = Json::array();
 
-  // lfs(p) in `lfs`, rhs(p) in `rhs` (enclosures, not squared); `exact` gives
-  // (lfs(p)^2, rhs(p)^2) when the enclosures cannot decide.
-  void observe(const LoggedEvent& e, outward::Interval lfs, outward::Interval rhs,
-               const std::function<std::pair<Rational, Rational>()>& exact, const std::function<Json()>& witness) {
+  // lfs(p) in `lfs`, rhs(p) in `rhs` (enclosures, not squared), rhs(p) = |spec.a - spec.b|
+  // (halved when spec.half); the exact lfs(p)^2 and rhs(p)^2 decide when the enclosures cannot.
+  // The first violation is kept as a reproducer seed (verify/reproducer.h).
+  void observe(const LoggedEvent& e, outward::Interval lfs, outward::Interval rhs, const RhsSpec& spec,
+               const LfsIndex& index, const std::function<Json()>& witness) {
     ++items;
     const outward::Interval ratio = rhs.lo > 0 ? outward::divide_by_positive(lfs, rhs) : outward::Interval{lfs.lo > 0 ? outward::kInf : 0, outward::kInf};
     bool violated = false;
@@ -51,8 +58,10 @@ struct Case {
       violated = true;
     } else {
       ++exact_decisions;
-      const auto [l2, r2] = exact();
-      violated = l2 > Rational(constant) * Rational(constant) * r2;
+      Rational r2;
+      exact::squared_distance(spec.a, spec.b, r2);
+      if (spec.half) r2 /= 4;
+      violated = index.query(e.p).lfs2 > Rational(constant) * Rational(constant) * r2;
     }
     if (ratio.lo > empirical) {
       empirical = ratio.lo;
@@ -62,8 +71,39 @@ struct Case {
     if (violated) {
       ++violations;
       if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
+      if (seed.is_null()) {
+        seed = Json{{"form", "lfs"}, {"case", name},     {"claim", claim},       {"constant", constant}, {"step", e.step},
+                    {"line", e.line},   {"kind", to_string(e.kind)}, {"p", {e.p.x, e.p.y}},
+                    {"rhs", {{"a", {spec.a.x, spec.a.y}}, {"b", {spec.b.x, spec.b.y}}, {"half", spec.half}}},
+                    {"lfs", lfs.lo},    {"rhs_value", rhs.lo}};
+      }
     }
   }
+  // A ratio left/right (its lower end `ratio_lo`) whose violation the caller decided exactly;
+  // `seed` is what the reproducer of its first violation holds (verify/reproducer.h).
+  void observe_ratio(const LoggedEvent& e, double ratio_lo, bool violated, const std::function<Json()>& witness,
+                     const std::function<Json()>& make_seed) {
+    ++items;
+    if (ratio_lo > empirical) {
+      empirical = ratio_lo;
+      worst_step = e.step;
+      worst_witness = witness();
+    }
+    if (violated) {
+      ++violations;
+      if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
+      if (seed.is_null()) {
+        seed = make_seed();
+        seed["case"] = name;
+        seed["claim"] = claim;
+        seed["constant"] = constant;
+        seed["step"] = e.step;
+        seed["line"] = e.line;
+        seed["kind"] = to_string(e.kind);
+      }
+    }
+  }
+  Json seed;  // the first violation: what a reproducer needs
   [[nodiscard]] Json to_json() const {
     Json j{{"case", name}, {"claim", claim}, {"events", items}, {"violations", violations},
            {"thesis_constant", constant}};
@@ -91,7 +131,6 @@ outward::Interval lfs_of(const EventCheckInput& in, const Point2& p) {
   const auto [lo, hi] = in.lfs.enclose_lfs(p);
   return {lo, hi};
 }
-Rational exact_lfs2(const EventCheckInput& in, const Point2& p) { return in.lfs.query(p).lfs2; }
 
 Json point_json(const EventReplay& r, Index v) {
   return Json{{"id", v}, {"x", r.points[v].x}, {"y", r.points[v].y}, {"kind", to_string(r.kind[v])},
@@ -140,7 +179,12 @@ CheckResult finish(const char* name, const char* what, Json details, const std::
     r.witness = worst_case->violations > 0 ? worst_case->witnesses[0] : worst_case->worst_witness;
   }
   for (const Case& c : cases) {
-    if (c.violations > 0) r.witness = c.witnesses[0];
+    if (c.violations > 0) {
+      r.witness = c.witnesses[0];
+      // What `drlab verify --reproducer` re-checks on its own (verify/reproducer.h); the caller
+      // (verify_cli.cpp) adds the input and the options and writes it beside the report.
+      if (!r.details.contains("violation")) r.details["violation"] = c.seed;
+    }
   }
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
@@ -316,6 +360,111 @@ CheckResult claim_3_3_4(const EventCheckInput& in) {
   return res;
 }
 
+// ---- Lemma 3.3.6 ---------------------------------------------------------------------------
+
+// Lemma 3.3.6: a midpoint p whose subsegment (radius r_p) was encroached by a committed midpoint
+// q (radius r_q) on an adjoining input segment, the two meeting at x with angle theta, has
+// r_q <= r_p and |p - q| >= 2 r_q sin(theta/2). Both are decided exactly (the radii from the
+// split subsegments' endpoints, the second by lemma_3_3_6_separation_holds). Like Claim 3.3.4
+// the lemma is about exact midpoints and the engine's are rounded to doubles, and both sides
+// are equal in symmetric configurations (two equal segments halved alike; p and q at the same
+// distance from x), so an exact failure by at most 8 ulps of the coordinates is counted as
+// `within_rounding`, reported, and not a violation.
+CheckResult lemma_3_3_6(const EventCheckInput& in) {
+  const char* name = "lemma-3.3.6";
+  const char* what = "a midpoint p provoked by a committed midpoint q on an adjoining input segment (angle theta) "
+                     "has r_q <= r_p and |p - q| >= 2 r_q sin(theta/2)";
+  Json details{{"theorem", "Lemma 3.3.6"}};
+  if (const std::string b = replay_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
+  // Chapter III proves it for the Delaunay Refinement Algorithm; §5.4 (before Lemma 5.4.2)
+  // carries it to the adaptive variant, which differs only in its test for skinny angles.
+  if (in.options.engine != "ruppert" && in.options.engine != "adaptive") {
+    return not_applicable(name, what, details, "midpoint splitting (engine ruppert or adaptive)");
+  }
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind == LoggedKind::Augment || e.kind == LoggedKind::Presplit || e.kind == LoggedKind::SegmentOffCenter) {
+      return not_applicable(name, what, details,
+                            std::string("every split a midpoint split of an input segment (the log has a ") +
+                                to_string(e.kind) + " split)");
+    }
+  }
+  const nlohmann::json& a = in.assumptions.get();
+  if (!assumption_holds(a, "Assumption 3.3.3")) return not_applicable(name, what, details, "Assumption 3.3.3");
+  std::vector<Case> cases(2);
+  cases[0] = {"radius order", "r_q / r_p <= 1", 1};
+  cases[1] = {"separation", "2 r_q sin(theta/2) / |p - q| <= 1", 1};
+  std::size_t rounding[2] = {0, 0};
+  const EventReplay& r = in.replay;
+  using LD = long double;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    if (e.kind != LoggedKind::Midpoint || e.cause != LoggedCause::Encroached || e.encroached_by == kNoIndex) continue;
+    const Index q = e.encroached_by;
+    if (q >= r.kind.size() || r.kind[q] != LoggedKind::Midpoint) continue;
+    const int t = r.segment[q];
+    if (t < 0 || t == e.input_segment || e.input_segment < 0) continue;
+    const Segment& sp = in.input.segments[static_cast<std::size_t>(e.input_segment)];
+    const Segment& sq = in.input.segments[static_cast<std::size_t>(t)];
+    Index xi = kNoIndex;
+    if (sp.a == sq.a || sp.a == sq.b) xi = sp.a;
+    else if (sp.b == sq.a || sp.b == sq.b) xi = sp.b;
+    if (xi == kNoIndex) continue;  // disjoint segments: not the lemma's case
+    const Point2& x = in.input.points[xi];
+    const Point2& y = in.input.points[sp.a == xi ? sp.b : sp.a];
+    const Point2& z = in.input.points[sq.a == xi ? sq.b : sq.a];
+    const LoggedEvent& eq = in.log.events[r.event[q]];
+    const Point2 &pa = r.points[e.sub_a], &pb = r.points[e.sub_b];
+    const Point2 &qc = r.points[eq.sub_a], &qd = r.points[eq.sub_b];
+    const Point2& qp = r.points[q];
+    Rational lp2, lq2, d2;
+    exact::squared_distance(pa, pb, lp2);
+    exact::squared_distance(qc, qd, lq2);
+    exact::squared_distance(e.p, qp, d2);
+    const LD rp = std::sqrt(static_cast<LD>(exact::approx(lp2))) / 2;
+    const LD rq = std::sqrt(static_cast<LD>(exact::approx(lq2))) / 2;
+    const LD dist = std::sqrt(static_cast<LD>(exact::approx(d2)));
+    const LD ux = static_cast<LD>(y.x) - x.x, uy = static_cast<LD>(y.y) - x.y;
+    const LD vx = static_cast<LD>(z.x) - x.x, vy = static_cast<LD>(z.y) - x.y;
+    const LD cos_theta = std::clamp((ux * vx + uy * vy) / (std::hypot(ux, uy) * std::hypot(vx, vy)), LD(-1), LD(1));
+    const LD bound = 2 * rq * std::sqrt((1 - cos_theta) / 2);  // 2 r_q sin(theta/2)
+    double big = 0;
+    for (const Point2* u : {&e.p, &qp, &pa, &pb, &qc, &qd, &x}) big = std::max({big, std::abs(u->x), std::abs(u->y)});
+    const LD slack = 8 * static_cast<LD>(basic::ulp_of(big));
+    const auto witness = [&] {
+      Json w{{"step", e.step}, {"line", e.line}, {"p", {e.p.x, e.p.y}}, {"q", point_json(r, q)},
+             {"r_p", static_cast<double>(rp)}, {"r_q", static_cast<double>(rq)}, {"distance", static_cast<double>(dist)},
+             {"theta_deg", static_cast<double>(std::acos(cos_theta) * 180 / std::acos(LD(-1)))}};
+      return w;
+    };
+    const auto seed = [&] {
+      return Json{{"form", "lemma-3.3.6"},
+                  {"p", {e.p.x, e.p.y}}, {"p_subsegment", {{pa.x, pa.y}, {pb.x, pb.y}}},
+                  {"q", {qp.x, qp.y}},   {"q_subsegment", {{qc.x, qc.y}, {qd.x, qd.y}}},
+                  {"x", {x.x, x.y}},     {"y", {y.x, y.y}}, {"z", {z.x, z.y}},
+                  {"r_p", static_cast<double>(rp)}, {"r_q", static_cast<double>(rq)},
+                  {"distance", static_cast<double>(dist)}};
+    };
+    // r_q <= r_p: |c - d|^2 <= |a - b|^2.
+    bool bad = lq2 > lp2;
+    if (bad && 2 * (rq - rp) <= slack) {
+      bad = false;
+      ++rounding[0];
+    }
+    cases[0].observe_ratio(e, static_cast<double>(rq / rp), bad, witness, seed);
+    bad = !lemma_3_3_6_separation_holds(e.p, qp, lq2 / 4, x, y, z);
+    if (bad && bound - dist <= slack) {
+      bad = false;
+      ++rounding[1];
+    }
+    cases[1].observe_ratio(e, dist > 0 ? static_cast<double>(bound / dist) : INFINITY, bad, witness, seed);
+  }
+  details["within_rounding"] = Json{{"radius_order", rounding[0]}, {"separation", rounding[1]},
+                                    {"note", "exact failures by at most 8 ulps of the coordinates (rounded midpoints), "
+                                             "not counted as violations"}};
+  return finish(name, what, std::move(details), cases);
+}
+
 // ---- Lemma 2.5.4 ---------------------------------------------------------------------------
 
 CheckResult lemma_2_5_4(const EventCheckInput& in) {
@@ -384,12 +533,7 @@ CheckResult lemma_2_5_4(const EventCheckInput& in) {
     const outward::Interval lfs = lfs_of(in, e.p);
     const Index q = x.nearest;
     c.observe(
-        e, lfs, sqrt_of(x.nearest_d2),
-        [&] {
-          Rational d2;
-          exact::squared_distance(e.p, r.points[q], d2);
-          return std::pair{exact_lfs2(in, e.p), d2};
-        },
+        e, lfs, sqrt_of(x.nearest_d2), RhsSpec{e.p, r.points[q]}, in.lfs,
         [&] {
           Json w = event_witness(e, lfs);
           w["q"] = point_json(r, q);
@@ -459,12 +603,7 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
     const outward::Interval lfs = lfs_of(in, e.p);
     const outward::Interval radius = outward::sqrt(outward::squared_distance(a.x, a.y, b.x, b.y)) * outward::point(0.5);
     cases[0].observe(
-        e, lfs, radius,
-        [&] {
-          Rational l2;
-          exact::squared_distance(a, b, l2);
-          return std::pair{exact_lfs2(in, e.p), Rational(l2 / 4)};
-        },
+        e, lfs, radius, RhsSpec{a, b, true}, in.lfs,
         [&] {
           Json w = event_witness(e, lfs);
           w["radius"] = radius.lo;
@@ -503,12 +642,7 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
       const outward::Interval lfs = lfs_of(in, e.p);
       const auto observe = [&](Case& k, Index q, outward::Interval d2) {
         k.observe(
-            e, lfs, outward::sqrt(d2),
-            [&] {
-              Rational dd;
-              exact::squared_distance(e.p, r.points[q], dd);
-              return std::pair{exact_lfs2(in, e.p), dd};
-            },
+            e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs,
             [&] {
               Json w = event_witness(e, lfs);
               w["q"] = point_json(r, q);
@@ -522,12 +656,7 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
       const outward::Interval lfs = lfs_of(in, e.p);
       const outward::Interval radius = outward::sqrt(outward::squared_distance(e.p.x, e.p.y, corner.x, corner.y));
       cases[2].observe(
-          e, lfs, radius,
-          [&] {
-            Rational r2;
-            exact::squared_distance(e.p, corner, r2);
-            return std::pair{exact_lfs2(in, e.p), r2};
-          },
+          e, lfs, radius, RhsSpec{e.p, corner}, in.lfs,
           [&] {
             Json w = event_witness(e, lfs);
             w["circumradius"] = radius.lo;
@@ -540,11 +669,33 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
 
 }  // namespace
 
+bool lemma_3_3_6_separation_holds(const Point2& p, const Point2& q, const Rational& rq2, const Point2& x,
+                                  const Point2& y, const Point2& z) {
+  // |p - q|^2 >= 4 r_q^2 sin^2(theta/2) = 2 r_q^2 (1 - cos theta), cos theta = dot / sqrt(N),
+  // dot = (y - x).(z - x), N = |y - x|^2 |z - x|^2 > 0. Multiplied by sqrt(N):
+  // A sqrt(N) + C >= 0 with A = |p - q|^2 - 2 r_q^2, C = 2 r_q^2 dot; decided by signs and,
+  // when they differ, by comparing A^2 N with C^2.
+  Rational d2, dot, ly, lz;
+  exact::squared_distance(p, q, d2);
+  exact::dot(x, y, z, dot);
+  exact::squared_distance(x, y, ly);
+  exact::squared_distance(x, z, lz);
+  const Rational A = d2 - 2 * rq2;
+  const Rational C = 2 * rq2 * dot;
+  const int sa = A.sign(), sc = C.sign();
+  if (sa >= 0 && sc >= 0) return true;
+  if (sa <= 0 && sc <= 0) return false;  // at least one negative, neither positive
+  const Rational a2n = A * A * ly * lz, c2 = C * C;
+  return sa > 0 ? a2n >= c2 : c2 >= a2n;
+}
+
 const std::vector<EventCheck>& event_checks() {
   static const std::vector<EventCheck> table = {
       {"claim-2.3.1", "Claim 2.3.1", "every committed circumcenter lies in the domain", &claim_2_3_1},
       {"claim-3.3.4", "Claim 3.3.4", "every current segment is |x - y|/2^k long at integer multiples of it (midpoint "
        "splitting)", &claim_3_3_4},
+      {"lemma-3.3.6", "Lemma 3.3.6", "r_q <= r_p and |p - q| >= 2 r_q sin(theta/2) for a midpoint provoked by an "
+       "adjoining midpoint (midpoint splitting)", &lemma_3_3_6},
       {"lemma-2.5.4", "Lemma 2.5.4", "lfs(p) / |p - q| bounded by case for each committed or attempted point (ruppert)",
        &lemma_2_5_4},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},

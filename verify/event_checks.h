@@ -20,6 +20,7 @@
 #include "engine/core/pslg.h"
 #include "verify/event_log.h"
 #include "verify/event_replay.h"
+#include "verify/exact.h"
 #include "verify/lfs.h"
 #include "verify/theorems.h"
 #include "verify/verify.h"
@@ -43,6 +44,12 @@ struct EventCheck {
   std::string_view what;
   CheckResult (*run)(const EventCheckInput&);
 };
+
+// Lemma 3.3.6's second inequality, exactly: |p - q| >= 2 r_q sin(theta/2), r_q^2 = rq2, theta
+// the angle yxz (the input segments (x, y) of p and (x, z) of q). Shared by the check and the
+// reproducer's re-check (verify/reproducer.cpp).
+bool lemma_3_3_6_separation_holds(const Point2& p, const Point2& q, const Rational& rq2, const Point2& x,
+                                  const Point2& y, const Point2& z);
 
 // Every per-event check, in the order `--theorems events` runs them.
 const std::vector<EventCheck>& event_checks();

@@ -157,6 +157,9 @@ Report Verifier::run() {
     for (const EventCheck* c : event_theorems) {
       const auto t0 = std::chrono::steady_clock::now();
       report.checks.push_back(c->run(ei));
+      // Marks it for readers that tabulate the per-event checks apart from the output
+      // theorems (experiments/events_table.py).
+      report.checks.back().details["per_event"] = true;
       timings[std::string(c->name)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     lap("event_checks");

@@ -1,6 +1,8 @@
 #include "verify/verify_cli.h"
 
 #include <cstdio>
+#include <fstream>
+#include <vector>
 #include <ostream>
 #include <stdexcept>
 
@@ -8,6 +10,7 @@
 #include "engine/core/diagnostics.h"
 #include "engine/core/io.h"
 #include "verify/event_log.h"
+#include "verify/reproducer.h"
 
 namespace drlab::verify {
 
@@ -49,16 +52,66 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
     errors << "verify: " << e.what() << '\n';
     return 2;
   }
+  std::vector<std::string> reproducers;
   if (!out_json.empty()) {
     try {
       write_file_atomically(out_json, report.to_json().dump(2) + "\n");
+      // Each violated per-event inequality: its reproducer beside the report (REPORT stem +
+      // ".CHECK.reproducer.json"), which `drlab verify --reproducer` re-checks on its own.
+      const std::string stem = out_json.size() > 5 && out_json.ends_with(".json") ? out_json.substr(0, out_json.size() - 5) : out_json;
+      for (const CheckResult& c : report.checks) {
+        const nlohmann::json r = make_reproducer(c, input, opts);
+        if (r.is_null()) continue;
+        reproducers.push_back(stem + "." + c.name + ".reproducer.json");
+        write_file_atomically(reproducers.back(), r.dump(2) + "\n");
+      }
     } catch (const OutputError& e) {
       errors << "verify: " << e.what() << '\n';
       return 2;
     }
   }
   print_summary(report, log);
+  for (const std::string& r : reproducers) log << "reproducer: " << r << " (drlab verify --reproducer " << r << ")\n";
   return report.passed() ? 0 : 1;
+}
+
+int run_reproducer_command(const std::string& reproducer_json, const std::string& out_json, std::ostream& log,
+                           std::ostream& errors) {
+  nlohmann::json j;
+  {
+    std::ifstream in(reproducer_json, std::ios::binary);
+    if (in) j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (!in || j.is_discarded()) {
+      errors << reproducer_json << ": cannot be read as JSON\n";
+      return 2;
+    }
+  }
+  Recheck r;
+  try {
+    r = recheck_reproducer(j);
+  } catch (const std::exception& e) {
+    errors << reproducer_json << ": " << e.what() << '\n';
+    return 2;
+  }
+  if (!out_json.empty()) {
+    try {
+      write_file_atomically(out_json, r.report.dump(2) + "\n");
+    } catch (const OutputError& e) {
+      errors << "verify: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  log << (r.violated ? "FAIL  " : "PASS  ") << r.report.value("check", "") << " at step " << r.report.value("step", 0)
+      << ": ";
+  if (r.report.contains("lfs")) {
+    log << "lfs(p) = " << r.report.at("lfs").dump() << ", C rhs = " << r.report.at("constant").get<double>() << " x "
+        << r.report.at("rhs").get<double>();
+  } else {
+    log << "r_q <= r_p " << (r.report.at("radius_order_holds").get<bool>() ? "holds" : "fails")
+        << ", |p - q| >= 2 r_q sin(theta/2) " << (r.report.at("separation_holds").get<bool>() ? "holds" : "fails");
+  }
+  log << (r.violated ? " (violated, exactly)" : " (holds)") << '\n';
+  return r.violated ? 1 : 0;
 }
 
 }  // namespace drlab::verify

@@ -22,6 +22,12 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
                        const std::string& augmented_poly = "", const std::string& events_jsonl = "");
 
+// `drlab verify --reproducer FILE [--out R.json]` (verify/reproducer.h): re-checks a written
+// reproducer exactly; 1 when the violation is confirmed, 0 when the inequality holds, 2 for a
+// file that is not a reproducer.
+int run_reproducer_command(const std::string& reproducer_json, const std::string& out_json, std::ostream& log,
+                           std::ostream& errors);
+
 // The human summary: one line per check, "PASS|FAIL  name  summary".
 void print_summary(const Report& report, std::ostream& out);
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -19,6 +21,11 @@
 #include "verify/event_checks.h"
 #include "verify/event_log.h"
 #include "verify/verify.h"
+#include "verify/verify_cli.h"
+#include "verify/reproducer.h"
+#include "engine/core/io.h"
+#include <filesystem>
+#include <fstream>
 
 namespace {
 
@@ -240,6 +247,141 @@ TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointS
   EXPECT_EQ(failed_parts(bad), std::vector<std::string>{"lengths"});
 }
 
+// Requirement 3: a violation under satisfied hypotheses exits 1 and leaves a reproducer beside
+// the report, which `drlab verify --reproducer` re-checks on its own (exactly, from the
+// embedded input alone): it confirms the violation, and a reproducer edited to a constant the
+// point meets is reported as holding.
+TEST(EventChecks, AViolationWritesAReproducerThatReChecksOnItsOwn) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("drlab-repro-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const HandRun run = corner_run(12);
+  drlab::write_poly((dir / "in.poly").string(), run.input);
+  drlab::write_mesh((dir / "mesh").string(), run.mesh);
+  std::ofstream((dir / "events.jsonl").string()) << run.text();
+  Options o;
+  o.engine = "adaptive";
+  o.kappa_hat_deg = 20;
+  o.theorems = {"lemma-5.4.3"};
+  std::ostringstream log, err;
+  const std::string report = (dir / "report.json").string();
+  EXPECT_EQ(drlab::verify::run_verify_command((dir / "in.poly").string(), (dir / "mesh").string(), o, report, log,
+                                              err, "", (dir / "events.jsonl").string()),
+            1)
+      << err.str();
+  const fs::path repro = dir / "report.lemma-5.4.3.reproducer.json";
+  ASSERT_TRUE(fs::exists(repro)) << log.str();
+  std::ostringstream log2, err2;
+  EXPECT_EQ(drlab::verify::run_reproducer_command(repro.string(), "", log2, err2), 1) << err2.str();
+  EXPECT_NE(log2.str().find("violated, exactly"), std::string::npos) << log2.str();
+  json j = json::parse(std::ifstream(repro.string()));
+  // The reproducer names the report's own first witness (the event at which the check failed),
+  // a midpoint, and its rechecked sides agree with the ones the check computed from the log.
+  const json rep = json::parse(std::ifstream(report));
+  const json* check = nullptr;
+  for (const json& c : rep.at("checks")) {
+    if (c.at("name") == "lemma-5.4.3") check = &c;
+  }
+  ASSERT_NE(check, nullptr);
+  EXPECT_EQ(j.at("violation").at("step"), check->at("witness").at("step"));
+  EXPECT_EQ(j.at("violation").at("kind"), "midpoint");
+  EXPECT_GT(j.at("violation").at("lfs").get<double>(),
+            j.at("violation").at("constant").get<double>() * j.at("violation").at("rhs_value").get<double>());
+  j["violation"]["constant"] = 1e9;
+  std::ofstream((dir / "edited.json").string()) << j.dump();
+  std::ostringstream log3, err3;
+  EXPECT_EQ(drlab::verify::run_reproducer_command((dir / "edited.json").string(), "", log3, err3), 0) << err3.str();
+  std::ofstream((dir / "bad.json").string()) << "{\"schema\": \"something else\"}";
+  EXPECT_EQ(drlab::verify::run_reproducer_command((dir / "bad.json").string(), "", log3, err3), 2);
+  fs::remove_all(dir);
+}
+
+// Lemma 3.3.6 on a triangle whose 45-degree corner x = (0,0) meets Assumption 3.3.3 (|x - y| = 4,
+// |x - z| = 2 sqrt 2: ess = sqrt 2, within [2 cos 45, 1/cos 45]). The midpoint q = (1,1) of
+// the side zx (radius sqrt 2) encroaches xy, whose midpoint p = (2,0) has r_p = 2 >= r_q and
+// |p - q| = sqrt 2 >= 2 r_q sin 22.5 = 1.08: the lemma holds. A log that then splits [x, p]
+// at (1,0) "because q encroached it" (q is on its closed diametral circle) claims a midpoint of
+// radius 1 < r_q at distance 1 < 1.08 from q: both inequalities fail, and nothing else does.
+struct TriangleRun {
+  Pslg input;
+  TriMesh mesh;
+  std::vector<json> lines;
+};
+TriangleRun lemma_336_run(bool with_bad_split) {
+  TriangleRun r;
+  r.input.points = {{0, 0}, {4, 0}, {2, 2}};
+  r.input.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  r.input.first_index = 0;
+  std::uint64_t step = 0;
+  for (Index i = 0; i < 3; ++i) {
+    r.lines.push_back({{"step", step++}, {"kind", "input"}, {"id", i}, {"x", r.input.points[i].x},
+                       {"y", r.input.points[i].y}});
+  }
+  // q: a circumcenter (1.2, 0.9) inside the discs of zx and xy (it lists both) yields to zx's
+  // midpoint.
+  r.lines.push_back({{"step", step++}, {"kind", "rejected"}, {"x", 1.2}, {"y", 0.9}, {"triangle", {0, 1, 2}},
+                     {"circumradius", 2.0}, {"short_edge", {2, 0}}, {"min_angle_deg", 45.0},
+                     {"encroached", json::array({json::array({2, 0}), json::array({0, 1})})}, {"reason", "encroaches"}});
+  r.lines.push_back({{"step", step++}, {"kind", "midpoint"}, {"id", 3}, {"x", 1.0}, {"y", 1.0},
+                     {"input_segment", 2}, {"subsegment", {2, 0}}, {"radius", std::sqrt(2.0)}, {"cause", "yield"},
+                     {"yield_to_step", 3}, {"nearest", 0}, {"nearest_distance", std::sqrt(2.0)}});
+  r.lines.push_back({{"step", step++}, {"kind", "midpoint"}, {"id", 4}, {"x", 2.0}, {"y", 0.0},
+                     {"input_segment", 0}, {"subsegment", {0, 1}}, {"radius", 2.0}, {"cause", "encroached"},
+                     {"encroached_by", 3}, {"nearest", 3}, {"nearest_distance", std::sqrt(2.0)}});
+  r.mesh.points = {{0, 0}, {4, 0}, {2, 2}, {1, 1}, {2, 0}};
+  r.mesh.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  if (with_bad_split) {
+    r.lines.push_back({{"step", step++}, {"kind", "midpoint"}, {"id", 5}, {"x", 1.0}, {"y", 0.0},
+                       {"input_segment", 0}, {"subsegment", {0, 4}}, {"radius", 1.0}, {"cause", "encroached"},
+                       {"encroached_by", 3}, {"nearest", 0}, {"nearest_distance", 1.0}});
+    r.mesh.points.push_back({1, 0});
+    r.mesh.triangles = {{{0, 5, 3}}, {{5, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  }
+  r.mesh.first_index = 0;
+  return r;
+}
+
+Report verify_triangle(const TriangleRun& run, const std::string& engine) {
+  static EventLog log;
+  std::string text;
+  for (const json& j : run.lines) text += j.dump() + "\n";
+  log = drlab::verify::parse_event_log(text, "triangle.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = engine;
+  o.theorems = {"lemma-3.3.6"};
+  o.disc = drlab::verify::Disc::Closed;  // the thesis's encroachment: the closed disc
+  return drlab::verify::verify_mesh(run.input, run.mesh, o);
+}
+
+TEST(EventChecks, Lemma336HoldsForAnAdjoiningMidpointAndFailsForASplitCloserThanItAllows) {
+  const Report good = verify_triangle(lemma_336_run(false), "ruppert");
+  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  const CheckResult ok = check(good, "lemma-3.3.6");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.summary;
+  EXPECT_EQ(ok.details.at("events_checked").get<int>(), 2);  // one event, two inequalities
+  // The empirical constants: r_q/r_p = sqrt2/2, 2 r_q sin(22.5)/|p - q| = 2 sin 22.5.
+  EXPECT_NEAR(ok.details.at("cases")[0].at("empirical_constant").get<double>(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(ok.details.at("cases")[1].at("empirical_constant").get<double>(), 2 * std::sin(M_PI / 8), 1e-12);
+
+  const Report bad = verify_triangle(lemma_336_run(true), "ruppert");
+  ASSERT_TRUE(check(bad, "event-replay").passed) << check(bad, "event-replay").details.dump(1);
+  const CheckResult fails = check(bad, "lemma-3.3.6");
+  EXPECT_FALSE(fails.passed);
+  for (int c : {0, 1}) EXPECT_EQ(fails.details.at("cases")[c].at("violations").get<int>(), 1) << fails.details.dump(1);
+  EXPECT_EQ(fails.details.at("violation").at("step").get<int>(), 6);
+  // Concentric-shell splitting is not the lemma's midpoint splitting: not applicable.
+  EXPECT_FALSE(applicable(check(verify_triangle(lemma_336_run(true), "ruppert-shells"), "lemma-3.3.6")));
+  // The reproducer re-checks both inequalities from the points alone.
+  const json repro = drlab::verify::make_reproducer(fails, lemma_336_run(true).input, Options{});
+  const drlab::verify::Recheck re = drlab::verify::recheck_reproducer(repro);
+  EXPECT_TRUE(re.violated);
+  EXPECT_FALSE(re.report.at("radius_order_holds").get<bool>());
+  EXPECT_FALSE(re.report.at("separation_holds").get<bool>());
+}
+
 TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   const Report r = verify(corner_run(20), "ruppert-shells");
   for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
@@ -377,6 +519,7 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
                                                       {EngineId::Miller, "miller"},
                                                       {EngineId::Chew, "chew"}};
   std::size_t inputs = 0, runs = 0, applicable_results = 0, events = 0;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> per_check;  // applicable runs, events checked
   for (std::size_t i = 0; i < 200; ++i) {
     Pslg g;
     bool made = false;
@@ -411,11 +554,16 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
         const CheckResult res = check(r, std::string(c.name));
         EXPECT_TRUE(res.passed) << "corpus item " << i << " " << engine << " " << c.name << ": " << res.summary;
         applicable_results += applicable(res);
+        if (applicable(res)) {
+          per_check[std::string(c.name)].first += 1;
+          per_check[std::string(c.name)].second += res.details.value("events_checked", std::size_t{0});
+        }
       }
     }
   }
   std::printf("%zu inputs, %zu runs, %zu events, %zu applicable per-event results\n", inputs, runs, events,
               applicable_results);
+  for (const auto& [name, t] : per_check) std::printf("  %s: applicable in %zu runs, %zu events\n", name.c_str(), t.first, t.second);
   EXPECT_EQ(inputs, 200u);
   EXPECT_GT(applicable_results, 0u);
 }
