@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "verify/constants.h"
 #include "verify/exact.h"
@@ -35,6 +36,8 @@ struct RhsSpec {
 
 // One case of an inequality lfs(p) <= C * rhs(p), observed at each event it covers.
 struct Case {
+  Case() = default;
+  Case(std::string n, std::string c, double k) : name(std::move(n)), claim(std::move(c)), constant(k) {}
   std::string name;      // "midpoint provoked by an adjoining midpoint"
   std::string claim;     // "lfs(p) <= (beta + C1) |p - q|"
   double constant = 0;   // the thesis's C
@@ -465,6 +468,250 @@ CheckResult lemma_3_3_6(const EventCheckInput& in) {
   return finish(name, what, std::move(details), cases);
 }
 
+// ---- Lemma 5.3.3 and Corollary 5.3.4: circumcenter sequences --------------------------------
+
+// Definition 5.3.1 reconstructed from the log: b_i is the circumcenter of a triangle whose edge
+// opposite its attacked angle (< kappa-hat; the log's `bad_edge` when it is not the smallest
+// angle, else `short_edge`) has b_{i-1} as its more recently committed endpoint (the larger id:
+// ids are in commit order, input points in file order -- the thesis's "total order on input
+// points") and a_{i-1} as the other. The sequence ends backwards at the first b_0 that is not
+// a circumcenter (an input point, a midpoint, an off-center point).
+struct SequenceLink {
+  Index b, a;  // b_i, a_i (a_{l-1} is kNoIndex: the last element has no short edge of its own)
+};
+
+// The maximal circumcenter sequence ending with the circumcenter attempt of event `i`, b_{l-1}
+// first (so index k of the result is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
+// (a rejected circumcenter has no id) and its point is the event's.
+std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::size_t i) {
+  const EventReplay& r = in.replay;
+  std::vector<SequenceLink> out;
+  out.push_back({kNoIndex, kNoIndex});
+  std::size_t at = i;
+  for (std::size_t guard = 0; guard <= r.points.size(); ++guard) {
+    const LoggedEvent& e = in.log.events[at];
+    const bool bad = e.bad_a != kNoIndex && e.bad_b != kNoIndex;
+    const Index u = bad ? e.bad_a : e.short_a, v = bad ? e.bad_b : e.short_b;
+    if (u == kNoIndex || v == kNoIndex || u >= r.points.size() || v >= r.points.size()) break;
+    const Index b = std::max(u, v), a = std::min(u, v);
+    out.push_back({b, a});
+    if (r.kind[b] != LoggedKind::Circumcenter) break;
+    at = r.event[b];
+  }
+  return out;
+}
+
+// One comparison lhs < rhs (or <=) of lengths enclosed by outward-rounded intervals: holds when
+// the enclosures decide it, violated when they decide the opposite by more than 8 ulps of the
+// coordinates (an engine's circumcenters and midpoints are rounded to doubles: b_i is then not
+// exactly equidistant from its triangle's corners), else `within_rounding` (no verdict).
+struct LengthComparison {
+  std::size_t within_rounding = 0;
+  bool violated(outward::Interval lhs, outward::Interval rhs, double big) {
+    if (lhs.hi < rhs.lo) return false;
+    if (lhs.lo - rhs.hi > 8 * basic::ulp_of(big)) return true;
+    ++within_rounding;
+    return false;
+  }
+};
+
+// A reproducer seed of a comparison F |a - b| < G |c - d| (<= unless strict): what
+// `drlab verify --reproducer` re-checks exactly (F, G as the doubles the check used).
+Json lengths_seed(const Point2& a, const Point2& b, double f, const Point2& c, const Point2& d, double g, bool strict) {
+  return Json{{"form", "lengths"},
+              {"lhs", {{"a", {a.x, a.y}}, {"b", {b.x, b.y}}, {"factor", f}}},
+              {"rhs", {{"a", {c.x, c.y}}, {"b", {d.x, d.y}}, {"factor", g}}},
+              {"strict", strict}};
+}
+
+outward::Interval length_of(const Point2& a, const Point2& b) {
+  return outward::sqrt(outward::squared_distance(a.x, a.y, b.x, b.y));
+}
+double mid(outward::Interval x) { return 0.5 * (x.lo + x.hi); }
+double ratio_of(outward::Interval lhs, outward::Interval rhs) {
+  return mid(rhs) > 0 ? mid(lhs) / mid(rhs) : (mid(lhs) > 0 ? INFINITY : 0);
+}
+
+// The angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
+// adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
+// rely on it). Empty when the hypotheses hold.
+std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat) {
+  if (const std::string b = replay_not_met(in); !b.empty()) return b;
+  const std::string& eng = in.options.engine;
+  details["engine"] = eng.empty() ? Json(nullptr) : Json(eng);
+  if (eng != "ruppert" && eng != "ruppert-shells" && eng != "adaptive" && eng != "adaptive-shells") {
+    return "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, adaptive-shells)";
+  }
+  const std::optional<double> angle = eng.rfind("ruppert", 0) == 0 ? in.options.kappa_deg : in.options.kappa_hat_deg;
+  if (!angle) return "the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)";
+  details["kappa_hat_deg"] = *angle;
+  kappa_hat = K::rad(*angle);
+  if (!(*angle < 30)) return "kappa-hat < 30 degrees (2 sin kappa-hat < 1)";
+  return {};
+}
+
+// sin(kappa-hat), enclosed: glibc's sin is within an ulp.
+outward::Interval sin_enclosure(double kappa_hat) {
+  const double s = std::sin(kappa_hat);
+  return {outward::down(outward::down(s)), outward::up(outward::up(s))};
+}
+
+CheckResult lemma_5_3_3(const EventCheckInput& in) {
+  const char* name = "lemma-5.3.3";
+  const char* what = "along every circumcenter sequence: r_{i-1} < 2 r_i sin kappa-hat, and |b_{l-1} - b_i|, "
+                     "|b_{l-1} - a_i| < r_{l-1} / (1 - 2 sin kappa-hat)";
+  Json details{{"theorem", "Lemma 5.3.3"}};
+  double kappa_hat = 0;
+  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  const EventReplay& r = in.replay;
+  const outward::Interval s = sin_enclosure(kappa_hat);
+  const outward::Interval one_minus = outward::point(1) - outward::point(2) * s;
+  std::vector<Case> cases(2);
+  cases[0] = {"each link b_{i-1} -> b_i", "r_{i-1} / (2 r_i sin kappa-hat) < 1", 1};
+  cases[1] = {"each b_i, a_i (i >= 1) from the sequence's last b_{l-1}",
+              "|b_{l-1} - b_i| (1 - 2 sin kappa-hat) / r_{l-1} < 1 (and for a_i)", 1};
+  LengthComparison cmp;
+  std::size_t sequences = 0, longest = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    if (!is_circumcenter_attempt(e)) continue;
+    const std::vector<SequenceLink> seq = circumcenter_sequence(in, i);
+    if (seq.size() < 2) continue;
+    ++sequences;
+    longest = std::max(longest, seq.size());
+    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? e.p : r.points[seq[k].b]; };
+    // r_i = |b_i - b_{i-1}| for i >= 1 (the proof's series), r_0 = |b_0 - a_0|.
+    const auto far_end = [&](std::size_t k) -> const Point2& {
+      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
+    };
+    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
+    double big = std::max(std::abs(e.p.x), std::abs(e.p.y));
+    for (const SequenceLink& l : seq) {
+      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
+      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
+    }
+    const auto witness = [&](std::size_t k, const char* which) {
+      Json w = event_witness(e, outward::Interval{0, 0});
+      w.erase("lfs");
+      w["sequence_length"] = seq.size();
+      w["element"] = seq.size() - 1 - k;  // i of b_i
+      w["which"] = which;
+      Json chain = Json::array();
+      for (std::size_t j = 1; j < seq.size(); ++j) chain.push_back(seq[j].b);
+      w["b_ids_backwards"] = chain;
+      return w;
+    };
+    // The link at b_{l-1} (the other links are the last links of their own sequences).
+    {
+      const outward::Interval lhs = radius(1), rhs = outward::point(2) * radius(0) * s;
+      const bool bad = cmp.violated(lhs, rhs, big);
+      cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(1, "link"); },
+                             [&] { return lengths_seed(at(1), far_end(1), 1, at(0), far_end(0), 2 * mid(s), true); });
+    }
+    const outward::Interval bound_num = radius(0);
+    for (std::size_t k = 1; k + 1 < seq.size(); ++k) {  // b_i for i = l-2 .. 1 (i >= 1)
+      for (const Point2* q : {&at(k), &r.points[seq[k].a]}) {
+        const outward::Interval lhs = length_of(e.p, *q) * one_minus;
+        const bool bad = cmp.violated(lhs, bound_num, big);
+        cases[1].observe_ratio(e, ratio_of(lhs, bound_num), bad,
+                               [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
+                               [&] { return lengths_seed(e.p, *q, mid(one_minus), at(0), far_end(0), 1, true); });
+      }
+    }
+  }
+  details["sequences"] = sequences;
+  details["longest_sequence"] = longest;
+  details["within_rounding"] = cmp.within_rounding;
+  return finish(name, what, std::move(details), cases);
+}
+
+CheckResult corollary_5_3_4(const EventCheckInput& in) {
+  const char* name = "corollary-5.3.4";
+  const char* what = "a midpoint p (radius r_p) of a segment split because a circumcenter b_{l-1} yielded: along "
+                     "b_{l-1}'s maximal circumcenter sequence r_i < (2 sin kappa-hat)^(l-1-i) sqrt2 r_p, |p - b_i|, "
+                     "|p - a_i| <= eta r_p";
+  Json details{{"theorem", "Corollary 5.3.4"}};
+  double kappa_hat = 0;
+  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  const EventReplay& r = in.replay;
+  const outward::Interval s = sin_enclosure(kappa_hat);
+  const outward::Interval two_s = outward::point(2) * s;
+  const outward::Interval sqrt2 = outward::sqrt(outward::point(2));
+  const outward::Interval eta = outward::point(1) + outward::divide_by_positive(sqrt2, outward::point(1) - two_s);
+  details["eta"] = mid(eta);
+  std::vector<Case> cases(3);
+  cases[0] = {"the yielding circumcenter's radius", "r_{l-1} / (sqrt2 r_p) <= 1", 1};
+  cases[1] = {"each radius along the sequence", "r_i / ((2 sin kappa-hat)^(l-1-i) sqrt2 r_p) < 1", 1};
+  cases[2] = {"each b_i and a_i", "|p - b_i| / r_p, |p - a_i| / r_p <= eta", mid(eta)};
+  std::unordered_map<std::uint64_t, std::size_t> by_step;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) by_step.emplace(in.log.events[i].step, i);
+  LengthComparison cmp;
+  std::size_t midpoints = 0;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint || e.cause != LoggedCause::Yield || !e.has_yield_step) continue;
+    const auto it = by_step.find(e.yield_to_step);
+    if (it == by_step.end() || !is_circumcenter_attempt(in.log.events[it->second])) continue;
+    const LoggedEvent& y = in.log.events[it->second];
+    const std::vector<SequenceLink> seq = circumcenter_sequence(in, it->second);
+    if (seq.size() < 2) continue;
+    ++midpoints;
+    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? y.p : r.points[seq[k].b]; };
+    const auto far_end = [&](std::size_t k) -> const Point2& {
+      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
+    };
+    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
+    const Point2 &sa = r.points[e.sub_a], &sb = r.points[e.sub_b];
+    const outward::Interval rp = length_of(r.points[e.sub_a], r.points[e.sub_b]) * outward::point(0.5);
+    double big = std::max({std::abs(e.p.x), std::abs(e.p.y), std::abs(y.p.x), std::abs(y.p.y)});
+    for (const SequenceLink& l : seq) {
+      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
+      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
+    }
+    const auto witness = [&](std::size_t k, const char* which) {
+      Json w = event_witness(e, outward::Interval{0, 0});
+      w.erase("lfs");
+      w["r_p"] = mid(rp);
+      w["yield_to_step"] = e.yield_to_step;
+      w["sequence_length"] = seq.size();
+      w["element"] = seq.size() - 1 - k;
+      w["which"] = which;
+      return w;
+    };
+    {
+      const outward::Interval rhs = sqrt2 * rp;
+      const outward::Interval lhs = radius(0);
+      const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
+      cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(0, "r_{l-1}"); },
+                             [&] { return lengths_seed(at(0), far_end(0), 1, sa, sb, mid(sqrt2) / 2, false); });
+    }
+    outward::Interval factor = outward::point(1);  // (2 sin kappa-hat)^(l-1-i)
+    for (std::size_t k = 0; k < seq.size(); ++k) {
+      if (k > 0) {
+        factor = factor * two_s;
+        const outward::Interval lhs = radius(k), rhs = factor * sqrt2 * rp;
+        const bool bad = cmp.violated(lhs, rhs, big);
+        cases[1].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(k, "r_i"); }, [&] {
+          return lengths_seed(at(k), far_end(k), 1, sa, sb, mid(factor) * mid(sqrt2) / 2, true);
+        });
+      }
+      for (const Point2* q : {&at(k), seq[k].a == kNoIndex ? nullptr : &r.points[seq[k].a]}) {
+        if (q == nullptr) continue;
+        const outward::Interval lhs = length_of(e.p, *q), rhs = eta * rp;
+        const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
+        cases[2].observe_ratio(e, ratio_of(lhs, rp), bad, [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
+                               [&] { return lengths_seed(e.p, *q, 1, sa, sb, mid(eta) / 2, false); });
+      }
+    }
+  }
+  details["yielded_midpoints"] = midpoints;
+  details["within_rounding"] = cmp.within_rounding;
+  return finish(name, what, std::move(details), cases);
+}
+
 // ---- Lemma 2.5.4 ---------------------------------------------------------------------------
 
 CheckResult lemma_2_5_4(const EventCheckInput& in) {
@@ -696,6 +943,10 @@ const std::vector<EventCheck>& event_checks() {
        "splitting)", &claim_3_3_4},
       {"lemma-3.3.6", "Lemma 3.3.6", "r_q <= r_p and |p - q| >= 2 r_q sin(theta/2) for a midpoint provoked by an "
        "adjoining midpoint (midpoint splitting)", &lemma_3_3_6},
+      {"lemma-5.3.3", "Lemma 5.3.3", "radii shrink by 2 sin kappa-hat down every circumcenter sequence, which stays within "
+       "r_{l-1}/(1 - 2 sin kappa-hat) of its last point", &lemma_5_3_3},
+      {"corollary-5.3.4", "Corollary 5.3.4", "the circumcenter sequence behind a yielded midpoint stays within eta r_p "
+       "of it", &corollary_5_3_4},
       {"lemma-2.5.4", "Lemma 2.5.4", "lfs(p) / |p - q| bounded by case for each committed or attempted point (ruppert)",
        &lemma_2_5_4},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},

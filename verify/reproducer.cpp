@@ -47,6 +47,34 @@ Recheck recheck_lemma_3_3_6(const json& j, const json& v) {
   return r;
 }
 
+// F |a - b| < G |c - d| (<= unless strict), exactly for the stated doubles F, G >= 0:
+// F^2 |a - b|^2 against G^2 |c - d|^2 in rationals.
+Recheck recheck_lengths(const json& j, const json& v) {
+  const json& l = v.at("lhs");
+  const json& rr = v.at("rhs");
+  const Point2 a = point_of(l.at("a"), "lhs.a"), b = point_of(l.at("b"), "lhs.b");
+  const Point2 c = point_of(rr.at("a"), "rhs.a"), d = point_of(rr.at("b"), "rhs.b");
+  const double f = l.at("factor").get<double>(), g = rr.at("factor").get<double>();
+  if (!(f >= 0) || !(g >= 0)) throw std::invalid_argument("reproducer: a negative or NaN factor");
+  Rational l2, r2;
+  exact::squared_distance(a, b, l2);
+  exact::squared_distance(c, d, r2);
+  l2 *= Rational(f) * Rational(f);
+  r2 *= Rational(g) * Rational(g);
+  const bool strict = v.at("strict").get<bool>();
+  Recheck r;
+  r.violated = strict ? l2 >= r2 : l2 > r2;
+  r.report = json{{"check", j.value("check", "")},
+                  {"step", v.value("step", 0)},
+                  {"lhs", sqrt_approx(l2)},
+                  {"rhs", sqrt_approx(r2)},
+                  {"lhs_squared", exact::str(l2)},
+                  {"rhs_squared", exact::str(r2)},
+                  {"strict", strict},
+                  {"violated", r.violated}};
+  return r;
+}
+
 }  // namespace
 
 json make_reproducer(const CheckResult& c, const Pslg& input, const Options& options) {
@@ -87,6 +115,7 @@ Recheck recheck_reproducer(const json& j) {
     g.segments.push_back({s[0].get<Index>(), s[1].get<Index>(), 0});
   }
   if (v.value("form", "lfs") == "lemma-3.3.6") return recheck_lemma_3_3_6(j, v);
+  if (v.value("form", "lfs") == "lengths") return recheck_lengths(j, v);
   const Point2 p = point_of(v.at("p"), "p");
   const Point2 a = point_of(v.at("rhs").at("a"), "rhs.a");
   const Point2 b = point_of(v.at("rhs").at("b"), "rhs.b");

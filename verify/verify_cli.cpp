@@ -106,6 +106,9 @@ int run_reproducer_command(const std::string& reproducer_json, const std::string
   if (r.report.contains("lfs")) {
     log << "lfs(p) = " << r.report.at("lfs").dump() << ", C rhs = " << r.report.at("constant").get<double>() << " x "
         << r.report.at("rhs").get<double>();
+  } else if (r.report.contains("lhs")) {
+    log << r.report.at("lhs").get<double>() << (r.report.at("strict").get<bool>() ? " < " : " <= ")
+        << r.report.at("rhs").get<double>() << "?";
   } else {
     log << "r_q <= r_p " << (r.report.at("radius_order_holds").get<bool>() ? "holds" : "fails")
         << ", |p - q| >= 2 r_q sin(theta/2) " << (r.report.at("separation_holds").get<bool>() ? "holds" : "fails");

@@ -382,6 +382,121 @@ TEST(EventChecks, Lemma336HoldsForAnAdjoiningMidpointAndFailsForASplitCloserThan
   EXPECT_FALSE(re.report.at("separation_holds").get<bool>());
 }
 
+// Circumcenter sequences (Definition 5.3.1) on hand-made logs. A generic runner: an input, a
+// mesh, the log's lines.
+Report verify_log(const Pslg& input, const TriMesh& mesh, const std::vector<json>& lines, const std::string& engine,
+                  std::vector<std::string> theorems) {
+  static EventLog log;
+  std::string text;
+  for (const json& j : lines) text += j.dump() + "\n";
+  log = drlab::verify::parse_event_log(text, "sequence.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = engine;
+  o.theorems = std::move(theorems);
+  o.kappa_hat_deg = 20;
+  return drlab::verify::verify_mesh(input, mesh, o);
+}
+std::vector<json> input_lines(const Pslg& g) {
+  std::vector<json> lines;
+  for (Index i = 0; i < g.points.size(); ++i) {
+    lines.push_back({{"step", i}, {"kind", "input"}, {"id", i}, {"x", g.points[i].x}, {"y", g.points[i].y}});
+  }
+  return lines;
+}
+int case_violations(const CheckResult& c, std::size_t k) { return c.details.at("cases")[k].at("violations").get<int>(); }
+
+// The tall triangle (0,0), (1,0), (0.5,5): its circumcenter (0.5, 2.475) (radius 2.525, angle
+// 11.4 degrees at the apex, opposite the unit edge, b_0 = (1,0), a_0 = (0,0)) encroaches the
+// right side and yields to its midpoint (0.75, 2.5) (r_p = 2.512): r_0 = 1 < 2 r_1 sin 20 = 1.73,
+// r_1 <= sqrt2 r_p, and every point of the sequence within eta r_p of p. Both checks hold.
+TEST(EventChecks, CircumcenterSequencesOfATrueSkinnyTriangleMeetLemma533AndCorollary534) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {0.5, 5}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  const double y = 2.475, radius = std::sqrt(0.25 + y * y);
+  lines.push_back({{"step", 3}, {"kind", "rejected"}, {"x", 0.5}, {"y", y}, {"triangle", {0, 1, 2}},
+                   {"circumradius", radius}, {"short_edge", {0, 1}}, {"min_angle_deg", 11.4},
+                   {"encroached", json::array({json::array({1, 2}), json::array({2, 0})})}, {"reason", "encroaches"}});
+  lines.push_back({{"step", 4}, {"kind", "midpoint"}, {"id", 3}, {"x", 0.75}, {"y", 2.5}, {"input_segment", 1},
+                   {"subsegment", {1, 2}}, {"radius", std::sqrt(6.3125)}, {"cause", "yield"}, {"yield_to_step", 3},
+                   {"nearest", 1}, {"nearest_distance", std::sqrt(6.3125)}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {0.5, 5}, {0.75, 2.5}};
+  m.triangles = {{{0, 1, 3}}, {{0, 3, 2}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3"), corollary = check(r, "corollary-5.3.4");
+  ASSERT_TRUE(applicable(lemma) && applicable(corollary)) << lemma.details.dump(1);
+  EXPECT_TRUE(lemma.passed) << lemma.details.dump(1);
+  EXPECT_TRUE(corollary.passed) << corollary.details.dump(1);
+  // The link's ratio is r_0 / (2 r_1 sin 20) = 1 / (2 * 2.525 * 0.342).
+  EXPECT_NEAR(lemma.details.at("cases")[0].at("empirical_constant").get<double>(),
+              1 / (2 * radius * std::sin(20 * M_PI / 180)), 1e-9);
+  EXPECT_EQ(corollary.details.at("yielded_midpoints").get<int>(), 1);
+  // miller and chew refine constrained triangulations (circumcircles need not be empty).
+  EXPECT_FALSE(applicable(check(verify_log(g, m, lines, "chew", {"lemma-5.3.3"}), "lemma-5.3.3")));
+}
+
+// A log that claims the unit square's centre as the circumcenter of a skinny triangle over the
+// bottom edge (its angles are 45 degrees): r_0 = 1 is not < 2 r_1 sin 20 = 0.48, Lemma 5.3.3's
+// link fails; nothing yielded, so Corollary 5.3.4 has nothing to say.
+TEST(EventChecks, Lemma533FailsForACircumcenterOfATriangleThatIsNotSkinny) {
+  const Pslg g = unit_square();
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 4}, {"kind", "circumcenter"}, {"id", 4}, {"x", 0.5}, {"y", 0.5}, {"triangle", {0, 1, 3}},
+                   {"circumradius", std::sqrt(0.5)}, {"short_edge", {0, 1}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array()}, {"nearest", 0}, {"nearest_distance", std::sqrt(0.5)}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  EXPECT_FALSE(lemma.passed);
+  EXPECT_EQ(case_violations(lemma, 0), 1);
+  EXPECT_TRUE(check(r, "corollary-5.3.4").passed);
+  // Its reproducer re-checks the link from the points alone.
+  const drlab::verify::Recheck re = drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(lemma, g, Options{}));
+  EXPECT_TRUE(re.violated) << re.report.dump(1);
+}
+
+// A rejected "circumcenter" (0.75, 0.2) whose triangle's short edge (0.5,4)-(0.5,5) is far
+// away (a circumcircle that is not empty: it would contain the bottom edge): it yields to the
+// bottom edge's midpoint p = (0.5, 0) of radius 0.5 although r_1 = 3.81 > sqrt2 r_p and
+// |p - b_0| = 4 > eta r_p = 2.9. The link itself holds (r_0 = 1 < 2.6), so Lemma 5.3.3 holds and
+// every case of Corollary 5.3.4 fails.
+TEST(EventChecks, Corollary534FailsForAYieldFromACircumcircleThatIsNotEmpty) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {0.5, 5}, {0.5, 4}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 4}, {"kind", "rejected"}, {"x", 0.75}, {"y", 0.2}, {"triangle", {0, 2, 3}},
+                   {"circumradius", 3.8}, {"short_edge", {2, 3}}, {"min_angle_deg", 15.0},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  lines.push_back({{"step", 5}, {"kind", "midpoint"}, {"id", 4}, {"x", 0.5}, {"y", 0.0}, {"input_segment", 0},
+                   {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "yield"}, {"yield_to_step", 4},
+                   {"nearest", 0}, {"nearest_distance", 0.5}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {0.5, 5}, {0.5, 4}, {0.5, 0}};
+  m.triangles = {{{0, 4, 3}}, {{4, 1, 3}}, {{1, 2, 3}}, {{2, 0, 3}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  EXPECT_TRUE(check(r, "lemma-5.3.3").passed) << check(r, "lemma-5.3.3").details.dump(1);
+  const CheckResult corollary = check(r, "corollary-5.3.4");
+  EXPECT_FALSE(corollary.passed);
+  for (std::size_t k : {0, 1, 2}) EXPECT_GE(case_violations(corollary, k), 1) << k << corollary.details.dump(1);
+  const drlab::verify::Recheck re =
+      drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(corollary, g, Options{}));
+  EXPECT_TRUE(re.violated) << re.report.dump(1);
+}
+
 TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   const Report r = verify(corner_run(20), "ruppert-shells");
   for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
