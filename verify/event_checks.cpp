@@ -307,12 +307,14 @@ CheckResult claim_3_3_4(const EventCheckInput& in) {
       const double big = std::max({std::abs(x.x), std::abs(x.y), std::abs(y.x), std::abs(y.y), std::abs(a.x),
                                    std::abs(a.y), std::abs(b.x), std::abs(b.y)});
       const LD slack = 4 * static_cast<LD>(basic::ulp_of(big));
-      const int k = static_cast<int>(std::lround(std::log2(static_cast<double>(whole / piece))));
+      // In long double throughout: at the precision floor a piece can be 10^-310 of its
+      // segment, past double's range (the ratio would overflow to inf).
+      const int k = static_cast<int>(std::lround(std::log2(whole) - std::log2(piece)));
       const LD ideal = std::ldexp(whole, -k);
       deepest = std::max(deepest, k);
       const auto witness = [&] {
         return Json{{"step", e.step}, {"line", e.line}, {"piece", {u, v}}, {"input_segment", e.input_segment},
-                    {"ratio", static_cast<double>(whole / piece)}};
+                    {"log2_ratio", static_cast<double>(std::log2(whole) - std::log2(piece))}};
       };
       if (k < 1 || std::abs(piece - ideal) > slack) {
         lengths.add(witness);
@@ -329,7 +331,7 @@ CheckResult claim_3_3_4(const EventCheckInput& in) {
           const LD j = std::round(t);
           if (std::abs(len(*end, *q) - j * ideal) > slack * (1 + j)) {
             positions.add(witness);
-          } else if (j != 0 && std::exp2(std::round(std::log2(static_cast<double>(j)))) != static_cast<double>(j)) {
+          } else if (j != 0 && std::exp2(std::round(std::log2(j))) != j) {
             printed_ok = false;
           }
         }

@@ -225,6 +225,17 @@ TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
   EXPECT_EQ(bad.details.at("cases")[2].at("events").get<int>(), 20);
 }
 
+// At the precision floor a piece can be 2^-1060 of its segment (ping-pong and spiral reach
+// k = 1070 in the main job): the ratio is past double's range, and the check must still read
+// k, not an overflowed infinity.
+TEST(EventChecks, Claim334ReadsPiecesBeyondDoublesExponentRange) {
+  const CheckResult deep = check(verify(corner_run(1060), "ruppert", {"claim-3.3.4"}), "claim-3.3.4");
+  ASSERT_TRUE(applicable(deep)) << deep.details.dump(1);
+  EXPECT_TRUE(deep.passed) << deep.summary;
+  EXPECT_EQ(deep.details.at("deepest_k").get<int>(), 1060);
+  EXPECT_EQ(deep.details.at("exact_lengths").get<int>(), 2 * 1060);
+}
+
 TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointSplit) {
   const CheckResult ok = check(verify(corner_run(6), "ruppert"), "claim-3.3.4");
   ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
