@@ -61,3 +61,11 @@ add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pl
 set_tests_properties(plots.mesh PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
+
+# experiments/events_table.py: the main job's per-engine table of the per-event checks, against
+# the verify reports of real runs (stdlib unittest on Debian's /usr/bin/python3).
+add_test(NAME experiments.events_table COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_events_table.py -v)
+set_tests_properties(experiments.events_table PROPERTIES
+  ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  TIMEOUT 300)
