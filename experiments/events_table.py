@@ -10,7 +10,9 @@ marks with details.per_event); nothing is typed. "applicable" counts the inputs 
 check's hypotheses held (the reasons it did not, with the inputs, are in the JSON); the worst
 ratio is the largest (left side / right side) over them, and the empirical and thesis constants
 are those of that worst run (a theorem's constant depends on the input's theta*, so each row
-names the input). Writes JSON (schema drlab.events-table/1) and Markdown:
+names the input). Where a check measured without its hypothesis (details.measured_without_hypothesis:
+Lemma 5.4.3 on input that breaks Assumption 5.4.1, Claim 6.1.2 without a stated gamma) the
+largest measured value is given too, with no verdict. Writes JSON (schema drlab.events-table/1) and Markdown:
 
   python3 experiments/events_table.py results/main/summary.json --json results/main/events.json \\
       > results/main/events.md
@@ -61,6 +63,14 @@ def build(summary):
                 row = table.setdefault(key, new_row(theorem, c["name"], "", c["what"]))
                 row["inputs_total"] += 1
                 row["not_applicable"].setdefault(d.get("hypothesis_not_met", "?"), []).append(input_name(run))
+                # Measured where only the hypothesis fails (Lemma 5.4.3 without Assumption 5.4.1,
+                # Claim 6.1.2 without a stated gamma): the largest value, no verdict.
+                m = d.get("measured_without_hypothesis")
+                if m and m.get("empirical_constant") is not None:
+                    row["events_measured"] += m.get("events", 0)
+                    if row["measured_max"] is None or m["empirical_constant"] > row["measured_max"]:
+                        row["measured_max"] = m["empirical_constant"]
+                        row["measured_input"] = input_name(run)
                 continue
             for r in rows_of(c):
                 key = (theorem, c["name"], r["case"])
@@ -90,6 +100,10 @@ def build(summary):
                 continue
             for t in targets:
                 t["inputs_total"] += row["inputs_total"]
+                t["events_measured"] += row["events_measured"]
+                if row["measured_max"] is not None and (t["measured_max"] is None or
+                                                        row["measured_max"] > t["measured_max"]):
+                    t["measured_max"], t["measured_input"] = row["measured_max"], row["measured_input"]
                 for why, inputs in row["not_applicable"].items():
                     t["not_applicable"].setdefault(why, []).extend(inputs)
         out[engine] = [merged[k] for k in merged]
@@ -99,7 +113,8 @@ def build(summary):
 def new_row(theorem, name, case, claim):
     return {"theorem": theorem, "check": name, "case": case, "claim": claim, "inputs_applicable": 0,
             "inputs_total": 0, "not_applicable": {}, "events": 0, "violations": 0, "worst_ratio": None,
-            "worst_step": None, "worst_input": None, "empirical_constant": None, "thesis_constant": None}
+            "worst_step": None, "worst_input": None, "empirical_constant": None, "thesis_constant": None,
+            "events_measured": 0, "measured_max": None, "measured_input": None}
 
 
 def fmt(x):
@@ -122,8 +137,12 @@ def markdown(engines):
             worst = fmt(r["worst_ratio"])
             if r["worst_input"]:
                 worst += f" ({r['worst_input']}, step {r['worst_step']})"
+            empirical = fmt(r["empirical_constant"])
+            if r["measured_max"] is not None:  # where the hypothesis failed: measured, no verdict
+                empirical += (f"; measured without the hypothesis: {fmt(r['measured_max'])} "
+                              f"({r['measured_input']}, {r['events_measured']} events)")
             lines.append(f"| {r['theorem']} | {r['case'] or '—'} | {r['inputs_applicable']}/{r['inputs_total']} | "
-                         f"{r['events']} | {r['violations']} | {worst} | {fmt(r['empirical_constant'])} | "
+                         f"{r['events']} | {r['violations']} | {worst} | {empirical} | "
                          f"{fmt(r['thesis_constant'])} |")
         lines.append("")
     return "\n".join(lines)

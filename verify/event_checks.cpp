@@ -866,6 +866,56 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
   return finish(name, what, std::move(details), cases);
 }
 
+// Claim 6.1.2 (first part): a committed off-center point p of radius r (the shorter piece) has
+// lfs(p) <= gamma r, gamma being that of the gamma-Feature Size Augmenter which §6.1 assumes the
+// off-center splits to be. For concentric-shell splitting the thesis states no gamma (§4.1
+// argues it is "something like" a 6-Bounded Reduction Augmenter, a different kind), so there
+// is no constant to check against: the check measures lfs(p)/r at every committed off-center
+// point -- the smallest gamma the run is consistent with -- and reports it under
+// `measured_without_hypothesis`, with no verdict. (The claim's second part, about the first
+// midpoint that "finishes" an imaginary segment, needs the imaginary input's segments, which
+// the log does not carry.)
+CheckResult claim_6_1_2(const EventCheckInput& in) {
+  const char* name = "claim-6.1.2";
+  const char* what = "lfs(p) <= gamma r for every committed off-center point p of radius r (the shorter piece)";
+  Json details{{"theorem", "Claim 6.1.2"}};
+  if (const std::string b = replay_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
+  if (in.options.engine != "adaptive-shells" && in.options.engine != "ruppert-shells") {
+    return not_applicable(name, what, details,
+                          "off-center splits (engine adaptive-shells, Section 6.1, or ruppert-shells)");
+  }
+  std::vector<Case> cases(1);
+  cases[0] = {"committed off-center point", "lfs(p) / r: the gamma it implies", 1};
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::SegmentOffCenter) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    Rational pa, pb;
+    exact::squared_distance(e.p, a, pa);
+    exact::squared_distance(e.p, b, pb);
+    const Point2& near = pa <= pb ? a : b;
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = length_of(e.p, near);
+    cases[0].observe(e, lfs, radius, RhsSpec{e.p, near}, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
+  Json m = cases[0].to_json();
+  m.erase("violations");
+  m.erase("violation_witnesses");
+  m.erase("worst_ratio");
+  m["thesis_constant"] = nullptr;
+  m["implied_gamma"] = m["empirical_constant"];
+  details["measured_without_hypothesis"] = m;
+  return not_applicable(name, what, details,
+                        "a stated gamma (Section 6.1 assumes the off-center splits form a gamma-Feature Size "
+                        "Augmenter; the thesis gives no gamma for concentric shells): measured, no verdict");
+}
+
 CheckResult theorem_5_4_4(const EventCheckInput& in) {
   const char* name = "theorem-5.4.4";
   const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
@@ -951,6 +1001,8 @@ const std::vector<EventCheck>& event_checks() {
        "of it", &corollary_5_3_4},
       {"lemma-2.5.4", "Lemma 2.5.4", "lfs(p) / |p - q| bounded by case for each committed or attempted point (ruppert)",
        &lemma_2_5_4},
+      {"claim-6.1.2", "Claim 6.1.2", "lfs(p) / r at every committed off-center point: the gamma a run implies "
+       "(measured; the thesis states no gamma for shells)", &claim_6_1_2},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},
       {"theorem-5.4.4", "Theorem 5.4.4", "lfs(p) / |p - q| and lfs(p) / r bounded by case (adaptive)", &theorem_5_4_4},
   };

@@ -508,6 +508,35 @@ TEST(EventChecks, Corollary534FailsForAYieldFromACircumcircleThatIsNotEmpty) {
   EXPECT_TRUE(re.violated) << re.report.dump(1);
 }
 
+// Claim 6.1.2 measures the gamma a run implies: an off-center split of the unit square's bottom
+// at (0.25, 0) has r = 0.25 (the shorter piece) and lfs = 0.75 (the disc about it that meets the
+// left side and the disjoint point (1, 0), or the right side), so lfs/r = 3. There is no verdict:
+// the thesis states no gamma for concentric shells.
+TEST(EventChecks, Claim612MeasuresTheGammaAnOffCenterSplitImplies) {
+  const Pslg g = unit_square();
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 4}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.25}, {"triangle", {0, 1, 3}},
+                   {"circumradius", 0.7}, {"short_edge", {0, 1}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  lines.push_back({{"step", 5}, {"kind", "segment-offcenter"}, {"id", 4}, {"x", 0.25}, {"y", 0.0},
+                   {"input_segment", 0}, {"subsegment", {0, 1}}, {"radius", 0.25}, {"cause", "yield"},
+                   {"yield_to_step", 4}, {"nearest", 0}, {"nearest_distance", 0.25}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.25, 0}};
+  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive-shells", {"claim-6.1.2"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult c = check(r, "claim-6.1.2");
+  EXPECT_FALSE(applicable(c));
+  EXPECT_TRUE(c.passed);
+  const json& measured = c.details.at("measured_without_hypothesis");
+  EXPECT_EQ(measured.at("events").get<int>(), 1);
+  EXPECT_NEAR(measured.at("implied_gamma").get<double>(), 3.0, 1e-12);
+  EXPECT_FALSE(check(verify_log(g, m, lines, "adaptive", {"claim-6.1.2"}), "claim-6.1.2").details.contains(
+      "measured_without_hypothesis"));
+}
+
 TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   const Report r = verify(corner_run(20), "ruppert-shells");
   for (const char* name : {"lemma-2.5.4", "lemma-5.4.3", "theorem-5.4.4"}) {
