@@ -25,7 +25,7 @@ mkdir -p "$OUT/inputs"
 
 # Inputs: the repository's examples and the thesis's figures from the generators.
 inputs=(examples/*.poly)
-for family in ping-pong spiral recursion-2 lake; do
+for family in ping-pong spiral recursion-1 recursion-2 lake; do
   "$DRLAB" generate "$family" --out "$OUT/inputs/$family.poly" >/dev/null
   inputs+=("$OUT/inputs/$family.poly")
 done

@@ -417,6 +417,74 @@ std::vector<json> input_lines(const Pslg& g) {
 }
 int case_violations(const CheckResult& c, std::size_t k) { return c.details.at("cases")[k].at("violations").get<int>(); }
 
+// Lemma 3.2.5 on the same triangle: its 45-degree corner x = (0,0) meets Assumption 3.2.1
+// (theta* = 45 degrees, degree 2). The good run's sequence q = (1,1) on zx, p = (2,0) on xy
+// (r_1 = 2 = |x - p|) has (b) |x - q| / (2 cos 45) = 1 <= |p - q| = sqrt2 < 2, (c) lfs(p) = 2
+// against (1/sin 45 + (1 + lfs(q)/r_q) 2 cos 45) sqrt2 = 6, (d) sqrt2 against (1 + 4 cos 45)
+// sqrt2. The bad run adds a ping-pong that a closed disc allows at exactly 45 degrees: the
+// split of [x, q] at (0.5, 0.5) "because (1, 0) encroached it" ((1, 0) is on its diametral
+// circle) brings the sequence back to zx, breaking item (a) (l <= k, distinct segments) and
+// nothing else; Lemma 3.2.4's proof needs the open disc (1/2 < cos^2 theta is strict).
+TriangleRun lemma_325_ping_pong_run() {
+  TriangleRun r = lemma_336_run(true);
+  r.lines.push_back({{"step", 7}, {"kind", "midpoint"}, {"id", 6}, {"x", 0.5}, {"y", 0.5}, {"input_segment", 2},
+                     {"subsegment", {3, 0}}, {"radius", std::sqrt(0.5)}, {"cause", "encroached"},
+                     {"encroached_by", 5}, {"nearest", 0}, {"nearest_distance", std::sqrt(0.5)}});
+  r.mesh.points.push_back({0.5, 0.5});
+  r.mesh.triangles = {{{0, 5, 6}}, {{6, 5, 3}}, {{5, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  return r;
+}
+
+Report verify_lemma_325(const TriangleRun& run, const std::string& engine, drlab::verify::Disc disc) {
+  static EventLog log;
+  std::string text;
+  for (const json& j : run.lines) text += j.dump() + "\n";
+  log = drlab::verify::parse_event_log(text, "triangle.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = engine;
+  o.theorems = {"lemma-3.2.5"};
+  o.disc = disc;
+  return drlab::verify::verify_mesh(run.input, run.mesh, o);
+}
+
+double case_value(const CheckResult& c, std::size_t k, const char* field) {
+  return c.details.at("cases")[k].at(field).get<double>();
+}
+
+TEST(EventChecks, Lemma325HoldsAlongAnEncroachmentSequenceAndFailsItemAForAPingPong) {
+  using drlab::verify::Disc;
+  const Report good = verify_lemma_325(lemma_336_run(false), "ruppert", Disc::Open);
+  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  const CheckResult ok = check(good, "lemma-3.2.5");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.details.dump(1);
+  EXPECT_EQ(ok.details.at("sequences").get<int>(), 1);
+  EXPECT_EQ(ok.details.at("longest_sequence").get<int>(), 2);
+  EXPECT_EQ(ok.details.at("events_checked").get<int>(), 4);
+  EXPECT_NEAR(case_value(ok, 0, "empirical_constant"), std::sqrt(0.5), 1e-12);       // (b) lower: 1 / sqrt2
+  EXPECT_NEAR(case_value(ok, 1, "empirical_constant"), std::sqrt(0.5), 1e-12);       // (b) upper: sqrt2 / 2
+  EXPECT_NEAR(case_value(ok, 2, "empirical_constant"), 1.0 / 3, 1e-12);              // (c): 2 / 6
+  EXPECT_NEAR(case_value(ok, 3, "empirical_constant"), 1 / (1 + 2 * std::sqrt(2.0)), 1e-12);  // (d)
+  // Concentric-shell splitting is not midpoint splitting.
+  EXPECT_FALSE(applicable(check(verify_lemma_325(lemma_336_run(false), "ruppert-shells", Disc::Open), "lemma-3.2.5")));
+
+  const Report bad = verify_lemma_325(lemma_325_ping_pong_run(), "ruppert", Disc::Closed);
+  ASSERT_TRUE(check(bad, "event-replay").passed) << check(bad, "event-replay").details.dump(1);
+  const CheckResult fails = check(bad, "lemma-3.2.5");
+  ASSERT_TRUE(applicable(fails)) << fails.details.dump(1);
+  EXPECT_FALSE(fails.passed);
+  EXPECT_EQ(failed_parts(fails), std::vector<std::string>{"consecutive"});
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(case_violations(fails, k), 0) << k << fails.details.dump(1);
+  EXPECT_EQ(fails.details.at("longest_sequence").get<int>(), 3);  // > k = 2
+  EXPECT_EQ(fails.details.at("on_circle").get<int>(), 2);
+  // Under the thesis's open disc the same log claims encroachments that are not: the replay
+  // fails, and the lemma is not applicable.
+  const Report open = verify_lemma_325(lemma_325_ping_pong_run(), "ruppert", Disc::Open);
+  EXPECT_FALSE(check(open, "event-replay").passed);
+  EXPECT_FALSE(applicable(check(open, "lemma-3.2.5")));
+}
+
 // The tall triangle (0,0), (1,0), (0.5,5): its circumcenter (0.5, 2.475) (radius 2.525, angle
 // 11.4 degrees at the apex, opposite the unit edge, b_0 = (1,0), a_0 = (0,0)) encroaches the
 // right side and yields to its midpoint (0.75, 2.5) (r_p = 2.512): r_0 = 1 < 2 r_1 sin 20 = 1.73,
@@ -629,6 +697,30 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
     }
   }
   EXPECT_GT(applicable_checks, 0u);
+}
+
+// Figure 7 (recursion-1, which meets Assumption 3.2.1: theta* = 45 degrees, seven segments at
+// its centre): "the midpoint of the longest segment has been committed, causing the midpoints
+// of each of the segments to be committed, as each new midpoint encroaches another segment".
+// Those cascades are Lemma 3.2.5's encroachment sequences; the lemma bounds their length by the
+// degree k = 7, and ruppert's own log reaches it, one segment after the next around the centre.
+TEST(EventChecks, Figure7sCascadesAreEncroachmentSequencesAsLongAsLemma325Allows) {
+  const Pslg g = drlab::generators::generate("recursion-1", {}).pslg;
+  const EngineLog run = run_with_log(g, drlab::engines::EngineId::Ruppert, 20.7, 500);
+  Options o;
+  o.events = &run.log;
+  o.engine = "ruppert";
+  o.kappa_deg = 20.7;
+  o.theorems = {"lemma-3.2.5"};
+  const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+  ASSERT_TRUE(check(r, "event-replay").passed);
+  const CheckResult c = check(r, "lemma-3.2.5");
+  ASSERT_TRUE(applicable(c)) << c.details.dump(1);
+  EXPECT_TRUE(c.passed) << c.summary;
+  EXPECT_GT(c.details.at("sequences").get<int>(), 0);
+  EXPECT_EQ(c.details.at("longest_sequence").get<int>(), 7) << c.details.at("sequence_lengths").dump();
+  // (b)'s lower bound is nearly attained: Lemma 3.1.4's 2 cos theta is tight on this input.
+  EXPECT_GT(case_value(c, 0, "empirical_constant"), 0.9);
 }
 
 // Figure 22 (§5.4.1): on the fan of n segments, theta = pi/n, the adaptive algorithm's midpoints
