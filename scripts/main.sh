@@ -12,7 +12,8 @@
 # checks of --theorems output, and with an event log the per-event checks; results/main/theorems.md
 # and results/main/events.md tabulate them); and for each Chapter IV
 # augmenter AUG, cdt after it in DIR = results/main/INPUT/cdt+AUG (with DIR/augmented.poly,
-# verified with --augmented and --augmenter for Theorems 4.1.2 / 4.2.2). results/main/
+# verified with --augmented and --augmenter for Theorems 4.1.2 / 4.2.2), and adaptive after
+# bra-all and fsa-all with its event log (Lemmas 5.7.1 / 5.7.2 per event). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -111,6 +112,12 @@ for poly in "${inputs[@]}"; do
     read -r engine kappa event_log <<<"$line"
     run_one "$poly" "$engine" "$kappa" "$event_log"
     if [ "$engine" = cdt ]; then cdt_kappa=$kappa; fi
+    if [ "$engine" = adaptive ]; then adaptive_kappa=$kappa; fi
+  done
+  # Section 5.7: the adaptive engine after Algorithms 2 and 4 (the augmenters meant to make
+  # the input meet Assumption 5.4.1), logged: Lemmas 5.7.1 / 5.7.2 per event.
+  for augment in bra-all fsa-all; do
+    run_one "$poly" adaptive "$adaptive_kappa" 1 "$augment"
   done
   # Chapter IV: each augmenter in front of cdt (the cheapest mesh the verifier accepts; the
   # checks theorem-4.1.2 and theorem-4.2.2 read DIR/augmented.poly, not the mesh).

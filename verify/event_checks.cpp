@@ -13,6 +13,7 @@
 #include "verify/exact.h"
 #include "verify/outward.h"
 #include "verify/theorem_support.h"
+#include "verify/theorems_augment.h"
 #include "verify/verifier.h"
 
 namespace drlab::verify {
@@ -1027,12 +1028,23 @@ CheckResult lemma_2_5_4(const EventCheckInput& in) {
 // The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
 // (QUALITY')) at κ̂ <= arcsin 2^(-7/6) on an input under Assumption 5.4.1. Sets mu; empty when
 // they hold.
-std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu) {
+// `augmented`: the check is about a run after a Chapter IV augmenter (Lemmas 5.7.1, 5.7.2);
+// otherwise a log with augment operations is not the lemma's run (the algorithm's input is
+// then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
+std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu,
+                             bool augmented = false) {
   if (const std::string b = replay_not_met(in); !b.empty()) return b;
   details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
   if (in.options.engine != "adaptive") {
     return "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive: midpoint splitting, (QUALITY') of "
            "Section 5.1)";
+  }
+  if (!augmented) {
+    for (const LoggedEvent& e : in.log.events) {
+      if (e.kind == LoggedKind::Augment) {
+        return "no augmenter (the log has augment operations: Lemmas 5.7.1 and 5.7.2 are about such runs)";
+      }
+    }
   }
   if (!in.options.kappa_hat_deg) return "the run's kappa-hat (run.json or --kappa-hat)";
   const nlohmann::json& a = in.assumptions.get();
@@ -1088,6 +1100,131 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
   }
   return finish(name, what, std::move(details), cases);
 }
+
+// ---- Lemmas 5.7.1 and 5.7.2: midpoints after a Chapter IV augmenter --------------------------
+
+// The augmented PSLG (P', S') the engine refined, rebuilt from the log alone: the input's
+// points, then each `augment` operation's point; each input segment replaced by the chain of
+// its augmenting points in order along it. (It is what `drlab mesh --augment` wrote as
+// augmented.poly, but the check needs neither that file nor the engine's code.)
+Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points) {
+  Pslg g = in.input;
+  g.point_markers.clear();
+  g.point_attributes.clear();
+  g.attributes_per_point = 0;
+  g.segments.clear();
+  g.first_index = 0;
+  std::vector<std::vector<std::pair<Rational, Index>>> on(in.input.segments.size());
+  augmenting_points = 0;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Augment || e.input_segment < 0) continue;
+    const auto s = static_cast<std::size_t>(e.input_segment);
+    Rational d2;
+    exact::squared_distance(in.input.points[in.input.segments[s].a], e.p, d2);
+    on[s].emplace_back(d2, static_cast<Index>(g.points.size()));
+    g.points.push_back(e.p);
+    ++augmenting_points;
+  }
+  for (std::size_t s = 0; s < in.input.segments.size(); ++s) {
+    std::sort(on[s].begin(), on[s].end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    Index from = in.input.segments[s].a;
+    for (const auto& [d2, v] : on[s]) {
+      g.segments.push_back({from, v, in.input.segments[s].marker});
+      from = v;
+    }
+    g.segments.push_back({from, in.input.segments[s].b, in.input.segments[s].marker});
+  }
+  return g;
+}
+
+// Lemma 5.7.1 (a gamma-Bounded Reduction Augmenter) and Lemma 5.7.2 (a gamma-Feature Size
+// Augmenter, gamma >= 3): if the augmented input conforms to Assumption 5.4.1 and the
+// adaptive algorithm refines it, every committed midpoint p of radius r has lfs(p) <= mu r,
+// lfs the ORIGINAL input's, mu = (2 gamma + 1)(eta + 3 eta/sin theta*). Every augmentation is
+// a gamma-BRA for gamma = max |S|/|S'| and a gamma-FSA for gamma = max lfs(x)/|S'| (Definitions
+// 4.1.1 (d), 4.2.1 (d); verify/theorems_augment.h), so the check measures gamma on the
+// augmentation the log records -- exactly for 5.7.1, by its upper enclosure for 5.7.2 -- and
+// uses max{2, gamma} (5.7.1's proof uses gamma >= 2) or max{3, gamma} (5.7.2's hypothesis):
+// the smallest gamma for which the lemma's hypothesis holds, hence its sharpest mu. The
+// augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
+// 4.2.3 does not hold on every input (verify/theorems_augment.h). When only Assumption 5.4.1
+// on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
+CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_reduction) {
+  const char* name = bounded_reduction ? "lemma-5.7.1" : "lemma-5.7.2";
+  const char* what = bounded_reduction
+                         ? "lfs(p) <= mu r for every committed midpoint after a gamma-Bounded Reduction Augmenter, "
+                           "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)"
+                         : "lfs(p) <= mu r for every committed midpoint after a gamma-Feature Size Augmenter (gamma >= "
+                           "3), mu = (2 gamma + 1)(eta + 3 eta/sin theta*)";
+  Json details{{"theorem", bounded_reduction ? "Lemma 5.7.1" : "Lemma 5.7.2"}};
+  double theta = 0, kappa_hat = 0, mu_unaugmented = 0;
+  // The hypotheses Lemma 5.4.3 puts on the run (engine, kappa-hat), not on the input: that is
+  // the augmented input here, whose Assumption 5.4.1 is decided below.
+  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu_unaugmented, true);
+  details.erase("mu");
+  if (!why.empty() && why != "Assumption 5.4.1") return not_applicable(name, what, details, why);
+  std::size_t points = 0;
+  const Pslg aug = augmentation_from_log(in, points);
+  details["augmenting_points"] = points;
+  if (points == 0) return not_applicable(name, what, details, "an augmented input (the log has no augment operation)");
+  const AugmentationMatch m = match_augmentation(in.input, aug, in.options.segment_tol, in.options.segment_ulps);
+  if (!m.ok) {
+    return not_applicable(name, what, details,
+                          "an augmentation of the input (the log's augment points: " + m.problem + ")");
+  }
+  double gamma = 0;
+  Json gj;
+  if (bounded_reduction) {
+    const Rational g2 = bounded_reduction_gamma_squared(in.input, aug, m);
+    const double measured = outward::sqrt(outward::point(outward::up(exact::approx(g2)))).hi;
+    gamma = std::max(2.0, measured);
+    gj = Json{{"definition", "Definition 4.1.1 (d): max over S' on S of |S| / |S'|"}, {"measured", measured},
+              {"used", gamma}, {"hypothesis", "gamma >= 2 (the proof's 'using gamma >= 2')"}};
+  } else {
+    const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, aug, kFsaSubdivisions)));
+    gamma = std::max(3.0, measured);
+    gj = Json{{"definition", "Definition 4.2.1 (d): max over S' and x on S' of lfs(x) / |S'| (upper end of its "
+                             "enclosure)"},
+              {"measured", measured},
+              {"used", gamma},
+              {"hypothesis", "gamma >= 3"}};
+  }
+  const std::string& alg = in.options.augmenter;
+  if (!alg.empty()) {
+    gj["augmenter"] = alg;
+    const bool alg_bra = alg == "bra" || alg == "bra-all";
+    gj["claimed"] = alg_bra ? 5.0 : (3 + std::sqrt(13.0)) / 2;
+  }
+  details["gamma"] = gj;
+  const std::optional<double> mu = K::mu_augmented(theta, kappa_hat, gamma);
+  if (!mu) return not_applicable(name, what, details, "kappa-hat < 30 degrees (eta finite)");
+  details["mu"] = *mu;
+  const InputAssumptions aug_assumptions(aug);
+  const bool measure_only = !assumption_holds(aug_assumptions.get(), "Assumption 5.4.1");
+  std::vector<Case> cases(1);
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
+    cases[0].observe(e, lfs, radius, RhsSpec{a, b, true}, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
+  if (measure_only) {
+    details["measured_without_hypothesis"] = cases[0].to_json();
+    return not_applicable(name, what, details, "Assumption 5.4.1 of the augmented input");
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+CheckResult lemma_5_7_1(const EventCheckInput& in) { return augmented_midpoint_lemma(in, true); }
+CheckResult lemma_5_7_2(const EventCheckInput& in) { return augmented_midpoint_lemma(in, false); }
 
 // Claim 6.1.2 (first part): a committed off-center point p of radius r (the shorter piece) has
 // lfs(p) <= gamma r, gamma being that of the gamma-Feature Size Augmenter which §6.1 assumes the
@@ -1226,6 +1363,10 @@ const std::vector<EventCheck>& event_checks() {
        "of it", &corollary_5_3_4},
       {"lemma-2.5.4", "Lemma 2.5.4", "lfs(p) / |p - q| bounded by case for each committed or attempted point (ruppert)",
        &lemma_2_5_4},
+      {"lemma-5.7.1", "Lemma 5.7.1", "lfs(p) <= mu r for every committed midpoint after a Chapter IV augmenter, gamma "
+       "the augmentation's bounded-reduction ratio (adaptive)", &lemma_5_7_1},
+      {"lemma-5.7.2", "Lemma 5.7.2", "lfs(p) <= mu r for every committed midpoint after a Chapter IV augmenter, gamma "
+       "the augmentation's feature-size ratio (adaptive)", &lemma_5_7_2},
       {"claim-6.1.2", "Claim 6.1.2", "lfs(p) / r at every committed off-center point: the gamma a run implies "
        "(measured; the thesis states no gamma for shells)", &claim_6_1_2},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},

@@ -371,15 +371,8 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
   const bool alg_bra = o.augmenter == "bra" || o.augmenter == "bra-all";
   const bool alg_fsa = o.augmenter == "fsa" || o.augmenter == "fsa-all";
   if (bra) {
-    Rational g2 = 0, ls, lp, v;
     Index wj = kNoIndex;
-    for (Index j = 0; j < aug->segments.size(); ++j) {
-      const Segment& S = in.segments[m.piece_on[j]];
-      exact::squared_distance(in.points[S.a], in.points[S.b], ls);
-      exact::squared_distance(aug->points[aug->segments[j].a], aug->points[aug->segments[j].b], lp);
-      v = ls / lp;
-      if (wj == kNoIndex || v > g2) g2 = v, wj = j;
-    }
+    const Rational g2 = bounded_reduction_gamma_squared(in, *aug, m, &wj);
     g2_eff = g2 < 4 ? Rational(4) : g2;  // the theorem asks γ >= 2 (Definition 4.1.1's note)
     gamma_json = Json{{"definition", "Definition 4.1.1 (d): max over S' on S of |S| / |S'|"},
                       {"gamma", std::sqrt(exact::approx(g2))},
@@ -548,6 +541,29 @@ CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Ps
   if (!failures.empty()) r.summary += ": " + failures.front();
   if (!findings.empty()) r.summary += "; finding: " + findings.front();
   return r;
+}
+
+Rational bounded_reduction_gamma_squared(const Pslg& in, const Pslg& aug, const AugmentationMatch& m, Index* witness) {
+  Rational g2 = 0, ls, lp, v;
+  Index wj = kNoIndex;
+  for (Index j = 0; j < aug.segments.size(); ++j) {
+    const Segment& S = in.segments[m.piece_on[j]];
+    exact::squared_distance(in.points[S.a], in.points[S.b], ls);
+    exact::squared_distance(aug.points[aug.segments[j].a], aug.points[aug.segments[j].b], lp);
+    v = ls / lp;
+    if (wj == kNoIndex || v > g2) g2 = v, wj = j;
+  }
+  if (witness != nullptr) *witness = wj;
+  return g2;
+}
+
+Rational feature_size_gamma_upper(const LfsIndex& lfs, const Pslg& aug, int subdivisions) {
+  Rational hi_max = 0;
+  for (const Segment& sg : aug.segments) {
+    const Rational hi = fsa_piece(lfs, aug.points[sg.a], aug.points[sg.b], subdivisions).second;
+    if (hi > hi_max) hi_max = hi;
+  }
+  return hi_max;
 }
 
 }  // namespace drlab::verify

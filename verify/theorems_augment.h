@@ -76,6 +76,15 @@ enum class AugmentTheorem { BoundedReduction, FeatureSize };  // 4.1.2, 4.2.2
 CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& input, const Pslg* augmented,
                                   const LfsIndex& lfs, const Options& options);
 
+// Definition 4.1.1 (d) measured: max over S' on S of |S|^2 / |S'|^2, exactly (every
+// augmentation is a γ-BRA for its square root); `witness` gets the piece attaining it.
+Rational bounded_reduction_gamma_squared(const Pslg& input, const Pslg& augmented, const AugmentationMatch& m,
+                                         Index* witness = nullptr);
+// Definition 4.2.1 (d) bounded above: the largest upper end over the pieces of S' of the
+// enclosure of max over x on S' of lfs(x) / |S'| at `subdivisions` (every augmentation is a
+// γ-FSA for it); `lfs` is the input's index.
+Rational feature_size_gamma_upper(const LfsIndex& lfs, const Pslg& augmented, int subdivisions);
+
 // The augmenter names Options::augmenter accepts ("" = not said): bra, bra-all, fsa, fsa-all.
 bool known_augmenter(const std::string& name);
 

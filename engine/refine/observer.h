@@ -58,6 +58,10 @@ struct SplitFacts {
   std::uint64_t cause_step; // Yield / NoYield: the circumcenter's step
   Index nearest;
   double nearest_distance;
+  // The input segment the log names: the input file's (after a Chapter IV augmenter the loop
+  // refines the augmented pieces, `sub.input_segment` indexing them; the log keeps naming the
+  // input's own segment, as its `augment` operations do). -1: sub.input_segment.
+  int logged_segment = -1;
 };
 
 // A point (QUALITY) proposed for a triangle, committed or not.
@@ -116,7 +120,7 @@ class RunObserver {
       e.kind = event_kind(f.kind);
       e.id = f.vertex;
       e.p = f.p;
-      e.input_segment = f.sub.input_segment;
+      e.input_segment = f.logged_segment >= 0 ? f.logged_segment : f.sub.input_segment;
       e.sub_a = f.sub.a;
       e.sub_b = f.sub.b;
       e.radius = f.radius;

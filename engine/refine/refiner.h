@@ -406,8 +406,9 @@ class Refiner {
     const auto [nearest, nd] = nearest_neighbour(m);
     const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
     const bool imaginary_split = sub.imaginary && choice.kind == state::VertexKind::SegmentOffCenter;
+    const int original = st_.input_segments[static_cast<std::size_t>(sub.input_segment)].original;
     obs_.split({step_, m, tri_.point(m), choice.kind, sub, choice.radius, piece, imaginary_split, cause, by, cause_step,
-                nearest, nd});
+                nearest, nd, original});
     if (below_precision_floor(tri_.point(m), nd)) {
       return floor("split point " + std::to_string(m) + " is " + fmt(nd) + " from vertex " + std::to_string(nearest),
                    {"split", kernel::distance(a, b), nd});

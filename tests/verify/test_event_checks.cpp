@@ -64,7 +64,10 @@ struct HandRun {
 
 double dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-HandRun corner_run(int k) {
+// `augmented`: first a Chapter IV augmentation of the bottom side at 0.25 and 0.75 (as
+// Algorithm 1 puts them: the largest power of two in [0.2, 0.4], from each end), so the
+// halvings start from the piece [0, 0.25].
+HandRun corner_run(int k, bool augmented = false) {
   HandRun r;
   std::vector<Point2> pts = r.input.points;
   std::uint64_t step = 0;
@@ -72,6 +75,16 @@ HandRun corner_run(int k) {
     r.lines.push_back({{"step", step++}, {"kind", "input"}, {"id", i}, {"x", pts[i].x}, {"y", pts[i].y}});
   }
   Index far = 1;  // the current piece is [0, far]
+  const Index first_midpoint = augmented ? 6 : 4;
+  if (augmented) {
+    r.lines.push_back({{"step", step++}, {"kind", "augment"}, {"id", 4}, {"x", 0.25}, {"y", 0.0}, {"input_segment", 0},
+                       {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "augment"}});
+    r.lines.push_back({{"step", step++}, {"kind", "augment"}, {"id", 5}, {"x", 0.75}, {"y", 0.0}, {"input_segment", 0},
+                       {"subsegment", {4, 1}}, {"radius", 0.375}, {"cause", "augment"}});
+    pts.push_back({0.25, 0});
+    pts.push_back({0.75, 0});
+    far = 4;
+  }
   for (int i = 0; i < k; ++i) {
     const double len = pts[far].x;
     const Point2 c{len / 2, len / 4};  // inside the diametral disc of [0, far]
@@ -93,7 +106,11 @@ HandRun corner_run(int k) {
   r.mesh.first_index = 0;
   // A fan from (0,1) over the bottom side's pieces, and the triangle at (1,1).
   std::vector<Index> bottom{0};
-  for (Index v = static_cast<Index>(pts.size()) - 1; v >= 4; --v) bottom.push_back(v);
+  for (Index v = static_cast<Index>(pts.size()) - 1; v >= first_midpoint; --v) bottom.push_back(v);
+  if (augmented) {
+    bottom.push_back(4);
+    bottom.push_back(5);
+  }
   bottom.push_back(1);
   for (std::size_t i = 0; i + 1 < bottom.size(); ++i) r.mesh.triangles.push_back({{bottom[i], bottom[i + 1], 3}});
   r.mesh.triangles.push_back({{1, 2, 3}});
@@ -207,6 +224,42 @@ TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoThe
   EXPECT_GT(c.at("empirical_constant").get<double>(), 4000);
   EXPECT_EQ(c.at("worst_step").get<int>(), 4 + 2 * 12 - 1);
   EXPECT_GT(c.at("violations").get<int>(), 0);
+}
+
+// Lemmas 5.7.1 / 5.7.2 after the bottom side's augmentation (0.25, 0.75): the augmented square
+// meets Assumption 5.4.1 (the pieces at each corner are 1/4 of the sides they adjoin), its
+// bounded-reduction gamma is |S|/|S'| = 1/0.25 = 4 exactly, and the feature-size gamma is at
+// least lfs(0,0)/0.25 = 4. One halving of [0, 0.25] (lfs(p)/r = 8) holds; eight (lfs(p)/r about
+// 2^10) exceed mu = 9 (eta + 3 eta) = 197 at kappa-hat 20. Lemma 5.4.3 is not about such runs.
+TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCreepsIntoTheCorner) {
+  const Report good = verify(corner_run(1, true), "adaptive");
+  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  const double eta = 1 + std::sqrt(2.0) / (1 - 2 * std::sin(20 * M_PI / 180));
+  for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
+    const CheckResult ok = check(good, name);
+    ASSERT_TRUE(applicable(ok)) << name << ok.details.dump(1);
+    EXPECT_TRUE(ok.passed) << name << ok.summary;
+    EXPECT_EQ(ok.details.at("augmenting_points").get<int>(), 2);
+    EXPECT_NEAR(ok.details.at("cases")[0].at("empirical_constant").get<double>(), 8 * (1 - 0.125), 1e-9) << name;
+  }
+  const CheckResult b = check(good, "lemma-5.7.1");
+  EXPECT_NEAR(b.details.at("gamma").at("measured").get<double>(), 4, 1e-12);
+  EXPECT_NEAR(b.details.at("mu").get<double>(), 9 * (eta + 3 * eta), 1e-9);
+  EXPECT_GE(check(good, "lemma-5.7.2").details.at("gamma").at("measured").get<double>(), 4);
+  EXPECT_FALSE(applicable(check(good, "lemma-5.4.3")));
+
+  const Report bad = verify(corner_run(8, true), "adaptive");
+  ASSERT_TRUE(check(bad, "event-replay").passed);
+  for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
+    const CheckResult fails = check(bad, name);
+    ASSERT_TRUE(applicable(fails)) << name;
+    EXPECT_FALSE(fails.passed) << name;
+    const drlab::verify::Recheck re =
+        drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(fails, corner_run(8, true).input, Options{}));
+    EXPECT_TRUE(re.violated) << name << re.report.dump();
+  }
+  // Without the augmentation the same halvings are Lemma 5.4.3's business, not these lemmas'.
+  EXPECT_FALSE(applicable(check(verify(corner_run(8), "adaptive"), "lemma-5.7.1")));
 }
 
 TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
@@ -644,9 +697,11 @@ struct EngineLog {
 };
 
 EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle,
-                       std::uint64_t max_steiner = 3000) {
+                       std::uint64_t max_steiner = 3000,
+                       drlab::engines::Augmenter augment = drlab::engines::Augmenter::None) {
   drlab::engines::EngineOptions o;
   o.engine = engine;
+  o.augment = augment;
   o.min_angle_deg = angle;
   // Small budgets: a run that ends at the budget has a complete log of what it did, and the
   // ping-pong-like inputs (fan) would otherwise run to the precision floor.
@@ -662,15 +717,20 @@ EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, doubl
 
 TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
   using drlab::engines::EngineId;
+  using drlab::engines::Augmenter;
   struct Engine {
     EngineId id;
     const char* name;
     double angle;
     bool closed_disc_constrained;
+    Augmenter augment = Augmenter::None;
   };
+  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2).
   const Engine engines[] = {{EngineId::Ruppert, "ruppert", 20.7, false},
                             {EngineId::RuppertShells, "ruppert-shells", 20.7, false},
                             {EngineId::Adaptive, "adaptive", 26.45, false},
+                            {EngineId::Adaptive, "adaptive", 26.45, false, Augmenter::BraAll},
+                            {EngineId::Adaptive, "adaptive", 26.45, false, Augmenter::FsaAll},
                             {EngineId::AdaptiveShells, "adaptive-shells", 26.45, false},
                             {EngineId::Miller, "miller", 26.45, true},
                             {EngineId::Chew, "chew", 30, false}};
@@ -678,7 +738,7 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
   for (const char* family : {"recursion-2", "lake", "grid", "fan", "spiral", "augment-demo"}) {
     const Pslg g = drlab::generators::generate(family, {}).pslg;
     for (const Engine& e : engines) {
-      const EngineLog run = run_with_log(g, e.id, e.angle);
+      const EngineLog run = run_with_log(g, e.id, e.angle, 3000, e.augment);
       Options o;
       o.events = &run.log;
       o.engine = e.name;
@@ -688,7 +748,7 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
       else o.kappa_hat_deg = e.angle;
       const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
       const CheckResult& replay = check(r, "event-replay");
-      EXPECT_TRUE(replay.passed) << family << " " << e.name << ": " << replay.summary << "\n" << replay.details.dump(1);
+      EXPECT_TRUE(replay.passed) << family << " " << e.name << "+" << to_string(e.augment) << ": " << replay.summary << "\n" << replay.details.dump(1);
       for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
         const CheckResult& res = check(r, std::string(c.name));
         EXPECT_TRUE(res.passed) << family << " " << e.name << " " << c.name << ": " << res.summary;
@@ -759,12 +819,21 @@ TEST(EventChecks, Figure22FanMidpointLfsOverRadiusGrowsInProportionToN) {
 // per-event check on a seeded corpus of 200 inputs (drlab generate corpus --count 200 --seed 12).
 TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
   using drlab::engines::EngineId;
-  const std::pair<EngineId, const char*> engines[] = {{EngineId::Ruppert, "ruppert"},
-                                                      {EngineId::RuppertShells, "ruppert-shells"},
-                                                      {EngineId::Adaptive, "adaptive"},
-                                                      {EngineId::AdaptiveShells, "adaptive-shells"},
-                                                      {EngineId::Miller, "miller"},
-                                                      {EngineId::Chew, "chew"}};
+  using drlab::engines::Augmenter;
+  struct Engine {
+    EngineId id;
+    const char* name;
+    Augmenter augment = Augmenter::None;
+  };
+  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2).
+  const Engine engines[] = {{EngineId::Ruppert, "ruppert"},
+                            {EngineId::RuppertShells, "ruppert-shells"},
+                            {EngineId::Adaptive, "adaptive"},
+                            {EngineId::Adaptive, "adaptive", Augmenter::BraAll},
+                            {EngineId::Adaptive, "adaptive", Augmenter::FsaAll},
+                            {EngineId::AdaptiveShells, "adaptive-shells"},
+                            {EngineId::Miller, "miller"},
+                            {EngineId::Chew, "chew"}};
   std::size_t inputs = 0, runs = 0, applicable_results = 0, events = 0;
   std::map<std::string, std::pair<std::size_t, std::size_t>> per_check;  // applicable runs, events checked
   for (std::size_t i = 0; i < 200; ++i) {
@@ -780,10 +849,10 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
     }
     ASSERT_TRUE(made) << i;
     ++inputs;
-    for (const auto& [id, name] : engines) {
-      const std::string engine = name;
+    for (const Engine& en : engines) {
+      const std::string engine = en.name;
       const double angle = engine.rfind("ruppert", 0) == 0 ? 20.7 : engine == "chew" ? 30 : 26.45;
-      const EngineLog run = run_with_log(g, id, angle, 1000);
+      const EngineLog run = run_with_log(g, en.id, angle, 1000, en.augment);
       Options o;
       o.events = &run.log;
       o.engine = engine;
@@ -795,11 +864,11 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
       ++runs;
       events += run.log.events.size();
       const CheckResult replay = check(r, "event-replay");
-      ASSERT_TRUE(replay.passed) << "corpus item " << i << " " << engine << ": " << replay.summary << "\n"
+      ASSERT_TRUE(replay.passed) << "corpus item " << i << " " << engine << "+" << to_string(en.augment) << ": " << replay.summary << "\n"
                                  << replay.details.dump(1);
       for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
         const CheckResult res = check(r, std::string(c.name));
-        EXPECT_TRUE(res.passed) << "corpus item " << i << " " << engine << " " << c.name << ": " << res.summary;
+        EXPECT_TRUE(res.passed) << "corpus item " << i << " " << engine << "+" << to_string(en.augment) << " " << c.name << ": " << res.summary;
         applicable_results += applicable(res);
         if (applicable(res)) {
           per_check[std::string(c.name)].first += 1;
