@@ -530,9 +530,7 @@ Json lengths_seed(const Point2& a, const Point2& b, double f, const Point2& c, c
               {"strict", strict}};
 }
 
-outward::Interval length_of(const Point2& a, const Point2& b) {
-  return outward::sqrt(outward::squared_distance(a.x, a.y, b.x, b.y));
-}
+outward::Interval length_of(const Point2& a, const Point2& b) { return outward::length(a.x, a.y, b.x, b.y); }
 double mid(outward::Interval x) { return 0.5 * (x.lo + x.hi); }
 double ratio_of(outward::Interval lhs, outward::Interval rhs) {
   return mid(rhs) > 0 ? mid(lhs) / mid(rhs) : (mid(lhs) > 0 ? INFINITY : 0);
@@ -1085,7 +1083,7 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
     const Point2& a = r.points[e.sub_a];
     const Point2& b = r.points[e.sub_b];
     const outward::Interval lfs = lfs_of(in, e.p);
-    const outward::Interval radius = outward::sqrt(outward::squared_distance(a.x, a.y, b.x, b.y)) * outward::point(0.5);
+    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
     cases[0].observe(
         e, lfs, radius, RhsSpec{a, b, true}, in.lfs,
         [&] {
@@ -1107,7 +1105,10 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
 // points, then each `augment` operation's point; each input segment replaced by the chain of
 // its augmenting points in order along it. (It is what `drlab mesh --augment` wrote as
 // augmented.poly, but the check needs neither that file nor the engine's code.)
-Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points) {
+// The input with the points of the log's splits that `take` selects put on their input
+// segments: each input segment replaced by the chain of those points in order along it.
+template <class Take>
+Pslg input_with_split_points(const EventCheckInput& in, Take take, std::size_t& added) {
   Pslg g = in.input;
   g.point_markers.clear();
   g.point_attributes.clear();
@@ -1115,15 +1116,15 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
   g.segments.clear();
   g.first_index = 0;
   std::vector<std::vector<std::pair<Rational, Index>>> on(in.input.segments.size());
-  augmenting_points = 0;
+  added = 0;
   for (const LoggedEvent& e : in.log.events) {
-    if (e.kind != LoggedKind::Augment || e.input_segment < 0) continue;
+    if (!take(e) || e.input_segment < 0) continue;
     const auto s = static_cast<std::size_t>(e.input_segment);
     Rational d2;
     exact::squared_distance(in.input.points[in.input.segments[s].a], e.p, d2);
     on[s].emplace_back(d2, static_cast<Index>(g.points.size()));
     g.points.push_back(e.p);
-    ++augmenting_points;
+    ++added;
   }
   for (std::size_t s = 0; s < in.input.segments.size(); ++s) {
     std::sort(on[s].begin(), on[s].end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -1135,6 +1136,11 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
     g.segments.push_back({from, in.input.segments[s].b, in.input.segments[s].marker});
   }
   return g;
+}
+
+Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points) {
+  return input_with_split_points(in, [](const LoggedEvent& e) { return e.kind == LoggedKind::Augment; },
+                                 augmenting_points);
 }
 
 // Lemma 5.7.1 (a gamma-Bounded Reduction Augmenter) and Lemma 5.7.2 (a gamma-Feature Size
@@ -1276,6 +1282,158 @@ CheckResult claim_6_1_2(const EventCheckInput& in) {
                         "Augmenter; the thesis gives no gamma for concentric shells): measured, no verdict");
 }
 
+// ---- Lemma 6.1.4 and Theorem 6.1.5: adaptive-shells (Section 6.1) ---------------------------
+
+// Section 6.1's hypotheses on a run of the adaptive algorithm with off-center splits, decided
+// from the log. The imaginary input at the end of the run is the input with every off-center
+// point of an imaginary split (the log's `imaginary`) on its segment; it only grows, and each
+// of its segments is a subset of one earlier, so its feature-size gamma (Definition 4.2.1 (d),
+// the upper end of its enclosure) bounds that of the imaginary input at every earlier time:
+// "some gamma such that at any time the imaginary input could be the output of a
+// gamma-Feature Size Augmenter" holds for it, used as max{3, gamma} (Lemma 6.1.3's proof needs
+// gamma >= 3). Assumption 6.1.1 (finished adjoining imaginary segments have lengths equal
+// modulo a power of two) is decided by a sufficient condition: Assumption 5.4.1 of the final
+// imaginary input, i.e. for every adjoining pair, finished or not (a finished segment is never
+// split again, so every pair that is ever finished is a pair of the final imaginary input).
+// When only that fails the checks measure without a verdict. Sets mu, C; empty when all hold.
+std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double& mu, double& c, bool& measure_only) {
+  measure_only = false;
+  if (const std::string b = replay_not_met(in); !b.empty()) return b;
+  details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
+  if (in.options.engine != "adaptive-shells") {
+    return "a run of the adaptive algorithm with off-center splits (engine adaptive-shells, Section 6.1)";
+  }
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind == LoggedKind::Augment) return "no preprocessing augmenter (Section 6.1 augments as it goes)";
+  }
+  if (!in.options.kappa_hat_deg) return "the run's kappa-hat (run.json or --kappa-hat)";
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
+  const double theta = K::rad(a.at("theta_star_deg").get<double>());
+  const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+  details["kappa_hat_max_deg"] = K::deg(limit);
+  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
+  std::size_t points = 0;
+  const Pslg imaginary = input_with_split_points(
+      in, [](const LoggedEvent& e) { return e.kind == LoggedKind::SegmentOffCenter && e.imaginary; }, points);
+  const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, imaginary, kFsaSubdivisions)));
+  const double gamma = std::max(3.0, measured);
+  details["imaginary_input"] = Json{{"off_center_points", points}, {"segments", imaginary.segments.size()}};
+  details["gamma"] = Json{{"definition", "Definition 4.2.1 (d) on the final imaginary input: max over its segments S' "
+                                         "and x on S' of lfs(x) / |S'| (upper end of its enclosure)"},
+                          {"measured", measured},
+                          {"used", gamma},
+                          {"hypothesis", "gamma >= 3 (Lemma 6.1.3)"}};
+  const std::optional<double> m = K::mu_augmented(theta, kappa_hat, gamma);
+  if (!m) return "kappa-hat < 30 degrees (eta finite)";
+  mu = *m;
+  c = K::c_5_4_4(kappa_hat, mu);
+  details["mu"] = mu;
+  details["C"] = c;
+  const InputAssumptions imag_assumptions(imaginary);
+  if (!assumption_holds(imag_assumptions.get(), "Assumption 5.4.1")) {
+    measure_only = true;
+    return "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
+  }
+  return {};
+}
+
+// The radius of a committed split: half the subsegment for a midpoint, the shorter piece for
+// an off-center point (Section 6.1: "the radius of a segment split by an off-center point").
+std::pair<outward::Interval, RhsSpec> split_radius(const EventReplay& r, const LoggedEvent& e) {
+  const Point2& a = r.points[e.sub_a];
+  const Point2& b = r.points[e.sub_b];
+  if (e.kind == LoggedKind::Midpoint) return {length_of(a, b) * outward::point(0.5), RhsSpec{a, b, true}};
+  Rational pa, pb;
+  exact::squared_distance(e.p, a, pa);
+  exact::squared_distance(e.p, b, pb);
+  const Point2& near = pa <= pb ? a : b;
+  return {length_of(e.p, near), RhsSpec{e.p, near}};
+}
+
+CheckResult lemma_6_1_4(const EventCheckInput& in) {
+  const char* name = "lemma-6.1.4";
+  const char* what = "lfs(p) <= mu r for every committed midpoint or off-center point p of radius r (adaptive-shells), "
+                     "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)";
+  Json details{{"theorem", "Lemma 6.1.4"}};
+  double mu = 0, c = 0;
+  bool measure_only = false;
+  const std::string why = section_6_1_not_met(in, details, mu, c, measure_only);
+  if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
+  std::vector<Case> cases(2);
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r", mu};
+  cases[1] = {"committed off-center point", "lfs(p) <= mu r (r the shorter piece)", mu};
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint && e.kind != LoggedKind::SegmentOffCenter) continue;
+    const auto [radius, spec] = split_radius(in.replay, e);
+    const outward::Interval lfs = lfs_of(in, e.p);
+    cases[e.kind == LoggedKind::Midpoint ? 0 : 1].observe(e, lfs, radius, spec, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
+  if (measure_only) {
+    details["measured_without_hypothesis"] = Json::array({cases[0].to_json(), cases[1].to_json()});
+    return not_applicable(name, what, details, why);
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+CheckResult theorem_6_1_5(const EventCheckInput& in) {
+  const char* name = "theorem-6.1.5";
+  const char* what = "lfs(p) <= mu |p - q| (off-center p; midpoint p and q not an adjoining provoking point), "
+                     "(1 + mu/(2 sin(theta*/2)))|p - q| (midpoint p provoked by an adjoining midpoint or off-center q), "
+                     "C r (circumcenters) for every previously committed q (adaptive-shells)";
+  Json details{{"theorem", "Theorem 6.1.5"}};
+  double mu = 0, c = 0;
+  bool measure_only = false;
+  const std::string why = section_6_1_not_met(in, details, mu, c, measure_only);
+  if (!why.empty()) return not_applicable(name, what, details, why);
+  const double theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
+  std::vector<Case> cases(4);
+  cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu};
+  cases[1] = {"midpoint, q an adjoining midpoint or off-center point that encroached its subsegment (the nearest)",
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
+  cases[2] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
+  cases[3] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+  const EventReplay& r = in.replay;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+      const outward::Interval lfs = lfs_of(in, e.p);
+      k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["q"] = point_json(r, q);
+        return w;
+      });
+    };
+    if (e.kind == LoggedKind::SegmentOffCenter) {
+      if (x.nearest != kNoIndex) observe(cases[0], x.nearest, x.nearest_d2);
+    } else if (e.kind == LoggedKind::Midpoint) {
+      if (x.nearest != kNoIndex && x.nearest != x.nearest_unprovoking_split) observe(cases[1], x.nearest, x.nearest_d2);
+      if (x.nearest_unprovoking_split != kNoIndex) {
+        observe(cases[2], x.nearest_unprovoking_split, x.unprovoking_split_d2);
+      }
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = length_of(e.p, corner);
+      cases[3].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["circumradius"] = radius.lo;
+        return w;
+      });
+    }
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+
 CheckResult theorem_5_4_4(const EventCheckInput& in) {
   const char* name = "theorem-5.4.4";
   const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
@@ -1313,7 +1471,7 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
     } else if (is_circumcenter_attempt(e)) {
       const Point2& corner = r.points[e.tri[0]];
       const outward::Interval lfs = lfs_of(in, e.p);
-      const outward::Interval radius = outward::sqrt(outward::squared_distance(e.p.x, e.p.y, corner.x, corner.y));
+      const outward::Interval radius = length_of(e.p, corner);
       cases[2].observe(
           e, lfs, radius, RhsSpec{e.p, corner}, in.lfs,
           [&] {
@@ -1369,6 +1527,10 @@ const std::vector<EventCheck>& event_checks() {
        "the augmentation's feature-size ratio (adaptive)", &lemma_5_7_2},
       {"claim-6.1.2", "Claim 6.1.2", "lfs(p) / r at every committed off-center point: the gamma a run implies "
        "(measured; the thesis states no gamma for shells)", &claim_6_1_2},
+      {"lemma-6.1.4", "Lemma 6.1.4", "lfs(p) <= mu r for every committed midpoint and off-center point, gamma the final "
+       "imaginary input's (adaptive-shells)", &lemma_6_1_4},
+      {"theorem-6.1.5", "Theorem 6.1.5", "lfs(p) / |p - q| and lfs(p) / r bounded by case (adaptive-shells)",
+       &theorem_6_1_5},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},
       {"theorem-5.4.4", "Theorem 5.4.4", "lfs(p) / |p - q| and lfs(p) / r bounded by case (adaptive)", &theorem_5_4_4},
   };

@@ -158,6 +158,7 @@ class Replayer {
   const EventLog& log_;
   const Options& opt_;
   EventReplay r_;
+  std::size_t off_centers_ = 0;  // committed so far
   std::unordered_map<std::uint64_t, Sub> subs_;
   bgi::rtree<SubValue, bgi::quadratic<16>, SubValueIndexable, SubValueEqual> sub_tree_;
   bgi::rtree<std::pair<BPoint, Index>, bgi::quadratic<16>> point_tree_;
@@ -257,6 +258,16 @@ EventReplay Replayer::run() {
           std::tie(out.nearest_unprovoking, out.unprovoking_d2) = nearest(
               e.p, [&](Index q) { return !provokes_as_adjoining_midpoint(in_, r_, q, e.input_segment, e.sub_a, e.sub_b); },
               outward::up(reach));
+          out.nearest_unprovoking_split = out.nearest_unprovoking;
+          out.unprovoking_split_d2 = out.unprovoking_d2;
+          if (off_centers_ > 0) {
+            std::tie(out.nearest_unprovoking_split, out.unprovoking_split_d2) = nearest(
+                e.p,
+                [&](Index q) {
+                  return !provokes_as_adjoining_midpoint(in_, r_, q, e.input_segment, e.sub_a, e.sub_b, true);
+                },
+                outward::up(reach));
+          }
         }
         // On ab, strictly between a and b, within the conformality check's tolerance.
         Rational c, l2;
@@ -356,6 +367,7 @@ EventReplay Replayer::run() {
       out.id = e.id;
       r_.points.push_back(e.p);
       r_.kind.push_back(e.kind);
+      if (e.kind == LoggedKind::SegmentOffCenter) ++off_centers_;
       r_.step.push_back(e.step);
       r_.segment.push_back(is_split(e.kind) ? out.input_segment : -1);
       r_.radius.push_back(is_split(e.kind) ? e.radius : 0.0);
@@ -412,8 +424,10 @@ EventReplay Replayer::run() {
 
 }  // namespace
 
-bool provokes_as_adjoining_midpoint(const Pslg& input, const EventReplay& r, Index q, int segment, Index a, Index b) {
-  if (q >= r.kind.size() || r.kind[q] != LoggedKind::Midpoint) return false;
+bool provokes_as_adjoining_midpoint(const Pslg& input, const EventReplay& r, Index q, int segment, Index a, Index b,
+                                    bool off_center_too) {
+  if (q >= r.kind.size()) return false;
+  if (r.kind[q] != LoggedKind::Midpoint && !(off_center_too && r.kind[q] == LoggedKind::SegmentOffCenter)) return false;
   const int t = r.segment[q];
   if (t < 0 || t == segment || segment < 0) return false;
   const Segment& s1 = input.segments[static_cast<std::size_t>(segment)];

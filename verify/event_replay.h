@@ -36,6 +36,11 @@ struct ReplayedEvent {
   // the closed diametral disc of p's subsegment), and its squared distance's enclosure.
   Index nearest_unprovoking = kNoIndex;
   outward::Interval unprovoking_d2{0, 0};
+  // The same with off-center points counted among the provoking points (Theorem 6.1.5: "a
+  // midpoint or off-center point on an adjoining input segment"); equal to the above until
+  // the log has committed an off-center point.
+  Index nearest_unprovoking_split = kNoIndex;
+  outward::Interval unprovoking_split_d2{0, 0};
   // Splits: the input segment of the subsegment split (-1 when the subsegment was not current).
   int input_segment = -1;
   // Circumcenters (committed and rejected): how many current subsegments p encroaches
@@ -59,7 +64,9 @@ struct EventReplay {
 // Is committed point q a midpoint on an input segment adjoining (sharing an endpoint with, and
 // other than) input segment `segment` that lies in the closed diametral disc of ab? Lemma 2.5.4's
 // and Theorem 5.4.4's first case: q "provoked" the midpoint of ab as an adjoining midpoint.
-bool provokes_as_adjoining_midpoint(const Pslg& input, const EventReplay& r, Index q, int segment, Index a, Index b);
+// `off_center_too`: an off-center point there counts as well (Theorem 6.1.5's second case).
+bool provokes_as_adjoining_midpoint(const Pslg& input, const EventReplay& r, Index q, int segment, Index a, Index b,
+                                    bool off_center_too = false);
 
 // Replays `log` against `input` (the PSLG the run meshed: DIR/domain.poly) and the final
 // `mesh`. Options::disc says which diametral disc the run's encroachment test uses;

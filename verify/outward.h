@@ -65,4 +65,20 @@ inline Interval squared_distance(double ax, double ay, double bx, double by) {
   return square(Interval{ax, ax} - Interval{bx, bx}) + square(Interval{ay, ay} - Interval{by, by});
 }
 
+// |a - b| for the exact points a, b, enclosed at any scale. sqrt(squared_distance) underflows
+// for lengths below about 1e-154 (their squares leave the normal doubles) and the enclosure
+// widens to [0, 1e-162]: runs to the precision floor reach 1e-307. The differences are exact
+// or rounded outward, then scaled by a power of two (exact), squared, summed and rooted
+// outward, and scaled back with one more ulp of outward rounding each way (the scaled-back
+// ends may be subnormal).
+inline Interval length(double ax, double ay, double bx, double by) {
+  const Interval dx = Interval{ax, ax} - Interval{bx, bx}, dy = Interval{ay, ay} - Interval{by, by};
+  const double m = std::max({std::fabs(dx.lo), std::fabs(dx.hi), std::fabs(dy.lo), std::fabs(dy.hi)});
+  if (m == 0 || !std::isfinite(m) || (m >= 0x1p-250 && m <= 0x1p250)) return sqrt(square(dx) + square(dy));
+  const int e = std::ilogb(m);
+  const auto scale = [&](Interval x) { return Interval{std::ldexp(x.lo, -e), std::ldexp(x.hi, -e)}; };
+  const Interval r = sqrt(square(scale(dx)) + square(scale(dy)));
+  return {std::max(0.0, down(std::ldexp(r.lo, e))), up(std::ldexp(r.hi, e))};
+}
+
 }  // namespace drlab::verify::outward

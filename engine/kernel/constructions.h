@@ -5,6 +5,7 @@
 
 #include <CGAL/Gmpq.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -42,20 +43,52 @@ Point2 point_on_segment(const Point2& a, const Point2& b, const SegmentParam& t)
 // The same for t = t_num / 2^t_den_pow2.
 Point2 point_on_segment(const Point2& a, const Point2& b, std::int64_t t_num, int t_den_pow2);
 
+// The differences u = b - a, v = c - a, scaled by 2^-exponent when they are so small (or so
+// large) that products of up to four of them leave the normal doubles: below 2^-250 a fourth
+// power underflows, above 2^250 it overflows, although the triangle's circumcenter, angles
+// and shape are perfectly representable. Scaling by a power of two is exact, and binary
+// floating point is scale-invariant while nothing underflows, so a measure computed on the
+// scaled differences is the one the unscaled formula gives in the safe range (exponent 0
+// there: every result in that range is bit-identical to the plain formula's). Runs to the
+// precision floor reach such sizes: recursion-1 (Figure 7) halves around its centre to 1e-300.
+struct ScaledDifferences {
+  double ux, uy, vx, vy;
+  int exponent = 0;
+  ScaledDifferences(const Point2& a, const Point2& b, const Point2& c)
+      : ux(b.x - a.x), uy(b.y - a.y), vx(c.x - a.x), vy(c.y - a.y) {
+    const double m = std::max({std::fabs(ux), std::fabs(uy), std::fabs(vx), std::fabs(vy)});
+    if (m != 0 && std::isfinite(m) && (m < 0x1p-250 || m > 0x1p250)) {
+      exponent = std::ilogb(m);
+      ux = std::ldexp(ux, -exponent);
+      uy = std::ldexp(uy, -exponent);
+      vx = std::ldexp(vx, -exponent);
+      vy = std::ldexp(vy, -exponent);
+    }
+  }
+};
+
 // Circumcenter of triangle abc, computed relative to a (Shewchuk's formulation in
 // Triangle's findcircumcenter, which keeps the rounding error proportional to the
 // triangle's size rather than to the coordinates' magnitude).
+//
+// The numerators are of degree three in the differences: for triangles smaller than about
+// 2^-340 they underflow (larger than 2^340, overflow) although the circumcenter itself is
+// representable. Found by verify's Corollary 5.3.4 check on recursion-1's run to the precision
+// floor: at size 1e-108 the "circumcenter" was 2.1 times farther from one corner than from
+// another. Such differences are first scaled (ScaledDifferences).
 inline Point2 circumcenter(const Point2& a, const Point2& b, const Point2& c) {
-  const double bx = b.x - a.x, by = b.y - a.y;
-  const double cx = c.x - a.x, cy = c.y - a.y;
+  const ScaledDifferences s(a, b, c);
+  const double bx = s.ux, by = s.uy, cx = s.vx, cy = s.vy;
+  const int e = s.exponent;
   const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
   const double d = 2.0 * (bx * cy - by * cx);
-  return {a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
+  return {a.x + std::ldexp((cy * b2 - by * c2) / d, e), a.y + std::ldexp((bx * c2 - cx * b2) / d, e)};
 }
 
 // The angle at vertex a of triangle abc, in radians, in [0, pi].
 inline double angle_at(const Point2& a, const Point2& b, const Point2& c) {
-  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+  const ScaledDifferences s(a, b, c);
+  const double ux = s.ux, uy = s.uy, vx = s.vx, vy = s.vy;
   return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
 }
 
@@ -78,7 +111,8 @@ struct AngleBound {
 // the quality policies, not a topological predicate (see the header comment).
 inline int compare_angle(const Point2& a, const Point2& b, const Point2& c, const AngleBound& bound) {
   constexpr double kMargin = 1e-9;
-  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+  const ScaledDifferences s(a, b, c);
+  const double ux = s.ux, uy = s.uy, vx = s.vx, vy = s.vy;
   const double nn = (ux * ux + uy * uy) * (vx * vx + vy * vy);
   if (std::isnormal(nn)) {
     const double cosine = (ux * vx + uy * vy) / std::sqrt(nn);

@@ -50,7 +50,8 @@ struct AdaptiveQuality {
     const Point2& px = (*points)[x];
     const Point2& pa = (*points)[ya];
     const Point2& pb = (*points)[yb];
-    const double ux = pa.x - px.x, uy = pa.y - px.y, vx = pb.x - px.x, vy = pb.y - px.y;
+    const kernel::ScaledDifferences s(px, pa, pb);  // a fourth power below: scaled at tiny sizes
+    const double ux = s.ux, uy = s.uy, vx = s.vx, vy = s.vy;
     const double dot = ux * vx + uy * vy;
     // ∠axb <= π/3  <=>  cos >= 1/2  <=>  dot >= 0 and 4 dot^2 >= |u|^2 |v|^2.
     return dot >= 0 && 4 * dot * dot >= (ux * ux + uy * uy) * (vx * vx + vy * vy);

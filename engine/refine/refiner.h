@@ -364,9 +364,17 @@ class Refiner {
     return {best, kernel::distance(tri_.point(best), pv)};
   }
 
+  // d within precision_floor_ulps ulps of p's coordinates, or -- near the origin, where ulps
+  // shrink without limit -- within precision_floor_ulps times the least normal double: past
+  // that the neighbourhood's coordinates are subnormal, with fewer than 53 significant bits,
+  // and rounding rather than the algorithm decides what happens. (A cycle around an input
+  // point at the origin, Figure 7's recursion, halves down to there: with the floor at the
+  // least subnormal ulp instead, ruppert's cycle ran on to 1e-321 and ended `ok` because
+  // 8-bit midpoints no longer encroached, which is not the thesis's algorithm terminating.)
   bool below_precision_floor(const Point2& p, double d) const {
-    const double scale = std::max({std::fabs(p.x), std::fabs(p.y), std::numeric_limits<double>::min()});
-    return d <= opt_.precision_floor_ulps * std::numeric_limits<double>::epsilon() * scale;
+    constexpr double kEps = std::numeric_limits<double>::epsilon();
+    const double scale = std::max({std::fabs(p.x), std::fabs(p.y), std::numeric_limits<double>::min() / kEps});
+    return d <= opt_.precision_floor_ulps * kEps * scale;
   }
 
   // --- (CONFORMALITY) ----------------------------------------------------------------

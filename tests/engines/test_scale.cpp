@@ -48,12 +48,15 @@ TEST(Scale, EveryEngineCommutesWithScalingByAPowerOfTwo) {
       for (const double f : {std::ldexp(1.0, -3), std::ldexp(1.0, 5)}) {
         const std::string what = std::string(row.name) + " on " + label + " scaled by " + std::to_string(f);
         const auto run = drlab::engines::run_engine(scaled(base, f), o);
-        // Finding: scaling is exact only among normal doubles. Ruppert and adaptive
-        // ping-pong on ping-pong towards its shared vertex at the origin until the precision
-        // floor, at subsegments of about 1e-322 (subnormal, where halving loses bits): there
-        // the scaled runs end a few points apart. Counted and asserted, not skipped silently.
+        // Finding: scaling is exact only among normal doubles, and near the origin the
+        // precision floor is absolute (8 times the least normal double: below it coordinates
+        // are subnormal, engine/refine/refiner.h). Ruppert and adaptive ping-pong on ping-pong
+        // towards its shared vertex at the origin until that floor, at subsegments of about
+        // 1e-307, which the scaled runs reach a few points earlier or later. Counted and
+        // asserted, not skipped silently.
         if (ref.status == drlab::RunStatus::PrecisionFloor &&
-            ref.report.at("precision_floor").at("length").get<double>() < std::numeric_limits<double>::min()) {
+            ref.report.at("precision_floor").at("length").get<double>() <
+                std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon()) {
           ++subnormal_floors;
           continue;
         }

@@ -96,6 +96,27 @@ TEST(CompareDistance, CircumcentersAgainstExactRationals) {
   EXPECT_EQ(compare_distance({0, 0}, {1e300, 1e300}, {-1e300, 1e300}), Sign::Zero);
 }
 
+// A triangle scaled by a power of two has its circumcenter scaled by the same power, exactly:
+// binary floating point is scale-invariant until a product underflows or overflows. The
+// numerators are cubic in the triangle's size, so at 2^-360 (recursion-1's precision-floor run
+// reaches 1e-108 = 2^-358) and at 2^360 they would, and the unscaled formula's "circumcenter"
+// is no longer equidistant from the corners; the construction scales there.
+TEST(Circumcenter, IsExactlyScaleInvariantFarBelowAndAboveUnitSize) {
+  const Point2 a{0, 0}, b{1, 0}, c{0.3, 0.8};
+  const Point2 o = circumcenter(a, b, c);
+  for (int e : {-360, -1000, 360, 900}) {
+    const auto s = [&](const Point2& p) { return Point2{std::ldexp(p.x, e), std::ldexp(p.y, e)}; };
+    const Point2 os = circumcenter(s(a), s(b), s(c));
+    EXPECT_EQ(os.x, s(o).x) << e;
+    EXPECT_EQ(os.y, s(o).y) << e;
+  }
+  // Away from the origin too: the offset from a is what is scaled.
+  const Point2 d{std::ldexp(1.0, -400), std::ldexp(3.0, -400)};
+  const Point2 od = circumcenter(d, {d.x + std::ldexp(1.0, -360), d.y}, {d.x, d.y + std::ldexp(1.0, -360)});
+  EXPECT_EQ(od.x, d.x + std::ldexp(0.5, -360));
+  EXPECT_EQ(od.y, d.y + std::ldexp(0.5, -360));
+}
+
 // ---- convex hull ----------------------------------------------------------------------
 
 TEST(ConvexHull, KeepsCollinearBoundaryPointsCounterClockwise) {

@@ -64,10 +64,13 @@ struct HandRun {
 
 double dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-// `augmented`: first a Chapter IV augmentation of the bottom side at 0.25 and 0.75 (as
-// Algorithm 1 puts them: the largest power of two in [0.2, 0.4], from each end), so the
-// halvings start from the piece [0, 0.25].
-HandRun corner_run(int k, bool augmented = false) {
+// `prefix`: first put points on the bottom side at 0.25 and 0.75, so the halvings start from
+// the piece [0, 0.25]: a Chapter IV augmentation (as Algorithm 1 puts them: the largest power
+// of two in [0.2, 0.4], from each end), or two off-center splits of §6.1's imaginary input
+// (each because a rejected circumcenter in the subsegment's disc yielded to it).
+enum class Prefix { None, Augment, OffCenter };
+HandRun corner_run(int k, Prefix prefix = Prefix::None) {
+  const bool augmented = prefix != Prefix::None;
   HandRun r;
   std::vector<Point2> pts = r.input.points;
   std::uint64_t step = 0;
@@ -76,11 +79,28 @@ HandRun corner_run(int k, bool augmented = false) {
   }
   Index far = 1;  // the current piece is [0, far]
   const Index first_midpoint = augmented ? 6 : 4;
-  if (augmented) {
+  if (prefix == Prefix::Augment) {
     r.lines.push_back({{"step", step++}, {"kind", "augment"}, {"id", 4}, {"x", 0.25}, {"y", 0.0}, {"input_segment", 0},
                        {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "augment"}});
     r.lines.push_back({{"step", step++}, {"kind", "augment"}, {"id", 5}, {"x", 0.75}, {"y", 0.0}, {"input_segment", 0},
                        {"subsegment", {4, 1}}, {"radius", 0.375}, {"cause", "augment"}});
+  } else if (prefix == Prefix::OffCenter) {
+    const std::pair<Point2, std::pair<Index, Index>> splits[] = {{{0.25, 0.0}, {0, 1}}, {{0.75, 0.0}, {4, 1}}};
+    Index id = 4;
+    for (const auto& [p, sub] : splits) {
+      const Point2 c{p.x + 0.05, 0.1};  // in the subsegment's diametral disc
+      const std::uint64_t rejected_step = step;
+      r.lines.push_back({{"step", step++}, {"kind", "rejected"}, {"x", c.x}, {"y", c.y}, {"triangle", {sub.first, sub.second, 3}},
+                         {"circumradius", 1.0}, {"short_edge", {sub.first, sub.second}}, {"min_angle_deg", 10.0},
+                         {"encroached", json::array({json::array({sub.first, sub.second})})}, {"reason", "encroaches"}});
+      r.lines.push_back({{"step", step++}, {"kind", "segment-offcenter"}, {"id", id}, {"x", p.x}, {"y", p.y},
+                         {"input_segment", 0}, {"subsegment", {sub.first, sub.second}}, {"radius", 0.25},
+                         {"imaginary", true}, {"cause", "yield"}, {"yield_to_step", rejected_step},
+                         {"nearest", p.x < 0.5 ? 0 : 1}, {"nearest_distance", 0.25}});
+      ++id;
+    }
+  }
+  if (augmented) {
     pts.push_back({0.25, 0});
     pts.push_back({0.75, 0});
     far = 4;
@@ -148,6 +168,10 @@ std::vector<std::string> failed_parts(const CheckResult& c) {
   return out;
 }
 bool applicable(const CheckResult& c) { return c.details.at("applicable").get<bool>(); }
+int case_violations(const CheckResult& c, std::size_t k) { return c.details.at("cases")[k].at("violations").get<int>(); }
+double case_value(const CheckResult& c, std::size_t k, const char* field) {
+  return c.details.at("cases")[k].at(field).get<double>();
+}
 
 TEST(EventReplay, AHandMadeRunReplaysWithoutAFalseClaim) {
   const Report r = verify(corner_run(3), "adaptive");
@@ -232,7 +256,7 @@ TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoThe
 // least lfs(0,0)/0.25 = 4. One halving of [0, 0.25] (lfs(p)/r = 8) holds; eight (lfs(p)/r about
 // 2^10) exceed mu = 9 (eta + 3 eta) = 197 at kappa-hat 20. Lemma 5.4.3 is not about such runs.
 TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCreepsIntoTheCorner) {
-  const Report good = verify(corner_run(1, true), "adaptive");
+  const Report good = verify(corner_run(1, Prefix::Augment), "adaptive");
   ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
   const double eta = 1 + std::sqrt(2.0) / (1 - 2 * std::sin(20 * M_PI / 180));
   for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
@@ -248,18 +272,55 @@ TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCre
   EXPECT_GE(check(good, "lemma-5.7.2").details.at("gamma").at("measured").get<double>(), 4);
   EXPECT_FALSE(applicable(check(good, "lemma-5.4.3")));
 
-  const Report bad = verify(corner_run(8, true), "adaptive");
+  const Report bad = verify(corner_run(8, Prefix::Augment), "adaptive");
   ASSERT_TRUE(check(bad, "event-replay").passed);
   for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
     const CheckResult fails = check(bad, name);
     ASSERT_TRUE(applicable(fails)) << name;
     EXPECT_FALSE(fails.passed) << name;
     const drlab::verify::Recheck re =
-        drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(fails, corner_run(8, true).input, Options{}));
+        drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(fails, corner_run(8, Prefix::Augment).input, Options{}));
     EXPECT_TRUE(re.violated) << name << re.report.dump();
   }
   // Without the augmentation the same halvings are Lemma 5.4.3's business, not these lemmas'.
   EXPECT_FALSE(applicable(check(verify(corner_run(8), "adaptive"), "lemma-5.7.1")));
+}
+
+// Lemma 6.1.4 / Theorem 6.1.5 (adaptive-shells) on the same square when the points at 0.25 and
+// 0.75 are off-center splits of the imaginary input: its feature-size gamma is lfs(0,0)/0.25 = 4
+// (at least; the upper end of the enclosure is used), the final imaginary input meets
+// Assumption 5.4.1 (so 6.1.1 holds), and mu = 9 (eta + 3 eta) = 197 at kappa-hat 20. One
+// halving holds (midpoint lfs/r = 7, off-center lfs/r = 3); eight halvings break the lemma and
+// the theorem's midpoint case. With a non-shell engine neither applies.
+TEST(EventChecks, Lemma614AndTheorem615HoldForOffCenterSplitsAndFailWhenTheMidpointCreepsIntoTheCorner) {
+  const Report good = verify(corner_run(1, Prefix::OffCenter), "adaptive-shells");
+  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  const CheckResult lemma = check(good, "lemma-6.1.4");
+  ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
+  EXPECT_TRUE(lemma.passed) << lemma.summary;
+  EXPECT_EQ(lemma.details.at("imaginary_input").at("off_center_points").get<int>(), 2);
+  EXPECT_GE(lemma.details.at("gamma").at("measured").get<double>(), 4);
+  EXPECT_LT(lemma.details.at("gamma").at("measured").get<double>(), 4.2);
+  EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 7, 1e-9);  // the midpoint (0.125, 0)
+  EXPECT_NEAR(case_value(lemma, 1, "empirical_constant"), 3, 1e-9);  // both off-center points
+  const CheckResult theorem = check(good, "theorem-6.1.5");
+  ASSERT_TRUE(applicable(theorem)) << theorem.details.dump(1);
+  EXPECT_TRUE(theorem.passed) << theorem.summary;
+  EXPECT_EQ(case_violations(theorem, 0), 0);
+
+  const Report bad = verify(corner_run(8, Prefix::OffCenter), "adaptive-shells");
+  ASSERT_TRUE(check(bad, "event-replay").passed);
+  const CheckResult lf = check(bad, "lemma-6.1.4");
+  EXPECT_FALSE(lf.passed);
+  EXPECT_GT(case_violations(lf, 0), 0);
+  EXPECT_EQ(case_violations(lf, 1), 0);
+  const CheckResult tf = check(bad, "theorem-6.1.5");
+  EXPECT_FALSE(tf.passed);
+  EXPECT_GT(case_violations(tf, 2), 0);  // midpoint, q the nearest (the corner, not provoking)
+  EXPECT_TRUE(drlab::verify::recheck_reproducer(
+                  drlab::verify::make_reproducer(lf, corner_run(8, Prefix::OffCenter).input, Options{}))
+                  .violated);
+  EXPECT_FALSE(applicable(check(verify(corner_run(8, Prefix::OffCenter), "adaptive"), "lemma-6.1.4")));
 }
 
 TEST(EventChecks, Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) {
@@ -468,7 +529,6 @@ std::vector<json> input_lines(const Pslg& g) {
   }
   return lines;
 }
-int case_violations(const CheckResult& c, std::size_t k) { return c.details.at("cases")[k].at("violations").get<int>(); }
 
 // Lemma 3.2.5 on the same triangle: its 45-degree corner x = (0,0) meets Assumption 3.2.1
 // (theta* = 45 degrees, degree 2). The good run's sequence q = (1,1) on zx, p = (2,0) on xy
@@ -501,9 +561,6 @@ Report verify_lemma_325(const TriangleRun& run, const std::string& engine, drlab
   return drlab::verify::verify_mesh(run.input, run.mesh, o);
 }
 
-double case_value(const CheckResult& c, std::size_t k, const char* field) {
-  return c.details.at("cases")[k].at(field).get<double>();
-}
 
 TEST(EventChecks, Lemma325HoldsAlongAnEncroachmentSequenceAndFailsItemAForAPingPong) {
   using drlab::verify::Disc;
