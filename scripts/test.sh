@@ -18,7 +18,10 @@ echo "test: normal build and suites: $((SECONDS - start)) s"
 # inputs end at the floor or at the budget), and at the sanitizers' slowdown (11 minutes for
 # the test) some reach the budget first, so its counts would measure the build, not the
 # engines. Its code paths run in the other suites under the sanitizers; the normal run above
-# checks the tallies.
+# checks the tallies. The per-event checks' corpus test (1,600 logged runs, a minute here) is
+# left out for the same reason of time: at the sanitizers' slowdown it would approach ctest's
+# 900 s limit; every check and the replay run under the sanitizers in the hand-made-log tests
+# and on the shipped engines' own logs.
 if [ "${DRLAB_SKIP_ASAN:-0}" != 1 ]; then
   start=$SECONDS
   # RelWithDebInfo: file:line in every sanitizer stack. The benchmarks are not tests.
@@ -27,7 +30,7 @@ if [ "${DRLAB_SKIP_ASAN:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "${JOBS:-$(nproc)}" \
-      -E 'RefinementCorpus.EveryEngineEndsAsTheReadmeTallies'
+      -E 'RefinementCorpus.EveryEngineEndsAsTheReadmeTallies|EventChecks.TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200'
   echo "test: sanitizer build and suites: $((SECONDS - start)) s"
 fi
 
