@@ -311,7 +311,9 @@ CheckResult claim_3_3_4(const EventCheckInput& in) {
     const Point2& x = in.input.points[sg.a];
     const Point2& y = in.input.points[sg.b];
     const LD whole = len(x, y);
-    for (const auto& [u, v] : {std::pair{e.sub_a, e.id}, std::pair{e.id, e.sub_b}}) {
+    for (const std::pair<Index, Index>& piece_ends : {std::pair{e.sub_a, e.id}, std::pair{e.id, e.sub_b}}) {
+      // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+      const Index u = piece_ends.first, v = piece_ends.second;
       const Point2& a = r.points[u];
       const Point2& b = r.points[v];
       ++pieces;
@@ -1368,7 +1370,9 @@ CheckResult lemma_6_1_4(const EventCheckInput& in) {
   cases[1] = {"committed off-center point", "lfs(p) <= mu r (r the shorter piece)", mu};
   for (const LoggedEvent& e : in.log.events) {
     if (e.kind != LoggedKind::Midpoint && e.kind != LoggedKind::SegmentOffCenter) continue;
-    const auto [radius, spec] = split_radius(in.replay, e);
+    const std::pair<outward::Interval, RhsSpec> split = split_radius(in.replay, e);
+    const outward::Interval radius = split.first;  // captured below: not a structured binding (clang 14)
+    const RhsSpec& spec = split.second;
     const outward::Interval lfs = lfs_of(in, e.p);
     cases[e.kind == LoggedKind::Midpoint ? 0 : 1].observe(e, lfs, radius, spec, in.lfs, [&] {
       Json w = event_witness(e, lfs);
