@@ -1381,7 +1381,13 @@ CheckResult lemma_6_1_4(const EventCheckInput& in) {
     });
   }
   if (measure_only) {
-    details["measured_without_hypothesis"] = Json::array({cases[0].to_json(), cases[1].to_json()});
+    // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
+    // the case with the larger ratio, the events of both, and both cases beside.
+    const std::size_t w = cases[1].items > 0 && (cases[0].items == 0 || cases[1].empirical > cases[0].empirical);
+    Json m = cases[w].to_json();
+    m["events"] = cases[0].items + cases[1].items;
+    m["cases"] = Json::array({cases[0].to_json(), cases[1].to_json()});
+    details["measured_without_hypothesis"] = m;
     return not_applicable(name, what, details, why);
   }
   return finish(name, what, std::move(details), cases);
