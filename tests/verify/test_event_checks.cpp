@@ -821,6 +821,29 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
 // of each of the segments to be committed, as each new midpoint encroaches another segment".
 // Those cascades are Lemma 3.2.5's encroachment sequences; the lemma bounds their length by the
 // degree k = 7, and ruppert's own log reaches it, one segment after the next around the centre.
+// adaptive-shells on the generated lake: its off-center points are rounded, so the final
+// imaginary input breaks Assumption 5.4.1 and Lemma 6.1.4 is measured without a verdict, as one
+// object of the shape every check's `measured_without_hypothesis` has (events_table.py reads it).
+TEST(EventChecks, Lemma614OnTheLakeIsMeasuredWithoutAVerdict) {
+  const Pslg g = drlab::generators::generate("lake", {}).pslg;
+  const EngineLog run = run_with_log(g, drlab::engines::EngineId::AdaptiveShells, 26.45);
+  Options o;
+  o.events = &run.log;
+  o.engine = "adaptive-shells";
+  o.kappa_hat_deg = 26.45;
+  o.theorems = {"lemma-6.1.4"};
+  const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+  ASSERT_TRUE(check(r, "event-replay").passed);
+  const CheckResult c = check(r, "lemma-6.1.4");
+  EXPECT_FALSE(applicable(c));
+  EXPECT_NE(c.details.at("hypothesis_not_met").get<std::string>().find("Assumption 6.1.1"), std::string::npos);
+  const json& m = c.details.at("measured_without_hypothesis");
+  ASSERT_TRUE(m.is_object()) << m.dump();
+  EXPECT_GT(m.at("events").get<int>(), 0);
+  EXPECT_GT(m.at("empirical_constant").get<double>(), 1);  // lfs(p) > r somewhere: not a vacuous ratio
+  EXPECT_GE(c.details.at("gamma").at("used").get<double>(), 3);
+}
+
 TEST(EventChecks, Figure7sCascadesAreEncroachmentSequencesAsLongAsLemma325Allows) {
   const Pslg g = drlab::generators::generate("recursion-1", {}).pslg;
   const EngineLog run = run_with_log(g, drlab::engines::EngineId::Ruppert, 20.7, 500);
