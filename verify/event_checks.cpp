@@ -1180,9 +1180,15 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
     return not_applicable(name, what, details,
                           "an augmentation of the input (the log's augment points: " + m.problem + ")");
   }
+  // Assumption 5.4.1 of (P', S') first: without it there is no verdict and gamma (for 5.7.2,
+  // exact lfs at nine points of every augmented segment) is not computed.
+  const InputAssumptions aug_assumptions(aug);
+  const bool measure_only = !assumption_holds(aug_assumptions.get(), "Assumption 5.4.1");
   double gamma = 0;
   Json gj;
-  if (bounded_reduction) {
+  if (measure_only) {
+    // lfs(p)/r measured without a verdict, as for Lemma 5.4.3 (no mu: no constant).
+  } else if (bounded_reduction) {
     const Rational g2 = bounded_reduction_gamma_squared(in.input, aug, m);
     const double measured = outward::sqrt(outward::point(outward::up(exact::approx(g2)))).hi;
     gamma = std::max(2.0, measured);
@@ -1203,12 +1209,13 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
     const bool alg_bra = alg == "bra" || alg == "bra-all";
     gj["claimed"] = alg_bra ? 5.0 : (3 + std::sqrt(13.0)) / 2;
   }
-  details["gamma"] = gj;
-  const std::optional<double> mu = K::mu_augmented(theta, kappa_hat, gamma);
-  if (!mu) return not_applicable(name, what, details, "kappa-hat < 30 degrees (eta finite)");
-  details["mu"] = *mu;
-  const InputAssumptions aug_assumptions(aug);
-  const bool measure_only = !assumption_holds(aug_assumptions.get(), "Assumption 5.4.1");
+  if (!measure_only) details["gamma"] = gj;
+  std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported
+  if (!measure_only) {
+    mu = K::mu_augmented(theta, kappa_hat, gamma);
+    if (!mu) return not_applicable(name, what, details, "kappa-hat < 30 degrees (eta finite)");
+    details["mu"] = *mu;
+  }
   std::vector<Case> cases(1);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
   const EventReplay& r = in.replay;
@@ -1225,7 +1232,10 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
     });
   }
   if (measure_only) {
-    details["measured_without_hypothesis"] = cases[0].to_json();
+    Json m = cases[0].to_json();
+    for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "exact_decisions"}) m.erase(f);
+    m["thesis_constant"] = nullptr;
+    details["measured_without_hypothesis"] = m;
     return not_applicable(name, what, details, "Assumption 5.4.1 of the augmented input");
   }
   return finish(name, what, std::move(details), cases);
@@ -1321,9 +1331,17 @@ std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double
   std::size_t points = 0;
   const Pslg imaginary = input_with_split_points(
       in, [](const LoggedEvent& e) { return e.kind == LoggedKind::SegmentOffCenter && e.imaginary; }, points);
+  details["imaginary_input"] = Json{{"off_center_points", points}, {"segments", imaginary.segments.size()}};
+  // Assumption 6.1.1 first: when it is not decided there is no verdict, and gamma (exact lfs
+  // at nine points of every imaginary segment: most of the checks' time on a coastline) is not
+  // needed; mu stays 0 and the measurement carries no thesis constant.
+  const InputAssumptions imag_assumptions(imaginary);
+  if (!assumption_holds(imag_assumptions.get(), "Assumption 5.4.1")) {
+    measure_only = true;
+    return "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
+  }
   const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, imaginary, kFsaSubdivisions)));
   const double gamma = std::max(3.0, measured);
-  details["imaginary_input"] = Json{{"off_center_points", points}, {"segments", imaginary.segments.size()}};
   details["gamma"] = Json{{"definition", "Definition 4.2.1 (d) on the final imaginary input: max over its segments S' "
                                          "and x on S' of lfs(x) / |S'| (upper end of its enclosure)"},
                           {"measured", measured},
@@ -1335,11 +1353,6 @@ std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double
   c = K::c_5_4_4(kappa_hat, mu);
   details["mu"] = mu;
   details["C"] = c;
-  const InputAssumptions imag_assumptions(imaginary);
-  if (!assumption_holds(imag_assumptions.get(), "Assumption 5.4.1")) {
-    measure_only = true;
-    return "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
-  }
   return {};
 }
 
@@ -1383,10 +1396,17 @@ CheckResult lemma_6_1_4(const EventCheckInput& in) {
   if (measure_only) {
     // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
     // the case with the larger ratio, the events of both, and both cases beside.
+    // No mu without gamma (not computed: section_6_1_not_met), so no constant and no verdict.
+    const auto measured = [](const Case& k) {
+      Json j = k.to_json();
+      for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "exact_decisions"}) j.erase(f);
+      j["thesis_constant"] = nullptr;
+      return j;
+    };
     const std::size_t w = cases[1].items > 0 && (cases[0].items == 0 || cases[1].empirical > cases[0].empirical);
-    Json m = cases[w].to_json();
+    Json m = measured(cases[w]);
     m["events"] = cases[0].items + cases[1].items;
-    m["cases"] = Json::array({cases[0].to_json(), cases[1].to_json()});
+    m["cases"] = Json::array({measured(cases[0]), measured(cases[1])});
     details["measured_without_hypothesis"] = m;
     return not_applicable(name, what, details, why);
   }

@@ -841,7 +841,7 @@ TEST(EventChecks, Lemma614OnTheLakeIsMeasuredWithoutAVerdict) {
   ASSERT_TRUE(m.is_object()) << m.dump();
   EXPECT_GT(m.at("events").get<int>(), 0);
   EXPECT_GT(m.at("empirical_constant").get<double>(), 1);  // lfs(p) > r somewhere: not a vacuous ratio
-  EXPECT_GE(c.details.at("gamma").at("used").get<double>(), 3);
+  EXPECT_TRUE(m.at("thesis_constant").is_null());  // no verdict, so gamma and mu are not computed
 }
 
 TEST(EventChecks, Figure7sCascadesAreEncroachmentSequencesAsLongAsLemma325Allows) {
