@@ -108,6 +108,14 @@ struct Case {
       }
     }
   }
+  // The same without a verdict: what `measured_without_hypothesis` reports when a hypothesis
+  // (or the constant itself) is missing -- the ratios seen, no violations, no constant.
+  [[nodiscard]] Json to_measured_json() const {
+    Json j = to_json();
+    for (const char* f : {"violations", "violation_witnesses", "worst_ratio"}) j.erase(f);
+    j["thesis_constant"] = nullptr;
+    return j;
+  }
   Json seed;  // the first violation: what a reproducer needs
   [[nodiscard]] Json to_json() const {
     Json j{{"case", name}, {"claim", claim}, {"events", items}, {"violations", violations},
@@ -1232,10 +1240,7 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
     });
   }
   if (measure_only) {
-    Json m = cases[0].to_json();
-    for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "exact_decisions"}) m.erase(f);
-    m["thesis_constant"] = nullptr;
-    details["measured_without_hypothesis"] = m;
+    details["measured_without_hypothesis"] = cases[0].to_measured_json();
     return not_applicable(name, what, details, "Assumption 5.4.1 of the augmented input");
   }
   return finish(name, what, std::move(details), cases);
@@ -1282,11 +1287,7 @@ CheckResult claim_6_1_2(const EventCheckInput& in) {
       return w;
     });
   }
-  Json m = cases[0].to_json();
-  m.erase("violations");
-  m.erase("violation_witnesses");
-  m.erase("worst_ratio");
-  m["thesis_constant"] = nullptr;
+  Json m = cases[0].to_measured_json();
   m["implied_gamma"] = m["empirical_constant"];
   details["measured_without_hypothesis"] = m;
   return not_applicable(name, what, details,
@@ -1397,16 +1398,10 @@ CheckResult lemma_6_1_4(const EventCheckInput& in) {
     // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
     // the case with the larger ratio, the events of both, and both cases beside.
     // No mu without gamma (not computed: section_6_1_not_met), so no constant and no verdict.
-    const auto measured = [](const Case& k) {
-      Json j = k.to_json();
-      for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "exact_decisions"}) j.erase(f);
-      j["thesis_constant"] = nullptr;
-      return j;
-    };
     const std::size_t w = cases[1].items > 0 && (cases[0].items == 0 || cases[1].empirical > cases[0].empirical);
-    Json m = measured(cases[w]);
+    Json m = cases[w].to_measured_json();
     m["events"] = cases[0].items + cases[1].items;
-    m["cases"] = Json::array({measured(cases[0]), measured(cases[1])});
+    m["cases"] = Json::array({cases[0].to_measured_json(), cases[1].to_measured_json()});
     details["measured_without_hypothesis"] = m;
     return not_applicable(name, what, details, why);
   }
