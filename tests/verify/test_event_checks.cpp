@@ -467,7 +467,9 @@ TriangleRun lemma_336_run(bool with_bad_split) {
   return r;
 }
 
-Report verify_triangle(const TriangleRun& run, const std::string& engine) {
+// Lemma 3.3.6's runs use the closed disc (q = (1,1) encroaches [x, p] from its circle).
+Report verify_triangle(const TriangleRun& run, const std::string& engine, const std::string& theorem = "lemma-3.3.6",
+                       drlab::verify::Disc disc = drlab::verify::Disc::Closed) {
   static EventLog log;
   std::string text;
   for (const json& j : run.lines) text += j.dump() + "\n";
@@ -475,8 +477,8 @@ Report verify_triangle(const TriangleRun& run, const std::string& engine) {
   Options o;
   o.events = &log;
   o.engine = engine;
-  o.theorems = {"lemma-3.3.6"};
-  o.disc = drlab::verify::Disc::Closed;  // the thesis's encroachment: the closed disc
+  o.theorems = {theorem};
+  o.disc = disc;
   return drlab::verify::verify_mesh(run.input, run.mesh, o);
 }
 
@@ -549,16 +551,7 @@ TriangleRun lemma_325_ping_pong_run() {
 }
 
 Report verify_lemma_325(const TriangleRun& run, const std::string& engine, drlab::verify::Disc disc) {
-  static EventLog log;
-  std::string text;
-  for (const json& j : run.lines) text += j.dump() + "\n";
-  log = drlab::verify::parse_event_log(text, "triangle.jsonl");
-  Options o;
-  o.events = &log;
-  o.engine = engine;
-  o.theorems = {"lemma-3.2.5"};
-  o.disc = disc;
-  return drlab::verify::verify_mesh(run.input, run.mesh, o);
+  return verify_triangle(run, engine, "lemma-3.2.5", disc);
 }
 
 
