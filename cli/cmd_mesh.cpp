@@ -14,6 +14,7 @@
 #include "cli/common.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/envelope.h"
+#include "engine/core/vtu.h"
 #include "engine/core/io.h"
 #include "engine/core/guarantees.h"
 #include "engine/engines/engine.h"
@@ -61,6 +62,7 @@ struct MeshArgs {
   engines::EngineOptions options;
   bool quiet = false;
   bool events = false;
+  bool vtu = false;
   bool progress = false;
   std::uint64_t max_events_bytes = kDefaultMaxEventsBytes;
 };
@@ -79,6 +81,7 @@ nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
           {"h", o.h},
           {"order", o.order},
           {"split_one_encroached", o.split_one_encroached},
+          {"miller_split", o.miller_split},
           {"max_steiner", o.max_steiner},
           {"time_limit_s", time_limit_s},
           {"max_events_bytes", args.max_events_bytes},
@@ -141,6 +144,11 @@ int run_mesh(MeshArgs& args) {
   // Usage problems first: nothing is read or written for a command that cannot run.
   if (args.events && !row.event_log) {
     std::cerr << "drlab mesh: engine " << row.name << " has no event log (--events is for the refinement engines)\n";
+    return kExitBadInput;
+  }
+  if (o.engine != engines::EngineId::Miller && o.miller_split != "shells") {
+    std::cerr << "drlab mesh: --miller-split is for engine miller (the other engines' split policies are fixed by "
+                 "their rows: drlab engines); nothing written\n";
     return kExitBadInput;
   }
   if (o.engine == engines::EngineId::Cgal && o.max_area > 0) {
@@ -225,6 +233,17 @@ int run_mesh(MeshArgs& args) {
                "drlab mesh: the augmented PSLG (" + std::string(engines::to_string(o.augment)) + ", Chapter IV) of " +
                    std::filesystem::path(args.input).filename().string());
   }
+  if (args.vtu) {
+    // For ParaView / meshio: per-triangle minimum angle, per-vertex kind (engine/core/vtu.h);
+    // engines without a vertex record: the input's points, then Steiner points.
+    std::vector<std::string> kinds = result.vertex_kinds;
+    if (kinds.empty()) {
+      for (std::size_t i = 0; i < result.mesh.points.size(); ++i) {
+        kinds.emplace_back(i < meshed.pslg.points.size() ? "input" : "steiner");
+      }
+    }
+    write_file_atomically(out.staged("mesh.vtu"), [&](std::ostream& os) { write_vtu(os, result.mesh, kinds); });
+  }
   const double t_write = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   nlohmann::json timings = {{"load_and_validate", t_load}, {"engine", t_engine}, {"write", t_write}};
   if (!peer_check.is_null()) timings["verify_peer_output"] = t_verify;
@@ -249,7 +268,8 @@ int run_mesh(MeshArgs& args) {
       {"files",
        {{"node", "mesh.node"}, {"ele", "mesh.ele"}, {"poly", "mesh.poly"}, {"domain", "domain.poly"},
         {"augmented", augmented ? nlohmann::json("augmented.poly") : nlohmann::json(nullptr)},
-        {"events", args.events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)}}},
+        {"events", args.events ? nlohmann::json("events.jsonl") : nlohmann::json(nullptr)},
+        {"vtu", args.vtu ? nlohmann::json("mesh.vtu") : nlohmann::json(nullptr)}}},
   });
   if (!events_json.is_null()) run_json["events_log"] = events_json;
   if (!peer_check.is_null()) {
@@ -260,6 +280,7 @@ int run_mesh(MeshArgs& args) {
   std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly", "domain.poly"};
   if (augmented) files.push_back("augmented.poly");
   if (args.events) files.push_back("events.jsonl");
+  if (args.vtu) files.push_back("mesh.vtu");
   files.push_back("run.json");
   out.commit(files);
   if (!args.quiet) {
@@ -311,6 +332,12 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"fifo", "lifo", "worst-first"}));
   sub->add_flag("--split-one", o.split_one_encroached,
                 "When a circumcenter encroaches several segments, split only the first (default: all, as Ruppert)");
+  sub->add_option("--miller-split", o.miller_split,
+                  "miller: where (CONFORMALITY') splits a segment: shells (section 6.1's off-center shells, which "
+                  "integrate the augmenting Assumption 5.4.1 asks for) or midpoint (as section 6.2 states it, for "
+                  "inputs that conform to Assumption 5.4.1 already: Theorem 6.2.3's runs)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"shells", "midpoint"}));
   sub->add_option("--max-steiner", o.max_steiner, "Budget: stop with budget-exhausted after N Steiner points")
       ->capture_default_str()
       ->transform(count_in(kMaxSteinerLimit));
@@ -342,6 +369,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"open", "closed"}));
   sub->add_option("--seed", o.seed, "Recorded in run.json (the engines are deterministic)")->check(uint64_digits());
   sub->add_flag("--events", args->events, "Write DIR/events.jsonl: one JSON object per operation (docs/events.md)");
+  sub->add_flag("--vtu", args->vtu,
+                "Also write DIR/mesh.vtu (VTK XML, for ParaView and meshio): per-triangle min_angle_deg, per-vertex "
+                "vertex_kind (codes in the file's comment and docs/run-json.md)");
   sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
   sub->add_flag("--progress", args->progress,
                 "Print a progress line to stderr about every second of refinement (default: when stderr is a "

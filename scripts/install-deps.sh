@@ -11,6 +11,11 @@ packages=(
   # The fuzz targets (scripts/fuzz.sh): clang 14, its libFuzzer and sanitizer runtimes, and
   # llvm-symbolizer (in llvm-14, only recommended by clang) for file:line in their stacks.
   clang libclang-rt-14-dev llvm-14
+  # The suite's MPI launcher (build/drlab-suite-mpi, experiments/suite/mpi_main.cpp) and the
+  # test that runs it under mpirun on this machine.
+  openmpi-bin libopenmpi-dev
+  # VTU export read back by meshio in the tests (drlab mesh --vtu).
+  python3-meshio
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -35,6 +35,11 @@ struct EngineOptions {
   double h = 0;                   // chew: the uniform size (0: derived from the input)
   std::string order = "fifo";     // bad-triangle queue: fifo | lifo | worst-first
   bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
+  // miller (§6.2): where (CONFORMALITY') splits. "shells" (the default): §6.1's off-center
+  // shell splits, which integrate the augmenting that §6.2.1's Assumption 5.4.1 asks for;
+  // "midpoint": at midpoints, as the operation is stated, for inputs that already conform to
+  // Assumption 5.4.1 (§6.2.1's preprocessor route) -- the runs Theorem 6.2.3 is about.
+  std::string miller_split = "shells";
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
   // The cgal peer's memory limit: its child process may grow its address space by this
@@ -56,6 +61,9 @@ struct EngineRun {
   // peer peer-failed (engine/core/status.h).
   RunStatus status = RunStatus::Ok;
   nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
+  // Per mesh vertex, the kind of operation that committed it (state::kVertexKindNames) for the
+  // refinement engines; empty for the others (drlab mesh --vtu then writes input / steiner).
+  std::vector<std::string> vertex_kinds;
 };
 
 // Runs the registry's engine options.engine.

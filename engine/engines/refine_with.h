@@ -279,7 +279,11 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   run.mesh.first_index = input.first_index;
   // Counts by kind and the angle range over the domain's triangles.
   std::map<std::string, std::size_t> kinds;
-  for (const auto& vi : s.state.vertices) ++kinds[std::string(state::to_string(vi.kind))];
+  run.vertex_kinds.reserve(s.state.vertices.size());
+  for (const auto& vi : s.state.vertices) {
+    ++kinds[std::string(state::to_string(vi.kind))];
+    run.vertex_kinds.emplace_back(state::to_string(vi.kind));
+  }
   // The running extremes are compared by filtered cosines (kernel::compare_angle) and an
   // angle's atan2 value is computed only when it may beat one, which gives the values a
   // full atan2 scan would.

@@ -52,6 +52,18 @@ EngineRow refinement_row(EngineId id, std::string_view name, std::string_view se
           guarantee};
 }
 
+// miller's two (CONFORMALITY') split policies (EngineOptions::miller_split): the row's
+// policies name the default; run.json's engine_report.policies names the one that ran.
+EngineRun run_miller(const Pslg& input, const EngineOptions& o) {
+  if (o.miller_split == "shells") {
+    return run_refined<OffCenterShellSplit, AdaptiveQuality, CircumcenterPoint, VisibleEncroachment>(input, o);
+  }
+  if (o.miller_split == "midpoint") {
+    return run_refined<MidpointSplit, AdaptiveQuality, CircumcenterPoint, VisibleEncroachment>(input, o);
+  }
+  throw std::invalid_argument("unknown miller split '" + o.miller_split + "' (shells, midpoint)");
+}
+
 std::vector<EngineRow> make_rows() {
   using enum MinAngleMeaning;
   using enum OutputKind;
@@ -81,12 +93,15 @@ std::vector<EngineRow> make_rows() {
       // with an augmenting preprocessor, or the augments can be integrated with the
       // algorithm." We integrate them as §6.1 does, with off-center shell splits; with
       // --augment the preprocessing route is available as well.
-      refinement_row<OffCenterShellSplit, AdaptiveQuality, CircumcenterPoint, VisibleEncroachment>(
-          EngineId::Miller, "miller", "§6.2",
-          "the runtime-analyzable variant: a constrained Delaunay triangulation throughout, (CONFORMALITY') for "
-          "visible encroaching points only, (QUALITY') with the yield conditions of Figure 31; shell splits "
-          "integrate the augmenting that §6.2.1's Assumption 5.4.1 requires",
-          KappaHat, 26.45, ConstrainedDelaunay, AngleGuarantee::Adaptive),
+      // With --miller-split midpoint it splits at midpoints instead, as the operation is
+      // stated, for inputs that conform to Assumption 5.4.1 already (Theorem 6.2.3's runs).
+      {EngineId::Miller, "miller", "§6.2",
+       "the runtime-analyzable variant: a constrained Delaunay triangulation throughout, (CONFORMALITY') for "
+       "visible encroaching points only, (QUALITY') with the yield conditions of Figure 31; shell splits "
+       "integrate the augmenting that §6.2.1's Assumption 5.4.1 requires (--miller-split midpoint: midpoint "
+       "splits, for inputs that conform to it already)",
+       &run_miller, names_of<OffCenterShellSplit, AdaptiveQuality, CircumcenterPoint, VisibleEncroachment>(), true,
+       KappaHat, 26.45, ConstrainedDelaunay, AngleGuarantee::Adaptive},
       refinement_row<NoSplit, ChewQuality, CircumcenterPoint, NoEncroachment>(
           EngineId::Chew, "chew", "§1.2",
           "Chew's first algorithm (1989): segments pre-split into pieces of length in [h, √3 h], then the "

@@ -408,6 +408,14 @@ TEST_F(Contract, CgalWithMaxAreaIsExitTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "m"));
 }
 
+TEST_F(Contract, MillerSplitWithAnotherEngineIsExitTwoAndWritesNothing) {
+  const Result r = run("mesh " + example("square-with-hole.poly") + " --engine adaptive --miller-split midpoint --out " +
+                       q(dir_ / "m"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("--miller-split is for engine miller"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+}
+
 TEST_F(Contract, EmptyFileMessageHasALineNumber) {
   const fs::path empty = write("empty.poly", "");
   const Result r = run("info " + q(empty));
