@@ -13,7 +13,9 @@
 # and results/main/events.md tabulate them); and for each Chapter IV
 # augmenter AUG, cdt after it in DIR = results/main/INPUT/cdt+AUG (with DIR/augmented.poly,
 # verified with --augmented and --augmenter for Theorems 4.1.2 / 4.2.2), and adaptive after
-# bra-all and fsa-all with its event log (Lemmas 5.7.1 / 5.7.2 per event). results/main/
+# bra-all and fsa-all with its event log (Lemmas 5.7.1 / 5.7.2 per event), and miller with
+# --miller-split midpoint on cdt+bra-all's augmented PSLG (results/main/INPUT+bra-all/
+# miller-midpoint, logged: Theorem 6.2.3 per event). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -76,16 +78,20 @@ PY
 
 failed=0
 rows=()
-run_one() {  # input engine kappa event_log [augmenter]
-  local poly=$1 engine=$2 kappa=$3 event_log=$4 augment=${5:-}
+run_one() {  # input engine kappa event_log [augmenter [extra mesh options [label]]]
+  local poly=$1 engine=$2 kappa=$3 event_log=$4 augment=${5:-} extra=${6:-} label=${7:-}
   local name; name=$(basename "$poly" .poly)
-  local label=$engine aug=()
-  if [ -n "$augment" ]; then label="$engine+$augment"; aug=(--augment "$augment"); fi
+  local aug=()
+  if [ -z "$label" ]; then label=$engine; if [ -n "$augment" ]; then label="$engine+$augment"; fi; fi
+  if [ -n "$augment" ]; then aug=(--augment "$augment"); fi
   local dir="$OUT/$name/$label"
   mkdir -p "$dir"
   local log=()
   if [ "$event_log" = 1 ]; then log=(--events); fi
-  "$DRLAB" mesh "$poly" --engine "$engine" "${aug[@]}" "${log[@]}" --min-angle "$kappa" --time-limit 10 --out "$dir"
+  local more=()
+  if [ -n "$extra" ]; then read -r -a more <<<"$extra"; fi
+  "$DRLAB" mesh "$poly" --engine "$engine" "${aug[@]}" "${log[@]}" "${more[@]}" --min-angle "$kappa" --time-limit 10 \
+    --out "$dir"
   local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
   local args=()
   read -r -a args <<<"$(verify_args "$dir/run.json")"
@@ -124,6 +130,11 @@ for poly in "${inputs[@]}"; do
   for augment in bra bra-all fsa fsa-all; do
     run_one "$poly" cdt "$cdt_kappa" 0 "$augment"
   done
+  # Section 6.2.1's preprocessor route: miller splitting at midpoints as (CONFORMALITY') is
+  # stated (--miller-split midpoint), on Algorithm 2's augmented PSLG (cdt+bra-all wrote it),
+  # logged: Theorem 6.2.3 per event (its hypotheses read from that PSLG, the run's input).
+  cp "$OUT/$name/cdt+bra-all/augmented.poly" "$OUT/inputs/$name+bra-all.poly"
+  run_one "$OUT/inputs/$name+bra-all.poly" miller "$adaptive_kappa" 1 "" "--miller-split midpoint" miller-midpoint
 done
 
 # The summary carries the context (engine/core/envelope.h) of the drlab that made the runs,

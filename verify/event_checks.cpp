@@ -1039,11 +1039,27 @@ CheckResult lemma_2_5_4(const EventCheckInput& in) {
 // `augmented`: the check is about a run after a Chapter IV augmenter (Lemmas 5.7.1, 5.7.2);
 // otherwise a log with augment operations is not the lemma's run (the algorithm's input is
 // then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
+// `miller`: the check is Theorem 6.2.3's, about §6.2's runtime-analyzable algorithm with
+// (CONFORMALITY') splitting at midpoints, whose hypotheses are otherwise these.
 std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu,
-                             bool augmented = false) {
+                             bool augmented = false, bool miller = false) {
   if (const std::string b = replay_not_met(in); !b.empty()) return b;
   details["engine"] = in.options.engine.empty() ? Json(nullptr) : Json(in.options.engine);
-  if (in.options.engine != "adaptive") {
+  if (miller) {
+    if (in.options.engine != "miller") {
+      return "a run of the runtime-analyzable algorithm (engine miller: (CONFORMALITY') and (QUALITY') of Section "
+             "6.2)";
+    }
+    // Read from the log itself: every split a midpoint. miller's default shells make off-center
+    // points (they integrate the augmenting); Theorem 6.2.3 assumes the input conforms to
+    // Assumption 5.4.1 instead, with the operations as stated.
+    for (const LoggedEvent& e : in.log.events) {
+      if (e.kind == LoggedKind::SegmentOffCenter) {
+        return "midpoint splitting (the log has off-center points: drlab mesh --engine miller --miller-split "
+               "midpoint, on an input under Assumption 5.4.1)";
+      }
+    }
+  } else if (in.options.engine != "adaptive") {
     return "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive: midpoint splitting, (QUALITY') of "
            "Section 5.1)";
   }
@@ -1509,6 +1525,98 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
   return finish(name, what, std::move(details), cases);
 }
 
+// ---- Theorem 6.2.3: the runtime-analyzable algorithm's good grading ---------------------------
+
+// Theorem 5.4.4's three cases with q restricted to the previously committed points visible to p
+// (§6.2's visibility; the replay's nearest_visible*), for miller runs that split at midpoints on
+// an input under Assumption 5.4.1 at kappa-hat <= arcsin 2^(-7/6). C = 1 + 2 sin kappa-hat (1 + mu),
+// as the theorem states it ("suffices"); the proof's two boxed constraints on C are evaluated
+// and reported beside it.
+CheckResult theorem_6_2_3(const EventCheckInput& in) {
+  const char* name = "theorem-6.2.3";
+  const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
+                     "point p and every previously committed q visible to p, by case (miller, midpoint splitting)";
+  Json details{{"theorem", "Theorem 6.2.3"}};
+  double theta = 0, kappa_hat = 0, mu = 0;
+  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu, false, true);
+  // When only the input's assumption fails (an augmented PSLG's rounded points break its
+  // exact length ratios, as Figure 22's fan's do), the ratios are measured without a verdict.
+  const bool measure_only = why == "Assumption 5.4.1";
+  if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
+  const double c = 1 + 2 * std::sin(kappa_hat) * (1 + mu);
+  details["C"] = c;
+  // The proof's sufficient conditions: 1 + C <= mu (a midpoint provoked by a circumcenter that
+  // did not yield) and 1 + 2 sin kappa-hat max{1 + mu, C} <= C (a circumcenter).
+  details["proof_constraints"] = {
+      {"1 + C <= mu", 1 + c <= mu},
+      {"1 + 2 sin(kappa_hat) max(1 + mu, C) <= C", 1 + 2 * std::sin(kappa_hat) * std::max(1 + mu, c) <= c}};
+  std::vector<Case> cases(3);
+  cases[0] = {"midpoint, q a visible adjoining midpoint that encroached its subsegment (the nearest such q)",
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
+  cases[1] = {"midpoint, any other visible q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
+  cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+  const EventReplay& r = in.replay;
+  // The nearest visible q of a case gives its largest lfs(p)/|p - q|: checking it checks every
+  // visible q. `hidden_nearest` counts the midpoints whose nearest committed point is hidden
+  // behind an input segment (where visibility changes what is checked).
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    if (e.kind == LoggedKind::Midpoint) {
+      hidden += x.nearest != x.nearest_visible;
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+        k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
+          Json w = event_witness(e, lfs);
+          w["q"] = point_json(r, q);
+          return w;
+        });
+      };
+      if (x.nearest_visible != kNoIndex && x.nearest_visible != x.nearest_visible_unprovoking) {
+        observe(cases[0], x.nearest_visible, x.visible_d2);
+      }
+      if (x.nearest_visible_unprovoking != kNoIndex) {
+        observe(cases[1], x.nearest_visible_unprovoking, x.visible_unprovoking_d2);
+      }
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = length_of(e.p, corner);
+      cases[2].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["circumradius"] = radius.lo;
+        return w;
+      });
+    }
+  }
+  details["hidden_nearest"] = hidden;
+  if (measure_only) {
+    // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
+    // the case nearest its constant (the constants are known: mu does not depend on the
+    // assumption), the events of all three, and the three cases beside; no verdict.
+    std::size_t w = 0;
+    for (std::size_t k = 1; k < cases.size(); ++k) {
+      if (cases[k].items > 0 &&
+          (cases[w].items == 0 || cases[k].empirical / cases[k].constant > cases[w].empirical / cases[w].constant)) {
+        w = k;
+      }
+    }
+    const auto measured = [](const Case& k) {
+      Json j = k.to_json();
+      j.erase("violations");
+      j.erase("violation_witnesses");
+      return j;
+    };
+    Json m = measured(cases[w]);
+    m["events"] = cases[0].items + cases[1].items + cases[2].items;
+    m["cases"] = Json::array({measured(cases[0]), measured(cases[1]), measured(cases[2])});
+    details["measured_without_hypothesis"] = m;
+    return not_applicable(name, what, details, why);
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
 }  // namespace
 
 bool lemma_3_3_6_separation_holds(const Point2& p, const Point2& q, const Rational& rq2, const Point2& x,
@@ -1558,6 +1666,8 @@ const std::vector<EventCheck>& event_checks() {
        &theorem_6_1_5},
       {"lemma-5.4.3", "Lemma 5.4.3", "lfs(p) <= mu r for every committed midpoint (adaptive)", &lemma_5_4_3},
       {"theorem-5.4.4", "Theorem 5.4.4", "lfs(p) / |p - q| and lfs(p) / r bounded by case (adaptive)", &theorem_5_4_4},
+      {"theorem-6.2.3", "Theorem 6.2.3", "lfs(p) / |p - q| for visible q and lfs(p) / r bounded by case (miller, "
+       "midpoint splitting)", &theorem_6_2_3},
   };
   return table;
 }

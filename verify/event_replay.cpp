@@ -47,6 +47,28 @@ BBox disc_box(const Point2& a, const Point2& b) {
   return rtree::outward_window(c, h);
 }
 
+}  // namespace
+
+bool open_segment_meets(const Point2& p, const Point2& q, const Point2& a, const Point2& b) {
+  const int o1 = exact::orient(p, q, a), o2 = exact::orient(p, q, b);
+  if (o1 != 0 || o2 != 0) {
+    // The lines meet in one point X (or ab lies strictly on one side: o1 o2 > 0). X is on the
+    // closed ab iff o1 o2 <= 0, and inside the open pq iff p and q lie strictly on opposite
+    // sides of ab's line (o3 o4 < 0; o3 = 0 puts X at p, o4 = 0 at q).
+    if (o1 * o2 > 0) return false;
+    const int o3 = exact::orient(a, b, p), o4 = exact::orient(a, b, q);
+    return o3 * o4 < 0;
+  }
+  // All four on one line: compare along the coordinate pq varies in (exact: the coordinates
+  // of points on one line are ordered alike along it). Open (lo, hi) against closed [l, h].
+  const bool use_x = p.x != q.x;
+  const auto c = [&](const Point2& v) { return use_x ? v.x : v.y; };
+  const double lo = std::min(c(p), c(q)), hi = std::max(c(p), c(q));
+  return std::max(c(a), c(b)) > lo && std::min(c(a), c(b)) < hi;
+}
+
+namespace {
+
 using SubValue = std::pair<BBox, std::uint64_t>;
 struct SubValueEqual {
   bool operator()(const SubValue& x, const SubValue& y) const { return x.second == y.second; }
@@ -63,6 +85,9 @@ class Replayer {
     for (std::size_t s = 0; s < in_.segments.size(); ++s) {
       const Segment& sg = in_.segments[s];
       add_sub(sg.a, sg.b, static_cast<int>(s), input_point_coords(sg.a), input_point_coords(sg.b));
+      if (opt_.engine == "miller") {
+        input_tree_.insert(SubValue{rtree::box_of(input_point_coords(sg.a), input_point_coords(sg.b)), s});
+      }
     }
   }
 
@@ -144,6 +169,26 @@ class Replayer {
     }
     return cand[pick];
   }
+  // §6.2's visibility between a split point p on input segment `segment` and committed
+  // point q: both on an input segment (q an endpoint of p's, or split from it), or the open
+  // segment pq meets no input segment. p's own input segment, and q's when q was split from
+  // one, are not tested: each point lies on its own (a rounded split point within the
+  // conformality tolerance of it), and the open segment from a point of a segment meets that
+  // segment only along it, which the thesis's first clause covers when q is on it too.
+  bool visible_from_split(const Point2& p, int segment, Index q) const {
+    const Segment& s = in_.segments[static_cast<std::size_t>(segment)];
+    if (q == s.a || q == s.b || r_.segment[q] == segment) return true;
+    const Point2& v = r_.points[q];
+    std::vector<SubValue> hits;
+    input_tree_.query(bgi::intersects(rtree::box_of(p, v)), std::back_inserter(hits));
+    for (const SubValue& h : hits) {
+      const int t = static_cast<int>(h.second);
+      if (t == segment || t == r_.segment[q]) continue;
+      const Segment& o = in_.segments[h.second];
+      if (open_segment_meets(p, v, in_.points[o.a], in_.points[o.b])) return false;
+    }
+    return true;
+  }
   json event_json(const LoggedEvent& e) const {
     json j{{"step", e.step}, {"line", e.line}, {"kind", to_string(e.kind)}, {"x", e.p.x}, {"y", e.p.y}};
     if (e.id != kNoIndex) j["id"] = e.id;
@@ -162,6 +207,8 @@ class Replayer {
   std::unordered_map<std::uint64_t, Sub> subs_;
   bgi::rtree<SubValue, bgi::quadratic<16>, SubValueIndexable, SubValueEqual> sub_tree_;
   bgi::rtree<std::pair<BPoint, Index>, bgi::quadratic<16>> point_tree_;
+  // The input segments' boxes, keyed by segment index (miller runs only: visibility).
+  bgi::rtree<SubValue, bgi::quadratic<16>, SubValueIndexable, SubValueEqual> input_tree_;
 };
 
 EventReplay Replayer::run() {
@@ -267,6 +314,29 @@ EventReplay Replayer::run() {
                   return !provokes_as_adjoining_midpoint(in_, r_, q, e.input_segment, e.sub_a, e.sub_b, true);
                 },
                 outward::up(reach));
+          }
+          if (opt_.engine == "miller") {
+            // The subsegment's endpoints are on p's input segment, so visible and within r:
+            // the same reach. The nearest points found above are kept when visible.
+            const auto visible = [&](Index q) { return visible_from_split(e.p, e.input_segment, q); };
+            if (out.nearest != kNoIndex && visible(out.nearest)) {
+              out.nearest_visible = out.nearest;
+              out.visible_d2 = out.nearest_d2;
+            } else {
+              std::tie(out.nearest_visible, out.visible_d2) = nearest(e.p, visible, outward::up(reach));
+            }
+            if (out.nearest_unprovoking != kNoIndex && visible(out.nearest_unprovoking)) {
+              out.nearest_visible_unprovoking = out.nearest_unprovoking;
+              out.visible_unprovoking_d2 = out.unprovoking_d2;
+            } else {
+              std::tie(out.nearest_visible_unprovoking, out.visible_unprovoking_d2) = nearest(
+                  e.p,
+                  [&](Index q) {
+                    return visible(q) &&
+                           !provokes_as_adjoining_midpoint(in_, r_, q, e.input_segment, e.sub_a, e.sub_b);
+                  },
+                  outward::up(reach));
+            }
           }
         }
         // On ab, strictly between a and b, within the conformality check's tolerance.

@@ -41,6 +41,15 @@ struct ReplayedEvent {
   // the log has committed an off-center point.
   Index nearest_unprovoking_split = kNoIndex;
   outward::Interval unprovoking_split_d2{0, 0};
+  // Midpoints of a miller run (Options::engine "miller"; kNoIndex otherwise): the same two
+  // nearest points among those visible to p (§6.2: "both points are on an input segment, or
+  // the open line segment between the two points does not intersect any segment of the
+  // input"; Theorem 6.2.3 is about visible q only): the nearest visible q, and the nearest
+  // visible q that did not provoke p as an adjoining midpoint.
+  Index nearest_visible = kNoIndex;
+  outward::Interval visible_d2{0, 0};
+  Index nearest_visible_unprovoking = kNoIndex;
+  outward::Interval visible_unprovoking_d2{0, 0};
   // Splits: the input segment of the subsegment split (-1 when the subsegment was not current).
   int input_segment = -1;
   // Circumcenters (committed and rejected): how many current subsegments p encroaches
@@ -67,6 +76,11 @@ struct EventReplay {
 // `off_center_too`: an off-center point there counts as well (Theorem 6.1.5's second case).
 bool provokes_as_adjoining_midpoint(const Pslg& input, const EventReplay& r, Index q, int segment, Index a, Index b,
                                     bool off_center_too = false);
+
+// §6.2's visibility, exactly: does the open segment pq meet the closed segment ab? (Proper
+// crossings, an endpoint of ab inside pq, and collinear overlaps all count; touching at p or q
+// does not.) Used by the replay for miller runs; exposed for its tests.
+bool open_segment_meets(const Point2& p, const Point2& q, const Point2& a, const Point2& b);
 
 // Replays `log` against `input` (the PSLG the run meshed: DIR/domain.poly) and the final
 // `mesh`. Options::disc says which diametral disc the run's encroachment test uses;

@@ -173,6 +173,65 @@ double case_value(const CheckResult& c, std::size_t k, const char* field) {
   return c.details.at("cases")[k].at(field).get<double>();
 }
 
+// Section 6.2's visibility: the open segment pq against the closed segment ab, exactly.
+TEST(EventReplay, OpenSegmentMeetsCountsCrossingsAndTouchingInsideButNotAtItsEnds) {
+  using drlab::verify::open_segment_meets;
+  const Point2 p{0, 0}, q{2, 0};
+  EXPECT_TRUE(open_segment_meets(p, q, {1, -1}, {1, 1}));     // a proper crossing
+  EXPECT_TRUE(open_segment_meets(p, q, {1, 0}, {1, 1}));      // ab's endpoint inside pq
+  EXPECT_FALSE(open_segment_meets(p, q, {0, 0}, {0, 1}));     // touching at p only
+  EXPECT_FALSE(open_segment_meets(p, q, {2, -1}, {2, 1}));    // through q only
+  EXPECT_FALSE(open_segment_meets(p, q, {3, -1}, {3, 1}));    // beyond q
+  EXPECT_FALSE(open_segment_meets(p, q, {1, 1e-300}, {1, 1}));  // just above pq
+  EXPECT_TRUE(open_segment_meets(p, q, {1.5, 0}, {3, 0}));    // collinear overlap
+  EXPECT_FALSE(open_segment_meets(p, q, {2, 0}, {3, 0}));     // collinear, meeting at q only
+  EXPECT_TRUE(open_segment_meets(p, q, {-1, 0}, {3, 0}));     // collinear, covering pq
+  EXPECT_FALSE(open_segment_meets({0, 0}, {0, 2}, {0, 3}, {0, 4}));  // vertical, disjoint
+}
+
+// A miller log on the unit square with a slit y = 0.2, x in [0.1, 0.9]: a circumcenter above
+// the slit at (0.5, 0.25) is committed, then it encroaches the bottom side, whose midpoint
+// (0.5, 0) it is nearest to -- but the slit hides it. The nearest visible point is the slit's
+// endpoint (0.1, 0.2) (the smaller id of two at sqrt(0.2)); engines other than miller get no
+// visible nearest points.
+TEST(EventReplay, AMillerMidpointsNearestVisiblePointIsNotTheOneBehindTheSlit) {
+  HandRun run;
+  run.input.points.push_back({0.1, 0.2});
+  run.input.points.push_back({0.9, 0.2});
+  run.input.segments.push_back({4, 5, 0});
+  std::uint64_t step = 0;
+  for (Index i = 0; i < 6; ++i) {
+    const Point2& v = run.input.points[i];
+    run.lines.push_back({{"step", step++}, {"kind", "input"}, {"id", i}, {"x", v.x}, {"y", v.y}});
+  }
+  const Point2 c{0.5, 0.25};
+  run.lines.push_back({{"step", step++}, {"kind", "circumcenter"}, {"id", 6}, {"x", c.x}, {"y", c.y},
+                       {"triangle", {4, 5, 2}}, {"circumradius", dist(c, run.input.points[4])},
+                       {"short_edge", {5, 2}}, {"min_angle_deg", 10.0}, {"encroached", json::array()},
+                       {"nearest", 4}, {"nearest_distance", dist(c, run.input.points[4])}});
+  run.lines.push_back({{"step", step++}, {"kind", "midpoint"}, {"id", 7}, {"x", 0.5}, {"y", 0.0}, {"input_segment", 0},
+                       {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "encroached"}, {"encroached_by", 6},
+                       {"nearest", 6}, {"nearest_distance", 0.25}});
+  run.mesh.points = run.input.points;
+  run.mesh.points.push_back(c);
+  run.mesh.points.push_back({0.5, 0});
+  run.mesh.first_index = 0;
+  const EventLog log = drlab::verify::parse_event_log(run.text(), "slit.jsonl");
+  Options o;
+  o.engine = "miller";
+  const drlab::verify::EventReplay miller = drlab::verify::replay_event_log(run.input, run.mesh, log, o);
+  ASSERT_EQ(miller.events.size(), 8u);
+  const drlab::verify::ReplayedEvent& m = miller.events[7];
+  EXPECT_EQ(m.nearest, 6u);
+  EXPECT_EQ(m.nearest_visible, 4u);
+  EXPECT_EQ(m.nearest_visible_unprovoking, 4u);
+  EXPECT_NEAR(std::sqrt(m.visible_d2.hi), std::sqrt(0.2), 1e-12);
+  o.engine = "adaptive";
+  const drlab::verify::EventReplay adaptive = drlab::verify::replay_event_log(run.input, run.mesh, log, o);
+  EXPECT_EQ(adaptive.events[7].nearest_visible, drlab::kNoIndex);
+  EXPECT_EQ(adaptive.events[7].nearest, 6u);
+}
+
 TEST(EventReplay, AHandMadeRunReplaysWithoutAFalseClaim) {
   const Report r = verify(corner_run(3), "adaptive");
   const CheckResult& replay = check(r, "event-replay");
@@ -234,6 +293,27 @@ TEST(EventReplay, AMalformedLineIsAnInputErrorNamingTheLine) {
   } catch (const drlab::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.jsonl:7:"), std::string::npos) << e.what();
   }
+}
+
+// Theorem 6.2.3 on the same hand-made halvings read as a miller run (midpoint splits): the
+// creeping midpoint breaks its second case, lfs(p) <= mu |p - q| for the nearest visible q,
+// which is (0, 0) on p's own segment; with section 6.1's off-center points in the log the
+// theorem is not about the run, and says so.
+TEST(EventChecks, Theorem623HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoTheCorner) {
+  const CheckResult ok = check(verify(corner_run(1), "miller"), "theorem-6.2.3");
+  ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
+  EXPECT_TRUE(ok.passed) << ok.summary;
+  EXPECT_FALSE(applicable(check(verify(corner_run(1), "miller"), "theorem-5.4.4")));
+  const CheckResult bad = check(verify(corner_run(12), "miller"), "theorem-6.2.3");
+  ASSERT_TRUE(applicable(bad));
+  EXPECT_FALSE(bad.passed);
+  EXPECT_EQ(case_violations(bad, 0), 0);
+  EXPECT_GT(case_violations(bad, 1), 0);
+  EXPECT_EQ(bad.details.at("cases")[1].at("worst_step").get<int>(), 4 + 2 * 12 - 1);
+  EXPECT_GT(case_value(bad, 1, "empirical_constant"), 4000);
+  const CheckResult shells = check(verify(corner_run(3, Prefix::OffCenter), "miller"), "theorem-6.2.3");
+  EXPECT_FALSE(applicable(shells));
+  EXPECT_NE(shells.summary.find("midpoint splitting"), std::string::npos) << shells.summary;
 }
 
 TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoTheCorner) {
@@ -748,10 +828,12 @@ struct EngineLog {
 
 EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle,
                        std::uint64_t max_steiner = 3000,
-                       drlab::engines::Augmenter augment = drlab::engines::Augmenter::None) {
+                       drlab::engines::Augmenter augment = drlab::engines::Augmenter::None,
+                       const std::string& miller_split = "shells") {
   drlab::engines::EngineOptions o;
   o.engine = engine;
   o.augment = augment;
+  o.miller_split = miller_split;
   o.min_angle_deg = angle;
   // Small budgets: a run that ends at the budget has a complete log of what it did, and the
   // ping-pong-like inputs (fan) would otherwise run to the precision floor.
@@ -765,6 +847,38 @@ EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, doubl
   return out;
 }
 
+// A real miller run with midpoint splits on an input under Assumption 5.4.1 (a 4 x 4 square,
+// a slit of length 2 inside it, away from the sides): Theorem 6.2.3 applies, every case is
+// exercised and holds; with its default shells the same run is not the theorem's.
+TEST(EventChecks, MillerWithMidpointSplitsMeetsTheorem623OnASquareWithASlit) {
+  Pslg g;
+  g.points = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {3, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}, {4, 5, 0}};
+  g.first_index = 0;
+  for (const char* split : {"midpoint", "shells"}) {
+    const EngineLog run =
+        run_with_log(g, drlab::engines::EngineId::Miller, 26.45, 3000, drlab::engines::Augmenter::None, split);
+    Options o;
+    o.events = &run.log;
+    o.engine = "miller";
+    o.constrained = true;
+    o.kappa_hat_deg = 26.45;
+    o.theorems = {"theorem-6.2.3"};
+    const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+    ASSERT_TRUE(check(r, "event-replay").passed) << split;
+    const CheckResult c = check(r, "theorem-6.2.3");
+    if (std::string(split) == "shells") {
+      EXPECT_FALSE(applicable(c)) << c.summary;
+      continue;
+    }
+    ASSERT_TRUE(applicable(c)) << c.summary << "\n" << c.details.dump(1);
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_GT(c.details.at("cases")[1].at("events").get<int>(), 0) << c.details.dump(1);
+    EXPECT_GT(c.details.at("cases")[2].at("events").get<int>(), 0);
+    EXPECT_TRUE(c.details.at("proof_constraints").at("1 + C <= mu").get<bool>());
+  }
+}
+
 TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
   using drlab::engines::EngineId;
   using drlab::engines::Augmenter;
@@ -774,8 +888,10 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
     double angle;
     bool closed_disc_constrained;
     Augmenter augment = Augmenter::None;
+    const char* miller_split = "shells";
   };
-  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2).
+  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2); miller also
+  // with midpoint splits (Theorem 6.2.3).
   const Engine engines[] = {{EngineId::Ruppert, "ruppert", 20.7, false},
                             {EngineId::RuppertShells, "ruppert-shells", 20.7, false},
                             {EngineId::Adaptive, "adaptive", 26.45, false},
@@ -783,12 +899,13 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
                             {EngineId::Adaptive, "adaptive", 26.45, false, Augmenter::FsaAll},
                             {EngineId::AdaptiveShells, "adaptive-shells", 26.45, false},
                             {EngineId::Miller, "miller", 26.45, true},
+                            {EngineId::Miller, "miller", 26.45, true, Augmenter::None, "midpoint"},
                             {EngineId::Chew, "chew", 30, false}};
   std::size_t applicable_checks = 0;
   for (const char* family : {"recursion-2", "lake", "grid", "fan", "spiral", "augment-demo"}) {
     const Pslg g = drlab::generators::generate(family, {}).pslg;
     for (const Engine& e : engines) {
-      const EngineLog run = run_with_log(g, e.id, e.angle, 3000, e.augment);
+      const EngineLog run = run_with_log(g, e.id, e.angle, 3000, e.augment, e.miller_split);
       Options o;
       o.events = &run.log;
       o.engine = e.name;
@@ -897,8 +1014,10 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
     EngineId id;
     const char* name;
     Augmenter augment = Augmenter::None;
+    const char* miller_split = "shells";
   };
-  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2).
+  // Adaptive also after Algorithms 2 and 4 (Section 5.7: Lemmas 5.7.1 / 5.7.2); miller also
+  // with midpoint splits (Theorem 6.2.3).
   const Engine engines[] = {{EngineId::Ruppert, "ruppert"},
                             {EngineId::RuppertShells, "ruppert-shells"},
                             {EngineId::Adaptive, "adaptive"},
@@ -906,8 +1025,10 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
                             {EngineId::Adaptive, "adaptive", Augmenter::FsaAll},
                             {EngineId::AdaptiveShells, "adaptive-shells"},
                             {EngineId::Miller, "miller"},
+                            {EngineId::Miller, "miller", Augmenter::None, "midpoint"},
                             {EngineId::Chew, "chew"}};
   std::size_t inputs = 0, runs = 0, applicable_results = 0, events = 0;
+  std::size_t hidden_nearest = 0;  // Theorem 6.2.3: midpoints whose nearest point a segment hides
   std::map<std::string, std::pair<std::size_t, std::size_t>> per_check;  // applicable runs, events checked
   for (std::size_t i = 0; i < 200; ++i) {
     Pslg g;
@@ -925,7 +1046,7 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
     for (const Engine& en : engines) {
       const std::string engine = en.name;
       const double angle = engine.rfind("ruppert", 0) == 0 ? 20.7 : engine == "chew" ? 30 : 26.45;
-      const EngineLog run = run_with_log(g, en.id, angle, 1000, en.augment);
+      const EngineLog run = run_with_log(g, en.id, angle, 1000, en.augment, en.miller_split);
       Options o;
       o.events = &run.log;
       o.engine = engine;
@@ -946,6 +1067,7 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
         if (applicable(res)) {
           per_check[std::string(c.name)].first += 1;
           per_check[std::string(c.name)].second += res.details.value("events_checked", std::size_t{0});
+          hidden_nearest += res.details.value("hidden_nearest", std::size_t{0});
         }
       }
     }
@@ -953,6 +1075,8 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
   std::printf("%zu inputs, %zu runs, %zu events, %zu applicable per-event results\n", inputs, runs, events,
               applicable_results);
   for (const auto& [name, t] : per_check) std::printf("  %s: applicable in %zu runs, %zu events\n", name.c_str(), t.first, t.second);
+  std::printf("  theorem-6.2.3: %zu midpoints whose nearest committed point is hidden behind a segment\n",
+              hidden_nearest);
   EXPECT_EQ(inputs, 200u);
   EXPECT_GT(applicable_results, 0u);
 }
