@@ -130,9 +130,24 @@ if(DRLAB_GENERATOR_SOURCES)
   target_link_libraries(drlab_generators PUBLIC drlab_core drlab_kernel)
 endif()
 
+# The suite runner (drlab suite, issue #13) drives drlab's own subcommands as child processes
+# and reads back their files and JSON, as a cluster scheduler would: it links drlab_core only.
+file(GLOB DRLAB_SUITE_SOURCES CONFIGURE_DEPENDS experiments/suite/*.cpp)
+add_library(drlab_suite STATIC ${DRLAB_SUITE_SOURCES})
+target_link_libraries(drlab_suite PUBLIC drlab_core)
+
+# The MPI launcher of suites (docs/suite.md): each rank runs one shard through drlab suite,
+# rank 0 merges. Open MPI comes from Debian (scripts/install-deps.sh); without it the
+# launcher is not built and the Slurm and shell routes remain.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND NOT DRLAB_FUZZ)
+  add_executable(drlab-suite-mpi experiments/suite/mpi/drlab_suite_mpi.cpp)
+  target_link_libraries(drlab-suite-mpi PRIVATE MPI::MPI_CXX)
+endif()
+
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
-target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect CLI11::CLI11)
+target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect drlab_suite CLI11::CLI11)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   drlab::cli::add_engines_command(app, runners["engines"]);
   drlab::cli::add_lfs_command(app, runners["lfs"]);
   drlab::cli::add_constants_command(app, runners["constants"]);
+  drlab::cli::add_suite_command(app, runners["suite"]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,81 @@
+// drlab suite CONFIG --out DIR: experiment suites (experiments/suite/suite.h; docs/suite.md).
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "engine/engines/registry.h"
+#include "experiments/suite/suite.h"
+#include "generators/registry.h"
+
+namespace drlab::cli {
+
+namespace {
+struct SuiteArgs {
+  std::string config;
+  suite::RunOptions run;
+  std::string shard = "0/1";
+  bool quiet = false;
+  bool progress = false;
+};
+}  // namespace
+
+void add_suite_command(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<SuiteArgs>();
+  auto* sub = app.add_subcommand(
+      "suite",
+      "Run an experiment suite: every case of CONFIG (studies of inputs x engines x option grids x checks, schema "
+      "drlab.suite-config/1, docs/suite.md) as drlab generate / mesh / verify child processes, in parallel, each "
+      "bounded and isolated, resumable; one case.json per case and a summary.json under --out");
+  sub->add_option("config", args->config, "The suite configuration (JSON)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", args->run.out, "The suite directory (DIR/cases/ID/case.json, DIR/summary.json)")->required();
+  sub->add_option("--jobs,-j", args->run.jobs, "Cases at once (default: every core)")->check(CLI::Range(0u, 1024u));
+  sub->add_option("--shard", args->shard,
+                  "Run only shard I of N (0 <= I < N): the cases whose expansion index is I mod N; the shard's "
+                  "summary goes to DIR/shards/I-of-N.json (a Slurm job array or drlab-suite-mpi runs the shards; "
+                  "--merge combines them)")
+      ->capture_default_str();
+  sub->add_flag("--merge", args->run.merge_only,
+                "Run nothing: write DIR/summary.json from the finished cases of CONFIG (every shard's), or name the "
+                "missing ones and exit 1");
+  sub->add_option("--grace", args->run.grace_s,
+                  "Seconds a mesh step may run past its time_limit (writing its outputs) before it is killed")
+      ->capture_default_str()
+      ->check(real_in(0, kMaxTimeLimitS));
+  sub->add_option("--drlab", args->run.drlab, "The drlab executable the steps run (default: this one)");
+  sub->add_flag("--quiet", args->quiet, "Print nothing but errors");
+  sub->add_flag("--progress", args->progress,
+                "A progress line on stderr (done/total, failures, ETA); default: when stderr is a terminal");
+  sub->footer(
+      "Exit status: 0 every case finished without a failure (its outcome one of the run statuses ok, "
+      "budget-exhausted, precision-floor, peer-failed); 1 some case failed (verify-failed, usage-error, "
+      "generate-failed, crashed, killed, internal-error: see its case.json), or --merge found cases unfinished; "
+      "2 a bad configuration (file, line, JSON pointer and problem) or option.");
+  run = [args]() {
+    suite::Known known;
+    for (const auto& e : engines::engine_registry()) known.engines.emplace_back(e.name);
+    for (const auto& f : generators::families()) known.families.push_back(f.name);
+    suite::Shard shard;
+    try {
+      shard = suite::parse_shard(args->shard);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "drlab suite: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+    const suite::Config config = suite::load_config(args->config, known);  // InputError: exit 2
+    args->run.shard = shard;
+    args->run.quiet = args->quiet;
+    args->run.progress = args->progress || (!args->quiet && isatty(STDERR_FILENO) == 1);
+    const suite::RunTally t = suite::run_suite(config, args->run, std::cerr);
+    if (t.missing > 0) return kExitCheckFailed;
+    if (!args->quiet) {
+      std::cout << "suite " << config.name << ": " << t.total << " cases (" << t.ran << " run, " << t.resumed
+                << " resumed), " << t.failed << " failed -> " << t.summary_path << '\n';
+    }
+    return t.failed > 0 ? kExitCheckFailed : kExitOk;
+  };
+}
+
+}  // namespace drlab::cli

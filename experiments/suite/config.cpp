@@ -1,0 +1,446 @@
+// drlab.suite-config/1: parsing, validation (every problem with file, line and JSON pointer)
+// and the deterministic expansion into cases. docs/suite.md describes the format.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "engine/core/diagnostics.h"
+#include "experiments/suite/suite.h"
+#include "experiments/suite/suite_internal.h"
+
+namespace drlab::suite {
+
+using json = nlohmann::json;
+
+std::string fnv1a_hex(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+namespace {
+
+// The 1-based line where the value at JSON pointer `ptr` starts in `text` (0 when it cannot be
+// found): a small scanner over the already-valid JSON, so that a semantic error names a line as
+// a syntax error does. Strings are skipped with their escapes; nothing else needs decoding.
+class LineLocator {
+ public:
+  explicit LineLocator(const std::string& text) : s_(text) {}
+  int line_of(const json::json_pointer& ptr) {
+    std::vector<std::string> tokens;
+    for (json::json_pointer p = ptr; !p.empty(); p = p.parent_pointer()) tokens.push_back(p.back());
+    std::reverse(tokens.begin(), tokens.end());
+    i_ = 0;
+    line_ = 1;
+    for (const std::string& t : tokens) {
+      ws();
+      if (i_ >= s_.size()) return 0;
+      if (s_[i_] == '{') {
+        ++i_;
+        bool found = false;
+        while (true) {
+          ws();
+          if (i_ >= s_.size() || s_[i_] == '}') return 0;
+          const std::string key = str();
+          ws();
+          ++i_;  // ':'
+          ws();
+          if (key == t) {
+            found = true;
+            break;
+          }
+          skip();
+          ws();
+          if (i_ < s_.size() && s_[i_] == ',') ++i_;
+        }
+        if (!found) return 0;
+      } else if (s_[i_] == '[') {
+        ++i_;
+        const std::size_t want = std::strtoul(t.c_str(), nullptr, 10);
+        for (std::size_t k = 0; k < want; ++k) {
+          ws();
+          skip();
+          ws();
+          if (i_ >= s_.size() || s_[i_] != ',') return 0;
+          ++i_;
+        }
+        ws();
+      } else {
+        return 0;
+      }
+    }
+    ws();
+    return line_;
+  }
+
+ private:
+  void ws() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) {
+      if (s_[i_] == '\n') ++line_;
+      ++i_;
+    }
+  }
+  std::string str() {
+    std::string out;
+    ++i_;  // '"'
+    while (i_ < s_.size() && s_[i_] != '"') {
+      if (s_[i_] == '\\') ++i_;
+      if (i_ < s_.size()) out += s_[i_++];
+    }
+    ++i_;
+    return out;
+  }
+  void skip() {
+    if (i_ >= s_.size()) return;
+    const char c = s_[i_];
+    if (c == '"') {
+      str();
+    } else if (c == '{' || c == '[') {
+      const char close = c == '{' ? '}' : ']';
+      ++i_;
+      while (true) {
+        ws();
+        if (i_ >= s_.size()) return;
+        if (s_[i_] == close) {
+          ++i_;
+          return;
+        }
+        if (c == '{') {
+          str();
+          ws();
+          ++i_;
+          ws();
+        }
+        skip();
+        ws();
+        if (i_ < s_.size() && s_[i_] == ',') ++i_;
+      }
+    } else {
+      while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != '}' && s_[i_] != ']' && s_[i_] != ' ' && s_[i_] != '\n' &&
+             s_[i_] != '\r' && s_[i_] != '\t') {
+        ++i_;
+      }
+    }
+  }
+  const std::string& s_;
+  std::size_t i_ = 0;
+  int line_ = 1;
+};
+
+// Every option a case may give `drlab mesh`, with its JSON type. The grid's values are checked
+// for type here and for range by `drlab mesh` itself (a value it refuses makes that case's
+// outcome `usage-error`, with mesh's message in the case's mesh.stderr).
+enum class Kind { Number, Integer, String, Bool };
+const std::map<std::string, Kind>& mesh_options() {
+  static const std::map<std::string, Kind> m = {
+      {"min_angle", Kind::Number},   {"max_area", Kind::Number},        {"max_edge", Kind::Number},
+      {"h", Kind::Number},           {"box", Kind::Number},             {"time_limit", Kind::Number},
+      {"order", Kind::String},       {"augment", Kind::String},         {"disc", Kind::String},
+      {"domain", Kind::String},      {"miller_split", Kind::String},    {"split_one", Kind::Bool},
+      {"max_steiner", Kind::Integer}, {"max_events_bytes", Kind::Integer}, {"peer_memory", Kind::Integer}};
+  return m;
+}
+
+bool has_kind(const json& v, Kind k) {
+  switch (k) {
+    case Kind::Number: return v.is_number();
+    case Kind::Integer: return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+    case Kind::String: return v.is_string();
+    case Kind::Bool: return v.is_boolean();
+  }
+  return false;
+}
+
+class Parser {
+ public:
+  Parser(std::string path, std::string text, const Known& known)
+      : path_(std::move(path)), text_(std::move(text)), known_(known), where_(text_) {}
+
+  Config run() {
+    json doc;
+    try {
+      doc = json::parse(text_);
+    } catch (const json::parse_error& e) {
+      int line = 1;
+      for (std::size_t k = 0; k < std::min<std::size_t>(e.byte, text_.size()); ++k) line += text_[k] == '\n';
+      Diagnostics d;
+      d.add(path_, line, std::string("not valid JSON: ") + e.what());
+      throw InputError(d);
+    }
+    Config c;
+    c.path = path_;
+    if (!doc.is_object()) fail(json::json_pointer(""), "a suite configuration is a JSON object");
+    if (doc.value("schema", "") != kConfigSchema) {
+      fail(json::json_pointer(doc.contains("schema") ? "/schema" : ""),
+           std::string("the schema must be \"") + kConfigSchema + "\"");
+    }
+    known_fields(doc, json::json_pointer(""), {"schema", "name", "description", "studies"});
+    c.name = string_at(doc, "name", json::json_pointer(""));
+    c.description = doc.value("description", "");
+    const json::json_pointer sp("/studies");
+    if (!doc.contains("studies") || !doc["studies"].is_array() || doc["studies"].empty()) {
+      fail(sp, "\"studies\" must be a non-empty array");
+    }
+    std::set<std::string> names;
+    for (std::size_t s = 0; s < doc["studies"].size(); ++s) {
+      study(doc["studies"][s], sp / s, c, names);
+    }
+    if (!diag_.empty()) throw InputError(diag_);
+    c.hash = fnv1a_hex(doc.dump());
+    std::set<std::string> ids;
+    for (const Case& k : c.cases) {
+      if (!ids.insert(k.id).second) {
+        Diagnostics d;
+        d.add(path_, 0, "study \"" + k.study + "\" lists the same case twice (id " + k.id + "): " + k.input.dump());
+        throw InputError(d);
+      }
+    }
+    return c;
+  }
+
+ private:
+  [[noreturn]] void fail(const json::json_pointer& p, const std::string& msg) {
+    add(p, msg);
+    throw InputError(diag_);
+  }
+  void add(const json::json_pointer& p, const std::string& msg) {
+    diag_.add(path_, where_.line_of(p), (p.empty() ? std::string("/") : p.to_string()) + ": " + msg);
+  }
+  void known_fields(const json& obj, const json::json_pointer& p, std::initializer_list<const char*> fields) {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      const std::string key = it.key();
+      if (std::none_of(fields.begin(), fields.end(), [&](const char* f) { return key == f; })) {
+        std::string list;
+        for (const char* f : fields) list += (list.empty() ? "" : ", ") + std::string(f);
+        add(p / key, "unknown field (known: " + list + ")");
+      }
+    }
+  }
+  // obj[key], a non-empty string; `p` is obj's own pointer (for the message).
+  std::string string_at(const json& obj, const char* key, const json::json_pointer& p) {
+    if (!obj.contains(key) || !obj[key].is_string() || obj[key].get<std::string>().empty()) {
+      fail(p / key, "a non-empty string is required");
+    }
+    return obj[key].get<std::string>();
+  }
+  static std::vector<json> axis(const json& v) {
+    if (v.is_array()) return std::vector<json>(v.begin(), v.end());
+    return {v};
+  }
+  // The Cartesian product of the object's axes, keys in their (sorted) order, the last
+  // varying fastest.
+  static std::vector<json> grid(const json& obj) {
+    std::vector<json> out{json::object()};
+    for (const auto& [k, v] : obj.items()) {
+      std::vector<json> next;
+      for (const json& partial : out) {
+        for (const json& x : axis(v)) {
+          json j = partial;
+          j[k] = x;
+          next.push_back(j);
+        }
+      }
+      out = std::move(next);
+    }
+    return out;
+  }
+
+  void study(const json& st, const json::json_pointer& p, Config& c, std::set<std::string>& names) {
+    if (!st.is_object()) fail(p, "a study is an object");
+    known_fields(st, p, {"name", "description", "inputs", "engines", "options", "checks"});
+    const std::string name = string_at(st, "name", p);
+    if (!names.insert(name).second) add(p / "name", "two studies are named \"" + name + "\"");
+    // Inputs.
+    std::vector<json> inputs;
+    if (!st.contains("inputs") || !st["inputs"].is_array() || st["inputs"].empty()) {
+      fail(p / "inputs", "\"inputs\" must be a non-empty array");
+    }
+    for (std::size_t i = 0; i < st["inputs"].size(); ++i) input(st["inputs"][i], p / "inputs" / i, inputs);
+    // Engines.
+    std::vector<std::string> engines;
+    if (!st.contains("engines") || !st["engines"].is_array() || st["engines"].empty()) {
+      fail(p / "engines", "\"engines\" must be a non-empty array of engine names");
+    }
+    for (std::size_t e = 0; e < st["engines"].size(); ++e) {
+      const json& v = st["engines"][e];
+      if (!v.is_string() || std::find(known_.engines.begin(), known_.engines.end(), v.get<std::string>()) ==
+                                known_.engines.end()) {
+        add(p / "engines" / e, "unknown engine " + v.dump() + " (known: " + join(known_.engines) + ")");
+        continue;
+      }
+      engines.push_back(v.get<std::string>());
+    }
+    // Options.
+    json options = st.value("options", json::object());
+    if (!options.is_object()) fail(p / "options", "\"options\" is an object of mesh options");
+    for (const auto& [k, v] : options.items()) {
+      const auto it = mesh_options().find(k);
+      if (it == mesh_options().end()) {
+        std::string list;
+        for (const auto& [name, kind] : mesh_options()) list += (list.empty() ? "" : ", ") + name;
+        add(p / "options" / k, "unknown mesh option (known: " + list + ")");
+        continue;
+      }
+      const std::vector<json> values = axis(v);
+      if (values.empty()) add(p / "options" / k, "an empty list of values");
+      for (std::size_t x = 0; x < values.size(); ++x) {
+        if (!has_kind(values[x], it->second)) {
+          add(v.is_array() ? p / "options" / k / x : p / "options" / k,
+              "wrong type " + values[x].dump() + " (a " +
+                  (it->second == Kind::Number ? "number" : it->second == Kind::Integer ? "non-negative integer"
+                                                      : it->second == Kind::String ? "string" : "boolean") + ")");
+        }
+      }
+    }
+    // Checks.
+    json checks = st.value("checks", json::object());
+    if (!checks.is_object()) fail(p / "checks", "\"checks\" is an object");
+    known_fields(checks, p / "checks", {"verify", "theorems", "events", "time_limit_s", "verify_args"});
+    json ck{{"verify", checks.value("verify", true)},
+            {"theorems", checks.value("theorems", json::array({"output"}))},
+            {"events", checks.value("events", false)},
+            {"time_limit_s", checks.value("time_limit_s", 600.0)},
+            {"verify_args", checks.value("verify_args", json::array())}};
+    if (!ck["verify"].is_boolean()) add(p / "checks" / "verify", "a boolean");
+    if (!ck["events"].is_boolean()) add(p / "checks" / "events", "a boolean");
+    if (!ck["time_limit_s"].is_number() || !(ck["time_limit_s"].get<double>() > 0)) {
+      add(p / "checks" / "time_limit_s", "a positive number of seconds");
+    }
+    if (!ck["theorems"].is_array() || !std::all_of(ck["theorems"].begin(), ck["theorems"].end(),
+                                                   [](const json& t) { return t.is_string(); })) {
+      add(p / "checks" / "theorems", "an array of theorem-check names (drlab verify --theorems)");
+    }
+    if (!ck["verify_args"].is_array() || !std::all_of(ck["verify_args"].begin(), ck["verify_args"].end(),
+                                                      [](const json& t) { return t.is_string(); })) {
+      add(p / "checks" / "verify_args", "an array of strings (extra drlab verify arguments)");
+    }
+    if (!diag_.empty()) return;
+    for (const json& in : inputs) {
+      for (const std::string& e : engines) {
+        for (const json& opt : grid(options)) {
+          Case k;
+          k.index = c.cases.size();
+          k.study = name;
+          k.input = in;
+          k.engine = e;
+          k.options = opt;
+          k.checks = ck;
+          k.id = fnv1a_hex(json{{"study", k.study}, {"input", k.input}, {"engine", k.engine}, {"options", k.options},
+                                {"checks", k.checks}}
+                               .dump());
+          c.cases.push_back(std::move(k));
+        }
+      }
+    }
+  }
+
+  void input(const json& in, const json::json_pointer& p, std::vector<json>& out) {
+    if (!in.is_object()) fail(p, "an input is an object with \"generator\" or \"file\"");
+    if (in.contains("file")) {
+      known_fields(in, p, {"file"});
+      const std::vector<json> files = axis(in["file"]);
+      for (std::size_t f = 0; f < files.size(); ++f) {
+        const json::json_pointer fp = in["file"].is_array() ? p / "file" / f : p / "file";
+        if (!files[f].is_string()) {
+          add(fp, "a path (string)");
+          continue;
+        }
+        const std::filesystem::path rel = files[f].get<std::string>();
+        const std::filesystem::path full =
+            rel.is_absolute() ? rel : std::filesystem::path(path_).parent_path() / rel;
+        std::ifstream is(full, std::ios::binary);
+        if (!is) {
+          add(fp, "cannot read " + full.string());
+          continue;
+        }
+        std::ostringstream bytes;
+        bytes << is.rdbuf();
+        // The file's bytes decide the case's id: an edited input is a new case.
+        out.push_back({{"file", rel.string()}, {"bytes_hash", fnv1a_hex(bytes.str())}});
+      }
+      return;
+    }
+    known_fields(in, p, {"generator", "params", "seeds"});
+    const std::string family = string_at(in, "generator", p);
+    if (std::find(known_.families.begin(), known_.families.end(), family) == known_.families.end()) {
+      add(p / "generator", "unknown generator family \"" + family + "\" (known: " + join(known_.families) + ")");
+      return;
+    }
+    const json params = in.value("params", json::object());
+    if (!params.is_object()) fail(p / "params", "an object of generator parameters (drlab generate --list)");
+    for (const auto& [k, v] : params.items()) {
+      for (const json& x : axis(v)) {
+        if (!(x.is_number() || x.is_string() || x.is_boolean())) {
+          add(p / "params" / k, "a number, string or boolean, or a list of them (a list-valued parameter is one "
+                                "comma-separated string: \"1,0.7\")");
+        }
+      }
+    }
+    std::vector<std::uint64_t> seeds{0};
+    if (in.contains("seeds")) {
+      const json& s = in["seeds"];
+      seeds.clear();
+      if (s.is_object() && s.contains("from") && s.contains("count") && s["from"].is_number_unsigned() &&
+          s["count"].is_number_unsigned()) {
+        for (std::uint64_t k = 0; k < s["count"].get<std::uint64_t>(); ++k) seeds.push_back(s["from"].get<std::uint64_t>() + k);
+      } else if (s.is_array() && std::all_of(s.begin(), s.end(), [](const json& x) { return x.is_number_unsigned(); })) {
+        for (const json& x : s) seeds.push_back(x.get<std::uint64_t>());
+      } else {
+        add(p / "seeds", "a list of non-negative integers or {\"from\": N, \"count\": M}");
+      }
+    }
+    for (const json& point : grid(params)) {
+      for (const std::uint64_t seed : seeds) out.push_back({{"generator", family}, {"params", point}, {"seed", seed}});
+    }
+  }
+  static std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+
+  std::string path_;
+  std::string text_;
+  const Known& known_;
+  LineLocator where_;
+  Diagnostics diag_;
+};
+
+}  // namespace
+
+Config load_config(const std::string& path, const Known& known) {
+  std::ifstream is(path, std::ios::binary);
+  if (!is) {
+    Diagnostics d;
+    d.add(path, 0, "cannot read the suite configuration");
+    throw InputError(d);
+  }
+  std::ostringstream text;
+  text << is.rdbuf();
+  return Parser(path, text.str(), known).run();
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 10 && std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  };
+  if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1))) {
+    throw std::invalid_argument("--shard: '" + text + "' is not I/N");
+  }
+  Shard s{std::stoul(text.substr(0, slash)), std::stoul(text.substr(slash + 1))};
+  if (s.count == 0 || s.index >= s.count) throw std::invalid_argument("--shard: need 0 <= I < N, got " + text);
+  return s;
+}
+
+}  // namespace drlab::suite

@@ -1,0 +1,482 @@
+// The suite runner: a small process scheduler. Each case is a chain of drlab's own subcommands
+// (generate, mesh, verify), each step a child process in its own process group with its
+// stdout and stderr in the case's directory, reaped with wait4 (its wall time and peak RSS
+// recorded) and killed, group and all, when it outlives its bound. SIGCHLD, SIGINT and
+// SIGTERM are blocked and taken with sigtimedwait, so the loop wakes the moment a step ends
+// (the runner's own latency is part of the overhead it measures and reports) and an
+// interrupt kills the running steps and leaves their cases unfinished, to be rerun on resume.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/envelope.h"
+#include "experiments/suite/suite_internal.h"
+
+extern char** environ;
+
+namespace drlab::suite {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+json read_json(const fs::path& p) {
+  std::ifstream is(p);
+  if (!is) return nullptr;
+  try {
+    return json::parse(is);
+  } catch (const json::parse_error&) {
+    return nullptr;
+  }
+}
+
+void write_json_atomically(const fs::path& p, const json& j) { write_file_atomically(p.string(), j.dump(1) + "\n"); }
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  }
+  return buf;
+}
+
+// The outcomes of a case; the first group are the run's own statuses (engine/core/status.h).
+bool is_failure(const std::string& outcome) {
+  return outcome == "verify-failed" || outcome == "usage-error" || outcome == "generate-failed" ||
+         outcome == "crashed" || outcome == "killed" || outcome == "internal-error" || outcome == "no-run-json";
+}
+
+struct Active {
+  std::size_t case_slot = 0;
+  std::string step;
+  std::vector<std::string> argv;
+  pid_t pid = -1;
+  Clock::time_point start;
+  double limit_s = 0;
+  bool killed = false;
+};
+
+// One case in flight.
+struct Flight {
+  const Case* c = nullptr;
+  fs::path dir;
+  int stage = 0;  // 0 generate, 1 mesh, 2 verify, 3 finish
+  std::string input_path;
+  json steps = json::array();
+  Clock::time_point t0;
+  double child_s = 0;
+  std::string outcome;  // decided early by a failing step; otherwise at the end
+  bool verified = false;
+};
+
+class Scheduler {
+ public:
+  Scheduler(const Config& cfg, const RunOptions& opt, std::ostream& log) : cfg_(cfg), opt_(opt), log_(log) {}
+
+  RunTally run(std::vector<const Case*> todo, std::size_t resumed, std::size_t total);
+  std::vector<json> rows;       // summary rows of the cases this invocation ran
+  double case_wall_s = 0, child_wall_s = 0;
+
+ private:
+  void start_next_step(std::size_t slot);
+  void on_exit(Active a, int status, const rusage& ru);
+  void finish(std::size_t slot);
+  pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err);
+  void progress(bool final_line = false);
+
+  const Config& cfg_;
+  const RunOptions& opt_;
+  std::ostream& log_;
+  std::vector<Flight> flights_;
+  std::vector<bool> slot_busy_;
+  std::vector<Active> active_;
+  std::size_t done_ = 0, failed_ = 0, total_ = 0, resumed_ = 0;
+  Clock::time_point start_ = Clock::now(), last_progress_{};
+};
+
+pid_t Scheduler::spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  std::vector<std::string> full{opt_.drlab};
+  full.insert(full.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : full) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
+  sigset_t dflt;
+  sigemptyset(&dflt);
+  sigaddset(&dflt, SIGINT);
+  sigaddset(&dflt, SIGTERM);
+  sigaddset(&dflt, SIGCHLD);
+  posix_spawnattr_setsigdefault(&attr, &dflt);
+  posix_spawnattr_setpgroup(&attr, 0);  // its own process group: a kill takes its children too
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, opt_.drlab.c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) throw std::runtime_error("cannot start " + opt_.drlab + ": " + std::strerror(rc));
+  return pid;
+}
+
+void Scheduler::start_next_step(std::size_t slot) {
+  Flight& f = flights_[slot];
+  const Case& c = *f.c;
+  Active a;
+  a.case_slot = slot;
+  if (f.stage == 0) {
+    if (!c.input.contains("generator")) {
+      const fs::path rel = c.input.at("file").get<std::string>();
+      f.input_path = (rel.is_absolute() ? rel : fs::path(cfg_.path).parent_path() / rel).string();
+      f.stage = 1;
+      start_next_step(slot);
+      return;
+    }
+    f.input_path = (f.dir / "input.poly").string();
+    a.step = "generate";
+    a.argv = generate_args(c, f.input_path);
+    a.limit_s = 120;
+  } else if (f.stage == 1) {
+    a.step = "mesh";
+    a.argv = mesh_args(c, f.input_path, (f.dir / "mesh").string());
+    // The engine's own budget, then the grace (30 s) for writing; past that the step is killed.
+    const double limit = c.options.contains("time_limit") ? c.options["time_limit"].get<double>() : 60.0;
+    a.limit_s = limit + opt_.grace_s;
+  } else if (f.stage == 2) {
+    const json run = read_json(f.dir / "mesh" / "run.json");
+    a.step = "verify";
+    a.argv = verify_args(c, (f.dir / "mesh").string(), run, (f.dir / "verify.json").string());
+    a.limit_s = c.checks.at("time_limit_s").get<double>();
+  } else {
+    finish(slot);
+    return;
+  }
+  a.start = Clock::now();
+  a.pid = spawn(a.argv, f.dir / (a.step + ".stdout"), f.dir / (a.step + ".stderr"));
+  active_.push_back(std::move(a));
+}
+
+std::string tail_of(const fs::path& p, std::size_t max = 600) {
+  std::ifstream is(p, std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  return s.size() > max ? "..." + s.substr(s.size() - max) : s;
+}
+
+void Scheduler::on_exit(Active a, int status, const rusage& ru) {
+  Flight& f = flights_[a.case_slot];
+  const double wall = seconds(Clock::now() - a.start);
+  f.child_s += wall;
+  json step{{"step", a.step},
+            {"argv", a.argv},
+            {"wall_s", wall},
+            {"max_rss_bytes", static_cast<long long>(ru.ru_maxrss) * 1024},
+            {"exit", WIFEXITED(status) ? json(WEXITSTATUS(status)) : json(nullptr)},
+            {"signal", WIFSIGNALED(status) ? json(WTERMSIG(status)) : json(nullptr)},
+            {"killed_after_s", a.killed ? json(a.limit_s) : json(nullptr)}};
+  const bool ok_exit = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || (a.step == "verify" && WEXITSTATUS(status) == 1));
+  if (!ok_exit) step["stderr_tail"] = tail_of(f.dir / (a.step + ".stderr"));
+  f.steps.push_back(step);
+  if (a.killed) {
+    f.outcome = "killed";
+  } else if (WIFSIGNALED(status)) {
+    f.outcome = "crashed";
+  } else if (!ok_exit) {
+    const int rc = WEXITSTATUS(status);
+    f.outcome = a.step == "generate" ? "generate-failed" : rc == 2 ? "usage-error" : "internal-error";
+  }
+  if (!f.outcome.empty()) {
+    finish(a.case_slot);
+    return;
+  }
+  if (a.step == "generate") {
+    f.stage = 1;
+  } else if (a.step == "mesh") {
+    const json run = read_json(f.dir / "mesh" / "run.json");
+    if (!run.is_object()) {
+      f.outcome = "no-run-json";
+      finish(a.case_slot);
+      return;
+    }
+    // `ok` is a claim the verifier decides (README, "The contract"): only those runs are
+    // verified; the other statuses are outcomes as they stand.
+    f.stage = f.c->checks.at("verify").get<bool>() && run.value("status", "") == "ok" ? 2 : 3;
+  } else {
+    f.verified = true;
+    if (WEXITSTATUS(status) == 1) f.outcome = "verify-failed";
+    f.stage = 3;
+  }
+  start_next_step(a.case_slot);
+}
+
+void Scheduler::finish(std::size_t slot) {
+  Flight& f = flights_[slot];
+  const Case& c = *f.c;
+  const json run = read_json(f.dir / "mesh" / "run.json");
+  const std::string status = run.is_object() ? run.value("status", "") : "";
+  if (f.outcome.empty()) f.outcome = status.empty() ? "no-run-json" : status;
+  json metrics = case_metrics((f.dir / "mesh").string(), f.verified ? (f.dir / "verify.json").string() : "");
+  json j = envelope(kCaseSchema);
+  j["id"] = c.id;
+  j["index"] = c.index;
+  j["study"] = c.study;
+  j["suite"] = cfg_.name;
+  j["input"] = c.input;
+  j["engine"] = c.engine;
+  j["options"] = c.options;
+  j["checks"] = c.checks;
+  j["outcome"] = f.outcome;
+  j["status"] = status.empty() ? json(nullptr) : json(status);
+  j["verified"] = f.verified;
+  j["steps"] = f.steps;
+  j["metrics"] = metrics;
+  const double wall = seconds(Clock::now() - f.t0);
+  j["runner"] = {{"case_wall_s", wall}, {"steps_wall_s", f.child_s}, {"overhead_s", std::max(0.0, wall - f.child_s)}};
+  j["complete"] = true;
+  write_json_atomically(f.dir / "case.json", j);
+  // The overhead includes writing case.json: measured after it.
+  const double wall_after = seconds(Clock::now() - f.t0);
+  case_wall_s += wall_after;
+  child_wall_s += f.child_s;
+  ++done_;
+  if (is_failure(f.outcome)) ++failed_;
+  slot_busy_[slot] = false;
+}
+
+void Scheduler::progress(bool final_line) {
+  if (!opt_.progress) return;
+  const auto now = Clock::now();
+  if (!final_line && seconds(now - last_progress_) < 0.5) return;
+  last_progress_ = now;
+  const double el = seconds(now - start_);
+  const std::size_t todo = total_ - resumed_;
+  const double eta = done_ > 0 ? el / static_cast<double>(done_) * static_cast<double>(todo - done_) : NAN;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "\r[suite %s] %zu/%zu done%s, %zu failed, %zu running, %s elapsed, ETA %s   ",
+                cfg_.name.c_str(), done_ + resumed_, total_,
+                resumed_ > 0 ? (" (" + std::to_string(resumed_) + " resumed)").c_str() : "", failed_, active_.size(),
+                hms(el).c_str(), done_ > 0 ? hms(eta).c_str() : "?");
+  std::fputs(buf, stderr);
+  if (final_line) std::fputs("\n", stderr);
+  std::fflush(stderr);
+}
+
+RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std::size_t total) {
+  total_ = total;
+  resumed_ = resumed;
+  const unsigned jobs = opt_.jobs > 0 ? opt_.jobs : std::max(1u, std::thread::hardware_concurrency());
+  flights_.assign(jobs, Flight{});
+  slot_busy_.assign(jobs, false);
+  sigset_t set, old;
+  sigemptyset(&set);
+  sigaddset(&set, SIGCHLD);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigprocmask(SIG_BLOCK, &set, &old);
+  std::size_t next = 0;
+  bool interrupted = false;
+  while (!interrupted && (next < todo.size() || !active_.empty())) {
+    for (std::size_t s = 0; s < jobs && next < todo.size(); ++s) {
+      if (slot_busy_[s]) continue;
+      Flight& f = flights_[s];
+      f = Flight{};
+      f.c = todo[next++];
+      f.dir = fs::path(opt_.out) / "cases" / f.c->id;
+      fs::remove_all(f.dir);  // what an interrupted earlier attempt left
+      fs::create_directories(f.dir);
+      f.t0 = Clock::now();
+      slot_busy_[s] = true;
+      start_next_step(s);
+    }
+    // Reap every step that ended.
+    bool reaped = false;
+    while (true) {
+      int status = 0;
+      rusage ru{};
+      const pid_t pid = wait4(-1, &status, WNOHANG, &ru);
+      if (pid <= 0) break;
+      const auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.pid == pid; });
+      if (it == active_.end()) continue;
+      Active a = *it;
+      active_.erase(it);
+      reaped = true;
+      on_exit(std::move(a), status, ru);
+    }
+    progress();
+    if (reaped) continue;
+    // Kill what outlived its bound; then sleep until a step ends, a signal, or the next deadline.
+    double wait_s = 0.5;
+    const auto now = Clock::now();
+    for (Active& a : active_) {
+      const double left = a.limit_s - seconds(now - a.start);
+      if (left <= 0 && !a.killed) {
+        a.killed = true;
+        kill(-a.pid, SIGKILL);
+      }
+      wait_s = std::min(wait_s, std::max(0.001, left));
+    }
+    if (active_.empty() && next >= todo.size()) break;
+    timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9)};
+    siginfo_t info;
+    const int sig = sigtimedwait(&set, &info, &ts);
+    if (sig == SIGINT || sig == SIGTERM) interrupted = true;
+  }
+  if (interrupted) {
+    for (const Active& a : active_) kill(-a.pid, SIGKILL);
+    for (const Active& a : active_) waitpid(a.pid, nullptr, 0);
+  }
+  sigprocmask(SIG_SETMASK, &old, nullptr);
+  progress(true);
+  RunTally t;
+  t.total = total;
+  t.ran = done_;
+  t.resumed = resumed;
+  t.failed = failed_;
+  if (interrupted) throw std::runtime_error("interrupted: " + std::to_string(done_) + " cases finished this time; rerun "
+                                            "the same command to resume");
+  return t;
+}
+
+// The summary row of a finished case: its parameters as fields, and the metrics most tables read.
+json row_of(const json& k) {
+  const json& m = k.value("metrics", json::object());
+  json r{{"id", k.value("id", "")},       {"index", k.value("index", 0)},        {"study", k.value("study", "")},
+         {"input", k.value("input", json(nullptr))}, {"engine", k.value("engine", "")},
+         {"options", k.value("options", json(nullptr))}, {"outcome", k.value("outcome", "")},
+         {"status", k.value("status", json(nullptr))}, {"verified", k.value("verified", false)}};
+  r["vertices"] = m.contains("counts") && m["counts"].is_object() ? m["counts"].value("output_vertices", json(nullptr))
+                                                                   : json(nullptr);
+  r["triangles"] = m.contains("counts") && m["counts"].is_object() ? m["counts"].value("output_triangles", json(nullptr))
+                                                                    : json(nullptr);
+  r["counts_by_kind"] = m.value("counts_by_kind", json(nullptr));
+  r["angles_deg"] = m.value("angles_deg", json(nullptr));
+  r["engine_s"] = m.contains("timings_s") && m["timings_s"].is_object() ? m["timings_s"].value("engine", json(nullptr))
+                                                                         : json(nullptr);
+  r["case_wall_s"] = k.contains("runner") ? k["runner"].value("case_wall_s", json(nullptr)) : json(nullptr);
+  r["overhead_s"] = k.contains("runner") ? k["runner"].value("overhead_s", json(nullptr)) : json(nullptr);
+  json worst = json::object();
+  if (m.contains("checks")) {
+    for (const auto& [name, c] : m["checks"].items()) {
+      if (c.contains("ratio") && c["ratio"].is_number()) worst[name] = c["ratio"];
+    }
+  }
+  r["worst_ratios"] = worst;
+  return r;
+}
+
+json summary_of(const Config& cfg, const std::vector<json>& cases, const std::optional<Shard>& shard,
+                const json& runner) {
+  json s = envelope(kSummarySchema);
+  s["suite"] = {{"name", cfg.name}, {"description", cfg.description}, {"config", cfg.path}, {"config_hash", cfg.hash}};
+  s["shard"] = shard ? json{{"index", shard->index}, {"count", shard->count}} : json(nullptr);
+  std::map<std::string, std::size_t> outcomes;
+  std::vector<json> rows;
+  for (const json& k : cases) {
+    rows.push_back(row_of(k));
+    ++outcomes[k.value("outcome", "")];
+  }
+  std::sort(rows.begin(), rows.end(), [](const json& a, const json& b) { return a["index"] < b["index"]; });
+  s["cases_total"] = rows.size();
+  s["outcomes"] = outcomes;
+  s["runner"] = runner;
+  s["cases"] = rows;
+  return s;
+}
+
+}  // namespace
+
+RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log) {
+  RunOptions opt = options;
+  if (opt.drlab.empty()) opt.drlab = fs::read_symlink("/proc/self/exe").string();
+  const fs::path out(opt.out);
+  fs::create_directories(out / "cases");
+  std::vector<const Case*> mine;
+  for (const Case& c : config.cases) {
+    if (c.index % opt.shard.count == opt.shard.index) mine.push_back(&c);
+  }
+  const auto finished = [&](const Case& c) {
+    const json k = read_json(out / "cases" / c.id / "case.json");
+    return k.is_object() && k.value("schema", "") == kCaseSchema && k.value("id", "") == c.id &&
+                   k.value("complete", false)
+               ? k
+               : json(nullptr);
+  };
+  RunTally tally;
+  tally.total = mine.size();
+  json runner = nullptr;
+  if (!opt.merge_only) {
+    std::vector<const Case*> todo;
+    for (const Case* c : mine) {
+      if (finished(*c).is_null()) todo.push_back(c);
+    }
+    Scheduler sched(config, opt, log);
+    const auto t0 = Clock::now();
+    tally = sched.run(todo, mine.size() - todo.size(), mine.size());
+    const double wall = seconds(Clock::now() - t0);
+    // The runner's own cost per case: its wall time minus the time inside its steps' processes.
+    runner = {{"jobs", opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency())},
+              {"ran", tally.ran},
+              {"resumed", tally.resumed},
+              {"wall_s", wall},
+              {"cases_wall_s", sched.case_wall_s},
+              {"steps_wall_s", sched.child_wall_s},
+              {"overhead_fraction",
+               sched.case_wall_s > 0 ? json((sched.case_wall_s - sched.child_wall_s) / sched.case_wall_s) : json(nullptr)}};
+  }
+  std::vector<json> cases;
+  std::vector<std::string> missing;
+  for (const Case* c : mine) {
+    json k = finished(*c);
+    if (k.is_null()) {
+      missing.push_back(c->id);
+      continue;
+    }
+    if (opt.merge_only && is_failure(k.value("outcome", ""))) ++tally.failed;
+    cases.push_back(std::move(k));
+  }
+  tally.missing = missing.size();
+  if (!missing.empty()) {
+    log << "drlab suite: " << missing.size() << " of " << mine.size() << " cases have no finished case.json (first: "
+        << (out / "cases" / missing.front()).string() << "); no summary written\n";
+    return tally;
+  }
+  const bool sharded = opt.shard.count > 1 && !opt.merge_only;
+  fs::path path = out / "summary.json";
+  if (sharded) {
+    fs::create_directories(out / "shards");
+    path = out / "shards" / (std::to_string(opt.shard.index) + "-of-" + std::to_string(opt.shard.count) + ".json");
+  }
+  write_json_atomically(path, summary_of(config, cases, sharded ? std::optional<Shard>(opt.shard) : std::nullopt, runner));
+  tally.summary_path = path.string();
+  return tally;
+}
+
+}  // namespace drlab::suite

@@ -1,0 +1,99 @@
+// Experiment suites (issue #13): `drlab suite CONFIG --out DIR` expands a configuration of
+// studies -- input family x parameter grid x seeds (or input files) x engine x option grid x
+// checks -- into cases, and runs each case as drlab's own subcommands in child processes
+// (generate, mesh, verify), the way a cluster scheduler runs jobs:
+//
+//   * isolated: a case that crashes or hangs is a recorded outcome (`crashed`, `killed`),
+//     never the suite's end; every step has a wall-clock bound beyond the engine's own budget;
+//   * parallel: up to --jobs cases at once (default: every core), verify at one thread each;
+//   * resumable: a case lives in DIR/cases/ID/, ID a hash of its input and options (and a
+//     file input's bytes); a case.json whose ID matches and that says complete is kept, so an
+//     interrupted suite continues where it stopped;
+//   * distributable: --shard i/N takes every N-th case of the expansion order from i, so N
+//     machines (a Slurm job array, experiments/suite.sbatch; MPI ranks, drlab-suite-mpi) run
+//     disjoint parts into one DIR, and --merge writes the summary once every case is there.
+//
+// The runner meets the engines and the verifier only through their command lines, files and
+// JSON (run.json, verify.json, the mesh files): it links drlab_core and nothing above it, so
+// what a suite measures is what a user running the commands by hand would get.
+//
+// Schemas: the configuration drlab.suite-config/1 (docs/suite.md), each case drlab.suite-case/1,
+// the summary drlab.suite-summary/1; every output a versioned envelope with `context`.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace drlab::suite {
+
+inline constexpr const char* kConfigSchema = "drlab.suite-config/1";
+inline constexpr const char* kCaseSchema = "drlab.suite-case/1";
+inline constexpr const char* kSummarySchema = "drlab.suite-summary/1";
+
+// One case of the expansion: everything that decides its outcome, as explicit fields.
+struct Case {
+  std::size_t index = 0;  // in expansion order (studies, inputs, seeds, engines, options)
+  std::string study;
+  // {"generator": FAMILY, "params": {...}, "seed": S} or {"file": PATH, "bytes_hash": H}
+  nlohmann::json input;
+  std::string engine;
+  nlohmann::json options;  // mesh options by name (min_angle, augment, ...), one grid point
+  nlohmann::json checks;   // {"verify": bool, "theorems": [...], "events": bool, "time_limit_s": S}
+  std::string id;          // 16 hex digits: FNV-1a 64 of the canonical JSON of the fields above
+};
+
+// What the configuration may name, supplied by the CLI (which knows the registries).
+struct Known {
+  std::vector<std::string> engines;
+  std::vector<std::string> families;
+};
+
+struct Config {
+  std::string path;
+  std::string name;
+  std::string description;
+  std::string hash;  // of the configuration's canonical JSON
+  std::vector<Case> cases;
+};
+
+// Parses and expands a configuration file. Throws InputError (engine/core/diagnostics.h)
+// naming the file, the line for a JSON syntax error, and the JSON pointer of a wrong field.
+// File inputs are resolved relative to the configuration's directory.
+Config load_config(const std::string& path, const Known& known);
+
+struct Shard {
+  std::size_t index = 0, count = 1;  // this shard runs the cases with index % count == index
+};
+
+struct RunOptions {
+  std::string drlab;       // the drlab executable the steps run (default: this process's)
+  std::string out;         // the suite directory
+  unsigned jobs = 0;       // 0: every core
+  Shard shard;
+  bool progress = false;   // a progress line on stderr (the CLI turns it on for a terminal)
+  bool merge_only = false; // write the summary from the finished cases; run nothing
+  bool quiet = false;
+  double grace_s = 30;     // a mesh step may run this long past its time_limit before it is killed
+};
+
+struct RunTally {
+  std::size_t total = 0, ran = 0, resumed = 0, failed = 0, missing = 0;
+  std::string summary_path;
+};
+
+// Runs (or, with merge_only, collects) the suite and writes the summary. Returns the tally;
+// a case's failure is in its case.json and the summary, not an exception.
+RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log);
+
+// Parses "i/N" (0 <= i < N). Throws std::invalid_argument.
+Shard parse_shard(const std::string& text);
+
+// The metrics of a finished mesh directory (run.json, mesh.node/.ele) and verify.json: counts
+// by vertex kind, angle extremes, a one-degree histogram of triangle minimum angles, the per-
+// theorem worst ratios. Exposed for tests.
+nlohmann::json case_metrics(const std::string& mesh_dir, const std::string& verify_json);
+
+}  // namespace drlab::suite

@@ -1,0 +1,26 @@
+// Pieces of the suite runner shared between its files (not part of its interface).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "experiments/suite/suite.h"
+
+namespace drlab::suite {
+
+// FNV-1a 64 of `bytes` as 16 hex digits: case ids and file fingerprints (not a security hash:
+// it names directories, and a collision within one suite is reported, not silent).
+std::string fnv1a_hex(std::string_view bytes);
+
+// The command lines of a case's steps (argv without the executable).
+std::vector<std::string> generate_args(const Case& c, const std::string& out_poly);
+std::vector<std::string> mesh_args(const Case& c, const std::string& input, const std::string& out_dir);
+// From the run's own record (run.json): its verify mode, the guarantee's angle bounds, the
+// theorem lists of the case, the event log, kappa / kappa-hat and the augmented PSLG -- what
+// scripts/main.sh's verify_args derives, for the same reasons.
+std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir, const nlohmann::json& run,
+                                     const std::string& out_json);
+
+}  // namespace drlab::suite
