@@ -19,6 +19,7 @@ struct SuiteArgs {
   std::string shard = "0/1";
   bool quiet = false;
   bool progress = false;
+  bool quick = false;
 };
 }  // namespace
 
@@ -44,6 +45,8 @@ void add_suite_command(CLI::App& app, Runner& run) {
                   "Seconds a mesh step may run past its time_limit (writing its outputs) before it is killed")
       ->capture_default_str()
       ->check(real_in(0, kMaxTimeLimitS));
+  sub->add_flag("--quick", args->quick,
+                "Apply each study's \"quick\" overrides (smaller inputs and grids: the same studies in minutes)");
   sub->add_option("--drlab", args->run.drlab, "The drlab executable the steps run (default: this one)");
   sub->add_flag("--quiet", args->quiet, "Print nothing but errors");
   sub->add_flag("--progress", args->progress,
@@ -64,7 +67,7 @@ void add_suite_command(CLI::App& app, Runner& run) {
       std::cerr << "drlab suite: " << e.what() << '\n';
       return kExitBadInput;
     }
-    const suite::Config config = suite::load_config(args->config, known);  // InputError: exit 2
+    const suite::Config config = suite::load_config(args->config, known, args->quick);  // InputError: exit 2
     args->run.shard = shard;
     args->run.quiet = args->quiet;
     args->run.progress = args->progress || (!args->quiet && isatty(STDERR_FILENO) == 1);

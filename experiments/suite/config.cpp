@@ -163,8 +163,8 @@ bool has_kind(const json& v, Kind k) {
 
 class Parser {
  public:
-  Parser(std::string path, std::string text, const Known& known)
-      : path_(std::move(path)), text_(std::move(text)), known_(known), where_(text_) {}
+  Parser(std::string path, std::string text, const Known& known, bool quick)
+      : path_(std::move(path)), text_(std::move(text)), known_(known), quick_(quick), where_(text_) {}
 
   Config run() {
     json doc;
@@ -179,6 +179,7 @@ class Parser {
     }
     Config c;
     c.path = path_;
+    c.quick = quick_;
     if (!doc.is_object()) fail(json::json_pointer(""), "a suite configuration is a JSON object");
     if (doc.value("schema", "") != kConfigSchema) {
       fail(json::json_pointer(doc.contains("schema") ? "/schema" : ""),
@@ -255,47 +256,59 @@ class Parser {
     return out;
   }
 
-  void study(const json& st, const json::json_pointer& p, Config& c, std::set<std::string>& names) {
-    if (!st.is_object()) fail(p, "a study is an object");
-    known_fields(st, p, {"name", "description", "inputs", "engines", "options", "checks"});
+  void study(const json& given, const json::json_pointer& p, Config& c, std::set<std::string>& names) {
+    if (!given.is_object()) fail(p, "a study is an object");
+    known_fields(given, p, {"name", "description", "inputs", "engines", "options", "checks", "quick"});
+    json st = given;
+    if (given.contains("quick")) {
+      if (!given["quick"].is_object()) fail(p / "quick", "an object replacing some of inputs, engines, options, checks");
+      known_fields(given["quick"], p / "quick", {"inputs", "engines", "options", "checks"});
+      if (quick_) {
+        for (const auto& [k, v] : given["quick"].items()) st[k] = v;
+      }
+    }
+    // Where a field's problems are reported: in "quick" when it replaced the field.
+    const auto at = [&](const char* field) {
+      return quick_ && given.contains("quick") && given["quick"].contains(field) ? p / "quick" / field : p / field;
+    };
     const std::string name = string_at(st, "name", p);
     if (!names.insert(name).second) add(p / "name", "two studies are named \"" + name + "\"");
     // Inputs.
     std::vector<json> inputs;
     if (!st.contains("inputs") || !st["inputs"].is_array() || st["inputs"].empty()) {
-      fail(p / "inputs", "\"inputs\" must be a non-empty array");
+      fail(at("inputs"), "\"inputs\" must be a non-empty array");
     }
-    for (std::size_t i = 0; i < st["inputs"].size(); ++i) input(st["inputs"][i], p / "inputs" / i, inputs);
+    for (std::size_t i = 0; i < st["inputs"].size(); ++i) input(st["inputs"][i], at("inputs") / i, inputs);
     // Engines.
     std::vector<std::string> engines;
     if (!st.contains("engines") || !st["engines"].is_array() || st["engines"].empty()) {
-      fail(p / "engines", "\"engines\" must be a non-empty array of engine names");
+      fail(at("engines"), "\"engines\" must be a non-empty array of engine names");
     }
     for (std::size_t e = 0; e < st["engines"].size(); ++e) {
       const json& v = st["engines"][e];
       if (!v.is_string() || std::find(known_.engines.begin(), known_.engines.end(), v.get<std::string>()) ==
                                 known_.engines.end()) {
-        add(p / "engines" / e, "unknown engine " + v.dump() + " (known: " + join(known_.engines) + ")");
+        add(at("engines") / e, "unknown engine " + v.dump() + " (known: " + join(known_.engines) + ")");
         continue;
       }
       engines.push_back(v.get<std::string>());
     }
     // Options.
     json options = st.value("options", json::object());
-    if (!options.is_object()) fail(p / "options", "\"options\" is an object of mesh options");
+    if (!options.is_object()) fail(at("options"), "\"options\" is an object of mesh options");
     for (const auto& [k, v] : options.items()) {
       const auto it = mesh_options().find(k);
       if (it == mesh_options().end()) {
         std::string list;
         for (const auto& [name, kind] : mesh_options()) list += (list.empty() ? "" : ", ") + name;
-        add(p / "options" / k, "unknown mesh option (known: " + list + ")");
+        add(at("options") / k, "unknown mesh option (known: " + list + ")");
         continue;
       }
       const std::vector<json> values = axis(v);
-      if (values.empty()) add(p / "options" / k, "an empty list of values");
+      if (values.empty()) add(at("options") / k, "an empty list of values");
       for (std::size_t x = 0; x < values.size(); ++x) {
         if (!has_kind(values[x], it->second)) {
-          add(v.is_array() ? p / "options" / k / x : p / "options" / k,
+          add(v.is_array() ? at("options") / k / x : at("options") / k,
               "wrong type " + values[x].dump() + " (a " +
                   (it->second == Kind::Number ? "number" : it->second == Kind::Integer ? "non-negative integer"
                                                       : it->second == Kind::String ? "string" : "boolean") + ")");
@@ -304,25 +317,25 @@ class Parser {
     }
     // Checks.
     json checks = st.value("checks", json::object());
-    if (!checks.is_object()) fail(p / "checks", "\"checks\" is an object");
-    known_fields(checks, p / "checks", {"verify", "theorems", "events", "time_limit_s", "verify_args"});
+    if (!checks.is_object()) fail(at("checks"), "\"checks\" is an object");
+    known_fields(checks, at("checks"), {"verify", "theorems", "events", "time_limit_s", "verify_args"});
     json ck{{"verify", checks.value("verify", true)},
             {"theorems", checks.value("theorems", json::array({"output"}))},
             {"events", checks.value("events", false)},
             {"time_limit_s", checks.value("time_limit_s", 600.0)},
             {"verify_args", checks.value("verify_args", json::array())}};
-    if (!ck["verify"].is_boolean()) add(p / "checks" / "verify", "a boolean");
-    if (!ck["events"].is_boolean()) add(p / "checks" / "events", "a boolean");
+    if (!ck["verify"].is_boolean()) add(at("checks") / "verify", "a boolean");
+    if (!ck["events"].is_boolean()) add(at("checks") / "events", "a boolean");
     if (!ck["time_limit_s"].is_number() || !(ck["time_limit_s"].get<double>() > 0)) {
-      add(p / "checks" / "time_limit_s", "a positive number of seconds");
+      add(at("checks") / "time_limit_s", "a positive number of seconds");
     }
     if (!ck["theorems"].is_array() || !std::all_of(ck["theorems"].begin(), ck["theorems"].end(),
                                                    [](const json& t) { return t.is_string(); })) {
-      add(p / "checks" / "theorems", "an array of theorem-check names (drlab verify --theorems)");
+      add(at("checks") / "theorems", "an array of theorem-check names (drlab verify --theorems)");
     }
     if (!ck["verify_args"].is_array() || !std::all_of(ck["verify_args"].begin(), ck["verify_args"].end(),
                                                       [](const json& t) { return t.is_string(); })) {
-      add(p / "checks" / "verify_args", "an array of strings (extra drlab verify arguments)");
+      add(at("checks") / "verify_args", "an array of strings (extra drlab verify arguments)");
     }
     if (!diag_.empty()) return;
     for (const json& in : inputs) {
@@ -412,13 +425,14 @@ class Parser {
   std::string path_;
   std::string text_;
   const Known& known_;
+  bool quick_ = false;
   LineLocator where_;
   Diagnostics diag_;
 };
 
 }  // namespace
 
-Config load_config(const std::string& path, const Known& known) {
+Config load_config(const std::string& path, const Known& known, bool quick) {
   std::ifstream is(path, std::ios::binary);
   if (!is) {
     Diagnostics d;
@@ -427,7 +441,7 @@ Config load_config(const std::string& path, const Known& known) {
   }
   std::ostringstream text;
   text << is.rdbuf();
-  return Parser(path, text.str(), known).run();
+  return Parser(path, text.str(), known, quick).run();
 }
 
 Shard parse_shard(const std::string& text) {

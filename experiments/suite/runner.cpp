@@ -395,7 +395,11 @@ json row_of(const json& k) {
 json summary_of(const Config& cfg, const std::vector<json>& cases, const std::optional<Shard>& shard,
                 const json& runner) {
   json s = envelope(kSummarySchema);
-  s["suite"] = {{"name", cfg.name}, {"description", cfg.description}, {"config", cfg.path}, {"config_hash", cfg.hash}};
+  s["suite"] = {{"name", cfg.name},
+                {"description", cfg.description},
+                {"config", cfg.path},
+                {"config_hash", cfg.hash},
+                {"quick", cfg.quick}};
   s["shard"] = shard ? json{{"index", shard->index}, {"count", shard->count}} : json(nullptr);
   std::map<std::string, std::size_t> outcomes;
   std::vector<json> rows;

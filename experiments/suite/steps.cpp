@@ -146,12 +146,18 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
     m["timings_s"] = run.value("timings_s", json(nullptr));
     m["peak_rss_bytes"] = run.value("peak_rss_bytes", json(nullptr));
     m["guarantee"] = run.value("guarantee", json(nullptr));
+    m["steiner_points"] = er.value("steiner_points", json(nullptr));
+    m["augment"] = er.value("augment", json(nullptr));
+    // The shrinking-subsegment record (Figures 5-8: the shortest subsegment against step and
+    // the cycle's shrink ratio), a few kilobytes at most.
+    m["diagnostics"] = er.value("diagnostics", json(nullptr));
   }
   // Triangle minimum angles in one-degree bins [k, k + 1), k = 0..59, from the mesh files
   // (doubles: a description of the output, not a certificate; verify.json certifies).
   const fs::path node = fs::path(mesh_dir) / "mesh.node";
   if (fs::exists(node) && fs::exists(fs::path(mesh_dir) / "mesh.ele")) {
     std::vector<std::uint64_t> bins(60, 0);
+    double lo = 180, hi = 0;
     try {
       const TriMesh mesh = read_mesh((fs::path(mesh_dir) / "mesh").string());
       for (const TriMesh::Triangle& t : mesh.triangles) {
@@ -166,10 +172,16 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
           return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI;
         };
         double mn = la <= lb && la <= lc ? angle_at(a, b, c) : lb <= lc ? angle_at(b, a, c) : angle_at(c, a, b);
+        const double mx = std::max({angle_at(a, b, c), angle_at(b, a, c), angle_at(c, a, b)});
         const int k = std::clamp(static_cast<int>(std::floor(mn)), 0, 59);
         ++bins[static_cast<std::size_t>(k)];
+        lo = std::min(lo, mn);
+        hi = std::max(hi, mx);
       }
       m["min_angle_histogram"] = {{"bin_width_deg", 1}, {"first_bin_deg", 0}, {"counts", bins}};
+      // The extremes over the written triangles, for every engine (the refinement engines'
+      // run.json has them as angles_deg too; cdt and cgal's do not).
+      m["mesh_angles_deg"] = mesh.triangles.empty() ? json(nullptr) : json{{"min", lo}, {"max", hi}};
     } catch (const std::exception& e) {
       m["min_angle_histogram"] = {{"error", e.what()}};
     }
@@ -186,6 +198,15 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
           row[f] = c["worst"].value(f, json(nullptr));
         }
       }
+      // A check measured where only its hypothesis fails (Lemma 5.4.3 on Figure 22's fan):
+      // the largest ratio seen, no verdict.
+      if (d.contains("measured_without_hypothesis") && d["measured_without_hypothesis"].is_object()) {
+        const json& mw = d["measured_without_hypothesis"];
+        row["measured"] = {{"empirical_constant", mw.value("empirical_constant", json(nullptr))},
+                           {"events", mw.value("events", json(nullptr))},
+                           {"case", mw.value("case", json(nullptr))}};
+      }
+      if (d.contains("hypothesis_not_met")) row["hypothesis_not_met"] = d["hypothesis_not_met"];
       th[c.value("name", "?")] = row;
     }
     m["checks"] = th;

@@ -55,14 +55,17 @@ struct Config {
   std::string path;
   std::string name;
   std::string description;
+  bool quick = false;  // each study's "quick" overrides applied (drlab suite --quick)
   std::string hash;  // of the configuration's canonical JSON
   std::vector<Case> cases;
 };
 
 // Parses and expands a configuration file. Throws InputError (engine/core/diagnostics.h)
 // naming the file, the line for a JSON syntax error, and the JSON pointer of a wrong field.
-// File inputs are resolved relative to the configuration's directory.
-Config load_config(const std::string& path, const Known& known);
+// File inputs are resolved relative to the configuration's directory. `quick`: a study's
+// "quick" object, when it has one, replaces its inputs / engines / options / checks (smaller
+// sizes for a short run of the same studies).
+Config load_config(const std::string& path, const Known& known, bool quick = false);
 
 struct Shard {
   std::size_t index = 0, count = 1;  // this shard runs the cases with index % count == index
