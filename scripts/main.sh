@@ -161,6 +161,13 @@ echo "theorem checks: $OUT/theorems.md"
 python3 experiments/events_table.py "$OUT/summary.json" --json "$OUT/events.json" > "$OUT/events.md"
 echo "per-event checks: $OUT/events.md (and events.json)"
 
+# The thesis suite (README, "The thesis suite"): every study of experiments/thesis.json through
+# drlab suite into results/thesis/, then the figure data and the claims table (claims.md).
+rm -rf results/thesis
+"$DRLAB" suite experiments/thesis.json --out results/thesis
+/usr/bin/python3 experiments/thesis.py results/thesis > /dev/null
+echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
+
 # The section 2.4 claims table (README, "The engines against the thesis's claims").
 mkdir -p results/failure-inputs
 python3 experiments/failure_inputs.py --drlab "$DRLAB" --out results/failure-inputs > results/failure-inputs/table.md

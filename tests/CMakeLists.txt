@@ -65,9 +65,19 @@ drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_eve
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
 # (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).
 add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_mesh_plot.py -v)
+# plots/figure_*.py: the thesis figures drawn from a frozen figures.json, their content read back.
+add_test(NAME plots.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_thesis_plots.py -v)
+set_tests_properties(plots.thesis PROPERTIES TIMEOUT 300)
 set_tests_properties(plots.mesh PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
+
+# experiments/thesis.py: the thesis suite's figure data and claims table, on hand-made suite
+# directories and on a real run of the quick thesis suite.
+add_test(NAME experiments.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_thesis.py -v)
+set_tests_properties(experiments.thesis PROPERTIES
+  ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  TIMEOUT 600)
 
 # experiments/events_table.py: the main job's per-engine table of the per-event checks, against
 # the verify reports of real runs (stdlib unittest on Debian's /usr/bin/python3).

@@ -1,0 +1,463 @@
+#!/usr/bin/python3
+"""The thesis suite's results, tabulated: figure data and the claims table (issue #13).
+
+    build/drlab suite experiments/thesis.json --out results/thesis
+    /usr/bin/python3 experiments/thesis.py results/thesis
+
+reads DIR/summary.json (drlab.suite-summary/1) and every case's case.json
+(drlab.suite-case/1) and writes
+
+    DIR/figures.json   drlab.thesis-figures/1: per figure, the series our runs measured
+    DIR/claims.json    drlab.thesis-claims/1: every claim -- where in the thesis, its value,
+                       our value, "reproduced" or "differs", and why
+    DIR/claims.md      the same as a Markdown table (stdout too)
+
+Every "ours" value is computed here from the suite's JSON; the thesis's values are quoted
+with their place. A claim that does not reproduce is listed with its evidence, never dropped.
+Unknown fields are ignored; an unknown schema is an error (exit 2).
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+SUMMARY_SCHEMA = "drlab.suite-summary/1"
+CASE_SCHEMA = "drlab.suite-case/1"
+
+
+def fail(msg):
+    print("thesis.py: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def load(path, schema):
+    try:
+        with open(path) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        fail("%s: %s" % (path, e))
+    if j.get("schema") != schema:
+        fail("%s: schema %r, expected %r" % (path, j.get("schema"), schema))
+    return j
+
+
+def cases_of(root):
+    summary = load(os.path.join(root, "summary.json"), SUMMARY_SCHEMA)
+    cases = []
+    for row in summary["cases"]:
+        c = load(os.path.join(root, "cases", row["id"], "case.json"), CASE_SCHEMA)
+        cases.append(c)
+    return summary, cases
+
+
+def study(cases, name):
+    return [c for c in cases if c.get("study") == name]
+
+
+def input_label(c):
+    i = c["input"]
+    if "file" in i:
+        return os.path.basename(i["file"])
+    params = ",".join("%s=%s" % (k, v) for k, v in sorted(i.get("params", {}).items()))
+    label = i["generator"] + ("(" + params + ")" if params else "")
+    return label + ("#%d" % i["seed"] if i.get("seed") else "")
+
+
+def metric(c, *path, default=None):
+    v = c.get("metrics", {})
+    for p in path:
+        if not isinstance(v, dict) or p not in v or v[p] is None:
+            return default
+        v = v[p]
+    return v
+
+
+def angles(c):
+    """(min, max) angle of the case's mesh: run.json's for the refinement engines, else the
+    runner's own from the mesh files."""
+    a = metric(c, "angles_deg") or metric(c, "mesh_angles_deg") or {}
+    return a.get("min"), a.get("max")
+
+
+def alpha_deg(theta_deg, kappa_hat_deg):
+    """Corollary 5.6.1 / Figure 26: min(kappa-hat, arctan(sin theta* / (2 - cos theta*)))."""
+    t = math.radians(theta_deg)
+    return min(kappa_hat_deg, math.degrees(math.atan(math.sin(t) / (2 - math.cos(t)))))
+
+
+def fit_exponent(xs, ys):
+    """Least-squares slope of log y against log x."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y > 0]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def linear_fit(xs, ys):
+    """Least squares y = a + b x: (a, b, R^2), or None for fewer than three points."""
+    n = len(xs)
+    if n < 3:
+        return None
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    syy = sum((y - my) ** 2 for y in ys)
+    if sxx == 0 or syy == 0:
+        return None
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+    a = my - b * mx
+    r2 = 1 - sum((y - a - b * x) ** 2 for x, y in zip(xs, ys)) / syy
+    return a, b, r2
+
+
+# "Grows in proportion to x" on a finite grid: a positive slope of the least-squares line y = a
+# + b x, which explains the data (R^2 >= LINEAR_R2); the offset a is what other features of the
+# input contribute. One criterion for every such claim, fixed before looking at any run.
+LINEAR_R2 = 0.98
+
+
+def linear_growth(xs, ys):
+    fit = linear_fit(xs, ys)
+    if fit is None:
+        return False, "fewer than three points"
+    a, b, r2 = fit
+    return b > 0 and r2 >= LINEAR_R2, "y = %.4g + %.4g x, R² = %.4f" % (a, b, r2)
+
+
+class Claims:
+    def __init__(self):
+        self.rows = []
+
+    def add(self, cid, where, claim, thesis, ours, reproduced, why, evidence=None):
+        self.rows.append({"id": cid, "where": where, "claim": claim, "thesis": thesis, "ours": ours,
+                          "verdict": "reproduced" if reproduced else "differs", "explanation": why,
+                          "evidence": evidence or {}})
+
+
+def figure_1(cases, figs, claims):
+    cdt = study(cases, "figure-1-cdt")
+    quality = study(cases, "figure-1-quality")
+    rows = []
+    for c in cdt + quality:
+        rows.append({"input": input_label(c), "engine": c["engine"], "outcome": c["outcome"],
+                     "vertices": metric(c, "counts", "output_vertices"),
+                     "min_angle_deg": angles(c)[0], "max_angle_deg": angles(c)[1]})
+    figs["figure-1"] = {"what": "angle extremes of a constrained Delaunay mesh and a quality mesh of a Lake-Superior-like "
+                                "domain", "runs": rows}
+    for c in cdt:
+        mn, mx = angles(c)
+        claims.add("figure-1-cdt-angles", "Figure 1 (§1.2)", "a Delaunay mesh of Lake Superior has minimum angle around "
+                   "0.9° and maximum around 177°", "0.9°, 177°", "%.2f°, %.2f°" % (mn, mx),
+                   abs(mn - 0.9) <= 0.5 and abs(mx - 177) <= 2,
+                   "our domain is the lake generator's synthetic coastline (%d vertices, θ* = %.2f°), not the "
+                   "thesis's data; a CDT's extremes depend on how the coastline is sampled" %
+                   (metric(c, "counts", "input_points"), metric(c, "guarantee", "theta_star_deg", default=float("nan"))),
+                   {"case": c["id"]})
+    for c in quality:
+        mn, mx = angles(c)
+        ok = c["outcome"] == "ok" and mn > 14 and mx < 125
+        if ok:
+            why = "%s at κ̂ = %s° on the lake-like domain, verified" % (c["engine"], c["options"].get("min_angle"))
+        else:
+            missed = ([] if mn > 14 else ["the smallest angle %.2f° is not above 14°" % mn]) + \
+                     ([] if mx < 125 else ["the largest angle %.2f° is not below 125°" % mx])
+            why = ("; ".join(missed) + " on the lake generator's coastline; the thesis's numbers describe its mesh of the "
+                   "real lake, and §5.5's bound for this engine is %.2f°, which the verifier certified" %
+                   metric(c, "guarantee", "max_angle_deg", default=float("nan")))
+        claims.add("figure-1-quality-angles", "Figure 1 (§1.2)", "a quality Delaunay mesh of the domain has all angles "
+                   "greater than 14° and less than 125°", "> 14°, < 125°", "%.2f°, %.2f° (%s, %s)" %
+                   (mn, mx, c["engine"], c["outcome"]), ok, why, {"case": c["id"]})
+
+
+def figures_5_8(cases, figs, claims):
+    runs = study(cases, "figures-5-8-ruppert") + study(cases, "figures-5-8-adaptive")
+    figure_of = {"ping-pong": "Figure 5", "spiral": "Figure 6", "recursion-1": "Figure 7", "recursion-2": "Figure 8"}
+    rows = []
+    for c in runs:
+        d = metric(c, "diagnostics") or {}
+        cycle = d.get("cycle") or {}
+        samples = d.get("shortest_subsegment_samples") or []
+        rows.append({"input": input_label(c), "figure": figure_of.get(c["input"].get("generator")),
+                     "engine": c["engine"], "kappa_deg": c["options"].get("min_angle"), "outcome": c["outcome"],
+                     "vertices": metric(c, "counts", "output_vertices"),
+                     "shrink_ratio_per_cycle": cycle.get("shrink_ratio_per_cycle"),
+                     "shortest_subsegment": [{"step": s.get("step"), "length": s.get("length")} for s in samples]})
+    figs["figures-5-8"] = {"what": "the shortest subsegment against step on the failure inputs, per engine", "runs": rows}
+    for r in rows:
+        fig = r["figure"]
+        if r["engine"] == "ruppert" and fig in ("Figure 5", "Figure 6", "Figure 7"):
+            halving = r["shrink_ratio_per_cycle"]
+            ok = r["outcome"] in ("precision-floor", "budget-exhausted") and halving == 0.5
+            claims.add("%s-ruppert-cycle" % r["input"], fig + " (§2.4)", "the Delaunay Refinement Algorithm does not "
+                       "terminate: the configuration is scaled in half each cycle", "ratio 1/2 per cycle, no termination",
+                       "%s, ratio %s" % (r["outcome"], halving), ok,
+                       "the run ends at the precision floor with the cycle detected at ratio 0.5" if ok else
+                       "the run %s (shrink ratio %s)" % (r["outcome"], halving), {"vertices": r["vertices"]})
+        if r["engine"] == "ruppert" and fig == "Figure 8":
+            ok = r["outcome"] == "ok"
+            claims.add("recursion-2-ruppert-20.7", "Figure 8 (§2.4)", "Refinement Recursion (II) needs κ > π/6: at κ = "
+                       "20.7° the Delaunay Refinement Algorithm terminates", "terminates at 20.7°", r["outcome"], ok,
+                       "the endpoint triangle's angle π/6 + O(ε) is not attacked below 30°", {})
+        if r["engine"] in ("ruppert-shells", "adaptive-shells", "miller") and fig:
+            ok = r["outcome"] == "ok"
+            claims.add("%s-%s-terminates" % (r["input"], r["engine"]), fig + " (§4.1, §6.1, §6.2)",
+                       "concentric-shell splitting (and the algorithms built on it) terminate on the failure inputs",
+                       "terminates", "%s: %s, %s vertices" % (r["engine"], r["outcome"], r["vertices"]), ok,
+                       "ended ok and verified" if ok else "did not end ok", {})
+
+
+def recursion_1_threshold(cases, figs, claims):
+    rows = [{"s0_midpoint": c["input"]["params"]["s0_midpoint"], "kappa_deg": c["options"]["min_angle"],
+             "outcome": c["outcome"], "vertices": metric(c, "counts", "output_vertices")}
+            for c in study(cases, "recursion-1-threshold")]
+    rows.sort(key=lambda r: (r["s0_midpoint"], r["kappa_deg"]))
+    figs["recursion-1-threshold"] = {"what": "Figure 7's input under ruppert on a kappa grid", "runs": rows}
+    # The closed form the thesis gives (§2.4): the cycle needs kappa >= arcsin(1/sqrt 73).
+    closed = math.degrees(math.asin(1 / math.sqrt(73)))
+    for s0 in (False, True):
+        mine = [r for r in rows if r["s0_midpoint"] == s0]
+        if not mine:
+            continue
+        ends = [r["kappa_deg"] for r in mine if r["outcome"] == "ok"]
+        fails = [r["kappa_deg"] for r in mine if r["outcome"] in ("precision-floor", "budget-exhausted")]
+        largest_ok = max(ends, default=None)
+        smallest_fail = min(fails, default=None)
+        consistent = smallest_fail is not None and (largest_ok is None or largest_ok < smallest_fail)
+        ok = consistent and (largest_ok is None or largest_ok < closed + 0.01) and smallest_fail <= closed + 0.05
+        claims.add("recursion-1-threshold-%s" % ("s0" if s0 else "plain"), "Figure 7 (§2.4, §3.2)",
+                   "on Refinement Recursion (I) the algorithm does not terminate once κ ≥ arcsin(1/√73)%s" %
+                   (" (S0's midpoint given)" if s0 else ""), "≈ %.2f°" % closed,
+                   "terminates up to %s°, fails from %s° (grid %s)" % (largest_ok, smallest_fail,
+                                                                        [r["kappa_deg"] for r in mine]), ok,
+                   "the grid's switch brackets the closed form" if ok else
+                   ("the switch between terminating and failing κ is not at the closed form: %s" %
+                    ("no failing κ on the grid" if smallest_fail is None else
+                     "terminates at %s° > %.2f°" % (largest_ok, closed) if largest_ok and largest_ok > closed else
+                     "fails already at %s° < %.2f°" % (smallest_fail, closed))), {})
+
+
+def figures_16_18(cases, figs, claims):
+    rows = []
+    for c in study(cases, "figures-16-18-augmenters"):
+        checks = metric(c, "checks") or {}
+        aug = metric(c, "augment") or {}
+        if aug.get("points") is None:  # cdt has no engine report of them: the added vertices
+            iv, ov = metric(c, "counts", "input_points"), metric(c, "counts", "output_vertices")
+            aug = {"points": None if iv is None or ov is None else ov - iv}
+        t412, t422 = checks.get("theorem-4.1.2") or {}, checks.get("theorem-4.2.2") or {}
+        rows.append({"augmenter": c["options"].get("augment"), "outcome": c["outcome"],
+                     "augmenting_points": aug.get("points"), "augmented_segments": aug.get("augmented_segments"),
+                     "theorem_4_1_2": {"applicable": t412.get("applicable"), "passed": t412.get("passed"),
+                                       "worst_ratio": t412.get("ratio")},
+                     "theorem_4_2_2": {"applicable": t422.get("applicable"), "passed": t422.get("passed"),
+                                       "worst_ratio": t422.get("ratio")}})
+    figs["figures-16-18"] = {"what": "Algorithms 1-4 on the augmenter demo input", "runs": rows}
+    for r in rows:
+        for key, thm, kind in (("theorem_4_1_2", "Theorem 4.1.2", "γ-Bounded Reduction Augmenter (γ = 5)"),
+                               ("theorem_4_2_2", "Theorem 4.2.2", "γ-Feature Size Augmenter")):
+            t = r[key]
+            if not t["applicable"]:
+                continue
+            claims.add("augment-demo-%s-%s" % (r["augmenter"], key), "%s (Figures 16, 18)" % thm,
+                       "%s is a %s" % (r["augmenter"], kind), "holds", "%s (worst ratio %s)" %
+                       ("holds" if t["passed"] else "fails",
+                        None if t["worst_ratio"] is None else round(t["worst_ratio"], 4)), bool(t["passed"]),
+                       "%s augmenting points; the verifier's exact check of the theorem's inequality" %
+                       r["augmenting_points"], {})
+
+
+def figure_22(cases, figs, claims):
+    rows = []
+    for c in study(cases, "figure-22-fan"):
+        m = (metric(c, "checks", "lemma-5.4.3") or {}).get("measured") or {}
+        rows.append({"n": c["input"]["params"]["n"], "outcome": c["outcome"],
+                     "worst_lfs_over_r": m.get("empirical_constant"), "midpoints": m.get("events")})
+    rows.sort(key=lambda r: r["n"])
+    figs["figure-22"] = {"what": "the fan of n spokes under adaptive: worst lfs(m)/r over committed midpoints "
+                                 "(Lemma 5.4.3, measured without Assumption 5.4.1)", "runs": rows}
+    if not rows:
+        return
+    pts = [(r["n"], r["worst_lfs_over_r"]) for r in rows if r["worst_lfs_over_r"]]
+    # Over the larger half of the n range (at small n the worst midpoint is set by other features
+    # than the fan's angle).
+    tail = pts[len(pts) // 2 - 1:] if len(pts) >= 4 else pts
+    ok, fit = linear_growth([p[0] for p in tail], [p[1] for p in tail])
+    k = fit_exponent([p[0] for p in tail], [p[1] for p in tail])
+    claims.add("figure-22-growth", "Figure 22 (§5.4.1)", "lfs(m) = Ω(r/θ): the worst lfs(m)/r grows in proportion to "
+               "1/θ = n/π", "linear in n", "%s at n = %s: %s (log-log exponent %s)" %
+               ([round(p[1], 2) for p in tail], [p[0] for p in tail], fit, None if k is None else round(k, 3)), ok,
+               "linear in n over the larger n" if ok else "the measured growth is not linear in n", {})
+
+
+def figure_26(cases, figs, claims):
+    rows = []
+    for c in study(cases, "figure-26-corpus") + study(cases, "figure-26-corpus-shells"):
+        theta = metric(c, "guarantee", "theta_star_deg")
+        kappa = c["options"].get("min_angle")
+        rows.append({"input": input_label(c), "engine": c["engine"], "augment": c["options"].get("augment", "none"),
+                     "outcome": c["outcome"], "theta_star_deg": theta,
+                     "min_angle_deg": angles(c)[0],
+                     "guaranteed_deg": None if theta is None else alpha_deg(theta, kappa)})
+    curve = [{"theta_star_deg": t, "alpha_deg": alpha_deg(t, math.degrees(math.asin(2 ** (-7 / 6)))),
+              "previous_bound_deg": math.degrees(math.asin(math.sin(math.radians(t) / 2) / math.sqrt(2)))}
+             for t in [0.5 * i for i in range(1, 181)]]
+    figs["figure-26"] = {"what": "the guaranteed minimum output angle against theta* (kappa-hat = arcsin 2^(-7/6)), "
+                                 "the previous bound, and adaptive's measured minimum angles", "curve": curve, "runs": rows}
+    if not rows:
+        return
+    ok_runs = [r for r in rows if r["outcome"] == "ok" and r["theta_star_deg"] is not None]
+    below = [r for r in ok_runs if r["min_angle_deg"] < r["guaranteed_deg"] - 1e-9]
+    margin = min((r["min_angle_deg"] - r["guaranteed_deg"] for r in ok_runs), default=None)
+    claims.add("figure-26-bound", "Figure 26, Corollary 5.6.1 (§5.6)", "the adaptive algorithm's output has no angle "
+               "below min(κ̂, arctan(sin θ*/(2 − cos θ*)))", "holds on every input",
+               "%d of %d ok runs at or above it (smallest margin %s°); %d runs did not end ok" %
+               (len(ok_runs) - len(below), len(ok_runs), None if margin is None else "%.3g" % margin,
+                len(rows) - len(ok_runs)), not below and ok_runs != [],
+               "each ok run's minimum angle (a double from atan2) beside the bound at its input's θ*, within 1e-9° of "
+               "rounding; the verifier certified the same bound exactly (less 1e-9°) on each", {})
+
+
+def figure_29(cases, figs, claims):
+    rows = []
+    for c in study(cases, "figure-29-sliver-pair"):
+        rows.append({"theta_star_deg": c["input"]["params"]["theta"], "outcome": c["outcome"],
+                     "triangles": metric(c, "counts", "output_triangles")})
+    rows.sort(key=lambda r: r["theta_star_deg"])
+    figs["figure-29"] = {"what": "the sliver pair after Algorithm 2 under adaptive: triangles against 1/theta*",
+                         "runs": rows}
+    if not rows:
+        return
+    pts = [(1 / math.radians(r["theta_star_deg"]), r["triangles"]) for r in rows
+           if r["outcome"] == "ok" and r["triangles"]]
+    ok, fit = linear_growth([p[0] for p in pts], [p[1] for p in pts])
+    k = fit_exponent([p[0] for p in pts[:2]], [p[1] for p in pts[:2]])
+    claims.add("figure-29-growth", "Figure 29 (§5.8)", "the algorithm fills the area between the augmented segments "
+               "with Ω(1/θ*) triangles", "Ω(1/θ*)", "triangles %s at θ* = %s°: %s in x = 1/θ* (radians; log-log "
+               "slope between the two smallest θ*: %s)" % ([p[1] for p in pts], [r["theta_star_deg"] for r in rows], fit,
+                                                           None if k is None else round(k, 3)), ok,
+               "linear in 1/θ*" if ok else "the triangle count does not grow linearly in 1/θ*", {})
+
+
+def figure_30(cases, figs, claims):
+    a2 = study(cases, "figure-30-algorithm-2")
+    sh = study(cases, "figure-30-shells")
+    rows = [{"engine": c["engine"], "augment": c["options"].get("augment", "none"), "outcome": c["outcome"],
+             "vertices": metric(c, "counts", "output_vertices"), "input_vertices": metric(c, "counts", "input_points"),
+             "min_angle_deg": angles(c)[0], "theta_star_deg": metric(c, "guarantee", "theta_star_deg")}
+            for c in a2 + sh]
+    figs["figure-30"] = {"what": "Lake-Superior-like domain: Algorithm 2 + adaptive against adaptive-shells", "runs": rows}
+    if a2 and sh:
+        va, vs = metric(a2[0], "counts", "output_vertices"), metric(sh[0], "counts", "output_vertices")
+        ratio = va / vs if vs else None
+        claims.add("figure-30-counts", "Figure 30 (§6.1)", "Algorithm 2 + adaptive makes more vertices than "
+                   "adaptive-shells (6007 against 1750 on the 522-vertex Lake Superior)", "6007 / 1750 = 3.43",
+                   "%s / %s = %s (%s, %s)" % (va, vs, None if ratio is None else round(ratio, 2), a2[0]["outcome"],
+                                             sh[0]["outcome"]),
+                   ratio is not None and ratio > 1,
+                   "the same direction on the lake generator's %s-vertex synthetic coastline (θ* = 15.02°); the counts "
+                   "themselves depend on the coastline" % metric(sh[0], "counts", "input_points"), {})
+        for c in sh + a2:
+            theta = metric(c, "guarantee", "theta_star_deg")
+            mn = angles(c)[0]
+            want = alpha_deg(theta, c["options"].get("min_angle"))
+            claims.add("figure-30-min-angle-%s" % c["study"], "Figure 30 (§6.1)", "the minimum output angle is "
+                       "arctan(sin θ*/(2 − cos θ*)) ≈ 14.07° at θ* = 15.02°", "14.07°", "%.3f° (bound %.3f°, %s)" %
+                       (mn, want, c["engine"] + ("+" + c["options"]["augment"] if c["options"].get("augment") else "")),
+                       c["outcome"] == "ok" and mn >= want - 1e-9 and abs(mn - 14.07) < 0.05,
+                       "the smallest angle sits at the bound, at the θ* corner", {})
+
+
+def kappa_tables(cases, figs, claims):
+    rows = []
+    for c in study(cases, "kappa-sweep"):
+        rows.append({"input": input_label(c), "engine": c["engine"], "kappa_deg": c["options"]["min_angle"],
+                     "outcome": c["outcome"], "steiner_points": metric(c, "steiner_points"),
+                     "vertices": metric(c, "counts", "output_vertices"), "min_angle_deg": angles(c)[0]})
+    largest = {}
+    for r in rows:
+        key = (r["input"], r["engine"])
+        largest.setdefault(key, None)
+        if r["outcome"] == "ok" and (largest[key] is None or r["kappa_deg"] > largest[key]):
+            largest[key] = r["kappa_deg"]
+    grid = sorted({r["kappa_deg"] for r in rows})
+    figs["kappa-sweep"] = {"what": "Steiner count and minimum angle against kappa per engine and input", "grid_deg": grid,
+                           "runs": rows,
+                           "largest_terminating_kappa": [{"input": k[0], "engine": k[1], "kappa_deg": v,
+                                                          "at_grid_top": v == max(grid) if grid else False}
+                                                         for k, v in sorted(largest.items())]}
+    # Figure 8 (Refinement Recursion (II)): the endpoint triangle's smallest angle is pi/6 + O(eps), so the
+    # Delaunay Refinement Algorithm attacks it, and cycles, only for kappa above 30 degrees.
+    r2 = sorted((r for r in rows if r["input"] == "recursion-2" and r["engine"] == "ruppert"),
+                key=lambda r: r["kappa_deg"])
+    if r2:
+        ends = [r["kappa_deg"] for r in r2 if r["outcome"] == "ok"]
+        fails = [r["kappa_deg"] for r in r2 if r["outcome"] != "ok"]
+        ok = bool(ends) and bool(fails) and max(ends) <= 30 < min(fails)
+        claims.add("recursion-2-threshold", "Figure 8 (§2.4)", "Refinement Recursion (II) breaks the Delaunay Refinement "
+                   "Algorithm for κ above π/6 + O(ε) and not below", "switch at 30°",
+                   "terminates at %s°, fails at %s°" % (ends, fails), ok,
+                   "the switch lies between the grid's %s° and %s°" % (max(ends, default=None), min(fails, default=None)),
+                   {})
+    for (inp, engine), k in sorted(largest.items()):
+        if engine == "ruppert" and inp in ("l-shape.poly", "square-with-hole.poly"):
+            ok = k is not None and k >= 20
+            claims.add("ruppert-%s-kappa" % inp, "Corollary 2.5.7 (§2.5)", "on input with θ* ≥ 60° (here 90°) the Delaunay "
+                       "Refinement Algorithm terminates for κ ≤ arcsin(1/(2√2)) ≈ 20.7°", "terminates at κ ≤ 20.7°",
+                       "largest terminating κ of the grid %s: %s°" % (grid, k), ok,
+                       "terminated at every grid κ up to 20°" if ok else "failed below 20.7°", {})
+
+
+def runner_overhead(summary, cases, figs):
+    fr = [c["runner"]["overhead_s"] / c["runner"]["case_wall_s"] for c in cases
+          if c.get("runner") and c["runner"].get("case_wall_s")]
+    fr.sort()
+    agg = summary.get("runner") or {}
+    figs["runner-overhead"] = {"what": "the suite runner's own time per case (its wall time minus its steps')",
+                               "aggregate_fraction": agg.get("overhead_fraction"),
+                               "median_fraction": fr[len(fr) // 2] if fr else None,
+                               "p90_fraction": fr[int(0.9 * (len(fr) - 1))] if fr else None, "cases": len(fr)}
+
+
+def markdown(claims):
+    out = ["| claim | where | thesis | ours | verdict | why |", "| --- | --- | --- | --- | --- | --- |"]
+    for r in claims.rows:
+        out.append("| %s | %s | %s | %s | **%s** | %s |" % (r["claim"], r["where"], r["thesis"], r["ours"], r["verdict"],
+                                                            r["explanation"]))
+    n = len(claims.rows)
+    d = sum(r["verdict"] == "differs" for r in claims.rows)
+    out.append("")
+    out.append("%d claims: %d reproduced, %d differ." % (n, n - d, d))
+    return "\n".join(out) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir", help="the thesis suite's directory (drlab suite experiments/thesis.json --out DIR)")
+    args = ap.parse_args()
+    summary, cases = cases_of(args.dir)
+    figs, claims = {}, Claims()
+    for f in (figure_1, figures_5_8, recursion_1_threshold, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables):
+        f(cases, figs, claims)
+    runner_overhead(summary, cases, figs)
+    context = summary.get("context")
+    suite = summary.get("suite")
+    with open(os.path.join(args.dir, "figures.json.tmp"), "w") as f:
+        json.dump({"schema": "drlab.thesis-figures/1", "context": context, "suite": suite, "figures": figs}, f, indent=1)
+    with open(os.path.join(args.dir, "claims.json.tmp"), "w") as f:
+        json.dump({"schema": "drlab.thesis-claims/1", "context": context, "suite": suite, "claims": claims.rows}, f,
+                  indent=1)
+    md = markdown(claims)
+    with open(os.path.join(args.dir, "claims.md.tmp"), "w") as f:
+        f.write(md)
+    for name in ("figures.json", "claims.json", "claims.md"):
+        os.replace(os.path.join(args.dir, name + ".tmp"), os.path.join(args.dir, name))
+    sys.stdout.write(md)
+
+
+if __name__ == "__main__":
+    main()

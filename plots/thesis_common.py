@@ -1,0 +1,68 @@
+"""Shared by the thesis figure scripts (plots/figure_*.py): reading results/thesis/figures.json
+(schema drlab.thesis-figures/1; an unknown schema is refused with exit 2, unknown fields are
+ignored), writing PNG and PDF, and the --summary-json record of what was drawn, read back from
+the figure's artists (schema drlab.thesis-plot/1) so that tests check the picture's content."""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402,F401
+
+SCHEMA = "drlab.thesis-figures/1"
+
+
+def load_figure(path, key):
+    try:
+        with open(path) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        fail("%s: %s" % (path, e))
+    if j.get("schema") != SCHEMA:
+        fail("%s: schema %r, expected %r" % (path, j.get("schema"), SCHEMA))
+    figs = j.get("figures", {})
+    if key not in figs:
+        fail("%s: no figure %r (have %s)" % (path, key, ", ".join(sorted(figs))))
+    return figs[key]
+
+
+def fail(msg):
+    print(msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def drawn(fig):
+    """Every axes' labels, scales and line/scatter series (label and data) of `fig`."""
+    axes = []
+    for ax in fig.axes:
+        series = []
+        for line in ax.get_lines():
+            x, y = line.get_xdata(), line.get_ydata()
+            series.append({"label": line.get_label(), "kind": "line", "x": [float(v) for v in x],
+                           "y": [float(v) for v in y]})
+        for coll in ax.collections:
+            offs = coll.get_offsets()
+            if len(offs):
+                series.append({"label": coll.get_label(), "kind": "scatter", "x": [float(p[0]) for p in offs],
+                               "y": [float(p[1]) for p in offs]})
+        axes.append({"title": ax.get_title(), "xlabel": ax.get_xlabel(), "ylabel": ax.get_ylabel(),
+                     "xscale": ax.get_xscale(), "yscale": ax.get_yscale(), "series": series})
+    return {"schema": "drlab.thesis-plot/1", "axes": axes}
+
+
+def save(fig, out, summary_json=None):
+    fig.savefig(out + ".png", dpi=110, bbox_inches="tight")
+    fig.savefig(out + ".pdf", bbox_inches="tight")
+    if summary_json:
+        with open(summary_json, "w") as f:
+            json.dump(drawn(fig), f, indent=1)
+
+
+def arguments(doc):
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("figures", help="results/thesis/figures.json (experiments/thesis.py)")
+    ap.add_argument("--out", required=True, help="output prefix: writes OUT.png and OUT.pdf")
+    ap.add_argument("--summary-json", help="also write what was drawn (schema drlab.thesis-plot/1)")
+    return ap.parse_args()
