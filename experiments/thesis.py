@@ -412,6 +412,40 @@ def kappa_tables(cases, figs, claims):
                        "terminated at every grid κ up to 20°" if ok else "failed below 20.7°", {})
 
 
+def grading_ratios(cases, figs, claims):
+    """The observed worst ratio (left side / right side) of every per-event check, per engine,
+    beside the theorem's constant: how loose each proof is in practice."""
+    table = {}
+    for c in study(cases, "grading-ratios") + study(cases, "grading-ratios-adaptive"):
+        for name, chk in (metric(c, "checks") or {}).items():
+            if not chk.get("applicable"):
+                continue
+            key = (c["engine"], name)
+            row = table.setdefault(key, {"engine": c["engine"], "check": name, "runs": 0, "passed": 0,
+                                         "worst_ratio": None, "empirical_constant": None, "thesis_constant": None,
+                                         "worst_input": None})
+            row["runs"] += 1
+            row["passed"] += bool(chk.get("passed"))
+            r = chk.get("ratio")
+            if r is not None and (row["worst_ratio"] is None or r > row["worst_ratio"]):
+                row.update(worst_ratio=r, empirical_constant=chk.get("empirical_constant"),
+                           thesis_constant=chk.get("thesis_constant"), worst_input=input_label(c))
+    rows = [v for _, v in sorted(table.items())]
+    figs["grading-ratios"] = {"what": "per engine and per-event check: applicable runs, passes, the worst observed "
+                                      "ratio with its empirical and thesis constants", "rows": rows}
+    if not rows:
+        return
+    for row in rows:
+        if row["worst_ratio"] is None:
+            continue
+        claims.add("grading-%s-%s" % (row["engine"], row["check"]), row["check"], "the inequality holds at every event "
+                   "(left side / right side <= 1)", "<= 1", "worst %.4g (%.4g against %.4g, %s), %d of %d runs pass" %
+                   (row["worst_ratio"], row["empirical_constant"] or float("nan"),
+                    row["thesis_constant"] or float("nan"), row["worst_input"], row["passed"], row["runs"]),
+                   row["passed"] == row["runs"] and row["worst_ratio"] <= 1,
+                   "%s's logged runs replayed and checked exactly (verify --events)" % row["engine"], {})
+
+
 def runner_overhead(summary, cases, figs):
     fr = [c["runner"]["overhead_s"] / c["runner"]["case_wall_s"] for c in cases
           if c.get("runner") and c["runner"].get("case_wall_s")]
@@ -441,7 +475,8 @@ def main():
     args = ap.parse_args()
     summary, cases = cases_of(args.dir)
     figs, claims = {}, Claims()
-    for f in (figure_1, figures_5_8, recursion_1_threshold, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables):
+    for f in (figure_1, figures_5_8, recursion_1_threshold, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
+              grading_ratios):
         f(cases, figs, claims)
     runner_overhead(summary, cases, figs)
     context = summary.get("context")
