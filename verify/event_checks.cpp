@@ -1475,6 +1475,48 @@ CheckResult theorem_6_1_5(const EventCheckInput& in) {
 }
 
 
+// Theorem 5.4.4's three cases at every event -- Theorem 6.2.3's when `visible`, q then among the
+// previously committed points visible to p (the replay's nearest_visible*). For a midpoint, the
+// nearest q that provoked it as an adjoining midpoint (case 0) and the nearest other q (case 1):
+// the nearest q of a kind gives its largest lfs(p)/|p - q|, so checking it checks every q. For a
+// committed or attempted circumcenter, lfs(p) <= C r (case 2). Returns how many midpoints have
+// their nearest committed point hidden behind an input segment (0 unless `visible`).
+std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& cases, bool visible) {
+  const EventReplay& r = in.replay;
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    if (e.kind == LoggedKind::Midpoint) {
+      const Index any = visible ? x.nearest_visible : x.nearest;
+      const outward::Interval any_d2 = visible ? x.visible_d2 : x.nearest_d2;
+      const Index other = visible ? x.nearest_visible_unprovoking : x.nearest_unprovoking;
+      const outward::Interval other_d2 = visible ? x.visible_unprovoking_d2 : x.unprovoking_d2;
+      if (visible) hidden += x.nearest != x.nearest_visible;
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+        k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
+          Json w = event_witness(e, lfs);
+          w["q"] = point_json(r, q);
+          return w;
+        });
+      };
+      if (any != kNoIndex && any != other) observe(cases[0], any, any_d2);
+      if (other != kNoIndex) observe(cases[1], other, other_d2);
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = length_of(e.p, corner);
+      cases[2].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["circumradius"] = radius.lo;
+        return w;
+      });
+    }
+  }
+  return hidden;
+}
+
 CheckResult theorem_5_4_4(const EventCheckInput& in) {
   const char* name = "theorem-5.4.4";
   const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
@@ -1491,37 +1533,7 @@ CheckResult theorem_5_4_4(const EventCheckInput& in) {
               "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
   cases[1] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
   cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
-  const EventReplay& r = in.replay;
-  // The nearest q of a case gives its largest lfs(p)/|p - q|: checking it checks every q.
-  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
-    const LoggedEvent& e = in.log.events[i];
-    const ReplayedEvent& x = r.events[i];
-    if (e.kind == LoggedKind::Midpoint) {
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
-        k.observe(
-            e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs,
-            [&] {
-              Json w = event_witness(e, lfs);
-              w["q"] = point_json(r, q);
-              return w;
-            });
-      };
-      if (x.nearest != kNoIndex && x.nearest != x.nearest_unprovoking) observe(cases[0], x.nearest, x.nearest_d2);
-      if (x.nearest_unprovoking != kNoIndex) observe(cases[1], x.nearest_unprovoking, x.unprovoking_d2);
-    } else if (is_circumcenter_attempt(e)) {
-      const Point2& corner = r.points[e.tri[0]];
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const outward::Interval radius = length_of(e.p, corner);
-      cases[2].observe(
-          e, lfs, radius, RhsSpec{e.p, corner}, in.lfs,
-          [&] {
-            Json w = event_witness(e, lfs);
-            w["circumradius"] = radius.lo;
-            return w;
-          });
-    }
-  }
+  observe_good_grading(in, cases, false);
   return finish(name, what, std::move(details), cases);
 }
 
@@ -1555,41 +1567,9 @@ CheckResult theorem_6_2_3(const EventCheckInput& in) {
               "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
   cases[1] = {"midpoint, any other visible q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
   cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
-  const EventReplay& r = in.replay;
-  // The nearest visible q of a case gives its largest lfs(p)/|p - q|: checking it checks every
-  // visible q. `hidden_nearest` counts the midpoints whose nearest committed point is hidden
-  // behind an input segment (where visibility changes what is checked).
-  std::size_t hidden = 0;
-  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
-    const LoggedEvent& e = in.log.events[i];
-    const ReplayedEvent& x = r.events[i];
-    if (e.kind == LoggedKind::Midpoint) {
-      hidden += x.nearest != x.nearest_visible;
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
-        k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
-          Json w = event_witness(e, lfs);
-          w["q"] = point_json(r, q);
-          return w;
-        });
-      };
-      if (x.nearest_visible != kNoIndex && x.nearest_visible != x.nearest_visible_unprovoking) {
-        observe(cases[0], x.nearest_visible, x.visible_d2);
-      }
-      if (x.nearest_visible_unprovoking != kNoIndex) {
-        observe(cases[1], x.nearest_visible_unprovoking, x.visible_unprovoking_d2);
-      }
-    } else if (is_circumcenter_attempt(e)) {
-      const Point2& corner = r.points[e.tri[0]];
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const outward::Interval radius = length_of(e.p, corner);
-      cases[2].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
-        Json w = event_witness(e, lfs);
-        w["circumradius"] = radius.lo;
-        return w;
-      });
-    }
-  }
+  // `hidden_nearest`: the midpoints whose nearest committed point is hidden behind an input
+  // segment (where visibility changes what is checked).
+  const std::size_t hidden = observe_good_grading(in, cases, true);
   details["hidden_nearest"] = hidden;
   if (measure_only) {
     // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):

@@ -38,15 +38,6 @@ namespace {
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-json read_json(const fs::path& p) {
-  std::ifstream is(p);
-  if (!is) return nullptr;
-  try {
-    return json::parse(is);
-  } catch (const json::parse_error&) {
-    return nullptr;
-  }
-}
 
 void write_json_atomically(const fs::path& p, const json& j) { write_file_atomically(p.string(), j.dump(1) + "\n"); }
 
@@ -172,7 +163,7 @@ void Scheduler::start_next_step(std::size_t slot) {
     const double limit = c.options.contains("time_limit") ? c.options["time_limit"].get<double>() : 60.0;
     a.limit_s = limit + opt_.grace_s;
   } else if (f.stage == 2) {
-    const json run = read_json(f.dir / "mesh" / "run.json");
+    const json run = read_json_or_null(f.dir / "mesh" / "run.json");
     a.step = "verify";
     a.argv = verify_args(c, (f.dir / "mesh").string(), run, (f.dir / "verify.json").string());
     a.limit_s = c.checks.at("time_limit_s").get<double>();
@@ -220,7 +211,7 @@ void Scheduler::on_exit(Active a, int status, const rusage& ru) {
   if (a.step == "generate") {
     f.stage = 1;
   } else if (a.step == "mesh") {
-    const json run = read_json(f.dir / "mesh" / "run.json");
+    const json run = read_json_or_null(f.dir / "mesh" / "run.json");
     if (!run.is_object()) {
       f.outcome = "no-run-json";
       finish(a.case_slot);
@@ -240,7 +231,7 @@ void Scheduler::on_exit(Active a, int status, const rusage& ru) {
 void Scheduler::finish(std::size_t slot) {
   Flight& f = flights_[slot];
   const Case& c = *f.c;
-  const json run = read_json(f.dir / "mesh" / "run.json");
+  const json run = read_json_or_null(f.dir / "mesh" / "run.json");
   const std::string status = run.is_object() ? run.value("status", "") : "";
   if (f.outcome.empty()) f.outcome = status.empty() ? "no-run-json" : status;
   json metrics = case_metrics((f.dir / "mesh").string(), f.verified ? (f.dir / "verify.json").string() : "");
@@ -427,7 +418,7 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
     if (c.index % opt.shard.count == opt.shard.index) mine.push_back(&c);
   }
   const auto finished = [&](const Case& c) {
-    const json k = read_json(out / "cases" / c.id / "case.json");
+    const json k = read_json_or_null(out / "cases" / c.id / "case.json");
     return k.is_object() && k.value("schema", "") == kCaseSchema && k.value("id", "") == c.id &&
                    k.value("complete", false)
                ? k

@@ -37,7 +37,10 @@ std::string flag_of(const std::string& key) {
   return f;
 }
 
-json read_json(const fs::path& p) {
+
+}  // namespace
+
+json read_json_or_null(const fs::path& p) {
   std::ifstream is(p);
   if (!is) return nullptr;
   try {
@@ -46,8 +49,6 @@ json read_json(const fs::path& p) {
     return nullptr;
   }
 }
-
-}  // namespace
 
 std::vector<std::string> generate_args(const Case& c, const std::string& out_poly) {
   std::vector<std::string> a{"generate", c.input.at("generator").get<std::string>()};
@@ -137,7 +138,7 @@ std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir,
 
 json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
   json m = json::object();
-  const json run = read_json(fs::path(mesh_dir) / "run.json");
+  const json run = read_json_or_null(fs::path(mesh_dir) / "run.json");
   if (run.is_object()) {
     const json& er = run.value("engine_report", json::object());
     m["counts"] = run.value("counts", json(nullptr));
@@ -186,7 +187,7 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
       m["min_angle_histogram"] = {{"error", e.what()}};
     }
   }
-  const json v = verify_json.empty() ? json(nullptr) : read_json(verify_json);
+  const json v = verify_json.empty() ? json(nullptr) : read_json_or_null(verify_json);
   if (v.is_object()) {
     m["verify_passed"] = v.value("passed", false);
     json th = json::object();

@@ -1,6 +1,7 @@
 // Pieces of the suite runner shared between its files (not part of its interface).
 #pragma once
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -13,6 +14,10 @@ namespace drlab::suite {
 // FNV-1a 64 of `bytes` as 16 hex digits: case ids and file fingerprints (not a security hash:
 // it names directories, and a collision within one suite is reported, not silent).
 std::string fnv1a_hex(std::string_view bytes);
+
+// The JSON in `path`, or null when it is missing or not JSON (a step that died mid-write leaves
+// no file: the writers are atomic).
+nlohmann::json read_json_or_null(const std::filesystem::path& path);
 
 // The command lines of a case's steps (argv without the executable).
 std::vector<std::string> generate_args(const Case& c, const std::string& out_poly);
