@@ -144,7 +144,7 @@ def figure_1(cases, figs, claims):
     quality = study(cases, "figure-1-quality")
     rows = []
     for c in cdt + quality:
-        rows.append({"input": input_label(c), "engine": c["engine"], "outcome": c["outcome"],
+        rows.append({"input": input_label(c), "engine": c["engine"], "outcome": c["outcome"], "case": c["id"],
                      "vertices": metric(c, "counts", "output_vertices"),
                      "min_angle_deg": angles(c)[0], "max_angle_deg": angles(c)[1]})
     figs["figure-1"] = {"what": "angle extremes of a constrained Delaunay mesh and a quality mesh of a Lake-Superior-like "
@@ -347,6 +347,7 @@ def figure_30(cases, figs, claims):
     a2 = study(cases, "figure-30-algorithm-2")
     sh = study(cases, "figure-30-shells")
     rows = [{"engine": c["engine"], "augment": c["options"].get("augment", "none"), "outcome": c["outcome"],
+             "case": c["id"],
              "vertices": metric(c, "counts", "output_vertices"), "input_vertices": metric(c, "counts", "input_points"),
              "min_angle_deg": angles(c)[0], "theta_star_deg": metric(c, "guarantee", "theta_star_deg")}
             for c in a2 + sh]

@@ -2,12 +2,14 @@
 """Draw a mesh that `drlab mesh` (or `drlab replay`) wrote, for looking rather than reading.
 
   /usr/bin/python3 plots/mesh.py DIR/mesh --out mesh.png [--events DIR/events.jsonl]
-        [--min-angle DEG] [--window=X0,Y0,X1,Y1] [--title TEXT] [--summary-json FILE]
+        [--min-angle DEG] [--colour-by-angle] [--window=X0,Y0,X1,Y1] [--title TEXT] [--summary-json FILE]
 
 Reads DIR/mesh.node, DIR/mesh.ele and DIR/mesh.poly (Triangle's formats, as drlab writes
 them); draws triangles thin, segments thick. With --events, vertices are coloured by the
 kind that committed them (input, augment, presplit, midpoint, segment off-center, circumcenter). With
---min-angle, triangles with an angle below DEG are filled. --window zooms (a failure
+--min-angle, triangles with an angle below DEG are filled. With --colour-by-angle, every triangle is
+filled by its smallest angle (viridis, 0 to 60 degrees, with a colour bar), and the triangles below
+--min-angle are then marked by a red outline instead of a fill. --window zooms (a failure
 cycle's picture repeats at smaller and smaller scales; zoom where the diagnostics of run.json
 say the shortest subsegment is). The output format follows the file's extension (.png, .svg,
 .pdf). Uses Debian's python3-matplotlib (scripts/install-deps.sh), hence /usr/bin/python3.
@@ -29,6 +31,7 @@ from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from matplotlib.transforms import Bbox  # noqa: E402
 
 SMALL_ANGLE_FILL = "tab:red"
+ANGLE_CMAP, ANGLE_MIN, ANGLE_MAX = "viridis", 0.0, 60.0
 KIND_COLOURS = {"input": "black", "augment": "tab:purple", "presplit": "tab:brown", "midpoint": "tab:blue",
                 "segment-offcenter": "tab:green",
                 "circumcenter": "tab:orange"}
@@ -87,6 +90,8 @@ def main(argv=None):
     ap.add_argument("--out", required=True, help="output image (.png, .svg, .pdf)")
     ap.add_argument("--events", help="events.jsonl of the run: colour vertices by kind")
     ap.add_argument("--min-angle", type=float, help="fill triangles with an angle below this (degrees)")
+    ap.add_argument("--colour-by-angle", action="store_true",
+                    help="fill every triangle by its smallest angle (viridis, 0-60 degrees); --min-angle then outlines")
     ap.add_argument("--window", help="X0,Y0,X1,Y1: the region to draw (write --window=... when X0 is negative)")
     ap.add_argument("--title", default=None)
     ap.add_argument("--summary-json", help="also write what was drawn to this JSON file")
@@ -98,12 +103,21 @@ def main(argv=None):
         return 2
     fig, ax = plt.subplots(figsize=(8, 8))
     polys = [[pts[v] for v in t] for t in tris]
-    mesh_art = ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
+    if a.colour_by_angle:
+        mesh_art = ax.add_collection(PolyCollection(polys, array=[min_angle_deg(*p) for p in polys], cmap=ANGLE_CMAP,
+                                                    clim=(ANGLE_MIN, ANGLE_MAX), edgecolors="0.6", linewidths=0.3))
+        fig.colorbar(mesh_art, ax=ax, shrink=0.7, label="triangle's smallest angle (degrees)")
+    else:
+        mesh_art = ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
     bad_ids, bad_art = [], None
     if a.min_angle is not None:
         bad_ids = [i for i, p in enumerate(polys) if min_angle_deg(*p) < a.min_angle]
-        bad_art = ax.add_collection(PolyCollection([polys[i] for i in bad_ids], facecolors=SMALL_ANGLE_FILL,
-                                                   edgecolors="none", alpha=0.5))
+        if a.colour_by_angle:
+            bad_art = ax.add_collection(PolyCollection([polys[i] for i in bad_ids], facecolors="none",
+                                                       edgecolors=SMALL_ANGLE_FILL, linewidths=1.0))
+        else:
+            bad_art = ax.add_collection(PolyCollection([polys[i] for i in bad_ids], facecolors=SMALL_ANGLE_FILL,
+                                                       edgecolors="none", alpha=0.5))
     seg_art = ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
     kind_arts = {}
     if a.events:
@@ -144,6 +158,11 @@ def main(argv=None):
             "triangles_in_window": sum(1 for p in mesh_art.get_paths() if inside(p)),
             "min_angle_deg": a.min_angle,
             "small_angle_fill": SMALL_ANGLE_FILL,
+            "small_angle_mark": "outline" if a.colour_by_angle else "fill",
+            # Read back from the artist: each triangle's colour value (its smallest angle), in .ele order.
+            "colour_by_angle": None if not a.colour_by_angle else {
+                "cmap": mesh_art.get_cmap().name, "vmin": mesh_art.get_clim()[0], "vmax": mesh_art.get_clim()[1],
+                "values": {str(tri_ids[i]): float(v) for i, v in enumerate(mesh_art.get_array())}},
             "small_angle_triangles_filled": 0 if bad_art is None else len(bad_art.get_paths()),
             "small_angle_triangles": [tri_ids[i] for i in bad_ids],  # numbered as in .ele
             "segments_drawn": len(seg_art.get_segments()),

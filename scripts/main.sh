@@ -167,6 +167,23 @@ rm -rf results/thesis
 "$DRLAB" suite experiments/thesis.json --out results/thesis
 /usr/bin/python3 experiments/thesis.py results/thesis > /dev/null
 echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
+# The thesis's figures (plots/README.md), and Figures 1 and 30's meshes coloured by each
+# triangle's smallest angle, the thesis's reference angle (14 degrees) outlined.
+mkdir -p results/thesis/plots
+for f in figure_05_08 figure_22 figure_26 figure_29; do
+  /usr/bin/python3 plots/$f.py results/thesis/figures.json --out "results/thesis/plots/${f//_/-}"
+done
+python3 - <<'PY' | while read -r name case; do
+import json
+f = json.load(open("results/thesis/figures.json"))["figures"]
+for key in ("figure-1", "figure-30"):
+    for r in f[key]["runs"]:
+        print("%s-%s%s %s" % (key, r["engine"], "+" + r["augment"] if r.get("augment") not in (None, "none") else "", r["case"]))
+PY
+  /usr/bin/python3 plots/mesh.py "results/thesis/cases/$case/mesh/mesh" --colour-by-angle --min-angle 14 \
+    --title "$name" --out "results/thesis/plots/$name.png" >/dev/null
+done
+echo "thesis figures: results/thesis/plots/"
 
 # The section 2.4 claims table (README, "The engines against the thesis's claims").
 mkdir -p results/failure-inputs

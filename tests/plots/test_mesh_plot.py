@@ -187,6 +187,26 @@ class MeshPlot(unittest.TestCase):
             else:
                 self.assertEqual(frac, 0.0, (t, a))
 
+    def test_colour_by_angle_fills_each_triangle_with_its_smallest_angles_colour(self):
+        png, s = self.draw("colour", "--colour-by-angle", "--min-angle", repr(self.threshold))
+        c = s["colour_by_angle"]
+        self.assertEqual((c["cmap"], c["vmin"], c["vmax"]), ("viridis", 0.0, 60.0))
+        self.assertEqual(sorted(int(t) for t in c["values"]), sorted(self.tris))
+        for t, v in c["values"].items():
+            self.assertAlmostEqual(v, self.angle[int(t)], places=6)
+        self.assertEqual(s["small_angle_mark"], "outline")
+        # Zoomed into a triangle's inside, the picture is its colour on the scale.
+        cmap = matplotlib.colormaps["viridis"]
+        for t, a in sorted(self.angle.items())[:6]:
+            centre, r = incentre(*(self.nodes[v] for v in self.tris[t]))
+            h = r / 4
+            window = f"--window={centre[0] - h!r},{centre[1] - h!r},{centre[0] + h!r},{centre[1] + h!r}"
+            png, _ = self.draw(f"colour{t}", "--colour-by-angle", window)
+            img = mimage.imread(png)[..., :3]
+            target = np.array(cmap(a / 60.0)[:3])
+            frac = float(np.mean(np.all(np.abs(img - target) < 0.03, axis=-1)))
+            self.assertGreater(frac, 0.3, (t, a))
+
     def test_a_missing_mesh_is_exit_two_and_no_picture(self):
         png = os.path.join(self.dir, "n.png")
         r = subprocess.run(["/usr/bin/python3", SCRIPT, os.path.join(self.dir, "nothing"), "--out", png],
