@@ -143,6 +143,17 @@ find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND AND NOT DRLAB_FUZZ)
   add_executable(drlab-suite-mpi experiments/suite/mpi/drlab_suite_mpi.cpp)
   target_link_libraries(drlab-suite-mpi PRIVATE MPI::MPI_CXX)
+  # Open MPI is a black box here, as CGAL's mesher is to the cgal peer: its plugins keep
+  # allocations at exit that LeakSanitizer reports from dlopen'd modules it cannot name (so no
+  # suppression can match them). The launcher is therefore built without the sanitizers; the
+  # drlab processes it starts are the sanitized ones.
+  foreach(property COMPILE_OPTIONS LINK_OPTIONS)
+    get_target_property(options drlab-suite-mpi ${property})
+    if(options)
+      list(FILTER options EXCLUDE REGEX "sanitize")
+      set_property(TARGET drlab-suite-mpi PROPERTY ${property} ${options})
+    endif()
+  endforeach()
 endif()
 
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

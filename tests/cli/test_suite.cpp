@@ -261,13 +261,9 @@ TEST_F(Suite, MpirunRunsTheShardsAsRanksAndRankZeroMerges) {
   ASSERT_STRNE(DRLAB_SUITE_MPI, "") << "built without Open MPI (scripts/install-deps.sh installs it)";
   const fs::path cfg = small_config();
   // Open MPI refuses to run as root unless told; CI runs as root. --oversubscribe: two ranks
-  // may exceed the cores Open MPI counts. Under the sanitizers (scripts/test.sh) the launcher's
-  // leak check skips what Open MPI's own libraries keep allocated at exit (their frames only:
-  // the drlab processes it starts are leak-checked as everywhere else).
-  const fs::path supp = write("lsan-openmpi.supp", "leak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\n"
-                                                   "leak:libpmix.so\nleak:libhwloc.so\nleak:libevent\n");
-  const Result r = sh("LSAN_OPTIONS=suppressions=" + q(supp) +
-                      " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 " +
+  // may exceed the cores Open MPI counts. (Under the sanitizers the launcher itself is built
+  // without them, CMakeLists.txt says why; the drlab processes it starts are sanitized.)
+  const Result r = sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 " +
                       std::string(DRLAB_SUITE_MPI) + " " + q(cfg) + " --out " + q(dir_ / "mpi") + " --drlab " +
                       q(DRLAB_BINARY));
   ASSERT_EQ(r.status, 0) << r.out;
