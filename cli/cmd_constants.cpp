@@ -1,4 +1,4 @@
-// drlab constants --theta-star D --kappa D [--degree d] [--gamma g] [--out FILE]: every
+// drlab constants --theta-star D --kappa D [--degree d] [--gamma g] [--alpha a] [--out FILE]: every
 // constant the thesis derives (verify/constants.h), each with its section, formula, whether
 // its hypotheses hold for these parameters and, when not, why — JSON drlab.constants/1 in the
 // envelope of engine/core/envelope.h (docs/constants.md lists the constants).
@@ -42,9 +42,16 @@ void add_constants_command(CLI::App& app, Runner& run) {
                       "Bounded Reduction Augmenters of Algorithms 1-2, (3 + sqrt 13)/2 for the Feature Size "
                       "Augmenters of Algorithms 3-4)")
           ->check(real_in(0, 1e6));
+  auto alpha = std::make_shared<double>(0);
+  CLI::Option* alpha_option =
+      sub->add_option("--alpha", *alpha,
+                      "Chapter VII's alpha in degrees, for the whirl constants (h_alpha, the bounds (18), (19), "
+                      "Figure 33's function); default the minimum output angle of section 5.8 at --theta-star and "
+                      "--kappa, which is at most 30")
+          ->check(real_in(0, 60));
   CLI::Option* out_option = sub->add_option("--out", *out, "Write the JSON to this file instead of stdout");
   sub->footer("Exit status: 0 printed (or written); 2 an option out of its range or an unusable --out.");
-  run = [theta, kappa, degree, gamma, out, degree_option, gamma_option, out_option]() {
+  run = [theta, kappa, degree, gamma, alpha, out, degree_option, gamma_option, alpha_option, out_option]() {
     const bool write = out_option->count() > 0;
     if (write) check_output_file(*out);  // an unusable --out is exit 2 before any work
     verify::constants::Params p;
@@ -52,6 +59,7 @@ void add_constants_command(CLI::App& app, Runner& run) {
     p.kappa_deg = *kappa;
     if (degree_option->count() > 0) p.degree = static_cast<int>(*degree);
     if (gamma_option->count() > 0) p.gamma = *gamma;
+    if (alpha_option->count() > 0) p.alpha_deg = *alpha;
     auto j = envelope<nlohmann::ordered_json>("drlab.constants/1");
     nlohmann::ordered_json params;
     params["theta_star_deg"] = p.theta_star_deg;
@@ -59,6 +67,7 @@ void add_constants_command(CLI::App& app, Runner& run) {
     params["kappa_deg"] = p.kappa_deg;
     if (p.degree) params["degree"] = *p.degree;
     if (p.gamma) params["gamma"] = *p.gamma;
+    if (p.alpha_deg) params["alpha_deg"] = *p.alpha_deg;
     j["parameters"] = params;
     j["constants"] = verify::constants::to_json(verify::constants::all_constants(p));
     const std::string text = j.dump(2) + "\n";

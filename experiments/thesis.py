@@ -20,6 +20,7 @@ import argparse
 import json
 import math
 import os
+import subprocess
 import sys
 
 SUMMARY_SCHEMA = "drlab.suite-summary/1"
@@ -447,6 +448,175 @@ def grading_ratios(cases, figs, claims):
                    "%s's logged runs replayed and checked exactly (verify --events)" % row["engine"], {})
 
 
+KAPPA_HAT_MAX = math.degrees(math.asin(2 ** (-7 / 6)))  # section 5.8's kappa-hat, arcsin 2^(-7/6)
+
+
+def constants_at(drlab, theta, kappa, alpha=None):
+    """`drlab constants` (verify/constants.h) at theta*, kappa (and Chapter VII's alpha): name -> value."""
+    cmd = [drlab, "constants", "--theta-star", repr(theta), "--kappa", repr(kappa)]
+    if alpha is not None:
+        cmd += ["--alpha", repr(alpha)]
+    try:
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        fail("%s: %s" % (" ".join(cmd), e))
+    return {c["name"]: c["value"] for c in json.loads(out)["constants"]}
+
+
+def optimality_runs(cases, name, check):
+    """Per case of a study: the optimality check's measured upper bounds on |P'|/|P''|,
+    |P_m|/|P''|, |P_t|/|P''| beside its zeta's (verify/theorems_counts.cpp), whether the
+    theorem applied (else measured without the input-shape hypothesis it names)."""
+    rows = []
+    for c in study(cases, name):
+        chk = (metric(c, "checks") or {}).get(check)
+        if not chk:
+            continue
+        m = chk if chk.get("applicable") else (chk.get("measured") or {})
+        if m.get("empirical_constant") is None:
+            continue
+        d = chk.get("details") or {}
+        rows.append({"input": input_label(c), "augment": c["options"].get("augment", "none"),
+                     "kappa_deg": c["options"].get("min_angle"), "outcome": c["outcome"],
+                     "theta_star_deg": d.get("theta_star_deg"), "alpha_deg": m.get("alpha_deg"),
+                     "applicable": bool(chk.get("applicable")), "hypothesis_not_met": chk.get("hypothesis_not_met"),
+                     "certified": chk.get("passed") if chk.get("applicable") else m.get("verdict_if_it_applied") == "holds",
+                     "ratio_upper": m["empirical_constant"], "on_segments_upper": m.get("on_segments_upper"),
+                     "circumcenters_upper": m.get("circumcenters_upper"), "zeta": m.get("thesis_constant"),
+                     "zeta_m": m.get("zeta_m"), "zeta_t": m.get("zeta_t"), "zeta_prime": m.get("zeta_prime")})
+    return rows
+
+
+def optimality_claim(claims, cid, where, what, rows):
+    """Every measured |P'|/L at or below the run's own zeta (certified where the theorem applies)."""
+    if not rows:
+        return
+    app = [r for r in rows if r["applicable"]]
+    bad = [r for r in rows if not r["certified"]]
+    lo = min(r["ratio_upper"] for r in rows)
+    hi = max(r["ratio_upper"] for r in rows)
+    zlo = min(r["zeta"] for r in rows)
+    slack = min(r["zeta"] / r["ratio_upper"] for r in rows if r["ratio_upper"] > 0)
+    claims.add(cid, where, what, "|P'| <= zeta |P''|",
+               "|P'|/|P''| <= %.3g..%.3g against zeta >= %.3g (at least %.2g x below it) on %d runs, %d of them with "
+               "the hypotheses met (certified), %d not certified" % (lo, hi, zlo, slack, len(rows), len(app), len(bad)),
+               not bad, "upper bounds on |P'|/|P''| from certified lower bounds on every conforming mesh's size (|P|, "
+               "the segment and area lfs integrals; verify/theorems_counts.cpp); where the augmented input breaks "
+               "Assumption 5.4.1 or the input Assumption 2.2.1 the ratio is measured without a verdict", {})
+
+
+def figures_27_28(cases, figs, claims, drlab):
+    curve = []
+    for t in [0.5] + [float(i) for i in range(1, 61)]:
+        c = constants_at(drlab, t, KAPPA_HAT_MAX)
+        curve.append({"theta_star_deg": t, "alpha_deg": alpha_deg(t, KAPPA_HAT_MAX), "zeta": c["zeta"],
+                      "zeta_prime": c["zeta_prime"], "zeta_m": c["zeta_m"], "zeta_t": c["zeta_t"]})
+    runs = optimality_runs(cases, "figures-27-28-optimality", "corollary-5.7.3-optimality")
+    figs["figures-27-28"] = {"what": "section 5.8's zeta(theta*), zeta'(theta*), zeta_m, zeta_t (gamma = (3 + sqrt 13)/2, "
+                                     "kappa-hat = arcsin 2^(-7/6)) and adaptive's measured upper bounds on |P'|/|P''|",
+                             "curve": curve, "runs": runs}
+    zmin = min(r["zeta"] for r in curve)
+    claims.add("zeta-5.8-size", "§5.8, Figure 27", "ζ(θ*) is too large to be of practical use, taking values larger than "
+               "1 × 10^7", "> 1e7", "least over θ* ∈ [0.5°, 60°]: %.4g (at θ* = %g°)" %
+               (zmin, min(curve, key=lambda r: r["zeta"])["theta_star_deg"]), zmin > 1e7,
+               "drlab constants on a 61-point θ* grid", {})
+    modest = [r["zeta_prime"] / r["zeta"] for r in curve if r["theta_star_deg"] >= 30]
+    small = [r["zeta_prime"] / r["zeta"] for r in curve if r["theta_star_deg"] <= 2]
+    ok = 10 ** 0.5 <= min(modest) and max(modest) <= 10 ** 1.5 and min(small) >= 100
+    claims.add("zeta-5.8-improvement", "§5.8, Figure 27", "the anisotropic packings improve on the naïve ζ' by about one "
+               "order of magnitude for modest θ*, several for small θ*", "≈ 10× (modest θ*), ≫ 10× (small θ*)",
+               "ζ'/ζ = %.3g..%.3g for θ* ≥ 30°, %.3g..%.3g for θ* ≤ 2°" % (min(modest), max(modest), min(small), max(small)),
+               ok, "one order of magnitude read as 10^0.5..10^1.5 (3.16-31.6×), several as >= 100×; ζ'/ζ is least, %.3g, at θ* = %g°" % (min(modest), max((r for r in curve if r["theta_star_deg"] >= 30), key=lambda r: -r["zeta_prime"] / r["zeta"])["theta_star_deg"]), {})
+    dom = all(r["zeta_t"] > r["zeta_m"] for r in curve)
+    claims.add("zeta-5.8-t-dominates", "§5.8, Figure 28", "ζ_t (circumcenters) clearly dominates ζ_m (midpoints)",
+               "ζ_t ≫ ζ_m", "ζ_t/ζ_m = %.3g..%.3g over the grid" % (min(r["zeta_t"] / r["zeta_m"] for r in curve),
+                                                                   max(r["zeta_t"] / r["zeta_m"] for r in curve)),
+               dom and min(r["zeta_t"] / r["zeta_m"] for r in curve) >= 10, "at least 10× at every θ* of the grid", {})
+    zm = min(r["zeta_m"] for r in curve)
+    claims.add("zeta-5.8-m-size", "§5.8, Figure 28", "ζ_m is also fairly large, at least 1 × 10^4", ">= 1e4",
+               "least over the grid: %.4g" % zm, zm >= 1e4, "drlab constants", {})
+    optimality_claim(claims, "corollary-5.7.3-measured", "Corollary 5.7.3, Figure 27",
+                     "adaptive after a γ-augmenter outputs at most ζ(θ*) times the points of any conforming mesh with "
+                     "angles >= α", runs)
+
+
+def figures_36_37(cases, figs, claims, drlab):
+    curve = []
+    for a in [0.5 * i for i in range(1, 42)]:
+        c = constants_at(drlab, 90, a)
+        if c["ruppert_zeta"] is None:
+            continue
+        curve.append({"alpha_deg": a, "zeta": c["ruppert_zeta"], "zeta_prime": c["ruppert_zeta_prime"],
+                      "zeta_m": c["ruppert_zeta_m"], "zeta_t": c["ruppert_zeta_t"]})
+    runs = optimality_runs(cases, "figures-36-37-ruppert-optimality", "section-7.4-optimality")
+    figs["figures-36-37"] = {"what": "section 7.4's zeta(alpha), zeta'(alpha), zeta_m, zeta_t for Ruppert's algorithm on "
+                                     "non-acute input, and ruppert's measured upper bounds on |P'|/|P''| at kappa = alpha",
+                             "curve": curve, "runs": runs}
+    if not curve:
+        return
+    mid = [r["zeta_prime"] / r["zeta"] for r in curve if 5 <= r["alpha_deg"] <= 18]
+    claims.add("zeta-7.4-improvement", "§7.4, Figure 36", "for Ruppert's algorithm the improved ζ(α) is about an order of "
+               "magnitude below ζ'(α)", "≈ 10×", "ζ'/ζ = %.3g..%.3g for α ∈ [5°, 18°]" % (min(mid), max(mid)),
+               10 ** 0.5 <= min(mid) and max(mid) <= 10 ** 1.5, "one order of magnitude read as 10^0.5..10^1.5 (3.16-31.6×)", {})
+    band = [r for r in curve if 8 <= r["alpha_deg"] <= 16]
+    claims.add("zeta-7.4-m-below-1000", "§7.4, Figure 37", "for α between 8° and 16° ζ_m(α) takes values less than 1000",
+               "< 1000", "ζ_m = %.4g..%.4g on α ∈ [8°, 16°] (least %.4g at α = %g°)" %
+               (min(r["zeta_m"] for r in band), max(r["zeta_m"] for r in band), min(r["zeta_m"] for r in curve),
+                min(curve, key=lambda r: r["zeta_m"])["alpha_deg"]),
+               all(r["zeta_m"] < 1000 for r in band), "drlab constants on a 0.5° grid", {})
+    optimality_claim(claims, "section-7.4-measured", "§7.4, Figure 36", "Ruppert's algorithm on non-acute input outputs "
+                     "at most ζ(α) times the points of any conforming mesh with angles >= α", runs)
+
+
+def figure_33(cases, figs, claims, drlab):
+    curve = [{"alpha_deg": a, "value": constants_at(drlab, 60, 20, a)["figure33_value"]}
+             for a in [0.5 * i for i in range(1, 121)]]
+    figs["figure-33"] = {"what": "Lemma 7.2.1's sqrt(h^2 + 1) tan(alpha)/2 g_alpha(-arctan(1/h)) against alpha",
+                         "curve": curve}
+    low = min(curve, key=lambda r: r["value"])
+    decreasing = all(b["value"] < a["value"] for a, b in zip(curve, curve[1:]))
+    claims.add("figure-33-minimum", "Lemma 7.2.1, Figure 33", "the function takes its minimal value √3/2 at α = π/3 "
+               "(and decreases on (0, π/3])", "√3/2 ≈ 0.8660 at 60°", "%.10f at %g°, %s on the 0.5° grid" %
+               (low["value"], low["alpha_deg"], "decreasing" if decreasing else "not monotone"),
+               low["alpha_deg"] == 60 and abs(low["value"] - math.sqrt(3) / 2) < 1e-9 and decreasing,
+               "drlab constants --alpha on a 120-point grid", {})
+
+
+def figure_35(cases, figs, claims):
+    rows = []
+    for c in study(cases, "figure-35-spiral-mesh"):
+        lo = (metric(c, "checks") or {}).get("theorem-7.3.2") or {}
+        up = (metric(c, "checks") or {}).get("theorem-7.2.2") or {}
+        d = lo.get("details") or {}
+        if not lo.get("applicable"):
+            continue
+        a = math.radians(d["alpha_deg"])
+        rows.append({"n": c["input"]["params"]["n"], "alpha_deg": d["alpha_deg"], "spoke": lo.get("spoke"),
+                     "integral_lo": lo.get("integral_lo"), "integral_hi": lo.get("integral_hi"),
+                     "inv_alpha_ln_inv_alpha": 1 / a * math.log(1 / a),
+                     "bound_theorem": d.get("bound_theorem"), "bound_23": d.get("bound_23"), "eps_n": d.get("eps_n"),
+                     "passed": lo.get("passed"), "half_edge_bound_passed": up.get("passed"),
+                     "worst_half_edge_over_bound": up.get("integral_over_bound")})
+    rows.sort(key=lambda r: r["n"])
+    figs["figure-35"] = {"what": "the spiral mesh on n: the smallest certified int_p^q_i 1/lfs_T over the spokes i <= n/2 "
+                                 "against (1/alpha) ln(1/alpha), alpha = pi/n", "runs": rows}
+    if not rows:
+        return
+    ratios = [r["integral_lo"] / r["inv_alpha_ln_inv_alpha"] for r in rows]
+    claims.add("theorem-7.3.2-spiral", "Theorem 7.3.2, Corollary 7.3.3, Figure 35", "on the spiral mesh the spoke "
+               "integrals grow like (1/α) ln(1/α): at least (1 − ε) ln 2 (1/α) ln(1/α) for large n",
+               "ratio to (1/α) ln(1/α) >= (1 − ε) ln 2 → ln 2 ≈ 0.693",
+               "smallest spoke integral / ((1/α) ln(1/α)) = %s for n = %s; every bound checked: %s" %
+               (", ".join("%.3f" % x for x in ratios), [r["n"] for r in rows], all(r["passed"] for r in rows)),
+               all(r["passed"] for r in rows) and min(ratios) >= math.log(2) * 0.5,
+               "certified integrals (verify theorem-7.3.2); the theorem's (1 − ε_n) is vacuous below n ≈ 46, so the "
+               "ratio itself is compared with ln 2 / 2 (Corollary 7.3.3's ε = 1/2)", {})
+    claims.add("theorem-7.2.2-spiral", "Theorem 7.2.2", "every half-edge integral is at most min{(18), (19)}",
+               "<= 1", "worst half-edge integral / bound: %s" % ", ".join("%.3f" % (r["worst_half_edge_over_bound"] or 0)
+                                                                        for r in rows),
+               all(r["half_edge_bound_passed"] for r in rows), "certified integrals (verify theorem-7.2.2)", {})
+
+
 def runner_overhead(summary, cases, figs):
     fr = [c["runner"]["overhead_s"] / c["runner"]["case_wall_s"] for c in cases
           if c.get("runner") and c["runner"].get("case_wall_s")]
@@ -473,12 +643,16 @@ def markdown(claims):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dir", help="the thesis suite's directory (drlab suite experiments/thesis.json --out DIR)")
+    ap.add_argument("--drlab", default="build/drlab",
+                    help="the drlab binary whose `drlab constants` gives the figures' curves (default build/drlab)")
     args = ap.parse_args()
     summary, cases = cases_of(args.dir)
     figs, claims = {}, Claims()
     for f in (figure_1, figures_5_8, recursion_1_threshold, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
-              grading_ratios):
+              grading_ratios, figure_35):
         f(cases, figs, claims)
+    for f in (figures_27_28, figure_33, figures_36_37):
+        f(cases, figs, claims, args.drlab)
     runner_overhead(summary, cases, figs)
     context = summary.get("context")
     suite = summary.get("suite")

@@ -561,20 +561,25 @@ std::vector<Constant> all_constants(const Params& p) {
     z58(b.add("zeta_prime", "zeta'(theta*)", zp, "", "Section 5.8",
               "1 + 2/pi (mu/sin(theta*/2) + 5)^2 (21.5/alpha + 11.9)"));
   }
-  // ----- Chapter VII: the whirl at alpha -----
+  // ----- Chapter VII: the whirl at alpha (Params::alpha_deg, else §5.8's alpha) -----
   {
-    std::optional<double> h, spiral, jp, ja, b18, b19;
-    if (alpha_ok) {
-      h = h_alpha(alpha);
+    // Chapter VII's functions are of α alone; --alpha reaches the whole of (0, π/3], which
+    // min_output_angle (at most 30°) does not: Figure 33's curve runs to π/3.
+    const double alpha7 = p.alpha_deg ? rad(*p.alpha_deg) : alpha;
+    const bool alpha7_ok = alpha7 > 0 && alpha7 < kPi / 3.0;
+    std::optional<double> h, spiral, jp, ja, b18, b19, f33;
+    if (alpha7_ok) {
+      h = h_alpha(alpha7);
       spiral = std::atan(1.0 / *h);
-      jp = j_alpha(alpha, kPi / 2.0);
-      ja = j_alpha(alpha, std::atan(*h));
-      b18 = whirl_bound_18(alpha);
-      b19 = whirl_bound_19(alpha);
+      jp = j_alpha(alpha7, kPi / 2.0);
+      ja = j_alpha(alpha7, std::atan(*h));
+      b18 = whirl_bound_18(alpha7);
+      b19 = whirl_bound_19(alpha7);
     }
+    if (alpha7 > 0 && alpha7 <= kPi / 3.0) f33 = figure33(alpha7);
     const std::string why_a = "alpha = 0 or alpha >= pi/3: h_alpha = ln(2 cos alpha)/alpha is not positive and finite";
     auto w = [&](Constant& c) {
-      c.parameters = {{"alpha_deg", deg(alpha)}};
+      c.parameters = {{"alpha_deg", deg(alpha7)}};
       null_reason(c, why_a);
     };
     w(b.add("h_alpha", "h_alpha", h, "", "Definition 7.1.1", "ln(2 cos alpha)/alpha, alpha = min_output_angle"));
@@ -589,6 +594,8 @@ std::vector<Constant> all_constants(const Params& p) {
             "ln 3/2 + h pi + sqrt(h^2 + 1)[ln(h + 1/h) - ln(2 sin(ln 3/8))]"));
     w(b.add("half_edge_integral_19", "bound (19)", b19, "", "Theorem 7.2.2 (19)",
             "ln 3/2 + h pi + sqrt(h^2 + 1)[(h^2 + 1)/(2 sin(ln 3/4)) - h]"));
+    w(b.add("figure33_value", "sqrt(h^2+1) tan(alpha)/2 g_alpha(-arctan(1/h))", f33, "", "Lemma 7.2.1 (Figure 33)",
+            "Lemma 7.2.1's lower bound on k_psi at alpha; the thesis: least, sqrt 3/2, at alpha = pi/3"));
   }
   b.angle("whirl_tradeoff_alpha", "alpha : (18) = (19)", solve_whirl_tradeoff(), "Theorem 7.2.2",
           "the alpha at which bounds (18) and (19) agree")

@@ -1,7 +1,9 @@
 #include "verify/theorems_counts.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <unordered_set>
 
 #include "verify/angle_bound.h"
@@ -386,6 +388,204 @@ CheckResult mitchell_11(const TheoremInput& in) {
                 area.upper, lhs, area.upper / lhs, s.min_deg);
   finish(r, {v}, buf);
   return r;
+}
+
+// ---- Sections 5.8 and 7.4: the optimality constants, measured -------------------------------
+//
+// ζ bounds |P'| / |P''| over every triangulation P'' that conforms to the input and has no
+// angle below α. |P''| itself is unknown (no program finds the smallest such mesh), but three
+// lower bounds on it are certified from the input alone:
+//   |P|                         P'' conforms to the input, so holds its points;
+//   ∫_S lfs⁻¹ / (6 W(α))        Corollary 7.2.3's proof: every edge e of P'' has ∫_e lfs_T⁻¹ <
+//                               2 W(α), W the bound (18) of Theorem 7.2.2, |E''| <= 3|P''|, and on
+//                               the input segments S ⊂ E'' lfs_T <= lfs (P'' refines the input);
+//   ∫_Ω lfs⁻² / (21.5/α + 11.9) Mitchell's Theorem 11, as Corollary 2.5.7's proof quotes it.
+// With L the largest, |P'| / L is at least |P'| / |P''| for every such P'': the theorem is then
+// certified for this input when |P'| / L <= ζ (the same chain the thesis's ζ_m and ζ_t are
+// built from, now with our counts and integrals in it). Above ζ nothing is refuted, L being
+// only a lower bound, and the check reports "not certified" (and fails: a ζ computed wrong, or
+// an engine that inserts far more points than the proof allows, shows there). The per-kind
+// ratios |P_m| / L and |P_t| / L stand beside ζ_m and ζ_t (Figures 28 and 37).
+namespace {
+
+struct Zetas {
+  double zeta = 0, zeta_m = 0, zeta_t = 0, zeta_prime = 0;
+};
+
+CheckResult optimality_ratio(const TheoremInput& in, const char* name, const char* what, Json details,
+                             double alpha, const Zetas& z) {
+  const SteinerCounts c = steiner_counts(in);
+  const double n = static_cast<double>(c.vertices);
+  const double slack = 1 + 1e-12;  // W(α) and Mitchell's factor are libm doubles: rounded up
+  const double w6 = 6 * K::whirl_bound_18(alpha) * slack;
+  const double mitchell = (21.5 / alpha + 11.9) * slack;
+  const auto best_lower = [&](const CertifiedIntegral& seg, const CertifiedIntegral& area) {
+    return std::max({static_cast<double>(c.input), outward::down(seg.lower / w6), outward::down(area.lower / mitchell)});
+  };
+  const auto certified = [&](double lower) { return lower > 0 && n <= outward::down(z.zeta * lower); };
+  // The coarsest segment integral that certifies, as the count checks do (gap_ladder); to the
+  // options' gap with --integral-to-gap, for the tightest ratio the figures can show.
+  const CertifiedIntegral* sp = nullptr;
+  std::vector<double> ladder = gap_ladder(in);
+  if (in.options.integral_to_gap) ladder = {in.options.integral_gap};
+  for (double g : ladder) {
+    sp = &in.integrals.segments(g).total;
+    if (certified(best_lower(*sp, CertifiedIntegral{})) || !sp->converged()) break;
+  }
+  const CertifiedIntegral& seg = *sp;
+  const CertifiedIntegral& area =
+      in.integrals.area_until([&](const CertifiedIntegral& i) { return certified(best_lower(seg, i)); });
+  const double lower = best_lower(seg, area);
+  const bool ok = certified(lower);
+  const double on_segment = static_cast<double>(c.midpoints), circumcenters = static_cast<double>(c.circumcenters);
+  details["applicable"] = true;
+  details["alpha_deg"] = K::deg(alpha);
+  details["counts"] = Json{{"vertices", c.vertices},
+                           {"input", c.input},
+                           {"on_segments", c.midpoints},
+                           {"circumcenters", c.circumcenters}};
+  details["integral_lfs_inverse_along_segments"] = integral_json(seg);
+  details["integral_lfs_inverse_squared"] = integral_json(area);
+  details["lower_bounds_on_any_conforming_mesh"] =
+      Json{{"input_points", c.input},
+           {"segments_corollary_7_2_3", outward::down(seg.lower / w6)},
+           {"area_mitchell_11", outward::down(area.lower / mitchell)},
+           {"best", lower}};
+  details["thesis"] = Json{{"zeta", z.zeta}, {"zeta_m", z.zeta_m}, {"zeta_t", z.zeta_t}, {"zeta_prime", z.zeta_prime}};
+  details["verdict"] = ok ? "holds" : "not certified";
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  // Upper bounds on |P'|/|P''|, |P_m|/|P''|, |P_t|/|P''| for every conforming P'' with angles >= α.
+  const double total = lower > 0 ? n / lower : 0.0;
+  r.worst = Json{{"ratio", z.zeta > 0 ? total / z.zeta : 0.0},
+                 {"empirical_constant", total},
+                 {"thesis_constant", z.zeta},
+                 {"on_segments_upper", lower > 0 ? on_segment / lower : 0.0},
+                 {"circumcenters_upper", lower > 0 ? circumcenters / lower : 0.0},
+                 {"zeta_m", z.zeta_m},
+                 {"zeta_t", z.zeta_t},
+                 {"zeta_prime", z.zeta_prime},
+                 {"alpha_deg", K::deg(alpha)}};
+  r.details = details;
+  r.passed = ok;
+  char buf[260];
+  std::snprintf(buf, sizeof buf, "|P'| = %zu, every conforming mesh with angles >= %.4g deg has >= %.4g points: "
+                "|P'|/|P''| <= %.4g against zeta = %.4g", c.vertices, K::deg(alpha), lower, total, z.zeta);
+  r.summary = std::string(ok ? "holds" : "NOT CERTIFIED (|P'| exceeds zeta times the certified lower bound)") + "; " + buf;
+  return r;
+}
+
+bool one_of(const std::string& s, std::initializer_list<const char*> names) {
+  for (const char* x : names) {
+    if (s == x) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// Corollary 5.7.3 with section 5.8's ζ(θ*): the input fed to a γ-augmenter (γ >= 3), its output
+// to the Adaptive Delaunay Refinement Algorithm at κ̂ <= arcsin 2^(-7/6).
+CheckResult corollary_5_7_3_optimality(const TheoremInput& in) {
+  const char* name = "corollary-5.7.3-optimality";
+  const char* what = "|P'| <= zeta(theta*) |P''| for every mesh P'' conforming to the input with no angle below alpha "
+                     "(Corollary 5.7.3, section 5.8's zeta = 1 + zeta_m + zeta_t), certified with lower bounds on |P''|";
+  Json details{{"theorem", "Corollary 5.7.3 (section 5.8)"}};
+  if (in.options.engine != "adaptive") {
+    return not_applicable(name, what, details,
+                          "the mesh is the output of the Adaptive Delaunay Refinement Algorithm (engine adaptive; give "
+                          "--engine or --run)");
+  }
+  if (!in.options.kappa_hat_deg) return not_applicable(name, what, details, "a known kappa-hat (give --kappa-hat)");
+  const std::string& aug = in.options.augmenter;
+  if (in.options.augmented == nullptr || !one_of(aug, {"bra", "bra-all", "fsa", "fsa-all"})) {
+    return not_applicable(name, what, details,
+                          "the input fed to a gamma-Bounded Reduction or gamma-Feature Size Augmenter first (give "
+                          "--augmented and --augmenter)");
+  }
+  if (const std::string b = basic_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  // γ as Claims 4.1.3 / 4.2.3 give it for the augmenter (theorem-4.1.2 / 4.2.2 check it): both >= 3.
+  const double gamma = aug.rfind("bra", 0) == 0 ? 5.0 : (3 + std::sqrt(13.0)) / 2;
+  const Json a = input_assumptions(in);
+  const double theta = std::min(K::rad(a.at("theta_star_deg").get<double>()), K::kPi / 3);
+  const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["augmenter"] = aug;
+  details["gamma"] = gamma;
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = a.at("theta_star_deg");
+  // The input's shape hypotheses: Assumption 2.2.1 (its convex hull's boundary made of
+  // segments, part (d), is the one random polygons break) and Assumption 5.4.1 on the augmented
+  // input (equal lengths that the augmenters' rounded points break: README, "Per-event
+  // checks"). Where only these fail the ratio is still measured, without a verdict
+  // (details.measured_without_hypothesis), so the figures can show how far ζ is from it.
+  std::string shape_not_met;
+  if (!assumption_holds(a, "Assumption 2.2.1")) shape_not_met = "Assumption 2.2.1";
+  if (!assumption_holds(classify_assumptions(*in.options.augmented), "Assumption 5.4.1")) {
+    shape_not_met += std::string(shape_not_met.empty() ? "" : "; ") + "the augmented input conforms to Assumption 5.4.1";
+  }
+  if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
+    return not_applicable(name, what, details, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
+  }
+  const std::optional<double> mu = K::mu_augmented(theta, kappa_hat, gamma);
+  const double alpha = K::min_output_angle(theta, kappa_hat);
+  if (!mu || !(alpha > 0)) return not_applicable(name, what, details, "mu of Lemma 5.7.1 / 5.7.2 finite and alpha > 0");
+  details["mu"] = *mu;
+  Zetas z;
+  z.zeta_m = K::zeta_m_5_8(*mu, alpha);
+  z.zeta_t = K::zeta_t_5_8(*mu, alpha);
+  z.zeta = 1 + z.zeta_m + z.zeta_t;
+  z.zeta_prime = K::zeta_prime_5_8(*mu, theta, alpha);
+  CheckResult r = optimality_ratio(in, name, what, details, alpha, z);
+  if (!shape_not_met.empty()) {
+    Json d = r.details;
+    Json measured = r.worst;
+    measured["verdict_if_it_applied"] = d.at("verdict");
+    measured["lower_bound"] = d.at("lower_bounds_on_any_conforming_mesh").at("best");
+    d.erase("verdict");
+    d["measured_without_hypothesis"] = measured;
+    r.worst = Json();
+    char buf[120];
+    std::snprintf(buf, sizeof buf, " (measured without it: |P'|/|P''| <= %.4g against zeta = %.4g)",
+                  measured.at("empirical_constant").get<double>(), z.zeta);
+    set_not_applicable(r, d, shape_not_met, shape_not_met + buf);
+  }
+  return r;
+}
+
+// Section 7.4: Ruppert's algorithm (midpoints) on non-acute input at κ = α < arcsin(1/(2√2)).
+CheckResult section_7_4_optimality(const TheoremInput& in) {
+  const char* name = "section-7.4-optimality";
+  const char* what = "|P'| <= zeta(alpha) |P''| for every mesh P'' conforming to the input with no angle below alpha = "
+                     "kappa (section 7.4's zeta for Ruppert's algorithm on non-acute input), certified with lower "
+                     "bounds on |P''|";
+  Json details{{"theorem", "Section 7.4"}};
+  if (in.options.engine != "ruppert") {
+    return not_applicable(name, what, details,
+                          "the mesh is the output of Ruppert's algorithm (engine ruppert; give --engine or --run)");
+  }
+  if (!in.options.kappa_deg) return not_applicable(name, what, details, "a known kappa (give --kappa)");
+  if (in.options.augmented != nullptr) return not_applicable(name, what, details, "the input itself, not augmented");
+  if (const std::string b = basic_not_met(in); !b.empty()) return not_applicable(name, what, details, b);
+  const Json a = input_assumptions(in);
+  const double theta_deg = a.at("theta_star_deg").get<double>();
+  const double alpha = K::rad(*in.options.kappa_deg);
+  details["kappa_deg"] = *in.options.kappa_deg;
+  details["theta_star_deg"] = theta_deg;
+  if (!(theta_deg >= 90)) return not_applicable(name, what, details, "non-acute input (theta* >= 90 degrees)");
+  const std::optional<double> zm = K::zeta_m_ruppert(alpha), zt = K::zeta_t_ruppert(alpha),
+                              zp = K::zeta_prime_ruppert(alpha);
+  if (!zm || !zt || !zp) {
+    return not_applicable(name, what, details, "0 < kappa < arcsin(1/(2 sqrt 2)) (about 20.7 degrees)");
+  }
+  details["C_S"] = *K::ruppert_cs(alpha);
+  details["C_T"] = *K::ruppert_ct(alpha);
+  Zetas z;
+  z.zeta_m = *zm;
+  z.zeta_t = *zt;
+  z.zeta = 1 + *zm + *zt;
+  z.zeta_prime = *zp;
+  return optimality_ratio(in, name, what, details, alpha, z);
 }
 
 }  // namespace drlab::verify

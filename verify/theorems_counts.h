@@ -5,6 +5,8 @@
 //   corollary-5.6.1-angles  every angle in [α, max{π − 2κ̂, π − 2 arcsin((√3 − 1)/2)}]
 //   corollary-5.5.4         every angle at most max{π − 2κ̂, π − 2 arcsin((√3 − 1)/2)}
 //   mitchell-11             |P'| (21.5/α + 11.9) >= ∫_Ω lfs⁻², α the mesh's smallest angle
+//   corollary-5.7.3-optimality  |P'| <= ζ(θ*) |P''| (§5.8), certified with lower bounds on |P''|
+//   section-7.4-optimality      |P'| <= ζ(α) |P''| for Ruppert's algorithm (§7.4), likewise
 // The integrals are certified intervals (verify/integrals.h); a count check decides when the
 // interval is on one side of the count (count <= bound × lower: holds; count > bound × upper:
 // fails) and otherwise reports `undecided` (a failure is never claimed from an interval that
@@ -21,6 +23,8 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in);
 CheckResult corollary_5_6_1_angles(const TheoremInput& in);
 CheckResult corollary_5_5_4(const TheoremInput& in);
 CheckResult mitchell_11(const TheoremInput& in);
+CheckResult corollary_5_7_3_optimality(const TheoremInput& in);
+CheckResult section_7_4_optimality(const TheoremInput& in);
 
 // The Steiner points of a mesh: vertices that are not input points, split into those on an
 // input segment (the midpoints, P_m, of Corollary 5.6.1) and the others (circumcenters, P_t).

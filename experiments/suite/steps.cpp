@@ -82,6 +82,11 @@ std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir,
   const fs::path dir(mesh_dir);
   std::vector<std::string> a{"verify", (dir / "domain.poly").string(), (dir / "mesh").string(), "--out", out_json,
                              "--threads", "1"};
+  // The engine that made the mesh: the hypotheses of the checks about one algorithm's output.
+  if (run.contains("engine") && run["engine"].is_string()) {
+    a.push_back("--engine");
+    a.push_back(run["engine"].get<std::string>());
+  }
   const json& g = run.at("guarantee");
   if (g.value("verify_mode", "conforming") == "constrained") {
     a.push_back("--constrained");
@@ -194,18 +199,30 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
     for (const json& c : v.value("checks", json::array())) {
       const json& d = c.value("details", json::object());
       json row{{"passed", c.value("passed", false)}, {"applicable", d.value("applicable", json(nullptr))}};
-      if (c.contains("worst") && c["worst"].is_object()) {
-        for (const char* f : {"ratio", "empirical_constant", "thesis_constant", "case", "step"}) {
-          row[f] = c["worst"].value(f, json(nullptr));
+      // The worst case's scalar fields (ratio, empirical_constant, thesis_constant, case, step,
+      // and a check's own: count_over_bound, ...) and the details' top-level scalars (theta*,
+      // alpha, mu, the verdict): what a table or a figure plots. Nested objects stay in verify.json.
+      const auto scalars = [](const json& o, json& to) {
+        for (const auto& [k, x] : o.items()) {
+          if (x.is_primitive()) to[k] = x;
         }
+      };
+      if (c.contains("worst") && c["worst"].is_object()) {
+        for (const char* f : {"ratio", "empirical_constant", "thesis_constant", "case", "step"}) row[f] = nullptr;
+        scalars(c["worst"], row);
       }
+      json ds = json::object();
+      scalars(d, ds);
+      ds.erase("applicable");
+      if (!ds.empty()) row["details"] = ds;
       // A check measured where only its hypothesis fails (Lemma 5.4.3 on Figure 22's fan):
       // the largest ratio seen, no verdict.
       if (d.contains("measured_without_hypothesis") && d["measured_without_hypothesis"].is_object()) {
         const json& mw = d["measured_without_hypothesis"];
-        row["measured"] = {{"empirical_constant", mw.value("empirical_constant", json(nullptr))},
-                           {"events", mw.value("events", json(nullptr))},
-                           {"case", mw.value("case", json(nullptr))}};
+        row["measured"] = {{"empirical_constant", nullptr}, {"events", nullptr}, {"case", nullptr}};
+        for (const auto& [k, x] : mw.items()) {
+          if (x.is_primitive()) row["measured"][k] = x;
+        }
       }
       if (d.contains("hypothesis_not_met")) row["hypothesis_not_met"] = d["hypothesis_not_met"];
       th[c.value("name", "?")] = row;

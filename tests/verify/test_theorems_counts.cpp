@@ -210,4 +210,103 @@ TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBr
   EXPECT_EQ(mc.details.at("verdict"), "fails");
 }
 
+// Section 7.4's ζ(α) for Ruppert's algorithm, on the unit square (θ* = 90°, non-acute) at
+// κ = α = 8°. Of the three certified lower bounds on any conforming mesh with angles >= 8°
+// (|P| = 4, ∫_S lfs⁻¹/(6 W(α)) = 8 ln 2/(6 W) ≈ 0.03, ∫ lfs⁻²/(21.5/α + 11.9) ≈ 0.015) the
+// input's four corners win, so the check certifies |P'| <= 4 ζ exactly: the largest grid
+// with (n + 1)² <= 4 ζ holds and the next one is not certified. ζ is computed here from the
+// section's formulas, independently of verify/constants.cpp's.
+TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTheSquare) {
+  const double a = 8 * M_PI / 180;
+  const double h = std::log(2 * std::cos(a)) / a;
+  const double w = std::log(1.5) + h * M_PI + std::sqrt(h * h + 1) * (std::log(h + 1 / h) - std::log(2 * std::sin(std::log(3.0) / 8)));
+  const double den = 1 - 2 * std::sqrt(2.0) * std::sin(a);
+  const double ct = (1 + 2 * std::sin(a)) / den, cs = (1 + std::sqrt(2.0)) / den;
+  const double zeta_m = 6 / (2 * std::log(1 + 1 / (2 * (cs + 1)))) * w;
+  const double zeta_t = (2 * ct + 3) * (2 * ct + 3) / M_PI * (21.5 / a + 11.9);
+  const double zeta = 1 + zeta_m + zeta_t;
+  ASSERT_GT(zeta_m, 900);   // Figure 37: ζ_m below 1000 between 8° and 16°
+  ASSERT_LT(zeta_m, 1000);
+  const int n = static_cast<int>(std::floor(std::sqrt(4 * zeta))) - 1;  // (n + 1)² <= 4 ζ < (n + 2)²
+  Options o;
+  o.kappa_deg = 8;
+  o.engine = "ruppert";
+  o.theorems = {"section-7.4-optimality"};
+  {
+    const Grid g = grid(n);
+    const Report r = drlab::verify::verify_mesh(g.input, g.mesh, o);
+    const auto& c = find(r, "section-7.4-optimality");
+    ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_NEAR(c.details.at("thesis").at("zeta").get<double>(), zeta, 1e-9 * zeta);
+    EXPECT_NEAR(c.details.at("thesis").at("zeta_m").get<double>(), zeta_m, 1e-9 * zeta_m);
+    EXPECT_EQ(c.details.at("lower_bounds_on_any_conforming_mesh").at("best").get<double>(), 4);
+    // A lower bound from the integral's lower enclosure, at the coarsest gap (upper <= 9 x lower).
+    const double seg = c.details.at("lower_bounds_on_any_conforming_mesh").at("segments_corollary_7_2_3").get<double>();
+    EXPECT_LE(seg, 8 * std::log(2.0) / (6 * w));
+    EXPECT_GE(seg, 8 * std::log(2.0) / (6 * w) / 9);
+    EXPECT_EQ(c.worst.at("empirical_constant").get<double>(), (n + 1) * (n + 1) / 4.0);
+    EXPECT_EQ(c.details.at("counts").at("circumcenters"), (n - 1) * (n - 1));
+  }
+  {
+    const Grid g = grid(n + 1);
+    const Report r = drlab::verify::verify_mesh(g.input, g.mesh, o);
+    const auto& c = find(r, "section-7.4-optimality");
+    EXPECT_FALSE(c.passed) << c.summary;
+    EXPECT_EQ(c.details.at("verdict"), "not certified");
+    EXPECT_GT(c.worst.at("ratio").get<double>(), 1);
+  }
+  // Another engine's output, an acute input, or kappa past 20.7 degrees: not about this theorem.
+  Options other = o;
+  other.engine = "adaptive";
+  EXPECT_FALSE(find(drlab::verify::verify_mesh(grid(4).input, grid(4).mesh, other), "section-7.4-optimality")
+                   .details.at("applicable").get<bool>());
+  other = o;
+  other.kappa_deg = 21;
+  EXPECT_FALSE(find(drlab::verify::verify_mesh(grid(4).input, grid(4).mesh, other), "section-7.4-optimality")
+                   .details.at("applicable").get<bool>());
+}
+
+// Corollary 5.7.3 with section 5.8's ζ(θ*): the square "augmented" by itself (it conforms to
+// Assumption 5.4.1) under fsa's γ = (3 + √13)/2, κ̂ = 20°. Every number is recomputed here:
+// θ* = 90° read as 60°, η = 1 + √2/(1 − 2 sin κ̂), μ = (2γ + 1)(η + 3η/sin θ*), α = min(κ̂,
+// arctan(sin θ*/(2 − cos θ*))) = 20°. ζ is in the millions, so a grid holds; without the
+// augmenter or with bra's γ = 5 the numbers change as the lemmas say.
+TEST(TheoremCounts, Corollary573OptimalityUsesTheAugmentersGammaAndTheInputsThetaStar) {
+  const double k = 20 * M_PI / 180, t = M_PI / 3;
+  const double eta = 1 + std::sqrt(2.0) / (1 - 2 * std::sin(k));
+  const auto mu_of = [&](double gamma) { return (2 * gamma + 1) * (eta + 3 * eta / std::sin(t)); };
+  const double h = std::log(2 * std::cos(k)) / k;
+  const double w = std::log(1.5) + h * M_PI + std::sqrt(h * h + 1) * (std::log(h + 1 / h) - std::log(2 * std::sin(std::log(3.0) / 8)));
+  const Grid g = grid(10);
+  Options o;
+  o.kappa_hat_deg = 20;
+  o.engine = "adaptive";
+  o.augmented = &g.input;
+  o.augmenter = "fsa";
+  o.theorems = {"corollary-5.7.3-optimality"};
+  for (const char* aug : {"fsa", "bra-all"}) {
+    o.augmenter = aug;
+    const double mu = mu_of(std::string(aug) == "fsa" ? (3 + std::sqrt(13.0)) / 2 : 5);
+    const double zeta_m = 1.02 * (mu + 1) * 6 * w, zeta_t = (2 * mu + 3) * (2 * mu + 3) / M_PI * (21.5 / k + 11.9);
+    const Report r = drlab::verify::verify_mesh(g.input, g.mesh, o);
+    const auto& c = find(r, "corollary-5.7.3-optimality");
+    ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
+    EXPECT_TRUE(c.passed) << c.summary;
+    EXPECT_NEAR(c.details.at("mu").get<double>(), mu, 1e-9 * mu);
+    EXPECT_NEAR(c.details.at("thesis").at("zeta").get<double>(), 1 + zeta_m + zeta_t, 1e-9 * zeta_t);
+    EXPECT_NEAR(c.details.at("alpha_deg").get<double>(), 20, 1e-9);
+    EXPECT_EQ(c.worst.at("empirical_constant").get<double>(), 121 / 4.0);
+  }
+  Options none = o;
+  none.augmented = nullptr;
+  none.augmenter.clear();
+  EXPECT_FALSE(find(drlab::verify::verify_mesh(g.input, g.mesh, none), "corollary-5.7.3-optimality")
+                   .details.at("applicable").get<bool>());
+  Options ruppert = o;
+  ruppert.engine = "ruppert";
+  EXPECT_FALSE(find(drlab::verify::verify_mesh(g.input, g.mesh, ruppert), "corollary-5.7.3-optimality")
+                   .details.at("applicable").get<bool>());
+}
+
 }  // namespace
