@@ -48,6 +48,7 @@ def cases_of(root):
     cases = []
     for row in summary["cases"]:
         c = load(os.path.join(root, "cases", row["id"], "case.json"), CASE_SCHEMA)
+        c["_dir"] = os.path.join(root, "cases", row["id"])
         cases.append(c)
     return summary, cases
 
@@ -212,34 +213,68 @@ def figures_5_8(cases, figs, claims):
                        "ended ok and verified" if ok else "did not end ok", {})
 
 
-def recursion_1_threshold(cases, figs, claims):
+def recursion_1_threshold(summary, cases, figs, claims):
+    """Figure 7's threshold: the grid study's runs, the bisection's bracket, and the closed form
+    of the triangle whose smallest angle the bracket meets, from the generated lengths."""
     rows = [{"s0_midpoint": c["input"]["params"]["s0_midpoint"], "kappa_deg": c["options"]["min_angle"],
              "outcome": c["outcome"], "vertices": metric(c, "counts", "output_vertices")}
             for c in study(cases, "recursion-1-threshold")]
     rows.sort(key=lambda r: (r["s0_midpoint"], r["kappa_deg"]))
-    figs["recursion-1-threshold"] = {"what": "Figure 7's input under ruppert on a kappa grid", "runs": rows}
-    # The closed form the thesis gives (§2.4): the cycle needs kappa >= arcsin(1/sqrt 73).
-    closed = math.degrees(math.asin(1 / math.sqrt(73)))
-    for s0 in (False, True):
-        mine = [r for r in rows if r["s0_midpoint"] == s0]
-        if not mine:
+    by_id = {c["id"]: c for c in cases}
+    thesis = math.degrees(math.asin(1 / math.sqrt(73)))
+    searches = []
+    for b in summary.get("bisections") or []:
+        if b.get("study") != "recursion-1-bisect":
             continue
-        ends = [r["kappa_deg"] for r in mine if r["outcome"] == "ok"]
-        fails = [r["kappa_deg"] for r in mine if r["outcome"] in ("precision-floor", "budget-exhausted")]
-        largest_ok = max(ends, default=None)
-        smallest_fail = min(fails, default=None)
-        consistent = smallest_fail is not None and (largest_ok is None or largest_ok < smallest_fail)
-        ok = consistent and (largest_ok is None or largest_ok < closed + 0.01) and smallest_fail <= closed + 0.05
-        claims.add("recursion-1-threshold-%s" % ("s0" if s0 else "plain"), "Figure 7 (§2.4, §3.2)",
-                   "on Refinement Recursion (I) the algorithm does not terminate once κ ≥ arcsin(1/√73)%s" %
-                   (" (S0's midpoint given)" if s0 else ""), "≈ %.2f°" % closed,
-                   "terminates up to %s°, fails from %s° (grid %s)" % (largest_ok, smallest_fail,
-                                                                        [r["kappa_deg"] for r in mine]), ok,
-                   "the grid's switch brackets the closed form" if ok else
-                   ("the switch between terminating and failing κ is not at the closed form: %s" %
-                    ("no failing κ on the grid" if smallest_fail is None else
-                     "terminates at %s° > %.2f°" % (largest_ok, closed) if largest_ok and largest_ok > closed else
-                     "fails already at %s° < %.2f°" % (smallest_fail, closed))), {})
+        s0 = b["input"]["params"]["s0_midpoint"]
+        row = {"s0_midpoint": s0, "status": b["status"], "terminating_deg": b["terminating"], "failing_deg": b["failing"],
+               "probes": b["probes"], "closed_form_deg": None, "mesh_min_angle_deg": None, "triangle": None}
+        ok_probe = next((p for p in b["probes"] if p["value"] == b["terminating"]), None)
+        c = by_id.get(ok_probe["id"]) if ok_probe else None
+        if c is not None:
+            # Where refinement stops just below the switch, the skinny triangle it would attack next
+            # is the mesh's smallest angle.
+            row["mesh_min_angle_deg"] = angles(c)[0]
+            try:
+                lengths = json.load(open(os.path.join(c["_dir"], "input.json")))["properties"]["lengths"]
+            except (OSError, ValueError, KeyError):
+                lengths = None
+            if lengths:
+                l0, l6 = lengths[0], lengths[6]
+                if s0:
+                    # S0's midpoint m0 = (|S0|/2, 0), S6's midpoint and endpoint (0, -|S6|/2), (0, -|S6|):
+                    # the angle at m0 is arctan(2|S6|/|S0|) - arctan(|S6|/|S0|).
+                    row["closed_form_deg"] = math.degrees(math.atan(2 * l6 / l0) - math.atan(l6 / l0))
+                    row["triangle"] = "S0's midpoint, S6's midpoint, S6's endpoint"
+                else:
+                    # The input's own triangle: S0's endpoint (|S0|, 0), the apex, S6's endpoint (0, -|S6|).
+                    row["closed_form_deg"] = math.degrees(math.atan(l6 / l0))
+                    row["triangle"] = "S0's endpoint, the apex, S6's endpoint"
+        searches.append(row)
+    figs["recursion-1-threshold"] = {"what": "Figure 7's input under ruppert: a kappa grid, and the bisection on kappa "
+                                             "with the closed form of the triangle that decides it",
+                                     "thesis_deg": thesis, "runs": rows, "bisections": searches}
+    for r in searches:
+        tag = "s0" if r["s0_midpoint"] else "plain"
+        lo, hi, cf = r["terminating_deg"], r["failing_deg"], r["closed_form_deg"]
+        bracketed = r["status"] == "bracketed" and lo is not None and hi is not None
+        agrees = bracketed and cf is not None and lo <= cf < hi
+        claims.add("recursion-1-threshold-%s" % tag, "Figure 7 (§2.4, §3.2)",
+                   "on Refinement Recursion (I) the algorithm does not terminate unless κ <= arcsin(1/√73)%s" %
+                   (" (S0's midpoint given)" if r["s0_midpoint"] else ""), "%.2f°" % thesis,
+                   "switch in [%s°, %s°] by bisection (%d probes); closed form %s = %s°" %
+                   ("%.4f" % lo if lo is not None else "?", "%.4f" % hi if hi is not None else "?", len(r["probes"]),
+                    "arctan(2|S6|/|S0|) − arctan(|S6|/|S0|)" if r["s0_midpoint"] else "arctan(|S6|/|S0|)",
+                    "%.4f" % cf if cf is not None else "?"),
+                   bracketed and hi <= thesis + 0.005 and lo >= thesis - 0.005,
+                   ("the bisection's bracket %s the closed form: the triangle that decides termination on the generated "
+                    "input is %s (its smallest angle, %.4f°, is the terminating mesh's smallest), not Figure 7(b)'s "
+                    "skinny triangle of angle arcsin((1 + 8ε)/√73)" %
+                    ("contains" if agrees else "does not contain", r["triangle"], r["mesh_min_angle_deg"] or float("nan")))
+                   if bracketed else "the bisection did not bracket a switch: %s" % r["status"],
+                   {"bisection": {k: r[k] for k in ("status", "terminating_deg", "failing_deg")},
+                    "closed_form_deg": cf, "mesh_min_angle_deg": r["mesh_min_angle_deg"],
+                    "closed_form_in_bracket": agrees})
 
 
 def figures_16_18(cases, figs, claims):
@@ -648,7 +683,8 @@ def main():
     args = ap.parse_args()
     summary, cases = cases_of(args.dir)
     figs, claims = {}, Claims()
-    for f in (figure_1, figures_5_8, recursion_1_threshold, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
+    recursion_1_threshold(summary, cases, figs, claims)
+    for f in (figure_1, figures_5_8, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
               grading_ratios, figure_35):
         f(cases, figs, claims)
     for f in (figures_27_28, figure_33, figures_36_37):

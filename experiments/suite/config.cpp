@@ -257,19 +257,44 @@ class Parser {
   }
 
   void study(const json& given, const json::json_pointer& p, Config& c, std::set<std::string>& names) {
+    // A study's "quick" sizes are checked on every load, not only under --quick: a broken
+    // quick block is found before the day someone needs the short run.
+    study(given, p, c, names, quick_);
+    if (!quick_ && given.is_object() && given.contains("quick") && given["quick"].is_object()) {
+      // The study once more with its quick fields, into a scratch configuration; of its
+      // problems only those inside "quick" are new (the others were just reported).
+      Diagnostics kept;
+      std::swap(kept, diag_);
+      Config scratch;
+      std::set<std::string> scratch_names;
+      try {
+        study(given, p, scratch, scratch_names, true);
+      } catch (const InputError&) {
+      }
+      std::swap(kept, diag_);
+      const std::string quick_at = (p / "quick").to_string() + "/";
+      for (const Diagnostic& d : kept.items()) {
+        if (d.message.find(quick_at) != std::string::npos) diag_.add(d.file, d.line, d.message);
+      }
+    }
+  }
+
+  void study(const json& given, const json::json_pointer& p, Config& c, std::set<std::string>& names, bool quick) {
     if (!given.is_object()) fail(p, "a study is an object");
-    known_fields(given, p, {"name", "description", "inputs", "engines", "options", "checks", "quick"});
+    known_fields(given, p, {"name", "description", "inputs", "engines", "options", "checks", "bisect", "quick"});
     json st = given;
     if (given.contains("quick")) {
-      if (!given["quick"].is_object()) fail(p / "quick", "an object replacing some of inputs, engines, options, checks");
-      known_fields(given["quick"], p / "quick", {"inputs", "engines", "options", "checks"});
-      if (quick_) {
+      if (!given["quick"].is_object()) {
+        fail(p / "quick", "an object replacing some of inputs, engines, options, checks, bisect");
+      }
+      known_fields(given["quick"], p / "quick", {"inputs", "engines", "options", "checks", "bisect"});
+      if (quick) {
         for (const auto& [k, v] : given["quick"].items()) st[k] = v;
       }
     }
     // Where a field's problems are reported: in "quick" when it replaced the field.
     const auto at = [&](const char* field) {
-      return quick_ && given.contains("quick") && given["quick"].contains(field) ? p / "quick" / field : p / field;
+      return quick && given.contains("quick") && given["quick"].contains(field) ? p / "quick" / field : p / field;
     };
     const std::string name = string_at(st, "name", p);
     if (!names.insert(name).second) add(p / "name", "two studies are named \"" + name + "\"");
@@ -337,21 +362,55 @@ class Parser {
                                                       [](const json& t) { return t.is_string(); })) {
       add(at("checks") / "verify_args", "an array of strings (extra drlab verify arguments)");
     }
+    // Bisection (docs/suite.md): instead of one case per grid point, a search on one numeric
+    // option per grid point.
+    Bisection bis;
+    const bool bisect = st.contains("bisect");
+    if (bisect) {
+      const json& b = st["bisect"];
+      const json::json_pointer bp = at("bisect");
+      if (!b.is_object()) fail(bp, "\"bisect\" is an object {option, low, high, tolerance[, max_probes]}");
+      known_fields(b, bp, {"option", "low", "high", "tolerance", "max_probes"});
+      bis.option = b.value("option", "");
+      const auto it = mesh_options().find(bis.option);
+      if (it == mesh_options().end() || it->second != Kind::Number) {
+        add(bp / "option", "a numeric mesh option (min_angle, max_area, max_edge, h, box, time_limit)");
+      }
+      if (options.contains(bis.option)) add(at("options") / bis.option, "the option \"bisect\" searches is not also a grid axis");
+      bool numbers = true;
+      for (const char* f : {"low", "high", "tolerance"}) {
+        if (!b.contains(f) || !b[f].is_number()) {
+          add(bp / f, "a number");
+          numbers = false;
+        }
+      }
+      if (!numbers) return;
+      bis.low = b["low"].get<double>();
+      bis.high = b["high"].get<double>();
+      bis.tolerance = b["tolerance"].get<double>();
+      bis.max_probes = b.value("max_probes", 24);
+      if (!(bis.low < bis.high)) add(bp / "high", "high must exceed low");
+      if (!(bis.tolerance > 0)) add(bp / "tolerance", "a positive width");
+      if (bis.max_probes < 2 || bis.max_probes > kMaxProbes) {
+        add(bp / "max_probes", "between 2 and " + std::to_string(kMaxProbes));
+      }
+    }
     if (!diag_.empty()) return;
     for (const json& in : inputs) {
       for (const std::string& e : engines) {
         for (const json& opt : grid(options)) {
-          Case k;
-          k.index = c.cases.size();
-          k.study = name;
-          k.input = in;
-          k.engine = e;
-          k.options = opt;
-          k.checks = ck;
-          k.id = fnv1a_hex(json{{"study", k.study}, {"input", k.input}, {"engine", k.engine}, {"options", k.options},
-                                {"checks", k.checks}}
-                               .dump());
-          c.cases.push_back(std::move(k));
+          if (bisect) {
+            Bisection b = bis;
+            b.index = c.bisections.size();
+            b.study = name;
+            b.input = in;
+            b.engine = e;
+            b.options = opt;
+            b.checks = ck;
+            c.bisections.push_back(std::move(b));
+          } else {
+            c.cases.push_back(make_case(name, in, e, opt, ck, c.cases.size()));
+          }
         }
       }
     }
@@ -431,6 +490,21 @@ class Parser {
 };
 
 }  // namespace
+
+Case make_case(const std::string& study, const json& input, const std::string& engine, const json& options,
+               const json& checks, std::size_t index) {
+  Case k;
+  k.index = index;
+  k.study = study;
+  k.input = input;
+  k.engine = engine;
+  k.options = options;
+  k.checks = checks;
+  k.id = fnv1a_hex(
+      json{{"study", k.study}, {"input", k.input}, {"engine", k.engine}, {"options", k.options}, {"checks", k.checks}}
+          .dump());
+  return k;
+}
 
 Config load_config(const std::string& path, const Known& known, bool quick) {
   std::ifstream is(path, std::ios::binary);

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -424,6 +425,13 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
                ? k
                : json(nullptr);
   };
+  // A bisection's probes follow the grid's cases in index order; a shard takes every N-th
+  // bisection, whole (its probes depend on each other), and --merge replays them all.
+  const auto first_probe = [&](const Bisection& b) { return config.cases.size() + b.index * kMaxProbes; };
+  std::vector<const Bisection*> my_bisections;
+  for (const Bisection& b : config.bisections) {
+    if (opt.merge_only || b.index % opt.shard.count == opt.shard.index) my_bisections.push_back(&b);
+  }
   RunTally tally;
   tally.total = mine.size();
   json runner = nullptr;
@@ -435,6 +443,23 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
     Scheduler sched(config, opt, log);
     const auto t0 = Clock::now();
     tally = sched.run(todo, mine.size() - todo.size(), mine.size());
+    // Then the bisections, a round at a time: every search's next probe(s) at once, in
+    // parallel across searches, until none needs another.
+    std::deque<Case> probes;  // the scheduler holds pointers: a deque keeps them valid
+    for (;;) {
+      std::vector<const Case*> round;
+      for (const Bisection* b : my_bisections) {
+        for (Case& c : replay_bisection(*b, first_probe(*b), finished).needed) {
+          probes.push_back(std::move(c));
+          round.push_back(&probes.back());
+        }
+      }
+      if (round.empty()) break;
+      const std::size_t before = tally.ran;
+      tally = sched.run(round, tally.resumed, tally.ran + round.size());
+      if (tally.ran == before) break;  // nothing finished (cannot happen: a step's failure is an outcome)
+    }
+    tally.total = mine.size() + probes.size();
     const double wall = seconds(Clock::now() - t0);
     // The runner's own cost per case: its wall time minus the time inside its steps' processes.
     runner = {{"jobs", opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency())},
@@ -457,6 +482,13 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
     if (opt.merge_only && is_failure(k.value("outcome", ""))) ++tally.failed;
     cases.push_back(std::move(k));
   }
+  json bisections = json::array();
+  for (const Bisection* b : my_bisections) {
+    BisectionState st = replay_bisection(*b, first_probe(*b), finished);
+    for (const Case& c : st.ran) cases.push_back(finished(c));
+    for (const Case& c : st.needed) missing.push_back(c.id);
+    bisections.push_back(std::move(st.record));
+  }
   tally.missing = missing.size();
   if (!missing.empty()) {
     log << "drlab suite: " << missing.size() << " of " << mine.size() << " cases have no finished case.json (first: "
@@ -469,7 +501,9 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
     fs::create_directories(out / "shards");
     path = out / "shards" / (std::to_string(opt.shard.index) + "-of-" + std::to_string(opt.shard.count) + ".json");
   }
-  write_json_atomically(path, summary_of(config, cases, sharded ? std::optional<Shard>(opt.shard) : std::nullopt, runner));
+  json summary = summary_of(config, cases, sharded ? std::optional<Shard>(opt.shard) : std::nullopt, runner);
+  summary["bisections"] = bisections;
+  write_json_atomically(path, summary);
   tally.summary_path = path.string();
   return tally;
 }

@@ -45,6 +45,27 @@ struct Case {
   std::string id;          // 16 hex digits: FNV-1a 64 of the canonical JSON of the fields above
 };
 
+// A study's "bisect" block (docs/suite.md): for each input x engine x grid point the runner
+// searches `option` on [low, high] for a switch between a value whose case ends `ok` and one
+// whose case does not (budget-exhausted, precision-floor, ...), halving the bracket until it
+// is at most `tolerance` wide or `max_probes` cases have run. Each probe is an ordinary case
+// (its id hashes its options, the probed value included), so a resumed, sharded or merged
+// suite replays the same search from the finished probes and runs only what is missing. The
+// search finds *a* switch, the one bisection reaches: where termination is not monotone in
+// the option a grid study shows the rest.
+inline constexpr std::size_t kMaxProbes = 60;
+struct Bisection {
+  std::size_t index = 0;  // among the configuration's bisections (a shard takes index % N)
+  std::string study;
+  nlohmann::json input;
+  std::string engine;
+  nlohmann::json options;  // the grid point, without `option`
+  nlohmann::json checks;
+  std::string option;
+  double low = 0, high = 0, tolerance = 0;
+  std::size_t max_probes = 24;
+};
+
 // What the configuration may name, supplied by the CLI (which knows the registries).
 struct Known {
   std::vector<std::string> engines;
@@ -58,7 +79,12 @@ struct Config {
   bool quick = false;  // each study's "quick" overrides applied (drlab suite --quick)
   std::string hash;  // of the configuration's canonical JSON
   std::vector<Case> cases;
+  std::vector<Bisection> bisections;
 };
+
+// The case of the given fields, its id their hash (also a bisection's probes).
+Case make_case(const std::string& study, const nlohmann::json& input, const std::string& engine,
+               const nlohmann::json& options, const nlohmann::json& checks, std::size_t index);
 
 // Parses and expands a configuration file. Throws InputError (engine/core/diagnostics.h)
 // naming the file, the line for a JSON syntax error, and the JSON pointer of a wrong field.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -27,5 +28,18 @@ std::vector<std::string> mesh_args(const Case& c, const std::string& input, cons
 // scripts/main.sh's verify_args derives, for the same reasons.
 std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir, const nlohmann::json& run,
                                      const std::string& out_json);
+
+// One bisection (suite.h, Bisection) replayed from its finished probes: `finished` returns a
+// probe's complete case.json or null. `needed` holds the probe(s) to run next (empty: the
+// search is over, or waits on nothing); `ran` the finished probes in order; `record` the
+// summary's entry (status running, bracketed, probe-limit, fails-at-low, terminates-at-high or
+// error; the bracket [terminating, failing]; every probe's value, id and outcome). Probe k of
+// bisection i has index first_index + k.
+struct BisectionState {
+  std::vector<Case> needed, ran;
+  nlohmann::json record;
+};
+BisectionState replay_bisection(const Bisection& b, std::size_t first_index,
+                                const std::function<nlohmann::json(const Case&)>& finished);
 
 }  // namespace drlab::suite

@@ -203,6 +203,74 @@ TEST_F(Suite, ShardsAreDisjointAndTheirMergeIsTheWholeSuite) {
   }
 }
 
+// A "bisect" study: per input, the switch between a kappa at which ruppert terminates and one at
+// which its budget runs out, bracketed to the tolerance by ordinary cases. A rerun replays the
+// search from the finished probes and runs nothing; two shards and a merge give the same
+// brackets as one run.
+TEST_F(Suite, ABisectionBracketsTheSwitchAndResumesAndShardsReplayIt) {
+  const std::string l_shape = (fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly").string();
+  const std::string square = (fs::path(DRLAB_SOURCE_DIR) / "examples" / "square-with-hole.poly").string();
+  const fs::path cfg = write("bisect.json", R"({
+  "schema": "drlab.suite-config/1",
+  "name": "bisect",
+  "studies": [{
+    "name": "largest-kappa",
+    "inputs": [{"file": ")" + l_shape + R"("}, {"file": ")" + square + R"("}],
+    "engines": ["ruppert"],
+    "options": {"max_steiner": 3000, "time_limit": 20},
+    "bisect": {"option": "min_angle", "low": 20, "high": 45, "tolerance": 0.5},
+    "checks": {"theorems": []}
+  }]
+})");
+  const Result r = suite(cfg, dir_ / "whole", "--quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const json s = read_json(dir_ / "whole" / "summary.json");
+  ASSERT_EQ(s.at("bisections").size(), 2u);
+  std::map<std::string, std::string> outcome_of;
+  for (const json& row : s.at("cases")) outcome_of[row.at("id").get<std::string>()] = row.at("outcome");
+  for (const json& b : s.at("bisections")) {
+    ASSERT_EQ(b.at("status"), "bracketed") << b.dump();
+    const double lo = b.at("terminating").get<double>(), hi = b.at("failing").get<double>();
+    EXPECT_LE(hi - lo, 0.5);
+    EXPECT_GT(hi, lo);
+    EXPECT_GE(lo, 20);
+    EXPECT_LE(hi, 45);
+    // Every probe is a case of the summary, at its value; the bracket's ends are an ok probe and
+    // a failed one, and every probe below the bracket terminated, every one above did not.
+    ASSERT_GE(b.at("probes").size(), 3u);
+    for (const json& p : b.at("probes")) {
+      const std::string id = p.at("id");
+      ASSERT_EQ(outcome_of.count(id), 1u) << id;
+      EXPECT_EQ(outcome_of[id], p.at("outcome"));
+      const json k = read_json(dir_ / "whole" / "cases" / id / "case.json");
+      EXPECT_EQ(k.at("options").at("min_angle").get<double>(), p.at("value").get<double>());
+      EXPECT_EQ(k.at("options").at("max_steiner"), 3000);
+      const double v = p.at("value").get<double>();
+      if (v <= lo) {
+        EXPECT_EQ(p.at("outcome"), "ok") << v;
+      } else {
+        EXPECT_GE(v, hi);
+        EXPECT_EQ(p.at("outcome"), "budget-exhausted") << v;
+      }
+    }
+  }
+  const std::string first_case = slurp(dir_ / "whole" / "cases" / s["bisections"][0]["probes"][2]["id"].get<std::string>() /
+                                       "case.json");
+  const Result again = suite(cfg, dir_ / "whole");
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("(0 run,"), std::string::npos) << again.out;
+  EXPECT_EQ(read_json(dir_ / "whole" / "summary.json").at("bisections"), s.at("bisections"));
+  EXPECT_EQ(slurp(dir_ / "whole" / "cases" / s["bisections"][0]["probes"][2]["id"].get<std::string>() / "case.json"),
+            first_case);
+  ASSERT_EQ(suite(cfg, dir_ / "sharded", "--quiet --shard 0/2").status, 0);
+  ASSERT_EQ(suite(cfg, dir_ / "sharded", "--quiet --shard 1/2").status, 0);
+  EXPECT_EQ(read_json(dir_ / "sharded" / "shards" / "0-of-2.json").at("bisections").size(), 1u);
+  const Result merge = suite(cfg, dir_ / "sharded", "--merge");
+  ASSERT_EQ(merge.status, 0) << merge.out;
+  const json m = read_json(dir_ / "sharded" / "summary.json");
+  EXPECT_EQ(m.at("bisections"), s.at("bisections"));
+}
+
 // A step that dies of a signal, and one that hangs past its bound, are their cases' outcomes:
 // the other cases finish, the summary is written, the exit status says a case failed.
 TEST_F(Suite, ACrashingAndAHangingStepAreOutcomesNotTheSuitesEnd) {
@@ -288,12 +356,19 @@ TEST_F(Suite, ABadConfigurationNamesFileLineAndFieldAndWritesNothing) {
                                          "    \"inputs\": [{\"generator\": \"ping-pong\"}],\n"
                                          "    \"engines\": [\"ruppert\",\n"
                                          "                \"rupert\"],\n"
-                                         "    \"options\": {\"min_angel\": 20}}]\n"
+                                         "    \"options\": {\"min_angel\": 20}},\n"
+                                         "    {\"name\": \"t\", \"inputs\": [{\"generator\": \"ping-pong\"}], \"engines\": [\"ruppert\"],\n"
+                                         "     \"bisect\": {\"option\": \"augment\", \"low\": 1, \"high\": 0, \"tolerance\": 0.1},\n"
+                                         "     \"quick\": {\"engines\": [\"nope\"]}}]\n"
                                          "}\n");
   const Result r = suite(cfg, dir_ / "out");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("bad.json:7: /studies/0/engines/1: unknown engine \"rupert\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bad.json:8: /studies/0/options/min_angel: unknown mesh option"), std::string::npos) << r.out;
+  // A bisection on a string option, an empty range; a quick block checked without --quick.
+  EXPECT_NE(r.out.find("bad.json:10: /studies/1/bisect/option: a numeric mesh option"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/studies/1/bisect/high: high must exceed low"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bad.json:11: /studies/1/quick/engines/0: unknown engine \"nope\""), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   const fs::path syntax = write("syntax.json", "{\n  \"schema\": \"drlab.suite-config/1\",\n  \"name\": ,\n}\n");
   const Result s = suite(syntax, dir_ / "out");
