@@ -409,6 +409,30 @@ def figure_30(cases, figs, claims):
                        "the smallest angle sits at the bound, at the θ* corner", {})
 
 
+def kappa_bisections(summary, figs, claims):
+    """The largest terminating kappa per input and engine by bisection (study kappa-bisect)."""
+    rows = []
+    for b in summary.get("bisections") or []:
+        if b.get("study") != "kappa-bisect":
+            continue
+        i = b["input"]
+        label = os.path.basename(i["file"]) if "file" in i else i["generator"] + ("#%d" % i["seed"] if i.get("seed") else "")
+        rows.append({"input": label, "engine": b["engine"], "status": b["status"], "terminating_deg": b["terminating"],
+                     "failing_deg": b["failing"], "probes": len(b["probes"]),
+                     "max_steiner": b["options"].get("max_steiner")})
+    figs["kappa-bisect"] = {"what": "the largest kappa at which each engine ends ok on each input, by bisection: "
+                                    "[terminating, failing] (a run past max_steiner counts as not terminating)",
+                            "rows": rows}
+    r2 = next((r for r in rows if r["input"] == "recursion-2" and r["engine"] == "ruppert"), None)
+    if r2 and r2["status"] == "bracketed":
+        ok = r2["terminating_deg"] <= 30 < r2["failing_deg"] or abs(r2["terminating_deg"] - 30) <= 0.5
+        claims.add("recursion-2-threshold-bisection", "Figure 8 (§2.4)", "Refinement Recursion (II) breaks the Delaunay "
+                   "Refinement Algorithm for κ above π/6 + O(ε) and not below", "switch at 30° + O(ε)",
+                   "switch in [%.4f°, %.4f°] by bisection (%d probes)" % (r2["terminating_deg"], r2["failing_deg"],
+                                                                           r2["probes"]), ok,
+                   "the bracket is within 0.5° of 30°" if ok else "the switch is not at 30°", {})
+
+
 def kappa_tables(cases, figs, claims):
     rows = []
     for c in study(cases, "kappa-sweep"):
@@ -684,6 +708,7 @@ def main():
     summary, cases = cases_of(args.dir)
     figs, claims = {}, Claims()
     recursion_1_threshold(summary, cases, figs, claims)
+    kappa_bisections(summary, figs, claims)
     for f in (figure_1, figures_5_8, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
               grading_ratios, figure_35):
         f(cases, figs, claims)

@@ -18,7 +18,7 @@ DRLAB = os.environ.get("DRLAB", os.path.join(SOURCE, "build", "drlab"))
 SCRIPT = os.path.join(SOURCE, "experiments", "thesis.py")
 
 
-def write_suite(root, cases, summary_schema="drlab.suite-summary/1"):
+def write_suite(root, cases, summary_schema="drlab.suite-summary/1", bisections=None, inputs=None):
     os.makedirs(os.path.join(root, "cases"), exist_ok=True)
     rows = []
     for i, c in enumerate(cases):
@@ -29,10 +29,13 @@ def write_suite(root, cases, summary_schema="drlab.suite-summary/1"):
         os.makedirs(os.path.join(root, "cases", c["id"]), exist_ok=True)
         with open(os.path.join(root, "cases", c["id"], "case.json"), "w") as f:
             json.dump(c, f)
+        if inputs and i in inputs:  # the generator's record beside it, as drlab generate writes it
+            with open(os.path.join(root, "cases", c["id"], "input.json"), "w") as f:
+                json.dump(inputs[i], f)
         rows.append({"id": c["id"], "index": i})
     with open(os.path.join(root, "summary.json"), "w") as f:
         json.dump({"schema": summary_schema, "context": {}, "suite": {"name": "t"}, "cases": rows,
-                   "runner": {"overhead_fraction": 0.01}}, f)
+                   "runner": {"overhead_fraction": 0.01}, "bisections": bisections or []}, f)
 
 
 def fan_case(n, worst):
@@ -46,8 +49,22 @@ def quality_case(mn, mx):
             "metrics": {"angles_deg": {"min": mn, "max": mx}, "guarantee": {"max_angle_deg": 137.06}}}
 
 
+def recursion_probe(kappa, outcome, min_angle):
+    return {"study": "recursion-1-bisect", "input": {"generator": "recursion-1", "params": {"s0_midpoint": False},
+                                                     "seed": 0},
+            "engine": "ruppert", "options": {"min_angle": kappa}, "outcome": outcome,
+            "metrics": {"angles_deg": {"min": min_angle, "max": 140}}}
+
+
+def recursion_bisection(lo, hi):
+    return {"study": "recursion-1-bisect", "input": {"generator": "recursion-1", "params": {"s0_midpoint": False}},
+            "engine": "ruppert", "options": {}, "option": "min_angle", "status": "bracketed", "terminating": lo,
+            "failing": hi, "probes": [{"value": lo, "id": "%016x" % 0, "outcome": "ok"},
+                                      {"value": hi, "id": "%016x" % 1, "outcome": "precision-floor"}]}
+
+
 def claims(root):
-    subprocess.run([sys.executable, SCRIPT, root], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([sys.executable, SCRIPT, root, "--drlab", DRLAB], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(root, "claims.json")) as f:
         j = json.load(f)
     assert j["schema"] == "drlab.thesis-claims/1"
@@ -74,6 +91,25 @@ class Verdicts(unittest.TestCase):
             c = claims(d)["figure-1-quality-angles"]
             self.assertEqual(c["verdict"], "differs")
             self.assertIn("125.40° is not below 125°", c["explanation"])
+
+    def test_recursion_1_threshold_is_the_bisections_bracket_beside_the_closed_form(self):
+        # |S6| = 0.126, |S0| = 1: the closed form arctan(0.126) = 7.1814 degrees, computed from the
+        # generator's lengths; a bracket around it agrees with it and differs from the thesis's 6.72.
+        lengths = {"properties": {"lengths": [1.0, 0.7081, 0.501, 0.3546, 0.251, 0.1778, 0.126]}}
+        with tempfile.TemporaryDirectory() as d:
+            write_suite(d, [recursion_probe(7.177, "ok", 7.1814), recursion_probe(7.182, "precision-floor", 5.0)],
+                        bisections=[recursion_bisection(7.177, 7.182)], inputs={0: lengths})
+            c = claims(d)["recursion-1-threshold-plain"]
+            self.assertEqual(c["verdict"], "differs", c)
+            self.assertIn("7.1814", c["ours"])
+            self.assertTrue(c["evidence"]["closed_form_in_bracket"])
+            self.assertAlmostEqual(c["evidence"]["closed_form_deg"], 7.18142, places=4)
+        with tempfile.TemporaryDirectory() as d:  # a bracket about 6.72 reproduces the thesis
+            write_suite(d, [recursion_probe(6.718, "ok", 6.72), recursion_probe(6.722, "precision-floor", 5.0)],
+                        bisections=[recursion_bisection(6.718, 6.722)], inputs={0: lengths})
+            c = claims(d)["recursion-1-threshold-plain"]
+            self.assertEqual(c["verdict"], "reproduced", c)
+            self.assertFalse(c["evidence"]["closed_form_in_bracket"])
 
     def test_an_unknown_schema_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
@@ -112,6 +148,19 @@ class ThesisSuite(unittest.TestCase):
             self.assertEqual([r["n"] for r in fan], [16, 32, 64])
             self.assertTrue(all(r["worst_lfs_over_r"] > 1 for r in fan))
             self.assertLess(figs["figures"]["runner-overhead"]["aggregate_fraction"], 1)
+            # Figure 7's threshold by bisection: each search bracketed to its tolerance, the
+            # closed form of the deciding triangle inside the bracket.
+            for b in summary["bisections"]:
+                self.assertEqual(b["status"], "bracketed", b)
+                self.assertLessEqual(b["failing"] - b["terminating"], b["tolerance"])
+            for tag in ("plain", "s0"):
+                self.assertTrue(c["recursion-1-threshold-%s" % tag]["evidence"]["closed_form_in_bracket"])
+            # Figures 27, 36: every measured |P'|/|P''| bound is below its zeta; Figure 33's least value.
+            for key in ("figures-27-28", "figures-36-37"):
+                runs = figs["figures"][key]["runs"]
+                self.assertTrue(runs, key)
+                self.assertTrue(all(r["ratio_upper"] < r["zeta"] for r in runs))
+            self.assertEqual(c["figure-33-minimum"]["verdict"], "reproduced")
 
 
 if __name__ == "__main__":

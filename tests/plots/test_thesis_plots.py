@@ -88,6 +88,85 @@ class ThesisPlots(unittest.TestCase):
                 s = [s for s in ax["series"] if s["label"].startswith(r["engine"] + " (")][0]
                 self.assertEqual(s["y"], [p["length"] for p in r["shortest_subsegment"] if p["length"]])
 
+    def test_figures_27_28_draw_zeta_its_factors_and_every_measured_ratio(self):
+        a27, a28 = self.draw("figure_27_28.py")
+        d = fixture("figures-27-28")
+        self.assertEqual((a27["yscale"], a28["yscale"]), ("log", "log"))
+        z = [s for s in a27["series"] if s["label"] == "zeta(theta*)"][0]
+        self.assertEqual(z["x"], [p["theta_star_deg"] for p in d["curve"]])
+        self.assertEqual(z["y"], [p["zeta"] for p in d["curve"]])
+        zt = [s for s in a28["series"] if s["label"].startswith("zeta_t")][0]
+        self.assertEqual(zt["y"], [p["zeta_t"] for p in d["curve"]])
+        measured = [s for s in a27["series"] if s["kind"] == "scatter"]
+        self.assertEqual(sorted(y for s in measured for y in s["y"]), sorted(r["ratio_upper"] for r in d["runs"]))
+        # Every measured ratio is below the curve at its theta*: the picture shows the gap.
+        self.assertTrue(all(r["ratio_upper"] < r["zeta"] for r in d["runs"]))
+        pt = [y for s in a28["series"] if s["kind"] == "scatter" and "P_t" in s["label"] for y in s["y"]]
+        self.assertEqual(sorted(pt), sorted(r["circumcenters_upper"] for r in d["runs"]))
+
+    def test_figures_36_37_draw_ruppert_constants_and_the_1000_line(self):
+        a36, a37 = self.draw("figure_36_37.py")
+        d = fixture("figures-36-37")
+        zp = [s for s in a36["series"] if s["label"].startswith("zeta'")][0]
+        self.assertEqual(zp["x"], [p["alpha_deg"] for p in d["curve"]])
+        self.assertEqual(zp["y"], [p["zeta_prime"] for p in d["curve"]])
+        zm = [s for s in a37["series"] if s["label"].startswith("zeta_m")][0]
+        self.assertEqual(zm["y"], [p["zeta_m"] for p in d["curve"]])
+        self.assertTrue(any(s["label"] == "1000" and s["y"] == [1000.0, 1000.0] for s in a37["series"]))
+        measured = [s for s in a36["series"] if s["kind"] == "scatter"][0]
+        self.assertEqual(measured["x"], [r["alpha_deg"] for r in d["runs"]])
+
+    def test_figure_33_draws_the_curve_down_to_root_3_over_2(self):
+        ax = self.draw("figure_33.py")[0]
+        d = fixture("figure-33")
+        c = ax["series"][0]
+        self.assertEqual(c["y"], [p["value"] for p in d["curve"]])
+        self.assertAlmostEqual(min(c["y"]), math.sqrt(3) / 2, places=9)
+        self.assertEqual(c["x"][c["y"].index(min(c["y"]))], 60.0)
+
+    def test_figure_35_draws_the_spoke_integrals_against_the_scale(self):
+        ax = self.draw("figure_35.py")[0]
+        runs = fixture("figure-35")["runs"]
+        m = [s for s in ax["series"] if s["label"].startswith("measured")][0]
+        self.assertEqual(m["y"], [r["integral_lo"] for r in runs])
+        for x, r in zip(m["x"], runs):
+            a = math.pi / r["n"]
+            self.assertAlmostEqual(x, 1 / a * math.log(1 / a))
+        ln2 = [s for s in ax["series"] if s["label"].startswith("ln 2")][0]
+        self.assertAlmostEqual(ln2["y"][-1], math.log(2) * m["x"][-1])
+
+    def test_kappa_sweep_draws_one_panel_per_input_and_the_bisection_brackets(self):
+        axes = self.draw("kappa_sweep.py")
+        d = fixture("kappa-sweep")
+        inputs = sorted({r["input"] for r in d["runs"]})
+        for ax, inp in zip(axes, inputs):
+            self.assertEqual(ax["title"], inp)
+            ok = [r for r in d["runs"] if r["input"] == inp and r["outcome"] == "ok" and r["steiner_points"] is not None]
+            lines = [s for s in ax["series"] if s["kind"] == "line"]
+            self.assertEqual(sum(len(s["x"]) for s in lines), len(ok))
+        rows = [r for r in fixture("kappa-bisect")["rows"] if r["terminating_deg"] is not None and r["failing_deg"] is not None]
+        brackets = axes[len(inputs)]["series"]
+        self.assertEqual([s["x"] for s in brackets], [[r["terminating_deg"], r["failing_deg"]] for r in rows])
+
+    def test_grading_ratios_draw_every_check_beside_the_bound(self):
+        ax = self.draw("grading_ratios.py")[0]
+        rows = [r for r in fixture("grading-ratios")["rows"] if r["worst_ratio"]]
+        pts = sorted((y, x) for s in ax["series"] if s["kind"] == "scatter" for x, y in zip(s["x"], s["y"]))
+        self.assertEqual([x for _, x in pts], [r["worst_ratio"] for r in rows])
+        self.assertEqual(ax["xscale"], "log")
+        self.assertTrue(all(x <= 1 for _, x in pts))
+
+    def test_figure_7_threshold_draws_every_probe_and_the_closed_forms(self):
+        ax = self.draw("figure_07_threshold.py")[0]
+        d = fixture("recursion-1-threshold")
+        probes = sum(len(b["probes"]) for b in d["bisections"]) + len(d["runs"])
+        pts = sum(len(s["x"]) for s in ax["series"] if s["kind"] == "scatter")
+        self.assertEqual(pts, probes)
+        closed = sorted(s["x"][0] for s in ax["series"] if s["label"].startswith("closed form"))
+        self.assertEqual(closed, sorted(b["closed_form_deg"] for b in d["bisections"]))
+        thesis = [s for s in ax["series"] if s["label"].startswith("thesis")][0]
+        self.assertAlmostEqual(thesis["x"][0], math.degrees(math.asin(1 / math.sqrt(73))))
+
     def test_an_unknown_schema_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
             bad = os.path.join(d, "bad.json")
