@@ -18,6 +18,7 @@ struct SuiteArgs {
   suite::RunOptions run;
   std::string shard = "0/1";
   bool quiet = false;
+  std::vector<std::string> defines;
   bool progress = false;
   bool quick = false;
 };
@@ -48,6 +49,9 @@ void add_suite_command(CLI::App& app, Runner& run) {
   sub->add_flag("--quick", args->quick,
                 "Apply each study's \"quick\" overrides (smaller inputs and grids: the same studies in minutes)");
   sub->add_option("--drlab", args->run.drlab, "The drlab executable the steps run (default: this one)");
+  sub->add_option("--define", args->defines,
+                  "NAME=VALUE: ${NAME} in the configuration's file inputs becomes VALUE (data outside the "
+                  "repository, e.g. --define SUPERIOR=../shared/data/superior.poly); repeatable");
   sub->add_flag("--quiet", args->quiet, "Print nothing but errors");
   sub->add_flag("--progress", args->progress,
                 "A progress line on stderr (done/total, failures, ETA); default: when stderr is a terminal");
@@ -66,6 +70,14 @@ void add_suite_command(CLI::App& app, Runner& run) {
     } catch (const std::invalid_argument& e) {
       std::cerr << "drlab suite: " << e.what() << '\n';
       return kExitBadInput;
+    }
+    for (const std::string& d : args->defines) {
+      const auto eq = d.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::cerr << "drlab suite: --define " << d << ": expected NAME=VALUE\n";
+        return kExitBadInput;
+      }
+      known.defines[d.substr(0, eq)] = d.substr(eq + 1);
     }
     const suite::Config config = suite::load_config(args->config, known, args->quick);  // InputError: exit 2
     args->run.shard = shard;

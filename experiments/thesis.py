@@ -676,6 +676,84 @@ def figure_35(cases, figs, claims):
                all(r["half_edge_bound_passed"] for r in rows), "certified integrals (verify theorem-7.2.2)", {})
 
 
+def lake_superior(summary, cases, figs, claims):
+    """Figures 1 and 30 on the thesis's own Lake Superior (the superior-* studies, which run only
+    with drlab suite --define SUPERIOR=PATH): the lake alone (regions) beside the thesis's domain
+    Omega (the coastline in a rectangle of margin M, meshed whole), with the counts the thesis
+    gives."""
+    skipped = [s["study"] for s in summary.get("skipped_studies") or [] if s.get("study", "").startswith("superior")]
+    rows = []
+    for c in cases:
+        if not c.get("study", "").startswith("superior-"):
+            continue
+        mn, mx = angles(c)
+        rows.append({"study": c["study"], "engine": c["engine"], "augment": c["options"].get("augment", "none"),
+                     "domain": c["options"].get("domain"), "box": c["options"].get("box"), "outcome": c["outcome"],
+                     "case": c["id"], "vertices": metric(c, "counts", "output_vertices"),
+                     "input_vertices": metric(c, "counts", "input_points"), "min_angle_deg": mn, "max_angle_deg": mx,
+                     "theta_star_deg": metric(c, "guarantee", "theta_star_deg")})
+    figs["lake-superior"] = {"what": "Lake Superior itself (drlab suite --define SUPERIOR=PATH): Figures 1 and 30, the "
+                                     "lake only (domain regions) and the thesis's Omega (domain hull, box M)",
+                             "runs": rows, "skipped_studies": skipped}
+    if not rows:
+        return
+
+    def where(r):
+        return "Ω, M = %g" % r["box"] if r["box"] is not None else ("lake only" if r["domain"] == "regions" else "hull")
+
+    for r in (r for r in rows if r["study"] == "superior-figure-1-cdt" or
+              (r["study"] == "superior-figure-1-omega" and r["engine"] == "cdt")):
+        claims.add("superior-figure-1-cdt-angles-%s" % where(r).replace(" ", ""), "Figure 1 (§1.2)", "a Delaunay mesh of Lake Superior "
+                   "has minimum angle around 0.9° and maximum around 177°", "0.9°, 177°",
+                   "%.2f°, %.2f° (%s, %d vertices)" % (r["min_angle_deg"], r["max_angle_deg"], where(r), r["vertices"]),
+                   abs(r["min_angle_deg"] - 0.9) <= 0.5 and abs(r["max_angle_deg"] - 177) <= 2,
+                   "the constrained Delaunay triangulation of the thesis's data (../shared/data/superior.poly), "
+                   "within 0.5° and 2° of the thesis's extremes", {"case": r["case"]})
+    for r in (r for r in rows if r["study"] == "superior-figure-1-quality" or
+              (r["study"] == "superior-figure-1-omega" and r["engine"] != "cdt")):
+        ok = r["outcome"] == "ok" and r["min_angle_deg"] > 14 and r["max_angle_deg"] < 125
+        claims.add("superior-figure-1-quality-%s" % where(r).replace(" ", ""), "Figure 1 (§1.2)", "a quality Delaunay mesh of Lake "
+                   "Superior has all angles greater than 14° and less than 125°", "> 14°, < 125°",
+                   "%.2f°, %.2f° (adaptive-shells, %s, %s)" % (r["min_angle_deg"], r["max_angle_deg"], where(r),
+                                                               r["outcome"]), ok,
+                   "as the thesis says" if ok else
+                   "the hull of the bare coastline has corners sharper than the lake's own (θ* = %.3g°), so §5.6's "
+                   "bound is lower there" % (r["theta_star_deg"] or float("nan")) if r["domain"] == "hull" and
+                   r["box"] is None else
+                   "; ".join(([] if r["min_angle_deg"] > 14 else ["the smallest angle %.2f° is not above 14°" %
+                                                                  r["min_angle_deg"]]) +
+                             ([] if r["max_angle_deg"] < 125 else ["the largest angle %.2f° is not below 125°" %
+                                                                   r["max_angle_deg"]])) +
+                   " on the thesis's data (§5.5 bounds this engine's largest angle by 137.06° only)",
+                   {"case": r["case"]})
+    thesis_counts = {"superior-figure-30-algorithm-2": 6007, "superior-figure-30-shells": 1750}
+    for name, count in thesis_counts.items():
+        mine = [r for r in rows if r["study"] in (name, name + "-omega") and r["outcome"] == "ok"]
+        if not mine:
+            continue
+        omega = [r for r in mine if r["box"] is not None]
+        lake = [r for r in mine if r["box"] is None]
+        near = [r for r in omega if abs(r["vertices"] - count) <= 0.1 * count]
+        what = "Algorithm 2 + adaptive" if "algorithm-2" in name else "adaptive-shells"
+        claims.add(name + "-count", "Figure 30 (§6.1)", "%s meshes the 522-vertex Lake Superior with %d vertices" %
+                   (what, count), "%d" % count,
+                   "Ω: %s; lake only: %s" % (", ".join("%d (M = %g)" % (r["vertices"], r["box"]) for r in omega),
+                                           ", ".join("%d" % r["vertices"] for r in lake)),
+                   bool(near), ("within 10 %% of the thesis's count at M = %s (the thesis does not give M, so the "
+                                "criterion is some M of the grid); the lake alone needs fewer points" %
+                                ", ".join("%g" % r["box"] for r in near)) if near else
+                   "no margin M of the grid comes within 10 % of the thesis's count", {})
+    for r in rows:
+        if r["study"].startswith("superior-figure-30") and r["outcome"] == "ok" and r["theta_star_deg"] is not None:
+            want = alpha_deg(r["theta_star_deg"], 26.45)
+            claims.add("%s-min-angle-%s" % (r["study"], where(r).replace(" ", "")), "Figure 30 (§6.1)",
+                       "the minimum output angle is arctan(sin θ*/(2 − cos θ*)) ≈ 14.07° at θ* = 15.02°", "14.07°",
+                       "%.3f° (bound %.3f° at θ* = %.3f°, %s, %s)" % (r["min_angle_deg"], want, r["theta_star_deg"],
+                                                                     r["engine"], where(r)),
+                       r["min_angle_deg"] >= want - 1e-9 and abs(r["min_angle_deg"] - 14.07) < 0.05,
+                       "Lake Superior itself; the smallest angle sits at the bound", {"case": r["case"]})
+
+
 def runner_overhead(summary, cases, figs):
     fr = [c["runner"]["overhead_s"] / c["runner"]["case_wall_s"] for c in cases
           if c.get("runner") and c["runner"].get("case_wall_s")]
@@ -709,6 +787,7 @@ def main():
     figs, claims = {}, Claims()
     recursion_1_threshold(summary, cases, figs, claims)
     kappa_bisections(summary, figs, claims)
+    lake_superior(summary, cases, figs, claims)
     for f in (figure_1, figures_5_8, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
               grading_ratios, figure_35):
         f(cases, figs, claims)

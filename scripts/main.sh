@@ -17,7 +17,21 @@
 # --miller-split midpoint on cdt+bra-all's augmented PSLG (results/main/INPUT+bra-all/
 # miller-midpoint, logged: Theorem 6.2.3 per event). results/main/
 # summary.json lists them all. Exits non-zero when a run that ended `ok` fails verification.
+#
+#   bash scripts/main.sh [--superior PATH/superior.poly]
+#
+# --superior adds the thesis suite's Lake Superior studies on the thesis's own data (its
+# superior-* studies, drlab suite --define SUPERIOR=PATH; ../shared/data/superior.poly where the
+# shared data is); without it they are listed as skipped in results/thesis/summary.json.
 set -euo pipefail
+SUPERIOR=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --superior) SUPERIOR=$(realpath "$2"); shift 2 ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    *) echo "main.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
@@ -164,13 +178,16 @@ echo "per-event checks: $OUT/events.md (and events.json)"
 # The thesis suite (README, "The thesis suite"): every study of experiments/thesis.json through
 # drlab suite into results/thesis/, then the figure data and the claims table (claims.md).
 rm -rf results/thesis
-"$DRLAB" suite experiments/thesis.json --out results/thesis
-/usr/bin/python3 experiments/thesis.py results/thesis > /dev/null
+defines=()
+if [ -n "$SUPERIOR" ]; then defines=(--define "SUPERIOR=$SUPERIOR"); fi
+"$DRLAB" suite experiments/thesis.json --out results/thesis "${defines[@]}"
+/usr/bin/python3 experiments/thesis.py results/thesis --drlab "$DRLAB" > /dev/null
 echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
 # The thesis's figures (plots/README.md), and Figures 1 and 30's meshes coloured by each
 # triangle's smallest angle, the thesis's reference angle (14 degrees) outlined.
 mkdir -p results/thesis/plots
-for f in figure_05_08 figure_22 figure_26 figure_29; do
+for f in figure_05_08 figure_07_threshold figure_22 figure_26 figure_27_28 figure_29 figure_33 figure_35 figure_36_37 \
+         kappa_sweep grading_ratios; do
   /usr/bin/python3 plots/$f.py results/thesis/figures.json --out "results/thesis/plots/${f//_/-}"
 done
 python3 - <<'PY' | while read -r name case; do
@@ -179,6 +196,11 @@ f = json.load(open("results/thesis/figures.json"))["figures"]
 for key in ("figure-1", "figure-30"):
     for r in f[key]["runs"]:
         print("%s-%s%s %s" % (key, r["engine"], "+" + r["augment"] if r.get("augment") not in (None, "none") else "", r["case"]))
+# Lake Superior itself (--superior): Figure 30's two meshes, lake only and in Omega at M = 0.02.
+for r in f.get("lake-superior", {}).get("runs", []):
+    if r["study"].startswith("superior-figure-30") and r["outcome"] == "ok" and r["box"] in (None, 0.02):
+        print("superior-%s%s-%s %s" % (r["engine"], "+" + r["augment"] if r["augment"] != "none" else "",
+                                       "omega" if r["box"] else "lake", r["case"]))
 PY
   /usr/bin/python3 plots/mesh.py "results/thesis/cases/$case/mesh/mesh" --colour-by-angle --min-angle 14 \
     --title "$name" --out "results/thesis/plots/$name.png" >/dev/null

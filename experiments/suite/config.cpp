@@ -257,6 +257,25 @@ class Parser {
   }
 
   void study(const json& given, const json::json_pointer& p, Config& c, std::set<std::string>& names) {
+    // "requires": the --define names the study's inputs need (data outside the repository);
+    // without them the study is skipped, and the summary says so, rather than the suite failing.
+    if (given.is_object() && given.contains("requires")) {
+      const json& r = given["requires"];
+      if (!r.is_array() || !std::all_of(r.begin(), r.end(), [](const json& x) { return x.is_string(); })) {
+        add(p / "requires", "an array of --define names");
+        return;
+      }
+      std::vector<std::string> missing;
+      for (const json& x : r) {
+        if (known_.defines.count(x.get<std::string>()) == 0) missing.push_back(x.get<std::string>());
+      }
+      if (!missing.empty()) {
+        c.skipped.push_back({{"study", given.value("name", "")},
+                             {"missing_defines", missing},
+                             {"why", "drlab suite --define " + missing.front() + "=VALUE was not given"}});
+        return;
+      }
+    }
     // A study's "quick" sizes are checked on every load, not only under --quick: a broken
     // quick block is found before the day someone needs the short run.
     study(given, p, c, names, quick_);
@@ -281,7 +300,8 @@ class Parser {
 
   void study(const json& given, const json::json_pointer& p, Config& c, std::set<std::string>& names, bool quick) {
     if (!given.is_object()) fail(p, "a study is an object");
-    known_fields(given, p, {"name", "description", "inputs", "engines", "options", "checks", "bisect", "quick"});
+    known_fields(given, p,
+                 {"name", "description", "requires", "inputs", "engines", "options", "checks", "bisect", "quick"});
     json st = given;
     if (given.contains("quick")) {
       if (!given["quick"].is_object()) {
@@ -427,7 +447,35 @@ class Parser {
           add(fp, "a path (string)");
           continue;
         }
-        const std::filesystem::path rel = files[f].get<std::string>();
+        // ${NAME} is replaced by drlab suite --define NAME=VALUE: data that lives outside the
+        // repository (../shared/data) is named on the command line, not written into the file.
+        const std::string given = files[f].get<std::string>();
+        std::string expanded;
+        bool defined = true;
+        for (std::size_t k = 0; k < given.size();) {
+          const std::size_t open = given.find("${", k);
+          if (open == std::string::npos) {
+            expanded += given.substr(k);
+            break;
+          }
+          const std::size_t close = given.find('}', open);
+          if (close == std::string::npos) {
+            add(fp, "an unterminated ${ in " + given);
+            defined = false;
+            break;
+          }
+          const std::string var = given.substr(open + 2, close - open - 2);
+          const auto it = known_.defines.find(var);
+          if (it == known_.defines.end()) {
+            add(fp, "${" + var + "} is not defined (drlab suite --define " + var + "=VALUE)");
+            defined = false;
+            break;
+          }
+          expanded += given.substr(k, open - k) + it->second;
+          k = close + 1;
+        }
+        if (!defined) continue;
+        const std::filesystem::path rel = expanded;
         const std::filesystem::path full =
             rel.is_absolute() ? rel : std::filesystem::path(path_).parent_path() / rel;
         std::ifstream is(full, std::ios::binary);
@@ -437,8 +485,11 @@ class Parser {
         }
         std::ostringstream bytes;
         bytes << is.rdbuf();
-        // The file's bytes decide the case's id: an edited input is a new case.
-        out.push_back({{"file", rel.string()}, {"bytes_hash", fnv1a_hex(bytes.str())}});
+        // The file's bytes decide the case's id, not where --define put it ("path", which the id
+        // leaves out): the same data elsewhere resumes the same cases.
+        json rec{{"file", given}, {"bytes_hash", fnv1a_hex(bytes.str())}};
+        if (expanded != given) rec["path"] = rel.string();
+        out.push_back(std::move(rec));
       }
       return;
     }
@@ -500,8 +551,10 @@ Case make_case(const std::string& study, const json& input, const std::string& e
   k.engine = engine;
   k.options = options;
   k.checks = checks;
+  json where = k.input;
+  where.erase("path");  // a --define'd location (the bytes_hash names the data)
   k.id = fnv1a_hex(
-      json{{"study", k.study}, {"input", k.input}, {"engine", k.engine}, {"options", k.options}, {"checks", k.checks}}
+      json{{"study", k.study}, {"input", where}, {"engine", k.engine}, {"options", k.options}, {"checks", k.checks}}
           .dump());
   return k;
 }

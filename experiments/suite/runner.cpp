@@ -147,7 +147,7 @@ void Scheduler::start_next_step(std::size_t slot) {
   a.case_slot = slot;
   if (f.stage == 0) {
     if (!c.input.contains("generator")) {
-      const fs::path rel = c.input.at("file").get<std::string>();
+      const fs::path rel = c.input.value("path", c.input.at("file").get<std::string>());
       f.input_path = (rel.is_absolute() ? rel : fs::path(cfg_.path).parent_path() / rel).string();
       f.stage = 1;
       start_next_step(slot);
@@ -503,6 +503,7 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
   }
   json summary = summary_of(config, cases, sharded ? std::optional<Shard>(opt.shard) : std::nullopt, runner);
   summary["bisections"] = bisections;
+  summary["skipped_studies"] = config.skipped;
   write_json_atomically(path, summary);
   tally.summary_path = path.string();
   return tally;

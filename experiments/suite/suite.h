@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -70,6 +71,8 @@ struct Bisection {
 struct Known {
   std::vector<std::string> engines;
   std::vector<std::string> families;
+  // drlab suite --define NAME=VALUE: ${NAME} in a file input's path becomes VALUE.
+  std::map<std::string, std::string> defines;
 };
 
 struct Config {
@@ -80,6 +83,8 @@ struct Config {
   std::string hash;  // of the configuration's canonical JSON
   std::vector<Case> cases;
   std::vector<Bisection> bisections;
+  // Studies left out because a --define they require was not given: {study, missing_defines, why}.
+  std::vector<nlohmann::json> skipped;
 };
 
 // The case of the given fields, its id their hash (also a bisection's probes).
