@@ -271,6 +271,54 @@ TEST_F(Suite, ABisectionBracketsTheSwitchAndResumesAndShardsReplayIt) {
   EXPECT_EQ(m.at("bisections"), s.at("bisections"));
 }
 
+// Data outside the repository: ${NAME} in a file input is drlab suite --define NAME=VALUE, and a
+// study that "requires" a name is skipped without it (listed in the summary), not an error. The
+// case id hashes the file's bytes, not its location: the same data elsewhere resumes.
+TEST_F(Suite, DefinedDataRunsAndWithoutItsStudyIsSkippedNotFailed) {
+  const fs::path l_shape = fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly";
+  const fs::path cfg = write("defines.json", R"({
+  "schema": "drlab.suite-config/1",
+  "name": "defines",
+  "studies": [
+    {"name": "ours", "inputs": [{"generator": "ping-pong"}], "engines": ["cdt"], "checks": {"theorems": []}},
+    {"name": "theirs", "requires": ["DATA"], "inputs": [{"file": "${DATA}"}], "engines": ["cdt"],
+     "checks": {"theorems": []}}
+  ]
+})");
+  ASSERT_EQ(suite(cfg, dir_ / "without", "--quiet").status, 0);
+  const json a = read_json(dir_ / "without" / "summary.json");
+  ASSERT_EQ(a.at("cases").size(), 1u);
+  ASSERT_EQ(a.at("skipped_studies").size(), 1u);
+  EXPECT_EQ(a["skipped_studies"][0].at("study"), "theirs");
+  EXPECT_EQ(a["skipped_studies"][0].at("missing_defines"), json::array({"DATA"}));
+
+  ASSERT_EQ(suite(cfg, dir_ / "with", "--quiet --define DATA=" + q(l_shape)).status, 0);
+  const json b = read_json(dir_ / "with" / "summary.json");
+  ASSERT_EQ(b.at("cases").size(), 2u);
+  EXPECT_TRUE(b.at("skipped_studies").empty());
+  const json& row = b["cases"][1];
+  EXPECT_EQ(row.at("input").at("file"), "${DATA}");
+  EXPECT_EQ(row.at("input").at("path"), l_shape.string());
+  EXPECT_EQ(row.at("outcome"), "ok");
+  EXPECT_EQ(row.at("vertices"), 8);  // the L-shape file's eight points, meshed as given (cdt adds none)
+  // The same bytes elsewhere: the same case, resumed.
+  fs::copy_file(l_shape, dir_ / "moved.poly");
+  const Result moved = suite(cfg, dir_ / "with", "--define DATA=" + q(dir_ / "moved.poly"));
+  ASSERT_EQ(moved.status, 0) << moved.out;
+  EXPECT_NE(moved.out.find("(0 run, 2 resumed)"), std::string::npos) << moved.out;
+  // A ${NAME} no --define gives, in a study that does not say it requires it: a configuration
+  // error naming the field.
+  const fs::path bad = write("undefined.json", R"({
+  "schema": "drlab.suite-config/1",
+  "name": "undefined",
+  "studies": [{"name": "s", "inputs": [{"file": "${NOPE}"}], "engines": ["cdt"]}]
+})");
+  const Result r = suite(bad, dir_ / "bad");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("undefined.json:4: /studies/0/inputs/0/file: ${NOPE} is not defined"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 // A step that dies of a signal, and one that hangs past its bound, are their cases' outcomes:
 // the other cases finish, the summary is written, the exit status says a case failed.
 TEST_F(Suite, ACrashingAndAHangingStepAreOutcomesNotTheSuitesEnd) {

@@ -124,8 +124,11 @@ class ThesisSuite(unittest.TestCase):
     def test_the_quick_suite_gives_every_claim_a_verdict_from_its_cases(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "thesis")
+            # Lake Superior's own data where the shared data is (CI has it): the superior-* studies.
+            superior = os.path.join(SOURCE, "..", "shared", "data", "superior.poly")
+            defines = ["--define", "SUPERIOR=" + os.path.abspath(superior)] if os.path.exists(superior) else []
             subprocess.run([DRLAB, "suite", os.path.join(SOURCE, "experiments", "thesis.json"), "--quick", "--out", out,
-                            "--quiet"], check=True)
+                            "--quiet"] + defines, check=True)
             c = claims(out)
             self.assertGreater(len(c), 20)
             for claim in c.values():
@@ -161,6 +164,22 @@ class ThesisSuite(unittest.TestCase):
                 self.assertTrue(runs, key)
                 self.assertTrue(all(r["ratio_upper"] < r["zeta"] for r in runs))
             self.assertEqual(c["figure-33-minimum"]["verdict"], "reproduced")
+            lake = figs["figures"]["lake-superior"]
+            if not defines:
+                self.assertTrue(lake["skipped_studies"])
+                self.assertFalse(lake["runs"])
+                return
+            # Figure 30's counts on the real lake are the superior cases' own vertex counts.
+            counts = {(r["study"], r["box"]): r["vertices"] for r in lake["runs"]}
+            for name in ("superior-figure-30-shells", "superior-figure-30-algorithm-2"):
+                ours = c[name + "-count"]["ours"]
+                self.assertIn("%d (M = 0.02)" % counts[(name + "-omega", 0.02)], ours)
+                self.assertIn("lake only: %d" % counts[(name, None)], ours)
+            # The coastline has 518 vertices; its CDT in the rectangle, the thesis's "522 vertices".
+            for r in lake["runs"]:
+                self.assertEqual(r["input_vertices"], 518, r)
+                if r["engine"] == "cdt":
+                    self.assertEqual(r["vertices"], 522 if r["box"] is not None else 518, r)
 
 
 if __name__ == "__main__":
