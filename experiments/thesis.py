@@ -707,8 +707,12 @@ def lake_superior(summary, cases, figs, claims):
                    "has minimum angle around 0.9° and maximum around 177°", "0.9°, 177°",
                    "%.2f°, %.2f° (%s, %d vertices)" % (r["min_angle_deg"], r["max_angle_deg"], where(r), r["vertices"]),
                    abs(r["min_angle_deg"] - 0.9) <= 0.5 and abs(r["max_angle_deg"] - 177) <= 2,
-                   "the constrained Delaunay triangulation of the thesis's data (../shared/data/superior.poly), "
-                   "within 0.5° and 2° of the thesis's extremes", {"case": r["case"]})
+                   "the constrained Delaunay triangulation of the thesis's data (superior.poly), compared within "
+                   "0.5° and 2°: %s" % ("it matches" if abs(r["min_angle_deg"] - 0.9) <= 0.5 and
+                                        abs(r["max_angle_deg"] - 177) <= 2 else
+                                        "the extremes of a CDT are fixed by the data and the domain, and none of the "
+                                        "lake alone, its hull, or the rectangle gives the thesis's pair (Figure 1 "
+                                        "does not say which domain or triangulation it shows)"), {"case": r["case"]})
     for r in (r for r in rows if r["study"] == "superior-figure-1-quality" or
               (r["study"] == "superior-figure-1-omega" and r["engine"] != "cdt")):
         ok = r["outcome"] == "ok" and r["min_angle_deg"] > 14 and r["max_angle_deg"] < 125

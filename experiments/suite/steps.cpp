@@ -159,9 +159,16 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
     m["diagnostics"] = er.value("diagnostics", json(nullptr));
   }
   // Triangle minimum angles in one-degree bins [k, k + 1), k = 0..59, from the mesh files
-  // (doubles: a description of the output, not a certificate; verify.json certifies).
+  // (doubles: a description of the output, not a certificate; verify.json certifies) -- of a
+  // finished mesh only. A run that stopped (budget-exhausted, precision-floor) wrote the state
+  // at the stop, whose angles describe no output; reading its mesh files (megabytes at a
+  // 20,000-point budget, about 15 ms) would be most of the runner's cost on such a case, and
+  // run.json's angles_deg already gives that state's extremes.
   const fs::path node = fs::path(mesh_dir) / "mesh.node";
-  if (fs::exists(node) && fs::exists(fs::path(mesh_dir) / "mesh.ele")) {
+  const std::string status = run.is_object() ? run.value("status", "") : "";
+  if (!status.empty() && status != "ok") {
+    m["min_angle_histogram"] = {{"not_computed", "the run ended " + status + ", not ok: its mesh is the state at the stop"}};
+  } else if (fs::exists(node) && fs::exists(fs::path(mesh_dir) / "mesh.ele")) {
     std::vector<std::uint64_t> bins(60, 0);
     double lo = 180, hi = 0;
     try {
