@@ -66,3 +66,34 @@ def arguments(doc):
     ap.add_argument("--out", required=True, help="output prefix: writes OUT.png and OUT.pdf")
     ap.add_argument("--summary-json", help="also write what was drawn (schema drlab.thesis-plot/1)")
     return ap.parse_args()
+
+
+def optimality_figure(curve, runs, x, xlabel, left, right, titles):
+    """Figures 27-28 and 36-37: an optimality constant and its naive form (left), its factors
+    zeta_m and zeta_t (right), against x, each on a log scale, with the runs' measured upper bounds
+    on |P'|/|P''| (left) and |P_m|/|P''|, |P_t|/|P''| (right) overlaid -- filled where the theorem's
+    hypotheses hold, hollow where the ratio was measured without them. `left` and `right` are
+    [(curve field, label, style)]."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    xs = [p[x] for p in curve]
+    for ax, lines, fields in ((axes[0], left, [("ratio_upper", "|P'|/|P''|", "o")]),
+                              (axes[1], right, [("on_segments_upper", "|P_m|/|P''|", "^"),
+                                                ("circumcenters_upper", "|P_t|/|P''|", "s")])):
+        for field, label, style in lines:
+            ax.plot(xs, [p[field] for p in curve], style, label=label)
+        for field, what, marker in fields:
+            for applicable, how in ((True, "certified"), (False, "hypothesis not met")):
+                rs = [r for r in runs if r.get("applicable", True) == applicable and r.get(field) is not None]
+                if rs:
+                    colour = "C2" if marker == "o" else "C3"
+                    ax.scatter([r[x] for r in rs], [r[field] for r in rs], s=14, marker=marker,
+                               facecolors=colour if applicable else "none", edgecolors=colour,
+                               label="measured %s (%s)" % (what, how))
+        ax.set_yscale("log")
+        ax.set_xlabel(xlabel)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("|P'| / |P''| bound")
+    axes[1].set_ylabel("factor of zeta")
+    axes[0].set_title(titles[0])
+    axes[1].set_title(titles[1])
+    return fig, axes
