@@ -11,6 +11,9 @@ reads DIR/summary.json (drlab.suite-summary/1) and every case's case.json
     DIR/claims.json    drlab.thesis-claims/1: every claim -- where in the thesis, its value,
                        our value, "reproduced" or "differs", and why
     DIR/claims.md      the same as a Markdown table (stdout too)
+    DIR/tables.md      the empirical tables: Steiner points and minimum angle against kappa per
+                       engine, the largest terminating kappa per input and engine (bisection),
+                       the worst grading ratio beside each theorem's constant
 
 Every "ours" value is computed here from the suite's JSON; the thesis's values are quoted
 with their place. A claim that does not reproduce is listed with its evidence, never dropped.
@@ -769,6 +772,70 @@ def runner_overhead(summary, cases, figs):
                                "p90_fraction": fr[int(0.9 * (len(fr) - 1))] if fr else None, "cases": len(fr)}
 
 
+def tables(figs):
+    """The empirical tables of issue #13, as Markdown: Steiner points and minimum angle against
+    kappa per engine and input, the largest terminating kappa per input and engine (bisection),
+    and the worst observed grading ratio beside each theorem's constant."""
+    out = []
+    sweep = figs.get("kappa-sweep") or {}
+    grid = sweep.get("grid_deg") or []
+    if sweep.get("runs"):
+        out += ["## Steiner points / minimum angle against κ", "",
+                "Each cell: Steiner points / smallest angle (°) of an ok run, or the outcome of one that did not end ok.",
+                ""]
+        for inp in sorted({r["input"] for r in sweep["runs"]}):
+            out += ["### " + inp, "", "| engine | " + " | ".join("κ = %g°" % k for k in grid) + " |",
+                    "| --- |" + " --- |" * len(grid)]
+            for e in sorted({r["engine"] for r in sweep["runs"] if r["input"] == inp}):
+                cells = []
+                for k in grid:
+                    r = next((r for r in sweep["runs"] if r["input"] == inp and r["engine"] == e and r["kappa_deg"] == k),
+                             None)
+                    if r is None:
+                        cells.append("")
+                    elif r["outcome"] == "ok":
+                        cells.append("%s / %.2f" % (r["steiner_points"], r["min_angle_deg"]))
+                    else:
+                        cells.append(r["outcome"])
+                out.append("| %s | %s |" % (e, " | ".join(cells)))
+            out.append("")
+    bis = (figs.get("kappa-bisect") or {}).get("rows") or []
+    if bis:
+        engines = sorted({r["engine"] for r in bis})
+        out += ["## The largest κ that terminates (bisection)", "",
+                "[terminating, failing) in degrees: the run ends ok at the first, not at the second (budget-exhausted or "
+                "precision-floor, within the study's Steiner-point budget); `fails at` / `ok at` when the range's end "
+                "already decides.", "", "| input | " + " | ".join(engines) + " |", "| --- |" + " --- |" * len(engines)]
+        for inp in sorted({r["input"] for r in bis}):
+            cells = []
+            for e in engines:
+                r = next((r for r in bis if r["input"] == inp and r["engine"] == e), None)
+                if r is None:
+                    cells.append("")
+                elif r["status"] in ("bracketed", "probe-limit"):
+                    cells.append("[%.2f, %.2f)" % (r["terminating_deg"], r["failing_deg"]))
+                elif r["status"] == "fails-at-low":
+                    cells.append("fails at %g" % r["failing_deg"])
+                elif r["status"] == "terminates-at-high":
+                    cells.append("ok at %g" % r["terminating_deg"])
+                else:
+                    cells.append(r["status"])
+            out.append("| %s | %s |" % (inp, " | ".join(cells)))
+        out.append("")
+    gr = (figs.get("grading-ratios") or {}).get("rows") or []
+    if gr:
+        out += ["## Worst observed grading ratio against each theorem's constant", "",
+                "| engine | check | applicable runs | passed | worst ratio | empirical constant | thesis constant | "
+                "worst input |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        fmt = lambda v: "" if v is None else "%.4g" % v
+        for r in gr:
+            out.append("| %s | %s | %d | %d | %s | %s | %s | %s |" % (r["engine"], r["check"], r["runs"], r["passed"],
+                                                                    fmt(r["worst_ratio"]), fmt(r["empirical_constant"]),
+                                                                    fmt(r["thesis_constant"]), r["worst_input"] or ""))
+        out.append("")
+    return "\n".join(out)
+
+
 def markdown(claims):
     out = ["| claim | where | thesis | ours | verdict | why |", "| --- | --- | --- | --- | --- | --- |"]
     for r in claims.rows:
@@ -808,7 +875,9 @@ def main():
     md = markdown(claims)
     with open(os.path.join(args.dir, "claims.md.tmp"), "w") as f:
         f.write(md)
-    for name in ("figures.json", "claims.json", "claims.md"):
+    with open(os.path.join(args.dir, "tables.md.tmp"), "w") as f:
+        f.write("# The thesis suite's empirical tables\n\n" + tables(figs))
+    for name in ("figures.json", "claims.json", "claims.md", "tables.md"):
         os.replace(os.path.join(args.dir, name + ".tmp"), os.path.join(args.dir, name))
     sys.stdout.write(md)
 

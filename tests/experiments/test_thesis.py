@@ -164,6 +164,12 @@ class ThesisSuite(unittest.TestCase):
                 self.assertTrue(runs, key)
                 self.assertTrue(all(r["ratio_upper"] < r["zeta"] for r in runs))
             self.assertEqual(c["figure-33-minimum"]["verdict"], "reproduced")
+            # The empirical tables: each bracket of the largest terminating kappa is the bisection's.
+            with open(os.path.join(out, "tables.md")) as f:
+                tables = f.read()
+            for b in summary["bisections"]:
+                if b["study"] == "kappa-bisect" and b["status"] == "bracketed":
+                    self.assertIn("[%.2f, %.2f)" % (b["terminating"], b["failing"]), tables)
             lake = figs["figures"]["lake-superior"]
             if not defines:
                 self.assertTrue(lake["skipped_studies"])
