@@ -32,7 +32,9 @@ std::string mesh_text(const drlab::TriMesh& m) {
   drlab::write_mesh((dir / "m").string(), m, "t");
   std::string all;
   for (const char* ext : {".node", ".ele", ".poly"}) {
-    std::ifstream in(dir / ("m" + std::string(ext)), std::ios::binary);
+    std::string name = "m";
+    name += ext;  // appended, not "m" + ...: GCC 12's -Wrestrict misfires on that operator+
+    std::ifstream in(dir / name, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
     all += ss.str();
