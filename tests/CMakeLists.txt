@@ -73,11 +73,12 @@ set_tests_properties(plots.mesh PROPERTIES
   TIMEOUT 300)
 
 # experiments/thesis.py: the thesis suite's figure data and claims table, on hand-made suite
-# directories and on a real run of the quick thesis suite.
+# directories and on a real run of the quick thesis suite (about 25 s of cases in the normal
+# build, ten times that under ASan+UBSan: hence the bound).
 add_test(NAME experiments.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_thesis.py -v)
 set_tests_properties(experiments.thesis PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-  TIMEOUT 600)
+  TIMEOUT 1500)
 
 # experiments/events_table.py: the main job's per-engine table of the per-event checks, against
 # the verify reports of real runs (stdlib unittest on Debian's /usr/bin/python3).
