@@ -853,6 +853,9 @@ def main():
     ap.add_argument("dir", help="the thesis suite's directory (drlab suite experiments/thesis.json --out DIR)")
     ap.add_argument("--drlab", default="build/drlab",
                     help="the drlab binary whose `drlab constants` gives the figures' curves (default build/drlab)")
+    ap.add_argument("--no-curves", action="store_true",
+                    help="leave out the constants' curves (Figures 27-28, 33, 36-37) and their claims, which take "
+                         "about 220 runs of `drlab constants` (the tests of verdicts on hand-made suites)")
     args = ap.parse_args()
     summary, cases = cases_of(args.dir)
     figs, claims = {}, Claims()
@@ -862,7 +865,7 @@ def main():
     for f in (figure_1, figures_5_8, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
               grading_ratios, figure_35):
         f(cases, figs, claims)
-    for f in (figures_27_28, figure_33, figures_36_37):
+    for f in () if args.no_curves else (figures_27_28, figure_33, figures_36_37):
         f(cases, figs, claims, args.drlab)
     runner_overhead(summary, cases, figs)
     context = summary.get("context")

@@ -63,8 +63,11 @@ def recursion_bisection(lo, hi):
                                       {"value": hi, "id": "%016x" % 1, "outcome": "precision-floor"}]}
 
 
-def claims(root):
-    subprocess.run([sys.executable, SCRIPT, root, "--drlab", DRLAB], check=True, stdout=subprocess.DEVNULL)
+def claims(root, curves=False):
+    # The constants' curves (about 220 runs of drlab constants) only where a test reads them: the
+    # verdict tests' hand-made suites have no such studies.
+    subprocess.run([sys.executable, SCRIPT, root, "--drlab", DRLAB] + ([] if curves else ["--no-curves"]), check=True,
+                   stdout=subprocess.DEVNULL)
     with open(os.path.join(root, "claims.json")) as f:
         j = json.load(f)
     assert j["schema"] == "drlab.thesis-claims/1"
@@ -129,7 +132,7 @@ class ThesisSuite(unittest.TestCase):
             defines = ["--define", "SUPERIOR=" + os.path.abspath(superior)] if os.path.exists(superior) else []
             subprocess.run([DRLAB, "suite", os.path.join(SOURCE, "experiments", "thesis.json"), "--quick", "--out", out,
                             "--quiet"] + defines, check=True)
-            c = claims(out)
+            c = claims(out, curves=True)
             self.assertGreater(len(c), 20)
             for claim in c.values():
                 self.assertIn(claim["verdict"], ("reproduced", "differs"))
