@@ -2,7 +2,7 @@
 // finished. Replaying from scratch each round, rather than keeping state, is what makes a
 // resumed, sharded or merged suite see the same search: the probes' values are a function of
 // the outcomes of the probes before them, and those are on disk.
-#include <cmath>
+#include <optional>
 
 #include "experiments/suite/suite_internal.h"
 
@@ -43,7 +43,7 @@ BisectionState replay_bisection(const Bisection& b, std::size_t first_index,
     }
     const std::string outcome = k.value("outcome", "");
     probes.push_back({{"value", value}, {"id", c.id}, {"outcome", outcome}});
-    st.ran.push_back(std::move(c));
+    st.ran.push_back(k);
     return outcome;
   };
   json& r = st.record;

@@ -485,7 +485,7 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
   json bisections = json::array();
   for (const Bisection* b : my_bisections) {
     BisectionState st = replay_bisection(*b, first_probe(*b), finished);
-    for (const Case& c : st.ran) cases.push_back(finished(c));
+    for (json& k : st.ran) cases.push_back(std::move(k));
     for (const Case& c : st.needed) missing.push_back(c.id);
     bisections.push_back(std::move(st.record));
   }

@@ -31,12 +31,14 @@ std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir,
 
 // One bisection (suite.h, Bisection) replayed from its finished probes: `finished` returns a
 // probe's complete case.json or null. `needed` holds the probe(s) to run next (empty: the
-// search is over, or waits on nothing); `ran` the finished probes in order; `record` the
+// search is over, or waits on nothing); `ran` the finished probes' case.json in order (what the
+// summary lists, read once); `record` the
 // summary's entry (status running, bracketed, probe-limit, fails-at-low, terminates-at-high or
 // error; the bracket [terminating, failing]; every probe's value, id and outcome). Probe k of
 // bisection i has index first_index + k.
 struct BisectionState {
-  std::vector<Case> needed, ran;
+  std::vector<Case> needed;
+  std::vector<nlohmann::json> ran;
   nlohmann::json record;
 };
 BisectionState replay_bisection(const Bisection& b, std::size_t first_index,
