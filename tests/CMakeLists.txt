@@ -19,7 +19,7 @@ endfunction()
 foreach(module core kernel inspect mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   # Built apart (below): it makes its inputs with the engines' augmenters.
-  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$|test_golden_reports\\.cpp$")
   if(sources)
     set(libs drlab_core)
     if(module STREQUAL "kernel")
@@ -61,6 +61,11 @@ drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test
 # own logs (the engines make them; the replay and the checks are drlab_verify's alone).
 drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_event_checks.cpp
            LIBS drlab_verify drlab_engines drlab_generators)
+
+# Golden verify reports (issue #21): the engines' golden meshes and logs verified, the reports
+# compared with the frozen ones; the generators only remake the inputs.
+drlab_test(test_verify_golden SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_golden_reports.cpp
+           LIBS drlab_verify drlab_generators)
 
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
 # (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).
