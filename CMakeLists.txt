@@ -115,7 +115,7 @@ target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE C
 
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.
-file(GLOB DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
+file(GLOB_RECURSE DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
 if(DRLAB_VERIFY_SOURCES)
   add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES})
   target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR Threads::Threads)

@@ -1,5 +1,5 @@
 // drlab constants --theta-star D --kappa D [--degree d] [--gamma g] [--alpha a] [--out FILE]: every
-// constant the thesis derives (verify/constants.h), each with its section, formula, whether
+// constant the thesis derives (verify/hypotheses/constants.h), each with its section, formula, whether
 // its hypotheses hold for these parameters and, when not, why — JSON drlab.constants/1 in the
 // envelope of engine/core/envelope.h (docs/constants.md lists the constants).
 #include <iostream>
@@ -8,7 +8,7 @@
 #include "cli/common.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/envelope.h"
-#include "verify/constants.h"
+#include "verify/hypotheses/constants.h"
 
 namespace drlab::cli {
 

@@ -3,14 +3,14 @@
 // input angle θ* of Assumption 2.2.1 and where it is, the largest vertex degree, the
 // smallest distance between disjoint features), and "assumptions": the thesis's input
 // assumptions 2.2.1, 3.2.1, 3.3.3 and 5.4.1 classified with witnesses by the verifier
-// (verify/assumptions.h, its own exact computation, independent of engine/inspect).
+// (verify/hypotheses/assumptions.h, its own exact computation, independent of engine/inspect).
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/envelope.h"
 #include "engine/inspect/pslg_metrics.h"
-#include "verify/assumptions.h"
+#include "verify/hypotheses/assumptions.h"
 
 namespace drlab::cli {
 

@@ -1,11 +1,11 @@
 // drlab lfs INPUT.poly [X,Y ...] [--points FILE] [--augmented AUG.poly] [--integrals [--gap G]]
 // [--out J]: the local feature size lfs(x) (Definition 2.5.1) and the distinct input distance
 // d1(x) (Definition 2.5.5) at each point, computed exactly by the verifier's own geometry
-// (verify/lfs.h), each as a decimal and as the exact rational of its square, with the features
+// (verify/lfs/lfs.h), each as a decimal and as the exact rational of its square, with the features
 // that realise it. With --augmented AUG.poly also lfs'(x), the local feature size relative to
 // the augmented PSLG (P', S') of Chapter IV (Theorems 4.1.2 / 4.2.2 compare the two): the same
 // LfsIndex built on AUG.poly. With --integrals, certified intervals of the thesis's lfs
-// integrals (verify/integrals.h).
+// integrals (verify/lfs/integrals.h).
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -17,9 +17,9 @@
 #include "engine/core/diagnostics.h"
 #include "engine/core/envelope.h"
 #include "engine/core/io.h"
-#include "verify/integrals.h"
-#include "verify/integrals_edges.h"
-#include "verify/lfs.h"
+#include "verify/lfs/integrals.h"
+#include "verify/lfs/integrals_edges.h"
+#include "verify/lfs/lfs.h"
 
 namespace drlab::cli {
 
@@ -113,7 +113,7 @@ void add_lfs_command(CLI::App& app, Runner& run) {
       ->check(CLI::ExistingFile);
   sub->add_flag("--integrals", a->integrals,
                 "Certified intervals of the integral of lfs^-2 over the domain and of lfs^-1 along each input segment "
-                "(verify/integrals.h)");
+                "(verify/lfs/integrals.h)");
   sub->add_option("--gap", a->gap, "Relative gap (upper - lower) / lower at which the integrals stop")
       ->check(CLI::Range(1e-6, 10.0))
       ->capture_default_str();
@@ -247,7 +247,7 @@ void add_lfs_command(CLI::App& app, Runner& run) {
         block["definition"] =
             "integral of 1/lfs_T ds along every edge of the mesh, summed (each edge once); lfs_T(z) is the radius of "
             "the smallest closed disc about z meeting two disjoint features of the mesh itself (its vertices and "
-            "closed edges), Chapter VII eq. (10); each edge integrated to the gap (verify/integrals_edges.h)";
+            "closed edges), Chapter VII eq. (10); each edge integrated to the gap (verify/lfs/integrals_edges.h)";
         block["mesh"] = a->mesh;
         block["edges"] = e.edges;
         block["edges_unfinished"] = e.edges_unfinished;

@@ -8,14 +8,16 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/diagnostics.h"
-#include "verify/theorems.h"
-#include "verify/verify_cli.h"
+#include "verify/registry.h"
+#include "verify/theorems/theorems.h"
+#include "verify/report/verify_cli.h"
 
 namespace drlab::cli {
 
 namespace {
 struct VerifyArgs {
   std::string input, prefix, out, augmented, events, run_json, reproducer;
+  bool list_checks = false, list_markdown = false, list_json = false;
   verify::Options options;
   double min_angle = -1, max_angle = -1;
   double kappa_hat = 0;  // 0: not given
@@ -23,6 +25,10 @@ struct VerifyArgs {
   std::string disc = "open";
 };
 // run.json, read for the engine and its parameters; unreadable or not JSON: exit 2 (InputError).
+std::string read_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 nlohmann::json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   nlohmann::json j = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nlohmann::json();
@@ -43,12 +49,22 @@ void add_verify_command(CLI::App& app, Runner& run) {
   // INPUT, MESH and --out are required except with --reproducer (checked in the run below).
   sub->add_option("input", args->input, "Input PSLG (.poly)")->check(CLI::ExistingFile);
   sub->add_option("mesh", args->prefix, "Mesh prefix: reads PREFIX.node, PREFIX.ele (and PREFIX.poly if present)");
-  auto* out_option = sub->add_option("--out", args->out, "Write the JSON report here");
+  auto* out_option = sub->add_option("--out", args->out, "Also write the JSON report here (the text report is on stdout)");
+  sub->add_flag("--list-checks", args->list_checks,
+                "Print the table of checks (verify/registry.cpp): name, thesis reference, claim, hypotheses in the "
+                "order decided, quantity, constant, file; INPUT and MESH are then not read");
+  sub->add_flag("--markdown", args->list_markdown, "With --list-checks: as the README's Markdown table");
+  sub->add_flag("--json", args->list_json, "With --list-checks: as JSON (drlab.checks/1)");
   sub->add_option("--reproducer", args->reproducer,
                   "Re-check a violation reproducer that a failed per-event check wrote beside its report "
                   "(REPORT.CHECK.reproducer.json), exactly and on its own; INPUT and MESH are then not read")
       ->check(CLI::ExistingFile);
-  sub->footer("Exit status: 0 every check passed; 1 a check failed; 2 bad input, mesh, option or --out (the "
+  sub->footer("When MESH lies in a drlab mesh output directory, its run.json gives the engine, kappa or kappa-hat, "
+              "the disc, the verify mode, the augmented PSLG and augmenter, and the event log; flags given here win, "
+              "and the report's setup.sources says where each came from.\n"
+              "Each check ends in one verdict: holds, FAILS, n/a (a hypothesis fails: which, where, the witness), "
+              "measured (no verdict, and why) or undecided (an exact decision exceeded its budget).\n"
+              "Exit status: 0 no check FAILS; 1 a check FAILS; 2 bad input, mesh, run.json, option or --out (the "
               "message, on stderr, names the file and line or the option and its range).");
   sub->add_flag("--constrained", args->options.constrained,
                 "Constrained mode: only edges off input segments must be locally Delaunay (no diametral test)");
@@ -67,7 +83,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(real_in(0, 1));
   std::string theorem_names = "output (all)";
-  for (const verify::TheoremCheck& t : verify::theorem_checks()) theorem_names += ", " + std::string(t.name);
+  for (const verify::TheoremCheck* t : verify::theorem_checks()) theorem_names += ", " + t->name;
   sub->add_option("--theorems", args->options.theorems,
                   "Theorem checks after the basic ones, comma-separated: " + theorem_names +
                       " (README, \"Theorem checks\")")
@@ -86,7 +102,8 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "and disc come from DIR/run.json unless given")
       ->check(CLI::ExistingFile);
   sub->add_option("--run", args->run_json,
-                  "The run.json of the run that made the mesh (default: run.json beside --events, when present)")
+                  "The run.json of the run that made the mesh (default: run.json beside MESH when MESH is a drlab "
+                  "mesh output, else beside --events)")
       ->check(CLI::ExistingFile);
   sub->add_option("--engine", args->options.engine,
                   "The engine that made the mesh and the log (drlab engines), when not read from run.json");
@@ -98,7 +115,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
                   "(Corollary 2.5.7's count check)")
       ->check(real_in(0, 60));
   sub->add_option("--integral-gap", args->options.integral_gap,
-                  "Relative gap of the certified lfs integrals the count checks read (verify/integrals.h)")
+                  "Relative gap of the certified lfs integrals the count checks read (verify/lfs/integrals.h)")
       ->capture_default_str()
       ->check(real_in(1e-6, 10));
   sub->add_option("--integral-seconds", args->options.integral_seconds,
@@ -120,47 +137,150 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(real_in(0, 1e6));
   auto* disc_option = sub->get_option("--disc");
-  run = [args, min_angle, max_angle, disc_option, out_option]() {
+  auto* constrained_option = sub->get_option("--constrained");
+  auto* engine_option = sub->get_option("--engine");
+  auto* augmenter_option = sub->get_option("--augmenter");
+  run = [args, min_angle, max_angle, disc_option, out_option, constrained_option, engine_option,
+         augmenter_option]() {
+    if (args->list_checks) {
+      if (args->list_json) std::cout << verify::checks_json().dump(2) << "\n";
+      else if (args->list_markdown) std::cout << verify::checks_markdown();
+      else std::cout << verify::checks_text();
+      return 0;
+    }
     // --out given (even as ''): checked like every command's output path, exit 2 naming it.
     const bool out_given = out_option->count() > 0;
     if (!args->reproducer.empty()) {
       if (out_given) check_output_file(args->out);
       return verify::run_reproducer_command(args->reproducer, args->out, std::cout, std::cerr);
     }
-    if (args->input.empty() || args->prefix.empty() || !out_given) {
+    if (args->input.empty() || args->prefix.empty()) {
       Diagnostics d;
-      d.add("drlab verify", 0, "INPUT, MESH and --out are required (or --reproducer FILE)");
+      d.add("drlab verify", 0, "INPUT and MESH are required (or --reproducer FILE, or --list-checks)");
       throw InputError(std::move(d));
     }
-    check_output_file(args->out);  // an unusable --out is exit 2 before any work
+    if (out_given) check_output_file(args->out);  // an unusable --out is exit 2 before any work
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
     (void)load_pslg(args->input);
     if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
-    // The run's own record (run.json) says which engine made the mesh, at which angle and with
-    // which diametral disc: what the per-event checks' hypotheses need. Options given on the
-    // command line win.
+    // The run's own record (run.json) says which engine made the mesh, at which angle, with which
+    // diametral disc, verify mode and augmented PSLG, and where its event log is: what the
+    // theorem checks' hypotheses need. Options given on the command line win; setup.sources
+    // says where each value came from.
+    nlohmann::json sources = nlohmann::json::object();
+    const auto source = [&](const char* what, const std::string& from) { sources[what] = from; };
+    std::filesystem::path run_dir;
     std::string run_json = args->run_json;
+    if (run_json.empty()) {
+      // MESH_PREFIX inside a drlab mesh output directory: its run.json names this mesh's files.
+      const std::filesystem::path prefix(args->prefix);
+      const auto beside = prefix.parent_path() / "run.json";
+      if (std::filesystem::is_regular_file(beside)) {
+        const nlohmann::json run = read_json_file(beside.string());
+        const auto files = run.find("files");
+        if (files != run.end() && files->is_object() && files->value("node", nlohmann::json()).is_string() &&
+            files->at("node").get<std::string>() == prefix.filename().string() + ".node") {
+          run_json = beside.string();
+        }
+      }
+    }
     if (run_json.empty() && !args->events.empty()) {
       const auto beside = std::filesystem::path(args->events).parent_path() / "run.json";
       if (std::filesystem::exists(beside)) run_json = beside.string();
     }
     if (!run_json.empty()) {
+      run_dir = std::filesystem::path(run_json).parent_path();
       const nlohmann::json run = read_json_file(run_json);
-      const std::string engine = run.value("engine", "");
-      if (args->options.engine.empty()) args->options.engine = engine;
-      const auto& par = run.contains("parameters") ? run.at("parameters") : nlohmann::json::object();
+      const auto str = [](const nlohmann::json& j, const char* k) {
+        const auto it = j.find(k);
+        return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+      };
+      const std::string engine = str(run, "engine");
+      if (engine_option->count() == 0 && !engine.empty()) {
+        args->options.engine = engine;
+        source("engine", run_json);
+      } else if (engine_option->count() > 0) {
+        source("engine", "--engine");
+      }
+      const std::string used = args->options.engine;
+      const auto& par = run.contains("parameters") && run.at("parameters").is_object() ? run.at("parameters")
+                                                                                       : nlohmann::json::object();
       if (par.contains("min_angle_deg") && par.at("min_angle_deg").is_number()) {
         const double angle = par.at("min_angle_deg").get<double>();
-        const bool adaptive = engine.rfind("adaptive", 0) == 0 || engine == "miller";
-        if (adaptive && args->kappa_hat == 0) args->kappa_hat = angle;
-        if (!adaptive && args->kappa == 0 && engine.rfind("ruppert", 0) == 0) args->kappa = angle;
+        const bool adaptive = used.rfind("adaptive", 0) == 0 || used == "miller";
+        if (adaptive && args->kappa_hat == 0) {
+          args->kappa_hat = angle;
+          source("kappa_hat_deg", run_json);
+        }
+        if (!adaptive && args->kappa == 0 && used.rfind("ruppert", 0) == 0) {
+          args->kappa = angle;
+          source("kappa_deg", run_json);
+        }
       }
       if (disc_option->count() == 0 && par.contains("disc") && par.at("disc").is_string()) {
         args->disc = par.at("disc").get<std::string>();
+        source("disc", run_json);
+      }
+      // The verify mode of the engine's registry row (constrained for cdt, miller, chew, cgal).
+      const auto g = run.find("guarantee");
+      if (constrained_option->count() == 0 && g != run.end() && g->is_object() && str(*g, "verify_mode") == "constrained") {
+        args->options.constrained = true;
+        source("constrained", run_json);
+      }
+      const auto files = run.find("files");
+      if (files != run.end() && files->is_object()) {
+        const std::string aug = str(*files, "augmented");
+        if (args->augmented.empty() && !aug.empty() && std::filesystem::exists(run_dir / aug)) {
+          args->augmented = (run_dir / aug).string();
+          source("augmented", run_json);
+          const std::string name = str(par, "augment");
+          if (augmenter_option->count() == 0 && !name.empty() && name != "none") {
+            args->options.augmenter = name;
+            source("augmenter", run_json);
+          }
+        }
+        const std::string ev = str(*files, "events");
+        if (args->events.empty() && !ev.empty() && std::filesystem::exists(run_dir / ev)) {
+          args->events = (run_dir / ev).string();
+          source("events", run_json);
+        }
+      }
+      // A run that meshed another PSLG than its input (--domain hull, --box): the mesh is of
+      // DIR/domain.poly, and verifying it against the input would report the difference as
+      // defects. Say so instead (exit 2).
+      const std::string domain_file = files != run.end() && files->is_object() ? str(*files, "domain") : "";
+      const auto dom = run.find("domain");
+      const bool changed = dom != run.end() && dom->is_object() &&
+                           (str(*dom, "kind") == "hull" || dom->value("box_points_added", 0) > 0 ||
+                            dom->value("hull_segments_added", 0) > 0);
+      if (changed && !domain_file.empty()) {
+        const auto meshed = run_dir / domain_file;
+        std::error_code ec;
+        if (!std::filesystem::equivalent(meshed, args->input, ec) && read_bytes(meshed) != read_bytes(args->input)) {
+          Diagnostics d;
+          d.add(args->input, 0,
+                "this mesh was made from " + meshed.string() + " (run.json: domain " + str(*dom, "kind") +
+                    (dom->value("box_points_added", 0) > 0 ? " with a bounding box" : "") +
+                    "), not from this input: verify against it: drlab verify " + meshed.string() + " " + args->prefix);
+          throw InputError(std::move(d));
+        }
       }
     }
+    for (const auto& [flag, key] : {std::pair<const char*, const char*>{"--kappa", "kappa_deg"},
+                                   {"--kappa-hat", "kappa_hat_deg"}}) {
+      (void)flag;
+      if (!sources.contains(key) && ((std::string(key) == "kappa_deg" && args->kappa > 0) ||
+                                     (std::string(key) == "kappa_hat_deg" && args->kappa_hat > 0))) {
+        sources[key] = flag;
+      }
+    }
+    if (!args->augmented.empty() && !sources.contains("augmented")) sources["augmented"] = "--augmented";
+    if (!args->events.empty() && !sources.contains("events")) sources["events"] = "--events";
+    if (disc_option->count() > 0) sources["disc"] = "--disc";
+    if (constrained_option->count() > 0) sources["constrained"] = "--constrained";
+    args->options.sources = sources;
     args->options.disc = args->disc == "closed" ? verify::Disc::Closed : verify::Disc::Open;
     if (min_angle->count() > 0) args->options.min_angle_deg = args->min_angle;
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;

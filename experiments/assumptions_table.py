@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The README's "Input assumptions" table: for each examples/*.poly, what `drlab info` says
-about the thesis's input assumptions (its "assumptions" block, verify/assumptions.h).
+about the thesis's input assumptions (its "assumptions" block, verify/hypotheses/assumptions.h).
 Usage: python3 experiments/assumptions_table.py [path/to/drlab]
 
 Every cell comes from the drlab binary's JSON; nothing is typed in."""

@@ -514,7 +514,7 @@ KAPPA_HAT_MAX = math.degrees(math.asin(2 ** (-7 / 6)))  # section 5.8's kappa-ha
 
 
 def constants_at(drlab, theta, kappa, alpha=None):
-    """`drlab constants` (verify/constants.h) at theta*, kappa (and Chapter VII's alpha): name -> value."""
+    """`drlab constants` (verify/hypotheses/constants.h) at theta*, kappa (and Chapter VII's alpha): name -> value."""
     cmd = [drlab, "constants", "--theta-star", repr(theta), "--kappa", repr(kappa)]
     if alpha is not None:
         cmd += ["--alpha", repr(alpha)]
@@ -527,7 +527,7 @@ def constants_at(drlab, theta, kappa, alpha=None):
 
 def optimality_runs(cases, name, check):
     """Per case of a study: the optimality check's measured upper bounds on |P'|/|P''|,
-    |P_m|/|P''|, |P_t|/|P''| beside its zeta's (verify/theorems_counts.cpp), whether the
+    |P_m|/|P''|, |P_t|/|P''| beside its zeta's (verify/theorems/theorems_counts.cpp), whether the
     theorem applied (else measured without the input-shape hypothesis it names)."""
     rows = []
     for c in study(cases, name):
@@ -563,7 +563,7 @@ def optimality_claim(claims, cid, where, what, rows):
                "|P'|/|P''| <= %.3g..%.3g against zeta >= %.3g (at least %.2g x below it) on %d runs, %d of them with "
                "the hypotheses met (certified), %d not certified" % (lo, hi, zlo, slack, len(rows), len(app), len(bad)),
                not bad, "upper bounds on |P'|/|P''| from certified lower bounds on every conforming mesh's size (|P|, "
-               "the segment and area lfs integrals; verify/theorems_counts.cpp); where the augmented input breaks "
+               "the segment and area lfs integrals; verify/theorems/theorems_counts.cpp); where the augmented input breaks "
                "Assumption 5.4.1 or the input Assumption 2.2.1 the ratio is measured without a verdict", {})
 
 

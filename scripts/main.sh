@@ -66,8 +66,8 @@ if g["min_angle_deg"] is not None:
     args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
 if g["max_angle_deg"] is not None:
     args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
-# The theorem checks of verify/theorems.h (README, "Theorem checks"); with an event log, the
-# per-event checks of verify/event_checks.h too (README, "Per-event checks"; engine, kappa and
+# The theorem checks of verify/theorems/theorems.h (README, "Theorem checks"); with an event log, the
+# per-event checks of verify/events/event_checks.h too (README, "Per-event checks"; engine, kappa and
 # disc read from run.json beside the log; results/main/events.md tabulates them).
 events = os.path.join(os.path.dirname(sys.argv[1]), "events.jsonl")
 if os.path.exists(events):

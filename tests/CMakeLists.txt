@@ -52,7 +52,7 @@ foreach(module core kernel inspect mesh verify generators engines cli)
   endif()
 endforeach()
 
-# Chapter IV's theorem checks (verify/theorems_augment.h) on the engines' augmenter outputs:
+# Chapter IV's theorem checks (verify/theorems/augmentation.h) on the engines' augmenter outputs:
 # the engines and generators only make the PSLGs the checks read; drlab_verify itself still
 # links no engine code (test_verify above proves that at link time).
 drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_theorems_augment.cpp

@@ -8,17 +8,78 @@
 #include <thread>
 #include <vector>
 
-#include "verify/angle_bound.h"
-#include "verify/event_checks.h"
-#include "verify/event_log.h"
-#include "verify/event_replay.h"
-#include "verify/theorems.h"
-#include "verify/theorems_augment.h"
-#include "verify/verifier.h"
+#include "verify/mesh/angle_bound.h"
+#include "verify/events/event_checks.h"
+#include "verify/events/event_log.h"
+#include "verify/events/event_replay.h"
+#include "verify/theorems/theorems.h"
+#include "verify/theorems/augmentation.h"
+#include "verify/mesh/verifier.h"
+#include "verify/registry.h"
 
 namespace drlab::verify {
 
 namespace basic {
+
+namespace {
+
+// A mesh check's verdict from its parts: holds when it passed; FAILS when a part counted a
+// defect; undecided when the only parts that did not pass are ones that could not be decided.
+void settle_from_parts(CheckResult& c) {
+  if (c.verdict) return;
+  if (c.passed) {
+    c.verdict = Verdict::Holds;
+    return;
+  }
+  bool defect = false, undecidable = false;
+  if (c.details.is_object() && c.details.contains("parts") && c.details.at("parts").is_array()) {
+    for (const Json& p : c.details.at("parts")) {
+      if (p.value("passed", true)) continue;
+      if (p.value("count", 0) > 0) defect = true;
+      else undecidable = true;
+    }
+  } else {
+    defect = true;
+  }
+  c.verdict = defect || !undecidable ? Verdict::Fails : Verdict::Undecided;
+}
+
+// An n/a or measured result's hypothesis, named as its registry row names it (the row's
+// hypothesis whose requirement the result's opens with), and for an assumption on the input
+// where it fails, with the classification's witness.
+void complete_unmet(CheckResult& c, const InputAssumptions& assumptions) {
+  if (c.verdict != Verdict::NotApplicable && c.verdict != Verdict::Measured) return;
+  Unmet& u = c.unmet;
+  if (const CheckRow* row = find_check(c.name)) {
+    std::size_t best = 0;
+    for (const Hypothesis& h : row->hypotheses) {
+      if (u.requires_.rfind(h.requires_, 0) == 0 && h.requires_.size() > best) {
+        best = h.requires_.size();
+        u.hypothesis = h.name;
+      }
+    }
+    // A requirement the check decided itself, "maximal (the boundary turns right at vertex 4)":
+    // what follows the row's requirement says where.
+    if (best > 0 && u.where.empty() && best < u.requires_.size()) {
+      std::string rest = u.requires_.substr(best);
+      while (!rest.empty() && (rest.front() == ' ' || rest.front() == ':' || rest.front() == ',')) rest.erase(0, 1);
+      if (rest.size() >= 2 && rest.front() == '(' && rest.back() == ')') rest = rest.substr(1, rest.size() - 2);
+      u.where = rest;
+    }
+  }
+  if (u.where.empty() && u.requires_.rfind("Assumption ", 0) == 0 &&
+      u.requires_.find(" of the ") == std::string::npos && u.requires_.find(" or ") == std::string::npos) {
+    const nlohmann::json& a = assumptions.get();
+    const Unmet w = unmet_requirement(u.requires_, &a, u.hypothesis);
+    u.where = w.where;
+    u.witness = w.witness;
+  }
+  if (u.where.empty() && u.requires_.rfind("kappa-hat <=", 0) == 0 && c.details.contains("kappa_hat_deg")) {
+    u.where = "kappa-hat = " + c.details.at("kappa_hat_deg").dump() + " degrees";
+  }
+}
+
+}  // namespace
 
 // =========================================================================================
 
@@ -108,6 +169,7 @@ Report Verifier::run() {
 
   Report report;
   report.checks = {std::move(cpx), std::move(del), std::move(conf), std::move(ang), std::move(hol)};
+  for (CheckResult& c : report.checks) settle_from_parts(c);
   json input_assumptions = nullptr;  // with theorem checks: the input's classification
   std::unique_ptr<LfsIndex> lfs_index;
   if (!theorems.empty() || !event_theorems.empty()) {
@@ -147,7 +209,7 @@ Report Verifier::run() {
     lap("theorem_checks");
   }
   // Issue #12: the event log, replayed with the verifier's own structures, then the per-event
-  // checks on the replay (verify/event_checks.h).
+  // checks on the replay (verify/events/event_checks.h).
   if (opt_.events != nullptr) {
     const EventReplay replay = replay_event_log(in_, mesh_, *opt_.events, opt_);
     lap("event_replay");
@@ -156,13 +218,19 @@ Report Verifier::run() {
     report.checks.push_back(replay.check);
     for (const EventCheck* c : event_theorems) {
       const auto t0 = std::chrono::steady_clock::now();
-      report.checks.push_back(c->run(ei));
+      report.checks.push_back(c->run_event(ei));
       // Marks it for readers that tabulate the per-event checks apart from the output
       // theorems (experiments/events_table.py).
       report.checks.back().details["per_event"] = true;
       timings[std::string(c->name)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     lap("event_checks");
+  }
+  // Every check ends in one verdict (issue #21); the n/a and measured ones name their hypothesis
+  // as the registry does, with the input's witness where it is an assumption on the input.
+  for (CheckResult& c : report.checks) {
+    if (!c.verdict) throw std::logic_error("verify: the check " + c.name + " ended without a verdict");
+    complete_unmet(c, assumptions);
   }
   std::size_t used = 0, boundary = 0;
   for (Index v = 0; v < P_.size(); ++v) used += topo_.vertex_used(v);
@@ -203,6 +271,7 @@ Report Verifier::run() {
         {"domain_area", rational_json(dom_.domain_area2 / 2)},
         {"problems", dom_.problems}}},
       {"input_assumptions", input_assumptions},
+      {"sources", opt_.sources},
       {"timings_s", timings}};
   return report;
 }

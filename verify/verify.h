@@ -3,7 +3,7 @@
 // It sees the input PSLG and the output mesh only as engine/core values (or the files of
 // io.h), never the engine's kernel or triangulation, and decides every geometric question
 // in exact rational arithmetic (GMP) on the coordinates exactly as written; angle bounds
-// are certified with MPFR brackets (verify/angle_bound.h). A check never passes something
+// are certified with MPFR brackets (verify/mesh/angle_bound.h). A check never passes something
 // it could not decide.
 //
 // Checks (thesis Assumption 2.2.2; section 2.1 for Delaunay):
@@ -30,6 +30,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ using Json = nlohmann::ordered_json;
 // a cocircular tie) or the closed one (Triangle's and CGAL's). The engines' --disc.
 enum class Disc { Open, Closed };
 
-struct EventLog;  // verify/event_log.h
+struct EventLog;  // verify/events/event_log.h
 
 struct Options {
   // Constrained mode: only edges not on input segments must be locally Delaunay, and
@@ -70,7 +71,7 @@ struct Options {
   double segment_ulps = 1;
   std::optional<double> min_angle_deg;  // in [0, 180]
   std::optional<double> max_angle_deg;  // in [0, 180]
-  // Theorem checks to run after the basic ones (verify/theorems.h: names of its table, or
+  // Theorem checks to run after the basic ones (verify/theorems/theorems.h: names of its table, or
   // "output" for all); each adds a CheckResult.
   std::vector<std::string> theorems;
   // κ̂ of the adaptive run whose output this is (degrees, in (0, 60]): Lemma 5.5.3's check
@@ -80,7 +81,7 @@ struct Options {
   // 2.5.7's count check applies only to such an output and is reported not applicable without.
   std::optional<double> kappa_deg;
   // Tightest relative gap, and seconds, of the certified integrals the count checks read
-  // (verify/integrals.h). A check starts at a gap of 8 (upper <= 9 x lower) and tightens (x1/4)
+  // (verify/lfs/integrals.h). A check starts at a gap of 8 (upper <= 9 x lower) and tightens (x1/4)
   // only while its claim is undecided: the bounds are so loose that a coarse interval decides.
   double integral_gap = 0.02;
   double integral_seconds = 120;  // per check that integrates (the count checks, theorem-7.2.2)
@@ -88,30 +89,62 @@ struct Options {
   // it reports (count / bound, integral / left side) is the bound at that moment; true refines
   // to integral_gap whatever the verdict, for the tightest ratio the gap gives.
   bool integral_to_gap = false;
-  // Threads for the theorem checks (verify/theorems.h run_theorem_checks; 0: the hardware's):
+  // Threads for the theorem checks (verify/theorems/theorems.h run_theorem_checks; 0: the hardware's):
   // the report is the same for every value, only the wall clock differs.
   unsigned threads = 0;
-  // Chapter IV (verify/theorems_augment.h): the augmented PSLG (P', S') of the input that the
+  // Chapter IV (verify/theorems/augmentation.h): the augmented PSLG (P', S') of the input that the
   // mesh was made from (drlab verify --augmented AUG.poly; not owned, must outlive the call).
   // Theorems 4.1.2 / 4.2.2 apply only with it (they are about it, not about the mesh).
   const Pslg* augmented = nullptr;
   // The augmenter that made it ("" unknown; bra, bra-all, fsa, fsa-all as drlab mesh
   // --augment): its claimed γ (5; (3 + √13)/2 by Claim 4.2.3) is then checked as well.
   std::string augmenter;
-  // Issue #12: the run's event log (verify/event_log.h; drlab verify --events; not owned, must
-  // outlive the call). With it the check "event-replay" replays the log (verify/event_replay.h),
-  // and the per-event checks of `theorems` (verify/event_checks.h: "events", "all" or their
+  // Issue #12: the run's event log (verify/events/event_log.h; drlab verify --events; not owned, must
+  // outlive the call). With it the check "event-replay" replays the log (verify/events/event_replay.h),
+  // and the per-event checks of `theorems` (verify/events/event_checks.h: "events", "all" or their
   // names) run on the replay.
   const EventLog* events = nullptr;
   // The registry name of the engine that made the mesh and the log (drlab verify --engine, or
   // the run.json beside the log): the per-event checks' hypotheses name the algorithm.
   std::string engine;
+  // Where the run's values came from (drlab verify: "run.json path" or the flag), reported as
+  // setup.sources; empty when the caller gave the options directly.
+  nlohmann::json sources = nlohmann::json::object();
+};
+
+// How a check ends (issue #21): exactly one of these, printed first in the text report and
+// as `verdict` in the JSON. `holds` and `FAILS` only where every hypothesis was decided
+// exactly; a check that did not run is never a pass.
+enum class Verdict : std::uint8_t {
+  Holds,          // every hypothesis holds, exactly, and so does the claim
+  Fails,          // every hypothesis holds, exactly, and the claim does not (exit status 1)
+  NotApplicable,  // a hypothesis fails: `unmet` names it, where, with its witness
+  Measured,       // computed, no verdict: `unmet` says why (a hypothesis or a constant missing)
+  Undecided,      // an exact decision exceeded its budget (cells, precision, seconds)
+};
+// "holds", "FAILS", "n/a", "measured", "undecided".
+const char* to_string(Verdict v);
+
+// The hypothesis that keeps a check from a verdict (n/a or measured): its name as the registry
+// lists it (verify/registry.h), what it requires, where it fails, and the witness (ids and
+// coordinates as in the files).
+struct Unmet {
+  std::string hypothesis;  // "Assumption 5.4.1", "engine", "kappa-hat", "mesh", ...
+  std::string requires_;   // the requirement, one line
+  std::string where;       // where it fails, in words
+  Json witness;            // null when there is nothing to point at (an option not given)
+  [[nodiscard]] Json to_json() const;
 };
 
 struct CheckResult {
   std::string name;          // "complex", "delaunay", ...
   std::string what;          // one line: what the check establishes
+  // Not FAILS and not undecided: what `passed` meant before verdicts (an n/a or a measured
+  // check "passes" vacuously). Kept for readers of drlab.verify/2; read `verdict`.
   bool passed = false;
+  // Set by every check (verify_mesh refuses a result without one: std::logic_error).
+  std::optional<Verdict> verdict;
+  Unmet unmet;  // n/a and measured: why there is no verdict
   std::string summary;       // one line: the worst value, for the human summary
   Json worst;      // the worst value(s) found, exact where it matters
   Json witness;    // where: triangle / vertex / segment ids and coordinates
@@ -119,10 +152,22 @@ struct CheckResult {
   [[nodiscard]] Json to_json() const;
 };
 
+// The verdict of a check that decided its claim: FAILS with a failure, else undecided when some
+// decision exceeded its budget, else holds. Sets `passed` to match (no failure, nothing undecided).
+inline void set_decided(CheckResult& r, std::size_t failures, std::size_t undecided) {
+  r.verdict = failures > 0 ? Verdict::Fails : undecided > 0 ? Verdict::Undecided : Verdict::Holds;
+  r.passed = failures == 0 && undecided == 0;
+}
+
 struct Report {
   std::vector<CheckResult> checks;     // complex, delaunay, conformality, angles, holes
   Json setup;                // options, arithmetic, sizes, input problems, timings
+  // Every check passed (holds, n/a or measured): no FAILS and nothing undecided.
   [[nodiscard]] bool passed() const;
+  // Some check FAILS: the only verdict that makes drlab verify exit 1.
+  [[nodiscard]] bool failed() const;
+  // The count line: "12 hold, 0 fail, 17 n/a (Assumption 5.4.1 x9, ...), 2 measured, 0 undecided".
+  [[nodiscard]] std::string count_line() const;
   [[nodiscard]] const CheckResult* find(const std::string& name) const;
   // {"schema": "drlab.verify/2", "context" (engine/core/envelope.h), "what", "passed",
   //  "setup", "checks": [...]}. Version 2: what version 1 called "context" (the options,

@@ -10,7 +10,7 @@
 // The JSON object of `drlab info`, schema "drlab.info/3" (consumers should ignore unknown
 // fields). pslg_info returns the measurements; drlab info puts them in the envelope of
 // engine/core/envelope.h beside "input", the path as given, and adds "assumptions", the
-// verifier's classification of the thesis's input assumptions (verify/assumptions.h; not
+// verifier's classification of the thesis's input assumptions (verify/hypotheses/assumptions.h; not
 // computed here: engine/inspect does not depend on the verifier). Version 2: the provenance
 // block became the envelope's "context". Version 3: the "assumptions" block.
 //   "schema"          "drlab.info/3"
@@ -50,7 +50,7 @@
 //                     {"distance", "kind": "vertex-vertex" | "vertex-segment",
 //                      "vertex": v, and "other_vertex": w or "segment": s}; null when
 //                     there is no such pair (fewer than two points)
-//   "assumptions"     (added by drlab info, not by pslg_info) verify/assumptions.h:
+//   "assumptions"     (added by drlab info, not by pslg_info) verify/hypotheses/assumptions.h:
 //                     {"theta_star_deg", "theta_star", "max_degree", "assumptions": [one object
 //                      per assumption with "name", "holds", "exact", "parts"], "theorems"};
 //                     README.md "Input assumptions"

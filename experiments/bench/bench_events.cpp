@@ -1,7 +1,7 @@
 // The cost of the per-event proof checks (issue #12 (5)): adaptive-shells on the refinement
 // benchmark's 50,000-vertex coastline (`lake`, θ* = 60°), meshed with its event log on, then the
-// log read by the verifier's own reader (verify/event_log.h), replayed with exact structures
-// (verify/event_replay.h) and every per-event check run on it (verify/event_checks.h), in the
+// log read by the verifier's own reader (verify/events/event_log.h), replayed with exact structures
+// (verify/events/event_replay.h) and every per-event check run on it (verify/events/event_checks.h), in the
 // same process. Counters: mesh_s (the run, log included), mesh_nolog_s (the same run without a
 // log), read_s, replay_s, checks_s (from the report's setup.timings_s), and
 // events_over_meshing = (read + replay + checks) / mesh_s, which the issue asks to keep within
@@ -14,7 +14,7 @@
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
 #include "generators/registry.h"
-#include "verify/event_log.h"
+#include "verify/events/event_log.h"
 #include "verify/verify.h"
 
 namespace {

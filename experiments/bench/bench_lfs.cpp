@@ -1,4 +1,4 @@
-// Exact local feature size queries (verify/lfs.h, Definition 2.5.1) on a 50,000-vertex lake
+// Exact local feature size queries (verify/lfs/lfs.h, Definition 2.5.1) on a 50,000-vertex lake
 // (generators' `lake`, islands included): queries per second at random points of the
 // bounding box and at the input's vertices (where the nearest features are incident ones,
 // excluded pair by pair). No competitor: no library we link computes lfs. Issue #11 (7).
@@ -8,7 +8,7 @@
 #include <random>
 
 #include "generators/registry.h"
-#include "verify/lfs.h"
+#include "verify/lfs/lfs.h"
 
 namespace {
 

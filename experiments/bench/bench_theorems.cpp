@@ -2,7 +2,7 @@
 // refinement benchmark's 50,000-vertex coastline (`lake`, θ* = 60°, Ruppert's algorithm at
 // κ = 20.7°: the run that terminates by §3.2) beside the time to mesh it, in the same process
 // (counter `verify_over_meshing`, the issue asks for at most 5); and the certified lfs
-// integrals (verify/integrals.h) at a 1 % gap on the unit square and at 50 % (where the count
+// integrals (verify/lfs/integrals.h) at a 1 % gap on the unit square and at 50 % (where the count
 // checks start) on the coastline's domain. Timings are wall clock of one iteration each; the
 // README quotes the ratios.
 #include <benchmark/benchmark.h>
@@ -12,8 +12,8 @@
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
 #include "generators/registry.h"
-#include "verify/integrals.h"
-#include "verify/lfs.h"
+#include "verify/lfs/integrals.h"
+#include "verify/lfs/lfs.h"
 #include "verify/verify.h"
 
 namespace {

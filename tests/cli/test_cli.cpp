@@ -79,7 +79,7 @@ TEST_F(Cli, HelpOnEverySubcommand) {
   }
 }
 
-// drlab constants (verify/constants.h, docs/constants.md): JSON drlab.constants/1 with every
+// drlab constants (verify/hypotheses/constants.h, docs/constants.md): JSON drlab.constants/1 with every
 // constant's section and, when a hypothesis fails, a null value or applies=false with why_not;
 // an option outside its range is exit 2 naming the range; --out writes the same JSON.
 TEST_F(Cli, ConstantsPrintsSchemaAndRejectsOutOfRange) {
@@ -152,7 +152,7 @@ TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
   EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
 }
 
-// drlab info's "assumptions" block (verify/assumptions.h) on the 30-degree wedge: theta* = 30
+// drlab info's "assumptions" block (verify/hypotheses/assumptions.h) on the 30-degree wedge: theta* = 30
 // at vertex 5 between segments 6 and 5 (counter-clockwise from direction (1, 0): segment 6 runs
 // to (1, 0), segment 5 to (cos 30, sin 30)), so Assumption 3.2.1 fails at (a) with that witness.
 TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
@@ -175,7 +175,7 @@ TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
 
 // Two independent computations of theta* and the largest degree in one `drlab info`: engine/inspect's
 // (min_input_angle, max_degree: kernel predicates, atan2) and the verifier's (assumptions:
-// exact rationals, verify/assumptions.h). They must name the same vertex and agree on the value.
+// exact rationals, verify/hypotheses/assumptions.h). They must name the same vertex and agree on the value.
 TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
   std::vector<std::string> inputs = {example("wedge-30.poly"), example("l-shape.poly")};
   for (const char* f : {"superior", "A", "face", "la"}) {

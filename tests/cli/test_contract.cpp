@@ -460,7 +460,7 @@ TEST_F(Contract, VerifyOnATriangleUsingADuplicateVertexExitsOne) {
   const Result r = run("verify " + in + " " + q(dir_ / "d") + " --constrained --out " + q(dir_ / "v.json"));
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_EQ(r.out.find("type_error"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("FAIL  complex"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAILS     complex"), std::string::npos) << r.out;
   EXPECT_FALSE(read_json(dir_ / "v.json").at("passed"));
 }
 
@@ -477,7 +477,7 @@ TEST_F(Contract, VerifyRejectsADeclaredSegmentThatIsNotAMeshEdge) {
   write("m.poly", "0 2 0 0\n5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n0\n");  // 1-3 is the diagonal: no edge
   const Result r = run("verify " + q(in) + " " + q(dir_ / "m") + " --constrained --out " + q(dir_ / "v.json"));
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("FAIL  conformality"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAILS     conformality"), std::string::npos) << r.out;
   const auto j = read_json(dir_ / "v.json");
   for (const auto& c : j.at("checks")) {
     if (c.at("name") == "conformality") {

@@ -1,6 +1,6 @@
 // The domain is an explicit choice (engine/engines/domain.h): Triangle's regions or the
 // thesis's Ω (the convex hull), optionally in a bounding rectangle. What each choice meshes
-// is checked against the exact verifier's own domain (verify/input_domain.h, computed from
+// is checked against the exact verifier's own domain (verify/mesh/input_domain.h, computed from
 // the PSLG alone), and an empty domain is an input error for every engine (issue #10).
 #include <gtest/gtest.h>
 

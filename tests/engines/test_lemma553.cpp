@@ -75,7 +75,7 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
   std::printf("[ lemma   ] %d angles below 26.45°, smallest margin above the bound %.3g°\n", small, worst_margin);
 }
 
-// The verifier's exact check of the same lemma (verify/theorems.h, lemma-5.5.3) on the
+// The verifier's exact check of the same lemma (verify/theorems/theorems.h, lemma-5.5.3) on the
 // adaptive outputs of the shared inputs: it applies, finds the small angles case (b), and
 // passes; Lake Superior after Algorithm 2 has one angle 1.9e-12 degrees below its tight
 // bound, which the check counts as within rounding (README, "Theorem checks").

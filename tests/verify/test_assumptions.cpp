@@ -1,4 +1,4 @@
-// The input assumptions of the thesis classified with witnesses (verify/assumptions.h): for
+// The input assumptions of the thesis classified with witnesses (verify/hypotheses/assumptions.h): for
 // each assumption and each of its parts, a hand-built PSLG that satisfies it and one that
 // violates that part, with the witness (1-based ids, as the file numbers them) and the value.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 
 #include "engine/core/io.h"
 #include "tests/shared_data.h"
-#include "verify/assumptions.h"
+#include "verify/hypotheses/assumptions.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 // "Constants", Findings). Also: the boxed constraints of the grading proofs hold for the
 // constants the thesis chooses, the output angles agree with engine/core/guarantees.h (a
 // second opinion), and the JSON never carries a NaN or a null without a reason.
-#include "verify/constants.h"
+#include "verify/hypotheses/constants.h"
 
 #include <gtest/gtest.h>
 

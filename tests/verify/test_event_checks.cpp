@@ -1,5 +1,5 @@
-// Issue #12: the verifier's replay of an event log (verify/event_replay.h) and the per-event
-// grading checks on it (verify/event_checks.h). Hand-made logs on the unit square break one
+// Issue #12: the verifier's replay of an event log (verify/events/event_replay.h) and the per-event
+// grading checks on it (verify/events/event_checks.h). Hand-made logs on the unit square break one
 // claim each and must fail exactly the matching part or check; the shipped engines' own logs
 // must replay without a false claim and pass every applicable check.
 #include <gtest/gtest.h>
@@ -18,11 +18,11 @@
 #include "generators/corpus.h"
 #include "generators/params.h"
 #include "generators/registry.h"
-#include "verify/event_checks.h"
-#include "verify/event_log.h"
+#include "verify/events/event_checks.h"
+#include "verify/events/event_log.h"
 #include "verify/verify.h"
-#include "verify/verify_cli.h"
-#include "verify/reproducer.h"
+#include "verify/report/verify_cli.h"
+#include "verify/report/reproducer.h"
 #include "engine/core/io.h"
 #include <filesystem>
 #include <fstream>
@@ -916,7 +916,8 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
       const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
       const CheckResult& replay = check(r, "event-replay");
       EXPECT_TRUE(replay.passed) << family << " " << e.name << "+" << to_string(e.augment) << ": " << replay.summary << "\n" << replay.details.dump(1);
-      for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
+      for (const drlab::verify::EventCheck* cp : drlab::verify::event_checks()) {
+        const drlab::verify::EventCheck& c = *cp;
         const CheckResult& res = check(r, std::string(c.name));
         EXPECT_TRUE(res.passed) << family << " " << e.name << " " << c.name << ": " << res.summary;
         applicable_checks += applicable(res);
@@ -1060,7 +1061,8 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
       const CheckResult replay = check(r, "event-replay");
       ASSERT_TRUE(replay.passed) << "corpus item " << i << " " << engine << "+" << to_string(en.augment) << ": " << replay.summary << "\n"
                                  << replay.details.dump(1);
-      for (const drlab::verify::EventCheck& c : drlab::verify::event_checks()) {
+      for (const drlab::verify::EventCheck* cp : drlab::verify::event_checks()) {
+        const drlab::verify::EventCheck& c = *cp;
         const CheckResult res = check(r, std::string(c.name));
         EXPECT_TRUE(res.passed) << "corpus item " << i << " " << engine << "+" << to_string(en.augment) << " " << c.name << ": " << res.summary;
         applicable_results += applicable(res);

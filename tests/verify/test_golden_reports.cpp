@@ -26,7 +26,7 @@
 
 #include "engine/core/io.h"
 #include "generators/registry.h"
-#include "verify/event_log.h"
+#include "verify/events/event_log.h"
 #include "verify/verify.h"
 
 namespace {

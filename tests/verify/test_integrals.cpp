@@ -1,4 +1,4 @@
-// Certified integrals of lfs (verify/integrals.h): closed forms derived by hand lie inside the
+// Certified integrals of lfs (verify/lfs/integrals.h): closed forms derived by hand lie inside the
 // intervals, holes are excluded (additivity over a partition of the same PSLG's domain), the
 // interval narrows as the gap is tightened, and a budget leaves a wider interval that still
 // contains the value.
@@ -18,8 +18,8 @@
 
 #include <cmath>
 
-#include "verify/integrals.h"
-#include "verify/lfs.h"
+#include "verify/lfs/integrals.h"
+#include "verify/lfs/lfs.h"
 
 namespace {
 
@@ -195,7 +195,7 @@ TEST(CertifiedIntegrals, RefinementOnDemandStopsAtTheVerdictAndContinuesFromTher
 
 }  // namespace
 
-#include "verify/integrals_edges.h"
+#include "verify/lfs/integrals_edges.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Exact local feature size (Definition 2.5.1) and d1 (Definition 2.5.5), verify/lfs.h: the
+// Exact local feature size (Definition 2.5.1) and d1 (Definition 2.5.5), verify/lfs/lfs.h: the
 // R-tree query equals the brute force over every pair of features bit for bit, lfs is
 // 1-Lipschitz exactly, and hand-computed configurations give their values.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "verify/lfs.h"
+#include "verify/lfs/lfs.h"
 
 namespace {
 

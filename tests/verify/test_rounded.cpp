@@ -1,4 +1,4 @@
-// verify/rounded.h must give exactly exact::approx of the Rational corner quantities, and the
+// verify/lfs/rounded.h must give exactly exact::approx of the Rational corner quantities, and the
 // double fast path of AngleBound (compare_enclosure on rounded::cosine_enclosure) exactly the
 // Order of AngleBound::compare whenever it decides -- on adversarial corners: rounding ties
 // (both parities), one unit beyond a tie in the last of 16 components, the gap change at
@@ -14,9 +14,9 @@
 #include <random>
 #include <vector>
 
-#include "verify/angle_bound.h"
+#include "verify/mesh/angle_bound.h"
 #include "verify/exact.h"
-#include "verify/rounded.h"
+#include "verify/lfs/rounded.h"
 
 namespace drlab::verify {
 namespace {
@@ -43,7 +43,7 @@ double ref_len2(const Point2& a, const Point2& b) {
   return ::testing::AssertionFailure() << std::hexfloat << x << " vs " << y;
 }
 
-// verify/rounded.cpp's range: every coordinate 0 or of magnitude in [2^-250, 2^250].
+// verify/lfs/rounded.cpp's range: every coordinate 0 or of magnitude in [2^-250, 2^250].
 bool in_range(const Point2& p) {
   for (double x : {p.x, p.y}) {
     if (x != 0 && !(std::fabs(x) >= 0x1p-250 && std::fabs(x) <= 0x1p250)) return false;

@@ -1,4 +1,4 @@
-// Theorem checks on finished meshes (verify/theorems.h): each passes on a mesh that meets its
+// Theorem checks on finished meshes (verify/theorems/theorems.h): each passes on a mesh that meets its
 // hypotheses, reports itself not applicable (and passes vacuously) where a hypothesis fails,
 // and its measurement fails on a configuration that breaks the claim.
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <utility>
 
 #include "verify/exact.h"
-#include "verify/lfs.h"
+#include "verify/lfs/lfs.h"
 
-#include "verify/theorems.h"
+#include "verify/theorems/theorems.h"
 #include "verify/verify.h"
 
 namespace {

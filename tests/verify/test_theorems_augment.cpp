@@ -1,4 +1,4 @@
-// Chapter IV's theorem checks (verify/theorems_augment.h): they hold on the engines'
+// Chapter IV's theorem checks (verify/theorems/augmentation.h): they hold on the engines'
 // augmenter outputs for generated inputs, and FAIL on hand-built "augmented" PSLGs that break
 // the claimed γ, the corollary's σ, or are no augmentation at all. One example is exactly
 // tight (Theorem 4.1.2's X = Y case with equality), which only exact arithmetic passes.
@@ -9,7 +9,7 @@
 
 #include "engine/engines/augment.h"
 #include "generators/registry.h"
-#include "verify/theorems_augment.h"
+#include "verify/theorems/augmentation.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Chapter VII checks (verify/theorems_ch7.h) and lfs_T (verify/lfs_t.h): lfs_T by the index
+// Chapter VII checks (verify/theorems/theorems_ch7.h) and lfs_T (verify/lfs/lfs_t.h): lfs_T by the index
 // equals the definition by brute force; each check passes on a triangulation that meets it; each
 // measurement fails where its claim is broken (a larger alpha than the mesh's, a non-maximal T,
 // the bounds of a larger n); the spiral mesh meets Mitchell's lemma with equality.
@@ -9,9 +9,9 @@
 #include <stdexcept>
 
 #include "tests/verify/mesh_builders.h"
-#include "verify/constants.h"
-#include "verify/lfs_t.h"
-#include "verify/theorems_ch7.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/lfs/lfs_t.h"
+#include "verify/theorems/theorems_ch7.h"
 #include "verify/verify.h"
 
 namespace {

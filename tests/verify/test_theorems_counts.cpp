@@ -1,4 +1,4 @@
-// The count, angle and Mitchell checks of verify/theorems_counts.h: each holds on a mesh that
+// The count, angle and Mitchell checks of verify/theorems/theorems_counts.h: each holds on a mesh that
 // meets its claim, fails on a hand-built mesh that breaks exactly its bound (the others still
 // hold), comes close to its bound on a tight example, and is not applicable without its
 // hypotheses. Meshes are square grids with "/" diagonals (mesh_builders.h), never the engine's.
@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "tests/verify/mesh_builders.h"
-#include "verify/constants.h"
-#include "verify/theorems.h"
-#include "verify/theorems_counts.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorems.h"
+#include "verify/theorems/theorems_counts.h"
 #include "verify/verify.h"
 
 namespace {
@@ -54,7 +54,7 @@ Report verify_with(const Grid& g, Options o) {
 }
 
 // Corollary 2.5.7 (1) on the unit square (θ* = 90°, d = 2), read at θ* ∧ π/3 (Definition
-// 2.5.3's ρ >= 1, verify/constants.cpp): Theorem 3.2.7's ρ = 1, β = 5 and Theorem 3.3.8's
+// 2.5.3's ρ >= 1, verify/hypotheses/constants.cpp): Theorem 3.2.7's ρ = 1, β = 5 and Theorem 3.3.8's
 // ρ = 1, β = 1 + 5.62 both apply, the first gives the smaller factor. At κ = 5°:
 // C₂ = (1 + 12 sin κ)/(1 − 2√2 sin κ) = 2.715, C₁ = 1 + √2 C₂ = 4.840, factor
 // 2(2(β + C₁) + 3)²/π = 327.5, and ∫ lfs⁻² = 8(1 - ln 2) = 2.455 (test_integrals): the bound is
@@ -215,7 +215,7 @@ TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBr
 // (|P| = 4, ∫_S lfs⁻¹/(6 W(α)) = 8 ln 2/(6 W) ≈ 0.03, ∫ lfs⁻²/(21.5/α + 11.9) ≈ 0.015) the
 // input's four corners win, so the check certifies |P'| <= 4 ζ exactly: the largest grid
 // with (n + 1)² <= 4 ζ holds and the next one is not certified. ζ is computed here from the
-// section's formulas, independently of verify/constants.cpp's.
+// section's formulas, independently of verify/hypotheses/constants.cpp's.
 TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTheSquare) {
   const double a = 8 * M_PI / 180;
   const double h = std::log(2 * std::cos(a)) / a;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "tests/verify/mesh_builders.h"
-#include "verify/angle_bound.h"
+#include "verify/mesh/angle_bound.h"
 #include "verify/verify.h"
 
 namespace drlab::verify {

@@ -8,7 +8,7 @@
 
 #include "engine/core/io.h"
 #include "tests/verify/mesh_builders.h"
-#include "verify/verify_cli.h"
+#include "verify/report/verify_cli.h"
 
 namespace drlab::verify {
 namespace {
@@ -44,8 +44,8 @@ TEST(verifyCli, CleanMeshPassesAndWritesTheReport) {
   const auto j = read_json(dir / "report.json");
   EXPECT_EQ(j.at("schema"), "drlab.verify/2");
   EXPECT_TRUE(j.at("passed"));
-  EXPECT_NE(log.str().find("PASS  complex"), std::string::npos) << log.str();
-  EXPECT_NE(log.str().find("PASS  angles"), std::string::npos);
+  EXPECT_NE(log.str().find("holds     complex"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("holds     angles"), std::string::npos);
 }
 
 TEST(verifyCli, FailedCheckExitsOne) {
@@ -58,7 +58,7 @@ TEST(verifyCli, FailedCheckExitsOne) {
   const int status = run_verify_command((dir / "in.poly").string(), (dir / "out").string(), Options{},
                                         (dir / "report.json").string(), log, log);
   EXPECT_EQ(status, 1);
-  EXPECT_NE(log.str().find("FAIL  delaunay"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("FAILS     delaunay"), std::string::npos) << log.str();
   EXPECT_FALSE(read_json(dir / "report.json").at("passed"));
 }
 

@@ -7,7 +7,7 @@
 
 #include "engine/core/io.h"
 #include "tests/verify/mesh_builders.h"
-#include "verify/input_domain.h"
+#include "verify/mesh/input_domain.h"
 
 namespace drlab::verify {
 namespace {

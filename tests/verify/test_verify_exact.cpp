@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "verify/angle_bound.h"
+#include "verify/mesh/angle_bound.h"
 #include "verify/exact.h"
 
 namespace drlab::verify {

@@ -1,0 +1,57 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+// Claim 6.1.2 (first part): a committed off-center point p of radius r (the shorter piece) has
+// lfs(p) <= gamma r, gamma being that of the gamma-Feature Size Augmenter which §6.1 assumes the
+// off-center splits to be. For concentric-shell splitting the thesis states no gamma (§4.1
+// argues it is "something like" a 6-Bounded Reduction Augmenter, a different kind), so there
+// is no constant to check against: the check measures lfs(p)/r at every committed off-center
+// point -- the smallest gamma the run is consistent with -- and reports it under
+// `measured_without_hypothesis`, with no verdict. (The claim's second part, about the first
+// midpoint that "finishes" an imaginary segment, needs the imaginary input's segments, which
+// the log does not carry.)
+CheckResult claim_6_1_2(const EventCheckInput& in) {
+  const char* name = "claim-6.1.2";
+  const char* what = "lfs(p) <= gamma r for every committed off-center point p of radius r (the shorter piece)";
+  Json details{{"theorem", "Claim 6.1.2"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  std::vector<Case> cases(1);
+  cases[0] = {"committed off-center point", "lfs(p) / r: the gamma it implies", 1};
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::SegmentOffCenter) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    Rational pa, pb;
+    exact::squared_distance(e.p, a, pa);
+    exact::squared_distance(e.p, b, pb);
+    const Point2& near = pa <= pb ? a : b;
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = length_of(e.p, near);
+    cases[0].observe(e, lfs, radius, RhsSpec{e.p, near}, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
+  Json m = cases[0].to_measured_json();
+  m["implied_gamma"] = m["empirical_constant"];
+  details["measured_without_hypothesis"] = m;
+  return measured(name, what, details,
+                        "a stated gamma (Section 6.1 assumes the off-center splits form a gamma-Feature Size "
+                        "Augmenter; the thesis gives no gamma for concentric shells): measured, no verdict");
+}
+
+}  // namespace drlab::verify::per_event

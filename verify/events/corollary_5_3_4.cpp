@@ -1,0 +1,102 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+CheckResult corollary_5_3_4(const EventCheckInput& in) {
+  const char* name = "corollary-5.3.4";
+  const char* what = "a midpoint p (radius r_p) of a segment split because a circumcenter b_{l-1} yielded: along "
+                     "b_{l-1}'s maximal circumcenter sequence r_i < (2 sin kappa-hat)^(l-1-i) sqrt2 r_p, |p - b_i|, "
+                     "|p - a_i| <= eta r_p";
+  Json details{{"theorem", "Corollary 5.3.4"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  double kappa_hat = 0;
+  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  const EventReplay& r = in.replay;
+  const outward::Interval s = sin_enclosure(kappa_hat);
+  const outward::Interval two_s = outward::point(2) * s;
+  const outward::Interval sqrt2 = outward::sqrt(outward::point(2));
+  const outward::Interval eta = outward::point(1) + outward::divide_by_positive(sqrt2, outward::point(1) - two_s);
+  details["eta"] = mid(eta);
+  std::vector<Case> cases(3);
+  cases[0] = {"the yielding circumcenter's radius", "r_{l-1} / (sqrt2 r_p) <= 1", 1};
+  cases[1] = {"each radius along the sequence", "r_i / ((2 sin kappa-hat)^(l-1-i) sqrt2 r_p) < 1", 1};
+  cases[2] = {"each b_i and a_i", "|p - b_i| / r_p, |p - a_i| / r_p <= eta", mid(eta)};
+  std::unordered_map<std::uint64_t, std::size_t> by_step;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) by_step.emplace(in.log.events[i].step, i);
+  LengthComparison cmp;
+  std::size_t midpoints = 0;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint || e.cause != LoggedCause::Yield || !e.has_yield_step) continue;
+    const auto it = by_step.find(e.yield_to_step);
+    if (it == by_step.end() || !is_circumcenter_attempt(in.log.events[it->second])) continue;
+    const LoggedEvent& y = in.log.events[it->second];
+    const std::vector<SequenceLink> seq = circumcenter_sequence(in, it->second);
+    if (seq.size() < 2) continue;
+    ++midpoints;
+    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? y.p : r.points[seq[k].b]; };
+    const auto far_end = [&](std::size_t k) -> const Point2& {
+      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
+    };
+    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
+    const Point2 &sa = r.points[e.sub_a], &sb = r.points[e.sub_b];
+    const outward::Interval rp = length_of(r.points[e.sub_a], r.points[e.sub_b]) * outward::point(0.5);
+    double big = std::max({std::abs(e.p.x), std::abs(e.p.y), std::abs(y.p.x), std::abs(y.p.y)});
+    for (const SequenceLink& l : seq) {
+      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
+      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
+    }
+    const auto witness = [&](std::size_t k, const char* which) {
+      Json w = event_witness(e, outward::Interval{0, 0});
+      w.erase("lfs");
+      w["r_p"] = mid(rp);
+      w["yield_to_step"] = e.yield_to_step;
+      w["sequence_length"] = seq.size();
+      w["element"] = seq.size() - 1 - k;
+      w["which"] = which;
+      return w;
+    };
+    {
+      const outward::Interval rhs = sqrt2 * rp;
+      const outward::Interval lhs = radius(0);
+      const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
+      cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(0, "r_{l-1}"); },
+                             [&] { return lengths_seed(at(0), far_end(0), 1, sa, sb, mid(sqrt2) / 2, false); });
+    }
+    outward::Interval factor = outward::point(1);  // (2 sin kappa-hat)^(l-1-i)
+    for (std::size_t k = 0; k < seq.size(); ++k) {
+      if (k > 0) {
+        factor = factor * two_s;
+        const outward::Interval lhs = radius(k), rhs = factor * sqrt2 * rp;
+        const bool bad = cmp.violated(lhs, rhs, big);
+        cases[1].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(k, "r_i"); }, [&] {
+          return lengths_seed(at(k), far_end(k), 1, sa, sb, mid(factor) * mid(sqrt2) / 2, true);
+        });
+      }
+      for (const Point2* q : {&at(k), seq[k].a == kNoIndex ? nullptr : &r.points[seq[k].a]}) {
+        if (q == nullptr) continue;
+        const outward::Interval lhs = length_of(e.p, *q), rhs = eta * rp;
+        const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
+        cases[2].observe_ratio(e, ratio_of(lhs, rp), bad, [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
+                               [&] { return lengths_seed(e.p, *q, 1, sa, sb, mid(eta) / 2, false); });
+      }
+    }
+  }
+  details["yielded_midpoints"] = midpoints;
+  details["within_rounding"] = cmp.within_rounding;
+  return finish(name, what, std::move(details), cases);
+}
+
+}  // namespace drlab::verify::per_event

@@ -1,0 +1,94 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+// ---- Lemma 2.5.4 ---------------------------------------------------------------------------
+
+CheckResult lemma_2_5_4(const EventCheckInput& in) {
+  const char* name = "lemma-2.5.4";
+  const char* what = "lfs(p) <= (beta + C1)|p - q|, (1 + sqrt2 C2)|p - q| or C2 |p - q| for each committed or "
+                     "attempted point p and its nearest predecessor q, by case";
+  Json details{{"theorem", "Lemma 2.5.4"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return not_applicable(name, what, details, "an input angle (theta*)");
+  const double theta = K::rad(a.at("theta_star_deg").get<double>());
+  const int degree = a.at("max_degree").at("degree").get<int>();
+  const double kappa = K::rad(*in.options.kappa_deg);
+  details["kappa_deg"] = *in.options.kappa_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  // ρ, β from each route whose hypothesis holds at this κ; both claims must hold, so the
+  // check uses the smaller constant of each case.
+  std::optional<double> c_provoked, c_other, c_circ;
+  Json routes = Json::array();
+  const auto route = [&](const char* theorem, const char* assumption, double rho, double beta) {
+    const bool holds = assumption_holds(a, assumption);
+    const std::optional<double> c1 = K::c1_generic(beta, rho, kappa), c2 = K::c2_generic(beta, rho, kappa);
+    Json j{{"theorem", theorem}, {"assumption", assumption}, {"assumption_holds", holds}, {"rho", rho}, {"beta", beta}};
+    j["kappa_max_deg"] = std::isfinite(K::kappa_max_generic(rho)) ? Json(K::deg(K::kappa_max_generic(rho))) : Json(nullptr);
+    j["C1"] = c1 ? Json(*c1) : Json(nullptr);
+    j["C2"] = c2 ? Json(*c2) : Json(nullptr);
+    routes.push_back(j);
+    if (!holds || !c1 || !c2) return;
+    const auto take = [](std::optional<double>& c, double v) { c = c ? std::min(*c, v) : v; };
+    take(c_provoked, beta + *c1);
+    take(c_other, 1 + std::sqrt(2.0) * *c2);
+    take(c_circ, *c2);
+  };
+  const double rho_c = K::rho_cosines(theta, std::max(1, degree));
+  route("Theorem 3.2.7", "Assumption 3.2.1", rho_c, 3 + 2 * rho_c);
+  route("Theorem 3.3.8", "Assumption 3.3.3", K::rho_lengths(theta), K::beta_lengths(theta));
+  details["routes"] = routes;
+  if (!c_provoked) {
+    return not_applicable(name, what, details,
+                          "Assumption 3.2.1 or 3.3.3 with kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence "
+                          "Bound Hypothesis through Theorem 3.2.7 or 3.3.8)");
+  }
+  std::vector<Case> cases(3);
+  cases[0] = {"midpoint, q a midpoint on an adjoining input segment that encroached its subsegment",
+              "lfs(p) <= (beta + C1) |p - q|", *c_provoked};
+  cases[1] = {"midpoint, q not such a midpoint", "lfs(p) <= (1 + sqrt2 C2) |p - q|", *c_other};
+  cases[2] = {"circumcenter (committed, or rejected because it encroaches)", "lfs(p) <= C2 |p - q|", *c_circ};
+  Part radius{"nearest_within_radius", "for a midpoint of a subsegment of radius r, |p - q| <= r (the lemma's second "
+                                       "inequality)"};
+  const EventReplay& r = in.replay;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    const bool midpoint = e.kind == LoggedKind::Midpoint;
+    if ((!midpoint && !is_circumcenter_attempt(e)) || x.nearest == kNoIndex) continue;
+    Case& c = !midpoint ? cases[2]
+              : provokes_as_adjoining_midpoint(in.input, r, x.nearest, e.input_segment, e.sub_a, e.sub_b) ? cases[0]
+                                                                                                         : cases[1];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const Index q = x.nearest;
+    c.observe(
+        e, lfs, sqrt_of(x.nearest_d2), RhsSpec{e.p, r.points[q]}, in.lfs,
+        [&] {
+          Json w = event_witness(e, lfs);
+          w["q"] = point_json(r, q);
+          w["distance"] = sqrt_of(x.nearest_d2).lo;
+          return w;
+        });
+    if (midpoint) {
+      Rational d2, l2;
+      exact::squared_distance(e.p, r.points[q], d2);
+      exact::squared_distance(r.points[e.sub_a], r.points[e.sub_b], l2);
+      if (4 * d2 > l2) radius.add([&] { return event_witness(e, lfs); });
+    }
+  }
+  return finish(name, what, std::move(details), cases, {&radius});
+}
+
+}  // namespace drlab::verify::per_event

@@ -1,0 +1,88 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+CheckResult lemma_5_3_3(const EventCheckInput& in) {
+  const char* name = "lemma-5.3.3";
+  const char* what = "along every circumcenter sequence: r_{i-1} < 2 r_i sin kappa-hat, and |b_{l-1} - b_i|, "
+                     "|b_{l-1} - a_i| < r_{l-1} / (1 - 2 sin kappa-hat)";
+  Json details{{"theorem", "Lemma 5.3.3"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  double kappa_hat = 0;
+  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  const EventReplay& r = in.replay;
+  const outward::Interval s = sin_enclosure(kappa_hat);
+  const outward::Interval one_minus = outward::point(1) - outward::point(2) * s;
+  std::vector<Case> cases(2);
+  cases[0] = {"each link b_{i-1} -> b_i", "r_{i-1} / (2 r_i sin kappa-hat) < 1", 1};
+  cases[1] = {"each b_i, a_i (i >= 1) from the sequence's last b_{l-1}",
+              "|b_{l-1} - b_i| (1 - 2 sin kappa-hat) / r_{l-1} < 1 (and for a_i)", 1};
+  LengthComparison cmp;
+  std::size_t sequences = 0, longest = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    if (!is_circumcenter_attempt(e)) continue;
+    const std::vector<SequenceLink> seq = circumcenter_sequence(in, i);
+    if (seq.size() < 2) continue;
+    ++sequences;
+    longest = std::max(longest, seq.size());
+    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? e.p : r.points[seq[k].b]; };
+    // r_i = |b_i - b_{i-1}| for i >= 1 (the proof's series), r_0 = |b_0 - a_0|.
+    const auto far_end = [&](std::size_t k) -> const Point2& {
+      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
+    };
+    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
+    double big = std::max(std::abs(e.p.x), std::abs(e.p.y));
+    for (const SequenceLink& l : seq) {
+      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
+      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
+    }
+    const auto witness = [&](std::size_t k, const char* which) {
+      Json w = event_witness(e, outward::Interval{0, 0});
+      w.erase("lfs");
+      w["sequence_length"] = seq.size();
+      w["element"] = seq.size() - 1 - k;  // i of b_i
+      w["which"] = which;
+      Json chain = Json::array();
+      for (std::size_t j = 1; j < seq.size(); ++j) chain.push_back(seq[j].b);
+      w["b_ids_backwards"] = chain;
+      return w;
+    };
+    // The link at b_{l-1} (the other links are the last links of their own sequences).
+    {
+      const outward::Interval lhs = radius(1), rhs = outward::point(2) * radius(0) * s;
+      const bool bad = cmp.violated(lhs, rhs, big);
+      cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(1, "link"); },
+                             [&] { return lengths_seed(at(1), far_end(1), 1, at(0), far_end(0), 2 * mid(s), true); });
+    }
+    const outward::Interval bound_num = radius(0);
+    for (std::size_t k = 1; k + 1 < seq.size(); ++k) {  // b_i for i = l-2 .. 1 (i >= 1)
+      for (const Point2* q : {&at(k), &r.points[seq[k].a]}) {
+        const outward::Interval lhs = length_of(e.p, *q) * one_minus;
+        const bool bad = cmp.violated(lhs, bound_num, big);
+        cases[1].observe_ratio(e, ratio_of(lhs, bound_num), bad,
+                               [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
+                               [&] { return lengths_seed(e.p, *q, mid(one_minus), at(0), far_end(0), 1, true); });
+      }
+    }
+  }
+  details["sequences"] = sequences;
+  details["longest_sequence"] = longest;
+  details["within_rounding"] = cmp.within_rounding;
+  return finish(name, what, std::move(details), cases);
+}
+
+}  // namespace drlab::verify::per_event

@@ -1,0 +1,18 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+CheckResult lemma_5_7_2(const EventCheckInput& in) { return augmented_midpoint_lemma(in, false); }
+
+}  // namespace drlab::verify::per_event

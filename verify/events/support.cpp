@@ -1,0 +1,451 @@
+#include "verify/events/support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+namespace {
+
+// ---- Lemmas 5.7.1 and 5.7.2: midpoints after a Chapter IV augmenter --------------------------
+
+// The augmented PSLG (P', S') the engine refined, rebuilt from the log alone: the input's
+// points, then each `augment` operation's point; each input segment replaced by the chain of
+// its augmenting points in order along it. (It is what `drlab mesh --augment` wrote as
+// augmented.poly, but the check needs neither that file nor the engine's code.)
+// The input with the points of the log's splits that `take` selects put on their input
+// segments: each input segment replaced by the chain of those points in order along it.
+template <class Take>
+Pslg input_with_split_points(const EventCheckInput& in, Take take, std::size_t& added) {
+  Pslg g = in.input;
+  g.point_markers.clear();
+  g.point_attributes.clear();
+  g.attributes_per_point = 0;
+  g.segments.clear();
+  g.first_index = 0;
+  std::vector<std::vector<std::pair<Rational, Index>>> on(in.input.segments.size());
+  added = 0;
+  for (const LoggedEvent& e : in.log.events) {
+    if (!take(e) || e.input_segment < 0) continue;
+    const auto s = static_cast<std::size_t>(e.input_segment);
+    Rational d2;
+    exact::squared_distance(in.input.points[in.input.segments[s].a], e.p, d2);
+    on[s].emplace_back(d2, static_cast<Index>(g.points.size()));
+    g.points.push_back(e.p);
+    ++added;
+  }
+  for (std::size_t s = 0; s < in.input.segments.size(); ++s) {
+    std::sort(on[s].begin(), on[s].end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    Index from = in.input.segments[s].a;
+    for (const auto& [d2, v] : on[s]) {
+      g.segments.push_back({from, v, in.input.segments[s].marker});
+      from = v;
+    }
+    g.segments.push_back({from, in.input.segments[s].b, in.input.segments[s].marker});
+  }
+  return g;
+}
+}  // namespace
+
+bool assumption_holds(const nlohmann::json& a, const char* name) {
+  for (const auto& x : a.at("assumptions")) {
+    if (x.at("name") == name) return x.at("holds").get<bool>();
+  }
+  return false;
+}
+
+
+outward::Interval sqrt_of(outward::Interval d2) { return outward::sqrt(d2); }
+
+outward::Interval lfs_of(const EventCheckInput& in, const Point2& p) {
+  const auto [lo, hi] = in.lfs.enclose_lfs(p);
+  return {lo, hi};
+}
+
+Json point_json(const EventReplay& r, Index v) {
+  return Json{{"id", v}, {"x", r.points[v].x}, {"y", r.points[v].y}, {"kind", to_string(r.kind[v])},
+              {"step", r.step[v]}};
+}
+Json event_witness(const LoggedEvent& e, const outward::Interval& lfs) {
+  return Json{{"step", e.step}, {"line", e.line}, {"kind", to_string(e.kind)}, {"x", e.p.x}, {"y", e.p.y},
+              {"lfs", lfs.lo}};
+}
+
+// The common shape of a per-event result.
+CheckResult finish(const char* name, const char* what, Json details, const std::vector<Case>& cases,
+                   std::vector<Part*> parts) {
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  std::size_t items = 0, violations = 0;
+  Json cj = Json::array();
+  double worst = -1;
+  const Case* worst_case = nullptr;
+  for (const Case& c : cases) {
+    items += c.items;
+    violations += c.violations;
+    cj.push_back(c.to_json());
+    if (c.items > 0 && c.empirical / c.constant > worst) {
+      worst = c.empirical / c.constant;
+      worst_case = &c;
+    }
+  }
+  bool parts_ok = true;
+  Json pj = Json::array();
+  for (Part* p : parts) {
+    parts_ok = parts_ok && p->passed();
+    violations += p->count;
+    pj.push_back(p->to_json());
+  }
+  details["applicable"] = true;
+  details["events_checked"] = items;
+  details["cases"] = cj;
+  if (!parts.empty()) details["parts"] = pj;
+  r.details = std::move(details);
+  r.passed = violations == 0 && parts_ok;
+  r.verdict = violations > 0 ? Verdict::Fails : !parts_ok ? Verdict::Undecided : Verdict::Holds;
+  if (worst_case != nullptr) {
+    r.worst = Json{{"ratio", worst}, {"case", worst_case->name}, {"step", worst_case->worst_step},
+                   {"empirical_constant", worst_case->empirical}, {"thesis_constant", worst_case->constant}};
+    r.witness = worst_case->violations > 0 ? worst_case->witnesses[0] : worst_case->worst_witness;
+  }
+  for (const Case& c : cases) {
+    if (c.violations > 0) {
+      r.witness = c.witnesses[0];
+      // What `drlab verify --reproducer` re-checks on its own (verify/report/reproducer.h); the caller
+      // (verify_cli.cpp) adds the input and the options and writes it beside the report.
+      if (!r.details.contains("violation")) r.details["violation"] = c.seed;
+    }
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
+                items, violations, worst);
+  r.summary = buf;
+  return r;
+}
+
+bool is_circumcenter_attempt(const LoggedEvent& e) {
+  // (QUALITY) commits p, or attempts to and yields: a circumcenter rejected for another reason
+  // (outside the domain, at the precision floor) was never an attempt of the thesis's algorithm.
+  return e.kind == LoggedKind::Circumcenter || (e.kind == LoggedKind::Rejected && e.reason == "encroaches");
+}
+
+
+// The maximal circumcenter sequence ending with the circumcenter attempt of event `i`, b_{l-1}
+// first (so index k of the result is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
+// (a rejected circumcenter has no id) and its point is the event's.
+std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::size_t i) {
+  const EventReplay& r = in.replay;
+  std::vector<SequenceLink> out;
+  out.push_back({kNoIndex, kNoIndex});
+  std::size_t at = i;
+  for (std::size_t guard = 0; guard <= r.points.size(); ++guard) {
+    const LoggedEvent& e = in.log.events[at];
+    const bool bad = e.bad_a != kNoIndex && e.bad_b != kNoIndex;
+    const Index u = bad ? e.bad_a : e.short_a, v = bad ? e.bad_b : e.short_b;
+    if (u == kNoIndex || v == kNoIndex || u >= r.points.size() || v >= r.points.size()) break;
+    const Index b = std::max(u, v), a = std::min(u, v);
+    out.push_back({b, a});
+    if (r.kind[b] != LoggedKind::Circumcenter) break;
+    at = r.event[b];
+  }
+  return out;
+}
+
+// A reproducer seed of a comparison F |a - b| < G |c - d| (<= unless strict): what
+// `drlab verify --reproducer` re-checks exactly (F, G as the doubles the check used).
+Json lengths_seed(const Point2& a, const Point2& b, double f, const Point2& c, const Point2& d, double g, bool strict) {
+  return Json{{"form", "lengths"},
+              {"lhs", {{"a", {a.x, a.y}}, {"b", {b.x, b.y}}, {"factor", f}}},
+              {"rhs", {{"a", {c.x, c.y}}, {"b", {d.x, d.y}}, {"factor", g}}},
+              {"strict", strict}};
+}
+
+outward::Interval length_of(const Point2& a, const Point2& b) { return outward::length(a.x, a.y, b.x, b.y); }
+double mid(outward::Interval x) { return 0.5 * (x.lo + x.hi); }
+double ratio_of(outward::Interval lhs, outward::Interval rhs) {
+  return mid(rhs) > 0 ? mid(lhs) / mid(rhs) : (mid(lhs) > 0 ? INFINITY : 0);
+}
+
+// ---- Lemma 3.2.5: encroachment sequences ----------------------------------------------------
+
+// cos of the angle yxz, enclosed (the exact points' dot product over the product of lengths).
+outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z) {
+  using outward::point;
+  const outward::Interval ux = point(y.x) - point(x.x), uy = point(y.y) - point(x.y);
+  const outward::Interval vx = point(z.x) - point(x.x), vy = point(z.y) - point(x.y);
+  const outward::Interval n = outward::sqrt(outward::squared_distance(x.x, x.y, y.x, y.y) *
+                                            outward::squared_distance(x.x, x.y, z.x, z.y));
+  outward::Interval c = outward::divide_by_positive(ux * vx + uy * vy, n);
+  c.lo = std::max(c.lo, -1.0);
+  c.hi = std::min(c.hi, 1.0);
+  return c;
+}
+
+// The angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
+// adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
+// rely on it). Empty when the hypotheses hold.
+std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat) {
+  const std::string& eng = in.options.engine;
+  const std::optional<double> angle = eng.rfind("ruppert", 0) == 0 ? in.options.kappa_deg : in.options.kappa_hat_deg;
+  if (!angle) return "the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)";
+  details["kappa_hat_deg"] = *angle;
+  kappa_hat = K::rad(*angle);
+  if (!(*angle < 30)) return "kappa-hat < 30 degrees (2 sin kappa-hat < 1)";
+  return {};
+}
+
+// sin(kappa-hat), enclosed: glibc's sin is within an ulp.
+outward::Interval sin_enclosure(double kappa_hat) {
+  const double s = std::sin(kappa_hat);
+  return {outward::down(outward::down(s)), outward::up(outward::up(s))};
+}
+
+// ---- Chapter V: Lemma 5.4.3 and Theorem 5.4.4 ------------------------------------------------
+
+// The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
+// (QUALITY')) at κ̂ <= arcsin 2^(-7/6) on an input under Assumption 5.4.1. Sets mu; empty when
+// they hold.
+// `augmented`: the check is about a run after a Chapter IV augmenter (Lemmas 5.7.1, 5.7.2);
+// otherwise a log with augment operations is not the lemma's run (the algorithm's input is
+// then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
+// `miller`: the check is Theorem 6.2.3's, about §6.2's runtime-analyzable algorithm with
+// (CONFORMALITY') splitting at midpoints, whose hypotheses are otherwise these.
+std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu) {
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
+  theta = K::rad(a.at("theta_star_deg").get<double>());
+  kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+  details["kappa_hat_max_deg"] = K::deg(limit);
+  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
+  const std::optional<double> m = K::mu_5_4_3(theta, kappa_hat);
+  if (!m) return "kappa-hat < 30 degrees (eta finite)";
+  mu = *m;
+  details["mu"] = mu;
+  // Last, so that mu is known when only the input's assumption fails (Lemma 5.4.3 then
+  // still measures, without a verdict: Figure 22's fan breaks (a) by rounding alone).
+  if (!assumption_holds(a, "Assumption 5.4.1")) return "Assumption 5.4.1";
+  return {};
+}
+
+Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points) {
+  return input_with_split_points(in, [](const LoggedEvent& e) { return e.kind == LoggedKind::Augment; },
+                                 augmenting_points);
+}
+
+// Lemma 5.7.1 (a gamma-Bounded Reduction Augmenter) and Lemma 5.7.2 (a gamma-Feature Size
+// Augmenter, gamma >= 3): if the augmented input conforms to Assumption 5.4.1 and the
+// adaptive algorithm refines it, every committed midpoint p of radius r has lfs(p) <= mu r,
+// lfs the ORIGINAL input's, mu = (2 gamma + 1)(eta + 3 eta/sin theta*). Every augmentation is
+// a gamma-BRA for gamma = max |S|/|S'| and a gamma-FSA for gamma = max lfs(x)/|S'| (Definitions
+// 4.1.1 (d), 4.2.1 (d); verify/theorems/augmentation.h), so the check measures gamma on the
+// augmentation the log records -- exactly for 5.7.1, by its upper enclosure for 5.7.2 -- and
+// uses max{2, gamma} (5.7.1's proof uses gamma >= 2) or max{3, gamma} (5.7.2's hypothesis):
+// the smallest gamma for which the lemma's hypothesis holds, hence its sharpest mu. The
+// augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
+// 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
+// on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
+CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_reduction) {
+  const char* name = bounded_reduction ? "lemma-5.7.1" : "lemma-5.7.2";
+  const char* what = bounded_reduction
+                         ? "lfs(p) <= mu r for every committed midpoint after a gamma-Bounded Reduction Augmenter, "
+                           "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)"
+                         : "lfs(p) <= mu r for every committed midpoint after a gamma-Feature Size Augmenter (gamma >= "
+                           "3), mu = (2 gamma + 1)(eta + 3 eta/sin theta*)";
+  Json details{{"theorem", bounded_reduction ? "Lemma 5.7.1" : "Lemma 5.7.2"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  double theta = 0, kappa_hat = 0, mu_unaugmented = 0;
+  // The hypotheses Lemma 5.4.3 puts on the run (engine, kappa-hat), not on the input: that is
+  // the augmented input here, whose Assumption 5.4.1 is decided below.
+  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu_unaugmented);
+  details.erase("mu");
+  if (!why.empty() && why != "Assumption 5.4.1") return not_applicable(name, what, details, why);
+  std::size_t points = 0;
+  const Pslg aug = augmentation_from_log(in, points);
+  details["augmenting_points"] = points;
+  if (points == 0) return not_applicable(name, what, details, "an augmented input (the log has no augment operation)");
+  const AugmentationMatch m = match_augmentation(in.input, aug, in.options.segment_tol, in.options.segment_ulps);
+  if (!m.ok) {
+    return not_applicable(name, what, details,
+                          "an augmentation of the input (the log's augment points: " + m.problem + ")");
+  }
+  // Assumption 5.4.1 of (P', S') first: without it there is no verdict and gamma (for 5.7.2,
+  // exact lfs at nine points of every augmented segment) is not computed.
+  const InputAssumptions aug_assumptions(aug);
+  const bool measure_only = !assumption_holds(aug_assumptions.get(), "Assumption 5.4.1");
+  double gamma = 0;
+  Json gj;
+  if (measure_only) {
+    // lfs(p)/r measured without a verdict, as for Lemma 5.4.3 (no mu: no constant).
+  } else if (bounded_reduction) {
+    const Rational g2 = bounded_reduction_gamma_squared(in.input, aug, m);
+    const double measured = outward::sqrt(outward::point(outward::up(exact::approx(g2)))).hi;
+    gamma = std::max(2.0, measured);
+    gj = Json{{"definition", "Definition 4.1.1 (d): max over S' on S of |S| / |S'|"}, {"measured", measured},
+              {"used", gamma}, {"hypothesis", "gamma >= 2 (the proof's 'using gamma >= 2')"}};
+  } else {
+    const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, aug, kFsaSubdivisions)));
+    gamma = std::max(3.0, measured);
+    gj = Json{{"definition", "Definition 4.2.1 (d): max over S' and x on S' of lfs(x) / |S'| (upper end of its "
+                             "enclosure)"},
+              {"measured", measured},
+              {"used", gamma},
+              {"hypothesis", "gamma >= 3"}};
+  }
+  const std::string& alg = in.options.augmenter;
+  if (!alg.empty()) {
+    gj["augmenter"] = alg;
+    const bool alg_bra = alg == "bra" || alg == "bra-all";
+    gj["claimed"] = alg_bra ? 5.0 : (3 + std::sqrt(13.0)) / 2;
+  }
+  if (!measure_only) details["gamma"] = gj;
+  std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported
+  if (!measure_only) {
+    mu = K::mu_augmented(theta, kappa_hat, gamma);
+    if (!mu) return not_applicable(name, what, details, "kappa-hat < 30 degrees (eta finite)");
+    details["mu"] = *mu;
+  }
+  std::vector<Case> cases(1);
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
+    cases[0].observe(e, lfs, radius, RhsSpec{a, b, true}, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
+  if (measure_only) {
+    details["measured_without_hypothesis"] = cases[0].to_measured_json();
+    return measured(name, what, details, "Assumption 5.4.1 of the augmented input");
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+// ---- Lemma 6.1.4 and Theorem 6.1.5: adaptive-shells (Section 6.1) ---------------------------
+
+// Section 6.1's hypotheses on a run of the adaptive algorithm with off-center splits, decided
+// from the log. The imaginary input at the end of the run is the input with every off-center
+// point of an imaginary split (the log's `imaginary`) on its segment; it only grows, and each
+// of its segments is a subset of one earlier, so its feature-size gamma (Definition 4.2.1 (d),
+// the upper end of its enclosure) bounds that of the imaginary input at every earlier time:
+// "some gamma such that at any time the imaginary input could be the output of a
+// gamma-Feature Size Augmenter" holds for it, used as max{3, gamma} (Lemma 6.1.3's proof needs
+// gamma >= 3). Assumption 6.1.1 (finished adjoining imaginary segments have lengths equal
+// modulo a power of two) is decided by a sufficient condition: Assumption 5.4.1 of the final
+// imaginary input, i.e. for every adjoining pair, finished or not (a finished segment is never
+// split again, so every pair that is ever finished is a pair of the final imaginary input).
+// When only that fails the checks measure without a verdict. Sets mu, C; empty when all hold.
+std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double& mu, double& c, bool& measure_only) {
+  measure_only = false;
+  const nlohmann::json& a = in.assumptions.get();
+  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
+  const double theta = K::rad(a.at("theta_star_deg").get<double>());
+  const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+  details["kappa_hat_max_deg"] = K::deg(limit);
+  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
+  std::size_t points = 0;
+  const Pslg imaginary = input_with_split_points(
+      in, [](const LoggedEvent& e) { return e.kind == LoggedKind::SegmentOffCenter && e.imaginary; }, points);
+  details["imaginary_input"] = Json{{"off_center_points", points}, {"segments", imaginary.segments.size()}};
+  // Assumption 6.1.1 first: when it is not decided there is no verdict, and gamma (exact lfs
+  // at nine points of every imaginary segment: most of the checks' time on a coastline) is not
+  // needed; mu stays 0 and the measurement carries no thesis constant.
+  const InputAssumptions imag_assumptions(imaginary);
+  if (!assumption_holds(imag_assumptions.get(), "Assumption 5.4.1")) {
+    measure_only = true;
+    return "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
+  }
+  const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, imaginary, kFsaSubdivisions)));
+  const double gamma = std::max(3.0, measured);
+  details["gamma"] = Json{{"definition", "Definition 4.2.1 (d) on the final imaginary input: max over its segments S' "
+                                         "and x on S' of lfs(x) / |S'| (upper end of its enclosure)"},
+                          {"measured", measured},
+                          {"used", gamma},
+                          {"hypothesis", "gamma >= 3 (Lemma 6.1.3)"}};
+  const std::optional<double> m = K::mu_augmented(theta, kappa_hat, gamma);
+  if (!m) return "kappa-hat < 30 degrees (eta finite)";
+  mu = *m;
+  c = K::c_5_4_4(kappa_hat, mu);
+  details["mu"] = mu;
+  details["C"] = c;
+  return {};
+}
+
+// The radius of a committed split: half the subsegment for a midpoint, the shorter piece for
+// an off-center point (Section 6.1: "the radius of a segment split by an off-center point").
+std::pair<outward::Interval, RhsSpec> split_radius(const EventReplay& r, const LoggedEvent& e) {
+  const Point2& a = r.points[e.sub_a];
+  const Point2& b = r.points[e.sub_b];
+  if (e.kind == LoggedKind::Midpoint) return {length_of(a, b) * outward::point(0.5), RhsSpec{a, b, true}};
+  Rational pa, pb;
+  exact::squared_distance(e.p, a, pa);
+  exact::squared_distance(e.p, b, pb);
+  const Point2& near = pa <= pb ? a : b;
+  return {length_of(e.p, near), RhsSpec{e.p, near}};
+}
+
+
+// Theorem 5.4.4's three cases at every event -- Theorem 6.2.3's when `visible`, q then among the
+// previously committed points visible to p (the replay's nearest_visible*). For a midpoint, the
+// nearest q that provoked it as an adjoining midpoint (case 0) and the nearest other q (case 1):
+// the nearest q of a kind gives its largest lfs(p)/|p - q|, so checking it checks every q. For a
+// committed or attempted circumcenter, lfs(p) <= C r (case 2). Returns how many midpoints have
+// their nearest committed point hidden behind an input segment (0 unless `visible`).
+std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& cases, bool visible) {
+  const EventReplay& r = in.replay;
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    if (e.kind == LoggedKind::Midpoint) {
+      const Index any = visible ? x.nearest_visible : x.nearest;
+      const outward::Interval any_d2 = visible ? x.visible_d2 : x.nearest_d2;
+      const Index other = visible ? x.nearest_visible_unprovoking : x.nearest_unprovoking;
+      const outward::Interval other_d2 = visible ? x.visible_unprovoking_d2 : x.unprovoking_d2;
+      if (visible) hidden += x.nearest != x.nearest_visible;
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+        k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
+          Json w = event_witness(e, lfs);
+          w["q"] = point_json(r, q);
+          return w;
+        });
+      };
+      if (any != kNoIndex && any != other) observe(cases[0], any, any_d2);
+      if (other != kNoIndex) observe(cases[1], other, other_d2);
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = length_of(e.p, corner);
+      cases[2].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["circumradius"] = radius.lo;
+        return w;
+      });
+    }
+  }
+  return hidden;
+}
+
+}  // namespace drlab::verify::per_event

@@ -1,0 +1,268 @@
+// What the per-event checks share (internal to verify/events/): the case of an inequality
+// observed at each event (Case), the common shape of a result (finish), the reconstructions
+// several checks read (circumcenter sequences, the augmented and imaginary inputs from the log)
+// and the hypotheses several checks state. Each check is one file of this folder, named by its
+// thesis number; verify/registry.cpp lists them.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/core/pslg.h"
+#include "verify/events/event_checks.h"
+#include "verify/exact.h"
+#include "verify/lfs/outward.h"
+#include "verify/mesh/verifier.h"
+#include "verify/registry.h"
+#include "verify/theorems/theorem_support.h"
+
+namespace drlab::verify::per_event {
+
+using basic::Part;
+
+
+// The right side's geometry: rhs(p) = |a - b|, halved when `half` (a subsegment's radius).
+struct RhsSpec {
+  Point2 a, b;
+  bool half = false;
+};
+
+// One case of an inequality lfs(p) <= C * rhs(p), observed at each event it covers.
+struct Case {
+  Case() = default;
+  Case(std::string n, std::string c, double k) : name(std::move(n)), claim(std::move(c)), constant(k) {}
+  std::string name;      // "midpoint provoked by an adjoining midpoint"
+  std::string claim;     // "lfs(p) <= (beta + C1) |p - q|"
+  double constant = 0;   // the thesis's C
+  std::size_t items = 0, violations = 0, exact_decisions = 0;
+  double empirical = -1;  // the largest lfs(p) / rhs(p) seen (a lower end of its enclosure)
+  std::uint64_t worst_step = 0;
+  Json worst_witness;
+  Json witnesses = Json::array();
+
+  // lfs(p) in `lfs`, rhs(p) in `rhs` (enclosures, not squared), rhs(p) = |spec.a - spec.b|
+  // (halved when spec.half); the exact lfs(p)^2 and rhs(p)^2 decide when the enclosures cannot.
+  // The first violation is kept as a reproducer seed (verify/report/reproducer.h).
+  void observe(const LoggedEvent& e, outward::Interval lfs, outward::Interval rhs, const RhsSpec& spec,
+               const LfsIndex& index, const std::function<Json()>& witness) {
+    ++items;
+    const outward::Interval ratio = rhs.lo > 0 ? outward::divide_by_positive(lfs, rhs) : outward::Interval{lfs.lo > 0 ? outward::kInf : 0, outward::kInf};
+    bool violated = false;
+    if (ratio.hi <= constant) {
+      violated = false;
+    } else if (ratio.lo > constant) {
+      violated = true;
+    } else {
+      ++exact_decisions;
+      Rational r2;
+      exact::squared_distance(spec.a, spec.b, r2);
+      if (spec.half) r2 /= 4;
+      violated = index.query(e.p).lfs2 > Rational(constant) * Rational(constant) * r2;
+    }
+    if (ratio.lo > empirical) {
+      empirical = ratio.lo;
+      worst_step = e.step;
+      worst_witness = witness();
+    }
+    if (violated) {
+      ++violations;
+      if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
+      if (seed.is_null()) {
+        seed = Json{{"form", "lfs"}, {"case", name},     {"claim", claim},       {"constant", constant}, {"step", e.step},
+                    {"line", e.line},   {"kind", to_string(e.kind)}, {"p", {e.p.x, e.p.y}},
+                    {"rhs", {{"a", {spec.a.x, spec.a.y}}, {"b", {spec.b.x, spec.b.y}}, {"half", spec.half}}},
+                    {"lfs", lfs.lo},    {"rhs_value", rhs.lo}};
+      }
+    }
+  }
+  // A ratio left/right (its lower end `ratio_lo`) whose violation the caller decided exactly;
+  // `seed` is what the reproducer of its first violation holds (verify/report/reproducer.h).
+  void observe_ratio(const LoggedEvent& e, double ratio_lo, bool violated, const std::function<Json()>& witness,
+                     const std::function<Json()>& make_seed) {
+    ++items;
+    if (ratio_lo > empirical) {
+      empirical = ratio_lo;
+      worst_step = e.step;
+      worst_witness = witness();
+    }
+    if (violated) {
+      ++violations;
+      if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
+      if (seed.is_null()) {
+        seed = make_seed();
+        seed["case"] = name;
+        seed["claim"] = claim;
+        if (!seed.contains("constant")) seed["constant"] = constant;  // an "lfs" seed states its own
+        seed["step"] = e.step;
+        seed["line"] = e.line;
+        seed["kind"] = to_string(e.kind);
+      }
+    }
+  }
+  // The same without a verdict: what `measured_without_hypothesis` reports when a hypothesis
+  // (or the constant itself) is missing -- the ratios seen, no violations, no constant.
+  [[nodiscard]] Json to_measured_json() const {
+    Json j = to_json();
+    for (const char* f : {"violations", "violation_witnesses", "worst_ratio"}) j.erase(f);
+    j["thesis_constant"] = nullptr;
+    return j;
+  }
+  Json seed;  // the first violation: what a reproducer needs
+  [[nodiscard]] Json to_json() const {
+    Json j{{"case", name}, {"claim", claim}, {"events", items}, {"violations", violations},
+           {"thesis_constant", constant}};
+    j["empirical_constant"] = items > 0 ? Json(empirical) : Json(nullptr);
+    j["worst_ratio"] = items > 0 ? Json(empirical / constant) : Json(nullptr);
+    j["worst_step"] = items > 0 ? Json(worst_step) : Json(nullptr);
+    if (items > 0) j["worst"] = worst_witness;
+    j["exact_decisions"] = exact_decisions;
+    if (!witnesses.empty()) j["violation_witnesses"] = witnesses;
+    return j;
+  }
+};
+
+// Definition 5.3.1 reconstructed from the log: b_i is the circumcenter of a triangle whose edge
+// opposite its attacked angle (< kappa-hat; the log's `bad_edge` when it is not the smallest
+// angle, else `short_edge`) has b_{i-1} as its more recently committed endpoint (the larger id:
+// ids are in commit order, input points in file order -- the thesis's "total order on input
+// points") and a_{i-1} as the other. The sequence ends backwards at the first b_0 that is not
+// a circumcenter (an input point, a midpoint, an off-center point).
+struct SequenceLink {
+  Index b, a;  // b_i, a_i (a_{l-1} is kNoIndex: the last element has no short edge of its own)
+};
+
+// One comparison lhs < rhs (or <=) of lengths enclosed by outward-rounded intervals: holds when
+// the enclosures decide it, violated when they decide the opposite by more than 8 ulps of the
+// coordinates (an engine's circumcenters and midpoints are rounded to doubles: b_i is then not
+// exactly equidistant from its triangle's corners), else `within_rounding` (no verdict).
+struct LengthComparison {
+  std::size_t within_rounding = 0;
+  bool violated(outward::Interval lhs, outward::Interval rhs, double big) {
+    if (lhs.hi < rhs.lo) return false;
+    if (lhs.lo - rhs.hi > 8 * basic::ulp_of(big)) return true;
+    ++within_rounding;
+    return false;
+  }
+};
+
+bool assumption_holds(const nlohmann::json& a, const char* name);
+
+
+outward::Interval sqrt_of(outward::Interval d2);
+
+outward::Interval lfs_of(const EventCheckInput& in, const Point2& p);
+
+Json point_json(const EventReplay& r, Index v);
+
+Json event_witness(const LoggedEvent& e, const outward::Interval& lfs);
+
+// The common shape of a per-event result.
+CheckResult finish(const char* name, const char* what, Json details, const std::vector<Case>& cases,
+                   std::vector<Part*> parts = {});
+
+bool is_circumcenter_attempt(const LoggedEvent& e);
+
+
+// The maximal circumcenter sequence ending with the circumcenter attempt of event `i`, b_{l-1}
+// first (so index k of the result is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
+// (a rejected circumcenter has no id) and its point is the event's.
+std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::size_t i);
+
+// A reproducer seed of a comparison F |a - b| < G |c - d| (<= unless strict): what
+// `drlab verify --reproducer` re-checks exactly (F, G as the doubles the check used).
+Json lengths_seed(const Point2& a, const Point2& b, double f, const Point2& c, const Point2& d, double g, bool strict);
+
+outward::Interval length_of(const Point2& a, const Point2& b);
+
+double mid(outward::Interval x);
+
+double ratio_of(outward::Interval lhs, outward::Interval rhs);
+
+// cos of the angle yxz, enclosed (the exact points' dot product over the product of lengths).
+outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z);
+
+// The angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
+// adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
+// rely on it). Empty when the hypotheses hold.
+std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat);
+
+// sin(kappa-hat), enclosed: glibc's sin is within an ulp.
+outward::Interval sin_enclosure(double kappa_hat);
+
+// The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
+// (QUALITY')) at κ̂ <= arcsin 2^(-7/6) on an input under Assumption 5.4.1. Sets mu; empty when
+// they hold.
+// `augmented`: the check is about a run after a Chapter IV augmenter (Lemmas 5.7.1, 5.7.2);
+// otherwise a log with augment operations is not the lemma's run (the algorithm's input is
+// then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
+// `miller`: the check is Theorem 6.2.3's, about §6.2's runtime-analyzable algorithm with
+// (CONFORMALITY') splitting at midpoints, whose hypotheses are otherwise these.
+std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu);
+
+// The augmented PSLG (P', S') the engine refined, rebuilt from the log alone: the input's
+// points, then each `augment` operation's point; each input segment replaced by the chain of
+// its augmenting points in order along it. (It is what `drlab mesh --augment` wrote as
+// augmented.poly, but the check needs neither that file nor the engine's code.)
+Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points);
+
+// Lemma 5.7.1 (a gamma-Bounded Reduction Augmenter) and Lemma 5.7.2 (a gamma-Feature Size
+// Augmenter, gamma >= 3): if the augmented input conforms to Assumption 5.4.1 and the
+// adaptive algorithm refines it, every committed midpoint p of radius r has lfs(p) <= mu r,
+// lfs the ORIGINAL input's, mu = (2 gamma + 1)(eta + 3 eta/sin theta*). Every augmentation is
+// a gamma-BRA for gamma = max |S|/|S'| and a gamma-FSA for gamma = max lfs(x)/|S'| (Definitions
+// 4.1.1 (d), 4.2.1 (d); verify/theorems/augmentation.h), so the check measures gamma on the
+// augmentation the log records -- exactly for 5.7.1, by its upper enclosure for 5.7.2 -- and
+// uses max{2, gamma} (5.7.1's proof uses gamma >= 2) or max{3, gamma} (5.7.2's hypothesis):
+// the smallest gamma for which the lemma's hypothesis holds, hence its sharpest mu. The
+// augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
+// 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
+// on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
+CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_reduction);
+
+// Section 6.1's hypotheses on a run of the adaptive algorithm with off-center splits, decided
+// from the log. The imaginary input at the end of the run is the input with every off-center
+// point of an imaginary split (the log's `imaginary`) on its segment; it only grows, and each
+// of its segments is a subset of one earlier, so its feature-size gamma (Definition 4.2.1 (d),
+// the upper end of its enclosure) bounds that of the imaginary input at every earlier time:
+// "some gamma such that at any time the imaginary input could be the output of a
+// gamma-Feature Size Augmenter" holds for it, used as max{3, gamma} (Lemma 6.1.3's proof needs
+// gamma >= 3). Assumption 6.1.1 (finished adjoining imaginary segments have lengths equal
+// modulo a power of two) is decided by a sufficient condition: Assumption 5.4.1 of the final
+// imaginary input, i.e. for every adjoining pair, finished or not (a finished segment is never
+// split again, so every pair that is ever finished is a pair of the final imaginary input).
+// When only that fails the checks measure without a verdict. Sets mu, C; empty when all hold.
+std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double& mu, double& c, bool& measure_only);
+
+// The radius of a committed split: half the subsegment for a midpoint, the shorter piece for
+// an off-center point (Section 6.1: "the radius of a segment split by an off-center point").
+std::pair<outward::Interval, RhsSpec> split_radius(const EventReplay& r, const LoggedEvent& e);
+
+// Theorem 5.4.4's three cases at every event -- Theorem 6.2.3's when `visible`, q then among the
+// previously committed points visible to p (the replay's nearest_visible*). For a midpoint, the
+// nearest q that provoked it as an adjoining midpoint (case 0) and the nearest other q (case 1):
+// the nearest q of a kind gives its largest lfs(p)/|p - q|, so checking it checks every q. For a
+// committed or attempted circumcenter, lfs(p) <= C r (case 2). Returns how many midpoints have
+// their nearest committed point hidden behind an input segment (0 unless `visible`).
+std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& cases, bool visible);
+
+// ---- the checks, one file each ---------------------------------------------------------------
+CheckResult claim_2_3_1(const EventCheckInput& in);
+CheckResult claim_3_3_4(const EventCheckInput& in);
+CheckResult lemma_3_3_6(const EventCheckInput& in);
+CheckResult lemma_3_2_5(const EventCheckInput& in);
+CheckResult lemma_5_3_3(const EventCheckInput& in);
+CheckResult corollary_5_3_4(const EventCheckInput& in);
+CheckResult lemma_2_5_4(const EventCheckInput& in);
+CheckResult lemma_5_4_3(const EventCheckInput& in);
+CheckResult lemma_5_7_1(const EventCheckInput& in);
+CheckResult lemma_5_7_2(const EventCheckInput& in);
+CheckResult claim_6_1_2(const EventCheckInput& in);
+CheckResult lemma_6_1_4(const EventCheckInput& in);
+CheckResult theorem_6_1_5(const EventCheckInput& in);
+CheckResult theorem_5_4_4(const EventCheckInput& in);
+CheckResult theorem_6_2_3(const EventCheckInput& in);
+
+}  // namespace drlab::verify::per_event

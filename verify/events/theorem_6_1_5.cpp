@@ -1,0 +1,67 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/augmentation.h"
+
+namespace drlab::verify::per_event {
+
+namespace K = constants;
+
+CheckResult theorem_6_1_5(const EventCheckInput& in) {
+  const char* name = "theorem-6.1.5";
+  const char* what = "lfs(p) <= mu |p - q| (off-center p; midpoint p and q not an adjoining provoking point), "
+                     "(1 + mu/(2 sin(theta*/2)))|p - q| (midpoint p provoked by an adjoining midpoint or off-center q), "
+                     "C r (circumcenters) for every previously committed q (adaptive-shells)";
+  Json details{{"theorem", "Theorem 6.1.5"}};
+  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+  double mu = 0, c = 0;
+  bool measure_only = false;
+  const std::string why = section_6_1_not_met(in, details, mu, c, measure_only);
+  if (!why.empty()) return not_applicable(name, what, details, why);
+  const double theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
+  std::vector<Case> cases(4);
+  cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu};
+  cases[1] = {"midpoint, q an adjoining midpoint or off-center point that encroached its subsegment (the nearest)",
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
+  cases[2] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
+  cases[3] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+  const EventReplay& r = in.replay;
+  for (std::size_t i = 0; i < in.log.events.size(); ++i) {
+    const LoggedEvent& e = in.log.events[i];
+    const ReplayedEvent& x = r.events[i];
+    const auto observe = [&](Case& k, Index q, outward::Interval d2) {
+      const outward::Interval lfs = lfs_of(in, e.p);
+      k.observe(e, lfs, outward::sqrt(d2), RhsSpec{e.p, r.points[q]}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["q"] = point_json(r, q);
+        return w;
+      });
+    };
+    if (e.kind == LoggedKind::SegmentOffCenter) {
+      if (x.nearest != kNoIndex) observe(cases[0], x.nearest, x.nearest_d2);
+    } else if (e.kind == LoggedKind::Midpoint) {
+      if (x.nearest != kNoIndex && x.nearest != x.nearest_unprovoking_split) observe(cases[1], x.nearest, x.nearest_d2);
+      if (x.nearest_unprovoking_split != kNoIndex) {
+        observe(cases[2], x.nearest_unprovoking_split, x.unprovoking_split_d2);
+      }
+    } else if (is_circumcenter_attempt(e)) {
+      const Point2& corner = r.points[e.tri[0]];
+      const outward::Interval lfs = lfs_of(in, e.p);
+      const outward::Interval radius = length_of(e.p, corner);
+      cases[3].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
+        Json w = event_witness(e, lfs);
+        w["circumradius"] = radius.lo;
+        return w;
+      });
+    }
+  }
+  return finish(name, what, std::move(details), cases);
+}
+
+}  // namespace drlab::verify::per_event

@@ -1,0 +1,302 @@
+#include "verify/hypotheses/hypotheses.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "verify/events/event_log.h"
+#include "verify/events/event_replay.h"
+#include "verify/hypotheses/constants.h"
+
+namespace drlab::verify {
+
+namespace {
+
+// Where an input assumption fails, from the classification's first failing part: the
+// condition, and the witness in words when it has the usual shape (a vertex and two segments).
+std::pair<std::string, Json> assumption_where(const nlohmann::json& classification, const std::string& name) {
+  for (const auto& a : classification.at("assumptions")) {
+    if (a.at("name") != name) continue;
+    for (const auto& part : a.at("parts")) {
+      if (part.at("holds").get<bool>()) continue;
+      const std::string condition = part.value("condition", "");
+      // The assumptions that include Assumption 2.2.1 fail with it: say where it fails.
+      if (condition.rfind("Assumption ", 0) == 0 && condition != name) {
+        auto [inner, witness] = assumption_where(classification, condition);
+        return {"it includes " + condition + ", which fails: " + inner, witness};
+      }
+      const nlohmann::json& w = part.contains("witness") ? part.at("witness") : nlohmann::json();
+      std::string where = condition + " fails";
+      if (w.is_object() && w.contains("vertex") && w.contains("segments") && w.at("segments").size() == 2) {
+        where += " at vertex " + w.at("vertex").dump() + ", segments " + w.at("segments")[0].dump() + " and " +
+                 w.at("segments")[1].dump();
+        if (w.contains("length_ratio")) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, " (|S1|/|S2| = %.17g, not a power of two)", w.at("length_ratio").get<double>());
+          where += buf;
+        } else if (w.contains("degrees")) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, " (angle %.6g degrees)", w.at("degrees").get<double>());
+          where += buf;
+        }
+      } else if (w.is_object() && w.contains("vertex")) {
+        where += " at vertex " + w.at("vertex").dump();
+      } else if (!w.is_null()) {
+        where += ": " + w.dump();
+      }
+      const auto count = part.find("violations");
+      if (count != part.end() && count->is_number() && count->get<long>() > 1) {
+        where += " (" + std::to_string(count->get<long>()) + " violations; drlab info lists them)";
+      }
+      return {where, Json(w)};
+    }
+    return {name + " fails", nullptr};
+  }
+  return {name + " is not classified", nullptr};
+}
+
+bool assumption_holds(const nlohmann::json& classification, const std::string& name) {
+  for (const auto& a : classification.at("assumptions")) {
+    if (a.at("name") == name) return a.at("holds").get<bool>();
+  }
+  return false;
+}
+
+Decision fails(std::string where, Json witness = nullptr) {
+  Decision d;
+  d.holds = false;
+  d.where = std::move(where);
+  d.witness = std::move(witness);
+  return d;
+}
+
+Json engine_json(const Options& o) { return o.engine.empty() ? Json(nullptr) : Json(o.engine); }
+
+}  // namespace
+
+// ---- the one n/a helper ---------------------------------------------------------------------
+
+void set_not_applicable(CheckResult& r, Json details, const Unmet& unmet, const std::string& summary_why) {
+  details["applicable"] = false;
+  details["hypothesis_not_met"] = unmet.requires_;
+  r.details = std::move(details);
+  r.passed = true;
+  r.verdict = Verdict::NotApplicable;
+  r.unmet = unmet;
+  r.summary = "not applicable: " + (summary_why.empty() ? unmet.requires_ : summary_why);
+}
+
+void set_not_applicable(CheckResult& r, Json details, const std::string& requires_, const std::string& summary_why) {
+  set_not_applicable(r, std::move(details), unmet_requirement(requires_), summary_why);
+}
+
+CheckResult not_applicable(std::string name, std::string what, Json details, const Unmet& unmet) {
+  CheckResult r;
+  r.name = std::move(name);
+  r.what = std::move(what);
+  set_not_applicable(r, std::move(details), unmet);
+  return r;
+}
+
+CheckResult not_applicable(std::string name, std::string what, Json details, const std::string& requires_,
+                           const std::string& hypothesis) {
+  return not_applicable(std::move(name), std::move(what), std::move(details),
+                        unmet_requirement(requires_, nullptr, hypothesis));
+}
+
+CheckResult measured(std::string name, std::string what, Json details, const std::string& requires_) {
+  CheckResult r = not_applicable(std::move(name), std::move(what), std::move(details), requires_);
+  r.verdict = Verdict::Measured;
+  return r;
+}
+
+void set_measured(CheckResult& r, const Unmet& unmet) {
+  r.details["applicable"] = false;
+  r.details["hypothesis_not_met"] = unmet.requires_;
+  r.passed = true;
+  r.verdict = Verdict::Measured;
+  r.unmet = unmet;
+}
+
+Unmet unmet_of(const Hypothesis& h, const Decision& d) {
+  return Unmet{h.name, d.requires_.empty() ? h.requires_ : d.requires_, d.where, d.witness};
+}
+
+Unmet unmet_requirement(const std::string& requires_, const nlohmann::json* assumptions,
+                        const std::string& hypothesis) {
+  Unmet u{hypothesis.empty() ? requires_ : hypothesis, requires_, "", nullptr};
+  if (assumptions != nullptr && requires_.rfind("Assumption ", 0) == 0) {
+    const std::string name = requires_.substr(0, requires_.find(' ', 11));
+    auto [where, witness] = assumption_where(*assumptions, name);
+    u.hypothesis = name;
+    u.where = std::move(where);
+    u.witness = std::move(witness);
+  }
+  return u;
+}
+
+// ---- the hypotheses -------------------------------------------------------------------------
+
+namespace hypotheses {
+
+Hypothesis mesh_conforming(std::initializer_list<const char*> checks) {
+  std::vector<std::string> names(checks.begin(), checks.end());
+  return {"mesh: conforming Delaunay", "a conforming Delaunay triangulation of the domain",
+          [names](const CheckContext& c) {
+            for (const std::string& n : names) {
+              const CheckResult* b = c.basic.find(n);
+              if (b == nullptr || !b->passed) {
+                Decision d = fails("the " + n + " check failed" + (b ? ": " + b->summary : std::string()),
+                                   b ? b->witness : Json(nullptr));
+                d.requires_ = "a conforming Delaunay triangulation of the domain (the " + n + " check failed)";
+                return d;
+              }
+            }
+            return Decision{};
+          }};
+}
+
+Hypothesis mesh_covers_domain() {
+  return {"mesh: covers the domain", "a mesh that covers exactly the domain", [](const CheckContext& c) {
+            for (const char* n : {"complex", "holes"}) {
+              const CheckResult* b = c.basic.find(n);
+              if (b == nullptr || !b->passed) {
+                Decision d = fails(std::string("the ") + n + " check failed" + (b ? ": " + b->summary : std::string()),
+                                   b ? b->witness : Json(nullptr));
+                d.requires_ = std::string("a mesh that covers exactly the domain (the ") + n + " check failed)";
+                return d;
+              }
+            }
+            return Decision{};
+          }};
+}
+
+Hypothesis replay_true() {
+  return {"event log", "an event log whose claims are true, replayed whole", [](const CheckContext& c) {
+            if (c.replay == nullptr) return fails("no event log (--events)");
+            if (!c.replay->complete) {
+              Decision d = fails("the log was cut or stopped early: " + c.replay->check.summary);
+              d.requires_ = "the whole event log replayed (it was cut or stopped early)";
+              return d;
+            }
+            if (!c.replay->check.passed) {
+              Decision d = fails("the event-replay check failed: " + c.replay->check.summary, c.replay->check.witness);
+              d.requires_ = "an event log whose claims are true (the event-replay check failed)";
+              return d;
+            }
+            return Decision{};
+          }};
+}
+
+Hypothesis engine_in(std::vector<std::string> engines, std::string requires_, bool report) {
+  return {"engine", std::move(requires_), [engines, report](const CheckContext& c) {
+            Decision d;
+            if (report) d.details["engine"] = engine_json(c.options);
+            if (std::find(engines.begin(), engines.end(), c.options.engine) == engines.end()) {
+              d.holds = false;
+              d.where = c.options.engine.empty() ? "the engine is not known (no run.json, no --engine)"
+                                                 : "the mesh was made by engine " + c.options.engine;
+            }
+            return d;
+          }};
+}
+
+Hypothesis kappa_known(std::string requires_) {
+  return {"kappa", std::move(requires_), [](const CheckContext& c) {
+            if (c.options.kappa_deg) return Decision{};
+            return fails("no kappa: not in run.json, and --kappa not given");
+          }};
+}
+
+Hypothesis kappa_hat_known(std::string requires_) {
+  return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
+            if (c.options.kappa_hat_deg) return Decision{};
+            return fails("no kappa-hat: not in run.json, and --kappa-hat not given");
+          }};
+}
+
+Hypothesis kappa_hat_at_most_limit(std::string requires_) {
+  return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
+            if (!c.options.kappa_hat_deg) return fails("no kappa-hat");
+            if (constants::rad(*c.options.kappa_hat_deg) <= std::asin(std::pow(2.0, -7.0 / 6.0))) return Decision{};
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "kappa-hat = %.6g degrees", *c.options.kappa_hat_deg);
+            return fails(buf, Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}});
+          }};
+}
+
+Hypothesis log_without(const char* kind, std::string requires_) {
+  const std::string k = kind;
+  return {"event log", std::move(requires_), [k](const CheckContext& c) {
+            if (c.log == nullptr) return Decision{};
+            for (const LoggedEvent& e : c.log->events) {
+              if (to_string(e.kind) == k) {
+                return fails("the log has a " + k + " operation at step " + std::to_string(e.step) + " (line " +
+                                 std::to_string(e.line) + ")",
+                             Json{{"step", e.step}, {"line", e.line}, {"kind", k}});
+              }
+            }
+            return Decision{};
+          }};
+}
+
+Hypothesis log_with(const char* kind, std::string requires_) {
+  const std::string k = kind;
+  return {"event log", std::move(requires_), [k](const CheckContext& c) {
+            if (c.log != nullptr) {
+              for (const LoggedEvent& e : c.log->events) {
+                if (to_string(e.kind) == k) return Decision{};
+              }
+            }
+            return fails("the log has no " + k + " operation");
+          }};
+}
+
+Hypothesis augmented_given(std::string requires_) {
+  return {"augmented", std::move(requires_), [](const CheckContext& c) {
+            if (c.options.augmented != nullptr) return Decision{};
+            return fails("no augmented PSLG: run.json names none, and --augmented not given");
+          }};
+}
+
+Hypothesis augmented_absent(std::string requires_) {
+  return {"augmented", std::move(requires_), [](const CheckContext& c) {
+            if (c.options.augmented == nullptr) return Decision{};
+            return fails("the mesh was made from an augmented PSLG (--augmented, or run.json's augmented.poly)");
+          }};
+}
+
+Hypothesis input_assumption(std::string assumption, bool measure_when_unmet) {
+  Hypothesis h{assumption, assumption, nullptr, measure_when_unmet};
+  h.decide = [assumption](const CheckContext& c) {
+    const nlohmann::json& a = c.assumptions.get();
+    if (assumption_holds(a, assumption)) return Decision{};
+    auto [where, witness] = assumption_where(a, assumption);
+    return fails(where, witness);
+  };
+  return h;
+}
+
+Hypothesis theta_star_defined(std::string requires_) {
+  return {"theta*", std::move(requires_), [](const CheckContext& c) {
+            if (!c.assumptions.get().at("theta_star_deg").is_null()) return Decision{};
+            return fails("no two input segments share an endpoint");
+          }};
+}
+
+Hypothesis non_acute_input() {
+  return {"theta*", "non-acute input (theta* >= 90 degrees)", [](const CheckContext& c) {
+            const auto& a = c.assumptions.get();
+            if (a.at("theta_star_deg").is_null()) return fails("no input angle (theta*)");
+            if (a.at("theta_star_deg").get<double>() >= 90) return Decision{};
+            const auto& w = a.at("theta_star");
+            return fails("theta* = " + a.at("theta_star_deg").dump() + " degrees at vertex " +
+                             (w.is_object() && w.contains("vertex") ? w.at("vertex").dump() : std::string("?")),
+                         Json(w));
+          }};
+}
+
+}  // namespace hypotheses
+
+}  // namespace drlab::verify

@@ -1,0 +1,311 @@
+#include "verify/lfs/lfs_t.h"
+
+#include "verify/lfs/feature_pairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "verify/lfs/outward.h"
+#include "verify/lfs/rtree.h"
+
+namespace drlab::verify {
+
+namespace bg = rtree::bg;
+namespace bgi = rtree::bgi;
+using rtree::BBox;
+using rtree::BPoint;
+using rtree::box_of;
+using Entry = std::pair<BBox, TFeature>;
+using VertexEntry = std::pair<BPoint, Index>;
+
+struct LfsT::Tree {
+  bgi::rtree<Entry, bgi::rstar<16>> features;
+  bgi::rtree<VertexEntry, bgi::rstar<16>> vertices;
+};
+
+LfsT::LfsT(const TriMesh& mesh) : mesh_(mesh), tree_(std::make_unique<Tree>()) {
+  std::vector<char> used(mesh.points.size(), 0);
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      used[t.v[k]] = 1;
+      Index a = t.v[k], b = t.v[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      edges_.emplace_back(a, b);
+    }
+  }
+  std::sort(edges_.begin(), edges_.end());
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  for (Index v = 0; v < used.size(); ++v) {
+    if (used[v]) vertices_.push_back(v);
+  }
+  std::vector<Entry> entries;
+  std::vector<VertexEntry> vertex_entries;
+  for (Index v : vertices_) {
+    entries.emplace_back(box_of(mesh.points[v], mesh.points[v]), TFeature{false, v});
+    vertex_entries.emplace_back(BPoint(mesh.points[v].x, mesh.points[v].y), v);
+  }
+  for (Index e = 0; e < edges_.size(); ++e) {
+    entries.emplace_back(box_of(mesh.points[edges_[e].first], mesh.points[edges_[e].second]), TFeature{true, e});
+  }
+  tree_->features = bgi::rtree<Entry, bgi::rstar<16>>(entries.begin(), entries.end());
+  tree_->vertices = bgi::rtree<VertexEntry, bgi::rstar<16>>(vertex_entries.begin(), vertex_entries.end());
+}
+
+LfsT::~LfsT() = default;
+
+RationalPoint LfsT::on_segment(Index p, Index q, const Rational& t) const {
+  const Point2& a = mesh_.points[p];
+  const Point2& b = mesh_.points[q];
+  const Rational ax(a.x), ay(a.y);
+  return RationalPoint{ax + t * (Rational(b.x) - ax), ay + t * (Rational(b.y) - ay)};
+}
+
+namespace {
+void sq_dist(const RationalPoint& z, const Point2& a, Rational& out) {
+  const Rational dx = z.x - Rational(a.x), dy = z.y - Rational(a.y);
+  out = dx * dx + dy * dy;
+}
+}  // namespace
+
+void LfsT::squared_distance(const RationalPoint& z, const TFeature& f, Rational& out) const {
+  if (!f.edge) {
+    sq_dist(z, mesh_.points[f.index], out);
+    return;
+  }
+  const Point2& a = mesh_.points[edges_[f.index].first];
+  const Point2& b = mesh_.points[edges_[f.index].second];
+  // The nearest point of the closed edge: an endpoint, or the foot of the perpendicular when
+  // the projection parameter (z - a).(b - a) / |b - a|^2 lies in (0, 1).
+  const Rational ux = Rational(b.x) - Rational(a.x), uy = Rational(b.y) - Rational(a.y);
+  const Rational wx = z.x - Rational(a.x), wy = z.y - Rational(a.y);
+  const Rational t = wx * ux + wy * uy;
+  if (t.sign() <= 0) {
+    out = wx * wx + wy * wy;
+    return;
+  }
+  const Rational len2 = ux * ux + uy * uy;
+  if (t >= len2) {
+    sq_dist(z, b, out);
+    return;
+  }
+  const Rational c = ux * wy - uy * wx;
+  out = c * c / len2;
+}
+
+bool LfsT::disjoint(const TFeature& f, const TFeature& g) const {
+  const auto ends = [&](const TFeature& h, Index& a, Index& b) {
+    if (h.edge) {
+      a = edges_[h.index].first;
+      b = edges_[h.index].second;
+    } else {
+      a = b = h.index;
+    }
+  };
+  Index fa, fb, ga, gb;
+  ends(f, fa, fb);
+  ends(g, ga, gb);
+  return fa != ga && fa != gb && fb != ga && fb != gb;
+}
+
+LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
+  // The double box [zx_lo, zx_hi] x [zy_lo, zy_hi] contains z (one ulp either side of the
+  // correctly rounded approximation); windows are that box grown by r, rounded outward.
+  const double zx = exact::approx(z.x), zy = exact::approx(z.y);
+  const double zx_lo = std::nextafter(zx, -HUGE_VAL), zx_hi = std::nextafter(zx, HUGE_VAL);
+  const double zy_lo = std::nextafter(zy, -HUGE_VAL), zy_hi = std::nextafter(zy, HUGE_VAL);
+  double r = start_radius;
+  if (!(r > 0)) {
+    // Two distinct vertices are disjoint features, so lfs_T(z) is at most the distance to the
+    // second nearest vertex: a first radius that usually needs no doubling.
+    std::vector<VertexEntry> near;
+    const BPoint at(zx, zy);
+    tree_->vertices.query(bgi::nearest(at, 2), std::back_inserter(near));
+    for (const auto& e : near) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
+    r *= 1 + 0x1p-20;
+  }
+  const double scale = std::max({std::fabs(zx), std::fabs(zy), 1e-300});
+  r = std::max(r, scale * 0x1p-40);
+  std::vector<Entry> candidates;
+  std::vector<std::pair<TFeature, Rational>> visited;
+  Rational d2, r2;
+  for (;;) {
+    const BBox window(BPoint(std::nextafter(zx_lo - r, -HUGE_VAL), std::nextafter(zy_lo - r, -HUGE_VAL)),
+                      BPoint(std::nextafter(zx_hi + r, HUGE_VAL), std::nextafter(zy_hi + r, HUGE_VAL)));
+    candidates.clear();
+    tree_->features.query(bgi::intersects(window), std::back_inserter(candidates));
+    // Deterministic order (vertices, then edges, by index), so witnesses do not depend on the
+    // R-tree's internal order.
+    std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
+      return a.second.edge != b.second.edge ? !a.second.edge : a.second.index < b.second.index;
+    });
+    visited.clear();
+    for (const Entry& e : candidates) {
+      squared_distance(z, e.second, d2);
+      visited.emplace_back(e.second, d2);
+    }
+    LfsTValue v;
+    std::optional<Rational> lfs2;
+    const auto pair =
+        nearest_disjoint_pair(visited, [&](const TFeature& f, const TFeature& g) { return disjoint(f, g); });
+    if (pair) {
+      lfs2 = visited[pair->second].second;
+      v.pair[0] = visited[pair->first].first;
+      v.pair[1] = visited[pair->second].first;
+    }
+    v.features_visited = candidates.size();
+    r2 = Rational(r) * Rational(r);
+    const bool all_inside = candidates.size() == feature_count();
+    if (all_inside || (lfs2 && *lfs2 <= r2)) {
+      v.has_lfs = lfs2.has_value();
+      if (lfs2) v.lfs2 = *lfs2;
+      return v;
+    }
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;
+  }
+}
+
+LfsTValue lfs_t_brute_force(const LfsT& index, const RationalPoint& z) {
+  std::vector<std::pair<TFeature, Rational>> all;
+  for (Index v : index.vertices()) all.emplace_back(TFeature{false, v}, Rational());
+  for (Index e = 0; e < index.edges().size(); ++e) all.emplace_back(TFeature{true, e}, Rational());
+  for (auto& [f, d2] : all) index.squared_distance(z, f, d2);
+  LfsTValue v;
+  std::optional<Rational> lfs2;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (std::size_t j = i + 1; j < all.size(); ++j) {
+      if (!index.disjoint(all[i].first, all[j].first)) continue;
+      const Rational& m = all[i].second > all[j].second ? all[i].second : all[j].second;
+      if (!lfs2 || m < *lfs2) {
+        lfs2 = m;
+        v.pair[0] = all[i].first;
+        v.pair[1] = all[j].first;
+      }
+    }
+  }
+  v.features_visited = all.size();
+  v.has_lfs = lfs2.has_value();
+  if (lfs2) v.lfs2 = *lfs2;
+  return v;
+}
+
+void sqrt_bounds(const Rational& r, double& lo, double& hi) {
+  const double s = std::sqrt(std::max(0.0, exact::approx(r)));
+  lo = s;
+  hi = s;
+  while (lo > 0 && Rational(lo) * Rational(lo) > r) lo = std::nextafter(lo, 0.0);
+  while (Rational(hi) * Rational(hi) < r) hi = std::nextafter(hi, HUGE_VAL);
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using outward::down;
+using outward::rational_down;
+using outward::rational_up;
+using outward::up;
+
+}  // namespace
+
+// ---- the integral of 1/lfs_T along an edge ------------------------------------------------
+
+EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Rational& t0, const Rational& t1,
+                                     const std::function<bool(double, double)>& stop, std::size_t max_cells) {
+  struct Knot {
+    Rational t;
+    double mu_lo, mu_hi;
+  };
+  struct Cell {
+    std::size_t a, b;  // knots
+    double lo, hi;
+  };
+  EdgeIntegral out;
+  Rational L2;
+  exact::squared_distance(lfs.mesh().points[p], lfs.mesh().points[q], L2);
+  double L_lo, L_hi;
+  sqrt_bounds(L2, L_lo, L_hi);
+  std::vector<Knot> knots;
+  const auto knot = [&](const Rational& t, double hint) {
+    const LfsTValue v = lfs.query(lfs.on_segment(p, q, t), hint);
+    ++out.queries;
+    Knot k{t, 0, kInf};
+    if (v.has_lfs) sqrt_bounds(Rational(v.lfs2 / L2), k.mu_lo, k.mu_hi);
+    knots.push_back(k);
+    return knots.size() - 1;
+  };
+  const auto bound_cell = [&](Cell& c) {
+    const Knot& A = knots[c.a];
+    const Knot& B = knots[c.b];
+    const Rational h = B.t - A.t;
+    // mu >= (A- + B- - h)/2 and mu <= (A+ + B+ + h)/2 on the cell (1-Lipschitz), exactly.
+    const Rational m = (Rational(A.mu_lo) + Rational(B.mu_lo) - h) / 2;
+    const Rational M = (Rational(A.mu_hi) + Rational(B.mu_hi) + h) / 2;
+    const double h_lo = rational_down(h), h_hi = rational_up(h);
+    c.lo = std::isfinite(A.mu_hi + B.mu_hi) ? std::max(0.0, down(h_lo / rational_up(M))) : 0.0;
+    c.hi = m.sign() > 0 ? up(h_hi / rational_down(m)) : kInf;
+    if (c.hi == 0) c.hi = kInf;  // m rounded to 0
+  };
+  constexpr int kInitial = 4;
+  std::vector<Cell> cells;
+  std::size_t prev = knot(t0, 0);
+  for (int i = 1; i <= kInitial; ++i) {
+    const Rational t = t0 + (t1 - t0) * Rational(i, kInitial);
+    const double hint = std::isfinite(knots[prev].mu_hi) ? knots[prev].mu_hi * L_hi * 2 : 0;
+    const std::size_t k = knot(t, hint);
+    Cell c{prev, k, 0, 0};
+    bound_cell(c);
+    cells.push_back(c);
+    prev = k;
+  }
+  for (;;) {
+    double lo = 0, hi = 0;
+    for (const Cell& c : cells) {
+      lo = down(lo + c.lo);
+      hi = up(hi + c.hi);
+    }
+    out.lo = std::max(0.0, lo);
+    out.hi = hi;
+    out.cells = cells.size();
+    if (stop(out.lo, out.hi) || cells.size() >= max_cells) return out;
+    // Bisect the cells that dominate the enclosure's width: every cell with no lower bound on
+    // mu yet if there is one (near a vertex whose lfs_T is tiny: one cell per halving), else
+    // every cell at least as wide as the mean. Deterministic (index order).
+    std::vector<std::size_t> order;
+    bool unresolved = false;
+    double width = 0;
+    for (const Cell& c : cells) {
+      unresolved = unresolved || !std::isfinite(c.hi);
+      width += c.hi - c.lo;
+    }
+    const double mean = width / static_cast<double>(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const bool split = unresolved ? !std::isfinite(cells[i].hi) : cells[i].hi - cells[i].lo >= mean;
+      if (split) order.push_back(i);
+    }
+    if (order.empty()) {  // equal widths whose rounded mean exceeds them all: split the widest
+      std::size_t w = 0;
+      for (std::size_t i = 1; i < cells.size(); ++i) {
+        if (cells[i].hi - cells[i].lo > cells[w].hi - cells[w].lo) w = i;
+      }
+      order.push_back(w);
+    }
+    const std::size_t batch = std::min(order.size(), max_cells - cells.size());
+    for (std::size_t j = 0; j < batch; ++j) {
+      Cell& c = cells[order[j]];
+      const Rational mid = (knots[c.a].t + knots[c.b].t) / 2;
+      const double hint = std::isfinite(knots[c.a].mu_hi) ? knots[c.a].mu_hi * L_hi * 1.5 : 0;
+      const std::size_t k = knot(mid, hint);
+      Cell right{k, c.b, 0, 0};
+      c.b = k;
+      bound_cell(c);
+      bound_cell(right);
+      cells.push_back(right);
+    }
+  }
+}
+
+}  // namespace drlab::verify

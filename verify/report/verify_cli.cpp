@@ -1,0 +1,142 @@
+#include "verify/report/verify_cli.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+#include <ostream>
+#include <stdexcept>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/diagnostics.h"
+#include "engine/core/io.h"
+#include "verify/events/event_log.h"
+#include "verify/report/reproducer.h"
+
+namespace drlab::verify {
+
+void print_summary(const Report& report, std::ostream& out) {
+  // The verdict first, then the full check name (aligned), then what it found: for n/a and
+  // measured the hypothesis that keeps it from a verdict and where it fails.
+  std::size_t width = 0;
+  for (const CheckResult& c : report.checks) width = std::max(width, c.name.size());
+  for (const CheckResult& c : report.checks) {
+    const Verdict v = c.verdict.value_or(c.passed ? Verdict::Holds : Verdict::Fails);
+    std::string word = to_string(v);
+    word.resize(10, ' ');
+    std::string name = c.name;
+    name.resize(width, ' ');
+    out << word << name << "  ";
+    if (v == Verdict::NotApplicable) {
+      out << "requires " << c.unmet.requires_;
+      if (!c.unmet.where.empty() && c.unmet.where.rfind("(no witness", 0) != 0) out << " -- " << c.unmet.where;
+    } else if (v == Verdict::Measured) {
+      // The summary says what was measured; the unmet hypothesis why there is no verdict.
+      std::string s = c.summary;
+      if (s.rfind("not applicable: ", 0) == 0) s = s.substr(16);
+      out << s;
+      if (s.find(c.unmet.requires_) == std::string::npos) out << " (no verdict: requires " << c.unmet.requires_ << ")";
+    } else {
+      out << c.summary;
+    }
+    out << '\n';
+  }
+  out << "verify: " << report.count_line() << (report.failed() ? " -- FAILED" : "") << '\n';
+}
+
+int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
+                       const std::string& out_json, std::ostream& log, std::ostream& errors,
+                       const std::string& augmented_poly, const std::string& events_jsonl) {
+  Pslg input, augmented;
+  EventLog events;
+  TriMesh mesh;
+  Options opts = options;
+  try {
+    input = read_poly(input_poly);
+    mesh = read_mesh(mesh_prefix);
+    if (!augmented_poly.empty()) {
+      augmented = read_poly(augmented_poly);
+      opts.augmented = &augmented;
+    }
+    if (!events_jsonl.empty()) {
+      events = read_event_log(events_jsonl);
+      opts.events = &events;
+    }
+  } catch (const InputError& e) {
+    errors << e.what() << '\n';
+    return 2;
+  }
+  Report report;
+  try {
+    report = verify_mesh(input, mesh, opts);
+  } catch (const std::invalid_argument& e) {
+    errors << "verify: " << e.what() << '\n';
+    return 2;
+  }
+  std::vector<std::string> reproducers;
+  if (!out_json.empty()) {
+    try {
+      write_file_atomically(out_json, report.to_json().dump(2) + "\n");
+      // Each violated per-event inequality: its reproducer beside the report (REPORT stem +
+      // ".CHECK.reproducer.json"), which `drlab verify --reproducer` re-checks on its own.
+      const std::string stem = out_json.size() > 5 && out_json.ends_with(".json") ? out_json.substr(0, out_json.size() - 5) : out_json;
+      for (const CheckResult& c : report.checks) {
+        const nlohmann::json r = make_reproducer(c, input, opts);
+        if (r.is_null()) continue;
+        reproducers.push_back(stem + "." + c.name + ".reproducer.json");
+        write_file_atomically(reproducers.back(), r.dump(2) + "\n");
+      }
+    } catch (const OutputError& e) {
+      errors << "verify: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  print_summary(report, log);
+  for (const std::string& r : reproducers) log << "reproducer: " << r << " (drlab verify --reproducer " << r << ")\n";
+  // Exit 1 only for FAILS: an n/a, a measurement or an undecided check refutes nothing.
+  return report.failed() ? 1 : 0;
+}
+
+int run_reproducer_command(const std::string& reproducer_json, const std::string& out_json, std::ostream& log,
+                           std::ostream& errors) {
+  nlohmann::json j;
+  {
+    std::ifstream in(reproducer_json, std::ios::binary);
+    if (in) j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (!in || j.is_discarded()) {
+      errors << reproducer_json << ": cannot be read as JSON\n";
+      return 2;
+    }
+  }
+  Recheck r;
+  try {
+    r = recheck_reproducer(j);
+  } catch (const std::exception& e) {
+    errors << reproducer_json << ": " << e.what() << '\n';
+    return 2;
+  }
+  if (!out_json.empty()) {
+    try {
+      write_file_atomically(out_json, r.report.dump(2) + "\n");
+    } catch (const OutputError& e) {
+      errors << "verify: " << e.what() << '\n';
+      return 2;
+    }
+  }
+  log << (r.violated ? "FAIL  " : "PASS  ") << r.report.value("check", "") << " at step " << r.report.value("step", 0)
+      << ": ";
+  if (r.report.contains("lfs")) {
+    log << "lfs(p) = " << r.report.at("lfs").dump() << ", C rhs = " << r.report.at("constant").get<double>() << " x "
+        << r.report.at("rhs").get<double>();
+  } else if (r.report.contains("lhs")) {
+    log << r.report.at("lhs").get<double>() << (r.report.at("strict").get<bool>() ? " < " : " <= ")
+        << r.report.at("rhs").get<double>() << "?";
+  } else {
+    log << "r_q <= r_p " << (r.report.at("radius_order_holds").get<bool>() ? "holds" : "fails")
+        << ", |p - q| >= 2 r_q sin(theta/2) " << (r.report.at("separation_holds").get<bool>() ? "holds" : "fails");
+  }
+  log << (r.violated ? " (violated, exactly)" : " (holds)") << '\n';
+  return r.violated ? 1 : 0;
+}
+
+}  // namespace drlab::verify

@@ -1,0 +1,251 @@
+// What the count, angle and optimality checks of this folder share (internal to
+// verify/theorems/): the integrals' JSON and decisions, the angle scan, the optimality ratio.
+#pragma once
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <initializer_list>
+#include <unordered_set>
+
+#include "verify/mesh/angle_bound.h"
+#include "verify/hypotheses/assumptions.h"
+#include "verify/hypotheses/constants.h"
+#include "verify/lfs/outward.h"
+#include "verify/lfs/rounded.h"
+#include "verify/theorems/theorem_support.h"
+#include "verify/theorems/theorems_counts.h"
+
+namespace drlab::verify::counts {
+
+
+namespace K = constants;
+
+inline bool assumption_holds(const Json& a, const char* name) {
+  for (const Json& x : a.at("assumptions")) {
+    if (x.at("name") == name) return x.at("holds").get<bool>();
+  }
+  return false;
+}
+
+inline Json integral_json(const CertifiedIntegral& r) {
+  return {{"lower", r.lower}, {"upper", r.upper}, {"status", r.status}, {"cells", r.cells}, {"seconds", r.seconds},
+          {"gap", r.lower > 0 ? (r.upper - r.lower) / r.lower : 0.0}};
+}
+
+// count <= factor × I for I in [lo, hi]: "holds" when count <= factor × lo (rounded down),
+// "fails" when count > factor × hi (rounded up), otherwise "undecided".
+inline const char* decide_at_most(double count, double factor, const CertifiedIntegral& i) {
+  if (count <= outward::down(factor * i.lower)) return "holds";
+  if (std::isfinite(i.upper) && count > outward::up(factor * i.upper)) return "fails";
+  return "undecided";
+}
+
+inline void finish(CheckResult& r, const std::vector<const char*>& verdicts, const std::string& text) {
+  bool fails = false, undecided = false;
+  for (const char* v : verdicts) {
+    fails |= std::string_view(v) == "fails";
+    undecided |= std::string_view(v) == "undecided";
+  }
+  set_decided(r, fails ? 1 : 0, undecided ? 1 : 0);
+  r.summary = std::string(fails ? "FAILS" : undecided ? "UNDECIDED (the integral's interval is too wide)" : "holds") +
+              "; " + text;
+}
+
+// The gaps the segment-integral check tries in turn, coarse first (8: the upper bound 9x the
+// lower; the thesis's factors are so loose that this usually decides), down to
+// Options::integral_gap. (The area integral refines until the verdict is decided instead:
+// IntegralCache::area_until.)
+inline std::vector<double> gap_ladder(const TheoremInput& in) {
+  std::vector<double> g;
+  for (double x = 8; x > in.options.integral_gap; x /= 4) g.push_back(x);
+  g.push_back(in.options.integral_gap);
+  return g;
+}
+
+
+
+// Every corner of every mesh triangle against [lo, hi] degrees, exactly (verify/mesh/angle_bound.h),
+// with kRoundingSlackDeg of slack for the double value of the transcendental bound itself.
+constexpr double kSlackDeg = 1e-9;
+
+struct AngleScan {
+  std::size_t corners = 0, below = 0, above = 0, undecided = 0;
+  double min_deg = 180, max_deg = 0;
+  Json min_witness, max_witness;
+};
+
+inline AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_deg, std::optional<double> hi_deg) {
+  AngleScan s;
+  std::optional<AngleBound> lo, hi;
+  if (lo_deg) lo.emplace(std::max(0.0, *lo_deg - kSlackDeg));
+  if (hi_deg) hi.emplace(std::min(180.0, *hi_deg + kSlackDeg));
+  const auto& P = in.mesh.points;
+  Rational dot, la, lb, len2;
+  for (std::size_t t = 0; t < in.mesh.triangles.size(); ++t) {
+    const auto& tri = in.mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const Index r = tri.v[k], p = tri.v[(k + 1) % 3], q = tri.v[(k + 2) % 3];
+      ++s.corners;
+      // The bounds: decided from a rigorous double enclosure of the cosine when it clears the
+      // bound (AngleBound::compare_enclosure: the same Order compare() gives), else exactly.
+      std::optional<AngleBound::Order> o_lo, o_hi;
+      if (lo || hi) {
+        double c_lo, c_hi;
+        if (rounded::cosine_enclosure(P[r], P[p], P[q], c_lo, c_hi)) {
+          if (lo) o_lo = lo->compare_enclosure(c_lo, c_hi);
+          if (hi) o_hi = hi->compare_enclosure(c_lo, c_hi);
+        }
+        if ((lo && !o_lo) || (hi && !o_hi)) {
+          exact::dot(P[r], P[p], P[q], dot);
+          exact::squared_distance(P[r], P[p], la);
+          exact::squared_distance(P[r], P[q], lb);
+          len2 = la * lb;
+          if (lo && !o_lo) o_lo = lo->compare(dot, len2);
+          if (hi && !o_hi) o_hi = hi->compare(dot, len2);
+        }
+      }
+      if (lo) {
+        if (*o_lo == AngleBound::Order::Below) ++s.below;
+        if (*o_lo == AngleBound::Order::Undecided) ++s.undecided;
+      }
+      if (hi) {
+        if (*o_hi == AngleBound::Order::Above) ++s.above;
+        if (*o_hi == AngleBound::Order::Undecided) ++s.undecided;
+      }
+      // atan2(|approx(cross)|, approx(dot)) bit for bit (verify/lfs/rounded.h: the exact values
+      // correctly rounded, as exact::approx rounds them).
+      const double deg = rounded::corner_angle(P[r], P[p], P[q]) * 180 / K::kPi;
+      if (deg < s.min_deg || deg > s.max_deg) {
+        const Json w{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
+                     {"corner", static_cast<long long>(r) + in.mesh.first_index},
+                     {"at", {P[r].x, P[r].y}},
+                     {"angle_deg", deg}};
+        if (deg < s.min_deg) s.min_deg = deg, s.min_witness = w;
+        if (deg > s.max_deg) s.max_deg = deg, s.max_witness = w;
+      }
+    }
+  }
+  return s;
+}
+
+inline CheckResult angle_check(const TheoremInput& in, const char* name, const char* what, Json details,
+                        std::optional<double> lo_deg, double hi_deg) {
+  const AngleScan s = scan_angles(in, lo_deg, hi_deg);
+  details["applicable"] = true;
+  details["items"] = s.corners;
+  details["bound"] = Json{{"min_angle_deg", lo_deg ? Json(*lo_deg) : Json(nullptr)}, {"max_angle_deg", hi_deg}};
+  details["rounding_slack_deg"] = kSlackDeg;
+  details["below_min"] = s.below;
+  details["above_max"] = s.above;
+  details["undecided"] = s.undecided;
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  r.details = details;
+  r.worst = Json{{"min_angle_deg", s.min_deg}, {"max_angle_deg", s.max_deg}};
+  r.witness = Json{{"smallest", s.min_witness}, {"largest", s.max_witness}};
+  set_decided(r, s.below + s.above, s.undecided);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s; angles in [%.6g, %.6g] degrees against [%s, %.6g] over %zu corners",
+                r.passed ? "holds" : "FAILS", s.min_deg, s.max_deg,
+                lo_deg ? std::to_string(*lo_deg).c_str() : "-", hi_deg, s.corners);
+  r.summary = buf;
+  return r;
+}
+
+
+// ---- Sections 5.8 and 7.4: the optimality constants, measured -------------------------------
+//
+// ζ bounds |P'| / |P''| over every triangulation P'' that conforms to the input and has no
+// angle below α. |P''| itself is unknown (no program finds the smallest such mesh), but three
+// lower bounds on it are certified from the input alone:
+//   |P|                         P'' conforms to the input, so holds its points;
+//   ∫_S lfs⁻¹ / (6 W(α))        Corollary 7.2.3's proof: every edge e of P'' has ∫_e lfs_T⁻¹ <
+//                               2 W(α), W the bound (18) of Theorem 7.2.2, |E''| <= 3|P''|, and on
+//                               the input segments S ⊂ E'' lfs_T <= lfs (P'' refines the input);
+//   ∫_Ω lfs⁻² / (21.5/α + 11.9) Mitchell's Theorem 11, as Corollary 2.5.7's proof quotes it.
+// With L the largest, |P'| / L is at least |P'| / |P''| for every such P'': the theorem is then
+// certified for this input when |P'| / L <= ζ (the same chain the thesis's ζ_m and ζ_t are
+// built from, now with our counts and integrals in it). Above ζ nothing is refuted, L being
+// only a lower bound, and the check reports "not certified" (and fails: a ζ computed wrong, or
+// an engine that inserts far more points than the proof allows, shows there). The per-kind
+// ratios |P_m| / L and |P_t| / L stand beside ζ_m and ζ_t (Figures 28 and 37).
+
+struct Zetas {
+  double zeta = 0, zeta_m = 0, zeta_t = 0, zeta_prime = 0;
+};
+
+inline CheckResult optimality_ratio(const TheoremInput& in, const char* name, const char* what, Json details,
+                             double alpha, const Zetas& z) {
+  const SteinerCounts c = steiner_counts(in);
+  const double n = static_cast<double>(c.vertices);
+  const double slack = 1 + 1e-12;  // W(α) and Mitchell's factor are libm doubles: rounded up
+  const double w6 = 6 * K::whirl_bound_18(alpha) * slack;
+  const double mitchell = (21.5 / alpha + 11.9) * slack;
+  const auto best_lower = [&](const CertifiedIntegral& seg, const CertifiedIntegral& area) {
+    return std::max({static_cast<double>(c.input), outward::down(seg.lower / w6), outward::down(area.lower / mitchell)});
+  };
+  const auto certified = [&](double lower) { return lower > 0 && n <= outward::down(z.zeta * lower); };
+  // The coarsest segment integral that certifies, as the count checks do (gap_ladder); to the
+  // options' gap with --integral-to-gap, for the tightest ratio the figures can show.
+  const CertifiedIntegral* sp = nullptr;
+  std::vector<double> ladder = gap_ladder(in);
+  if (in.options.integral_to_gap) ladder = {in.options.integral_gap};
+  for (double g : ladder) {
+    sp = &in.integrals.segments(g).total;
+    if (certified(best_lower(*sp, CertifiedIntegral{})) || !sp->converged()) break;
+  }
+  const CertifiedIntegral& seg = *sp;
+  const CertifiedIntegral& area =
+      in.integrals.area_until([&](const CertifiedIntegral& i) { return certified(best_lower(seg, i)); });
+  const double lower = best_lower(seg, area);
+  const bool ok = certified(lower);
+  const double on_segment = static_cast<double>(c.midpoints), circumcenters = static_cast<double>(c.circumcenters);
+  details["applicable"] = true;
+  details["alpha_deg"] = K::deg(alpha);
+  details["counts"] = Json{{"vertices", c.vertices},
+                           {"input", c.input},
+                           {"on_segments", c.midpoints},
+                           {"circumcenters", c.circumcenters}};
+  details["integral_lfs_inverse_along_segments"] = integral_json(seg);
+  details["integral_lfs_inverse_squared"] = integral_json(area);
+  details["lower_bounds_on_any_conforming_mesh"] =
+      Json{{"input_points", c.input},
+           {"segments_corollary_7_2_3", outward::down(seg.lower / w6)},
+           {"area_mitchell_11", outward::down(area.lower / mitchell)},
+           {"best", lower}};
+  details["thesis"] = Json{{"zeta", z.zeta}, {"zeta_m", z.zeta_m}, {"zeta_t", z.zeta_t}, {"zeta_prime", z.zeta_prime}};
+  details["verdict"] = ok ? "holds" : "not certified";
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  // Upper bounds on |P'|/|P''|, |P_m|/|P''|, |P_t|/|P''| for every conforming P'' with angles >= α.
+  const double total = lower > 0 ? n / lower : 0.0;
+  r.worst = Json{{"ratio", z.zeta > 0 ? total / z.zeta : 0.0},
+                 {"empirical_constant", total},
+                 {"thesis_constant", z.zeta},
+                 {"on_segments_upper", lower > 0 ? on_segment / lower : 0.0},
+                 {"circumcenters_upper", lower > 0 ? circumcenters / lower : 0.0},
+                 {"zeta_m", z.zeta_m},
+                 {"zeta_t", z.zeta_t},
+                 {"zeta_prime", z.zeta_prime},
+                 {"alpha_deg", K::deg(alpha)}};
+  r.details = details;
+  r.passed = ok;
+  r.verdict = ok ? Verdict::Holds : Verdict::Fails;
+  char buf[260];
+  std::snprintf(buf, sizeof buf, "|P'| = %zu, every conforming mesh with angles >= %.4g deg has >= %.4g points: "
+                "|P'|/|P''| <= %.4g against zeta = %.4g", c.vertices, K::deg(alpha), lower, total, z.zeta);
+  r.summary = std::string(ok ? "holds" : "NOT CERTIFIED (|P'| exceeds zeta times the certified lower bound)") + "; " + buf;
+  return r;
+}
+
+inline bool one_of(const std::string& s, std::initializer_list<const char*> names) {
+  for (const char* x : names) {
+    if (s == x) return true;
+  }
+  return false;
+}
+
+}  // namespace drlab::verify::counts

@@ -1,0 +1,55 @@
+#include "verify/theorems/ch7_support.h"
+
+namespace drlab::verify {
+
+using namespace chapter7;  // verify/theorems/ch7_support.h
+
+CheckResult lemma_7_0_5(const TheoremInput& in) {
+  CheckResult r;
+  r.name = "lemma-7.0.5";
+  r.what = "edges e, f at a common endpoint have |e|/|f| <= (2 cos alpha)^(angle ef / alpha), alpha the minimum "
+           "angle (Lemma 7.0.5, Mitchell)";
+  Json details{{"theorem", "Lemma 7.0.5"}, {"bound", "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha"}};
+  std::string not_met = triangulation_not_met(in);
+  // A degenerate triangle (minimum angle 0, e.g. a run stopped at the precision floor) makes
+  // (2 cos α)^(∠/α) infinite: the lemma says nothing.
+  const double alpha = not_met.empty() ? minimum_angle(in.mesh) : 0.0;
+  if (not_met.empty() && !(alpha > 0)) not_met = "a minimum angle alpha > 0 (the mesh has a degenerate triangle)";
+  details["applicable"] = not_met.empty();
+  if (!not_met.empty()) {
+    set_not_applicable(r, details, not_met);
+    return r;
+  }
+  const MitchellMeasure m = lemma_7_0_5_measure(in.mesh, alpha);
+  details["alpha_deg"] = constants::deg(alpha);
+  details["h_alpha"] = constants::h_alpha(alpha);
+  details["items"] = m.pairs;
+  details["failures"] = m.fails;
+  details["within_rounding"] = m.within_rounding;
+  details["log_slack"] = kLogSlack;
+  if (m.vertex != kNoIndex) {
+    r.worst = Json{{"log_ratio_over_bound", m.worst_ratio},
+                   {"length_ratio", m.length_ratio},
+                   {"bound", std::exp(constants::h_alpha(alpha) * m.angle)},
+                   {"angle_deg", constants::deg(m.angle)}};
+    r.witness = Json{{"vertex", vertex_json(in.mesh, m.vertex)},
+                     {"e_to", vertex_json(in.mesh, m.e_end)},
+                     {"f_to", vertex_json(in.mesh, m.f_end)}};
+  }
+  if (m.fails > 0) {
+    details["first_failure"] = Json{{"vertex", vertex_json(in.mesh, m.fail_vertex)},
+                                    {"e_to", vertex_json(in.mesh, m.fail_e)},
+                                    {"f_to", vertex_json(in.mesh, m.fail_f)}};
+  }
+  r.details = details;
+  set_decided(r, m.fails, 0);
+  char buf[220];
+  std::snprintf(buf, sizeof buf,
+                "%s; worst ln(|e|/|f|) / (h_alpha angle) = %.6g (bound 1) over %zu edge pairs, alpha = %.6g deg "
+                "(%zu within rounding)",
+                m.fails == 0 ? "holds" : "FAILS", m.worst_ratio, m.pairs, constants::deg(alpha), m.within_rounding);
+  r.summary = buf;
+  return r;
+}
+
+}  // namespace drlab::verify

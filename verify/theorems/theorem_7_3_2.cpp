@@ -1,0 +1,114 @@
+#include "verify/theorems/ch7_support.h"
+
+namespace drlab::verify {
+
+using namespace chapter7;  // verify/theorems/ch7_support.h
+
+constexpr std::size_t kMaxCells732 = 1 << 15;
+
+CheckResult theorem_7_3_2(const TheoremInput& in) {
+  CheckResult r;
+  r.name = "theorem-7.3.2";
+  r.what = "on the spiral mesh on n, every spoke (p, q_i), i <= n/2, has int 1/lfs_T >= (1 - eps_n) ln 2 (1/alpha) "
+           "ln(1/alpha), alpha = pi/n, and >= (h_alpha - 5) ln(1/alpha) (the proof's (23), n >= 10) (Theorem 7.3.2)";
+  Json details{{"theorem", "Theorem 7.3.2"},
+               {"bound", "max{(1 - eps_n) ln 2 (1/alpha) ln(1/alpha), (h_alpha - 5) ln(1/alpha)}; eps_n = "
+                         "max{10 pi/(n ln 2), -2 log2 cos(pi/n)}, the smallest eps with N(eps) <= n"}};
+  std::string not_met = triangulation_not_met(in);
+  Spiral s;
+  if (not_met.empty()) {
+    s = recognise_spiral(in.mesh);
+    not_met = s.not_met;
+  }
+  if (not_met.empty() && s.n < 10) not_met = "n >= 10 (the proof's N >= 10, so that h_alpha >= 2)";
+  details["applicable"] = not_met.empty();
+  if (!not_met.empty()) {
+    set_not_applicable(r, details, not_met);
+    return r;
+  }
+  const SpiralBounds sb = spiral_lower_bounds(s.n);
+  const double alpha = sb.alpha, h = sb.h_alpha, eps_n = sb.eps_n, scale = sb.scale;
+  const double b_thm = sb.theorem, b_23 = sb.proof_23;
+  // Both bounds are evaluated in double at alpha = pi/n; widened by kBoundSlack (relative).
+  const auto widen_one = [](double b) { return BoundInterval{b - std::fabs(b) * kBoundSlack, b + std::fabs(b) * kBoundSlack}; };
+  const BoundInterval Bt = widen_one(b_thm), B23 = widen_one(b_23);
+  const double need_hi = std::max(Bt.hi, B23.hi), need_lo = std::max(Bt.lo, B23.lo);
+  details["n"] = s.n;
+  details["alpha_deg"] = constants::deg(alpha);
+  details["h_alpha"] = h;
+  details["eps_n"] = eps_n;
+  details["bound_theorem"] = b_thm;
+  details["bound_23"] = b_23;
+  details["ln2_over_alpha_ln_inv_alpha"] = scale;
+  const LfsT lfs(in.mesh);
+  const Rational zero(0), one(1);
+  std::size_t items = 0, fails_thm = 0, fails_23 = 0, undecided = 0, queries = 0;
+  Json spokes = Json::array();
+  double min_lo = kInf, min_hi = kInf;
+  std::size_t min_i = 0;
+  // Stop as soon as the claim is decided; the smallest spoke is refined afterwards for the report.
+  const auto stop = [&](double lo, double hi) { return lo >= need_hi || hi < need_lo; };
+  for (std::size_t i = 0; i <= s.n / 2; ++i) {
+    const EdgeIntegral I = integrate_inverse_lfs_t(lfs, s.p, s.q[i], zero, one, stop, kMaxCells732);
+    ++items;
+    queries += I.queries;
+    const bool thm_fail = I.hi < Bt.lo, thm_holds = I.lo >= Bt.hi;
+    const bool f23 = I.hi < B23.lo, h23 = I.lo >= B23.hi;
+    fails_thm += thm_fail;
+    fails_23 += f23;
+    undecided += (!thm_fail && !thm_holds) || (!f23 && !h23);
+    spokes.push_back(Json{{"i", i}, {"lo", I.lo}, {"hi", I.hi}, {"cells", I.cells}});
+    if (I.lo < min_lo || (I.lo == min_lo && I.hi < min_hi)) {  // the worst: smallest lower end
+      min_hi = I.hi;
+      min_lo = I.lo;
+      min_i = i;
+    }
+  }
+  // The smallest integral, for the report: refine the spoke with the smallest lower end to 3%
+  // until that spoke stays the smallest. Then min_i I_i lies in
+  // [min over spokes of lo, hi of the chosen spoke], both rigorous. Never changes a decision.
+  std::vector<double> lo_of(items), hi_of(items);
+  std::vector<char> refined(items, 0);
+  for (std::size_t i = 0; i < items; ++i) {
+    lo_of[i] = spokes[i]["lo"].get<double>();
+    hi_of[i] = spokes[i]["hi"].get<double>();
+  }
+  for (std::size_t round = 0; round < items; ++round) {
+    const std::size_t i = static_cast<std::size_t>(std::min_element(lo_of.begin(), lo_of.end()) - lo_of.begin());
+    if (refined[i]) break;
+    const EdgeIntegral I = integrate_inverse_lfs_t(
+        lfs, s.p, s.q[i], zero, one, [](double lo, double hi) { return hi - lo <= 0.03 * lo; }, kMaxCells732);
+    queries += I.queries;
+    lo_of[i] = std::max(lo_of[i], I.lo);
+    hi_of[i] = std::min(hi_of[i], I.hi);
+    refined[i] = 1;
+  }
+  min_i = static_cast<std::size_t>(std::min_element(hi_of.begin(), hi_of.end()) - hi_of.begin());
+  for (std::size_t i = 0; i < items; ++i) {
+    if (refined[i] && hi_of[i] <= hi_of[min_i]) min_i = i;
+  }
+  min_lo = *std::min_element(lo_of.begin(), lo_of.end());
+  min_hi = hi_of[min_i];
+  details["items"] = items;
+  details["failures_theorem"] = fails_thm;
+  details["failures_23"] = fails_23;
+  details["undecided"] = undecided;
+  details["lfs_queries"] = queries;
+  details["bound_slack_relative"] = kBoundSlack;
+  details["spokes"] = spokes;
+  r.worst = Json{{"spoke", min_i}, {"integral_lo", min_lo}, {"integral_hi", min_hi}, {"bound_theorem", b_thm},
+                 {"bound_23", b_23}, {"integral_over_ln2_inv_alpha_ln_inv_alpha", min_lo / scale}};
+  r.witness = Json{{"p", vertex_json(in.mesh, s.p)}, {"q_i", vertex_json(in.mesh, s.q[min_i])}, {"i", min_i}};
+  r.details = details;
+  set_decided(r, fails_thm + fails_23, undecided);
+  char buf[260];
+  std::snprintf(buf, sizeof buf,
+                "%s; n = %zu, smallest int_p^q_i 1/lfs_T in [%.6g, %.6g] (i = %zu) vs bounds %.6g (theorem, eps_n = "
+                "%.3g) and %.6g ((23)); ratio to ln2 (1/a) ln(1/a) >= %.4g",
+                (fails_thm + fails_23) > 0 ? "FAILS" : (undecided > 0 ? "UNDECIDED" : "holds"), s.n, min_lo, min_hi,
+                min_i, b_thm, eps_n, b_23, min_lo / scale);
+  r.summary = buf;
+  return r;
+}
+
+}  // namespace drlab::verify
