@@ -65,6 +65,9 @@ drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_eve
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
 # (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).
 add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_mesh_plot.py -v)
+# plots/suite_plot.py: a metric against an option, on a hand-made summary.json.
+add_test(NAME plots.suite COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_suite_plot.py -v)
+set_tests_properties(plots.suite PROPERTIES ENVIRONMENT "DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT 300)
 # plots/figure_*.py: the thesis figures drawn from a frozen figures.json, their content read back.
 add_test(NAME plots.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_thesis_plots.py -v)
 set_tests_properties(plots.thesis PROPERTIES TIMEOUT 300)
