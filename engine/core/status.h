@@ -6,7 +6,9 @@
 // point, or a split would fold the mesh); `peer-failed` — a reference peer run as a black
 // box (the cgal engine, engine/engines/cgal/) crashed (a signal), threw, ran out of its
 // memory limit or overran the time budget, and was stopped: there is no mesh, and
-// engine_report says why (status_detail, peer).
+// engine_report says why (status_detail, peer); `interrupted` — SIGINT or SIGTERM asked the
+// command to stop (engine/core/interrupt.h) and the run ended at the next step: the mesh is
+// the state at that step, as for budget-exhausted.
 #pragma once
 
 #include <ostream>
@@ -16,13 +18,14 @@
 
 namespace drlab {
 
-enum class RunStatus { Ok, BudgetExhausted, PrecisionFloor, PeerFailed };
+enum class RunStatus { Ok, BudgetExhausted, PrecisionFloor, PeerFailed, Interrupted };
 
 inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
     {RunStatus::Ok, "ok"},
     {RunStatus::BudgetExhausted, "budget-exhausted"},
     {RunStatus::PrecisionFloor, "precision-floor"},
     {RunStatus::PeerFailed, "peer-failed"},
+    {RunStatus::Interrupted, "interrupted"},
 };
 
 constexpr std::string_view to_string(RunStatus s) { return name_of(kRunStatusNames, s); }

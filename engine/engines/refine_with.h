@@ -149,6 +149,11 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
     Index prev = sub.a;
     std::uint32_t cur = k;
     for (std::uint64_t i = 1; i < n; ++i) {
+      if (interrupt_requested()) {
+        return refine::Stop{RunStatus::Interrupted, "interrupted by signal " + std::to_string(interrupt_signal()) +
+                                                        " during chew's pre-split, after " + std::to_string(placed) +
+                                                        " of " + std::to_string(plan.points) + " points"};
+      }
       if ((placed & 255) == 0 && seconds_since(t0) > time_limit_s) {
         return refine::Stop{RunStatus::BudgetExhausted,
                             "time limit of " + std::to_string(time_limit_s) + " s reached during chew's pre-split, after " +

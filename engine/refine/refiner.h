@@ -40,7 +40,7 @@
 // it lies in the domain and rejected otherwise, on a segment included (RejectReason::OnSegment).
 //
 // Budgets: every run ends with a status (engine/core/status.h): ok, budget-exhausted
-// (--max-steiner, --time-limit) or precision-floor (a new point would coincide with, or land
+// (--max-steiner, --time-limit), interrupted (a signal, engine/core/interrupt.h) or precision-floor (a new point would coincide with, or land
 // within a few units in the last place of, an existing point, or a split would fold the
 // mesh).
 #pragma once
@@ -59,6 +59,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/interrupt.h"
 #include "engine/core/status.h"
 #include "engine/kernel/constructions.h"
 #include "engine/kernel/predicates.h"
@@ -164,6 +165,11 @@ class Refiner {
                          obs_.shrink().shortest(), t});
           next_progress = t + opt_.progress_interval_s;
         }
+      }
+      if (interrupt_requested()) {
+        status = {RunStatus::Interrupted, "interrupted by signal " + std::to_string(interrupt_signal()) + " after " +
+                                              std::to_string(st_.vertices.size() - steiner_at_start_) + " Steiner points"};
+        break;
       }
       if (st_.vertices.size() - steiner_at_start_ >= opt_.max_steiner) {
         status = {RunStatus::BudgetExhausted, "Steiner point limit of " + std::to_string(opt_.max_steiner) + " reached"};

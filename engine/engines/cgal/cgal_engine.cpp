@@ -45,6 +45,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/core/interrupt.h"
 #include "engine/kernel/constructions.h"
 
 namespace drlab::engines {
@@ -82,6 +83,11 @@ static EngineRun run_cgal_here(const Pslg& input, const EngineOptions& o) {
   std::uint64_t steps = 0;
   double next_progress = o.progress_interval_s;
   while (!mesher.is_refinement_done()) {
+    if (interrupt_requested()) {
+      run.status = RunStatus::Interrupted;
+      run.report["status_detail"] = "interrupted by signal " + std::to_string(interrupt_signal());
+      break;
+    }
     if (cdt.number_of_vertices() - start_vertices >= o.max_steiner) {
       run.status = RunStatus::BudgetExhausted;
       run.report["status_detail"] = "Steiner point limit reached";
@@ -341,7 +347,14 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
   bool overrun = false;
   bool progress_open = true;
   std::vector<char> chunk(1 << 16);
+  bool interrupt_forwarded = false;
   for (;;) {
+    // A stop asked of this process (engine/core/interrupt.h) is asked of the peer, which then
+    // ends at its next step and sends the mesh so far.
+    if (interrupt_requested() && !interrupt_forwarded) {
+      ::kill(pid, interrupt_signal());
+      interrupt_forwarded = true;
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (elapsed >= allowed_s) {
       overrun = true;
@@ -413,7 +426,8 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
   const bool complete = tag == PeerMessage::Run && r.value(status) && r.text(report) && r.array(run.mesh.points) &&
                         r.array(run.mesh.triangles) && r.array(run.mesh.segments) && r.value(markers) &&
                         r.value(first_index) && r.at_end() && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 &&
-                        status <= static_cast<std::uint8_t>(RunStatus::PrecisionFloor);
+                        (status <= static_cast<std::uint8_t>(RunStatus::PrecisionFloor) ||
+                         status == static_cast<std::uint8_t>(RunStatus::Interrupted));
   if (!complete) return peer_failed("CGAL's mesher sent an incomplete result", peer);
   run.status = static_cast<RunStatus>(status);
   run.report = nlohmann::json::parse(report);
