@@ -1001,6 +1001,7 @@ void read_mesh_segments(const std::string& prefix, const Vertices& v, Diagnostic
 // ---------------------------------------------------------------------------------------
 
 std::string format_double(double v) {
+  if (v == 0) v = 0.0;  // -0 is written 0, as Triangle writes it (the same point)
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
   return std::string(buf, res.ptr);
