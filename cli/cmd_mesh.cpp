@@ -3,10 +3,12 @@
 // counts, timings, status; the context of engine/core/envelope.h); with --augment, also
 // DIR/augmented.poly, the augmented PSLG (P', S') of Chapter IV that the engine meshed.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include <unistd.h>  // isatty: progress by default on a terminal
 
@@ -20,6 +22,10 @@
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
 #include "engine/engines/domain.h"
+#include "engine/engines/labels.h"
+#include "engine/core/interrupt.h"
+#include "engine/kernel/constructions.h"
+#include "engine/state/refine_state.h"
 #include "engine/inspect/pslg_metrics.h"
 #include "engine/refine/events.h"
 #include "verify/verify.h"
@@ -34,10 +40,12 @@ namespace {
 // --domain hull, not the input's).
 // For chew the theorem also needs Chew's hypotheses, which the run checked on its pre-split
 // input (engine_report.chew.hypotheses_hold).
-nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, const Pslg& meshed,
+double theta_star_deg(const nlohmann::json& min_input_angle) {
+  return min_input_angle.is_null() ? 90.0 : min_input_angle.at("degrees").get<double>();
+}
+
+nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::EngineOptions& o, double theta_deg,
                               const nlohmann::json& report) {
-  const nlohmann::json theta = inspect::pslg_info(meshed).at("min_input_angle");
-  const double theta_deg = theta.is_null() ? 90.0 : theta.at("degrees").get<double>();
   const bool chew_hypotheses = report.contains("chew") && report.at("chew").value("hypotheses_hold", false);
   const AngleBounds b = guaranteed_angles(row.guarantee, o.min_angle_deg, theta_deg, chew_hypotheses);
   return {{"theorem", to_string(row.guarantee)},
@@ -47,6 +55,74 @@ nlohmann::json guarantee_json(const engines::EngineRow& row, const engines::Engi
           {"why", b.why},
           {"verify_mode", row.output == engines::OutputKind::ConstrainedDelaunay ? "constrained" : "conforming"}};
 }
+
+// A setting the engine's theorem does not cover (README, "Choosing an engine"): κ used by the
+// engine (not cdt's or chew's), and no output-angle theorem for this κ at the input's θ* --
+// so nothing promises that the run ends before its budget, nor the angles it ends with.
+// Returns the warning, empty when the theorem covers the setting.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string hopeless_warning(const engines::EngineRow& row, double kappa_deg, double theta_deg) {
+  if (row.min_angle == engines::MinAngleMeaning::Unused || kappa_deg <= 0) return {};
+  const AngleBounds b = guaranteed_angles(row.guarantee, kappa_deg, theta_deg);
+  if (b.min_deg) return {};
+  const double ruppert_max = guarantees::ruppert_kappa_max_deg(), adaptive_max = guarantees::adaptive_kappa_max_deg();
+  std::string w = "warning: --min-angle " + num(kappa_deg) + " with engine " + std::string(row.name) +
+                  " on an input with theta* = " + num(theta_deg) + " deg: no theorem covers it (" +
+                  std::string(to_string(row.guarantee)) + " guarantee: " + b.why +
+                  "), so the run may refine until a budget or the precision floor ends it. ";
+  if (kappa_deg <= adaptive_max) {
+    const double bound = *guaranteed_angles(AngleGuarantee::Adaptive, kappa_deg, theta_deg).min_deg;
+    w += "Engine adaptive-shells has one for every theta*: it terminates for kappa-hat <= " + num(adaptive_max) +
+         " deg with no angle below min(kappa-hat, arctan(sin theta*/(2 - cos theta*))) = " + num(bound) +
+         " deg here (section 5.5)";
+  } else {
+    w += "No engine has a theorem for kappa above " + num(adaptive_max) +
+         " deg: adaptive-shells terminates for kappa-hat <= " + num(adaptive_max) + " deg (any theta*), " +
+         "ruppert for kappa <= " + num(ruppert_max) + " deg (theta* >= 60 deg)";
+  }
+  return w + "; --strict makes this an error (exit 2).";
+}
+
+// The output's smallest and largest angles and its vertices by kind, for engines whose report
+// lacks them (cdt, cgal: no vertex record), so every run.json has both (docs/run-json.md):
+// the angles as the refinement engines compute them, the kinds `input` (the meshed PSLG's
+// points) and `steiner` (every other vertex; the operation that made it is unknown: null).
+void complete_report(nlohmann::json& report, const Pslg& meshed, const TriMesh& mesh) {
+  if (!report.contains("angles_deg")) {
+    kernel::AngleBound lo(kernel::kPi), hi(0);
+    for (const auto& t : mesh.triangles) {
+      const Point2 q[3] = {mesh.points[t.v[0]], mesh.points[t.v[1]], mesh.points[t.v[2]]};
+      for (int i = 0; i < 3; ++i) {
+        const Point2 &a = q[i], &b = q[(i + 1) % 3], &c = q[(i + 2) % 3];
+        if (kernel::compare_angle(a, b, c, lo) < 0) lo = kernel::AngleBound(kernel::angle_at(a, b, c));
+        if (kernel::compare_angle(a, b, c, hi) > 0) hi = kernel::AngleBound(kernel::angle_at(a, b, c));
+      }
+    }
+    report["angles_deg"] = mesh.triangles.empty() ? nlohmann::json(nullptr)
+                                                  : nlohmann::json{{"min", kernel::degrees(lo.radians)},
+                                                                   {"max", kernel::degrees(hi.radians)}};
+  }
+  if (!report.contains("counts_by_kind")) {
+    std::set<std::pair<double, double>> input;
+    for (const Point2& p : meshed.points) input.emplace(p.x, p.y);
+    std::size_t at_input = 0;
+    for (const Point2& p : mesh.points) at_input += input.count({p.x, p.y});
+    nlohmann::json kinds = nlohmann::json::object();
+    for (const auto& k : state::kVertexKindNames) kinds[std::string(k.name)] = nullptr;
+    kinds["input"] = at_input;
+    kinds["steiner"] = mesh.points.size() - at_input;
+    report["counts_by_kind"] = kinds;
+  }
+}
+
+// Every file drlab mesh may write into DIR: the directory is this run's alone (StagedOutput).
+const std::vector<std::string> kMeshOutputs = {"mesh.node",   "mesh.ele",     "mesh.poly", "domain.poly",
+                                               "augmented.poly", "events.jsonl", "mesh.vtu", "run.json"};
 
 // docs/run-json.md. Version 2: the provenance block became the envelope's `context`.
 constexpr const char* kRunSchema = "drlab.run/2";
@@ -64,6 +140,7 @@ struct MeshArgs {
   bool events = false;
   bool vtu = false;
   bool progress = false;
+  bool strict = false;
   std::uint64_t max_events_bytes = kDefaultMaxEventsBytes;
 };
 }  // namespace
@@ -96,7 +173,7 @@ nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
 // "The contract"; docs/run-json.md).
 int write_unstarted_run(const MeshArgs& args, const engines::EngineRow& row, const TimeBudgetExceeded& e,
                         double time_limit_s) {
-  StagedOutput out(args.out);
+  StagedOutput out(args.out, kMeshOutputs);
   nlohmann::json run_json = envelope(kRunSchema);
   run_json.update({
       {"engine", row.name},
@@ -117,6 +194,31 @@ int write_unstarted_run(const MeshArgs& args, const engines::EngineRow& row, con
   out.commit({"run.json"});
   if (!args.quiet) std::cout << row.name << ": budget-exhausted in the " << e.phase() << " phase -> " << args.out << '\n';
   return kExitOk;
+}
+
+// SIGINT or SIGTERM came before the engine started (while the input was read): run.json says
+// interrupted, there is no mesh, exit 130.
+int write_interrupted_before_engine(const MeshArgs& args, const engines::EngineRow& row, double time_limit_s) {
+  StagedOutput out(args.out, kMeshOutputs);
+  nlohmann::json run_json = envelope(kRunSchema);
+  run_json.update({
+      {"engine", row.name},
+      {"input", args.input},
+      {"parameters", parameters_json(args, time_limit_s)},
+      {"status", to_string(RunStatus::Interrupted)},
+      {"guarantee", nullptr},
+      {"counts", nullptr},
+      {"timings_s", {{"load_and_validate", std::chrono::duration<double>(std::chrono::steady_clock::now() - program_start()).count()}}},
+      {"peak_rss_bytes", peak_rss_bytes()},
+      {"engine_report",
+       {{"status_detail", "interrupted by signal " + std::to_string(interrupt_signal()) +
+                              " before the engine started; no mesh was made"}}},
+      {"files", {{"node", nullptr}, {"ele", nullptr}, {"poly", nullptr}, {"events", nullptr}}},
+  });
+  write_json(out.staged("run.json"), run_json);
+  out.commit({"run.json"});
+  std::cerr << "drlab mesh: interrupted before the engine started; run.json written -> " << args.out << '\n';
+  return kExitInterrupted;
 }
 
 // A reference peer's output is compared against, so run.json says whether the exact
@@ -156,6 +258,8 @@ int run_mesh(MeshArgs& args) {
                  "use --max-edge); nothing written\n";
     return kExitBadInput;
   }
+  // SIGINT/SIGTERM from here on end the run at its next step (engine/core/interrupt.h).
+  install_interrupt_handlers();
   const auto t0 = std::chrono::steady_clock::now();
   Pslg input;
   // The PSLG the engine meshes (the domain choice applied, engine/engines/domain.h), checked
@@ -173,11 +277,22 @@ int run_mesh(MeshArgs& args) {
     return write_unstarted_run(args, row, e, time_limit_s);
   }
   meshed.report["segments_outside_domain"] = domain_check.segments_outside_domain;
+  const double theta_deg = theta_star_deg(inspect::pslg_info(meshed.pslg).at("min_input_angle"));
+  nlohmann::json warnings = nlohmann::json::array();
+  if (const std::string w = hopeless_warning(row, o.min_angle_deg, theta_deg); !w.empty()) {
+    if (args.strict) {
+      std::cerr << "drlab mesh: " << w.substr(std::string("warning: ").size()) << " (--strict: nothing written)\n";
+      return kExitBadInput;
+    }
+    if (!args.quiet) std::cerr << "drlab mesh: " << w << '\n';
+    warnings.push_back(w);
+  }
+  if (interrupt_requested()) return write_interrupted_before_engine(args, row, time_limit_s);
   const double t_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Every file goes to a staging directory inside --out and is renamed into place only when
   // all of them are complete: an unusable --out fails here (exit 2) before the engine runs,
   // and a full disk later leaves --out as it was.
-  StagedOutput out(args.out);
+  StagedOutput out(args.out, kMeshOutputs);
   // The writer thread of the event log (engine/refine/events.h) writes into the atomic
   // file's stream through the log's size budget.
   std::optional<AtomicFile> events;
@@ -199,6 +314,19 @@ int run_mesh(MeshArgs& args) {
   engines::EngineRun result = engines::run_engine(meshed.pslg, engine_options);
   const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   o.time_limit_s = time_limit_s;
+  // A signal during the run: the refinement engines stopped at their next step (status
+  // interrupted); an engine that does not poll (cdt, an augmenter, or cgal's peer, which was
+  // asked to stop too) is recorded as interrupted as well, its mesh whatever it returned.
+  const bool interrupted = interrupt_requested();
+  if (interrupted && result.status != RunStatus::Interrupted) {
+    result.report["status_detail_before_interrupt"] = result.report.value("status_detail", "");
+    result.report["status_detail"] = "interrupted by signal " + std::to_string(interrupt_signal()) + " (the engine had "
+                                     "ended " + std::string(to_string(result.status)) + ")";
+    result.status = RunStatus::Interrupted;
+  }
+  complete_report(result.report, meshed.pslg, result.mesh);
+  // Triangle's conventions: the input's attributes and markers on the output's vertices.
+  engines::carry_input_labels(meshed.pslg, result.mesh);
   nlohmann::json events_json = nullptr;
   if (events) {
     events_stream->flush();
@@ -254,7 +382,8 @@ int run_mesh(MeshArgs& args) {
       {"parameters", parameters_json(args, time_limit_s)},
       {"status", to_string(result.status)},
       {"domain", meshed.report},
-      {"guarantee", guarantee_json(row, o, meshed.pslg, result.report)},
+      {"guarantee", guarantee_json(row, o, theta_deg, result.report)},
+      {"warnings", warnings},
       {"counts",
        {{"input_points", input.points.size()},
         {"input_segments", input.segments.size()},
@@ -286,6 +415,11 @@ int run_mesh(MeshArgs& args) {
   if (!args.quiet) {
     std::cout << row.name << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
               << result.mesh.triangles.size() << " triangles -> " << args.out << '\n';
+  }
+  // A signal that came while the files were written is honoured now that they are complete.
+  if (interrupted || interrupt_requested()) {
+    std::cerr << "drlab mesh: interrupted; the mesh so far and run.json are in " << args.out << '\n';
+    return kExitInterrupted;
   }
   return kExitOk;
 }
@@ -372,12 +506,18 @@ void add_mesh_command(CLI::App& app, Runner& run) {
   sub->add_flag("--vtu", args->vtu,
                 "Also write DIR/mesh.vtu (VTK XML, for ParaView and meshio): per-triangle min_angle_deg, per-vertex "
                 "vertex_kind (codes in the file's comment and docs/run-json.md)");
-  sub->add_flag("--quiet", args->quiet, "Print nothing on success (and no progress unless --progress)");
+  sub->add_flag("--strict", args->strict,
+                "Refuse (exit 2, nothing written) a --min-angle that no theorem of the engine covers at the input's "
+                "theta* (without it: one warning on stderr, also in run.json's warnings)");
+  sub->add_flag("--quiet", args->quiet, "Print nothing on success, warnings included (they stay in run.json), and no "
+                                        "progress unless --progress");
   sub->add_flag("--progress", args->progress,
                 "Print a progress line to stderr about every second of refinement (default: when stderr is a "
                 "terminal and not --quiet)");
   sub->footer("Exit status: 0 a run.json was written (its status says how the run ended: ok, budget-exhausted, "
-              "precision-floor, peer-failed); 2 bad input, option or --out (nothing written); 3 internal error.");
+              "precision-floor, peer-failed); 2 bad input, option or --out, a --out holding files that are not this "
+              "command's, or with --strict a setting no theorem covers (nothing written); 3 internal error; 130 "
+              "interrupted by SIGINT or SIGTERM (run.json says interrupted, the mesh so far is written).");
   run = [args]() { return run_mesh(*args); };
 }
 

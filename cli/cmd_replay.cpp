@@ -8,6 +8,7 @@
 #include "engine/core/io.h"
 #include "engine/engines/replay.h"
 #include "engine/engines/domain.h"
+#include "engine/engines/labels.h"
 
 namespace drlab::cli {
 
@@ -33,6 +34,8 @@ void add_replay_command(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"regions", "hull"}));
   sub->add_flag("--convex-hull", args->convex_hull, "The same as --domain hull");
   sub->add_option("--box", args->box_margin, "The run's --box margin (0: none)")->check(real_in(0, 1000));
+  sub->footer("Exit status: 0 the mesh was rebuilt and written; 2 bad input, a malformed or mismatched event log "
+              "(file and line), an option out of its range or an unusable --out (nothing written); 3 internal error.");
   run = [args]() {
     // The PSLG the run meshed: its input with the run's domain choice (engine/engines/domain.h).
     engines::DomainSpec spec;
@@ -40,8 +43,9 @@ void add_replay_command(CLI::App& app, Runner& run) {
     spec.box_margin = args->box_margin;
     const Pslg input = engines::meshed_pslg(load_pslg(args->input), spec).pslg;
     StagedOutput out(args->out);  // an unusable --out is exit 2 before the replay
-    const engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
+    engines::ReplayResult r = engines::replay_events(input, args->events, args->whole_hull);
     const std::string header = "drlab mesh of " + std::filesystem::path(args->input).filename().string();
+    engines::carry_input_labels(input, r.mesh);  // as drlab mesh does (engine/engines/labels.h)
     write_mesh(out.staged("mesh"), r.mesh, header);
     out.commit({"mesh.node", "mesh.ele", "mesh.poly"});
     std::cout << "replayed " << r.committed << " committed points (" << r.rejected << " rejected circumcenters) -> "

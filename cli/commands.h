@@ -15,6 +15,8 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInternal = 3;
+// SIGINT or SIGTERM stopped the command (128 + SIGINT, as a shell reports it).
+inline constexpr int kExitInterrupted = 130;
 
 // Each add_* registers a subcommand; the returned callback (set through the reference)
 // runs it and returns the process exit status.

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -87,20 +88,21 @@ CLI::Validator real_in(double lo, double hi) {
       "FLOAT in " + range);
 }
 
-CLI::Validator count_in(std::uint64_t hi) {
-  const std::string range = "[0, " + std::to_string(hi) + "]";
+CLI::Validator count_in(std::uint64_t hi, std::uint64_t lo) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   return CLI::Validator(
-      [hi, range](std::string& s) -> std::string {
+      [hi, lo, range](std::string& s) -> std::string {
         const std::string bad = s + " is not an integer in " + range;
         std::uint64_t n = 0;
         const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
         if (digits) {
           const auto r = std::from_chars(s.data(), s.data() + s.size(), n);
-          if (r.ec != std::errc() || n > hi) return bad;
+          if (r.ec != std::errc() || n > hi || n < lo) return bad;
         } else {
           double v = 0;
           // An integer written as a number ("1e9"): exact when below 2^53, and hi is below that.
-          if (!parse_real(s, v) || !std::isfinite(v) || v < 0 || v > static_cast<double>(hi) || v != std::floor(v)) {
+          if (!parse_real(s, v) || !std::isfinite(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi) ||
+              v != std::floor(v)) {
             return bad;
           }
           n = static_cast<std::uint64_t>(v);
@@ -181,10 +183,29 @@ void check_output_directory(const std::string& path) {
   }
 }
 
-StagedOutput::StagedOutput(const std::string& dir) : dir_(dir) {
+StagedOutput::StagedOutput(const std::string& dir, std::vector<std::string> owned) : dir_(dir), owned_(std::move(owned)) {
   check_output_directory(dir);
   staging_ = (fs::path(dir) / (".drlab-staging-" + std::to_string(::getpid()))).string();
   std::error_code ec;
+  if (!owned_.empty()) {
+    // Every entry of DIR must be one of the command's own files (or a staging directory of
+    // a run in progress or killed): anything else means DIR is not this command's.
+    std::vector<std::string> foreign;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.starts_with(".drlab-staging-")) continue;
+      if (std::find(owned_.begin(), owned_.end(), name) == owned_.end() || !e.is_regular_file()) foreign.push_back(name);
+    }
+    if (ec) unusable(dir, "cannot list it: " + ec.message());
+    if (!foreign.empty()) {
+      std::sort(foreign.begin(), foreign.end());
+      std::string list;
+      for (std::size_t i = 0; i < foreign.size() && i < 5; ++i) list += (i ? ", " : "") + foreign[i];
+      if (foreign.size() > 5) list += ", ... (" + std::to_string(foreign.size()) + " in all)";
+      unusable(dir, "it holds files that are not this command's outputs (" + list +
+                        "); a run's directory holds that run's files only: choose a new or empty --out, or remove them");
+    }
+  }
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec) || ec) {
     unusable(dir, "cannot create the staging directory " + staging_ + ": " + ec.message());
@@ -202,6 +223,20 @@ void StagedOutput::commit(const std::vector<std::string>& names) {
   // Every target is checked before the first rename, so a directory in the way of run.json
   // leaves the mesh files of this run out of DIR too.
   for (const std::string& name : names) check_not_special((fs::path(dir_) / name).string());
+  // An earlier run's files that this run does not write go first, and the earlier run.json
+  // before them (a run.json in DIR always lists the files beside it).
+  std::vector<std::string> stale;
+  for (const std::string& name : owned_) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) stale.push_back(name);
+  }
+  if (!stale.empty()) {
+    std::error_code ec;
+    fs::remove(fs::path(dir_) / "run.json", ec);
+    for (const std::string& name : stale) {
+      fs::remove(fs::path(dir_) / name, ec);
+      if (ec) unusable((fs::path(dir_) / name).string(), "cannot remove this earlier run's file: " + ec.message());
+    }
+  }
   for (const std::string& name : names) {
     const std::string target = (fs::path(dir_) / name).string();
     if (std::rename(staged(name).c_str(), target.c_str()) != 0) {

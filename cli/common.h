@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/core/budget.h"
 #include "engine/core/pslg.h"
@@ -44,10 +45,10 @@ void set_program_start();
 
 // A finite double in [lo, hi].
 CLI::Validator real_in(double lo, double hi);
-// A non-negative integer in [0, hi], written as decimal digits or as a number whose value is
+// A non-negative integer in [lo, hi], written as decimal digits or as a number whose value is
 // an integer ("1e9", "2.5e3"); the string is rewritten to its digits for CLI11's conversion,
 // so attach it with ->transform() (->check() would discard the rewrite).
-CLI::Validator count_in(std::uint64_t hi);
+CLI::Validator count_in(std::uint64_t hi, std::uint64_t lo = 0);
 // Decimal digits of a value below 2^64 (seeds).
 CLI::Validator uint64_digits();
 
@@ -81,10 +82,16 @@ namespace drlab::cli {
 // of them are complete are they renamed into DIR, in the order given (run.json last, so a
 // reader that sees run.json sees the files it names). A failure on any file (a full disk)
 // leaves DIR as it was: the destructor removes the staging directory unless commit() ran.
+//
+// With `owned` (the names of every file the command may write there: drlab mesh's), DIR is
+// the run's alone ("one run, one directory"): the constructor refuses (OutputError, exit 2,
+// nothing written) a DIR holding any other entry but another process's staging directory,
+// and commit() removes the owned files this run did not write, so that DIR holds exactly
+// the files of this run. A file that is not drlab's is never removed.
 class StagedOutput {
  public:
   // Creates DIR if missing (OutputError naming it when that fails or DIR is unusable).
-  explicit StagedOutput(const std::string& dir);
+  explicit StagedOutput(const std::string& dir, std::vector<std::string> owned = {});
   ~StagedOutput();
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
@@ -95,6 +102,7 @@ class StagedOutput {
 
  private:
   std::string dir_, staging_;
+  std::vector<std::string> owned_;
   bool committed_ = false;
 };
 
