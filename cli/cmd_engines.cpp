@@ -15,6 +15,7 @@ void add_engines_command(CLI::App& app, Runner& run) {
   auto markdown = std::make_shared<bool>(false);
   auto* j = sub->add_flag("--json", *json, "As JSON (schema drlab.engines/1)");
   sub->add_flag("--markdown", *markdown, "As the README's Markdown table")->excludes(j);
+  sub->footer("Exit status: 0 printed; 2 an unknown option.");
   run = [json, markdown]() {
     if (*json) {
       std::cout << engines::engine_registry_json().dump(2) << '\n';

@@ -115,14 +115,14 @@ void add_lfs_command(CLI::App& app, Runner& run) {
                 "Certified intervals of the integral of lfs^-2 over the domain and of lfs^-1 along each input segment "
                 "(verify/integrals.h)");
   sub->add_option("--gap", a->gap, "Relative gap (upper - lower) / lower at which the integrals stop")
-      ->check(CLI::Range(1e-6, 10.0))
+      ->check(real_in(1e-6, 10))
       ->capture_default_str();
   sub->add_option("--max-cells", a->max_cells, "Cell budget of the area integral (segment pieces: half of it)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32))
+      ->transform(count_in(std::uint64_t{1} << 32, 1))
       ->capture_default_str();
   sub->add_option("--time-limit", a->time_limit, "Seconds for the integrals; at the limit the intervals stay "
                                                  "certified, only wider, with status time-budget")
-      ->check(CLI::Range(0.001, 1e6))
+      ->check(real_in(0.001, 1e6))
       ->capture_default_str();
   sub->add_option("--augmented", a->augmented,
                   "An augmented PSLG (P', S') of INPUT (Chapter IV; drlab mesh --augment writes DIR/augmented.poly): "

@@ -1,13 +1,65 @@
 // drlab: one executable, one subcommand per stage of the pipeline.
 #include <csignal>
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "drlab/version.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// An unknown option (CLI11's ExtrasError, "The following argument was not expected: --x"):
+// names the nearest option of the subcommand it was given to (or of drlab), when one is near.
+void suggest_options(CLI::App& app, const std::string& message) {
+  CLI::App* scope = &app;
+  for (CLI::App* sub : app.get_subcommands()) scope = sub;
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : scope->get_options()) {
+    for (const std::string& n : opt->get_lnames()) names.push_back("--" + n);
+  }
+  if (scope == &app) {
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  }
+  const auto colon = message.find(": ");
+  std::istringstream extras(colon == std::string::npos ? std::string() : message.substr(colon + 2));
+  for (std::string word; extras >> word;) {
+    if (!word.starts_with("-") && scope != &app) continue;
+    const std::string key = word.substr(0, word.find('='));
+    std::string best;
+    std::size_t best_d = std::string::npos;
+    for (const std::string& n : names) {
+      const std::size_t d = edit_distance(key, n);
+      if (d < best_d) best_d = d, best = n;
+    }
+    if (!best.empty() && best_d > 0 && best_d <= std::max<std::size_t>(2, key.size() / 3)) {
+      std::cerr << key << ": did you mean " << best << "?\n";
+    }
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   drlab::cli::set_program_start();  // --time-limit counts from here (cli/common.h)
@@ -31,6 +83,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) suggest_options(app, e.what());
     return rc == 0 ? 0 : drlab::cli::kExitBadInput;
   }
   for (auto* sub : app.get_subcommands()) {

@@ -37,7 +37,7 @@ def witness(w):
 print("| file | θ* | d | 2.2.1 | 3.2.1 | 3.3.3 | 5.4.1 | first failing part, witness | theorems whose input hypotheses hold |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for path in sorted(glob.glob(os.path.join(ROOT, "examples", "*.poly"))):
-    j = json.loads(subprocess.run([DRLAB, "info", path], check=True, capture_output=True, text=True).stdout)
+    j = json.loads(subprocess.run([DRLAB, "info", "--json", path], check=True, capture_output=True, text=True).stdout)
     a = {x["name"]: x for x in j["assumptions"]["assumptions"]}
     cells = ["yes" if a[n]["holds"] else "no" for n in NAMES]
     failing = []

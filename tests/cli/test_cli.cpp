@@ -156,7 +156,7 @@ TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
 // at vertex 5 between segments 6 and 5 (counter-clockwise from direction (1, 0): segment 6 runs
 // to (1, 0), segment 5 to (cos 30, sin 30)), so Assumption 3.2.1 fails at (a) with that witness.
 TEST_F(Cli, InfoClassifiesTheInputAssumptions) {
-  auto r = run("info " + example("wedge-30.poly"));
+  auto r = run("info --json " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto a = nlohmann::json::parse(r.out).at("assumptions");
   EXPECT_NEAR(a.at("theta_star_deg").get<double>(), 30.0, 1e-6);
@@ -184,7 +184,7 @@ TEST_F(Cli, InfoThetaStarAgreesBetweenInspectAndTheVerifier) {
   }
   for (const auto& in : inputs) {
     SCOPED_TRACE(in);
-    auto r = run("info " + in);
+    auto r = run("info --json " + in);
     ASSERT_EQ(r.status, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
     const auto& a = j.at("assumptions");
@@ -201,7 +201,7 @@ TEST_F(Cli, InfoFigure6SpiralFails321cAndFigure7Conforms) {
   auto parts = [&](const std::string& name) {
     const auto poly = dir_ / (name + ".poly");
     EXPECT_EQ(run("generate " + name + " --out " + poly.string()).status, 0);
-    auto r = run("info " + poly.string());
+    auto r = run("info --json " + poly.string());
     EXPECT_EQ(r.status, 0) << r.out;
     const auto a = nlohmann::json::parse(r.out).at("assumptions").at("assumptions")[1];
     EXPECT_EQ(a.at("name"), "Assumption 3.2.1");
@@ -219,7 +219,7 @@ TEST_F(Cli, InfoFigure6SpiralFails321cAndFigure7Conforms) {
 }
 
 TEST_F(Cli, InfoPrintsSchemaCountsAndMinimumAngle) {
-  auto r = run("info " + example("wedge-30.poly"));
+  auto r = run("info --json " + example("wedge-30.poly"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("schema"), "drlab.info/3");
@@ -270,7 +270,7 @@ bool has_temporary(const fs::path& dir) {
 
 TEST_F(Cli, UnwritableOutputsAreErrorsThatLeaveNothing) {
   const std::string info_out = (dir_ / "missing" / "info.json").string();
-  auto info = run("info " + example("wedge-30.poly") + " --out " + info_out);
+  auto info = run("info --json " + example("wedge-30.poly") + " --out " + info_out);
   EXPECT_EQ(info.status, 2) << info.out;
   EXPECT_NE(info.out.find("cannot write '" + info_out + "'"), std::string::npos) << info.out;
   EXPECT_FALSE(fs::exists(dir_ / "missing"));
@@ -303,7 +303,7 @@ TEST_F(Cli, UnwritableOutputsAreErrorsThatLeaveNothing) {
 TEST_F(Cli, EveryJsonCarriesTheEnvelope) {
   const auto poly = dir_ / "pp.poly", out = dir_ / "m";
   ASSERT_EQ(run("generate ping-pong --out " + poly.string()).status, 0);
-  ASSERT_EQ(run("info " + poly.string() + " --out " + (dir_ / "info.json").string()).status, 0);
+  ASSERT_EQ(run("info --json " + poly.string() + " --out " + (dir_ / "info.json").string()).status, 0);
   ASSERT_EQ(run("mesh " + poly.string() + " --engine cdt --quiet --out " + out.string()).status, 0);
   const int verified = run("verify " + poly.string() + " " + (out / "mesh").string() + " --constrained --out " +
                            (dir_ / "v.json").string())
@@ -348,15 +348,15 @@ TEST_F(Cli, EveryJsonCarriesTheEnvelope) {
 // of two runs is byte-identical: the date is the only part of a context that varies.
 TEST_F(Cli, SourceDateEpochFixesTheDate) {
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-  const auto a = run("info " + example("wedge-30.poly"));
-  const auto b = run("info " + example("wedge-30.poly"));
+  const auto a = run("info --json " + example("wedge-30.poly"));
+  const auto b = run("info --json " + example("wedge-30.poly"));
   ::unsetenv("SOURCE_DATE_EPOCH");
   ASSERT_EQ(a.status, 0) << a.out;
   EXPECT_EQ(a.out, b.out);
   const auto j = nlohmann::json::parse(a.out);
   EXPECT_EQ(j.at("context").at("date"), "2023-11-14T22:13:20Z");
   EXPECT_EQ(j.at("context").at("date_source"), "SOURCE_DATE_EPOCH");
-  const auto now = nlohmann::json::parse(run("info " + example("wedge-30.poly")).out);
+  const auto now = nlohmann::json::parse(run("info --json " + example("wedge-30.poly")).out);
   EXPECT_EQ(now.at("context").at("date_source"), "clock");
 }
 
@@ -370,7 +370,7 @@ TEST_F(Cli, MeshOutputsAreByteIdenticalAcrossRuns) {
 TEST_F(Cli, BadInputExitsTwoNamingFileAndLine) {
   const auto bad = dir_ / "bad.poly";
   std::ofstream(bad) << "3 2 0 0\n1 0 0\n2 1 zero\n3 0 1\n0 0\n0\n";
-  auto r = run("info " + bad.string());
+  auto r = run("info --json " + bad.string());
   EXPECT_EQ(r.status, 2) << r.out;
   // FILE:LINE: then what is wrong on that line (a coordinate that is not a number).
   EXPECT_NE(r.out.find(bad.string() + ":3: "), std::string::npos) << r.out;
@@ -460,7 +460,7 @@ TEST_F(Cli, GenerateWritesValidatedInputWithSidecarAndRefusesBadParameters) {
   const auto side = nlohmann::json::parse(slurp(dir_ / "pp.json"));
   EXPECT_EQ(side.at("family"), "ping-pong");
   // The written file is a valid input for the other subcommands.
-  EXPECT_EQ(run("info " + a.string()).status, 0);
+  EXPECT_EQ(run("info --json " + a.string()).status, 0);
   auto bad = run("generate ping-pong --set angle=abc --out " + (dir_ / "x.poly").string());
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("angle=abc: not a finite number"), std::string::npos) << bad.out;
