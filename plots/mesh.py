@@ -7,20 +7,25 @@
 Reads DIR/mesh.node, DIR/mesh.ele and DIR/mesh.poly (Triangle's formats, as drlab writes
 them); draws triangles thin, segments thick. With --events, vertices are coloured by the
 kind that committed them (input, augment, presplit, midpoint, segment off-center, circumcenter). With
---min-angle, triangles with an angle below DEG are filled. With --colour-by-angle, every triangle is
-filled by its smallest angle (viridis, 0 to 60 degrees, with a colour bar), and the triangles below
+--min-angle, triangles with an angle below DEG are filled and, so that they show at the default
+size however small they are, each is also marked by a hollow magenta circle at its centroid
+(--no-markers leaves the fill alone). With --colour-by-angle, every triangle is
+filled by its smallest angle (viridis, 0 to 60 degrees, with a colour bar as tall as the axes), and the triangles below
 --min-angle are then marked by a red outline instead of a fill. --window zooms (a failure
 cycle's picture repeats at smaller and smaller scales; zoom where the diagnostics of run.json
-say the shortest subsegment is). The output format follows the file's extension (.png, .svg,
+say the shortest subsegment is). The title, unless --title, comes from DIR/run.json beside the
+mesh when there is one: engine, kappa, status, counts and the mesh's angle range. The output format follows the file's extension (.png, .svg,
 .pdf). Uses Debian's python3-matplotlib (scripts/install-deps.sh), hence /usr/bin/python3.
 
 --summary-json FILE writes what was drawn, read back from the figure's artists (schema
 drlab.mesh-plot/1): triangles drawn, the .ele numbers of the filled small-angle triangles,
-segments, vertices drawn per kind, the axes' limits and the triangles inside them.
+segments, vertices drawn per kind, the axes' limits and the triangles inside them, the small-angle
+markers, the title, and the colour bar's height beside the axes'.
 """
 import argparse
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -29,8 +34,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from matplotlib.transforms import Bbox  # noqa: E402
+from mpl_toolkits.axes_grid1 import make_axes_locatable  # noqa: E402
 
 SMALL_ANGLE_FILL = "tab:red"
+SMALL_ANGLE_MARKER = "magenta"  # not the fill's colour (nor the fill over white): the fill stays measurable
 ANGLE_CMAP, ANGLE_MIN, ANGLE_MAX = "viridis", 0.0, 60.0
 KIND_COLOURS = {"input": "black", "augment": "tab:purple", "presplit": "tab:brown", "midpoint": "tab:blue",
                 "segment-offcenter": "tab:green",
@@ -84,6 +91,30 @@ def min_angle_deg(a, b, c):
     return min(ang(a, b, c), ang(b, c, a), ang(c, a, b))
 
 
+def title_from_run(prefix, pts, polys):
+    """The title from run.json beside the mesh (None when there is none): what ran and how it ended."""
+    path = os.path.join(os.path.dirname(prefix) or ".", "run.json")
+    try:
+        with open(path) as f:
+            run = json.load(f)
+    except (OSError, ValueError):
+        return None
+    par = run.get("parameters") or {}
+    angles = [min_angle_deg(*p) for p in polys]
+    rng = (run.get("engine_report") or {}).get("angles_deg") or {}
+    lo = rng.get("min", min(angles) if angles else None)
+    hi = rng.get("max")
+    kappa = par.get("min_angle_deg")
+    parts = [f"{run.get('engine', '?')}", f"κ = {kappa:g}°" if isinstance(kappa, (int, float)) else None,
+             f"{run.get('status', '?')}"]
+    counts = f"{len(pts)} vertices, {len(polys)} triangles"
+    if isinstance(lo, (int, float)) and isinstance(hi, (int, float)):
+        counts += f", angles {lo:.2f}°–{hi:.2f}°"
+    elif isinstance(lo, (int, float)):
+        counts += f", smallest angle {lo:.2f}°"
+    return ", ".join(p for p in parts if p) + "\n" + counts
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("prefix", help="mesh prefix: PREFIX.node, PREFIX.ele, PREFIX.poly")
@@ -93,7 +124,8 @@ def main(argv=None):
     ap.add_argument("--colour-by-angle", action="store_true",
                     help="fill every triangle by its smallest angle (viridis, 0-60 degrees); --min-angle then outlines")
     ap.add_argument("--window", help="X0,Y0,X1,Y1: the region to draw (write --window=... when X0 is negative)")
-    ap.add_argument("--title", default=None)
+    ap.add_argument("--no-markers", action="store_true", help="with --min-angle: fill only, no centroid markers")
+    ap.add_argument("--title", default=None, help="the title (default: from DIR/run.json, else the mesh's counts)")
     ap.add_argument("--summary-json", help="also write what was drawn to this JSON file")
     a = ap.parse_args(argv)
     try:
@@ -103,13 +135,16 @@ def main(argv=None):
         return 2
     fig, ax = plt.subplots(figsize=(8, 8))
     polys = [[pts[v] for v in t] for t in tris]
+    cbar = None
     if a.colour_by_angle:
         mesh_art = ax.add_collection(PolyCollection(polys, array=[min_angle_deg(*p) for p in polys], cmap=ANGLE_CMAP,
                                                     clim=(ANGLE_MIN, ANGLE_MAX), edgecolors="0.6", linewidths=0.3))
-        fig.colorbar(mesh_art, ax=ax, shrink=0.7, label="triangle's smallest angle (degrees)")
+        # A colour bar as tall as the axes (an axes of its own beside them, not a share of the figure).
+        cax = make_axes_locatable(ax).append_axes("right", size="4%", pad=0.1)
+        cbar = fig.colorbar(mesh_art, cax=cax, label="triangle's smallest angle (degrees)")
     else:
         mesh_art = ax.add_collection(PolyCollection(polys, facecolors="none", edgecolors="0.6", linewidths=0.3))
-    bad_ids, bad_art = [], None
+    bad_ids, bad_art, marker_art = [], None, None
     if a.min_angle is not None:
         bad_ids = [i for i, p in enumerate(polys) if min_angle_deg(*p) < a.min_angle]
         if a.colour_by_angle:
@@ -118,6 +153,13 @@ def main(argv=None):
         else:
             bad_art = ax.add_collection(PolyCollection([polys[i] for i in bad_ids], facecolors=SMALL_ANGLE_FILL,
                                                        edgecolors="none", alpha=0.5))
+        if bad_ids and not a.no_markers:
+            # A triangle a few micrometres wide is invisible at 8 inches: its centroid gets a ring
+            # of fixed screen size.
+            cx = [sum(p[0] for p in polys[i]) / 3 for i in bad_ids]
+            cy = [sum(p[1] for p in polys[i]) / 3 for i in bad_ids]
+            marker_art = ax.scatter(cx, cy, s=60, facecolors="none", edgecolors=SMALL_ANGLE_MARKER, linewidths=1.0,
+                                    zorder=4, label=f"angle < {a.min_angle:g}°")
     seg_art = ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
     kind_arts = {}
     if a.events:
@@ -132,7 +174,8 @@ def main(argv=None):
             if xy:
                 kind_arts[kind] = ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=4, color=colour, label=kind,
                                              zorder=3)
-        ax.legend(loc="upper right", fontsize=8, markerscale=3)
+    if kind_arts or marker_art is not None:
+        ax.legend(loc="upper right", fontsize=8, markerscale=2)
     if a.window:
         x0, y0, x1, y1 = (float(v) for v in a.window.split(","))
         ax.set_xlim(x0, x1)
@@ -140,7 +183,8 @@ def main(argv=None):
     elif pts:
         ax.autoscale_view()
     ax.set_aspect("equal")
-    ax.set_title(a.title or f"{a.prefix}: {len(pts)} vertices, {len(tris)} triangles", fontsize=10)
+    title = a.title or title_from_run(a.prefix, pts, polys) or f"{a.prefix}: {len(pts)} vertices, {len(tris)} triangles"
+    ax.set_title(title, fontsize=10)
     fig.savefig(a.out, dpi=150, bbox_inches="tight")
     if a.summary_json:
         (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
@@ -168,6 +212,12 @@ def main(argv=None):
             "segments_drawn": len(seg_art.get_segments()),
             "vertices_drawn_by_kind": {k: len(art.get_offsets()) for k, art in kind_arts.items()},
             "window": {"xmin": x0, "xmax": x1, "ymin": y0, "ymax": y1},
+            "small_angle_markers": 0 if marker_art is None else len(marker_art.get_offsets()),
+            "small_angle_marker": SMALL_ANGLE_MARKER,
+            "title": title,
+            # The colour bar's and the axes' heights on the page (after layout): equal when fitted.
+            "colorbar": None if cbar is None else {
+                "height": cbar.ax.get_position().height, "axes_height": ax.get_position().height},
         }
         with open(a.summary_json, "w") as f:
             json.dump(summary, f, indent=1)

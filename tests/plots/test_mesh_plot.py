@@ -207,6 +207,35 @@ class MeshPlot(unittest.TestCase):
             frac = float(np.mean(np.all(np.abs(img - target) < 0.03, axis=-1)))
             self.assertGreater(frac, 0.3, (t, a))
 
+    def test_small_angle_triangles_are_marked_at_their_centroids(self):
+        small = sorted(t for t, a in self.angle.items() if a < self.threshold)
+        png, s = self.draw("marked", "--min-angle", repr(self.threshold))
+        self.assertEqual(s["small_angle_markers"], len(small))
+        # The markers are drawn in their own colour, which the whole-mesh picture shows.
+        img = mimage.imread(png)[..., :3]
+        marker = np.array(mcolors.to_rgb(s["small_angle_marker"]))
+        self.assertGreater(float(np.mean(np.all(np.abs(img - marker) < 0.05, axis=-1))), 0.0)
+        _, s_off = self.draw("unmarked", "--min-angle", repr(self.threshold), "--no-markers")
+        self.assertEqual(s_off["small_angle_markers"], 0)
+        self.assertEqual(s_off["small_angle_triangles_filled"], len(small))
+
+    def test_the_title_comes_from_run_json(self):
+        with open(os.path.join(self.run_dir, "run.json")) as f:
+            run = json.load(f)
+        _, s = self.draw("title")
+        self.assertIn(run["engine"], s["title"])
+        self.assertIn(run["status"], s["title"])
+        self.assertIn(f"{len(self.nodes)} vertices", s["title"])
+        self.assertIn(f"{len(self.tris)} triangles", s["title"])
+        self.assertIn(f"{run['parameters']['min_angle_deg']:g}", s["title"])
+        _, s_given = self.draw("given", "--title", "mine")
+        self.assertEqual(s_given["title"], "mine")
+
+    def test_the_colour_bar_is_as_tall_as_the_axes(self):
+        _, s = self.draw("bar", "--colour-by-angle")
+        c = s["colorbar"]
+        self.assertAlmostEqual(c["height"] / c["axes_height"], 1.0, delta=0.02)
+
     def test_a_missing_mesh_is_exit_two_and_no_picture(self):
         png = os.path.join(self.dir, "n.png")
         r = subprocess.run(["/usr/bin/python3", SCRIPT, os.path.join(self.dir, "nothing"), "--out", png],
