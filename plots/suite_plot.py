@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Plot any metric of a suite's cases against any of their options.
 
-  /usr/bin/python3 plots/suite_plot.py SUMMARY --x OPTION --y METRIC [--by FIELD] [--out FILE]
-        [--log-y] [--title TEXT] [--summary-json FILE]
+  /usr/bin/python3 plots/suite_plot.py SUMMARY --x OPTION --y METRIC [--by FIELD[,FIELD...]]
+        [--where FIELD=VALUE]... [--out FILE] [--log-y] [--title TEXT] [--summary-json FILE]
 
 SUMMARY is DIR/summary.json of `drlab suite` (or DIR itself). Every case row is one point:
 --x names a mesh option of the configuration (min_angle, max_steiner, augment, ...; looked up
@@ -10,7 +10,10 @@ in the row's "options" first) or any field of the row; --y any numeric field of 
 dotted path into its objects (vertices, triangles, engine_s, angles_deg.min, angles_deg.max,
 counts_by_kind.circumcenter, counts_by_kind.steiner, worst_ratios.NAME: docs/suite.md lists the
 row's fields); --by groups the points into one line per value (engine, input, study, status,
-outcome, or an option). Rows whose y is null (a case without a mesh; a metric the engine
+outcome, or an option; several fields, comma-separated: one line per combination), and
+--where FIELD=VALUE keeps the rows whose FIELD reads VALUE (an input reads as its file's name or
+its generator's). A series with several points at one x (a field that varies and is not in
+--by) is drawn as points without a line, and a note names the fields that vary. Rows whose y is null (a case without a mesh; a metric the engine
 does not record) are left out and counted in the legend. Non-numeric x values (augment names)
 are placed in their order of appearance.
 
@@ -57,7 +60,7 @@ def label(v):
             return os.path.basename(str(v["file"]))
         if "generator" in v:
             params = ",".join(f"{k}={p}" for k, p in sorted((v.get("params") or {}).items()))
-            return f"{v['generator']}({params}) s{v.get('seed', 0)}"
+            return v["generator"] + (f"({params})" if params else "") + (f" s{v['seed']}" if v.get("seed") else "")
         return json.dumps(v, sort_keys=True)
     return str(v)
 
@@ -83,7 +86,9 @@ def main(argv=None):
     ap.add_argument("summary", help="DIR/summary.json of drlab suite, or DIR")
     ap.add_argument("--x", required=True, help="an option (min_angle, ...) or a field of the case rows")
     ap.add_argument("--y", required=True, help="a numeric field, dotted into objects (angles_deg.min, vertices, ...)")
-    ap.add_argument("--by", help="one line per value of this field (engine, input, study, an option)")
+    ap.add_argument("--by", help="one line per value of this field, or comma-separated fields (engine, input, ...)")
+    ap.add_argument("--where", action="append", default=[], metavar="FIELD=VALUE",
+                    help="keep only the rows whose FIELD reads VALUE (repeatable)")
     ap.add_argument("--out", help="output image (default: DIR/plot-Y-vs-X[-by-FIELD].png)")
     ap.add_argument("--log-y", action="store_true", help="logarithmic y axis")
     ap.add_argument("--title", help="the title (default: the suite's name)")
@@ -97,15 +102,27 @@ def main(argv=None):
     except (OSError, ValueError, KeyError, TypeError) as e:
         print(f"plots/suite_plot.py: cannot read the suite summary {path}: {e}", file=sys.stderr)
         return 2
-    for name, prefer in ((a.x, True), (a.y, False)) + (((a.by, True),) if a.by else ()):
+    by = [b for b in (a.by or "").split(",") if b]
+    where = []
+    for w in a.where:
+        if "=" not in w:
+            print(f"plots/suite_plot.py: --where {w}: expected FIELD=VALUE", file=sys.stderr)
+            return 2
+        where.append(tuple(w.split("=", 1)))
+    for name, prefer in [(a.x, True), (a.y, False)] + [(b, True) for b in by] + [(f, True) for f, _ in where]:
         if not any(field(r, name, prefer) is not MISSING for r in rows):
             print(f"plots/suite_plot.py: no case of {path} has the field '{name}' (fields: "
                   f"{', '.join(fields_of(rows))})", file=sys.stderr)
             return 2
     series, skipped, categories = {}, {}, []
+    def reads(value, wanted):
+        if label(value) == wanted:
+            return True
+        return isinstance(value, dict) and wanted in (os.path.basename(str(value.get("file", ""))), value.get("generator"))
+    rows = [r for r in rows if all(reads(field(r, f, True), v) for f, v in where)]
     for r in rows:
         x, y = field(r, a.x, True), field(r, a.y, False)
-        group = label(field(r, a.by, True)) if a.by else a.y
+        group = ", ".join(label(field(r, b, True)) for b in by) if by else a.y
         if x is MISSING or x is None or not isinstance(y, (int, float)) or isinstance(y, bool):
             skipped[group] = skipped.get(group, 0) + 1
             continue
@@ -116,7 +133,7 @@ def main(argv=None):
         series.setdefault(group, []).append((x, y))
     categorical = bool(categories)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    drawn = {}
+    drawn, notes = {}, []
     for group in sorted(series):
         pts = series[group]
         key = (lambda p: categories.index(p[0]) if isinstance(p[0], str) else p[0])
@@ -124,8 +141,11 @@ def main(argv=None):
         xs = [categories.index(p[0]) if categorical else p[0] for p in pts]
         n_skip = skipped.get(group, 0)
         name = group + (f" ({n_skip} without a value)" if n_skip else "")
-        ax.plot(xs, [p[1] for p in pts], marker="o", markersize=4, linewidth=1, label=name)
+        repeated = len(set(xs)) < len(xs)
+        ax.plot(xs, [p[1] for p in pts], marker="o", markersize=4, linewidth=0 if repeated else 1, label=name)
         drawn[group] = [{"x": p[0], "y": p[1]} for p in pts]
+        if repeated:
+            notes.append(group)
     if categorical:
         ax.set_xticks(range(len(categories)), categories)
     if a.log_y:
@@ -134,15 +154,21 @@ def main(argv=None):
     ax.set_ylabel(a.y)
     ax.grid(True, alpha=0.3)
     if drawn:
-        ax.legend(fontsize=8, title=a.by)
+        ax.legend(fontsize=8, title=",".join(by) or None)
+    if notes:
+        varying = [k for k in ("input", "study", "engine") + tuple(sorted({o for r in rows for o in (r.get("options") or {})}))
+                   if k not in by and k != a.x and len({label(field(r, k, True)) for r in rows}) > 1]
+        print(f"plots/suite_plot.py: several points at one {a.x} in {', '.join(notes)}: drawn as points; "
+              f"these fields vary too: {', '.join(varying) or '(none)'} (add them to --by, or --where)", file=sys.stderr)
     suite = (summary.get("suite") or {}).get("name", "")
-    ax.set_title(a.title or f"{suite}: {a.y} against {a.x}" + (f" by {a.by}" if a.by else ""), fontsize=10)
+    ax.set_title(a.title or f"{suite}: {a.y} against {a.x}" + (f" by {', '.join(by)}" if by else ""), fontsize=10)
     out = a.out or os.path.join(os.path.dirname(os.path.abspath(path)),
-                                f"plot-{a.y}-vs-{a.x}" + (f"-by-{a.by}" if a.by else "") + ".png")
+                                f"plot-{a.y}-vs-{a.x}" + (f"-by-{'-'.join(by)}" if by else "") + ".png")
     fig.savefig(out, dpi=150, bbox_inches="tight")
     if a.summary_json:
         with open(a.summary_json, "w") as f:
-            json.dump({"schema": "drlab.suite-plot/1", "summary": path, "out": out, "x": a.x, "y": a.y, "by": a.by,
+            json.dump({"schema": "drlab.suite-plot/1", "summary": path, "out": out, "x": a.x, "y": a.y, "by": by or None,
+                       "where": dict(where) or None, "points_only": notes,
                        "series": drawn, "without_value": skipped, "categories": categories or None}, f, indent=1)
             f.write("\n")
     print(f"wrote {out}")

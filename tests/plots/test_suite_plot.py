@@ -56,6 +56,19 @@ class SuitePlot(unittest.TestCase):
         self.assertEqual(sorted(p["y"] for p in d["series"]["angles_deg.min"]), [10.2, 11.0, 20.5, 21.0])
         self.assertTrue(os.path.exists(os.path.join(self.dir, "a.svg")))
 
+    def test_several_by_fields_and_where(self):
+        r, d = self.plot("--x", "min_angle", "--y", "vertices", "--by", "engine,augment")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(d["series"]["cgal, bra"], [{"x": 20, "y": 70}])
+        self.assertEqual(d["series"]["cgal, none"], [{"x": 10, "y": 30}])
+        r, d = self.plot("--x", "min_angle", "--y", "vertices", "--where", "engine=cgal", "--where", "input=b.poly")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(d["series"]["vertices"], [{"x": 10, "y": 30}, {"x": 20, "y": 70}])
+        # Without --by, engines share x values: points without a line, and a note on stderr.
+        r, d = self.plot("--x", "min_angle", "--y", "vertices")
+        self.assertEqual(d["points_only"], ["vertices"])
+        self.assertIn("engine", r.stderr)
+
     def test_an_unknown_field_is_exit_two_naming_it(self):
         r, _ = self.plot("--x", "min_angle", "--y", "vertixes")
         self.assertEqual(r.returncode, 2)
