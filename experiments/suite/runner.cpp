@@ -6,6 +6,7 @@
 // (the runner's own latency is part of the overhead it measures and reports) and an
 // interrupt kills the running steps and leaves their cases unfinished, to be rerun on resume.
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -25,6 +26,7 @@
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/envelope.h"
+#include "engine/core/interrupt.h"
 #include "experiments/suite/suite_internal.h"
 
 extern char** environ;
@@ -294,7 +296,8 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
   sigaddset(&set, SIGTERM);
   sigprocmask(SIG_BLOCK, &set, &old);
   std::size_t next = 0;
-  bool interrupted = false;
+  // A signal taken by the CLI's handler outside this loop (engine/core/interrupt.h) counts too.
+  bool interrupted = interrupt_requested();
   while (!interrupted && (next < todo.size() || !active_.empty())) {
     for (std::size_t s = 0; s < jobs && next < todo.size(); ++s) {
       if (slot_busy_[s]) continue;
@@ -339,7 +342,10 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
     timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9)};
     siginfo_t info;
     const int sig = sigtimedwait(&set, &info, &ts);
-    if (sig == SIGINT || sig == SIGTERM) interrupted = true;
+    if (sig == SIGINT || sig == SIGTERM) {
+      interrupted = true;
+      request_interrupt(sig);
+    }
   }
   if (interrupted) {
     for (const Active& a : active_) kill(-a.pid, SIGKILL);
@@ -352,9 +358,28 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
   t.ran = done_;
   t.resumed = resumed;
   t.failed = failed_;
-  if (interrupted) throw std::runtime_error("interrupted: " + std::to_string(done_) + " cases finished this time; rerun "
-                                            "the same command to resume");
+  if (interrupted) {
+    throw Interrupted("interrupted; rerun the same command to resume (" + std::to_string(done_) +
+                      " cases finished this time and are kept)");
+  }
   return t;
+}
+
+std::string csv_cell(const json& v) {
+  if (v.is_null()) return "";
+  std::string t = v.is_string() ? v.get<std::string>() : v.dump();
+  if (t.find_first_of(",\"\n") == std::string::npos) return t;
+  std::string q = "\"";
+  for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+void flatten(const json& v, const std::string& prefix, std::vector<std::pair<std::string, json>>& out) {
+  if (v.is_object() && !v.empty()) {
+    for (const auto& [k, x] : v.items()) flatten(x, prefix.empty() ? k : prefix + "." + k, out);
+  } else if (!v.is_object()) {
+    out.emplace_back(prefix, v);
+  }
 }
 
 // The summary row of a finished case: its parameters as fields, and the metrics most tables read.
@@ -368,8 +393,29 @@ json row_of(const json& k) {
                                                                    : json(nullptr);
   r["triangles"] = m.contains("counts") && m["counts"].is_object() ? m["counts"].value("output_triangles", json(nullptr))
                                                                     : json(nullptr);
-  r["counts_by_kind"] = m.value("counts_by_kind", json(nullptr));
-  r["angles_deg"] = m.value("angles_deg", json(nullptr));
+  // The same fields for every engine (docs/suite.md): every vertex kind, null where the engine
+  // does not record it (cdt and cgal know input and steiner only), and `steiner`, every vertex
+  // that is not an input point; the angle extremes of the written mesh, for every engine.
+  json kinds = m.value("counts_by_kind", json(nullptr));
+  if (kinds.is_object()) {
+    json full = json::object();
+    std::uint64_t non_input = 0;
+    bool known = true;
+    for (const char* k : {"input", "augment", "presplit", "midpoint", "segment-offcenter", "circumcenter"}) {
+      full[k] = kinds.value(k, json(nullptr));
+      if (std::string(k) != "input") {
+        if (full[k].is_number()) non_input += full[k].get<std::uint64_t>();
+        else known = false;
+      }
+    }
+    full["steiner"] = kinds.contains("steiner") ? kinds["steiner"] : known ? json(non_input) : json(nullptr);
+    kinds = full;
+  }
+  r["counts_by_kind"] = kinds;
+  json angles = m.value("angles_deg", json(nullptr));
+  if (!angles.is_object()) angles = m.value("mesh_angles_deg", json(nullptr));
+  r["angles_deg"] = angles.is_object() ? json{{"min", angles.value("min", json(nullptr))}, {"max", angles.value("max", json(nullptr))}}
+                                       : json{{"min", nullptr}, {"max", nullptr}};
   r["engine_s"] = m.contains("timings_s") && m["timings_s"].is_object() ? m["timings_s"].value("engine", json(nullptr))
                                                                          : json(nullptr);
   r["case_wall_s"] = k.contains("runner") ? k["runner"].value("case_wall_s", json(nullptr)) : json(nullptr);
@@ -408,6 +454,66 @@ json summary_of(const Config& cfg, const std::vector<json>& cases, const std::op
 }
 
 }  // namespace
+
+std::string summary_csv(const json& summary) {
+  std::vector<std::string> columns;
+  std::map<std::string, std::size_t> seen;
+  std::vector<std::map<std::string, json>> rows;
+  for (const json& row : summary.value("cases", json::array())) {
+    std::vector<std::pair<std::string, json>> cells;
+    flatten(row, "", cells);
+    std::map<std::string, json> r;
+    for (auto& [k, v] : cells) {
+      if (seen.emplace(k, columns.size()).second) columns.push_back(k);
+      r[k] = std::move(v);
+    }
+    rows.push_back(std::move(r));
+  }
+  std::string out;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) out += ',';
+    out += csv_cell(json(columns[i]));
+  }
+  out += '\n';
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      if (i > 0) out += ',';
+      const auto it = r.find(columns[i]);
+      if (it != r.end()) out += csv_cell(it->second);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void select_studies(Config& config, const std::vector<std::string>& studies) {
+  if (studies.empty()) return;
+  std::vector<std::string> names;
+  const auto note = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  for (const Case& c : config.cases) note(c.study);
+  for (const Bisection& b : config.bisections) note(b.study);
+  for (const json& k : config.skipped) note(k.value("study", ""));
+  // A name or a shell pattern ("figure-30-*").
+  const auto matches = [](const std::string& pattern, const std::string& n) {
+    return fnmatch(pattern.c_str(), n.c_str(), 0) == 0;
+  };
+  for (const std::string& s : studies) {
+    if (std::any_of(names.begin(), names.end(), [&](const std::string& n) { return matches(s, n); })) continue;
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--study " + s + ": no such study in " + config.path + " (its studies: " + list + ")");
+  }
+  const auto wanted = [&](const std::string& n) {
+    return std::any_of(studies.begin(), studies.end(), [&](const std::string& s) { return matches(s, n); });
+  };
+  std::erase_if(config.cases, [&](const Case& c) { return !wanted(c.study); });
+  std::erase_if(config.bisections, [&](const Bisection& b) { return !wanted(b.study); });
+  std::erase_if(config.skipped, [&](const json& k) { return !wanted(k.value("study", "")); });
+  // A shard takes every N-th bisection by its index: renumber the ones left.
+  for (std::size_t i = 0; i < config.bisections.size(); ++i) config.bisections[i].index = i;
+}
 
 RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log) {
   RunOptions opt = options;
@@ -505,6 +611,9 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
   summary["bisections"] = bisections;
   summary["skipped_studies"] = config.skipped;
   write_json_atomically(path, summary);
+  fs::path csv = path;
+  csv.replace_extension(".csv");
+  write_file_atomically(csv.string(), summary_csv(summary));
   tally.summary_path = path.string();
   return tally;
 }

@@ -25,6 +25,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,23 @@ struct RunTally {
 // Runs (or, with merge_only, collects) the suite and writes the summary. Returns the tally;
 // a case's failure is in its case.json and the summary, not an exception.
 RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log);
+
+// SIGINT or SIGTERM stopped the suite: the running steps were killed and their cases left
+// unfinished; the finished ones stay, so the same command resumes (the CLI exits 130).
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Keeps only the cases and bisections of the named studies (drlab suite --study; a name or a
+// shell pattern, "figure-30-*"). Throws
+// std::invalid_argument naming the unknown study and the configuration's studies.
+void select_studies(Config& config, const std::vector<std::string>& studies);
+
+// A summary's case rows as CSV (DIR/summary.csv, docs/suite.md): one column per scalar field
+// of a row, nested objects flattened with dots (options.min_angle, angles_deg.min,
+// counts_by_kind.circumcenter, worst_ratios.NAME), the columns the union over the rows in a
+// fixed order; an empty cell is a null.
+std::string summary_csv(const nlohmann::json& summary);
 
 // Parses "i/N" (0 <= i < N). Throws std::invalid_argument.
 Shard parse_shard(const std::string& text);
