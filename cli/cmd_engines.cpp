@@ -1,6 +1,6 @@
 // drlab engines [--json | --markdown]: the engine registry (engine/engines/registry.h) — each
 // engine's thesis section, policies, event log, what --min-angle means, output kind (and so
-// the verify mode) and output-angle guarantee. The main job and the README's engine table
+// the verify mode) and output-angle guarantee. The main job and docs/engines.md's engine table
 // read it from here, so that no list of engines is kept anywhere else.
 #include <iostream>
 
@@ -14,7 +14,7 @@ void add_engines_command(CLI::App& app, Runner& run) {
   auto json = std::make_shared<bool>(false);
   auto markdown = std::make_shared<bool>(false);
   auto* j = sub->add_flag("--json", *json, "As JSON (schema drlab.engines/1)");
-  sub->add_flag("--markdown", *markdown, "As the README's Markdown table")->excludes(j);
+  sub->add_flag("--markdown", *markdown, "As the Markdown table of docs/engines.md")->excludes(j);
   sub->footer("Exit status: 0 printed; 2 an unknown option.");
   run = [json, markdown]() {
     if (*json) {

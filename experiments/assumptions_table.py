@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's "Input assumptions" table: for each examples/*.poly, what `drlab info` says
+"""docs/input-assumptions.md's table: for each examples/*.poly, what `drlab info` says
 about the thesis's input assumptions (its "assumptions" block, verify/assumptions.h).
 Usage: python3 experiments/assumptions_table.py [path/to/drlab]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The README's "Constants" table: each value the thesis states beside what `drlab constants`
+"""docs/constants.md's "Constants" table: each value the thesis states beside what `drlab constants`
 computes (verify/constants.h). Usage: python3 experiments/constants_table.py [path/to/drlab]
 
 Every number in the drlab column comes from the drlab binary's JSON; the thesis column is the

@@ -65,6 +65,11 @@ drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_eve
 # plots/mesh.py: what it draws, checked from its --summary-json and the PNG's pixels
 # (stdlib unittest on Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy).
 add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_mesh_plot.py -v)
+# README.md's quick start, every command as written (tests/docs/test_quickstart.py).
+add_test(NAME docs.quickstart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_quickstart.py -v)
+set_tests_properties(docs.quickstart PROPERTIES
+  ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  TIMEOUT 1500)
 # plots/suite_plot.py: a metric against an option, on a hand-made summary.json.
 add_test(NAME plots.suite COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_suite_plot.py -v)
 set_tests_properties(plots.suite PROPERTIES ENVIRONMENT "DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT 300)

@@ -120,13 +120,14 @@ TEST_F(Cli, ConstantsPrintsSchemaAndRejectsOutOfRange) {
   EXPECT_EQ(jf.at("constants"), j.at("constants"));
 }
 
-// The README's "Constants" table is what experiments/constants_table.py prints from this
-// drlab's `constants` JSON (regenerate it with that command when a formula changes).
-TEST_F(Cli, ReadmeConstantsTableIsCurrent) {
+// docs/constants.md's table (the README's "Constants" section before issue 24) is what
+// experiments/constants_table.py prints from this drlab's `constants` JSON (regenerate it with
+// that command when a formula changes).
+TEST_F(Cli, DocsConstantsTableIsCurrent) {
   const std::string script = (fs::path(DRLAB_SOURCE_DIR) / "experiments" / "constants_table.py").string();
   auto r = run_command("/usr/bin/python3 " + script + " " + std::string(DRLAB_BINARY));
   ASSERT_EQ(r.status, 0) << r.out;
-  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "docs" / "constants.md");
   const std::string begin = "<!-- constants:begin (python3 experiments/constants_table.py build/drlab) -->\n";
   const std::string end = "<!-- constants:end -->";
   const auto b = readme.find(begin);
@@ -136,13 +137,13 @@ TEST_F(Cli, ReadmeConstantsTableIsCurrent) {
   EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), r.out);
 }
 
-// The README's "Input assumptions" table is what experiments/assumptions_table.py prints from
-// this drlab's `info` JSON over examples/*.poly.
-TEST_F(Cli, ReadmeAssumptionsTableIsCurrent) {
+// docs/input-assumptions.md's table is what experiments/assumptions_table.py prints from this
+// drlab's `info --json` over examples/*.poly.
+TEST_F(Cli, DocsAssumptionsTableIsCurrent) {
   const std::string script = (fs::path(DRLAB_SOURCE_DIR) / "experiments" / "assumptions_table.py").string();
   auto r = run_command("/usr/bin/python3 " + script + " " + std::string(DRLAB_BINARY));
   ASSERT_EQ(r.status, 0) << r.out;
-  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "docs" / "input-assumptions.md");
   const std::string begin = "<!-- assumptions:begin (python3 experiments/assumptions_table.py build/drlab) -->\n";
   const std::string end = "<!-- assumptions:end -->";
   const auto b = readme.find(begin);

@@ -70,11 +70,11 @@ TEST(Registry, RowsDescribeWhatTheirEnginesDo) {
   }
 }
 
-TEST(Registry, ReadmeEngineTableIsTheGeneratedOne) {
-  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "README.md");
+TEST(Registry, DocsEngineTableIsTheGeneratedOne) {
+  const std::string readme = slurp(fs::path(DRLAB_SOURCE_DIR) / "docs" / "engines.md");
   const std::string table = engine_table_markdown();
   EXPECT_NE(readme.find(table), std::string::npos)
-      << "README.md's engine table is not `drlab engines --markdown`; paste this:\n"
+      << "docs/engines.md's engine table is not `drlab engines --markdown`; paste this:\n"
       << table;
 }
 
