@@ -19,6 +19,7 @@ runs) and OUT/table.md, and prints the table. Usage:
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -64,6 +65,9 @@ def main():
             name = f"{engine}{'-' + '-'.join(extra).strip('-') if extra else ''}-{kind}" + \
                    (f"-box{margin:g}" if margin is not None else "")
             d = os.path.join(a.out, "runs", name)
+            # A run's directory holds that run only (drlab mesh refuses one with this script's
+            # verify.json of an earlier run in it): start it afresh.
+            shutil.rmtree(d, ignore_errors=True)
             flags = ["--domain", kind] + (["--box", repr(margin)] if margin is not None else [])
             print(f"{label}: --domain {kind}" + (f" --box {margin:g}" if margin is not None else ""), file=sys.stderr)
             run([a.drlab, "mesh", a.superior, "--engine", engine, "--min-angle", KAPPA, "--time-limit", a.time_limit,
