@@ -131,6 +131,7 @@ struct MeshArgs {
   std::string input;
   std::string out;
   std::string engine = "cdt";   // a row name of the registry (CLI11 checks it)
+  bool engine_given = false;    // --engine on the command line (else a note says cdt refines nothing)
   std::string augment = "none"; // a name of engines::kAugmenterNames
   std::string disc = "open";    // a name of kernel::kDiametralDiscNames
   std::string domain = "regions";  // a name of engines::kDomainKindNames
@@ -415,6 +416,10 @@ int run_mesh(MeshArgs& args) {
   if (!args.quiet) {
     std::cout << row.name << ": " << result.status << ", " << result.mesh.points.size() << " vertices, "
               << result.mesh.triangles.size() << " triangles -> " << args.out << '\n';
+    if (!args.engine_given) {
+      std::cerr << "drlab mesh: note: the default engine, cdt, adds no point (the constrained Delaunay triangulation "
+                   "of the input); to refine: --engine adaptive-shells --min-angle 25 (README, Choosing an engine)\n";
+    }
   }
   // A signal that came while the files were written is honoured now that they are complete.
   if (interrupted || interrupt_requested()) {
@@ -436,7 +441,10 @@ void add_mesh_command(CLI::App& app, Runner& run) {
     names.emplace_back(e.name);
   }
   sub->add_option("input", args->input, "Input .poly or .node file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--engine", args->engine, engines_help)->capture_default_str()->check(CLI::IsMember(names));
+  sub->add_option("--engine", args->engine, engines_help)
+      ->capture_default_str()
+      ->check(CLI::IsMember(names))
+      ->each([args](const std::string&) { args->engine_given = true; });
   sub->add_option("--out", args->out, "Output directory (created if missing)")->required();
   sub->add_flag("--whole-hull", args->options.whole_hull,
                 "Write every triangle of the convex hull, not only the domain");

@@ -64,7 +64,8 @@ void add_suite_command(CLI::App& app, Runner& run) {
   sub->footer(
       "Exit status: 0 every case finished without a failure (its outcome one of the run statuses ok, "
       "budget-exhausted, precision-floor, peer-failed); 1 some case failed (verify-failed, usage-error, "
-      "generate-failed, crashed, killed, internal-error: see its case.json), or --merge found cases unfinished; "
+      "generate-failed, crashed, killed, internal-error, interrupted: see its case.json), or --merge found cases "
+      "unfinished; "
       "2 a bad configuration (file, line, JSON pointer and problem), an unknown --study or a bad option; 3 internal "
       "error; 130 interrupted by SIGINT or SIGTERM (the finished cases are kept: rerun the same command to resume).");
   run = [args]() {

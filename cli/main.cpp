@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
   CLI::App app{"drlab: a research harness for 2D Delaunay refinement (S. Pav, Delaunay Refinement Algorithms)"};
   app.set_version_flag("--version", std::string(drlab::kVersion) + " (" + drlab::kGitRevision + ")");
   app.require_subcommand(1);
+  app.footer("Exit status (each subcommand's --help has its own): 0 success; 1 a check failed (verify) or a suite "
+             "case failed; 2 bad input, option or --out (file, line and problem; nothing written); 3 internal "
+             "error; 130 interrupted by SIGINT or SIGTERM (mesh, suite). Start: README.md, Quick start.");
   std::map<std::string, drlab::cli::Runner> runners;
   drlab::cli::add_info_command(app, runners["info"]);
   drlab::cli::add_mesh_command(app, runners["mesh"]);

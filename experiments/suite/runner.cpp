@@ -59,7 +59,8 @@ std::string hms(double s) {
 // The outcomes of a case; the first group are the run's own statuses (engine/core/status.h).
 bool is_failure(const std::string& outcome) {
   return outcome == "verify-failed" || outcome == "usage-error" || outcome == "generate-failed" ||
-         outcome == "crashed" || outcome == "killed" || outcome == "internal-error" || outcome == "no-run-json";
+         outcome == "crashed" || outcome == "killed" || outcome == "internal-error" || outcome == "no-run-json" ||
+         outcome == "interrupted";
 }
 
 struct Active {
@@ -205,7 +206,11 @@ void Scheduler::on_exit(Active a, int status, const rusage& ru) {
     f.outcome = "crashed";
   } else if (!ok_exit) {
     const int rc = WEXITSTATUS(status);
-    f.outcome = a.step == "generate" ? "generate-failed" : rc == 2 ? "usage-error" : "internal-error";
+    // 130: the step itself was sent SIGINT/SIGTERM (not by this runner, which kills with SIGKILL).
+    f.outcome = a.step == "generate" ? "generate-failed"
+                : rc == 2           ? "usage-error"
+                : rc == 130         ? "interrupted"
+                                    : "internal-error";
   }
   if (!f.outcome.empty()) {
     finish(a.case_slot);

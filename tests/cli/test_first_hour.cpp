@@ -389,6 +389,17 @@ TEST_F(FirstHour, AMisspelledOptionGetsTheNearestOne) {
   EXPECT_NE(v.out.find("did you mean --engine?"), std::string::npos) << v.out;
 }
 
+// The default engine (cdt) refines nothing; a run that relies on it says so, one that names
+// an engine does not.
+TEST_F(FirstHour, TheDefaultEngineSaysItRefinesNothing) {
+  const Result d = drlab("mesh " + example("l-shape.poly") + " --out " + q(dir_ / "d"));
+  ASSERT_EQ(d.status, 0) << d.out;
+  EXPECT_NE(d.out.find("adds no point"), std::string::npos) << d.out;
+  const Result e = drlab("mesh " + example("l-shape.poly") + " --engine cdt --out " + q(dir_ / "e"));
+  ASSERT_EQ(e.status, 0) << e.out;
+  EXPECT_EQ(e.out.find("adds no point"), std::string::npos) << e.out;
+}
+
 // ---- 5. Suite results ready to plot --------------------------------------------------------
 
 TEST_F(FirstHour, SummaryRowsHaveTheSameFieldsForEveryEngineAndACsvBeside) {
