@@ -25,15 +25,36 @@ inline void request_interrupt(int sig) noexcept {
   detail::g_interrupt_signal.compare_exchange_strong(none, sig, std::memory_order_relaxed);
 }
 
+namespace detail {
+inline void on_interrupt(int sig) { request_interrupt(sig); }
+}  // namespace detail
+
 // SIGINT and SIGTERM record themselves and then return to their default action (SA_RESETHAND):
 // the first asks for a clean stop, a second one ends the process at once.
 inline void install_interrupt_handlers() {
   struct sigaction sa {};
-  sa.sa_handler = [](int sig) { request_interrupt(sig); };
+  sa.sa_handler = &detail::on_interrupt;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESETHAND | SA_RESTART;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+}
+
+// In a child process that stops when asked (the cgal peer): where the handlers above are
+// installed, they stay installed however often the signal comes. A Ctrl-C reaches the child
+// from the terminal and again from its parent, which forwards the request; neither may kill it
+// before it has sent the mesh so far.
+inline void keep_interrupt_handlers() {
+  for (int sig : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    sigaction(sig, nullptr, &old);
+    if (old.sa_handler != &detail::on_interrupt) continue;
+    struct sigaction sa {};
+    sa.sa_handler = &detail::on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(sig, &sa, nullptr);
+  }
 }
 
 }  // namespace drlab

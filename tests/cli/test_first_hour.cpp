@@ -79,6 +79,7 @@ std::set<std::string> listed(const fs::path& dir) {
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   const pid_t pid = fork();
   if (pid == 0) {
+    setpgid(0, 0);  // a process group of its own, as a shell gives a job (kill(-pid) is a Ctrl-C)
     std::FILE* f = std::fopen(log.c_str(), "w");
     if (f != nullptr) {
       dup2(fileno(f), 1);
@@ -180,7 +181,9 @@ TEST_F(FirstHour, ADirectoryHoldingOtherFilesIsRefusedAndLeftAsItWas) {
 
 // A run that only a signal ends: an area bound of 1e-10 on the L-shape asks for about 10^10
 // triangles, and neither the Steiner budget nor the time limit comes first.
-void interrupt_mesh(const fs::path& dir, const std::string& engine, int sig) {
+// `group`: the signal goes to the whole process group, as a terminal's Ctrl-C does (the cgal
+// peer's child process then gets it twice: from the terminal and forwarded by drlab).
+void interrupt_mesh(const fs::path& dir, const std::string& engine, int sig, bool group = false) {
   const fs::path out = dir / "run";
   // cgal's size bound is on edges: 1e-5 on the L-shape's side of 2 asks for about 10^11 triangles.
   const std::vector<std::string> size =
@@ -192,7 +195,7 @@ void interrupt_mesh(const fs::path& dir, const std::string& engine, int sig) {
   // The staging directory exists from just before the engine starts (the handlers are in place).
   ASSERT_TRUE(wait_until(pid, [&] { return has_staging(out); })) << slurp(dir / "log.txt");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  kill(pid, sig);
+  kill(group ? -pid : pid, sig);
   EXPECT_EQ(exit_status(pid), 130) << slurp(dir / "log.txt");
   ASSERT_TRUE(fs::exists(out / "run.json")) << slurp(dir / "log.txt");
   const json run = read_json(out / "run.json");
@@ -207,7 +210,8 @@ void interrupt_mesh(const fs::path& dir, const std::string& engine, int sig) {
 
 TEST_F(FirstHour, SigintStopsARefinementRunWithTheMeshSoFar) { interrupt_mesh(dir_, "ruppert", SIGINT); }
 TEST_F(FirstHour, SigtermStopsARefinementRunWithTheMeshSoFar) { interrupt_mesh(dir_, "adaptive-shells", SIGTERM); }
-TEST_F(FirstHour, SigintStopsTheCgalPeerWithTheMeshSoFar) { interrupt_mesh(dir_, "cgal", SIGINT); }
+TEST_F(FirstHour, SigtermStopsTheCgalPeerWithTheMeshSoFar) { interrupt_mesh(dir_, "cgal", SIGTERM); }
+TEST_F(FirstHour, ACtrlCToTheGroupStopsTheCgalPeerWithTheMeshSoFar) { interrupt_mesh(dir_, "cgal", SIGINT, true); }
 
 TEST_F(FirstHour, AnInterruptedSuiteExits130AndResumes) {
   const fs::path cfg = write("long.json", R"({

@@ -337,6 +337,7 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
   if (pid == 0) {
     ::close(fds[0]);
     ::close(progress_fds[0]);
+    keep_interrupt_handlers();
     child_main(fds[1], progress_fds[1], input, o);
   }
   ::close(fds[1]);
