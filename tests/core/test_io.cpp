@@ -616,7 +616,9 @@ TEST(MeshIo, ProblemsInSeveralFilesAreReportedTogether) {
 TEST(Writers, FormatDoubleHasSeventeenSignificantDigits) {
   EXPECT_EQ(format_double(0.1), "0.10000000000000001");
   EXPECT_EQ(format_double(100.0), "100");
-  EXPECT_EQ(format_double(-0.0), "-0");
+  // -0 is written 0, as Triangle writes it (issue 24): the same point, and -0 == 0 on reading back.
+  EXPECT_EQ(format_double(-0.0), "0");
+  EXPECT_EQ(format_double(-2.5), "-2.5");  // other negatives keep their sign
   EXPECT_EQ(format_double(1e300), "1.0000000000000001e+300");
   EXPECT_EQ(format_double(std::numeric_limits<double>::denorm_min()), "4.9406564584124654e-324");
 }
