@@ -60,8 +60,7 @@ std::vector<Hypothesis> join(std::vector<Hypothesis> a, std::vector<Hypothesis> 
   return a;
 }
 
-const char* const kKappaHatOfAdaptiveRun =
-    "the mesh is the output of an adaptive run with a known kappa-hat (give --kappa-hat)";
+const char* const kKappaHatOfAdaptiveRun = "a run of an adaptive engine at a known kappa-hat (run.json or --kappa-hat)";
 
 std::vector<CheckRow> build() {
   std::vector<CheckRow> rows;
@@ -153,7 +152,7 @@ std::vector<CheckRow> build() {
          "verify/theorems/corollary_5_6_1_angles.cpp", &corollary_5_6_1_angles);
   output("corollary-2.5.7", "Corollary 2.5.7 (1)",
          "|P' \\ P| <= 2(2(beta + C1) + 3)^2 / pi * integral over the domain of lfs^-2 (Corollary 2.5.7 (1))",
-         {H::kappa_known("the mesh is the output of the Delaunay Refinement Algorithm at a known kappa (give --kappa)"),
+         {H::kappa_known("a run of the Delaunay Refinement Algorithm at a known kappa (run.json or --kappa)"),
           H::mesh_conforming(),
           in_check("Assumption 3.2.1 or 3.3.3", "Assumption 3.2.1 or 3.3.3")},
          "|P' \\ P| against the certified integral of lfs^-2", "2(2(beta + C1) + 3)^2 / pi",

@@ -91,13 +91,11 @@ Text parse_text(const std::string& out) {
   return t;
 }
 
-// A wedge at the origin whose two segments have lengths `a` and `b`, closed into a triangle:
-// Assumption 5.4.1 holds at the apex exactly when a/b is a power of two.
-std::string wedge(const fs::path& file, double a, double b) {
+// A w x 1 rectangle: Assumption 5.4.1 holds at its corners exactly when w is a power of two.
+std::string rectangle(const fs::path& file, double w) {
   std::ofstream o(file);
   o.precision(17);
-  const double c = std::cos(0.7), s = std::sin(0.7);
-  o << "3 2 0 0\n1 0 0\n2 " << a << " 0\n3 " << b * c << " " << b * s << "\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
+  o << "4 2 0 0\n1 0 0\n2 " << w << " 0\n3 " << w << " 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n";
   return file.string();
 }
 
@@ -174,17 +172,23 @@ TEST_F(Verdicts, TheVerifierReadsTheRunBesideTheMeshAndFlagsWin) {
 }
 
 TEST_F(Verdicts, AFailedInputAssumptionNamesTheVertexAndTheSegmentsWhereItFails) {
-  // Lengths 1 and 3 at the apex: Assumption 5.4.1 fails there (3 is not a power of two); the
-  // other corners' pairs are decided too, but the witness must be a pair that really fails.
-  const std::string in = wedge(dir_ / "w13.poly", 1, 3);
-  ASSERT_EQ(run("mesh " + in + " --engine adaptive --min-angle 20 --events --out " + p("r13")).status, 0);
-  ASSERT_EQ(run_out("verify " + in + " " + p("r13/mesh") + " --theorems all --out " + p("v13.json")).status, 0);
-  const json v = json::parse(slurp(p("v13.json")));
+  // A 3 x 1 rectangle: at every corner the two segments' lengths are 3 and 1, not equal up to a
+  // power of two, so Assumption 5.4.1 fails; the witness must be a pair that really fails.
+  const std::string in = rectangle(dir_ / "r3.poly", 3);
+  ASSERT_EQ(run("mesh " + in + " --engine adaptive --min-angle 20 --events --out " + p("r3")).status, 0);
+  ASSERT_EQ(run_out("verify " + in + " " + p("r3/mesh") + " --theorems all --out " + p("v3.json")).status, 0);
+  const json v = json::parse(slurp(p("v3.json")));
   const drlab::Pslg g = drlab::read_poly(in);
+  const auto len = [&](int s) {
+    const auto& a = g.points[g.segments[s].a];
+    const auto& b = g.points[g.segments[s].b];
+    return std::hypot(a.x - b.x, a.y - b.y);
+  };
   int found = 0;
   for (const json& c : v.at("checks")) {
     if (c.at("name") != "theorem-5.4.4" && c.at("name") != "lemma-5.4.3") continue;
-    ASSERT_TRUE(c.at("verdict") == "n/a" || c.at("verdict") == "measured") << c.dump();
+    // Lemma 5.4.3 still measures without the assumption; Theorem 5.4.4 says nothing.
+    EXPECT_EQ(c.at("verdict"), c.at("name") == "lemma-5.4.3" ? "measured" : "n/a") << c.dump();
     const json& u = c.at("unmet");
     EXPECT_EQ(u.at("hypothesis"), "Assumption 5.4.1") << u.dump();
     ASSERT_TRUE(u.at("witness").is_object()) << u.dump();
@@ -192,11 +196,6 @@ TEST_F(Verdicts, AFailedInputAssumptionNamesTheVertexAndTheSegmentsWhereItFails)
     const int s0 = u.at("witness").at("segments")[0].get<int>() - g.first_index;
     const int s1 = u.at("witness").at("segments")[1].get<int>() - g.first_index;
     // The two segments share the named vertex, and their length ratio is not a power of two.
-    const auto len = [&](int s) {
-      const auto& a = g.points[g.segments[s].a];
-      const auto& b = g.points[g.segments[s].b];
-      return std::hypot(a.x - b.x, a.y - b.y);
-    };
     for (int s : {s0, s1}) {
       EXPECT_TRUE(static_cast<int>(g.segments[s].a) == vertex || static_cast<int>(g.segments[s].b) == vertex);
     }
@@ -206,17 +205,17 @@ TEST_F(Verdicts, AFailedInputAssumptionNamesTheVertexAndTheSegmentsWhereItFails)
     ++found;
   }
   EXPECT_EQ(found, 2);
-  // Lengths 1 and 2 at the apex and sqrt(1 + 4 - 4 cos 0.7) opposite: the apex pair holds, so
-  // any failure named is at another vertex.
-  const std::string in2 = wedge(dir_ / "w12.poly", 1, 2);
-  ASSERT_EQ(run("mesh " + in2 + " --engine adaptive --min-angle 20 --events --out " + p("r12")).status, 0);
-  ASSERT_EQ(run_out("verify " + in2 + " " + p("r12/mesh") + " --theorems all --out " + p("v12.json")).status, 0);
-  const json v2 = json::parse(slurp(p("v12.json")));
+  // A 2 x 1 rectangle meets the assumption exactly: Theorem 5.4.4 then decides.
+  const std::string in2 = rectangle(dir_ / "r2.poly", 2);
+  ASSERT_EQ(run("mesh " + in2 + " --engine adaptive --min-angle 20 --events --out " + p("r2")).status, 0);
+  ASSERT_EQ(run_out("verify " + in2 + " " + p("r2/mesh") + " --theorems all --out " + p("v2.json")).status, 0);
+  const json v2 = json::parse(slurp(p("v2.json")));
+  bool decided = false;
   for (const json& c : v2.at("checks")) {
-    if (c.at("verdict") != "n/a" || c.at("unmet").at("hypothesis") != "Assumption 5.4.1") continue;
-    const json& w = c.at("unmet").at("witness");
-    if (w.is_object() && w.contains("vertex")) EXPECT_NE(w.at("vertex").get<int>(), 1) << c.dump();
+    if (c.at("name") == "theorem-5.4.4") decided = c.at("verdict") == "holds" || c.at("verdict") == "FAILS";
+    if (c.at("verdict") == "n/a") EXPECT_NE(c.at("unmet").at("hypothesis"), "Assumption 5.4.1") << c.dump();
   }
+  EXPECT_TRUE(decided);
 }
 
 TEST_F(Verdicts, OnlyAFailureExitsOneAndTheTheoremsThenSayWhichMeshCheckFailed) {
@@ -239,7 +238,7 @@ TEST_F(Verdicts, OnlyAFailureExitsOneAndTheTheoremsThenSayWhichMeshCheckFailed) 
     }
   }
   EXPECT_GT(fails, 0);
-  EXPECT_GT(na_mesh, 3);
+  EXPECT_GE(na_mesh, 3);  // corollary-2.5.7, mitchell-11, section-7.4-optimality
   EXPECT_NE(r.out.find("FAILED"), std::string::npos) << r.out;
 }
 

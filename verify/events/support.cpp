@@ -127,8 +127,12 @@ CheckResult finish(const char* name, const char* what, Json details, const std::
     }
   }
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
-                items, violations, worst);
+  if (items == 0 && violations == 0) {
+    std::snprintf(buf, sizeof buf, "%s: no event the claim is about (0 checked)", r.passed ? "holds vacuously" : "FAILS");
+  } else {
+    std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
+                  items, violations, worst);
+  }
   r.summary = buf;
   return r;
 }

@@ -27,15 +27,27 @@ void print_summary(const Report& report, std::ostream& out) {
     std::string name = c.name;
     name.resize(width, ' ');
     out << word << name << "  ";
-    if (v == Verdict::NotApplicable) {
+    const auto unmet = [&] {
       out << "requires " << c.unmet.requires_;
-      if (!c.unmet.where.empty() && c.unmet.where.rfind("(no witness", 0) != 0) out << " -- " << c.unmet.where;
+      if (!c.unmet.where.empty() && c.unmet.requires_.find(c.unmet.where) == std::string::npos) {
+        out << " -- " << c.unmet.where;
+      }
+    };
+    if (v == Verdict::NotApplicable) {
+      unmet();
     } else if (v == Verdict::Measured) {
-      // The summary says what was measured; the unmet hypothesis why there is no verdict.
-      std::string s = c.summary;
-      if (s.rfind("not applicable: ", 0) == 0) s = s.substr(16);
-      out << s;
-      if (s.find(c.unmet.requires_) == std::string::npos) out << " (no verdict: requires " << c.unmet.requires_ << ")";
+      // What was measured, then why there is no verdict.
+      const Json* m = c.details.is_object() && c.details.contains("measured_without_hypothesis")
+                          ? &c.details.at("measured_without_hypothesis")
+                          : nullptr;
+      if (m != nullptr && m->is_object() && m->contains("empirical_constant") && !m->at("empirical_constant").is_null()) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "largest ratio %.6g over %s; ", m->at("empirical_constant").get<double>(),
+                      m->contains("events") ? (m->at("events").dump() + " events").c_str() : "the items");
+        out << buf;
+      }
+      out << "no verdict: ";
+      unmet();
     } else {
       out << c.summary;
     }
