@@ -565,7 +565,11 @@ TEST_F(Cli, DomainHullInABoxIsRecordedWrittenAndVerifiedAgainstItsDomainPoly) {
   EXPECT_EQ(ok.status, 0) << ok.out;
   const auto against_input = run("verify " + poly.string() + " " + (box / "mesh").string() + " --out " +
                                  (dir_ / "w.json").string());
-  EXPECT_EQ(against_input.status, 1) << against_input.out;  // the ring around the lake is not its domain
+  // The ring around the lake is not its domain: verify says which PSLG the mesh is of (issue #21)
+  // instead of reporting the difference as defects.
+  EXPECT_EQ(against_input.status, 2) << against_input.out;
+  EXPECT_NE(against_input.out.find((box / "domain.poly").string()), std::string::npos) << against_input.out;
+  EXPECT_FALSE(fs::exists(dir_ / "w.json"));
   auto r = run("replay " + poly.string() + " " + (box / "events.jsonl").string() +
                " --domain hull --box 0.25 --out " + again.string());
   ASSERT_EQ(r.status, 0) << r.out;

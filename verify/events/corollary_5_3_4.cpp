@@ -20,12 +20,9 @@ CheckResult corollary_5_3_4(const EventCheckInput& in) {
                      "|p - a_i| <= eta r_p";
   Json details{{"theorem", "Corollary 5.3.4"}};
   if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
-  double kappa_hat = 0;
-  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
-    return not_applicable(name, what, details, b);
-  }
+  outward::Interval s{0, 0};  // sin kappa-hat, enclosed
+  if (auto na = sequences_unmet(in, name, what, details, s)) return *na;
   const EventReplay& r = in.replay;
-  const outward::Interval s = sin_enclosure(kappa_hat);
   const outward::Interval two_s = outward::point(2) * s;
   const outward::Interval sqrt2 = outward::sqrt(outward::point(2));
   const outward::Interval eta = outward::point(1) + outward::divide_by_positive(sqrt2, outward::point(1) - two_s);

@@ -19,12 +19,9 @@ CheckResult lemma_5_3_3(const EventCheckInput& in) {
                      "|b_{l-1} - a_i| < r_{l-1} / (1 - 2 sin kappa-hat)";
   Json details{{"theorem", "Lemma 5.3.3"}};
   if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
-  double kappa_hat = 0;
-  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
-    return not_applicable(name, what, details, b);
-  }
+  outward::Interval s{0, 0};  // sin kappa-hat, enclosed
+  if (auto na = sequences_unmet(in, name, what, details, s)) return *na;
   const EventReplay& r = in.replay;
-  const outward::Interval s = sin_enclosure(kappa_hat);
   const outward::Interval one_minus = outward::point(1) - outward::point(2) * s;
   std::vector<Case> cases(2);
   cases[0] = {"each link b_{i-1} -> b_i", "r_{i-1} / (2 r_i sin kappa-hat) < 1", 1};

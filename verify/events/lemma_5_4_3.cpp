@@ -27,21 +27,7 @@ CheckResult lemma_5_4_3(const EventCheckInput& in) {
   if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
   std::vector<Case> cases(1);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = 4 eta (1 + 1/sin theta*)", mu};
-  const EventReplay& r = in.replay;
-  for (const LoggedEvent& e : in.log.events) {
-    if (e.kind != LoggedKind::Midpoint) continue;
-    const Point2& a = r.points[e.sub_a];
-    const Point2& b = r.points[e.sub_b];
-    const outward::Interval lfs = lfs_of(in, e.p);
-    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
-    cases[0].observe(
-        e, lfs, radius, RhsSpec{a, b, true}, in.lfs,
-        [&] {
-          Json w = event_witness(e, lfs);
-          w["radius"] = radius.lo;
-          return w;
-        });
-  }
+  observe_committed_midpoints(in, cases[0]);
   if (measure_only) {
     details["measured_without_hypothesis"] = cases[0].to_json();
     return measured(name, what, details, why);

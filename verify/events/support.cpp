@@ -214,6 +214,16 @@ outward::Interval sin_enclosure(double kappa_hat) {
   return {outward::down(outward::down(s)), outward::up(outward::up(s))};
 }
 
+std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, const char* name, const char* what, Json& details,
+                                           outward::Interval& sin_kappa_hat) {
+  double kappa_hat = 0;
+  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
+    return not_applicable(name, what, details, b);
+  }
+  sin_kappa_hat = sin_enclosure(kappa_hat);
+  return std::nullopt;
+}
+
 // ---- Chapter V: Lemma 5.4.3 and Theorem 5.4.4 ------------------------------------------------
 
 // The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
@@ -323,19 +333,7 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
   }
   std::vector<Case> cases(1);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
-  const EventReplay& r = in.replay;
-  for (const LoggedEvent& e : in.log.events) {
-    if (e.kind != LoggedKind::Midpoint) continue;
-    const Point2& a = r.points[e.sub_a];
-    const Point2& b = r.points[e.sub_b];
-    const outward::Interval lfs = lfs_of(in, e.p);
-    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
-    cases[0].observe(e, lfs, radius, RhsSpec{a, b, true}, in.lfs, [&] {
-      Json w = event_witness(e, lfs);
-      w["radius"] = radius.lo;
-      return w;
-    });
-  }
+  observe_committed_midpoints(in, cases[0]);
   if (measure_only) {
     details["measured_without_hypothesis"] = cases[0].to_measured_json();
     return measured(name, what, details, "Assumption 5.4.1 of the augmented input");
@@ -450,6 +448,22 @@ std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& c
     }
   }
   return hidden;
+}
+
+void observe_committed_midpoints(const EventCheckInput& in, Case& c) {
+  const EventReplay& r = in.replay;
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.kind != LoggedKind::Midpoint) continue;
+    const Point2& a = r.points[e.sub_a];
+    const Point2& b = r.points[e.sub_b];
+    const outward::Interval lfs = lfs_of(in, e.p);
+    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
+    c.observe(e, lfs, radius, RhsSpec{a, b, true}, in.lfs, [&] {
+      Json w = event_witness(e, lfs);
+      w["radius"] = radius.lo;
+      return w;
+    });
+  }
 }
 
 }  // namespace drlab::verify::per_event

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -188,6 +189,9 @@ outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z);
 // adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
 // rely on it). Empty when the hypotheses hold.
 std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat);
+// The same as the check's n/a (nullopt when the hypotheses hold), with sin(kappa-hat) enclosed.
+std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, const char* name, const char* what, Json& details,
+                                           outward::Interval& sin_kappa_hat);
 
 // sin(kappa-hat), enclosed: glibc's sin is within an ulp.
 outward::Interval sin_enclosure(double kappa_hat);
@@ -247,6 +251,10 @@ std::pair<outward::Interval, RhsSpec> split_radius(const EventReplay& r, const L
 // committed or attempted circumcenter, lfs(p) <= C r (case 2). Returns how many midpoints have
 // their nearest committed point hidden behind an input segment (0 unless `visible`).
 std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& cases, bool visible);
+
+// lfs(p) / r at every committed midpoint p of a subsegment of radius r, into `c` (Lemmas 5.4.3,
+// 5.7.1, 5.7.2).
+void observe_committed_midpoints(const EventCheckInput& in, Case& c);
 
 // ---- the checks, one file each ---------------------------------------------------------------
 CheckResult claim_2_3_1(const EventCheckInput& in);

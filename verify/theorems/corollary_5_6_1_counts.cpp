@@ -11,15 +11,8 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in) {
                      "the domain of lfs^-2 (8) (Corollary 5.6.1)";
   Json details{{"theorem", "Corollary 5.6.1 (7), (8)"}};
   if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
-  const Json a = input_assumptions(in);
-  const double theta = K::rad(a.at("theta_star_deg").get<double>());
-  const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
-  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
-  details["theta_star_deg"] = K::deg(theta);
-  if (!assumption_holds(a, "Assumption 5.4.1")) return not_applicable(name, what, details, "Assumption 5.4.1");
-  if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
-    return not_applicable(name, what, details, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
-  }
+  double theta = 0, kappa_hat = 0;
+  if (auto na = corollary_5_6_1_unmet(in, name, what, details, theta, kappa_hat)) return *na;
   const std::optional<double> mu = K::mu_5_4_3(std::min(theta, K::kPi / 3), kappa_hat);
   if (!mu) return not_applicable(name, what, details, "mu of Lemma 5.4.3 finite (kappa-hat < 30 degrees)");
   const double fm = K::midpoint_packing_5_6_1(*mu), ft = K::circumcenter_packing_5_6_1(*mu);

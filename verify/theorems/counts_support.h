@@ -155,6 +155,23 @@ inline CheckResult angle_check(const TheoremInput& in, const char* name, const c
 }
 
 
+// What Corollary 5.6.1's two checks decide themselves after their row's gate: θ* and κ̂
+// (reported in `details`), Assumption 5.4.1 on the input, κ̂ <= arcsin 2^(-7/6). nullopt when
+// they hold, else the check's n/a.
+inline std::optional<CheckResult> corollary_5_6_1_unmet(const TheoremInput& in, const char* name, const char* what,
+                                                        Json& details, double& theta, double& kappa_hat) {
+  const Json a = input_assumptions(in);
+  theta = K::rad(a.at("theta_star_deg").get<double>());
+  kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  details["theta_star_deg"] = K::deg(theta);
+  if (!assumption_holds(a, "Assumption 5.4.1")) return not_applicable(name, what, details, "Assumption 5.4.1");
+  if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
+    return not_applicable(name, what, details, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
+  }
+  return std::nullopt;
+}
+
 // ---- Sections 5.8 and 7.4: the optimality constants, measured -------------------------------
 //
 // ζ bounds |P'| / |P''| over every triangulation P'' that conforms to the input and has no
