@@ -234,6 +234,15 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   // repaired by flips decided by exact orientations (repair_star); a repair that cannot
   // succeed without crossing a constrained edge is undone, and only then does the split
   // fail. Rare, so the undo is a plain copy.
+  // Only here can p coincide with an existing vertex: in the plain case p is strictly inside
+  // the cones at c and d, so it is none of a, b, c, d, and the two triangles beside ab hold no
+  // other vertex. A point that rounds onto a vertex (typically c or d: an input vertex less
+  // than an ulp off the segment, which is the rounded midpoint) must not become a second
+  // vertex at the same place (issue 26: the run ended `ok` with an isolated duplicate). The
+  // scan is exact and as rare as the repair; the caller gets the vertex it coincides with.
+  for (Index q = 0; q < points_.size(); ++q) {
+    if (vtri_[q] != kNoTri && points_[q] == p) return {q, false};
+  }
   const std::vector<Tri> saved_tris = tris_;
   const std::vector<TriId> saved_vtri = vtri_;
   const bool was_constrained = tris_[t].is_constrained(i);
@@ -292,7 +301,7 @@ bool Triangulation::repair_flat() {
       if (g >= 0) {
         // Ghost (w, r, kGhost) rotated: its edges to the ghost vertex are opposite w and r.
         for (int e : {next3(g), prev3(g)}) {
-          if (!in_conflict(f, apex_across(f, e))) continue;
+          if (!in_conflict(f, apex_across(f, e)) || !flippable(f, e)) continue;
           defect = true;
           flip(f, e);
           fixed = true;
@@ -313,7 +322,7 @@ bool Triangulation::repair_flat() {
       };
       std::sort(order, order + 3, [&](int x, int y) { return longer(x, y) || (!longer(y, x) && x < y); });
       for (int e : order) {
-        if (tr.is_constrained(e)) continue;
+        if (tr.is_constrained(e) || !flippable(f, e)) continue;
         const TriId nb = tr.n[e];
         const bool ghost_beyond = tris_[nb].is_ghost();
         const std::uint8_t ghost_flag = tris_[nb].outside;
@@ -460,6 +469,34 @@ int Triangulation::neighbor_index_raw(TriId x, Index from, Index to) const {
     if (edge_from(tr, k) == from && edge_to(tr, k) == to) return k;
   }
   throw std::logic_error("triangulation: edge not found in neighbour");
+}
+
+// Whether flip(t, i) yields a triangulation, combinatorially: the apexes p and q on the two
+// sides differ and are not joined already (else the flip would double the edge pq), and
+// neither end of the edge is left with fewer than three triangles (the triangles beyond
+// edges pa and bp are not the pair itself). Lawson's flips of a valid Delaunay triangulation
+// always are; the repair's flips of a flat star around a rounded split point need not be
+// (issue 26: a vertex 0.06 ulp off a segment made repair_flat flip such an edge, and
+// flip() found no edge in a neighbour, an internal error).
+bool Triangulation::flippable(TriId t, int i) const {
+  const Tri& ot = tris_[t];
+  const TriId u = ot.n[i];
+  if (u == kNoTri || u == t) return false;
+  const int j = neighbor_index(t, i);
+  const Tri& ou = tris_[u];
+  const Index p = ot.v[i], q = ou.v[j];
+  if (p == q) return false;
+  const TriId n_pa = ot.n[prev3(i)], n_bp = ot.n[next3(i)];
+  const TriId n_aq = ou.n[next3(j)], n_qb = ou.n[prev3(j)];
+  for (TriId x : {n_pa, n_bp, n_aq, n_qb}) {
+    if (x == t || x == u) return false;
+  }
+  // An edge appears in both directions (in the triangles on its two sides), so a walk around
+  // the finite end finds it; an edge to the ghost vertex exists iff that end is on the hull.
+  TriId e_t = kNoTri;
+  int e_i = -1;
+  const Index from = p == kGhost ? q : p, to = p == kGhost ? p : q;
+  return !find_edge(from, to, e_t, e_i);
 }
 
 // Flips edge i of t: t = (p, a, b), u = (q, b, a) become (p, a, q) and (p, q, b).

@@ -89,7 +89,8 @@ class Triangulation {
   // moved. Fails (returns inserted = false, vertex kNoIndex, the triangulation unchanged)
   // only when ab is not an edge, p is an endpoint, or the repair would have to cross a
   // constrained edge (p's coordinates put it on the other side of another segment): the
-  // caller's precision floor.
+  // caller's precision floor. When p has the coordinates of an existing vertex (other than a
+  // and b) it also fails, returning that vertex (inserted = false, vertex = the existing one).
   InsertResult split_edge(Index a, Index b, const Point2& p);
   // Adds and triangulates many points in a spatially sorted order (Hilbert/BRIO, CGAL's
   // spatial_sort), keeping ids in input order. Returns, for each input point, its vertex
@@ -167,6 +168,7 @@ class Triangulation {
   void insert_in_triangle(TriId t, Index p);
   void insert_on_edge(TriId t, int i, Index p);
   void flip(TriId t, int i);
+  [[nodiscard]] bool flippable(TriId t, int i) const;  // see flip()
   void legalize(Index p);
   bool repair_flat();  // see split_edge
   void legalize_edges(std::vector<std::pair<Index, Index>>& edges);

@@ -402,6 +402,14 @@ class Refiner {
                    {"split", kernel::distance(a, b)});
     }
     const mesh::InsertResult r = tri_.split_edge(sub.a, sub.b, choice.p);
+    if (!r.inserted && r.vertex != kNoIndex) {
+      // The rounded split point is an existing vertex (one less than an ulp off the segment,
+      // inside its span): §2.3's split cannot be made at representable coordinates.
+      return floor("split point of subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) +
+                       " rounds onto vertex " + std::to_string(r.vertex) + " (length " +
+                       fmt(kernel::distance(a, b)) + ")",
+                   {"split", kernel::distance(a, b), 0.0});
+    }
     if (!r.inserted) {
       return floor("cannot split subsegment " + std::to_string(sub.a) + "-" + std::to_string(sub.b) + " (length " +
                    fmt(kernel::distance(a, b)) + ") at its rounded split point without folding the mesh",

@@ -129,6 +129,27 @@ TEST(Triangulation, DuplicateInsertionIsRejected) {
   expect_consistent(u);
 }
 
+// Issue 26: a vertex c less than an ulp off the constrained edge ab, strictly inside its span,
+// at exactly the rounded midpoint of ab. split_edge at that point must not add a second vertex
+// with c's coordinates (the run ended `ok` with an isolated duplicate): it fails, names c, and
+// leaves the triangulation as it was.
+TEST(Triangulation, SplitEdgeOntoAnExistingVertexIsRefusedAndNamesIt) {
+  const Point2 a{-0.2449309742605783, -0.004564912908059049}, b{-0.40074138846442003, 0.04661237527358732};
+  const Point2 c{-0.32283618136249914, 0.021023731182764134};  // the rounded midpoint of ab
+  ASSERT_NE(drlab::kernel::orient2d(a, b, c), drlab::kernel::Sign::Zero);  // not on ab
+  Triangulation t;
+  const auto ids = t.insert_points({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, a, b, c});
+  t.insert_constraint(ids[4], ids[5]);
+  ASSERT_TRUE(t.is_constrained_edge(ids[4], ids[5]));
+  const std::size_t before = t.vertex_count();
+  const auto r = t.split_edge(ids[4], ids[5], c);
+  EXPECT_FALSE(r.inserted);
+  EXPECT_EQ(r.vertex, ids[6]);
+  EXPECT_EQ(t.vertex_count(), before);
+  EXPECT_TRUE(t.is_constrained_edge(ids[4], ids[5]));
+  expect_consistent(t);
+}
+
 TEST(Triangulation, PointsExtremelyCloseTogether) {
   Triangulation t;
   std::vector<Point2> pts = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
