@@ -45,12 +45,16 @@ inline refine::BadOrder parse_order(const std::string& s) {
 // Chapter IV augmentation before refinement: split each input segment at its planned
 // augmenting points, then make the pieces the input the loop refines (§5.7: the augmented
 // input is "fed to" the algorithm). Pieces keep the index of their original segment.
+// A planned point that cannot be placed at its rounded coordinates (it rounds onto a vertex,
+// or beyond another segment: two segments meeting at an angle the doubles cannot resolve,
+// issue 26) ends the run at the precision floor before the loop, as chew's pre-split does:
+// the input is valid, the coordinates are what fail.
 template <class Sink>
-std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, refine::RunObserver<Sink>& obs,
-                    std::uint64_t& step) {
-  if (plan.empty()) return 0;
+std::optional<refine::Stop> augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan,
+                                    refine::RunObserver<Sink>& obs, std::uint64_t& step, std::size_t& added) {
+  added = 0;
+  if (plan.empty()) return std::nullopt;
   std::vector<state::InputSegment> pieces;
-  std::size_t added = 0;
   for (std::size_t i = 0; i < s.state.input_segments.size(); ++i) {
     const state::InputSegment in = s.state.input_segments[i];
     const Point2 a = s.tri.point(in.a);
@@ -65,7 +69,15 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, r
     for (const auto& [d, p] : cuts) {
       (void)d;
       const mesh::InsertResult r = s.tri.split_edge(prev, in.b, p);
-      if (!r.inserted) throw std::runtime_error("augmenter: cannot place a point on input segment " + std::to_string(i));
+      if (!r.inserted) {
+        const double len_here = kernel::distance(s.tri.point(prev), s.tri.point(in.b));
+        return refine::Stop{RunStatus::PrecisionFloor,
+                            "the augmenter's point on input segment " + std::to_string(i) +
+                                " cannot be placed at its rounded coordinates" +
+                                (r.vertex != kNoIndex ? " (it rounds onto vertex " + std::to_string(r.vertex) + ")"
+                                                      : std::string(" (it would cross another segment)")),
+                            {"split", len_here}};
+      }
       ++step;
       ++added;
       s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i), step);
@@ -79,7 +91,7 @@ std::size_t augment(RefinementSetup& s, const std::vector<AugmentPoint>& plan, r
   }
   s.state.input_segments = pieces;
   s.state.start_from_input_segments();
-  return added;
+  return std::nullopt;
 }
 
 // Chew's pre-split (§1.2; Chew 1989): every segment cut into n equal pieces of length in
@@ -216,7 +228,8 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   // Steps 0 .. n-1 are the input points; `step` is always the last step used.
   std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
   for (Index v = 0; v < input.points.size(); ++v) obs.input_point(v, v, input.points[v]);
-  const std::size_t augmented = augment(s, plan_augmentation(input, o.augment), obs, step);
+  std::size_t augmented = 0;
+  std::optional<refine::Stop> early = augment(s, plan_augmentation(input, o.augment), obs, step, augmented);
   // A policy that measures input angles reads the mesh's vertices: with an augmenter, the
   // endpoints of the (augmented) input segments include the augmenting points.
   if constexpr (requires { quality.points; }) quality.points = &s.tri.points();
@@ -225,12 +238,14 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   ChewPlan chew;
   std::uint64_t presplit_placed = 0;
   bool chew_hypotheses = false;
-  std::optional<refine::Stop> early;  // a pre-split that ended the run before the loop
+  // `early`: the augmenter or a pre-split ended the run before the loop.
   if constexpr (kChew) {
-    chew = plan_chew_presplit(s, o.h);
+    if (!early) chew = plan_chew_presplit(s, o.h);
     h = chew.h;
     quality.h = h;
-    if (chew.saturated || chew.points > o.max_steiner) {
+    if (early) {
+      // The augmenter stopped the run: nothing is pre-split.
+    } else if (chew.saturated || chew.points > o.max_steiner) {
       // Bounded before any point is placed: the count is known exactly from the plan.
       early = refine::Stop{RunStatus::BudgetExhausted,
                            "chew's pre-split needs " + (chew.saturated ? std::string("more than 2^62") : std::to_string(chew.points)) +
