@@ -415,8 +415,29 @@ EngineRun run_cgal(const Pslg& input, const EngineOptions& o) {
                         r.value(first_index) && r.at_end() && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0 &&
                         status <= static_cast<std::uint8_t>(RunStatus::PrecisionFloor);
   if (!complete) return peer_failed("CGAL's mesher sent an incomplete result", peer);
+  // The peer is a black box: what it sent is checked before anything is written from it
+  // (issue 26: with --max-edge 0.5 a non-finite vertex reached write_node, exit 3). A mesh
+  // that cannot be written as a mesh is the peer's failure, not drlab's.
+  for (std::size_t v = 0; v < run.mesh.points.size(); ++v) {
+    const Point2& q = run.mesh.points[v];
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
+      return peer_failed("CGAL's mesher returned vertex " + std::to_string(v) + " with a non-finite coordinate", peer);
+    }
+  }
+  const auto bad_index = [&](Index i) { return i >= run.mesh.points.size(); };
+  for (const auto& t : run.mesh.triangles) {
+    if (bad_index(t.v[0]) || bad_index(t.v[1]) || bad_index(t.v[2])) {
+      return peer_failed("CGAL's mesher returned a triangle with a vertex index out of range", peer);
+    }
+  }
+  for (const auto& sg : run.mesh.segments) {
+    if (bad_index(sg.a) || bad_index(sg.b)) {
+      return peer_failed("CGAL's mesher returned a segment with a vertex index out of range", peer);
+    }
+  }
   run.status = static_cast<RunStatus>(status);
-  run.report = nlohmann::json::parse(report);
+  run.report = nlohmann::json::parse(report, nullptr, /*allow_exceptions=*/false);
+  if (!run.report.is_object()) return peer_failed("CGAL's mesher sent a report that is not a JSON object", peer);
   run.report["timings_s"]["peer_process"] = elapsed;
   run.mesh.has_segment_markers = markers != 0;
   run.mesh.first_index = first_index;
