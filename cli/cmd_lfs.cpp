@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 #include <optional>
 
@@ -17,6 +18,7 @@
 #include "engine/core/diagnostics.h"
 #include "engine/core/envelope.h"
 #include "engine/core/io.h"
+#include "engine/core/json_input.h"
 #include "verify/integrals.h"
 #include "verify/integrals_edges.h"
 #include "verify/lfs.h"
@@ -51,12 +53,9 @@ bool parse_point(std::string text, Point2& p) {
 
 // One point per line ("x y" or "x,y"); '#' starts a comment; blank lines are skipped.
 std::vector<Point2> read_points(const std::string& path) {
-  std::ifstream in(path);
+  // Bounded as every input (engine/core/json_input.h): a FIFO refused, 1 GiB, 1 MiB lines.
+  std::istringstream in(read_bounded_text(path, "points file", kMaxInputBytes));
   Diagnostics problems;
-  if (!in) {
-    problems.add(path, 0, "cannot open file");
-    throw InputError(problems);
-  }
   std::vector<Point2> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {

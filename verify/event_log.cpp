@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "engine/core/diagnostics.h"
+#include "engine/core/event_log_reader.h"
 
 namespace drlab::verify {
 
@@ -187,15 +188,9 @@ EventLog parse_event_log(const std::string& text, const std::string& name) {
 }
 
 EventLog read_event_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Diagnostics d;
-    d.add(path, 0, "cannot open the event log");
-    throw InputError(std::move(d));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_event_log(text.str(), path);
+  // The file through engine/core's bounded reader, shared with drlab replay (issue 26: 1 GiB
+  // file and 1 MiB line limits, a FIFO refused); the lines are parsed here, as before.
+  return parse_event_log(read_event_log_text(path), path);
 }
 
 }  // namespace drlab::verify

@@ -9,6 +9,7 @@
 // were found. Nothing is ever reserved from a header count: items are appended as their
 // lines are read, so a header promising 10^12 vertices fails at end of file, cheaply.
 #include "engine/core/io.h"
+#include "engine/core/json_input.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -519,6 +520,12 @@ std::optional<Vertices> read_node_stream(std::istream& in, const std::string& na
 
 // Opens `path` for reading; reports and returns false when it cannot.
 bool open_input(std::ifstream& in, const std::string& path, Diagnostics& diag) {
+  // A FIFO or a socket is refused before the open, which would wait for a writer past any
+  // time limit (issue 26: `mesh --time-limit 2`, `info`, `lfs` and the suite blocked forever).
+  if (const std::string why = unreadable_input_reason(path); !why.empty() && why.rfind("cannot open", 0) != 0) {
+    diag.add(path, 0, why);
+    return false;
+  }
   in.open(path, std::ios::binary);
   if (in) return true;
   diag.add(path, 0, std::string("cannot open file: ") + std::strerror(errno));

@@ -1,68 +1,52 @@
 #include "engine/engines/replay.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "engine/core/diagnostics.h"
+#include "engine/core/event_log_reader.h"
 #include "engine/engines/refinement.h"
 #include "engine/refine/events.h"
 
 namespace drlab::engines {
 
 ReplayResult replay_events(const Pslg& input, const std::string& path, bool whole_hull) {
-  std::ifstream in(path);
-  if (!in) {
-    Diagnostics d;
-    d.add(path, 0, "cannot open events file");
-    throw InputError(std::move(d));
-  }
+  // The shared bounded, typed reader (engine/core/event_log_reader.h): the file's limits and
+  // every field's type are checked there, with file:line, as verify's reader does (issue 26:
+  // a type-confused field was a nlohmann type_error, exit 3).
+  JsonLinesReader log(path);
   RefinementSetup s = setup_refinement(input);
   ReplayResult out;
-  std::string line;
-  int lineno = 0;
-  auto fail = [&](const std::string& msg) {
-    Diagnostics d;
-    d.add(path, lineno, msg);
-    throw InputError(std::move(d));
-  };
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.empty()) continue;
-    nlohmann::json e;
-    try {
-      e = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& ex) {
-      fail(std::string("not a JSON object: ") + ex.what());
-    }
-    if (e.is_object() && e.contains("truncated")) {
+  nlohmann::json e;
+  while (log.next(e)) {
+    if (e.contains("truncated")) {
       // The marker line of the event log's size budget (docs/events.md).
-      fail("the log was cut by its size budget (drlab mesh --max-events-bytes) after " +
-           std::to_string(lineno - 1) + " events: a truncated log cannot rebuild the mesh");
+      log.fail("the log was cut by its size budget (drlab mesh --max-events-bytes) after " +
+               std::to_string(log.line() - 1) + " events: a truncated log cannot rebuild the mesh");
     }
-    if (!e.is_object() || !e.contains("kind")) fail("event without a kind");
-    const std::string kind = e["kind"].get<std::string>();
+    const std::string kind = log.string_field(e, "kind");
     if (kind == "input" || kind == "rejected") {
       out.rejected += kind == "rejected";
       continue;
     }
-    if (!e.contains("x") || !e.contains("y") || !e.contains("id")) fail("committed event without id, x, y");
-    const Point2 p{e["x"].get<double>(), e["y"].get<double>()};
-    const auto id = e["id"].get<Index>();
+    const Point2 p{log.number_field(e, "x"), log.number_field(e, "y")};
+    const Index id = log.index_field(e, "id");
     mesh::InsertResult r;
     const auto k = parse_name(refine::kEventKindNames, kind);
     if (k && refine::is_split(*k)) {
-      if (!e.contains("subsegment")) fail("split event without subsegment");
-      const auto a = e["subsegment"][0].get<Index>(), b = e["subsegment"][1].get<Index>();
+      const auto [a, b] = log.index_pair_field(e, "subsegment");
+      if (a >= s.tri.vertex_count() || b >= s.tri.vertex_count()) {
+        log.fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " names a vertex not yet committed");
+      }
       r = s.tri.split_edge(a, b, p);
-      if (!r.inserted) fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " cannot be split here");
+      if (!r.inserted) log.fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " cannot be split here");
     } else if (k == refine::EventKind::Circumcenter) {
       r = s.tri.insert(p);
-      if (!r.inserted) fail("circumcenter coincides with vertex " + std::to_string(r.vertex));
+      if (!r.inserted) log.fail("circumcenter coincides with vertex " + std::to_string(r.vertex));
     } else {
-      fail("unknown event kind '" + kind + "'");
+      log.fail("unknown event kind '" + kind + "'");
     }
     if (r.vertex != id) {
-      fail("logged id " + std::to_string(id) + " but replay assigned " + std::to_string(r.vertex));
+      log.fail("logged id " + std::to_string(id) + " but replay assigned " + std::to_string(r.vertex));
     }
     ++out.committed;
   }

@@ -1,0 +1,49 @@
+// Bounded, typed reading of JSON that drlab did not necessarily write itself: suite
+// configurations, a suite's case.json found on resume, reproducers, and each line of an event
+// log (engine/core/event_log_reader.h). The input contract of the text readers (README, "The
+// contract"; engine/core/io.h) holds for JSON too (issue 26):
+//  - a file is opened without blocking and must be a regular file or a character device (a
+//    FIFO or a socket could block the command past its time limit before a byte is read);
+//  - at most kMaxInputBytes per file and kMaxLineBytes per line are read;
+//  - nesting deeper than kMaxJsonDepth is refused before nlohmann parses (its parser and its
+//    destructor recurse: a 100,000-deep array ended the suite runner by SIGSEGV);
+//  - a number outside double range (1e400) is refused with its line, as is any other syntax
+//    error (nlohmann reports an overflow as out_of_range, not parse_error, and without a
+//    position: it became an internal error, exit 3).
+// Every refusal is an InputError naming the file and the line (engine/core/diagnostics.h),
+// so the CLI exits 2. Nothing here knows what the JSON means.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/diagnostics.h"
+
+namespace drlab {
+
+inline constexpr int kMaxJsonDepth = 256;  // arrays and objects nested; drlab's own files use < 10
+
+// Why `path` cannot be read as an input file without blocking ("" when it can): it does not
+// exist, or it is a FIFO, a socket or a directory. Does not open the file.
+std::string unreadable_input_reason(const std::string& path);
+
+// The whole file, bounded: at most max_bytes (a larger regular file is refused from its size,
+// a longer stream after max_bytes + 1 bytes are read), and no line longer than kMaxLineBytes.
+// `what` names the file in messages ("suite configuration", "event log"). Throws InputError.
+std::string read_bounded_text(const std::string& path, const std::string& what,
+                              std::uint64_t max_bytes = (1ULL << 30));
+
+// Parses `text` (the contents of `name`, whose first line is `first_line`) with the limits
+// above. Throws InputError with file:line.
+nlohmann::json parse_json_bounded(const std::string& text, const std::string& name, int first_line = 1);
+// The same, returning nullopt instead of throwing (a case.json on resume that cannot be
+// trusted is rerun, not an error of the command).
+std::optional<nlohmann::json> try_parse_json_bounded(const std::string& text);
+
+// read_bounded_text + parse_json_bounded.
+nlohmann::json read_json_file(const std::string& path, const std::string& what);
+
+}  // namespace drlab
