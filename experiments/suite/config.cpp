@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "engine/core/diagnostics.h"
+#include "engine/core/io.h"
+#include "engine/core/json_input.h"
 #include "experiments/suite/suite.h"
 #include "experiments/suite/suite_internal.h"
 
@@ -167,16 +169,10 @@ class Parser {
       : path_(std::move(path)), text_(std::move(text)), known_(known), quick_(quick), where_(text_) {}
 
   Config run() {
-    json doc;
-    try {
-      doc = json::parse(text_);
-    } catch (const json::parse_error& e) {
-      int line = 1;
-      for (std::size_t k = 0; k < std::min<std::size_t>(e.byte, text_.size()); ++k) line += text_[k] == '\n';
-      Diagnostics d;
-      d.add(path_, line, std::string("not valid JSON: ") + e.what());
-      throw InputError(d);
-    }
+    // Bounded (engine/core/json_input.h): nesting beyond kMaxJsonDepth and numbers outside
+    // double range are refused with their line before nlohmann parses (issue 26: a
+    // 100,000-deep array ended the runner by SIGSEGV, "time_limit": 1e400 by exit 3).
+    const json doc = parse_json_bounded(text_, path_);
     Config c;
     c.path = path_;
     c.quick = quick_;
@@ -233,6 +229,22 @@ class Parser {
       fail(p / key, "a non-empty string is required");
     }
     return obj[key].get<std::string>();
+  }
+  // Saturating products of case counts (a count above kMaxCases is only ever reported).
+  static std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+    constexpr std::uint64_t kCap = std::uint64_t{1} << 62;
+    if (a == 0 || b == 0) return 0;
+    return a > kCap / b ? kCap : a * b;
+  }
+  static std::string count_text(std::uint64_t n) {
+    return n >= (std::uint64_t{1} << 62) ? "more than 2^62" : std::to_string(n);
+  }
+  // The number of points of grid(obj), without making them.
+  static std::uint64_t grid_size(const json& obj) {
+    std::uint64_t n = 1;
+    if (!obj.is_object()) return n;
+    for (const auto& [k, v] : obj.items()) n = times(n, v.is_array() ? v.size() : 1);
+    return n;
   }
   static std::vector<json> axis(const json& v) {
     if (v.is_array()) return std::vector<json>(v.begin(), v.end());
@@ -416,6 +428,15 @@ class Parser {
       }
     }
     if (!diag_.empty()) return;
+    // The study's cases counted before any is made (a 4.7e10-point grid grew memory until
+    // bad_alloc): inputs x engines x option grid, on top of the studies before it.
+    const std::uint64_t here = times(times(inputs.size(), engines.size()), grid_size(options));
+    const std::uint64_t before = c.cases.size() + c.bisections.size();
+    if (here > kMaxCases - before) {
+      fail(p, "the study expands to " + count_text(here) + " cases (inputs x engines x option grid)" +
+                  (before > 0 ? " after " + std::to_string(before) + " of the studies before it" : std::string()) +
+                  ", more than the limit of " + std::to_string(kMaxCases) + " cases of a suite");
+    }
     for (const json& in : inputs) {
       for (const std::string& e : engines) {
         for (const json& opt : grid(options)) {
@@ -478,16 +499,18 @@ class Parser {
         const std::filesystem::path rel = expanded;
         const std::filesystem::path full =
             rel.is_absolute() ? rel : std::filesystem::path(path_).parent_path() / rel;
-        std::ifstream is(full, std::ios::binary);
-        if (!is) {
-          add(fp, "cannot read " + full.string());
+        // Read as every input is (issue 26: {"file": "/dev/zero"} was hashed without end): a
+        // FIFO refused, at most 1 GiB, no line over 1 MiB.
+        std::string bytes;
+        try {
+          bytes = read_bounded_text(full.string(), "input file", kMaxInputBytes);
+        } catch (const InputError& e) {
+          add(fp, "cannot read " + full.string() + ": " + e.diagnostics().items().front().message);
           continue;
         }
-        std::ostringstream bytes;
-        bytes << is.rdbuf();
         // The file's bytes decide the case's id, not where --define put it ("path", which the id
         // leaves out): the same data elsewhere resumes the same cases.
-        json rec{{"file", given}, {"bytes_hash", fnv1a_hex(bytes.str())}};
+        json rec{{"file", given}, {"bytes_hash", fnv1a_hex(bytes)}};
         if (expanded != given) rec["path"] = rel.string();
         out.push_back(std::move(rec));
       }
@@ -515,12 +538,24 @@ class Parser {
       seeds.clear();
       if (s.is_object() && s.contains("from") && s.contains("count") && s["from"].is_number_unsigned() &&
           s["count"].is_number_unsigned()) {
+        // Counted before anything is expanded (issue 26: 10^12 seeds grew memory until bad_alloc).
+        const std::uint64_t n = times(s["count"].get<std::uint64_t>(), grid_size(params));
+        if (n > kMaxCases) {
+          add(p / "seeds", "this input expands to " + count_text(n) + " inputs (seeds x parameter grid), more than "
+                           "the limit of " + std::to_string(kMaxCases) + " cases of a suite");
+          return;
+        }
         for (std::uint64_t k = 0; k < s["count"].get<std::uint64_t>(); ++k) seeds.push_back(s["from"].get<std::uint64_t>() + k);
       } else if (s.is_array() && std::all_of(s.begin(), s.end(), [](const json& x) { return x.is_number_unsigned(); })) {
         for (const json& x : s) seeds.push_back(x.get<std::uint64_t>());
       } else {
         add(p / "seeds", "a list of non-negative integers or {\"from\": N, \"count\": M}");
       }
+    }
+    if (const std::uint64_t n = times(seeds.size(), grid_size(params)); n > kMaxCases) {
+      add(p / "params", "this input expands to " + count_text(n) + " inputs (seeds x parameter grid), more than "
+                        "the limit of " + std::to_string(kMaxCases) + " cases of a suite");
+      return;
     }
     for (const json& point : grid(params)) {
       for (const std::uint64_t seed : seeds) out.push_back({{"generator", family}, {"params", point}, {"seed", seed}});
@@ -560,15 +595,11 @@ Case make_case(const std::string& study, const json& input, const std::string& e
 }
 
 Config load_config(const std::string& path, const Known& known, bool quick) {
-  std::ifstream is(path, std::ios::binary);
-  if (!is) {
-    Diagnostics d;
-    d.add(path, 0, "cannot read the suite configuration");
-    throw InputError(d);
-  }
-  std::ostringstream text;
-  text << is.rdbuf();
-  return Parser(path, text.str(), known, quick).run();
+  return parse_config(read_bounded_text(path, "suite configuration", kMaxInputBytes), path, known, quick);
+}
+
+Config parse_config(const std::string& text, const std::string& path, const Known& known, bool quick) {
+  return Parser(path, text, known, quick).run();
 }
 
 Shard parse_shard(const std::string& text) {

@@ -6,6 +6,7 @@
 // (the runner's own latency is part of the overhead it measures and reports) and an
 // interrupt kills the running steps and leaves their cases unfinished, to be rerun on resume.
 #include <fcntl.h>
+#include <sys/file.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -21,6 +22,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <cstring>
 #include <thread>
 
 #include "engine/core/atomic_file.h"
@@ -57,7 +59,23 @@ std::string hms(double s) {
 // The outcomes of a case; the first group are the run's own statuses (engine/core/status.h).
 bool is_failure(const std::string& outcome) {
   return outcome == "verify-failed" || outcome == "usage-error" || outcome == "generate-failed" ||
-         outcome == "crashed" || outcome == "killed" || outcome == "internal-error" || outcome == "no-run-json";
+         outcome == "crashed" || outcome == "killed" || outcome == "internal-error" || outcome == "no-run-json" ||
+         outcome == "no-verify-json";
+}
+bool is_run_status(const std::string& outcome) {
+  return outcome == "ok" || outcome == "budget-exhausted" || outcome == "precision-floor" || outcome == "peer-failed";
+}
+
+// A step that exited 2 because it could not write its output (OutputError's message, as
+// cli/main.cpp prints it: "drlab STEP: cannot write ..."): a full disk or a permission taken
+// away is the environment failing, not a result of the case (issue 26: a full disk was recorded
+// for good as usage-error, and the resume kept it).
+bool output_failure(const std::string& step, const fs::path& stderr_path) {
+  std::ifstream is(stderr_path, std::ios::binary);
+  std::string head(512, '\0');
+  is.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(is.gcount()));
+  return head.starts_with("drlab " + step + ": cannot write ");
 }
 
 struct Active {
@@ -83,6 +101,42 @@ struct Flight {
   bool verified = false;
 };
 
+// The suite directory is one runner's at a time per shard (issue 26: two suites on one --out
+// ended by exit 3 and recorded a false no-run-json): an exclusive flock on DIR/.lock-I-of-N,
+// which the kernel releases when the process ends however it ends. Disjoint shards of one
+// sharding take different locks and run side by side. The holder's pid is written in the file
+// so that the refusal can name it.
+class SuiteLock {
+ public:
+  SuiteLock(const fs::path& dir, const Shard& shard) {
+    path_ = dir / (".lock-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char buf[32] = {};
+      const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
+      ::close(fd_);
+      const std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "?";
+      throw OutputError("cannot use --out " + dir.string() + ": another drlab suite (pid " + holder +
+                        ") is running shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                        " there (it holds " + path_.string() + "); wait for it to end, or use another --out");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + why);
+    }
+  }
+  ~SuiteLock() { ::close(fd_); }
+  SuiteLock(const SuiteLock&) = delete;
+  SuiteLock& operator=(const SuiteLock&) = delete;
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+};
+
 class Scheduler {
  public:
   Scheduler(const Config& cfg, const RunOptions& opt, std::ostream& log) : cfg_(cfg), opt_(opt), log_(log) {}
@@ -105,6 +159,7 @@ class Scheduler {
   std::vector<bool> slot_busy_;
   std::vector<Active> active_;
   std::size_t done_ = 0, failed_ = 0, total_ = 0, resumed_ = 0;
+  std::string environment_failure_;  // set: stop, end the running steps, throw OutputError
   Clock::time_point start_ = Clock::now(), last_progress_{};
 };
 
@@ -203,6 +258,15 @@ void Scheduler::on_exit(Active a, int status, const rusage& ru) {
     f.outcome = "crashed";
   } else if (!ok_exit) {
     const int rc = WEXITSTATUS(status);
+    if (rc == 2 && output_failure(a.step, f.dir / (a.step + ".stderr"))) {
+      // Not an outcome: the case is left without case.json (rerun on resume) and the suite
+      // stops, naming the cause, once the running steps are ended.
+      environment_failure_ = "case " + f.c->id + ": drlab " + a.step + " could not write its output (" +
+                             (f.dir / (a.step + ".stderr")).string() + "); the case is left unfinished: free the "
+                             "space or restore the permissions and rerun the same command to resume";
+      slot_busy_[a.case_slot] = false;
+      return;
+    }
     f.outcome = a.step == "generate" ? "generate-failed" : rc == 2 ? "usage-error" : "internal-error";
   }
   if (!f.outcome.empty()) {
@@ -222,8 +286,17 @@ void Scheduler::on_exit(Active a, int status, const rusage& ru) {
     // verified; the other statuses are outcomes as they stand.
     f.stage = f.c->checks.at("verify").get<bool>() && run.value("status", "") == "ok" ? 2 : 3;
   } else {
-    f.verified = true;
-    if (WEXITSTATUS(status) == 1) f.outcome = "verify-failed";
+    // Verified only when the report exists and says so, in agreement with the exit status
+    // (issue 26: checks.verify_args ["--help"] exits 0 without a report and was "verified").
+    const json v = read_json_or_null(f.dir / "verify.json");
+    const bool reported = v.is_object() && v.contains("passed") && v["passed"].is_boolean() &&
+                          v["passed"].get<bool>() == (WEXITSTATUS(status) == 0);
+    if (!reported) {
+      f.outcome = "no-verify-json";
+    } else {
+      f.verified = true;
+      if (WEXITSTATUS(status) == 1) f.outcome = "verify-failed";
+    }
     f.stage = 3;
   }
   start_next_step(a.case_slot);
@@ -253,7 +326,14 @@ void Scheduler::finish(std::size_t slot) {
   const double wall = seconds(Clock::now() - f.t0);
   j["runner"] = {{"case_wall_s", wall}, {"steps_wall_s", f.child_s}, {"overhead_s", std::max(0.0, wall - f.child_s)}};
   j["complete"] = true;
-  write_json_atomically(f.dir / "case.json", j);
+  try {
+    write_json_atomically(f.dir / "case.json", j);
+  } catch (const OutputError& e) {
+    // A full disk while recording: the case stays unfinished and the suite stops (above).
+    environment_failure_ = e.what();
+    slot_busy_[slot] = false;
+    return;
+  }
   // The overhead includes writing case.json: measured after it.
   const double wall_after = seconds(Clock::now() - f.t0);
   case_wall_s += wall_after;
@@ -295,15 +375,20 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
   sigprocmask(SIG_BLOCK, &set, &old);
   std::size_t next = 0;
   bool interrupted = false;
-  while (!interrupted && (next < todo.size() || !active_.empty())) {
+  while (!interrupted && environment_failure_.empty() && (next < todo.size() || !active_.empty())) {
     for (std::size_t s = 0; s < jobs && next < todo.size(); ++s) {
       if (slot_busy_[s]) continue;
       Flight& f = flights_[s];
       f = Flight{};
       f.c = todo[next++];
       f.dir = fs::path(opt_.out) / "cases" / f.c->id;
-      fs::remove_all(f.dir);  // what an interrupted earlier attempt left
-      fs::create_directories(f.dir);
+      std::error_code ec;
+      fs::remove_all(f.dir, ec);  // what an interrupted earlier attempt left
+      if (!ec) fs::create_directories(f.dir, ec);
+      if (ec) {
+        environment_failure_ = "cannot write " + f.dir.string() + ": " + ec.message();
+        break;
+      }
       f.t0 = Clock::now();
       slot_busy_[s] = true;
       start_next_step(s);
@@ -341,9 +426,10 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
     const int sig = sigtimedwait(&set, &info, &ts);
     if (sig == SIGINT || sig == SIGTERM) interrupted = true;
   }
-  if (interrupted) {
+  if (interrupted || !environment_failure_.empty()) {
     for (const Active& a : active_) kill(-a.pid, SIGKILL);
     for (const Active& a : active_) waitpid(a.pid, nullptr, 0);
+    active_.clear();
   }
   sigprocmask(SIG_SETMASK, &old, nullptr);
   progress(true);
@@ -352,6 +438,7 @@ RunTally Scheduler::run(std::vector<const Case*> todo, std::size_t resumed, std:
   t.ran = done_;
   t.resumed = resumed;
   t.failed = failed_;
+  if (!environment_failure_.empty()) throw OutputError(environment_failure_);
   if (interrupted) throw std::runtime_error("interrupted: " + std::to_string(done_) + " cases finished this time; rerun "
                                             "the same command to resume");
   return t;
@@ -407,23 +494,77 @@ json summary_of(const Config& cfg, const std::vector<json>& cases, const std::op
   return s;
 }
 
+// Whether a case.json found on resume may stand for its case (issue 26: resume trusted any
+// case.json with its id and "complete": true; a mistyped one was exit 3, an unknown outcome or
+// one flipped from precision-floor to ok was accepted). Anything that fails is rerun, not an
+// error: the fields the summary reads must have their types, the outcome must be one this
+// runner records, and it must agree with the case's own step outputs -- a run status with
+// run.json's status, "verified" with verify.json's verdict -- and with the steps it lists.
+bool trusted_case(const json& k, const Case& c, const fs::path& dir) {
+  if (!k.is_object() || k.value("schema", json()) != kCaseSchema || k.value("id", json()) != c.id ||
+      k.value("complete", json()) != true) {
+    return false;
+  }
+  const auto has = [&](const char* key, json::value_t t) { return k.contains(key) && k[key].type() == t; };
+  if (!has("outcome", json::value_t::string) || !has("verified", json::value_t::boolean) ||
+      !has("steps", json::value_t::array) || !k.contains("status") ||
+      !(k["status"].is_null() || k["status"].is_string()) || !k.contains("index") || !k["index"].is_number_unsigned() ||
+      k["index"].get<std::size_t>() != c.index || (k.contains("metrics") && !k["metrics"].is_object()) ||
+      (k.contains("runner") && !k["runner"].is_object())) {
+    return false;
+  }
+  for (const json& st : k["steps"]) {
+    if (!st.is_object() || !st.contains("step") || !st["step"].is_string()) return false;
+  }
+  const std::string outcome = k["outcome"].get<std::string>();
+  if (!is_run_status(outcome) && !is_failure(outcome)) return false;
+  const json run = read_json_or_null(dir / "mesh" / "run.json");
+  const std::string run_status = run.is_object() && run.contains("status") && run["status"].is_string()
+                                     ? run["status"].get<std::string>()
+                                     : std::string();
+  // The recorded status is run.json's, whatever the outcome.
+  if (k["status"].is_string() ? k["status"].get<std::string>() != run_status : !run_status.empty()) return false;
+  const bool verified = k["verified"].get<bool>();
+  if (verified) {
+    const json v = read_json_or_null(dir / "verify.json");
+    if (!v.is_object() || !v.contains("passed") || !v["passed"].is_boolean()) return false;
+    if (v["passed"].get<bool>() != (outcome != "verify-failed")) return false;
+  }
+  if (is_run_status(outcome)) {
+    if (outcome != run_status) return false;
+    // An ok run of a case that verifies is only ok once the verifier said so.
+    if (outcome == "ok" && c.checks.value("verify", true) && !verified) return false;
+  }
+  if (outcome == "verify-failed" && (!verified || run_status != "ok")) return false;
+  if (outcome == "usage-error") {
+    // An output failure is never a recorded result (written by an older runner): rerun it.
+    for (const json& st : k["steps"]) {
+      if (output_failure(st["step"].get<std::string>(), dir / (st["step"].get<std::string>() + ".stderr"))) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log) {
   RunOptions opt = options;
   if (opt.drlab.empty()) opt.drlab = fs::read_symlink("/proc/self/exe").string();
   const fs::path out(opt.out);
-  fs::create_directories(out / "cases");
+  std::error_code ec;
+  fs::create_directories(out / "cases", ec);
+  if (ec) throw OutputError("cannot write --out " + out.string() + ": " + ec.message());
+  // --merge only reads the cases; a run holds its shard's lock until it returns.
+  std::optional<SuiteLock> lock;
+  if (!opt.merge_only) lock.emplace(out, opt.shard);
   std::vector<const Case*> mine;
   for (const Case& c : config.cases) {
     if (c.index % opt.shard.count == opt.shard.index) mine.push_back(&c);
   }
   const auto finished = [&](const Case& c) {
-    const json k = read_json_or_null(out / "cases" / c.id / "case.json");
-    return k.is_object() && k.value("schema", "") == kCaseSchema && k.value("id", "") == c.id &&
-                   k.value("complete", false)
-               ? k
-               : json(nullptr);
+    const fs::path dir = out / "cases" / c.id;
+    const json k = read_json_or_null(dir / "case.json");
+    return trusted_case(k, c, dir) ? k : json(nullptr);
   };
   // A bisection's probes follow the grid's cases in index order; a shard takes every N-th
   // bisection, whole (its probes depend on each other), and --merge replays them all.
@@ -498,7 +639,8 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
   const bool sharded = opt.shard.count > 1 && !opt.merge_only;
   fs::path path = out / "summary.json";
   if (sharded) {
-    fs::create_directories(out / "shards");
+    fs::create_directories(out / "shards", ec);
+    if (ec) throw OutputError("cannot write " + (out / "shards").string() + ": " + ec.message());
     path = out / "shards" / (std::to_string(opt.shard.index) + "-of-" + std::to_string(opt.shard.count) + ".json");
   }
   json summary = summary_of(config, cases, sharded ? std::optional<Shard>(opt.shard) : std::nullopt, runner);

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "engine/core/io.h"
+#include "engine/core/json_input.h"
 #include "experiments/suite/suite_internal.h"
 
 namespace drlab::suite {
@@ -41,11 +42,14 @@ std::string flag_of(const std::string& key) {
 }  // namespace
 
 json read_json_or_null(const fs::path& p) {
-  std::ifstream is(p);
-  if (!is) return nullptr;
+  // Bounded as every input (engine/core/json_input.h): what a step or an earlier run left may be
+  // anything (issue 26: a case.json with 1e400 in it was exit 3 on resume).
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return nullptr;
   try {
-    return json::parse(is);
-  } catch (const json::parse_error&) {
+    const std::optional<json> j = try_parse_json_bounded(read_bounded_text(p.string(), "JSON file", kMaxInputBytes));
+    return j ? *j : json(nullptr);
+  } catch (const InputError&) {
     return nullptr;
   }
 }

@@ -55,6 +55,10 @@ struct Case {
 // search finds *a* switch, the one bisection reaches: where termination is not monotone in
 // the option a grid study shows the rest.
 inline constexpr std::size_t kMaxProbes = 60;
+// The most cases (grid points plus bisections) one configuration may expand to, counted
+// before any is made (docs/suite.md); beyond it the configuration is refused, exit 2, with
+// the count. A million cases is days of a cluster; 10^12 seeds would be memory until bad_alloc.
+inline constexpr std::uint64_t kMaxCases = 1000000;
 struct Bisection {
   std::size_t index = 0;  // among the configuration's bisections (a shard takes index % N)
   std::string study;
@@ -97,6 +101,9 @@ Case make_case(const std::string& study, const nlohmann::json& input, const std:
 // "quick" object, when it has one, replaces its inputs / engines / options / checks (smaller
 // sizes for a short run of the same studies).
 Config load_config(const std::string& path, const Known& known, bool quick = false);
+// The same from the configuration's text (`path` names it in messages and anchors its relative
+// file inputs; the fuzz target fuzz_json_readers).
+Config parse_config(const std::string& text, const std::string& path, const Known& known, bool quick = false);
 
 struct Shard {
   std::size_t index = 0, count = 1;  // this shard runs the cases with index % count == index

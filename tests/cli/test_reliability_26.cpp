@@ -1,0 +1,300 @@
+// Issue 26 (reliability, second campaign), on the executable: each finding of the issue, built
+// by hand as it describes it, now ends in a status or exit 2 naming the file (and line) --
+// never exit 3, a signal, a hang, or an outcome the runner did not observe.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result sh(const std::string& cmd) {
+  Result r;
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int raw = pclose(pipe);
+  if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+  return r;
+}
+
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');
+  s.append(p.string()).append(1, '\'');  // appended: GCC 12's -Wrestrict misfires on operator+ here
+  return s;
+}
+
+json read_json_line(const std::string& s) { return json::parse(s); }
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+class Reliability : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("drlab_rel26_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  static std::string drlab() { return DRLAB_BINARY; }
+  Result suite(const fs::path& config, const fs::path& out, const std::string& extra = "") const {
+    return sh(drlab() + " suite " + q(config) + " --out " + q(out) + " --quiet " + extra);
+  }
+  // One case: the L-shape under ruppert (a second or so).
+  fs::path one_case_config(const std::string& checks = R"({"theorems": []})") const {
+    const std::string l_shape = (fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly").string();
+    return write("one.json", R"({"schema": "drlab.suite-config/1", "name": "one", "studies": [{"name": "s",
+      "inputs": [{"file": ")" + l_shape + R"("}], "engines": ["ruppert"],
+      "options": {"min_angle": 20, "time_limit": 20}, "checks": )" + checks + "}]}\n");
+  }
+  fs::path only_case_dir(const fs::path& out) const {
+    for (const auto& e : fs::directory_iterator(out / "cases")) {
+      if (e.is_directory()) return e.path();
+    }
+    return {};
+  }
+  fs::path dir_;
+};
+
+// Requirement 4: nesting, numbers beyond double range, and the case count are refused as a bad
+// configuration (exit 2, file and line), before anything is written.
+TEST_F(Reliability, DeepNestingAndNumbersBeyondDoubleRangeAreBadConfigurations) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const fs::path nested = write("nested.json", "{\"schema\": \"drlab.suite-config/1\", \"name\": \"n\",\n\"description\": " +
+                                                   deep + ",\n\"studies\": []}\n");
+  Result r = suite(nested, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("nested.json:2: JSON nested deeper than"), std::string::npos) << r.out.substr(0, 500);
+  const fs::path unknown = write("unknown.json", "{\"schema\": \"drlab.suite-config/1\",\n\"x\": " +
+                                                     std::string(300000, '[') + std::string(300000, ']') + "}\n");
+  r = suite(unknown, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out.substr(0, 500);
+  const fs::path huge = write("huge.json", R"({"schema": "drlab.suite-config/1", "name": "h", "studies": [{"name": "s",
+  "inputs": [{"generator": "ping-pong"}], "engines": ["ruppert"],
+  "options": {"time_limit": 1e400}}]})");
+  r = suite(huge, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("huge.json:3: the number 1e400 is outside the range of a double"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Reliability, ACaseCountBeyondTheLimitIsCountedNotExpanded) {
+  const fs::path seeds = write("seeds.json", R"({"schema": "drlab.suite-config/1", "name": "s", "studies": [{"name": "s",
+  "inputs": [{"generator": "random-polygon", "seeds": {"from": 0, "count": 1000000000000}}],
+  "engines": ["ruppert"]}]})");
+  Result r = suite(seeds, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("1000000000000 inputs"), std::string::npos) << r.out;
+  // 1000 x 1000 x 1000 x 47 option values: 4.7e10 cases.
+  std::string axis;
+  for (int k = 0; k < 1000; ++k) axis.append(k ? "," : "").append(std::to_string(1 + k));
+  std::string small;
+  for (int k = 0; k < 47; ++k) small.append(k ? "," : "").append(std::to_string(1 + k));
+  const fs::path grid = write("grid.json", R"({"schema": "drlab.suite-config/1", "name": "g", "studies": [{"name": "s",
+  "inputs": [{"generator": "ping-pong"}], "engines": ["ruppert"],
+  "options": {"max_area": [)" + axis + R"(], "max_edge": [)" + axis + R"(], "h": [)" + axis +
+                                              R"(], "min_angle": [)" + small + "]}}]}\n");
+  r = suite(grid, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("47000000000 cases"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Reliability, ADeviceOrAFifoAsASuiteInputIsRefusedWithinTheLimits) {
+  const fs::path zero = write("zero.json", R"({"schema": "drlab.suite-config/1", "name": "z", "studies": [{"name": "s",
+  "inputs": [{"file": "/dev/zero"}], "engines": ["ruppert"]}]})");
+  Result r = suite(zero, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("input line limit"), std::string::npos) << r.out;
+  const fs::path fifo = dir_ / "fifo.poly";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const fs::path cfg = write("fifo.json", R"({"schema": "drlab.suite-config/1", "name": "f", "studies": [{"name": "s",
+  "inputs": [{"file": ")" + fifo.string() + R"("}], "engines": ["ruppert"]}]})");
+  r = suite(cfg, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, AnOutThatCannotBeWrittenIsExitTwoNamingIt) {
+  const fs::path file = write("a-file", "x");
+  const Result r = suite(one_case_config(), file / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find((file / "out").string()), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+}
+
+// A second runner of the same shard on one --out is refused naming the holder; a disjoint shard
+// is not. The holder here is this test process, which takes the lock the runner takes.
+TEST_F(Reliability, TwoSuitesOnOneOutAreRefusedUnlessTheirShardsAreDisjoint) {
+  const fs::path cfg = one_case_config();
+  fs::create_directories(dir_ / "out");
+  const fs::path lock = dir_ / "out" / ".lock-0-of-1";
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string me = std::to_string(::getpid());
+  ASSERT_EQ(::write(fd, me.data(), me.size()), static_cast<ssize_t>(me.size()));
+  Result r = suite(cfg, dir_ / "out");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("another drlab suite (pid " + me + ")"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+  // Shard 1/2 takes another lock: it runs (it has no case of the one-case suite) while 0/1 is held.
+  r = suite(cfg, dir_ / "out", "--shard 1/2");
+  EXPECT_EQ(r.status, 0) << r.out;
+  ::close(fd);  // released: the suite runs
+  r = suite(cfg, dir_ / "out");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json"));
+}
+
+// On resume a case.json stands for its case only if it is well typed, its outcome is one the
+// runner records, and it agrees with the case's own run.json and verify.json; otherwise the case
+// is rerun (and the resume is still exit 0).
+TEST_F(Reliability, ResumeRerunsACaseJsonThatDisagreesWithItsOwnOutputs) {
+  const fs::path cfg = one_case_config();
+  ASSERT_EQ(suite(cfg, dir_ / "out").status, 0);
+  const fs::path cj = only_case_dir(dir_ / "out") / "case.json";
+  const json good = read_json(cj);
+  ASSERT_EQ(good.at("outcome"), "ok");
+  ASSERT_EQ(good.at("verified"), true);
+  const auto tampered = [&](const std::function<void(json&)>& edit, const std::string& raw = "") {
+    json k = good;
+    edit(k);
+    std::ofstream(cj, std::ios::binary) << (raw.empty() ? k.dump(1) : raw);
+    const Result r = sh(drlab() + " suite " + q(cfg) + " --out " + q(dir_ / "out"));
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("(1 run, 0 resumed)"), std::string::npos) << r.out;
+    EXPECT_EQ(read_json(cj).at("outcome"), "ok");
+  };
+  tampered([](json& k) { k["outcome"] = "bogus"; });
+  tampered([](json& k) { k["outcome"] = "precision-floor"; k["status"] = "precision-floor"; });
+  tampered([](json& k) { k["verified"] = "yes"; });
+  tampered([](json& k) { k["verified"] = false; });
+  tampered([](json& k) { k["steps"] = 7; });
+  std::string raw = good.dump(1);
+  raw.insert(raw.find('{') + 1, "\"x\": 1e400,");
+  tampered([](json&) {}, raw);
+  // The case's own run.json flipped from ok: the recorded ok no longer stands.
+  const fs::path run = only_case_dir(dir_ / "out") / "mesh" / "run.json";
+  json rj = read_json(run);
+  rj["status"] = "precision-floor";
+  std::ofstream(run, std::ios::binary) << rj.dump(1);
+  const Result r = sh(drlab() + " suite " + q(cfg) + " --out " + q(dir_ / "out"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("(1 run, 0 resumed)"), std::string::npos) << r.out;
+}
+
+TEST_F(Reliability, AVerifyStepWithoutAReportIsNotVerified) {
+  const fs::path cfg = one_case_config(R"({"theorems": [], "verify_args": ["--help"]})");
+  const Result r = suite(cfg, dir_ / "out");
+  EXPECT_EQ(r.status, 1) << r.out;
+  const json k = read_json(only_case_dir(dir_ / "out") / "case.json");
+  EXPECT_EQ(k.at("verified"), false);
+  EXPECT_EQ(k.at("outcome"), "no-verify-json");
+}
+
+// A step that could not write its output (a full disk) is the environment failing: the case is
+// left unfinished and the suite stops with exit 2 naming it; the resume, with the disk back,
+// reruns it. The full disk is played by a drlab wrapper whose mesh step fails as drlab's own
+// OutputError does.
+TEST_F(Reliability, AnOutputFailureIsNotRecordedAsAResultAndIsRerunOnResume) {
+  const fs::path cfg = one_case_config();
+  const fs::path full = write("full-disk.sh", "#!/bin/sh\nif [ \"$1\" = mesh ]; then\n"
+                                              "  echo \"drlab mesh: cannot write '$7/run.json': No space left on device\" >&2\n"
+                                              "  exit 2\nfi\nexec " + drlab() + " \"$@\"\n");
+  fs::permissions(full, fs::perms::owner_all);
+  Result r = suite(cfg, dir_ / "out", "--drlab " + q(full));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("could not write its output"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(only_case_dir(dir_ / "out") / "case.json"));
+  r = suite(cfg, dir_ / "out");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(read_json(only_case_dir(dir_ / "out") / "case.json").at("outcome"), "ok");
+}
+
+// Requirement 3: drlab replay reads the event log through the shared typed reader.
+TEST_F(Reliability, ReplayRefusesATypeConfusedFieldWithFileAndLine) {
+  const fs::path in = fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly";
+  ASSERT_EQ(sh(drlab() + " mesh " + q(in) + " --engine ruppert --events --quiet --out " + q(dir_ / "run")).status, 0);
+  std::ifstream log(dir_ / "run" / "events.jsonl");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(log, l);) lines.push_back(l);
+  std::size_t split = 0;
+  while (split < lines.size() && lines[split].find("\"subsegment\"") == std::string::npos) ++split;
+  ASSERT_LT(split, lines.size());
+  const std::pair<std::string, std::string> edits[] = {
+      {"\"kind\":\"midpoint\"", "\"kind\":1"},
+      {"\"id\":" + std::to_string(read_json_line(lines[split]).at("id").get<int>()), "\"id\":\"4\""},
+      {"\"subsegment\":[", "\"subsegment\":[0,\"1\"],\"was\":["}};
+  for (const auto& [from, to] : edits) {
+    std::string line = lines[split];
+    const auto at = line.find(from);
+    ASSERT_NE(at, std::string::npos) << from << " in " << line;
+    line.replace(at, from.size(), to);
+    std::ofstream out(dir_ / "bad.jsonl", std::ios::binary);
+    for (std::size_t k = 0; k < lines.size(); ++k) out << (k == split ? line : lines[k]) << '\n';
+    out.close();
+    const Result r = sh(drlab() + " replay " + q(in) + " " + q(dir_ / "bad.jsonl") + " --out " + q(dir_ / "re"));
+    EXPECT_EQ(r.status, 2) << to << ": " << r.out;
+    EXPECT_NE(r.out.find("bad.jsonl:" + std::to_string(split + 1) + ":"), std::string::npos) << r.out;
+  }
+  // "y": [0.5]
+  std::string line = lines[split];
+  const auto y = line.find("\"y\":");
+  line.insert(y + 4, "[0.5],\"old_y\":");
+  std::ofstream(dir_ / "bad.jsonl", std::ios::binary) << line << '\n';
+  const Result r = sh(drlab() + " replay " + q(in) + " " + q(dir_ / "bad.jsonl") + " --out " + q(dir_ / "re"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.jsonl:1: field \"y\" is a array, not a number"), std::string::npos) << r.out;
+}
+
+// Requirement 3: a FIFO as an input is refused at once, whatever the command (it blocked mesh
+// --time-limit 2, info, lfs and verify --events forever). The commands run under `timeout` so
+// that a regression fails the test instead of hanging it.
+TEST_F(Reliability, AFifoAsAnInputIsRefusedNotWaitedOn) {
+  const fs::path fifo = dir_ / "in.poly";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  for (const std::string& cmd : {"mesh " + q(fifo) + " --time-limit 2 --out " + q(dir_ / "m"), "info " + q(fifo),
+                                 "lfs " + q(fifo)}) {
+    const Result r = sh("timeout 60 " + drlab() + " " + cmd);
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("FIFO"), std::string::npos) << cmd << ": " << r.out;
+  }
+  const fs::path in = fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly";
+  const Result r = sh("timeout 60 " + drlab() + " replay " + q(in) + " " + q(fifo) + " --out " + q(dir_ / "re"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
+}
+
+}  // namespace
