@@ -11,6 +11,7 @@
 // the parameters and the seed). Exactly `count` random segments, so count + 4 segments and
 // 2 count + 4 points in all.
 #include <cmath>
+#include <cstdint>
 
 #include "engine/kernel/predicates.h"
 #include "generators/families.h"
@@ -59,8 +60,20 @@ Built make_random_segments(const Params& p, std::uint64_t seed) {
   auto cell_of = [&](double v) { return std::min(cells - 1, static_cast<std::size_t>(std::max(0.0, v / cell))); };
   Rng rng(sub_seed(seed, 1));
   const std::size_t max_draws = 200 * std::max<std::size_t>(count, 1);
+  // The draws bound the attempts, not the work: on a crowded box each attempt tests thousands
+  // of placed segments (issue 26: count=20000 was refused only after 109 s). The candidate
+  // tests are counted too and bounded; a refusal stays deterministic (it depends only on the
+  // parameters and the seed), and about a second of tests is far above what any packing that
+  // succeeds needs (the golden count=12 makes a few hundred).
+  constexpr std::uint64_t kMaxTests = 20000000;
+  std::uint64_t tests = 0;
   std::size_t draws = 0;
   while (g.segments.size() - 4 < count) {
+    if (tests > kMaxTests)
+      refuse(F, "could place only " + std::to_string(g.segments.size() - 4) + " of count=" + std::to_string(count) +
+                    " non-crossing segments (lengths in [" + shortest(lmin) + ", " + shortest(lmax) + "], gap " +
+                    shortest(gap) + ") within " + std::to_string(kMaxTests) +
+                    " candidate tests; lower count, the lengths or the gap");
     if (++draws > max_draws)
       refuse(F, "could place only " + std::to_string(g.segments.size() - 4) + " of count=" + std::to_string(count) +
                     " non-crossing segments (lengths in [" + shortest(lmin) + ", " + shortest(lmax) + "], gap " +
@@ -80,6 +93,7 @@ Built make_random_segments(const Params& p, std::uint64_t seed) {
     for (std::size_t dj = cj == 0 ? 0 : cj - 1; ok && dj <= std::min(cells - 1, cj + 1); ++dj)
       for (std::size_t di = ci == 0 ? 0 : ci - 1; ok && di <= std::min(cells - 1, ci + 1); ++di)
         for (Index s : bucket[dj * cells + di]) {
+          ++tests;
           const Point2 p0 = g.points[g.segments[s].a], p1 = g.points[g.segments[s].b];
           if (kernel::classify(a, c, p0, p1) != kernel::SegmentRelation::Disjoint ||
               segment_segment_distance(a, c, p0, p1) < gap) {

@@ -109,6 +109,9 @@ TEST(generatorsParams, FamilyConstraints) {
   expect_contains(refusal("random-polygon", {{"vertices", "8"}, {"holes", "3"}}), "is too few for holes=3");
   expect_contains(refusal("random-segments", {{"count", "2000"}, {"length_min", "0.5"}, {"length_max", "0.6"}}),
                   "random-segments: could place only");
+  // Issue 26: a crowded box is refused by the count of candidate tests, not after 200 x count
+  // draws of thousands of tests each (count=20000 took 109 s to refuse).
+  expect_contains(refusal("random-segments", {{"count", "20000"}}), "candidate tests; lower count");
   expect_contains(refusal("augment-demo", {{"k", "3"}, {"lengths", "1,2"}}), "k=3 needs k");
 }
 
