@@ -25,4 +25,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    tc.run(main)

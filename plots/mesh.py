@@ -37,44 +37,97 @@ KIND_COLOURS = {"input": "black", "augment": "tab:purple", "presplit": "tab:brow
                 "circumcenter": "tab:orange"}
 
 
+class InputProblem(Exception):
+    """A malformed input file: its message is "FILE:LINE: what is wrong" (exit 2, no traceback)."""
+
+
 def rows(path):
-    """The non-comment, non-blank lines of a Triangle file, split into words."""
+    """The non-comment, non-blank lines of a Triangle file, split into words, with their line numbers."""
     with open(path) as f:
-        for line in f:
+        for number, line in enumerate(f, 1):
             line = line.split("#", 1)[0].split()
             if line:
-                yield line
+                yield number, line
 
 
 def read_mesh(prefix):
-    it = rows(prefix + ".node")
-    head = next(it)
-    n = int(head[0])
+    def take(it, path, what):
+        try:
+            return next(it)
+        except StopIteration:
+            raise InputProblem("%s: the file ends before %s" % (path, what)) from None
+
+    def number(path, line, words, k, kind, what):
+        try:
+            return kind(words[k])
+        except (IndexError, ValueError):
+            raise InputProblem("%s:%d: %s is not %s" % (
+                path, line, what, "an integer" if kind is int else "a number")) from None
+
+    node, ele, poly = prefix + ".node", prefix + ".ele", prefix + ".poly"
+    it = rows(node)
+    line, head = take(it, node, "the vertex count")
+    n = number(node, line, head, 0, int, "the vertex count")
     ids, pts = [], []
     for _ in range(n):
-        r = next(it)
-        ids.append(int(r[0]))
-        pts.append((float(r[1]), float(r[2])))
+        line, r = take(it, node, "vertex %d of %d" % (len(ids) + 1, n))
+        ids.append(number(node, line, r, 0, int, "the vertex number"))
+        x, y = number(node, line, r, 1, float, "x"), number(node, line, r, 2, float, "y")
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise InputProblem("%s:%d: a coordinate is not finite" % (node, line))
+        pts.append((x, y))
     first = min(ids) if ids else 0
-    it = rows(prefix + ".ele")
-    m = int(next(it)[0])
+
+    def vertex(path, line, words, k):
+        v = number(path, line, words, k, int, "a vertex index") - first
+        if not 0 <= v < len(pts):
+            raise InputProblem("%s:%d: vertex index %s is not one of the %d vertices of %s" % (
+                path, line, words[k], len(pts), node))
+        return v
+
+    it = rows(ele)
+    line, head = take(it, ele, "the triangle count")
+    m = number(ele, line, head, 0, int, "the triangle count")
     tri_ids, tris = [], []
     for _ in range(m):
-        r = next(it)
-        tri_ids.append(int(r[0]))
-        tris.append([int(v) - first for v in r[1:4]])
+        line, r = take(it, ele, "triangle %d of %d" % (len(tris) + 1, m))
+        tri_ids.append(number(ele, line, r, 0, int, "the triangle number"))
+        tris.append([vertex(ele, line, r, k) for k in (1, 2, 3)])
     segs = []
     try:
-        it = rows(prefix + ".poly")
-        head = next(it)
-        if int(head[0]) != 0:  # points listed in the .poly itself: skip them
-            for _ in range(int(head[0])):
-                next(it)
-        k = int(next(it)[0])
-        segs = [[int(v) - first for v in next(it)[1:3]] for _ in range(k)]
+        it = rows(poly)
+        line, head = next(it)
+        count = number(poly, line, head, 0, int, "the vertex count")
+        for _ in range(count):  # points listed in the .poly itself: skip them
+            take(it, poly, "the listed vertices' end")
+        line, head = next(it)
+        k = number(poly, line, head, 0, int, "the segment count")
+        for _ in range(k):
+            line, r = take(it, poly, "segment %d of %d" % (len(segs) + 1, k))
+            segs.append([vertex(poly, line, r, 1), vertex(poly, line, r, 2)])
     except (FileNotFoundError, StopIteration):
         pass
     return pts, tris, segs, tri_ids
+
+
+def read_kinds(path):
+    """Vertex id -> the kind that committed it, from an events.jsonl; InputProblem on a bad line."""
+    kinds = {}
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                e = json.loads(line)
+            except (ValueError, RecursionError) as err:
+                raise InputProblem("%s:%d: not a JSON object (%s)" % (path, number, err)) from None
+            if not isinstance(e, dict):
+                raise InputProblem("%s:%d: not a JSON object" % (path, number))
+            if "id" in e and e.get("kind") != "rejected":
+                if not isinstance(e["id"], int) or isinstance(e["id"], bool) or not isinstance(e.get("kind"), str):
+                    raise InputProblem("%s:%d: an event's id must be an integer and its kind a string" % (path, number))
+                kinds[e["id"]] = e["kind"]
+    return kinds
 
 
 def min_angle_deg(a, b, c):
@@ -96,9 +149,22 @@ def main(argv=None):
     ap.add_argument("--title", default=None)
     ap.add_argument("--summary-json", help="also write what was drawn to this JSON file")
     a = ap.parse_args(argv)
+    window = None
+    if a.window:
+        try:
+            window = [float(v) for v in a.window.split(",")]
+            if len(window) != 4 or not all(math.isfinite(v) for v in window):
+                raise ValueError
+        except ValueError:
+            print(f"plots/mesh.py: --window {a.window}: expected four finite numbers X0,Y0,X1,Y1", file=sys.stderr)
+            return 2
     try:
         pts, tris, segs, tri_ids = read_mesh(a.prefix)
-    except (OSError, ValueError, IndexError, StopIteration) as e:
+        kinds = read_kinds(a.events) if a.events else None
+    except InputProblem as e:
+        print(f"plots/mesh.py: {e}", file=sys.stderr)
+        return 2
+    except (OSError, UnicodeDecodeError) as e:
         print(f"plots/mesh.py: cannot read mesh {a.prefix}.*: {e}", file=sys.stderr)
         return 2
     fig, ax = plt.subplots(figsize=(8, 8))
@@ -120,13 +186,7 @@ def main(argv=None):
                                                        edgecolors="none", alpha=0.5))
     seg_art = ax.add_collection(LineCollection([[pts[s[0]], pts[s[1]]] for s in segs], colors="black", linewidths=1.2))
     kind_arts = {}
-    if a.events:
-        kinds = {}
-        with open(a.events) as f:
-            for line in f:
-                e = json.loads(line)
-                if "id" in e and e.get("kind") != "rejected":
-                    kinds[e["id"]] = e["kind"]
+    if kinds is not None:
         for kind, colour in KIND_COLOURS.items():
             xy = [pts[v] for v, k in kinds.items() if k == kind and v < len(pts)]
             if xy:
@@ -134,7 +194,7 @@ def main(argv=None):
                                              zorder=3)
         ax.legend(loc="upper right", fontsize=8, markerscale=3)
     if a.window:
-        x0, y0, x1, y1 = (float(v) for v in a.window.split(","))
+        x0, y0, x1, y1 = window
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
     elif pts:

@@ -13,18 +13,40 @@ import matplotlib.pyplot as plt  # noqa: E402,F401
 SCHEMA = "drlab.thesis-figures/1"
 
 
+_loaded = []  # (path, key) of the figures a script read: where a malformed field is reported
+
+
 def load_figure(path, key):
     try:
         with open(path) as f:
             j = json.load(f)
-    except (OSError, ValueError) as e:
+    except (OSError, ValueError, RecursionError) as e:
         fail("%s: %s" % (path, e))
+    if not isinstance(j, dict):
+        fail("%s: not a JSON object" % path)
     if j.get("schema") != SCHEMA:
         fail("%s: schema %r, expected %r" % (path, j.get("schema"), SCHEMA))
     figs = j.get("figures", {})
+    if not isinstance(figs, dict):
+        fail("%s: \"figures\" is not an object" % path)
     if key not in figs:
         fail("%s: no figure %r (have %s)" % (path, key, ", ".join(sorted(figs))))
+    if not isinstance(figs[key], dict):
+        fail("%s: figure %r is not an object" % (path, key))
+    _loaded.append((path, key))
     return figs[key]
+
+
+def run(main):
+    """Runs a figure script's main: a figure whose fields are missing or of the wrong type ends
+    with exit 2 naming the file, the figure and what was wrong, never a Python traceback (issue 26).
+    The scripts read nothing but figures.json, so such an error is the file's."""
+    try:
+        main()
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError, ZeroDivisionError, OverflowError) as e:
+        where = ", ".join("%s: figure %r" % pk for pk in _loaded) or "figures.json"
+        what = "missing field %s" % e if isinstance(e, KeyError) else "%s: %s" % (type(e).__name__, e)
+        fail("%s: malformed figure data (%s)" % (where, what))
 
 
 def fail(msg):

@@ -215,6 +215,62 @@ class MeshPlot(unittest.TestCase):
         self.assertIn("cannot read mesh", r.stderr)
         self.assertFalse(os.path.exists(png))
 
+    def broken_copy(self, name, edit_ele=None, edit_events=None):
+        """A copy of the wedge's mesh (and events) with one file edited; returns (prefix, events)."""
+        d = os.path.join(self.dir, name)
+        os.makedirs(d, exist_ok=True)
+        for ext in (".node", ".ele", ".poly"):
+            with open(self.prefix + ext) as f:
+                text = f.read()
+            if ext == ".ele" and edit_ele:
+                text = edit_ele(text)
+            with open(os.path.join(d, "mesh" + ext), "w") as f:
+                f.write(text)
+        with open(self.events) as f:
+            text = f.read()
+        if edit_events:
+            text = edit_events(text)
+        events = os.path.join(d, "events.jsonl")
+        with open(events, "w") as f:
+            f.write(text)
+        return os.path.join(d, "mesh"), events
+
+    def refused(self, prefix, events):
+        png = os.path.join(self.dir, "refused.png")
+        r = subprocess.run(["/usr/bin/python3", SCRIPT, prefix, "--events", events, "--out", png],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        self.assertFalse(os.path.exists(png))
+        return r.stderr
+
+    def test_a_triangle_index_out_of_range_is_exit_two_with_its_line(self):
+        # Issue 26: a bad triangle index was an IndexError traceback. The first triangle's first
+        # corner is made an index past the last vertex; the message names the .ele and that line.
+        n = len(self.nodes)
+
+        def edit(text):
+            lines = text.split("\n")
+            content = [i for i, line in enumerate(lines) if line.split("#", 1)[0].split()]
+            first_triangle = content[1]  # content[0] is the header
+            words = lines[first_triangle].split()
+            words[1] = str(n + 5)
+            lines[first_triangle] = " ".join(words)
+            self.broken_line = first_triangle + 1
+            return "\n".join(lines)
+        prefix, events = self.broken_copy("bad-index", edit_ele=edit)
+        err = self.refused(prefix, events)
+        self.assertIn("mesh.ele:%d:" % self.broken_line, err)
+
+    def test_a_non_json_events_line_is_exit_two_with_its_line(self):
+        def edit(text):
+            lines = text.split("\n")
+            lines[2] = "{not json"
+            return "\n".join(lines)
+        prefix, events = self.broken_copy("bad-events", edit_events=edit)
+        err = self.refused(prefix, events)
+        self.assertIn("events.jsonl:3:", err)
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1] + sys.argv[1:])

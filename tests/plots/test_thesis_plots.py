@@ -179,5 +179,54 @@ class ThesisPlots(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(d, "x.png")))
 
 
+    def test_every_script_refuses_a_malformed_figure_with_exit_two_and_no_traceback(self):
+        # Issue 26: each figure script ended in a Python traceback when a figure's fields were
+        # missing or of the wrong type. Each figure the scripts read is broken two ways (its list
+        # fields replaced by a number: every script must exit 2 naming the file and write nothing;
+        # its rows' fields dropped: exit 2 likewise, or a script whose rows' fields have defaults
+        # may draw them empty), and no script may print a traceback.
+        with open(FIXTURE) as f:
+            good = json.load(f)
+        scripts = sorted(n for n in os.listdir(PLOTS) if n.endswith(".py") and n not in ("mesh.py", "thesis_common.py"))
+        self.assertEqual(len(scripts), 11)
+
+        def wrong_types(fig):
+            return {k: (7 if isinstance(v, (list, dict)) else v) for k, v in fig.items()}
+
+        def rows_emptied(fig):
+            return {k: ([{}] * len(v) if isinstance(v, list) and v and isinstance(v[0], dict) else v)
+                    for k, v in fig.items()}
+
+        for mutate in (wrong_types, rows_emptied):
+            bad = json.loads(json.dumps(good))
+            bad["figures"] = {k: mutate(v) for k, v in bad["figures"].items()}
+            with tempfile.TemporaryDirectory() as d:
+                path = os.path.join(d, "figures.json")
+                with open(path, "w") as f:
+                    json.dump(bad, f)
+                for script in scripts:
+                    with self.subTest(script=script, mutation=mutate.__name__):
+                        out = os.path.join(d, script)
+                        r = subprocess.run([PYTHON, os.path.join(PLOTS, script), path, "--out", out],
+                                           capture_output=True, text=True)
+                        self.assertNotIn("Traceback", r.stderr)
+                        if mutate is rows_emptied and r.returncode == 0:
+                            continue  # a script that reads its rows' fields with defaults draws them empty
+                        self.assertEqual(r.returncode, 2, r.stderr)
+                        self.assertIn(path, r.stderr)
+                        self.assertFalse(os.path.exists(out + ".png"))
+
+    def test_a_file_that_is_not_json_is_refused_with_its_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                f.write('{"schema": "drlab.thesis-figures/1",\n "figures": [1,, 2]}\n')
+            r = subprocess.run([PYTHON, os.path.join(PLOTS, "figure_22.py"), bad, "--out", os.path.join(d, "x")],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2)
+            self.assertNotIn("Traceback", r.stderr)
+            self.assertIn("line 2", r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
