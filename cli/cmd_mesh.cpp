@@ -8,13 +8,7 @@
 #include <limits>
 #include <optional>
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>  // isatty: progress by default on a terminal
-
-#include <cerrno>
 
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -138,72 +132,15 @@ nlohmann::json verify_peer_output(const engines::EngineRow& row, const Pslg& mes
   return {{"verifies", report.passed()}, {"failed_checks", failed}};
 }
 
-// verify_peer_output within `seconds` (issue 26: the check ran 18 s past --time-limit 5): in a
-// child process that is killed at the deadline, as the peer itself is (cgal_engine.cpp). The
-// verifier has no budget of its own and cannot return a partial verdict; an unfinished check is
+// verify_peer_output within `seconds` (issue 26: the check ran 18 s past --time-limit 5), in a
+// child process killed at the deadline, as the peer itself is (cgal_engine.cpp): the verifier
+// has no budget of its own and cannot return a partial verdict, so an unfinished check is
 // reported as not made ("verifies": null), never guessed.
 nlohmann::json bounded_peer_check(const engines::EngineRow& row, const Pslg& meshed, const TriMesh& mesh, double seconds) {
-  const nlohmann::json not_made = {{"verifies", nullptr}, {"failed_checks", nullptr},
-                                   {"not_checked", "the exact check of the peer's output did not finish within the "
-                                                   "command's time limit"}};
-  if (!(seconds > 0)) return not_made;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return not_made;
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return not_made;
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    std::string text;
-    try {
-      text = verify_peer_output(row, meshed, mesh).dump();
-    } catch (...) {
-      ::_exit(1);
-    }
-    const char* p = text.data();
-    std::size_t left = text.size();
-    while (left > 0) {
-      const ssize_t n = ::write(fds[1], p, left);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(1);
-      p += n;
-      left -= static_cast<std::size_t>(n);
-    }
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::string received;
-  bool overrun = false;
-  char buf[1 << 14];
-  for (;;) {
-    const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (left <= 0) {
-      overrun = true;
-      break;
-    }
-    pollfd pfd{fds[0], POLLIN, 0};
-    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min(left * 1000.0 + 1.0, 1000.0)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    received.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  if (overrun) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (overrun || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return not_made;
-  nlohmann::json j = nlohmann::json::parse(received, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() ? j : not_made;
+  if (auto j = json_within(seconds, [&] { return verify_peer_output(row, meshed, mesh); })) return *j;
+  return {{"verifies", nullptr},
+          {"failed_checks", nullptr},
+          {"not_checked", "the exact check of the peer's output did not finish within the command's time limit"}};
 }
 
 int run_mesh(MeshArgs& args) {

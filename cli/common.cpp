@@ -1,7 +1,11 @@
 #include "cli/common.h"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <vector>
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/diagnostics.h"
@@ -34,6 +40,68 @@ Pslg load_pslg(const std::string& path, const Deadline& deadline, SourceMap* whe
   if (!problems.empty()) throw InputError(std::move(problems));
   if (where_out != nullptr) *where_out = std::move(where);
   return g;
+}
+
+std::optional<nlohmann::json> json_within(double seconds, const std::function<nlohmann::json()>& f) {
+  if (!(seconds > 0)) return std::nullopt;
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string text;
+    try {
+      text = f().dump();
+    } catch (...) {
+      ::_exit(1);
+    }
+    const char* p = text.data();
+    std::size_t left = text.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fds[1], p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(1);
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    ::_exit(0);  // no destructors, no atexit handlers: they belong to the parent
+  }
+  ::close(fds[1]);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string received;
+  bool overrun = false;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (left <= 0) {
+      overrun = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min(left * 1000.0 + 1.0, 1000.0)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fds[0], buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    received.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (overrun) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (overrun || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(received, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {

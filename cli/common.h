@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "engine/core/budget.h"
@@ -20,6 +22,13 @@ namespace drlab::cli {
 // or TimeBudgetExceeded (engine/core/budget.h) when `deadline` passes first.
 // `where`, when given, receives the file's lines of every item (for later input checks).
 Pslg load_pslg(const std::string& path, const Deadline& deadline = Deadline{}, SourceMap* where = nullptr);
+
+// f() computed within `seconds`, in a child process killed at the deadline (fork; the result
+// comes back as JSON through a pipe), or nullopt when it did not finish, failed or threw. For
+// work without a budget of its own that must not outlast the command's (issue 26: drlab info's
+// assumption classes, the cgal peer's output check): a value that is not computed is reported as
+// not computed, never guessed.
+std::optional<nlohmann::json> json_within(double seconds, const std::function<nlohmann::json()>& f);
 
 // Writes `j` (pretty, 2-space indent, trailing newline) through AtomicFile
 // (engine/core/atomic_file.h). Throws OutputError.

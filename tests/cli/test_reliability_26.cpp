@@ -297,4 +297,16 @@ TEST_F(Reliability, AFifoAsAnInputIsRefusedNotWaitedOn) {
   EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
 }
 
+// Requirement 5: drlab info has a budget. On a 10,000-spoke fan the assumption classes take
+// minutes; under --time-limit 1 the command still prints its JSON, the part not computed saying so.
+TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
+  ASSERT_EQ(sh(drlab() + " generate fan --set n=10000 --out " + q(dir_ / "fan.poly")).status, 0);
+  const Result r = sh(drlab() + " info " + q(dir_ / "fan.poly") + " --time-limit 1 --out " + q(dir_ / "info.json"));
+  ASSERT_EQ(r.status, 0) << r.out.substr(0, 500);
+  const json j = read_json(dir_ / "info.json");
+  EXPECT_EQ(j.at("input"), (dir_ / "fan.poly").string());
+  ASSERT_TRUE(j.at("assumptions").contains("not_computed")) << j.at("assumptions").dump().substr(0, 300);
+  EXPECT_NE(j.at("assumptions").at("not_computed").get<std::string>().find("time limit of 1 s"), std::string::npos);
+}
+
 }  // namespace
