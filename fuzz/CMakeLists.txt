@@ -10,9 +10,10 @@ endfunction()
 drlab_fuzzer(fuzz_readers drlab_kernel)
 drlab_fuzzer(fuzz_mesh drlab_engines drlab_inspect drlab_verify)
 drlab_fuzzer(fuzz_verify drlab_kernel drlab_verify)
+drlab_fuzzer(fuzz_json_readers drlab_core drlab_verify drlab_suite)
 target_compile_definitions(fuzz_readers PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 
 add_executable(make_seeds make_seeds.cpp)
 target_link_libraries(make_seeds PRIVATE drlab_engines drlab_generators)
 
-add_custom_target(fuzz_targets DEPENDS fuzz_readers fuzz_mesh fuzz_verify make_seeds)
+add_custom_target(fuzz_targets DEPENDS fuzz_readers fuzz_mesh fuzz_verify fuzz_json_readers make_seeds)

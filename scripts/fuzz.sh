@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ (clang, -fsanitize=fuzzer,address,undefined) into
-# build-fuzz/ and runs each for SECONDS_PER_TARGET seconds (default 60: three targets, about
-# three minutes in all) from a seed corpus the generators write (fuzz/make_seeds.cpp) plus the
+# build-fuzz/ and runs each for SECONDS_PER_TARGET seconds (default 60: four targets, about
+# four minutes in all) from a seed corpus the generators write (fuzz/make_seeds.cpp) plus the
 # committed seeds of fuzz/seeds/. Exits non-zero when a target finds a contract violation, a
 # crash, undefined behaviour, a leak or a hang; the reproducer is saved as
 # build-fuzz/artifacts/<target>/crash-* (or timeout-*, oom-*, leak-*), and
@@ -10,13 +10,14 @@
 # run (or the longer campaign of README's "Fuzzing") starts where this one stopped.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      targets: fuzz_readers fuzz_mesh fuzz_verify
+#                                                         fuzz_json_readers (suite config, event logs, reproducers)
 #   FUZZ_JOBS=N  run N fuzzing processes per target (libFuzzer -fork=N; default 1)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_readers fuzz_mesh fuzz_verify)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_readers fuzz_mesh fuzz_verify fuzz_json_readers)
 ROOT=$(pwd)
 BUILD_DIR=$(realpath -m "${FUZZ_BUILD_DIR:-build-fuzz}")
 JOBS=${JOBS:-$(nproc)}
@@ -36,7 +37,7 @@ status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD_DIR/corpus/$t"
   artifacts="$BUILD_DIR/artifacts/$t"
-  mkdir -p "$corpus" "$artifacts"
+  mkdir -p "$corpus" "$artifacts" "$BUILD_DIR/seeds/$t"  # make_seeds writes no seeds for every target
   extra=()
   [ -d "$ROOT/fuzz/seeds/$t" ] && extra+=("$ROOT/fuzz/seeds/$t")
   fork=()
