@@ -223,14 +223,26 @@ void add_lfs_command(CLI::App& app, Runner& run) {
       io.max_pieces = std::max<std::size_t>(1, a->max_cells / 2);
       io.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                             std::chrono::duration<double>(a->time_limit));
+      const auto t_start = std::chrono::steady_clock::now();
+      const auto left_s = [&] {
+        return a->time_limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      };
       const verify::CertifiedIntegral area = verify::integrate_area_lfs_inverse_squared(g, index, io);
-      const verify::SegmentIntegrals segs = verify::integrate_segments_lfs_inverse(g, index, io);
-      nlohmann::json per = nlohmann::json::array();
-      for (std::size_t i = 0; i < segs.per_segment.size(); ++i) {
-        nlohmann::json row = integral_json(segs.per_segment[i]);
-        row["segment"] = static_cast<long long>(i) + g.first_index;
-        per.push_back(std::move(row));
-      }
+      // Issue 26: the segment integrals do not consult io.deadline (a 400-spoke fan ran 70 s under
+      // --time-limit 2; verify/integrals.cpp is the verifier's). They run in a child process given
+      // what is left of the limit (json_within), and are reported as not computed when they do
+      // not finish -- never as an interval they did not certify.
+      const std::string not_done = "the time limit of " + format_double(a->time_limit) + " s was reached";
+      const std::optional<nlohmann::json> segs_json = json_within(left_s(), [&] {
+        const verify::SegmentIntegrals segs = verify::integrate_segments_lfs_inverse(g, index, io);
+        nlohmann::json per = nlohmann::json::array();
+        for (std::size_t i = 0; i < segs.per_segment.size(); ++i) {
+          nlohmann::json row = integral_json(segs.per_segment[i]);
+          row["segment"] = static_cast<long long>(i) + g.first_index;
+          per.push_back(std::move(row));
+        }
+        return nlohmann::json{{"total", integral_json(segs.total)}, {"per_segment", per}};
+      });
       j["integrals"] = {
           {"definition",
            "Certified intervals: lower <= integral <= upper, rigorously (lfs is 1-Lipschitz; adaptive subdivision until "
@@ -239,23 +251,27 @@ void add_lfs_command(CLI::App& app, Runner& run) {
            "Corollary 5.6.1 (8). segments: integral of lfs^-1 along each input segment, Corollary 5.6.1 (7)."},
           {"gap", a->gap},
           {"area", integral_json(area)},
-          {"segments", {{"total", integral_json(segs.total)}, {"per_segment", per}}}};
+          {"segments", segs_json ? *segs_json : nlohmann::json{{"not_computed", not_done}}}};
       if (mesh) {
-        const verify::EdgeLfsTIntegrals e = verify::integrate_edges_lfs_t_inverse(*mesh, io);
-        nlohmann::json block = integral_json(e.total);
+        const std::optional<nlohmann::json> edges = json_within(left_s(), [&] {
+          const verify::EdgeLfsTIntegrals e = verify::integrate_edges_lfs_t_inverse(*mesh, io);
+          nlohmann::json block = integral_json(e.total);
+          block["edges"] = e.edges;
+          block["edges_unfinished"] = e.edges_unfinished;
+          if (e.widest_p != kNoIndex) {
+            block["widest_edge"] = {{"p", static_cast<long long>(e.widest_p) + mesh->first_index},
+                                    {"q", static_cast<long long>(e.widest_q) + mesh->first_index},
+                                    {"lower", e.widest_lower},
+                                    {"upper", e.widest_upper}};
+          }
+          return block;
+        });
+        nlohmann::json block = edges ? *edges : nlohmann::json{{"not_computed", not_done}};
         block["definition"] =
             "integral of 1/lfs_T ds along every edge of the mesh, summed (each edge once); lfs_T(z) is the radius of "
             "the smallest closed disc about z meeting two disjoint features of the mesh itself (its vertices and "
             "closed edges), Chapter VII eq. (10); each edge integrated to the gap (verify/integrals_edges.h)";
         block["mesh"] = a->mesh;
-        block["edges"] = e.edges;
-        block["edges_unfinished"] = e.edges_unfinished;
-        if (e.widest_p != kNoIndex) {
-          block["widest_edge"] = {{"p", static_cast<long long>(e.widest_p) + mesh->first_index},
-                                  {"q", static_cast<long long>(e.widest_q) + mesh->first_index},
-                                  {"lower", e.widest_lower},
-                                  {"upper", e.widest_upper}};
-        }
         j["integrals"]["mesh_edges"] = std::move(block);
       }
     }

@@ -309,4 +309,17 @@ TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
   EXPECT_NE(j.at("assumptions").at("not_computed").get<std::string>().find("time limit of 1 s"), std::string::npos);
 }
 
+// Requirement 5: lfs --integrals keeps --time-limit. The segment integrals of a 400-spoke fan run
+// over a minute; under --time-limit 1 they are reported as not computed (the area integral,
+// which keeps the deadline itself, ends with status time-budget), never as uncertified numbers.
+TEST_F(Reliability, LfsIntegralsKeepTheTimeLimit) {
+  ASSERT_EQ(sh(drlab() + " generate fan --set n=400 --out " + q(dir_ / "fan.poly")).status, 0);
+  const Result r =
+      sh(drlab() + " lfs " + q(dir_ / "fan.poly") + " --integrals --time-limit 1 --out " + q(dir_ / "lfs.json"));
+  ASSERT_EQ(r.status, 0) << r.out.substr(0, 500);
+  const json j = read_json(dir_ / "lfs.json").at("integrals");
+  EXPECT_EQ(j.at("area").at("status"), "time-budget") << j.at("area").dump();
+  EXPECT_TRUE(j.at("segments").contains("not_computed")) << j.at("segments").dump().substr(0, 300);
+}
+
 }  // namespace
