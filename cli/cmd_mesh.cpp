@@ -235,6 +235,17 @@ nlohmann::json verify_peer_output(const engines::EngineRow& row, const Pslg& mes
   return {{"verifies", report.passed()}, {"failed_checks", failed}};
 }
 
+// verify_peer_output within `seconds` (issue 26: the check ran 18 s past --time-limit 5), in a
+// child process killed at the deadline, as the peer itself is (cgal_engine.cpp): the verifier
+// has no budget of its own and cannot return a partial verdict, so an unfinished check is
+// reported as not made ("verifies": null), never guessed.
+nlohmann::json bounded_peer_check(const engines::EngineRow& row, const Pslg& meshed, const TriMesh& mesh, double seconds) {
+  if (auto j = json_within(seconds, [&] { return verify_peer_output(row, meshed, mesh); })) return *j;
+  return {{"verifies", nullptr},
+          {"failed_checks", nullptr},
+          {"not_checked", "the exact check of the peer's output did not finish within the command's time limit"}};
+}
+
 int run_mesh(MeshArgs& args) {
   auto& o = args.options;
   const double time_limit_s = o.time_limit_s;
@@ -342,7 +353,7 @@ int run_mesh(MeshArgs& args) {
   double t_verify = 0;
   if (row.id == engines::EngineId::Cgal && result.status != RunStatus::PeerFailed) {
     const auto tv = std::chrono::steady_clock::now();
-    peer_check = verify_peer_output(row, meshed.pslg, result.mesh);
+    peer_check = bounded_peer_check(row, meshed.pslg, result.mesh, deadline.remaining_s());
     t_verify = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
   }
   // The header names the input only, so that `drlab replay` reproduces the files exactly.
@@ -405,6 +416,7 @@ int run_mesh(MeshArgs& args) {
   if (!peer_check.is_null()) {
     run_json["peer_output_verifies"] = peer_check.at("verifies");
     run_json["peer_output_failed_checks"] = peer_check.at("failed_checks");
+    if (peer_check.contains("not_checked")) run_json["peer_output_not_checked"] = peer_check.at("not_checked");
   }
   write_json(out.staged("run.json"), run_json);
   std::vector<std::string> files = {"mesh.node", "mesh.ele", "mesh.poly", "domain.poly"};
