@@ -130,7 +130,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
   sub->add_option("--threads", args->options.threads,
                   "Threads for the theorem checks (0: the hardware's); the report is the same for every value")
       ->capture_default_str()
-      ->check(CLI::Range(0u, 64u));
+      ->check(real_in(0, 64));  // the ranges of every --help are written [lo, hi]
   sub->add_option("--segment-ulps", args->options.segment_ulps,
                   "Also allow a chain vertex N units in the last place of its coordinates off its segment (a split "
                   "point rounded once is within 1; 0 with --segment-tol 0 demands exactness)")

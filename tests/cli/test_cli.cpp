@@ -1,6 +1,8 @@
 // End-to-end tests of the drlab executable: exit statuses, messages naming file and line,
 // the files `mesh` writes, verify's verdicts, determinism of outputs.
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_support.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -21,33 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-// Runs a shell command line; Result::out is its stdout (and stderr when the line redirects it).
-Result run_command(const std::string& cmd);
+using namespace drlab::cli_tests;  // tests/cli/cli_support.h
 
 Result run(const std::string& args) { return run_command(std::string(DRLAB_BINARY) + " " + args + " 2>&1"); }
-
-Result run_command(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class Cli : public ::testing::Test {
  protected:

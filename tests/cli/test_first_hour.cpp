@@ -3,6 +3,8 @@
 // Triangle's conventions for attributes and markers, the short `drlab info`, help texts, the
 // nearest-option suggestion, and suite summaries whose rows have the same fields for every engine.
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_support.h"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,37 +29,9 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using namespace drlab::cli_tests;  // tests/cli/cli_support.h
 
-Result sh(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
 Result drlab(const std::string& args) { return sh(std::string(DRLAB_BINARY) + " " + args); }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-json read_json(const fs::path& p) { return json::parse(slurp(p)); }
 
 std::set<std::string> entries(const fs::path& dir) {
   std::set<std::string> names;
@@ -378,9 +352,7 @@ TEST_F(FirstHour, HelpEndsWithExitStatusesAndWritesRangesOneWay) {
     const std::size_t para = text.rfind("\n\n");
     const std::string last = para == std::string::npos ? text : text.substr(para);
     EXPECT_NE(last.find("Exit status"), std::string::npos) << last;
-    if (std::string(sub) != "verify") {
-      EXPECT_FALSE(std::regex_search(r.out, std::regex(R"(\[[-0-9.e+]+ - [-0-9.e+]+\])"))) << r.out;
-    }
+    EXPECT_FALSE(std::regex_search(r.out, std::regex(R"(\[[-0-9.e+]+ - [-0-9.e+]+\])"))) << r.out;
   }
 }
 

@@ -3,6 +3,8 @@
 // never exit 3, a signal, a hang, or an outcome the runner did not observe.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_support.h"
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -24,34 +26,9 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int raw = pclose(pipe);
-  if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-  return r;
-}
-
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s.append(p.string()).append(1, '\'');  // appended: GCC 12's -Wrestrict misfires on operator+ here
-  return s;
-}
+using namespace drlab::cli_tests;  // tests/cli/cli_support.h
 
 json read_json_line(const std::string& s) { return json::parse(s); }
-
-json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
 
 class Reliability : public ::testing::Test {
  protected:

@@ -4,6 +4,8 @@
 // their merge is the unsharded summary; a crashing or hanging step is one case's outcome, not
 // the suite's end; a bad configuration names file, line and field and writes nothing.
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_support.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,37 +24,7 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int raw = pclose(pipe);
-  if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-  return r;
-}
-
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s.append(p.string()).append(1, '\'');
-  return s;
-}
-
-json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using namespace drlab::cli_tests;  // tests/cli/cli_support.h
 
 class Suite : public ::testing::Test {
  protected:

@@ -3,6 +3,8 @@
 // verifier that reads the run.json beside the mesh; `--list-checks` and the docs' table
 // generated from the one registry.
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_support.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -23,32 +25,12 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-};
+using namespace drlab::cli_tests;  // tests/cli/cli_support.h
 
-Result run_command(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
 Result run(const std::string& args) { return run_command(std::string(DRLAB_BINARY) + " " + args + " 2>&1"); }
 // stdout only.
 Result run_out(const std::string& args) {
   return run_command(std::string(DRLAB_BINARY) + " " + args + " 2>/dev/null");
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 class Verdicts : public ::testing::Test {

@@ -187,7 +187,7 @@ class ThesisPlots(unittest.TestCase):
         # may draw them empty), and no script may print a traceback.
         with open(FIXTURE) as f:
             good = json.load(f)
-        scripts = sorted(n for n in os.listdir(PLOTS) if n.endswith(".py") and n not in ("mesh.py", "thesis_common.py"))
+        scripts = sorted(n for n in os.listdir(PLOTS) if n.endswith(".py") and n not in ("mesh.py", "thesis_common.py", "suite_plot.py"))
         self.assertEqual(len(scripts), 11)
 
         def wrong_types(fig):

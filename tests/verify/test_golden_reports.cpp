@@ -42,8 +42,19 @@ const std::set<std::string>& added_fields() {
   return f;
 }
 
-// Removes the context block, every "timings_s", every "seconds" and every added field.
+// Removes the context block, every "timings_s", every "seconds" and every added field; a path
+// inside the source tree (the event log a replay names) is written from the tree's root, so that
+// a clone elsewhere compares equal.
 void normalise(json& j, bool top = true) {
+  if (j.is_string()) {
+    const std::string root = std::string(DRLAB_SOURCE_DIR) + "/";
+    std::string v = j.get<std::string>();
+    const std::size_t at = v.find("/tests/engines/golden/");
+    if (v.rfind(root, 0) == 0) v = "$SOURCE/" + v.substr(root.size());
+    else if (at != std::string::npos) v = "$SOURCE" + v.substr(at);  // frozen in another clone
+    j = v;
+    return;
+  }
   if (j.is_array()) {
     for (auto& v : j) normalise(v, false);
     return;
