@@ -1,12 +1,12 @@
 // libFuzzer target: the JSON readers of issue 26 -- the suite configuration reader
 // (experiments/suite/config.cpp), the event-log reader of `drlab replay` and `drlab verify
-// --events` (engine/core/event_log_reader.h, verify/event_log.h) and the reproducer reader of
-// `drlab verify --reproducer` (engine/core/json_input.h, then verify/reproducer.h).
+// --events` (engine/core/event_log_reader.h, verify/events/event_log.h) and the reproducer reader of
+// `drlab verify --reproducer` (engine/core/json_input.h, then verify/report/reproducer.h).
 //
 // The input's first byte picks the reader (mod 3); the rest is the file's text. Contract (README,
 // "The contract"): a text either loads or is refused with an InputError whose every problem names
 // the file (the reproducer's re-check may also refuse with std::invalid_argument, as
-// verify/reproducer.h documents); never another exception, a crash, a hang or unbounded memory.
+// verify/report/reproducer.h documents); never another exception, a crash, a hang or unbounded memory.
 // Deep nesting (the suite's SIGSEGV), numbers beyond double range (its exit 3) and type-confused
 // fields (replay's exit 3) are what the seeds of fuzz/seeds/fuzz_json_readers/ start from.
 //
@@ -25,8 +25,8 @@
 #include "engine/core/json_input.h"
 #include "experiments/suite/suite.h"
 #include "fuzz/fuzz_support.h"
-#include "verify/event_log.h"
-#include "verify/reproducer.h"
+#include "verify/events/event_log.h"
+#include "verify/report/reproducer.h"
 
 namespace {
 
