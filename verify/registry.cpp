@@ -76,7 +76,7 @@ std::vector<CheckRow> build() {
   };
   const auto output = [&](const char* name, const char* ref, const char* what, std::vector<Hypothesis> hyps,
                           const char* quantity, const char* constant, const char* file,
-                          CheckResult (*run)(const TheoremInput&), bool integrals = false) {
+                          CheckResult (*run)(const TheoremInput&, Check&), bool integrals = false) {
     CheckRow r;
     r.name = name;
     r.reference = ref;
@@ -92,7 +92,7 @@ std::vector<CheckRow> build() {
   };
   const auto event = [&](const char* name, const char* ref, const char* what, std::vector<Hypothesis> hyps,
                          const char* quantity, const char* constant, const char* file,
-                         CheckResult (*run)(const EventCheckInput&)) {
+                         CheckResult (*run)(const EventCheckInput&, Check&)) {
     CheckRow r;
     r.name = name;
     r.reference = ref;
@@ -442,27 +442,27 @@ std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Js
   return std::nullopt;
 }
 
-namespace {
-const CheckRow& row_named(std::string_view name) {
-  const CheckRow* r = find_check(name);
-  if (r == nullptr) throw std::logic_error("no registry row for check " + std::string(name));
-  return *r;
-}
-}  // namespace
+Check check_of(const CheckRow& row) { return Check{row.name, row.what, Json{{"theorem", row.reference}}}; }
 
-std::optional<CheckResult> gate(std::string_view name, const TheoremInput& in, Json& details) {
+CheckResult run_check(const CheckRow& row, const TheoremInput& in) {
+  if (row.run_output == nullptr) throw std::logic_error("check " + row.name + " is not an output check");
   // The shared classification when the caller prepared one (verify_mesh does), else this
-  // check's own (tests that call a check directly).
+  // check's own (tests that run a check alone).
   std::optional<InputAssumptions> own;
   const InputAssumptions* a = in.assumptions;
   if (a == nullptr) a = &own.emplace(in.input);
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, *a};
-  return gate(row_named(name), ctx, details);
+  Check check = check_of(row);
+  if (auto na = gate(row, ctx, check.details)) return *na;
+  return row.run_output(in, check);
 }
 
-std::optional<CheckResult> gate(std::string_view name, const EventCheckInput& in, Json& details) {
+CheckResult run_check(const CheckRow& row, const EventCheckInput& in) {
+  if (row.run_event == nullptr) throw std::logic_error("check " + row.name + " is not a per-event check");
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, in.assumptions, &in.log, &in.replay};
-  return gate(row_named(name), ctx, details);
+  Check check = check_of(row);
+  if (auto na = gate(row, ctx, check.details)) return *na;
+  return row.run_event(in, check);
 }
 
 // ---- the table --------------------------------------------------------------------------------

@@ -43,8 +43,9 @@ struct CheckRow {
   std::string quantity;   // what is compared: "lfs(p) / r at every committed midpoint"
   std::string constant;   // the thesis's constant it is compared with, or "" (a count, a structure)
   std::string file;       // where it lives: "verify/events/lemma_5_4_3.cpp"
-  CheckResult (*run_output)(const TheoremInput&) = nullptr;
-  CheckResult (*run_event)(const EventCheckInput&) = nullptr;
+  // The check once gate() has found its hypotheses hold (run_check below calls it).
+  CheckResult (*run_output)(const TheoremInput&, Check&) = nullptr;
+  CheckResult (*run_event)(const EventCheckInput&, Check&) = nullptr;
   // Reads TheoremInput::integrals (refined on demand, in the order the checks ask): such checks
   // run one after another in table order, whatever the threads (run_theorem_checks).
   bool reads_integrals = false;
@@ -58,13 +59,20 @@ const CheckRow* find_check(std::string_view name);
 const std::vector<const CheckRow*>& output_checks();
 const std::vector<const CheckRow*>& per_event_checks();
 
-// The check `name`'s hypotheses with a predicate, decided in the row's order on what the
-// check reads: nullopt when all hold (their decided values, such as the engine, added to
-// `details`), else the check's `n/a` result (the failed hypothesis, where, with its witness;
-// `details` as given). Every check calls it first: the one n/a preamble.
-std::optional<CheckResult> gate(std::string_view name, const TheoremInput& in, Json& details);
-std::optional<CheckResult> gate(std::string_view name, const EventCheckInput& in, Json& details);
+// The row's hypotheses with a predicate, decided in the row's order on what the check reads:
+// nullopt when all hold (their decided values, such as the engine, added to `details`), else
+// the check's `n/a` result (the failed hypothesis, where, with its witness; `details` as
+// given): the one n/a preamble, which run_check() applies before every check.
 std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Json& details);
+
+// The Check a row hands its implementation: name, claim, details.theorem = the reference.
+Check check_of(const CheckRow& row);
+
+// A check run as its row says: gate() first (the row's hypotheses; the first that fails makes
+// it n/a), then the row's implementation with check_of(row) and the values gate() decided. The
+// only way the report runs a check, so no check restates its head.
+CheckResult run_check(const CheckRow& row, const TheoremInput& in);
+CheckResult run_check(const CheckRow& row, const EventCheckInput& in);
 
 // `drlab verify --list-checks`: the table as text (one block per check), Markdown (README) or
 // JSON (drlab.checks/1).

@@ -218,7 +218,7 @@ Report Verifier::run() {
     report.checks.push_back(replay.check);
     for (const EventCheck* c : event_theorems) {
       const auto t0 = std::chrono::steady_clock::now();
-      report.checks.push_back(c->run_event(ei));
+      report.checks.push_back(run_check(*c, ei));
       // Marks it for readers that tabulate the per-event checks apart from the output
       // theorems (experiments/events_table.py).
       report.checks.back().details["per_event"] = true;

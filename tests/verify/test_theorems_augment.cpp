@@ -9,6 +9,7 @@
 
 #include "engine/engines/augment.h"
 #include "generators/registry.h"
+#include "verify/registry.h"
 #include "verify/theorems/augmentation.h"
 
 namespace {
@@ -23,7 +24,8 @@ CheckResult check(AugmentTheorem which, const Pslg& in, const Pslg& aug, const s
   const LfsIndex lfs(in);
   Options o;
   o.augmenter = augmenter;
-  return drlab::verify::augment_theorem_check(which, in, &aug, lfs, o);
+  const auto* row = drlab::verify::find_check(which == AugmentTheorem::BoundedReduction ? "theorem-4.1.2" : "theorem-4.2.2");
+  return drlab::verify::augment_theorem_check(which, drlab::verify::check_of(*row), in, &aug, lfs, o);
 }
 
 // The unit segment (0,0)-(1,0), "augmented" by points at the given x.
@@ -150,7 +152,9 @@ TEST(TheoremsAugment, NotAnAugmentationFailsWithTheReason) {
   EXPECT_NE(r.summary.find("(c) segment"), std::string::npos) << r.summary;
   // Without an augmented PSLG: not applicable, vacuously passed.
   const LfsIndex lfs(in);
-  const CheckResult na = drlab::verify::augment_theorem_check(AugmentTheorem::FeatureSize, in, nullptr, lfs, Options{});
+  const CheckResult na = drlab::verify::augment_theorem_check(
+      AugmentTheorem::FeatureSize, drlab::verify::check_of(*drlab::verify::find_check("theorem-4.2.2")), in, nullptr, lfs,
+      Options{});
   EXPECT_TRUE(na.passed);
   EXPECT_FALSE(na.details.at("applicable").get<bool>());
 }

@@ -10,6 +10,7 @@
 #include "verify/hypotheses/constants.h"
 #include "verify/theorems/theorems.h"
 #include "verify/theorems/theorems_counts.h"
+#include "verify/registry.h"
 #include "verify/verify.h"
 
 namespace {
@@ -185,7 +186,7 @@ TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBr
   const std::vector<drlab::Index> on(3, drlab::kNoIndex);
   drlab::verify::IntegralCache integrals(g, lfs, {});
   const drlab::verify::TheoremInput in{g, m, basic, o, lfs, on, integrals};
-  const CheckResult c = drlab::verify::corollary_5_5_4(in);
+  const CheckResult c = drlab::verify::run_check(*drlab::verify::find_check("corollary-5.5.4"), in);
   EXPECT_FALSE(c.passed) << c.summary;
   EXPECT_EQ(c.details.at("above_max"), 1);
   EXPECT_NEAR(c.worst.at("max_angle_deg").get<double>(), 2 * std::atan(0.5 / 0.13) * 180 / M_PI, 1e-9);
@@ -205,7 +206,7 @@ TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBr
   const drlab::verify::LfsIndex lh(h);
   drlab::verify::IntegralCache ih(h, lh, {});
   const drlab::verify::TheoremInput hin{h, mh, basic, Options{}, lh, on, ih};
-  const CheckResult mc = drlab::verify::mitchell_11(hin);
+  const CheckResult mc = drlab::verify::run_check(*drlab::verify::find_check("mitchell-11"), hin);
   EXPECT_FALSE(mc.passed) << mc.summary;
   EXPECT_EQ(mc.details.at("verdict"), "fails");
 }

@@ -15,11 +15,7 @@ namespace K = constants;
 
 // ---- Claim 2.3.1 ---------------------------------------------------------------------------
 
-CheckResult claim_2_3_1(const EventCheckInput& in) {
-  const char* name = "claim-2.3.1";
-  const char* what = "every committed circumcenter lies in the domain";
-  Json details{{"theorem", "Claim 2.3.1"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult claim_2_3_1(const EventCheckInput& in, Check& check) {
   // The mesh covers exactly the domain (complex + holes): a vertex lies in the closed domain
   // when a mesh triangle uses it, and a committed point no triangle uses is outside it (the
   // engines keep every committed point as a vertex: the final_set part of the replay).
@@ -40,14 +36,12 @@ CheckResult claim_2_3_1(const EventCheckInput& in) {
       part.add([&] { return Json{{"step", e.step}, {"line", e.line}, {"id", e.id}, {"x", e.p.x}, {"y", e.p.y}}; });
     }
   }
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+  CheckResult r = check.result();
   set_decided(r, part.count, part.undecidable ? 1 : 0);
-  details["applicable"] = true;
-  details["events_checked"] = items;
-  details["parts"] = Json::array({part.to_json()});
-  r.details = std::move(details);
+  check.details["applicable"] = true;
+  check.details["events_checked"] = items;
+  check.details["parts"] = Json::array({part.to_json()});
+  r.details = std::move(check.details);
   r.worst = Json{{"outside", part.count}};
   if (!part.witnesses.empty()) r.witness = part.witnesses[0];
   r.summary = std::string(r.passed ? "holds" : "FAILS") + ": " + std::to_string(part.count) + " of " +

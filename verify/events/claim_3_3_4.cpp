@@ -26,12 +26,7 @@ namespace K = constants;
 // "power of two" is false already for the second split of a segment ([4, 6] on [0, 8] has
 // |x - b|/|a - b| = 3). The check decides the integer form and counts the pieces that break the
 // printed one as a finding (`printed_form`), with a witness, without failing on them.
-CheckResult claim_3_3_4(const EventCheckInput& in) {
-  const char* name = "claim-3.3.4";
-  const char* what = "under midpoint splitting every current segment (a, b) on input segment (x, y) has "
-                     "|x - y|/|a - b| = 2^k, k >= 0, and |x - a|/|a - b| a nonnegative integer";
-  Json details{{"theorem", "Claim 3.3.4"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult claim_3_3_4(const EventCheckInput& in, Check& check) {
   const EventReplay& r = in.replay;
   Part lengths{"lengths", "each new piece has |x - y|/|a - b| = 2^k for an integer k >= 1 (within 4 ulps of the "
                           "coordinates)"};
@@ -95,20 +90,18 @@ CheckResult claim_3_3_4(const EventCheckInput& in) {
       }
     }
   }
-  CheckResult res;
-  res.name = name;
-  res.what = what;
+  CheckResult res = check.result();
   set_decided(res, lengths.count + positions.count, lengths.undecidable || positions.undecidable ? 1 : 0);
-  details["applicable"] = true;
-  details["events_checked"] = pieces;
-  details["exact_lengths"] = exact_lengths;
-  details["deepest_k"] = deepest;
-  details["printed_form"] = Json{{"claim", "|x - a|/|a - b| is zero or an integral power of two (as printed)"},
+  check.details["applicable"] = true;
+  check.details["events_checked"] = pieces;
+  check.details["exact_lengths"] = exact_lengths;
+  check.details["deepest_k"] = deepest;
+  check.details["printed_form"] = Json{{"claim", "|x - a|/|a - b| is zero or an integral power of two (as printed)"},
                                  {"pieces_breaking_it", printed_breaks},
                                  {"witness", printed_witness},
                                  {"note", "the proof of Lemma 3.3.6 uses 'a nonnegative integer', which is checked"}};
-  details["parts"] = Json::array({lengths.to_json(), positions.to_json()});
-  res.details = std::move(details);
+  check.details["parts"] = Json::array({lengths.to_json(), positions.to_json()});
+  res.details = std::move(check.details);
   res.worst = Json{{"lengths", lengths.count}, {"positions", positions.count}, {"deepest_k", deepest}};
   if (!lengths.witnesses.empty()) res.witness = lengths.witnesses[0];
   else if (!positions.witnesses.empty()) res.witness = positions.witnesses[0];

@@ -22,11 +22,7 @@ namespace K = constants;
 // `measured_without_hypothesis`, with no verdict. (The claim's second part, about the first
 // midpoint that "finishes" an imaginary segment, needs the imaginary input's segments, which
 // the log does not carry.)
-CheckResult claim_6_1_2(const EventCheckInput& in) {
-  const char* name = "claim-6.1.2";
-  const char* what = "lfs(p) <= gamma r for every committed off-center point p of radius r (the shorter piece)";
-  Json details{{"theorem", "Claim 6.1.2"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult claim_6_1_2(const EventCheckInput& in, Check& check) {
   std::vector<Case> cases(1);
   cases[0] = {"committed off-center point", "lfs(p) / r: the gamma it implies", 1};
   const EventReplay& r = in.replay;
@@ -48,8 +44,8 @@ CheckResult claim_6_1_2(const EventCheckInput& in) {
   }
   Json m = cases[0].to_measured_json();
   m["implied_gamma"] = m["empirical_constant"];
-  details["measured_without_hypothesis"] = m;
-  return measured(name, what, details,
+  check.details["measured_without_hypothesis"] = m;
+  return measured(check,
                         "a stated gamma (Section 6.1 assumes the off-center splits form a gamma-Feature Size "
                         "Augmenter; the thesis gives no gamma for concentric shells): measured, no verdict");
 }

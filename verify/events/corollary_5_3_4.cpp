@@ -13,20 +13,14 @@ namespace drlab::verify::per_event {
 
 namespace K = constants;
 
-CheckResult corollary_5_3_4(const EventCheckInput& in) {
-  const char* name = "corollary-5.3.4";
-  const char* what = "a midpoint p (radius r_p) of a segment split because a circumcenter b_{l-1} yielded: along "
-                     "b_{l-1}'s maximal circumcenter sequence r_i < (2 sin kappa-hat)^(l-1-i) sqrt2 r_p, |p - b_i|, "
-                     "|p - a_i| <= eta r_p";
-  Json details{{"theorem", "Corollary 5.3.4"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
   outward::Interval s{0, 0};  // sin kappa-hat, enclosed
-  if (auto na = sequences_unmet(in, name, what, details, s)) return *na;
+  if (auto na = sequences_unmet(in, check, s)) return *na;
   const EventReplay& r = in.replay;
   const outward::Interval two_s = outward::point(2) * s;
   const outward::Interval sqrt2 = outward::sqrt(outward::point(2));
   const outward::Interval eta = outward::point(1) + outward::divide_by_positive(sqrt2, outward::point(1) - two_s);
-  details["eta"] = mid(eta);
+  check.details["eta"] = mid(eta);
   std::vector<Case> cases(3);
   cases[0] = {"the yielding circumcenter's radius", "r_{l-1} / (sqrt2 r_p) <= 1", 1};
   cases[1] = {"each radius along the sequence", "r_i / ((2 sin kappa-hat)^(l-1-i) sqrt2 r_p) < 1", 1};
@@ -91,9 +85,9 @@ CheckResult corollary_5_3_4(const EventCheckInput& in) {
       }
     }
   }
-  details["yielded_midpoints"] = midpoints;
-  details["within_rounding"] = cmp.within_rounding;
-  return finish(name, what, std::move(details), cases);
+  check.details["yielded_midpoints"] = midpoints;
+  check.details["within_rounding"] = cmp.within_rounding;
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

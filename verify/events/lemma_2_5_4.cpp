@@ -15,19 +15,14 @@ namespace K = constants;
 
 // ---- Lemma 2.5.4 ---------------------------------------------------------------------------
 
-CheckResult lemma_2_5_4(const EventCheckInput& in) {
-  const char* name = "lemma-2.5.4";
-  const char* what = "lfs(p) <= (beta + C1)|p - q|, (1 + sqrt2 C2)|p - q| or C2 |p - q| for each committed or "
-                     "attempted point p and its nearest predecessor q, by case";
-  Json details{{"theorem", "Lemma 2.5.4"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_2_5_4(const EventCheckInput& in, Check& check) {
   const nlohmann::json& a = in.assumptions.get();
-  if (a.at("theta_star_deg").is_null()) return not_applicable(name, what, details, "an input angle (theta*)");
+  if (a.at("theta_star_deg").is_null()) return not_applicable(check, "an input angle (theta*)");
   const double theta = K::rad(a.at("theta_star_deg").get<double>());
   const int degree = a.at("max_degree").at("degree").get<int>();
   const double kappa = K::rad(*in.options.kappa_deg);
-  details["kappa_deg"] = *in.options.kappa_deg;
-  details["theta_star_deg"] = K::deg(theta);
+  check.details["kappa_deg"] = *in.options.kappa_deg;
+  check.details["theta_star_deg"] = K::deg(theta);
   // ρ, β from each route whose hypothesis holds at this κ; both claims must hold, so the
   // check uses the smaller constant of each case.
   std::optional<double> c_provoked, c_other, c_circ;
@@ -49,9 +44,9 @@ CheckResult lemma_2_5_4(const EventCheckInput& in) {
   const double rho_c = K::rho_cosines(theta, std::max(1, degree));
   route("Theorem 3.2.7", "Assumption 3.2.1", rho_c, 3 + 2 * rho_c);
   route("Theorem 3.3.8", "Assumption 3.3.3", K::rho_lengths(theta), K::beta_lengths(theta));
-  details["routes"] = routes;
+  check.details["routes"] = routes;
   if (!c_provoked) {
-    return not_applicable(name, what, details,
+    return not_applicable(check,
                           "Assumption 3.2.1 or 3.3.3 with kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence "
                           "Bound Hypothesis through Theorem 3.2.7 or 3.3.8)");
   }
@@ -88,7 +83,7 @@ CheckResult lemma_2_5_4(const EventCheckInput& in) {
       if (4 * d2 > l2) radius.add([&] { return event_witness(e, lfs); });
     }
   }
-  return finish(name, what, std::move(details), cases, {&radius});
+  return finish(check, cases, {&radius});
 }
 
 }  // namespace drlab::verify::per_event

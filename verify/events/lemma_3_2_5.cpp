@@ -33,17 +33,11 @@ namespace K = constants;
 // coordinates (rounded midpoints) is `within_rounding`, not a violation. The strict "<" of (b)
 // is Lemma 3.1.4's open disc (l. 226: "inside the diametral circumball"); a run with
 // `--disc closed` may encroach from the circle itself, counted as `on_circle` and allowed.
-CheckResult lemma_3_2_5(const EventCheckInput& in) {
-  const char* name = "lemma-3.2.5";
-  const char* what = "along every encroachment sequence radial about an input point x: distinct consecutive "
-                     "segments (l <= k), |x - p_0| prod 1/(2 cos theta_i) <= |p_j - p_{j-1}| < r_j = |x - p_j|, and "
-                     "the bounds (c) on lfs(p_j) and (d) on |p_{l-1} - p_0|";
-  Json details{{"theorem", "Lemma 3.2.5"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
   // Its proof uses only Lemmas 3.1.3, 3.1.4 and 3.2.4: geometry of midpoint-split subsegments,
   // which the adaptive variant shares (it differs only in its quality test).
   const bool closed = in.options.disc == Disc::Closed;
-  details["disc"] = closed ? "closed" : "open";
+  check.details["disc"] = closed ? "closed" : "open";
   const EventReplay& r = in.replay;
   std::vector<std::vector<int>> incident(in.input.points.size());
   for (std::size_t s = 0; s < in.input.segments.size(); ++s) {
@@ -202,14 +196,14 @@ CheckResult lemma_3_2_5(const EventCheckInput& in) {
                              });
     }
   }
-  details["sequences"] = sequences;
-  details["longest_sequence"] = longest;
+  check.details["sequences"] = sequences;
+  check.details["longest_sequence"] = longest;
   Json hist = Json::object();
   for (const auto& [len, n] : lengths) hist[std::to_string(len)] = n;
-  details["sequence_lengths"] = hist;
-  details["on_circle"] = on_circle;
-  details["within_rounding"] = cmp.within_rounding;
-  return finish(name, what, std::move(details), cases, {&consecutive, &x_endpoint});
+  check.details["sequence_lengths"] = hist;
+  check.details["on_circle"] = on_circle;
+  check.details["within_rounding"] = cmp.within_rounding;
+  return finish(check, cases, {&consecutive, &x_endpoint});
 }
 
 }  // namespace drlab::verify::per_event

@@ -23,12 +23,7 @@ namespace K = constants;
 // are equal in symmetric configurations (two equal segments halved alike; p and q at the same
 // distance from x), so an exact failure by at most 8 ulps of the coordinates is counted as
 // `within_rounding`, reported, and not a violation.
-CheckResult lemma_3_3_6(const EventCheckInput& in) {
-  const char* name = "lemma-3.3.6";
-  const char* what = "a midpoint p provoked by a committed midpoint q on an adjoining input segment (angle theta) "
-                     "has r_q <= r_p and |p - q| >= 2 r_q sin(theta/2)";
-  Json details{{"theorem", "Lemma 3.3.6"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check) {
   // Chapter III proves it for the Delaunay Refinement Algorithm; §5.4 (before Lemma 5.4.2)
   // carries it to the adaptive variant, which differs only in its test for skinny angles.
   std::vector<Case> cases(2);
@@ -99,10 +94,10 @@ CheckResult lemma_3_3_6(const EventCheckInput& in) {
     }
     cases[1].observe_ratio(e, dist > 0 ? static_cast<double>(bound / dist) : INFINITY, bad, witness, seed);
   }
-  details["within_rounding"] = Json{{"radius_order", rounding[0]}, {"separation", rounding[1]},
+  check.details["within_rounding"] = Json{{"radius_order", rounding[0]}, {"separation", rounding[1]},
                                     {"note", "exact failures by at most 8 ulps of the coordinates (rounded midpoints), "
                                              "not counted as violations"}};
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

@@ -13,14 +13,9 @@ namespace drlab::verify::per_event {
 
 namespace K = constants;
 
-CheckResult lemma_5_3_3(const EventCheckInput& in) {
-  const char* name = "lemma-5.3.3";
-  const char* what = "along every circumcenter sequence: r_{i-1} < 2 r_i sin kappa-hat, and |b_{l-1} - b_i|, "
-                     "|b_{l-1} - a_i| < r_{l-1} / (1 - 2 sin kappa-hat)";
-  Json details{{"theorem", "Lemma 5.3.3"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
   outward::Interval s{0, 0};  // sin kappa-hat, enclosed
-  if (auto na = sequences_unmet(in, name, what, details, s)) return *na;
+  if (auto na = sequences_unmet(in, check, s)) return *na;
   const EventReplay& r = in.replay;
   const outward::Interval one_minus = outward::point(1) - outward::point(2) * s;
   std::vector<Case> cases(2);
@@ -76,10 +71,10 @@ CheckResult lemma_5_3_3(const EventCheckInput& in) {
       }
     }
   }
-  details["sequences"] = sequences;
-  details["longest_sequence"] = longest;
-  details["within_rounding"] = cmp.within_rounding;
-  return finish(name, what, std::move(details), cases);
+  check.details["sequences"] = sequences;
+  check.details["longest_sequence"] = longest;
+  check.details["within_rounding"] = cmp.within_rounding;
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

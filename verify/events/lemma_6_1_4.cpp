@@ -13,16 +13,11 @@ namespace drlab::verify::per_event {
 
 namespace K = constants;
 
-CheckResult lemma_6_1_4(const EventCheckInput& in) {
-  const char* name = "lemma-6.1.4";
-  const char* what = "lfs(p) <= mu r for every committed midpoint or off-center point p of radius r (adaptive-shells), "
-                     "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)";
-  Json details{{"theorem", "Lemma 6.1.4"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_6_1_4(const EventCheckInput& in, Check& check) {
   double mu = 0, c = 0;
   bool measure_only = false;
-  const std::string why = section_6_1_not_met(in, details, mu, c, measure_only);
-  if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
+  const std::string why = section_6_1_not_met(in, check.details, mu, c, measure_only);
+  if (!why.empty() && !measure_only) return not_applicable(check, why);
   std::vector<Case> cases(2);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r", mu};
   cases[1] = {"committed off-center point", "lfs(p) <= mu r (r the shorter piece)", mu};
@@ -46,10 +41,10 @@ CheckResult lemma_6_1_4(const EventCheckInput& in) {
     Json m = cases[w].to_measured_json();
     m["events"] = cases[0].items + cases[1].items;
     m["cases"] = Json::array({cases[0].to_measured_json(), cases[1].to_measured_json()});
-    details["measured_without_hypothesis"] = m;
-    return measured(name, what, details, why);
+    check.details["measured_without_hypothesis"] = m;
+    return measured(check, why);
   }
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

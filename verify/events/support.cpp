@@ -81,11 +81,9 @@ Json event_witness(const LoggedEvent& e, const outward::Interval& lfs) {
 }
 
 // The common shape of a per-event result.
-CheckResult finish(const char* name, const char* what, Json details, const std::vector<Case>& cases,
-                   std::vector<Part*> parts) {
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts) {
+  CheckResult r = check.result();
+  Json& details = check.details;
   std::size_t items = 0, violations = 0;
   Json cj = Json::array();
   double worst = -1;
@@ -214,11 +212,10 @@ outward::Interval sin_enclosure(double kappa_hat) {
   return {outward::down(outward::down(s)), outward::up(outward::up(s))};
 }
 
-std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, const char* name, const char* what, Json& details,
-                                           outward::Interval& sin_kappa_hat) {
+std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, Check& check, outward::Interval& sin_kappa_hat) {
   double kappa_hat = 0;
-  if (const std::string b = sequences_not_met(in, details, kappa_hat); !b.empty()) {
-    return not_applicable(name, what, details, b);
+  if (const std::string b = sequences_not_met(in, check.details, kappa_hat); !b.empty()) {
+    return not_applicable(check, b);
   }
   sin_kappa_hat = sin_enclosure(kappa_hat);
   return std::nullopt;
@@ -271,28 +268,20 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
 // augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
 // 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
 // on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
-CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_reduction) {
-  const char* name = bounded_reduction ? "lemma-5.7.1" : "lemma-5.7.2";
-  const char* what = bounded_reduction
-                         ? "lfs(p) <= mu r for every committed midpoint after a gamma-Bounded Reduction Augmenter, "
-                           "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)"
-                         : "lfs(p) <= mu r for every committed midpoint after a gamma-Feature Size Augmenter (gamma >= "
-                           "3), mu = (2 gamma + 1)(eta + 3 eta/sin theta*)";
-  Json details{{"theorem", bounded_reduction ? "Lemma 5.7.1" : "Lemma 5.7.2"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bool bounded_reduction) {
   double theta = 0, kappa_hat = 0, mu_unaugmented = 0;
   // The hypotheses Lemma 5.4.3 puts on the run (engine, kappa-hat), not on the input: that is
   // the augmented input here, whose Assumption 5.4.1 is decided below.
-  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu_unaugmented);
-  details.erase("mu");
-  if (!why.empty() && why != "Assumption 5.4.1") return not_applicable(name, what, details, why);
+  const std::string why = chapter5_not_met(in, check.details, theta, kappa_hat, mu_unaugmented);
+  check.details.erase("mu");
+  if (!why.empty() && why != "Assumption 5.4.1") return not_applicable(check, why);
   std::size_t points = 0;
   const Pslg aug = augmentation_from_log(in, points);
-  details["augmenting_points"] = points;
-  if (points == 0) return not_applicable(name, what, details, "an augmented input (the log has no augment operation)");
+  check.details["augmenting_points"] = points;
+  if (points == 0) return not_applicable(check, "an augmented input (the log has no augment operation)");
   const AugmentationMatch m = match_augmentation(in.input, aug, in.options.segment_tol, in.options.segment_ulps);
   if (!m.ok) {
-    return not_applicable(name, what, details,
+    return not_applicable(check,
                           "an augmentation of the input (the log's augment points: " + m.problem + ")");
   }
   // Assumption 5.4.1 of (P', S') first: without it there is no verdict and gamma (for 5.7.2,
@@ -324,21 +313,21 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_red
     const bool alg_bra = alg == "bra" || alg == "bra-all";
     gj["claimed"] = alg_bra ? 5.0 : (3 + std::sqrt(13.0)) / 2;
   }
-  if (!measure_only) details["gamma"] = gj;
+  if (!measure_only) check.details["gamma"] = gj;
   std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported
   if (!measure_only) {
     mu = K::mu_augmented(theta, kappa_hat, gamma);
-    if (!mu) return not_applicable(name, what, details, "kappa-hat < 30 degrees (eta finite)");
-    details["mu"] = *mu;
+    if (!mu) return not_applicable(check, "kappa-hat < 30 degrees (eta finite)");
+    check.details["mu"] = *mu;
   }
   std::vector<Case> cases(1);
   cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
   observe_committed_midpoints(in, cases[0]);
   if (measure_only) {
-    details["measured_without_hypothesis"] = cases[0].to_measured_json();
-    return measured(name, what, details, "Assumption 5.4.1 of the augmented input");
+    check.details["measured_without_hypothesis"] = cases[0].to_measured_json();
+    return measured(check, "Assumption 5.4.1 of the augmented input");
   }
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 // ---- Lemma 6.1.4 and Theorem 6.1.5: adaptive-shells (Section 6.1) ---------------------------

@@ -161,8 +161,7 @@ Json point_json(const EventReplay& r, Index v);
 Json event_witness(const LoggedEvent& e, const outward::Interval& lfs);
 
 // The common shape of a per-event result.
-CheckResult finish(const char* name, const char* what, Json details, const std::vector<Case>& cases,
-                   std::vector<Part*> parts = {});
+CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts = {});
 
 bool is_circumcenter_attempt(const LoggedEvent& e);
 
@@ -190,8 +189,7 @@ outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z);
 // rely on it). Empty when the hypotheses hold.
 std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat);
 // The same as the check's n/a (nullopt when the hypotheses hold), with sin(kappa-hat) enclosed.
-std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, const char* name, const char* what, Json& details,
-                                           outward::Interval& sin_kappa_hat);
+std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, Check& check, outward::Interval& sin_kappa_hat);
 
 // sin(kappa-hat), enclosed: glibc's sin is within an ulp.
 outward::Interval sin_enclosure(double kappa_hat);
@@ -224,7 +222,7 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
 // augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
 // 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
 // on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
-CheckResult augmented_midpoint_lemma(const EventCheckInput& in, bool bounded_reduction);
+CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bool bounded_reduction);
 
 // Section 6.1's hypotheses on a run of the adaptive algorithm with off-center splits, decided
 // from the log. The imaginary input at the end of the run is the input with every off-center
@@ -257,20 +255,20 @@ std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& c
 void observe_committed_midpoints(const EventCheckInput& in, Case& c);
 
 // ---- the checks, one file each ---------------------------------------------------------------
-CheckResult claim_2_3_1(const EventCheckInput& in);
-CheckResult claim_3_3_4(const EventCheckInput& in);
-CheckResult lemma_3_3_6(const EventCheckInput& in);
-CheckResult lemma_3_2_5(const EventCheckInput& in);
-CheckResult lemma_5_3_3(const EventCheckInput& in);
-CheckResult corollary_5_3_4(const EventCheckInput& in);
-CheckResult lemma_2_5_4(const EventCheckInput& in);
-CheckResult lemma_5_4_3(const EventCheckInput& in);
-CheckResult lemma_5_7_1(const EventCheckInput& in);
-CheckResult lemma_5_7_2(const EventCheckInput& in);
-CheckResult claim_6_1_2(const EventCheckInput& in);
-CheckResult lemma_6_1_4(const EventCheckInput& in);
-CheckResult theorem_6_1_5(const EventCheckInput& in);
-CheckResult theorem_5_4_4(const EventCheckInput& in);
-CheckResult theorem_6_2_3(const EventCheckInput& in);
+CheckResult claim_2_3_1(const EventCheckInput& in, Check& check);
+CheckResult claim_3_3_4(const EventCheckInput& in, Check& check);
+CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check);
+CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check);
+CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check);
+CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check);
+CheckResult lemma_2_5_4(const EventCheckInput& in, Check& check);
+CheckResult lemma_5_4_3(const EventCheckInput& in, Check& check);
+CheckResult lemma_5_7_1(const EventCheckInput& in, Check& check);
+CheckResult lemma_5_7_2(const EventCheckInput& in, Check& check);
+CheckResult claim_6_1_2(const EventCheckInput& in, Check& check);
+CheckResult lemma_6_1_4(const EventCheckInput& in, Check& check);
+CheckResult theorem_6_1_5(const EventCheckInput& in, Check& check);
+CheckResult theorem_5_4_4(const EventCheckInput& in, Check& check);
+CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check);
 
 }  // namespace drlab::verify::per_event

@@ -13,25 +13,20 @@ namespace drlab::verify::per_event {
 
 namespace K = constants;
 
-CheckResult theorem_5_4_4(const EventCheckInput& in) {
-  const char* name = "theorem-5.4.4";
-  const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
-                     "point p and every previously committed q, by case";
-  Json details{{"theorem", "Theorem 5.4.4"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult theorem_5_4_4(const EventCheckInput& in, Check& check) {
   double theta = 0, kappa_hat = 0, mu = 0;
-  if (const std::string b = chapter5_not_met(in, details, theta, kappa_hat, mu); !b.empty()) {
-    return not_applicable(name, what, details, b);
+  if (const std::string b = chapter5_not_met(in, check.details, theta, kappa_hat, mu); !b.empty()) {
+    return not_applicable(check, b);
   }
   const double c = K::c_5_4_4(kappa_hat, mu);
-  details["C"] = c;
+  check.details["C"] = c;
   std::vector<Case> cases(3);
   cases[0] = {"midpoint, q an adjoining midpoint that encroached its subsegment (the nearest such q)",
               "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
   cases[1] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
   cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
   observe_good_grading(in, cases, false);
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

@@ -13,17 +13,11 @@ namespace drlab::verify::per_event {
 
 namespace K = constants;
 
-CheckResult theorem_6_1_5(const EventCheckInput& in) {
-  const char* name = "theorem-6.1.5";
-  const char* what = "lfs(p) <= mu |p - q| (off-center p; midpoint p and q not an adjoining provoking point), "
-                     "(1 + mu/(2 sin(theta*/2)))|p - q| (midpoint p provoked by an adjoining midpoint or off-center q), "
-                     "C r (circumcenters) for every previously committed q (adaptive-shells)";
-  Json details{{"theorem", "Theorem 6.1.5"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult theorem_6_1_5(const EventCheckInput& in, Check& check) {
   double mu = 0, c = 0;
   bool measure_only = false;
-  const std::string why = section_6_1_not_met(in, details, mu, c, measure_only);
-  if (!why.empty()) return not_applicable(name, what, details, why);
+  const std::string why = section_6_1_not_met(in, check.details, mu, c, measure_only);
+  if (!why.empty()) return not_applicable(check, why);
   const double theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
   std::vector<Case> cases(4);
   cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu};
@@ -61,7 +55,7 @@ CheckResult theorem_6_1_5(const EventCheckInput& in) {
       });
     }
   }
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

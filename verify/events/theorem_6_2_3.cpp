@@ -20,23 +20,18 @@ namespace K = constants;
 // an input under Assumption 5.4.1 at kappa-hat <= arcsin 2^(-7/6). C = 1 + 2 sin kappa-hat (1 + mu),
 // as the theorem states it ("suffices"); the proof's two boxed constraints on C are evaluated
 // and reported beside it.
-CheckResult theorem_6_2_3(const EventCheckInput& in) {
-  const char* name = "theorem-6.2.3";
-  const char* what = "lfs(p) <= (1 + mu/(2 sin(theta*/2)))|p - q|, mu |p - q| or C r for each committed or attempted "
-                     "point p and every previously committed q visible to p, by case (miller, midpoint splitting)";
-  Json details{{"theorem", "Theorem 6.2.3"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check) {
   double theta = 0, kappa_hat = 0, mu = 0;
-  const std::string why = chapter5_not_met(in, details, theta, kappa_hat, mu);
+  const std::string why = chapter5_not_met(in, check.details, theta, kappa_hat, mu);
   // When only the input's assumption fails (an augmented PSLG's rounded points break its
   // exact length ratios, as Figure 22's fan's do), the ratios are measured without a verdict.
   const bool measure_only = why == "Assumption 5.4.1";
-  if (!why.empty() && !measure_only) return not_applicable(name, what, details, why);
+  if (!why.empty() && !measure_only) return not_applicable(check, why);
   const double c = 1 + 2 * std::sin(kappa_hat) * (1 + mu);
-  details["C"] = c;
+  check.details["C"] = c;
   // The proof's sufficient conditions: 1 + C <= mu (a midpoint provoked by a circumcenter that
   // did not yield) and 1 + 2 sin kappa-hat max{1 + mu, C} <= C (a circumcenter).
-  details["proof_constraints"] = {
+  check.details["proof_constraints"] = {
       {"1 + C <= mu", 1 + c <= mu},
       {"1 + 2 sin(kappa_hat) max(1 + mu, C) <= C", 1 + 2 * std::sin(kappa_hat) * std::max(1 + mu, c) <= c}};
   std::vector<Case> cases(3);
@@ -47,7 +42,7 @@ CheckResult theorem_6_2_3(const EventCheckInput& in) {
   // `hidden_nearest`: the midpoints whose nearest committed point is hidden behind an input
   // segment (where visibility changes what is checked).
   const std::size_t hidden = observe_good_grading(in, cases, true);
-  details["hidden_nearest"] = hidden;
+  check.details["hidden_nearest"] = hidden;
   if (measure_only) {
     // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
     // the case nearest its constant (the constants are known: mu does not depend on the
@@ -68,10 +63,10 @@ CheckResult theorem_6_2_3(const EventCheckInput& in) {
     Json m = measured_case(cases[w]);
     m["events"] = cases[0].items + cases[1].items + cases[2].items;
     m["cases"] = Json::array({measured_case(cases[0]), measured_case(cases[1]), measured_case(cases[2])});
-    details["measured_without_hypothesis"] = m;
-    return measured(name, what, details, why);
+    check.details["measured_without_hypothesis"] = m;
+    return measured(check, why);
   }
-  return finish(name, what, std::move(details), cases);
+  return finish(check, cases);
 }
 
 }  // namespace drlab::verify::per_event

@@ -111,6 +111,25 @@ CheckResult measured(std::string name, std::string what, Json details, const std
   return r;
 }
 
+CheckResult Check::result() const {
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  return r;
+}
+
+CheckResult not_applicable(const Check& check, const Unmet& unmet) {
+  return not_applicable(check.name, check.what, check.details, unmet);
+}
+
+CheckResult not_applicable(const Check& check, const std::string& requires_, const std::string& hypothesis) {
+  return not_applicable(check.name, check.what, check.details, requires_, hypothesis);
+}
+
+CheckResult measured(const Check& check, const std::string& requires_) {
+  return measured(check.name, check.what, check.details, requires_);
+}
+
 void set_measured(CheckResult& r, const Unmet& unmet) {
   r.details["applicable"] = false;
   r.details["hypothesis_not_met"] = unmet.requires_;

@@ -64,6 +64,17 @@ struct Hypothesis {
   bool measure_when_unmet = false;
 };
 
+// A check as its registry row hands it over (verify/registry.h's run_check): the row's name and
+// claim, and the details its report starts from -- details.theorem the row's thesis reference,
+// plus what the row's hypotheses decided (the engine, kappa-hat). The checks receive it instead of
+// restating their name, claim and n/a preamble (one row, one place: issue #21).
+struct Check {
+  std::string name, what;
+  Json details;
+  // An empty result under the row's name and claim, for the check to fill.
+  [[nodiscard]] CheckResult result() const;
+};
+
 // The one n/a helper: `r` becomes `n/a` because `h` failed as `d` says (passed vacuously for
 // readers of drlab.verify/2: details.applicable = false, details.hypothesis_not_met).
 // `summary_why`, when given, replaces the requirement in the one-line summary.
@@ -74,9 +85,13 @@ CheckResult not_applicable(std::string name, std::string what, Json details, con
 // out of the theorem's range); `hypothesis` names it as the registry does.
 CheckResult not_applicable(std::string name, std::string what, Json details, const std::string& requires_,
                            const std::string& hypothesis = {});
+// The same under `check`'s row, with its details.
+CheckResult not_applicable(const Check& check, const Unmet& unmet);
+CheckResult not_applicable(const Check& check, const std::string& requires_, const std::string& hypothesis = {});
 // A check that measured its quantity (in `details`) without a verdict, because `requires_` (a
 // hypothesis, or a constant the thesis does not state) is missing.
 CheckResult measured(std::string name, std::string what, Json details, const std::string& requires_);
+CheckResult measured(const Check& check, const std::string& requires_);
 // `r` measured its quantity without a verdict because `unmet` (a hypothesis, or a constant the
 // thesis does not state) is missing; details.applicable = false as for n/a.
 void set_measured(CheckResult& r, const Unmet& unmet);

@@ -317,17 +317,14 @@ bool at_most_claim_fsa(const Rational& g) {
 
 }  // namespace
 
-CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& in, const Pslg* aug, const LfsIndex& lfs,
-                                  const Options& o) {
+CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg& in, const Pslg* aug,
+                                  const LfsIndex& lfs, const Options& o) {
   const bool bra = which == AugmentTheorem::BoundedReduction;
   if (!known_augmenter(o.augmenter)) {
     throw std::invalid_argument("unknown augmenter '" + o.augmenter + "' (bra, bra-all, fsa, fsa-all)");
   }
-  CheckResult r;
-  r.name = bra ? "theorem-4.1.2" : "theorem-4.2.2";
-  r.what = bra ? "lfs'(x) >= sin(theta*) / (2 gamma - 1) lfs(x) for the gamma of Definition 4.1.1 (Theorem 4.1.2)"
-               : "lfs'(x) >= sin(theta*) / (2 gamma + 3) lfs(x) for the gamma of Definition 4.2.1 (Theorem 4.2.2)";
-  Json details{{"theorem", bra ? "Theorem 4.1.2" : "Theorem 4.2.2"}};
+  CheckResult r = check.result();
+  Json& details = check.details;
   details["bound"] = bra ? "lfs'/lfs >= sin(theta* ^ pi/2) / (2 max{2, gamma} - 1)"
                          : "lfs'/lfs >= sin(theta* ^ pi/2) / (2 gamma_upper + 3)";
   if (aug == nullptr) {

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "verify/hypotheses/hypotheses.h"
 #include "verify/lfs/lfs.h"
 #include "verify/verify.h"
 
@@ -71,9 +72,9 @@ AugmentationMatch match_augmentation(const Pslg& input, const Pslg& augmented, d
 
 enum class AugmentTheorem { BoundedReduction, FeatureSize };  // 4.1.2, 4.2.2
 
-// The check itself; `lfs` is the input's index. Throws std::invalid_argument for an unknown
-// Options::augmenter.
-CheckResult augment_theorem_check(AugmentTheorem which, const Pslg& input, const Pslg* augmented,
+// The check itself, under its registry row's `check` (name, claim, details); `lfs` is the
+// input's index. Throws std::invalid_argument for an unknown Options::augmenter.
+CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg& input, const Pslg* augmented,
                                   const LfsIndex& lfs, const Options& options);
 
 // Definition 4.1.1 (d) measured: max over S' on S of |S|^2 / |S'|^2, exactly (every

@@ -7,11 +7,7 @@ using namespace counts;  // verify/theorems/counts_support.h
 // Corollary 2.5.7 (1), with ρ and β from whichever of Theorem 3.2.7 (Assumption 3.2.1) and
 // Theorem 3.3.8 (Assumption 3.3.3) applies to the input at the run's κ (the smaller bound when
 // both do): every Steiner point of the output of the Delaunay Refinement Algorithm counts.
-CheckResult corollary_2_5_7(const TheoremInput& in) {
-  const char* name = "corollary-2.5.7";
-  const char* what = "|P' \\ P| <= 2(2(beta + C1) + 3)^2 / pi * integral over the domain of lfs^-2 (Corollary 2.5.7 (1))";
-  Json details{{"theorem", "Corollary 2.5.7 (1)"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult corollary_2_5_7(const TheoremInput& in, Check& check) {
   const Json a = input_assumptions(in);
   const double theta = K::rad(a.at("theta_star_deg").get<double>());
   const int degree = a.at("max_degree").at("degree").get<int>();
@@ -36,11 +32,11 @@ CheckResult corollary_2_5_7(const TheoremInput& in) {
   const double rho_c = K::rho_cosines(theta, std::max(1, degree));
   route("Theorem 3.2.7", "Assumption 3.2.1", rho_c, 3 + 2 * rho_c);
   route("Theorem 3.3.8", "Assumption 3.3.3", K::rho_lengths(theta), K::beta_lengths(theta));
-  details["routes"] = routes;
-  details["kappa_deg"] = *in.options.kappa_deg;
-  details["theta_star_deg"] = K::deg(theta);
+  check.details["routes"] = routes;
+  check.details["kappa_deg"] = *in.options.kappa_deg;
+  check.details["theta_star_deg"] = K::deg(theta);
   if (!factor) {
-    return not_applicable(name, what, details,
+    return not_applicable(check,
                           "Assumption 3.2.1 or 3.3.3 with kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence "
                           "Bound Hypothesis through Theorem 3.2.7 or 3.3.8)");
   }
@@ -49,18 +45,16 @@ CheckResult corollary_2_5_7(const TheoremInput& in) {
   const CertifiedIntegral& area = in.integrals.area_until(
       [&](const CertifiedIntegral& i) { return std::string_view(decide_at_most(steiner, *factor, i)) != "undecided"; });
   const char* v = decide_at_most(steiner, *factor, area);
-  details["applicable"] = true;
-  details["items"] = c.vertices;
-  details["steiner_points"] = c.midpoints + c.circumcenters;
-  details["factor"] = *factor;
-  details["integral_lfs_inverse_squared"] = integral_json(area);
-  details["bound"] = Json{{"lower", *factor * area.lower}, {"upper", *factor * area.upper}};
-  details["verdict"] = v;
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+  check.details["applicable"] = true;
+  check.details["items"] = c.vertices;
+  check.details["steiner_points"] = c.midpoints + c.circumcenters;
+  check.details["factor"] = *factor;
+  check.details["integral_lfs_inverse_squared"] = integral_json(area);
+  check.details["bound"] = Json{{"lower", *factor * area.lower}, {"upper", *factor * area.upper}};
+  check.details["verdict"] = v;
+  CheckResult r = check.result();
   r.worst = Json{{"count_over_bound", area.lower > 0 ? steiner / (*factor * area.lower) : 0.0}};
-  r.details = details;
+  r.details = check.details;
   char buf[200];
   std::snprintf(buf, sizeof buf, "%zu Steiner points <= %.4g x [%.4g, %.4g] (count / bound <= %.3g)",
                 c.midpoints + c.circumcenters, *factor, area.lower, area.upper,

@@ -5,16 +5,11 @@ namespace drlab::verify {
 using namespace counts;  // verify/theorems/counts_support.h
 
 // Corollary 5.6.1 (7) and (8) on an adaptive run's output (Assumption 5.4.1, κ̂ <= arcsin 2^(-7/6)).
-CheckResult corollary_5_6_1_counts(const TheoremInput& in) {
-  const char* name = "corollary-5.6.1-counts";
-  const char* what = "|P_m| <= 1.02(mu+1) * integral over S of 1/lfs (7) and |P_t| <= (2mu+3)^2/pi * integral over "
-                     "the domain of lfs^-2 (8) (Corollary 5.6.1)";
-  Json details{{"theorem", "Corollary 5.6.1 (7), (8)"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check) {
   double theta = 0, kappa_hat = 0;
-  if (auto na = corollary_5_6_1_unmet(in, name, what, details, theta, kappa_hat)) return *na;
+  if (auto na = corollary_5_6_1_unmet(in, check, theta, kappa_hat)) return *na;
   const std::optional<double> mu = K::mu_5_4_3(std::min(theta, K::kPi / 3), kappa_hat);
-  if (!mu) return not_applicable(name, what, details, "mu of Lemma 5.4.3 finite (kappa-hat < 30 degrees)");
+  if (!mu) return not_applicable(check, "mu of Lemma 5.4.3 finite (kappa-hat < 30 degrees)");
   const double fm = K::midpoint_packing_5_6_1(*mu), ft = K::circumcenter_packing_5_6_1(*mu);
   const SteinerCounts c = steiner_counts(in);
   const CertifiedIntegral* sp = nullptr;
@@ -32,24 +27,22 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in) {
   vt = decide_at_most(static_cast<double>(c.circumcenters), ft, *ap);
   const CertifiedIntegral& seg = *sp;
   const CertifiedIntegral& area = *ap;
-  details["applicable"] = true;
-  details["items"] = c.vertices;
-  details["mu"] = *mu;
-  details["midpoints"] = Json{{"count", c.midpoints},
+  check.details["applicable"] = true;
+  check.details["items"] = c.vertices;
+  check.details["mu"] = *mu;
+  check.details["midpoints"] = Json{{"count", c.midpoints},
                               {"factor", fm},
                               {"integral_lfs_inverse_along_segments", integral_json(seg)},
                               {"verdict", vm}};
-  details["circumcenters"] = Json{{"count", c.circumcenters},
+  check.details["circumcenters"] = Json{{"count", c.circumcenters},
                                   {"factor", ft},
                                   {"integral_lfs_inverse_squared", integral_json(area)},
                                   {"verdict", vt}};
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+  CheckResult r = check.result();
   const double qm = seg.lower > 0 ? c.midpoints / (fm * seg.lower) : 0.0;
   const double qt = area.lower > 0 ? c.circumcenters / (ft * area.lower) : 0.0;
   r.worst = Json{{"midpoints_over_bound", qm}, {"circumcenters_over_bound", qt}};
-  r.details = details;
+  r.details = check.details;
   char buf[240];
   std::snprintf(buf, sizeof buf, "midpoints %zu / bound >= %.4g: %s (<= %.3g); circumcenters %zu / bound >= %.4g: %s "
                 "(<= %.3g); mu = %.4g", c.midpoints, fm * seg.lower, vm, qm, c.circumcenters, ft * area.lower, vt, qt, *mu);

@@ -6,22 +6,17 @@ using namespace counts;  // verify/theorems/counts_support.h
 
 // Corollary 5.7.3 with section 5.8's ζ(θ*): the input fed to a γ-augmenter (γ >= 3), its output
 // to the Adaptive Delaunay Refinement Algorithm at κ̂ <= arcsin 2^(-7/6).
-CheckResult corollary_5_7_3_optimality(const TheoremInput& in) {
-  const char* name = "corollary-5.7.3-optimality";
-  const char* what = "|P'| <= zeta(theta*) |P''| for every mesh P'' conforming to the input with no angle below alpha "
-                     "(Corollary 5.7.3, section 5.8's zeta = 1 + zeta_m + zeta_t), certified with lower bounds on |P''|";
-  Json details{{"theorem", "Corollary 5.7.3 (section 5.8)"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult corollary_5_7_3_optimality(const TheoremInput& in, Check& check) {
   const std::string& aug = in.options.augmenter;
   // γ as Claims 4.1.3 / 4.2.3 give it for the augmenter (theorem-4.1.2 / 4.2.2 check it): both >= 3.
   const double gamma = aug.rfind("bra", 0) == 0 ? 5.0 : (3 + std::sqrt(13.0)) / 2;
   const Json a = input_assumptions(in);
   const double theta = std::min(K::rad(a.at("theta_star_deg").get<double>()), K::kPi / 3);
   const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
-  details["augmenter"] = aug;
-  details["gamma"] = gamma;
-  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
-  details["theta_star_deg"] = a.at("theta_star_deg");
+  check.details["augmenter"] = aug;
+  check.details["gamma"] = gamma;
+  check.details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
+  check.details["theta_star_deg"] = a.at("theta_star_deg");
   // The input's shape hypotheses: Assumption 2.2.1 (its convex hull's boundary made of
   // segments, part (d), is the one random polygons break) and Assumption 5.4.1 on the augmented
   // input (equal lengths that the augmenters' rounded points break: README, "Per-event
@@ -33,18 +28,18 @@ CheckResult corollary_5_7_3_optimality(const TheoremInput& in) {
     shape_not_met += std::string(shape_not_met.empty() ? "" : "; ") + "the augmented input conforms to Assumption 5.4.1";
   }
   if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
-    return not_applicable(name, what, details, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
+    return not_applicable(check, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
   }
   const std::optional<double> mu = K::mu_augmented(theta, kappa_hat, gamma);
   const double alpha = K::min_output_angle(theta, kappa_hat);
-  if (!mu || !(alpha > 0)) return not_applicable(name, what, details, "mu of Lemma 5.7.1 / 5.7.2 finite and alpha > 0");
-  details["mu"] = *mu;
+  if (!mu || !(alpha > 0)) return not_applicable(check, "mu of Lemma 5.7.1 / 5.7.2 finite and alpha > 0");
+  check.details["mu"] = *mu;
   Zetas z;
   z.zeta_m = K::zeta_m_5_8(*mu, alpha);
   z.zeta_t = K::zeta_t_5_8(*mu, alpha);
   z.zeta = 1 + z.zeta_m + z.zeta_t;
   z.zeta_prime = K::zeta_prime_5_8(*mu, theta, alpha);
-  CheckResult r = optimality_ratio(in, name, what, details, alpha, z);
+  CheckResult r = optimality_ratio(in, check, alpha, z);
   if (!shape_not_met.empty()) {
     Json d = r.details;
     Json measured = r.worst;

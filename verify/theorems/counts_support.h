@@ -129,8 +129,8 @@ inline AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_de
   return s;
 }
 
-inline CheckResult angle_check(const TheoremInput& in, const char* name, const char* what, Json details,
-                        std::optional<double> lo_deg, double hi_deg) {
+inline CheckResult angle_check(const TheoremInput& in, Check check, std::optional<double> lo_deg, double hi_deg) {
+  Json& details = check.details;
   const AngleScan s = scan_angles(in, lo_deg, hi_deg);
   details["applicable"] = true;
   details["items"] = s.corners;
@@ -139,9 +139,7 @@ inline CheckResult angle_check(const TheoremInput& in, const char* name, const c
   details["below_min"] = s.below;
   details["above_max"] = s.above;
   details["undecided"] = s.undecided;
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+  CheckResult r = check.result();
   r.details = details;
   r.worst = Json{{"min_angle_deg", s.min_deg}, {"max_angle_deg", s.max_deg}};
   r.witness = Json{{"smallest", s.min_witness}, {"largest", s.max_witness}};
@@ -158,16 +156,17 @@ inline CheckResult angle_check(const TheoremInput& in, const char* name, const c
 // What Corollary 5.6.1's two checks decide themselves after their row's gate: θ* and κ̂
 // (reported in `details`), Assumption 5.4.1 on the input, κ̂ <= arcsin 2^(-7/6). nullopt when
 // they hold, else the check's n/a.
-inline std::optional<CheckResult> corollary_5_6_1_unmet(const TheoremInput& in, const char* name, const char* what,
-                                                        Json& details, double& theta, double& kappa_hat) {
+inline std::optional<CheckResult> corollary_5_6_1_unmet(const TheoremInput& in, Check& check, double& theta,
+                                                        double& kappa_hat) {
+  Json& details = check.details;
   const Json a = input_assumptions(in);
   theta = K::rad(a.at("theta_star_deg").get<double>());
   kappa_hat = K::rad(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
   details["theta_star_deg"] = K::deg(theta);
-  if (!assumption_holds(a, "Assumption 5.4.1")) return not_applicable(name, what, details, "Assumption 5.4.1");
+  if (!assumption_holds(a, "Assumption 5.4.1")) return not_applicable(check, "Assumption 5.4.1");
   if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
-    return not_applicable(name, what, details, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
+    return not_applicable(check, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
   }
   return std::nullopt;
 }
@@ -193,8 +192,8 @@ struct Zetas {
   double zeta = 0, zeta_m = 0, zeta_t = 0, zeta_prime = 0;
 };
 
-inline CheckResult optimality_ratio(const TheoremInput& in, const char* name, const char* what, Json details,
-                             double alpha, const Zetas& z) {
+inline CheckResult optimality_ratio(const TheoremInput& in, Check check, double alpha, const Zetas& z) {
+  Json& details = check.details;
   const SteinerCounts c = steiner_counts(in);
   const double n = static_cast<double>(c.vertices);
   const double slack = 1 + 1e-12;  // W(α) and Mitchell's factor are libm doubles: rounded up
@@ -234,9 +233,7 @@ inline CheckResult optimality_ratio(const TheoremInput& in, const char* name, co
            {"best", lower}};
   details["thesis"] = Json{{"zeta", z.zeta}, {"zeta_m", z.zeta_m}, {"zeta_t", z.zeta_t}, {"zeta_prime", z.zeta_prime}};
   details["verdict"] = ok ? "holds" : "not certified";
-  CheckResult r;
-  r.name = name;
-  r.what = what;
+  CheckResult r = check.result();
   // Upper bounds on |P'|/|P''|, |P_m|/|P''|, |P_t|/|P''| for every conforming P'' with angles >= α.
   const double total = lower > 0 ? n / lower : 0.0;
   r.worst = Json{{"ratio", z.zeta > 0 ? total / z.zeta : 0.0},

@@ -38,11 +38,10 @@ using PointEntry = std::pair<BPoint, Index>;
 // |p − q| ≤ √2 d1(p). For a mesh: P' its vertices, S' its subsegments; the hypotheses are
 // what the basic checks decide in conforming mode (conformality: every input segment a chain
 // of subsegments; delaunay: every subsegment's diametral disc empty of vertices).
-CheckResult lemma_2_5_6(const TheoremInput& in) {
-  CheckResult r;
-  r.name = "lemma-2.5.6";
-  r.what = "every output vertex p has another within sqrt(2) d1(p) (Lemma 2.5.6; d1 of Definition 2.5.5)";
-  Json details{{"theorem", "Lemma 2.5.6"}, {"bound", "|p - q|^2 / (2 d1(p)^2) <= 1"}};
+CheckResult lemma_2_5_6(const TheoremInput& in, Check& check) {
+  CheckResult r = check.result();
+  Json& details = check.details;
+  details["bound"] = "|p - q|^2 / (2 d1(p)^2) <= 1";
   std::string not_met;
   const CheckResult* conf = in.basic.find("conformality");
   const CheckResult* del = in.basic.find("delaunay");

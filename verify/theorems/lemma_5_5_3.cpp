@@ -35,13 +35,9 @@ namespace drlab::verify {
 // where both sides are positive.
 constexpr double kRoundingSlackDeg = 1e-9;
 
-CheckResult lemma_5_5_3(const TheoremInput& in) {
-  CheckResult r;
-  r.name = "lemma-5.5.3";
-  r.what = "every angle at most kappa-hat lies opposite two midpoints on adjoining segments meeting at theta < 60 "
-           "degrees and is at least arctan(sin theta / (2 - cos theta)) (Lemma 5.5.3)";
-  Json details{{"theorem", "Lemma 5.5.3"}};
-  if (auto na = gate(r.name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
+  CheckResult r = check.result();
+  Json& details = check.details;
   details["applicable"] = true;
   const AngleBound kappa(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;

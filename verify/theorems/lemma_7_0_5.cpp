@@ -4,12 +4,10 @@ namespace drlab::verify {
 
 using namespace chapter7;  // verify/theorems/ch7_support.h
 
-CheckResult lemma_7_0_5(const TheoremInput& in) {
-  CheckResult r;
-  r.name = "lemma-7.0.5";
-  r.what = "edges e, f at a common endpoint have |e|/|f| <= (2 cos alpha)^(angle ef / alpha), alpha the minimum "
-           "angle (Lemma 7.0.5, Mitchell)";
-  Json details{{"theorem", "Lemma 7.0.5"}, {"bound", "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha"}};
+CheckResult lemma_7_0_5(const TheoremInput& in, Check& check) {
+  CheckResult r = check.result();
+  Json& details = check.details;
+  details["bound"] = "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha";
   std::string not_met = triangulation_not_met(in);
   // A degenerate triangle (minimum angle 0, e.g. a run stopped at the precision floor) makes
   // (2 cos α)^(∠/α) infinite: the lemma says nothing.

@@ -7,14 +7,9 @@ using namespace counts;  // verify/theorems/counts_support.h
 // Mitchell's Theorem 11 as the proof of Corollary 2.5.7 quotes it, on our own output: a
 // triangulation of the domain respecting the input with smallest angle α (radians) has
 // |P'|(21.5/α + 11.9) >= ∫_Ω lfs⁻². A consistency check of the integral and the mesh.
-CheckResult mitchell_11(const TheoremInput& in) {
-  const char* name = "mitchell-11";
-  const char* what = "|P'| (21.5 / alpha + 11.9) >= integral over the domain of lfs^-2, alpha the mesh's smallest angle "
-                     "in radians (Mitchell's Theorem 11, quoted in Corollary 2.5.7's proof)";
-  Json details{{"theorem", "Mitchell [31] Theorem 11"}};
-  if (auto na = gate(name, in, details)) return *na;  // the registry row's hypotheses (verify/registry.cpp)
+CheckResult mitchell_11(const TheoremInput& in, Check& check) {
   const AngleScan s = scan_angles(in, std::nullopt, std::nullopt);
-  if (s.corners == 0) return not_applicable(name, what, details, "a mesh with at least one triangle");
+  if (s.corners == 0) return not_applicable(check, "a mesh with at least one triangle");
   // α read in double, then rounded down by a relative 1e-12: a smaller α only raises the
   // left side, so the check never passes on the rounding of α.
   const double alpha = s.min_deg * K::kPi / 180 * (1 - 1e-12);
@@ -27,16 +22,14 @@ CheckResult mitchell_11(const TheoremInput& in) {
   const CertifiedIntegral& area =
       in.integrals.area_until([&](const CertifiedIntegral& i) { return std::string_view(verdict(i)) != "undecided"; });
   const char* v = verdict(area);
-  details["applicable"] = true;
-  details["items"] = in.mesh.points.size();
-  details["alpha_deg"] = s.min_deg;
-  details["left_side"] = lhs;
-  details["integral_lfs_inverse_squared"] = integral_json(area);
-  details["verdict"] = v;
-  CheckResult r;
-  r.name = name;
-  r.what = what;
-  r.details = details;
+  check.details["applicable"] = true;
+  check.details["items"] = in.mesh.points.size();
+  check.details["alpha_deg"] = s.min_deg;
+  check.details["left_side"] = lhs;
+  check.details["integral_lfs_inverse_squared"] = integral_json(area);
+  check.details["verdict"] = v;
+  CheckResult r = check.result();
+  r.details = check.details;
   r.worst = Json{{"integral_over_left_side", area.upper / lhs}};
   r.witness = Json{{"smallest_angle", s.min_witness}};
   char buf[200];

@@ -8,9 +8,9 @@
 
 namespace drlab::verify {
 
-CheckResult lemma_2_5_6(const TheoremInput& in);
-CheckResult lemma_5_5_3(const TheoremInput& in);
-CheckResult theorem_4_1_2(const TheoremInput& in);
-CheckResult theorem_4_2_2(const TheoremInput& in);
+CheckResult lemma_2_5_6(const TheoremInput& in, Check& check);
+CheckResult lemma_5_5_3(const TheoremInput& in, Check& check);
+CheckResult theorem_4_1_2(const TheoremInput& in, Check& check);
+CheckResult theorem_4_2_2(const TheoremInput& in, Check& check);
 
 }  // namespace drlab::verify

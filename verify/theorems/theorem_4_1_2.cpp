@@ -24,8 +24,8 @@ namespace drlab::verify {
 
 // Theorems 4.1.2 and 4.2.2 (verify/theorems/augmentation.h): about the augmented PSLG the mesh was
 // made from (Options::augmented), not about the mesh.
-CheckResult theorem_4_1_2(const TheoremInput& in) {
-  return augment_theorem_check(AugmentTheorem::BoundedReduction, in.input, in.options.augmented, in.lfs, in.options);
+CheckResult theorem_4_1_2(const TheoremInput& in, Check& check) {
+  return augment_theorem_check(AugmentTheorem::BoundedReduction, check, in.input, in.options.augmented, in.lfs, in.options);
 }
 
 }  // namespace drlab::verify

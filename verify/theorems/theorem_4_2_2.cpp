@@ -22,8 +22,8 @@
 
 namespace drlab::verify {
 
-CheckResult theorem_4_2_2(const TheoremInput& in) {
-  return augment_theorem_check(AugmentTheorem::FeatureSize, in.input, in.options.augmented, in.lfs, in.options);
+CheckResult theorem_4_2_2(const TheoremInput& in, Check& check) {
+  return augment_theorem_check(AugmentTheorem::FeatureSize, check, in.input, in.options.augmented, in.lfs, in.options);
 }
 
 }  // namespace drlab::verify

@@ -12,12 +12,10 @@ using namespace chapter7;  // verify/theorems/ch7_support.h
 // outside the triangulated region).
 constexpr std::size_t kMaxCells722 = 1 << 12;
 
-CheckResult theorem_7_2_2(const TheoremInput& in) {
-  CheckResult r;
-  r.name = "theorem-7.2.2";
-  r.what = "every half-edge (p, m), m the midpoint of edge pq, has int_p^m 1/lfs_T <= min{(18), (19)} at the "
-           "minimum angle alpha (Theorem 7.2.2)";
-  Json details{{"theorem", "Theorem 7.2.2"}, {"bound", "min{(18), (19)} (verify/hypotheses/constants.h whirl_bound_18/19)"}};
+CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
+  CheckResult r = check.result();
+  Json& details = check.details;
+  details["bound"] = "min{(18), (19)} (verify/hypotheses/constants.h whirl_bound_18/19)";
   std::string not_met = triangulation_not_met(in);
   std::unique_ptr<MeshTopology> topo;
   if (not_met.empty()) {

@@ -6,14 +6,11 @@ using namespace chapter7;  // verify/theorems/ch7_support.h
 
 constexpr std::size_t kMaxCells732 = 1 << 15;
 
-CheckResult theorem_7_3_2(const TheoremInput& in) {
-  CheckResult r;
-  r.name = "theorem-7.3.2";
-  r.what = "on the spiral mesh on n, every spoke (p, q_i), i <= n/2, has int 1/lfs_T >= (1 - eps_n) ln 2 (1/alpha) "
-           "ln(1/alpha), alpha = pi/n, and >= (h_alpha - 5) ln(1/alpha) (the proof's (23), n >= 10) (Theorem 7.3.2)";
-  Json details{{"theorem", "Theorem 7.3.2"},
-               {"bound", "max{(1 - eps_n) ln 2 (1/alpha) ln(1/alpha), (h_alpha - 5) ln(1/alpha)}; eps_n = "
-                         "max{10 pi/(n ln 2), -2 log2 cos(pi/n)}, the smallest eps with N(eps) <= n"}};
+CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
+  CheckResult r = check.result();
+  Json& details = check.details;
+  details["bound"] = "max{(1 - eps_n) ln 2 (1/alpha) ln(1/alpha), (h_alpha - 5) ln(1/alpha)}; eps_n = "
+                     "max{10 pi/(n ln 2), -2 log2 cos(pi/n)}, the smallest eps with N(eps) <= n";
   std::string not_met = triangulation_not_met(in);
   Spiral s;
   if (not_met.empty()) {

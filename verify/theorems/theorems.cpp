@@ -35,7 +35,7 @@ std::vector<std::pair<CheckResult, double>> run_theorem_checks(const std::vector
     for (std::size_t i = 0; i < checks.size(); ++i) {
       if (checks[i]->reads_integrals != integrals) continue;
       const auto t0 = std::chrono::steady_clock::now();
-      out[i].first = checks[i]->run_output(in);
+      out[i].first = run_check(*checks[i], in);
       out[i].second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
   };
@@ -44,7 +44,7 @@ std::vector<std::pair<CheckResult, double>> run_theorem_checks(const std::vector
     // One thread: in the given order (the integral checks' relative order is the same).
     for (std::size_t i = 0; i < checks.size(); ++i) {
       const auto t0 = std::chrono::steady_clock::now();
-      out[i].first = checks[i]->run_output(in);
+      out[i].first = run_check(*checks[i], in);
       out[i].second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     return out;

@@ -21,9 +21,9 @@
 
 namespace drlab::verify {
 
-CheckResult lemma_7_0_5(const TheoremInput& in);
-CheckResult theorem_7_2_2(const TheoremInput& in);
-CheckResult theorem_7_3_2(const TheoremInput& in);
+CheckResult lemma_7_0_5(const TheoremInput& in, Check& check);
+CheckResult theorem_7_2_2(const TheoremInput& in, Check& check);
+CheckResult theorem_7_3_2(const TheoremInput& in, Check& check);
 
 
 // Lemma 7.0.5's measurement for a given alpha (the check passes T's minimum angle; tests pass

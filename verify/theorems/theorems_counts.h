@@ -18,13 +18,13 @@
 
 namespace drlab::verify {
 
-CheckResult corollary_2_5_7(const TheoremInput& in);
-CheckResult corollary_5_6_1_counts(const TheoremInput& in);
-CheckResult corollary_5_6_1_angles(const TheoremInput& in);
-CheckResult corollary_5_5_4(const TheoremInput& in);
-CheckResult mitchell_11(const TheoremInput& in);
-CheckResult corollary_5_7_3_optimality(const TheoremInput& in);
-CheckResult section_7_4_optimality(const TheoremInput& in);
+CheckResult corollary_2_5_7(const TheoremInput& in, Check& check);
+CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check);
+CheckResult corollary_5_6_1_angles(const TheoremInput& in, Check& check);
+CheckResult corollary_5_5_4(const TheoremInput& in, Check& check);
+CheckResult mitchell_11(const TheoremInput& in, Check& check);
+CheckResult corollary_5_7_3_optimality(const TheoremInput& in, Check& check);
+CheckResult section_7_4_optimality(const TheoremInput& in, Check& check);
 
 // The Steiner points of a mesh: vertices that are not input points, split into those on an
 // input segment (the midpoints, P_m, of Corollary 5.6.1) and the others (circumcenters, P_t).
