@@ -6,6 +6,7 @@
 
 #include "verify/events/event_checks.h"
 #include "verify/events/support.h"
+#include "verify/theorems/ch7_support.h"
 #include "verify/theorems/output_checks.h"
 
 namespace drlab::verify {
@@ -53,6 +54,52 @@ std::vector<Hypothesis> midpoint_splitting() {
                   }};
   return {H::engine_in({"ruppert", "adaptive"}, "midpoint splitting (engine ruppert or adaptive)", true),
           std::move(only)};
+}
+
+// A hypothesis decided by `where_not`: "" when it holds, else where (or why) it fails.
+Hypothesis decided_by(std::string name, std::string requires_, std::function<std::string(const CheckContext&)> where_not) {
+  Hypothesis h{std::move(name), std::move(requires_), nullptr};
+  h.decide = [where_not = std::move(where_not), req = h.requires_](const CheckContext& c) {
+    Decision d;
+    d.where = where_not(c);
+    d.holds = d.where.empty();
+    // "maximal (an open boundary)" says where as "an open boundary": the requirement is the row's.
+    const std::string head = req + " (";
+    if (d.where.size() > head.size() && d.where.compare(0, head.size(), head) == 0 && d.where.back() == ')') {
+      d.where = d.where.substr(head.size(), d.where.size() - head.size() - 1);
+    }
+    return d;
+  };
+  return h;
+}
+
+// Chapter VII's hypotheses on T (verify/theorems/ch7_support.h decides them).
+Hypothesis ch7_triangulation() {
+  return decided_by("mesh: triangulation", "T is a triangulation",
+                    [](const CheckContext& c) { return chapter7::triangulation_not_met(c.basic, c.mesh); });
+}
+// A degenerate triangle (minimum angle 0, e.g. a run stopped at the precision floor) makes
+// (2 cos α)^(∠/α) infinite: Chapter VII's bounds say nothing.
+Hypothesis ch7_alpha_positive() {
+  return decided_by("mesh: alpha > 0", "a minimum angle alpha > 0", [](const CheckContext& c) {
+    return minimum_angle(c.mesh) > 0 ? std::string() : std::string("the mesh has a degenerate triangle");
+  });
+}
+Hypothesis ch7_maximal() {
+  return decided_by("mesh: maximal", "maximal", [](const CheckContext& c) {
+    const MeshTopology topo(c.mesh);
+    return chapter7::maximality_not_met(c.mesh, topo);
+  });
+}
+Hypothesis ch7_spiral() {
+  return decided_by("mesh: spiral", "the spiral mesh",
+                    [](const CheckContext& c) { return chapter7::recognise_spiral(c.mesh).not_met; });
+}
+Hypothesis ch7_spiral_n_at_least_10() {
+  return decided_by("mesh: n >= 10", "n >= 10 (the proof's N >= 10, so that h_alpha >= 2)", [](const CheckContext& c) {
+    const std::size_t n = chapter7::recognise_spiral(c.mesh).n;
+    return n >= 10 ? std::string() : "the spiral mesh on n = " + std::to_string(n);
+  });
 }
 
 std::vector<Hypothesis> join(std::vector<Hypothesis> a, std::vector<Hypothesis> b) {
@@ -146,8 +193,9 @@ std::vector<CheckRow> build() {
   output("corollary-5.6.1-angles", "Corollary 5.6.1",
          "every angle in [alpha, max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)}], alpha = "
          "min{kappa-hat, arctan(sin theta* / (2 - cos theta*))} (Corollary 5.6.1)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), in_check("Assumption 5.4.1", "Assumption 5.4.1"),
-          in_check("kappa-hat", "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
+         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), H::theta_star_defined(),
+          H::input_assumption("Assumption 5.4.1"),
+          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
          "the smallest and the largest angle", "alpha; max{180 - 2 kappa-hat, 137.06}",
          "verify/theorems/corollary_5_6_1_angles.cpp", &corollary_5_6_1_angles);
   output("corollary-2.5.7", "Corollary 2.5.7 (1)",
@@ -160,9 +208,9 @@ std::vector<CheckRow> build() {
   output("corollary-5.6.1-counts", "Corollary 5.6.1 (7), (8)",
          "|P_m| <= 1.02(mu+1) * integral over S of 1/lfs (7) and |P_t| <= (2mu+3)^2/pi * integral over "
          "the domain of lfs^-2 (8) (Corollary 5.6.1)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), in_check("Assumption 5.4.1", "Assumption 5.4.1"),
-          in_check("kappa-hat", "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)"),
-          in_check("mu", "mu of Lemma 5.4.3 finite (kappa-hat < 30 degrees)")},
+         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), H::theta_star_defined(),
+          H::input_assumption("Assumption 5.4.1"),
+          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
          "|P_m| and |P_t| against the certified integrals", "1.02(mu + 1); (2 mu + 3)^2 / pi",
          "verify/theorems/corollary_5_6_1_counts.cpp", &corollary_5_6_1_counts, true);
   output("mitchell-11", "Mitchell [31] Theorem 11",
@@ -207,23 +255,19 @@ std::vector<CheckRow> build() {
   output("lemma-7.0.5", "Lemma 7.0.5",
          "edges e, f at a common endpoint have |e|/|f| <= (2 cos alpha)^(angle ef / alpha), alpha the minimum "
          "angle (Lemma 7.0.5, Mitchell)",
-         {in_check("mesh: triangulation", "T is a triangulation"),
-          in_check("mesh: alpha > 0", "a minimum angle alpha > 0")},
+         {ch7_triangulation(), ch7_alpha_positive()},
          "|ln(|e|/|f|)| / (h_alpha angle ef) over edge pairs at a vertex", "1 (h_alpha = ln(2 cos alpha)/alpha)",
          "verify/theorems/lemma_7_0_5.cpp", &lemma_7_0_5);
   output("theorem-7.2.2", "Theorem 7.2.2",
          "every half-edge (p, m), m the midpoint of edge pq, has int_p^m 1/lfs_T <= min{(18), (19)} at the "
          "minimum angle alpha (Theorem 7.2.2)",
-         {in_check("mesh: triangulation", "T is a triangulation"),
-          in_check("mesh: maximal", "maximal"),
-          in_check("mesh: alpha > 0", "a minimum angle alpha > 0")},
+         {ch7_triangulation(), ch7_maximal(), ch7_alpha_positive()},
          "int_p^m 1/lfs_T per half-edge (certified enclosure)", "min{(18), (19)} at alpha",
          "verify/theorems/theorem_7_2_2.cpp", &theorem_7_2_2);
   output("theorem-7.3.2", "Theorem 7.3.2",
          "on the spiral mesh on n, every spoke (p, q_i), i <= n/2, has int 1/lfs_T >= (1 - eps_n) ln 2 (1/alpha) "
          "ln(1/alpha), alpha = pi/n, and >= (h_alpha - 5) ln(1/alpha) (the proof's (23), n >= 10) (Theorem 7.3.2)",
-         {in_check("mesh: triangulation", "T is a triangulation"),
-          in_check("mesh: spiral", "the spiral mesh"), in_check("mesh: n >= 10", "n >= 10")},
+         {ch7_triangulation(), ch7_spiral(), ch7_spiral_n_at_least_10()},
          "int_p^{q_i} 1/lfs_T per spoke (certified enclosure)", "(1 - eps_n) ln 2 (1/alpha) ln(1/alpha); (23)",
          "verify/theorems/theorem_7_3_2.cpp", &theorem_7_3_2);
   output("theorem-4.1.2", "Theorem 4.1.2",
@@ -276,8 +320,8 @@ std::vector<CheckRow> build() {
                       "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, "
                       "adaptive-shells)",
                       true),
-         in_check("kappa-hat", "the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
-         in_check("kappa-hat", "kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
+         H::quality_angle_known("the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
+         H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
         "r_{i-1} / (2 r_i sin kappa-hat); |b_{l-1} - b_i| (1 - 2 sin kappa-hat) / r_{l-1}", "1",
         "verify/events/lemma_5_3_3.cpp", &per_event::lemma_5_3_3);
   event("corollary-5.3.4", "Corollary 5.3.4",
@@ -288,8 +332,8 @@ std::vector<CheckRow> build() {
                       "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, "
                       "adaptive-shells)",
                       true),
-         in_check("kappa-hat", "the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
-         in_check("kappa-hat", "kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
+         H::quality_angle_known("the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
+         H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
         "r_{l-1} / (sqrt2 r_p); r_i / ((2 sin kappa-hat)^(l-1-i) sqrt2 r_p); |p - b_i| / r_p", "1; 1; eta",
         "verify/events/corollary_5_3_4.cpp", &per_event::corollary_5_3_4);
   event("lemma-2.5.4", "Lemma 2.5.4",
@@ -307,10 +351,9 @@ std::vector<CheckRow> build() {
         &per_event::lemma_2_5_4);
   const auto chapter5 = [](std::vector<Hypothesis> lead, bool measure_541) {
     return join(std::move(lead),
-                {H::kappa_hat_known("the run's kappa-hat (run.json or --kappa-hat)"),
-                 in_check("theta*", "an input angle (theta*)"), in_check("kappa-hat", "kappa-hat <= arcsin 2^(-7/6)"),
-                 in_check("mu", "kappa-hat < 30 degrees (eta finite)"),
-                 in_check("Assumption 5.4.1", "Assumption 5.4.1", measure_541)});
+                {H::kappa_hat_known("the run's kappa-hat (run.json or --kappa-hat)"), H::theta_star_defined(),
+                 H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6)"),
+                 H::input_assumption("Assumption 5.4.1", measure_541)});
   };
   const Hypothesis no_augmenter = H::log_without(
       "augment", "no augmenter (the log has augment operations: Lemmas 5.7.1 and 5.7.2 are about such runs)");
@@ -319,24 +362,26 @@ std::vector<CheckRow> build() {
       "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive: midpoint splitting, (QUALITY') of Section "
       "5.1)",
       true);
-  const auto augmented_lemma = [&](bool bounded) {
-    return join({adaptive, H::kappa_hat_known("the run's kappa-hat (run.json or --kappa-hat)"),
-                 in_check("theta*", "an input angle (theta*)"), in_check("kappa-hat", "kappa-hat <= arcsin 2^(-7/6)"),
-                 in_check("augmented", "an augmented input"),
-                 in_check("augmented: an augmentation", "an augmentation of the input")},
-                {in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true),
-                 in_check("mu", bounded ? "kappa-hat < 30 degrees (eta finite)" : "kappa-hat < 30 degrees (eta finite)")});
+  const auto augmented_lemma = [&] {
+    return std::vector<Hypothesis>{
+        adaptive,
+        H::kappa_hat_known("the run's kappa-hat (run.json or --kappa-hat)"),
+        H::theta_star_defined(),
+        H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6)"),
+        in_check("augmented", "an augmented input"),
+        in_check("augmented: an augmentation", "an augmentation of the input"),
+        in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true)};
   };
   event("lemma-5.7.1", "Lemma 5.7.1",
         "lfs(p) <= mu r for every committed midpoint after a gamma-Bounded Reduction Augmenter, "
         "mu = (2 gamma + 1)(eta + 3 eta/sin theta*)",
-        augmented_lemma(true), "lfs(p) / r at every committed midpoint (lfs the original input's)",
+        augmented_lemma(), "lfs(p) / r at every committed midpoint (lfs the original input's)",
         "mu = (2 gamma + 1)(eta + 3 eta/sin theta*), gamma = max{2, the augmentation's}",
         "verify/events/lemma_5_7_1.cpp", &per_event::lemma_5_7_1);
   event("lemma-5.7.2", "Lemma 5.7.2",
         "lfs(p) <= mu r for every committed midpoint after a gamma-Feature Size Augmenter (gamma >= "
         "3), mu = (2 gamma + 1)(eta + 3 eta/sin theta*)",
-        augmented_lemma(false), "lfs(p) / r at every committed midpoint (lfs the original input's)",
+        augmented_lemma(), "lfs(p) / r at every committed midpoint (lfs the original input's)",
         "mu = (2 gamma + 1)(eta + 3 eta/sin theta*), gamma = max{3, the augmentation's}",
         "verify/events/lemma_5_7_2.cpp", &per_event::lemma_5_7_2);
   event("claim-6.1.2", "Claim 6.1.2",
@@ -355,11 +400,9 @@ std::vector<CheckRow> build() {
                      true),
         H::log_without("augment", "no preprocessing augmenter (Section 6.1 augments as it goes)"),
         H::kappa_hat_known("the run's kappa-hat (run.json or --kappa-hat)"),
-        in_check("theta*", "an input angle (theta*)"),
-        in_check("kappa-hat", "kappa-hat <= arcsin 2^(-7/6)"),
-        in_check("Assumption 6.1.1",
-                 "Assumption 6.1.1", measure),
-        in_check("mu", "kappa-hat < 30 degrees (eta finite)")};
+        H::theta_star_defined(),
+        H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6)"),
+        in_check("Assumption 6.1.1", "Assumption 6.1.1", measure)};
   };
   event("lemma-6.1.4", "Lemma 6.1.4",
         "lfs(p) <= mu r for every committed midpoint or off-center point p of radius r (adaptive-shells), "
@@ -431,18 +474,25 @@ const std::vector<const CheckRow*>& per_event_checks() {
   return v;
 }
 
-std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Json& details) {
+std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Check& check) {
   for (const Hypothesis& h : row.hypotheses) {
     if (!h.decide) continue;  // decided by the check itself
     Decision d = h.decide(ctx);
-    for (const auto& [k, v] : d.details.items()) details[k] = v;
-    if (d.holds || h.measure_when_unmet) continue;
-    return not_applicable(row.name, row.what, details, unmet_of(h, d));
+    for (const auto& [k, v] : d.details.items()) check.details[k] = v;
+    if (d.holds) continue;
+    if (!h.measure_when_unmet) return not_applicable(check, unmet_of(h, d));
+    if (!check.measured_only) check.measured_only = unmet_of(h, d);
   }
   return std::nullopt;
 }
 
-Check check_of(const CheckRow& row) { return Check{row.name, row.what, Json{{"theorem", row.reference}}}; }
+Check check_of(const CheckRow& row) {
+  Check c;
+  c.name = row.name;
+  c.what = row.what;
+  c.details = Json{{"theorem", row.reference}};
+  return c;
+}
 
 CheckResult run_check(const CheckRow& row, const TheoremInput& in) {
   if (row.run_output == nullptr) throw std::logic_error("check " + row.name + " is not an output check");
@@ -453,7 +503,7 @@ CheckResult run_check(const CheckRow& row, const TheoremInput& in) {
   if (a == nullptr) a = &own.emplace(in.input);
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, *a};
   Check check = check_of(row);
-  if (auto na = gate(row, ctx, check.details)) return *na;
+  if (auto na = gate(row, ctx, check)) return *na;
   return row.run_output(in, check);
 }
 
@@ -461,7 +511,7 @@ CheckResult run_check(const CheckRow& row, const EventCheckInput& in) {
   if (row.run_event == nullptr) throw std::logic_error("check " + row.name + " is not a per-event check");
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, in.assumptions, &in.log, &in.replay};
   Check check = check_of(row);
-  if (auto na = gate(row, ctx, check.details)) return *na;
+  if (auto na = gate(row, ctx, check)) return *na;
   return row.run_event(in, check);
 }
 

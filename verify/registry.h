@@ -60,10 +60,11 @@ const std::vector<const CheckRow*>& output_checks();
 const std::vector<const CheckRow*>& per_event_checks();
 
 // The row's hypotheses with a predicate, decided in the row's order on what the check reads:
-// nullopt when all hold (their decided values, such as the engine, added to `details`), else
-// the check's `n/a` result (the failed hypothesis, where, with its witness; `details` as
-// given): the one n/a preamble, which run_check() applies before every check.
-std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Json& details);
+// nullopt when all hold (their decided values, such as the engine, added to check.details;
+// the first failed measure-when-unmet one in check.measured_only), else the check's `n/a`
+// result (the failed hypothesis, where, with its witness): the one n/a preamble, which
+// run_check() applies before every check.
+std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Check& check);
 
 // The Check a row hands its implementation: name, claim, details.theorem = the reference.
 Check check_of(const CheckRow& row);

@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // ---- Claim 2.3.1 ---------------------------------------------------------------------------
 
 CheckResult claim_2_3_1(const EventCheckInput& in, Check& check) {

@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // ---- Claim 3.3.4 ---------------------------------------------------------------------------
 
 // Claim 3.3.4 under midpoint splitting: every current segment (a, b) on input segment (x, y)

@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // Claim 6.1.2 (first part): a committed off-center point p of radius r (the shorter piece) has
 // lfs(p) <= gamma r, gamma being that of the gamma-Feature Size Augmenter which §6.1 assumes the
 // off-center splits to be. For concentric-shell splitting the thesis states no gamma (§4.1
@@ -34,13 +32,7 @@ CheckResult claim_6_1_2(const EventCheckInput& in, Check& check) {
     exact::squared_distance(e.p, a, pa);
     exact::squared_distance(e.p, b, pb);
     const Point2& near = pa <= pb ? a : b;
-    const outward::Interval lfs = lfs_of(in, e.p);
-    const outward::Interval radius = length_of(e.p, near);
-    cases[0].observe(e, lfs, radius, RhsSpec{e.p, near}, in.lfs, [&] {
-      Json w = event_witness(e, lfs);
-      w["radius"] = radius.lo;
-      return w;
-    });
+    observe_distance(in, cases[0], e, near, "radius");
   }
   Json m = cases[0].to_measured_json();
   m["implied_gamma"] = m["empirical_constant"];

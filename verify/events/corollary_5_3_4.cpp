@@ -11,11 +11,8 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
-  outward::Interval s{0, 0};  // sin kappa-hat, enclosed
-  if (auto na = sequences_unmet(in, check, s)) return *na;
+  const outward::Interval s = sin_quality_angle(in);  // sin kappa-hat, enclosed
   const EventReplay& r = in.replay;
   const outward::Interval two_s = outward::point(2) * s;
   const outward::Interval sqrt2 = outward::sqrt(outward::point(2));
@@ -37,18 +34,10 @@ CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
     const std::vector<SequenceLink> seq = circumcenter_sequence(in, it->second);
     if (seq.size() < 2) continue;
     ++midpoints;
-    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? y.p : r.points[seq[k].b]; };
-    const auto far_end = [&](std::size_t k) -> const Point2& {
-      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
-    };
-    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
+    const SequenceGeometry g(r, seq, y.p);
     const Point2 &sa = r.points[e.sub_a], &sb = r.points[e.sub_b];
     const outward::Interval rp = length_of(r.points[e.sub_a], r.points[e.sub_b]) * outward::point(0.5);
-    double big = std::max({std::abs(e.p.x), std::abs(e.p.y), std::abs(y.p.x), std::abs(y.p.y)});
-    for (const SequenceLink& l : seq) {
-      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
-      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
-    }
+    const double big = std::max({g.magnitude(), std::abs(e.p.x), std::abs(e.p.y)});
     const auto witness = [&](std::size_t k, const char* which) {
       Json w = event_witness(e, outward::Interval{0, 0});
       w.erase("lfs");
@@ -61,26 +50,26 @@ CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
     };
     {
       const outward::Interval rhs = sqrt2 * rp;
-      const outward::Interval lhs = radius(0);
+      const outward::Interval lhs = g.radius(0);
       const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
       cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(0, "r_{l-1}"); },
-                             [&] { return lengths_seed(at(0), far_end(0), 1, sa, sb, mid(sqrt2) / 2, false); });
+                             [&] { return lengths_seed(g.at(0), g.far_end(0), 1, sa, sb, mid(sqrt2) / 2, false); });
     }
     outward::Interval factor = outward::point(1);  // (2 sin kappa-hat)^(l-1-i)
     for (std::size_t k = 0; k < seq.size(); ++k) {
       if (k > 0) {
         factor = factor * two_s;
-        const outward::Interval lhs = radius(k), rhs = factor * sqrt2 * rp;
+        const outward::Interval lhs = g.radius(k), rhs = factor * sqrt2 * rp;
         const bool bad = cmp.violated(lhs, rhs, big);
         cases[1].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(k, "r_i"); }, [&] {
-          return lengths_seed(at(k), far_end(k), 1, sa, sb, mid(factor) * mid(sqrt2) / 2, true);
+          return lengths_seed(g.at(k), g.far_end(k), 1, sa, sb, mid(factor) * mid(sqrt2) / 2, true);
         });
       }
-      for (const Point2* q : {&at(k), seq[k].a == kNoIndex ? nullptr : &r.points[seq[k].a]}) {
+      for (const Point2* q : {&g.at(k), seq[k].a == kNoIndex ? nullptr : &r.points[seq[k].a]}) {
         if (q == nullptr) continue;
         const outward::Interval lhs = length_of(e.p, *q), rhs = eta * rp;
         const bool bad = cmp.violated(lhs, rhs, big) && !(lhs.hi <= rhs.lo);
-        cases[2].observe_ratio(e, ratio_of(lhs, rp), bad, [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
+        cases[2].observe_ratio(e, ratio_of(lhs, rp), bad, [&] { return witness(k, q == &g.at(k) ? "b_i" : "a_i"); },
                                [&] { return lengths_seed(e.p, *q, 1, sa, sb, mid(eta) / 2, false); });
       }
     }

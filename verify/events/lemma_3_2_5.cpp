@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // Lemma 3.2.5 (Assumption 3.2.1) on the encroachment sequences (Definition 2.5.2) the log
 // records. For each committed midpoint p_{l-1} whose subsegment was encroached by a committed
 // midpoint p_{l-2} on an adjoining input segment (meeting it at x), the sequence is followed

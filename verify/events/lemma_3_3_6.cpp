@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // ---- Lemma 3.3.6 ---------------------------------------------------------------------------
 
 // Lemma 3.3.6: a midpoint p whose subsegment (radius r_p) was encroached by a committed midpoint

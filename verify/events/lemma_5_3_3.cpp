@@ -11,11 +11,8 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
-  outward::Interval s{0, 0};  // sin kappa-hat, enclosed
-  if (auto na = sequences_unmet(in, check, s)) return *na;
+  const outward::Interval s = sin_quality_angle(in);  // sin kappa-hat, enclosed
   const EventReplay& r = in.replay;
   const outward::Interval one_minus = outward::point(1) - outward::point(2) * s;
   std::vector<Case> cases(2);
@@ -31,17 +28,9 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
     if (seq.size() < 2) continue;
     ++sequences;
     longest = std::max(longest, seq.size());
-    const auto at = [&](std::size_t k) -> const Point2& { return k == 0 ? e.p : r.points[seq[k].b]; };
     // r_i = |b_i - b_{i-1}| for i >= 1 (the proof's series), r_0 = |b_0 - a_0|.
-    const auto far_end = [&](std::size_t k) -> const Point2& {
-      return k + 1 < seq.size() ? at(k + 1) : r.points[seq[k].a];
-    };
-    const auto radius = [&](std::size_t k) { return length_of(at(k), far_end(k)); };
-    double big = std::max(std::abs(e.p.x), std::abs(e.p.y));
-    for (const SequenceLink& l : seq) {
-      if (l.b != kNoIndex) big = std::max({big, std::abs(r.points[l.b].x), std::abs(r.points[l.b].y)});
-      if (l.a != kNoIndex) big = std::max({big, std::abs(r.points[l.a].x), std::abs(r.points[l.a].y)});
-    }
+    const SequenceGeometry g(r, seq, e.p);
+    const double big = g.magnitude();
     const auto witness = [&](std::size_t k, const char* which) {
       Json w = event_witness(e, outward::Interval{0, 0});
       w.erase("lfs");
@@ -55,19 +44,19 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
     };
     // The link at b_{l-1} (the other links are the last links of their own sequences).
     {
-      const outward::Interval lhs = radius(1), rhs = outward::point(2) * radius(0) * s;
+      const outward::Interval lhs = g.radius(1), rhs = outward::point(2) * g.radius(0) * s;
       const bool bad = cmp.violated(lhs, rhs, big);
       cases[0].observe_ratio(e, ratio_of(lhs, rhs), bad, [&] { return witness(1, "link"); },
-                             [&] { return lengths_seed(at(1), far_end(1), 1, at(0), far_end(0), 2 * mid(s), true); });
+                             [&] { return lengths_seed(g.at(1), g.far_end(1), 1, g.at(0), g.far_end(0), 2 * mid(s), true); });
     }
-    const outward::Interval bound_num = radius(0);
+    const outward::Interval bound_num = g.radius(0);
     for (std::size_t k = 1; k + 1 < seq.size(); ++k) {  // b_i for i = l-2 .. 1 (i >= 1)
-      for (const Point2* q : {&at(k), &r.points[seq[k].a]}) {
+      for (const Point2* q : {&g.at(k), &r.points[seq[k].a]}) {
         const outward::Interval lhs = length_of(e.p, *q) * one_minus;
         const bool bad = cmp.violated(lhs, bound_num, big);
         cases[1].observe_ratio(e, ratio_of(lhs, bound_num), bad,
-                               [&] { return witness(k, q == &at(k) ? "b_i" : "a_i"); },
-                               [&] { return lengths_seed(e.p, *q, mid(one_minus), at(0), far_end(0), 1, true); });
+                               [&] { return witness(k, q == &g.at(k) ? "b_i" : "a_i"); },
+                               [&] { return lengths_seed(e.p, *q, mid(one_minus), g.at(0), g.far_end(0), 1, true); });
       }
     }
   }

@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 CheckResult lemma_5_7_1(const EventCheckInput& in, Check& check) { return augmented_midpoint_lemma(in, check, true); }
 
 }  // namespace drlab::verify::per_event

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "verify/hypotheses/constants.h"
@@ -78,6 +79,16 @@ Json point_json(const EventReplay& r, Index v) {
 Json event_witness(const LoggedEvent& e, const outward::Interval& lfs) {
   return Json{{"step", e.step}, {"line", e.line}, {"kind", to_string(e.kind)}, {"x", e.p.x}, {"y", e.p.y},
               {"lfs", lfs.lo}};
+}
+
+void observe_distance(const EventCheckInput& in, Case& k, const LoggedEvent& e, const Point2& q, const char* key) {
+  const outward::Interval lfs = lfs_of(in, e.p);
+  const outward::Interval d = length_of(e.p, q);
+  k.observe(e, lfs, d, RhsSpec{e.p, q}, in.lfs, [&] {
+    Json w = event_witness(e, lfs);
+    w[key] = d.lo;
+    return w;
+  });
 }
 
 // The common shape of a per-event result.
@@ -193,32 +204,23 @@ outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z) {
   return c;
 }
 
-// The angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
-// adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
-// rely on it). Empty when the hypotheses hold.
-std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat) {
-  const std::string& eng = in.options.engine;
-  const std::optional<double> angle = eng.rfind("ruppert", 0) == 0 ? in.options.kappa_deg : in.options.kappa_hat_deg;
-  if (!angle) return "the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)";
-  details["kappa_hat_deg"] = *angle;
-  kappa_hat = K::rad(*angle);
-  if (!(*angle < 30)) return "kappa-hat < 30 degrees (2 sin kappa-hat < 1)";
-  return {};
-}
-
 // sin(kappa-hat), enclosed: glibc's sin is within an ulp.
 outward::Interval sin_enclosure(double kappa_hat) {
   const double s = std::sin(kappa_hat);
   return {outward::down(outward::down(s)), outward::up(outward::up(s))};
 }
 
-std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, Check& check, outward::Interval& sin_kappa_hat) {
-  double kappa_hat = 0;
-  if (const std::string b = sequences_not_met(in, check.details, kappa_hat); !b.empty()) {
-    return not_applicable(check, b);
+outward::Interval sin_quality_angle(const EventCheckInput& in) {
+  return sin_enclosure(K::rad(hypotheses::quality_angle_deg(in.options).value()));
+}
+
+SequenceGeometry::SequenceGeometry(const EventReplay& r, const std::vector<SequenceLink>& seq, const Point2& head)
+    : r_(r), seq_(seq), head_(head), magnitude_(std::max(std::abs(head.x), std::abs(head.y))) {
+  for (const SequenceLink& l : seq) {
+    for (Index v : {l.b, l.a}) {
+      if (v != kNoIndex) magnitude_ = std::max({magnitude_, std::abs(r.points[v].x), std::abs(r.points[v].y)});
+    }
   }
-  sin_kappa_hat = sin_enclosure(kappa_hat);
-  return std::nullopt;
 }
 
 // ---- Chapter V: Lemma 5.4.3 and Theorem 5.4.4 ------------------------------------------------
@@ -231,24 +233,26 @@ std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, Check& che
 // then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
 // `miller`: the check is Theorem 6.2.3's, about §6.2's runtime-analyzable algorithm with
 // (CONFORMALITY') splitting at midpoints, whose hypotheses are otherwise these.
-std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu) {
-  const nlohmann::json& a = in.assumptions.get();
-  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
-  theta = K::rad(a.at("theta_star_deg").get<double>());
-  kappa_hat = K::rad(*in.options.kappa_hat_deg);
+namespace {
+// θ* and κ̂ of a run whose row's gate has decided both (reported in `details`).
+Chapter5 run_angles(const EventCheckInput& in, Json& details) {
+  Chapter5 k;
+  k.theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
+  k.kappa_hat = K::rad(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
-  details["theta_star_deg"] = K::deg(theta);
-  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
-  details["kappa_hat_max_deg"] = K::deg(limit);
-  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
-  const std::optional<double> m = K::mu_5_4_3(theta, kappa_hat);
-  if (!m) return "kappa-hat < 30 degrees (eta finite)";
-  mu = *m;
-  details["mu"] = mu;
-  // Last, so that mu is known when only the input's assumption fails (Lemma 5.4.3 then
-  // still measures, without a verdict: Figure 22's fan breaks (a) by rounding alone).
-  if (!assumption_holds(a, "Assumption 5.4.1")) return "Assumption 5.4.1";
-  return {};
+  details["theta_star_deg"] = K::deg(k.theta);
+  details["kappa_hat_max_deg"] = K::deg(std::asin(std::pow(2.0, -7.0 / 6.0)));
+  return k;
+}
+}  // namespace
+
+Chapter5 chapter5_constants(const EventCheckInput& in, Json& details) {
+  Chapter5 k = run_angles(in, details);
+  const std::optional<double> m = K::mu_5_4_3(k.theta, k.kappa_hat);
+  if (!m) throw std::logic_error("mu of Lemma 5.4.3 infinite at kappa-hat <= arcsin 2^(-7/6)");
+  k.mu = *m;
+  details["mu"] = k.mu;
+  return k;
 }
 
 Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_points) {
@@ -269,12 +273,9 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
 // 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
 // on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
 CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bool bounded_reduction) {
-  double theta = 0, kappa_hat = 0, mu_unaugmented = 0;
-  // The hypotheses Lemma 5.4.3 puts on the run (engine, kappa-hat), not on the input: that is
-  // the augmented input here, whose Assumption 5.4.1 is decided below.
-  const std::string why = chapter5_not_met(in, check.details, theta, kappa_hat, mu_unaugmented);
-  check.details.erase("mu");
-  if (!why.empty() && why != "Assumption 5.4.1") return not_applicable(check, why);
+  // Lemma 5.4.3's hypotheses on the run (engine, kappa-hat: the row's gate), not on the input:
+  // that is the augmented input here, whose Assumption 5.4.1 is decided below.
+  const Chapter5 run = run_angles(in, check.details);
   std::size_t points = 0;
   const Pslg aug = augmentation_from_log(in, points);
   check.details["augmenting_points"] = points;
@@ -316,8 +317,8 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
   if (!measure_only) check.details["gamma"] = gj;
   std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported
   if (!measure_only) {
-    mu = K::mu_augmented(theta, kappa_hat, gamma);
-    if (!mu) return not_applicable(check, "kappa-hat < 30 degrees (eta finite)");
+    mu = K::mu_augmented(run.theta, run.kappa_hat, gamma);
+    if (!mu) throw std::logic_error("mu of Lemma 5.7.x infinite at kappa-hat <= arcsin 2^(-7/6)");
     check.details["mu"] = *mu;
   }
   std::vector<Case> cases(1);
@@ -344,17 +345,11 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
 // imaginary input, i.e. for every adjoining pair, finished or not (a finished segment is never
 // split again, so every pair that is ever finished is a pair of the final imaginary input).
 // When only that fails the checks measure without a verdict. Sets mu, C; empty when all hold.
-std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double& mu, double& c, bool& measure_only) {
-  measure_only = false;
-  const nlohmann::json& a = in.assumptions.get();
-  if (a.at("theta_star_deg").is_null()) return "an input angle (theta*)";
-  const double theta = K::rad(a.at("theta_star_deg").get<double>());
-  const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
-  details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
-  details["theta_star_deg"] = K::deg(theta);
-  const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
-  details["kappa_hat_max_deg"] = K::deg(limit);
-  if (kappa_hat > limit) return "kappa-hat <= arcsin 2^(-7/6)";
+Section61 section_6_1_constants(const EventCheckInput& in, Json& details) {
+  const Chapter5 angles = run_angles(in, details);
+  Section61 k;
+  k.theta = angles.theta;
+  k.kappa_hat = angles.kappa_hat;
   std::size_t points = 0;
   const Pslg imaginary = input_with_split_points(
       in, [](const LoggedEvent& e) { return e.kind == LoggedKind::SegmentOffCenter && e.imaginary; }, points);
@@ -364,8 +359,8 @@ std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double
   // needed; mu stays 0 and the measurement carries no thesis constant.
   const InputAssumptions imag_assumptions(imaginary);
   if (!assumption_holds(imag_assumptions.get(), "Assumption 5.4.1")) {
-    measure_only = true;
-    return "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
+    k.unmet = "Assumption 6.1.1 (decided by Assumption 5.4.1 of the final imaginary input, which fails)";
+    return k;
   }
   const double measured = outward::up(exact::approx(feature_size_gamma_upper(in.lfs, imaginary, kFsaSubdivisions)));
   const double gamma = std::max(3.0, measured);
@@ -374,13 +369,13 @@ std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double
                           {"measured", measured},
                           {"used", gamma},
                           {"hypothesis", "gamma >= 3 (Lemma 6.1.3)"}};
-  const std::optional<double> m = K::mu_augmented(theta, kappa_hat, gamma);
-  if (!m) return "kappa-hat < 30 degrees (eta finite)";
-  mu = *m;
-  c = K::c_5_4_4(kappa_hat, mu);
-  details["mu"] = mu;
-  details["C"] = c;
-  return {};
+  const std::optional<double> m = K::mu_augmented(k.theta, k.kappa_hat, gamma);
+  if (!m) throw std::logic_error("mu of Lemma 6.1.4 infinite at kappa-hat <= arcsin 2^(-7/6)");
+  k.mu = *m;
+  k.c = K::c_5_4_4(k.kappa_hat, k.mu);
+  details["mu"] = k.mu;
+  details["C"] = k.c;
+  return k;
 }
 
 // The radius of a committed split: half the subsegment for a midpoint, the shorter piece for
@@ -426,33 +421,27 @@ std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& c
       if (any != kNoIndex && any != other) observe(cases[0], any, any_d2);
       if (other != kNoIndex) observe(cases[1], other, other_d2);
     } else if (is_circumcenter_attempt(e)) {
-      const Point2& corner = r.points[e.tri[0]];
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const outward::Interval radius = length_of(e.p, corner);
-      cases[2].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
-        Json w = event_witness(e, lfs);
-        w["circumradius"] = radius.lo;
-        return w;
-      });
+      observe_distance(in, cases[2], e, r.points[e.tri[0]], "circumradius");
     }
   }
   return hidden;
 }
 
 void observe_committed_midpoints(const EventCheckInput& in, Case& c) {
-  const EventReplay& r = in.replay;
   for (const LoggedEvent& e : in.log.events) {
-    if (e.kind != LoggedKind::Midpoint) continue;
-    const Point2& a = r.points[e.sub_a];
-    const Point2& b = r.points[e.sub_b];
-    const outward::Interval lfs = lfs_of(in, e.p);
-    const outward::Interval radius = length_of(a, b) * outward::point(0.5);
-    c.observe(e, lfs, radius, RhsSpec{a, b, true}, in.lfs, [&] {
-      Json w = event_witness(e, lfs);
-      w["radius"] = radius.lo;
-      return w;
-    });
+    if (e.kind == LoggedKind::Midpoint) observe_split(in, c, e);
   }
+}
+
+void observe_split(const EventCheckInput& in, Case& k, const LoggedEvent& e) {
+  const std::pair<outward::Interval, RhsSpec> split = split_radius(in.replay, e);
+  const outward::Interval radius = split.first;  // captured below: not a structured binding (clang 14)
+  const outward::Interval lfs = lfs_of(in, e.p);
+  k.observe(e, lfs, radius, split.second, in.lfs, [&] {
+    Json w = event_witness(e, lfs);
+    w["radius"] = radius.lo;
+    return w;
+  });
 }
 
 }  // namespace drlab::verify::per_event

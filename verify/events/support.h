@@ -160,6 +160,11 @@ Json point_json(const EventReplay& r, Index v);
 
 Json event_witness(const LoggedEvent& e, const outward::Interval& lfs);
 
+// Observes lfs(p) <= C |p - q| for the event's point p in `k`, its witness the event's with
+// `key` = |p - q| (the lower end of its enclosure): a circumcenter against its circumradius
+// (q a corner of its triangle), an off-center point against its radius (q its nearer end).
+void observe_distance(const EventCheckInput& in, Case& k, const LoggedEvent& e, const Point2& q, const char* key);
+
 // The common shape of a per-event result.
 CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts = {});
 
@@ -177,6 +182,28 @@ Json lengths_seed(const Point2& a, const Point2& b, double f, const Point2& c, c
 
 outward::Interval length_of(const Point2& a, const Point2& b);
 
+// The points and radii of a circumcenter sequence `seq` whose last element b_{l-1} is `head`
+// (the event's point), as Lemma 5.3.3's proof indexes them backwards: at(k) = b_{l-1-k},
+// far_end(k) the other end of the edge whose length is r_{l-1-k} (the next element's b, or
+// a_0 at the sequence's start), radius(k) = |at(k) - far_end(k)| enclosed; magnitude() the
+// largest coordinate of the sequence's points (LengthComparison's rounding scale).
+class SequenceGeometry {
+ public:
+  SequenceGeometry(const EventReplay& r, const std::vector<SequenceLink>& seq, const Point2& head);
+  [[nodiscard]] const Point2& at(std::size_t k) const { return k == 0 ? head_ : r_.points[seq_[k].b]; }
+  [[nodiscard]] const Point2& far_end(std::size_t k) const {
+    return k + 1 < seq_.size() ? at(k + 1) : r_.points[seq_[k].a];
+  }
+  [[nodiscard]] outward::Interval radius(std::size_t k) const { return length_of(at(k), far_end(k)); }
+  [[nodiscard]] double magnitude() const { return magnitude_; }
+
+ private:
+  const EventReplay& r_;
+  const std::vector<SequenceLink>& seq_;
+  Point2 head_;
+  double magnitude_ = 0;
+};
+
 double mid(outward::Interval x);
 
 double ratio_of(outward::Interval lhs, outward::Interval rhs);
@@ -184,25 +211,20 @@ double ratio_of(outward::Interval lhs, outward::Interval rhs);
 // cos of the angle yxz, enclosed (the exact points' dot product over the product of lengths).
 outward::Interval cos_at(const Point2& x, const Point2& y, const Point2& z);
 
-// The angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
-// adaptive) and the Delaunay engines whose circumcircles are empty (the sequences' radii
-// rely on it). Empty when the hypotheses hold.
-std::string sequences_not_met(const EventCheckInput& in, Json& details, double& kappa_hat);
-// The same as the check's n/a (nullopt when the hypotheses hold), with sin(kappa-hat) enclosed.
-std::optional<CheckResult> sequences_unmet(const EventCheckInput& in, Check& check, outward::Interval& sin_kappa_hat);
-
 // sin(kappa-hat), enclosed: glibc's sin is within an ulp.
 outward::Interval sin_enclosure(double kappa_hat);
+// sin of the angle below which the run's quality test splits (kappa for ruppert, kappa-hat for
+// the adaptive engines), enclosed: the circumcenter sequences' ratio (Lemma 5.3.3, Corollary
+// 5.3.4), once their rows' gate has found it known and under 30 degrees.
+outward::Interval sin_quality_angle(const EventCheckInput& in);
 
-// The hypotheses of Lemma 5.4.3 / Theorem 5.4.4: an adaptive run (midpoint splitting, §5.1's
-// (QUALITY')) at κ̂ <= arcsin 2^(-7/6) on an input under Assumption 5.4.1. Sets mu; empty when
-// they hold.
-// `augmented`: the check is about a run after a Chapter IV augmenter (Lemmas 5.7.1, 5.7.2);
-// otherwise a log with augment operations is not the lemma's run (the algorithm's input is
-// then the augmented PSLG, and lfs the original's is what Lemmas 5.7.1 / 5.7.2 bound).
-// `miller`: the check is Theorem 6.2.3's, about §6.2's runtime-analyzable algorithm with
-// (CONFORMALITY') splitting at midpoints, whose hypotheses are otherwise these.
-std::string chapter5_not_met(const EventCheckInput& in, Json& details, double& theta, double& kappa_hat, double& mu);
+// The constants of Lemma 5.4.3 / Theorem 5.4.4 (and of 5.7.x, 6.2.3, which take its run) for a
+// check whose row's gate has decided θ* defined and κ̂ <= arcsin 2^(-7/6) (so κ̂ < 30°: η and μ
+// are finite): θ*, κ̂ (radians) and μ = 4η(1 + 1/sin θ*), reported in `details`.
+struct Chapter5 {
+  double theta = 0, kappa_hat = 0, mu = 0;
+};
+Chapter5 chapter5_constants(const EventCheckInput& in, Json& details);
 
 // The augmented PSLG (P', S') the engine refined, rebuilt from the log alone: the input's
 // points, then each `augment` operation's point; each input segment replaced by the chain of
@@ -235,8 +257,13 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
 // modulo a power of two) is decided by a sufficient condition: Assumption 5.4.1 of the final
 // imaginary input, i.e. for every adjoining pair, finished or not (a finished segment is never
 // split again, so every pair that is ever finished is a pair of the final imaginary input).
-// When only that fails the checks measure without a verdict. Sets mu, C; empty when all hold.
-std::string section_6_1_not_met(const EventCheckInput& in, Json& details, double& mu, double& c, bool& measure_only);
+// When only that fails the checks measure without a verdict (`unmet` says so; mu and C are then
+// not computed). θ* defined and κ̂ <= arcsin 2^(-7/6) are their rows' gate's.
+struct Section61 {
+  double theta = 0, kappa_hat = 0, mu = 0, c = 0;
+  std::string unmet;  // "Assumption 6.1.1 (...)" when it is not decided; empty when it holds
+};
+Section61 section_6_1_constants(const EventCheckInput& in, Json& details);
 
 // The radius of a committed split: half the subsegment for a midpoint, the shorter piece for
 // an off-center point (Section 6.1: "the radius of a segment split by an off-center point").
@@ -253,6 +280,9 @@ std::size_t observe_good_grading(const EventCheckInput& in, std::vector<Case>& c
 // lfs(p) / r at every committed midpoint p of a subsegment of radius r, into `c` (Lemmas 5.4.3,
 // 5.7.1, 5.7.2).
 void observe_committed_midpoints(const EventCheckInput& in, Case& c);
+// Observes lfs(p) <= C r at the committed split `e` (a midpoint or an off-center point), r its
+// radius (split_radius), witness the event's with the radius.
+void observe_split(const EventCheckInput& in, Case& k, const LoggedEvent& e);
 
 // ---- the checks, one file each ---------------------------------------------------------------
 CheckResult claim_2_3_1(const EventCheckInput& in, Check& check);

@@ -14,11 +14,8 @@ namespace drlab::verify::per_event {
 namespace K = constants;
 
 CheckResult theorem_5_4_4(const EventCheckInput& in, Check& check) {
-  double theta = 0, kappa_hat = 0, mu = 0;
-  if (const std::string b = chapter5_not_met(in, check.details, theta, kappa_hat, mu); !b.empty()) {
-    return not_applicable(check, b);
-  }
-  const double c = K::c_5_4_4(kappa_hat, mu);
+  const Chapter5 k = chapter5_constants(in, check.details);
+  const double theta = k.theta, mu = k.mu, c = K::c_5_4_4(k.kappa_hat, k.mu);
   check.details["C"] = c;
   std::vector<Case> cases(3);
   cases[0] = {"midpoint, q an adjoining midpoint that encroached its subsegment (the nearest such q)",

@@ -11,14 +11,10 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 CheckResult theorem_6_1_5(const EventCheckInput& in, Check& check) {
-  double mu = 0, c = 0;
-  bool measure_only = false;
-  const std::string why = section_6_1_not_met(in, check.details, mu, c, measure_only);
-  if (!why.empty()) return not_applicable(check, why);
-  const double theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
+  const Section61 k = section_6_1_constants(in, check.details);
+  if (!k.unmet.empty()) return not_applicable(check, k.unmet);
+  const double theta = k.theta, mu = k.mu, c = k.c;
   std::vector<Case> cases(4);
   cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu};
   cases[1] = {"midpoint, q an adjoining midpoint or off-center point that encroached its subsegment (the nearest)",
@@ -45,14 +41,7 @@ CheckResult theorem_6_1_5(const EventCheckInput& in, Check& check) {
         observe(cases[2], x.nearest_unprovoking_split, x.unprovoking_split_d2);
       }
     } else if (is_circumcenter_attempt(e)) {
-      const Point2& corner = r.points[e.tri[0]];
-      const outward::Interval lfs = lfs_of(in, e.p);
-      const outward::Interval radius = length_of(e.p, corner);
-      cases[3].observe(e, lfs, radius, RhsSpec{e.p, corner}, in.lfs, [&] {
-        Json w = event_witness(e, lfs);
-        w["circumradius"] = radius.lo;
-        return w;
-      });
+      observe_distance(in, cases[3], e, r.points[e.tri[0]], "circumradius");
     }
   }
   return finish(check, cases);

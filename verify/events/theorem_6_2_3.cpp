@@ -11,8 +11,6 @@
 
 namespace drlab::verify::per_event {
 
-namespace K = constants;
-
 // ---- Theorem 6.2.3: the runtime-analyzable algorithm's good grading ---------------------------
 
 // Theorem 5.4.4's three cases with q restricted to the previously committed points visible to p
@@ -21,12 +19,10 @@ namespace K = constants;
 // as the theorem states it ("suffices"); the proof's two boxed constraints on C are evaluated
 // and reported beside it.
 CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check) {
-  double theta = 0, kappa_hat = 0, mu = 0;
-  const std::string why = chapter5_not_met(in, check.details, theta, kappa_hat, mu);
   // When only the input's assumption fails (an augmented PSLG's rounded points break its
   // exact length ratios, as Figure 22's fan's do), the ratios are measured without a verdict.
-  const bool measure_only = why == "Assumption 5.4.1";
-  if (!why.empty() && !measure_only) return not_applicable(check, why);
+  const Chapter5 k = chapter5_constants(in, check.details);
+  const double theta = k.theta, kappa_hat = k.kappa_hat, mu = k.mu;
   const double c = 1 + 2 * std::sin(kappa_hat) * (1 + mu);
   check.details["C"] = c;
   // The proof's sufficient conditions: 1 + C <= mu (a midpoint provoked by a circumcenter that
@@ -43,7 +39,7 @@ CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check) {
   // segment (where visibility changes what is checked).
   const std::size_t hidden = observe_good_grading(in, cases, true);
   check.details["hidden_nearest"] = hidden;
-  if (measure_only) {
+  if (check.measured_only) {
     // One object, as every check's `measured_without_hypothesis` (experiments/events_table.py):
     // the case nearest its constant (the constants are known: mu does not depend on the
     // assumption), the events of all three, and the three cases beside; no verdict.
@@ -64,7 +60,7 @@ CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check) {
     m["events"] = cases[0].items + cases[1].items + cases[2].items;
     m["cases"] = Json::array({measured_case(cases[0]), measured_case(cases[1]), measured_case(cases[2])});
     check.details["measured_without_hypothesis"] = m;
-    return measured(check, why);
+    return measured(check);
   }
   return finish(check, cases);
 }

@@ -130,6 +130,13 @@ CheckResult measured(const Check& check, const std::string& requires_) {
   return measured(check.name, check.what, check.details, requires_);
 }
 
+CheckResult measured(const Check& check) {
+  if (!check.measured_only) throw std::logic_error(check.name + ": measured without a failed hypothesis");
+  CheckResult r = not_applicable(check, *check.measured_only);
+  r.verdict = Verdict::Measured;
+  return r;
+}
+
 void set_measured(CheckResult& r, const Unmet& unmet) {
   r.details["applicable"] = false;
   r.details["hypothesis_not_met"] = unmet.requires_;
@@ -242,6 +249,34 @@ Hypothesis kappa_hat_at_most_limit(std::string requires_) {
             char buf[96];
             std::snprintf(buf, sizeof buf, "kappa-hat = %.6g degrees", *c.options.kappa_hat_deg);
             return fails(buf, Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}});
+          }};
+}
+
+std::optional<double> quality_angle_deg(const Options& o) {
+  return o.engine.rfind("ruppert", 0) == 0 ? o.kappa_deg : o.kappa_hat_deg;
+}
+
+Hypothesis quality_angle_known(std::string requires_) {
+  return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
+            if (quality_angle_deg(c.options)) return Decision{};
+            return fails(c.options.engine.rfind("ruppert", 0) == 0
+                             ? "no kappa: not in run.json, and --kappa not given"
+                             : "no kappa-hat: not in run.json, and --kappa-hat not given");
+          }};
+}
+
+Hypothesis quality_angle_below_30(std::string requires_) {
+  return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
+            const std::optional<double> a = quality_angle_deg(c.options);
+            if (!a) return fails("no kappa or kappa-hat");
+            Decision d;
+            d.details["kappa_hat_deg"] = *a;
+            if (*a < 30) return d;
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "the run's quality angle is %.6g degrees", *a);
+            Decision f = fails(buf, Json{{"kappa_hat_deg", *a}});
+            f.details = d.details;
+            return f;
           }};
 }
 

@@ -71,6 +71,9 @@ struct Hypothesis {
 struct Check {
   std::string name, what;
   Json details;
+  // The first of the row's measure-when-unmet hypotheses that failed (Assumption 5.4.1 on
+  // Figure 22's fan): the check then measures its quantity without a verdict, `measured`.
+  std::optional<Unmet> measured_only;
   // An empty result under the row's name and claim, for the check to fill.
   [[nodiscard]] CheckResult result() const;
 };
@@ -92,6 +95,8 @@ CheckResult not_applicable(const Check& check, const std::string& requires_, con
 // hypothesis, or a constant the thesis does not state) is missing.
 CheckResult measured(std::string name, std::string what, Json details, const std::string& requires_);
 CheckResult measured(const Check& check, const std::string& requires_);
+// ... because check.measured_only failed (gate() found it), with its where and witness.
+CheckResult measured(const Check& check);
 // `r` measured its quantity without a verdict because `unmet` (a hypothesis, or a constant the
 // thesis does not state) is missing; details.applicable = false as for n/a.
 void set_measured(CheckResult& r, const Unmet& unmet);
@@ -125,6 +130,12 @@ Hypothesis kappa_known(std::string requires_);
 Hypothesis kappa_hat_known(std::string requires_);
 // κ̂ <= arcsin 2^(-7/6) (about 26.45°), with the value reported in details.
 Hypothesis kappa_hat_at_most_limit(std::string requires_);
+// The angle below which the run's quality test splits -- κ for ruppert and ruppert-shells, κ̂
+// for the adaptive engines -- is known, and (below_30) under 30°, 2 sin κ̂ < 1: the hypotheses
+// of the circumcenter sequences of Lemma 5.3.3 / Corollary 5.3.4. quality_angle_deg is it.
+std::optional<double> quality_angle_deg(const Options& o);
+Hypothesis quality_angle_known(std::string requires_);
+Hypothesis quality_angle_below_30(std::string requires_);
 // The log has no operation of `kind` (augment, presplit, segment-offcenter): the algorithm's
 // input is the input itself; or (`present`) has at least one.
 Hypothesis log_without(const char* kind, std::string requires_);

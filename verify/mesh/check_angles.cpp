@@ -14,9 +14,7 @@
 
 namespace drlab::verify::basic {
 
-// =========================================================================================
-// angles
-// =========================================================================================
+// Assumption 2.2.2 (d): the angle bounds, certified (exact cosines, MPFR brackets).
 
 namespace {
 
@@ -62,11 +60,9 @@ std::pair<double, double> cos_bracket(double degrees) {
 }  // namespace
 
 CheckResult Verifier::angles() {
-  CheckResult r;
-  r.name = "angles";
-  r.what =
-      "smallest and largest angle over the triangles; certified exact/MPFR comparison with min_angle_deg / "
-      "max_angle_deg when given (an angle equal to a bound passes)";
+  CheckResult r = named_result("angles",
+                                "smallest and largest angle over the triangles; certified exact/MPFR comparison with "
+                                "min_angle_deg / max_angle_deg when given (an angle equal to a bound passes)");
   std::optional<AngleBound> lo, hi;
   if (opt_.min_angle_deg) lo.emplace(*opt_.min_angle_deg);
   if (opt_.max_angle_deg) hi.emplace(*opt_.max_angle_deg);

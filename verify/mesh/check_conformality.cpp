@@ -6,16 +6,13 @@
 
 namespace drlab::verify::basic {
 
-// =========================================================================================
-// conformality
-// =========================================================================================
+// Assumption 2.2.2 (c): the mesh conforms to the input -- each input segment a chain of edges.
 
 CheckResult Verifier::conformality() {
-  CheckResult r;
-  r.name = "conformality";
-  r.what =
-      "every input segment is a chain of mesh edges from one endpoint to the other, each chain vertex within "
-      "segment_tol * |s| of the segment (relative distance = |cross| / |s|^2, exact)";
+  CheckResult r = named_result("conformality",
+                                "every input segment is a chain of mesh edges from one endpoint to the other, each "
+                                "chain vertex within segment_tol * |s| of the segment (relative distance = |cross| / "
+                                "|s|^2, exact)");
   const std::size_t S = in_.segments.size();
   chain_.assign(S, {});
 

@@ -4,9 +4,7 @@
 
 namespace drlab::verify::basic {
 
-// =========================================================================================
-// delaunay
-// =========================================================================================
+// Assumption 2.2.2 (b): Delaunay (locally, edge by edge), and in conforming mode empty diametral discs.
 
 CheckResult Verifier::delaunay() {
   CheckResult r;

@@ -5,16 +5,12 @@
 
 namespace drlab::verify::basic {
 
-// =========================================================================================
-// holes
-// =========================================================================================
+// Section 2.2's domain: holes are outside the mesh, and its boundary lies on the input.
 
 CheckResult Verifier::holes() {
-  CheckResult r;
-  r.name = "holes";
-  r.what =
-      "no hole seed lies in a closed mesh triangle, and every mesh boundary edge (in exactly one triangle) is a "
-      "subsegment of an input segment";
+  CheckResult r = named_result("holes",
+                                "no hole seed lies in a closed mesh triangle, and every mesh boundary edge (in exactly "
+                                "one triangle) is a subsegment of an input segment");
   Part seeds{"hole_seeds", "no hole seed inside or on a mesh triangle"};
   for (std::size_t i = 0; i < in_.holes.size(); ++i) {
     const Point2& s = in_.holes[i];

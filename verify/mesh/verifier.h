@@ -108,6 +108,8 @@ class Verifier {
   CheckResult angles();
   CheckResult holes();
   CheckResult complex_finish();
+  // An empty result of the check `name`, claiming `what` (the report's line for it).
+  static CheckResult named_result(const char* name, const char* what);
 
   // --- witnesses ------------------------------------------------------------------------
   [[nodiscard]] json vertex_json(Index v) const {

@@ -9,6 +9,13 @@ namespace drlab::verify::basic {
 // Preparation
 // =========================================================================================
 
+CheckResult Verifier::named_result(const char* name, const char* what) {
+  CheckResult r;
+  r.name = name;
+  r.what = what;
+  return r;
+}
+
 void Verifier::compute_orientations() {
   // One exact cross product per triangle gives both its orientation and its share of
   // the area sum.

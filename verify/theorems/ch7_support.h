@@ -56,10 +56,10 @@ inline double corner_angle(const Point2& r, const Point2& p, const Point2& q) { 
 
 // The first hypothesis every Chapter VII statement shares: T is a triangulation (the basic
 // complex check: a simplicial complex of counter-clockwise triangles covering the domain).
-inline std::string triangulation_not_met(const TheoremInput& in) {
-  const CheckResult* c = in.basic.find("complex");
-  if (c == nullptr || !c->passed) return "T is a triangulation (the complex check failed)";
-  if (in.mesh.triangles.empty()) return "T is a triangulation (no triangles)";
+inline std::string triangulation_not_met(const Report& basic, const TriMesh& mesh) {
+  const CheckResult* c = basic.find("complex");
+  if (c == nullptr || !c->passed) return "the complex check failed";
+  if (mesh.triangles.empty()) return "no triangles";
   return "";
 }
 

@@ -1,15 +1,17 @@
 #include "verify/theorems/counts_support.h"
 
+#include <stdexcept>
+
 namespace drlab::verify {
 
 using namespace counts;  // verify/theorems/counts_support.h
 
 // Corollary 5.6.1 (7) and (8) on an adaptive run's output (Assumption 5.4.1, κ̂ <= arcsin 2^(-7/6)).
 CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check) {
-  double theta = 0, kappa_hat = 0;
-  if (auto na = corollary_5_6_1_unmet(in, check, theta, kappa_hat)) return *na;
-  const std::optional<double> mu = K::mu_5_4_3(std::min(theta, K::kPi / 3), kappa_hat);
-  if (!mu) return not_applicable(check, "mu of Lemma 5.4.3 finite (kappa-hat < 30 degrees)");
+  const RunAngles k = corollary_5_6_1_angles_of(in, check.details);
+  // Finite: the row's gate has kappa-hat <= arcsin 2^(-7/6) < 30 degrees.
+  const std::optional<double> mu = K::mu_5_4_3(std::min(k.theta, K::kPi / 3), k.kappa_hat);
+  if (!mu) throw std::logic_error("mu of Lemma 5.4.3 infinite at kappa-hat <= arcsin 2^(-7/6)");
   const double fm = K::midpoint_packing_5_6_1(*mu), ft = K::circumcenter_packing_5_6_1(*mu);
   const SteinerCounts c = steiner_counts(in);
   const CertifiedIntegral* sp = nullptr;

@@ -153,22 +153,18 @@ inline CheckResult angle_check(const TheoremInput& in, Check check, std::optiona
 }
 
 
-// What Corollary 5.6.1's two checks decide themselves after their row's gate: θ* and κ̂
-// (reported in `details`), Assumption 5.4.1 on the input, κ̂ <= arcsin 2^(-7/6). nullopt when
-// they hold, else the check's n/a.
-inline std::optional<CheckResult> corollary_5_6_1_unmet(const TheoremInput& in, Check& check, double& theta,
-                                                        double& kappa_hat) {
-  Json& details = check.details;
-  const Json a = input_assumptions(in);
-  theta = K::rad(a.at("theta_star_deg").get<double>());
-  kappa_hat = K::rad(*in.options.kappa_hat_deg);
+// θ* and κ̂ (radians) of Corollary 5.6.1's two checks, reported in `details`; their rows' gate
+// has decided θ* defined, Assumption 5.4.1 and κ̂ <= arcsin 2^(-7/6).
+struct RunAngles {
+  double theta = 0, kappa_hat = 0;
+};
+inline RunAngles corollary_5_6_1_angles_of(const TheoremInput& in, Json& details) {
+  RunAngles k;
+  k.theta = K::rad(input_assumptions(in).at("theta_star_deg").get<double>());
+  k.kappa_hat = K::rad(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
-  details["theta_star_deg"] = K::deg(theta);
-  if (!assumption_holds(a, "Assumption 5.4.1")) return not_applicable(check, "Assumption 5.4.1");
-  if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
-    return not_applicable(check, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
-  }
-  return std::nullopt;
+  details["theta_star_deg"] = K::deg(k.theta);
+  return k;
 }
 
 // ---- Sections 5.8 and 7.4: the optimality constants, measured -------------------------------

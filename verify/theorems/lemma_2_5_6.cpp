@@ -22,16 +22,10 @@
 
 namespace drlab::verify {
 
-namespace {
-
-namespace bg = rtree::bg;
+// The output vertices in a Boost R-tree (verify/lfs/rtree.h), for the nearest other vertex.
 namespace bgi = rtree::bgi;
-using rtree::BBox;
 using rtree::BPoint;
 using PointEntry = std::pair<BPoint, Index>;
-
-
-}  // namespace
 
 // Lemma 2.5.6: in a PSLG (P', S') with P ⊆ P', every input segment a union of segments of S',
 // and every segment of S' with an empty diametral circle, every p ∈ P' has some q ∈ P' with
@@ -105,7 +99,7 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
     hits.clear();
     tree.query(bgi::nearest(at, 2), std::back_inserter(hits));
     double r = 0;
-    for (const auto& h : hits) r = std::max(r, std::sqrt(bg::comparable_distance(at, h.first)));
+    for (const auto& h : hits) r = std::max(r, std::sqrt(rtree::bg::comparable_distance(at, h.first)));
     if (hits.size() < 2) return false;
     r = r * (1 + 0x1p-30) + 1e-300;
     hits.clear();

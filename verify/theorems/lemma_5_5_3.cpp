@@ -139,14 +139,9 @@ CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
       }
     }
   }
-  details["items"] = in.mesh.triangles.size() * 3;
-  details["angles_at_most_kappa_hat"] = small;
-  details["case_b"] = case_b;
-  details["failures"] = failures;
-  details["undecided"] = undecided;
-  details["below_bound_within_rounding"] = within_rounding;
-  details["rounding_slack_deg"] = kRoundingSlackDeg;
-  details["worst_deficit_within_rounding_deg"] = worst_deficit_deg;
+  details.update({{"items", in.mesh.triangles.size() * 3}, {"angles_at_most_kappa_hat", small}, {"case_b", case_b},
+                  {"failures", failures}, {"undecided", undecided}, {"below_bound_within_rounding", within_rounding},
+                  {"rounding_slack_deg", kRoundingSlackDeg}, {"worst_deficit_within_rounding_deg", worst_deficit_deg}});
   if (!failed_witnesses.empty()) details["failed"] = failed_witnesses;
   r.details = details;
   if (closest_ratio >= 0) r.worst = Json{{"smallest_angle_over_bound", closest_ratio}};

@@ -6,25 +6,16 @@ using namespace chapter7;  // verify/theorems/ch7_support.h
 
 CheckResult lemma_7_0_5(const TheoremInput& in, Check& check) {
   CheckResult r = check.result();
-  Json& details = check.details;
-  details["bound"] = "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha";
-  std::string not_met = triangulation_not_met(in);
-  // A degenerate triangle (minimum angle 0, e.g. a run stopped at the precision floor) makes
-  // (2 cos α)^(∠/α) infinite: the lemma says nothing.
-  const double alpha = not_met.empty() ? minimum_angle(in.mesh) : 0.0;
-  if (not_met.empty() && !(alpha > 0)) not_met = "a minimum angle alpha > 0 (the mesh has a degenerate triangle)";
-  details["applicable"] = not_met.empty();
-  if (!not_met.empty()) {
-    set_not_applicable(r, details, not_met);
-    return r;
-  }
+  check.details["bound"] = "|ln(|e|/|f|)| <= h_alpha angle(ef), h_alpha = ln(2 cos alpha)/alpha";
+  const double alpha = minimum_angle(in.mesh);  // > 0: the row's gate
+  check.details["applicable"] = true;
   const MitchellMeasure m = lemma_7_0_5_measure(in.mesh, alpha);
-  details["alpha_deg"] = constants::deg(alpha);
-  details["h_alpha"] = constants::h_alpha(alpha);
-  details["items"] = m.pairs;
-  details["failures"] = m.fails;
-  details["within_rounding"] = m.within_rounding;
-  details["log_slack"] = kLogSlack;
+  check.details["alpha_deg"] = constants::deg(alpha);
+  check.details["h_alpha"] = constants::h_alpha(alpha);
+  check.details["items"] = m.pairs;
+  check.details["failures"] = m.fails;
+  check.details["within_rounding"] = m.within_rounding;
+  check.details["log_slack"] = kLogSlack;
   if (m.vertex != kNoIndex) {
     r.worst = Json{{"log_ratio_over_bound", m.worst_ratio},
                    {"length_ratio", m.length_ratio},
@@ -35,11 +26,11 @@ CheckResult lemma_7_0_5(const TheoremInput& in, Check& check) {
                      {"f_to", vertex_json(in.mesh, m.f_end)}};
   }
   if (m.fails > 0) {
-    details["first_failure"] = Json{{"vertex", vertex_json(in.mesh, m.fail_vertex)},
+    check.details["first_failure"] = Json{{"vertex", vertex_json(in.mesh, m.fail_vertex)},
                                     {"e_to", vertex_json(in.mesh, m.fail_e)},
                                     {"f_to", vertex_json(in.mesh, m.fail_f)}};
   }
-  r.details = details;
+  r.details = check.details;
   set_decided(r, m.fails, 0);
   char buf[220];
   std::snprintf(buf, sizeof buf,

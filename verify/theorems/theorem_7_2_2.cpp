@@ -4,33 +4,15 @@ namespace drlab::verify {
 
 using namespace chapter7;  // verify/theorems/ch7_support.h
 
-// ---- Theorem 7.2.2 -------------------------------------------------------------------------
-
-// Per half-edge (p, m) of every edge pq (both directions): int_p^m 1/lfs_T <= min{(18), (19)}
+// Theorem 7.2.2, per half-edge (p, m) of every edge pq (both directions): int_p^m 1/lfs_T <= min{(18), (19)}
 // at T's minimum angle alpha. Hypotheses: T a triangulation, maximal (Chapter VII's standing
 // assumption, used by Lemma 7.2.1: every triangle at p is one of p's fan, and nothing lies
 // outside the triangulated region).
-constexpr std::size_t kMaxCells722 = 1 << 12;
-
 CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
   CheckResult r = check.result();
   Json& details = check.details;
   details["bound"] = "min{(18), (19)} (verify/hypotheses/constants.h whirl_bound_18/19)";
-  std::string not_met = triangulation_not_met(in);
-  std::unique_ptr<MeshTopology> topo;
-  if (not_met.empty()) {
-    topo = std::make_unique<MeshTopology>(in.mesh);
-    not_met = maximality_not_met(in.mesh, *topo);
-  }
-  if (not_met.empty() && !(minimum_angle(in.mesh) > 0)) {
-    not_met = "a minimum angle alpha > 0 (the mesh has a degenerate triangle)";
-  }
-  details["applicable"] = not_met.empty();
-  if (!not_met.empty()) {
-    // The measurement is the expensive part and says nothing here: not run.
-    set_not_applicable(r, details, not_met);
-    return r;
-  }
+  details["applicable"] = true;
   const double alpha = minimum_angle(in.mesh);
   const BoundInterval B = widen(&whirl_bound, alpha);
   details["alpha_deg"] = constants::deg(alpha);
@@ -60,7 +42,8 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
         ++unchecked;
         continue;
       }
-      const EdgeIntegral I = integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, kMaxCells722);
+      constexpr std::size_t kMaxCells = 1 << 12;  // per half-edge: its upper end is what is bounded
+      const EdgeIntegral I = integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, kMaxCells);
       ++items;
       queries += I.queries;
       const bool fail = I.lo > B.hi, holds = I.hi <= B.lo;
@@ -100,13 +83,8 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
                    {"integral_over_bound", worst.I.hi / whirl_bound(alpha)}};
     r.witness = Json{{"p", vertex_json(in.mesh, worst.p)}, {"q", vertex_json(in.mesh, worst.q)}};
   }
-  details["items"] = items;
-  details["failures"] = fails;
-  details["undecided"] = undecided;
-  details["unchecked_time_budget"] = unchecked;
-  details["lfs_queries"] = queries;
-  details["alpha_slack_relative"] = kAlphaSlack;
-  details["bound_slack_relative"] = kBoundSlack;
+  details.update({{"items", items}, {"failures", fails}, {"undecided", undecided}, {"unchecked_time_budget", unchecked},
+                  {"lfs_queries", queries}, {"alpha_slack_relative", kAlphaSlack}, {"bound_slack_relative", kBoundSlack}});
   if (!failed.empty()) details["failed"] = failed;
   r.details = details;
   set_decided(r, fails, undecided);

@@ -4,25 +4,20 @@ namespace drlab::verify {
 
 using namespace chapter7;  // verify/theorems/ch7_support.h
 
+// The cells one spoke's certified integral may refine into (its lower end is what is bounded).
 constexpr std::size_t kMaxCells732 = 1 << 15;
 
+// Theorem 7.3.2, the lower bound: on the spiral mesh on n (Figure 31, alpha = pi/n) the spokes
+// (p, q_i), i <= n/2, carry int 1/lfs_T of order (1/alpha) ln(1/alpha), so Theorem 7.2.2's
+// upper bound is tight up to a constant; both the theorem's bound and the proof's (23) are
+// checked per spoke, each on a certified enclosure of the integral.
 CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
   CheckResult r = check.result();
   Json& details = check.details;
   details["bound"] = "max{(1 - eps_n) ln 2 (1/alpha) ln(1/alpha), (h_alpha - 5) ln(1/alpha)}; eps_n = "
                      "max{10 pi/(n ln 2), -2 log2 cos(pi/n)}, the smallest eps with N(eps) <= n";
-  std::string not_met = triangulation_not_met(in);
-  Spiral s;
-  if (not_met.empty()) {
-    s = recognise_spiral(in.mesh);
-    not_met = s.not_met;
-  }
-  if (not_met.empty() && s.n < 10) not_met = "n >= 10 (the proof's N >= 10, so that h_alpha >= 2)";
-  details["applicable"] = not_met.empty();
-  if (!not_met.empty()) {
-    set_not_applicable(r, details, not_met);
-    return r;
-  }
+  const Spiral s = recognise_spiral(in.mesh);  // the spiral mesh on n >= 10: the row's gate
+  details["applicable"] = true;
   const SpiralBounds sb = spiral_lower_bounds(s.n);
   const double alpha = sb.alpha, h = sb.h_alpha, eps_n = sb.eps_n, scale = sb.scale;
   const double b_thm = sb.theorem, b_23 = sb.proof_23;
@@ -86,13 +81,8 @@ CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
   }
   min_lo = *std::min_element(lo_of.begin(), lo_of.end());
   min_hi = hi_of[min_i];
-  details["items"] = items;
-  details["failures_theorem"] = fails_thm;
-  details["failures_23"] = fails_23;
-  details["undecided"] = undecided;
-  details["lfs_queries"] = queries;
-  details["bound_slack_relative"] = kBoundSlack;
-  details["spokes"] = spokes;
+  details.update({{"items", items}, {"failures_theorem", fails_thm}, {"failures_23", fails_23}, {"undecided", undecided},
+                  {"lfs_queries", queries}, {"bound_slack_relative", kBoundSlack}, {"spokes", spokes}});
   r.worst = Json{{"spoke", min_i}, {"integral_lo", min_lo}, {"integral_hi", min_hi}, {"bound_theorem", b_thm},
                  {"bound_23", b_23}, {"integral_over_ln2_inv_alpha_ln_inv_alpha", min_lo / scale}};
   r.witness = Json{{"p", vertex_json(in.mesh, s.p)}, {"q_i", vertex_json(in.mesh, s.q[min_i])}, {"i", min_i}};

@@ -21,10 +21,6 @@
 
 namespace drlab::verify {
 
-CheckResult lemma_7_0_5(const TheoremInput& in, Check& check);
-CheckResult theorem_7_2_2(const TheoremInput& in, Check& check);
-CheckResult theorem_7_3_2(const TheoremInput& in, Check& check);
-
 
 // Lemma 7.0.5's measurement for a given alpha (the check passes T's minimum angle; tests pass
 // a larger one to see it fail): over every pair of edges at a vertex, the angle between them

@@ -1,5 +1,5 @@
 // The theorem checks about a finished mesh's size and its angle range (issue #11, "Output
-// theorems"), registered in verify/theorems/theorems.cpp's table:
+// theorems"), declared with the others in verify/theorems/output_checks.h:
 //   corollary-2.5.7         |P' \ P| <= 2(2(β + C₁) + 3)²/π ∫_Ω lfs⁻²  (Ruppert's algorithm, --kappa)
 //   corollary-5.6.1-counts  |P_m| <= 1.02(μ + 1) ∫_S lfs⁻¹ (7) and |P_t| <= (2μ + 3)²/π ∫_Ω lfs⁻² (8)
 //   corollary-5.6.1-angles  every angle in [α, max{π − 2κ̂, π − 2 arcsin((√3 − 1)/2)}]
@@ -17,14 +17,6 @@
 #include "verify/theorems/theorems.h"
 
 namespace drlab::verify {
-
-CheckResult corollary_2_5_7(const TheoremInput& in, Check& check);
-CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check);
-CheckResult corollary_5_6_1_angles(const TheoremInput& in, Check& check);
-CheckResult corollary_5_5_4(const TheoremInput& in, Check& check);
-CheckResult mitchell_11(const TheoremInput& in, Check& check);
-CheckResult corollary_5_7_3_optimality(const TheoremInput& in, Check& check);
-CheckResult section_7_4_optimality(const TheoremInput& in, Check& check);
 
 // The Steiner points of a mesh: vertices that are not input points, split into those on an
 // input segment (the midpoints, P_m, of Corollary 5.6.1) and the others (circumcenters, P_t).
