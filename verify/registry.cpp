@@ -63,10 +63,12 @@ Hypothesis decided_by(std::string name, std::string requires_, std::function<std
     Decision d;
     d.where = where_not(c);
     d.holds = d.where.empty();
-    // "maximal (an open boundary)" says where as "an open boundary": the requirement is the row's.
-    const std::string head = req + " (";
-    if (d.where.size() > head.size() && d.where.compare(0, head.size(), head) == 0 && d.where.back() == ')') {
-      d.where = d.where.substr(head.size(), d.where.size() - head.size() - 1);
+    // "maximal (an open boundary)" is the requirement as reported, and says where as "an open
+    // boundary".
+    const std::size_t open = d.where.find(" (");
+    if (d.where.rfind(req, 0) == 0 && open != std::string::npos && d.where.back() == ')') {
+      d.requires_ = d.where;
+      d.where = d.where.substr(open + 2, d.where.size() - open - 3);
     }
     return d;
   };
@@ -82,7 +84,8 @@ Hypothesis ch7_triangulation() {
 // (2 cos α)^(∠/α) infinite: Chapter VII's bounds say nothing.
 Hypothesis ch7_alpha_positive() {
   return decided_by("mesh: alpha > 0", "a minimum angle alpha > 0", [](const CheckContext& c) {
-    return minimum_angle(c.mesh) > 0 ? std::string() : std::string("the mesh has a degenerate triangle");
+    return minimum_angle(c.mesh) > 0 ? std::string()
+                                     : std::string("a minimum angle alpha > 0 (the mesh has a degenerate triangle)");
   });
 }
 Hypothesis ch7_maximal() {

@@ -237,18 +237,25 @@ Hypothesis kappa_known(std::string requires_) {
 
 Hypothesis kappa_hat_known(std::string requires_) {
   return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
-            if (c.options.kappa_hat_deg) return Decision{};
-            return fails("no kappa-hat: not in run.json, and --kappa-hat not given");
+            if (!c.options.kappa_hat_deg) return fails("no kappa-hat: not in run.json, and --kappa-hat not given");
+            Decision d;
+            d.details["kappa_hat_deg"] = *c.options.kappa_hat_deg;
+            return d;
           }};
 }
 
 Hypothesis kappa_hat_at_most_limit(std::string requires_) {
   return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
             if (!c.options.kappa_hat_deg) return fails("no kappa-hat");
-            if (constants::rad(*c.options.kappa_hat_deg) <= std::asin(std::pow(2.0, -7.0 / 6.0))) return Decision{};
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "kappa-hat = %.6g degrees", *c.options.kappa_hat_deg);
-            return fails(buf, Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}});
+            const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+            Decision d;
+            if (constants::rad(*c.options.kappa_hat_deg) > limit) {
+              char buf[96];
+              std::snprintf(buf, sizeof buf, "kappa-hat = %.6g degrees", *c.options.kappa_hat_deg);
+              d = fails(buf, Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}});
+            }
+            d.details = Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}, {"kappa_hat_max_deg", constants::deg(limit)}};
+            return d;
           }};
 }
 
@@ -334,8 +341,11 @@ Hypothesis input_assumption(std::string assumption, bool measure_when_unmet) {
 
 Hypothesis theta_star_defined(std::string requires_) {
   return {"theta*", std::move(requires_), [](const CheckContext& c) {
-            if (!c.assumptions.get().at("theta_star_deg").is_null()) return Decision{};
-            return fails("no two input segments share an endpoint");
+            const Json& theta = c.assumptions.get().at("theta_star_deg");
+            if (theta.is_null()) return fails("no two input segments share an endpoint");
+            Decision d;
+            d.details["theta_star_deg"] = theta;
+            return d;
           }};
 }
 

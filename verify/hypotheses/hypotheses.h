@@ -125,7 +125,7 @@ Hypothesis replay_true();
 // The run's engine is one of `engines` (run.json's engine, or --engine); `report` puts the
 // engine in the check's details.
 Hypothesis engine_in(std::vector<std::string> engines, std::string requires_, bool report = false);
-// The run's κ (--kappa or run.json) / κ̂ (--kappa-hat or run.json) is known.
+// The run's κ (--kappa or run.json) / κ̂ (--kappa-hat or run.json) is known (κ̂ reported in details).
 Hypothesis kappa_known(std::string requires_);
 Hypothesis kappa_hat_known(std::string requires_);
 // κ̂ <= arcsin 2^(-7/6) (about 26.45°), with the value reported in details.
@@ -147,7 +147,7 @@ Hypothesis augmented_absent(std::string requires_);
 // ---- the input (verify/hypotheses/assumptions.h, decided exactly) ----------------------------
 // One of the thesis's input assumptions ("Assumption 5.4.1"); witness the first failing part.
 Hypothesis input_assumption(std::string assumption, bool measure_when_unmet = false);
-// The input has an angle between segments (θ* defined).
+// The input has an angle between segments (θ* defined; its value in details.theta_star_deg).
 Hypothesis theta_star_defined(std::string requires_ = "an input angle (theta*)");
 // θ* >= 90°.
 Hypothesis non_acute_input();

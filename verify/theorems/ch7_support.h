@@ -58,8 +58,8 @@ inline double corner_angle(const Point2& r, const Point2& p, const Point2& q) { 
 // complex check: a simplicial complex of counter-clockwise triangles covering the domain).
 inline std::string triangulation_not_met(const Report& basic, const TriMesh& mesh) {
   const CheckResult* c = basic.find("complex");
-  if (c == nullptr || !c->passed) return "the complex check failed";
-  if (mesh.triangles.empty()) return "no triangles";
+  if (c == nullptr || !c->passed) return "T is a triangulation (the complex check failed)";
+  if (mesh.triangles.empty()) return "T is a triangulation (no triangles)";
   return "";
 }
 
