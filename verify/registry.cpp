@@ -105,6 +105,17 @@ Hypothesis ch7_spiral_n_at_least_10() {
   });
 }
 
+// Definition 5.3.1's circumcenter sequences (Lemma 5.3.3, Corollary 5.3.4): empty circumcircles,
+// and the angle below which the run's quality test splits known and under 30 degrees.
+std::vector<Hypothesis> circumcenter_sequences() {
+  return {H::engine_in({"ruppert", "ruppert-shells", "adaptive", "adaptive-shells"},
+                       "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, "
+                       "adaptive-shells)",
+                       true),
+          H::quality_angle_known("the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
+          H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")};
+}
+
 std::vector<Hypothesis> join(std::vector<Hypothesis> a, std::vector<Hypothesis> b) {
   for (auto& h : b) a.push_back(std::move(h));
   return a;
@@ -319,24 +330,14 @@ std::vector<CheckRow> build() {
   event("lemma-5.3.3", "Lemma 5.3.3",
         "along every circumcenter sequence: r_{i-1} < 2 r_i sin kappa-hat, and |b_{l-1} - b_i|, "
         "|b_{l-1} - a_i| < r_{l-1} / (1 - 2 sin kappa-hat)",
-        {H::engine_in({"ruppert", "ruppert-shells", "adaptive", "adaptive-shells"},
-                      "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, "
-                      "adaptive-shells)",
-                      true),
-         H::quality_angle_known("the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
-         H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
+        circumcenter_sequences(),
         "r_{i-1} / (2 r_i sin kappa-hat); |b_{l-1} - b_i| (1 - 2 sin kappa-hat) / r_{l-1}", "1",
         "verify/events/lemma_5_3_3.cpp", &per_event::lemma_5_3_3);
   event("corollary-5.3.4", "Corollary 5.3.4",
         "a midpoint p (radius r_p) of a segment split because a circumcenter b_{l-1} yielded: along "
         "b_{l-1}'s maximal circumcenter sequence r_i < (2 sin kappa-hat)^(l-1-i) sqrt2 r_p, |p - b_i|, "
         "|p - a_i| <= eta r_p",
-        {H::engine_in({"ruppert", "ruppert-shells", "adaptive", "adaptive-shells"},
-                      "a Delaunay refinement engine with empty circumcircles (ruppert, ruppert-shells, adaptive, "
-                      "adaptive-shells)",
-                      true),
-         H::quality_angle_known("the run's kappa or kappa-hat (run.json, --kappa or --kappa-hat)"),
-         H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")},
+        circumcenter_sequences(),
         "r_{l-1} / (sqrt2 r_p); r_i / ((2 sin kappa-hat)^(l-1-i) sqrt2 r_p); |p - b_i| / r_p", "1; 1; eta",
         "verify/events/corollary_5_3_4.cpp", &per_event::corollary_5_3_4);
   event("lemma-2.5.4", "Lemma 2.5.4",
