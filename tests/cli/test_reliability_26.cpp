@@ -256,6 +256,59 @@ TEST_F(Reliability, ReplayRefusesATypeConfusedFieldWithFileAndLine) {
   EXPECT_NE(r.out.find("bad.jsonl:1: field \"y\" is a array, not a number"), std::string::npos) << r.out;
 }
 
+// Requirement 3: verify --events with another input's log is exit 2 naming the line where the
+// log stops matching the input (it was exit 3, unordered_map::at: the log's split points took
+// the ids of input points the replay held segments for).
+TEST_F(Reliability, VerifyRefusesAnotherInputsEventLogNamingTheLine) {
+  const fs::path examples = fs::path(DRLAB_SOURCE_DIR) / "examples";
+  for (const char* name : {"l-shape", "square-with-hole"}) {
+    ASSERT_EQ(sh(drlab() + " mesh " + q(examples / (std::string(name) + ".poly")) +
+                 " --engine ruppert --min-angle 20 --events --quiet --out " + q(dir_ / name))
+                  .status,
+              0);
+  }
+  const auto lines_of = [](const fs::path& p) {
+    std::vector<std::string> out;
+    std::ifstream in(p);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const std::vector<std::string> own = lines_of(dir_ / "l-shape" / "events.jsonl");
+  const std::vector<std::string> other = lines_of(dir_ / "square-with-hole" / "events.jsonl");
+  // Both inputs have 8 points: the first input event whose point differs is the line named.
+  std::size_t differ = 0;
+  while (differ < 8 && read_json_line(own[differ]).at("x") == read_json_line(other[differ]).at("x") &&
+         read_json_line(own[differ]).at("y") == read_json_line(other[differ]).at("y")) {
+    ++differ;
+  }
+  ASSERT_LT(differ, 8u);
+  const std::string verify_l = drlab() + " verify " + q(dir_ / "l-shape" / "domain.poly") + " " +
+                               q(dir_ / "l-shape" / "mesh") + " --run " + q(dir_ / "l-shape" / "run.json") + " --events ";
+  Result r = sh(verify_l + q(dir_ / "square-with-hole" / "events.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("events.jsonl:" + std::to_string(differ + 1) + ": input point " + std::to_string(differ)),
+            std::string::npos)
+      << r.out;
+  // The case that was exit 3: the L-shape's first 4 input points, then splits that give the ids
+  // 4 and 5 to points of the L-shape's segment 2-3 and a circumcenter in the disc of its 3-4.
+  std::ofstream log(dir_ / "four.jsonl", std::ios::binary);
+  for (std::size_t k = 0; k < 4; ++k) log << own[k] << '\n';
+  log << R"({"step":4,"kind":"midpoint","id":4,"x":1.5,"y":1,"input_segment":2,"subsegment":[2,3],"radius":0.5,"cause":"encroached","encroached_by":0,"nearest":3,"nearest_distance":0.5})"
+      << '\n'
+      << R"({"step":5,"kind":"midpoint","id":5,"x":1.25,"y":1,"input_segment":2,"subsegment":[4,3],"radius":0.25,"cause":"encroached","encroached_by":0,"nearest":3,"nearest_distance":0.25})"
+      << '\n'
+      << R"({"step":6,"kind":"circumcenter","id":6,"x":1.5,"y":1,"triangle":[0,1,2],"circumradius":1,"short_edge":[0,1],"min_angle_deg":10,"encroached":[],"nearest":4,"nearest_distance":0})"
+      << '\n';
+  log.close();
+  r = sh(verify_l + q(dir_ / "four.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("four.jsonl:5: the log has 4 input point(s) and the input 8"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  // The run's own log still verifies.
+  r = sh(verify_l + q(dir_ / "l-shape" / "events.jsonl"));
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
 // Requirement 3: a FIFO as an input is refused at once, whatever the command (it blocked mesh
 // --time-limit 2, info, lfs and verify --events forever). The commands run under `timeout` so
 // that a regression fails the test instead of hanging it.

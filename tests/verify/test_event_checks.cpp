@@ -295,6 +295,89 @@ TEST(EventReplay, AMalformedLineIsAnInputErrorNamingTheLine) {
   }
 }
 
+// Issue 26: a log of another input. Its input section has 4 of the L-shape's 8 points, so its
+// split points take the ids 4, 5 of the L-shape's input points: the split of [2, 3] made the
+// piece [4, 3], the L-shape's segment 3-4, and the replay lost track of that segment's entry
+// (a circumcenter in its disc then ended drlab verify by unordered_map::at, exit 3). The
+// replay now stops at the input section, one `ids` defect naming the line, and says why.
+Pslg l_shape() {
+  Pslg g;
+  g.points = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}, {0.25, 0.25}, {0.75, 0.5}};
+  for (Index i = 0; i < 6; ++i) g.segments.push_back({i, (i + 1) % 6, 0});
+  g.segments.push_back({6, 7, 0});
+  g.first_index = 0;
+  return g;
+}
+std::string other_inputs_log(const Pslg& g, std::size_t input_points) {
+  std::vector<json> lines;
+  std::uint64_t step = 0;
+  for (Index i = 0; i < input_points; ++i) {
+    lines.push_back({{"step", step++}, {"kind", "input"}, {"id", i}, {"x", g.points[i].x}, {"y", g.points[i].y}});
+  }
+  const auto id = [&] { return static_cast<Index>(step); };
+  lines.push_back({{"step", step}, {"kind", "midpoint"}, {"id", id()}, {"x", 1.5}, {"y", 1.0}, {"input_segment", 2},
+                   {"subsegment", {2, 3}}, {"radius", 0.5}, {"cause", "encroached"}, {"encroached_by", 0},
+                   {"nearest", 3}, {"nearest_distance", 0.5}});
+  ++step;
+  lines.push_back({{"step", step}, {"kind", "midpoint"}, {"id", id()}, {"x", 1.25}, {"y", 1.0}, {"input_segment", 2},
+                   {"subsegment", {id() - 1, 3}}, {"radius", 0.25}, {"cause", "encroached"}, {"encroached_by", 0},
+                   {"nearest", 3}, {"nearest_distance", 0.25}});
+  ++step;
+  lines.push_back({{"step", step}, {"kind", "circumcenter"}, {"id", id()}, {"x", 1.5}, {"y", 1.0}, {"triangle", {0, 1, 2}},
+                   {"circumradius", 1.0}, {"short_edge", {0, 1}}, {"min_angle_deg", 10.0}, {"encroached", json::array()},
+                   {"nearest", 3}, {"nearest_distance", 0.5}});
+  std::string s;
+  for (const json& j : lines) s += j.dump() + "\n";
+  return s;
+}
+
+TEST(EventReplay, ALogOfAnotherInputIsAMismatchOfItsInputSectionNotAnException) {
+  const Pslg g = l_shape();
+  const EventLog log = drlab::verify::parse_event_log(other_inputs_log(g, 4), "other.jsonl");
+  const auto m = drlab::verify::input_section_mismatch(log, g);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->line, 5);  // the first event after the log's 4 input points
+  EXPECT_NE(m->message.find("input point 4"), std::string::npos) << m->message;
+  TriMesh mesh;
+  mesh.points = g.points;
+  mesh.first_index = 0;
+  Options o;
+  o.engine = "ruppert";
+  drlab::verify::EventReplay r;
+  ASSERT_NO_THROW(r = drlab::verify::replay_event_log(g, mesh, log, o));
+  EXPECT_FALSE(r.complete);
+  EXPECT_FALSE(r.check.passed);
+  // The ids defect, and the final point set undecided (the replay stopped).
+  EXPECT_EQ(failed_parts(r.check), (std::vector<std::string>{"ids", "final_set"}));
+  // The log of the same run with all 8 input points matches its input section.
+  const EventLog whole = drlab::verify::parse_event_log(other_inputs_log(g, 8), "whole.jsonl");
+  EXPECT_FALSE(drlab::verify::input_section_mismatch(whole, g).has_value());
+}
+
+TEST(EventReplay, TheInputSectionMustBeTheInputsPointsInOrderAndNothingMore) {
+  const Pslg g = unit_square();
+  const std::string good = corner_run(1).text();
+  const auto mismatch_line = [&](const std::string& text) {
+    const auto m = drlab::verify::input_section_mismatch(drlab::verify::parse_event_log(text, "t.jsonl"), g);
+    return m ? m->line : -1;
+  };
+  EXPECT_EQ(mismatch_line(good), -1);
+  // Another point's coordinates at the third input event.
+  HandRun moved = corner_run(1);
+  moved.lines[2]["x"] = 0.5;
+  EXPECT_EQ(mismatch_line(moved.text()), 3);
+  // An input event after the input's four points.
+  HandRun extra = corner_run(1);
+  extra.lines.push_back({{"step", extra.lines.size()}, {"kind", "input"}, {"id", extra.lines.size() - 1}, {"x", 0.5}, {"y", 0.5}});
+  EXPECT_EQ(mismatch_line(extra.text()), static_cast<int>(extra.lines.size()));
+  // A log that ends inside the input section (not cut by its budget).
+  HandRun short_log = corner_run(1);
+  short_log.lines.resize(2);
+  EXPECT_EQ(mismatch_line(short_log.text()), 2);
+  // ... and one that its size budget cut there: complete as far as it goes.
+  EXPECT_EQ(mismatch_line(short_log.text() + "{\"truncated\":true,\"reason\":\"event-log budget\"}\n"), -1);
+}
+
 // Theorem 6.2.3 on the same hand-made halvings read as a miller run (midpoint splits): the
 // creeping midpoint breaks its second case, lfs(p) <= mu |p - q| for the nearest visible q,
 // which is (0, 0) on p's own segment; with section 6.1's off-center points in the log the

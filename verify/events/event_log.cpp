@@ -9,6 +9,7 @@
 
 #include "engine/core/diagnostics.h"
 #include "engine/core/event_log_reader.h"
+#include "engine/core/io.h"
 
 namespace drlab::verify {
 
@@ -185,6 +186,48 @@ EventLog parse_event_log(const std::string& text, const std::string& name) {
   }
   if (!problems.empty()) throw InputError(std::move(problems));
   return log;
+}
+
+std::optional<LogMismatch> input_section_mismatch(const EventLog& log, const Pslg& input) {
+  const std::size_t n = input.points.size();
+  const auto at = [](const Point2& p) {
+    std::string s(1, '(');  // appended: GCC 12's -Wrestrict misfires on "(" + std::string
+    s.append(format_double(p.x)).append(", ").append(format_double(p.y)).append(1, ')');
+    return s;
+  };
+  // The input point with 0-based id v, as the input file numbers it.
+  const auto named = [&](std::size_t v) {
+    return "input point " + std::to_string(v) + " (number " + std::to_string(static_cast<long long>(v) + input.first_index) +
+           " in the input)";
+  };
+  const std::string another = " -- the log is not of a run on this input";
+  for (std::size_t k = 0; k < log.events.size(); ++k) {
+    const LoggedEvent& e = log.events[k];
+    if (k < n && e.kind != LoggedKind::Input) {
+      return LogMismatch{e.line, "the log has " + std::to_string(k) + " input point(s) and the input " +
+                                     std::to_string(n) + ": event " + std::to_string(k) + " is a '" + to_string(e.kind) +
+                                     "' where " + named(k) + " should be" + another};
+    }
+    if (k < n && e.id != k) {
+      return LogMismatch{e.line, "an input event with id " + std::to_string(e.id) + " where " + named(k) + " should be" +
+                                     another};
+    }
+    if (k < n && !(e.p == input.points[k])) {
+      return LogMismatch{e.line, named(k) + " is logged at " + at(e.p) + " but is at " + at(input.points[k]) +
+                                     " in the input" + another};
+    }
+    if (k >= n && e.kind == LoggedKind::Input) {
+      return LogMismatch{e.line, "an input event (id " + std::to_string(e.id) + ") after the input's " +
+                                     std::to_string(n) + " points: the log has more input points than the input" +
+                                     another};
+    }
+  }
+  if (log.events.size() < n && !log.truncated) {
+    return LogMismatch{log.events.empty() ? 0 : log.events.back().line,
+                       "the log ends after " + std::to_string(log.events.size()) + " event(s), before " +
+                           named(log.events.size()) + another};
+  }
+  return std::nullopt;
 }
 
 EventLog read_event_log(const std::string& path) {

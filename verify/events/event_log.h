@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,6 +65,20 @@ struct EventLog {
   std::vector<LoggedEvent> events;
   bool truncated = false;  // the size budget cut it (docs/events.md, "Size budget")
 };
+
+// Where the log disagrees with the input it is replayed against (`input`: the PSLG the run
+// meshed, DIR/domain.poly). A run's log opens with one `input` event per input point -- ids
+// 0 .. n-1, at the input's coordinates, in order -- and has no `input` event after them; every
+// later id is then a new point. A log of another input breaks this (fewer or more input points,
+// other coordinates), and its later ids alias the input's points: the replay's subsegments
+// (the input's segments, between input point ids) would be split at points that are not theirs.
+// nullopt when the log agrees (a log cut by its size budget inside the section agrees as far as
+// it goes). `line` is the log line of the first disagreement (0: the log is empty).
+struct LogMismatch {
+  int line = 0;
+  std::string message;
+};
+std::optional<LogMismatch> input_section_mismatch(const EventLog& log, const Pslg& input);
 
 // Reads `path`. Throws InputError (engine/core/diagnostics.h) naming the file and line of
 // every malformed line (not JSON, a missing or mistyped field, an unknown kind or cause, a

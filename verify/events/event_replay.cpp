@@ -100,10 +100,16 @@ class Replayer {
     BBox box;  // its entry in sub_tree_
   };
   Point2 input_point_coords(Index v) const { return v < in_.points.size() ? in_.points[v] : Point2{}; }
+  // The map and the R-tree hold the same keys, always: a subsegment that is already current is
+  // replaced in both (on a log that matches its input, input_section_mismatch, the ids of a
+  // split are fresh and this never happens; an entry left in the tree without its map entry was
+  // issue 26's unordered_map::at, exit 3, on another input's log).
   void add_sub(Index a, Index b, int segment, const Point2& pa, const Point2& pb) {
+    const std::uint64_t key = edge_key(a, b);
+    if (subs_.count(key) > 0) remove_sub(key);
     const BBox box = disc_box(pa, pb);
-    subs_[edge_key(a, b)] = Sub{a, b, segment, box};
-    sub_tree_.insert(SubValue{box, edge_key(a, b)});
+    subs_[key] = Sub{a, b, segment, box};
+    sub_tree_.insert(SubValue{box, key});
   }
   void remove_sub(std::uint64_t key) {
     const auto it = subs_.find(key);
@@ -121,7 +127,9 @@ class Replayer {
     std::vector<SubValue> hits;
     sub_tree_.query(bgi::intersects(BPoint(p.x, p.y)), std::back_inserter(hits));
     for (const SubValue& h : hits) {
-      const Sub& s = subs_.at(h.second);
+      const auto it = subs_.find(h.second);
+      if (it == subs_.end()) continue;  // cannot happen (add_sub keeps both in step); never an exception
+      const Sub& s = it->second;
       if (s.a >= r_.points.size() || s.b >= r_.points.size()) continue;  // an input segment's point not yet logged
       if (encroaches(r_.points[s.a], r_.points[s.b], p)) out.push_back(h.second);
     }
@@ -238,6 +246,13 @@ EventReplay Replayer::run() {
   const auto& events = log_.events;
   r_.events.resize(events.size());
   bool stopped = false;
+  // A log of another input (its input section is not this input's points): its later ids name
+  // other points than the replay's, so nothing of it is decidable here. (drlab verify refuses
+  // such a log before the replay, exit 2: verify/report/verify_cli.cpp.)
+  if (const auto m = input_section_mismatch(log_, in_)) {
+    ids.add([&] { return json{{"line", m->line}, {"problem", m->message}}; });
+    stopped = true;
+  }
   for (std::size_t i = 0; i < events.size() && !stopped; ++i) {
     const LoggedEvent& e = events[i];
     ReplayedEvent& out = r_.events[i];
@@ -251,15 +266,7 @@ EventReplay Replayer::run() {
       stopped = true;  // the ids no longer name the replay's points: nothing further is decidable
       break;
     }
-    if (e.kind == LoggedKind::Input) {
-      if (e.id >= in_.points.size() || !(in_.points[e.id] == e.p)) {
-        ids.add([&] {
-          json w = event_json(e);
-          w["problem"] = e.id >= in_.points.size() ? "no such input point" : "not the input point's coordinates";
-          return w;
-        });
-      }
-    } else {
+    if (e.kind != LoggedKind::Input) {  // the input section was checked above
       // Every point the algorithm commits or attempts: its nearest committed predecessor.
       std::tie(out.nearest, out.nearest_d2) = nearest(e.p, [](Index) { return true; }, outward::kInf);
       if (committed && e.nearest != kNoIndex) {

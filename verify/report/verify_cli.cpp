@@ -72,6 +72,13 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
     }
     if (!events_jsonl.empty()) {
       events = read_event_log(events_jsonl);
+      // A log of another run's input is not this mesh's record: exit 2 naming the line where
+      // it stops matching the input (issue 26), not a replay whose every claim is off.
+      if (const auto m = input_section_mismatch(events, input)) {
+        Diagnostics d;
+        d.add(events_jsonl, m->line, m->message + " (" + input_poly + ")");
+        throw InputError(std::move(d));
+      }
       opts.events = &events;
     }
   } catch (const InputError& e) {
