@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/diagnostics.h"
+#include "engine/engines/domain.h"
 #include "verify/registry.h"
 #include "verify/theorems/theorems.h"
 #include "verify/report/verify_cli.h"
@@ -152,7 +153,14 @@ void add_verify_command(CLI::App& app, Runner& run) {
     const bool out_given = out_option->count() > 0;
     if (!args->reproducer.empty()) {
       if (out_given) check_output_file(args->out);
-      return verify::run_reproducer_command(args->reproducer, args->out, std::cout, std::cerr);
+      // Read through the bounded typed reader (a malformed field: FILE:LINE, exit 2), and its
+      // embedded input validated as drlab mesh validates an input file, at the reproducer's
+      // lines: the exact re-check (a fresh LfsIndex) is defined only on a valid PSLG.
+      const verify::Reproducer r = verify::read_reproducer(args->reproducer);
+      if (Diagnostics problems = engines::input_problems(r.input, r.where); !problems.empty()) {
+        throw InputError(std::move(problems));
+      }
+      return verify::run_reproducer_command(r, args->out, std::cout, std::cerr);
     }
     if (args->input.empty() || args->prefix.empty()) {
       Diagnostics d;

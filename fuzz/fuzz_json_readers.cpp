@@ -5,14 +5,12 @@
 //
 // The input's first byte picks the reader (mod 3); the rest is the file's text. Contract (README,
 // "The contract"): a text either loads or is refused with an InputError whose every problem names
-// the file (the reproducer's re-check may also refuse with std::invalid_argument, as
-// verify/report/reproducer.h documents); never another exception, a crash, a hang or unbounded memory.
+// the file, and a reproducer whose embedded input passes the input checks of drlab mesh
+// (engines::input_problems) is re-checked without an exception; never another exception, a
+// crash, a hang or unbounded memory.
 // Deep nesting (the suite's SIGSEGV), numbers beyond double range (its exit 3) and type-confused
-// fields (replay's exit 3) are what the seeds of fuzz/seeds/fuzz_json_readers/ start from.
-//
-// Known, not this harness's to fix (verify/ is restructured by its own owner): the reproducer
-// re-check lets nlohmann's type errors through on some tampered fields (issue 26). Counted and
-// reported once per process; DRLAB_FUZZ_STRICT=1 makes it a crash like any other.
+// fields (replay's exit 3, the reproducer's raw nlohmann errors) are what the seeds of
+// fuzz/seeds/fuzz_json_readers/ start from.
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -23,6 +21,7 @@
 #include "engine/core/diagnostics.h"
 #include "engine/core/event_log_reader.h"
 #include "engine/core/json_input.h"
+#include "engine/engines/domain.h"
 #include "experiments/suite/suite.h"
 #include "fuzz/fuzz_support.h"
 #include "verify/events/event_log.h"
@@ -87,29 +86,26 @@ void event_logs(const std::string& text) {
 }
 
 void reproducer(const std::string& text) {
-  nlohmann::json j;
+  verify::Reproducer r;
   try {
-    j = parse_json_bounded(text, "reproducer.json");
+    r = verify::parse_reproducer(text, "reproducer.json");
   } catch (const InputError& e) {
     expect_named(e, "reproducer.json", "reproducer");
     return;
   } catch (const std::exception& e) {
-    violated("the bounded JSON parser threw other than InputError", e.what());
+    violated("the reproducer reader threw other than InputError", e.what());
   }
+  // The embedded input validated as drlab verify --reproducer validates it; only a usable one
+  // is re-checked, and the re-check of a reproducer read so refuses nothing.
+  const Diagnostics problems = engines::input_problems(r.input, r.where);
+  for (const Diagnostic& d : problems.items()) {
+    if (d.file != "reproducer.json") violated("reproducer input: a problem that does not name the file", d.str());
+  }
+  if (!problems.empty()) return;
   try {
-    (void)verify::recheck_reproducer(j);
-  } catch (const std::invalid_argument&) {
-  } catch (const InputError&) {
-  } catch (const nlohmann::json::exception& e) {
-    static bool reported = false;
-    const char* strict = std::getenv("DRLAB_FUZZ_STRICT");
-    if (strict != nullptr && std::string(strict) == "1") violated("reproducer re-check: a nlohmann exception", e.what());
-    if (!reported) {
-      std::fprintf(stderr, "drlab fuzz: known violation (issue 26, verify/reproducer.cpp): %s\n", e.what());
-      reported = true;
-    }
+    (void)verify::recheck_reproducer(r);
   } catch (const std::exception& e) {
-    violated("the reproducer re-check threw", e.what());
+    violated("the re-check of a reproducer read and validated threw", e.what());
   }
 }
 

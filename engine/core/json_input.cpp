@@ -4,11 +4,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+#include <vector>
 
 #include "engine/core/io.h"
 
@@ -144,6 +146,181 @@ std::optional<nlohmann::json> try_parse_json_bounded(const std::string& text) {
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   return parse_json_bounded(read_bounded_text(path, what), path);
+}
+
+namespace {
+
+// The scanner of JsonLineLocator: a cursor over valid JSON that counts lines.
+struct Scanner {
+  const std::string& s;
+  std::size_t i = 0;
+  int line = 1;
+  void ws() {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) {
+      if (s[i] == '\n') ++line;
+      ++i;
+    }
+  }
+  std::string str() {
+    std::string out;
+    ++i;  // '"'
+    while (i < s.size() && s[i] != '"') {
+      if (s[i] == '\\') ++i;
+      if (i < s.size()) out += s[i++];
+    }
+    ++i;
+    return out;
+  }
+  void skip() {  // one value; recursion bounded by kMaxJsonDepth (parse_json_bounded ran first)
+    if (i >= s.size()) return;
+    const char c = s[i];
+    if (c == '"') {
+      str();
+    } else if (c == '{' || c == '[') {
+      const char close = c == '{' ? '}' : ']';
+      ++i;
+      while (true) {
+        ws();
+        if (i >= s.size()) return;
+        if (s[i] == close) {
+          ++i;
+          return;
+        }
+        if (c == '{') {
+          str();
+          ws();
+          ++i;
+          ws();
+        }
+        skip();
+        ws();
+        if (i < s.size() && s[i] == ',') ++i;
+      }
+    } else {
+      while (i < s.size() && s[i] != ',' && s[i] != '}' && s[i] != ']' && s[i] != ' ' && s[i] != '\n' &&
+             s[i] != '\r' && s[i] != '\t') {
+        ++i;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+int JsonLineLocator::line_of(const nlohmann::json::json_pointer& ptr) const {
+  std::vector<std::string> tokens;
+  for (nlohmann::json::json_pointer p = ptr; !p.empty(); p = p.parent_pointer()) tokens.push_back(p.back());
+  std::reverse(tokens.begin(), tokens.end());
+  Scanner sc{text_};
+  for (const std::string& t : tokens) {
+    sc.ws();
+    if (sc.i >= sc.s.size()) return 0;
+    if (sc.s[sc.i] == '{') {
+      ++sc.i;
+      while (true) {
+        sc.ws();
+        if (sc.i >= sc.s.size() || sc.s[sc.i] == '}') return 0;
+        const std::string key = sc.str();
+        sc.ws();
+        ++sc.i;  // ':'
+        sc.ws();
+        if (key == t) break;
+        sc.skip();
+        sc.ws();
+        if (sc.i < sc.s.size() && sc.s[sc.i] == ',') ++sc.i;
+      }
+    } else if (sc.s[sc.i] == '[') {
+      ++sc.i;
+      const std::size_t want = std::strtoul(t.c_str(), nullptr, 10);
+      for (std::size_t k = 0; k < want; ++k) {
+        sc.ws();
+        sc.skip();
+        sc.ws();
+        if (sc.i >= sc.s.size() || sc.s[sc.i] != ',') return 0;
+        ++sc.i;
+      }
+      sc.ws();
+    } else {
+      return 0;
+    }
+  }
+  sc.ws();
+  return sc.line;
+}
+
+JsonDocument::JsonDocument(std::string text, std::string name)
+    : text_(std::move(text)), name_(std::move(name)), root_(parse_json_bounded(text_, name_)) {}
+
+JsonDocument JsonDocument::read(const std::string& path, const std::string& what) {
+  return JsonDocument(read_bounded_text(path, what, kMaxInputBytes), path);
+}
+
+int JsonDocument::line_of(const Pointer& p) const {
+  // A missing field: the line of the nearest value that is there.
+  Pointer q = p;
+  while (!q.empty() && !root_.contains(q)) q = q.parent_pointer();
+  return where_.line_of(q);
+}
+
+void JsonDocument::fail(const Pointer& p, const std::string& message) const {
+  refuse(name_, line_of(p), (p.empty() ? std::string("/") : p.to_string()) + ": " + message);
+}
+
+const nlohmann::json& JsonDocument::value(const Pointer& p, const char* wanted) const {
+  // contains() is false, never an exception, for a pointer through a non-container or an
+  // array index that is not a number.
+  if (!root_.contains(p)) fail(p, std::string("missing (") + wanted + " is required)");
+  return root_.at(p);
+}
+
+namespace {
+// "a string \"abc\"": what a field is, for a message (its text cut at 40 bytes).
+std::string shown(const nlohmann::json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 40) + "...";
+  return std::string(v.is_array() || v.is_object() ? "an " : "a ") + v.type_name() + " " + text;
+}
+}  // namespace
+
+const nlohmann::json& JsonDocument::object(const Pointer& p) const {
+  const nlohmann::json& v = value(p, "an object");
+  if (!v.is_object()) fail(p, shown(v) + ", not an object");
+  return v;
+}
+
+const nlohmann::json& JsonDocument::array(const Pointer& p, std::optional<std::size_t> size) const {
+  const std::string wanted = size ? "an array of " + std::to_string(*size) : std::string("an array");
+  const nlohmann::json& v = value(p, wanted.c_str());
+  if (!v.is_array() || (size && v.size() != *size)) fail(p, shown(v) + ", not " + wanted);
+  return v;
+}
+
+std::string JsonDocument::string(const Pointer& p) const {
+  const nlohmann::json& v = value(p, "a string");
+  if (!v.is_string()) fail(p, shown(v) + ", not a string");
+  return v.get<std::string>();
+}
+
+double JsonDocument::number(const Pointer& p) const {
+  const nlohmann::json& v = value(p, "a number");
+  if (!v.is_number()) fail(p, shown(v) + ", not a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) fail(p, "not a finite number");
+  return x;
+}
+
+bool JsonDocument::boolean(const Pointer& p) const {
+  const nlohmann::json& v = value(p, "true or false");
+  if (!v.is_boolean()) fail(p, shown(v) + ", not true or false");
+  return v.get<bool>();
+}
+
+std::uint64_t JsonDocument::count(const Pointer& p) const {
+  const nlohmann::json& v = value(p, "a non-negative integer");
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0)) {
+    fail(p, shown(v) + ", not a non-negative integer");
+  }
+  return v.get<std::uint64_t>();
 }
 
 }  // namespace drlab

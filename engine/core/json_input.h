@@ -46,4 +46,53 @@ std::optional<nlohmann::json> try_parse_json_bounded(const std::string& text);
 // read_bounded_text + parse_json_bounded.
 nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
+// The 1-based line where the value at a JSON pointer starts in `text` (0 when it is not there):
+// a small scanner over JSON already parsed (by parse_json_bounded: so its nesting is bounded), so
+// that a semantic error names a line as a syntax error does. Keeps a reference to `text`.
+class JsonLineLocator {
+ public:
+  explicit JsonLineLocator(const std::string& text) : text_(text) {}
+  [[nodiscard]] int line_of(const nlohmann::json::json_pointer& ptr) const;
+
+ private:
+  const std::string& text_;
+};
+
+// A JSON file read for its fields (a reproducer): bounded as above, and every field read through
+// a typed accessor that takes the field's JSON pointer. A field that is missing or of another
+// type is an InputError naming the file, the line where the value starts (for a missing field,
+// where the nearest enclosing value does), the pointer and what was wanted -- never a nlohmann
+// exception (type_error, out_of_range), which would be an internal error, exit 3.
+class JsonDocument {
+ public:
+  using Pointer = nlohmann::json::json_pointer;
+  // parse_json_bounded(text, name). Throws InputError.
+  JsonDocument(std::string text, std::string name);
+  // read_bounded_text(path, what, kMaxInputBytes) parsed as above.
+  static JsonDocument read(const std::string& path, const std::string& what);
+  JsonDocument(const JsonDocument&) = delete;
+  JsonDocument& operator=(const JsonDocument&) = delete;
+
+  [[nodiscard]] const nlohmann::json& root() const { return root_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] int line_of(const Pointer& p) const;
+  [[noreturn]] void fail(const Pointer& p, const std::string& message) const;
+
+  [[nodiscard]] bool has(const Pointer& p) const { return root_.contains(p); }
+  const nlohmann::json& value(const Pointer& p, const char* wanted) const;  // present, of any type
+  const nlohmann::json& object(const Pointer& p) const;
+  // An array; with `size`, of exactly that many elements.
+  const nlohmann::json& array(const Pointer& p, std::optional<std::size_t> size = std::nullopt) const;
+  std::string string(const Pointer& p) const;
+  double number(const Pointer& p) const;  // a finite number
+  bool boolean(const Pointer& p) const;
+  std::uint64_t count(const Pointer& p) const;  // a non-negative integer
+
+ private:
+  std::string text_;
+  std::string name_;
+  nlohmann::json root_;
+  JsonLineLocator where_{text_};
+};
+
 }  // namespace drlab

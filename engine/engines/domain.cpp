@@ -4,6 +4,7 @@
 
 #include "engine/kernel/hull.h"
 #include "engine/kernel/predicates.h"
+#include "engine/kernel/validate.h"
 #include "engine/mesh/triangulation.h"
 
 namespace drlab::engines {
@@ -79,6 +80,12 @@ DomainCheck check_domain(const Pslg& pslg, const SourceMap& where) {
                    "segments enclose; --domain hull meshes the convex hull of the points)");
   }
   return c;
+}
+
+Diagnostics input_problems(const Pslg& pslg, const SourceMap& where) {
+  Diagnostics problems = kernel::validate_pslg(pslg, where);
+  if (problems.empty()) problems = check_domain(pslg, where).problems;
+  return problems;
 }
 
 }  // namespace drlab::engines

@@ -71,4 +71,10 @@ struct DomainCheck {
 // segments and holes begin with the input's, in order.
 DomainCheck check_domain(const Pslg& pslg, const SourceMap& where);
 
+// The checks drlab mesh applies to the input it reads, for a PSLG read from another kind of file
+// (the input embedded in a reproducer, drlab verify --reproducer): exact validation
+// (kernel::validate_pslg: duplicate points, crossing segments, ...) and, when that passes, a
+// non-empty domain (check_domain), every problem at the lines of `where`. Empty: usable.
+Diagnostics input_problems(const Pslg& pslg, const SourceMap& where);
+
 }  // namespace drlab::engines

@@ -32,113 +32,6 @@ std::string fnv1a_hex(std::string_view bytes) {
 
 namespace {
 
-// The 1-based line where the value at JSON pointer `ptr` starts in `text` (0 when it cannot be
-// found): a small scanner over the already-valid JSON, so that a semantic error names a line as
-// a syntax error does. Strings are skipped with their escapes; nothing else needs decoding.
-class LineLocator {
- public:
-  explicit LineLocator(const std::string& text) : s_(text) {}
-  int line_of(const json::json_pointer& ptr) {
-    std::vector<std::string> tokens;
-    for (json::json_pointer p = ptr; !p.empty(); p = p.parent_pointer()) tokens.push_back(p.back());
-    std::reverse(tokens.begin(), tokens.end());
-    i_ = 0;
-    line_ = 1;
-    for (const std::string& t : tokens) {
-      ws();
-      if (i_ >= s_.size()) return 0;
-      if (s_[i_] == '{') {
-        ++i_;
-        bool found = false;
-        while (true) {
-          ws();
-          if (i_ >= s_.size() || s_[i_] == '}') return 0;
-          const std::string key = str();
-          ws();
-          ++i_;  // ':'
-          ws();
-          if (key == t) {
-            found = true;
-            break;
-          }
-          skip();
-          ws();
-          if (i_ < s_.size() && s_[i_] == ',') ++i_;
-        }
-        if (!found) return 0;
-      } else if (s_[i_] == '[') {
-        ++i_;
-        const std::size_t want = std::strtoul(t.c_str(), nullptr, 10);
-        for (std::size_t k = 0; k < want; ++k) {
-          ws();
-          skip();
-          ws();
-          if (i_ >= s_.size() || s_[i_] != ',') return 0;
-          ++i_;
-        }
-        ws();
-      } else {
-        return 0;
-      }
-    }
-    ws();
-    return line_;
-  }
-
- private:
-  void ws() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t' || s_[i_] == '\n' || s_[i_] == '\r')) {
-      if (s_[i_] == '\n') ++line_;
-      ++i_;
-    }
-  }
-  std::string str() {
-    std::string out;
-    ++i_;  // '"'
-    while (i_ < s_.size() && s_[i_] != '"') {
-      if (s_[i_] == '\\') ++i_;
-      if (i_ < s_.size()) out += s_[i_++];
-    }
-    ++i_;
-    return out;
-  }
-  void skip() {
-    if (i_ >= s_.size()) return;
-    const char c = s_[i_];
-    if (c == '"') {
-      str();
-    } else if (c == '{' || c == '[') {
-      const char close = c == '{' ? '}' : ']';
-      ++i_;
-      while (true) {
-        ws();
-        if (i_ >= s_.size()) return;
-        if (s_[i_] == close) {
-          ++i_;
-          return;
-        }
-        if (c == '{') {
-          str();
-          ws();
-          ++i_;
-          ws();
-        }
-        skip();
-        ws();
-        if (i_ < s_.size() && s_[i_] == ',') ++i_;
-      }
-    } else {
-      while (i_ < s_.size() && s_[i_] != ',' && s_[i_] != '}' && s_[i_] != ']' && s_[i_] != ' ' && s_[i_] != '\n' &&
-             s_[i_] != '\r' && s_[i_] != '\t') {
-        ++i_;
-      }
-    }
-  }
-  const std::string& s_;
-  std::size_t i_ = 0;
-  int line_ = 1;
-};
-
 // Every option a case may give `drlab mesh`, with its JSON type. The grid's values are checked
 // for type here and for range by `drlab mesh` itself (a value it refuses makes that case's
 // outcome `usage-error`, with mesh's message in the case's mesh.stderr).
@@ -571,7 +464,7 @@ class Parser {
   std::string text_;
   const Known& known_;
   bool quick_ = false;
-  LineLocator where_;
+  JsonLineLocator where_;
   Diagnostics diag_;
 };
 

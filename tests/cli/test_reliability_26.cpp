@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -307,6 +308,82 @@ TEST_F(Reliability, VerifyRefusesAnotherInputsEventLogNamingTheLine) {
   // The run's own log still verifies.
   r = sh(verify_l + q(dir_ / "l-shape" / "events.jsonl"));
   EXPECT_EQ(r.status, 0) << r.out;
+}
+
+// Requirement 3: a tampered reproducer is exit 2 naming the reproducer's file and line (it was raw
+// nlohmann text, or no error at all), and its embedded input is validated as an input file.
+// The reproducer is written by hand as make_reproducer writes one: a midpoint p at 2^-12 of the
+// unit square's bottom side, where lfs(p) is about 1, against 2.5 times the half-length 2^-12.
+TEST_F(Reliability, ATamperedReproducerIsExitTwoWithItsLineAndItsInputIsValidated) {
+  const std::string good = R"({
+  "schema": "drlab.reproducer/1",
+  "check": "lemma-5.4.3",
+  "violation": {
+    "form": "lfs",
+    "step": 28,
+    "p": [0.000244140625, 0],
+    "rhs": {"a": [0, 0], "b": [0.00048828125, 0], "half": true},
+    "constant": 2.5
+  },
+  "input": {
+    "points": [
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+      [0.25, 0.75]
+    ],
+    "segments": [[0, 1], [1, 2], [2, 3], [3, 0]]
+  }
+}
+)";
+  const auto line_of = [](const std::string& text, std::size_t at) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  };
+  const auto verify_reproducer = [&](const std::string& text) {
+    return sh(drlab() + " verify --reproducer " + q(write("r.json", text)));
+  };
+  // Untampered: the re-check confirms the violation (exit 1).
+  Result r = verify_reproducer(good);
+  ASSERT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("violated, exactly"), std::string::npos) << r.out;
+  struct Tamper {
+    std::string from, to;
+    std::string field;  // what the message names
+    std::string at;     // the line named is the one holding this text in the tampered file (rfind)
+  };
+  const std::vector<Tamper> tampers = {
+      {"\"constant\": 2.5", "\"constant\": \"2.5\"", "/violation/constant: a string", "\"constant\""},
+      {"\"half\": true", "\"half\": 1", "/violation/rhs/half", "\"half\""},
+      {"\"step\": 28,\n", "", "/violation/step: missing", "\"violation\""},
+      {"\"p\": [0.000244140625, 0]", "\"p\": [0.000244140625]", "/violation/p", "\"p\""},
+      {"\"constant\": 2.5", "\"constant\": 1e400", "outside the range of a double", "1e400"},
+      {"[[0, 1], [1, 2]", "[[0, 7], [1, 2]", "/input/segments/0/1", "\"segments\""},
+      // An embedded input with a duplicate point (at the line of the second copy) ...
+      {"[0.25, 0.75]\n", "[0.25, 0.75],\n      [0.25, 0.75]\n", "same coordinates", "[0.25, 0.75]"},
+      // ... with crossing segments (the line of one of them) ...
+      {"[3, 0]]", "[3, 0], [0, 2], [1, 3]]", "crosses", "\"segments\""},
+      // ... and with no region bounded by segments.
+      {"[[0, 1], [1, 2], [2, 3], [3, 0]]", "[[0, 1], [1, 2]]", "the domain is empty", "[0, 0],"},
+  };
+  for (const Tamper& t : tampers) {
+    std::string text = good;
+    const auto at = text.find(t.from);
+    ASSERT_NE(at, std::string::npos) << t.from;
+    text.replace(at, t.from.size(), t.to);
+    r = verify_reproducer(text);
+    EXPECT_EQ(r.status, 2) << t.to << ": " << r.out;
+    const std::string where = "r.json:" + std::to_string(line_of(text, text.rfind(t.at))) + ": ";
+    EXPECT_NE(r.out.find(where), std::string::npos) << t.to << ": wanted " << where << " in " << r.out;
+    EXPECT_NE(r.out.find(t.field), std::string::npos) << t.to << ": " << r.out;
+    EXPECT_EQ(r.out.find("json.exception"), std::string::npos) << r.out;
+  }
+  // Not an object at all, and not JSON.
+  for (const std::string& text : {std::string("[1, 2]\n"), good.substr(0, good.size() / 2)}) {
+    r = verify_reproducer(text);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("r.json:"), std::string::npos) << r.out;
+  }
 }
 
 // Requirement 3: a FIFO as an input is refused at once, whatever the command (it blocked mesh

@@ -109,3 +109,30 @@ TEST(JsonLinesReader, TypeConfusedFieldsAreRefusedWithFileAndLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// JsonDocument: every typed field is read or refused with the line its value starts on (for a
+// missing field, the line of the nearest value that is there), never a nlohmann exception.
+TEST(JsonDocument, TypedFieldsNameTheirPointerAndLine) {
+  const std::string text = "{\n  \"a\": {\n    \"n\": 2.5,\n    \"s\": \"x\",\n    \"list\": [\n      1,\n      [3, 4]\n    ]\n  }\n}\n";
+  const drlab::JsonDocument doc(text, "d.json");
+  using P = drlab::JsonDocument::Pointer;
+  EXPECT_EQ(doc.number(P("/a/n")), 2.5);
+  EXPECT_EQ(doc.string(P("/a/s")), "x");
+  EXPECT_EQ(doc.count(P("/a/list/0")), 1u);
+  EXPECT_EQ(doc.array(P("/a/list/1"), 2).size(), 2u);
+  EXPECT_EQ(doc.line_of(P("/a/list/1")), 7);
+  EXPECT_EQ(doc.line_of(P("/a/list/1/1")), 7);
+  EXPECT_EQ(refusal([&] { (void)doc.number(P("/a/s")); }), "d.json:4: /a/s: a string \"x\", not a number");
+  EXPECT_EQ(refusal([&] { (void)doc.boolean(P("/a/n")); }), "d.json:3: /a/n: a number 2.5, not true or false");
+  EXPECT_EQ(refusal([&] { (void)doc.array(P("/a/list"), 3); }).rfind("d.json:5: /a/list: an array", 0), 0u);
+  // Missing: at the nearest enclosing value's line, also through a number or past an array's end.
+  EXPECT_EQ(refusal([&] { (void)doc.number(P("/a/missing")); }), "d.json:2: /a/missing: missing (a number is required)");
+  EXPECT_EQ(refusal([&] { (void)doc.number(P("/a/n/deeper")); }).rfind("d.json:3: /a/n/deeper: missing", 0), 0u);
+  EXPECT_EQ(refusal([&] { (void)doc.count(P("/a/list/9")); }).rfind("d.json:5: /a/list/9: missing", 0), 0u);
+  EXPECT_EQ(refusal([&] { (void)doc.count(P("/a/list/1")); }).rfind("d.json:7: /a/list/1: an array", 0), 0u);
+  EXPECT_EQ(refusal([&] { (void)doc.object(P("/a/list")); }).rfind("d.json:5: /a/list: an array", 0), 0u);
+}
+
+}  // namespace

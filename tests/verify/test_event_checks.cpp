@@ -561,7 +561,8 @@ TEST(EventChecks, AViolationWritesAReproducerThatReChecksOnItsOwn) {
   const fs::path repro = dir / "report.lemma-5.4.3.reproducer.json";
   ASSERT_TRUE(fs::exists(repro)) << log.str();
   std::ostringstream log2, err2;
-  EXPECT_EQ(drlab::verify::run_reproducer_command(repro.string(), "", log2, err2), 1) << err2.str();
+  EXPECT_EQ(drlab::verify::run_reproducer_command(drlab::verify::read_reproducer(repro.string()), "", log2, err2), 1)
+      << err2.str();
   EXPECT_NE(log2.str().find("violated, exactly"), std::string::npos) << log2.str();
   json j = json::parse(std::ifstream(repro.string()));
   // The reproducer names the report's own first witness (the event at which the check failed),
@@ -579,9 +580,17 @@ TEST(EventChecks, AViolationWritesAReproducerThatReChecksOnItsOwn) {
   j["violation"]["constant"] = 1e9;
   std::ofstream((dir / "edited.json").string()) << j.dump();
   std::ostringstream log3, err3;
-  EXPECT_EQ(drlab::verify::run_reproducer_command((dir / "edited.json").string(), "", log3, err3), 0) << err3.str();
+  EXPECT_EQ(
+      drlab::verify::run_reproducer_command(drlab::verify::read_reproducer((dir / "edited.json").string()), "", log3, err3),
+      0)
+      << err3.str();
   std::ofstream((dir / "bad.json").string()) << "{\"schema\": \"something else\"}";
-  EXPECT_EQ(drlab::verify::run_reproducer_command((dir / "bad.json").string(), "", log3, err3), 2);
+  try {
+    (void)drlab::verify::read_reproducer((dir / "bad.json").string());
+    ADD_FAILURE() << "a file of another schema was read as a reproducer";
+  } catch (const drlab::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json:1: /schema: not a reproducer"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 

@@ -1,7 +1,8 @@
 #include "verify/report/reproducer.h"
 
-#include <stdexcept>
+#include <utility>
 
+#include "engine/core/json_input.h"
 #include "verify/events/event_checks.h"
 #include "verify/exact.h"
 #include "verify/lfs/lfs.h"
@@ -11,67 +12,151 @@ namespace drlab::verify {
 namespace {
 
 using nlohmann::json;
+using Ptr = JsonDocument::Pointer;
 
-Point2 point_of(const json& j, const char* what) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
-    throw std::invalid_argument(std::string("reproducer: '") + what + "' is not a point [x, y]");
-  }
-  return {j[0].get<double>(), j[1].get<double>()};
+// A point [x, y] of two finite numbers.
+Point2 point_at(const JsonDocument& doc, const Ptr& p) {
+  (void)doc.array(p, 2);
+  return {doc.number(p / 0), doc.number(p / 1)};
 }
 
 // Lemma 3.3.6's two inequalities from the points alone: r_q <= r_p (the subsegments' lengths)
 // and |p - q| >= 2 r_q sin(theta/2) (lemma_3_3_6_separation_holds), exactly. A rounding
 // allowance is the check's policy about a run's rounded midpoints, not part of the lemma: the
 // re-check reports the exact verdict.
-Recheck recheck_lemma_3_3_6(const json& j, const json& v) {
-  const Point2 p = point_of(v.at("p"), "p"), q = point_of(v.at("q"), "q");
-  const Point2 a = point_of(v.at("p_subsegment").at(0), "p_subsegment[0]");
-  const Point2 b = point_of(v.at("p_subsegment").at(1), "p_subsegment[1]");
-  const Point2 c = point_of(v.at("q_subsegment").at(0), "q_subsegment[0]");
-  const Point2 d = point_of(v.at("q_subsegment").at(1), "q_subsegment[1]");
-  const Point2 x = point_of(v.at("x"), "x"), y = point_of(v.at("y"), "y"), z = point_of(v.at("z"), "z");
+Recheck recheck_lemma_3_3_6(const Reproducer& r) {
   Rational lp2, lq2;
-  exact::squared_distance(a, b, lp2);
-  exact::squared_distance(c, d, lq2);
+  exact::squared_distance(r.a, r.b, lp2);
+  exact::squared_distance(r.c, r.d, lq2);
   const bool order = lq2 <= lp2;
-  const bool separation = lemma_3_3_6_separation_holds(p, q, lq2 / 4, x, y, z);
-  Recheck r;
-  r.violated = !order || !separation;
-  r.report = json{{"check", j.value("check", "")},
-                  {"step", v.value("step", 0)},
-                  {"r_p_squared", exact::str(lp2 / 4)},
-                  {"r_q_squared", exact::str(lq2 / 4)},
-                  {"radius_order_holds", order},
-                  {"separation_holds", separation},
-                  {"violated", r.violated}};
-  return r;
+  const bool separation = lemma_3_3_6_separation_holds(r.p, r.q, lq2 / 4, r.x, r.y, r.z);
+  Recheck out;
+  out.violated = !order || !separation;
+  out.report = json{{"check", r.check},
+                    {"step", r.step},
+                    {"r_p_squared", exact::str(lp2 / 4)},
+                    {"r_q_squared", exact::str(lq2 / 4)},
+                    {"radius_order_holds", order},
+                    {"separation_holds", separation},
+                    {"violated", out.violated}};
+  return out;
 }
 
 // F |a - b| < G |c - d| (<= unless strict), exactly for the stated doubles F, G >= 0:
 // F^2 |a - b|^2 against G^2 |c - d|^2 in rationals.
-Recheck recheck_lengths(const json& j, const json& v) {
-  const json& l = v.at("lhs");
-  const json& rr = v.at("rhs");
-  const Point2 a = point_of(l.at("a"), "lhs.a"), b = point_of(l.at("b"), "lhs.b");
-  const Point2 c = point_of(rr.at("a"), "rhs.a"), d = point_of(rr.at("b"), "rhs.b");
-  const double f = l.at("factor").get<double>(), g = rr.at("factor").get<double>();
-  if (!(f >= 0) || !(g >= 0)) throw std::invalid_argument("reproducer: a negative or NaN factor");
+Recheck recheck_lengths(const Reproducer& r) {
   Rational l2, r2;
-  exact::squared_distance(a, b, l2);
-  exact::squared_distance(c, d, r2);
-  l2 *= Rational(f) * Rational(f);
-  r2 *= Rational(g) * Rational(g);
-  const bool strict = v.at("strict").get<bool>();
-  Recheck r;
-  r.violated = strict ? l2 >= r2 : l2 > r2;
-  r.report = json{{"check", j.value("check", "")},
-                  {"step", v.value("step", 0)},
-                  {"lhs", sqrt_approx(l2)},
-                  {"rhs", sqrt_approx(r2)},
-                  {"lhs_squared", exact::str(l2)},
-                  {"rhs_squared", exact::str(r2)},
-                  {"strict", strict},
-                  {"violated", r.violated}};
+  exact::squared_distance(r.a, r.b, l2);
+  exact::squared_distance(r.c, r.d, r2);
+  l2 *= Rational(r.lhs_factor) * Rational(r.lhs_factor);
+  r2 *= Rational(r.rhs_factor) * Rational(r.rhs_factor);
+  Recheck out;
+  out.violated = r.strict ? l2 >= r2 : l2 > r2;
+  out.report = json{{"check", r.check},
+                    {"step", r.step},
+                    {"lhs", sqrt_approx(l2)},
+                    {"rhs", sqrt_approx(r2)},
+                    {"lhs_squared", exact::str(l2)},
+                    {"rhs_squared", exact::str(r2)},
+                    {"strict", r.strict},
+                    {"violated", out.violated}};
+  return out;
+}
+
+// lfs(p) > C rhs, rhs = |a - b| (halved when half), with a fresh LfsIndex of the input.
+Recheck recheck_lfs(const Reproducer& r) {
+  const LfsIndex lfs(r.input);
+  const LfsValue value = lfs.query(r.p);
+  Rational rhs2;
+  exact::squared_distance(r.a, r.b, rhs2);
+  if (r.half) rhs2 /= 4;
+  const Rational bound2 = Rational(r.constant) * Rational(r.constant) * rhs2;
+  Recheck out;
+  out.violated = value.has_lfs && value.lfs2 > bound2;
+  out.report = json{{"check", r.check},
+                    {"step", r.step},
+                    {"lfs", value.has_lfs ? json(sqrt_approx(value.lfs2)) : json(nullptr)},
+                    {"lfs_squared", value.has_lfs ? json(exact::str(value.lfs2)) : json(nullptr)},
+                    {"rhs", sqrt_approx(rhs2)},
+                    {"rhs_squared", exact::str(rhs2)},
+                    {"constant", r.constant},
+                    {"ratio", value.has_lfs && rhs2 > 0 ? json(sqrt_approx(value.lfs2 / rhs2)) : json(nullptr)},
+                    {"violated", out.violated}};
+  return out;
+}
+
+Reproducer parse(const JsonDocument& doc) {
+  Reproducer r;
+  (void)doc.object(Ptr(""));
+  if (doc.string(Ptr("/schema")) != kReproducerSchema) {
+    doc.fail(Ptr("/schema"), std::string("not a reproducer (schema \"") + kReproducerSchema + "\" expected)");
+  }
+  r.check = doc.string(Ptr("/check"));
+  const Ptr v("/violation");
+  (void)doc.object(v);
+  r.step = doc.count(v / "step");
+  if (doc.has(v / "form")) r.form = doc.string(v / "form");
+  // The embedded input, 0-based, with the line of every point and segment.
+  const Ptr in("/input");
+  (void)doc.object(in);
+  r.input.first_index = 0;
+  r.where.file = doc.name();
+  const json& points = doc.array(in / "points");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    r.input.points.push_back(point_at(doc, in / "points" / i));
+    r.where.point_lines.push_back(doc.line_of(in / "points" / i));
+  }
+  const json& segments = doc.array(in / "segments");
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Ptr s = in / "segments" / i;
+    (void)doc.array(s, 2);
+    Index ends[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::uint64_t e = doc.count(s / k);
+      if (e >= r.input.points.size()) {
+        doc.fail(s / k, "segment end " + std::to_string(e) + " names no input point (there are " +
+                            std::to_string(r.input.points.size()) + ", numbered from 0)");
+      }
+      ends[k] = static_cast<Index>(e);
+    }
+    r.input.segments.push_back({ends[0], ends[1], 0});
+    r.where.segment_lines.push_back(doc.line_of(s));
+  }
+  if (r.form == "lemma-3.3.6") {
+    r.p = point_at(doc, v / "p");
+    r.q = point_at(doc, v / "q");
+    (void)doc.array(v / "p_subsegment", 2);
+    (void)doc.array(v / "q_subsegment", 2);
+    r.a = point_at(doc, v / "p_subsegment" / 0);
+    r.b = point_at(doc, v / "p_subsegment" / 1);
+    r.c = point_at(doc, v / "q_subsegment" / 0);
+    r.d = point_at(doc, v / "q_subsegment" / 1);
+    r.x = point_at(doc, v / "x");
+    r.y = point_at(doc, v / "y");
+    r.z = point_at(doc, v / "z");
+  } else if (r.form == "lengths") {
+    (void)doc.object(v / "lhs");
+    (void)doc.object(v / "rhs");
+    r.a = point_at(doc, v / "lhs" / "a");
+    r.b = point_at(doc, v / "lhs" / "b");
+    r.c = point_at(doc, v / "rhs" / "a");
+    r.d = point_at(doc, v / "rhs" / "b");
+    r.lhs_factor = doc.number(v / "lhs" / "factor");
+    r.rhs_factor = doc.number(v / "rhs" / "factor");
+    for (const char* side : {"lhs", "rhs"}) {
+      if (doc.number(v / side / "factor") < 0) doc.fail(v / side / "factor", "a factor is a number >= 0");
+    }
+    r.strict = doc.boolean(v / "strict");
+  } else if (r.form == "lfs") {
+    r.p = point_at(doc, v / "p");
+    (void)doc.object(v / "rhs");
+    r.a = point_at(doc, v / "rhs" / "a");
+    r.b = point_at(doc, v / "rhs" / "b");
+    r.half = doc.boolean(v / "rhs" / "half");
+    r.constant = doc.number(v / "constant");
+  } else {
+    doc.fail(v / "form", "unknown form \"" + r.form + "\" (lfs, lemma-3.3.6, lengths)");
+  }
   return r;
 }
 
@@ -98,47 +183,18 @@ json make_reproducer(const CheckResult& c, const Pslg& input, const Options& opt
               {"recheck", "drlab verify --reproducer THIS_FILE"}};
 }
 
-Recheck recheck_reproducer(const json& j) {
-  if (!j.is_object() || j.value("schema", "") != kReproducerSchema) {
-    throw std::invalid_argument(std::string("not a reproducer (schema ") + kReproducerSchema + " expected)");
-  }
-  const json& v = j.at("violation");
-  const json& in = j.at("input");
-  Pslg g;
-  g.first_index = 0;
-  for (const json& p : in.at("points")) g.points.push_back(point_of(p, "input point"));
-  for (const json& s : in.at("segments")) {
-    if (!s.is_array() || s.size() != 2 || !s[0].is_number_unsigned() || !s[1].is_number_unsigned() ||
-        s[0].get<std::size_t>() >= g.points.size() || s[1].get<std::size_t>() >= g.points.size()) {
-      throw std::invalid_argument("reproducer: an input segment is not a pair of point indices");
-    }
-    g.segments.push_back({s[0].get<Index>(), s[1].get<Index>(), 0});
-  }
-  if (v.value("form", "lfs") == "lemma-3.3.6") return recheck_lemma_3_3_6(j, v);
-  if (v.value("form", "lfs") == "lengths") return recheck_lengths(j, v);
-  const Point2 p = point_of(v.at("p"), "p");
-  const Point2 a = point_of(v.at("rhs").at("a"), "rhs.a");
-  const Point2 b = point_of(v.at("rhs").at("b"), "rhs.b");
-  const bool half = v.at("rhs").at("half").get<bool>();
-  const double c = v.at("constant").get<double>();
-  const LfsIndex lfs(g);
-  const LfsValue value = lfs.query(p);
-  Rational rhs2;
-  exact::squared_distance(a, b, rhs2);
-  if (half) rhs2 /= 4;
-  const Rational bound2 = Rational(c) * Rational(c) * rhs2;
-  Recheck r;
-  r.violated = value.has_lfs && value.lfs2 > bound2;
-  r.report = json{{"check", j.value("check", "")},
-                  {"step", v.value("step", 0)},
-                  {"lfs", value.has_lfs ? json(sqrt_approx(value.lfs2)) : json(nullptr)},
-                  {"lfs_squared", value.has_lfs ? json(exact::str(value.lfs2)) : json(nullptr)},
-                  {"rhs", sqrt_approx(rhs2)},
-                  {"rhs_squared", exact::str(rhs2)},
-                  {"constant", c},
-                  {"ratio", value.has_lfs && rhs2 > 0 ? json(sqrt_approx(value.lfs2 / rhs2)) : json(nullptr)},
-                  {"violated", r.violated}};
-  return r;
+Reproducer read_reproducer(const std::string& path) { return parse(JsonDocument::read(path, "reproducer")); }
+
+Reproducer parse_reproducer(std::string text, const std::string& name) {
+  return parse(JsonDocument(std::move(text), name));
 }
+
+Recheck recheck_reproducer(const Reproducer& r) {
+  if (r.form == "lemma-3.3.6") return recheck_lemma_3_3_6(r);
+  if (r.form == "lengths") return recheck_lengths(r);
+  return recheck_lfs(r);
+}
+
+Recheck recheck_reproducer(const json& j) { return recheck_reproducer(parse_reproducer(j.dump(2), "<reproducer>")); }
 
 }  // namespace drlab::verify

@@ -6,6 +6,7 @@
 // LfsIndex of the embedded input, without the log or the mesh.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -20,11 +21,39 @@ inline constexpr const char* kReproducerSchema = "drlab.reproducer/1";
 // checks), or null when it has none.
 nlohmann::json make_reproducer(const CheckResult& c, const Pslg& input, const Options& options);
 
+// A reproducer as read from its file, every field the re-check needs typed (the form decides
+// which): the embedded input with the lines of its points and segments, so that the caller
+// validates it as an input file (drlab verify: the checks drlab mesh applies, naming the
+// reproducer's lines), and the violation's points and constants.
+struct Reproducer {
+  std::string check;
+  std::uint64_t step = 0;
+  std::string form = "lfs";  // "lfs", "lemma-3.3.6" or "lengths"
+  Pslg input;
+  SourceMap where;
+  // lfs: lfs(p) against constant * |a - b| (halved when half).
+  // lemma-3.3.6: p, q on the subsegments ab, cd; the corner x with y, z.
+  // lengths: lhs_factor |a - b| against rhs_factor |c - d|, strictly or not.
+  Point2 p, q, a, b, c, d, x, y, z;
+  bool half = false, strict = false;
+  double constant = 0, lhs_factor = 0, rhs_factor = 0;
+};
+// Reads a reproducer through the bounded typed reader (engine/core/json_input.h: a FIFO
+// refused, the input limits, nesting, numbers beyond double range). A missing or mistyped field,
+// a segment naming no input point, a negative factor: an InputError naming the file, the line
+// and the field (the CLI exits 2), never a nlohmann exception. The embedded input is not
+// validated here (drlab_verify links no engine code): that is the caller's.
+Reproducer read_reproducer(const std::string& path);
+Reproducer parse_reproducer(std::string text, const std::string& name);
+
 struct Recheck {
   bool violated = false;  // lfs(p) > C rhs(p), exactly
   nlohmann::json report;  // lfs(p)^2, rhs(p)^2, C, the verdict
 };
-// Re-checks a reproducer; throws std::invalid_argument naming what is missing or malformed.
+// Re-checks a reproducer read so, whose embedded input is a valid PSLG.
+Recheck recheck_reproducer(const Reproducer& reproducer);
+// The same for a reproducer as make_reproducer returns it (its text parsed as a file named
+// "<reproducer>"); throws InputError when it is malformed.
 Recheck recheck_reproducer(const nlohmann::json& reproducer);
 
 }  // namespace drlab::verify

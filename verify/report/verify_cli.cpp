@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <vector>
 #include <ostream>
 #include <stdexcept>
@@ -116,24 +115,9 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
   return report.failed() ? 1 : 0;
 }
 
-int run_reproducer_command(const std::string& reproducer_json, const std::string& out_json, std::ostream& log,
+int run_reproducer_command(const Reproducer& reproducer, const std::string& out_json, std::ostream& log,
                            std::ostream& errors) {
-  nlohmann::json j;
-  {
-    std::ifstream in(reproducer_json, std::ios::binary);
-    if (in) j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (!in || j.is_discarded()) {
-      errors << reproducer_json << ": cannot be read as JSON\n";
-      return 2;
-    }
-  }
-  Recheck r;
-  try {
-    r = recheck_reproducer(j);
-  } catch (const std::exception& e) {
-    errors << reproducer_json << ": " << e.what() << '\n';
-    return 2;
-  }
+  const Recheck r = recheck_reproducer(reproducer);
   if (!out_json.empty()) {
     try {
       write_file_atomically(out_json, r.report.dump(2) + "\n");

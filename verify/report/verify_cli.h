@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "verify/report/reproducer.h"
 #include "verify/verify.h"
 
 namespace drlab::verify {
@@ -22,10 +23,12 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
                        const std::string& augmented_poly = "", const std::string& events_jsonl = "");
 
-// `drlab verify --reproducer FILE [--out R.json]` (verify/report/reproducer.h): re-checks a written
-// reproducer exactly; 1 when the violation is confirmed, 0 when the inequality holds, 2 for a
-// file that is not a reproducer.
-int run_reproducer_command(const std::string& reproducer_json, const std::string& out_json, std::ostream& log,
+// `drlab verify --reproducer FILE [--out R.json]` (verify/report/reproducer.h): re-checks a
+// reproducer read by read_reproducer (a malformed one is the reader's InputError, exit 2) whose
+// embedded input the caller has validated (cli/cmd_verify.cpp: as drlab mesh validates an
+// input); 1 when the violation is confirmed, 0 when the inequality holds, 2 when --out cannot
+// be written.
+int run_reproducer_command(const Reproducer& reproducer, const std::string& out_json, std::ostream& log,
                            std::ostream& errors);
 
 // The human summary: one line per check, "PASS|FAIL  name  summary".
