@@ -171,7 +171,8 @@ void add_verify_command(CLI::App& app, Runner& run) {
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
-    (void)load_pslg(args->input);
+    SourceMap where;
+    const Pslg input = load_pslg(args->input, Deadline{}, &where);
     if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
     // The run's own record (run.json) says which engine made the mesh, at which angle, with which
     // diametral disc, verify mode and augmented PSLG, and where its event log is: what the
@@ -294,6 +295,13 @@ void add_verify_command(CLI::App& app, Runner& run) {
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
     if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
     if (args->kappa > 0) args->options.kappa_deg = args->kappa;
+    // An empty domain (hole seeds that remove every region, no region bounded by segments) is
+    // refused as drlab mesh refuses it, by the same check at the input's lines (issue 26: the
+    // verifier's own "the input's domain is empty" named no line). After run.json's: a run that
+    // meshed another PSLG (--domain hull ignores hole seeds) is better told which one.
+    if (Diagnostics empty = engines::check_domain(input, where).problems; !empty.empty()) {
+      throw InputError(std::move(empty));
+    }
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr,
                                        args->augmented, args->events);
   };

@@ -386,6 +386,25 @@ TEST_F(Reliability, ATamperedReproducerIsExitTwoWithItsLineAndItsInputIsValidate
   }
 }
 
+// Requirement 6: verify refuses an input whose hole seed removes the whole domain as mesh does,
+// naming the seed's line (verify named none).
+TEST_F(Reliability, VerifyNamesTheLineOfAHoleSeedThatEmptiesTheDomainAsMeshDoes) {
+  const std::string text =
+      "# a square whose hole seed removes it all\n4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n"
+      "4 4 1\n1\n1 0.5 0.5\n";
+  const fs::path in = write("all-hole.poly", text);
+  const std::string seed_line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("1 0.5 0.5")), '\n'));
+  const Result mesh = sh(drlab() + " mesh " + q(in) + " --engine cdt --out " + q(dir_ / "m"));
+  EXPECT_EQ(mesh.status, 2) << mesh.out;
+  EXPECT_NE(mesh.out.find("all-hole.poly:" + seed_line + ": the domain is empty"), std::string::npos) << mesh.out;
+  // Any mesh will do: the input is refused before it is read.
+  const fs::path square = write("square.poly", "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+  ASSERT_EQ(sh(drlab() + " mesh " + q(square) + " --engine cdt --quiet --out " + q(dir_ / "sq")).status, 0);
+  const Result verify = sh(drlab() + " verify " + q(in) + " " + q(dir_ / "sq" / "mesh"));
+  EXPECT_EQ(verify.status, 2) << verify.out;
+  EXPECT_NE(verify.out.find("all-hole.poly:" + seed_line + ": the domain is empty"), std::string::npos) << verify.out;
+}
+
 // Requirement 3: a FIFO as an input is refused at once, whatever the command (it blocked mesh
 // --time-limit 2, info, lfs and verify --events forever). The commands run under `timeout` so
 // that a regression fails the test instead of hanging it.
