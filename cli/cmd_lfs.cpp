@@ -228,30 +228,27 @@ void add_lfs_command(CLI::App& app, Runner& run) {
         return a->time_limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       };
       const verify::CertifiedIntegral area = verify::integrate_area_lfs_inverse_squared(g, index, io);
-      // Issue 26: the segment integrals do not consult io.deadline (a 400-spoke fan ran 70 s under
-      // --time-limit 2; verify/integrals.cpp is the verifier's). They run in a child process given
-      // what is left of the limit (json_within), and are reported as not computed when they do
-      // not finish -- never as an interval they did not certify.
+      // The segment integrals keep the same deadline (issue 26: a 400-spoke fan ran 70 s under
+      // --time-limit 2): at it they stop, the segments not begun are counted as not reached,
+      // and the status says time-budget -- every interval is still certified, only wider.
+      const verify::SegmentIntegrals segs = verify::integrate_segments_lfs_inverse(g, index, io);
+      nlohmann::json per = nlohmann::json::array();
+      for (std::size_t i = 0; i < segs.per_segment.size(); ++i) {
+        nlohmann::json row = integral_json(segs.per_segment[i]);
+        row["segment"] = static_cast<long long>(i) + g.first_index;
+        per.push_back(std::move(row));
+      }
       const std::string not_done = "the time limit of " + format_double(a->time_limit) + " s was reached";
-      const std::optional<nlohmann::json> segs_json = json_within(left_s(), [&] {
-        const verify::SegmentIntegrals segs = verify::integrate_segments_lfs_inverse(g, index, io);
-        nlohmann::json per = nlohmann::json::array();
-        for (std::size_t i = 0; i < segs.per_segment.size(); ++i) {
-          nlohmann::json row = integral_json(segs.per_segment[i]);
-          row["segment"] = static_cast<long long>(i) + g.first_index;
-          per.push_back(std::move(row));
-        }
-        return nlohmann::json{{"total", integral_json(segs.total)}, {"per_segment", per}};
-      });
       j["integrals"] = {
           {"definition",
            "Certified intervals: lower <= integral <= upper, rigorously (lfs is 1-Lipschitz; adaptive subdivision until "
            "(upper - lower) <= gap * lower or a budget; status says which). area: integral over the domain (Triangle's "
            "-p semantics: holes and the exterior excluded exactly) of lfs^-2, the measure of Corollary 2.5.7 (1) and "
-           "Corollary 5.6.1 (8). segments: integral of lfs^-1 along each input segment, Corollary 5.6.1 (7)."},
+           "Corollary 5.6.1 (8). segments: integral of lfs^-1 along each input segment, Corollary 5.6.1 (7); "
+           "not_reached counts the segments the time limit came before (each [0, null], status time-budget)."},
           {"gap", a->gap},
           {"area", integral_json(area)},
-          {"segments", segs_json ? *segs_json : nlohmann::json{{"not_computed", not_done}}}};
+          {"segments", {{"total", integral_json(segs.total)}, {"not_reached", segs.not_reached}, {"per_segment", per}}}};
       if (mesh) {
         const std::optional<nlohmann::json> edges = json_within(left_s(), [&] {
           const verify::EdgeLfsTIntegrals e = verify::integrate_edges_lfs_t_inverse(*mesh, io);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -436,16 +437,26 @@ TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
 }
 
 // Requirement 5: lfs --integrals keeps --time-limit. The segment integrals of a 400-spoke fan run
-// over a minute; under --time-limit 1 they are reported as not computed (the area integral,
-// which keeps the deadline itself, ends with status time-budget), never as uncertified numbers.
+// for minutes; under --time-limit 1 the command ends about then, the area integral with status
+// time-budget, the segment integrals too (they keep the deadline themselves now), with the
+// segments they did not reach counted -- never uncertified numbers.
 TEST_F(Reliability, LfsIntegralsKeepTheTimeLimit) {
   ASSERT_EQ(sh(drlab() + " generate fan --set n=400 --out " + q(dir_ / "fan.poly")).status, 0);
+  const auto t0 = std::chrono::steady_clock::now();
   const Result r =
       sh(drlab() + " lfs " + q(dir_ / "fan.poly") + " --integrals --time-limit 1 --out " + q(dir_ / "lfs.json"));
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.status, 0) << r.out.substr(0, 500);
+  EXPECT_LT(elapsed, 15.0);
   const json j = read_json(dir_ / "lfs.json").at("integrals");
   EXPECT_EQ(j.at("area").at("status"), "time-budget") << j.at("area").dump();
-  EXPECT_TRUE(j.at("segments").contains("not_computed")) << j.at("segments").dump().substr(0, 300);
+  const json& segs = j.at("segments");
+  EXPECT_EQ(segs.at("total").at("status"), "time-budget") << segs.at("total").dump();
+  EXPECT_TRUE(segs.at("total").at("upper").is_null()) << segs.at("total").dump();  // infinite: not all reached
+  std::size_t unreached = 0;
+  for (const json& s : segs.at("per_segment")) unreached += s.at("cells").get<int>() == 0 ? 1 : 0;
+  EXPECT_GT(unreached, 0u);
+  EXPECT_EQ(segs.at("not_reached").get<std::size_t>(), unreached);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 // lfs(t, 0) = max(t, 1 - t) and ∫ = 2 ln 2 per segment.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "verify/lfs/integrals.h"
@@ -161,6 +162,51 @@ TEST(CertifiedIntegrals, ABudgetLeavesACertifiedWiderInterval) {
   EXPECT_EQ(seg.total.status, "cell-budget");
   EXPECT_LE(seg.total.lower, 8 * std::log(2.0));
   EXPECT_GE(seg.total.upper, 8 * std::log(2.0));
+}
+
+// Issue 26: the segment integrals keep the deadline as the area integral does. On a fan of 300
+// spokes from one apex (each spoke's lfs small near the others' ends, every query visiting many
+// features) the whole integral takes minutes; with a deadline 0.3 s away it returns at once
+// after it, the segment it was in with its interval so far and the rest not reached, [0, inf]
+// -- every interval still certified.
+TEST(CertifiedIntegrals, TheSegmentIntegralsStopAtTheDeadline) {
+  Pslg g;
+  g.points.push_back({0, 0});
+  constexpr int kSpokes = 300;
+  for (int i = 0; i < kSpokes; ++i) {
+    const double t = 1.5 * i / (kSpokes - 1);
+    g.points.push_back({std::cos(t), std::sin(t)});
+    g.segments.push_back({0, static_cast<drlab::Index>(i + 1), 0});
+  }
+  const LfsIndex lfs(g);
+  IntegralOptions o;
+  const auto t0 = std::chrono::steady_clock::now();
+  o.deadline = t0 + std::chrono::milliseconds(300);
+  const auto seg = drlab::verify::integrate_segments_lfs_inverse(g, lfs, o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(elapsed, 2.0);
+  EXPECT_EQ(seg.total.status, "time-budget");
+  ASSERT_EQ(seg.per_segment.size(), g.segments.size());
+  EXPECT_GT(seg.not_reached, 0u);
+  std::size_t unreached = 0;
+  for (const auto& s : seg.per_segment) {
+    EXPECT_LE(s.lower, s.upper);
+    if (s.cells == 0) {
+      ++unreached;
+      EXPECT_EQ(s.status, "time-budget");
+      EXPECT_EQ(s.lower, 0);
+      EXPECT_TRUE(std::isinf(s.upper));
+    }
+  }
+  EXPECT_EQ(unreached, seg.not_reached);
+  EXPECT_TRUE(std::isinf(seg.total.upper));
+  // The first segment, integrated alone to the gap, lies inside what the cut run certified for it.
+  IntegralOptions unbounded;
+  const auto alone = drlab::verify::integrate_lipschitz_1d(
+      g.points[0], g.points[1], [&](const Point2& x) { return lfs.enclose_lfs(x); }, unbounded);
+  ASSERT_TRUE(alone.converged()) << alone.status;
+  EXPECT_LE(seg.per_segment[0].lower, alone.upper);
+  EXPECT_GE(seg.per_segment[0].upper, alone.lower);
 }
 
 }  // namespace

@@ -400,9 +400,10 @@ CertifiedIntegral integrate_lipschitz_1d(const Point2& a, const Point2& b, const
     return out;
   }
   add(Piece{0.0, 1.0});
-  std::size_t iterations = 0;
   while (!heap.empty()) {
-    if (++iterations % 256 == 0 && deadline_passed(o)) {
+    // Every piece costs an lfs query, microseconds to milliseconds on a large input: the clock
+    // is read at each (every 256th let a segment that needs fewer pieces run past the limit).
+    if (deadline_passed(o)) {
       out.status = "time-budget";
       break;
     }
@@ -450,6 +451,17 @@ SegmentIntegrals integrate_segments_lfs_inverse(const Pslg& input, const LfsInde
   const Enclosure f = [&](const Point2& x) { return lfs.enclose_lfs(x); };
   Enc total{0, 0};
   for (const Segment& s : input.segments) {
+    // At the deadline, the segments not begun are not reached: [0, inf], status time-budget.
+    if (deadline_passed(o)) {
+      CertifiedIntegral r;
+      r.upper = kInf;
+      r.status = "time-budget";
+      total.hi = kInf;
+      if (out.total.converged()) out.total.status = r.status;
+      ++out.not_reached;
+      out.per_segment.push_back(std::move(r));
+      continue;
+    }
     CertifiedIntegral r = integrate_lipschitz_1d(input.points[s.a], input.points[s.b], f, o, &budget);
     total.lo = down(total.lo + r.lower);
     total.hi = r.upper == kInf || total.hi == kInf ? kInf : up(total.hi + r.upper);

@@ -78,8 +78,13 @@ CertifiedIntegral integrate_area_lfs_inverse_squared(const Pslg& input, const Lf
 struct SegmentIntegrals {
   CertifiedIntegral total;               // sum over the segments (gap reached on each one)
   std::vector<CertifiedIntegral> per_segment;
+  // Segments the deadline came before: each [0, inf] with status time-budget (a segment the
+  // deadline interrupts keeps the interval it had, certified, with that status).
+  std::size_t not_reached = 0;
 };
-// ∫_s lfs⁻¹ ds for every input segment s.
+// ∫_s lfs⁻¹ ds for every input segment s, within options.deadline as the area integral is: at
+// the deadline the segment being integrated stops, the rest are not reached, and the total's
+// status is time-budget.
 SegmentIntegrals integrate_segments_lfs_inverse(const Pslg& input, const LfsIndex& lfs,
                                                 const IntegralOptions& options = {});
 
