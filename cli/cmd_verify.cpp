@@ -2,12 +2,13 @@
 // which shares no geometric code with the engine. Exit 0 when every check holds, 1 when
 // one fails, 2 for unreadable or invalid input.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/diagnostics.h"
+#include "engine/core/io.h"
+#include "engine/core/json_input.h"
 #include "engine/engines/domain.h"
 #include "verify/registry.h"
 #include "verify/theorems/theorems.h"
@@ -25,17 +26,14 @@ struct VerifyArgs {
   double kappa = 0;      // 0: not given
   std::string disc = "open";
 };
-// run.json, read for the engine and its parameters; unreadable or not JSON: exit 2 (InputError).
-std::string read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  nlohmann::json j = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nlohmann::json();
-  if (!in || j.is_discarded() || !j.is_object()) {
+// run.json, read for the engine and its parameters, through the bounded reader every input
+// takes (engine/core/json_input.h: a FIFO refused, the input limits; issue 26: an ifstream
+// blocked on a FIFO given as --run). Not JSON, or not an object: exit 2 (InputError).
+nlohmann::json read_run_json(const std::string& path) {
+  nlohmann::json j = read_json_file(path, "run.json");
+  if (!j.is_object()) {
     Diagnostics d;
-    d.add(path, 0, "not a run.json (cannot be read as a JSON object)");
+    d.add(path, 1, "not a run.json (a JSON object is required)");
     throw InputError(std::move(d));
   }
   return j;
@@ -186,8 +184,9 @@ void add_verify_command(CLI::App& app, Runner& run) {
       // MESH_PREFIX inside a drlab mesh output directory: its run.json names this mesh's files.
       const std::filesystem::path prefix(args->prefix);
       const auto beside = prefix.parent_path() / "run.json";
-      if (std::filesystem::is_regular_file(beside)) {
-        const nlohmann::json run = read_json_file(beside.string());
+      // A run.json there that is not a regular file (a FIFO) is refused, not skipped: read_run_json.
+      if (std::filesystem::exists(beside)) {
+        const nlohmann::json run = read_run_json(beside.string());
         const auto files = run.find("files");
         if (files != run.end() && files->is_object() && files->value("node", nlohmann::json()).is_string() &&
             files->at("node").get<std::string>() == prefix.filename().string() + ".node") {
@@ -201,7 +200,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
     }
     if (!run_json.empty()) {
       run_dir = std::filesystem::path(run_json).parent_path();
-      const nlohmann::json run = read_json_file(run_json);
+      const nlohmann::json run = read_run_json(run_json);
       const auto str = [](const nlohmann::json& j, const char* k) {
         const auto it = j.find(k);
         return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -267,7 +266,9 @@ void add_verify_command(CLI::App& app, Runner& run) {
       if (changed && !domain_file.empty()) {
         const auto meshed = run_dir / domain_file;
         std::error_code ec;
-        if (!std::filesystem::equivalent(meshed, args->input, ec) && read_bytes(meshed) != read_bytes(args->input)) {
+        if (!std::filesystem::equivalent(meshed, args->input, ec) &&
+            read_bounded_text(meshed.string(), "meshed PSLG", kMaxInputBytes) !=
+                read_bounded_text(args->input, "input", kMaxInputBytes)) {
           Diagnostics d;
           d.add(args->input, 0,
                 "this mesh was made from " + meshed.string() + " (run.json: domain " + str(*dom, "kind") +

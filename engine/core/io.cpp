@@ -677,6 +677,11 @@ PolyResult parse_poly_stream(std::istream& in, const std::string& name, Diagnost
     if (ext.vertices) {
       vertex_count = static_cast<long long>(ext.vertices->points.size());
       res.vertices.numbering = ext.vertices->numbering;
+    } else if (const std::string why = unreadable_input_reason(ext.node_path);
+               !why.empty() && why.rfind("cannot open", 0) != 0) {
+      // Refused before the open, as open_input refuses (issue 26: a FIFO there blocked every
+      // command that reads a .poly).
+      src.error(vh->h.line, "the vertex section is empty, so the vertices come from " + ext.node_path + ": " + why);
     } else if (std::ifstream node_in(ext.node_path, std::ios::binary); !node_in) {
       src.error(vh->h.line, "the vertex section is empty, so the vertices come from " + ext.node_path +
                                 ", which cannot be opened: " + std::strerror(errno));

@@ -424,6 +424,46 @@ TEST_F(Reliability, AFifoAsAnInputIsRefusedNotWaitedOn) {
   EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
 }
 
+// Requirement 3: every path drlab verify reads is refused at once when it is a FIFO: --run (read
+// by a plain ifstream, it blocked), the run.json found beside MESH, --events, --augmented,
+// --reproducer, INPUT and MESH's files -- and, for every command that reads a .poly, the .node
+// beside a .poly whose vertex section is empty (it blocked info, mesh, lfs and verify alike).
+TEST_F(Reliability, EveryPathVerifyReadsRefusesAFifo) {
+  const fs::path in = fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly";
+  ASSERT_EQ(sh(drlab() + " mesh " + q(in) + " --engine ruppert --events --quiet --out " + q(dir_ / "run")).status, 0);
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const std::string run = q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "run" / "mesh");
+  // MESH in a directory whose run.json is a FIFO.
+  fs::create_directories(dir_ / "beside");
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) fs::copy_file(dir_ / "run" / f, dir_ / "beside" / f);
+  ASSERT_EQ(::mkfifo((dir_ / "beside" / "run.json").c_str(), 0644), 0);
+  // MESH whose .poly is a FIFO.
+  fs::create_directories(dir_ / "fifo-poly");
+  for (const char* f : {"mesh.node", "mesh.ele"}) fs::copy_file(dir_ / "run" / f, dir_ / "fifo-poly" / f);
+  ASSERT_EQ(::mkfifo((dir_ / "fifo-poly" / "mesh.poly").c_str(), 0644), 0);
+  // A .poly with an empty vertex section whose .node is a FIFO.
+  const fs::path empty_vertices = write("e.poly", "0 2 0 0\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+  ASSERT_EQ(::mkfifo((dir_ / "e.node").c_str(), 0644), 0);
+  const std::vector<std::string> commands = {
+      "verify " + run + " --run " + q(fifo),
+      "verify " + q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "beside" / "mesh"),
+      "verify " + run + " --events " + q(fifo),
+      "verify " + run + " --augmented " + q(fifo),
+      "verify --reproducer " + q(fifo),
+      "verify " + q(fifo) + " " + q(dir_ / "run" / "mesh"),
+      "verify " + q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "fifo-poly" / "mesh"),
+      "verify " + q(empty_vertices) + " " + q(dir_ / "run" / "mesh"),
+      "info " + q(empty_vertices),
+      "mesh " + q(empty_vertices) + " --time-limit 2 --out " + q(dir_ / "m"),
+  };
+  for (const std::string& cmd : commands) {
+    const Result r = sh("timeout 60 " + drlab() + " " + cmd);
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("FIFO"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
 // Requirement 5: drlab info has a budget. On a 10,000-spoke fan the assumption classes take
 // minutes; under --time-limit 1 the command still prints its JSON, the part not computed saying so.
 TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
