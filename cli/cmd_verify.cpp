@@ -2,12 +2,14 @@
 // which shares no geometric code with the engine. Exit 0 when every check holds, 1 when
 // one fails, 2 for unreadable or invalid input.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "engine/core/diagnostics.h"
+#include "engine/core/io.h"
+#include "engine/core/json_input.h"
+#include "engine/engines/domain.h"
 #include "verify/registry.h"
 #include "verify/theorems/theorems.h"
 #include "verify/report/verify_cli.h"
@@ -24,17 +26,14 @@ struct VerifyArgs {
   double kappa = 0;      // 0: not given
   std::string disc = "open";
 };
-// run.json, read for the engine and its parameters; unreadable or not JSON: exit 2 (InputError).
-std::string read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  nlohmann::json j = in ? nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false) : nlohmann::json();
-  if (!in || j.is_discarded() || !j.is_object()) {
+// run.json, read for the engine and its parameters, through the bounded reader every input
+// takes (engine/core/json_input.h: a FIFO refused, the input limits; issue 26: an ifstream
+// blocked on a FIFO given as --run). Not JSON, or not an object: exit 2 (InputError).
+nlohmann::json read_run_json(const std::string& path) {
+  nlohmann::json j = read_json_file(path, "run.json");
+  if (!j.is_object()) {
     Diagnostics d;
-    d.add(path, 0, "not a run.json (cannot be read as a JSON object)");
+    d.add(path, 1, "not a run.json (a JSON object is required)");
     throw InputError(std::move(d));
   }
   return j;
@@ -152,7 +151,14 @@ void add_verify_command(CLI::App& app, Runner& run) {
     const bool out_given = out_option->count() > 0;
     if (!args->reproducer.empty()) {
       if (out_given) check_output_file(args->out);
-      return verify::run_reproducer_command(args->reproducer, args->out, std::cout, std::cerr);
+      // Read through the bounded typed reader (a malformed field: FILE:LINE, exit 2), and its
+      // embedded input validated as drlab mesh validates an input file, at the reproducer's
+      // lines: the exact re-check (a fresh LfsIndex) is defined only on a valid PSLG.
+      const verify::Reproducer r = verify::read_reproducer(args->reproducer);
+      if (Diagnostics problems = engines::input_problems(r.input, r.where); !problems.empty()) {
+        throw InputError(std::move(problems));
+      }
+      return verify::run_reproducer_command(r, args->out, std::cout, std::cerr);
     }
     if (args->input.empty() || args->prefix.empty()) {
       Diagnostics d;
@@ -163,7 +169,8 @@ void add_verify_command(CLI::App& app, Runner& run) {
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
-    (void)load_pslg(args->input);
+    SourceMap where;
+    const Pslg input = load_pslg(args->input, Deadline{}, &where);
     if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
     // The run's own record (run.json) says which engine made the mesh, at which angle, with which
     // diametral disc, verify mode and augmented PSLG, and where its event log is: what the
@@ -177,8 +184,9 @@ void add_verify_command(CLI::App& app, Runner& run) {
       // MESH_PREFIX inside a drlab mesh output directory: its run.json names this mesh's files.
       const std::filesystem::path prefix(args->prefix);
       const auto beside = prefix.parent_path() / "run.json";
-      if (std::filesystem::is_regular_file(beside)) {
-        const nlohmann::json run = read_json_file(beside.string());
+      // A run.json there that is not a regular file (a FIFO) is refused, not skipped: read_run_json.
+      if (std::filesystem::exists(beside)) {
+        const nlohmann::json run = read_run_json(beside.string());
         const auto files = run.find("files");
         if (files != run.end() && files->is_object() && files->value("node", nlohmann::json()).is_string() &&
             files->at("node").get<std::string>() == prefix.filename().string() + ".node") {
@@ -192,7 +200,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
     }
     if (!run_json.empty()) {
       run_dir = std::filesystem::path(run_json).parent_path();
-      const nlohmann::json run = read_json_file(run_json);
+      const nlohmann::json run = read_run_json(run_json);
       const auto str = [](const nlohmann::json& j, const char* k) {
         const auto it = j.find(k);
         return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -258,7 +266,9 @@ void add_verify_command(CLI::App& app, Runner& run) {
       if (changed && !domain_file.empty()) {
         const auto meshed = run_dir / domain_file;
         std::error_code ec;
-        if (!std::filesystem::equivalent(meshed, args->input, ec) && read_bytes(meshed) != read_bytes(args->input)) {
+        if (!std::filesystem::equivalent(meshed, args->input, ec) &&
+            read_bounded_text(meshed.string(), "meshed PSLG", kMaxInputBytes) !=
+                read_bounded_text(args->input, "input", kMaxInputBytes)) {
           Diagnostics d;
           d.add(args->input, 0,
                 "this mesh was made from " + meshed.string() + " (run.json: domain " + str(*dom, "kind") +
@@ -286,6 +296,13 @@ void add_verify_command(CLI::App& app, Runner& run) {
     if (max_angle->count() > 0) args->options.max_angle_deg = args->max_angle;
     if (args->kappa_hat > 0) args->options.kappa_hat_deg = args->kappa_hat;
     if (args->kappa > 0) args->options.kappa_deg = args->kappa;
+    // An empty domain (hole seeds that remove every region, no region bounded by segments) is
+    // refused as drlab mesh refuses it, by the same check at the input's lines (issue 26: the
+    // verifier's own "the input's domain is empty" named no line). After run.json's: a run that
+    // meshed another PSLG (--domain hull ignores hole seeds) is better told which one.
+    if (Diagnostics empty = engines::check_domain(input, where).problems; !empty.empty()) {
+      throw InputError(std::move(empty));
+    }
     return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr,
                                        args->augmented, args->events);
   };

@@ -10,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -256,6 +258,154 @@ TEST_F(Reliability, ReplayRefusesATypeConfusedFieldWithFileAndLine) {
   EXPECT_NE(r.out.find("bad.jsonl:1: field \"y\" is a array, not a number"), std::string::npos) << r.out;
 }
 
+// Requirement 3: verify --events with another input's log is exit 2 naming the line where the
+// log stops matching the input (it was exit 3, unordered_map::at: the log's split points took
+// the ids of input points the replay held segments for).
+TEST_F(Reliability, VerifyRefusesAnotherInputsEventLogNamingTheLine) {
+  const fs::path examples = fs::path(DRLAB_SOURCE_DIR) / "examples";
+  for (const char* name : {"l-shape", "square-with-hole"}) {
+    ASSERT_EQ(sh(drlab() + " mesh " + q(examples / (std::string(name) + ".poly")) +
+                 " --engine ruppert --min-angle 20 --events --quiet --out " + q(dir_ / name))
+                  .status,
+              0);
+  }
+  const auto lines_of = [](const fs::path& p) {
+    std::vector<std::string> out;
+    std::ifstream in(p);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const std::vector<std::string> own = lines_of(dir_ / "l-shape" / "events.jsonl");
+  const std::vector<std::string> other = lines_of(dir_ / "square-with-hole" / "events.jsonl");
+  // Both inputs have 8 points: the first input event whose point differs is the line named.
+  std::size_t differ = 0;
+  while (differ < 8 && read_json_line(own[differ]).at("x") == read_json_line(other[differ]).at("x") &&
+         read_json_line(own[differ]).at("y") == read_json_line(other[differ]).at("y")) {
+    ++differ;
+  }
+  ASSERT_LT(differ, 8u);
+  const std::string verify_l = drlab() + " verify " + q(dir_ / "l-shape" / "domain.poly") + " " +
+                               q(dir_ / "l-shape" / "mesh") + " --run " + q(dir_ / "l-shape" / "run.json") + " --events ";
+  Result r = sh(verify_l + q(dir_ / "square-with-hole" / "events.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("events.jsonl:" + std::to_string(differ + 1) + ": input point " + std::to_string(differ)),
+            std::string::npos)
+      << r.out;
+  // The case that was exit 3: the L-shape's first 4 input points, then splits that give the ids
+  // 4 and 5 to points of the L-shape's segment 2-3 and a circumcenter in the disc of its 3-4.
+  std::ofstream log(dir_ / "four.jsonl", std::ios::binary);
+  for (std::size_t k = 0; k < 4; ++k) log << own[k] << '\n';
+  log << R"({"step":4,"kind":"midpoint","id":4,"x":1.5,"y":1,"input_segment":2,"subsegment":[2,3],"radius":0.5,"cause":"encroached","encroached_by":0,"nearest":3,"nearest_distance":0.5})"
+      << '\n'
+      << R"({"step":5,"kind":"midpoint","id":5,"x":1.25,"y":1,"input_segment":2,"subsegment":[4,3],"radius":0.25,"cause":"encroached","encroached_by":0,"nearest":3,"nearest_distance":0.25})"
+      << '\n'
+      << R"({"step":6,"kind":"circumcenter","id":6,"x":1.5,"y":1,"triangle":[0,1,2],"circumradius":1,"short_edge":[0,1],"min_angle_deg":10,"encroached":[],"nearest":4,"nearest_distance":0})"
+      << '\n';
+  log.close();
+  r = sh(verify_l + q(dir_ / "four.jsonl"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("four.jsonl:5: the log has 4 input point(s) and the input 8"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  // The run's own log still verifies.
+  r = sh(verify_l + q(dir_ / "l-shape" / "events.jsonl"));
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+// Requirement 3: a tampered reproducer is exit 2 naming the reproducer's file and line (it was raw
+// nlohmann text, or no error at all), and its embedded input is validated as an input file.
+// The reproducer is written by hand as make_reproducer writes one: a midpoint p at 2^-12 of the
+// unit square's bottom side, where lfs(p) is about 1, against 2.5 times the half-length 2^-12.
+TEST_F(Reliability, ATamperedReproducerIsExitTwoWithItsLineAndItsInputIsValidated) {
+  const std::string good = R"({
+  "schema": "drlab.reproducer/1",
+  "check": "lemma-5.4.3",
+  "violation": {
+    "form": "lfs",
+    "step": 28,
+    "p": [0.000244140625, 0],
+    "rhs": {"a": [0, 0], "b": [0.00048828125, 0], "half": true},
+    "constant": 2.5
+  },
+  "input": {
+    "points": [
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+      [0.25, 0.75]
+    ],
+    "segments": [[0, 1], [1, 2], [2, 3], [3, 0]]
+  }
+}
+)";
+  const auto line_of = [](const std::string& text, std::size_t at) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  };
+  const auto verify_reproducer = [&](const std::string& text) {
+    return sh(drlab() + " verify --reproducer " + q(write("r.json", text)));
+  };
+  // Untampered: the re-check confirms the violation (exit 1).
+  Result r = verify_reproducer(good);
+  ASSERT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("violated, exactly"), std::string::npos) << r.out;
+  struct Tamper {
+    std::string from, to;
+    std::string field;  // what the message names
+    std::string at;     // the line named is the one holding this text in the tampered file (rfind)
+  };
+  const std::vector<Tamper> tampers = {
+      {"\"constant\": 2.5", "\"constant\": \"2.5\"", "/violation/constant: a string", "\"constant\""},
+      {"\"half\": true", "\"half\": 1", "/violation/rhs/half", "\"half\""},
+      {"\"step\": 28,\n", "", "/violation/step: missing", "\"violation\""},
+      {"\"p\": [0.000244140625, 0]", "\"p\": [0.000244140625]", "/violation/p", "\"p\""},
+      {"\"constant\": 2.5", "\"constant\": 1e400", "outside the range of a double", "1e400"},
+      {"[[0, 1], [1, 2]", "[[0, 7], [1, 2]", "/input/segments/0/1", "\"segments\""},
+      // An embedded input with a duplicate point (at the line of the second copy) ...
+      {"[0.25, 0.75]\n", "[0.25, 0.75],\n      [0.25, 0.75]\n", "same coordinates", "[0.25, 0.75]"},
+      // ... with crossing segments (the line of one of them) ...
+      {"[3, 0]]", "[3, 0], [0, 2], [1, 3]]", "crosses", "\"segments\""},
+      // ... and with no region bounded by segments.
+      {"[[0, 1], [1, 2], [2, 3], [3, 0]]", "[[0, 1], [1, 2]]", "the domain is empty", "[0, 0],"},
+  };
+  for (const Tamper& t : tampers) {
+    std::string text = good;
+    const auto at = text.find(t.from);
+    ASSERT_NE(at, std::string::npos) << t.from;
+    text.replace(at, t.from.size(), t.to);
+    r = verify_reproducer(text);
+    EXPECT_EQ(r.status, 2) << t.to << ": " << r.out;
+    const std::string where = "r.json:" + std::to_string(line_of(text, text.rfind(t.at))) + ": ";
+    EXPECT_NE(r.out.find(where), std::string::npos) << t.to << ": wanted " << where << " in " << r.out;
+    EXPECT_NE(r.out.find(t.field), std::string::npos) << t.to << ": " << r.out;
+    EXPECT_EQ(r.out.find("json.exception"), std::string::npos) << r.out;
+  }
+  // Not an object at all, and not JSON.
+  for (const std::string& text : {std::string("[1, 2]\n"), good.substr(0, good.size() / 2)}) {
+    r = verify_reproducer(text);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("r.json:"), std::string::npos) << r.out;
+  }
+}
+
+// Requirement 6: verify refuses an input whose hole seed removes the whole domain as mesh does,
+// naming the seed's line (verify named none).
+TEST_F(Reliability, VerifyNamesTheLineOfAHoleSeedThatEmptiesTheDomainAsMeshDoes) {
+  const std::string text =
+      "# a square whose hole seed removes it all\n4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n"
+      "4 4 1\n1\n1 0.5 0.5\n";
+  const fs::path in = write("all-hole.poly", text);
+  const std::string seed_line = std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("1 0.5 0.5")), '\n'));
+  const Result mesh = sh(drlab() + " mesh " + q(in) + " --engine cdt --out " + q(dir_ / "m"));
+  EXPECT_EQ(mesh.status, 2) << mesh.out;
+  EXPECT_NE(mesh.out.find("all-hole.poly:" + seed_line + ": the domain is empty"), std::string::npos) << mesh.out;
+  // Any mesh will do: the input is refused before it is read.
+  const fs::path square = write("square.poly", "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+  ASSERT_EQ(sh(drlab() + " mesh " + q(square) + " --engine cdt --quiet --out " + q(dir_ / "sq")).status, 0);
+  const Result verify = sh(drlab() + " verify " + q(in) + " " + q(dir_ / "sq" / "mesh"));
+  EXPECT_EQ(verify.status, 2) << verify.out;
+  EXPECT_NE(verify.out.find("all-hole.poly:" + seed_line + ": the domain is empty"), std::string::npos) << verify.out;
+}
+
 // Requirement 3: a FIFO as an input is refused at once, whatever the command (it blocked mesh
 // --time-limit 2, info, lfs and verify --events forever). The commands run under `timeout` so
 // that a regression fails the test instead of hanging it.
@@ -274,6 +424,46 @@ TEST_F(Reliability, AFifoAsAnInputIsRefusedNotWaitedOn) {
   EXPECT_NE(r.out.find("FIFO"), std::string::npos) << r.out;
 }
 
+// Requirement 3: every path drlab verify reads is refused at once when it is a FIFO: --run (read
+// by a plain ifstream, it blocked), the run.json found beside MESH, --events, --augmented,
+// --reproducer, INPUT and MESH's files -- and, for every command that reads a .poly, the .node
+// beside a .poly whose vertex section is empty (it blocked info, mesh, lfs and verify alike).
+TEST_F(Reliability, EveryPathVerifyReadsRefusesAFifo) {
+  const fs::path in = fs::path(DRLAB_SOURCE_DIR) / "examples" / "l-shape.poly";
+  ASSERT_EQ(sh(drlab() + " mesh " + q(in) + " --engine ruppert --events --quiet --out " + q(dir_ / "run")).status, 0);
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const std::string run = q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "run" / "mesh");
+  // MESH in a directory whose run.json is a FIFO.
+  fs::create_directories(dir_ / "beside");
+  for (const char* f : {"mesh.node", "mesh.ele", "mesh.poly"}) fs::copy_file(dir_ / "run" / f, dir_ / "beside" / f);
+  ASSERT_EQ(::mkfifo((dir_ / "beside" / "run.json").c_str(), 0644), 0);
+  // MESH whose .poly is a FIFO.
+  fs::create_directories(dir_ / "fifo-poly");
+  for (const char* f : {"mesh.node", "mesh.ele"}) fs::copy_file(dir_ / "run" / f, dir_ / "fifo-poly" / f);
+  ASSERT_EQ(::mkfifo((dir_ / "fifo-poly" / "mesh.poly").c_str(), 0644), 0);
+  // A .poly with an empty vertex section whose .node is a FIFO.
+  const fs::path empty_vertices = write("e.poly", "0 2 0 0\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+  ASSERT_EQ(::mkfifo((dir_ / "e.node").c_str(), 0644), 0);
+  const std::vector<std::string> commands = {
+      "verify " + run + " --run " + q(fifo),
+      "verify " + q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "beside" / "mesh"),
+      "verify " + run + " --events " + q(fifo),
+      "verify " + run + " --augmented " + q(fifo),
+      "verify --reproducer " + q(fifo),
+      "verify " + q(fifo) + " " + q(dir_ / "run" / "mesh"),
+      "verify " + q(dir_ / "run" / "domain.poly") + " " + q(dir_ / "fifo-poly" / "mesh"),
+      "verify " + q(empty_vertices) + " " + q(dir_ / "run" / "mesh"),
+      "info " + q(empty_vertices),
+      "mesh " + q(empty_vertices) + " --time-limit 2 --out " + q(dir_ / "m"),
+  };
+  for (const std::string& cmd : commands) {
+    const Result r = sh("timeout 60 " + drlab() + " " + cmd);
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("FIFO"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
 // Requirement 5: drlab info has a budget. On a 10,000-spoke fan the assumption classes take
 // minutes; under --time-limit 1 the command still prints its JSON, the part not computed saying so.
 TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
@@ -287,16 +477,26 @@ TEST_F(Reliability, InfoKeepsItsTimeLimitAndSaysWhatItDidNotCompute) {
 }
 
 // Requirement 5: lfs --integrals keeps --time-limit. The segment integrals of a 400-spoke fan run
-// over a minute; under --time-limit 1 they are reported as not computed (the area integral,
-// which keeps the deadline itself, ends with status time-budget), never as uncertified numbers.
+// for minutes; under --time-limit 1 the command ends about then, the area integral with status
+// time-budget, the segment integrals too (they keep the deadline themselves now), with the
+// segments they did not reach counted -- never uncertified numbers.
 TEST_F(Reliability, LfsIntegralsKeepTheTimeLimit) {
   ASSERT_EQ(sh(drlab() + " generate fan --set n=400 --out " + q(dir_ / "fan.poly")).status, 0);
+  const auto t0 = std::chrono::steady_clock::now();
   const Result r =
       sh(drlab() + " lfs " + q(dir_ / "fan.poly") + " --integrals --time-limit 1 --out " + q(dir_ / "lfs.json"));
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.status, 0) << r.out.substr(0, 500);
+  EXPECT_LT(elapsed, 15.0);
   const json j = read_json(dir_ / "lfs.json").at("integrals");
   EXPECT_EQ(j.at("area").at("status"), "time-budget") << j.at("area").dump();
-  EXPECT_TRUE(j.at("segments").contains("not_computed")) << j.at("segments").dump().substr(0, 300);
+  const json& segs = j.at("segments");
+  EXPECT_EQ(segs.at("total").at("status"), "time-budget") << segs.at("total").dump();
+  EXPECT_TRUE(segs.at("total").at("upper").is_null()) << segs.at("total").dump();  // infinite: not all reached
+  std::size_t unreached = 0;
+  for (const json& s : segs.at("per_segment")) unreached += s.at("cells").get<int>() == 0 ? 1 : 0;
+  EXPECT_GT(unreached, 0u);
+  EXPECT_EQ(segs.at("not_reached").get<std::size_t>(), unreached);
 }
 
 }  // namespace
