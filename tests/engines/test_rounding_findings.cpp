@@ -120,4 +120,26 @@ TEST(RoundingFindings, AnAugmentingPointThatCannotBePlacedEndsTheRunAtThePrecisi
       << run.report.at("status_detail");
 }
 
+// Issue 26, a later finding: segments 4-5 and 4-6 meet at vertex 4 at an angle of about 1e-17 rad,
+// vertex 6 0.04 ulp off segment 4-5 at 0.53 of its span. chew's pre-split puts the midpoint of
+// 4-5 (rounded, on the other side of the segment from vertex 6) and ends ok; the verifier's chain
+// for 4-5 went through vertex 6, nearer the segment than the rounded midpoint, and failed the
+// true piece (midpoint, 5) as a non-locally-Delaunay edge. An input point off a segment is never
+// its chain vertex now (verify/mesh/check_conformality.cpp), and the mesh verifies.
+TEST(RoundingFindings, ChewsOkMeshBesideAnInputPointAFractionOfAnUlpOffASegmentVerifies) {
+  const Point2 a{-0.4395550200970968, -0.33365240731993545}, b{-0.5132201654430726, -0.7403929815438468};
+  const Point2 m{-0.4787448774211559, -0.5500383928070562};
+  ASSERT_NE(drlab::kernel::orient2d(a, b, m), drlab::kernel::Sign::Zero);
+  const Pslg in = square_with(a, b, m, true);
+  for (const std::string& e : engines_with_a_loop()) {
+    expect_ok_means_verified(in, e, drlab::engines::Augmenter::None, "two segments 1e-17 rad apart");
+  }
+  // The finding itself: chew ends ok here (so the check above is not vacuous for it).
+  EngineOptions o;
+  o.engine = drlab::engines::engine_id("chew");
+  o.time_limit_s = 20;
+  const auto run = drlab::engines::run_engine(in, o);
+  EXPECT_EQ(run.status, drlab::RunStatus::Ok) << run.report.at("status_detail");
+}
+
 }  // namespace

@@ -148,6 +148,42 @@ TEST(verifyChecks, SteinerPointOffAnInteriorSegment) {
   EXPECT_TRUE(check(r, "holes").passed);
 }
 
+// Issue 26 (chew's finding): an input point V one ulp off the interior segment PQ, strictly
+// inside its span, the end of a second segment PV; the split point M of PQ is 1e-13 off it on
+// the other side (within segment_tol). Both P-V-Q and P-M-Q are chains of mesh edges within the
+// tolerance, and V is the nearer. The mesh is the constrained Delaunay triangulation of the
+// constraints P-M, M-Q, P-V (decided by hand with exact incircles), so it verifies; the chain
+// search took V, judged the true piece M-Q as an unconstrained edge and failed it (V is inside
+// the circumcircle of B Q M). An input point off a segment is never its chain vertex: the
+// tolerance is for rounded split points, and a valid input has no point inside a segment.
+TEST(verifyChecks, AnInputPointWithinTheToleranceOfASegmentIsNotItsChainVertex) {
+  Pslg in;
+  const Point2 A{0, 0}, B{2, 0}, C{2, 2}, D{0, 2}, P{0.5, 1}, Q{1.5, 1};
+  const Point2 V{1.2, std::nextafter(1.0, 2.0)}, M{1, 1 - 1e-13};
+  in.points = {A, B, C, D, P, Q, V};
+  in.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}, {4, 5, 0}, {4, 6, 0}};
+  in.first_index = 0;
+  TriMesh m;
+  m.points = {A, B, C, D, P, Q, V, M};
+  const Index a = 0, b = 1, c = 2, d = 3, p = 4, q = 5, v = 6, mid = 7;
+  m.triangles = {{{a, b, mid}}, {{a, mid, p}}, {{b, q, mid}}, {{b, c, q}}, {{a, p, d}},
+                 {{p, mid, v}}, {{mid, q, v}}, {{q, c, v}},   {{v, c, d}}, {{p, v, d}}};
+  m.segments = {{a, b, 0}, {b, c, 0}, {c, d, 0}, {d, a, 0}, {p, mid, 0}, {mid, q, 0}, {p, v, 0}};
+  m.first_index = 0;
+  Options constrained;
+  constrained.constrained = true;
+  const Report r = verify_mesh(in, m, constrained);
+  EXPECT_TRUE(r.passed()) << failing(r) << check(r, "delaunay").details.dump().substr(0, 800);
+  EXPECT_EQ(check(r, "conformality").details.at("declared_output_segments_not_subsegments"), 0);
+  // The triangulation with P-V flipped to M-D is not constrained Delaunay then (P-V is a
+  // segment, so the flip removes a constraint): the check that now reads the right chain
+  // still fails what it should.
+  TriMesh flipped = m;
+  flipped.triangles[5] = {{p, mid, d}};
+  flipped.triangles[9] = {{mid, v, d}};
+  EXPECT_FALSE(verify_mesh(in, flipped, constrained).passed());
+}
+
 TEST(verifyChecks, DeletedTriangleFailsAreaAndHoles) {
   Case c = ring_with_bar();
   // The upper-left triangle of cell [1,2]x[1,2], away from every segment.

@@ -45,6 +45,16 @@ CheckResult Verifier::conformality() {
   std::vector<Node> nodes;
   std::vector<std::size_t> open;  // a binary heap, as std::priority_queue keeps it
   Rational len2, limit, rel_allow2, cw2, du, worst_c, rel2, c2, ulps;
+  // The tolerance is for split points, which are rounded constructions; an input point is
+  // exact, and a valid input has none inside a segment (kernel validation, exactly). So an input
+  // point off the segment is never one of its chain vertices, however near: a chain through it
+  // would reroute the segment through a vertex it misses (issue 26: chew's pre-split midpoint of
+  // a segment and an input point 0.04 ulp beside it, both within the tolerance; the search took
+  // the input point, and the segment's true piece was then judged as an unconstrained edge).
+  std::vector<bool> input_vertex(P_.size(), false);
+  for (const Index v : input_to_mesh_) {
+    if (v != kNoIndex) input_vertex[v] = true;
+  }
 
   for (std::size_t s = 0; s < S; ++s) {
     const auto& seg = dom_.segments[s];
@@ -121,6 +131,7 @@ CheckResult Verifier::conformality() {
         if (w != B) {
           // t_w >= |s|^2  <=>  (b - a) . (w - b) >= 0: not before B.
           if (exact::dot_sign(pa, pb, pb, P_[w]) >= 0) continue;
+          if (input_vertex[w] && exact::orient(pa, pb, P_[w]) != 0) continue;  // see input_vertex
           // c^2 > limit  <=>  |c| > cap |s|^2: too far from the segment.
           int far = exact::cross_vs_len2_filter(pa, pb, P_[w], cap);
           if (far == exact::kUncertain) {
