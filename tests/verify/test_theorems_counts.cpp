@@ -256,6 +256,13 @@ TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTh
     EXPECT_FALSE(c.passed) << c.summary;
     EXPECT_EQ(c.details.at("verdict"), "not certified");
     EXPECT_GT(c.worst.at("ratio").get<double>(), 1);
+    // |P'| > 4 zeta refutes nothing (4 is only a lower bound on |P''|): undecided, with the
+    // reason, and the report does not fail.
+    ASSERT_TRUE(c.verdict.has_value());
+    EXPECT_EQ(*c.verdict, drlab::verify::Verdict::Undecided) << c.summary;
+    EXPECT_EQ(c.summary.rfind("undecided: not certified", 0), 0u) << c.summary;
+    EXPECT_NE(c.summary.find("nothing is refuted"), std::string::npos) << c.summary;
+    EXPECT_FALSE(r.failed());
   }
   // Another engine's output, an acute input, or kappa past 20.7 degrees: not about this theorem.
   Options other = o;

@@ -180,9 +180,10 @@ inline RunAngles corollary_5_6_1_angles_of(const TheoremInput& in, Json& details
 // With L the largest, |P'| / L is at least |P'| / |P''| for every such P'': the theorem is then
 // certified for this input when |P'| / L <= ζ (the same chain the thesis's ζ_m and ζ_t are
 // built from, now with our counts and integrals in it). Above ζ nothing is refuted, L being
-// only a lower bound, and the check reports "not certified" (and fails: a ζ computed wrong, or
-// an engine that inserts far more points than the proof allows, shows there). The per-kind
-// ratios |P_m| / L and |P_t| / L stand beside ζ_m and ζ_t (Figures 28 and 37).
+// only a lower bound on |P''| (the smallest conforming mesh may be far larger than L): the
+// check is then `undecided`, never FAILS, its summary saying why (details.verdict "not
+// certified"). The per-kind ratios |P_m| / L and |P_t| / L stand beside ζ_m and ζ_t (Figures 28
+// and 37).
 
 struct Zetas {
   double zeta = 0, zeta_m = 0, zeta_t = 0, zeta_prime = 0;
@@ -242,12 +243,14 @@ inline CheckResult optimality_ratio(const TheoremInput& in, Check check, double 
                  {"zeta_prime", z.zeta_prime},
                  {"alpha_deg", K::deg(alpha)}};
   r.details = details;
-  r.passed = ok;
-  r.verdict = ok ? Verdict::Holds : Verdict::Fails;
+  // Not certified refutes nothing: |P'| > zeta L with L <= |P''| says nothing about |P'| / |P''|.
+  set_decided(r, 0, ok ? 0 : 1);
   char buf[260];
   std::snprintf(buf, sizeof buf, "|P'| = %zu, every conforming mesh with angles >= %.4g deg has >= %.4g points: "
                 "|P'|/|P''| <= %.4g against zeta = %.4g", c.vertices, K::deg(alpha), lower, total, z.zeta);
-  r.summary = std::string(ok ? "holds" : "NOT CERTIFIED (|P'| exceeds zeta times the certified lower bound)") + "; " + buf;
+  r.summary = std::string(ok ? "holds" : "undecided: not certified (|P'| exceeds zeta times L, the certified lower "
+                                         "bound on |P''|; L is only a lower bound, so nothing is refuted)") +
+              "; " + buf;
   return r;
 }
 
