@@ -704,9 +704,12 @@ TEST(EventChecks, CircumcenterSequencesOfATrueSkinnyTriangleMeetLemma533AndCorol
 }
 
 // A log that claims the unit square's centre as the circumcenter of a skinny triangle over the
-// bottom edge (its angles are 45 degrees): r_0 = 1 is not < 2 r_1 sin 20 = 0.48, Lemma 5.3.3's
-// link fails; nothing yielded, so Corollary 5.3.4 has nothing to say.
-TEST(EventChecks, Lemma533FailsForACircumcenterOfATriangleThatIsNotSkinny) {
+// bottom edge (its angles are 45 degrees, the log says 10): the triangle has no angle below
+// kappa-hat = 20 degrees, decided exactly from its corners, so it was attacked for something else
+// (its size, under --max-area or --max-edge) and is no element of a circumcenter sequence
+// (Definition 5.3.1): Lemma 5.3.3 leaves it out and says so. (Taking the log's word, the check
+// used to find r_0 = 1 not < 2 r_1 sin 20 = 0.48 and fail.)
+TEST(EventChecks, Lemma533LeavesOutACircumcenterOfATriangleWithNoAngleBelowKappaHat) {
   const Pslg g = unit_square();
   std::vector<json> lines = input_lines(g);
   lines.push_back({{"step", 4}, {"kind", "circumcenter"}, {"id", 4}, {"x", 0.5}, {"y", 0.5}, {"triangle", {0, 1, 3}},
@@ -719,12 +722,84 @@ TEST(EventChecks, Lemma533FailsForACircumcenterOfATriangleThatIsNotSkinny) {
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
-  EXPECT_FALSE(lemma.passed);
-  EXPECT_EQ(case_violations(lemma, 0), 1);
+  ASSERT_TRUE(applicable(lemma));
+  EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds);
+  EXPECT_EQ(case_violations(lemma, 0), 0);
+  EXPECT_EQ(lemma.details.at("sequences").get<int>(), 0);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_size_left_out").get<int>(), 1);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 0);
+  EXPECT_NE(lemma.summary.find("1 circumcenter attempts left out"), std::string::npos) << lemma.summary;
   EXPECT_TRUE(check(r, "corollary-5.3.4").passed);
-  // Its reproducer re-checks the link from the points alone.
+}
+
+// The same lemma fails where its hypothesis holds: the skinny triangle (0,0), (1,0), (0.5,5)
+// (its angle at the apex, opposite the short edge, is 11.4 degrees < 20, decided exactly) with an
+// attempt logged at (0.5, 0.3) instead of its circumcenter (0.5, 2.475): r_1 = |b_1 - b_0| = 0.583
+// and the link r_0 = 1 is not < 2 r_1 sin 20 = 0.40. Its reproducer re-checks the link from the
+// points alone.
+TEST(EventChecks, Lemma533FailsForAnAttemptThatIsNotItsTrianglesCircumcenter) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {0.5, 5}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 3}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.3}, {"triangle", {0, 1, 2}},
+                   {"circumradius", 2.525}, {"short_edge", {0, 1}}, {"min_angle_deg", 11.4},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  EXPECT_FALSE(lemma.passed);
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_EQ(case_violations(lemma, 0), 1);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 1);
   const drlab::verify::Recheck re = drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(lemma, g, Options{}));
   EXPECT_TRUE(re.violated) << re.report.dump(1);
+}
+
+// ruppert on the unit square under an area bound (drlab mesh --max-area 0.2): every triangle it
+// attacks has 45-degree angles, none below kappa = 20.7 degrees -- it attacks them for their size.
+// Their circumcenters are outside Lemma 5.3.3's hypothesis, and the midpoints that yielded to them
+// outside Corollary 5.3.4's: both checks leave them out, counted, and hold (they reported 5 and 8
+// "violations" when they took every attack for a quality attack).
+TEST(EventChecks, CircumcentersOfTrianglesAttackedForTheirSizeAreLeftOut) {
+  drlab::engines::EngineOptions eo;
+  eo.engine = drlab::engines::EngineId::Ruppert;
+  eo.min_angle_deg = 20.7;
+  eo.max_area = 0.2;
+  std::ostringstream events;
+  eo.events = &events;
+  const Pslg g = unit_square();
+  const TriMesh mesh = drlab::engines::run_engine(g, eo).mesh;
+  const EventLog log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
+  std::size_t attempts = 0, yielded = 0;
+  for (const auto& e : log.events) {
+    attempts += e.kind == drlab::verify::LoggedKind::Circumcenter ||
+                (e.kind == drlab::verify::LoggedKind::Rejected && e.reason == "encroaches");
+    yielded += e.kind == drlab::verify::LoggedKind::Midpoint && e.cause == drlab::verify::LoggedCause::Yield;
+  }
+  ASSERT_GT(attempts, 0u);
+  ASSERT_GT(yielded, 0u);
+  Options o;
+  o.events = &log;
+  o.engine = "ruppert";
+  o.kappa_deg = 20.7;
+  o.theorems = {"lemma-5.3.3", "corollary-5.3.4"};
+  const Report r = drlab::verify::verify_mesh(drlab::engines::meshed_pslg(g, eo.domain).pslg, mesh, o);
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").summary;
+  const CheckResult lemma = check(r, "lemma-5.3.3"), corollary = check(r, "corollary-5.3.4");
+  ASSERT_TRUE(applicable(lemma) && applicable(corollary));
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary;
+  EXPECT_EQ(*corollary.verdict, drlab::verify::Verdict::Holds) << corollary.summary;
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_size_left_out").get<std::size_t>(), attempts);
+  EXPECT_EQ(corollary.details.at("attacks").at("attacked_for_size_left_out").get<std::size_t>(), yielded);
+  EXPECT_EQ(lemma.details.at("events_checked").get<int>(), 0);
+  EXPECT_EQ(corollary.details.at("events_checked").get<int>(), 0);
 }
 
 // A rejected "circumcenter" (0.75, 0.2) whose triangle's short edge (0.5,4)-(0.5,5) is far

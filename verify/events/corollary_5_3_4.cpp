@@ -25,13 +25,20 @@ CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
   std::unordered_map<std::uint64_t, std::size_t> by_step;
   for (std::size_t i = 0; i < in.log.events.size(); ++i) by_step.emplace(in.log.events[i].step, i);
   LengthComparison cmp;
+  AttackReasons why(in);
+  AttackCounts attacks;
   std::size_t midpoints = 0;
   for (const LoggedEvent& e : in.log.events) {
     if (e.kind != LoggedKind::Midpoint || e.cause != LoggedCause::Yield || !e.has_yield_step) continue;
     const auto it = by_step.find(e.yield_to_step);
     if (it == by_step.end() || !is_circumcenter_attempt(in.log.events[it->second])) continue;
     const LoggedEvent& y = in.log.events[it->second];
-    const std::vector<SequenceLink> seq = circumcenter_sequence(in, it->second);
+    // A midpoint yielded to a circumcenter of a triangle attacked for its size is not the
+    // corollary's (no circumcenter sequence ends there); a size-attacked circumcenter earlier
+    // in the sequence is its b_0 (the corollary's bounds follow from Lemma 5.3.3 on it).
+    const CircumcenterSequence cs = circumcenter_sequence(in, it->second, why);
+    attacks.count(cs);
+    const std::vector<SequenceLink>& seq = cs.links;
     if (seq.size() < 2) continue;
     ++midpoints;
     const SequenceGeometry g(r, seq, y.p);
@@ -76,7 +83,9 @@ CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
   }
   check.details["yielded_midpoints"] = midpoints;
   check.details["within_rounding"] = cmp.within_rounding;
-  return finish(check, cases);
+  check.details["attacks"] = attacks.to_json("the circumcenters the midpoints yielded to (each the b_{l-1} of its sequence)");
+  Part decided = attacks.part();
+  return with_attacks_note(finish(check, cases, {&decided}), attacks, "yielded midpoints");
 }
 
 }  // namespace drlab::verify::per_event

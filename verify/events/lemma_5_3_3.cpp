@@ -20,11 +20,17 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
   cases[1] = {"each b_i, a_i (i >= 1) from the sequence's last b_{l-1}",
               "|b_{l-1} - b_i| (1 - 2 sin kappa-hat) / r_{l-1} < 1 (and for a_i)", 1};
   LengthComparison cmp;
+  AttackReasons why(in);
+  AttackCounts attacks;
   std::size_t sequences = 0, longest = 0;
   for (std::size_t i = 0; i < in.log.events.size(); ++i) {
     const LoggedEvent& e = in.log.events[i];
     if (!is_circumcenter_attempt(e)) continue;
-    const std::vector<SequenceLink> seq = circumcenter_sequence(in, i);
+    // A triangle attacked for its size is no element of a circumcenter sequence (Definition
+    // 5.3.1): as b_{l-1} the attempt has no sequence, earlier it ends the sequence as b_0.
+    const CircumcenterSequence cs = circumcenter_sequence(in, i, why);
+    attacks.count(cs);
+    const std::vector<SequenceLink>& seq = cs.links;
     if (seq.size() < 2) continue;
     ++sequences;
     longest = std::max(longest, seq.size());
@@ -63,7 +69,9 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
   check.details["sequences"] = sequences;
   check.details["longest_sequence"] = longest;
   check.details["within_rounding"] = cmp.within_rounding;
-  return finish(check, cases);
+  check.details["attacks"] = attacks.to_json("circumcenter attempts (each the b_{l-1} of its sequence)");
+  Part decided = attacks.part();
+  return with_attacks_note(finish(check, cases, {&decided}), attacks, "circumcenter attempts");
 }
 
 }  // namespace drlab::verify::per_event

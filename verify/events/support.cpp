@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "verify/hypotheses/constants.h"
+#include "verify/lfs/rounded.h"
 #include "verify/theorems/theorem_support.h"
 #include "verify/theorems/augmentation.h"
 
@@ -137,10 +138,11 @@ CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part
   }
   char buf[256];
   if (items == 0 && violations == 0) {
-    std::snprintf(buf, sizeof buf, "%s: no event the claim is about (0 checked)", r.passed ? "holds vacuously" : "FAILS");
+    std::snprintf(buf, sizeof buf, "%s: no event the claim is about (0 checked)",
+                  r.passed ? "holds vacuously" : to_string(*r.verdict));
   } else {
-    std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", r.passed ? "holds" : "FAILS",
-                  items, violations, worst);
+    std::snprintf(buf, sizeof buf, "%s: %zu events, %zu violation(s), worst ratio %.3g", to_string(*r.verdict), items,
+                  violations, worst);
   }
   r.summary = buf;
   return r;
@@ -153,13 +155,63 @@ bool is_circumcenter_attempt(const LoggedEvent& e) {
 }
 
 
+AttackReasons::AttackReasons(const EventCheckInput& in)
+    : in_(in), bound_(hypotheses::quality_angle_deg(in.options).value()), cache_(in.log.events.size(), 0) {}
+
+Attack AttackReasons::of(std::size_t i) {
+  if (cache_[i] == 0) cache_[i] = static_cast<std::uint8_t>(1 + static_cast<int>(decide(in_.log.events[i])));
+  return static_cast<Attack>(cache_[i] - 1);
+}
+
+Attack AttackReasons::decide(const LoggedEvent& e) const {
+  const EventReplay& r = in_.replay;
+  const bool bad = e.bad_a != kNoIndex && e.bad_b != kNoIndex;
+  const Index u = bad ? e.bad_a : e.short_a, v = bad ? e.bad_b : e.short_b;
+  const auto corner_of = [&](Index x) { return std::find(std::begin(e.tri), std::end(e.tri), x) - std::begin(e.tri); };
+  if (u == v || corner_of(u) == 3 || corner_of(v) == 3 ||
+      std::any_of(std::begin(e.tri), std::end(e.tri), [&](Index x) { return x >= r.points.size(); })) {
+    return Attack::Undecided;  // the log's edge is not an edge of its triangle: nothing to decide
+  }
+  // Each corner's angle against the bound: the rounded cosine's enclosure when it decides, else
+  // exactly (AngleBound: squares of rationals against an MPFR bracket of cos(bound)).
+  AngleBound::Order order[3];
+  for (int k = 0; k < 3; ++k) {
+    const Point2& c = r.points[e.tri[k]];
+    const Point2& p = r.points[e.tri[(k + 1) % 3]];
+    const Point2& q = r.points[e.tri[(k + 2) % 3]];
+    double lo = 0, hi = 0;
+    std::optional<AngleBound::Order> o;
+    if (rounded::cosine_enclosure(c, p, q, lo, hi)) o = bound_.compare_enclosure(lo, hi);
+    if (!o) {
+      Rational dot, la, lb;
+      exact::dot(c, p, q, dot);
+      exact::squared_distance(c, p, la);
+      exact::squared_distance(c, q, lb);
+      o = la * lb > 0 ? bound_.compare(dot, la * lb) : AngleBound::Order::Undecided;
+    }
+    order[k] = *o;
+  }
+  const int opposite = 3 - static_cast<int>(corner_of(u)) - static_cast<int>(corner_of(v));
+  if (order[opposite] == AngleBound::Order::Below) return Attack::Angle;
+  if (order[opposite] == AngleBound::Order::Undecided) return Attack::Undecided;
+  for (int k = 0; k < 3; ++k) {
+    if (k != opposite && order[k] == AngleBound::Order::Below) return Attack::OtherEdge;
+  }
+  return Attack::Size;
+}
+
 // The maximal circumcenter sequence ending with the circumcenter attempt of event `i`, b_{l-1}
 // first (so index k of the result is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
 // (a rejected circumcenter has no id) and its point is the event's.
-std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::size_t i) {
+CircumcenterSequence circumcenter_sequence(const EventCheckInput& in, std::size_t i, AttackReasons& why) {
   const EventReplay& r = in.replay;
-  std::vector<SequenceLink> out;
-  out.push_back({kNoIndex, kNoIndex});
+  CircumcenterSequence out;
+  out.links.push_back({kNoIndex, kNoIndex});
+  out.head = why.of(i);
+  if (out.head != Attack::Angle) {
+    out.undecided = out.head == Attack::Undecided;
+    return out;
+  }
   std::size_t at = i;
   for (std::size_t guard = 0; guard <= r.points.size(); ++guard) {
     const LoggedEvent& e = in.log.events[at];
@@ -167,11 +219,58 @@ std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::
     const Index u = bad ? e.bad_a : e.short_a, v = bad ? e.bad_b : e.short_b;
     if (u == kNoIndex || v == kNoIndex || u >= r.points.size() || v >= r.points.size()) break;
     const Index b = std::max(u, v), a = std::min(u, v);
-    out.push_back({b, a});
+    out.links.push_back({b, a});
     if (r.kind[b] != LoggedKind::Circumcenter) break;
     at = r.event[b];
+    const Attack w = why.of(at);
+    if (w != Attack::Angle) {  // b is b_0: its own triangle does not extend the sequence
+      out.truncated = true;
+      out.undecided = w == Attack::Undecided;
+      break;
+    }
   }
   return out;
+}
+
+void AttackCounts::count(const CircumcenterSequence& s) {
+  switch (s.head) {
+    case Attack::Angle: ++angle; break;
+    case Attack::Size: ++size; break;
+    case Attack::OtherEdge: ++other_edge; break;
+    case Attack::Undecided: break;
+  }
+  if (s.undecided) ++undecided;
+  if (s.truncated) ++truncated;
+}
+
+Json AttackCounts::to_json(const char* heads) const {
+  return Json{{"decided", "exactly, from the triangle's committed corners against the run's quality angle (not the "
+                          "log's angles)"},
+              {"heads", heads},
+              {"attacked_for_an_angle", angle},
+              {"attacked_for_size_left_out", size},
+              {"log_edge_not_opposite_a_small_angle_left_out", other_edge},
+              {"undecided", undecided},
+              {"cut_at_a_circumcenter_not_attacked_for_an_angle", truncated}};
+}
+
+CheckResult with_attacks_note(CheckResult r, const AttackCounts& a, const char* what) {
+  const std::size_t out = a.size + a.other_edge;
+  if (out == 0 && a.truncated == 0 && a.undecided == 0) return r;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "; %zu %s left out (the triangle has no angle below the quality angle opposite the "
+                "sequence's edge, exactly: attacked for its size), %zu sequences cut at such a circumcenter, %zu "
+                "undecided", out, what, a.truncated, a.undecided);
+  r.summary += buf;
+  return r;
+}
+
+Part AttackCounts::part() const {
+  Part p{"attack_reasons", "why each sequence element's triangle was attacked is decided exactly (an angle below the "
+                           "quality angle opposite the sequence's edge, or not)"};
+  p.undecidable = undecided > 0;
+  p.extra["undecided"] = undecided;
+  return p;
 }
 
 // A reproducer seed of a comparison F |a - b| < G |c - d| (<= unless strict): what

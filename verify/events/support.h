@@ -16,6 +16,7 @@
 #include "verify/events/event_checks.h"
 #include "verify/exact.h"
 #include "verify/lfs/outward.h"
+#include "verify/mesh/angle_bound.h"
 #include "verify/mesh/verifier.h"
 #include "verify/registry.h"
 #include "verify/theorems/theorem_support.h"
@@ -171,10 +172,58 @@ CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part
 bool is_circumcenter_attempt(const LoggedEvent& e);
 
 
+// Why (QUALITY) attacked the triangle of a circumcenter attempt, decided exactly from its
+// committed corners, never from the log's angles: Definition 5.3.1 asks that b_{i-1} be an
+// endpoint of an edge opposite an angle below the run's quality angle (kappa for ruppert,
+// kappa-hat for the adaptive engines; hypotheses::quality_angle_deg). A triangle attacked for
+// its size (--max-area, --max-edge) has no such angle and is outside Lemma 5.3.3's hypothesis.
+//   Angle      the angle opposite the log's edge (`bad_edge`, else `short_edge`) is below it;
+//   Size       no angle of the triangle is below it (attacked for its size, or by the engine's
+//              double-precision test on an angle that is not below it exactly);
+//   OtherEdge  some angle is below it, but not the one opposite the log's edge;
+//   Undecided  the comparison exceeded AngleBound's precision, or the log's edge is not an
+//              edge of the logged triangle.
+enum class Attack : std::uint8_t { Angle, Size, OtherEdge, Undecided };
+
+class AttackReasons {
+ public:
+  explicit AttackReasons(const EventCheckInput& in);
+  // Event `i` is a circumcenter attempt (committed or rejected); cached.
+  Attack of(std::size_t i);
+
+ private:
+  Attack decide(const LoggedEvent& e) const;
+  const EventCheckInput& in_;
+  AngleBound bound_;
+  std::vector<std::uint8_t> cache_;  // 0: not yet decided, else 1 + Attack
+};
+
 // The maximal circumcenter sequence ending with the circumcenter attempt of event `i`, b_{l-1}
-// first (so index k of the result is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
-// (a rejected circumcenter has no id) and its point is the event's.
-std::vector<SequenceLink> circumcenter_sequence(const EventCheckInput& in, std::size_t i);
+// first (so index k of `links` is b_{l-1-k}); b_{l-1} itself is represented by kNoIndex
+// (a rejected circumcenter has no id) and its point is the event's. Only elements whose
+// triangle was attacked for an angle (Attack::Angle) extend it backwards: the first committed
+// circumcenter whose triangle was not is its b_0 (Definition 5.3.1 asks nothing of b_0), and
+// when b_{l-1}'s own triangle was not, the sequence is b_{l-1} alone (`head` says why).
+struct CircumcenterSequence {
+  std::vector<SequenceLink> links;
+  Attack head = Attack::Angle;
+  bool truncated = false;  // b_0 is a committed circumcenter whose triangle was not attacked for an angle
+  bool undecided = false;  // an element's reason (head or b_0) was Attack::Undecided
+};
+CircumcenterSequence circumcenter_sequence(const EventCheckInput& in, std::size_t i, AttackReasons& why);
+
+// What Lemma 5.3.3 / Corollary 5.3.4 report about the circumcenter attempts they left out or
+// cut: `details.attacks` (heads per reason, sequences cut at a size-attacked circumcenter) and
+// a part, undecided when some reason could not be decided exactly.
+struct AttackCounts {
+  std::size_t angle = 0, size = 0, other_edge = 0, undecided = 0, truncated = 0;
+  void count(const CircumcenterSequence& s);
+  [[nodiscard]] Json to_json(const char* heads) const;
+  [[nodiscard]] Part part() const;
+};
+// `r`'s summary with how many `what` were left out as attacked for their size (and cut, and
+// undecided), when any.
+CheckResult with_attacks_note(CheckResult r, const AttackCounts& a, const char* what);
 
 // A reproducer seed of a comparison F |a - b| < G |c - d| (<= unless strict): what
 // `drlab verify --reproducer` re-checks exactly (F, G as the doubles the check used).
