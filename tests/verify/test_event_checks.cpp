@@ -762,6 +762,51 @@ TEST(EventChecks, Lemma533FailsForAnAttemptThatIsNotItsTrianglesCircumcenter) {
   EXPECT_TRUE(re.violated) << re.report.dump(1);
 }
 
+// Lemma 5.3.3 along a sequence of three, every number dyadic: b_0 = (1, 0), a_0 = (-1, 0); b_1 =
+// (0, 63/16) the circumcenter of (-1,0), (1,0), (0,8) (radius 65/16, the apex angle arcsin(16/65)
+// = 14.25 degrees < 20); b_2 = (4095/512, 191/32) the circumcenter of b_1, a_1 = (0, 8) and
+// (65/4, 191/32) (radius 4225/512, the same angle opposite the edge a_1 b_1). The link holds
+// (r_1 = 65/16 < 2 r_2 sin 20). The second inequality's terms at i = l-2 = 1 are |b_2 - b_1| =
+// |b_2 - a_1| = r_2 itself: r~ < r~/(1 - 2 sin kappa-hat), whose ratio 1 - 2 sin 20 = 0.316 is the
+// same on every run. They are left out of the worst ratio (and counted), so the case has no
+// term here; the check used to report them as its worst ratio.
+TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
+  Pslg g;
+  g.points = {{-1, 0}, {1, 0}, {0, 8}, {16.25, 5.96875}};
+  // The domain: an octagon of radius 100 about (8, 4), its sides' diametral discs far from the
+  // four points (every point within 54 of the centre is in none).
+  for (int k = 0; k < 8; ++k) {
+    g.points.push_back({8 + 100 * std::cos(k * M_PI / 4), 4 + 100 * std::sin(k * M_PI / 4)});
+    g.segments.push_back({static_cast<Index>(4 + k), static_cast<Index>(4 + (k + 1) % 8), 0});
+  }
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  const Point2 b1{0, 3.9375}, b2{7.998046875, 5.96875};
+  lines.push_back({{"step", 12}, {"kind", "circumcenter"}, {"id", 12}, {"x", b1.x}, {"y", b1.y},
+                   {"triangle", {0, 1, 2}}, {"circumradius", 4.0625}, {"short_edge", {0, 1}}, {"min_angle_deg", 14.25},
+                   {"encroached", json::array()}, {"nearest", 0}, {"nearest_distance", 4.0625}});
+  lines.push_back({{"step", 13}, {"kind", "circumcenter"}, {"id", 13}, {"x", b2.x}, {"y", b2.y},
+                   {"triangle", {12, 2, 3}}, {"circumradius", 8.251953125}, {"short_edge", {2, 12}},
+                   {"min_angle_deg", 14.25}, {"encroached", json::array()}, {"nearest", 2},
+                   {"nearest_distance", 8.251953125}});
+  TriMesh m;
+  m.points = g.points;
+  m.points.push_back(b1);
+  m.points.push_back(b2);
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
+  EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
+  EXPECT_EQ(lemma.details.at("longest_sequence").get<int>(), 3);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("trivial_terms").at("left_out_of_the_worst_ratio").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("cases")[1].at("events").get<int>(), 0) << lemma.details.dump(1);
+  // The link at b_2: r_1 / (2 r_2 sin 20).
+  EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 4.0625 / (2 * 8.251953125 * std::sin(20 * M_PI / 180)), 1e-9);
+}
+
 // ruppert on the unit square under an area bound (drlab mesh --max-area 0.2): every triangle it
 // attacks has 45-degree angles, none below kappa = 20.7 degrees -- it attacks them for their size.
 // Their circumcenters are outside Lemma 5.3.3's hypothesis, and the midpoints that yielded to them

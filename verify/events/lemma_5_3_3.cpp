@@ -22,7 +22,7 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
   LengthComparison cmp;
   AttackReasons why(in);
   AttackCounts attacks;
-  std::size_t sequences = 0, longest = 0;
+  std::size_t sequences = 0, longest = 0, identities = 0;
   for (std::size_t i = 0; i < in.log.events.size(); ++i) {
     const LoggedEvent& e = in.log.events[i];
     if (!is_circumcenter_attempt(e)) continue;
@@ -60,6 +60,14 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
       for (const Point2* q : {&g.at(k), &r.points[seq[k].a]}) {
         const outward::Interval lhs = length_of(e.p, *q) * one_minus;
         const bool bad = cmp.violated(lhs, bound_num, big);
+        // At i = l-2 both terms are r~_{l-1} itself (b_{l-1} is the circumcenter of the triangle
+        // with edge (a_{l-2}, b_{l-2}), and r~_{l-1} = |b_{l-1} - b_{l-2}|): the inequality reads
+        // r~ < r~ / (1 - 2 sin kappa-hat), an identity, its ratio 1 - 2 sin kappa-hat on every run.
+        // Checked (a log breaking it is a violation), but not a measurement of the bound.
+        if (k == 1 && !bad) {
+          ++identities;
+          continue;
+        }
         cases[1].observe_ratio(e, ratio_of(lhs, bound_num), bad,
                                [&] { return witness(k, q == &g.at(k) ? "b_i" : "a_i"); },
                                [&] { return lengths_seed(e.p, *q, mid(one_minus), g.at(0), g.far_end(0), 1, true); });
@@ -69,6 +77,14 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
   check.details["sequences"] = sequences;
   check.details["longest_sequence"] = longest;
   check.details["within_rounding"] = cmp.within_rounding;
+  check.details["trivial_terms"] = Json{
+      {"left_out_of_the_worst_ratio", identities},
+      {"why",
+       "the second inequality at i = l-2 compares r~_{l-1} = |b_{l-1} - b_{l-2}| = |b_{l-1} - a_{l-2}| with r~_{l-1} / "
+       "(1 - 2 sin kappa-hat): an identity whose ratio is 1 - 2 sin kappa-hat on every run; each is still checked "
+       "(a violation counts). The first inequality's consequence r~_i < (2 sin kappa-hat)^(l-1-i) r~_{l-1} at i = l-1 "
+       "is r~_{l-1} < r~_{l-1}, an equality, and is no term at all: each link r~_{i-1} < 2 r~_i sin kappa-hat is "
+       "checked once, as the last link of the sequence ending at b_i, which implies the chain"}};
   check.details["attacks"] = attacks.to_json("circumcenter attempts (each the b_{l-1} of its sequence)");
   Part decided = attacks.part();
   return with_attacks_note(finish(check, cases, {&decided}), attacks, "circumcenter attempts");
