@@ -388,6 +388,14 @@ void diametral(const Point2& a, const Point2& b, const Point2& p, Rational& out)
   dot(p, a, b, out);
 }
 
+void circumcenter(const Point2& a, const Point2& b, const Point2& c, Rational& x, Rational& y) {
+  const Rational bx = Rational(b.x) - Rational(a.x), by = Rational(b.y) - Rational(a.y);
+  const Rational cx = Rational(c.x) - Rational(a.x), cy = Rational(c.y) - Rational(a.y);
+  const Rational d = 2 * (bx * cy - by * cx), b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  x = Rational(a.x) + (cy * b2 - by * c2) / d;
+  y = Rational(a.y) + (bx * c2 - cx * b2) / d;
+}
+
 int AreaAccumulator::add_cross(const Point2& a, const Point2& b, const Point2& c) {
   Frame& f = frame();
   const double x[6] = {a.x, a.y, b.x, b.y, c.x, c.y};

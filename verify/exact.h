@@ -73,6 +73,8 @@ void dot(const Point2& a, const Point2& b, const Point2& c, Rational& out);
 void squared_distance(const Point2& a, const Point2& b, Rational& out);
 // (a - p) . (b - p).
 void diametral(const Point2& a, const Point2& b, const Point2& p, Rational& out);
+// The circumcenter (x, y) of abc; a, b, c must not be collinear.
+void circumcenter(const Point2& a, const Point2& b, const Point2& c, Rational& x, Rational& y);
 
 // An exact sum of many cross products (twice the signed area of many triangles), kept as
 // an integer over a power of two so that adding is a shift and an add.

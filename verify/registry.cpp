@@ -294,8 +294,12 @@ std::vector<CheckRow> build() {
     r.file = "verify/events/event_replay.cpp";
     rows.push_back(std::move(r));
   }
-  event("claim-2.3.1", "Claim 2.3.1", "every committed circumcenter lies in the domain", {H::mesh_covers_domain()},
-        "committed circumcenters outside the domain", "", "verify/events/claim_2_3_1.cpp", &per_event::claim_2_3_1);
+  event("claim-2.3.1", "Claim 2.3.1",
+        "every circumcenter attempt (committed or rejected) made while no current segment is encroached by a "
+        "committed point, of a triangle with committed corners and the Delaunay Property with respect to "
+        "committed points, lies in the domain (each of these decided by the replay at that step)",
+        {H::mesh_covers_domain()}, "circumcenter attempts outside the domain while nothing was encroached", "",
+        "verify/events/claim_2_3_1.cpp", &per_event::claim_2_3_1);
   event("claim-3.3.4", "Claim 3.3.4",
         "under midpoint splitting every current segment (a, b) on input segment (x, y) has "
         "|x - y|/|a - b| = 2^k, k >= 0, and |x - a|/|a - b| a nonnegative integer",

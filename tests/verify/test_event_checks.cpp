@@ -918,24 +918,118 @@ TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   }
 }
 
+// Claim 2.3.1 on the unit square: a committed circumcenter at (0.9, 0.5) lies in the diametral
+// disc of the right side (its circle has centre (1, 0.5) and radius 0.5), so while that side is
+// whole a subsegment is encroached and the claim says nothing about the next attempt; after the
+// side is split at (1, 0.5) (neither half's disc holds (0.9, 0.5)) nothing is encroached. The
+// attempt is the circumcenter of (0,0), (0,1), (0.9,0.5), whose circumcircle (centre (0.311, 0.5),
+// radius 0.589) holds no committed point and whose centroid is in the square, logged at
+// (-0.5, 0.5) and rejected as outside the domain: with nothing encroached that is what the
+// claim forbids. (The check used to look at committed circumcenters only.)
+std::vector<json> claim_231_lines(bool split_first) {
+  std::vector<json> lines = input_lines(unit_square());
+  lines.push_back({{"step", 4}, {"kind", "circumcenter"}, {"id", 4}, {"x", 0.9}, {"y", 0.5}, {"triangle", {1, 2, 3}},
+                   {"circumradius", 0.5}, {"short_edge", {1, 2}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array({json::array({1, 2})})}, {"nearest", 1},
+                   {"nearest_distance", dist({0.9, 0.5}, {1, 0})}});
+  if (split_first) {
+    lines.push_back({{"step", 5}, {"kind", "midpoint"}, {"id", 5}, {"x", 1.0}, {"y", 0.5}, {"input_segment", 1},
+                     {"subsegment", {1, 2}}, {"radius", 0.5}, {"cause", "encroached"}, {"encroached_by", 4},
+                     {"nearest", 4}, {"nearest_distance", dist({1, 0.5}, {0.9, 0.5})}});
+  }
+  lines.push_back({{"step", lines.size()}, {"kind", "rejected"}, {"x", -0.5}, {"y", 0.5}, {"triangle", {0, 3, 4}},
+                   {"circumradius", 0.589}, {"short_edge", {0, 3}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array()}, {"reason", "outside-domain"}});
+  return lines;
+}
+
+TEST(EventChecks, Claim231FailsForARejectionOutsideTheDomainWhileNothingIsEncroached) {
+  const Pslg g = unit_square();
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}, {1, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, claim_231_lines(true), "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(check(r, "complex").passed && check(r, "holes").passed);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim)) << claim.details.dump(1);
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Fails) << claim.summary << claim.details.dump(1);
+  EXPECT_EQ(claim.witness.at("reason").get<std::string>(), "outside-domain");
+  EXPECT_EQ(claim.witness.at("x").get<double>(), -0.5);
+  EXPECT_TRUE(claim.witness.at("exact_circumcenter_in_domain").get<bool>());  // the log's point is not it
+  // Both attempts: the first (inside) and the rejection.
+  EXPECT_EQ(claim.details.at("attempts").at("in_the_claims_hypothesis").get<int>(), 2);
+  EXPECT_EQ(claim.details.at("attempts").at("rejected_in_the_claims_hypothesis").get<int>(), 1);
+  EXPECT_EQ(claim.details.at("attempts").at("while_a_subsegment_was_encroached").get<int>(), 0);
+}
+
+TEST(EventChecks, Claim231SaysNothingAboutAnAttemptWhileASubsegmentIsEncroached) {
+  const Pslg g = unit_square();
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, claim_231_lines(false), "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim));
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Holds) << claim.summary << claim.details.dump(1);
+  EXPECT_EQ(claim.details.at("attempts").at("while_a_subsegment_was_encroached").get<int>(), 1);
+  EXPECT_EQ(claim.details.at("attempts").at("in_the_claims_hypothesis").get<int>(), 1);  // the first, inside
+}
+
+// An attempt whose triangle is degenerate (its corners collinear: (0,0), (0.5,0), (1,0)) has no
+// circumcircle the replay could test for committed points: the event is undecided, and so is the
+// check, never a pass.
+TEST(EventChecks, Claim231IsUndecidedWhereTheReplayCannotDecideTheHypothesis) {
+  const Pslg g = unit_square();
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 4}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.25}, {"triangle", {0, 1, 2}},
+                   {"circumradius", 0.7}, {"short_edge", {0, 1}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  lines.push_back({{"step", 5}, {"kind", "midpoint"}, {"id", 4}, {"x", 0.5}, {"y", 0.0}, {"input_segment", 0},
+                   {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "yield"}, {"yield_to_step", 4},
+                   {"nearest", 0}, {"nearest_distance", 0.5}});
+  lines.push_back({{"step", 6}, {"kind", "rejected"}, {"x", 0.5}, {"y", -3.0}, {"triangle", {0, 4, 1}},
+                   {"circumradius", 3.0}, {"short_edge", {0, 4}}, {"min_angle_deg", 0.0},
+                   {"encroached", json::array()}, {"reason", "outside-domain"}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}};
+  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim));
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Undecided) << claim.summary << claim.details.dump(1);
+  EXPECT_FALSE(claim.passed);
+  EXPECT_FALSE(r.failed());
+  EXPECT_EQ(claim.details.at("attempts").at("undecided").get<int>(), 1);
+}
+
+// The same attempt committed (its point a vertex of no triangle: the mesh still covers the
+// square) fails the claim as well.
 TEST(EventChecks, Claim231FailsForACommittedCircumcenterOutsideTheDomain) {
-  HandRun run = corner_run(2);
-  EXPECT_TRUE(check(verify(run, "adaptive"), "claim-2.3.1").passed);
-  const Point2 c{2, 2};
-  const Index id = static_cast<Index>(run.mesh.points.size());
-  // Its nearest committed point is (1,1), id 2.
-  run.lines.push_back({{"step", run.lines.size()}, {"kind", "circumcenter"}, {"id", id}, {"x", c.x}, {"y", c.y},
-                       {"triangle", {1, 2, 3}}, {"circumradius", 1.0}, {"short_edge", {1, 2}},
-                       {"min_angle_deg", 10.0}, {"encroached", json::array()}, {"nearest", 2},
-                       {"nearest_distance", std::sqrt(2.0)}});
-  run.mesh.points.push_back(c);  // a vertex of no triangle: the mesh still covers the square
-  const Report r = verify(run, "adaptive");
+  const Pslg g = unit_square();
+  std::vector<json> lines = claim_231_lines(true);
+  json& last = lines.back();
+  last["kind"] = "circumcenter";
+  last["id"] = 6;
+  last.erase("reason");
+  last["nearest"] = 0;
+  last["nearest_distance"] = std::sqrt(0.5);
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}, {1, 0.5}, {-0.5, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
   EXPECT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   EXPECT_TRUE(check(r, "complex").passed);
   const CheckResult& claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim));
   EXPECT_FALSE(claim.passed);
-  EXPECT_EQ(claim.witness.at("id").get<int>(), static_cast<int>(id));
+  EXPECT_EQ(claim.witness.at("id").get<int>(), 6);
 }
 
 // ---- the shipped engines' own logs ----------------------------------------------------------

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "verify/exact.h"
@@ -128,6 +130,63 @@ class Replayer {
     std::sort(out.begin(), out.end());
     return out;
   }
+  // Claim 2.3.1's hypotheses (ReplayedEvent::some_encroached, delaunay). `encroached_` holds
+  // the current subsegments encroached by a committed point other than their endpoints, kept
+  // from the moment every input point is committed (`tracking_`): a new subsegment is tested
+  // against the committed points in its disc, a new point against the subsegments whose disc
+  // holds it.
+  bool encroached_by_committed(const Sub& s) const {
+    const Point2& a = r_.points[s.a];
+    const Point2& b = r_.points[s.b];
+    std::vector<std::pair<BPoint, Index>> hits;
+    point_tree_.query(bgi::intersects(s.box), std::back_inserter(hits));
+    return std::any_of(hits.begin(), hits.end(), [&](const auto& h) {
+      return h.second != s.a && h.second != s.b && encroaches(a, b, r_.points[h.second]);
+    });
+  }
+  void start_tracking() {
+    for (const auto& [key, sub] : subs_) {
+      if (sub.a >= r_.points.size() || sub.b >= r_.points.size()) return;  // an endpoint not committed yet
+    }
+    for (const auto& [key, sub] : subs_) {
+      if (encroached_by_committed(sub)) encroached_.insert(key);
+    }
+    tracking_ = true;
+  }
+  void track_new_sub(Index a, Index b) {
+    const std::uint64_t key = edge_key(a, b);
+    if (encroached_by_committed(subs_.at(key))) encroached_.insert(key);
+  }
+  void track_new_point(Index id, const Point2& p) {
+    for (std::uint64_t key : encroached_by(p)) {
+      const Sub& s = subs_.at(key);
+      if (s.a != id && s.b != id) encroached_.insert(key);
+    }
+  }
+  // Does a committed point lie strictly inside the circumcircle of tri (all committed)? Empty
+  // when the corners are collinear. The circumcenter and radius are exact rationals; a box
+  // rounded outward around the disc proposes the candidates, exact incircle decides.
+  std::optional<bool> circumcircle_empty(const Index (&tri)[3]) const {
+    const Point2& a = r_.points[tri[0]];
+    Point2 b = r_.points[tri[1]], c = r_.points[tri[2]];
+    const int o = exact::orient(a, b, c);
+    if (o == 0) return std::nullopt;
+    if (o < 0) std::swap(b, c);
+    Rational ox, oy, r2;
+    exact::circumcenter(a, b, c, ox, oy);
+    const Rational ux = ox - Rational(a.x), uy = oy - Rational(a.y);
+    r2 = ux * ux + uy * uy;
+    const double r_hi = outward::up(std::sqrt(outward::rational_up(r2)));
+    const BBox box(BPoint(outward::down(outward::rational_down(ox) - r_hi), outward::down(outward::rational_down(oy) - r_hi)),
+                   BPoint(outward::up(outward::rational_up(ox) + r_hi), outward::up(outward::rational_up(oy) + r_hi)));
+    std::vector<std::pair<BPoint, Index>> hits;
+    point_tree_.query(bgi::intersects(box), std::back_inserter(hits));
+    for (const auto& [bp, id] : hits) {
+      if (id == tri[0] || id == tri[1] || id == tri[2]) continue;
+      if (exact::incircle(a, b, c, r_.points[id]) > 0) return false;
+    }
+    return true;
+  }
   // The nearest committed point to p that `accept` admits, exact, the smaller id on ties, and
   // its squared distance's enclosure. Every admitted point lies within `reach` of p (a
   // committed point that is admitted is known to be that near; kInf: ask the R-tree for the
@@ -204,6 +263,9 @@ class Replayer {
   const Options& opt_;
   EventReplay r_;
   std::size_t off_centers_ = 0;  // committed so far
+  bool tracking_tried_ = false;
+  bool tracking_ = false;  // encroached_ is kept (every input point committed)
+  std::unordered_set<std::uint64_t> encroached_;
   std::unordered_map<std::uint64_t, Sub> subs_;
   bgi::rtree<SubValue, bgi::quadratic<16>, SubValueIndexable, SubValueEqual> sub_tree_;
   bgi::rtree<std::pair<BPoint, Index>, bgi::quadratic<16>> point_tree_;
@@ -251,6 +313,13 @@ EventReplay Replayer::run() {
       stopped = true;  // the ids no longer name the replay's points: nothing further is decidable
       break;
     }
+    // Inputs come first (the ids part): at the first other event every input point is
+    // committed, and the encroached subsegments are tracked from there on.
+    if (e.kind != LoggedKind::Input && !tracking_tried_) {
+      tracking_tried_ = true;
+      start_tracking();
+    }
+    std::optional<std::pair<Index, Index>> split_of;  // a split's subsegment
     if (e.kind == LoggedKind::Input) {
       if (e.id >= in_.points.size() || !(in_.points[e.id] == e.p)) {
         ids.add([&] {
@@ -399,15 +468,20 @@ EventReplay Replayer::run() {
             });
           }
         }
+        encroached_.erase(it->first);
         remove_sub(it->first);
         add_sub(e.sub_a, e.id, e.input_segment, a, e.p);
         add_sub(e.id, e.sub_b, e.input_segment, e.p, b);
+        split_of = std::make_pair(e.sub_a, e.sub_b);
       }
     }
     if (e.kind == LoggedKind::Circumcenter || e.kind == LoggedKind::Rejected) {
       if (std::any_of(std::begin(e.tri), std::end(e.tri), [&](Index v) { return v >= r_.points.size(); })) {
         tri.add([&] { return event_json(e); });
+      } else {
+        out.delaunay = circumcircle_empty(e.tri);
       }
+      if (tracking_) out.some_encroached = !encroached_.empty();
       const std::vector<std::uint64_t> actual = encroached_by(e.p);
       out.encroaches = actual.size();
       std::vector<std::uint64_t> listed;
@@ -443,6 +517,13 @@ EventReplay Replayer::run() {
       r_.radius.push_back(is_split(e.kind) ? e.radius : 0.0);
       r_.event.push_back(i);
       point_tree_.insert({BPoint(e.p.x, e.p.y), e.id});
+      if (tracking_) {
+        if (split_of) {  // the two new pieces, now that their endpoints are committed
+          track_new_sub(split_of->first, e.id);
+          track_new_sub(e.id, split_of->second);
+        }
+        track_new_point(e.id, e.p);
+      }
     }
   }
   r_.complete = !stopped && !log_.truncated;

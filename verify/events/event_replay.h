@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "engine/core/pslg.h"
@@ -55,6 +56,18 @@ struct ReplayedEvent {
   // Circumcenters (committed and rejected): how many current subsegments p encroaches
   // (in the run's diametral disc, Options::disc).
   std::size_t encroaches = 0;
+  // Circumcenters (committed and rejected), just before the event, decided by the replay from
+  // its own state (never from the log's word); empty when it cannot decide: before every
+  // input point is committed, after the replay stopped, or for a triangle whose corners are
+  // not committed or are collinear.
+  //   some_encroached: a current subsegment is encroached by a committed point (its open or
+  //                    closed diametral disc as run, Options::disc, holds one other than its
+  //                    endpoints) -- Claim 2.3.1's "no current segment is encroached";
+  //   delaunay:        no committed point lies strictly inside the triangle's circumcircle
+  //                    (exact incircle) -- Claim 2.3.1's "the Delaunay Property with respect
+  //                    to committed points".
+  std::optional<bool> some_encroached;
+  std::optional<bool> delaunay;
 };
 
 struct EventReplay {
