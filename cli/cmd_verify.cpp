@@ -94,7 +94,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
       ->check(CLI::ExistingFile);
   sub->add_option("--augmenter", args->options.augmenter,
                   "The augmenter that made --augmented (bra, bra-all, fsa, fsa-all): its claimed gamma (5, or "
-                  "(3 + sqrt 13)/2 by Claim 4.2.3) is checked too")
+                  "(5 + sqrt 13)/2, Claim 4.2.3 corrected; its stated (3 + sqrt 13)/2 is false) is checked too")
       ->check(CLI::IsMember({"bra", "bra-all", "fsa", "fsa-all"}));
   sub->add_option("--events", args->events,
                   "The run's event log (drlab mesh --events writes DIR/events.jsonl): replayed exactly (the check "

@@ -49,8 +49,12 @@ row("η < 14", "l. 1379", "`eta_at_kappa_hat_max`", g(v(30, 20, "eta_at_kappa_ha
 row("μ ≥ 4(1+√2)(1+2/√3) > 20", "l. 1555", "`mu_lower_bound`", g(v(30, 20, "mu_lower_bound"), 6))
 row("σ = sin θ*/9 (γ = 5)", "l. 874", "`sigma_bounded_reduction` × 9 / sin 30° at θ* = 30°",
     g(v(30, 20, "sigma_bounded_reduction") * 9 / 0.5, 6))
-row("σ = sin θ*/(6 + √13)", "l. 965", "`sigma_feature_size` × (6 + √13) / sin 30° at θ* = 30°",
-    g(v(30, 20, "sigma_feature_size") * (6 + 13 ** 0.5) / 0.5, 6))
+# Algorithm 3's σ rests on Claim 4.2.3's γ = (3 + √13)/2, which is false: drlab's is Theorem 4.2.2's
+# at the corrected γ = (5 + √13)/2 (verify/hypotheses/constants.h), sin θ*/(8 + √13).
+row("σ = sin θ*/(6 + √13) (from Claim 4.2.3, false; ours sin θ*/(8 + √13))", "l. 965",
+    "`sigma_feature_size` × (8 + √13) / sin 30° at θ* = 30°; `gamma_claim_4_2_3`, `gamma_feature_size_algorithm`",
+    g(v(30, 20, "sigma_feature_size") * (8 + 13 ** 0.5) / 0.5, 6) + "; γ " + g(v(30, 20, "gamma_claim_4_2_3"), 6) +
+    " → " + g(v(30, 20, "gamma_feature_size_algorithm"), 6))
 c = constants(30, KHAT)
 row("packing factor < 1.02(μ + 1)", "l. 1571", "`midpoint_cardinality_exact` / (`mu` + 1) at θ* = 30°",
     g(c["midpoint_cardinality_exact"]["value"] / (c["mu"]["value"] + 1), 6))

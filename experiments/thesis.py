@@ -280,6 +280,24 @@ def recursion_1_threshold(summary, cases, figs, claims):
                     "closed_form_in_bracket": agrees})
 
 
+def verify_report(c):
+    """The case's verify.json (drlab.verify/2) beside its case.json, or None: what a check reports in
+    nested objects (case.json keeps only the scalars)."""
+    try:
+        with open(os.path.join(c["_dir"], "verify.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def check_details(c, name):
+    v = verify_report(c) or {}
+    for chk in v.get("checks") or []:
+        if chk.get("name") == name:
+            return chk.get("details") or {}
+    return None
+
+
 def figures_16_18(cases, figs, claims):
     rows = []
     for c in study(cases, "figures-16-18-augmenters"):
@@ -289,25 +307,72 @@ def figures_16_18(cases, figs, claims):
             iv, ov = metric(c, "counts", "input_points"), metric(c, "counts", "output_vertices")
             aug = {"points": None if iv is None or ov is None else ov - iv}
         t412, t422 = checks.get("theorem-4.1.2") or {}, checks.get("theorem-4.2.2") or {}
-        rows.append({"augmenter": c["options"].get("augment"), "outcome": c["outcome"],
+        gamma = (check_details(c, "theorem-4.2.2") or {}).get("gamma") or {}
+        label = input_label(c)
+        rows.append({"input": label, "tag": "augment-demo" if label.startswith("augment-demo") else
+                     os.path.splitext(label)[0], "case": c["id"],
+                     "augmenter": c["options"].get("augment"), "outcome": c["outcome"],
                      "augmenting_points": aug.get("points"), "augmented_segments": aug.get("augmented_segments"),
                      "theorem_4_1_2": {"applicable": t412.get("applicable"), "passed": t412.get("passed"),
                                        "worst_ratio": t412.get("ratio")},
                      "theorem_4_2_2": {"applicable": t422.get("applicable"), "passed": t422.get("passed"),
-                                       "worst_ratio": t422.get("ratio")}})
-    figs["figures-16-18"] = {"what": "Algorithms 1-4 on the augmenter demo input", "runs": rows}
+                                       "worst_ratio": t422.get("ratio"), "gamma_lower": gamma.get("gamma_lower"),
+                                       "gamma_upper": gamma.get("gamma_upper"), "witness_lower": gamma.get("witness_lower"),
+                                       "claim_4_2_3": gamma.get("claim_4_2_3")}})
+    figs["figures-16-18"] = {"what": "Algorithms 1-4 on the augmenter demo input and the L-shape", "runs": rows}
     for r in rows:
-        for key, thm, kind in (("theorem_4_1_2", "Theorem 4.1.2", "γ-Bounded Reduction Augmenter (γ = 5)"),
+        for key, thm, kind in (("theorem_4_1_2", "Theorem 4.1.2", "γ-Bounded Reduction Augmenter"),
                                ("theorem_4_2_2", "Theorem 4.2.2", "γ-Feature Size Augmenter")):
             t = r[key]
             if not t["applicable"]:
                 continue
-            claims.add("augment-demo-%s-%s" % (r["augmenter"], key), "%s (Figures 16, 18)" % thm,
-                       "%s is a %s" % (r["augmenter"], kind), "holds", "%s (worst ratio %s)" %
+            claims.add("%s-%s-%s" % (r["tag"], r["augmenter"], key), "%s (Figures 16, 18)" % thm,
+                       "%s on %s: %s's lfs' >= σ lfs, for the γ that makes it a %s" %
+                       (r["augmenter"], r["input"], thm, kind), "holds",
+                       "%s (worst ratio %s)" %
                        ("holds" if t["passed"] else "fails",
                         None if t["worst_ratio"] is None else round(t["worst_ratio"], 4)), bool(t["passed"]),
                        "%s augmenting points; the verifier's exact check of the theorem's inequality" %
                        r["augmenting_points"], {})
+    claim_4_2_3(rows, claims)
+
+
+# Claim 4.2.3's gamma and the one its proof gives (verify/hypotheses/constants.h derives it).
+GAMMA_4_2_3 = (3 + math.sqrt(13)) / 2
+GAMMA_ALGORITHMS_3_4 = (5 + math.sqrt(13)) / 2
+
+
+def claim_4_2_3(rows, claims):
+    """Claim 4.2.3 (Algorithms 3 and 4 are (3 + √13)/2-Feature Size Augmenters) against the verifier's
+    exact decision on each fsa / fsa-all run (theorem-4.2.2's gamma.claim_4_2_3: pieces whose certified
+    lower end of lfs(x)/|S'| exceeds (3 + √13)/2)."""
+    runs = [r for r in rows if r["augmenter"] in ("fsa", "fsa-all") and r["theorem_4_2_2"]["claim_4_2_3"]]
+    if not runs:
+        return
+    exceeded = [r for r in runs if r["theorem_4_2_2"]["claim_4_2_3"].get("pieces_exceeding", 0) > 0]
+    worst = max(runs, key=lambda r: r["theorem_4_2_2"]["gamma_lower"] or 0)
+    t = worst["theorem_4_2_2"]
+    w = t.get("witness_lower") or {}
+    where = "the piece %s-%s of input segment %s" % (w.get("from"), w.get("to"), w.get("input_segment")) if w else "?"
+    ours = ("γ >= %.6f (certified lower end) on %s after %s, at %s; (3 + √13)/2 exceeded, exactly, on %d of %d fsa / "
+            "fsa-all runs" % (t["gamma_lower"] or float("nan"), worst["input"], worst["augmenter"], where, len(exceeded),
+                              len(runs)))
+    why = ("the proof's third case bounds lfs(x) on a middle piece (p, q) of a segment (a, b) by |x − a| ∨ |x − b| ≤ "
+           "2|a − b|/(1 + √13), which no point of (a, b) meets (|x − a| ∨ |x − b| ≥ |a − b|/2 > 2|a − b|/(1 + √13)); "
+           "with the true bound |a − b| − t·min(l_a, l_b), t = 2/(1 + √13), the argument gives γ = (1 − t)/(1 − 2t) = "
+           "(5 + √13)/2 ≈ %.4f, attained on the L-shape after Algorithm 4 (its unit segment (1, 1)-(2, 1), shortest "
+           "length 1 at both ends: lfs(p) = |p − b| = 1 − t at the middle piece's end p). drlab uses the corrected γ "
+           "wherever Algorithms 3-4's γ enters (theorem-4.2.2's claimed γ and σ = sin θ*/(8 + √13), "
+           "corollary-5.7.3-optimality's μ and ζ, drlab constants)" % GAMMA_ALGORITHMS_3_4)
+    if not exceeded:
+        why = "no fsa / fsa-all run exceeded (3 + √13)/2 here; " + why
+    claims.add("claim-4.2.3", "Claim 4.2.3 (§4.2)", "Algorithms 3 and 4 are (3 + √13)/2-Feature Size Augmenters",
+               "γ = (3 + √13)/2 ≈ %.4f" % GAMMA_4_2_3, ours, not exceeded, why,
+               {"case": worst["case"], "input": worst["input"], "augmenter": worst["augmenter"],
+                "gamma_lower": t["gamma_lower"], "gamma_upper": t["gamma_upper"], "witness": w,
+                "corrected_gamma": GAMMA_ALGORITHMS_3_4,
+                "runs_exceeding": [{"input": r["input"], "augmenter": r["augmenter"],
+                                    "gamma_lower": r["theorem_4_2_2"]["gamma_lower"]} for r in exceeded]})
 
 
 def figure_22(cases, figs, claims):
@@ -574,7 +639,8 @@ def figures_27_28(cases, figs, claims, drlab):
         curve.append({"theta_star_deg": t, "alpha_deg": alpha_deg(t, KAPPA_HAT_MAX), "zeta": c["zeta"],
                       "zeta_prime": c["zeta_prime"], "zeta_m": c["zeta_m"], "zeta_t": c["zeta_t"]})
     runs = optimality_runs(cases, "figures-27-28-optimality", "corollary-5.7.3-optimality")
-    figs["figures-27-28"] = {"what": "section 5.8's zeta(theta*), zeta'(theta*), zeta_m, zeta_t (gamma = (3 + sqrt 13)/2, "
+    figs["figures-27-28"] = {"what": "section 5.8's zeta(theta*), zeta'(theta*), zeta_m, zeta_t (gamma = (5 + sqrt 13)/2, "
+                                     "Algorithm 4's: Claim 4.2.3's (3 + sqrt 13)/2 is false; "
                                      "kappa-hat = arcsin 2^(-7/6)) and adaptive's measured upper bounds on |P'|/|P''|",
                              "curve": curve, "runs": runs}
     zmin = min(r["zeta"] for r in curve)

@@ -97,7 +97,8 @@ struct Options {
   // Theorems 4.1.2 / 4.2.2 apply only with it (they are about it, not about the mesh).
   const Pslg* augmented = nullptr;
   // The augmenter that made it ("" unknown; bra, bra-all, fsa, fsa-all as drlab mesh
-  // --augment): its claimed γ (5; (3 + √13)/2 by Claim 4.2.3) is then checked as well.
+  // --augment): its claimed γ (5; (5 + √13)/2, Claim 4.2.3 corrected: verify/hypotheses/constants.h)
+  // is then checked as well.
   std::string augmenter;
   // Issue #12: the run's event log (verify/events/event_log.h; drlab verify --events; not owned, must
   // outlive the call). With it the check "event-replay" replays the log (verify/events/event_replay.h),

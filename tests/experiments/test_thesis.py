@@ -18,7 +18,7 @@ DRLAB = os.environ.get("DRLAB", os.path.join(SOURCE, "build", "drlab"))
 SCRIPT = os.path.join(SOURCE, "experiments", "thesis.py")
 
 
-def write_suite(root, cases, summary_schema="drlab.suite-summary/1", bisections=None, inputs=None):
+def write_suite(root, cases, summary_schema="drlab.suite-summary/1", bisections=None, inputs=None, files=None):
     os.makedirs(os.path.join(root, "cases"), exist_ok=True)
     rows = []
     for i, c in enumerate(cases):
@@ -32,6 +32,9 @@ def write_suite(root, cases, summary_schema="drlab.suite-summary/1", bisections=
         if inputs and i in inputs:  # the generator's record beside it, as drlab generate writes it
             with open(os.path.join(root, "cases", c["id"], "input.json"), "w") as f:
                 json.dump(inputs[i], f)
+        for name, content in ((files or {}).get(i) or {}).items():  # verify.json, as the runner writes it
+            with open(os.path.join(root, "cases", c["id"], name), "w") as f:
+                json.dump(content, f)
         rows.append({"id": c["id"], "index": i})
     with open(os.path.join(root, "summary.json"), "w") as f:
         json.dump({"schema": summary_schema, "context": {}, "suite": {"name": "t"}, "cases": rows,
@@ -61,6 +64,21 @@ def recursion_bisection(lo, hi):
             "engine": "ruppert", "options": {}, "option": "min_angle", "status": "bracketed", "terminating": lo,
             "failing": hi, "probes": [{"value": lo, "id": "%016x" % 0, "outcome": "ok"},
                                       {"value": hi, "id": "%016x" % 1, "outcome": "precision-floor"}]}
+
+
+def augment_case(augmenter, gamma_lower, exceeding):
+    """A figures-16-18 case of `augmenter` on the L-shape, with the verify.json whose theorem-4.2.2 check
+    decided Claim 4.2.3's (3 + sqrt 13)/2 against `exceeding` pieces."""
+    case = {"study": "figures-16-18-augmenters", "input": {"file": "../examples/l-shape.poly"}, "engine": "cdt",
+            "options": {"augment": augmenter},
+            "metrics": {"counts": {"input_points": 6, "output_vertices": 18},
+                        "checks": {"theorem-4.2.2": {"applicable": True, "passed": True, "ratio": 0.131}}}}
+    gamma = {"gamma_lower": gamma_lower, "gamma_upper": gamma_lower + 0.07,
+             "witness_lower": {"from": [1.4343, 1.0], "to": [1.5657, 1.0], "input_segment": 3},
+             "claim_4_2_3": {"gamma": 3.302775637731995, "pieces_exceeding": exceeding, "pieces_undecided": 0,
+                             "holds": exceeding == 0}}
+    report = {"schema": "drlab.verify/2", "checks": [{"name": "theorem-4.2.2", "details": {"gamma": gamma}}]}
+    return case, report
 
 
 def claims(root, curves=False):
@@ -113,6 +131,25 @@ class Verdicts(unittest.TestCase):
             c = claims(d)["recursion-1-threshold-plain"]
             self.assertEqual(c["verdict"], "reproduced", c)
             self.assertFalse(c["evidence"]["closed_form_in_bracket"])
+
+    def test_claim_4_2_3_differs_where_the_verifier_found_its_gamma_exceeded(self):
+        # The verifier's exact decision (pieces above (3 + sqrt 13)/2) decides the row, not a
+        # rounded gamma; the explanation names the proof's wrong step and the corrected gamma.
+        with tempfile.TemporaryDirectory() as d:
+            (c1, v1), (c2, v2) = augment_case("fsa-all", 4.302776, 2), augment_case("fsa", 2.5, 0)
+            write_suite(d, [c1, c2], files={0: {"verify.json": v1}, 1: {"verify.json": v2}})
+            c = claims(d)["claim-4.2.3"]
+            self.assertEqual(c["verdict"], "differs", c)
+            self.assertIn("4.302776", c["ours"])
+            self.assertIn("1 of 2", c["ours"])
+            self.assertIn("l-shape.poly", c["ours"])
+            self.assertIn("|x − a| ∨ |x − b| ≤ 2|a − b|/(1 + √13)", c["explanation"])
+            self.assertIn("(5 + √13)/2", c["explanation"])
+            self.assertAlmostEqual(c["evidence"]["corrected_gamma"], (5 + 13 ** 0.5) / 2, places=12)
+        with tempfile.TemporaryDirectory() as d:
+            c1, v1 = augment_case("fsa-all", 3.2, 0)
+            write_suite(d, [c1], files={0: {"verify.json": v1}})
+            self.assertEqual(claims(d)["claim-4.2.3"]["verdict"], "reproduced")
 
     def test_an_unknown_schema_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
@@ -167,6 +204,9 @@ class ThesisSuite(unittest.TestCase):
                 self.assertTrue(runs, key)
                 self.assertTrue(all(r["ratio_upper"] < r["zeta"] for r in runs))
             self.assertEqual(c["figure-33-minimum"]["verdict"], "reproduced")
+            # Claim 4.2.3 is refuted by Algorithm 4 on the L-shape, from the verifier's report.
+            self.assertEqual(c["claim-4.2.3"]["verdict"], "differs", c["claim-4.2.3"])
+            self.assertIn("l-shape.poly", c["claim-4.2.3"]["ours"])
             # The empirical tables: each bracket of the largest terminating kappa is the bisection's.
             with open(os.path.join(out, "tables.md")) as f:
                 tables = f.read()

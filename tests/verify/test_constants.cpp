@@ -150,12 +150,20 @@ TEST(Constants, AboveTheThresholdC2IsNullWithReason) {
 }
 
 // l. 874 (after Theorem 4.1.2): a 5-Bounded Reduction Augmenter gives lfs' ≥ (sin θ*/9) lfs;
-// l. 965 (after Theorem 4.2.2): Algorithm 3 gives lfs' ≥ sin θ*/(6 + √13) lfs.
+// l. 965 (after Theorem 4.2.2): Algorithm 3 gives lfs' ≥ sin θ*/(6 + √13) lfs -- from Claim
+// 4.2.3's γ = (3 + √13)/2, which is false: at the corrected γ = (5 + √13)/2
+// (verify/hypotheses/constants.h) Theorem 4.2.2 gives sin θ*/(8 + √13), and that is the default.
+// Claim 4.2.3's own γ is listed, not applying, with the reason.
 TEST(Constants, SigmaOfTheAugmenters) {
   for (double td : {5.0, 15.02, 45.0, 60.0}) {
     const auto cs = at(td, 20);
     EXPECT_NEAR(value(cs, "sigma_bounded_reduction"), std::sin(rad(td)) / 9, 1e-15) << td;
-    EXPECT_NEAR(value(cs, "sigma_feature_size"), std::sin(rad(td)) / (6 + std::sqrt(13.0)), 1e-15) << td;
+    EXPECT_NEAR(value(cs, "sigma_feature_size"), std::sin(rad(td)) / (8 + std::sqrt(13.0)), 1e-15) << td;
+    EXPECT_NEAR(value(cs, "gamma_feature_size_algorithm"), (5 + std::sqrt(13.0)) / 2, 1e-15);
+    const auto& claimed = c::find(cs, "gamma_claim_4_2_3");
+    EXPECT_NEAR(claimed.value.value(), (3 + std::sqrt(13.0)) / 2, 1e-15);
+    EXPECT_FALSE(claimed.applies);
+    EXPECT_NE(claimed.why_not.find("Claim 4.2.3 is false"), std::string::npos) << claimed.why_not;
   }
 }
 
@@ -210,7 +218,7 @@ TEST(Constants, BoxedConstraintsHold) {
       EXPECT_DOUBLE_EQ(cc, 1 + 2 * std::sin(k) * (1 + mu));
       EXPECT_LE(1 + cc, mu);
       EXPECT_LE(1 + 2 * std::sin(k) * std::max(1 + mu, cc), cc * (1 + 1e-12));
-      for (double g : {2.0, 2.5, 3.0, (3 + std::sqrt(13.0)) / 2, 5.0, 10.0}) {
+      for (double g : {2.0, 2.5, 3.0, (3 + std::sqrt(13.0)) / 2, (5 + std::sqrt(13.0)) / 2, 5.0, 10.0}) {
         const double m = c::mu_augmented(rad(td), k, g).value();
         // Lemma 5.7.1's four boxed constraints (γ ≥ 2).
         EXPECT_LE((2 * g - 1) / s, m);

@@ -92,9 +92,10 @@ TEST(TheoremsAugment, TightBoundedReductionExamplePassesExactlyAndFailsTheClaime
   EXPECT_TRUE(at_claim.passed) << at_claim.summary;
 }
 
-// Theorem 4.2.2 with Algorithm 3's claimed γ = (3 + √13)/2: a point at 0.05 makes the piece
-// (0, 0.05) carry lfs up to 0.95 / 0.05 = 19 times its length (γ > 3.30), and lfs'/lfs at its
-// midpoint is 0.025/0.975 < 1/(6 + √13): both fail. Without the name the theorem itself holds.
+// Theorem 4.2.2 with Algorithm 3's claimed γ = (5 + √13)/2 (Claim 4.2.3 corrected): a point at
+// 0.05 makes the piece (0, 0.05) carry lfs up to 0.95 / 0.05 = 19 times its length (γ > 4.30),
+// and lfs'/lfs at its midpoint is 0.025/0.975 < 1/(8 + √13): both fail. Without the name the
+// theorem itself holds.
 TEST(TheoremsAugment, FeatureSizeClaimFailsOnAShortPiece) {
   const Pslg in = unit_segment();
   const Pslg aug = cut_unit_segment({0.05});
@@ -112,7 +113,9 @@ TEST(TheoremsAugment, FeatureSizeClaimFailsOnAShortPiece) {
 // r = 2/(1 + √13) from a and b, the middle piece (p, q) has length 1 − 2r, and lfs(p) =
 // |p − b| = 1 − r (the points a and b; nothing nearer), so γ >= (1 − r)/(1 − 2r) =
 // (5 + √13)/2 = 4.3028 > 3.3028: the claim's third case bounds |x − a| ∨ |x − b| by r,
-// below |a − b|/2. Theorem 4.2.2 and the stated σ = 1/(6 + √13) still hold here.
+// below |a − b|/2. (5 + √13)/2 is the corrected γ the check claims for Algorithms 3–4
+// (verify/hypotheses/constants.h), attained here, and its σ = sin θ*/(8 + √13) (θ* = 90° read:
+// no two segments meet at an angle below it) holds; Theorem 4.2.2 holds.
 TEST(TheoremsAugment, Claim423FailsOnAMiddlePieceButTheTheoremHolds) {
   Pslg g;
   g.points = {{-3, 0}, {0, 0}, {1, 0}, {4, 0}};
@@ -121,11 +124,35 @@ TEST(TheoremsAugment, Claim423FailsOnAMiddlePieceButTheTheoremHolds) {
   const CheckResult r = check(AugmentTheorem::FeatureSize, g, aug, "fsa-all");
   EXPECT_TRUE(r.passed) << r.summary << r.details.dump(1);
   const auto& gamma = r.details.at("gamma");
-  EXPECT_FALSE(gamma.at("claim_holds").get<bool>());
   EXPECT_GT(gamma.at("gamma_lower").get<double>(), (5 + std::sqrt(13.0)) / 2 - 1e-9);
   EXPECT_LT(gamma.at("gamma_lower").get<double>(), (5 + std::sqrt(13.0)) / 2 + 1e-9);
+  EXPECT_NEAR(gamma.at("claimed_gamma").get<double>(), (5 + std::sqrt(13.0)) / 2, 1e-15);
+  // Claim 4.2.3 as stated: decided exactly, exceeded.
+  const auto& stated = gamma.at("claim_4_2_3");
+  EXPECT_FALSE(stated.at("holds").get<bool>()) << stated.dump();
+  EXPECT_GE(stated.at("pieces_exceeding").get<int>(), 1);
   EXPECT_NE(r.summary.find("Claim 4.2.3 does not hold"), std::string::npos) << r.summary;
+  EXPECT_NEAR(r.details.at("sigma_at_claimed_gamma").get<double>(), 1 / (8 + std::sqrt(13.0)), 1e-15);
   EXPECT_EQ(r.details.at("points_below_sigma_at_claimed_gamma"), 0);
+}
+
+// The σ the check states for Algorithms 3–4 is Theorem 4.2.2's at the corrected γ, sin θ*/(8 +
+// √13) (θ* read as 90° here: sin = 1), not the thesis's sin θ*/(6 + √13), which rests on the false
+// Claim 4.2.3. A point at 0.17 of the unit segment: at the midpoint x = 0.085 of its piece
+// (0, 0.17), lfs'(x) = 0.085 (the points 0 and 0.17) and lfs(x) = 0.915 (the points 0 and 1), so
+// lfs'/lfs = 0.17/1.83 = 0.0929, between 1/(8 + √13) = 0.0861 and 1/(6 + √13) = 0.1040: the
+// stated σ holds (exactly), the thesis's would not. The piece's γ (lfs(0)/0.17 = 5.9) exceeds the
+// claimed (5 + √13)/2: a finding, not a failure.
+TEST(TheoremsAugment, FeatureSizeSigmaIsTheoremFourTwoTwoAtTheCorrectedGamma) {
+  const Pslg in = unit_segment();
+  const CheckResult r = check(AugmentTheorem::FeatureSize, in, cut_unit_segment({0.17}), "fsa");
+  EXPECT_TRUE(r.passed) << r.summary << r.details.dump(1);
+  EXPECT_NEAR(r.details.at("sigma_at_claimed_gamma").get<double>(), 1 / (8 + std::sqrt(13.0)), 1e-15);
+  EXPECT_EQ(r.details.at("points_below_sigma_at_claimed_gamma"), 0);
+  EXPECT_GE(r.worst.at("ratio").get<double>(), 1 / (8 + std::sqrt(13.0)));
+  EXPECT_LT(r.worst.at("ratio").get<double>(), 1 / (6 + std::sqrt(13.0)));
+  EXPECT_FALSE(r.details.at("gamma").at("claim_holds").get<bool>());
+  EXPECT_NE(r.summary.find("finding"), std::string::npos) << r.summary;
 }
 
 TEST(TheoremsAugment, NotAnAugmentationFailsWithTheReason) {

@@ -276,7 +276,8 @@ TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTh
 }
 
 // Corollary 5.7.3 with section 5.8's ζ(θ*): the square "augmented" by itself (it conforms to
-// Assumption 5.4.1) under fsa's γ = (3 + √13)/2, κ̂ = 20°. Every number is recomputed here:
+// Assumption 5.4.1) under fsa's γ = (5 + √13)/2 (Claim 4.2.3's (3 + √13)/2 is false:
+// verify/hypotheses/constants.h), κ̂ = 20°. Every number is recomputed here:
 // θ* = 90° read as 60°, η = 1 + √2/(1 − 2 sin κ̂), μ = (2γ + 1)(η + 3η/sin θ*), α = min(κ̂,
 // arctan(sin θ*/(2 − cos θ*))) = 20°. ζ is in the millions, so a grid holds; without the
 // augmenter or with bra's γ = 5 the numbers change as the lemmas say.
@@ -295,7 +296,7 @@ TEST(TheoremCounts, Corollary573OptimalityUsesTheAugmentersGammaAndTheInputsThet
   o.theorems = {"corollary-5.7.3-optimality"};
   for (const char* aug : {"fsa", "bra-all"}) {
     o.augmenter = aug;
-    const double mu = mu_of(std::string(aug) == "fsa" ? (3 + std::sqrt(13.0)) / 2 : 5);
+    const double mu = mu_of(std::string(aug) == "fsa" ? (5 + std::sqrt(13.0)) / 2 : 5);
     const double zeta_m = 1.02 * (mu + 1) * 6 * w, zeta_t = (2 * mu + 3) * (2 * mu + 3) / M_PI * (21.5 / k + 11.9);
     const Report r = drlab::verify::verify_mesh(g.input, g.mesh, o);
     const auto& c = find(r, "corollary-5.7.3-optimality");

@@ -368,8 +368,8 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
 // augmentation the log records -- exactly for 5.7.1, by its upper enclosure for 5.7.2 -- and
 // uses max{2, gamma} (5.7.1's proof uses gamma >= 2) or max{3, gamma} (5.7.2's hypothesis):
 // the smallest gamma for which the lemma's hypothesis holds, hence its sharpest mu. The
-// augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
-// 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
+// augmenter's own claim (5, or (5 + sqrt 13)/2 for Algorithms 3-4, Claim 4.2.3 corrected, with
+// the claim's false (3 + sqrt 13)/2 beside it) is reported, not assumed. When only Assumption 5.4.1
 // on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
 CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bool bounded_reduction) {
   // Lemma 5.4.3's hypotheses on the run (engine, kappa-hat: the row's gate), not on the input:
@@ -411,7 +411,8 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
   if (!alg.empty()) {
     gj["augmenter"] = alg;
     const bool alg_bra = alg == "bra" || alg == "bra-all";
-    gj["claimed"] = alg_bra ? 5.0 : (3 + std::sqrt(13.0)) / 2;
+    gj["claimed"] = alg_bra ? 5.0 : K::gamma_algorithms_3_4();  // Algorithms 3-4: Claim 4.2.3 corrected
+    if (!alg_bra) gj["claimed_by_claim_4_2_3"] = K::gamma_claim_4_2_3();
   }
   if (!measure_only) check.details["gamma"] = gj;
   std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported

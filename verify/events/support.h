@@ -290,8 +290,9 @@ Pslg augmentation_from_log(const EventCheckInput& in, std::size_t& augmenting_po
 // augmentation the log records -- exactly for 5.7.1, by its upper enclosure for 5.7.2 -- and
 // uses max{2, gamma} (5.7.1's proof uses gamma >= 2) or max{3, gamma} (5.7.2's hypothesis):
 // the smallest gamma for which the lemma's hypothesis holds, hence its sharpest mu. The
-// augmenter's own claim (5, or (3 + sqrt 13)/2) is reported beside it, not assumed: Claim
-// 4.2.3 does not hold on every input (verify/theorems/augmentation.h). When only Assumption 5.4.1
+// augmenter's own claim (5, or for Algorithms 3-4 the corrected (5 + sqrt 13)/2, with Claim
+// 4.2.3's false (3 + sqrt 13)/2 beside it: verify/hypotheses/constants.h) is reported beside
+// it, not assumed. When only Assumption 5.4.1
 // on the augmented input fails, lfs(p)/r is measured without a verdict, as for Lemma 5.4.3.
 CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bool bounded_reduction);
 

@@ -113,6 +113,9 @@ std::optional<double> mu_5_4_3(double theta_star, double kappa_hat) {
   return 4.0 * *e * (1.0 + 1.0 / std::sin(theta_star));
 }
 
+double gamma_claim_4_2_3() { return (3.0 + std::sqrt(13.0)) / 2; }
+double gamma_algorithms_3_4() { return (5.0 + std::sqrt(13.0)) / 2; }
+
 std::optional<double> mu_augmented(double theta_star, double kappa_hat, double gamma) {
   auto e = eta(kappa_hat);
   if (!e || !(std::sin(theta_star) > 0)) return std::nullopt;
@@ -404,11 +407,20 @@ std::vector<Constant> all_constants(const Params& p) {
 
   // ----- Chapter IV -----
   const double gamma_bra = p.gamma.value_or(5.0);                        // Algorithms 1, 2
-  const double gamma_fsa = p.gamma.value_or((3.0 + std::sqrt(13.0)) / 2);  // Algorithms 3, 4 (Claim 4.2.3)
+  // Algorithms 3, 4: Claim 4.2.3's (3 + √13)/2 is false; (5 + √13)/2 corrected (constants.h).
+  const double gamma_fsa = p.gamma.value_or(gamma_algorithms_3_4());
   b.add("gamma_bounded_reduction_algorithm", "gamma", 5.0, "", "Section 4.1 (Algorithms 1 and 2)",
         "Algorithms 1 and 2 are 5-Bounded Reduction Augmenters");
-  b.add("gamma_feature_size_algorithm", "gamma", (3.0 + std::sqrt(13.0)) / 2, "", "Claim 4.2.3 (Algorithms 3 and 4)",
-        "(3 + sqrt 13)/2");
+  b.add("gamma_feature_size_algorithm", "gamma", gamma_algorithms_3_4(), "",
+        "Claim 4.2.3 corrected (Algorithms 3 and 4)",
+        "(5 + sqrt 13)/2: the claim's third case, with its bound |x - a| v |x - b| <= 2|a - b|/(1 + sqrt 13) "
+        "replaced by the true L - t min{l_a, l_b} (verify/hypotheses/constants.h)");
+  {
+    auto& c = b.add("gamma_claim_4_2_3", "gamma", gamma_claim_4_2_3(), "", "Claim 4.2.3 (as stated)",
+                    "(3 + sqrt 13)/2: the gamma the thesis claims for Algorithms 3 and 4");
+    require(c, false, "Claim 4.2.3 is false: Algorithm 4 reaches (5 + sqrt 13)/2 on the L-shape (its third case "
+                      "bounds |x - a| v |x - b| by 2|a - b|/(1 + sqrt 13), which no point of (a, b) meets)");
+  }
   {
     auto& c = b.add("sigma_bounded_reduction", "sigma", sigma_bounded_reduction(t, gamma_bra), "", "Theorem 4.1.2",
                     "sin theta*/(2 gamma - 1): lfs' >= sigma lfs");

@@ -52,6 +52,32 @@ double rho_cosines(double theta_star, int degree);
 // Theorem 3.3.8 (Lemma 3.3.7): ρ = 1/(2 sin(θ*/2)), β = 1 + ρ(1 + 4/sin θ*).
 double rho_lengths(double theta_star);
 double beta_lengths(double theta_star);
+// Algorithms 3 and 4 (§4.2, FEATURESIZEAUGMENT and FEATURESIZEAUGMENT'): each augmenting point
+// p on a segment (x, y) at |x - p| = t l, t = 2/(1 + √13), l the shortest segment of x's
+// collection (Algorithm 4: of every segment at x). Claim 4.2.3 says they are (3 + √13)/2-Feature
+// Size Augmenters; that is false, they are (5 + √13)/2-FSAs and no better. Rederived from the
+// claim's proof, with S = (a, b), L = |a - b|, l_a, l_b <= L the shortest lengths at a and b
+// (S is in both collections) and lfs(x) <= |x - a| v |x - b| on S (a and b are disjoint
+// features):
+//   S' = S:            lfs(x) <= L = |S'|, γ >= 1;
+//   S' = (a, p), p near a: |a - p| = t l_a and lfs(x) <= |x - c| <= |x - a| + l_a, (a, c) of
+//                      length l_a, so lfs(x)/|a - p| <= 1 + 1/t = (3 + √13)/2;
+//   S' = (a, p), p near b: |a - p| = L - t l_b >= (1 - t)L and lfs(x) <= L: 1/(1 - t) ≈ 1.87;
+//   S' = (p, q), |a - p| = t l_a, |q - b| = t l_b: |p - q| = L - t(l_a + l_b). The proof bounds
+//                      lfs(x) by |x - a| v |x - b| <= 2/(1 + √13)|a - b| = tL, which no x of
+//                      (a, b) meets (|x - a| v |x - b| >= L/2 > tL: its wrong step). On [p, q]
+//                      |x - a| v |x - b| <= max{|q - a|, |p - b|} = L - t min{l_a, l_b}, so with
+//                      m = min, M = max: lfs(x)/|p - q| <= (L - tm)/(L - t(m + M)), increasing in
+//                      M <= L and then in m (d/du (1 - tu)/(1 - t - tu) = t²/(1 - t - tu)² > 0),
+//                      largest at m = M = L: (1 - t)/(1 - 2t) = (√13 - 1)/(√13 - 3) = (5 + √13)/2.
+// The bound is attained: on examples/l-shape.poly after fsa-all, the piece (1.434, 1)-(1.566, 1)
+// of the unit segment (1, 1)-(2, 1), both of whose ends have shortest length 1, has
+// lfs(p) = |p - b| = 1 - t at its end p (tests/verify/test_theorems_augment.cpp, Claim423).
+// With it Theorem 4.2.2 gives σ = sin θ*/(2γ + 3) = sin θ*/(8 + √13) (the thesis: sin θ*/(6 + √13)),
+// Lemma 5.7.2's hypothesis γ >= 3 holds, and §5.8's μ = (2γ + 1)(η + 3η/sin θ*) has
+// 2γ + 1 = 6 + √13 (the thesis: 4 + √13).
+double gamma_claim_4_2_3();      // (3 + √13)/2 ≈ 3.3028: Claim 4.2.3 as stated (false)
+double gamma_algorithms_3_4();   // (5 + √13)/2 ≈ 4.3028: Algorithms 3 and 4, corrected
 // Theorem 4.1.2: σ = sin θ*/(2γ − 1); Theorem 4.2.2: σ = sin θ*/(2γ + 3).
 double sigma_bounded_reduction(double theta_star, double gamma);
 double sigma_feature_size(double theta_star, double gamma);

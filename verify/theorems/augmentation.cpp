@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "verify/hypotheses/constants.h"
 #include "verify/theorems/theorem_support.h"
 
 namespace drlab::verify {
@@ -309,9 +310,10 @@ std::pair<Rational, Rational> fsa_piece(const LfsIndex& lfs, const Point2& u, co
   return {lo_max / len_hi, (hi_max + len_hi / (2 * n)) / len_lo};
 }
 
-// γ <= (3 + √13)/2  <=>  2γ − 3 <= √13, exactly.
-bool at_most_claim_fsa(const Rational& g) {
-  const Rational t = 2 * g - 3;
+// γ <= (k + √13)/2  <=>  2γ − k <= √13, exactly: k = 5 for Algorithms 3-4's γ (Claim 4.2.3
+// corrected, verify/hypotheses/constants.h), k = 3 for Claim 4.2.3 as stated.
+bool at_most_half_sqrt13_plus(const Rational& g, int k) {
+  const Rational t = 2 * g - k;
   return t.sign() <= 0 || t * t <= 13;
 }
 
@@ -394,24 +396,31 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
     }
   } else {
     // The enclosure per piece at kFsaSubdivisions; pieces whose enclosure straddles the
-    // claimed γ are refined (64, 512, then 4096 subdivisions) before any verdict.
-    const double claim_d = alg_fsa ? (3 + std::sqrt(13.0)) / 2 : 5;
-    const auto above = [&](const Rational& g) { return alg_fsa ? !at_most_claim_fsa(g) : g > 5; };
+    // claimed γ (or, for Algorithms 3-4, Claim 4.2.3's) are refined (64, 512, then 4096
+    // subdivisions) before any verdict. Algorithms 3-4 are claimed at (5 + √13)/2, Claim 4.2.3
+    // corrected (verify/hypotheses/constants.h): Claim 4.2.3's own (3 + √13)/2 is false, and
+    // exceeding it is reported as the known finding.
+    const double claim_d = alg_fsa ? constants::gamma_algorithms_3_4() : 5;
+    const auto above = [&](const Rational& g) { return alg_fsa ? !at_most_half_sqrt13_plus(g, 5) : g > 5; };
+    const auto above_4_2_3 = [&](const Rational& g) { return !at_most_half_sqrt13_plus(g, 3); };
+    const auto straddles = [](const auto& over, const Rational& lo, const Rational& hi) { return over(hi) && !over(lo); };
     Rational lo_max = 0, hi_max = 0;
     Index wj = kNoIndex, wj_lo = kNoIndex;
-    std::size_t refined = 0, undecided = 0, exceeding = 0;
+    std::size_t refined = 0, undecided = 0, exceeding = 0, undecided_4_2_3 = 0, exceeding_4_2_3 = 0;
     for (Index j = 0; j < aug->segments.size(); ++j) {
       const Point2& u = aug->points[aug->segments[j].a];
       const Point2& v = aug->points[aug->segments[j].b];
       auto [lo, hi] = fsa_piece(lfs, u, v, kFsaSubdivisions);
       if (!o.augmenter.empty()) {
         for (int n : {64, 512, 4096}) {
-          if (!(above(hi) && !above(lo))) break;
+          if (!straddles(above, lo, hi) && !(alg_fsa && straddles(above_4_2_3, lo, hi))) break;
           ++refined;
           std::tie(lo, hi) = fsa_piece(lfs, u, v, n);
         }
         if (above(lo)) ++exceeding;
         else if (above(hi)) ++undecided;
+        if (alg_fsa && above_4_2_3(lo)) ++exceeding_4_2_3;
+        else if (alg_fsa && above_4_2_3(hi)) ++undecided_4_2_3;
       }
       if (wj == kNoIndex || hi > hi_max) hi_max = hi, wj = j;
       if (wj_lo == kNoIndex || lo > lo_max) lo_max = lo, wj_lo = j;
@@ -436,17 +445,37 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
     }
     if (!o.augmenter.empty()) {
       claimed = claim_d;
-      gamma_json["claim"] = alg_fsa ? "Claim 4.2.3: Algorithms 3 and 4 are (3 + sqrt 13)/2-Feature Size Augmenters"
+      gamma_json["claim"] = alg_fsa ? "Algorithms 3 and 4 are (5 + sqrt 13)/2-Feature Size Augmenters (Claim 4.2.3 "
+                                      "corrected: verify/hypotheses/constants.h)"
                                     : "Algorithms 1 and 2 are 5-Bounded Reduction, hence 5-Feature Size Augmenters";
       gamma_json["claimed_gamma"] = claim_d;
       gamma_json["pieces_refined"] = refined;
       gamma_json["pieces_exceeding_claim"] = exceeding;
       gamma_json["pieces_undecided"] = undecided;
       gamma_json["claim_holds"] = exceeding == 0 && undecided == 0;
+      if (alg_fsa) {
+        // Claim 4.2.3 as stated: its third case bounds |x - a| v |x - b| on a middle piece by
+        // 2|a - b|/(1 + sqrt 13), which no point of (a, b) meets.
+        gamma_json["claim_4_2_3"] = Json{{"claim", "Algorithms 3 and 4 are (3 + sqrt 13)/2-Feature Size Augmenters"},
+                                         {"gamma", constants::gamma_claim_4_2_3()},
+                                         {"pieces_exceeding", exceeding_4_2_3},
+                                         {"pieces_undecided", undecided_4_2_3},
+                                         {"holds", exceeding_4_2_3 == 0 && undecided_4_2_3 == 0}};
+        if (exceeding_4_2_3 > 0) {
+          findings.push_back("Claim 4.2.3 does not hold: " + std::to_string(exceeding_4_2_3) +
+                             " pieces exceed its gamma (3 + sqrt 13)/2 = " +
+                             std::to_string(constants::gamma_claim_4_2_3()) + " (gamma >= " +
+                             std::to_string(exact::approx(lo_max)) + ")");
+        }
+      }
+      // The claimed γ itself (for Algorithms 3-4 the corrected one, which their exact
+      // construction attains: an output rounded to doubles may exceed it by an ulp or so, and
+      // the excess is printed in full).
       if (exceeding > 0) {
-        findings.push_back(std::string(alg_fsa ? "Claim 4.2.3" : "the 5-augmenter claim") + " does not hold: " +
-                           std::to_string(exceeding) + " pieces exceed the claimed gamma " + std::to_string(claim_d) +
-                           " of " + o.augmenter + " (gamma >= " + std::to_string(exact::approx(lo_max)) + ")");
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the claimed gamma %.17g of %s is exceeded by %zu pieces (gamma >= %.17g, %.3g above it)",
+                      claim_d, o.augmenter.c_str(), exceeding, exact::approx(lo_max), exact::approx(lo_max) - claim_d);
+        findings.push_back(buf);
       } else if (undecided > 0) {
         findings.push_back(std::to_string(undecided) + " pieces not decided against the claimed gamma after 4096 "
                            "subdivisions");
@@ -470,14 +499,16 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
     return R * t * t >= th.sin2;
   };
   // With a named augmenter, also the thesis's corollary at the claimed γ ("By Theorem 4.1.2,
-  // it follows that lfs' >= sin θ*/9 lfs" for Algorithm 1; sin θ*/(6 + √13) for Algorithm 3):
-  //  2γ − 1 = 9: 81 R >= s;  2γ + 3 = 6 + √13: R(49 + 12√13) >= s  <=>  s − 49R <= 0 or
-  //  1872 R^2 >= (s − 49R)^2.
+  // it follows that lfs' >= sin θ*/9 lfs" for Algorithm 1; for Algorithm 3 the thesis's
+  // sin θ*/(6 + √13) rests on Claim 4.2.3, which is false: at the corrected γ = (5 + √13)/2
+  // Theorem 4.2.2 gives sin θ*/(8 + √13)):
+  //  2γ − 1 = 9: 81 R >= s;  2γ + 3 = 8 + √13: R(77 + 16√13) >= s  <=>  s − 77R <= 0 or
+  //  3328 R^2 >= (s − 77R)^2 (16^2 · 13 = 3328).
   const auto holds_claimed = [&](const Rational& R) {
     if (!claimed) return true;
     if (*claimed == 5 && (bra || alg_bra)) return bra ? 81 * R >= th.sin2 : R * 169 >= th.sin2;
-    const Rational t = th.sin2 - 49 * R;
-    return t.sign() <= 0 || 1872 * R * R >= t * t;
+    const Rational t = th.sin2 - 77 * R;
+    return t.sign() <= 0 || 3328 * R * R >= t * t;
   };
   std::size_t items = 0, below = 0, below_claimed = 0;
   Json first_below_claimed;
@@ -537,7 +568,7 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
                 bra ? std::sqrt(exact::approx(g2_eff)) : exact::approx(gamma_hi), items);
   r.summary = buf;
   if (!failures.empty()) r.summary += ": " + failures.front();
-  if (!findings.empty()) r.summary += "; finding: " + findings.front();
+  for (const std::string& f : findings) r.summary += "; finding: " + f;
   return r;
 }
 

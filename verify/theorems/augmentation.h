@@ -19,8 +19,10 @@
 //       every square root bounded outward in rationals); with `--augmenter NAME`
 //       (Options::augmenter) also the γ the thesis claims for that algorithm: 5 for
 //       Algorithms 1 and 2 (§4.1, "a 5-Bounded Reduction Augmenter"; every γ-BRA being a
-//       γ-FSA, also for Theorem 4.2.2), (3 + √13)/2 for Algorithms 3 and 4 (Claim 4.2.3) —
-//       exceeding it is reported as a finding (`gamma.claim_holds`, `findings`, the summary):
+//       γ-FSA, also for Theorem 4.2.2), (5 + √13)/2 for Algorithms 3 and 4 (Claim 4.2.3
+//       corrected: verify/hypotheses/constants.h; Claim 4.2.3's own (3 + √13)/2 is decided
+//       beside it, `gamma.claim_4_2_3`) — exceeding either is reported as a finding
+//       (`gamma.claim_holds`, `findings`, the summary):
 //       it is the hypothesis of the thesis's stated σ, not a conclusion of the theorem, and
 //       the table's rule is that a hypothesis not met is no failure;
 //   (b) checks lfs'(x) >= σ lfs(x) exactly (squared, no epsilon) at sample points, σ at the
@@ -36,14 +38,18 @@
 //       augmenting point counts as on its input segment for lfs, LfsIndex::query's `on`, as
 //       a split point does for the conformality check: the engine meant it there). With a
 //       named augmenter also at the σ the thesis states for it ("lfs' >= sin θ*/9 lfs" after
-//       Algorithm 1; sin θ*/(6 + √13) after Algorithm 3; sin θ*/13 for Theorem 4.2.2 after
-//       Algorithms 1–2). Either inequality failing somewhere FAILS the check, with a witness.
+//       Algorithm 1; after Algorithm 3 the thesis's sin θ*/(6 + √13) rests on the false Claim
+//       4.2.3, so sin θ*/(8 + √13), Theorem 4.2.2 at the corrected γ; sin θ*/13 for Theorem
+//       4.2.2 after Algorithms 1–2). Either inequality failing somewhere FAILS the check, with
+//       a witness.
 //
 // Finding (lake, ping-pong, augment-demo with fsa / fsa-all): Claim 4.2.3 does not hold.
 // Its third case bounds lfs(x) on a middle piece (p, q) by |x − a| ∨ |x − b| <=
 // 2|a − b|/(1 + √13), but |x − a| ∨ |x − b| >= |a − b|/2 on the segment; the bound that
 // the argument gives is (1 − 2/(1 + √13))|a − b|, i.e. γ = (5 + √13)/2 ≈ 4.3028, which the
 // lake's fsa-all output reaches (gamma_lower 4.302776). The stated σ still held everywhere.
+// The check now claims the corrected γ and its σ = sin θ*/(8 + √13) for Algorithms 3–4
+// (verify/hypotheses/constants.h derives it), and reports Claim 4.2.3's γ apart.
 #pragma once
 
 #include <cstdint>

@@ -8,8 +8,10 @@ using namespace counts;  // verify/theorems/counts_support.h
 // to the Adaptive Delaunay Refinement Algorithm at κ̂ <= arcsin 2^(-7/6).
 CheckResult corollary_5_7_3_optimality(const TheoremInput& in, Check& check) {
   const std::string& aug = in.options.augmenter;
-  // γ as Claims 4.1.3 / 4.2.3 give it for the augmenter (theorem-4.1.2 / 4.2.2 check it): both >= 3.
-  const double gamma = aug.rfind("bra", 0) == 0 ? 5.0 : (3 + std::sqrt(13.0)) / 2;
+  // γ of the augmenter (theorem-4.1.2 / 4.2.2 check it): 5 for Algorithms 1-2 (§4.1), and for
+  // Algorithms 3-4 (5 + √13)/2, not Claim 4.2.3's (3 + √13)/2, which is false
+  // (verify/hypotheses/constants.h gives the derivation); both >= 3.
+  const double gamma = aug.rfind("bra", 0) == 0 ? 5.0 : K::gamma_algorithms_3_4();
   const Json a = input_assumptions(in);
   const double theta = std::min(K::rad(a.at("theta_star_deg").get<double>()), K::kPi / 3);
   const double kappa_hat = K::rad(*in.options.kappa_hat_deg);
