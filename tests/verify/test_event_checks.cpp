@@ -770,7 +770,8 @@ TEST(EventChecks, Lemma533FailsForAnAttemptThatIsNotItsTrianglesCircumcenter) {
 // |b_2 - a_1| = r_2 itself: r~ < r~/(1 - 2 sin kappa-hat), whose ratio 1 - 2 sin 20 = 0.316 is the
 // same on every run. They are left out of the worst ratio (and counted), so the case has no
 // term here; the check used to report them as its worst ratio.
-TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
+// `b1_edge`: the edge b_1's event names as its triangle's short edge.
+Report dyadic_chain(const std::vector<Index>& b1_edge) {
   Pslg g;
   g.points = {{-1, 0}, {1, 0}, {0, 8}, {16.25, 5.96875}};
   // The domain: an octagon of radius 100 about (8, 4), its sides' diametral discs far from the
@@ -783,7 +784,7 @@ TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
   std::vector<json> lines = input_lines(g);
   const Point2 b1{0, 3.9375}, b2{7.998046875, 5.96875};
   lines.push_back({{"step", 12}, {"kind", "circumcenter"}, {"id", 12}, {"x", b1.x}, {"y", b1.y},
-                   {"triangle", {0, 1, 2}}, {"circumradius", 4.0625}, {"short_edge", {0, 1}}, {"min_angle_deg", 14.25},
+                   {"triangle", {0, 1, 2}}, {"circumradius", 4.0625}, {"short_edge", b1_edge}, {"min_angle_deg", 14.25},
                    {"encroached", json::array()}, {"nearest", 0}, {"nearest_distance", 4.0625}});
   lines.push_back({{"step", 13}, {"kind", "circumcenter"}, {"id", 13}, {"x", b2.x}, {"y", b2.y},
                    {"triangle", {12, 2, 3}}, {"circumradius", 8.251953125}, {"short_edge", {2, 12}},
@@ -794,7 +795,11 @@ TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
   m.points.push_back(b1);
   m.points.push_back(b2);
   m.first_index = 0;
-  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+  return verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+}
+
+TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
+  const Report r = dyadic_chain({0, 1});
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
   ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
@@ -804,6 +809,24 @@ TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
   EXPECT_EQ(lemma.details.at("trivial_terms").at("left_out_of_the_worst_ratio").get<int>(), 2);
   EXPECT_EQ(lemma.details.at("cases")[1].at("events").get<int>(), 0) << lemma.details.dump(1);
   // The link at b_2: r_1 / (2 r_2 sin 20).
+  EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 4.0625 / (2 * 8.251953125 * std::sin(20 * M_PI / 180)), 1e-9);
+}
+
+// The same chain with b_1's event naming the edge (-1,0)-(0,8), opposite the corner (1,0) whose
+// angle is 82.9 degrees (the triangle's only angle below 20 is elsewhere): b_1 is no element of a
+// sequence of its own, and b_2's sequence ends at it as b_0 (a_0 = (0,8)): two elements, the link
+// r_0 = |b_1 - (0,8)| = 65/16 < 2 r_1 sin 20, no identity term.
+TEST(EventChecks, Lemma533CutsTheSequenceAtACircumcenterNotAttackedForAnAngle) {
+  const Report r = dyadic_chain({0, 2});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary << lemma.details.dump(1);
+  const json& a = lemma.details.at("attacks");
+  EXPECT_EQ(a.at("attacked_for_an_angle").get<int>(), 1);
+  EXPECT_EQ(a.at("log_edge_not_opposite_a_small_angle_left_out").get<int>(), 1);
+  EXPECT_EQ(a.at("cut_at_a_circumcenter_not_attacked_for_an_angle").get<int>(), 1);
+  EXPECT_EQ(lemma.details.at("longest_sequence").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("trivial_terms").at("left_out_of_the_worst_ratio").get<int>(), 0);
   EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 4.0625 / (2 * 8.251953125 * std::sin(20 * M_PI / 180)), 1e-9);
 }
 
