@@ -796,9 +796,12 @@ TEST(EventChecks, CircumcenterSequencesOfATrueSkinnyTriangleMeetLemma533AndCorol
 }
 
 // A log that claims the unit square's centre as the circumcenter of a skinny triangle over the
-// bottom edge (its angles are 45 degrees): r_0 = 1 is not < 2 r_1 sin 20 = 0.48, Lemma 5.3.3's
-// link fails; nothing yielded, so Corollary 5.3.4 has nothing to say.
-TEST(EventChecks, Lemma533FailsForACircumcenterOfATriangleThatIsNotSkinny) {
+// bottom edge (its angles are 45 degrees, the log says 10): the triangle has no angle below
+// kappa-hat = 20 degrees, decided exactly from its corners, so it was attacked for something else
+// (its size, under --max-area or --max-edge) and is no element of a circumcenter sequence
+// (Definition 5.3.1): Lemma 5.3.3 leaves it out and says so. (Taking the log's word, the check
+// used to find r_0 = 1 not < 2 r_1 sin 20 = 0.48 and fail.)
+TEST(EventChecks, Lemma533LeavesOutACircumcenterOfATriangleWithNoAngleBelowKappaHat) {
   const Pslg g = unit_square();
   std::vector<json> lines = input_lines(g);
   lines.push_back({{"step", 4}, {"kind", "circumcenter"}, {"id", 4}, {"x", 0.5}, {"y", 0.5}, {"triangle", {0, 1, 3}},
@@ -811,12 +814,152 @@ TEST(EventChecks, Lemma533FailsForACircumcenterOfATriangleThatIsNotSkinny) {
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
-  EXPECT_FALSE(lemma.passed);
-  EXPECT_EQ(case_violations(lemma, 0), 1);
+  ASSERT_TRUE(applicable(lemma));
+  EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds);
+  EXPECT_EQ(case_violations(lemma, 0), 0);
+  EXPECT_EQ(lemma.details.at("sequences").get<int>(), 0);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_size_left_out").get<int>(), 1);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 0);
+  EXPECT_NE(lemma.summary.find("1 circumcenter attempts left out"), std::string::npos) << lemma.summary;
   EXPECT_TRUE(check(r, "corollary-5.3.4").passed);
-  // Its reproducer re-checks the link from the points alone.
+}
+
+// The same lemma fails where its hypothesis holds: the skinny triangle (0,0), (1,0), (0.5,5)
+// (its angle at the apex, opposite the short edge, is 11.4 degrees < 20, decided exactly) with an
+// attempt logged at (0.5, 0.3) instead of its circumcenter (0.5, 2.475): r_1 = |b_1 - b_0| = 0.583
+// and the link r_0 = 1 is not < 2 r_1 sin 20 = 0.40. Its reproducer re-checks the link from the
+// points alone.
+TEST(EventChecks, Lemma533FailsForAnAttemptThatIsNotItsTrianglesCircumcenter) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {0.5, 5}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 3}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.3}, {"triangle", {0, 1, 2}},
+                   {"circumradius", 2.525}, {"short_edge", {0, 1}}, {"min_angle_deg", 11.4},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  TriMesh m;
+  m.points = g.points;
+  m.triangles = {{{0, 1, 2}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  EXPECT_FALSE(lemma.passed);
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_EQ(case_violations(lemma, 0), 1);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 1);
   const drlab::verify::Recheck re = drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(lemma, g, Options{}));
   EXPECT_TRUE(re.violated) << re.report.dump(1);
+}
+
+// Lemma 5.3.3 along a sequence of three, every number dyadic: b_0 = (1, 0), a_0 = (-1, 0); b_1 =
+// (0, 63/16) the circumcenter of (-1,0), (1,0), (0,8) (radius 65/16, the apex angle arcsin(16/65)
+// = 14.25 degrees < 20); b_2 = (4095/512, 191/32) the circumcenter of b_1, a_1 = (0, 8) and
+// (65/4, 191/32) (radius 4225/512, the same angle opposite the edge a_1 b_1). The link holds
+// (r_1 = 65/16 < 2 r_2 sin 20). The second inequality's terms at i = l-2 = 1 are |b_2 - b_1| =
+// |b_2 - a_1| = r_2 itself: r~ < r~/(1 - 2 sin kappa-hat), whose ratio 1 - 2 sin 20 = 0.316 is the
+// same on every run. They are left out of the worst ratio (and counted), so the case has no
+// term here; the check used to report them as its worst ratio.
+// `b1_edge`: the edge b_1's event names as its triangle's short edge.
+Report dyadic_chain(const std::vector<Index>& b1_edge) {
+  Pslg g;
+  g.points = {{-1, 0}, {1, 0}, {0, 8}, {16.25, 5.96875}};
+  // The domain: an octagon of radius 100 about (8, 4), its sides' diametral discs far from the
+  // four points (every point within 54 of the centre is in none).
+  for (int k = 0; k < 8; ++k) {
+    g.points.push_back({8 + 100 * std::cos(k * M_PI / 4), 4 + 100 * std::sin(k * M_PI / 4)});
+    g.segments.push_back({static_cast<Index>(4 + k), static_cast<Index>(4 + (k + 1) % 8), 0});
+  }
+  g.first_index = 0;
+  std::vector<json> lines = input_lines(g);
+  const Point2 b1{0, 3.9375}, b2{7.998046875, 5.96875};
+  lines.push_back({{"step", 12}, {"kind", "circumcenter"}, {"id", 12}, {"x", b1.x}, {"y", b1.y},
+                   {"triangle", {0, 1, 2}}, {"circumradius", 4.0625}, {"short_edge", b1_edge}, {"min_angle_deg", 14.25},
+                   {"encroached", json::array()}, {"nearest", 0}, {"nearest_distance", 4.0625}});
+  lines.push_back({{"step", 13}, {"kind", "circumcenter"}, {"id", 13}, {"x", b2.x}, {"y", b2.y},
+                   {"triangle", {12, 2, 3}}, {"circumradius", 8.251953125}, {"short_edge", {2, 12}},
+                   {"min_angle_deg", 14.25}, {"encroached", json::array()}, {"nearest", 2},
+                   {"nearest_distance", 8.251953125}});
+  TriMesh m;
+  m.points = g.points;
+  m.points.push_back(b1);
+  m.points.push_back(b2);
+  m.first_index = 0;
+  return verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
+}
+
+TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
+  const Report r = dyadic_chain({0, 1});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
+  EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
+  EXPECT_EQ(lemma.details.at("longest_sequence").get<int>(), 3);
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_an_angle").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("trivial_terms").at("left_out_of_the_worst_ratio").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("cases")[1].at("events").get<int>(), 0) << lemma.details.dump(1);
+  // The link at b_2: r_1 / (2 r_2 sin 20).
+  EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 4.0625 / (2 * 8.251953125 * std::sin(20 * M_PI / 180)), 1e-9);
+}
+
+// The same chain with b_1's event naming the edge (-1,0)-(0,8), opposite the corner (1,0) whose
+// angle is 82.9 degrees (the triangle's only angle below 20 is elsewhere): b_1 is no element of a
+// sequence of its own, and b_2's sequence ends at it as b_0 (a_0 = (0,8)): two elements, the link
+// r_0 = |b_1 - (0,8)| = 65/16 < 2 r_1 sin 20, no identity term.
+TEST(EventChecks, Lemma533CutsTheSequenceAtACircumcenterNotAttackedForAnAngle) {
+  const Report r = dyadic_chain({0, 2});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult lemma = check(r, "lemma-5.3.3");
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary << lemma.details.dump(1);
+  const json& a = lemma.details.at("attacks");
+  EXPECT_EQ(a.at("attacked_for_an_angle").get<int>(), 1);
+  EXPECT_EQ(a.at("log_edge_not_opposite_a_small_angle_left_out").get<int>(), 1);
+  EXPECT_EQ(a.at("cut_at_a_circumcenter_not_attacked_for_an_angle").get<int>(), 1);
+  EXPECT_EQ(lemma.details.at("longest_sequence").get<int>(), 2);
+  EXPECT_EQ(lemma.details.at("trivial_terms").at("left_out_of_the_worst_ratio").get<int>(), 0);
+  EXPECT_NEAR(case_value(lemma, 0, "empirical_constant"), 4.0625 / (2 * 8.251953125 * std::sin(20 * M_PI / 180)), 1e-9);
+}
+
+// ruppert on the unit square under an area bound (drlab mesh --max-area 0.2): every triangle it
+// attacks has 45-degree angles, none below kappa = 20.7 degrees -- it attacks them for their size.
+// Their circumcenters are outside Lemma 5.3.3's hypothesis, and the midpoints that yielded to them
+// outside Corollary 5.3.4's: both checks leave them out, counted, and hold (they reported 5 and 8
+// "violations" when they took every attack for a quality attack).
+TEST(EventChecks, CircumcentersOfTrianglesAttackedForTheirSizeAreLeftOut) {
+  drlab::engines::EngineOptions eo;
+  eo.engine = drlab::engines::EngineId::Ruppert;
+  eo.min_angle_deg = 20.7;
+  eo.max_area = 0.2;
+  std::ostringstream events;
+  eo.events = &events;
+  const Pslg g = unit_square();
+  const TriMesh mesh = drlab::engines::run_engine(g, eo).mesh;
+  const EventLog log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
+  std::size_t attempts = 0, yielded = 0;
+  for (const auto& e : log.events) {
+    attempts += e.kind == drlab::verify::LoggedKind::Circumcenter ||
+                (e.kind == drlab::verify::LoggedKind::Rejected && e.reason == "encroaches");
+    yielded += e.kind == drlab::verify::LoggedKind::Midpoint && e.cause == drlab::verify::LoggedCause::Yield;
+  }
+  ASSERT_GT(attempts, 0u);
+  ASSERT_GT(yielded, 0u);
+  Options o;
+  o.events = &log;
+  o.engine = "ruppert";
+  o.kappa_deg = 20.7;
+  o.theorems = {"lemma-5.3.3", "corollary-5.3.4"};
+  const Report r = drlab::verify::verify_mesh(drlab::engines::meshed_pslg(g, eo.domain).pslg, mesh, o);
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").summary;
+  const CheckResult lemma = check(r, "lemma-5.3.3"), corollary = check(r, "corollary-5.3.4");
+  ASSERT_TRUE(applicable(lemma) && applicable(corollary));
+  EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary;
+  EXPECT_EQ(*corollary.verdict, drlab::verify::Verdict::Holds) << corollary.summary;
+  EXPECT_EQ(lemma.details.at("attacks").at("attacked_for_size_left_out").get<std::size_t>(), attempts);
+  EXPECT_EQ(corollary.details.at("attacks").at("attacked_for_size_left_out").get<std::size_t>(), yielded);
+  EXPECT_EQ(lemma.details.at("events_checked").get<int>(), 0);
+  EXPECT_EQ(corollary.details.at("events_checked").get<int>(), 0);
 }
 
 // A rejected "circumcenter" (0.75, 0.2) whose triangle's short edge (0.5,4)-(0.5,5) is far
@@ -890,24 +1033,118 @@ TEST(EventChecks, TheGradingChecksNameTheHypothesisThatFails) {
   }
 }
 
+// Claim 2.3.1 on the unit square: a committed circumcenter at (0.9, 0.5) lies in the diametral
+// disc of the right side (its circle has centre (1, 0.5) and radius 0.5), so while that side is
+// whole a subsegment is encroached and the claim says nothing about the next attempt; after the
+// side is split at (1, 0.5) (neither half's disc holds (0.9, 0.5)) nothing is encroached. The
+// attempt is the circumcenter of (0,0), (0,1), (0.9,0.5), whose circumcircle (centre (0.311, 0.5),
+// radius 0.589) holds no committed point and whose centroid is in the square, logged at
+// (-0.5, 0.5) and rejected as outside the domain: with nothing encroached that is what the
+// claim forbids. (The check used to look at committed circumcenters only.)
+std::vector<json> claim_231_lines(bool split_first) {
+  std::vector<json> lines = input_lines(unit_square());
+  lines.push_back({{"step", 4}, {"kind", "circumcenter"}, {"id", 4}, {"x", 0.9}, {"y", 0.5}, {"triangle", {1, 2, 3}},
+                   {"circumradius", 0.5}, {"short_edge", {1, 2}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array({json::array({1, 2})})}, {"nearest", 1},
+                   {"nearest_distance", dist({0.9, 0.5}, {1, 0})}});
+  if (split_first) {
+    lines.push_back({{"step", 5}, {"kind", "midpoint"}, {"id", 5}, {"x", 1.0}, {"y", 0.5}, {"input_segment", 1},
+                     {"subsegment", {1, 2}}, {"radius", 0.5}, {"cause", "encroached"}, {"encroached_by", 4},
+                     {"nearest", 4}, {"nearest_distance", dist({1, 0.5}, {0.9, 0.5})}});
+  }
+  lines.push_back({{"step", lines.size()}, {"kind", "rejected"}, {"x", -0.5}, {"y", 0.5}, {"triangle", {0, 3, 4}},
+                   {"circumradius", 0.589}, {"short_edge", {0, 3}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array()}, {"reason", "outside-domain"}});
+  return lines;
+}
+
+TEST(EventChecks, Claim231FailsForARejectionOutsideTheDomainWhileNothingIsEncroached) {
+  const Pslg g = unit_square();
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}, {1, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, claim_231_lines(true), "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(check(r, "complex").passed && check(r, "holes").passed);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim)) << claim.details.dump(1);
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Fails) << claim.summary << claim.details.dump(1);
+  EXPECT_EQ(claim.witness.at("reason").get<std::string>(), "outside-domain");
+  EXPECT_EQ(claim.witness.at("x").get<double>(), -0.5);
+  EXPECT_TRUE(claim.witness.at("exact_circumcenter_in_domain").get<bool>());  // the log's point is not it
+  // Both attempts: the first (inside) and the rejection.
+  EXPECT_EQ(claim.details.at("attempts").at("in_the_claims_hypothesis").get<int>(), 2);
+  EXPECT_EQ(claim.details.at("attempts").at("rejected_in_the_claims_hypothesis").get<int>(), 1);
+  EXPECT_EQ(claim.details.at("attempts").at("while_a_subsegment_was_encroached").get<int>(), 0);
+}
+
+TEST(EventChecks, Claim231SaysNothingAboutAnAttemptWhileASubsegmentIsEncroached) {
+  const Pslg g = unit_square();
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, claim_231_lines(false), "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim));
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Holds) << claim.summary << claim.details.dump(1);
+  EXPECT_EQ(claim.details.at("attempts").at("while_a_subsegment_was_encroached").get<int>(), 1);
+  EXPECT_EQ(claim.details.at("attempts").at("in_the_claims_hypothesis").get<int>(), 1);  // the first, inside
+}
+
+// An attempt whose triangle is degenerate (its corners collinear: (0,0), (0.5,0), (1,0)) has no
+// circumcircle the replay could test for committed points: the event is undecided, and so is the
+// check, never a pass.
+TEST(EventChecks, Claim231IsUndecidedWhereTheReplayCannotDecideTheHypothesis) {
+  const Pslg g = unit_square();
+  std::vector<json> lines = input_lines(g);
+  lines.push_back({{"step", 4}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.25}, {"triangle", {0, 1, 2}},
+                   {"circumradius", 0.7}, {"short_edge", {0, 1}}, {"min_angle_deg", 10.0},
+                   {"encroached", json::array({json::array({0, 1})})}, {"reason", "encroaches"}});
+  lines.push_back({{"step", 5}, {"kind", "midpoint"}, {"id", 4}, {"x", 0.5}, {"y", 0.0}, {"input_segment", 0},
+                   {"subsegment", {0, 1}}, {"radius", 0.5}, {"cause", "yield"}, {"yield_to_step", 4},
+                   {"nearest", 0}, {"nearest_distance", 0.5}});
+  lines.push_back({{"step", 6}, {"kind", "rejected"}, {"x", 0.5}, {"y", -3.0}, {"triangle", {0, 4, 1}},
+                   {"circumradius", 3.0}, {"short_edge", {0, 4}}, {"min_angle_deg", 0.0},
+                   {"encroached", json::array()}, {"reason", "outside-domain"}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}};
+  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
+  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim));
+  EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Undecided) << claim.summary << claim.details.dump(1);
+  EXPECT_FALSE(claim.passed);
+  EXPECT_FALSE(r.failed());
+  EXPECT_EQ(claim.details.at("attempts").at("undecided").get<int>(), 1);
+}
+
+// The same attempt committed (its point a vertex of no triangle: the mesh still covers the
+// square) fails the claim as well.
 TEST(EventChecks, Claim231FailsForACommittedCircumcenterOutsideTheDomain) {
-  HandRun run = corner_run(2);
-  EXPECT_TRUE(check(verify(run, "adaptive"), "claim-2.3.1").passed);
-  const Point2 c{2, 2};
-  const Index id = static_cast<Index>(run.mesh.points.size());
-  // Its nearest committed point is (1,1), id 2.
-  run.lines.push_back({{"step", run.lines.size()}, {"kind", "circumcenter"}, {"id", id}, {"x", c.x}, {"y", c.y},
-                       {"triangle", {1, 2, 3}}, {"circumradius", 1.0}, {"short_edge", {1, 2}},
-                       {"min_angle_deg", 10.0}, {"encroached", json::array()}, {"nearest", 2},
-                       {"nearest_distance", std::sqrt(2.0)}});
-  run.mesh.points.push_back(c);  // a vertex of no triangle: the mesh still covers the square
-  const Report r = verify(run, "adaptive");
+  const Pslg g = unit_square();
+  std::vector<json> lines = claim_231_lines(true);
+  json& last = lines.back();
+  last["kind"] = "circumcenter";
+  last["id"] = 6;
+  last.erase("reason");
+  last["nearest"] = 0;
+  last["nearest_distance"] = std::sqrt(0.5);
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}, {1, 0.5}, {-0.5, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
   EXPECT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   EXPECT_TRUE(check(r, "complex").passed);
   const CheckResult& claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim));
   EXPECT_FALSE(claim.passed);
-  EXPECT_EQ(claim.witness.at("id").get<int>(), static_cast<int>(id));
+  EXPECT_EQ(claim.witness.at("id").get<int>(), 6);
 }
 
 // ---- the shipped engines' own logs ----------------------------------------------------------
