@@ -39,6 +39,16 @@ using drlab::verify::Options;
 using drlab::verify::Report;
 using nlohmann::json;
 
+// The unit square triangulated after one split of its bottom side at (x, 0): vertices 0-3 the
+// corners, 4 the split point (the mesh the hand-made logs below end with).
+TriMesh unit_square_split_at(double x) {
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {x, 0}};
+  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
+  m.first_index = 0;
+  return m;
+}
+
 Pslg unit_square() {
   Pslg g;
   g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -1007,10 +1017,7 @@ TEST(EventChecks, Claim612MeasuresTheGammaAnOffCenterSplitImplies) {
   lines.push_back({{"step", 5}, {"kind", "segment-offcenter"}, {"id", 4}, {"x", 0.25}, {"y", 0.0},
                    {"input_segment", 0}, {"subsegment", {0, 1}}, {"radius", 0.25}, {"cause", "yield"},
                    {"yield_to_step", 4}, {"nearest", 0}, {"nearest_distance", 0.25}});
-  TriMesh m;
-  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.25, 0}};
-  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
-  m.first_index = 0;
+  const TriMesh m = unit_square_split_at(0.25);
   const Report r = verify_log(g, m, lines, "adaptive-shells", {"claim-6.1.2"});
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   const CheckResult c = check(r, "claim-6.1.2");
@@ -1109,10 +1116,7 @@ TEST(EventChecks, Claim231IsUndecidedWhereTheReplayCannotDecideTheHypothesis) {
   lines.push_back({{"step", 6}, {"kind", "rejected"}, {"x", 0.5}, {"y", -3.0}, {"triangle", {0, 4, 1}},
                    {"circumradius", 3.0}, {"short_edge", {0, 4}}, {"min_angle_deg", 0.0},
                    {"encroached", json::array()}, {"reason", "outside-domain"}});
-  TriMesh m;
-  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}};
-  m.triangles = {{{0, 4, 3}}, {{4, 1, 2}}, {{4, 2, 3}}};
-  m.first_index = 0;
+  const TriMesh m = unit_square_split_at(0.5);
   const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
   const CheckResult claim = check(r, "claim-2.3.1");
