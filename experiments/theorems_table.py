@@ -30,8 +30,8 @@ def cell(verify_json, name):
         text = "—" if v is None else f"{v:.3f} ≤ 1.414"
     elif name == "lemma-5.5.3":
         text = f"{d['angles_at_most_kappa_hat']} angles ≤ κ̂, {d['case_b']} case (b)"
-        if d.get("below_bound_within_rounding"):
-            text += f", {d['below_bound_within_rounding']} within {d['rounding_slack_deg']:g}° by rounding"
+        if d.get("below_bound_off_segment"):
+            text += f", {d['below_bound_off_segment']} below it opposite a midpoint rounded off its segment"
     elif name in ("theorem-4.1.2", "theorem-4.2.2"):
         g = d.get("gamma", {})
         gamma = g.get("gamma_used") if name == "theorem-4.1.2" else g.get("gamma_upper")

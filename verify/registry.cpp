@@ -116,6 +116,66 @@ std::vector<Hypothesis> circumcenter_sequences() {
           H::quality_angle_below_30("kappa-hat < 30 degrees (2 sin kappa-hat < 1)")};
 }
 
+// A hypothesis whose failure leaves the check measuring its quantity without a verdict.
+Hypothesis measuring(Hypothesis h) {
+  h.measure_when_unmet = true;
+  return h;
+}
+
+// Chapters V and VI state the same angle bounds -- no angle below alpha = min{kappa-hat,
+// arctan(sin theta* / (2 - cos theta*))}, none above max{pi - 2 kappa-hat, pi - 2 arcsin((sqrt 3 -
+// 1)/2)} -- in four corollaries, one per algorithm, each on its own input assumption (issue 22,
+// requirement 4: a check decides only for the algorithm the thesis states it for):
+//   Corollary 5.6.1  the Adaptive Delaunay Refinement Algorithm        (engine adaptive)        Assumption 5.4.1
+//   Corollary 5.7.3  the same fed by a Chapter IV augmenter            (adaptive, --augment)    Assumption 2.2.1
+//   Corollary 6.1.6  with the adaptive gamma-Feature Size Augmenter    (adaptive-shells, §6.1)  Assumption 2.2.1
+//   Corollary 6.2.4  the analyzable variant                            (miller, §6.2)           Assumption 5.4.1
+struct AdaptiveCorollary {
+  const char* corollary;
+  const char* assumption;
+};
+std::optional<AdaptiveCorollary> adaptive_corollary(const Options& o) {
+  const std::string& a = o.augmenter;
+  const bool augmented = o.augmented != nullptr;
+  const bool chapter4 = augmented && (a == "bra" || a == "bra-all" || a == "fsa" || a == "fsa-all");
+  if (o.engine == "adaptive" && !augmented) return AdaptiveCorollary{"Corollary 5.6.1", "Assumption 5.4.1"};
+  if (o.engine == "adaptive" && chapter4) return AdaptiveCorollary{"Corollary 5.7.3", "Assumption 2.2.1"};
+  if (o.engine == "adaptive-shells" && !augmented) return AdaptiveCorollary{"Corollary 6.1.6", "Assumption 2.2.1"};
+  if (o.engine == "miller" && !augmented) return AdaptiveCorollary{"Corollary 6.2.4", "Assumption 5.4.1"};
+  return std::nullopt;
+}
+std::vector<Hypothesis> adaptive_angle_corollaries() {
+  Hypothesis which{"engine",
+                   "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive: Corollary 5.6.1; with a "
+                   "Chapter IV augmenter: 5.7.3), adaptive-shells (Corollary 6.1.6) or miller (Corollary 6.2.4)",
+                   [](const CheckContext& c) {
+                     Decision d;
+                     d.details["engine"] = c.options.engine.empty() ? Json(nullptr) : Json(c.options.engine);
+                     if (const auto k = adaptive_corollary(c.options)) {
+                       d.details["corollary"] = k->corollary;
+                       return d;
+                     }
+                     d.holds = false;
+                     d.where = c.options.engine.empty() ? "the engine is not known (no run.json, no --engine)"
+                               : c.options.augmented != nullptr
+                                   ? "engine " + c.options.engine + " on an augmented input (augmenter '" +
+                                         c.options.augmenter + "')"
+                                   : "the mesh was made by engine " + c.options.engine;
+                     return d;
+                   }};
+  Hypothesis input{"input assumption",
+                   "the corollary's input assumption (Assumption 5.4.1 for Corollaries 5.6.1 and 6.2.4, Assumption "
+                   "2.2.1 for 5.7.3 and 6.1.6)",
+                   [](const CheckContext& c) {
+                     const auto k = adaptive_corollary(c.options);
+                     if (!k) return Decision{};  // not reached: `which` failed first
+                     Decision d = H::input_assumption(k->assumption).decide(c);
+                     if (!d.holds) d.requires_ = std::string(k->assumption) + " (" + k->corollary + ")";
+                     return d;
+                   }};
+  return {std::move(which), std::move(input)};
+}
+
 std::vector<Hypothesis> join(std::vector<Hypothesis> a, std::vector<Hypothesis> b) {
   for (auto& h : b) a.push_back(std::move(h));
   return a;
@@ -204,26 +264,38 @@ std::vector<CheckRow> build() {
          {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming()}, "the largest angle",
          "max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)} (137.06 deg at kappa-hat <= 21.47)",
          "verify/theorems/corollary_5_5_4.cpp", &corollary_5_5_4);
-  output("corollary-5.6.1-angles", "Corollary 5.6.1",
+  output("corollary-5.6.1-angles", "Corollary 5.6.1 (and 5.7.3, 6.1.6, 6.2.4: the same bounds)",
          "every angle in [alpha, max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)}], alpha = "
          "min{kappa-hat, arctan(sin theta* / (2 - cos theta*))} (Corollary 5.6.1)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), H::theta_star_defined(),
-          H::input_assumption("Assumption 5.4.1"),
-          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
+         join(join({H::kappa_hat_known(kKappaHatOfAdaptiveRun)}, adaptive_angle_corollaries()),
+              {H::mesh_conforming(), H::theta_star_defined(),
+               H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")}),
          "the smallest and the largest angle", "alpha; max{180 - 2 kappa-hat, 137.06}",
          "verify/theorems/corollary_5_6_1_angles.cpp", &corollary_5_6_1_angles);
   output("corollary-2.5.7", "Corollary 2.5.7 (1)",
          "|P' \\ P| <= 2(2(beta + C1) + 3)^2 / pi * integral over the domain of lfs^-2 (Corollary 2.5.7 (1))",
          {H::kappa_known("a run of the Delaunay Refinement Algorithm at a known kappa (run.json or --kappa)"),
-          H::mesh_conforming(),
+          // The corollary is stated for the Delaunay Refinement Algorithm of section 2.3 on the input
+          // itself; on the other engines (ruppert-shells, section 4.1) and augmented inputs the
+          // count is measured against its constant without a verdict.
+          measuring(H::engine_in({"ruppert"}, "a run of the Delaunay Refinement Algorithm (section 2.3: engine ruppert)",
+                                 true)),
+          measuring(H::augmented_absent("the input itself, not augmented")), H::mesh_conforming(),
           in_check("Assumption 3.2.1 or 3.3.3", "Assumption 3.2.1 or 3.3.3")},
          "|P' \\ P| against the certified integral of lfs^-2", "2(2(beta + C1) + 3)^2 / pi",
          "verify/theorems/corollary_2_5_7.cpp", &corollary_2_5_7, true);
   output("corollary-5.6.1-counts", "Corollary 5.6.1 (7), (8)",
          "|P_m| <= 1.02(mu+1) * integral over S of 1/lfs (7) and |P_t| <= (2mu+3)^2/pi * integral over "
          "the domain of lfs^-2 (8) (Corollary 5.6.1)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), H::theta_star_defined(),
-          H::input_assumption("Assumption 5.4.1"),
+         {H::kappa_hat_known(kKappaHatOfAdaptiveRun),
+          // (7) and (8) are Corollary 5.6.1's, with Lemma 5.4.3's mu: the Adaptive Delaunay
+          // Refinement Algorithm on the input itself. Corollaries 5.7.3, 6.1.6 and 6.2.4 (augmented,
+          // adaptive-shells, miller) state only O(alpha^-3) |P''|: there the counts are measured
+          // against (7), (8) without a verdict.
+          measuring(H::engine_in({"adaptive"}, "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive)",
+                                 true)),
+          measuring(H::augmented_absent("the input itself, not augmented (Corollary 5.7.3 covers augmented inputs)")),
+          H::mesh_conforming(), H::theta_star_defined(), H::input_assumption("Assumption 5.4.1"),
           H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
          "|P_m| and |P_t| against the certified integrals", "1.02(mu + 1); (2 mu + 3)^2 / pi",
          "verify/theorems/corollary_5_6_1_counts.cpp", &corollary_5_6_1_counts, true);
@@ -252,7 +324,8 @@ std::vector<CheckRow> build() {
                                                                 : "the augmenter is not known (--augmenter)";
                        return d;
                      }},
-          H::mesh_conforming(), in_check("Assumption 2.2.1", "Assumption 2.2.1", true),
+          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)"), H::mesh_conforming(),
+          in_check("Assumption 2.2.1", "Assumption 2.2.1", true),
           in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true)},
          "|P'| over the certified lower bounds on |P''|", "zeta(theta*) = 1 + zeta_m + zeta_t (section 5.8)",
          "verify/theorems/corollary_5_7_3_optimality.cpp", &corollary_5_7_3_optimality, true);

@@ -78,7 +78,8 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
 // The verifier's exact check of the same lemma (verify/theorems/theorems.h, lemma-5.5.3) on the
 // adaptive outputs of the shared inputs: it applies, finds the small angles case (b), and
 // passes; Lake Superior after Algorithm 2 has one angle 1.9e-12 degrees below its tight
-// bound, which the check counts as within rounding (README, "Theorem checks").
+// bound opposite a midpoint rounded off its segment: outside the lemma's hypothesis, counted
+// apart (details.below_bound_off_segment), never a pass and never a failure.
 TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {
   DRLAB_REQUIRE_SHARED_DATA();
   for (const char* name : {"superior.poly", "la.poly", "face.poly"}) {
@@ -99,7 +100,7 @@ TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {
         ASSERT_NE(c, nullptr);
         EXPECT_TRUE(c->details.at("applicable").get<bool>()) << name;
         EXPECT_TRUE(c->passed) << name << " " << c->summary;
-        EXPECT_LE(c->details.at("worst_deficit_within_rounding_deg").get<double>(), 1e-11) << name;
+        EXPECT_LE(c->details.at("worst_deficit_off_segment_deg").get<double>(), 1e-11) << name;
       }
     }
   }

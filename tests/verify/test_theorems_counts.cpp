@@ -64,6 +64,7 @@ Report verify_with(const Grid& g, Options o) {
 TEST(TheoremCounts, Corollary257BoundsTheSteinerPointsOfTheSquare) {
   Options o;
   o.kappa_deg = 5;
+  o.engine = "ruppert";  // Corollary 2.5.7 is the Delaunay Refinement Algorithm's (section 2.3)
   const double sk = std::sin(5 * M_PI / 180);
   const double c2 = (1 + 2 * (5 + 1) * sk) / (1 - 2 * std::sqrt(2.0) * sk);
   const double c1 = 1 + std::sqrt(2.0) * c2;
@@ -108,6 +109,7 @@ TEST(TheoremCounts, Corollary561MidpointBoundIsTightOnAFineGridAndBreaksOnAFiner
   ASSERT_LT(71 * 71, bound_t);
   Options o;
   o.kappa_hat_deg = 20;
+  o.engine = "adaptive";  // (7), (8) are the Adaptive Delaunay Refinement Algorithm's
   {
     const Report r = verify_with(grid(60), o);
     const auto& c = find(r, "corollary-5.6.1-counts");
@@ -132,6 +134,7 @@ TEST(TheoremCounts, Corollary561MidpointBoundIsTightOnAFineGridAndBreaksOnAFiner
 TEST(TheoremCounts, Corollary561AnglesFailBelowAlphaAndCorollary554Holds) {
   Options o;
   o.kappa_hat_deg = 20;
+  o.engine = "adaptive";  // Corollary 5.6.1 is the Adaptive Delaunay Refinement Algorithm's
   // 10 x 3 cells of 0.3 x 1 make the square [0, 3] x [0, 3].
   std::vector<T::Row> rows;
   std::vector<double> xs;
@@ -319,3 +322,47 @@ TEST(TheoremCounts, Corollary573OptimalityUsesTheAugmentersGammaAndTheInputsThet
 }
 
 }  // namespace
+
+namespace drlab::verify {
+namespace {
+
+// Each count and angle corollary decides only for the algorithm the thesis states it for (issue
+// 22, requirement 4): on the 30 x 30 grid, whose 957 Steiner points break Corollary 2.5.7's bound,
+// a ruppert run FAILS and a ruppert-shells run is measured (no verdict, the engine named as the
+// unmet hypothesis); Corollary 5.6.1's counts are measured on miller and adaptive-shells; its
+// angle bounds are stated alike by Corollaries 6.1.6 (adaptive-shells, Assumption 2.2.1) and
+// 6.2.4 (miller, Assumption 5.4.1) and are n/a for ruppert.
+TEST(TheoremCounts, TheCountCorollariesDecideOnlyForTheirAlgorithm) {
+  const Grid g = grid(30, 0.1, 0.1);
+  const auto run = [&](const char* engine, bool kappa_hat) {
+    Options o;
+    o.engine = engine;
+    if (kappa_hat) o.kappa_hat_deg = 20;
+    else o.kappa_deg = 5;
+    return verify_with(g, o);
+  };
+  const Report ruppert = run("ruppert", false);
+  EXPECT_EQ(find(ruppert, "corollary-2.5.7").verdict, Verdict::Fails) << find(ruppert, "corollary-2.5.7").summary;
+  EXPECT_EQ(find(ruppert, "corollary-5.6.1-angles").verdict, Verdict::NotApplicable);
+  const Report shells = run("ruppert-shells", false);
+  const CheckResult& c257 = find(shells, "corollary-2.5.7");
+  EXPECT_EQ(c257.verdict, Verdict::Measured) << c257.summary;
+  EXPECT_EQ(c257.unmet.hypothesis, "engine");
+  EXPECT_EQ(c257.details.at("verdict_if_applicable"), "fails");
+  EXPECT_FALSE(c257.details.contains("verdict"));  // no field of a measured check reads as a verdict
+  for (const char* engine : {"miller", "adaptive-shells"}) {
+    const Report r = run(engine, true);
+    const CheckResult& counts = find(r, "corollary-5.6.1-counts");
+    EXPECT_EQ(counts.verdict, Verdict::Measured) << engine << ": " << counts.summary;
+    const CheckResult& angles = find(r, "corollary-5.6.1-angles");
+    EXPECT_NE(angles.verdict, Verdict::NotApplicable) << engine << ": " << angles.summary;
+    EXPECT_EQ(angles.details.at("corollary"),
+              std::string(engine) == "miller" ? "Corollary 6.2.4" : "Corollary 6.1.6");
+  }
+  const Report adaptive = run("adaptive", true);
+  EXPECT_NE(find(adaptive, "corollary-5.6.1-counts").verdict, Verdict::Measured);
+  EXPECT_EQ(find(adaptive, "corollary-5.6.1-angles").details.at("corollary"), "Corollary 5.6.1");
+}
+
+}  // namespace
+}  // namespace drlab::verify

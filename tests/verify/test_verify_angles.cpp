@@ -112,3 +112,60 @@ TEST(verifyAngles, ObtuseMaximumIsFound) {
 
 }  // namespace
 }  // namespace drlab::verify
+
+// The closed-form bounds of Chapter V are decided without a double (issue 22, requirement 4):
+// kappa-hat <= arcsin 2^(-7/6) for the doubles on either side of the limit, and Lemma 5.5.3's
+// arctan(sin theta / (2 - cos theta)) equal to a triangle's angle where it is (an exact
+// equality no bracket could decide).
+namespace drlab::verify::closed_forms {
+
+TEST(verifyAngles, KappaHatLimitSeparatesTheDoublesOnEitherSideOfIt) {
+  const AngleBound limit = kappa_hat_limit_bound();
+  // The limit's reading, and the doubles around it: the exact limit lies strictly between two
+  // adjacent doubles, so one is Below and the next Above, whichever the reading is.
+  const double d = limit.degrees();
+  const double down = std::nextafter(d, 0.0), up = std::nextafter(d, 90.0);
+  const AngleBound::Order od = compare_bounds(AngleBound(down), limit);
+  const AngleBound::Order ou = compare_bounds(AngleBound(up), limit);
+  EXPECT_EQ(od, AngleBound::Order::Below);
+  EXPECT_EQ(ou, AngleBound::Order::Above);
+  const AngleBound::Order o = compare_bounds(AngleBound(d), limit);
+  EXPECT_TRUE(o == AngleBound::Order::Below || o == AngleBound::Order::Above);
+  // sin^2 of the limit is 2^(-7/3): an angle of 26 degrees is below it, 27 above (independent
+  // of the bracket: 2^(-7/3) = 0.19843... and sin^2 26 = 0.19217..., sin^2 27 = 0.20611...).
+  EXPECT_EQ(compare_bounds(AngleBound(26.0), limit), AngleBound::Order::Below);
+  EXPECT_EQ(compare_bounds(AngleBound(27.0), limit), AngleBound::Order::Above);
+  // Against Niven's exact bounds both ways round.
+  EXPECT_EQ(compare_bounds(AngleBound(30.0), limit), AngleBound::Order::Above);
+  EXPECT_EQ(compare_bounds(limit, AngleBound(30.0)), AngleBound::Order::Below);
+  EXPECT_EQ(compare_bounds(AngleBound(30.0), AngleBound(45.0)), AngleBound::Order::Below);
+  EXPECT_EQ(compare_bounds(AngleBound(45.0), AngleBound(45.0)), AngleBound::Order::Equal);
+}
+
+TEST(verifyAngles, LargestAngleBoundIsArccosOfOneMinusSqrt3) {
+  const AngleBound b = largest_angle_bound();
+  EXPECT_NEAR(b.degrees(), 137.0586, 1e-4);
+  // 1 - sqrt 3 = -0.7320508... = cos(137.0586 deg): a corner with cos = -0.7320 (dot
+  // -7320, |u|^2 |v|^2 = 10^8) is below the bound, one with cos = -0.7321 above.
+  EXPECT_EQ(b.compare(Rational(-7320), Rational(100000000)), AngleBound::Order::Below);
+  EXPECT_EQ(b.compare(Rational(-7321), Rational(100000000)), AngleBound::Order::Above);
+  // 180 - 2 kappa exact for a kappa whose double 180 - 2 kappa rounds, and Niven's 120 for 30.
+  EXPECT_EQ(supplement_of_twice(30.0).compare(Rational(-1), Rational(4)), AngleBound::Order::Equal);
+  const double k = 26.449999999999999;
+  const AngleBound s = supplement_of_twice(k);
+  EXPECT_NEAR(s.degrees(), 180 - 2 * k, 1e-12);
+}
+
+TEST(verifyAngles, ArctanBoundOfLemma553IsDecidedExactlyAtEquality) {
+  // theta at x = (0, 0) between (5, 0) and (3, 4): cos theta = 3/5, sin theta = 4/5, so
+  // tan(bound) = (4/5) / (2 - 3/5) = 4/7. The corner at r = (0, 0) between (7, 0) and (7, 4)
+  // has tan = 4/7 exactly: equal; (7, 4) moved by one ulp either way is below / above.
+  const Point2 x{0, 0}, u{5, 0}, v{3, 4}, r{0, 0}, p{7, 0};
+  EXPECT_EQ(compare_arctan_bound(r, p, Point2{7, 4}, x, u, v), 0);
+  EXPECT_EQ(compare_arctan_bound(r, p, Point2{7, std::nextafter(4.0, 0.0)}, x, u, v), -1);
+  EXPECT_EQ(compare_arctan_bound(r, p, Point2{7, std::nextafter(4.0, 5.0)}, x, u, v), 1);
+  // An obtuse corner is above every value of the bound.
+  EXPECT_EQ(compare_arctan_bound(r, p, Point2{-1, 1e-9}, x, u, v), 1);
+}
+
+}  // namespace drlab::verify::closed_forms

@@ -1,5 +1,7 @@
 #include "verify/hypotheses/hypotheses.h"
 
+#include "verify/mesh/angle_bound.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -247,14 +249,18 @@ Hypothesis kappa_hat_known(std::string requires_) {
 Hypothesis kappa_hat_at_most_limit(std::string requires_) {
   return {"kappa-hat", std::move(requires_), [](const CheckContext& c) {
             if (!c.options.kappa_hat_deg) return fails("no kappa-hat");
-            const double limit = std::asin(std::pow(2.0, -7.0 / 6.0));
+            // Exactly (issue 22): the run's kappa-hat is a number of degrees, the limit a closed
+            // form; their cosines are bracketed with directed rounding until they separate.
+            const AngleBound limit = kappa_hat_limit_bound();
+            const AngleBound::Order o = compare_bounds(AngleBound(*c.options.kappa_hat_deg), limit);
             Decision d;
-            if (constants::rad(*c.options.kappa_hat_deg) > limit) {
-              char buf[96];
-              std::snprintf(buf, sizeof buf, "kappa-hat = %.6g degrees", *c.options.kappa_hat_deg);
+            if (o != AngleBound::Order::Below && o != AngleBound::Order::Equal) {
+              char buf[128];
+              std::snprintf(buf, sizeof buf, "kappa-hat = %.17g degrees%s", *c.options.kappa_hat_deg,
+                            o == AngleBound::Order::Undecided ? " (undecided against the limit at 16384 bits)" : "");
               d = fails(buf, Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}});
             }
-            d.details = Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}, {"kappa_hat_max_deg", constants::deg(limit)}};
+            d.details = Json{{"kappa_hat_deg", *c.options.kappa_hat_deg}, {"kappa_hat_max_deg", limit.degrees()}};
             return d;
           }};
 }

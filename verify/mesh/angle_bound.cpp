@@ -77,7 +77,23 @@ AngleBound::AngleBound(double degrees) : degrees_(degrees) {
   }
 }
 
+AngleBound::AngleBound(Cosine cosine, double degrees, std::string what)
+    : degrees_(degrees), cosine_(std::move(cosine)), what_(std::move(what)) {}
+
 const AngleBound::Bracket& AngleBound::bracket(std::size_t level) const {
+  while (brackets_.size() <= level && cosine_) {
+    const mpfr_prec_t prec = kPrecisions[brackets_.size()];
+    mpfr_t lo, hi;
+    mpfr_inits2(prec, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    cosine_(prec, lo, hi);
+    Bracket b;
+    b.lo_q = to_rational(lo);
+    b.hi_q = to_rational(hi);
+    b.lo = signed_square(b.lo_q);
+    b.hi = signed_square(b.hi_q);
+    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+    brackets_.push_back(std::move(b));
+  }
   while (brackets_.size() <= level) {
     const mpfr_prec_t prec = kPrecisions[brackets_.size()];
     mpfr_t pi, lo_rad, hi_rad, c;
@@ -94,9 +110,11 @@ const AngleBound::Bracket& AngleBound::bracket(std::size_t level) const {
     // rounding error at >= 64 bits is far below the gap to the largest double < 180).
     Bracket b;
     mpfr_cos(c, hi_rad, MPFR_RNDD);
-    b.lo = signed_square(to_rational(c));
+    b.lo_q = to_rational(c);
+    b.lo = signed_square(b.lo_q);
     mpfr_cos(c, lo_rad, MPFR_RNDU);
-    b.hi = signed_square(to_rational(c));
+    b.hi_q = to_rational(c);
+    b.hi = signed_square(b.hi_q);
     mpfr_clears(pi, lo_rad, hi_rad, c, static_cast<mpfr_ptr>(nullptr));
     brackets_.push_back(std::move(b));
   }
@@ -175,6 +193,11 @@ std::optional<AngleBound::Order> AngleBound::compare_enclosure(double cos_lo, do
 }
 
 std::string AngleBound::certification() const {
+  if (cosine_) {
+    return "MPFR bracket of cos(" + what_ + ") with directed rounding, refined from " +
+           std::to_string(kPrecisions[0]) + " up to " + std::to_string(kPrecisions[std::size(kPrecisions) - 1]) +
+           " bits";
+  }
   if (exact_) {
     return "exact: cos(bound) = " + std::string(cos_.sign < 0 ? "-" : "") + "sqrt(" +
            exact::str(Rational(cos_.num, cos_.den)) +
@@ -183,6 +206,122 @@ std::string AngleBound::certification() const {
   return "MPFR bracket of cos(bound) with directed rounding, refined from " +
          std::to_string(kPrecisions[0]) + " up to " +
          std::to_string(kPrecisions[std::size(kPrecisions) - 1]) + " bits";
+}
+
+int AngleBound::exact_minus(const Rational& x) const {
+  // cos(bound) = sign sqrt(num/den) = sign num / sqrt(num den) for num > 0: compare_cosine's
+  // form (dot / sqrt(len2) against x), reversed.
+  if (cos_.num == 0) return x.sign() == 0 ? 0 : -x.sign();
+  const Integer dot = cos_.sign * cos_.num, len2 = cos_.num * cos_.den;
+  return compare_cosine(dot, len2, signed_square(x));
+}
+
+AngleBound::Order compare_bounds(const AngleBound& a, const AngleBound& b) {
+  using Order = AngleBound::Order;
+  // a < b  <=>  cos a > cos b.
+  if (a.exact_ && b.exact_) {
+    // Both of Niven's table: compare sign sqrt(n/d) exactly, by signs and squares.
+    if (a.cos_.sign != b.cos_.sign) return a.cos_.sign > b.cos_.sign ? Order::Below : Order::Above;
+    const Integer l = a.cos_.num * b.cos_.den, r = b.cos_.num * a.cos_.den;
+    if (l == r) return Order::Equal;
+    return ((l > r) == (a.cos_.sign > 0)) ? Order::Below : Order::Above;
+  }
+  for (std::size_t level = 0; level < std::size(AngleBound::kPrecisions); ++level) {
+    if (a.exact_ || b.exact_) {
+      const AngleBound& e = a.exact_ ? a : b;
+      const AngleBound::Bracket& k = (a.exact_ ? b : a).bracket(level);
+      // cos e against the other's bracket [lo, hi].
+      int s = 0;
+      if (e.exact_minus(k.hi_q) > 0) s = 1;        // cos e > cos other
+      else if (e.exact_minus(k.lo_q) < 0) s = -1;  // cos e < cos other
+      if (s != 0) {
+        const bool e_smaller = s > 0;  // larger cosine, smaller angle
+        return (e_smaller == a.exact_) ? Order::Below : Order::Above;
+      }
+      continue;
+    }
+    const AngleBound::Bracket& x = a.bracket(level);
+    const AngleBound::Bracket& y = b.bracket(level);
+    if (x.lo_q > y.hi_q) return Order::Below;
+    if (x.hi_q < y.lo_q) return Order::Above;
+  }
+  return Order::Undecided;
+}
+
+AngleBound kappa_hat_limit_bound() {
+  return AngleBound(
+      [](mpfr_prec_t, mpfr_t lo, mpfr_t hi) {
+        // sqrt(1 - 2^(-7/3)): 2^(-7/3) rounded up (down) gives a lower (upper) bound.
+        mpfr_set_si(lo, -7, MPFR_RNDN);
+        mpfr_div_ui(lo, lo, 3, MPFR_RNDU);  // -7/3 rounded up: 2^x larger, 1 - 2^x smaller
+        mpfr_exp2(lo, lo, MPFR_RNDU);
+        mpfr_ui_sub(lo, 1, lo, MPFR_RNDD);
+        mpfr_sqrt(lo, lo, MPFR_RNDD);
+        mpfr_set_si(hi, -7, MPFR_RNDN);
+        mpfr_div_ui(hi, hi, 3, MPFR_RNDD);
+        mpfr_exp2(hi, hi, MPFR_RNDD);
+        mpfr_ui_sub(hi, 1, hi, MPFR_RNDU);
+        mpfr_sqrt(hi, hi, MPFR_RNDU);
+      },
+      std::asin(std::pow(2.0, -7.0 / 6.0)) * 180 / M_PI, "arcsin 2^(-7/6)");
+}
+
+AngleBound largest_angle_bound() {
+  return AngleBound(
+      [](mpfr_prec_t, mpfr_t lo, mpfr_t hi) {
+        // 1 - sqrt 3: sqrt 3 rounded up gives the lower bound.
+        mpfr_sqrt_ui(lo, 3, MPFR_RNDU);
+        mpfr_ui_sub(lo, 1, lo, MPFR_RNDD);
+        mpfr_sqrt_ui(hi, 3, MPFR_RNDD);
+        mpfr_ui_sub(hi, 1, hi, MPFR_RNDU);
+      },
+      180 - 2 * std::asin((std::sqrt(3.0) - 1) / 2) * 180 / M_PI, "pi - 2 arcsin((sqrt 3 - 1)/2)");
+}
+
+AngleBound supplement_of_twice(double kappa_deg) {
+  if (!(kappa_deg >= 0 && kappa_deg <= 90)) throw std::invalid_argument("kappa must be in [0, 90] degrees");
+  // 180 - 2 kappa as a double, when exact (the Niven table then applies); else its exact value's
+  // cosine, cos(180 - 2k) = -cos(2k) bracketed from the exact 2 kappa (a double: exact doubling).
+  const double d = 180 - 2 * kappa_deg;
+  if (Rational(d) == Rational(180) - 2 * Rational(kappa_deg)) return AngleBound(d);
+  const double twice = 2 * kappa_deg;
+  return AngleBound(
+      [twice](mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
+        mpfr_t pi, rad;
+        mpfr_inits2(prec, pi, rad, static_cast<mpfr_ptr>(nullptr));
+        // 2 kappa in radians, in [0, pi]; cos decreasing there: -cos(larger) is larger.
+        mpfr_const_pi(pi, MPFR_RNDU);
+        mpfr_mul_d(rad, pi, twice, MPFR_RNDU);
+        mpfr_div_ui(rad, rad, 180, MPFR_RNDU);
+        mpfr_cos(hi, rad, MPFR_RNDD);
+        mpfr_neg(hi, hi, MPFR_RNDU);  // exact
+        mpfr_const_pi(pi, MPFR_RNDD);
+        mpfr_mul_d(rad, pi, twice, MPFR_RNDD);
+        mpfr_div_ui(rad, rad, 180, MPFR_RNDD);
+        mpfr_cos(lo, rad, MPFR_RNDU);
+        mpfr_neg(lo, lo, MPFR_RNDD);
+        mpfr_clears(pi, rad, static_cast<mpfr_ptr>(nullptr));
+      },
+      d, "180 - 2 kappa-hat degrees");
+}
+
+int compare_arctan_bound(const Point2& r, const Point2& p, const Point2& q, const Point2& x, const Point2& u,
+                         const Point2& v) {
+  Rational D, C, d, c, lu, lv;
+  exact::dot(r, p, q, D);
+  if (D.sign() <= 0) return 1;
+  exact::cross(r, p, q, C);
+  if (C.sign() < 0) C = -C;
+  exact::dot(x, u, v, d);
+  exact::cross(x, u, v, c);
+  if (c.sign() < 0) c = -c;
+  exact::squared_distance(x, u, lu);
+  exact::squared_distance(x, v, lv);
+  const Rational R = c * D + C * d;  // compare 2 C L with R, L = sqrt(lu lv) > 0
+  if (R.sign() < 0) return 1;
+  if (R.sign() == 0) return C.sign();
+  const Rational lhs = 4 * C * C * lu * lv, rhs = R * R;
+  return lhs > rhs ? 1 : (lhs < rhs ? -1 : 0);
 }
 
 }  // namespace drlab::verify

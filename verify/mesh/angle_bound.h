@@ -18,9 +18,12 @@
 // count as a failure, never as a pass.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <mpfr.h>
 
 #include "verify/exact.h"
 
@@ -32,6 +35,16 @@ class AngleBound {
 
   // degrees must be finite and in [0, 180]; throws std::invalid_argument otherwise.
   explicit AngleBound(double degrees);
+
+  // A bound the thesis states in closed form, not as a number of degrees (issue 22, requirement
+  // 4: no slack for the double value of a transcendental bound). `cosine(prec, lo, hi)` must set
+  // lo <= cos(bound) <= hi with lo, hi of precision prec (directed rounding); the bracket must
+  // shrink as prec grows. cos(bound) must not have a rational square (else use the degrees
+  // constructor, whose Niven table decides equality): a triangle's cos^2 is rational, so the
+  // two are never equal and more bits separate them, or the comparison is Undecided.
+  // `degrees` is the bound's reading, for reports only. Examples: cosine_of_* below.
+  using Cosine = std::function<void(mpfr_prec_t prec, mpfr_t lo, mpfr_t hi)>;
+  AngleBound(Cosine cosine, double degrees, std::string what);
 
   // Where the angle with cos = dot / sqrt(len2) lies relative to the bound; len2 > 0.
   [[nodiscard]] Order compare(const Integer& dot, const Integer& len2) const;
@@ -62,7 +75,11 @@ class AngleBound {
   };
   struct Bracket {
     Signed2 lo, hi;  // lo <= cos(bound) <= hi
+    Rational lo_q, hi_q;  // the same two rationals
   };
+  friend Order compare_bounds(const AngleBound& a, const AngleBound& b);
+  // sign(cos(bound) - x) when the bound is exact_.
+  int exact_minus(const Rational& x) const;
   const Bracket& bracket(std::size_t level) const;
   static int compare_cosine(const Integer& dot, const Integer& len2, const Signed2& r);
   static Signed2 signed_square(const Rational& r);
@@ -70,6 +87,8 @@ class AngleBound {
   static void enclose(const Signed2& r, double& lo, double& hi);
 
   double degrees_;
+  Cosine cosine_;     // the closed form's bracket; empty for a number of degrees
+  std::string what_;  // the closed form, for certification()
   bool exact_ = false;
   Signed2 cos_;       // cos(bound) when exact_
   mutable std::vector<Bracket> brackets_;  // filled lazily, one per precision level
@@ -78,5 +97,28 @@ class AngleBound {
   mutable bool enclosure_ready_ = false;
   mutable double enclosure_lo_ = 0, enclosure_hi_ = 0;
 };
+
+// Which of two bounds is the larger, exactly: Below (a < b), Above (a > b), Equal (both exact
+// and equal), Undecided when their brackets still overlap at the last precision. Decides
+// hypotheses such as kappa-hat <= arcsin 2^(-7/6) without a double.
+AngleBound::Order compare_bounds(const AngleBound& a, const AngleBound& b);
+
+// The thesis's closed-form bounds (Chapter V):
+//   arcsin 2^(-7/6), the largest kappa-hat of Lemma 5.4.3 / Corollary 5.6.1:   cos = sqrt(1 - 2^(-7/3));
+//   pi - 2 arcsin((sqrt 3 - 1)/2), Corollary 5.5.4's largest angle:            cos = 1 - sqrt 3
+//     (cos(pi - 2a) = 2 sin^2 a - 1 and sin^2 a = 1 - sqrt(3)/2).
+AngleBound kappa_hat_limit_bound();
+AngleBound largest_angle_bound();
+// 180 - 2 kappa degrees (Corollary 5.5.4's other term), exact for any double kappa in [0, 90].
+AngleBound supplement_of_twice(double kappa_deg);
+
+// Lemma 5.5.3's bound arctan(sin theta / (2 - cos theta)), theta the angle at x between xu and xv
+// (0 < theta): the sign of (the angle at r between rp and rq) minus it, exactly -- -1 below, 0
+// equal, +1 above. With C, D the cross and dot at r, c, d at x and L = |x - u| |x - v|:
+// tan(bound) = c / (2L - d) (2L - d > 0), so for D > 0 the comparison is that of C (2L - d) with
+// c D, i.e. of 2 C L with R = c D + C d, squared where both sides are positive. D <= 0: the
+// angle is at least 90 degrees, above every value of the bound (at most 30 degrees).
+int compare_arctan_bound(const Point2& r, const Point2& p, const Point2& q, const Point2& x, const Point2& u,
+                         const Point2& v);
 
 }  // namespace drlab::verify

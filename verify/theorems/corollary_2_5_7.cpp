@@ -59,7 +59,7 @@ CheckResult corollary_2_5_7(const TheoremInput& in, Check& check) {
   std::snprintf(buf, sizeof buf, "%zu Steiner points <= %.4g x [%.4g, %.4g] (count / bound <= %.3g)",
                 c.midpoints + c.circumcenters, *factor, area.lower, area.upper,
                 area.lower > 0 ? steiner / (*factor * area.lower) : 0.0);
-  finish(r, {v}, buf);
+  finish(r, check, {v}, buf);
   return r;
 }
 

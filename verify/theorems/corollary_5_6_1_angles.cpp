@@ -4,10 +4,12 @@ namespace drlab::verify {
 
 using namespace counts;  // verify/theorems/counts_support.h
 
+// The angle bounds of Corollary 5.6.1, stated alike by Corollaries 5.7.3, 6.1.6 and 6.2.4 (the
+// row's gate has chosen which one the run is under: details.corollary).
 CheckResult corollary_5_6_1_angles(const TheoremInput& in, Check& check) {
-  const RunAngles k = corollary_5_6_1_angles_of(in, check.details);
-  return angle_check(in, check, K::deg(K::min_output_angle(std::min(k.theta, K::kPi / 3), k.kappa_hat)),
-                     K::deg(K::max_output_angle(k.kappa_hat)));
+  corollary_5_6_1_angles_of(in, check.details);
+  const AlphaBound alpha = alpha_bound(in, *in.options.kappa_hat_deg);
+  return angle_check(in, check, &alpha, largest_angle_bound_at(*in.options.kappa_hat_deg));
 }
 
 }  // namespace drlab::verify

@@ -48,7 +48,7 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check) {
   char buf[240];
   std::snprintf(buf, sizeof buf, "midpoints %zu / bound >= %.4g: %s (<= %.3g); circumcenters %zu / bound >= %.4g: %s "
                 "(<= %.3g); mu = %.4g", c.midpoints, fm * seg.lower, vm, qm, c.circumcenters, ft * area.lower, vt, qt, *mu);
-  finish(r, {vm, vt}, buf);
+  finish(r, check, {vm, vt}, buf);
   return r;
 }
 

@@ -29,9 +29,7 @@ CheckResult corollary_5_7_3_optimality(const TheoremInput& in, Check& check) {
   if (!assumption_holds(classify_assumptions(*in.options.augmented), "Assumption 5.4.1")) {
     shape_not_met += std::string(shape_not_met.empty() ? "" : "; ") + "the augmented input conforms to Assumption 5.4.1";
   }
-  if (!(kappa_hat <= std::asin(std::pow(2.0, -7.0 / 6)))) {
-    return not_applicable(check, "kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)");
-  }
+  // kappa-hat <= arcsin 2^(-7/6) is the row's hypothesis, decided exactly before the check.
   const std::optional<double> mu = K::mu_augmented(theta, kappa_hat, gamma);
   const double alpha = K::min_output_angle(theta, kappa_hat);
   if (!mu || !(alpha > 0)) return not_applicable(check, "mu of Lemma 5.7.1 / 5.7.2 finite and alpha > 0");

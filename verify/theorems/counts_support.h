@@ -52,6 +52,32 @@ inline void finish(CheckResult& r, const std::vector<const char*>& verdicts, con
               "; " + text;
 }
 
+// The same for a check whose row may have found a measure-when-unmet hypothesis false (the count
+// corollaries on an engine they are not stated for): then the count is reported against the
+// constant without a verdict, `measured`, and the decision it would have had is kept in
+// details.verdict_if_applicable.
+inline void finish(CheckResult& r, const Check& check, const std::vector<const char*>& verdicts,
+                   const std::string& text) {
+  if (!check.measured_only) return finish(r, verdicts, text);
+  bool fails = false, undecided = false;
+  for (const char* v : verdicts) {
+    fails |= std::string_view(v) == "fails";
+    undecided |= std::string_view(v) == "undecided";
+  }
+  r.details["verdict_if_applicable"] = fails ? "fails" : undecided ? "undecided" : "holds";
+  // No field of a measured check may read as a verdict: the parts' decisions are renamed too.
+  r.details.erase("verdict");
+  for (const char* part : {"midpoints", "circumcenters"}) {
+    if (r.details.contains(part) && r.details[part].contains("verdict")) {
+      r.details[part]["inequality_if_applicable"] = r.details[part]["verdict"];
+      r.details[part].erase("verdict");
+    }
+  }
+  set_measured(r, *check.measured_only);
+  r.summary = "measured, no verdict (requires " + check.measured_only->requires_ + " -- " +
+              check.measured_only->where + "); " + text;
+}
+
 // The gaps the segment-integral check tries in turn, coarse first (8: the upper bound 9x the
 // lower; the thesis's factors are so loose that this usually decides), down to
 // Options::integral_gap. (The area integral refines until the verdict is decided instead:
@@ -65,21 +91,103 @@ inline std::vector<double> gap_ladder(const TheoremInput& in) {
 
 
 
-// Every corner of every mesh triangle against [lo, hi] degrees, exactly (verify/mesh/angle_bound.h),
-// with kRoundingSlackDeg of slack for the double value of the transcendental bound itself.
-constexpr double kSlackDeg = 1e-9;
-
-struct AngleScan {
-  std::size_t corners = 0, below = 0, above = 0, undecided = 0;
-  double min_deg = 180, max_deg = 0;
-  Json min_witness, max_witness;
+// The lower bound of Corollaries 5.6.1, 5.7.3, 6.1.6 and 6.2.4, exactly: alpha = min{kappa-hat,
+// arctan(sin theta / (2 - cos theta))}, theta = min{theta*, 60 degrees}. An angle is below alpha
+// when it is below both terms; kappa-hat is a number of degrees (AngleBound), and the arctan term
+// is compared exactly from the points that make theta* (compare_arctan_bound), or is 30 degrees
+// exactly when theta* >= 60 degrees (then cos theta <= 1/2 and the term is arctan(1/sqrt 3)).
+struct AlphaBound {
+  AngleBound kappa_hat;
+  std::optional<AngleBound> thirty;      // theta* >= 60 degrees
+  Point2 x, u, v;                        // theta*'s vertex and its two segments' far ends, otherwise
+  double degrees = 0;                    // alpha's reading, for reports
+  // Below, Above (or equal), Undecided.
+  [[nodiscard]] AngleBound::Order compare(const Point2& r, const Point2& p, const Point2& q, const Rational& dot,
+                                          const Rational& len2) const {
+    const AngleBound::Order k = kappa_hat.compare(dot, len2);
+    if (k == AngleBound::Order::Above || k == AngleBound::Order::Equal) return AngleBound::Order::Above;
+    AngleBound::Order t;
+    if (thirty) {
+      t = thirty->compare(dot, len2);
+      if (t == AngleBound::Order::Equal) t = AngleBound::Order::Above;
+    } else {
+      t = compare_arctan_bound(r, p, q, x, u, v) < 0 ? AngleBound::Order::Below : AngleBound::Order::Above;
+    }
+    if (t == AngleBound::Order::Above) return t;
+    return k == AngleBound::Order::Undecided || t == AngleBound::Order::Undecided ? AngleBound::Order::Undecided
+                                                                                   : AngleBound::Order::Below;
+  }
 };
 
-inline AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_deg, std::optional<double> hi_deg) {
+// alpha of the input (theta* and its witness from the classification) at the run's kappa-hat.
+inline AlphaBound alpha_bound(const TheoremInput& in, double kappa_hat_deg) {
+  const Json a = input_assumptions(in);
+  const Json& w = a.at("theta_star");
+  const auto point = [&](long long id) { return in.input.points.at(static_cast<std::size_t>(id - in.input.first_index)); };
+  const Point2 x = point(w.at("vertex").get<long long>());
+  const auto far_end = [&](long long sid) {
+    const Segment& sg = in.input.segments.at(static_cast<std::size_t>(sid - in.input.first_index));
+    return in.input.points[sg.a] == x ? in.input.points[sg.b] : in.input.points[sg.a];
+  };
+  const Point2 u = far_end(w.at("segments")[0].get<long long>()), v = far_end(w.at("segments")[1].get<long long>());
+  // theta* >= 60 degrees  <=>  dot <= 0 or 4 dot^2 <= |u|^2 |v|^2 (exact).
+  Rational d, lu, lv;
+  exact::dot(x, u, v, d);
+  exact::squared_distance(x, u, lu);
+  exact::squared_distance(x, v, lv);
+  const bool wide = d.sign() <= 0 || 4 * d * d <= lu * lv;
+  AlphaBound b{AngleBound(kappa_hat_deg), std::nullopt, x, u, v, 0};
+  if (wide) b.thirty.emplace(30.0);
+  const double theta = std::min(K::rad(a.at("theta_star_deg").get<double>()), K::kPi / 3);
+  b.degrees = K::deg(K::min_output_angle(theta, K::rad(kappa_hat_deg)));
+  return b;
+}
+
+// The upper bound of the same corollaries and of Corollary 5.5.4, exactly: max{180 - 2 kappa-hat,
+// 180 - 2 arcsin((sqrt 3 - 1)/2)}; an angle is above it when above both.
+struct LargestAngleBound {
+  AngleBound twice_kappa_hat, constant;
+  double degrees = 0;
+  [[nodiscard]] AngleBound::Order compare(const Rational& dot, const Rational& len2) const {
+    const AngleBound::Order a = twice_kappa_hat.compare(dot, len2);
+    if (a == AngleBound::Order::Below || a == AngleBound::Order::Equal) return AngleBound::Order::Below;
+    const AngleBound::Order b = constant.compare(dot, len2);
+    if (b == AngleBound::Order::Below || b == AngleBound::Order::Equal) return AngleBound::Order::Below;
+    return a == AngleBound::Order::Undecided || b == AngleBound::Order::Undecided ? AngleBound::Order::Undecided
+                                                                                   : AngleBound::Order::Above;
+  }
+};
+inline LargestAngleBound largest_angle_bound_at(double kappa_hat_deg) {
+  LargestAngleBound b{supplement_of_twice(kappa_hat_deg), largest_angle_bound(), 0};
+  b.degrees = K::deg(K::max_output_angle(K::rad(kappa_hat_deg)));
+  return b;
+}
+
+// Every corner of every mesh triangle against the bounds, exactly: no slack for the double value
+// of a transcendental bound (issue 22). One exception is an exact hypothesis, not a slack: the
+// lower bound alpha is tight where Lemma 5.5.1's configuration is (two midpoints on adjoining
+// segments), and its proof places the midpoints exactly on their segments; an engine's midpoint
+// is rounded to doubles, and a corner below alpha opposite two split points of which one is not
+// exactly on its input segment (exact orientation) is outside the corollary. Such corners are
+// counted apart (details.below_min_off_segment), never as holding.
+struct AngleScan {
+  std::size_t corners = 0, below = 0, above = 0, undecided = 0, below_off_segment = 0;
+  double min_deg = 180, max_deg = 0;
+  Json min_witness, max_witness, off_segment_witness;
+};
+
+// Is mesh vertex v a split point lying exactly on the input segment whose chain it is in?
+inline bool exactly_on_its_segment(const TheoremInput& in, Index v) {
+  if (v >= in.on_segment.size() || in.on_segment[v] == kNoIndex) return false;
+  const Segment& s = in.input.segments[in.on_segment[v]];
+  return exact::orient(in.input.points[s.a], in.input.points[s.b], in.mesh.points[v]) == 0;
+}
+inline bool on_a_segment(const TheoremInput& in, Index v) {
+  return v < in.on_segment.size() && in.on_segment[v] != kNoIndex;
+}
+
+inline AngleScan scan_angles(const TheoremInput& in, const AlphaBound* lo, const LargestAngleBound* hi) {
   AngleScan s;
-  std::optional<AngleBound> lo, hi;
-  if (lo_deg) lo.emplace(std::max(0.0, *lo_deg - kSlackDeg));
-  if (hi_deg) hi.emplace(std::min(180.0, *hi_deg + kSlackDeg));
   const auto& P = in.mesh.points;
   Rational dot, la, lb, len2;
   for (std::size_t t = 0; t < in.mesh.triangles.size(); ++t) {
@@ -87,34 +195,36 @@ inline AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_de
     for (int k = 0; k < 3; ++k) {
       const Index r = tri.v[k], p = tri.v[(k + 1) % 3], q = tri.v[(k + 2) % 3];
       ++s.corners;
-      // The bounds: decided from a rigorous double enclosure of the cosine when it clears the
-      // bound (AngleBound::compare_enclosure: the same Order compare() gives), else exactly.
-      std::optional<AngleBound::Order> o_lo, o_hi;
       if (lo || hi) {
-        double c_lo, c_hi;
-        if (rounded::cosine_enclosure(P[r], P[p], P[q], c_lo, c_hi)) {
-          if (lo) o_lo = lo->compare_enclosure(c_lo, c_hi);
-          if (hi) o_hi = hi->compare_enclosure(c_lo, c_hi);
-        }
-        if ((lo && !o_lo) || (hi && !o_hi)) {
-          exact::dot(P[r], P[p], P[q], dot);
-          exact::squared_distance(P[r], P[p], la);
-          exact::squared_distance(P[r], P[q], lb);
-          len2 = la * lb;
-          if (lo && !o_lo) o_lo = lo->compare(dot, len2);
-          if (hi && !o_hi) o_hi = hi->compare(dot, len2);
-        }
+        exact::dot(P[r], P[p], P[q], dot);
+        exact::squared_distance(P[r], P[p], la);
+        exact::squared_distance(P[r], P[q], lb);
+        len2 = la * lb;
       }
       if (lo) {
-        if (*o_lo == AngleBound::Order::Below) ++s.below;
-        if (*o_lo == AngleBound::Order::Undecided) ++s.undecided;
+        const AngleBound::Order o = lo->compare(P[r], P[p], P[q], dot, len2);
+        if (o == AngleBound::Order::Below) {
+          // Opposite two split points, one of them rounded off its segment: outside the corollary.
+          if (on_a_segment(in, p) && on_a_segment(in, q) &&
+              !(exactly_on_its_segment(in, p) && exactly_on_its_segment(in, q))) {
+            ++s.below_off_segment;
+            if (s.off_segment_witness.is_null()) {
+              s.off_segment_witness = Json{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
+                                           {"corner", static_cast<long long>(r) + in.mesh.first_index}};
+            }
+          } else {
+            ++s.below;
+          }
+        }
+        if (o == AngleBound::Order::Undecided) ++s.undecided;
       }
       if (hi) {
-        if (*o_hi == AngleBound::Order::Above) ++s.above;
-        if (*o_hi == AngleBound::Order::Undecided) ++s.undecided;
+        const AngleBound::Order o = hi->compare(dot, len2);
+        if (o == AngleBound::Order::Above) ++s.above;
+        if (o == AngleBound::Order::Undecided) ++s.undecided;
       }
       // atan2(|approx(cross)|, approx(dot)) bit for bit (verify/lfs/rounded.h: the exact values
-      // correctly rounded, as exact::approx rounds them).
+      // correctly rounded, as exact::approx rounds them). A reading; no decision is taken on it.
       const double deg = rounded::corner_angle(P[r], P[p], P[q]) * 180 / K::kPi;
       if (deg < s.min_deg || deg > s.max_deg) {
         const Json w{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
@@ -129,25 +239,34 @@ inline AngleScan scan_angles(const TheoremInput& in, std::optional<double> lo_de
   return s;
 }
 
-inline CheckResult angle_check(const TheoremInput& in, Check check, std::optional<double> lo_deg, double hi_deg) {
+inline CheckResult angle_check(const TheoremInput& in, Check check, const AlphaBound* lo, const LargestAngleBound& hi) {
   Json& details = check.details;
-  const AngleScan s = scan_angles(in, lo_deg, hi_deg);
+  const AngleScan s = scan_angles(in, lo, &hi);
   details["applicable"] = true;
   details["items"] = s.corners;
-  details["bound"] = Json{{"min_angle_deg", lo_deg ? Json(*lo_deg) : Json(nullptr)}, {"max_angle_deg", hi_deg}};
-  details["rounding_slack_deg"] = kSlackDeg;
+  details["bound"] = Json{{"min_angle_deg", lo ? Json(lo->degrees) : Json(nullptr)}, {"max_angle_deg", hi.degrees}};
+  details["decided"] = "exactly: MPFR brackets of the closed forms' cosines, exact arctan comparison";
   details["below_min"] = s.below;
   details["above_max"] = s.above;
   details["undecided"] = s.undecided;
+  if (lo) {
+    details["below_min_off_segment"] = s.below_off_segment;
+    if (!s.off_segment_witness.is_null()) details["below_min_off_segment_witness"] = s.off_segment_witness;
+  }
   CheckResult r = check.result();
   r.details = details;
   r.worst = Json{{"min_angle_deg", s.min_deg}, {"max_angle_deg", s.max_deg}};
   r.witness = Json{{"smallest", s.min_witness}, {"largest", s.max_witness}};
   set_decided(r, s.below + s.above, s.undecided);
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s; angles in [%.6g, %.6g] degrees against [%s, %.6g] over %zu corners",
-                r.passed ? "holds" : "FAILS", s.min_deg, s.max_deg,
-                lo_deg ? std::to_string(*lo_deg).c_str() : "-", hi_deg, s.corners);
+  char buf[300];
+  std::snprintf(buf, sizeof buf, "%s; angles in [%.6g, %.6g] degrees against [%s, %.6g] over %zu corners%s",
+                r.verdict == Verdict::Fails ? "FAILS" : r.verdict == Verdict::Undecided ? "UNDECIDED" : "holds",
+                s.min_deg, s.max_deg, lo ? std::to_string(lo->degrees).c_str() : "-", hi.degrees, s.corners,
+                s.below_off_segment > 0
+                    ? (" (" + std::to_string(s.below_off_segment) +
+                       " below alpha opposite a split point rounded off its segment: outside the corollary)")
+                          .c_str()
+                    : "");
   r.summary = buf;
   return r;
 }

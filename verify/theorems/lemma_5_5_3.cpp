@@ -33,7 +33,13 @@ namespace drlab::verify {
 // by cos θ > 1/2 on the exact dot product, and tan ∠prq ≥ sin θ / (2 − cos θ) as
 // C (2 L − d) ≥ c D with C, D the cross and dot at r, c, d at x and L = |x−p||x−q|, squared
 // where both sides are positive.
-constexpr double kRoundingSlackDeg = 1e-9;
+//
+// No slack (issue 22): the bound is tight (Lemma 5.5.1's configuration, |p - s| = |p - x|), and
+// its proof has p and q exactly on their segments. An engine's split point is rounded to
+// doubles; where an angle is below the bound and p or q is not exactly on its input segment
+// (exact orientation), the corner is outside the lemma's hypothesis and counted apart
+// (details.below_bound_off_segment), never as holding; below the bound with both exactly on
+// their segments is a failure.
 
 CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
   CheckResult r = check.result();
@@ -43,7 +49,8 @@ CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
   // Input segments by endpoint, to find the common endpoint of two segments.
   const auto& segs = in.input.segments;
-  std::size_t small = 0, case_b = 0, failures = 0, undecided = 0, within_rounding = 0;
+  std::size_t small = 0, case_b = 0, failures = 0, undecided = 0, off_segment = 0;
+  Json off_segment_witness;
   double worst_deficit_deg = 0;
   Json failed_witnesses = Json::array();
   Rational dot, len2a, len2b, cross, d_x, c_x, l2_x, lhs, rhs;
@@ -112,20 +119,23 @@ CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
       const double bound = std::atan(std::sin(theta) / (2 - std::cos(theta)));
       const double angle = std::atan2(exact::approx(cross), exact::approx(dot));
       if (!holds) {
-        // The bound is tight (Lemma 5.5.1's configuration, |p - s| = |p - x|): an engine's
-        // split points, each rounded once to doubles, can leave the angle a few 1e-12 degrees
-        // below it. Such a deficit (at most kRoundingSlackDeg, the slack the main job gives
-        // every certified angle bound) is counted apart and reported with its size, not
-        // hidden and not a failure; a larger one fails.
-        const double deficit_deg = (bound - angle) * 180 / M_PI;
-        if (deficit_deg <= kRoundingSlackDeg) {
-          ++within_rounding;
+        const double deficit_deg = (bound - angle) * 180 / M_PI;  // a reading, for the report
+        const auto on_line = [&](Index v, const Segment& sg) {
+          return exact::orient(in.input.points[sg.a], in.input.points[sg.b], P[v]) == 0;
+        };
+        if (!on_line(pv, a) || !on_line(qv, b)) {
+          ++off_segment;
           worst_deficit_deg = std::max(worst_deficit_deg, deficit_deg);
-        } else {
-          fail("smaller than arctan(sin theta / (2 - cos theta)) for the angle theta of its segments, by " +
-               std::to_string(deficit_deg) + " degrees");
+          if (off_segment_witness.is_null()) {
+            off_segment_witness = Json{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
+                                       {"corner", point_json(P, rv, in.mesh.first_index)},
+                                       {"deficit_deg", deficit_deg}};
+          }
           continue;
         }
+        fail("smaller than arctan(sin theta / (2 - cos theta)) for the angle theta of its segments (exactly; "
+             "about " + std::to_string(deficit_deg) + " degrees), its midpoints exactly on their segments");
+        continue;
       }
       ++case_b;
       const double ratio = angle / bound;
@@ -140,17 +150,22 @@ CheckResult lemma_5_5_3(const TheoremInput& in, Check& check) {
     }
   }
   details.update({{"items", in.mesh.triangles.size() * 3}, {"angles_at_most_kappa_hat", small}, {"case_b", case_b},
-                  {"failures", failures}, {"undecided", undecided}, {"below_bound_within_rounding", within_rounding},
-                  {"rounding_slack_deg", kRoundingSlackDeg}, {"worst_deficit_within_rounding_deg", worst_deficit_deg}});
+                  {"failures", failures}, {"undecided", undecided}, {"below_bound_off_segment", off_segment},
+                  {"worst_deficit_off_segment_deg", worst_deficit_deg}});
+  if (!off_segment_witness.is_null()) details["below_bound_off_segment_witness"] = off_segment_witness;
   if (!failed_witnesses.empty()) details["failed"] = failed_witnesses;
   r.details = details;
   if (closest_ratio >= 0) r.worst = Json{{"smallest_angle_over_bound", closest_ratio}};
   r.witness = failures > 0 ? failed_witnesses[0] : closest_witness;
   r.passed = failures == 0;
   r.verdict = failures > 0 ? Verdict::Fails : undecided > 0 ? Verdict::Undecided : Verdict::Holds;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s; %zu angles <= kappa-hat, %zu of them case (b) (%zu within %.0e deg of the bound "
-                "by rounding)%s", failures == 0 ? "holds" : "FAILS", small, case_b, within_rounding, kRoundingSlackDeg,
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%s; %zu angles <= kappa-hat, %zu of them case (b)%s%s",
+                failures > 0 ? "FAILS" : undecided > 0 ? "UNDECIDED" : "holds", small, case_b,
+                off_segment > 0 ? (" (" + std::to_string(off_segment) +
+                                   " below the bound opposite a midpoint rounded off its segment: outside the lemma)")
+                                      .c_str()
+                                : "",
                 failures > 0 ? (", " + std::to_string(failures) + " not").c_str() : "");
   r.summary = buf;
   return r;

@@ -8,7 +8,7 @@ using namespace counts;  // verify/theorems/counts_support.h
 // triangulation of the domain respecting the input with smallest angle α (radians) has
 // |P'|(21.5/α + 11.9) >= ∫_Ω lfs⁻². A consistency check of the integral and the mesh.
 CheckResult mitchell_11(const TheoremInput& in, Check& check) {
-  const AngleScan s = scan_angles(in, std::nullopt, std::nullopt);
+  const AngleScan s = scan_angles(in, nullptr, nullptr);
   if (s.corners == 0) return not_applicable(check, "a mesh with at least one triangle");
   // α read in double, then rounded down by a relative 1e-12: a smaller α only raises the
   // left side, so the check never passes on the rounding of α.
