@@ -20,6 +20,7 @@ with their place. A claim that does not reproduce is listed with its evidence, n
 Unknown fields are ignored; an unknown schema is an error (exit 2).
 """
 import argparse
+import collections
 import json
 import math
 import os
@@ -290,6 +291,23 @@ def verify_report(c):
         return None
 
 
+def check_verdict(c, name):
+    """The verifier's verdict of check `name` on case c (holds / FAILS / n/a / measured / undecided), or
+    "not run"."""
+    for chk in (verify_report(c) or {}).get("checks") or []:
+        if chk.get("name") == name:
+            return chk.get("verdict", "not run")
+    return "not run"
+
+
+def check_unmet(c, name):
+    """The hypothesis an n/a or measured check names, or None."""
+    for chk in (verify_report(c) or {}).get("checks") or []:
+        if chk.get("name") == name:
+            return (chk.get("unmet") or {}).get("hypothesis")
+    return None
+
+
 def check_details(c, name):
     v = verify_report(c) or {}
     for chk in v.get("checks") or []:
@@ -406,7 +424,9 @@ def figure_26(cases, figs, claims):
         rows.append({"input": input_label(c), "engine": c["engine"], "augment": c["options"].get("augment", "none"),
                      "outcome": c["outcome"], "theta_star_deg": theta,
                      "min_angle_deg": angles(c)[0],
-                     "guaranteed_deg": None if theta is None else alpha_deg(theta, kappa)})
+                     "guaranteed_deg": None if theta is None else alpha_deg(theta, kappa),
+                     "verdict": check_verdict(c, "corollary-5.6.1-angles"),
+                     "unmet": check_unmet(c, "corollary-5.6.1-angles")})
     curve = [{"theta_star_deg": t, "alpha_deg": alpha_deg(t, math.degrees(math.asin(2 ** (-7 / 6)))),
               "previous_bound_deg": math.degrees(math.asin(math.sin(math.radians(t) / 2) / math.sqrt(2)))}
              for t in [0.5 * i for i in range(1, 181)]]
@@ -414,16 +434,28 @@ def figure_26(cases, figs, claims):
                                  "the previous bound, and adaptive's measured minimum angles", "curve": curve, "runs": rows}
     if not rows:
         return
+    # The claim is decided by the verifier's exact verdicts of corollary-5.6.1-angles (Corollaries 5.7.3 and
+    # 6.1.6 for these runs: the same bounds, decided from MPFR brackets and the exact arctan comparison),
+    # never by the double margins beside them, which are a reading (issue 22: a margin of -8.9e-14 degrees
+    # was once reported as "at or above" the bound).
     ok_runs = [r for r in rows if r["outcome"] == "ok" and r["theta_star_deg"] is not None]
-    below = [r for r in ok_runs if r["min_angle_deg"] < r["guaranteed_deg"] - 1e-9]
-    margin = min((r["min_angle_deg"] - r["guaranteed_deg"] for r in ok_runs), default=None)
-    claims.add("figure-26-bound", "Figure 26, Corollary 5.6.1 (§5.6)", "the adaptive algorithm's output has no angle "
-               "below min(κ̂, arctan(sin θ*/(2 − cos θ*)))", "holds on every input",
-               "%d of %d ok runs at or above it (smallest margin %s°); %d runs did not end ok" %
-               (len(ok_runs) - len(below), len(ok_runs), None if margin is None else "%.3g" % margin,
-                len(rows) - len(ok_runs)), not below and ok_runs != [],
-               "each ok run's minimum angle (a double from atan2) beside the bound at its input's θ*, within 1e-9° of "
-               "rounding; the verifier certified the same bound exactly (less 1e-9°) on each", {})
+    verdicts = collections.Counter(r["verdict"] for r in ok_runs)
+    unmet = collections.Counter(r["unmet"] for r in ok_runs if r["verdict"] == "n/a")
+    fails = [r for r in ok_runs if r["verdict"] == "FAILS"]
+    margin = min((r["min_angle_deg"] - r["guaranteed_deg"] for r in ok_runs if r["verdict"] in ("holds", "FAILS")),
+                 default=None)
+    claims.add("figure-26-bound", "Figure 26, Corollaries 5.7.3 and 6.1.6", "the adaptive algorithm's output has no "
+               "angle below min(κ̂, arctan(sin θ*/(2 − cos θ*)))", "holds on every input",
+               "%d of %d ok runs decided: %d hold, %d FAILS, %d undecided; %d n/a (%s); smallest margin of the decided "
+               "runs %s° (a double reading); %d runs did not end ok" %
+               (verdicts["holds"] + verdicts["FAILS"] + verdicts["undecided"], len(ok_runs), verdicts["holds"],
+                verdicts["FAILS"], verdicts["undecided"], verdicts["n/a"],
+                ", ".join("%s x%d" % kv for kv in sorted(unmet.items())) or "none",
+                None if margin is None else "%.3g" % margin, len(rows) - len(ok_runs)),
+               not fails and verdicts["undecided"] == 0 and verdicts["holds"] > 0,
+               "each ok run's verdict of the verifier's exact corollary-5.6.1-angles check (drlab verify: holds / FAILS "
+               "/ n/a with the unmet hypothesis); the minimum angle and its margin are doubles from atan2, shown only",
+               {})
 
 
 def figure_29(cases, figs, claims):

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Figures 27 and 28 (section 5.8): Corollary 5.7.3's optimality constant zeta(theta*) and the
 naive zeta'(theta*) (left), and its factors zeta_m (Steiner midpoints) and zeta_t (Steiner
-circumcenters) (right), against theta*, for the gamma = (3 + sqrt 13)/2 Feature Size Augmenter
+circumcenters) (right), against theta*, for Algorithm 4, the Feature Size Augmenter, at gamma = (5 + sqrt 13)/2
+(Claim 4.2.3 states (3 + sqrt 13)/2, which is false: verify/hypotheses/constants.h)
 and kappa-hat = arcsin 2^(-7/6); the thesis suite's measured upper bounds on |P'|/|P''|,
 |P_m|/|P''| and |P_t|/|P''| (adaptive after Algorithms 2 and 4, P'' any mesh conforming to the
 input with angles >= alpha) overlaid: filled where the corollary's hypotheses hold, hollow where
