@@ -39,8 +39,9 @@ void add_constants_command(CLI::App& app, Runner& run) {
   CLI::Option* gamma_option =
       sub->add_option("--gamma", *gamma,
                       "Chapter IV's augmenter constant for every gamma-dependent constant (default: 5 for the "
-                      "Bounded Reduction Augmenters of Algorithms 1-2, (3 + sqrt 13)/2 for the Feature Size "
-                      "Augmenters of Algorithms 3-4)")
+                      "Bounded Reduction Augmenters of Algorithms 1-2, (5 + sqrt 13)/2 for the Feature Size "
+                      "Augmenters of Algorithms 3-4: Claim 4.2.3's (3 + sqrt 13)/2 is false, and is reported as "
+                      "gamma_claim_4_2_3)")
           ->check(real_in(0, 1e6));
   auto alpha = std::make_shared<double>(0);
   CLI::Option* alpha_option =

@@ -622,6 +622,59 @@ def constants_at(drlab, theta, kappa, alpha=None):
     return {c["name"]: c["value"] for c in json.loads(out)["constants"]}
 
 
+# The constants the thesis states as numbers (issue 22, requirement 6), each beside ours from `drlab
+# constants`: (claim id, where, what, the thesis's figure, how it is stated, theta*, kappa, constant's name).
+# "about" claims are reproduced when ours rounds to the thesis's digits (within half a unit of its last
+# quoted digit); "below" claims when ours is below the stated bound.
+STATED_CONSTANTS = [
+    ("constant-kappa-hat", "§1.3, Lemma 5.4.3", "κ̂ = arcsin 2^(−7/6)", "26.45", "about", 60, 20, "kappa_hat_max"),
+    ("constant-largest-angle", "§1.3, Corollary 5.5.4", "no output angle above π − 2 arcsin((√3 − 1)/2)", "137.1",
+     "about", 60, None, "max_output_angle_bound"),
+    ("constant-theta-star-adaptive", "§1.3, §5.2", "the θ* above which arctan(sin θ*/(2 − cos θ*)) ≥ κ̂ (the "
+     "adaptive variant is unnecessary)", "36.53", "about", 60, None, "theta_star_adaptive_unnecessary"),
+    ("constant-kappa-rho-8", "Theorem 3.2.7", "at ρ = 8 the theorem needs κ < arcsin(1/(16√2))", "2.53", "about", 60,
+     20, "kappa_max_cosines_worst"),
+    ("constant-eta", "§5.4 (before Theorem 5.4.4)", "η < 14 for κ̂ ≤ arcsin 2^(−7/6)", "14", "below", 60, None,
+     "eta_at_kappa_hat_max"),
+    ("constant-ruppert-zeta-mitchell", "§1.2", "Ruppert's optimality constant through Mitchell's measure at κ = π/9",
+     "1.1e6", "about", 90, 20, "ruppert_zeta_prime"),
+    ("constant-whirl-tradeoff", "§7.3 (inequalities (18), (19))", "the α where inequalities (18) and (19) trade "
+     "places", "37.59", "about", 60, 20, "whirl_tradeoff_alpha"),
+]
+
+
+def within_quoted_digits(ours, quoted):
+    """Is `ours` within half a unit of the last digit of `quoted` (a decimal string, maybe with an exponent)?"""
+    mant, _, exp = quoted.lower().partition("e")
+    digits = len(mant.partition(".")[2])
+    half = 0.5 * 10 ** (-digits) * 10 ** (int(exp) if exp else 0)
+    return abs(ours - float(quoted)) <= half
+
+
+def stated_constants(cases, figs, claims, drlab):
+    kappa_hat = None
+    rows = []
+    for cid, where, what, quoted, how, theta, kappa, name in STATED_CONSTANTS:
+        if kappa is None:  # at kappa-hat = arcsin 2^(-7/6) itself, as the thesis quotes these
+            if kappa_hat is None:
+                kappa_hat = constants_at(drlab, 60, 20)["kappa_hat_max"]
+            kappa = kappa_hat
+        ours = constants_at(drlab, theta, kappa).get(name)
+        if ours is None:
+            ok, text = False, "%s is undefined at theta* = %g, kappa = %.15g" % (name, theta, kappa)
+        elif how == "below":
+            ok, text = ours < float(quoted), "%s = %.6g (< %s: %s)" % (name, ours, quoted, ours < float(quoted))
+        else:
+            ok, text = within_quoted_digits(ours, quoted), "%s = %.8g" % (name, ours)
+        rows.append({"id": cid, "constant": name, "theta_star_deg": theta, "kappa_deg": kappa, "thesis": quoted,
+                     "stated": how, "ours": ours, "reproduced": ok})
+        claims.add(cid, where, what, ("< " if how == "below" else "≈ ") + quoted, text, ok,
+                   "drlab constants --theta-star %g --kappa %.15g (verify/hypotheses/constants.cpp): %s" %
+                   (theta, kappa, "below the stated bound" if how == "below" else
+                    "rounded to the thesis's digits (within half a unit of its last digit)"), {})
+    figs["stated-constants"] = {"what": "the thesis's constants stated as numbers, beside drlab constants'", "rows": rows}
+
+
 def optimality_runs(cases, name, check):
     """Per case of a study: the optimality check's measured upper bounds on |P'|/|P''|,
     |P_m|/|P''|, |P_t|/|P''| beside its zeta's (verify/theorems/theorems_counts.cpp), whether the
@@ -963,7 +1016,7 @@ def main():
     for f in (figure_1, figures_5_8, figures_16_18, figure_22, figure_26, figure_29, figure_30, kappa_tables,
               grading_ratios, figure_35):
         f(cases, figs, claims)
-    for f in () if args.no_curves else (figures_27_28, figure_33, figures_36_37):
+    for f in () if args.no_curves else (figures_27_28, figure_33, figures_36_37, stated_constants):
         f(cases, figs, claims, args.drlab)
     runner_overhead(summary, cases, figs)
     context = summary.get("context")

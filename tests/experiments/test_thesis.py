@@ -151,6 +151,60 @@ class Verdicts(unittest.TestCase):
             write_suite(d, [c1], files={0: {"verify.json": v1}})
             self.assertEqual(claims(d)["claim-4.2.3"]["verdict"], "reproduced")
 
+    def test_figure_26_is_decided_by_the_verifiers_exact_verdicts_not_the_double_margin(self):
+        # A run whose double minimum angle reads 8.9e-14 degrees below the bound but whose exact check
+        # holds reproduces; one the verifier FAILS differs, whatever its margin reads; n/a runs are
+        # counted apart by the hypothesis they name.
+        def case(i, margin, verdict, unmet=None):
+            alpha = 14.910772
+            c = {"study": "figure-26-corpus", "input": {"generator": "small-angle-fan", "params": {}, "seed": i},
+                 "engine": "adaptive", "options": {"min_angle": 26.45, "augment": "bra-all"},
+                 "metrics": {"angles_deg": {"min": alpha + margin, "max": 120},
+                             "guarantee": {"theta_star_deg": 16.061884610268628}}}
+            chk = {"name": "corollary-5.6.1-angles", "verdict": verdict, "details": {}}
+            if unmet:
+                chk["unmet"] = {"hypothesis": unmet}
+            return c, {"schema": "drlab.verify/2", "checks": [chk]}
+        with tempfile.TemporaryDirectory() as d:
+            (c1, v1), (c2, v2) = case(1, -8.9e-14, "holds"), case(2, 0.5, "n/a", "input assumption")
+            write_suite(d, [c1, c2], files={0: {"verify.json": v1}, 1: {"verify.json": v2}})
+            row = claims(d)["figure-26-bound"]
+            self.assertEqual(row["verdict"], "reproduced", row)
+            self.assertIn("1 hold, 0 FAILS", row["ours"])
+            self.assertIn("input assumption x1", row["ours"])
+        with tempfile.TemporaryDirectory() as d:
+            (c1, v1), (c2, v2) = case(1, 0.5, "holds"), case(2, 1e-3, "FAILS")
+            write_suite(d, [c1, c2], files={0: {"verify.json": v1}, 1: {"verify.json": v2}})
+            self.assertEqual(claims(d)["figure-26-bound"]["verdict"], "differs")
+        with tempfile.TemporaryDirectory() as d:  # nothing decided: no claim of reproduction
+            c1, v1 = case(1, 0.5, "n/a", "engine")
+            write_suite(d, [c1], files={0: {"verify.json": v1}})
+            self.assertEqual(claims(d)["figure-26-bound"]["verdict"], "differs")
+
+    def test_the_stated_constants_are_ours_from_drlab_constants_rounded_to_the_thesis_digits(self):
+        sys.path.insert(0, os.path.join(SOURCE, "experiments"))
+        import thesis
+        self.assertTrue(thesis.within_quoted_digits(1.067e6, "1.1e6"))
+        self.assertFalse(thesis.within_quoted_digits(1.16e6, "1.1e6"))
+        self.assertTrue(thesis.within_quoted_digits(137.0586, "137.1"))
+        self.assertFalse(thesis.within_quoted_digits(137.0, "137.1"))
+        rows = thesis.Claims()
+        figs = {}
+        thesis.stated_constants([], figs, rows, DRLAB)
+        ids = {r["id"]: r for r in rows.rows}
+        for cid in ("constant-kappa-hat", "constant-largest-angle", "constant-theta-star-adaptive",
+                    "constant-kappa-rho-8", "constant-eta", "constant-ruppert-zeta-mitchell", "constant-whirl-tradeoff"):
+            self.assertIn(cid, ids)
+        # Ours are drlab constants' values: kappa-hat is arcsin 2^(-7/6), the largest angle arccos(1 - sqrt 3).
+        got = {r["id"]: r["ours"] for r in figs["stated-constants"]["rows"]}
+        import math
+        self.assertAlmostEqual(got["constant-kappa-hat"], math.degrees(math.asin(2 ** (-7 / 6))), places=10)
+        self.assertAlmostEqual(got["constant-largest-angle"], math.degrees(math.acos(1 - math.sqrt(3))), places=10)
+        self.assertLess(got["constant-eta"], 14)
+        for r in rows.rows:
+            self.assertEqual(r["verdict"], "reproduced" if figs["stated-constants"]["rows"][
+                [x["id"] for x in figs["stated-constants"]["rows"]].index(r["id"])]["reproduced"] else "differs")
+
     def test_an_unknown_schema_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
             write_suite(d, [quality_case(14.5, 124.0)], summary_schema="drlab.suite-summary/99")

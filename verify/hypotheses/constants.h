@@ -144,7 +144,7 @@ struct Params {
   double theta_star_deg = 60;
   double kappa_deg = 0;              // κ for §§2–3 and §7.4, κ̂ for Chapters V–VI
   std::optional<int> degree;         // §3.2's d; default min{7, ⌊2π/θ*⌋}
-  std::optional<double> gamma;       // Chapter IV's γ; default per augmenter (5, (3+√13)/2)
+  std::optional<double> gamma;       // Chapter IV's γ; default per augmenter (5, (5+√13)/2)
   std::optional<double> alpha_deg;   // Chapter VII's α (the whirl's); default α = min_output_angle
 };
 
