@@ -40,11 +40,16 @@ def run(cmd, ok=(0,)):
 def verify_args(run_json):
     g = run_json["guarantee"]
     args = ["--constrained"] if g["verify_mode"] == "constrained" else ["--disc", run_json["parameters"]["disc"]]
+    # No slack: numbers of degrees go to the angles check (exact); the adaptive engines' closed-form
+    # bounds are decided exactly by corollary-5.5.4 / corollary-5.6.1-angles (run.json beside the mesh).
     if run_json["status"] == "ok":
-        if g["min_angle_deg"] is not None:
-            args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
-        if g["max_angle_deg"] is not None:
-            args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
+        if g.get("theorem") == "adaptive":
+            args += ["--theorems", "corollary-5.5.4,corollary-5.6.1-angles"]
+        else:
+            if g["min_angle_deg"] is not None:
+                args += ["--min-angle", repr(g["min_angle_deg"])]
+            if g["max_angle_deg"] is not None:
+                args += ["--max-angle", repr(g["max_angle_deg"])]
     return args
 
 

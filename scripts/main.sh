@@ -54,18 +54,21 @@ for e in json.load(sys.stdin)["engines"]:
     print(e["name"], e["natural_min_angle_deg"], int(e["event_log"]))')
 
 # The verify arguments a run's guarantee (run.json) asks for: its verify mode and the angle
-# bounds its theorem gives under θ* (1e-9 of slack for the rounding of the double bound itself;
-# the verifier's comparison with it is exact).
+# bounds its theorem gives under θ*, with no slack. Where the bounds are numbers of degrees (κ,
+# Chew's 30 and 120) the angles check compares with them exactly; the adaptive engines' bounds
+# (α = min{κ̂, arctan(sin θ*/(2 − cos θ*))}, 180 − 2 arcsin((√3 − 1)/2)) are closed forms whose
+# double is a rounding, so they are left to the theorem checks corollary-5.5.4 and
+# corollary-5.6.1-angles, which decide the closed forms themselves exactly.
 verify_args() {  # run.json
   python3 - "$1" <<'PY'
 import json, os, sys
 run = json.load(open(sys.argv[1]))
 g = run["guarantee"]
 args = ["--constrained"] if g["verify_mode"] == "constrained" else ["--disc", run["parameters"]["disc"]]
-if g["min_angle_deg"] is not None:
-    args += ["--min-angle", repr(g["min_angle_deg"] - 1e-9)]
-if g["max_angle_deg"] is not None:
-    args += ["--max-angle", repr(g["max_angle_deg"] + 1e-9)]
+if g["theorem"] != "adaptive" and g["min_angle_deg"] is not None:
+    args += ["--min-angle", repr(g["min_angle_deg"])]
+if g["theorem"] != "adaptive" and g["max_angle_deg"] is not None:
+    args += ["--max-angle", repr(g["max_angle_deg"])]
 # The theorem checks of verify/theorems/theorems.h (README, "Theorem checks"); with an event log, the
 # per-event checks of verify/events/event_checks.h too (README, "Per-event checks"; engine, kappa and
 # disc read from run.json beside the log; results/main/events.md tabulates them).

@@ -1,4 +1,5 @@
 // The command lines of a case's steps, and the metrics read back from what they wrote.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -98,20 +99,34 @@ std::vector<std::string> verify_args(const Case& c, const std::string& mesh_dir,
     a.push_back("--disc");
     a.push_back(run.at("parameters").value("disc", "open"));
   }
-  // The angle bounds the engine's theorem gives under the input's theta* (1e-9 of slack for
-  // the rounding of the double bound itself; the verifier compares with it exactly).
-  if (g.contains("min_angle_deg") && g["min_angle_deg"].is_number()) {
+  // The angle bounds the engine's theorem gives under the input's theta*, with no slack. Numbers
+  // of degrees (kappa, Chew's 30 and 120) go to the angles check, which compares with them
+  // exactly; the adaptive engines' bounds are closed forms (alpha = min{kappa-hat, arctan(sin
+  // theta* / (2 - cos theta*))}, 180 - 2 arcsin((sqrt 3 - 1)/2)) whose double is a rounding, so
+  // the theorem checks that decide those closed forms exactly run instead (corollary-5.5.4,
+  // corollary-5.6.1-angles: the run's kappa-hat and engine come from run.json beside the mesh).
+  const bool closed_form = g.value("theorem", "") == "adaptive";
+  if (!closed_form && g.contains("min_angle_deg") && g["min_angle_deg"].is_number()) {
     a.push_back("--min-angle");
-    a.push_back(number_text(json(std::max(0.0, g["min_angle_deg"].get<double>() - 1e-9))));
+    a.push_back(number_text(g["min_angle_deg"]));
   }
-  if (g.contains("max_angle_deg") && g["max_angle_deg"].is_number()) {
+  if (!closed_form && g.contains("max_angle_deg") && g["max_angle_deg"].is_number()) {
     a.push_back("--max-angle");
-    a.push_back(number_text(json(std::min(180.0, g["max_angle_deg"].get<double>() + 1e-9))));
+    a.push_back(number_text(g["max_angle_deg"]));
   }
   std::string theorems;
   for (const json& t : c.checks.at("theorems")) {
     if (!theorems.empty()) theorems += ',';
     theorems += t.get<std::string>();
+  }
+  if (closed_form && (g["min_angle_deg"].is_number() || g["max_angle_deg"].is_number())) {
+    for (const char* name : {"corollary-5.5.4", "corollary-5.6.1-angles"}) {
+      const bool listed = std::any_of(c.checks.at("theorems").begin(), c.checks.at("theorems").end(),
+                                      [&](const json& t) { return t == name || t == "output" || t == "all"; });
+      if (listed) continue;
+      if (!theorems.empty()) theorems += ',';
+      theorems += name;
+    }
   }
   const fs::path events = dir / "events.jsonl";
   if (c.checks.at("events").get<bool>() && fs::exists(events)) {

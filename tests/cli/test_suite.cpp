@@ -100,7 +100,18 @@ TEST_F(Suite, RunsEveryCaseWithExplicitParametersAndMetricsFromTheRuns) {
     // The verify step certified the guarantee's angle bound: it was among its arguments.
     const json& verify = k.at("steps").back();
     EXPECT_EQ(verify.at("step"), "verify");
-    EXPECT_EQ(verify.at("argv").dump().find("--min-angle") != std::string::npos, g.is_number());
+    // Numbers of degrees go to the angles check; the adaptive engines' closed forms to the theorem
+    // checks that decide them exactly (no slack either way).
+    const std::string argv = verify.at("argv").dump();
+    if (m.at("guarantee").value("theorem", std::string()) == "adaptive" && g.is_number()) {
+      EXPECT_EQ(argv.find("--min-angle"), std::string::npos) << argv;
+      EXPECT_TRUE(argv.find("corollary-5.6.1-angles") != std::string::npos ||
+                  argv.find("\"--theorems\",\"output\"") != std::string::npos ||
+                  argv.find("\"--theorems\",\"all\"") != std::string::npos)
+          << argv;
+    } else {
+      EXPECT_EQ(argv.find("--min-angle") != std::string::npos, g.is_number()) << argv;
+    }
     EXPECT_TRUE(m.at("checks").at("angles").at("passed").get<bool>());
     EXPECT_GE(k.at("runner").at("case_wall_s").get<double>(), k.at("runner").at("steps_wall_s").get<double>());
   }
