@@ -186,6 +186,11 @@ if [ -n "$SUPERIOR" ]; then defines=(--define "SUPERIOR=$SUPERIOR"); fi
 "$DRLAB" suite experiments/thesis.json --out results/thesis "${defines[@]}"
 /usr/bin/python3 experiments/thesis.py results/thesis --drlab "$DRLAB" > /dev/null
 echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
+# Coverage of the theorem checks (issue 22): check x engine -> runs decided, n/a by reason,
+# measured, events decided, worst ratio, over the main job's and the thesis suite's reports.
+python3 experiments/coverage.py --main "$OUT/summary.json" --suite results/thesis --json "$OUT/coverage.json" \
+  > "$OUT/coverage.md"
+echo "coverage: $OUT/coverage.md (and coverage.json)"
 # The thesis's figures (plots/README.md), and Figures 1 and 30's meshes coloured by each
 # triangle's smallest angle, the thesis's reference angle (14 degrees) outlined.
 mkdir -p results/thesis/plots

@@ -85,6 +85,11 @@ set_tests_properties(plots.mesh PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
 
+# experiments/coverage.py: the coverage table of the theorem checks, on hand-made reports.
+add_test(NAME experiments.coverage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_coverage.py -v)
+set_tests_properties(experiments.coverage PROPERTIES
+  ENVIRONMENT "DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT 120)
+
 # experiments/thesis.py: the thesis suite's figure data and claims table, on hand-made suite
 # directories and on a real run of the quick thesis suite (about 25 s of cases in the normal
 # build, ten times that under ASan+UBSan: hence the bound).
