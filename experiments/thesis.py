@@ -591,9 +591,21 @@ def grading_ratios(cases, figs, claims):
             if r is not None and (row["worst_ratio"] is None or r > row["worst_ratio"]):
                 row.update(worst_ratio=r, empirical_constant=chk.get("empirical_constant"),
                            thesis_constant=chk.get("thesis_constant"), worst_input=input_label(c))
+            # The distribution over the decided events (verify.json: each case's ratio_histogram).
+            for case in (check_details(c, name) or {}).get("cases") or []:
+                h = case.get("ratio_histogram")
+                if not h:
+                    continue
+                row.setdefault("events", 0)
+                row["events"] += case.get("events", 0)
+                if "histogram" not in row:
+                    row["histogram"] = {"edges": h["edges"], "counts": [0] * len(h["counts"])}
+                row["histogram"]["counts"] = [a + b for a, b in zip(row["histogram"]["counts"], h["counts"])]
     rows = [v for _, v in sorted(table.items())]
     figs["grading-ratios"] = {"what": "per engine and per-event check: applicable runs, passes, the worst observed "
-                                      "ratio with its empirical and thesis constants", "rows": rows}
+                                      "ratio with its empirical and thesis constants, and the distribution of the "
+                                      "decided events' ratios (histogram: events per bin of ratio / constant, summed "
+                                      "over the check's cases and runs; events: their number)", "rows": rows}
     if not rows:
         return
     for row in rows:

@@ -155,6 +155,14 @@ class ThesisPlots(unittest.TestCase):
         self.assertEqual([x for _, x in pts], [r["worst_ratio"] for r in rows])
         self.assertEqual(ax["xscale"], "log")
         self.assertTrue(all(x <= 1 for _, x in pts))
+        # The distributions: one bubble per occupied bin of each row's histogram, on that row.
+        dist = self.draw("grading_ratios.py")[1]
+        bubbles = sorted((int(y), x) for s in dist["series"] if s["kind"] == "scatter" for x, y in zip(s["x"], s["y"]))
+        want = sum(sum(1 for n in r["histogram"]["counts"] if n) for r in rows if r.get("histogram"))
+        self.assertEqual(len(bubbles), want)
+        for k, r in enumerate(rows):
+            on_row = [x for y, x in bubbles if y == k]
+            self.assertEqual(len(on_row), sum(1 for n in (r.get("histogram") or {"counts": []})["counts"] if n))
 
     def test_figure_7_threshold_draws_every_probe_and_the_closed_forms(self):
         ax = self.draw("figure_07_threshold.py")[0]

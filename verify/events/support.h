@@ -5,6 +5,10 @@
 // thesis number; verify/registry.cpp lists them.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -44,6 +48,32 @@ struct Case {
   std::uint64_t worst_step = 0;
   Json worst_witness;
   Json witnesses = Json::array();
+  // The distribution of the events' ratios (left side / right side over the constant, from the
+  // lower end of the enclosure: a reading, not a decision), 4 bins a decade from 1e-5 to 1, one
+  // below and one at or above 1 (issue 22, requirement 7: the grading-ratios figure shows the
+  // distribution over the decided events, not only the worst).
+  static constexpr int kBinsPerDecade = 4, kDecades = 5, kBins = kBinsPerDecade * kDecades + 2;
+  std::array<std::size_t, kBins> histogram{};
+  void count_ratio(double r) {
+    int b = 0;
+    if (!(r < 1)) {
+      b = kBins - 1;
+    } else if (r >= 1e-5) {
+      b = 1 + static_cast<int>(std::floor((std::log10(r) + kDecades) * kBinsPerDecade));
+      b = std::clamp(b, 1, kBins - 2);
+    }
+    ++histogram[static_cast<std::size_t>(b)];
+  }
+  [[nodiscard]] Json histogram_json() const {
+    Json edges = Json::array();
+    edges.push_back(0.0);
+    for (int k = 0; k <= kBinsPerDecade * kDecades; ++k) {
+      edges.push_back(std::pow(10.0, static_cast<double>(k) / kBinsPerDecade - kDecades));
+    }
+    return Json{{"what", "events per bin of ratio / constant: [edges[i], edges[i+1]), the last bin [1, inf)"},
+                {"edges", edges},
+                {"counts", histogram}};
+  }
 
   // lfs(p) in `lfs`, rhs(p) in `rhs` (enclosures, not squared), rhs(p) = |spec.a - spec.b|
   // (halved when spec.half); the exact lfs(p)^2 and rhs(p)^2 decide when the enclosures cannot.
@@ -64,6 +94,7 @@ struct Case {
       if (spec.half) r2 /= 4;
       violated = index.query(e.p).lfs2 > Rational(constant) * Rational(constant) * r2;
     }
+    count_ratio(ratio.lo / constant);
     if (ratio.lo > empirical) {
       empirical = ratio.lo;
       worst_step = e.step;
@@ -85,6 +116,7 @@ struct Case {
   void observe_ratio(const LoggedEvent& e, double ratio_lo, bool violated, const std::function<Json()>& witness,
                      const std::function<Json()>& make_seed) {
     ++items;
+    count_ratio(ratio_lo / constant);
     if (ratio_lo > empirical) {
       empirical = ratio_lo;
       worst_step = e.step;
@@ -108,7 +140,7 @@ struct Case {
   // (or the constant itself) is missing -- the ratios seen, no violations, no constant.
   [[nodiscard]] Json to_measured_json() const {
     Json j = to_json();
-    for (const char* f : {"violations", "violation_witnesses", "worst_ratio"}) j.erase(f);
+    for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "ratio_histogram"}) j.erase(f);
     j["thesis_constant"] = nullptr;
     return j;
   }
@@ -122,6 +154,7 @@ struct Case {
     if (items > 0) j["worst"] = worst_witness;
     j["exact_decisions"] = exact_decisions;
     if (!witnesses.empty()) j["violation_witnesses"] = witnesses;
+    if (items > 0) j["ratio_histogram"] = histogram_json();
     return j;
   }
 };
