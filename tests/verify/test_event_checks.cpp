@@ -520,15 +520,16 @@ TEST(EventChecks, Claim334ReadsPiecesBeyondDoublesExponentRange) {
   ASSERT_TRUE(applicable(deep)) << deep.details.dump(1);
   EXPECT_TRUE(deep.passed) << deep.summary;
   EXPECT_EQ(deep.details.at("deepest_k").get<int>(), 1060);
-  EXPECT_EQ(deep.details.at("exact_lengths").get<int>(), 2 * 1060);
+  EXPECT_EQ(deep.details.at("events_checked").get<int>(), 2 * 1060);  // every piece decided exactly
+  EXPECT_EQ(deep.details.at("rounded_pieces").at("pieces").get<int>(), 0);
 }
 
-TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointSplit) {
+TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndLeavesAnOffMidpointSplitOutside) {
   const CheckResult ok = check(verify(corner_run(6), "ruppert"), "claim-3.3.4");
   ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
   EXPECT_TRUE(ok.passed) << ok.summary;
   EXPECT_EQ(ok.details.at("events_checked").get<int>(), 12);
-  EXPECT_EQ(ok.details.at("exact_lengths").get<int>(), 12);
+  EXPECT_EQ(ok.details.at("rounded_pieces").at("pieces").get<int>(), 0);
   EXPECT_EQ(ok.details.at("deepest_k").get<int>(), 6);
   // The claim as printed ("zero or an integral power of two") already fails here: split i >= 2
   // makes [0, 2^-i] and [2^-i, 2^-(i-1)], each with an endpoint 2^i - 1 piece lengths from
@@ -538,11 +539,14 @@ TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointS
   run.lines[5]["x"] = 0.3;  // split [0, 1] at 0.3, not at its midpoint
   run.lines[5]["nearest_distance"] = 0.3;
   run.mesh.points[4].x = 0.3;
+  // A split at 0.3 is not an exact midpoint of [0, 1]: its two pieces are outside the claim (an
+  // exact decision of its hypothesis), counted apart and not among the decided events -- never
+  // a pass by a slack, and not a failure of the claim, which is a theorem about exact midpoints.
   const Report r = verify(run, "ruppert");
   ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
-  const CheckResult bad = check(r, "claim-3.3.4");
-  EXPECT_FALSE(bad.passed);
-  EXPECT_EQ(failed_parts(bad), std::vector<std::string>{"lengths"});
+  const CheckResult off = check(r, "claim-3.3.4");
+  EXPECT_EQ(off.details.at("rounded_pieces").at("pieces").get<int>(), 2) << off.details.dump(1);
+  EXPECT_EQ(off.details.at("events_checked").get<int>(), 0);
 }
 
 // Requirement 3: a violation under satisfied hypotheses exits 1 and leaves a reproducer beside
@@ -1417,3 +1421,31 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
 }
 
 }  // namespace
+
+// Claim 3.3.4 and Lemma 3.3.6 decide exactly on exact midpoints and put the rest outside their
+// hypothesis (issue 22: no slack): on a grid (dyadic coordinates) every piece of ruppert's
+// midpoint splitting is decided; on the generated lake (coordinates from cos / sin) rounded
+// midpoints occur, their pieces are counted apart, and nothing fails.
+TEST(EventChecks, Claim334DecidesExactMidpointsAndCountsRoundedOnesApart) {
+  for (const char* family : {"grid", "lake"}) {
+    const Pslg g = drlab::generators::generate(family, {}).pslg;
+    const EngineLog run = run_with_log(g, drlab::engines::EngineId::Ruppert, 20.7, 3000);
+    Options o;
+    o.events = &run.log;
+    o.engine = "ruppert";
+    o.kappa_deg = 20.7;
+    o.theorems = {"claim-3.3.4", "lemma-3.3.6"};
+    const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+    ASSERT_TRUE(check(r, "event-replay").passed) << family << ": " << check(r, "event-replay").details.dump(1);
+    const CheckResult& c = check(r, "claim-3.3.4");
+    if (!applicable(c)) continue;
+    EXPECT_NE(c.verdict, drlab::verify::Verdict::Fails) << family << ": " << c.summary;
+    const int rounded = c.details.at("rounded_pieces").at("pieces").get<int>();
+    if (std::string(family) == "grid") {
+      EXPECT_EQ(rounded, 0) << c.summary;
+      EXPECT_GT(c.details.at("events_checked").get<int>(), 0) << c.summary;
+    } else {
+      EXPECT_GT(rounded, 0) << c.summary;
+    }
+  }
+}

@@ -85,7 +85,7 @@ CheckResult corollary_5_3_4(const EventCheckInput& in, Check& check) {
   check.details["within_rounding"] = cmp.within_rounding;
   check.details["attacks"] = attacks.to_json("the circumcenters the midpoints yielded to (each the b_{l-1} of its sequence)");
   Part decided = attacks.part();
-  return with_attacks_note(finish(check, cases, {&decided}), attacks, "yielded midpoints");
+  return with_attacks_note(finish(check, cases, {&decided}, cmp.undecided()), attacks, "yielded midpoints");
 }
 
 }  // namespace drlab::verify::per_event

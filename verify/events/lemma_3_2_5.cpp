@@ -201,7 +201,7 @@ CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
   check.details["sequence_lengths"] = hist;
   check.details["on_circle"] = on_circle;
   check.details["within_rounding"] = cmp.within_rounding;
-  return finish(check, cases, {&consecutive, &x_endpoint});
+  return finish(check, cases, {&consecutive, &x_endpoint}, cmp.undecided());
 }
 
 }  // namespace drlab::verify::per_event

@@ -17,10 +17,12 @@ namespace drlab::verify::per_event {
 // q (radius r_q) on an adjoining input segment, the two meeting at x with angle theta, has
 // r_q <= r_p and |p - q| >= 2 r_q sin(theta/2). Both are decided exactly (the radii from the
 // split subsegments' endpoints, the second by lemma_3_3_6_separation_holds). Like Claim 3.3.4
-// the lemma is about exact midpoints and the engine's are rounded to doubles, and both sides
-// are equal in symmetric configurations (two equal segments halved alike; p and q at the same
-// distance from x), so an exact failure by at most 8 ulps of the coordinates is counted as
-// `within_rounding`, reported, and not a violation.
+// the lemma is about exact midpoints, and both sides are equal in symmetric configurations (two
+// equal segments halved alike; p and q at the same distance from x): an exact failure where p
+// and q are exact midpoints (exact_midpoints: each the exact midpoint of its subsegment, whose
+// endpoints are too, recursively) is a violation; where one of them is an engine's midpoint
+// rounded to doubles the event is outside the lemma's hypothesis, counted apart as
+// `rounded_midpoints` -- an exact decision of the hypothesis, no slack (issue 22).
 CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check) {
   // Chapter III proves it for the Delaunay Refinement Algorithm; §5.4 (before Lemma 5.4.2)
   // carries it to the adaptive variant, which differs only in its test for skinny angles.
@@ -29,6 +31,7 @@ CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check) {
   cases[1] = {"separation", "2 r_q sin(theta/2) / |p - q| <= 1", 1};
   std::size_t rounding[2] = {0, 0};
   const EventReplay& r = in.replay;
+  const std::vector<bool> exact = exact_midpoints(in);
   using LD = long double;
   for (std::size_t i = 0; i < in.log.events.size(); ++i) {
     const LoggedEvent& e = in.log.events[i];
@@ -61,9 +64,11 @@ CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check) {
     const LD vx = static_cast<LD>(z.x) - x.x, vy = static_cast<LD>(z.y) - x.y;
     const LD cos_theta = std::clamp((ux * vx + uy * vy) / (std::hypot(ux, uy) * std::hypot(vx, vy)), LD(-1), LD(1));
     const LD bound = 2 * rq * std::sqrt((1 - cos_theta) / 2);  // 2 r_q sin(theta/2)
-    double big = 0;
-    for (const Point2* u : {&e.p, &qp, &pa, &pb, &qc, &qd, &x}) big = std::max({big, std::abs(u->x), std::abs(u->y)});
-    const LD slack = 8 * static_cast<LD>(basic::ulp_of(big));
+    // Outside the hypothesis (not counted among the decided events, whichever way it goes).
+    if (!(e.id < exact.size() && q < exact.size() && exact[e.id] && exact[q])) {
+      ++rounding[lq2 > lp2 || !lemma_3_3_6_separation_holds(e.p, qp, lq2 / 4, x, y, z) ? 0 : 1];
+      continue;
+    }
     const auto witness = [&] {
       Json w{{"step", e.step}, {"line", e.line}, {"p", {e.p.x, e.p.y}}, {"q", point_json(r, q)},
              {"r_p", static_cast<double>(rp)}, {"r_q", static_cast<double>(rq)}, {"distance", static_cast<double>(dist)},
@@ -80,21 +85,14 @@ CheckResult lemma_3_3_6(const EventCheckInput& in, Check& check) {
     };
     // r_q <= r_p: |c - d|^2 <= |a - b|^2.
     bool bad = lq2 > lp2;
-    if (bad && 2 * (rq - rp) <= slack) {
-      bad = false;
-      ++rounding[0];
-    }
     cases[0].observe_ratio(e, static_cast<double>(rq / rp), bad, witness, seed);
     bad = !lemma_3_3_6_separation_holds(e.p, qp, lq2 / 4, x, y, z);
-    if (bad && bound - dist <= slack) {
-      bad = false;
-      ++rounding[1];
-    }
     cases[1].observe_ratio(e, dist > 0 ? static_cast<double>(bound / dist) : INFINITY, bad, witness, seed);
   }
-  check.details["within_rounding"] = Json{{"radius_order", rounding[0]}, {"separation", rounding[1]},
-                                    {"note", "exact failures by at most 8 ulps of the coordinates (rounded midpoints), "
-                                             "not counted as violations"}};
+  check.details["rounded_midpoints"] =
+      Json{{"events", rounding[0] + rounding[1]}, {"of_which_the_inequalities_would_fail", rounding[0]},
+           {"note", "events where p or q is not an exact midpoint (an engine's midpoint rounded to doubles, or one on a "
+                    "piece rounding moved): outside the lemma's hypothesis, not among the decided events"}};
   return finish(check, cases);
 }
 

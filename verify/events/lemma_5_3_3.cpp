@@ -87,7 +87,7 @@ CheckResult lemma_5_3_3(const EventCheckInput& in, Check& check) {
        "checked once, as the last link of the sequence ending at b_i, which implies the chain"}};
   check.details["attacks"] = attacks.to_json("circumcenter attempts (each the b_{l-1} of its sequence)");
   Part decided = attacks.part();
-  return with_attacks_note(finish(check, cases, {&decided}), attacks, "circumcenter attempts");
+  return with_attacks_note(finish(check, cases, {&decided}, cmp.undecided()), attacks, "circumcenter attempts");
 }
 
 }  // namespace drlab::verify::per_event

@@ -93,7 +93,24 @@ void observe_distance(const EventCheckInput& in, Case& k, const LoggedEvent& e, 
 }
 
 // The common shape of a per-event result.
-CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts) {
+std::vector<bool> exact_midpoints(const EventCheckInput& in) {
+  const EventReplay& r = in.replay;
+  std::vector<bool> exact(r.points.size(), false);
+  for (const LoggedEvent& e : in.log.events) {
+    if (e.id == kNoIndex || e.id >= exact.size()) continue;
+    if (e.kind == LoggedKind::Input) {
+      exact[e.id] = true;
+    } else if (e.kind == LoggedKind::Midpoint && e.sub_a < exact.size() && e.sub_b < exact.size() && exact[e.sub_a] &&
+               exact[e.sub_b]) {
+      const Point2 &a = r.points[e.sub_a], &b = r.points[e.sub_b], &p = r.points[e.id];
+      exact[e.id] = Rational(a.x) + Rational(b.x) == 2 * Rational(p.x) &&
+                    Rational(a.y) + Rational(b.y) == 2 * Rational(p.y);
+    }
+  }
+  return exact;
+}
+
+CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts, bool undecided) {
   CheckResult r = check.result();
   Json& details = check.details;
   std::size_t items = 0, violations = 0;
@@ -121,8 +138,8 @@ CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part
   details["cases"] = cj;
   if (!parts.empty()) details["parts"] = pj;
   r.details = std::move(details);
-  r.passed = violations == 0 && parts_ok;
-  r.verdict = violations > 0 ? Verdict::Fails : !parts_ok ? Verdict::Undecided : Verdict::Holds;
+  r.passed = violations == 0 && parts_ok && !undecided;
+  r.verdict = violations > 0 ? Verdict::Fails : (!parts_ok || undecided) ? Verdict::Undecided : Verdict::Holds;
   if (worst_case != nullptr) {
     r.worst = Json{{"ratio", worst}, {"case", worst_case->name}, {"step", worst_case->worst_step},
                    {"empirical_constant", worst_case->empirical}, {"thesis_constant", worst_case->constant}};

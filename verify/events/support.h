@@ -173,6 +173,8 @@ struct SequenceLink {
 // the enclosures decide it, violated when they decide the opposite by more than 8 ulps of the
 // coordinates (an engine's circumcenters and midpoints are rounded to doubles: b_i is then not
 // exactly equidistant from its triangle's corners), else `within_rounding` (no verdict).
+// Where the enclosures overlap the comparison is not decided: counted as `within_rounding` and
+// made the check's `undecided` (LengthComparison::undecided), never a pass (issue 22: no slack).
 struct LengthComparison {
   std::size_t within_rounding = 0;
   bool violated(outward::Interval lhs, outward::Interval rhs, double big) {
@@ -181,9 +183,18 @@ struct LengthComparison {
     ++within_rounding;
     return false;
   }
+  [[nodiscard]] bool undecided() const { return within_rounding > 0; }
 };
 
 bool assumption_holds(const nlohmann::json& a, const char* name);
+
+// Per committed id: is the point where exact midpoint splitting puts it? Input points are; a
+// midpoint is when it is exactly (in rationals) the midpoint of its subsegment and both of that
+// subsegment's endpoints are (recursively); every other kind is not a point of midpoint splitting.
+// Chapter III's claims about midpoints (Claim 3.3.4, Lemma 3.3.6) are statements about exact
+// midpoints: an engine's midpoint rounded to doubles, or one on a piece that rounding moved, is
+// outside their hypothesis, decided exactly here, never forgiven by a slack (issue 22).
+std::vector<bool> exact_midpoints(const EventCheckInput& in);
 
 
 outward::Interval sqrt_of(outward::Interval d2);
@@ -199,8 +210,10 @@ Json event_witness(const LoggedEvent& e, const outward::Interval& lfs);
 // (q a corner of its triangle), an off-center point against its radius (q its nearer end).
 void observe_distance(const EventCheckInput& in, Case& k, const LoggedEvent& e, const Point2& q, const char* key);
 
-// The common shape of a per-event result.
-CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts = {});
+// The common shape of a per-event result. `undecided`: some event could not be decided (the
+// verdict is then undecided unless a violation makes it FAILS).
+CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part*> parts = {},
+                   bool undecided = false);
 
 bool is_circumcenter_attempt(const LoggedEvent& e);
 
