@@ -33,6 +33,7 @@ struct GenerateOptions {
   bool count_given = false;
   bool list = false;
   bool json = false;
+  bool exact = false;
 };
 
 int usage_error(const std::string& message) {
@@ -62,7 +63,7 @@ int run_generate(const GenerateOptions& o) {
       }
       nlohmann::json manifest;
       try {
-        manifest = gen::write_corpus(o.out, o.count, o.seed);
+        manifest = gen::write_corpus(o.out, o.count, o.seed, o.exact);
       } catch (const std::filesystem::filesystem_error& e) {
         return usage_error(std::string("cannot write the corpus: ") + e.what());
       } catch (const OutputError& e) {
@@ -73,6 +74,7 @@ int run_generate(const GenerateOptions& o) {
       return kExitOk;
     }
     if (o.count_given) return usage_error("--count is only for corpus");
+    if (o.exact) return usage_error("--exact is only for corpus");
     const gen::Generated g = gen::generate(o.name, gen::parse_settings(o.name, o.sets), o.seed);
     // The input is generated and valid; what can still fail is the output path (a missing
     // permission, a directory in the way): a usage problem, not an internal error.
@@ -139,6 +141,9 @@ void add_generate_command(CLI::App& app, Runner& run) {
   sub->add_option("--count", o->count, "Number of inputs in the corpus")
       ->transform(count_in(kMaxCorpusCount))
       ->each([o](const std::string&) { o->count_given = true; });
+  sub->add_flag("--exact", o->exact,
+               "With corpus: the exact corpus, every item a pythagorean-fans input on which Assumptions 2.2.1 "
+               "(Omega = the hull) and 5.4.1 hold exactly (every 4th also 3.2.1); see generators/corpus.h");
   sub->add_flag("--list", o->list, "List every family with its parameters, defaults, ranges and thesis figure");
   sub->add_flag("--json", o->json, "With --list: print the list as JSON (schema drlab.generate-list/2)");
   sub->footer("Families: " + family_names() +
@@ -146,6 +151,7 @@ void add_generate_command(CLI::App& app, Runner& run) {
               "  drlab generate spiral --set k=8 --out spiral8.poly\n"
               "  drlab generate lake --seed 7 --set theta=10 --set corners=3 --out lake.poly\n"
               "  drlab generate corpus --count 100 --seed 1 --out corpus/\n"
+              "  drlab generate corpus --exact --count 20 --seed 1 --out exact/\n"
               "Exit status: 0 written, 2 bad parameters (the message names family, key and constraint) or an unusable "
               "--out (the message names it; nothing is left half-written).");
   run = [o]() { return run_generate(*o); };

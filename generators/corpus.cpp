@@ -1,6 +1,7 @@
 #include "generators/corpus.h"
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -76,14 +77,44 @@ CorpusItem corpus_item(std::uint64_t seed, std::size_t index, int redraw) {
   return item;
 }
 
-nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint64_t seed) {
+CorpusItem exact_corpus_item(std::uint64_t seed, std::size_t index, int redraw) {
+  CorpusItem item;
+  item.index = index;
+  item.family = "pythagorean-fans";
+  // A stream apart from the thesis corpus's (stream 0x65786163 = "exac").
+  Rng rng(sub_seed(sub_seed(sub_seed(seed, 0x65786163ULL), index), static_cast<std::uint64_t>(redraw)));
+  item.seed = rng.next();
+  auto& s = item.settings;
+  s["cols"] = num(rng.between(2, 4));
+  s["rows"] = num(rng.between(2, 4));
+  s["levels"] = num(rng.between(2, 5));
+  s["boundary_fans"] = rng.below(4) == 0 ? "false" : "true";
+  if (index % 4 == 3) {  // Assumption 3.2.1 as well (see pythagorean_fans.cpp)
+    const std::int64_t kmax = rng.between(3, 6);
+    s["spokes_min"] = num(rng.between(2, kmax));
+    s["spokes_max"] = num(kmax);
+    s["angle_min"] = num(std::floor(rng.uniform(45, 50) * 100) / 100);
+  } else {
+    const std::int64_t kmin = rng.between(2, 4);
+    s["spokes_min"] = num(kmin);
+    s["spokes_max"] = num(rng.between(kmin + 1, 10));
+    s["angle_min"] = num(std::floor(rng.uniform(2, 6) * 100) / 100);
+  }
+  s["tight_window"] = "1";
+  char name[32];
+  std::snprintf(name, sizeof name, "%04zu-", index);
+  item.name = name + item.family;
+  return item;
+}
+
+nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint64_t seed, bool exact) {
   std::filesystem::create_directories(dir);
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t i = 0; i < count; ++i) {
     std::string last_error;
     bool done = false;
     for (int redraw = 0; redraw < 16 && !done; ++redraw) {
-      const CorpusItem item = corpus_item(seed, i, redraw);
+      const CorpusItem item = exact ? exact_corpus_item(seed, i, redraw) : corpus_item(seed, i, redraw);
       try {
         const Generated g = generate(item.family, item.settings, item.seed);
         write_generated(g, (std::filesystem::path(dir) / item.name).string());
@@ -107,7 +138,15 @@ nlohmann::json write_corpus(const std::string& dir, std::size_t count, std::uint
       throw ParameterError("corpus: item " + std::to_string(i) + " could not be generated in 16 draws: " + last_error);
   }
   nlohmann::json manifest = envelope(kCorpusSchema);
-  manifest.update({{"count", count}, {"seed", seed}, {"families", corpus_families()}, {"items", items}});
+  if (exact) {
+    manifest.update({{"kind", "exact"},
+                     {"count", count},
+                     {"seed", seed},
+                     {"families", std::vector<std::string>{"pythagorean-fans"}},
+                     {"items", items}});
+  } else {
+    manifest.update({{"count", count}, {"seed", seed}, {"families", corpus_families()}, {"items", items}});
+  }
   const std::string path = (std::filesystem::path(dir) / "corpus.json").string();
   write_file_atomically(path, manifest.dump(2) + "\n");
   return manifest;

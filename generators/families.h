@@ -25,6 +25,8 @@ Built make_spiral_mesh(const Params& p, std::uint64_t seed);
 Built make_random_polygon(const Params& p, std::uint64_t seed);
 Built make_random_segments(const Params& p, std::uint64_t seed);
 Built make_grid(const Params& p, std::uint64_t seed);
+// Inputs on which Assumptions 2.2.1 (hull of segments) and 5.4.1 hold exactly (issue 22 req 2).
+Built make_pythagorean_fans(const Params& p, std::uint64_t seed);
 
 FamilyInfo ping_pong_family();
 FamilyInfo spiral_family();
@@ -39,6 +41,7 @@ FamilyInfo augment_demo_family();
 FamilyInfo random_polygon_family();
 FamilyInfo random_segments_family();
 FamilyInfo grid_family();
+FamilyInfo pythagorean_fans_family();
 
 // The two parameters shared by the figure-local families (Assumption 2.2.1(d) asks that the
 // hull boundary be a union of segments; the figures show only the segments about a vertex):

@@ -32,7 +32,7 @@ const std::vector<FamilyInfo>& families() {
       ping_pong_family(),    spiral_family(),         recursion_1_family(),   recursion_2_family(),
       fan_family(),          sliver_pair_family(),    small_angle_fan_family(), lake_family(),
       spiral_mesh_family(),  augment_demo_family(),   random_polygon_family(),  random_segments_family(),
-      grid_family(),
+      grid_family(),         pythagorean_fans_family(),
   };
   return all;
 }

@@ -195,6 +195,7 @@ TEST(generatorsOutput, MatchesGoldenFiles) {
       {"lake-120-s5.poly", "lake", {{"vertices", "120"}, {"islands", "2"}, {"corners", "2"}}, 5},
       {"random-polygon-s3.poly", "random-polygon", {{"vertices", "40"}}, 3},
       {"random-segments-s4.poly", "random-segments", {{"count", "12"}}, 4},
+      {"pythagorean-fans-2x2-s7.poly", "pythagorean-fans", {{"cols", "2"}, {"rows", "2"}}, 7},
   };
   const fs::path dir = fs::path(DRLAB_SOURCE_DIR) / "tests" / "generators" / "golden";
   const bool update = std::getenv("DRLAB_UPDATE_GOLDEN") != nullptr;

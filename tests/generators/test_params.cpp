@@ -49,7 +49,7 @@ TEST(generatorsParams, FamilyNamesAreUniqueAndMatchTheIssue) {
   const std::vector<std::string> expected = {"ping-pong",    "spiral",         "recursion-1",    "recursion-2",
                                              "fan",          "sliver-pair",    "small-angle-fan", "lake",
                                              "spiral-mesh",  "augment-demo",   "random-polygon", "random-segments",
-                                             "grid"};
+                                             "grid",         "pythagorean-fans"};
   std::vector<std::string> names;
   for (const FamilyInfo& f : families()) names.push_back(f.name);
   EXPECT_EQ(names, expected);
