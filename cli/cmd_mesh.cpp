@@ -160,6 +160,7 @@ nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
           {"order", o.order},
           {"split_one_encroached", o.split_one_encroached},
           {"miller_split", o.miller_split},
+          {"shell_unit", o.shell_unit},
           {"max_steiner", o.max_steiner},
           {"time_limit_s", time_limit_s},
           {"max_events_bytes", args.max_events_bytes},
@@ -263,6 +264,15 @@ int run_mesh(MeshArgs& args) {
   if (o.engine != engines::EngineId::Miller && o.miller_split != "shells") {
     std::cerr << "drlab mesh: --miller-split is for engine miller (the other engines' split policies are fixed by "
                  "their rows: drlab engines); nothing written\n";
+    return kExitBadInput;
+  }
+  // --shell-unit is for the engines that split on shells (split_shells.h), never silent: elsewhere
+  // it would change nothing, so it is refused.
+  const bool shells = o.engine == engines::EngineId::RuppertShells || o.engine == engines::EngineId::AdaptiveShells ||
+                      (o.engine == engines::EngineId::Miller && o.miller_split == "shells");
+  if (o.shell_unit != 1 && !shells) {
+    std::cerr << "drlab mesh: --shell-unit is for the engines that split on shells (ruppert-shells, adaptive-shells, "
+                 "miller with --miller-split shells); nothing written\n";
     return kExitBadInput;
   }
   if (o.engine == engines::EngineId::Cgal && o.max_area > 0) {
@@ -492,6 +502,13 @@ void add_mesh_command(CLI::App& app, Runner& run) {
                   "inputs that conform to Assumption 5.4.1 already: Theorem 6.2.3's runs)")
       ->capture_default_str()
       ->check(CLI::IsMember({"shells", "midpoint"}));
+  sub->add_option("--shell-unit", o.shell_unit,
+                  "Shell engines: split on shells at distances U 2^k from the input endpoint instead of section 4.1's "
+                  "absolute 2^k (default 1). An exactness option: with U the common length unit of an input whose "
+                  "segments have lengths U 2^j (pythagorean-fans: its sidecar's properties.shell_unit) every shell "
+                  "point is exact and Assumption 6.1.1 holds (docs/exact-inputs.md)")
+      ->capture_default_str()
+      ->check(real_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max()));
   sub->add_option("--max-steiner", o.max_steiner, "Budget: stop with budget-exhausted after N Steiner points")
       ->capture_default_str()
       ->transform(count_in(kMaxSteinerLimit));

@@ -316,6 +316,9 @@ Built make_pythagorean_fans(const Params& p, std::uint64_t seed) {
   b.properties["M"] = M;
   b.properties["palette_directions"] = pal.size();
   b.properties["cell_side"] = coord(static_cast<double>(S));
+  // The common length unit: every segment is shell_unit 2^j long. drlab mesh --shell-unit takes
+  // it so that the shell engines' off-center points are exact (docs/exact-inputs.md).
+  b.properties["shell_unit"] = coord(static_cast<double>(M));
   b.properties["clusters"] = clusters.size();
   b.properties["spokes"] = spokes_total;
   b.properties["smallest_cluster_angle_deg"] = smallest == HUGE_VAL ? nlohmann::json(nullptr) : nlohmann::json(smallest);

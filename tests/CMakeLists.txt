@@ -19,7 +19,7 @@ endfunction()
 foreach(module core kernel inspect mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   # Built apart (below): it makes its inputs with the engines' augmenters.
-  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$|test_golden_reports\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$|test_golden_reports\\.cpp$|test_exact_input_runs\\.cpp$")
   if(sources)
     set(libs drlab_core)
     if(module STREQUAL "kernel")
@@ -60,6 +60,11 @@ drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test
 # The event log's replay and the per-event checks (issue #12): hand-made logs, and the engines'
 # own logs (the engines make them; the replay and the checks are drlab_verify's alone).
 drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_event_checks.cpp
+           LIBS drlab_verify drlab_engines drlab_generators)
+
+# The engines on pythagorean-fans inputs, where the grading checks' hypotheses hold exactly
+# (issue 22 requirement 2): the engines and generators make the runs, drlab_verify decides them.
+drlab_test(test_exact_input_runs SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_exact_input_runs.cpp
            LIBS drlab_verify drlab_engines drlab_generators)
 
 # Golden verify reports (issue #21): the engines' golden meshes and logs verified, the reports

@@ -40,6 +40,14 @@ struct EngineOptions {
   // "midpoint": at midpoints, as the operation is stated, for inputs that already conform to
   // Assumption 5.4.1 (§6.2.1's preprocessor route) -- the runs Theorem 6.2.3 is about.
   std::string miller_split = "shells";
+  // The shell splits' unit U (ruppert-shells, adaptive-shells, miller with shells): a subsegment
+  // with one input endpoint is split at the distance U 2^k from it closest to its midpoint. 1 is
+  // section 4.1's absolute powers of two (Triangle's); another U is an explicit option
+  // (drlab mesh --shell-unit), never a default: with U the common length unit of an input whose
+  // segments all have lengths U 2^j (generators' pythagorean-fans: U = M 2^-s, its sidecar's
+  // shell_unit), every shell point is exact and the imaginary input keeps Assumption 5.4.1
+  // (docs/exact-inputs.md). Any positive finite U; the proofs' constants do not depend on it.
+  double shell_unit = 1;
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
   // The cgal peer's memory limit: its child process may grow its address space by this

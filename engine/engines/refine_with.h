@@ -401,7 +401,7 @@ namespace drlab::engines {
 template <class Split, class Quality, class Steiner, class Encroach>
 EngineRun run_refined(const Pslg& input, const EngineOptions& o) {
   const policies::PolicyParams params{kernel::AngleBound(kernel::radians(o.min_angle_deg)),
-                                      policies::SizeBounds{o.max_area, o.max_edge}, o.h, o.disc};
+                                      policies::SizeBounds{o.max_area, o.max_edge}, o.h, o.disc, o.shell_unit};
   const auto split = detail::make_policy<Split>(params);
   const auto quality = detail::make_policy<Quality>(params);
   const auto steiner = detail::make_policy<Steiner>(params);

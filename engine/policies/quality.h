@@ -79,6 +79,9 @@ struct PolicyParams {
   SizeBounds size;
   double h = 0;
   kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
+  // The shell splits' unit U (engine/policies/split_shells.h): shells at distances U 2^k from
+  // the input endpoint. 1 (absolute powers of two) unless EngineOptions::shell_unit says so.
+  double shell_unit = 1;
 };
 
 struct Verdict {

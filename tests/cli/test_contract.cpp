@@ -416,6 +416,23 @@ TEST_F(Contract, MillerSplitWithAnotherEngineIsExitTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "m"));
 }
 
+TEST_F(Contract, ShellUnitWithoutShellsIsExitTwoAndWritesNothing) {
+  for (const char* engine : {"ruppert", "adaptive", "miller --miller-split midpoint"}) {
+    const Result r = run("mesh " + example("square-with-hole.poly") + " --engine " + engine +
+                         " --shell-unit 0.5 --out " + q(dir_ / "m"));
+    EXPECT_EQ(r.status, 2) << engine << r.out;
+    EXPECT_NE(r.out.find("--shell-unit is for the engines that split on shells"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "m"));
+  }
+  // With a shell engine it runs, and run.json records the unit.
+  const Result r = run("mesh " + example("square-with-hole.poly") + " --engine adaptive-shells --shell-unit 0.5 --out " +
+                       q(dir_ / "m"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::ifstream in(dir_ / "m" / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"shell_unit\": 0.5"), std::string::npos);
+}
+
 TEST_F(Contract, EmptyFileMessageHasALineNumber) {
   const fs::path empty = write("empty.poly", "");
   const Result r = run("info " + q(empty));
