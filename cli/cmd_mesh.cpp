@@ -161,6 +161,7 @@ nlohmann::json parameters_json(const MeshArgs& args, double time_limit_s) {
           {"split_one_encroached", o.split_one_encroached},
           {"miller_split", o.miller_split},
           {"shell_unit", o.shell_unit},
+          {"augment_unit", o.augment_unit},
           {"max_steiner", o.max_steiner},
           {"time_limit_s", time_limit_s},
           {"max_events_bytes", args.max_events_bytes},
@@ -275,6 +276,11 @@ int run_mesh(MeshArgs& args) {
                  "miller with --miller-split shells); nothing written\n";
     return kExitBadInput;
   }
+  if (o.augment_unit != 1 && o.augment != engines::Augmenter::Bra && o.augment != engines::Augmenter::BraAll) {
+    std::cerr << "drlab mesh: --augment-unit is for --augment bra or bra-all (fsa's distance 2l/(1 + sqrt 13) has no "
+                 "unit); nothing written\n";
+    return kExitBadInput;
+  }
   if (o.engine == engines::EngineId::Cgal && o.max_area > 0) {
     std::cerr << "drlab mesh: --max-area is not supported by engine cgal (CGAL's size bound is on edge length: "
                  "use --max-edge); nothing written\n";
@@ -379,7 +385,7 @@ int run_mesh(MeshArgs& args) {
   const bool augmented = o.augment != engines::Augmenter::None;
   if (augmented) {
     write_poly(out.staged("augmented.poly"),
-               engines::augmented_pslg(meshed.pslg, engines::plan_augmentation(meshed.pslg, o.augment)),
+               engines::augmented_pslg(meshed.pslg, engines::plan_augmentation(meshed.pslg, o.augment, o.augment_unit)),
                "drlab mesh: the augmented PSLG (" + std::string(engines::to_string(o.augment)) + ", Chapter IV) of " +
                    std::filesystem::path(args.input).filename().string());
   }
@@ -507,6 +513,13 @@ void add_mesh_command(CLI::App& app, Runner& run) {
                   "absolute 2^k (default 1). An exactness option: with U the common length unit of an input whose "
                   "segments have lengths U 2^j (pythagorean-fans: its sidecar's properties.shell_unit) every shell "
                   "point is exact and Assumption 6.1.1 holds (docs/exact-inputs.md)")
+      ->capture_default_str()
+      ->check(real_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max()));
+  sub->add_option("--augment-unit", o.augment_unit,
+                  "With --augment bra or bra-all: augmenting pieces of length U 2^k (the largest <= 0.4 |x - y|) "
+                  "instead of absolute 2^k (default 1; still Algorithms 1-2, gamma 5). An exactness option: with U the "
+                  "common length unit of the input (pythagorean-fans: its sidecar's properties.shell_unit) the points "
+                  "are exact and the augmented PSLG keeps Assumption 5.4.1 (docs/exact-inputs.md)")
       ->capture_default_str()
       ->check(real_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max()));
   sub->add_option("--max-steiner", o.max_steiner, "Budget: stop with budget-exhausted after N Steiner points")

@@ -65,7 +65,7 @@ Augmenter parse_augmenter(std::string_view name) {
   throw std::invalid_argument("unknown augmenter '" + std::string(name) + "' (" + name_list(kAugmenterNames) + ")");
 }
 
-std::vector<AugmentPoint> plan_augmentation(const Pslg& g, Augmenter augmenter) {
+std::vector<AugmentPoint> plan_augmentation(const Pslg& g, Augmenter augmenter, double unit) {
   if (augmenter == Augmenter::None) return {};
   const bool bounded = augmenter == Augmenter::Bra || augmenter == Augmenter::BraAll;
   const bool all = augmenter == Augmenter::BraAll || augmenter == Augmenter::FsaAll;
@@ -94,7 +94,8 @@ std::vector<AugmentPoint> plan_augmentation(const Pslg& g, Augmenter augmenter) 
       double shortest = group.front().length;
       for (const auto& inc : group) shortest = std::min(shortest, inc.length);
       for (const auto& inc : group) {
-        const double d = bounded ? power_of_two_below(0.4 * inc.length) : fsa_ratio * shortest;
+        // unit == 1: exactly the absolute power of two (x / 1 and 1 * 2^k are exact).
+        const double d = bounded ? unit * power_of_two_below(0.4 * inc.length / unit) : fsa_ratio * shortest;
         const Point2 p = kernel::point_towards(g.points[x], g.points[inc.other], d);
         out.push_back({inc.segment, x, d, p});
       }

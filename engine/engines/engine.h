@@ -55,6 +55,9 @@ struct EngineOptions {
   std::uint64_t peer_memory_bytes = 8ULL << 30;
   std::uint64_t seed = 0;         // recorded; the engines are deterministic without it
   Augmenter augment = Augmenter::None;  // Chapter IV preprocessing (engine/engines/augment.h)
+  // bra / bra-all: the augmenting pieces' unit U (|x - p| the largest U 2^k <= 0.4 |x - y|);
+  // 1, absolute powers of two, unless drlab mesh --augment-unit says so (augment.h).
+  double augment_unit = 1;
   // What "encroaches" means for the refinement engines: the open diametral disc (the
   // thesis's, §2.3) or the closed one (Triangle's, CGAL's). See kernel/predicates.h.
   kernel::DiametralDisc disc = kernel::DiametralDisc::Open;

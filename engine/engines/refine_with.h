@@ -234,7 +234,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;
   for (Index v = 0; v < input.points.size(); ++v) obs.input_point(v, v, input.points[v]);
   std::size_t augmented = 0;
-  std::optional<refine::Stop> early = augment(s, plan_augmentation(input, o.augment), obs, step, augmented);
+  std::optional<refine::Stop> early = augment(s, plan_augmentation(input, o.augment, o.augment_unit), obs, step, augmented);
   // A policy that measures input angles reads the mesh's vertices: with an augmenter, the
   // endpoints of the (augmented) input segments include the augmenting points.
   if constexpr (requires { quality.points; }) quality.points = &s.tri.points();

@@ -28,7 +28,7 @@ using namespace policies;
 // (Chapter IV); the refinement engines insert the same points as logged operations instead.
 template <EngineRun (*Run)(const Pslg&, const EngineOptions&)>
 EngineRun on_augmented(const Pslg& input, const EngineOptions& o) {
-  return Run(augmented_pslg(input, plan_augmentation(input, o.augment)), o);
+  return Run(augmented_pslg(input, plan_augmentation(input, o.augment, o.augment_unit)), o);
 }
 
 template <class Split, class Quality, class Steiner, class Encroach>

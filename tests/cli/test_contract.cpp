@@ -433,6 +433,16 @@ TEST_F(Contract, ShellUnitWithoutShellsIsExitTwoAndWritesNothing) {
   EXPECT_NE(text.find("\"shell_unit\": 0.5"), std::string::npos);
 }
 
+TEST_F(Contract, AugmentUnitWithoutBraIsExitTwoAndWritesNothing) {
+  for (const char* augment : {"", " --augment fsa-all", " --augment fsa"}) {
+    const Result r = run("mesh " + example("square-with-hole.poly") + " --engine adaptive" + augment +
+                         " --augment-unit 0.5 --out " + q(dir_ / "m"));
+    EXPECT_EQ(r.status, 2) << augment << r.out;
+    EXPECT_NE(r.out.find("--augment-unit is for --augment bra or bra-all"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "m"));
+  }
+}
+
 TEST_F(Contract, EmptyFileMessageHasALineNumber) {
   const fs::path empty = write("empty.poly", "");
   const Result r = run("info " + q(empty));

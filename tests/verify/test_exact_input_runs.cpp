@@ -33,8 +33,11 @@ struct LoggedRun {
 };
 
 LoggedRun run_with_log(const Pslg& input, EngineId engine, double angle, const std::string& miller_split = "shells",
-                 double shell_unit = 1) {
+                 double shell_unit = 1, drlab::engines::Augmenter augment = drlab::engines::Augmenter::None,
+                 double augment_unit = 1) {
   drlab::engines::EngineOptions o;
+  o.augment = augment;
+  o.augment_unit = augment_unit;
   o.engine = engine;
   o.min_angle_deg = angle;
   o.miller_split = miller_split;
@@ -134,6 +137,30 @@ TEST(ExactInputRuns, ShellUnitMakesSection61Decide) {
   ASSERT_TRUE(check(r, "event-replay").passed);
   EXPECT_FALSE(applicable(check(r, "lemma-6.1.4"))) << check(r, "lemma-6.1.4").summary;
   EXPECT_FALSE(applicable(check(r, "theorem-6.1.5"))) << check(r, "theorem-6.1.5").summary;
+}
+
+// Lemmas 5.7.1 / 5.7.2 (adaptive after Algorithm 2, bra-all): with the input's unit as the
+// augmenting pieces' unit (--augment-unit) the augmented PSLG keeps Assumption 5.4.1 exactly and
+// both lemmas decide; with absolute powers of two the points are rounded and they only measure.
+TEST(ExactInputRuns, AugmentUnitMakesLemmas571And572Decide) {
+  const auto g = drlab::generators::generate("pythagorean-fans", {{"cols", "2"}, {"rows", "2"}}, 1);
+  const double unit = g.properties.at("shell_unit").get<double>();
+  using drlab::engines::Augmenter;
+  const auto verify_aug = [](const LoggedRun& run) {
+    Options o;
+    o.events = &run.log;
+    o.engine = "adaptive";
+    o.kappa_hat_deg = 25;
+    o.theorems = {"lemma-5.7.1", "lemma-5.7.2"};
+    return drlab::verify::verify_mesh(run.meshed, run.mesh, o);
+  };
+  const LoggedRun exact = run_with_log(g.pslg, EngineId::Adaptive, 25, "shells", 1, Augmenter::BraAll, unit);
+  expect_decided_and_holding(verify_aug(exact), {"lemma-5.7.1", "lemma-5.7.2"});
+  const LoggedRun rounded = run_with_log(g.pslg, EngineId::Adaptive, 25, "shells", 1, Augmenter::BraAll, 1);
+  const Report r = verify_aug(rounded);
+  ASSERT_TRUE(check(r, "event-replay").passed);
+  EXPECT_FALSE(applicable(check(r, "lemma-5.7.1"))) << check(r, "lemma-5.7.1").summary;
+  EXPECT_FALSE(applicable(check(r, "lemma-5.7.2"))) << check(r, "lemma-5.7.2").summary;
 }
 
 }  // namespace
