@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Evidence for docs/exact-inputs.md (issue 22, requirement 2): runs the engines with --events on
-pythagorean-fans inputs, verifies every run with --theorems all and its log, and tabulates, per
+pythagorean-fans inputs, verifies every run's log (--theorems events; --theorems all adds the output checks), and tabulates, per
 per-event check and engine configuration, the verdicts (holds / FAILS / n/a with the unmet
 hypothesis / measured / undecided) and the events decided.
 
@@ -45,8 +45,17 @@ CONFIGS = [
     ("adaptive-shells k^=25", ["small", "ch3"], ["--engine", "adaptive-shells", "--min-angle", "25"]),
     ("miller midpoint k^=25", ["small", "ch3"], ["--engine", "miller", "--miller-split", "midpoint", "--min-angle", "25"]),
     ("miller shells k^=25", ["small"], ["--engine", "miller", "--min-angle", "25"]),
+    # The explicit exact option: shells at U 2^k, U the input's own length unit (its sidecar's
+    # properties.shell_unit; "UNIT" below is replaced by it).
+    ("ruppert-shells U k=1", ["small"], ["--engine", "ruppert-shells", "--min-angle", "1", "--shell-unit", "UNIT"]),
+    ("ruppert-shells U k=20", ["ch3"], ["--engine", "ruppert-shells", "--min-angle", "20", "--shell-unit", "UNIT"]),
+    ("adaptive-shells U k^=25", ["small", "ch3"],
+     ["--engine", "adaptive-shells", "--min-angle", "25", "--shell-unit", "UNIT"]),
+    ("miller shells U k^=25", ["small"], ["--engine", "miller", "--min-angle", "25", "--shell-unit", "UNIT"]),
     ("adaptive+bra-all k^=25", ["small"], ["--engine", "adaptive", "--augment", "bra-all", "--min-angle", "25"]),
     ("adaptive+fsa-all k^=25", ["small"], ["--engine", "adaptive", "--augment", "fsa-all", "--min-angle", "25"]),
+    ("adaptive+bra-all U k^=25", ["small", "ch3"],
+     ["--engine", "adaptive", "--augment", "bra-all", "--augment-unit", "UNIT", "--min-angle", "25"]),
 ]
 
 
@@ -67,9 +76,12 @@ def events_of(check):
 
 def reason(check):
     u = check.get("unmet")
+    r = ""
     if u:
-        return u.get("hypothesis") or u.get("requires") or "?"
-    return check.get("details", {}).get("hypothesis_not_met", "")
+        r = u.get("hypothesis") or u.get("requires") or "?"
+    else:
+        r = check.get("details", {}).get("hypothesis_not_met", "")
+    return r.split(" (")[0]
 
 
 def main():
@@ -94,9 +106,11 @@ def main():
             r = run([a.drlab, "generate", "pythagorean-fans", *extra, "--seed", str(seed), "--out", poly])
             if r.returncode != 0:
                 sys.exit(r.stderr)
+            unit = repr(json.load(open(stem + "/input.json"))["properties"]["shell_unit"])
             for name, on, opts in CONFIGS:
                 if inp not in on:
                     continue
+                opts = [unit if o == "UNIT" else o for o in opts]
                 d = os.path.join(stem, name.replace(" ", "_").replace("^", "h").replace("=", ""))
                 r = run([a.drlab, "mesh", poly, *opts, "--events", "--quiet", "--time-limit", a.time_limit, "--max-steiner", "20000", "--out", d])
                 if r.returncode != 0:
@@ -106,7 +120,7 @@ def main():
                 cmd = [a.drlab, "verify", d + "/domain.poly", d + "/mesh", "--events", d + "/events.jsonl",
                        "--theorems", a.theorems, "--out", d + "/verify.json"]
                 if os.path.exists(d + "/augmented.poly"):
-                    aug = [o for o in opts if o in ("bra", "bra-all", "fsa", "fsa-all")]
+                    aug = [o for o in opts if o in ("bra", "bra-all", "fsa", "fsa-all")]  # noqa
                     cmd += ["--augmented", d + "/augmented.poly", "--augmenter", aug[0]]
                 r = run(cmd)
                 if not os.path.exists(d + "/verify.json"):
@@ -131,21 +145,23 @@ def main():
                 print(f"{inp} s{seed} {name}: {status}, {nev} log lines", file=sys.stderr)
     json.dump({"seeds": seeds, "runs": runs, "table": table}, open(a.out + "/summary.json", "w"), indent=1)
     with open(a.out + "/table.md", "w") as f:
-        configs = list(table.keys())
-        f.write("| check | " + " | ".join(configs) + " |\n")
-        f.write("| --- |" + " --- |" * len(configs) + "\n")
-        for chk in ["event-replay"] + EVENT_CHECKS:
-            cells = []
-            for cfg in configs:
-                cell = table[cfg].get(chk)
-                if not cell:
-                    cells.append("")
-                    continue
-                vs = "; ".join(f"{k} ×{n}" if n > 1 else k for k, n in sorted(cell["verdicts"].items()))
-                if cell["events"]:
-                    vs += f" ({cell['events']} ev)"
-                cells.append(vs)
-            f.write(f"| `{chk}` | " + " | ".join(cells) + " |\n")
+        for inp in INPUTS:
+            configs = [k for k in table if k.endswith(f"[{inp}]")]
+            f.write(f"\n#### input `{inp}` (seeds {a.seeds})\n\n")
+            f.write("| check | " + " | ".join(c[: -len(inp) - 3] for c in configs) + " |\n")
+            f.write("| --- |" + " --- |" * len(configs) + "\n")
+            for chk in ["event-replay"] + EVENT_CHECKS:
+                cells = []
+                for cfg in configs:
+                    cell = table[cfg].get(chk)
+                    if not cell:
+                        cells.append("")
+                        continue
+                    vs = "; ".join(f"{k} ×{n}" for k, n in sorted(cell["verdicts"].items()))
+                    if cell["events"]:
+                        vs += f" **{cell['events']} ev**"
+                    cells.append(vs)
+                f.write(f"| `{chk}` | " + " | ".join(cells) + " |\n")
     print(open(a.out + "/table.md").read())
 
 
