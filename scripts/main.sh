@@ -42,7 +42,9 @@ mkdir -p "$OUT/inputs"
 
 # Inputs: the repository's examples and the thesis's figures from the generators.
 inputs=(examples/*.poly)
-for family in ping-pong spiral recursion-1 recursion-2 lake; do
+# pythagorean-fans: an input on which Assumptions 2.2.1 (Omega the hull) and 5.4.1 hold exactly
+# (docs/exact-inputs.md), so that the grading theorems decide on the front door's own runs.
+for family in ping-pong spiral recursion-1 recursion-2 lake pythagorean-fans; do
   "$DRLAB" generate "$family" --out "$OUT/inputs/$family.poly" >/dev/null
   inputs+=("$OUT/inputs/$family.poly")
 done

@@ -42,7 +42,9 @@ const std::map<std::string, Kind>& mesh_options() {
       {"h", Kind::Number},           {"box", Kind::Number},             {"time_limit", Kind::Number},
       {"order", Kind::String},       {"augment", Kind::String},         {"disc", Kind::String},
       {"domain", Kind::String},      {"miller_split", Kind::String},    {"split_one", Kind::Bool},
-      {"max_steiner", Kind::Integer}, {"max_events_bytes", Kind::Integer}, {"peer_memory", Kind::Integer}};
+      {"max_steiner", Kind::Integer}, {"max_events_bytes", Kind::Integer}, {"peer_memory", Kind::Integer},
+      // The explicit exact options (docs/exact-inputs.md): shells at U 2^k, augmenting pieces U 2^k.
+      {"shell_unit", Kind::Number},  {"augment_unit", Kind::Number}};
   return m;
 }
 

@@ -205,6 +205,31 @@ class Verdicts(unittest.TestCase):
             self.assertEqual(r["verdict"], "reproduced" if figs["stated-constants"]["rows"][
                 [x["id"] for x in figs["stated-constants"]["rows"]].index(r["id"])]["reproduced"] else "differs")
 
+    def test_the_exact_studies_units_are_the_generators_own(self):
+        # experiments/thesis.json's exact-* studies pass --shell-unit / --augment-unit as a number:
+        # it must be the pythagorean-fans input's own properties.shell_unit at the studies' params,
+        # else the "exact" runs would round (docs/exact-inputs.md).
+        with open(os.path.join(SOURCE, "experiments", "thesis.json")) as f:
+            studies = [s for s in json.load(f)["studies"] if s["name"].startswith("exact-")]
+        self.assertGreaterEqual(len(studies), 5)
+        checked = 0
+        for s in studies:
+            for key in ("shell_unit", "augment_unit"):
+                if key not in s.get("options", {}):
+                    continue
+                for inp in s["inputs"] + s.get("quick", {}).get("inputs", []):
+                    self.assertEqual(inp["generator"], "pythagorean-fans")
+                    with tempfile.TemporaryDirectory() as d:
+                        cmd = [DRLAB, "generate", "pythagorean-fans", "--seed", "1", "--out", os.path.join(d, "p.poly")]
+                        for k, v in (inp.get("params") or {}).items():
+                            cmd += ["--set", "%s=%s" % (k, json.dumps(v))]
+                        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+                        with open(os.path.join(d, "p.json")) as f:
+                            unit = json.load(f)["properties"]["shell_unit"]
+                    self.assertEqual(s["options"][key], unit, (s["name"], inp))
+                    checked += 1
+        self.assertGreater(checked, 0)
+
     def test_an_unknown_schema_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
             write_suite(d, [quality_case(14.5, 124.0)], summary_schema="drlab.suite-summary/99")
