@@ -116,8 +116,13 @@ target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE C
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.
 file(GLOB_RECURSE DRLAB_VERIFY_SOURCES CONFIGURE_DEPENDS verify/*.cpp)
+# The replay's CGAL triangulation (issue #22 req 1) is compiled alone, with CGAL's options
+# (-frounding-math among them), so that they reach that one file and not the whole verifier.
+list(FILTER DRLAB_VERIFY_SOURCES EXCLUDE REGEX "verify/events/replay_triangulation\\.cpp$")
 if(DRLAB_VERIFY_SOURCES)
-  add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES})
+  add_library(drlab_verify_cgal OBJECT verify/events/replay_triangulation.cpp)
+  target_link_libraries(drlab_verify_cgal PRIVATE drlab_core CGAL::CGAL Boost::boost PkgConfig::GMP PkgConfig::MPFR)
+  add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES} $<TARGET_OBJECTS:drlab_verify_cgal>)
   target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR Threads::Threads)
   target_compile_definitions(drlab_verify PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # Boost.Geometry, as for drlab_kernel
 endif()

@@ -227,6 +227,26 @@ void add_verify_command(CLI::App& app, Runner& run) {
           source("kappa_deg", run_json);
         }
       }
+      // The replay re-derives each circumcenter's quality test (size bounds, Chew's h) and, for a
+      // run that ended ok, its final state (issue #22 req 1): the run's own values.
+      for (const auto& [key, field] : {std::pair<const char*, double verify::Options::*>{"max_area", &verify::Options::max_area},
+                                       {"max_edge", &verify::Options::max_edge},
+                                       {"h", &verify::Options::chew_h}}) {
+        if (par.contains(key) && par.at(key).is_number() && par.at(key).get<double>() > 0) {
+          args->options.*field = par.at(key).get<double>();
+          source(key == std::string("h") ? "chew_h" : key, run_json);
+        }
+      }
+      // Chew's h when the run chose it (--h not given: the engine's default rule): its report's.
+      if (const auto er = run.find("engine_report");
+          args->options.chew_h == 0 && er != run.end() && er->is_object() && er->contains("h") && er->at("h").is_number()) {
+        args->options.chew_h = er->at("h").get<double>();
+        source("chew_h", run_json);
+      }
+      if (const std::string status = str(run, "status"); !status.empty()) {
+        args->options.run_status = status;
+        source("run_status", run_json);
+      }
       if (disc_option->count() == 0 && par.contains("disc") && par.at("disc").is_string()) {
         args->disc = par.at("disc").get<std::string>();
         source("disc", run_json);

@@ -62,6 +62,11 @@ drlab_test(test_theorems_augment SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test
 drlab_test(test_event_checks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_event_checks.cpp
            LIBS drlab_verify drlab_engines drlab_generators)
 
+# Issue #22 req 1: the replay re-derives every event: real engine logs pass, each kind of false
+# claim fails.
+drlab_test(test_event_replay_rederive SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_event_replay_rederive.cpp
+           LIBS drlab_verify drlab_engines drlab_generators)
+
 # Golden verify reports (issue #21): the engines' golden meshes and logs verified, the reports
 # compared with the frozen ones; the generators only remake the inputs.
 drlab_test(test_verify_golden SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_golden_reports.cpp

@@ -108,6 +108,15 @@ struct Options {
   // The registry name of the engine that made the mesh and the log (drlab verify --engine, or
   // the run.json beside the log): the per-event checks' hypotheses name the algorithm.
   std::string engine;
+  // Issue #22 req 1: what the replay needs to re-derive each circumcenter's quality test and the
+  // run's final state (run.json's parameters and status; drlab verify reads them from the
+  // run.json beside the log). The size bounds (--max-area, --max-edge; 0: none) make a triangle
+  // bad without a small angle; chew_h is Chew's h (engine chew: bad when R > h). run_status is
+  // run.json's "status" ("" unknown): the final-state part is decided only for "ok".
+  double max_area = 0;
+  double max_edge = 0;
+  double chew_h = 0;
+  std::string run_status;
   // Where the run's values came from (drlab verify: "run.json path" or the flag), reported as
   // setup.sources; empty when the caller gave the options directly.
   nlohmann::json sources = nlohmann::json::object();

@@ -15,6 +15,7 @@
 #include "engine/engines/registry.h"
 #include "generators/registry.h"
 #include "verify/events/event_log.h"
+#include "verify/events/event_replay.h"
 #include "verify/verify.h"
 
 namespace {
@@ -80,6 +81,53 @@ void events_benchmark(benchmark::State& state, const char* engine) {
   state.SetLabel(passed ? "verified" : "VERIFY FAILED");
 }
 
+// Issue #22 req 1: the replay alone (every event re-derived: circumcenters, their triangles in
+// the replay's CGAL triangulation, quality tests, reasons, the final state of a run that ended
+// ok) against the meshing time. Counters: mesh_nolog_s, mesh_s (with the log), replay_s, and
+// replay_over_meshing = replay_s / mesh_nolog_s, which the issue asks to keep within 5.
+void BM_coast60_adaptive_shells_replay(benchmark::State& state) {
+  drlab::engines::EngineOptions o;
+  o.engine = drlab::engines::engine_id("adaptive-shells");
+  o.min_angle_deg = 26.45;
+  o.max_steiner = 5000000;
+  o.time_limit_s = 600;
+  double mesh_s = 0, nolog_s = 0, replay_s = 0;
+  std::size_t events = 0;
+  bool passed = false;
+  std::string status;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    (void)drlab::engines::run_engine(coastline(), o);
+    const auto t1 = Clock::now();
+    std::ostringstream log;
+    o.events = &log;
+    const auto run = drlab::engines::run_engine(coastline(), o);
+    o.events = nullptr;
+    const auto t2 = Clock::now();
+    const drlab::verify::EventLog parsed = drlab::verify::parse_event_log(log.str(), "events.jsonl");
+    drlab::verify::Options vo;
+    vo.events = &parsed;
+    vo.engine = "adaptive-shells";
+    vo.kappa_hat_deg = o.min_angle_deg;
+    status = std::string(drlab::to_string(run.status));
+    vo.run_status = status;
+    const auto t3 = Clock::now();
+    const drlab::verify::EventReplay r = drlab::verify::replay_event_log(coastline(), run.mesh, parsed, vo);
+    const auto t4 = Clock::now();
+    nolog_s = seconds(t0, t1);
+    mesh_s = seconds(t1, t2);
+    replay_s = seconds(t3, t4);
+    events = parsed.events.size();
+    passed = r.check.passed;
+  }
+  state.counters["events"] = static_cast<double>(events);
+  state.counters["mesh_nolog_s"] = nolog_s;
+  state.counters["mesh_s"] = mesh_s;
+  state.counters["replay_s"] = replay_s;
+  state.counters["replay_over_meshing"] = replay_s / nolog_s;
+  state.SetLabel(std::string(passed ? "replay holds" : "REPLAY FAILED") + ", run " + status);
+}
+
 // The issue's run. Of the per-event checks only claim-2.3.1 applies to adaptive-shells so far
 // (its Claim 6.1.2 / Lemma 6.1.4 / Theorem 6.1.5 are not yet checked), so this measures the
 // reader and the replay.
@@ -90,6 +138,7 @@ void BM_coast60_adaptive_events(benchmark::State& state) { events_benchmark(stat
 
 }  // namespace
 
+BENCHMARK(BM_coast60_adaptive_shells_replay)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_coast60_adaptive_shells_events)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_coast60_adaptive_events)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -1157,6 +1157,8 @@ struct EngineLog {
   Pslg meshed;
   TriMesh mesh;
   EventLog log;
+  std::string status;  // the run's status, as run.json says it
+  double h = 0;        // chew: the h it used (engine_report.h)
 };
 
 EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, double angle,
@@ -1175,9 +1177,29 @@ EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, doubl
   o.events = &events;
   EngineLog out;
   out.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
-  out.mesh = drlab::engines::run_engine(input, o).mesh;
+  const drlab::engines::EngineRun run = drlab::engines::run_engine(input, o);
+  out.mesh = run.mesh;
+  out.status = std::string(drlab::to_string(run.status));
+  if (run.report.contains("h") && run.report.at("h").is_number()) out.h = run.report.at("h").get<double>();
   out.log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
   return out;
+}
+
+// The verify options of a real run, as drlab verify reads them from its run.json: the engine, its
+// angle (kappa or kappa-hat), Chew's h and the run's status (the replay's final-state part).
+Options run_options(const EngineLog& run, const std::string& engine, double angle) {
+  Options o;
+  o.events = &run.log;
+  o.engine = engine;
+  if (engine.rfind("ruppert", 0) == 0) {
+    o.kappa_deg = angle;
+  } else if (engine != "chew") {
+    o.kappa_hat_deg = angle;
+  }
+  o.chew_h = run.h;
+  o.run_status = run.status;
+  o.constrained = engine == "miller" || engine == "chew";
+  return o;
 }
 
 // A real miller run with midpoint splits on an input under Assumption 5.4.1 (a 4 x 4 square,
@@ -1246,6 +1268,8 @@ TEST(EventChecks, TheShippedEnginesReplayAndPassEveryApplicableCheck) {
       o.constrained = e.closed_disc_constrained;
       if (std::string(e.name).rfind("ruppert", 0) == 0) o.kappa_deg = e.angle;
       else o.kappa_hat_deg = e.angle;
+      o.chew_h = run.h;  // the replay re-derives chew's quality test, R > h
+      o.run_status = run.status;
       const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
       const CheckResult& replay = check(r, "event-replay");
       EXPECT_TRUE(replay.passed) << family << " " << e.name << "+" << to_string(e.augment) << ": " << replay.summary << "\n" << replay.details.dump(1);
@@ -1388,6 +1412,8 @@ TEST(EventChecks, TheEnginesPassEveryApplicableCheckOnASeededCorpusOf200) {
       o.constrained = engine == "miller" || engine == "chew";
       if (engine.rfind("ruppert", 0) == 0) o.kappa_deg = angle;
       else o.kappa_hat_deg = angle;
+      o.chew_h = run.h;  // the replay re-derives chew's quality test, R > h
+      o.run_status = run.status;
       const Report r = drlab::verify::verify_mesh(run.meshed, run.mesh, o);
       ++runs;
       events += run.log.events.size();

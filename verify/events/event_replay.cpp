@@ -1,16 +1,22 @@
 #include "verify/events/event_replay.h"
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
+#include "verify/events/replay_triangulation.h"
 #include "verify/exact.h"
+#include "verify/lfs/rounded.h"
 #include "verify/lfs/rtree.h"
+#include "verify/mesh/angle_bound.h"
 #include "verify/mesh/verifier.h"
 
 namespace drlab::verify {
@@ -39,6 +45,26 @@ bool length_matches(double l, const Rational& exact2, double extra = 0) {
   const Rational lo = l > slack ? Rational(l) - Rational(slack) : Rational(0);
   const Rational hi = Rational(l) + Rational(slack);
   return lo * lo <= exact2 && exact2 <= hi * hi;
+}
+
+// Issue #22 req 1: a circumcenter, its circumradius and its angles are constructions the
+// engine makes in floating point, so the log's values are the exact ones' rounded images: each
+// is accepted within a relative kConstructionTol of the exact value (decided exactly, in
+// rationals or by certified angle comparisons), which an arbitrary point or a tampered field
+// misses by orders of magnitude. (The largest deviation seen on the shipped engines' logs is
+// below 1e-12: docs/per-event-checks.md.)
+constexpr double kConstructionTol = 1e-9;
+// ... and the logged angles (degrees) within this many degrees of the exact angle.
+constexpr double kAngleTolDeg = 1e-9;
+
+// The quality test the run applied (§2.3's κ, §5.1's (QUALITY') with its skip condition, Chew's
+// R > h), by the engine's registry name; Unknown for another engine or none.
+enum class Rule { Unknown, Ruppert, Adaptive, Chew };
+Rule rule_of(const std::string& engine) {
+  if (engine == "ruppert" || engine == "ruppert-shells") return Rule::Ruppert;
+  if (engine == "adaptive" || engine == "adaptive-shells" || engine == "miller") return Rule::Adaptive;
+  if (engine == "chew") return Rule::Chew;
+  return Rule::Unknown;
 }
 
 // A box that contains the diametral disc of ab: the square about its (rounded) center with
@@ -83,10 +109,16 @@ struct SubValueIndexable {
 class Replayer {
  public:
   Replayer(const Pslg& input, const TriMesh& mesh, const EventLog& log, const Options& options)
-      : in_(input), mesh_(mesh), log_(log), opt_(options) {
+      : in_(input), mesh_(mesh), log_(log), opt_(options), rule_(rule_of(options.engine)) {
+    yields_ = rule_ == Rule::Ruppert || (rule_ == Rule::Adaptive && opt_.engine != "miller");
+    const std::optional<double> kappa =
+        rule_ == Rule::Ruppert ? opt_.kappa_deg : (rule_ == Rule::Adaptive ? opt_.kappa_hat_deg : std::nullopt);
+    if (kappa && *kappa >= 0 && *kappa <= 180) kappa_.emplace(*kappa);
     for (std::size_t s = 0; s < in_.segments.size(); ++s) {
       const Segment& sg = in_.segments[s];
-      add_sub(sg.a, sg.b, static_cast<int>(s), input_point_coords(sg.a), input_point_coords(sg.b));
+      imag_segs_.emplace_back(sg.a, sg.b);
+      add_sub(sg.a, sg.b, static_cast<int>(s), input_point_coords(sg.a), input_point_coords(sg.b), true,
+              static_cast<int>(s));
       if (opt_.engine == "miller") {
         input_tree_.insert(SubValue{rtree::box_of(input_point_coords(sg.a), input_point_coords(sg.b)), s});
       }
@@ -100,17 +132,22 @@ class Replayer {
     Index a, b;
     int segment;
     BBox box;  // its entry in sub_tree_
+    // §6.1's imaginary input: is the subsegment one of its segments, and which one it lies on
+    // (imag_segs_; for the midpoint engines the imaginary input is the input, or the augmented
+    // input after Chapter IV's augmenting points).
+    bool imaginary = true;
+    int imag = -1;
   };
   Point2 input_point_coords(Index v) const { return v < in_.points.size() ? in_.points[v] : Point2{}; }
   // The map and the R-tree hold the same keys, always: a subsegment that is already current is
   // replaced in both (on a log that matches its input, input_section_mismatch, the ids of a
   // split are fresh and this never happens; an entry left in the tree without its map entry was
   // issue 26's unordered_map::at, exit 3, on another input's log).
-  void add_sub(Index a, Index b, int segment, const Point2& pa, const Point2& pb) {
+  void add_sub(Index a, Index b, int segment, const Point2& pa, const Point2& pb, bool imaginary, int imag) {
     const std::uint64_t key = edge_key(a, b);
     if (subs_.count(key) > 0) remove_sub(key);
     const BBox box = disc_box(pa, pb);
-    subs_[key] = Sub{a, b, segment, box};
+    subs_[key] = Sub{a, b, segment, box, imaginary, imag};
     sub_tree_.insert(SubValue{box, key});
   }
   void remove_sub(std::uint64_t key) {
@@ -256,6 +293,533 @@ class Replayer {
     }
     return true;
   }
+  // ---- issue #22 req 1: a circumcenter's triangle and its quality test, re-derived ----------
+  struct Tri {
+    Index v[3];
+    Point2 p[3];          // counter-clockwise
+    Rational len2[3];     // squared length of the edge opposite corner k
+    Rational ox, oy, r2;  // the exact circumcenter and squared circumradius
+  };
+  // False when the corners are collinear (no circumcircle). Corners must be committed.
+  bool make_tri(const Index (&ids)[3], Tri& t) const {
+    for (int k = 0; k < 3; ++k) {
+      t.v[k] = ids[k];
+      t.p[k] = r_.points[ids[k]];
+    }
+    const int o = exact::orient(t.p[0], t.p[1], t.p[2]);
+    if (o == 0) return false;
+    if (o < 0) {
+      std::swap(t.v[1], t.v[2]);
+      std::swap(t.p[1], t.p[2]);
+    }
+    for (int k = 0; k < 3; ++k) exact::squared_distance(t.p[(k + 1) % 3], t.p[(k + 2) % 3], t.len2[k]);
+    exact::circumcenter(t.p[0], t.p[1], t.p[2], t.ox, t.oy);
+    const Rational ux = t.ox - Rational(t.p[0].x), uy = t.oy - Rational(t.p[0].y);
+    t.r2 = ux * ux + uy * uy;
+    return true;
+  }
+  // The corner of t opposite edge {a, b}, or -1.
+  static int corner_opposite(const Tri& t, Index a, Index b) {
+    for (int k = 0; k < 3; ++k) {
+      if (edge_key(t.v[(k + 1) % 3], t.v[(k + 2) % 3]) == edge_key(a, b)) return k;
+    }
+    return -1;
+  }
+  // The angle at corner k against a bound, certified (verify/mesh/angle_bound.h): the rigorous
+  // cosine enclosure first, the exact cosine when it cannot tell.
+  static AngleBound::Order angle_vs(const Tri& t, int k, const AngleBound& bound) {
+    const Point2& r = t.p[k];
+    const Point2& a = t.p[(k + 1) % 3];
+    const Point2& c = t.p[(k + 2) % 3];
+    double lo = 0, hi = 0;
+    if (rounded::cosine_enclosure(r, a, c, lo, hi)) {
+      if (const auto o = bound.compare_enclosure(lo, hi)) return *o;
+    }
+    Rational dot;
+    exact::dot(r, a, c, dot);
+    return bound.compare(dot, t.len2[(k + 1) % 3] * t.len2[(k + 2) % 3]);
+  }
+  // Is the angle at corner k within kAngleTolDeg of `deg`? nullopt: not decided.
+  static std::optional<bool> angle_is(const Tri& t, int k, double deg) {
+    if (!std::isfinite(deg)) return false;
+    const double tol = angle_slack_deg(t);
+    // Fast path: the rigorous cosine enclosure, through acos (glibc's is within 1 ulp) and the
+    // conversion to degrees, widened by 1e-12 relative -- thousands of times those errors --
+    // settles every angle not within 1e-12 of the tolerance's ends; those go to the certified
+    // comparison.
+    double clo = 0, chi = 0;
+    if (rounded::cosine_enclosure(t.p[k], t.p[(k + 1) % 3], t.p[(k + 2) % 3], clo, chi)) {
+      constexpr double kDeg = 57.295779513082320876798154814105;
+      const double a_lo = std::acos(std::clamp(chi, -1.0, 1.0)) * kDeg, a_hi = std::acos(std::clamp(clo, -1.0, 1.0)) * kDeg;
+      const double lo = a_lo - 1e-12 * std::abs(a_lo) - 1e-300, hi = a_hi + 1e-12 * std::abs(a_hi) + 1e-300;
+      if (lo >= deg - tol && hi <= deg + tol) return true;
+      if (hi < deg - tol || lo > deg + tol) return false;
+    }
+    const AngleBound lo(std::clamp(deg - tol, 0.0, 180.0)), hi(std::clamp(deg + tol, 0.0, 180.0));
+    const AngleBound::Order a = angle_vs(t, k, lo), b = angle_vs(t, k, hi);
+    if (a == AngleBound::Order::Undecided || b == AngleBound::Order::Undecided) return std::nullopt;
+    return a != AngleBound::Order::Below && b != AngleBound::Order::Above;
+  }
+  // The engine measures a triangle in floating point from its corners' coordinates: a length
+  // or a circumcenter is off by a few ulps of the coordinates, an angle by about those ulps over
+  // the shortest edge (radians). These are the slacks the replay grants the log's measurements
+  // (beyond kConstructionTol / kAngleTolDeg): 16 ulps of the largest coordinate.
+  static double coordinate_slack(const Tri& t) {
+    double m = 0;
+    for (const Point2& p : t.p) m = std::max({m, std::abs(p.x), std::abs(p.y)});
+    return 16 * ulp_of(m);
+  }
+  static double angle_slack_deg(const Tri& t) {
+    const double shortest = std::sqrt(exact::approx(std::min({t.len2[0], t.len2[1], t.len2[2]})));
+    return kAngleTolDeg + 57.295779513082320876798154814105 * coordinate_slack(t) / shortest;
+  }
+  // Are edges k and j of t equally short as the engine can tell (relative tie slack)?
+  static bool lengths_tie(const Tri& t, int k, int j) {
+    if (t.len2[k] == t.len2[j]) return true;
+    const double shortest = std::sqrt(exact::approx(std::min(t.len2[k], t.len2[j])));
+    const double rel = kConstructionTol + coordinate_slack(t) / shortest;
+    const Rational f = Rational(1 + rel) * Rational(1 + rel);
+    return t.len2[k] <= t.len2[j] * f && t.len2[j] <= t.len2[k] * f;
+  }
+  // Is the logged length within kConstructionTol (relative) and the coordinates' slack of
+  // sqrt(exact2)? Exact.
+  static bool construction_matches(double l, const Rational& exact2, double slack) {
+    return length_matches(l, exact2, kConstructionTol * std::abs(l) + slack);
+  }
+  // (QUALITY') of §5.1 as §6.1 restates it on the imaginary input: the angle opposite edge ab
+  // is skipped when a and b are midpoints (not off-center points) on distinct imaginary input
+  // segments that share an imaginary input endpoint x with the angle between them at x at most
+  // π/3 (cos >= 1/2, exactly: dot >= 0 and 4 dot^2 >= |u|^2 |v|^2).
+  bool skipped(Index a, Index b) const {
+    if (r_.kind[a] != LoggedKind::Midpoint || r_.kind[b] != LoggedKind::Midpoint) return false;
+    const int ja = a < vertex_imag_.size() ? vertex_imag_[a] : -1, jb = b < vertex_imag_.size() ? vertex_imag_[b] : -1;
+    if (ja < 0 || jb < 0 || ja == jb) return false;
+    const auto [a1, a2] = imag_segs_[static_cast<std::size_t>(ja)];
+    const auto [b1, b2] = imag_segs_[static_cast<std::size_t>(jb)];
+    Index x = kNoIndex;
+    if (a1 == b1 || a1 == b2) {
+      x = a1;
+    } else if (a2 == b1 || a2 == b2) {
+      x = a2;
+    }
+    if (x == kNoIndex) return false;
+    const Index ya = a1 == x ? a2 : a1, yb = b1 == x ? b2 : b1;
+    if (x >= r_.points.size() || ya >= r_.points.size() || yb >= r_.points.size()) return false;
+    Rational dot, u2, v2;
+    exact::dot(r_.points[x], r_.points[ya], r_.points[yb], dot);
+    if (dot < 0) return false;
+    exact::squared_distance(r_.points[x], r_.points[ya], u2);
+    exact::squared_distance(r_.points[x], r_.points[yb], v2);
+    return 4 * dot * dot >= u2 * v2;
+  }
+  // The size bounds (--max-area, --max-edge): a triangle attacked for its size is bad without a
+  // small angle. Exact.
+  bool too_big(const Tri& t) const {
+    if (opt_.max_area > 0) {
+      Rational c;
+      exact::cross(t.p[0], t.p[1], t.p[2], c);
+      if (c > 2 * Rational(opt_.max_area)) return true;
+    }
+    if (opt_.max_edge > 0) {
+      const Rational m2 = Rational(opt_.max_edge) * Rational(opt_.max_edge);
+      for (const Rational& l : t.len2) {
+        if (l > m2) return true;
+      }
+    }
+    return false;
+  }
+  // The run's quality test on t: bad (nullopt: not decided, `why` says why), and the corner
+  // whose angle made it bad (-1: its size, or Chew's circumradius; -2: bad, corner not decided).
+  struct Quality {
+    std::optional<bool> bad;
+    int corner = -1;
+    std::string why;
+  };
+  Quality assess(const Tri& t) const {
+    Quality q;
+    if (rule_ == Rule::Unknown) {
+      q.why = opt_.engine.empty() ? "the engine is not known (no run.json, no --engine): its quality test is not"
+                                  : "engine " + opt_.engine + " has no quality test the replay knows";
+      return q;
+    }
+    if (rule_ == Rule::Chew) {
+      // Chew (§1.2): bad when the circumradius exceeds h, exactly.
+      if (!(opt_.chew_h > 0)) {
+        q.why = "Chew's h is not known (run.json's engine_report.h)";
+        return q;
+      }
+      q.bad = t.r2 > Rational(opt_.chew_h) * Rational(opt_.chew_h) || too_big(t);
+      return q;
+    }
+    if (!kappa_) {
+      q.why = rule_ == Rule::Ruppert ? "kappa is not known (run.json, --kappa)" : "kappa-hat is not known (run.json, --kappa-hat)";
+      return q;
+    }
+    if (too_big(t)) {
+      q.bad = true;
+      return q;
+    }
+    // Corners from the shortest opposite edge up (the smallest angle first), as (QUALITY)
+    // attacks the smallest angle and (QUALITY') the smallest it does not skip.
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int x, int y) { return t.len2[x] < t.len2[y] || (t.len2[x] == t.len2[y] && x < y); });
+    bool undecided = false;
+    for (int c : order) {
+      const AngleBound::Order o = angle_vs(t, c, *kappa_);
+      if (o == AngleBound::Order::Undecided) {
+        undecided = true;
+        continue;
+      }
+      if (o != AngleBound::Order::Below) continue;
+      if (rule_ == Rule::Adaptive && skipped(t.v[(c + 1) % 3], t.v[(c + 2) % 3])) continue;
+      q.bad = true;
+      q.corner = undecided ? -2 : c;
+      return q;
+    }
+    if (undecided) {
+      q.why = "an angle could not be compared with kappa (angle_bound.h's last precision)";
+      return q;
+    }
+    q.bad = false;
+    return q;
+  }
+  // Is some angle of t that (QUALITY') would not skip within the engine's measuring slack of
+  // κ (angle_slack_deg)? The engine decides "below κ" on its floating-point angle
+  // (engine-independent statement: a measurement, quality.h's), so a triangle within that slack
+  // of κ may be judged either way by it: such claims are accepted and counted (`within_rounding`).
+  bool near_kappa(const Tri& t) const {
+    if (!kappa_) return false;
+    const double s = angle_slack_deg(t);
+    const AngleBound lo(std::clamp(kappa_->degrees() - s, 0.0, 180.0)), hi(std::clamp(kappa_->degrees() + s, 0.0, 180.0));
+    for (int c = 0; c < 3; ++c) {
+      if (rule_ == Rule::Adaptive && skipped(t.v[(c + 1) % 3], t.v[(c + 2) % 3])) continue;
+      if (angle_vs(t, c, lo) != AngleBound::Order::Below && angle_vs(t, c, hi) != AngleBound::Order::Above) return true;
+    }
+    return false;
+  }
+  void build_triangulation() {
+    if (tri_built_) return;
+    tri_built_ = true;
+    std::vector<std::pair<Index, Index>> segs;
+    segs.reserve(in_.segments.size());
+    for (const Segment& sg : in_.segments) segs.emplace_back(sg.a, sg.b);
+    tri_.build(r_.points, segs, in_.holes);
+  }
+  bool mesh_has(const Index (&v)[3]) {
+    if (mesh_tris_.empty() && !mesh_.triangles.empty()) {
+      for (const auto& t : mesh_.triangles) {
+        std::array<Index, 3> k{t.v[0], t.v[1], t.v[2]};
+        std::sort(k.begin(), k.end());
+        mesh_tris_.insert(k);
+      }
+    }
+    std::array<Index, 3> k{v[0], v[1], v[2]};
+    std::sort(k.begin(), k.end());
+    return mesh_tris_.count(k) > 0;
+  }
+  json tri_json(const Tri& t) const {
+    json j = json::array();
+    for (int k = 0; k < 3; ++k) j.push_back(json{{"id", t.v[k]}, {"x", t.p[k].x}, {"y", t.p[k].y}});
+    return j;
+  }
+
+  // Counts an event whose claim of kind `part` could not be decided (the part is then undecided).
+  static void undecided(Part& part, const std::string& why) {
+    part.undecidable = true;
+    part.extra["undecided_events"] = part.extra.value("undecided_events", 0) + 1;
+    if (!part.extra.contains("not_decided")) part.extra["not_decided"] = why;
+  }
+
+  // Where a circumcenter lies, against what its event says (before it is inserted): a committed
+  // one in the domain, on no committed point and no current subsegment, and for the engines that
+  // yield encroaching nothing (§2.3: a point that encroaches is not committed); a rejected one's
+  // reason true, in the order the refinement loop tests them (engine-independent statement:
+  // encroachment first for the engines that yield, then the hull, a committed point, the domain,
+  // a subsegment).
+  void check_placement(const LoggedEvent& e, std::size_t actual) {
+    using W = ReplayTriangulation::Where;
+    if (!tri_.ok()) {
+      undecided(place_, "the replay's triangulation failed: " + tri_.error());
+      return;
+    }
+    const ReplayTriangulation::Location loc = tri_.locate(e.p);
+    std::string problem;
+    bool open = false;
+    if (e.kind == LoggedKind::Circumcenter) {
+      if (loc.where == W::OutsideHull) {
+        problem = "committed outside the convex hull of the committed points";
+      } else if (loc.where == W::Vertex) {
+        problem = "committed on a committed point";
+      } else if (loc.where == W::ConstrainedEdge) {
+        problem = "committed on a current subsegment";
+      } else if (loc.in_domain < 0) {
+        open = true;
+      } else if (loc.in_domain == 0) {
+        problem = "committed outside the domain";
+      } else if (yields_ && actual > 0) {
+        problem = "committed although it encroaches a current subsegment";
+      }
+    } else if (e.reason != "encroaches") {  // `encroaches`: the rejected_encroaches part
+      if (yields_ && actual > 0) {
+        problem = "it encroaches a current subsegment, which the engines that yield test first: the reason is "
+                  "`encroaches`";
+      } else if (e.reason == "outside-hull") {
+        if (loc.where != W::OutsideHull) problem = "it lies inside the convex hull of the committed points";
+      } else if (e.reason == "precision") {
+        if (loc.where != W::Vertex) problem = "it is no committed point";
+      } else if (e.reason == "outside-domain") {
+        if (loc.where == W::OutsideHull || loc.where == W::Vertex) {
+          problem = loc.where == W::Vertex ? "it is a committed point" : "it lies outside the convex hull";
+        } else if (loc.where == W::ConstrainedEdge) {
+          if (loc.both_in < 0) {
+            open = true;
+          } else if (loc.both_in == 1) {
+            problem = "it lies on a current subsegment inside the domain";
+          }
+        } else if (loc.in_domain < 0) {
+          open = true;
+        } else if (loc.in_domain == 1) {
+          problem = "it lies inside the domain";
+        }
+      } else if (e.reason == "on-segment") {
+        if (loc.where != W::ConstrainedEdge) problem = "it lies on no current subsegment";
+      } else {
+        problem = "unknown reason";
+      }
+    }
+    if (open) undecided(place_, "the domain side of a face could not be learnt");
+    if (!problem.empty()) {
+      place_.add([&] {
+        json w = event_json(e);
+        if (e.kind == LoggedKind::Rejected) w["reason"] = e.reason;
+        w["problem"] = problem;
+        return w;
+      });
+    }
+  }
+
+  // Every claim of a circumcenter event about its triangle, re-derived (the corners are
+  // committed). The checks see the triangulation just before the event.
+  void rederive(const LoggedEvent& e, ReplayedEvent& out) {
+    Tri t;
+    if (!make_tri(e.tri, t)) {
+      circ_.add([&] {
+        json w = event_json(e);
+        w["triangle"] = json::array({e.tri[0], e.tri[1], e.tri[2]});
+        w["problem"] = "its corners are collinear: it has no circumcenter";
+        return w;
+      });
+      return;
+    }
+    (void)out;
+    // The point: the triangle's circumcenter, as constructed (rounded).
+    {
+      const Rational dx = Rational(e.p.x) - t.ox, dy = Rational(e.p.y) - t.oy;
+      const double u = coordinate_slack(t);
+      const Rational d2 = dx * dx + dy * dy;
+      if (d2 > Rational(kConstructionTol) * Rational(kConstructionTol) * t.r2 + Rational(u) * Rational(u)) {
+        circ_.add([&] {
+          json w = event_json(e);
+          w["triangle"] = tri_json(t);
+          w["exact_circumcenter"] = {basic::rational_json(t.ox), basic::rational_json(t.oy)};
+          w["squared_distance_to_it"] = basic::rational_json(d2);
+          w["squared_circumradius"] = basic::rational_json(t.r2);
+          return w;
+        });
+      }
+    }
+    // The measures the log states.
+    {
+      std::string problem;
+      bool open = false;
+      int shortest = 0;
+      for (int k = 1; k < 3; ++k) {
+        if (t.len2[k] < t.len2[shortest]) shortest = k;
+      }
+      const int ks = corner_opposite(t, e.short_a, e.short_b);
+      if (!construction_matches(e.circumradius, t.r2, 2 * coordinate_slack(t))) {
+        problem = "circumradius is not the triangle's";
+      } else if (ks < 0) {
+        problem = "short_edge is not an edge of the triangle";
+      } else if (!lengths_tie(t, ks, shortest)) {
+        problem = "short_edge is not its shortest edge";
+      } else if (const auto a = angle_is(t, ks, e.min_angle_deg); !a) {
+        open = true;
+      } else if (!*a) {
+        problem = "min_angle_deg is not its smallest angle";
+      }
+      if (problem.empty() && e.bad_a != kNoIndex) {
+        const int kb = corner_opposite(t, e.bad_a, e.bad_b);
+        if (kb < 0) {
+          problem = "bad_edge is not an edge of the triangle";
+        } else if (const auto a = angle_is(t, kb, e.bad_angle_deg); !a) {
+          open = true;
+        } else if (!*a) {
+          problem = "bad_angle_deg is not the angle opposite bad_edge";
+        }
+      }
+      if (open) undecided(meas_, "an angle could not be compared with the logged degrees");
+      if (!problem.empty()) {
+        meas_.add([&] {
+          json w = event_json(e);
+          w["triangle"] = tri_json(t);
+          w["problem"] = problem;
+          w["logged"] = json{{"circumradius", e.circumradius},
+                             {"short_edge", {e.short_a, e.short_b}},
+                             {"min_angle_deg", e.min_angle_deg}};
+          if (e.bad_a != kNoIndex) w["logged"]["bad_edge"] = {e.bad_a, e.bad_b};
+          w["squared_circumradius"] = basic::rational_json(t.r2);
+          return w;
+        });
+      }
+    }
+    // In the mesh at this step: constrained Delaunay (Delaunay, for the engines that yield, as
+    // conformality_first makes sure) and inside the domain.
+    if (!tri_.ok()) {
+      undecided(pres_, "the replay's triangulation failed: " + tri_.error());
+    } else {
+      const ReplayTriangulation::Present pr = tri_.present(e.tri[0], e.tri[1], e.tri[2]);
+      using P = ReplayTriangulation::Presence;
+      std::string problem;
+      if (pr.presence == P::Undecided) {
+        undecided(pres_, pr.why);
+      } else if (pr.presence == P::Absent) {
+        problem = "not a triangle of the mesh at this step: " + pr.why;
+      } else if (pr.in_domain < 0) {
+        undecided(pres_, "the domain side of a face could not be learnt");
+      } else if (pr.in_domain == 0) {
+        problem = "a triangle outside the domain, which is not refined";
+      } else if (pr.presence == P::Tie) {
+        pres_.extra["cocircular_ties"] = pres_.extra.value("cocircular_ties", 0) + 1;
+      }
+      if (!problem.empty()) {
+        pres_.add([&] {
+          json w = event_json(e);
+          w["triangle"] = tri_json(t);
+          w["problem"] = problem;
+          return w;
+        });
+      }
+    }
+    // Its quality test fails, at the angle the log names.
+    const Quality q = assess(t);
+    if (!q.bad) {
+      undecided(qual_, q.why);
+    } else if (!*q.bad && rule_ != Rule::Chew && near_kappa(t)) {
+      qual_.extra["within_rounding"] = qual_.extra.value("within_rounding", 0) + 1;
+    } else if (!*q.bad) {
+      qual_.add([&] {
+        json w = event_json(e);
+        w["triangle"] = tri_json(t);
+        w["problem"] = "the triangle passes the run's quality test";
+        return w;
+      });
+    } else if (q.corner >= 0) {
+      const Index ea = e.bad_a != kNoIndex ? e.bad_a : e.short_a, eb = e.bad_a != kNoIndex ? e.bad_b : e.short_b;
+      const int k = corner_opposite(t, ea, eb);
+      if (k < 0 || !lengths_tie(t, k, q.corner)) {
+        qual_.add([&] {
+          json w = event_json(e);
+          w["triangle"] = tri_json(t);
+          w["problem"] = rule_ == Rule::Adaptive ? "the log names another angle than the smallest one (QUALITY') does not skip"
+                                                 : "the log names another angle than the smallest";
+          w["attacked_edge"] = {t.v[(q.corner + 1) % 3], t.v[(q.corner + 2) % 3]};
+          return w;
+        });
+      }
+    }
+  }
+
+  // After the last event of a run that ended ok: nothing the log omits was required.
+  void final_state() {
+    Part& f = fstate_;
+    std::string skip;
+    if (!r_.complete) {
+      skip = log_.truncated ? "the log was cut by its size budget" : "the replay stopped early";
+    } else if (opt_.run_status.empty()) {
+      skip = "the run's status is not known (no run.json beside the log)";
+    } else if (opt_.run_status != "ok") {
+      skip = "the run ended " + opt_.run_status + ", not ok: refinement was not finished";
+    }
+    if (!skip.empty()) {
+      f.extra["not_checked"] = skip;
+      return;
+    }
+    build_triangulation();
+    if (!tri_.ok()) {
+      undecided(f, "the replay's triangulation failed: " + tri_.error());
+      return;
+    }
+    std::size_t faces = 0, open = 0, tied_bad = 0, left_after_rejection = 0;
+    std::string why;
+    tri_.for_each_domain_face([&](const Index (&v)[3], bool tied) {
+      ++faces;
+      Tri t;
+      if (!make_tri(v, t)) return;
+      const Quality q = assess(t);
+      if (!q.bad) {
+        ++open;
+        if (why.empty()) why = q.why;
+        return;
+      }
+      if (!*q.bad) return;
+      if (q.corner >= 0 && near_kappa(t)) {
+        f.extra["within_rounding"] = f.extra.value("within_rounding", 0) + 1;
+        return;
+      }
+      // A triangle whose circumcenter was last rejected for another reason than encroachment
+      // (outside the hull or the domain, on a segment) is not attempted again: the refinement
+      // loop drops it (only a yield makes it reconsider the triangle, §2.3 Figure 4(l)), so it
+      // may stay bad; counted, not a defect. After a rejection for encroachment it is attempted
+      // again while it exists: still present and bad, an event is missing.
+      {
+        std::array<Index, 3> k{v[0], v[1], v[2]};
+        std::sort(k.begin(), k.end());
+        const auto it = last_attempt_.find(k);
+        if (it != last_attempt_.end() && it->second != "encroaches" && it->second != "committed") {
+          ++left_after_rejection;
+          return;
+        }
+      }
+      // At a cocircular tie the run's triangulation may be another one: the mesh's triangles say.
+      if (tied && !mesh_has(v)) {
+        ++tied_bad;
+        return;
+      }
+      f.add([&] {
+        json w{{"problem", "a triangle of the domain is bad after the last event"}, {"triangle", tri_json(t)}};
+        return w;
+      });
+    });
+    if (open > 0) undecided(f, why);
+    f.extra["faces"] = faces;
+    if (tied_bad > 0) f.extra["bad_tied_faces_not_in_the_mesh"] = tied_bad;
+    f.extra["bad_faces_left_after_a_rejection"] = left_after_rejection;
+    if (yields_) {
+      for (std::uint64_t key : encroached_) {
+        const Sub& s = subs_.at(key);
+        f.add([&] {
+          return json{{"problem", "a current subsegment is encroached after the last event"}, {"subsegment", {s.a, s.b}}};
+        });
+      }
+    } else if (opt_.engine == "miller") {
+      // (CONFORMALITY') splits for visible encroachers only: in the constrained Delaunay
+      // triangulation those are the apices beside the subsegment (§6.2).
+      tri_.for_each_constrained_edge([&](Index a, Index b, Index x, Index y) {
+        for (Index v : {x, y}) {
+          if (v == kNoIndex || !encroaches(r_.points[a], r_.points[b], r_.points[v])) continue;
+          f.add([&] {
+            return json{{"problem", "a current subsegment is encroached by a visible point after the last event"},
+                        {"subsegment", {a, b}},
+                        {"by", v}};
+          });
+        }
+      });
+    } else if (opt_.engine == "chew") {
+      f.extra["encroachment"] = "not checked: chew has no encroachment rule";
+    }
+  }
+
   json event_json(const LoggedEvent& e) const {
     json j{{"step", e.step}, {"line", e.line}, {"kind", to_string(e.kind)}, {"x", e.p.x}, {"y", e.p.y}};
     if (e.id != kNoIndex) j["id"] = e.id;
@@ -269,7 +833,39 @@ class Replayer {
   const TriMesh& mesh_;
   const EventLog& log_;
   const Options& opt_;
+  Rule rule_;
+  std::optional<AngleBound> kappa_;  // κ (Ruppert) or κ̂ (adaptive) of the run, when known
   EventReplay r_;
+  // Issue #22 req 1: the replay's triangulation of the committed points with the current
+  // subsegments as constraints (built when the input section ends).
+  ReplayTriangulation tri_;
+  bool tri_built_ = false;
+  std::vector<std::pair<Index, Index>> imag_segs_;  // §6.1's imaginary input segments, by index
+  std::vector<int> vertex_imag_;                    // per committed id: a split point's imaginary segment
+  std::set<std::array<Index, 3>> mesh_tris_;        // the mesh's triangles, sorted corners (final state)
+  // Per triangle attempted (sorted corners): the last attempt's outcome ("committed" or the
+  // rejection's reason), for the final state.
+  std::map<std::array<Index, 3>, std::string> last_attempt_;
+  // The engines that yield (DelaunayEncroachment: ruppert*, adaptive, adaptive-shells): every
+  // committed point encroaching a current subsegment makes (CONFORMALITY) run first.
+  bool yields_ = false;
+  Part circ_{"circumcenter", "each circumcenter (committed or rejected) is its triangle's exact circumcenter, as "
+                             "constructed (within 1e-9 of the circumradius, and 4 ulps)"};
+  Part meas_{"measures", "each circumcenter's circumradius (within 1e-9, relative), short_edge (a shortest edge), "
+                         "min_angle_deg (the angle opposite it) and bad_edge / bad_angle_deg (within 1e-9 degrees) "
+                         "are its triangle's"};
+  Part pres_{"present", "each circumcenter's triangle is a triangle of the mesh at that step: constrained Delaunay "
+                        "with respect to the committed points and the current subsegments (a face of the replay's "
+                        "CGAL triangulation, or one of a cocircular tie), inside the domain"};
+  Part qual_{"quality", "each circumcenter's triangle fails the run's quality test at that step (an angle below kappa; "
+                        "(QUALITY') with its skip condition; a size bound; Chew's R > h), at the angle the log names"};
+  Part first_{"conformality_first", "no circumcenter is attempted while a current subsegment is encroached by a "
+                                    "committed point (the engines that yield: (CONFORMALITY) runs first, §2.3)"};
+  Part place_{"placement", "each committed circumcenter lies in the domain, on no committed point or current "
+                           "subsegment (for the engines that yield: encroaching nothing); each rejection's reason is "
+                           "true at that moment"};
+  Part fstate_{"final_state", "after the last event of a run that ended ok, no triangle of the domain is bad under the "
+                              "run's rule and no current subsegment is encroached (miller: by a visible point)"};
   std::size_t off_centers_ = 0;  // committed so far
   bool tracking_tried_ = false;
   bool tracking_ = false;  // encroached_ is kept (every input point committed)
@@ -333,6 +929,7 @@ EventReplay Replayer::run() {
     if (e.kind != LoggedKind::Input && !tracking_tried_) {
       tracking_tried_ = true;
       start_tracking();
+      build_triangulation();
     }
     std::optional<std::pair<Index, Index>> split_of;  // a split's subsegment
     if (e.kind != LoggedKind::Input) {  // the input section was checked above
@@ -475,11 +1072,27 @@ EventReplay Replayer::run() {
             });
           }
         }
+        // §6.1: an off-center split of an imaginary input segment splits it in the imaginary
+        // input too (the log's `imaginary`), as a Chapter IV augmenting point splits the input
+        // the loop refines; a midpoint split leaves its pieces on the segment, "finished".
+        const Sub old = it->second;
+        vertex_imag_.resize(std::max<std::size_t>(vertex_imag_.size(), static_cast<std::size_t>(e.id) + 1), -1);
+        vertex_imag_[e.id] = old.imag;
+        bool child_imaginary = false;
+        int left_imag = old.imag, right_imag = old.imag;
+        if ((e.imaginary && old.imaginary) || e.kind == LoggedKind::Augment) {
+          child_imaginary = true;
+          left_imag = static_cast<int>(imag_segs_.size());
+          imag_segs_.emplace_back(e.sub_a, e.id);
+          right_imag = static_cast<int>(imag_segs_.size());
+          imag_segs_.emplace_back(e.id, e.sub_b);
+        }
         encroached_.erase(it->first);
         remove_sub(it->first);
-        add_sub(e.sub_a, e.id, e.input_segment, a, e.p);
-        add_sub(e.id, e.sub_b, e.input_segment, e.p, b);
+        add_sub(e.sub_a, e.id, e.input_segment, a, e.p, child_imaginary, left_imag);
+        add_sub(e.id, e.sub_b, e.input_segment, e.p, b, child_imaginary, right_imag);
         split_of = std::make_pair(e.sub_a, e.sub_b);
+        if (tri_built_) tri_.split(e.sub_a, e.sub_b, e.id, e.p);
       }
     }
     if (e.kind == LoggedKind::Circumcenter || e.kind == LoggedKind::Rejected) {
@@ -489,7 +1102,22 @@ EventReplay Replayer::run() {
         out.delaunay = circumcircle_empty(e.tri);
       }
       if (tracking_) out.some_encroached = !encroached_.empty();
+      if (yields_ && tracking_ && !encroached_.empty()) {
+        first_.add([&] {
+          json w = event_json(e);
+          const Sub& s = subs_.at(*encroached_.begin());
+          w["encroached_subsegment"] = json::array({s.a, s.b});
+          return w;
+        });
+      }
       const std::vector<std::uint64_t> actual = encroached_by(e.p);
+      if (tri_built_) check_placement(e, actual.size());
+      if (std::all_of(std::begin(e.tri), std::end(e.tri), [&](Index v) { return v < r_.points.size(); })) {
+        rederive(e, out);
+        std::array<Index, 3> k{e.tri[0], e.tri[1], e.tri[2]};
+        std::sort(k.begin(), k.end());
+        last_attempt_[k] = e.kind == LoggedKind::Circumcenter ? std::string("committed") : e.reason;
+      }
       out.encroaches = actual.size();
       std::vector<std::uint64_t> listed;
       for (const auto& [a, b] : e.encroached) listed.push_back(edge_key(a, b));
@@ -524,6 +1152,8 @@ EventReplay Replayer::run() {
       r_.radius.push_back(is_split(e.kind) ? e.radius : 0.0);
       r_.event.push_back(i);
       point_tree_.insert({BPoint(e.p.x, e.p.y), e.id});
+      vertex_imag_.resize(r_.points.size(), -1);
+      if (e.kind == LoggedKind::Circumcenter && tri_built_) tri_.insert(e.id, e.p);
       if (tracking_) {
         if (split_of) {  // the two new pieces, now that their endpoints are committed
           track_new_sub(split_of->first, e.id);
@@ -550,8 +1180,10 @@ EventReplay Replayer::run() {
     }
   }
   rej.extra["encroached_not_listed"] = not_listed;
+  final_state();
 
-  std::vector<Part*> parts{&ids, &near, &near_d, &sub, &rad, &enc_by, &yield, &tri, &rej, &com, &fin};
+  std::vector<Part*> parts{&ids,  &near,   &near_d, &sub,   &rad,   &enc_by, &yield,  &tri,    &rej,
+                           &com,  &fin,    &circ_,  &meas_, &pres_, &qual_,  &first_, &place_, &fstate_};
   CheckResult& c = r_.check;
   c.name = "event-replay";
   c.what = "the event log, replayed with the verifier's own exact structures, makes only true claims and ends in the "

@@ -1,0 +1,384 @@
+// Issue #22 req 1: the replay re-derives every event (verify/events/event_replay.cpp). Real
+// engine logs (the engines make them here; the replay is drlab_verify's alone) replay without a
+// false claim up to their final state; the same logs with one claim made false -- a fake
+// circumcenter, a triangle that is not in the mesh, a tampered short_edge, circumradius,
+// min_angle_deg, triangle or reason, a split of an unencroached subsegment, a reordered pair of
+// events, a log that stops before the run finished -- each FAIL the replay, in the part that
+// re-derives that claim.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/engines/domain.h"
+#include "engine/engines/engine.h"
+#include "engine/engines/registry.h"
+#include "verify/events/event_log.h"
+#include "verify/events/event_replay.h"
+#include "verify/verify.h"
+
+namespace {
+
+using drlab::Index;
+using drlab::Point2;
+using drlab::Pslg;
+using drlab::TriMesh;
+using drlab::verify::CheckResult;
+using drlab::verify::EventLog;
+using drlab::verify::Options;
+using nlohmann::json;
+
+// A 4 x 4 square with a slit inside and a square hole: segments inside the domain, a hole's
+// boundary, corners of 90 degrees.
+Pslg slit_square() {
+  Pslg g;
+  g.points = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {3, 1}, {2.5, 2.5}, {3.2, 2.5}, {3.2, 3.2}, {2.5, 3.2}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}, {4, 5, 0}, {6, 7, 0}, {7, 8, 0}, {8, 9, 0}, {9, 6, 0}};
+  g.holes = {{2.85, 2.85}};
+  g.first_index = 0;
+  return g;
+}
+
+// A real run and its log, as lines of JSON (to tamper with) and the mesh it ended with.
+struct RealRun {
+  Pslg meshed;
+  TriMesh mesh;
+  std::vector<json> lines;
+  std::string engine, status;
+  double angle = 0, h = 0;
+};
+
+RealRun real_run(const Pslg& input, drlab::engines::EngineId id, const std::string& name, double angle,
+                 std::uint64_t max_steiner = 100000) {
+  drlab::engines::EngineOptions o;
+  o.engine = id;
+  o.min_angle_deg = angle;
+  o.max_steiner = max_steiner;
+  std::ostringstream events;
+  o.events = &events;
+  RealRun r;
+  r.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
+  const drlab::engines::EngineRun run = drlab::engines::run_engine(input, o);
+  r.mesh = run.mesh;
+  r.status = std::string(drlab::to_string(run.status));
+  if (run.report.contains("h") && run.report.at("h").is_number()) r.h = run.report.at("h").get<double>();
+  r.engine = name;
+  r.angle = angle;
+  std::istringstream in(events.str());
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) r.lines.push_back(json::parse(line));
+  }
+  return r;
+}
+
+// The replay of the run's lines, with the options drlab verify reads from its run.json.
+drlab::verify::EventReplay replay(const RealRun& r) {
+  std::string text;
+  for (const json& j : r.lines) text += j.dump() + "\n";
+  static EventLog log;
+  log = drlab::verify::parse_event_log(text, "engine.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = r.engine;
+  if (r.engine.rfind("ruppert", 0) == 0) {
+    o.kappa_deg = r.angle;
+  } else if (r.engine != "chew") {
+    o.kappa_hat_deg = r.angle;
+  }
+  o.chew_h = r.h;
+  o.run_status = r.status;
+  return drlab::verify::replay_event_log(r.meshed, r.mesh, log, o);
+}
+
+drlab::verify::Json part(const CheckResult& c, const std::string& name) {
+  for (const auto& p : c.details.at("parts")) {
+    if (p.at("part") == name) return p;
+  }
+  throw std::runtime_error("no part " + name);
+}
+bool part_failed(const CheckResult& c, const std::string& name) { return !part(c, name).at("passed").get<bool>(); }
+std::vector<std::string> failed_parts(const CheckResult& c) {
+  std::vector<std::string> out;
+  for (const auto& p : c.details.at("parts")) {
+    if (!p.at("passed").get<bool>()) out.push_back(p.at("part").get<std::string>());
+  }
+  return out;
+}
+std::string dump_failed(const CheckResult& c) {
+  std::string s;
+  for (const auto& p : c.details.at("parts")) {
+    if (!p.at("passed").get<bool>()) s += p.dump() + "\n";
+  }
+  return s;
+}
+
+// The first event line of `kind` (and, for rejected ones, `reason`) at or after `from`.
+std::size_t find_event(const RealRun& r, const std::string& kind, const std::string& reason = "", std::size_t from = 0) {
+  for (std::size_t i = from; i < r.lines.size(); ++i) {
+    if (r.lines[i].value("kind", "") != kind) continue;
+    if (!reason.empty() && r.lines[i].value("reason", "") != reason) continue;
+    return i;
+  }
+  return r.lines.size();
+}
+
+RealRun adaptive_run() {
+  static const RealRun r = real_run(slit_square(), drlab::engines::EngineId::Adaptive, "adaptive", 26.45);
+  return r;
+}
+
+// ---- the untampered logs ---------------------------------------------------------------------
+
+TEST(EventReplayRederive, EveryLoggingEngineReplaysWithoutAFalseClaimToItsFinalState) {
+  using drlab::engines::EngineId;
+  struct E {
+    EngineId id;
+    const char* name;
+    double angle;
+  };
+  const E engines[] = {{EngineId::Ruppert, "ruppert", 20.7},         {EngineId::RuppertShells, "ruppert-shells", 20.7},
+                       {EngineId::Adaptive, "adaptive", 26.45},      {EngineId::AdaptiveShells, "adaptive-shells", 26.45},
+                       {EngineId::Miller, "miller", 26.45},          {EngineId::Chew, "chew", 20.7}};
+  for (const E& e : engines) {
+    const RealRun r = real_run(slit_square(), e.id, e.name, e.angle);
+    ASSERT_EQ(r.status, "ok") << e.name;
+    const drlab::verify::EventReplay rep = replay(r);
+    EXPECT_TRUE(rep.check.passed) << e.name << ": " << rep.check.summary << "\n" << dump_failed(rep.check);
+    EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Holds) << e.name;
+    // The final state was checked, over the domain's triangles.
+    const drlab::verify::Json fs = part(rep.check, "final_state");
+    EXPECT_FALSE(fs.contains("not_checked")) << e.name << ": " << fs.dump();
+    EXPECT_GT(fs.value("faces", 0), 0) << e.name;
+    // Circumcenters were re-derived (every engine here commits some).
+    EXPECT_GT(std::count_if(r.lines.begin(), r.lines.end(), [](const json& j) { return j.value("kind", "") == "circumcenter"; }),
+              0)
+        << e.name;
+  }
+}
+
+TEST(EventReplayRederive, TheFinalStateIsNotCheckedForARunThatDidNotEndOk) {
+  const RealRun r = real_run(slit_square(), drlab::engines::EngineId::Adaptive, "adaptive", 26.45, 2);
+  ASSERT_EQ(r.status, "budget-exhausted");
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_TRUE(rep.check.passed) << dump_failed(rep.check);
+  EXPECT_TRUE(part(rep.check, "final_state").contains("not_checked"));
+}
+
+// ---- one false claim each ----------------------------------------------------------------------
+
+TEST(EventReplayRederive, AFakeCircumcenterFails) {
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "rejected", "encroaches");
+  ASSERT_LT(i, r.lines.size());
+  // Moved by a tenth of the circumradius, toward... anywhere: no longer the triangle's circumcenter.
+  r.lines[i]["x"] = r.lines[i]["x"].get<double>() + 0.1 * r.lines[i]["circumradius"].get<double>();
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_failed(rep.check, "circumcenter")) << dump_failed(rep.check);
+}
+
+TEST(EventReplayRederive, ACircumcenterOfATriangleNotInTheMeshFails) {
+  RealRun r = adaptive_run();
+  // A committed circumcenter whose triangle is replaced by another of committed corners that is
+  // not a triangle of the mesh then: two of its corners and an input corner far from them.
+  const std::size_t i = find_event(r, "circumcenter");
+  ASSERT_LT(i, r.lines.size());
+  json t = r.lines[i]["triangle"];
+  for (Index far : {0u, 1u, 2u, 3u}) {
+    if (far != t[0] && far != t[1] && far != t[2]) {
+      t[2] = far;
+      break;
+    }
+  }
+  r.lines[i]["triangle"] = t;
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_failed(rep.check, "present")) << dump_failed(rep.check);
+  // (and its point is not that triangle's circumcenter either)
+  EXPECT_TRUE(part_failed(rep.check, "circumcenter"));
+}
+
+TEST(EventReplayRederive, TamperedShortEdgeCircumradiusAndMinAngleFailTheMeasures) {
+  const RealRun base = adaptive_run();
+  const std::size_t i = find_event(base, "circumcenter");
+  ASSERT_LT(i, base.lines.size());
+  {
+    RealRun r = base;  // short_edge: another edge of the triangle (a longer one)
+    const json t = r.lines[i]["triangle"];
+    const json se = r.lines[i]["short_edge"];
+    for (int k = 0; k < 3; ++k) {
+      const json e = json::array({t[k], t[(k + 1) % 3]});
+      const bool same = (e[0] == se[0] && e[1] == se[1]) || (e[0] == se[1] && e[1] == se[0]);
+      if (!same) {
+        r.lines[i]["short_edge"] = e;
+        break;
+      }
+    }
+    const drlab::verify::EventReplay rep = replay(r);
+    EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+    // ... and the angle it names as attacked is then not the smallest (QUALITY') attacks.
+    EXPECT_EQ(failed_parts(rep.check), (std::vector<std::string>{"measures", "quality"})) << dump_failed(rep.check);
+  }
+  {
+    RealRun r = base;
+    r.lines[i]["circumradius"] = r.lines[i]["circumradius"].get<double>() * 1.001;
+    const drlab::verify::EventReplay rep = replay(r);
+    EXPECT_EQ(failed_parts(rep.check), std::vector<std::string>{"measures"}) << dump_failed(rep.check);
+  }
+  {
+    RealRun r = base;
+    r.lines[i]["min_angle_deg"] = r.lines[i]["min_angle_deg"].get<double>() + 0.01;
+    const drlab::verify::EventReplay rep = replay(r);
+    EXPECT_EQ(failed_parts(rep.check), std::vector<std::string>{"measures"}) << dump_failed(rep.check);
+  }
+}
+
+TEST(EventReplayRederive, ATamperedReasonFailsThePlacement) {
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "rejected", "encroaches");
+  ASSERT_LT(i, r.lines.size());
+  r.lines[i]["reason"] = "outside-domain";  // the rejection is no longer checked as an encroachment
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_failed(rep.check, "placement")) << dump_failed(rep.check);
+}
+
+TEST(EventReplayRederive, ASplitOfAnUnencroachedSubsegmentFails) {
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "midpoint");
+  ASSERT_LT(i, r.lines.size());
+  // The split claims a committed point encroached it that lies outside its diametral disc: an
+  // input corner that is not an endpoint of the subsegment and not in its disc.
+  json& e = r.lines[i];
+  const Index a = e["subsegment"][0], b = e["subsegment"][1];
+  const Point2 pa = r.mesh.points[a], pb = r.mesh.points[b];
+  Index outside = drlab::kNoIndex;
+  for (Index v = 0; v < 4; ++v) {
+    const Point2 q = r.mesh.points[v];
+    if (v != a && v != b && (pa.x - q.x) * (pb.x - q.x) + (pa.y - q.y) * (pb.y - q.y) > 0) outside = v;
+  }
+  ASSERT_NE(outside, drlab::kNoIndex);
+  e["cause"] = "encroached";
+  e["encroached_by"] = outside;
+  e.erase("yield_to_step");
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_EQ(failed_parts(rep.check), std::vector<std::string>{"encroached_by"}) << dump_failed(rep.check);
+}
+
+// Swaps events i and i + 1 (both in the log), renumbering steps and -- when both are committed
+// -- ids everywhere after them, in the mesh too, so that only the order is false.
+void swap_events(RealRun& r, std::size_t i) {
+  json& x = r.lines[i];
+  json& y = r.lines[i + 1];
+  const std::uint64_t sx = x["step"], sy = y["step"];
+  const bool ids = x.contains("id") && y.contains("id");
+  const Index ix = ids ? x["id"].get<Index>() : 0, iy = ids ? y["id"].get<Index>() : 0;
+  std::swap(x, y);
+  r.lines[i]["step"] = sx;
+  r.lines[i + 1]["step"] = sy;
+  const auto relabel = [&](json& v) {
+    if (!ids || !v.is_number_unsigned()) return;
+    const Index u = v.get<Index>();
+    if (u == ix) v = iy;
+    else if (u == iy) v = ix;
+  };
+  for (std::size_t k = i; k < r.lines.size(); ++k) {
+    json& e = r.lines[k];
+    for (const char* f : {"id", "nearest", "encroached_by"}) {
+      if (e.contains(f)) relabel(e[f]);
+    }
+    for (const char* f : {"subsegment", "triangle", "short_edge", "bad_edge"}) {
+      if (e.contains(f)) {
+        for (json& v : e[f]) relabel(v);
+      }
+    }
+    if (e.contains("encroached")) {
+      for (json& s : e["encroached"]) {
+        for (json& v : s) relabel(v);
+      }
+    }
+    if (e.contains("yield_to_step")) {
+      const std::uint64_t s = e["yield_to_step"];
+      if (s == sx) e["yield_to_step"] = sy;
+      else if (s == sy) e["yield_to_step"] = sx;
+    }
+  }
+  if (ids) {
+    std::swap(r.mesh.points[ix], r.mesh.points[iy]);
+    for (auto& t : r.mesh.triangles) {
+      for (Index& v : t.v) {
+        if (v == ix) v = iy;
+        else if (v == iy) v = ix;
+      }
+    }
+  }
+}
+
+TEST(EventReplayRederive, AReorderedPairOfEventsFails) {
+  RealRun r = adaptive_run();
+  // A split of a subsegment a committed point encroached, followed by a circumcenter attempt
+  // whose triangle does not have the split point as a corner: swapped, the circumcenter is
+  // attempted while a subsegment is encroached, which (CONFORMALITY)'s precedence forbids.
+  std::size_t i = r.lines.size();
+  for (std::size_t k = 0; k + 1 < r.lines.size(); ++k) {
+    const json& s = r.lines[k];
+    const json& c = r.lines[k + 1];
+    if (s.value("cause", "") != "encroached") continue;
+    const std::string kind = c.value("kind", "");
+    if (kind != "circumcenter" && kind != "rejected") continue;
+    const json t = c["triangle"];
+    if (t[0] == s["id"] || t[1] == s["id"] || t[2] == s["id"]) continue;
+    i = k;
+    break;
+  }
+  ASSERT_LT(i, r.lines.size()) << "the log has no such pair";
+  swap_events(r, i);
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_failed(rep.check, "conformality_first")) << dump_failed(rep.check);
+}
+
+TEST(EventReplayRederive, AnUnswappedRenumberingChangesNothing) {
+  // The swap helper itself keeps a log true when the two events commute: swapping twice.
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "circumcenter");
+  swap_events(r, i);
+  swap_events(r, i);
+  EXPECT_TRUE(replay(r).check.passed);
+}
+
+TEST(EventReplayRederive, ALogThatStopsBeforeTheRunFinishedFailsTheFinalState) {
+  // The run's log cut before its last circumcenter, the mesh the points committed until then,
+  // and the run said ok: the triangle that circumcenter attacked is still bad.
+  RealRun r = adaptive_run();
+  std::size_t last = r.lines.size();
+  for (std::size_t k = 0; k < r.lines.size(); ++k) {
+    if (r.lines[k].value("kind", "") == "circumcenter") last = k;
+  }
+  ASSERT_LT(last, r.lines.size());
+  r.lines.resize(last);
+  std::size_t committed = 0;
+  for (const json& j : r.lines) committed += j.contains("id");
+  r.mesh.points.resize(committed);
+  r.mesh.triangles.clear();
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_EQ(failed_parts(rep.check), std::vector<std::string>{"final_state"}) << dump_failed(rep.check);
+}
+
+TEST(EventReplayRederive, ACircumcenterOfAGoodTriangleFailsTheQualityTest) {
+  // The same real log replayed at a smaller kappa-hat than the run's: the triangles it attacked
+  // with angles between the two are good under the stated rule.
+  RealRun r = adaptive_run();
+  r.angle = 5;
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_failed(rep.check, "quality")) << dump_failed(rep.check);
+}
+
+}  // namespace
