@@ -19,6 +19,7 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 struct VInfo {
   Index id = kNoIndex;
+  bool split = false;  // a split point: its only constrained edges are its two pieces
 };
 // d: 0 in Ω, 1 outside, -1 not known yet (a face an insertion made), -2 being searched.
 struct FInfo {
@@ -28,8 +29,9 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<VInfo, K>;
 using Fbb = CGAL::Triangulation_face_base_with_info_2<FInfo, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-// Exact_predicates_tag: constraints that cross are an exception, never a constructed point.
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+// Constraints that cross are an exception (No_constraint_intersection_requiring_constructions_tag),
+// never a constructed point: the replay then says it cannot decide.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
 using FH = Cdt::Face_handle;
 using VH = Cdt::Vertex_handle;
 
@@ -111,6 +113,69 @@ struct ReplayTriangulation::Impl {
     if (f->vertex(Cdt::ccw(i)) != x) std::swap(left, right);
     if (!cdt.is_infinite(left) && left->info().d < 0 && l >= 0) left->info().d = static_cast<signed char>(l);
     if (!cdt.is_infinite(right) && right->info().d < 0 && r >= 0) right->info().d = static_cast<signed char>(r);
+  }
+
+  // Slivers of rounding: a face (x, v, y) whose two edges at the split point v are its pieces
+  // (constrained, on one input segment) and whose third edge xy is not. v lies on the segment
+  // xy up to a rounding, so the face has all but no area, and the engine's triangulation, which
+  // splits edges where it splits segments, never has it: xy is flipped away (v and the apex
+  // across xy lie on opposite sides of xy, x and y on opposite sides of the line from v to that
+  // apex, so the flip is valid); both new faces lie on the apex's side and take its flag.
+  void remove_slivers(VH v) {
+    for (int round = 0; round < 16; ++round) {
+      bool flipped = false;
+      auto fc = cdt.incident_faces(v), done = fc;
+      do {
+        if (cdt.is_infinite(fc)) continue;
+        const int k = fc->index(v);
+        if (!fc->is_constrained(Cdt::ccw(k)) || !fc->is_constrained(Cdt::cw(k)) || fc->is_constrained(k)) continue;
+        const FH h = fc->neighbor(k);
+        if (cdt.is_infinite(h)) continue;
+        const VH z = h->vertex(h->index(fc)), x = fc->vertex(Cdt::ccw(k)), y = fc->vertex(Cdt::cw(k));
+        if (exact::orient(pt(v), pt(z), pt(x)) * exact::orient(pt(v), pt(z), pt(y)) >= 0) continue;
+        const int d = resolve(h);
+        FH f = fc;
+        cdt.flip(f, k);
+        auto gc = cdt.incident_faces(v), gdone = gc;
+        do {
+          if (!cdt.is_infinite(gc) && gc->has_vertex(z)) gc->info().d = static_cast<signed char>(d);
+        } while (++gc != gdone);
+        flipped = true;
+        break;
+      } while (++fc != done);
+      if (!flipped) return;
+    }
+  }
+
+  // Lawson's flips about v (exact incircle): every unconstrained edge opposite v made locally
+  // Delaunay, as an insertion restores the constrained Delaunay property; the flips above (the
+  // edge ab, slivers), which are topological, are followed by these. Every flip keeps v a corner
+  // of both new faces, so the split chain is never touched; both faces of a flipped edge lie in
+  // one region and keep its flag.
+  void lawson(VH v) {
+    std::vector<FH> stack;
+    auto fc = cdt.incident_faces(v), done = fc;
+    do {
+      stack.push_back(fc);
+    } while (++fc != done);
+    for (std::size_t guard = 0; !stack.empty() && guard < (1u << 22); ++guard) {
+      FH f = stack.back();
+      stack.pop_back();
+      if (cdt.is_infinite(f) || !f->has_vertex(v)) continue;
+      const int k = f->index(v);
+      if (f->is_constrained(k)) continue;
+      const FH h = f->neighbor(k);
+      if (cdt.is_infinite(h)) continue;
+      const Point2 a = pt(f->vertex(0)), b = pt(f->vertex(1)), c = pt(f->vertex(2));
+      const Point2 w = pt(h->vertex(h->index(f)));
+      if (exact::incircle(a, b, c, w) <= 0) continue;
+      const signed char d = f->info().d >= 0 ? f->info().d : h->info().d;
+      cdt.flip(f, k);
+      f->info().d = d;
+      h->info().d = d;
+      stack.push_back(f);
+      stack.push_back(h);
+    }
   }
 
   bool fail(const std::string& why) {
@@ -228,7 +293,16 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
     FH f;
     int i = 0;
     if (!m.cdt.is_edge(va, vb, f, i) || !f->is_constrained(i)) {
-      return m.fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " is not a constrained edge");
+      // Say why: a committed point on it (the constraint was split there), or not.
+      std::string on;
+      for (auto w = m.cdt.finite_vertices_begin(); w != m.cdt.finite_vertices_end() && on.empty(); ++w) {
+        const Point2 q = m.pt(w), pa = m.pt(va), pb = m.pt(vb);
+        if (w->info().id == a || w->info().id == b || exact::orient(pa, pb, q) != 0) continue;
+        if (exact::dot_sign(pa, pb, pa, q) > 0 && exact::dot_sign(pb, pa, pb, q) > 0) on = std::to_string(w->info().id);
+      }
+      return m.fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " is not a constrained edge" +
+                    (on.empty() ? std::string(" (is_edge " + std::to_string(m.cdt.is_edge(va, vb, f, i)) + ")")
+                                : " (committed point " + on + " lies on it exactly)"));
     }
     FH left = f, right = f->neighbor(i);
     if (f->vertex(Cdt::ccw(i)) != va) std::swap(left, right);
@@ -237,8 +311,11 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
     // (Constrained_Delaunay_triangulation_2::remove_constrained_edge): those would flip faces of
     // the two sides of ab into each other, and a flipped face keeps its flag. The new point, next
     // to ab, then removes ab by its own flips (all of them faces of its star).
-    f->set_constraint(i, false);
-    right->set_constraint(right->index(f), false);
+    {
+      const FH g = f->neighbor(i);
+      f->set_constraint(i, false);
+      g->set_constraint(g->index(f), false);
+    }
     Cdt::Locate_type lt;
     int li = 0;
     const FH at = m.cdt.locate(K::Point_2(p.x, p.y), lt, li, left);
@@ -246,6 +323,20 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
     if (v->info().id != kNoIndex) return m.fail("point " + std::to_string(id) + " coincides with point " + std::to_string(v->info().id));
     v->info().id = id;
     m.vh.push_back(v);
+    // A split point a rounding off the line ab may leave ab an edge (its circumcircle test
+    // against p not strictly inside): a sliver a, p, b that the engine's triangulation, which
+    // splits the edge ab at p, never has. It is flipped away (p and the apex across ab lie on
+    // opposite sides of ab, and a, b on opposite sides of p's line to it: the flip is valid).
+    {
+      FH g;
+      int j = 0;
+      if (m.cdt.is_edge(va, vb, g, j) && !m.cdt.is_infinite(g) && !m.cdt.is_infinite(g->neighbor(j))) {
+        const FH h = g->neighbor(j);
+        const VH x = g->vertex(j), y = h->vertex(h->index(g));
+        const Point2 px = m.pt(x), py = m.pt(y), pa = m.pt(va), pb = m.pt(vb);
+        if ((x == v || y == v) && exact::orient(px, py, pa) * exact::orient(px, py, pb) < 0) m.cdt.flip(g, j);
+      }
+    }
     // The engine splits the edge ab at p whatever side of the line ab p rounds to; here the
     // constraints force the edges a-p and p-b in (removing what crosses them, and restoring the
     // constrained Delaunay property), when p's own insertion has not made them.
@@ -254,9 +345,12 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
     {
       FH g;
       int j = 0;
-      if (!m.cdt.is_edge(va, v, g, j) || !m.cdt.is_edge(v, vb, g, j)) {
+      const bool ea = m.cdt.is_edge(va, v, g, j), eb = m.cdt.is_edge(v, vb, g, j);
+      if (!ea || !eb) {
         return m.fail("the split point " + std::to_string(id) + " of " + std::to_string(a) + "-" + std::to_string(b) +
-                      " is not joined to both ends (a committed point lies on a piece)");
+                      " is not joined to " + (ea ? "" : std::to_string(a) + " ") + (eb ? "" : std::to_string(b)) +
+                      " (located " + std::to_string(static_cast<int>(lt)) + ", orient " +
+                      std::to_string(exact::orient(m.pt(va), m.pt(vb), p)) + ")");
       }
     }
     // The new chain a -> id -> b has the old left side on its left: around the new point, the
@@ -277,6 +371,13 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
       if (!m.cdt.is_infinite(fc)) fc->info().d = static_cast<signed char>(on_left ? l : r);
       if (fc->vertex(Cdt::cw(k)) == va) on_left = false;  // the last face before the edge to a
     } while (++fc != done);
+    v->info().split = true;
+    m.remove_slivers(v);
+    if (va->info().split) m.remove_slivers(va);
+    if (vb->info().split) m.remove_slivers(vb);
+    m.lawson(v);
+    m.lawson(va);
+    m.lawson(vb);
 
   } catch (const std::exception& e) {
     return m.fail(std::string("CGAL refused the split at point ") + std::to_string(id) + ": " + e.what());

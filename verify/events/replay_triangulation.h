@@ -1,6 +1,6 @@
 // Issue #22 req 1: the replay's own triangulation of the committed points (verify/events/
 // event_replay.cpp). A CGAL Constrained_Delaunay_triangulation_2 with exact predicates
-// (Epick, Exact_predicates_tag: no construction is ever made, a crossing of constraints is an
+// (Epick, No_constraint_intersection_requiring_constructions_tag: no construction is ever made, a crossing of constraints is an
 // error) whose constraints are the current subsegments, kept step by step as the log commits
 // points and splits subsegments -- the thesis's mesh (§2.3: "the Delaunay triangulation of the
 // committed points", with the current segments beside it; §6.2 and Chew: a constrained
