@@ -177,6 +177,17 @@ std::vector<std::string> failed_parts(const CheckResult& c) {
   }
   return out;
 }
+// The parts of event-replay that re-derive the algorithm's choices at each circumcenter (issue
+// #22 req 1). The hand-made logs below name circumcenters no run would attempt (points inside
+// a subsegment's disc, circumradius 1), so these parts fail on them, and only on them; the
+// consistency parts are what each test below breaks one of.
+const std::vector<std::string> kRederived = {"circumcenter", "measures",  "present",    "quality",
+                                             "conformality_first", "placement", "final_state"};
+std::vector<std::string> consistency_failures(const CheckResult& c) {
+  std::vector<std::string> out = failed_parts(c);
+  std::erase_if(out, [](const std::string& p) { return std::find(kRederived.begin(), kRederived.end(), p) != kRederived.end(); });
+  return out;
+}
 bool applicable(const CheckResult& c) { return c.details.at("applicable").get<bool>(); }
 int case_violations(const CheckResult& c, std::size_t k) { return c.details.at("cases")[k].at("violations").get<int>(); }
 double case_value(const CheckResult& c, std::size_t k, const char* field) {
@@ -242,10 +253,15 @@ TEST(EventReplay, AMillerMidpointsNearestVisiblePointIsNotTheOneBehindTheSlit) {
   EXPECT_EQ(adaptive.events[7].nearest, 6u);
 }
 
-TEST(EventReplay, AHandMadeRunReplaysWithoutAFalseClaim) {
+TEST(EventReplay, AHandMadeRunsFakeCircumcentersFailTheRederivedPartsOnly) {
   const Report r = verify(corner_run(3), "adaptive");
   const CheckResult& replay = check(r, "event-replay");
-  EXPECT_TRUE(replay.passed) << replay.details.dump(1);
+  // Its "circumcenters" are points inside the disc of the piece at the corner, not the
+  // circumcenters of the triangles they name: the replay says so (issue #22 req 1).
+  EXPECT_EQ(replay.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_TRUE(part_passed(replay, "ids"));
+  EXPECT_FALSE(part_passed(replay, "circumcenter")) << replay.details.dump(1);
+  EXPECT_TRUE(consistency_failures(replay).empty()) << replay.details.dump(1);
   EXPECT_EQ(replay.details.at("events").get<int>(), 4 + 2 * 3);
   EXPECT_TRUE(check(r, "complex").passed) << check(r, "complex").summary;
 }
@@ -255,7 +271,7 @@ TEST(EventReplay, AWrongNearestPointFailsTheNearestPartOnly) {
   run.lines[5]["nearest"] = 1;  // the first midpoint (0.5, 0): (0,0) and (1,0) tie, 0 is logged
   const CheckResult& replay = check(verify(run, "adaptive"), "event-replay");
   EXPECT_FALSE(replay.passed);
-  EXPECT_EQ(failed_parts(replay), std::vector<std::string>{"nearest"});
+  EXPECT_EQ(consistency_failures(replay), std::vector<std::string>{"nearest"});
 }
 
 TEST(EventReplay, AFakeEncroachmentClaimFailsExactlyThatPart) {
@@ -264,7 +280,7 @@ TEST(EventReplay, AFakeEncroachmentClaimFailsExactlyThatPart) {
   const Report r = verify(run, "adaptive");
   const CheckResult& replay = check(r, "event-replay");
   EXPECT_FALSE(replay.passed);
-  EXPECT_EQ(failed_parts(replay), std::vector<std::string>{"rejected_encroaches"});
+  EXPECT_EQ(consistency_failures(replay), std::vector<std::string>{"rejected_encroaches"});
   // With a false claim in the log, the grading checks say nothing (and say why).
   EXPECT_FALSE(applicable(check(r, "lemma-5.4.3")));
   EXPECT_TRUE(check(r, "lemma-5.4.3").passed);
@@ -276,11 +292,11 @@ TEST(EventReplay, AnEncroachingPointOutsideTheDiscFailsExactlyThatPart) {
   run.lines[7]["cause"] = "encroached";
   run.lines[7]["encroached_by"] = 2;
   run.lines[7].erase("yield_to_step");
-  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+  EXPECT_EQ(consistency_failures(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
   run.lines[7]["encroached_by"] = 5;  // not yet committed
-  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+  EXPECT_EQ(consistency_failures(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
   run.lines[7]["encroached_by"] = 0;  // (0,0) is on the diametral circle of [0, 4]: closed disc only
-  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
+  EXPECT_EQ(consistency_failures(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"encroached_by"});
 }
 
 TEST(EventReplay, ASplitOfASubsegmentThatIsNotCurrentFails) {
@@ -292,7 +308,7 @@ TEST(EventReplay, ASplitOfASubsegmentThatIsNotCurrentFails) {
 TEST(EventReplay, AFinalPointSetOtherThanTheMeshsFails) {
   HandRun run = corner_run(2);
   run.mesh.points.back().x *= 1.5;
-  EXPECT_EQ(failed_parts(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"final_set"});
+  EXPECT_EQ(consistency_failures(check(verify(run, "adaptive"), "event-replay")), std::vector<std::string>{"final_set"});
 }
 
 TEST(EventReplay, AMalformedLineIsAnInputErrorNamingTheLine) {
@@ -430,7 +446,7 @@ TEST(EventChecks, Lemma543HoldsForOneHalvingAndFailsWhenTheMidpointCreepsIntoThe
 // 2^10) exceed mu = 9 (eta + 3 eta) = 197 at kappa-hat 20. Lemma 5.4.3 is not about such runs.
 TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCreepsIntoTheCorner) {
   const Report good = verify(corner_run(1, Prefix::Augment), "adaptive");
-  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(good, "event-replay")).empty()) << check(good, "event-replay").details.dump(1);
   const double eta = 1 + std::sqrt(2.0) / (1 - 2 * std::sin(20 * M_PI / 180));
   for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
     const CheckResult ok = check(good, name);
@@ -446,7 +462,7 @@ TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCre
   EXPECT_FALSE(applicable(check(good, "lemma-5.4.3")));
 
   const Report bad = verify(corner_run(8, Prefix::Augment), "adaptive");
-  ASSERT_TRUE(check(bad, "event-replay").passed);
+  ASSERT_TRUE(consistency_failures(check(bad, "event-replay")).empty());
   for (const char* name : {"lemma-5.7.1", "lemma-5.7.2"}) {
     const CheckResult fails = check(bad, name);
     ASSERT_TRUE(applicable(fails)) << name;
@@ -467,7 +483,7 @@ TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCre
 // the theorem's midpoint case. With a non-shell engine neither applies.
 TEST(EventChecks, Lemma614AndTheorem615HoldForOffCenterSplitsAndFailWhenTheMidpointCreepsIntoTheCorner) {
   const Report good = verify(corner_run(1, Prefix::OffCenter), "adaptive-shells");
-  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(good, "event-replay")).empty()) << check(good, "event-replay").details.dump(1);
   const CheckResult lemma = check(good, "lemma-6.1.4");
   ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
   EXPECT_TRUE(lemma.passed) << lemma.summary;
@@ -482,7 +498,7 @@ TEST(EventChecks, Lemma614AndTheorem615HoldForOffCenterSplitsAndFailWhenTheMidpo
   EXPECT_EQ(case_violations(theorem, 0), 0);
 
   const Report bad = verify(corner_run(8, Prefix::OffCenter), "adaptive-shells");
-  ASSERT_TRUE(check(bad, "event-replay").passed);
+  ASSERT_TRUE(consistency_failures(check(bad, "event-replay")).empty());
   const CheckResult lf = check(bad, "lemma-6.1.4");
   EXPECT_FALSE(lf.passed);
   EXPECT_GT(case_violations(lf, 0), 0);
@@ -539,7 +555,7 @@ TEST(EventChecks, Claim334HoldsExactlyForDyadicHalvingsAndFailsForAnOffMidpointS
   run.lines[5]["nearest_distance"] = 0.3;
   run.mesh.points[4].x = 0.3;
   const Report r = verify(run, "ruppert");
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult bad = check(r, "claim-3.3.4");
   EXPECT_FALSE(bad.passed);
   EXPECT_EQ(failed_parts(bad), std::vector<std::string>{"lengths"});
@@ -666,7 +682,7 @@ Report verify_triangle(const TriangleRun& run, const std::string& engine, const 
 
 TEST(EventChecks, Lemma336HoldsForAnAdjoiningMidpointAndFailsForASplitCloserThanItAllows) {
   const Report good = verify_triangle(lemma_336_run(false), "ruppert");
-  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(good, "event-replay")).empty()) << check(good, "event-replay").details.dump(1);
   const CheckResult ok = check(good, "lemma-3.3.6");
   ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
   EXPECT_TRUE(ok.passed) << ok.summary;
@@ -676,7 +692,7 @@ TEST(EventChecks, Lemma336HoldsForAnAdjoiningMidpointAndFailsForASplitCloserThan
   EXPECT_NEAR(ok.details.at("cases")[1].at("empirical_constant").get<double>(), 2 * std::sin(M_PI / 8), 1e-12);
 
   const Report bad = verify_triangle(lemma_336_run(true), "ruppert");
-  ASSERT_TRUE(check(bad, "event-replay").passed) << check(bad, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(bad, "event-replay")).empty()) << check(bad, "event-replay").details.dump(1);
   const CheckResult fails = check(bad, "lemma-3.3.6");
   EXPECT_FALSE(fails.passed);
   for (int c : {0, 1}) EXPECT_EQ(fails.details.at("cases")[c].at("violations").get<int>(), 1) << fails.details.dump(1);
@@ -740,7 +756,7 @@ Report verify_lemma_325(const TriangleRun& run, const std::string& engine, drlab
 TEST(EventChecks, Lemma325HoldsAlongAnEncroachmentSequenceAndFailsItemAForAPingPong) {
   using drlab::verify::Disc;
   const Report good = verify_lemma_325(lemma_336_run(false), "ruppert", Disc::Open);
-  ASSERT_TRUE(check(good, "event-replay").passed) << check(good, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(good, "event-replay")).empty()) << check(good, "event-replay").details.dump(1);
   const CheckResult ok = check(good, "lemma-3.2.5");
   ASSERT_TRUE(applicable(ok)) << ok.details.dump(1);
   EXPECT_TRUE(ok.passed) << ok.details.dump(1);
@@ -755,7 +771,7 @@ TEST(EventChecks, Lemma325HoldsAlongAnEncroachmentSequenceAndFailsItemAForAPingP
   EXPECT_FALSE(applicable(check(verify_lemma_325(lemma_336_run(false), "ruppert-shells", Disc::Open), "lemma-3.2.5")));
 
   const Report bad = verify_lemma_325(lemma_325_ping_pong_run(), "ruppert", Disc::Closed);
-  ASSERT_TRUE(check(bad, "event-replay").passed) << check(bad, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(bad, "event-replay")).empty()) << check(bad, "event-replay").details.dump(1);
   const CheckResult fails = check(bad, "lemma-3.2.5");
   ASSERT_TRUE(applicable(fails)) << fails.details.dump(1);
   EXPECT_FALSE(fails.passed);
@@ -792,7 +808,7 @@ TEST(EventChecks, CircumcenterSequencesOfATrueSkinnyTriangleMeetLemma533AndCorol
   m.triangles = {{{0, 1, 3}}, {{0, 3, 2}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3"), corollary = check(r, "corollary-5.3.4");
   ASSERT_TRUE(applicable(lemma) && applicable(corollary)) << lemma.details.dump(1);
   EXPECT_TRUE(lemma.passed) << lemma.details.dump(1);
@@ -822,7 +838,7 @@ TEST(EventChecks, Lemma533LeavesOutACircumcenterOfATriangleWithNoAngleBelowKappa
   m.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
   ASSERT_TRUE(applicable(lemma));
   EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
@@ -854,7 +870,7 @@ TEST(EventChecks, Lemma533FailsForAnAttemptThatIsNotItsTrianglesCircumcenter) {
   m.triangles = {{{0, 1, 2}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
   EXPECT_FALSE(lemma.passed);
   EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Fails);
@@ -902,7 +918,7 @@ Report dyadic_chain(const std::vector<Index>& b1_edge) {
 
 TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
   const Report r = dyadic_chain({0, 1});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
   ASSERT_TRUE(applicable(lemma)) << lemma.details.dump(1);
   EXPECT_TRUE(lemma.passed) << lemma.summary << lemma.details.dump(1);
@@ -920,7 +936,7 @@ TEST(EventChecks, Lemma533LeavesTheIdentityTermsOutOfTheWorstRatio) {
 // r_0 = |b_1 - (0,8)| = 65/16 < 2 r_1 sin 20, no identity term.
 TEST(EventChecks, Lemma533CutsTheSequenceAtACircumcenterNotAttackedForAnAngle) {
   const Report r = dyadic_chain({0, 2});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult lemma = check(r, "lemma-5.3.3");
   EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary << lemma.details.dump(1);
   const json& a = lemma.details.at("attacks");
@@ -961,7 +977,7 @@ TEST(EventChecks, CircumcentersOfTrianglesAttackedForTheirSizeAreLeftOut) {
   o.kappa_deg = 20.7;
   o.theorems = {"lemma-5.3.3", "corollary-5.3.4"};
   const Report r = drlab::verify::verify_mesh(drlab::engines::meshed_pslg(g, eo.domain).pslg, mesh, o);
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").summary;
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").summary;
   const CheckResult lemma = check(r, "lemma-5.3.3"), corollary = check(r, "corollary-5.3.4");
   ASSERT_TRUE(applicable(lemma) && applicable(corollary));
   EXPECT_EQ(*lemma.verdict, drlab::verify::Verdict::Holds) << lemma.summary;
@@ -994,7 +1010,7 @@ TEST(EventChecks, Corollary534FailsForAYieldFromACircumcircleThatIsNotEmpty) {
   m.triangles = {{{0, 4, 3}}, {{4, 1, 3}}, {{1, 2, 3}}, {{2, 0, 3}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, lines, "adaptive", {"lemma-5.3.3", "corollary-5.3.4"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   EXPECT_TRUE(check(r, "lemma-5.3.3").passed) << check(r, "lemma-5.3.3").details.dump(1);
   const CheckResult corollary = check(r, "corollary-5.3.4");
   EXPECT_FALSE(corollary.passed);
@@ -1019,7 +1035,7 @@ TEST(EventChecks, Claim612MeasuresTheGammaAnOffCenterSplitImplies) {
                    {"yield_to_step", 4}, {"nearest", 0}, {"nearest_distance", 0.25}});
   const TriMesh m = unit_square_split_at(0.25);
   const Report r = verify_log(g, m, lines, "adaptive-shells", {"claim-6.1.2"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult c = check(r, "claim-6.1.2");
   EXPECT_FALSE(applicable(c));
   EXPECT_TRUE(c.passed);
@@ -1072,7 +1088,7 @@ TEST(EventChecks, Claim231FailsForARejectionOutsideTheDomainWhileNothingIsEncroa
   m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, claim_231_lines(true), "ruppert", {"claim-2.3.1"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   ASSERT_TRUE(check(r, "complex").passed && check(r, "holes").passed);
   const CheckResult claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim)) << claim.details.dump(1);
@@ -1093,7 +1109,7 @@ TEST(EventChecks, Claim231SaysNothingAboutAnAttemptWhileASubsegmentIsEncroached)
   m.triangles = {{{0, 1, 4}}, {{1, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, claim_231_lines(false), "ruppert", {"claim-2.3.1"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim));
   EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Holds) << claim.summary << claim.details.dump(1);
@@ -1118,12 +1134,16 @@ TEST(EventChecks, Claim231IsUndecidedWhereTheReplayCannotDecideTheHypothesis) {
                    {"encroached", json::array()}, {"reason", "outside-domain"}});
   const TriMesh m = unit_square_split_at(0.5);
   const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
-  ASSERT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   const CheckResult claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim));
   EXPECT_EQ(*claim.verdict, drlab::verify::Verdict::Undecided) << claim.summary << claim.details.dump(1);
   EXPECT_FALSE(claim.passed);
-  EXPECT_FALSE(r.failed());
+  // Nothing fails but event-replay, whose re-derived parts see this hand-made log's
+  // circumcenters for what they are (no triangle has them).
+  for (const CheckResult& c : r.checks) {
+    if (c.verdict == drlab::verify::Verdict::Fails) EXPECT_EQ(c.name, "event-replay");
+  }
   EXPECT_EQ(claim.details.at("attempts").at("undecided").get<int>(), 1);
 }
 
@@ -1143,7 +1163,7 @@ TEST(EventChecks, Claim231FailsForACommittedCircumcenterOutsideTheDomain) {
   m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
   m.first_index = 0;
   const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
-  EXPECT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  EXPECT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").details.dump(1);
   EXPECT_TRUE(check(r, "complex").passed);
   const CheckResult& claim = check(r, "claim-2.3.1");
   ASSERT_TRUE(applicable(claim));

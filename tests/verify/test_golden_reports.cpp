@@ -121,8 +121,22 @@ drlab::verify::Options options_for(const Engine& e, bool with_events) {
   const double kappa = std::stod(e.kappa);
   const std::string n = e.name;
   if (n == "adaptive" || n == "adaptive-shells" || n == "miller") o.kappa_hat_deg = kappa;
-  if (n == "ruppert") o.kappa_deg = kappa;
+  // As drlab verify reads run.json: every ruppert-family engine's κ (the replay re-derives its
+  // quality test, issue #22 req 1).
+  if (n.rfind("ruppert", 0) == 0) o.kappa_deg = kappa;
   return o;
+}
+
+// What drlab verify reads from the run's run.json for the replay (issue #22 req 1), from the
+// engine golden run's .report.json: its status (the replay's final state is checked for ok) and
+// Chew's h.
+void run_facts(const fs::path& report_json, drlab::verify::Options& o) {
+  if (!fs::exists(report_json)) return;
+  const json r = json::parse(slurp(report_json));
+  if (r.contains("status") && r.at("status").is_string()) o.run_status = r.at("status").get<std::string>();
+  if (r.contains("engine_report") && r.at("engine_report").contains("h") && r.at("engine_report").at("h").is_number()) {
+    o.chew_h = r.at("engine_report").at("h").get<double>();
+  }
 }
 
 TEST(GoldenReports, VerifyReportsMatchTheFrozenOnes) {
@@ -143,6 +157,7 @@ TEST(GoldenReports, VerifyReportsMatchTheFrozenOnes) {
         SCOPED_TRACE(name);
         expected.insert(name);
         drlab::verify::Options o = options_for(e, with_events);
+        run_facts(meshes / (run + ".report.json"), o);
         drlab::verify::EventLog log;
         if (with_events) {
           log = drlab::verify::read_event_log((meshes / (run + ".events.jsonl")).string());

@@ -768,15 +768,17 @@ class Replayer {
         return;
       }
       // A triangle whose circumcenter was last rejected for another reason than encroachment
-      // (outside the hull or the domain, on a segment) is not attempted again: the refinement
-      // loop drops it (only a yield makes it reconsider the triangle, §2.3 Figure 4(l)), so it
-      // may stay bad; counted, not a defect. After a rejection for encroachment it is attempted
-      // again while it exists: still present and bad, an event is missing.
+      // (outside the hull or the domain, on a segment), or committed without destroying it (Chew:
+      // a circumcenter hidden behind a segment, committed in the domain), is not attempted again:
+      // the refinement loop drops it (only a yield makes it reconsider the triangle, §2.3
+      // Figure 4(l)), so it may stay bad; counted, not a defect. After a rejection for
+      // encroachment it is attempted again while it exists: still present and bad, an event is
+      // missing.
       {
         std::array<Index, 3> k{v[0], v[1], v[2]};
         std::sort(k.begin(), k.end());
         const auto it = last_attempt_.find(k);
-        if (it != last_attempt_.end() && it->second != "encroaches" && it->second != "committed") {
+        if (it != last_attempt_.end() && it->second != "encroaches") {
           ++left_after_rejection;
           return;
         }
@@ -794,7 +796,7 @@ class Replayer {
     if (open > 0) undecided(f, why);
     f.extra["faces"] = faces;
     if (tied_bad > 0) f.extra["bad_tied_faces_not_in_the_mesh"] = tied_bad;
-    f.extra["bad_faces_left_after_a_rejection"] = left_after_rejection;
+    f.extra["bad_faces_left_after_an_attempt"] = left_after_rejection;
     if (yields_) {
       for (std::uint64_t key : encroached_) {
         const Sub& s = subs_.at(key);
