@@ -298,8 +298,36 @@ class Replayer {
     Index v[3];
     Point2 p[3];          // counter-clockwise
     Rational len2[3];     // squared length of the edge opposite corner k
-    Rational ox, oy, r2;  // the exact circumcenter and squared circumradius
+    Rational ox, oy, r2;  // the exact circumcenter and squared circumradius (exact_circle())
+    bool circle_ready = false;
+    // Outward-rounded enclosures of the circumcenter's offset from corner 0 and of the squared
+    // circumradius (the fast path; `enclosed` false when the orientation's enclosure touches 0).
+    outward::Interval ux{0, 0}, uy{0, 0}, r2i{0, 0};
+    bool enclosed = false;
   };
+  // The exact circumcenter and circumradius, computed on first use (GMP rationals).
+  static void exact_circle(Tri& t) {
+    if (t.circle_ready) return;
+    exact::circumcenter(t.p[0], t.p[1], t.p[2], t.ox, t.oy);
+    const Rational ux = t.ox - Rational(t.p[0].x), uy = t.oy - Rational(t.p[0].y);
+    t.r2 = ux * ux + uy * uy;
+    t.circle_ready = true;
+  }
+  // Enclosures of the circumcenter's offset u from corner a (u = (c'y |b'|^2 - b'y |c'|^2,
+  // b'x |c'|^2 - c'x |b'|^2) / (2 b' x c'), b' = b - a, c' = c - a), in outward-rounded doubles.
+  static void enclose_circle(Tri& t) {
+    using outward::Interval;
+    const auto diff = [](double x, double y) { return Interval{outward::down(x - y), outward::up(x - y)}; };
+    const Interval bx = diff(t.p[1].x, t.p[0].x), by = diff(t.p[1].y, t.p[0].y);
+    const Interval cx = diff(t.p[2].x, t.p[0].x), cy = diff(t.p[2].y, t.p[0].y);
+    const Interval b2 = outward::square(bx) + outward::square(by), c2 = outward::square(cx) + outward::square(cy);
+    const Interval d = (bx * cy - by * cx) * outward::point(2);
+    if (!(d.lo > 0)) return;
+    t.ux = outward::divide_by_positive(cy * b2 - by * c2, d);
+    t.uy = outward::divide_by_positive(bx * c2 - cx * b2, d);
+    t.r2i = outward::square(t.ux) + outward::square(t.uy);
+    t.enclosed = std::isfinite(t.r2i.hi);
+  }
   // False when the corners are collinear (no circumcircle). Corners must be committed.
   bool make_tri(const Index (&ids)[3], Tri& t) const {
     for (int k = 0; k < 3; ++k) {
@@ -313,9 +341,7 @@ class Replayer {
       std::swap(t.p[1], t.p[2]);
     }
     for (int k = 0; k < 3; ++k) exact::squared_distance(t.p[(k + 1) % 3], t.p[(k + 2) % 3], t.len2[k]);
-    exact::circumcenter(t.p[0], t.p[1], t.p[2], t.ox, t.oy);
-    const Rational ux = t.ox - Rational(t.p[0].x), uy = t.oy - Rational(t.p[0].y);
-    t.r2 = ux * ux + uy * uy;
+    enclose_circle(t);
     return true;
   }
   // The corner of t opposite edge {a, b}, or -1.
@@ -448,6 +474,8 @@ class Replayer {
         q.why = "Chew's h is not known (run.json's engine_report.h)";
         return q;
       }
+      Tri& u = const_cast<Tri&>(t);  // the exact circle is a cache of t's own values
+      exact_circle(u);
       q.bad = t.r2 > Rational(opt_.chew_h) * Rational(opt_.chew_h) || too_big(t);
       return q;
     }
@@ -542,7 +570,7 @@ class Replayer {
       undecided(place_, "the replay's triangulation failed: " + tri_.error());
       return;
     }
-    const ReplayTriangulation::Location loc = tri_.locate(e.p);
+    const ReplayTriangulation::Location loc = tri_.locate(e.p, e.tri[0] < r_.points.size() ? e.tri[0] : kNoIndex);
     std::string problem;
     bool open = false;
     if (e.kind == LoggedKind::Circumcenter) {
@@ -614,10 +642,26 @@ class Replayer {
     (void)out;
     // The point: the triangle's circumcenter, as constructed (rounded).
     {
-      const Rational dx = Rational(e.p.x) - t.ox, dy = Rational(e.p.y) - t.oy;
       const double u = coordinate_slack(t);
-      const Rational d2 = dx * dx + dy * dy;
-      if (d2 > Rational(kConstructionTol) * Rational(kConstructionTol) * t.r2 + Rational(u) * Rational(u)) {
+      // Fast path: the enclosures decide when they are clear of the tolerance.
+      std::optional<bool> off;
+      if (t.enclosed) {
+        using outward::Interval;
+        const Interval dx = Interval{outward::down(e.p.x - t.p[0].x), outward::up(e.p.x - t.p[0].x)} - t.ux;
+        const Interval dy = Interval{outward::down(e.p.y - t.p[0].y), outward::up(e.p.y - t.p[0].y)} - t.uy;
+        const Interval d2i = outward::square(dx) + outward::square(dy);
+        const Interval tol = outward::point(kConstructionTol * kConstructionTol) * t.r2i + outward::square(outward::point(u));
+        if (d2i.hi <= tol.lo) off = false;
+        if (d2i.lo > tol.hi) off = true;
+      }
+      Rational d2;
+      if (!off || *off) {
+        exact_circle(t);
+        const Rational dx = Rational(e.p.x) - t.ox, dy = Rational(e.p.y) - t.oy;
+        d2 = dx * dx + dy * dy;
+        off = d2 > Rational(kConstructionTol) * Rational(kConstructionTol) * t.r2 + Rational(u) * Rational(u);
+      }
+      if (*off) {
         circ_.add([&] {
           json w = event_json(e);
           w["triangle"] = tri_json(t);
@@ -637,7 +681,19 @@ class Replayer {
         if (t.len2[k] < t.len2[shortest]) shortest = k;
       }
       const int ks = corner_opposite(t, e.short_a, e.short_b);
-      if (!construction_matches(e.circumradius, t.r2, 2 * coordinate_slack(t))) {
+      // The circumradius: the enclosure first (within the slack on both sides), exact otherwise.
+      bool radius_ok = false;
+      if (t.enclosed && e.circumradius >= 0 && std::isfinite(e.circumradius)) {
+        const double l = e.circumradius;
+        const double slack = kLengthUlps * ulp_of(l) + kConstructionTol * l + 2 * coordinate_slack(t);
+        const double lo = l > slack ? outward::down(l - slack) : 0, hi = outward::up(l + slack);
+        radius_ok = outward::up(lo * lo) <= t.r2i.lo && t.r2i.hi <= outward::down(hi * hi);
+      }
+      if (!radius_ok) {
+        exact_circle(t);
+        radius_ok = construction_matches(e.circumradius, t.r2, 2 * coordinate_slack(t));
+      }
+      if (!radius_ok) {
         problem = "circumradius is not the triangle's";
       } else if (ks < 0) {
         problem = "short_edge is not an edge of the triangle";
@@ -668,6 +724,7 @@ class Replayer {
                              {"short_edge", {e.short_a, e.short_b}},
                              {"min_angle_deg", e.min_angle_deg}};
           if (e.bad_a != kNoIndex) w["logged"]["bad_edge"] = {e.bad_a, e.bad_b};
+          exact_circle(t);
           w["squared_circumradius"] = basic::rational_json(t.r2);
           return w;
         });
@@ -752,8 +809,23 @@ class Replayer {
     }
     std::size_t faces = 0, open = 0, tied_bad = 0, left_after_rejection = 0;
     std::string why;
+    const bool sizes = opt_.max_area > 0 || opt_.max_edge > 0;
     tri_.for_each_domain_face([&](const Index (&v)[3], bool tied) {
       ++faces;
+      // Fast path (no exact construction): every angle certified at least κ by the rigorous
+      // cosine enclosures, and no size bound: good under (QUALITY) and (QUALITY').
+      if (kappa_ && !sizes && rule_ != Rule::Chew) {
+        bool good = true;
+        for (int k = 0; k < 3 && good; ++k) {
+          double lo = 0, hi = 0;
+          const Point2& r = r_.points[v[k]];
+          const Point2& a = r_.points[v[(k + 1) % 3]];
+          const Point2& c = r_.points[v[(k + 2) % 3]];
+          const auto o = rounded::cosine_enclosure(r, a, c, lo, hi) ? kappa_->compare_enclosure(lo, hi) : std::nullopt;
+          good = o && *o == AngleBound::Order::Above;
+        }
+        if (good) return;
+      }
       Tri t;
       if (!make_tri(v, t)) return;
       const Quality q = assess(t);
@@ -1155,7 +1227,7 @@ EventReplay Replayer::run() {
       r_.event.push_back(i);
       point_tree_.insert({BPoint(e.p.x, e.p.y), e.id});
       vertex_imag_.resize(r_.points.size(), -1);
-      if (e.kind == LoggedKind::Circumcenter && tri_built_) tri_.insert(e.id, e.p);
+      if (e.kind == LoggedKind::Circumcenter && tri_built_) tri_.insert(e.id, e.p, e.tri[0] < e.id ? e.tri[0] : kNoIndex);
       if (tracking_) {
         if (split_of) {  // the two new pieces, now that their endpoints are committed
           track_new_sub(split_of->first, e.id);

@@ -263,17 +263,18 @@ bool ReplayTriangulation::build(const std::vector<Point2>& points, const std::ve
   return true;
 }
 
-bool ReplayTriangulation::insert(Index id, const Point2& p) {
+bool ReplayTriangulation::insert(Index id, const Point2& p, Index near) {
   Impl& m = *impl_;
   if (!m.ok) return false;
   if (id != m.vh.size()) return m.fail("point " + std::to_string(id) + " is not the next id");
   try {
     Cdt::Locate_type lt;
     int li = 0;
-    const FH f = m.cdt.locate(K::Point_2(p.x, p.y), lt, li);
+    const FH f = near < m.vh.size() ? m.cdt.locate(K::Point_2(p.x, p.y), lt, li, m.vh[near]->face())
+                                    : m.cdt.locate(K::Point_2(p.x, p.y), lt, li);
     int d = -1;
     if (lt == Cdt::FACE || (lt == Cdt::EDGE && !f->is_constrained(li))) d = m.resolve(f);
-    const VH v = m.cdt.insert(K::Point_2(p.x, p.y), f);
+    const VH v = m.cdt.insert(K::Point_2(p.x, p.y), lt, f, li);
     if (v->info().id != kNoIndex) return m.fail("point " + std::to_string(id) + " coincides with point " + std::to_string(v->info().id));
     v->info().id = id;
     m.vh.push_back(v);
@@ -385,12 +386,13 @@ bool ReplayTriangulation::split(Index a, Index b, Index id, const Point2& p) {
   return true;
 }
 
-ReplayTriangulation::Location ReplayTriangulation::locate(const Point2& p) const {
+ReplayTriangulation::Location ReplayTriangulation::locate(const Point2& p, Index near) const {
   Impl& m = *impl_;
   Location out;
   Cdt::Locate_type lt;
   int li = 0;
-  const FH f = m.cdt.locate(K::Point_2(p.x, p.y), lt, li);
+  const FH f = near < m.vh.size() ? m.cdt.locate(K::Point_2(p.x, p.y), lt, li, m.vh[near]->face())
+                                  : m.cdt.locate(K::Point_2(p.x, p.y), lt, li);
   switch (lt) {
     case Cdt::VERTEX: out.where = Where::Vertex; break;
     case Cdt::FACE: out.where = Where::Face; out.in_domain = m.resolve(f) == 0 ? 1 : (m.resolve(f) < 0 ? -1 : 0); break;

@@ -39,7 +39,8 @@ class ReplayTriangulation {
   bool build(const std::vector<Point2>& points, const std::vector<std::pair<Index, Index>>& segments,
              const std::vector<Point2>& holes);
   // Commits point `id` (the next id) off every constraint: a circumcenter.
-  bool insert(Index id, const Point2& p);
+  // `near`: a committed id whose star starts the point location (kNoIndex: CGAL's default).
+  bool insert(Index id, const Point2& p, Index near = kNoIndex);
   // Splits the constrained edge (a, b) at the new point `id`: (a, id) and (id, b) become the
   // constraints in its place (the point may lie a rounding off the line ab).
   bool split(Index a, Index b, Index id, const Point2& p);
@@ -53,7 +54,8 @@ class ReplayTriangulation {
     int in_domain = -1;  // 1 in Ω, 0 not, -1 unknown; for a constrained edge: 1 if either side is
     int both_in = -1;    // for a constrained edge: both sides in Ω (1), or not (0)
   };
-  [[nodiscard]] Location locate(const Point2& p) const;
+  // `near`: a committed id whose star starts the walk (kNoIndex: CGAL's default start).
+  [[nodiscard]] Location locate(const Point2& p, Index near = kNoIndex) const;
 
   // Is triangle (a, b, c) (committed ids, not collinear) a triangle of some constrained
   // Delaunay triangulation of the committed points and current subsegments? Face: it is a
