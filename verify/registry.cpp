@@ -302,7 +302,9 @@ std::vector<CheckRow> build() {
     CheckRow r;
     r.name = "event-replay";
     r.reference = "the event log (drlab mesh --events)";
-    r.what = "every claim of the event log, recomputed with the verifier's own exact structures";
+    r.what = "every claim of the event log, recomputed with the verifier's own exact structures: each event "
+             "re-derived (circumcenters of triangles present then, failing the run's quality test; splits of "
+             "encroached subsegments; true reasons), and nothing omitted after the last event";
     r.kind = CheckKind::Replay;
     r.quantity = "claims of the log that are false";
     r.file = "verify/events/event_replay.cpp";
