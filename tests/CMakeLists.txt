@@ -19,7 +19,7 @@ endfunction()
 foreach(module core kernel inspect mesh verify generators engines cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   # Built apart (below): it makes its inputs with the engines' augmenters.
-  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$|test_golden_reports\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "test_theorems_augment\\.cpp$|test_event_checks\\.cpp$|test_event_replay_rederive\\.cpp$|test_golden_reports\\.cpp$")
   if(sources)
     set(libs drlab_core)
     if(module STREQUAL "kernel")

@@ -381,4 +381,46 @@ TEST(EventReplayRederive, ACircumcenterOfAGoodTriangleFailsTheQualityTest) {
   EXPECT_TRUE(part_failed(rep.check, "quality")) << dump_failed(rep.check);
 }
 
+// Cocircular points: the unit square's corners lie on one circle, so its Delaunay triangulation
+// is not unique and either diagonal's triangles are "in the mesh" (§2.1: a triangle is Delaunay
+// when its circumcircle holds no point strictly inside). The replay's triangulation has one
+// diagonal; the other's triangles are a tie (every face meeting them has their circumcircle, no
+// subsegment crosses them) and are present too: both attempts pass `present`, one of them as a
+// tie. A triangle through a point strictly inside its circumcircle would not (see
+// ACircumcenterOfATriangleNotInTheMeshFails).
+TEST(EventReplayRederive, EitherDiagonalOfCocircularPointsIsPresent) {
+  Pslg g;
+  g.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  g.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+  g.first_index = 0;
+  RealRun r;
+  r.meshed = g;
+  r.engine = "adaptive";
+  r.angle = 26.45;
+  r.status = "ok";
+  for (Index i = 0; i < 4; ++i) {
+    r.lines.push_back({{"step", i}, {"kind", "input"}, {"id", i}, {"x", g.points[i].x}, {"y", g.points[i].y}});
+  }
+  const double radius = std::sqrt(0.5);
+  std::uint64_t step = 4;
+  for (const json& t : {json::array({0, 1, 2}), json::array({0, 1, 3})}) {
+    r.lines.push_back({{"step", step++}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.5}, {"triangle", t},
+                       {"circumradius", radius}, {"short_edge", {0, 1}}, {"min_angle_deg", 45.0},
+                       {"encroached", json::array()}, {"reason", "outside-domain"}});
+  }
+  r.mesh.points = g.points;
+  r.mesh.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  r.mesh.first_index = 0;
+  const drlab::verify::EventReplay rep = replay(r);
+  const drlab::verify::Json present = part(rep.check, "present");
+  EXPECT_TRUE(present.at("passed").get<bool>()) << present.dump();
+  EXPECT_EQ(present.value("cocircular_ties", 0), 1) << present.dump();
+  EXPECT_TRUE(part(rep.check, "circumcenter").at("passed").get<bool>());
+  EXPECT_TRUE(part(rep.check, "measures").at("passed").get<bool>()) << dump_failed(rep.check);
+  // These triangles are good (45 degrees) and (0.5, 0.5) is inside the square: the log's other
+  // claims about them are false, and the replay says so.
+  EXPECT_TRUE(part_failed(rep.check, "quality"));
+  EXPECT_TRUE(part_failed(rep.check, "placement"));
+}
+
 }  // namespace

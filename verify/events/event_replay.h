@@ -11,7 +11,18 @@
 // `encroached_by` point lies in the diametral disc, that a `yield` names a rejected
 // circumcenter that listed the subsegment, that a rejected circumcenter really encroaches the
 // subsegments it lists and a committed one exactly those it lists (none for the Delaunay
-// engines), and that the final point set is the mesh's. Each disagreement is a defect of the
+// engines), and that the final point set is the mesh's.
+//
+// Issue #22, requirement 1: it is also an independent re-execution. It keeps its own
+// triangulation of the committed points with the current subsegments as constraints
+// (verify/events/replay_triangulation.h: CGAL, exact predicates) and re-derives every claim of
+// every circumcenter event just before it: the point is its triangle's circumcenter, the
+// triangle is in the mesh then (constrained Delaunay, a cocircular tie counted as present, in
+// the domain), its logged measures are its own, it fails the run's quality test (κ; (QUALITY')
+// with its skip condition; size bounds; Chew's R > h) at the angle named, (CONFORMALITY) had
+// nothing to do (the engines that yield), a committed one lies where it may and a rejection's
+// reason is true; after the last event of a run that ended ok, nothing the log omits was
+// required (event_replay.cpp, Replayer::final_state). Each disagreement is a defect of the
 // check "event-replay"; the per-event inequality checks (verify/events/event_checks.h) read the
 // replayed facts, never the log's own claims.
 #pragma once
