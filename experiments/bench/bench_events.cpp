@@ -8,6 +8,7 @@
 // 10. The basic checks of the output mesh (verify_basic_s) are issue #11's and reported apart.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -83,8 +84,9 @@ void events_benchmark(benchmark::State& state, const char* engine) {
 
 // Issue #22 req 1: the replay alone (every event re-derived: circumcenters, their triangles in
 // the replay's CGAL triangulation, quality tests, reasons, the final state of a run that ended
-// ok) against the meshing time. Counters: mesh_nolog_s, mesh_s (with the log), replay_s, and
-// replay_over_meshing = replay_s / mesh_nolog_s, which the issue asks to keep within 5.
+// ok) against the meshing time. Counters: mesh_nolog_s (the process's first run), mesh_s (with
+// the log), replay_s, and replay_over_meshing = replay_s / min(mesh_nolog_s, mesh_s), which the
+// issue asks to keep within 5.
 void BM_coast60_adaptive_shells_replay(benchmark::State& state) {
   drlab::engines::EngineOptions o;
   o.engine = drlab::engines::engine_id("adaptive-shells");
@@ -124,7 +126,9 @@ void BM_coast60_adaptive_shells_replay(benchmark::State& state) {
   state.counters["mesh_nolog_s"] = nolog_s;
   state.counters["mesh_s"] = mesh_s;
   state.counters["replay_s"] = replay_s;
-  state.counters["replay_over_meshing"] = replay_s / nolog_s;
+  // Against the faster of the two meshing runs (the first run of the process pays its warm-up):
+  // the conservative ratio.
+  state.counters["replay_over_meshing"] = replay_s / std::min(nolog_s, mesh_s);
   state.SetLabel(std::string(passed ? "replay holds" : "REPLAY FAILED") + ", run " + status);
 }
 

@@ -51,8 +51,10 @@ bool length_matches(double l, const Rational& exact2, double extra = 0) {
 // engine makes in floating point, so the log's values are the exact ones' rounded images: each
 // is accepted within a relative kConstructionTol of the exact value (decided exactly, in
 // rationals or by certified angle comparisons), which an arbitrary point or a tampered field
-// misses by orders of magnitude. (The largest deviation seen on the shipped engines' logs is
-// below 1e-12: docs/per-event-checks.md.)
+// misses by orders of magnitude. Beside it each check grants the slack of a rounding of the
+// corners (coordinate_slack: 16 ulps of the largest coordinate, over the shortest edge for an
+// angle): on the coastline's smallest triangles (circumradius about 3e-8 at coordinates about
+// 1) the engine's circumradius is off by about 1e-8 of itself, all of it that rounding.
 constexpr double kConstructionTol = 1e-9;
 // ... and the logged angles (degrees) within this many degrees of the exact angle.
 constexpr double kAngleTolDeg = 1e-9;
