@@ -49,15 +49,16 @@ struct RealRun {
   TriMesh mesh;
   std::vector<json> lines;
   std::string engine, status;
-  double angle = 0, h = 0;
+  double angle = 0, h = 0, max_area = 0;
 };
 
 RealRun real_run(const Pslg& input, drlab::engines::EngineId id, const std::string& name, double angle,
-                 std::uint64_t max_steiner = 100000) {
+                 std::uint64_t max_steiner = 100000, double max_area = 0) {
   drlab::engines::EngineOptions o;
   o.engine = id;
   o.min_angle_deg = angle;
   o.max_steiner = max_steiner;
+  o.max_area = max_area;
   std::ostringstream events;
   o.events = &events;
   RealRun r;
@@ -91,6 +92,7 @@ drlab::verify::EventReplay replay(const RealRun& r) {
   }
   o.chew_h = r.h;
   o.run_status = r.status;
+  o.max_area = r.max_area;
   return drlab::verify::replay_event_log(r.meshed, r.mesh, log, o);
 }
 
@@ -379,6 +381,20 @@ TEST(EventReplayRederive, ACircumcenterOfAGoodTriangleFailsTheQualityTest) {
   const drlab::verify::EventReplay rep = replay(r);
   EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
   EXPECT_TRUE(part_failed(rep.check, "quality")) << dump_failed(rep.check);
+}
+
+// --max-area: a triangle attacked for its size is bad without a small angle. The run's log
+// replays with the run's bound; told no bound, the replay finds circumcenters of triangles that
+// pass the angle test (and, after the last event, nothing wrong: the bound only adds bad ones).
+TEST(EventReplayRederive, TheSizeBoundIsPartOfTheQualityTest) {
+  RealRun r = real_run(slit_square(), drlab::engines::EngineId::Adaptive, "adaptive", 26.45, 100000, 0.05);
+  ASSERT_EQ(r.status, "ok");
+  r.max_area = 0.05;
+  EXPECT_TRUE(replay(r).check.passed) << dump_failed(replay(r).check);
+  r.max_area = 0;
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  EXPECT_EQ(failed_parts(rep.check), std::vector<std::string>{"quality"}) << dump_failed(rep.check);
 }
 
 // Cocircular points: the unit square's corners lie on one circle, so its Delaunay triangulation
