@@ -107,6 +107,19 @@ TEST(ExactInputRuns, MillerWithMidpointsDecidesTheorem623) {
   expect_decided_and_holding(verify(run, "miller", 25, {"theorem-6.2.3"}), {"theorem-6.2.3"});
 }
 
+// Seed 4 at its defaults (21 clusters): at step 2128 miller's circumcenter encroaches subsegment
+// (12, 363) hidden behind (12, 364), 4 degrees away on the same cluster, and the engine (which
+// lists what its cavity in the constrained Delaunay triangulation reaches) leaves it out. The
+// replay once counted it as a false omission (committed_encroaches FAILS); a hidden subsegment is
+// not one (section 6.2's visibility), so the replay holds and Theorem 6.2.3 decides.
+TEST(ExactInputRuns, MillersHiddenEncroachedSubsegmentIsNotAFalseOmission) {
+  const Pslg g = drlab::generators::generate("pythagorean-fans", {}, 4).pslg;
+  const LoggedRun run = run_with_log(g, EngineId::Miller, 25, "midpoint");
+  const Report r = verify(run, "miller", 25, {"theorem-6.2.3"});
+  EXPECT_TRUE(check(r, "event-replay").passed) << check(r, "event-replay").details.dump(1);
+  expect_decided_and_holding(r, {"theorem-6.2.3"});
+}
+
 TEST(ExactInputRuns, RuppertDecidesLemma254AndChapterThree) {
   // theta* ~ 2 degrees: Theorem 3.3.8's kappa bound is ~0.73 degrees.
   const LoggedRun small = run_with_log(small_angle_input(1), EngineId::Ruppert, 0.5);

@@ -295,6 +295,39 @@ class Replayer {
     }
     return true;
   }
+  // Does p see point v, the open segment pv meeting no input segment other than `segment`
+  // (section 6.2's visibility, exact)?
+  bool sees(const Point2& p, const Point2& v, int segment) const {
+    std::vector<SubValue> hits;
+    input_tree_.query(bgi::intersects(rtree::box_of(p, v)), std::back_inserter(hits));
+    for (const SubValue& h : hits) {
+      if (static_cast<int>(h.second) == segment) continue;
+      const Segment& o = in_.segments[h.second];
+      if (open_segment_meets(p, v, in_.points[o.a], in_.points[o.b])) return false;
+    }
+    return true;
+  }
+  // Miller (section 6.2): (CONFORMALITY') counts visible encroachers only, and the engine lists
+  // the encroached subsegments its circumcenter's cavity reaches in the constrained Delaunay
+  // triangulation. A subsegment the log leaves out is a false omission only when p certainly
+  // sees it: both endpoints and the (rounded) midpoint visible (issue 22: the replay counted
+  // subsegments hidden behind another of the same cluster).
+  bool certainly_visible(const Point2& p, std::uint64_t key) const {
+    const Sub& s = subs_.at(key);
+    const Point2& a = r_.points[s.a];
+    const Point2& b = r_.points[s.b];
+    const Point2 m{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    return sees(p, a, s.segment) && sees(p, b, s.segment) && sees(p, m, s.segment);
+  }
+  // Every listed subsegment encroached, every unlisted encroached one not certainly visible.
+  bool miller_listing_true(const Point2& p, const std::vector<std::uint64_t>& listed,
+                           const std::vector<std::uint64_t>& actual) const {
+    if (!std::includes(actual.begin(), actual.end(), listed.begin(), listed.end())) return false;
+    for (std::uint64_t k : actual) {
+      if (!std::binary_search(listed.begin(), listed.end(), k) && certainly_visible(p, k)) return false;
+    }
+    return true;
+  }
   // ---- issue #22 req 1: a circumcenter's triangle and its quality test, re-derived ----------
   struct Tri {
     Index v[3];
@@ -969,7 +1002,8 @@ EventReplay Replayer::run() {
   Part rej{"rejected_encroaches", "each circumcenter rejected as `encroaches` encroaches every subsegment it lists "
                                   "(at least one), each of them current"};
   Part com{"committed_encroaches", "each committed circumcenter encroaches exactly the current subsegments it lists "
-                                   "(none, for the engines that yield)"};
+                                   "(none, for the engines that yield; for miller every listed one, and every other it "
+                                   "encroaches is hidden: not both endpoints and the midpoint visible)"};
   Part fin{"final_set", "the replayed point set, id by id, is the mesh's vertex set, exactly"};
   std::size_t not_listed = 0;  // rejected: encroached subsegments the log did not list (a policy)
   // Chew's first algorithm has no encroachment (engine/policies/encroachment_chew.h): its
@@ -1209,7 +1243,8 @@ EventReplay Replayer::run() {
           });
         }
         not_listed += actual.size() - std::min(actual.size(), listed.size());
-      } else if (e.kind == LoggedKind::Circumcenter && listed != actual && !no_encroachment) {
+      } else if (e.kind == LoggedKind::Circumcenter && listed != actual && !no_encroachment &&
+                 !(opt_.engine == "miller" && miller_listing_true(e.p, listed, actual))) {
         com.add([&] {
           json w = event_json(e);
           w["listed"] = listed.size();
