@@ -8,8 +8,8 @@ suite directories (the thesis suite: results/thesis/cases/*/verify.json) --
 
 -- computed from the reports alone; nothing is typed. A run is *decided* when the check's verdict
 is holds or FAILS on at least one event (per-event checks: details.events_checked) or item (output
-checks: details.items); a holds over no event is *vacuous* and is counted apart, never as
-coverage. n/a and measured runs are counted by the hypothesis they name (the report's
+checks: details.items, or the mesh itself, one item, where a check reports no count); a holds over no
+event is *vacuous* and is counted apart, never as coverage. n/a and measured runs are counted by the hypothesis they name (the report's
 unmet.hypothesis, with its requirement). The worst ratio is the largest of a per-event check's
 cases' worst_ratio (left side / right side; <= 1 where it holds), or an output check's first
 numeric `worst` field, over decided runs.
@@ -80,8 +80,9 @@ def amount(check):
         return True, int(n), max(ratios) if ratios else None
     if check.get("name") == "event-replay":  # every logged event re-derived
         return False, int(d.get("events") or 0), None
+    # An output check without an item count (the optimality checks) decides one claim about the mesh.
     items = d.get("items")
-    return False, int(items) if isinstance(items, (int, float)) else 0, first_number(check.get("worst"))
+    return False, int(items) if isinstance(items, (int, float)) else 1, first_number(check.get("worst"))
 
 
 def new_cell():
