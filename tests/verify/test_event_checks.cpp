@@ -18,6 +18,7 @@
 #include "generators/corpus.h"
 #include "generators/params.h"
 #include "generators/registry.h"
+#include "tests/verify/engine_runs.h"
 #include "verify/events/event_checks.h"
 #include "verify/events/event_log.h"
 #include "verify/verify.h"
@@ -1146,7 +1147,9 @@ TEST(EventChecks, Claim231IsUndecidedWhereTheReplayCannotDecideTheHypothesis) {
   // Nothing fails but event-replay, whose re-derived parts see this hand-made log's
   // circumcenters for what they are (no triangle has them).
   for (const CheckResult& c : r.checks) {
-    if (c.verdict == drlab::verify::Verdict::Fails) EXPECT_EQ(c.name, "event-replay");
+    if (c.verdict == drlab::verify::Verdict::Fails) {
+      EXPECT_EQ(c.name, "event-replay");
+    }
   }
   EXPECT_EQ(claim.details.at("attempts").at("undecided").get<int>(), 1);
 }
@@ -1197,33 +1200,8 @@ EngineLog run_with_log(const Pslg& input, drlab::engines::EngineId engine, doubl
   // Small budgets: a run that ends at the budget has a complete log of what it did, and the
   // ping-pong-like inputs (fan) would otherwise run to the precision floor.
   o.max_steiner = max_steiner;
-  std::ostringstream events;
-  o.events = &events;
-  EngineLog out;
-  out.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
-  const drlab::engines::EngineRun run = drlab::engines::run_engine(input, o);
-  out.mesh = run.mesh;
-  out.status = std::string(drlab::to_string(run.status));
-  if (run.report.contains("h") && run.report.at("h").is_number()) out.h = run.report.at("h").get<double>();
-  out.log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
-  return out;
-}
-
-// The verify options of a real run, as drlab verify reads them from its run.json: the engine, its
-// angle (kappa or kappa-hat), Chew's h and the run's status (the replay's final-state part).
-Options run_options(const EngineLog& run, const std::string& engine, double angle) {
-  Options o;
-  o.events = &run.log;
-  o.engine = engine;
-  if (engine.rfind("ruppert", 0) == 0) {
-    o.kappa_deg = angle;
-  } else if (engine != "chew") {
-    o.kappa_hat_deg = angle;
-  }
-  o.chew_h = run.h;
-  o.run_status = run.status;
-  o.constrained = engine == "miller" || engine == "chew";
-  return o;
+  const drlab::verify::testing::EngineRunWithLog run = drlab::verify::testing::run_engine_with_log(input, o);
+  return {run.meshed, run.mesh, drlab::verify::parse_event_log(run.events, "engine.jsonl"), run.status, run.h};
 }
 
 // A real miller run with midpoint splits on an input under Assumption 5.4.1 (a 4 x 4 square,

@@ -20,6 +20,7 @@
 #include "verify/events/event_log.h"
 #include "verify/events/event_replay.h"
 #include "verify/verify.h"
+#include "tests/verify/engine_runs.h"
 
 namespace {
 
@@ -59,17 +60,15 @@ RealRun real_run(const Pslg& input, drlab::engines::EngineId id, const std::stri
   o.min_angle_deg = angle;
   o.max_steiner = max_steiner;
   o.max_area = max_area;
-  std::ostringstream events;
-  o.events = &events;
+  const drlab::verify::testing::EngineRunWithLog run = drlab::verify::testing::run_engine_with_log(input, o);
   RealRun r;
-  r.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
-  const drlab::engines::EngineRun run = drlab::engines::run_engine(input, o);
+  r.meshed = run.meshed;
   r.mesh = run.mesh;
-  r.status = std::string(drlab::to_string(run.status));
-  if (run.report.contains("h") && run.report.at("h").is_number()) r.h = run.report.at("h").get<double>();
+  r.status = run.status;
+  r.h = run.h;
   r.engine = name;
   r.angle = angle;
-  std::istringstream in(events.str());
+  std::istringstream in(run.events);
   for (std::string line; std::getline(in, line);) {
     if (!line.empty()) r.lines.push_back(json::parse(line));
   }

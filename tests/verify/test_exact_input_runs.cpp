@@ -15,6 +15,7 @@
 #include "generators/registry.h"
 #include "verify/events/event_log.h"
 #include "verify/verify.h"
+#include "tests/verify/engine_runs.h"
 
 namespace {
 
@@ -43,13 +44,8 @@ LoggedRun run_with_log(const Pslg& input, EngineId engine, double angle, const s
   o.miller_split = miller_split;
   o.shell_unit = shell_unit;
   o.max_steiner = 20000;
-  std::ostringstream events;
-  o.events = &events;
-  LoggedRun out;
-  out.meshed = drlab::engines::meshed_pslg(input, o.domain).pslg;
-  out.mesh = drlab::engines::run_engine(input, o).mesh;
-  out.log = drlab::verify::parse_event_log(events.str(), "engine.jsonl");
-  return out;
+  const drlab::verify::testing::EngineRunWithLog run = drlab::verify::testing::run_engine_with_log(input, o);
+  return {run.meshed, run.mesh, drlab::verify::parse_event_log(run.events, "engine.jsonl")};
 }
 
 Report verify(const LoggedRun& run, const std::string& engine, double angle, std::vector<std::string> theorems) {
