@@ -41,12 +41,18 @@ inline const char* decide_at_most(double count, double factor, const CertifiedIn
   return "undecided";
 }
 
-inline void finish(CheckResult& r, const std::vector<const char*>& verdicts, const std::string& text) {
-  bool fails = false, undecided = false;
+// Whether some part's decision is "fails" / "undecided".
+inline void tally(const std::vector<const char*>& verdicts, bool& fails, bool& undecided) {
+  fails = undecided = false;
   for (const char* v : verdicts) {
     fails |= std::string_view(v) == "fails";
     undecided |= std::string_view(v) == "undecided";
   }
+}
+
+inline void finish(CheckResult& r, const std::vector<const char*>& verdicts, const std::string& text) {
+  bool fails = false, undecided = false;
+  tally(verdicts, fails, undecided);
   set_decided(r, fails ? 1 : 0, undecided ? 1 : 0);
   r.summary = std::string(fails ? "FAILS" : undecided ? "UNDECIDED (the integral's interval is too wide)" : "holds") +
               "; " + text;
@@ -60,10 +66,7 @@ inline void finish(CheckResult& r, const Check& check, const std::vector<const c
                    const std::string& text) {
   if (!check.measured_only) return finish(r, verdicts, text);
   bool fails = false, undecided = false;
-  for (const char* v : verdicts) {
-    fails |= std::string_view(v) == "fails";
-    undecided |= std::string_view(v) == "undecided";
-  }
+  tally(verdicts, fails, undecided);
   r.details["verdict_if_applicable"] = fails ? "fails" : undecided ? "undecided" : "holds";
   // No field of a measured check may read as a verdict: the parts' decisions are renamed too.
   r.details.erase("verdict");
@@ -102,6 +105,14 @@ struct AlphaBound {
   Point2 x, u, v;                        // theta*'s vertex and its two segments' far ends, otherwise
   double degrees = 0;                    // alpha's reading, for reports
   // Below, Above (or equal), Undecided.
+  // The fast path: Above when a rigorous double enclosure of the corner's cosine already puts it
+  // above kappa-hat (AngleBound::compare_enclosure, the decision compare() would take); nullopt
+  // when the exact comparison below is needed.
+  [[nodiscard]] std::optional<AngleBound::Order> quick(double cos_lo, double cos_hi) const {
+    const std::optional<AngleBound::Order> k = kappa_hat.compare_enclosure(cos_lo, cos_hi);
+    if (k == AngleBound::Order::Above) return k;
+    return std::nullopt;
+  }
   [[nodiscard]] AngleBound::Order compare(const Point2& r, const Point2& p, const Point2& q, const Rational& dot,
                                           const Rational& len2) const {
     const AngleBound::Order k = kappa_hat.compare(dot, len2);
@@ -148,6 +159,15 @@ inline AlphaBound alpha_bound(const TheoremInput& in, double kappa_hat_deg) {
 struct LargestAngleBound {
   AngleBound twice_kappa_hat, constant;
   double degrees = 0;
+  // The fast path, as AlphaBound::quick: Below when an enclosure puts the corner below either term,
+  // Above when below neither; nullopt otherwise.
+  [[nodiscard]] std::optional<AngleBound::Order> quick(double cos_lo, double cos_hi) const {
+    const std::optional<AngleBound::Order> a = twice_kappa_hat.compare_enclosure(cos_lo, cos_hi);
+    const std::optional<AngleBound::Order> b = constant.compare_enclosure(cos_lo, cos_hi);
+    if (a == AngleBound::Order::Below || b == AngleBound::Order::Below) return AngleBound::Order::Below;
+    if (a == AngleBound::Order::Above && b == AngleBound::Order::Above) return AngleBound::Order::Above;
+    return std::nullopt;
+  }
   [[nodiscard]] AngleBound::Order compare(const Rational& dot, const Rational& len2) const {
     const AngleBound::Order a = twice_kappa_hat.compare(dot, len2);
     if (a == AngleBound::Order::Below || a == AngleBound::Order::Equal) return AngleBound::Order::Below;
@@ -195,14 +215,24 @@ inline AngleScan scan_angles(const TheoremInput& in, const AlphaBound* lo, const
     for (int k = 0; k < 3; ++k) {
       const Index r = tri.v[k], p = tri.v[(k + 1) % 3], q = tri.v[(k + 2) % 3];
       ++s.corners;
+      // Decided from a rigorous double enclosure of the cosine where it clears the bounds (hot
+      // path: most corners), else exactly in rationals.
+      std::optional<AngleBound::Order> q_lo, q_hi;
       if (lo || hi) {
+        double c_lo, c_hi;
+        if (rounded::cosine_enclosure(P[r], P[p], P[q], c_lo, c_hi)) {
+          if (lo) q_lo = lo->quick(c_lo, c_hi);
+          if (hi) q_hi = hi->quick(c_lo, c_hi);
+        }
+      }
+      if ((lo && !q_lo) || (hi && !q_hi)) {
         exact::dot(P[r], P[p], P[q], dot);
         exact::squared_distance(P[r], P[p], la);
         exact::squared_distance(P[r], P[q], lb);
         len2 = la * lb;
       }
       if (lo) {
-        const AngleBound::Order o = lo->compare(P[r], P[p], P[q], dot, len2);
+        const AngleBound::Order o = q_lo ? *q_lo : lo->compare(P[r], P[p], P[q], dot, len2);
         if (o == AngleBound::Order::Below) {
           // Opposite two split points, one of them rounded off its segment: outside the corollary.
           if (on_a_segment(in, p) && on_a_segment(in, q) &&
@@ -219,7 +249,7 @@ inline AngleScan scan_angles(const TheoremInput& in, const AlphaBound* lo, const
         if (o == AngleBound::Order::Undecided) ++s.undecided;
       }
       if (hi) {
-        const AngleBound::Order o = hi->compare(dot, len2);
+        const AngleBound::Order o = q_hi ? *q_hi : hi->compare(dot, len2);
         if (o == AngleBound::Order::Above) ++s.above;
         if (o == AngleBound::Order::Undecided) ++s.undecided;
       }
