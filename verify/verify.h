@@ -117,6 +117,13 @@ struct Options {
   double max_edge = 0;
   double chew_h = 0;
   std::string run_status;
+  // The per-event checks decide only on a log every part of event-replay re-derived (the
+  // "event log" hypothesis, verify/hypotheses/hypotheses.cpp). Off, they ask only for its
+  // consistency parts (ids, nearest points, subsegments, radii, encroachers, ...): for unit tests
+  // of one inequality on a hand-made log whose circumcenters no run would attempt -- a true
+  // theorem cannot fail on a true log, so a test that it can fail needs a log the replay refutes.
+  // The CLI never turns it off; the reports say when it is off (details.replay_gate).
+  bool rederived_parts_gate_checks = true;
   // Where the run's values came from (drlab verify: "run.json path" or the flag), reported as
   // setup.sources; empty when the caller gave the options directly.
   nlohmann::json sources = nlohmann::json::object();

@@ -157,6 +157,7 @@ Report verify(const HandRun& run, const std::string& engine, std::vector<std::st
   o.theorems = std::move(theorems);
   o.kappa_deg = 20.7;
   o.kappa_hat_deg = 20;
+  o.rederived_parts_gate_checks = false;  // a hand-made log: see kRederived below
   return drlab::verify::verify_mesh(run.input, run.mesh, o);
 }
 
@@ -181,7 +182,10 @@ std::vector<std::string> failed_parts(const CheckResult& c) {
 // The parts of event-replay that re-derive the algorithm's choices at each circumcenter (issue
 // #22 req 1). The hand-made logs below name circumcenters no run would attempt (points inside
 // a subsegment's disc, circumradius 1), so these parts fail on them, and only on them; the
-// consistency parts are what each test below breaks one of.
+// consistency parts are what each test below breaks one of. By default a failed re-derived part
+// makes every per-event check n/a (a true theorem cannot fail on a true log); these tests of
+// one inequality each turn that gate off (Options::rederived_parts_gate_checks), and
+// AFalseLogGivesTheGradingChecksNoVerdict shows the default.
 const std::vector<std::string> kRederived = {"circumcenter", "measures",  "present",    "quality",
                                              "conformality_first", "placement", "final_state"};
 std::vector<std::string> consistency_failures(const CheckResult& c) {
@@ -265,6 +269,38 @@ TEST(EventReplay, AHandMadeRunsFakeCircumcentersFailTheRederivedPartsOnly) {
   EXPECT_TRUE(consistency_failures(replay).empty()) << replay.details.dump(1);
   EXPECT_EQ(replay.details.at("events").get<int>(), 4 + 2 * 3);
   EXPECT_TRUE(check(r, "complex").passed) << check(r, "complex").summary;
+}
+
+// The default gate (issue #22 req 1): the same hand-made run that breaks Lemma 2.5.4 with the
+// gate off (Lemma254FailsWhenAMidpointIsFarTooCloseToItsNearestPoint) gives it no verdict with
+// the gate on, because its circumcenters are not its triangles'. The check names the replay's
+// part that failed instead of failing for the wrong reason.
+TEST(EventReplay, AFalseLogGivesTheGradingChecksNoVerdict) {
+  const HandRun run = corner_run(20);
+  static EventLog log;
+  log = drlab::verify::parse_event_log(run.text(), "hand.jsonl");
+  Options o;
+  o.events = &log;
+  o.engine = "ruppert";
+  o.theorems = {"events"};
+  o.kappa_deg = 20.7;
+  o.kappa_hat_deg = 20;
+  const Report r = drlab::verify::verify_mesh(run.input, run.mesh, o);
+  EXPECT_EQ(check(r, "event-replay").verdict, drlab::verify::Verdict::Fails);
+  std::size_t gated = 0;
+  for (const CheckResult& c : r.checks) {
+    if (c.name == "event-replay") continue;
+    if (!c.details.contains("theorem") || c.unmet.hypothesis.empty()) continue;
+    EXPECT_NE(c.verdict, drlab::verify::Verdict::Fails) << c.name << ": " << c.summary;
+    if (c.unmet.hypothesis != "event log") continue;
+    ++gated;
+    EXPECT_EQ(c.verdict, drlab::verify::Verdict::NotApplicable) << c.name;
+    EXPECT_NE(c.unmet.requires_.find("part circumcenter"), std::string::npos) << c.unmet.requires_;
+  }
+  const CheckResult lemma = check(r, "lemma-2.5.4");
+  EXPECT_EQ(lemma.verdict, drlab::verify::Verdict::NotApplicable) << lemma.summary;
+  EXPECT_EQ(lemma.unmet.hypothesis, "event log");
+  EXPECT_GE(gated, 10u);
 }
 
 TEST(EventReplay, AWrongNearestPointFailsTheNearestPartOnly) {
@@ -583,6 +619,7 @@ TEST(EventChecks, AViolationWritesAReproducerThatReChecksOnItsOwn) {
   o.engine = "adaptive";
   o.kappa_hat_deg = 20;
   o.theorems = {"lemma-5.4.3"};
+  o.rederived_parts_gate_checks = false;  // a hand-made log: see kRederived
   std::ostringstream log, err;
   const std::string report = (dir / "report.json").string();
   EXPECT_EQ(drlab::verify::run_verify_command((dir / "in.poly").string(), (dir / "mesh").string(), o, report, log,
@@ -682,6 +719,7 @@ Report verify_triangle(const TriangleRun& run, const std::string& engine, const 
   o.engine = engine;
   o.theorems = {theorem};
   o.disc = disc;
+  o.rederived_parts_gate_checks = false;  // a hand-made log: see kRederived
   return drlab::verify::verify_mesh(run.input, run.mesh, o);
 }
 
@@ -725,6 +763,7 @@ Report verify_log(const Pslg& input, const TriMesh& mesh, const std::vector<json
   o.engine = engine;
   o.theorems = std::move(theorems);
   o.kappa_hat_deg = 20;
+  o.rederived_parts_gate_checks = false;  // a hand-made log: see kRederived
   return drlab::verify::verify_mesh(input, mesh, o);
 }
 std::vector<json> input_lines(const Pslg& g) {
@@ -980,6 +1019,7 @@ TEST(EventChecks, CircumcentersOfTrianglesAttackedForTheirSizeAreLeftOut) {
   o.events = &log;
   o.engine = "ruppert";
   o.kappa_deg = 20.7;
+  o.max_area = 0.2;  // the run's bound: the replay re-derives each size attack from it
   o.theorems = {"lemma-5.3.3", "corollary-5.3.4"};
   const Report r = drlab::verify::verify_mesh(drlab::engines::meshed_pslg(g, eo.domain).pslg, mesh, o);
   ASSERT_TRUE(consistency_failures(check(r, "event-replay")).empty()) << check(r, "event-replay").summary;

@@ -208,25 +208,35 @@ Hypothesis replay_true() {
               d.requires_ = "the whole event log replayed (it was cut or stopped early)";
               return d;
             }
-            // The facts the per-event checks read are the replay's consistency parts (ids, nearest
-            // points, subsegments, radii, encroachers, yields, listed encroachments, the final
-            // point set). The parts that re-derive the algorithm's choices at each circumcenter
-            // (issue #22 req 1: circumcenter, measures, present, quality, conformality_first,
-            // placement, final_state) are event-replay's verdict but do not gate these checks:
-            // the hand-made logs of tests/verify/test_event_checks.cpp, which isolate one
-            // inequality each, name circumcenters no run would attempt.
+            // Every part must hold, the re-derived ones included (issue #22 req 1: circumcenter,
+            // measures, present, quality, conformality_first, placement, final_state): a lemma
+            // decided on an event whose circumcenter is not its triangle's, or whose triangle was
+            // not there, would fail or hold for the wrong reason. Whole-log, not per event: an
+            // event after a false claim is replayed from a state the run may never have had.
+            // Options::rederived_parts_gate_checks = false (unit tests of a check's inequality on
+            // hand-made logs, never the CLI) asks only for the consistency parts, and the
+            // decision says so in its details.
             static const char* const kRederived[] = {"circumcenter", "measures",  "present",    "quality",
                                                      "conformality_first", "placement", "final_state"};
+            const bool all_parts = c.options.rederived_parts_gate_checks;
+            Decision ok;
+            if (!all_parts) ok.details["replay_gate"] = "consistency parts only (Options::rederived_parts_gate_checks off)";
             const auto& parts = c.replay->check.details.at("parts");
             for (const auto& p : parts) {
               const std::string name = p.at("part").get<std::string>();
-              if (std::find(std::begin(kRederived), std::end(kRederived), name) != std::end(kRederived)) continue;
+              const bool rederived =
+                  std::find(std::begin(kRederived), std::end(kRederived), name) != std::end(kRederived);
+              if (rederived && !all_parts) continue;
               if (p.at("passed").get<bool>()) continue;
-              Decision d = fails("the event-replay check failed: " + c.replay->check.summary, c.replay->check.witness);
-              d.requires_ = "an event log whose claims are true (the event-replay check failed)";
+              const bool undecided = p.value("count", 0) == 0;  // failed without a defect: not decided
+              Decision d = fails("event-replay's part " + name + (undecided ? " was not decided" : " failed") + ": " +
+                                     c.replay->check.summary,
+                                 p.contains("witnesses") ? p.at("witnesses")[0] : c.replay->check.witness);
+              d.requires_ = "an event log whose claims are true, each re-derived by the replay (event-replay's part " +
+                            name + (undecided ? " was not decided)" : " failed)");
               return d;
             }
-            return Decision{};
+            return ok;
           }};
 }
 

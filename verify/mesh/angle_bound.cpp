@@ -30,6 +30,14 @@ Rational to_rational(const mpfr_t x) {
 
 }  // namespace
 
+void free_mpfr_cache_at_thread_exit() {
+  struct Release {
+    ~Release() { mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE); }
+  };
+  thread_local Release release;
+  (void)release;  // odr-use: constructs it, so its destructor runs at the thread's end
+}
+
 // sign(dot / sqrt(len2) - r), exactly, for len2 > 0 and r given by its sign and r^2.
 int AngleBound::compare_cosine(const Integer& dot, const Integer& len2, const Signed2& r) {
   const int d_sign = dot.sign();
@@ -96,6 +104,7 @@ const AngleBound::Bracket& AngleBound::bracket(std::size_t level) const {
   }
   while (brackets_.size() <= level) {
     const mpfr_prec_t prec = kPrecisions[brackets_.size()];
+    free_mpfr_cache_at_thread_exit();
     mpfr_t pi, lo_rad, hi_rad, c;
     mpfr_inits2(prec, pi, lo_rad, hi_rad, c, static_cast<mpfr_ptr>(nullptr));
     // degrees * pi / 180 bracketed: degrees >= 0, so rounding every step down (up)
@@ -287,6 +296,7 @@ AngleBound supplement_of_twice(double kappa_deg) {
   const double twice = 2 * kappa_deg;
   return AngleBound(
       [twice](mpfr_prec_t prec, mpfr_t lo, mpfr_t hi) {
+        free_mpfr_cache_at_thread_exit();
         mpfr_t pi, rad;
         mpfr_inits2(prec, pi, rad, static_cast<mpfr_ptr>(nullptr));
         // 2 kappa in radians, in [0, pi]; cos decreasing there: -cos(larger) is larger.

@@ -121,4 +121,10 @@ AngleBound supplement_of_twice(double kappa_deg);
 int compare_arctan_bound(const Point2& r, const Point2& p, const Point2& q, const Point2& x, const Point2& u,
                          const Point2& v);
 
+// MPFR keeps pi (and the constants behind mpfr_cos) in a per-thread cache that it frees only
+// when asked. The verifier's worker threads (theorems.cpp, verify.cpp) would leave one cache
+// each behind them: every function here that calls mpfr_const_pi or mpfr_cos first calls this,
+// which frees the calling thread's cache when that thread ends (once per thread).
+void free_mpfr_cache_at_thread_exit();
+
 }  // namespace drlab::verify

@@ -41,6 +41,7 @@ double degrees_of(const Integer& dot, const Integer& len2) {
 // it. (At 180 degrees the angle rounded up passes pi by < 2^-120, where cos is off its
 // monotone bound by < 2^-240: the caller's margins are 2^-42.)
 std::pair<double, double> cos_bracket(double degrees) {
+  free_mpfr_cache_at_thread_exit();
   mpfr_t pi, rad, c;
   mpfr_inits2(128, pi, rad, c, static_cast<mpfr_ptr>(nullptr));
   mpfr_const_pi(pi, MPFR_RNDU);
