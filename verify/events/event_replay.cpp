@@ -549,7 +549,8 @@ class Replayer {
   // Is some angle of t that (QUALITY') would not skip within the engine's measuring slack of
   // κ (angle_slack_deg)? The engine decides "below κ" on its floating-point angle
   // (engine-independent statement: a measurement, quality.h's), so a triangle within that slack
-  // of κ may be judged either way by it: such claims are accepted and counted (`within_rounding`).
+  // of κ may be judged either way by it: such claims are counted (`within_rounding`) and leave
+  // the part undecided.
   bool near_kappa(const Tri& t) const {
     if (!kappa_) return false;
     const double s = angle_slack_deg(t);
@@ -798,7 +799,12 @@ class Replayer {
     if (!q.bad) {
       undecided(qual_, q.why);
     } else if (!*q.bad && rule_ != Rule::Chew && near_kappa(t)) {
+      // Exactly the triangle passes, but within the engine's measuring slack of κ: the engine
+      // may have judged it bad by its rounding. Neither a true claim nor one the replay can
+      // call false of a floating-point test: undecided, counted (no slack is a pass).
       qual_.extra["within_rounding"] = qual_.extra.value("within_rounding", 0) + 1;
+      undecided(qual_, "a triangle that passes the quality test exactly lies within the engine's measuring slack of "
+                       "kappa (within_rounding): its floating-point test may have judged it bad");
     } else if (!*q.bad) {
       qual_.add([&] {
         json w = event_json(e);
