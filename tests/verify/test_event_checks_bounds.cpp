@@ -152,11 +152,11 @@ TEST(EventChecksBounds, Claim334CannotFailOnExactMidpointsDecidesEveryPieceAndLe
 // Lemma 3.2.5 (a), distinct segments: hand_logs.h's ping-pong back onto the first segment at a
 // 45-degree corner (closed disc) fails it alone. At the bound of (b) -- q on the diametral circle
 // of p's subsegment, |p - q| = r_p (the closed disc's equality, decided exactly by the diametral
-// sign) -- the right angle at q makes (b)'s lower side |x - q|/(2 cos theta) equal r_p too, and
-// that comparison is of enclosed lengths: within 8 ulps it is undecided, never a pass (support.h,
-// LengthComparison). So the equality case is UNDECIDED, and the closest decided case on the
-// holding side is the sequence q -> (2, 0), q strictly inside the disc (ratios 1/sqrt 2).
-TEST(EventChecksBounds, Lemma325FailsAloneForAPingPongIsUndecidedAtBsEqualityAndHoldsInsideTheDisc) {
+// sign) -- the right angle at q makes (b)'s lower side |x - q|/(2 cos theta) equal r_p too. The
+// enclosures cannot tell equal sides apart; on exact midpoints the squared comparison is decided
+// in rationals (lemma_3_2_5.cpp), so the equality case HOLDS. Strictly inside, the sequence
+// q -> (2, 0), q inside the disc, holds with ratios 1/sqrt 2.
+TEST(EventChecksBounds, Lemma325FailsAloneForAPingPongHoldsAtBsEqualityInRationalsAndInsideTheDisc) {
   using drlab::verify::Disc;
   expect_fails_alone(verify_triangle(lemma_325_ping_pong_run(), "ruppert", "events", Disc::Closed), "lemma-3.2.5",
                      // The ping-pong's second split, (1, 0) "encroached" by q = (1, 1) from its
@@ -165,9 +165,12 @@ TEST(EventChecksBounds, Lemma325FailsAloneForAPingPongIsUndecidedAtBsEqualityAnd
                      {"lemma-3.3.6"});
   const Report eq = verify_triangle(lemma_336_run(true), "ruppert", "lemma-3.2.5", Disc::Closed);
   const CheckResult e = check(eq, "lemma-3.2.5");
-  EXPECT_EQ(e.verdict, Verdict::Undecided) << e.summary << e.details.dump(1);
+  // At (b)'s equality the enclosures cannot tell the sides apart; every point is an exact
+  // midpoint, so the squared comparison is decided in rationals: equal, so it holds.
+  EXPECT_EQ(e.verdict, Verdict::Holds) << e.summary << e.details.dump(1);
   EXPECT_EQ(e.details.at("on_circle").get<int>(), 1);
-  EXPECT_GT(e.details.at("within_rounding").get<int>(), 0);
+  EXPECT_GT(e.details.at("b_lower_decided_in_rationals").get<int>(), 0);
+  EXPECT_EQ(e.details.at("within_rounding").get<int>(), 0);
   EXPECT_EQ(case_violations(e, 0) + case_violations(e, 1), 0);
   const Report inside = verify_triangle(lemma_336_run(false), "ruppert", "events", Disc::Closed);
   expect_holds(inside, "lemma-3.2.5");

@@ -28,7 +28,8 @@ namespace drlab::verify::per_event {
 //   (d) |p_{l-1} - p_s| <= (1 + 2 cos theta_{l-2} + prod 2 cos theta_i) |p_{l-1} - p_{l-2}|.
 // The constants depend on the sequence, so each case reports left / right (its constant 1).
 // Lengths are enclosed outward; like Lemma 5.3.3 a failure by at most 8 ulps of the
-// coordinates (rounded midpoints) is `within_rounding`, not a violation. The strict "<" of (b)
+// coordinates (rounded midpoints) is `within_rounding` (undecided), not a violation; (b)'s
+// lower side on exact midpoints is then decided in rationals (b_lower_decided_in_rationals). The strict "<" of (b)
 // is Lemma 3.1.4's open disc (l. 226: "inside the diametral circumball"); a run with
 // `--disc closed` may encroach from the circle itself, counted as `on_circle` and allowed.
 CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
@@ -65,6 +66,14 @@ CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
               1};
   cases[3] = {"(d)", "|p_{l-1} - p_0| / ((1 + 2 cos theta_{l-2} + prod 2 cos theta_i) |p_{l-1} - p_{l-2}|) <= 1", 1};
   LengthComparison cmp;
+  // (b) lower squared is a comparison of rationals: |x - p_s|^2 <= prod 4 cos^2 theta_i
+  // |p_{l-1} - p_{l-2}|^2, cos^2 theta_i = dot^2 / (|u|^2 |v|^2) (acute: dot > 0). Where the
+  // enclosures cannot tell (equality: q on p's diametral circle makes the sides equal) and
+  // every point of the suffix is an exact midpoint (the lemma's hypothesis, exactly) it is
+  // decided that way; with a rounded midpoint the lemma is not about the logged points, and a
+  // comparison the enclosures cannot tell stays within_rounding (undecided).
+  const std::vector<bool> exact_mid = exact_midpoints(in);
+  std::size_t b_lower_exact = 0;
   std::size_t sequences = 0, longest = 0, on_circle = 0;
   std::map<std::size_t, std::size_t> lengths;
   for (const LoggedEvent& e : in.log.events) {
@@ -157,9 +166,31 @@ CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
         outward::sqrt(outward::Interval{std::max(0.0, (outward::point(1) - outward::square(c_last)).lo),
                                         (outward::point(1) - outward::square(c_last)).hi});
     const outward::Interval lfs_last = lfs_of(in, P(l - 1));
+    std::vector<Rational> four_cos2;  // 4 cos^2 theta_i, exactly, on first need
+    const auto b_lower_violated = [&](std::size_t s, const outward::Interval& lower) {
+      if (lower.hi < step_len.lo) return false;
+      bool exact = true;
+      for (std::size_t j = s; j < l && exact; ++j) exact = seq[j] < exact_mid.size() && exact_mid[seq[j]];
+      if (!exact) return cmp.violated(lower, step_len, big);
+      if (four_cos2.empty()) {
+        for (std::size_t i = 0; i + 1 < l; ++i) {
+          Rational dot, u2, v2;
+          exact::dot(x, other_end(S(i), xi), other_end(S(i + 1), xi), dot);
+          exact::squared_distance(x, other_end(S(i), xi), u2);
+          exact::squared_distance(x, other_end(S(i + 1), xi), v2);
+          four_cos2.push_back(4 * dot * dot / (u2 * v2));
+        }
+      }
+      Rational lhs, rhs, prod4 = 1;
+      exact::squared_distance(x, P(s), lhs);
+      exact::squared_distance(P(l - 1), P(l - 2), rhs);
+      for (std::size_t i = s; i + 1 < l; ++i) prod4 *= four_cos2[i];
+      ++b_lower_exact;
+      return lhs > prod4 * rhs;
+    };
     for (std::size_t s = 0; s + 1 < l; ++s) {
       const outward::Interval lower = outward::divide_by_positive(length_of(x, P(s)), prod[s]);
-      cases[0].observe_ratio(e, ratio_of(lower, step_len), cmp.violated(lower, step_len, big),
+      cases[0].observe_ratio(e, ratio_of(lower, step_len), b_lower_violated(s, lower),
                              [&] { return witness(s, "(b) lower"); },
                              [&] { return lengths_seed(x, P(s), 1 / mid(prod[s]), P(l - 1), P(l - 2), 1, false); });
       const outward::Interval c0 = outward::divide_by_positive(lfs_of(in, P(s)), radius_of(seq[s]));
@@ -201,6 +232,7 @@ CheckResult lemma_3_2_5(const EventCheckInput& in, Check& check) {
   check.details["sequence_lengths"] = hist;
   check.details["on_circle"] = on_circle;
   check.details["within_rounding"] = cmp.within_rounding;
+  check.details["b_lower_decided_in_rationals"] = b_lower_exact;
   return finish(check, cases, {&consecutive, &x_endpoint}, cmp.undecided());
 }
 
