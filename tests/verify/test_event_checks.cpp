@@ -63,7 +63,7 @@ TEST(EventReplay, OpenSegmentMeetsCountsCrossingsAndTouchingInsideButNotAtItsEnd
 // (0.5, 0) it is nearest to -- but the slit hides it. The nearest visible point is the slit's
 // endpoint (0.1, 0.2) (the smaller id of two at sqrt(0.2)); engines other than miller get no
 // visible nearest points.
-TEST(EventReplay, AMillerMidpointsNearestVisiblePointIsNotTheOneBehindTheSlit) {
+TEST(EventReplay, AMillerMidpointsNearestVisiblePointIsNotTheOneBehindTheSlitNorIsItsEncroacher) {
   HandRun run;
   run.input.points.push_back({0.1, 0.2});
   run.input.points.push_back({0.9, 0.2});
@@ -95,10 +95,27 @@ TEST(EventReplay, AMillerMidpointsNearestVisiblePointIsNotTheOneBehindTheSlit) {
   EXPECT_EQ(m.nearest_visible, 4u);
   EXPECT_EQ(m.nearest_visible_unprovoking, 4u);
   EXPECT_NEAR(std::sqrt(m.visible_d2.hi), std::sqrt(0.2), 1e-12);
+  // The split claims c encroached the bottom side; c is in its disc but the slit hides the side
+  // from it, so (CONFORMALITY') of section 6.2 would not split it: a false claim of a miller log.
+  EXPECT_FALSE(part_passed(miller.check, "encroached_by")) << miller.check.details.dump(1);
   o.engine = "adaptive";
   const drlab::verify::EventReplay adaptive = drlab::verify::replay_event_log(run.input, run.mesh, log, o);
   EXPECT_EQ(adaptive.events[7].nearest_visible, drlab::kNoIndex);
   EXPECT_EQ(adaptive.events[7].nearest, 6u);
+  // (CONFORMALITY) of the engines that yield counts every committed point.
+  EXPECT_TRUE(part_passed(adaptive.check, "encroached_by")) << adaptive.check.details.dump(1);
+  // Moved below the slit, to (0.5, 0.1), c sees all of the bottom side.
+  HandRun seen = run;
+  const Point2 below{0.5, 0.1};
+  seen.lines[6]["y"] = below.y;
+  seen.lines[6]["circumradius"] = dist(below, run.input.points[4]);
+  seen.lines[6]["nearest_distance"] = dist(below, run.input.points[4]);
+  seen.lines[7]["nearest_distance"] = dist(below, {0.5, 0});
+  seen.mesh.points[6] = below;
+  const EventLog seen_log = drlab::verify::parse_event_log(seen.text(), "slit-seen.jsonl");
+  o.engine = "miller";
+  const drlab::verify::EventReplay visible = drlab::verify::replay_event_log(seen.input, seen.mesh, seen_log, o);
+  EXPECT_TRUE(part_passed(visible.check, "encroached_by")) << visible.check.details.dump(1);
 }
 
 TEST(EventReplay, AHandMadeRunsFakeCircumcentersFailTheRederivedPartsOnly) {

@@ -307,6 +307,46 @@ class Replayer {
     }
     return true;
   }
+  // Section 6.2's (CONFORMALITY'): a committed point q that encroaches subsegment ab of input
+  // segment `segment` makes it split only if q is visible to ab -- to every point of it ("two
+  // simplices are visible to one another if every point in one is visible to every point in the
+  // other"). True when q is on ab's input segment; otherwise exactly when no other input segment
+  // meets the open sight lines qa, qb or the open triangle qab. With qa and qb clear, a segment
+  // reaches the open triangle only through an endpoint inside it (a valid PSLG's segments do not
+  // cross ab; one through a corner a or b into the triangle ends inside it or leaves through qa
+  // or qb), and then it hides part of ab from q. Segments at q itself hide nothing: a sight line
+  // leaves q along no other segment.
+  // Returns -1 when visible, else the input segment that hides part of ab from q.
+  int hidden_from_subsegment(Index q, const Point2& a, const Point2& b, int segment) const {
+    const Segment& s = in_.segments[static_cast<std::size_t>(segment)];
+    if (q == s.a || q == s.b || r_.segment[q] == segment) return -1;
+    const Point2& v = r_.points[q];
+    const int o = exact::orient(v, a, b);
+    // q on ab's line: encroaching, it lies on closed ab, on ab's input segment (the first clause).
+    if (o == 0) return -1;
+    BBox box = rtree::box_of(v, a);
+    bg::expand(box, rtree::box_of(a, b));
+    std::vector<SubValue> hits;
+    input_tree_.query(bgi::intersects(box), std::back_inserter(hits));
+    for (const SubValue& h : hits) {
+      const int t = static_cast<int>(h.second);
+      if (t == segment || t == r_.segment[q]) continue;
+      const Point2& c = in_.points[in_.segments[h.second].a];
+      const Point2& d = in_.points[in_.segments[h.second].b];
+      // A sight line along segment t between two of its points is the first clause's: both on it.
+      const auto on = [&](const Point2& w) {
+        return exact::orient(c, d, w) == 0 && exact::dot_sign(c, d, c, w) >= 0 && exact::dot_sign(d, c, d, w) >= 0;
+      };
+      const bool q_on = on(v);
+      if ((open_segment_meets(v, a, c, d) && !(q_on && on(a))) || (open_segment_meets(v, b, c, d) && !(q_on && on(b)))) {
+        return t;
+      }
+      for (const Point2* w : {&c, &d}) {
+        if (exact::orient(v, a, *w) == o && exact::orient(a, b, *w) == o && exact::orient(b, v, *w) == o) return t;
+      }
+    }
+    return -1;
+  }
   // Miller (section 6.2): (CONFORMALITY') counts visible encroachers only, and the engine lists
   // the encroached subsegments its circumcenter's cavity reaches in the constrained Delaunay
   // triangulation. A subsegment the log leaves out is a false omission only when p certainly
@@ -1001,7 +1041,8 @@ EventReplay Replayer::run() {
                          "strictly between its endpoints, on it (within --segment-tol / --segment-ulps)"};
   Part rad{"radius", "each split's radius is half the subsegment (for segment-offcenter, the shorter piece), within "
                      "4 ulps"};
-  Part enc_by{"encroached_by", "each `encroached_by` point was committed and lies in the subsegment's diametral disc"};
+  Part enc_by{"encroached_by", "each `encroached_by` point was committed and lies in the subsegment's diametral disc "
+                              "(miller: and is visible to it, section 6.2's (CONFORMALITY'))"};
   Part yield{"yield", "each `yield_to_step` names an earlier circumcenter (rejected for yield, committed for "
                       "no-yield) that listed the split subsegment as encroached"};
   Part tri{"triangle", "each circumcenter's triangle has committed corners"};
@@ -1166,11 +1207,20 @@ EventReplay Replayer::run() {
           });
         }
         if (e.cause == LoggedCause::Encroached) {
-          if (e.encroached_by >= r_.points.size() || !encroaches(a, b, r_.points[e.encroached_by])) {
+          const bool known = e.encroached_by < r_.points.size();
+          const bool inside = known && encroaches(a, b, r_.points[e.encroached_by]);
+          const int hider = inside && opt_.engine == "miller"
+                                ? hidden_from_subsegment(e.encroached_by, a, b, out.input_segment)
+                                : -1;
+          if (!inside || hider >= 0) {
             enc_by.add([&] {
               json w = event_json(e);
               w["encroached_by"] = e.encroached_by;
-              w["problem"] = e.encroached_by >= r_.points.size() ? "not committed" : "outside the diametral disc";
+              w["subsegment"] = json::array({e.sub_a, e.sub_b});
+              w["problem"] = !known    ? "not committed"
+                             : !inside ? "outside the diametral disc"
+                                       : "not visible to the subsegment ((CONFORMALITY') of section 6.2)";
+              if (hider >= 0) w["hidden_by_input_segment"] = hider + in_.first_index;
               return w;
             });
           }
