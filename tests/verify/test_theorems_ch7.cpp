@@ -155,14 +155,60 @@ TEST(Lemma705, HoldsOnTheGridWithEqualityAndTheMeasurementFailsAtALargerAlpha) {
   const auto& c = find(r, "lemma-7.0.5");
   ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
   EXPECT_TRUE(c.passed) << c.summary;
+  EXPECT_EQ(c.verdict, drlab::verify::Verdict::Holds) << c.summary;
   EXPECT_NEAR(c.details.at("alpha_deg").get<double>(), 45, 1e-12);
-  // Legs 1 and sqrt 2 at 45 degrees: sqrt 2 = 2 cos 45 degrees, the bound exactly.
+  // Legs 1 and sqrt 2 at 45 degrees: sqrt 2 = 2 cos 45 degrees, the bound exactly. Those pairs have
+  // margin exactly 0: no enclosure decides them, the exact equality test does.
   EXPECT_NEAR(c.worst.at("log_ratio_over_bound").get<double>(), 1, 1e-12);
-  EXPECT_GT(c.details.at("within_rounding").get<int>(), 0);
+  EXPECT_GT(c.details.at("decided_equal_exactly").get<int>(), 0) << c.details.dump(1);
+  EXPECT_GT(c.details.at("decided_by_double").get<int>(), 0) << c.details.dump(1);
+  EXPECT_EQ(c.details.at("undecided").get<int>(), 0) << c.details.dump(1);
+  EXPECT_EQ(c.details.at("decided_by_double").get<std::size_t>() + c.details.at("decided_equal_exactly").get<std::size_t>() +
+                c.details.at("decided_by_mpfr").get<std::size_t>(),
+            c.details.at("items").get<std::size_t>());
+  EXPECT_FALSE(c.details.contains("within_rounding"));
+  EXPECT_FALSE(c.details.contains("log_slack"));
   // At 50 degrees (more than the grid's 45) the claim is false for the grid: the measurement says so.
   const auto bad = drlab::verify::lemma_7_0_5_measure(m, constants::rad(50));
   EXPECT_GT(bad.fails, 0u);
   EXPECT_NE(bad.fail_vertex, drlab::kNoIndex);
+}
+
+// No slack: the grid's 45-degree pairs (|e|/|f| = sqrt 2) measured against alpha = pi/4 + delta.
+// margin = h_alpha pi/4 - ln(sqrt 2) is about -1.44 delta: delta = 6.94e-12 violates the lemma by
+// 1e-11 on the log scale (a factor 1 + 1e-11 in the length ratio, 100 times inside the old 1e-9
+// slack), delta = -6.94e-12 holds by 1e-11; and +-6.94e-14 (+-1e-13) is below the double filter's
+// error bound, so MPFR decides.
+TEST(Lemma705, AViolationBelowOneInAHundredBillionFailsAndAMarginAsSmallHolds) {
+  const TriMesh m = grid(4);
+  const double quarter_pi = constants::rad(45);
+  const auto margin = [](double a) { return constants::h_alpha(a) * constants::kPi / 4 - 0.5 * std::log(2.0); };
+  const auto exact = drlab::verify::lemma_7_0_5_measure(m);
+  ASSERT_EQ(exact.undecided, 0u);
+  ASSERT_EQ(exact.fails, 0u);
+  for (const double delta : {6.94e-12, 6.94e-14}) {
+    const double over = quarter_pi + delta, under = quarter_pi - delta;
+    // A reading, not a decision: the violation is tiny and negative, the other margin positive.
+    EXPECT_LT(margin(over), 0);
+    EXPECT_GT(margin(over), -1e-10);
+    EXPECT_GT(margin(under), 0);
+    EXPECT_LT(margin(under), 1e-10);
+    const auto bad = drlab::verify::lemma_7_0_5_measure(m, over);
+    EXPECT_EQ(bad.undecided, 0u) << delta;
+    EXPECT_GT(bad.fails, 0u) << delta;
+    EXPECT_NE(bad.fail_vertex, drlab::kNoIndex);
+    const auto good = drlab::verify::lemma_7_0_5_measure(m, under);
+    EXPECT_EQ(good.undecided, 0u) << delta;
+    EXPECT_EQ(good.fails, 0u) << delta;
+    // The grid's pairs on the bound (margin 0, decided equal exactly at its own alpha) are its
+    // 45-degree pairs with |e|/|f| = sqrt 2, and exactly those fail at alpha + delta.
+    EXPECT_EQ(bad.fails, exact.decided_equal_exactly);
+    EXPECT_EQ(bad.decided_equal_exactly, 0u);  // a double alpha: no equality test
+    if (delta < 1e-12) {
+      EXPECT_GT(bad.decided_by_mpfr, 0u);
+      EXPECT_GT(good.decided_by_mpfr, 0u);
+    }
+  }
 }
 
 TEST(Lemma705, TheSpiralMeshIsTight) {
@@ -171,7 +217,11 @@ TEST(Lemma705, TheSpiralMeshIsTight) {
   const auto& c = find(r, "lemma-7.0.5");
   ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
   EXPECT_TRUE(c.passed) << c.summary;
-  // |p q_0| / |p q_i| = (2 cos alpha)^i with angle alpha i: every spoke pair is on the bound.
+  EXPECT_EQ(c.verdict, drlab::verify::Verdict::Holds) << c.summary;
+  EXPECT_EQ(c.details.at("undecided").get<int>(), 0) << c.details.dump(1);
+  // |p q_0| / |p q_i| = (2 cos alpha)^i with angle alpha i: every spoke pair is on the bound (up to
+  // the rounding of the spiral's points, which MPFR sees).
+  EXPECT_GT(c.details.at("decided_by_mpfr").get<int>(), 0) << c.details.dump(1);
   EXPECT_NEAR(c.worst.at("log_ratio_over_bound").get<double>(), 1, 1e-9);
   EXPECT_NEAR(c.details.at("alpha_deg").get<double>(), 180.0 / 24, 1e-9);
 }

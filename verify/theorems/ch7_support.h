@@ -24,17 +24,15 @@ namespace drlab::verify::chapter7 {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Rounding policy. Every length, dot and cross product is an exact rational; what is not is
-// the comparison with a transcendental bound (logs, powers of 2 cos alpha, h_alpha). Those are
-// evaluated in double (errors ~1e-15 relative) and the decision is taken only beyond a slack:
-//  * kLogSlack (Lemma 7.0.5): |margin| <= 1e-9 on the log scale (a factor 1 + 1e-9 in the
-//    length ratio) is "within rounding", counted apart, never a failure -- the spiral mesh
-//    meets the lemma with equality, so its rounded coordinates land on both sides;
+// the comparison with a transcendental bound (logs, powers of 2 cos alpha, h_alpha).
+//  * Lemma 7.0.5 is decided exactly, with no slack (chapter7.cpp: a double filter with a proven
+//    error bound, an exact equality test for angle ef = k alpha, MPFR intervals; undecided
+//    otherwise);
 //  * kAlphaSlack, kBoundSlack (Theorems 7.2.2, 7.3.2): the minimum angle, known to ~1e-16
 //    relative, is widened to alpha (1 -+ 1e-12), the bound taken at both ends and widened by
 //    1e-9 relative. The integral's enclosure is rigorous; a claim is decided when the
 //    enclosure clears the widened bound, and "undecided" (a failure: a check never passes what
 //    it could not decide) if the cell budget runs out first.
-constexpr double kLogSlack = 1e-9;
 constexpr double kAlphaSlack = 1e-12;
 constexpr double kBoundSlack = 1e-9;
 
