@@ -214,6 +214,37 @@ TEST(TheoremCounts, MaximumAngleAndMitchellMeasurementsFailWhereTheirClaimsAreBr
   EXPECT_EQ(mc.details.at("verdict"), "fails");
 }
 
+// Mitchell's Theorem 11's two sides bracket the true left side |P'| (21.5/alpha + 11.9) of the
+// true alpha: on a grid alpha = pi/4 exactly, so the true side is n (86/pi + 11.9), and with
+// 3.14159265358979323846 < pi < 3.14159265358979323847 the check's "left_side" (the holds side)
+// must be below it and "left_side_upper" (the fails side) above. Before, alpha was read in double
+// and lowered by 1e-12 relative for both: the holds side was then ~2.7e-11 n too high (lenient).
+TEST(TheoremCounts, Mitchell11BracketsTheTrueLeftSideFromBothSides) {
+  using drlab::verify::Rational;
+  const Grid g = grid(6);
+  const Report r = verify_with(g, Options{});
+  const auto& c = find(r, "mitchell-11");
+  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << c.summary;
+  EXPECT_TRUE(c.passed) << c.summary;
+  const Rational n(static_cast<long long>(g.mesh.points.size()));
+  const Rational pi_lo("314159265358979323846/100000000000000000000"),
+      pi_hi("314159265358979323847/100000000000000000000");
+  const Rational true_lower = n * (Rational(86) / pi_hi + Rational(119, 10));
+  const Rational true_upper = n * (Rational(86) / pi_lo + Rational(119, 10));
+  const double lhs = c.details.at("left_side").get<double>(), rhs = c.details.at("left_side_upper").get<double>();
+  EXPECT_LE(Rational(lhs), true_lower) << lhs;
+  EXPECT_GE(Rational(rhs), true_upper) << rhs;
+  EXPECT_LT(rhs - lhs, 1e-12 * lhs);  // and tight
+  const auto alpha = c.details.at("alpha_rad_enclosure");
+  EXPECT_LE(alpha.at(0).get<double>(), M_PI / 4);
+  EXPECT_GE(alpha.at(1).get<double>(), M_PI / 4);
+  // The two-sided bracketing itself: alpha's upper end for the holds side, lower for the fails side.
+  const auto s = drlab::verify::mitchell_11_sides(10, 0.5, 0.5 * (1 + 1e-9));
+  EXPECT_LE(s.lhs, 10 * (21.5 / (0.5 * (1 + 1e-9)) + 11.9));
+  EXPECT_GT(s.rhs, 10 * (21.5 / 0.5 + 11.9));
+  EXPECT_GT(s.rhs - s.lhs, 10 * 43 * 0.9e-9);
+}
+
 // Section 7.4's ζ(α) for Ruppert's algorithm, on the unit square (θ* = 90°, non-acute) at
 // κ = α = 8°. Of the three certified lower bounds on any conforming mesh with angles >= 8°
 // (|P| = 4, ∫_S lfs⁻¹/(6 W(α)) = 8 ln 2/(6 W) ≈ 0.03, ∫ lfs⁻²/(21.5/α + 11.9) ≈ 0.015) the

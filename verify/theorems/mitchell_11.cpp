@@ -1,4 +1,5 @@
 #include "verify/theorems/counts_support.h"
+#include "verify/theorems/exact_alpha.h"
 
 namespace drlab::verify {
 
@@ -7,15 +8,27 @@ using namespace counts;  // verify/theorems/counts_support.h
 // Mitchell's Theorem 11 as the proof of Corollary 2.5.7 quotes it, on our own output: a
 // triangulation of the domain respecting the input with smallest angle α (radians) has
 // |P'|(21.5/α + 11.9) >= ∫_Ω lfs⁻². A consistency check of the integral and the mesh.
+Mitchell11Sides mitchell_11_sides(double n, double alpha_lo, double alpha_hi) {
+  Mitchell11Sides s;
+  const double c_lo = outward::down(11.9), c_hi = 11.9;  // 11.9 the double is above 11.9
+  s.lhs = outward::down(n * outward::down(outward::down(21.5 / alpha_hi) + c_lo));
+  s.rhs = outward::up(n * outward::up(outward::up(21.5 / alpha_lo) + c_hi));
+  return s;
+}
+
 CheckResult mitchell_11(const TheoremInput& in, Check& check) {
   const AngleScan s = scan_angles(in, nullptr, nullptr);
   if (s.corners == 0) return not_applicable(check, "a mesh with at least one triangle");
-  // α read in double, then rounded down by a relative 1e-12: a smaller α only raises the
-  // left side, so the check never passes on the rounding of α.
-  const double alpha = s.min_deg * K::kPi / 180 * (1 - 1e-12);
-  const double n = static_cast<double>(in.mesh.points.size());
-  const double lhs = outward::down(outward::down(n * outward::down(outward::down(21.5 / alpha) + 11.9)));
-  const double rhs = outward::up(n * (21.5 / alpha + 11.9)) * (1 + 1e-12);
+  // α enclosed rigorously: the exact minimum corner (its cos^2 a rational, compared exactly),
+  // arccos sqrt(cos^2) with MPFR's directed rounding (verify/theorems/exact_alpha.h), rounded
+  // outward to doubles. s.min_deg (atan2 of rounded values, in degrees) is only the reading.
+  const ExactMinAngle exact_alpha = exact_minimum_angle(in.mesh);
+  double alpha_lo = 0, alpha_hi = 0;
+  enclose_alpha(exact_alpha, alpha_lo, alpha_hi);
+  // The holds side needs a lower bound of the true left side (so α's upper bound), the fails
+  // side an upper bound (α's lower bound).
+  const Mitchell11Sides sides = mitchell_11_sides(static_cast<double>(in.mesh.points.size()), alpha_lo, alpha_hi);
+  const double lhs = sides.lhs, rhs = sides.rhs;
   const auto verdict = [&](const CertifiedIntegral& i) {
     return i.upper <= lhs ? "holds" : i.lower > rhs ? "fails" : "undecided";
   };
@@ -25,7 +38,9 @@ CheckResult mitchell_11(const TheoremInput& in, Check& check) {
   check.details["applicable"] = true;
   check.details["items"] = in.mesh.points.size();
   check.details["alpha_deg"] = s.min_deg;
+  check.details["alpha_rad_enclosure"] = {alpha_lo, alpha_hi};
   check.details["left_side"] = lhs;
+  check.details["left_side_upper"] = rhs;
   check.details["integral_lfs_inverse_squared"] = integral_json(area);
   check.details["verdict"] = v;
   CheckResult r = check.result();

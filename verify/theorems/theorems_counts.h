@@ -25,4 +25,14 @@ struct SteinerCounts {
 };
 SteinerCounts steiner_counts(const TheoremInput& in);
 
+// Mitchell's Theorem 11's left side n (21.5 / alpha + 11.9) over alpha in [alpha_lo, alpha_hi]
+// (radians, 0 < alpha_lo <= alpha_hi), rounded outward: lhs <= n (21.5 / alpha + 11.9) <= rhs for
+// every alpha in the interval. The side is decreasing in alpha, so lhs is taken at alpha_hi (the
+// "holds" side: integral <= lhs) and rhs at alpha_lo (the "fails" side: integral > rhs); 11.9 is
+// not a double, so lhs uses the double below it and rhs the double above.
+struct Mitchell11Sides {
+  double lhs = 0, rhs = 0;
+};
+Mitchell11Sides mitchell_11_sides(double n, double alpha_lo, double alpha_hi);
+
 }  // namespace drlab::verify
