@@ -403,6 +403,62 @@ class Replayer {
     t.r2i = outward::square(t.ux) + outward::square(t.uy);
     t.enclosed = std::isfinite(t.r2i.hi);
   }
+  // Is p the double that §2.3's circumcenter construction returns for t? The construction the
+  // engines document (engine/kernel/constructions.h: Triangle's findcircumcenter, relative to a
+  // corner a, differences scaled by 2^-e when they leave [2^-250, 2^250]), restated here:
+  //   u = b - a, v = c - a (rounded), x = a.x + 2^e (v.y |u|^2 - u.y |v|^2) / (2 (u.x v.y - u.y v.x)).
+  // Evaluated with outward rounding from the same rounded differences, each enclosure holds the
+  // double the construction's own rounded operation gives (round-to-nearest is monotone and its
+  // operands lie in the operands' enclosures), so the construction's result lies in the box.
+  // Which corner the engine took as a is not logged: p must lie in one of the three boxes (the
+  // order of the other two does not matter: swapping them negates numerator and denominator,
+  // exactly). A correctly rounded circumcenter lies in each box too. No tolerance: Inside,
+  // Outside every box, or Unknown where an enclosure left the normal doubles.
+  enum class Built : std::uint8_t { Inside, Outside, Unknown };
+  static Built construction_encloses(const Tri& t, const Point2& p) {
+    using outward::Interval;
+    bool unknown = false;
+    for (int k = 0; k < 3; ++k) {
+      const Point2& a = t.p[k];
+      const Point2& b = t.p[(k + 1) % 3];
+      const Point2& c = t.p[(k + 2) % 3];
+      double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+      const double m = std::max({std::fabs(ux), std::fabs(uy), std::fabs(vx), std::fabs(vy)});
+      int e = 0;
+      if (m != 0 && std::isfinite(m) && (m < 0x1p-250 || m > 0x1p250)) {
+        e = std::ilogb(m);
+        ux = std::ldexp(ux, -e);
+        uy = std::ldexp(uy, -e);
+        vx = std::ldexp(vx, -e);
+        vy = std::ldexp(vy, -e);
+      }
+      const Interval Ux = outward::point(ux), Uy = outward::point(uy), Vx = outward::point(vx), Vy = outward::point(vy);
+      const Interval u2 = Ux * Ux + Uy * Uy, v2 = Vx * Vx + Vy * Vy;
+      const Interval d = (Ux * Vy - Uy * Vx) * outward::point(2);
+      if (!(d.lo > 0) || !std::isfinite(d.hi)) {
+        unknown = true;
+        continue;
+      }
+      const Interval qx = outward::divide_by_positive(Vy * u2 - Uy * v2, d);
+      const Interval qy = outward::divide_by_positive(Ux * v2 - Vx * u2, d);
+      // 2^e q, exact while it stays a normal double (or zero).
+      const auto scaled = [e](double q, bool& ok) {
+        const double r = std::ldexp(q, e);
+        ok = ok && std::isfinite(r) && (r == 0 || std::fabs(r) >= std::numeric_limits<double>::min()) &&
+             (q == 0 || std::fabs(q) >= std::numeric_limits<double>::min());
+        return r;
+      };
+      bool ok = true;
+      const Interval sx{scaled(qx.lo, ok), scaled(qx.hi, ok)}, sy{scaled(qy.lo, ok), scaled(qy.hi, ok)};
+      if (!ok) {
+        unknown = true;
+        continue;
+      }
+      const Interval X = outward::point(a.x) + sx, Y = outward::point(a.y) + sy;
+      if (X.lo <= p.x && p.x <= X.hi && Y.lo <= p.y && p.y <= Y.hi) return Built::Inside;
+    }
+    return unknown ? Built::Unknown : Built::Outside;
+  }
   // False when the corners are collinear (no circumcircle). Corners must be committed.
   bool make_tri(const Index (&ids)[3], Tri& t) const {
     for (int k = 0; k < 3; ++k) {
@@ -716,31 +772,30 @@ class Replayer {
       return;
     }
     (void)out;
-    // The point: the triangle's circumcenter, as constructed (rounded).
+    // The point: the triangle's circumcenter, as constructed (rounded): inside the enclosure of
+    // the construction's double (construction_encloses), or, where that enclosure left the
+    // normal doubles, within the exact tolerance kConstructionTol -- accepted then only as
+    // undecided, never as a pass.
     {
-      const double u = coordinate_slack(t);
-      // Fast path: the enclosures decide when they are clear of the tolerance.
-      std::optional<bool> off;
-      if (t.enclosed) {
-        using outward::Interval;
-        const Interval dx = Interval{outward::down(e.p.x - t.p[0].x), outward::up(e.p.x - t.p[0].x)} - t.ux;
-        const Interval dy = Interval{outward::down(e.p.y - t.p[0].y), outward::up(e.p.y - t.p[0].y)} - t.uy;
-        const Interval d2i = outward::square(dx) + outward::square(dy);
-        const Interval tol = outward::point(kConstructionTol * kConstructionTol) * t.r2i + outward::square(outward::point(u));
-        if (d2i.hi <= tol.lo) off = false;
-        if (d2i.lo > tol.hi) off = true;
-      }
+      const Built built = construction_encloses(t, e.p);
       Rational d2;
-      if (!off || *off) {
+      bool off = built == Built::Outside;
+      if (built == Built::Unknown) {
         exact_circle(t);
+        const double u = coordinate_slack(t);
         const Rational dx = Rational(e.p.x) - t.ox, dy = Rational(e.p.y) - t.oy;
         d2 = dx * dx + dy * dy;
         off = d2 > Rational(kConstructionTol) * Rational(kConstructionTol) * t.r2 + Rational(u) * Rational(u);
+        if (!off) undecided(circ_, "the construction's enclosure left the normal doubles; the point is within 1e-9 of the circumradius of the exact circumcenter");
       }
-      if (*off) {
+      if (off) {
+        exact_circle(t);
+        const Rational dx = Rational(e.p.x) - t.ox, dy = Rational(e.p.y) - t.oy;
+        d2 = dx * dx + dy * dy;
         circ_.add([&] {
           json w = event_json(e);
           w["triangle"] = tri_json(t);
+          w["problem"] = "not the double the circumcenter construction gives from any corner (outside its enclosure)";
           w["exact_circumcenter"] = {basic::rational_json(t.ox), basic::rational_json(t.oy)};
           w["squared_distance_to_it"] = basic::rational_json(d2);
           w["squared_circumradius"] = basic::rational_json(t.r2);
@@ -1004,8 +1059,9 @@ class Replayer {
   // The engines that yield (DelaunayEncroachment: ruppert*, adaptive, adaptive-shells): every
   // committed point encroaching a current subsegment makes (CONFORMALITY) run first.
   bool yields_ = false;
-  Part circ_{"circumcenter", "each circumcenter (committed or rejected) is its triangle's exact circumcenter, as "
-                             "constructed (within 1e-9 of the circumradius, and 4 ulps)"};
+  Part circ_{"circumcenter", "each circumcenter (committed or rejected) is the double the circumcenter construction "
+                             "gives for its triangle (inside the construction's outward-rounded enclosure from a "
+                             "corner; undecided where that enclosure leaves the normal doubles)"};
   Part meas_{"measures", "each circumcenter's circumradius (within 1e-9, relative), short_edge (a shortest edge), "
                          "min_angle_deg (the angle opposite it) and bad_edge / bad_angle_deg (within 1e-9 degrees) "
                          "are its triangle's"};
