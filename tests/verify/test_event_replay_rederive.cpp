@@ -182,6 +182,26 @@ TEST(EventReplayRederive, AFakeCircumcenterFails) {
   EXPECT_TRUE(part_failed(rep.check, "circumcenter")) << dump_failed(rep.check);
 }
 
+// No tolerance: the point must be the double the construction gives. Moved by 64 ulps of its
+// coordinate -- about 1e-14, far inside the 1e-9 of the circumradius the replay once allowed --
+// it is outside the construction's enclosure from every corner.
+TEST(EventReplayRederive, ACircumcenterMovedBy64UlpsFails) {
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "circumcenter");
+  ASSERT_LT(i, r.lines.size());
+  ASSERT_TRUE(failed_parts(replay(r).check).empty()) << dump_failed(replay(r).check);
+  const double x = r.lines[i]["x"].get<double>();
+  const double moved = x + 64 * (std::nextafter(std::fabs(x), INFINITY) - std::fabs(x));
+  ASSERT_LT(std::fabs(moved - x), 1e-9 * r.lines[i]["circumradius"].get<double>());
+  r.lines[i]["x"] = moved;
+  // The mesh's vertex moves with it (else the final point set is what fails).
+  const std::size_t id = r.lines[i]["id"].get<std::size_t>();
+  r.mesh.points[id].x = moved;
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_TRUE(part_failed(rep.check, "circumcenter")) << dump_failed(rep.check);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+}
+
 TEST(EventReplayRederive, ACircumcenterOfATriangleNotInTheMeshFails) {
   RealRun r = adaptive_run();
   // A committed circumcenter whose triangle is replaced by another of committed corners that is
