@@ -48,16 +48,25 @@ bool length_matches(double l, const Rational& exact2, double extra = 0) {
 }
 
 // Issue #22 req 1: a circumcenter, its circumradius and its angles are constructions the
-// engine makes in floating point, so the log's values are the exact ones' rounded images: each
-// is accepted within a relative kConstructionTol of the exact value (decided exactly, in
-// rationals or by certified angle comparisons), which an arbitrary point or a tampered field
-// misses by orders of magnitude. Beside it each check grants the slack of a rounding of the
-// corners (coordinate_slack: 16 ulps of the largest coordinate, over the shortest edge for an
-// angle): on the coastline's smallest triangles (circumradius about 3e-8 at coordinates about
-// 1) the engine's circumradius is off by about 1e-8 of itself, all of it that rounding.
+// engine makes in floating point, so the log's values are rounded images of exact ones. Each is
+// checked against the documented computation with a bound on that computation's own rounding,
+// never a relative tolerance: the circumcenter inside the outward enclosure of its construction
+// (construction_encloses), the circumradius within kLengthUlps of |p - corner| (a hypot), the
+// angles within kAngleTolDeg plus the differences' rounding (coordinate_slack over the shortest
+// edge). kConstructionTol (1e-9 of the circumradius) remains only where the construction's
+// enclosure leaves the normal doubles, and then the part is undecided, never passed.
 constexpr double kConstructionTol = 1e-9;
-// ... and the logged angles (degrees) within this many degrees of the exact angle.
-constexpr double kAngleTolDeg = 1e-9;
+// The logged angles (degrees) are the engine's atan2 of a cross and a dot product of rounded
+// differences, times 180/pi: beside the differences' rounding (coordinate_slack over the
+// shortest edge, below) the products, atan2 (glibc: within 1 ulp) and the conversion add a few
+// ulps of a value at most 180: 64 ulps of 180 bound them with margin. Not a tolerance on the
+// claim, a bound on the documented computation's error.
+constexpr double kAngleTolDeg = 64 * 0x1p-45;  // 64 ulps of 180 (ulp(180) = 2^-45)
+// The engines pick a shortest edge by squared lengths computed from rounded differences:
+// within coordinate_slack over the edge (the differences) and this relative amount (three
+// roundings of the products and the sum, with margin) of each other, two edges may be taken
+// for one another.
+constexpr double kMeasureRel = 0x1p-40;
 
 // The quality test the run applied (§2.3's κ, §5.1's (QUALITY') with its skip condition, Chew's
 // R > h), by the engine's registry name; Unknown for another engine or none.
@@ -534,14 +543,9 @@ class Replayer {
   static bool lengths_tie(const Tri& t, int k, int j) {
     if (t.len2[k] == t.len2[j]) return true;
     const double shortest = std::sqrt(exact::approx(std::min(t.len2[k], t.len2[j])));
-    const double rel = kConstructionTol + coordinate_slack(t) / shortest;
+    const double rel = kMeasureRel + coordinate_slack(t) / shortest;
     const Rational f = Rational(1 + rel) * Rational(1 + rel);
     return t.len2[k] <= t.len2[j] * f && t.len2[j] <= t.len2[k] * f;
-  }
-  // Is the logged length within kConstructionTol (relative) and the coordinates' slack of
-  // sqrt(exact2)? Exact.
-  static bool construction_matches(double l, const Rational& exact2, double slack) {
-    return length_matches(l, exact2, kConstructionTol * std::abs(l) + slack);
   }
   // (QUALITY') of §5.1 as §6.1 restates it on the imaginary input: the angle opposite edge ab
   // is skipped when a and b are midpoints (not off-center points) on distinct imaginary input
@@ -812,17 +816,28 @@ class Replayer {
         if (t.len2[k] < t.len2[shortest]) shortest = k;
       }
       const int ks = corner_opposite(t, e.short_a, e.short_b);
-      // The circumradius: the enclosure first (within the slack on both sides), exact otherwise.
+      // The circumradius, as the engines log it: |p - corner| for the logged point p and one
+      // corner (engine/refine/observer.h: kernel::distance, a hypot; glibc documents hypot within
+      // 1 ulp), so within kLengthUlps ulps of the exact distance to some corner, decided by
+      // squares -- the outward enclosure first, exact rationals where it cannot tell. No relative
+      // tolerance.
       bool radius_ok = false;
-      if (t.enclosed && e.circumradius >= 0 && std::isfinite(e.circumradius)) {
-        const double l = e.circumradius;
-        const double slack = kLengthUlps * ulp_of(l) + kConstructionTol * l + 2 * coordinate_slack(t);
+      const double l = e.circumradius;
+      if (l >= 0 && std::isfinite(l)) {
+        const double slack = kLengthUlps * ulp_of(l);
         const double lo = l > slack ? outward::down(l - slack) : 0, hi = outward::up(l + slack);
-        radius_ok = outward::up(lo * lo) <= t.r2i.lo && t.r2i.hi <= outward::down(hi * hi);
-      }
-      if (!radius_ok) {
-        exact_circle(t);
-        radius_ok = construction_matches(e.circumradius, t.r2, 2 * coordinate_slack(t));
+        for (int k = 0; k < 3 && !radius_ok; ++k) {
+          const outward::Interval d2 = outward::squared_distance(e.p.x, e.p.y, t.p[k].x, t.p[k].y);
+          const bool inside = outward::up(lo * lo) <= d2.lo && d2.hi <= outward::down(hi * hi);
+          const bool outside = d2.hi < outward::down(lo * lo) || d2.lo > outward::up(hi * hi);
+          if (inside) {
+            radius_ok = true;
+          } else if (!outside) {
+            Rational exact2;
+            exact::squared_distance(e.p, t.p[k], exact2);
+            radius_ok = length_matches(l, exact2);
+          }
+        }
       }
       if (!radius_ok) {
         problem = "circumradius is not the triangle's";
