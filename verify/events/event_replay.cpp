@@ -1077,9 +1077,9 @@ class Replayer {
   Part circ_{"circumcenter", "each circumcenter (committed or rejected) is the double the circumcenter construction "
                              "gives for its triangle (inside the construction's outward-rounded enclosure from a "
                              "corner; undecided where that enclosure leaves the normal doubles)"};
-  Part meas_{"measures", "each circumcenter's circumradius (within 1e-9, relative), short_edge (a shortest edge), "
-                         "min_angle_deg (the angle opposite it) and bad_edge / bad_angle_deg (within 1e-9 degrees) "
-                         "are its triangle's"};
+  Part meas_{"measures", "each circumcenter's circumradius (|p - corner| within 4 ulps), short_edge (a shortest "
+                         "edge), min_angle_deg (the angle opposite it) and bad_edge / bad_angle_deg (within the rounding "
+                         "of their computation) are its triangle's"};
   Part pres_{"present", "each circumcenter's triangle is a triangle of the mesh at that step: constrained Delaunay "
                         "with respect to the committed points and the current subsegments (a face of the replay's "
                         "CGAL triangulation, or one of a cocircular tie), inside the domain"};
