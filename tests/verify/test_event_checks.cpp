@@ -31,16 +31,7 @@
 
 namespace {
 
-using drlab::Index;
-using drlab::Point2;
-using drlab::Pslg;
-using drlab::TriMesh;
-using drlab::verify::CheckResult;
-using drlab::verify::EventLog;
-using drlab::verify::Options;
-using drlab::verify::Report;
-using nlohmann::json;
-using namespace drlab::verify::testing;  // the hand-made logs (tests/verify/hand_logs.h)
+using namespace drlab::verify::testing;  // the hand-made logs and their names (tests/verify/hand_logs.h)
 
 // Section 6.2's visibility: the open segment pq against the closed segment ab, exactly.
 TEST(EventReplay, OpenSegmentMeetsCountsCrossingsAndTouchingInsideButNotAtItsEnds) {

@@ -362,12 +362,20 @@ TEST(EventChecksBounds, Lemma543FailsWithTheorem544AtTheCornerAndHoldsOneHalving
 // Theorem 5.4.4 alone: its circumcenter case lfs(p) <= C r at with_close_attempt's attempt
 // (ratio about 723 > C = 31.6), on one halving that holds Lemma 5.4.3 (lfs/r = 1). At the bound,
 // the corner halvings one before Lemma 5.4.3's boundary hold the theorem too (same mu).
-TEST(EventChecksBounds, Theorem544FailsAloneForACircumcenterFarTooCloseToItsCornerAndHoldsBeforeTheBoundary) {
-  expect_fails_alone(verify(with_close_attempt(corner_run(1, Prefix::None, true)), "adaptive"), "theorem-5.4.4");
-  const auto run = [](int k) { return verify(corner_run(k, Prefix::None, true), "adaptive"); };
-  const int k = dyadic_boundary("theorem-5.4.4", run);
+// The circumcenter case of Theorems 5.4.4 and 6.1.5 (one shape, two prefixes and engines): a
+// close attempt fails the theorem alone on one halving; the halvings one before the dyadic
+// boundary hold it.
+void circumcenter_case_fails_alone_and_holds_before_the_boundary(Prefix prefix, const std::string& engine,
+                                                                 const std::string& theorem) {
+  expect_fails_alone(verify(with_close_attempt(corner_run(1, prefix, true)), engine), theorem);
+  const auto run = [&](int k) { return verify(corner_run(k, prefix, true), engine); };
+  const int k = dyadic_boundary(theorem, run);
   ASSERT_GT(k, 1);
-  expect_holds(run(k - 1), "theorem-5.4.4");
+  expect_holds(run(k - 1), theorem);
+}
+
+TEST(EventChecksBounds, Theorem544FailsAloneForACircumcenterFarTooCloseToItsCornerAndHoldsBeforeTheBoundary) {
+  circumcenter_case_fails_alone_and_holds_before_the_boundary(Prefix::None, "adaptive", "theorem-5.4.4");
 }
 
 // ---- Lemmas 5.7.1 and 5.7.2 ------------------------------------------------------------------
@@ -415,12 +423,7 @@ TEST(EventChecksBounds, Lemma614FailsWithTheorem615AtTheCornerAndHoldsOneHalving
 // Theorem 6.1.5 alone: its circumcenter case (ratio about 723 > C = 1 + 2 sin 20 (1 + mu) = 136)
 // on one halving after the off-center splits, where Lemma 6.1.4 holds (ratios 7 and 3).
 TEST(EventChecksBounds, Theorem615FailsAloneForACircumcenterFarTooCloseToItsCornerAndHoldsBeforeTheBoundary) {
-  expect_fails_alone(verify(with_close_attempt(corner_run(1, Prefix::OffCenter, true)), "adaptive-shells"),
-                     "theorem-6.1.5");
-  const auto run = [](int k) { return verify(corner_run(k, Prefix::OffCenter, true), "adaptive-shells"); };
-  const int k = dyadic_boundary("theorem-6.1.5", run);
-  ASSERT_GT(k, 1);
-  expect_holds(run(k - 1), "theorem-6.1.5");
+  circumcenter_case_fails_alone_and_holds_before_the_boundary(Prefix::OffCenter, "adaptive-shells", "theorem-6.1.5");
 }
 
 // ---- Theorem 6.2.3 ---------------------------------------------------------------------------
