@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -21,6 +24,9 @@
 #include "verify/events/event_replay.h"
 #include "verify/verify.h"
 #include "tests/verify/engine_runs.h"
+#include "verify/report/reproducer.h"
+#include "verify/report/verify_cli.h"
+#include "engine/core/io.h"
 
 namespace {
 
@@ -75,14 +81,9 @@ RealRun real_run(const Pslg& input, drlab::engines::EngineId id, const std::stri
   return r;
 }
 
-// The replay of the run's lines, with the options drlab verify reads from its run.json.
-drlab::verify::EventReplay replay(const RealRun& r) {
-  std::string text;
-  for (const json& j : r.lines) text += j.dump() + "\n";
-  static EventLog log;
-  log = drlab::verify::parse_event_log(text, "engine.jsonl");
+// The options drlab verify reads from the run's run.json.
+Options options_of(const RealRun& r) {
   Options o;
-  o.events = &log;
   o.engine = r.engine;
   if (r.engine.rfind("ruppert", 0) == 0) {
     o.kappa_deg = r.angle;
@@ -92,6 +93,17 @@ drlab::verify::EventReplay replay(const RealRun& r) {
   o.chew_h = r.h;
   o.run_status = r.status;
   o.max_area = r.max_area;
+  return o;
+}
+
+// The replay of the run's lines, with the options drlab verify reads from its run.json.
+drlab::verify::EventReplay replay(const RealRun& r) {
+  std::string text;
+  for (const json& j : r.lines) text += j.dump() + "\n";
+  static EventLog log;
+  log = drlab::verify::parse_event_log(text, "engine.jsonl");
+  Options o = options_of(r);
+  o.events = &log;
   return drlab::verify::replay_event_log(r.meshed, r.mesh, log, o);
 }
 
@@ -200,6 +212,56 @@ TEST(EventReplayRederive, ACircumcenterMovedBy64UlpsFails) {
   const drlab::verify::EventReplay rep = replay(r);
   EXPECT_TRUE(part_failed(rep.check, "circumcenter")) << dump_failed(rep.check);
   EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+}
+
+// A false claim is FAILS with a reproducer (issue 22 req 1): drlab verify writes the log's lines
+// up to it beside the report, and `drlab verify --reproducer` replays them on their own. With
+// the claim made true again in the reproducer, the re-check no longer finds it.
+TEST(EventReplayRederive, AFalseClaimWritesAReplayReproducerThatReChecksOnItsOwn) {
+  namespace fs = std::filesystem;
+  RealRun r = adaptive_run();
+  const std::size_t i = find_event(r, "rejected", "encroaches");
+  ASSERT_LT(i, r.lines.size());
+  const json truth = r.lines[i];
+  r.lines[i]["x"] = truth["x"].get<double>() + 0.1 * truth["circumradius"].get<double>();
+  const fs::path dir = fs::temp_directory_path() / ("drlab-replay-repro-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  drlab::write_poly((dir / "in.poly").string(), r.meshed);
+  drlab::write_mesh((dir / "mesh").string(), r.mesh);
+  {
+    std::ofstream log((dir / "events.jsonl").string());
+    for (const json& j : r.lines) log << j.dump() << "\n";
+  }
+  std::ostringstream out, err;
+  const std::string report = (dir / "report.json").string();
+  EXPECT_EQ(drlab::verify::run_verify_command((dir / "in.poly").string(), (dir / "mesh").string(), options_of(r),
+                                              report, out, err, "", (dir / "events.jsonl").string()),
+            1)
+      << err.str();
+  const fs::path repro = dir / "report.event-replay.reproducer.json";
+  ASSERT_TRUE(fs::exists(repro)) << out.str();
+  json j = json::parse(std::ifstream(repro.string()));
+  EXPECT_EQ(j.at("violation").at("part"), "circumcenter");
+  EXPECT_EQ(j.at("violation").at("step"), truth.at("step"));
+  // The embedded log stops at the false claim.
+  const std::string embedded = j.at("violation").at("log").get<std::string>();
+  EXPECT_EQ(static_cast<std::size_t>(std::count(embedded.begin(), embedded.end(), '\n')), i + 1);
+  std::ostringstream log2, err2;
+  EXPECT_EQ(drlab::verify::run_reproducer_command(drlab::verify::read_reproducer(repro.string()), "", log2, err2), 1)
+      << err2.str();
+  EXPECT_NE(log2.str().find("a false claim"), std::string::npos) << log2.str();
+  // The claim restored: the same prefix with the true point re-checks clean.
+  std::string fixed;
+  for (std::size_t k = 0; k <= i; ++k) fixed += (k == i ? truth : r.lines[k]).dump() + "\n";
+  j["violation"]["log"] = fixed;
+  std::ofstream((dir / "fixed.json").string()) << j.dump();
+  std::ostringstream log3, err3;
+  EXPECT_EQ(drlab::verify::run_reproducer_command(drlab::verify::read_reproducer((dir / "fixed.json").string()), "",
+                                                  log3, err3),
+            0)
+      << log3.str() << err3.str();
+  fs::remove_all(dir);
 }
 
 TEST(EventReplayRederive, ACircumcenterOfATriangleNotInTheMeshFails) {

@@ -4,6 +4,8 @@
 
 #include "engine/core/json_input.h"
 #include "verify/events/event_checks.h"
+#include "verify/events/event_log.h"
+#include "verify/events/event_replay.h"
 #include "verify/exact.h"
 #include "verify/lfs/lfs.h"
 
@@ -85,6 +87,31 @@ Recheck recheck_lfs(const Reproducer& r) {
   return out;
 }
 
+// The log's prefix replayed on the embedded input with the stated options: the claim at `step`
+// is false when the named part fails there (one of its witnesses is that step). The mesh is not
+// embedded: the parts decided at the end are not this reproducer's.
+Recheck recheck_replay(const Reproducer& r) {
+  const EventLog log = parse_event_log(r.log_text, r.where.file + "#/violation/log");
+  const EventReplay rep = replay_event_log(r.input, TriMesh{}, log, r.options);
+  json witness = nullptr;
+  bool found = false;
+  for (const json& p : rep.check.details.at("parts")) {
+    if (p.at("part") != r.part || !p.contains("witnesses")) continue;
+    for (const json& w : p.at("witnesses")) {
+      if (w.contains("step") && w.at("step").get<std::uint64_t>() == r.step) {
+        witness = w;
+        found = true;
+        break;
+      }
+    }
+  }
+  Recheck out;
+  out.violated = found;
+  out.report = json{{"check", r.check},   {"step", r.step},       {"part", r.part},
+                    {"events", log.events.size()}, {"witness", witness}, {"violated", out.violated}};
+  return out;
+}
+
 Reproducer parse(const JsonDocument& doc) {
   Reproducer r;
   (void)doc.object(Ptr(""));
@@ -122,7 +149,29 @@ Reproducer parse(const JsonDocument& doc) {
     r.input.segments.push_back({ends[0], ends[1], 0});
     r.where.segment_lines.push_back(doc.line_of(s));
   }
-  if (r.form == "lemma-3.3.6") {
+  if (doc.has(in / "holes")) {
+    const json& holes = doc.array(in / "holes");
+    for (std::size_t i = 0; i < holes.size(); ++i) r.input.holes.push_back(point_at(doc, in / "holes" / i));
+  }
+  if (r.form == "replay") {
+    r.part = doc.string(v / "part");
+    r.log_text = doc.string(v / "log");
+    const Ptr o("/options");
+    (void)doc.object(o);
+    const auto optional_number = [&](const char* key) -> std::optional<double> {
+      if (!doc.has(o / key) || doc.root().at(o / key).is_null()) return std::nullopt;
+      return doc.number(o / key);
+    };
+    if (doc.has(o / "engine") && !doc.root().at(o / "engine").is_null()) r.options.engine = doc.string(o / "engine");
+    r.options.kappa_deg = optional_number("kappa_deg");
+    r.options.kappa_hat_deg = optional_number("kappa_hat_deg");
+    const std::string disc = doc.string(o / "disc");
+    if (disc != "open" && disc != "closed") doc.fail(o / "disc", "the disc is \"open\" or \"closed\"");
+    r.options.disc = disc == "closed" ? Disc::Closed : Disc::Open;
+    r.options.max_area = optional_number("max_area").value_or(0);
+    r.options.max_edge = optional_number("max_edge").value_or(0);
+    r.options.chew_h = optional_number("chew_h").value_or(0);
+  } else if (r.form == "lemma-3.3.6") {
     r.p = point_at(doc, v / "p");
     r.q = point_at(doc, v / "q");
     (void)doc.array(v / "p_subsegment", 2);
@@ -155,7 +204,7 @@ Reproducer parse(const JsonDocument& doc) {
     r.half = doc.boolean(v / "rhs" / "half");
     r.constant = doc.number(v / "constant");
   } else {
-    doc.fail(v / "form", "unknown form \"" + r.form + "\" (lfs, lemma-3.3.6, lengths)");
+    doc.fail(v / "form", "unknown form \"" + r.form + "\" (lfs, lemma-3.3.6, lengths, replay)");
   }
   return r;
 }
@@ -183,6 +232,45 @@ json make_reproducer(const CheckResult& c, const Pslg& input, const Options& opt
               {"recheck", "drlab verify --reproducer THIS_FILE"}};
 }
 
+ReplayWitness earliest_replay_witness(const CheckResult& replay) {
+  ReplayWitness best;
+  if (replay.name != "event-replay" || replay.verdict != Verdict::Fails || !replay.details.contains("parts")) return best;
+  for (const json& p : replay.details.at("parts")) {
+    if (p.at("passed").get<bool>() || !p.contains("witnesses")) continue;
+    for (const json& w : p.at("witnesses")) {
+      if (!w.contains("step") || !w.contains("line")) continue;
+      const std::uint64_t line = w.at("line").get<std::uint64_t>();
+      if (best.line == 0 || line < best.line) best = {p.at("part").get<std::string>(), w.at("step").get<std::uint64_t>(), line};
+    }
+  }
+  return best;
+}
+
+json make_replay_reproducer(const CheckResult& replay, const Pslg& input, const Options& options, const std::string& part,
+                            std::uint64_t step, const std::string& log_prefix) {
+  json points = json::array(), segments = json::array(), holes = json::array();
+  for (const Point2& p : input.points) points.push_back({p.x, p.y});
+  for (const Segment& s : input.segments) segments.push_back({s.a, s.b});
+  for (const Point2& h : input.holes) holes.push_back({h.x, h.y});
+  const auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  json opts{{"engine", options.engine.empty() ? json(nullptr) : json(options.engine)},
+            {"kappa_deg", opt(options.kappa_deg)},
+            {"kappa_hat_deg", opt(options.kappa_hat_deg)},
+            {"disc", options.disc == Disc::Closed ? "closed" : "open"},
+            {"max_area", options.max_area},
+            {"max_edge", options.max_edge},
+            {"chew_h", options.chew_h}};
+  return json{{"schema", kReproducerSchema},
+              {"what", "a false claim of an event log: replaying the embedded log (its lines up to the claim) on the "
+                       "embedded input with these options, event-replay's part `part` fails at `step`; input points, "
+                       "segments and holes 0-based"},
+              {"check", replay.name},
+              {"options", opts},
+              {"violation", {{"form", "replay"}, {"part", part}, {"step", step}, {"log", log_prefix}}},
+              {"input", {{"points", points}, {"segments", segments}, {"holes", holes}}},
+              {"recheck", "drlab verify --reproducer THIS_FILE"}};
+}
+
 Reproducer read_reproducer(const std::string& path) { return parse(JsonDocument::read(path, "reproducer")); }
 
 Reproducer parse_reproducer(std::string text, const std::string& name) {
@@ -190,6 +278,7 @@ Reproducer parse_reproducer(std::string text, const std::string& name) {
 }
 
 Recheck recheck_reproducer(const Reproducer& r) {
+  if (r.form == "replay") return recheck_replay(r);
   if (r.form == "lemma-3.3.6") return recheck_lemma_3_3_6(r);
   if (r.form == "lengths") return recheck_lengths(r);
   return recheck_lfs(r);

@@ -21,6 +21,22 @@ inline constexpr const char* kReproducerSchema = "drlab.reproducer/1";
 // checks), or null when it has none.
 nlohmann::json make_reproducer(const CheckResult& c, const Pslg& input, const Options& options);
 
+// Issue #22 req 1: a false claim of the event log is event-replay's FAILS with a reproducer.
+// `log_prefix`: the log's lines up to and including the event of the failing part's earliest
+// witness (`part`, at `step`); the reproducer embeds them with the input (holes included) and
+// the run's options, and the re-check replays them on its own: the claim is false when that
+// part fails at that step. Parts decided at the end (final, final_state) have no event and no
+// reproducer of this kind.
+nlohmann::json make_replay_reproducer(const CheckResult& replay, const Pslg& input, const Options& options,
+                                      const std::string& part, std::uint64_t step, const std::string& log_prefix);
+// The earliest event-level witness of a failed event-replay check: its part, step and log line
+// (0 when there is none: no reproducer).
+struct ReplayWitness {
+  std::string part;
+  std::uint64_t step = 0, line = 0;
+};
+ReplayWitness earliest_replay_witness(const CheckResult& replay);
+
 // A reproducer as read from its file, every field the re-check needs typed (the form decides
 // which): the embedded input with the lines of its points and segments, so that the caller
 // validates it as an input file (drlab verify: the checks drlab mesh applies, naming the
@@ -28,8 +44,12 @@ nlohmann::json make_reproducer(const CheckResult& c, const Pslg& input, const Op
 struct Reproducer {
   std::string check;
   std::uint64_t step = 0;
-  std::string form = "lfs";  // "lfs", "lemma-3.3.6" or "lengths"
+  std::string form = "lfs";  // "lfs", "lemma-3.3.6", "lengths" or "replay"
   Pslg input;
+  // replay: the log's lines up to the false claim, the replay part that must fail at `step`,
+  // and the run's options (engine, kappa, kappa-hat, disc, size bounds, Chew's h).
+  std::string log_text, part;
+  Options options;
   SourceMap where;
   // lfs: lfs(p) against constant * |a - b| (halved when half).
   // lemma-3.3.6: p, q on the subsegments ab, cd; the corner x with y, z.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 #include <ostream>
 #include <stdexcept>
@@ -104,6 +105,21 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
         reproducers.push_back(stem + "." + c.name + ".reproducer.json");
         write_file_atomically(reproducers.back(), r.dump(2) + "\n");
       }
+      // A false claim of the log: event-replay's reproducer, the log's lines up to it.
+      if (const CheckResult* c = report.find("event-replay"); c != nullptr && !events_jsonl.empty()) {
+        const ReplayWitness w = earliest_replay_witness(*c);
+        if (w.line > 0) {
+          std::string prefix;
+          {
+            std::ifstream in(events_jsonl);
+            std::string line;
+            for (std::uint64_t n = 0; n < w.line && std::getline(in, line); ++n) prefix += line + "\n";
+          }
+          reproducers.push_back(stem + ".event-replay.reproducer.json");
+          write_file_atomically(reproducers.back(),
+                                make_replay_reproducer(*c, input, opts, w.part, w.step, prefix).dump(2) + "\n");
+        }
+      }
     } catch (const OutputError& e) {
       errors << "verify: " << e.what() << '\n';
       return 2;
@@ -128,7 +144,11 @@ int run_reproducer_command(const Reproducer& reproducer, const std::string& out_
   }
   log << (r.violated ? "FAIL  " : "PASS  ") << r.report.value("check", "") << " at step " << r.report.value("step", 0)
       << ": ";
-  if (r.report.contains("lfs")) {
+  if (r.report.contains("part")) {
+    log << "event-replay's part " << r.report.at("part").get<std::string>()
+        << (r.violated ? " fails there" : " does not fail there") << " (" << r.report.at("events").get<std::size_t>()
+        << " events replayed)";
+  } else if (r.report.contains("lfs")) {
     log << "lfs(p) = " << r.report.at("lfs").dump() << ", C rhs = " << r.report.at("constant").get<double>() << " x "
         << r.report.at("rhs").get<double>();
   } else if (r.report.contains("lhs")) {
@@ -138,7 +158,7 @@ int run_reproducer_command(const Reproducer& reproducer, const std::string& out_
     log << "r_q <= r_p " << (r.report.at("radius_order_holds").get<bool>() ? "holds" : "fails")
         << ", |p - q| >= 2 r_q sin(theta/2) " << (r.report.at("separation_holds").get<bool>() ? "holds" : "fails");
   }
-  log << (r.violated ? " (violated, exactly)" : " (holds)") << '\n';
+  log << (r.violated ? (r.report.contains("part") ? " (a false claim)" : " (violated, exactly)") : " (holds)") << '\n';
   return r.violated ? 1 : 0;
 }
 
