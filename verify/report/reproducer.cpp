@@ -95,9 +95,9 @@ Recheck recheck_replay(const Reproducer& r) {
   const EventReplay rep = replay_event_log(r.input, TriMesh{}, log, r.options);
   json witness = nullptr;
   bool found = false;
-  for (const json& p : rep.check.details.at("parts")) {
+  for (const auto& p : rep.check.details.at("parts")) {
     if (p.at("part") != r.part || !p.contains("witnesses")) continue;
-    for (const json& w : p.at("witnesses")) {
+    for (const auto& w : p.at("witnesses")) {
       if (w.contains("step") && w.at("step").get<std::uint64_t>() == r.step) {
         witness = w;
         found = true;
@@ -235,9 +235,9 @@ json make_reproducer(const CheckResult& c, const Pslg& input, const Options& opt
 ReplayWitness earliest_replay_witness(const CheckResult& replay) {
   ReplayWitness best;
   if (replay.name != "event-replay" || replay.verdict != Verdict::Fails || !replay.details.contains("parts")) return best;
-  for (const json& p : replay.details.at("parts")) {
+  for (const auto& p : replay.details.at("parts")) {
     if (p.at("passed").get<bool>() || !p.contains("witnesses")) continue;
-    for (const json& w : p.at("witnesses")) {
+    for (const auto& w : p.at("witnesses")) {
       if (!w.contains("step") || !w.contains("line")) continue;
       const std::uint64_t line = w.at("line").get<std::uint64_t>();
       if (best.line == 0 || line < best.line) best = {p.at("part").get<std::string>(), w.at("step").get<std::uint64_t>(), line};
