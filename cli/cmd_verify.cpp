@@ -55,8 +55,9 @@ void add_verify_command(CLI::App& app, Runner& run) {
   sub->add_flag("--markdown", args->list_markdown, "With --list-checks: as the README's Markdown table");
   sub->add_flag("--json", args->list_json, "With --list-checks: as JSON (drlab.checks/1)");
   sub->add_option("--reproducer", args->reproducer,
-                  "Re-check a violation reproducer that a failed per-event check wrote beside its report "
-                  "(REPORT.CHECK.reproducer.json), exactly and on its own; INPUT and MESH are then not read")
+                  "Re-check a reproducer that a failed per-event check, or event-replay on a false claim of the log, "
+                  "wrote beside its report (REPORT.CHECK.reproducer.json), exactly and on its own; INPUT and MESH are "
+                  "then not read")
       ->check(CLI::ExistingFile);
   sub->footer("When MESH lies in a drlab mesh output directory, its run.json gives the engine, kappa or kappa-hat, "
               "the disc, the verify mode, the augmented PSLG and augmenter, and the event log; flags given here win, "
