@@ -156,6 +156,13 @@ Reproducer parse(const JsonDocument& doc) {
   if (r.form == "replay") {
     r.part = doc.string(v / "part");
     r.log_text = doc.string(v / "log");
+    // The embedded log read now, as drlab verify --events reads a log: a malformed one is this
+    // file's problem, at the field (the re-check then refuses nothing).
+    try {
+      (void)parse_event_log(r.log_text, "log");
+    } catch (const InputError& e) {
+      doc.fail(v / "log", std::string("the embedded event log: ") + e.what());
+    }
     const Ptr o("/options");
     (void)doc.object(o);
     const auto optional_number = [&](const char* key) -> std::optional<double> {
