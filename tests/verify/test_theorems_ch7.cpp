@@ -211,6 +211,18 @@ TEST(Lemma705, AViolationBelowOneInAHundredBillionFailsAndAMarginAsSmallHolds) {
   }
 }
 
+// Chapter VII is about triangulations: a grid with one triangle turned clockwise is not one (the
+// complex check fails), and Lemma 7.0.5 is then n/a, naming that hypothesis -- not a pass.
+TEST(Lemma705, IsNotApplicableWhereTheMeshIsNotATriangulation) {
+  TriMesh m = grid(2);
+  std::swap(m.triangles[0].v[1], m.triangles[0].v[2]);
+  const auto r = verify(m, {"lemma-7.0.5"});
+  const auto& c = find(r, "lemma-7.0.5");
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_EQ(*c.verdict, drlab::verify::Verdict::NotApplicable) << c.summary;
+  EXPECT_EQ(c.unmet.hypothesis, "mesh: triangulation") << c.unmet.requires_;
+}
+
 TEST(Lemma705, TheSpiralMeshIsTight) {
   const TriMesh m = spiral(24);
   const auto r = verify(m, {"lemma-7.0.5"});
