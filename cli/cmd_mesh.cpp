@@ -305,7 +305,7 @@ int run_mesh(MeshArgs& args) {
     return write_unstarted_run(args, row, e, time_limit_s);
   }
   meshed.report["segments_outside_domain"] = domain_check.segments_outside_domain;
-  const double theta_deg = theta_star_deg(inspect::pslg_info(meshed.pslg).at("min_input_angle"));
+  const double theta_deg = theta_star_deg(inspect::pslg_min_input_angle(meshed.pslg));
   nlohmann::json warnings = nlohmann::json::array();
   if (const std::string w = hopeless_warning(row, o.min_angle_deg, theta_deg); !w.empty()) {
     if (args.strict) {
@@ -339,6 +339,11 @@ int run_mesh(MeshArgs& args) {
   // meshed.pslg has the domain choice applied already: the engine meshes it as it is.
   engines::EngineOptions engine_options = o;
   engine_options.domain = engines::DomainSpec{};
+  // check_domain's triangulation, not built twice; except where the engine meshes another PSLG
+  // (cdt after an augmenter meshes the augmented one) or builds its own (the cgal peer).
+  if ((o.augment == engines::Augmenter::None || row.event_log) && row.id != engines::EngineId::Cgal) {
+    engine_options.prebuilt_cdt = std::move(domain_check.cdt);
+  }
   engines::EngineRun result = engines::run_engine(meshed.pslg, engine_options);
   const double t_engine = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   o.time_limit_s = time_limit_s;
@@ -499,7 +504,7 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->check(real_in(0, std::numeric_limits<double>::max()));
   sub->add_option("--order", o.order, "Queue of bad triangles: fifo (default, Triangle-like), lifo, worst-first")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fifo", "lifo", "worst-first"}));
+      ->check(CLI::IsMember({"fifo", "lifo", "worst-first", "shortest-edge"}));
   sub->add_flag("--split-one", o.split_one_encroached,
                 "When a circumcenter encroaches several segments, split only the first (default: all, as Ruppert)");
   sub->add_option("--miller-split", o.miller_split,

@@ -1,6 +1,7 @@
 #include "engine/engines/cdt.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "engine/mesh/triangulation.h"
 
@@ -18,14 +19,22 @@ EngineRun run_cdt(const Pslg& input, const EngineOptions& options) {
   EngineRun run;
   const auto t0 = std::chrono::steady_clock::now();
   mesh::Triangulation tri;
-  const std::vector<Index> ids = tri.insert_points(input.points);
-  const double t_points = seconds_since(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  for (const Segment& s : input.segments) tri.insert_constraint(ids[s.a], ids[s.b], s.marker);
-  const double t_segments = seconds_since(t1);
-  const auto t2 = std::chrono::steady_clock::now();
-  tri.mark_domain(input.holes, options.whole_hull);
-  const double t_domain = seconds_since(t2);
+  double t_points = 0, t_segments = 0, t_domain = 0;
+  if (options.prebuilt_cdt && !options.whole_hull) {
+    if (options.prebuilt_cdt->vertex_count() != input.points.size()) {
+      throw std::logic_error("run_cdt: the prebuilt triangulation is not of this PSLG");
+    }
+    tri = std::move(*options.prebuilt_cdt);  // check_domain's: the same insertions, the same marks
+  } else {
+    const std::vector<Index> ids = tri.insert_points(input.points);
+    t_points = seconds_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    for (const Segment& s : input.segments) tri.insert_constraint(ids[s.a], ids[s.b], s.marker);
+    t_segments = seconds_since(t1);
+    const auto t2 = std::chrono::steady_clock::now();
+    tri.mark_domain(input.holes, options.whole_hull);
+    t_domain = seconds_since(t2);
+  }
   run.mesh = tri.to_mesh(options.whole_hull);
   // Input vertices keep their markers and attributes (the mesh's first vertices are the
   // input's, in order).

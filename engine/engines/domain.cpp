@@ -53,7 +53,8 @@ DomainCheck check_domain(const Pslg& pslg, const SourceMap& where) {
                        " point(s)), so there is no triangle to mesh");
     return c;
   }
-  mesh::Triangulation tri;
+  c.cdt = std::make_shared<mesh::Triangulation>();
+  mesh::Triangulation& tri = *c.cdt;
   const std::vector<Index> ids = tri.insert_points(pslg.points);
   for (const Segment& s : pslg.segments) tri.insert_constraint(ids[s.a], ids[s.b], s.marker);
   tri.mark_domain(pslg.holes, false);

@@ -64,6 +64,12 @@ struct EngineOptions {
   std::ostream* events = nullptr; // when set, the event log is written here (JSON lines)
   std::ostream* progress = nullptr;  // when set, a progress line every progress_interval_s of refinement
   double progress_interval_s = 1.0;
+  // check_domain's triangulation of exactly the PSLG given to run_engine (DomainCheck::cdt),
+  // or null. The refinement engines and cdt (without whole_hull) move it in instead of
+  // building the same triangulation again: the same insertions in the same order made it, so
+  // the run is the one they would have made (tests/engines/test_refinement.cpp checks the
+  // outputs are byte-identical). It is consumed: run it once.
+  std::shared_ptr<mesh::Triangulation> prebuilt_cdt;
 };
 
 struct EngineRun {

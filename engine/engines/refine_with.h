@@ -173,7 +173,8 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
       }
       // The point at i/n of the segment, exactly, rounded once (kernel::point_on_segment).
       const kernel::SegmentParam t =
-          sub.t0 + (sub.t1 - sub.t0) * kernel::SegmentParam(static_cast<long>(i), static_cast<long>(n));
+          s.state.param(sub.t0) + (s.state.param(sub.t1) - s.state.param(sub.t0)) *
+                                                            kernel::SegmentParam(static_cast<long>(i), static_cast<long>(n));
       const Point2 p = s.state.point_on_input(sub.input_segment, t);
       const state::Subsegment piece = s.state.subsegments[cur];
       const mesh::InsertResult r = s.tri.split_edge(prev, piece.b, p);
@@ -228,7 +229,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   refine::RunObserver<Sink> obs(sink);
   EngineRun run;
   const auto t0 = std::chrono::steady_clock::now();
-  RefinementSetup s = setup_refinement(input);
+  RefinementSetup s = setup_refinement(input, o.prebuilt_cdt);
   s.state.points = &s.tri.points();
   // Steps 0 .. n-1 are the input points; `step` is always the last step used.
   std::uint64_t step = input.points.empty() ? 0 : input.points.size() - 1;

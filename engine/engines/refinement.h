@@ -14,6 +14,8 @@ struct RefinementSetup {
   mesh::Triangulation tri;
   state::RefineState state;
 };
-RefinementSetup setup_refinement(const Pslg& input);
+// With `prebuilt` (check_domain's triangulation of this very PSLG, EngineOptions::prebuilt_cdt)
+// its triangulation is moved in instead of built again.
+RefinementSetup setup_refinement(const Pslg& input, const std::shared_ptr<mesh::Triangulation>& prebuilt = nullptr);
 
 }  // namespace drlab::engines

@@ -500,4 +500,6 @@ nlohmann::json pslg_info(const Pslg& g) {
   return j;
 }
 
+nlohmann::json pslg_min_input_angle(const Pslg& g) { return min_input_angle(g, rotation(g, usable_items(g))); }
+
 }  // namespace drlab::inspect

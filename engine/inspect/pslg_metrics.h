@@ -66,6 +66,10 @@ inline constexpr const char* kInfoSchema = "drlab.info/3";
 
 // The measurements (every field above but "schema", "context" and "input").
 nlohmann::json pslg_info(const Pslg& g);
+// pslg_info(g)["min_input_angle"] alone (what drlab mesh needs for θ*), without the other
+// measurements: the feature distances are an R-tree query per point, a tenth of a meshing run
+// on a 50,000-vertex coastline.
+nlohmann::json pslg_min_input_angle(const Pslg& g);
 
 // The order of the rotation system the faces are traced with: whether the direction from
 // `from` to `a` comes strictly before the direction from `from` to `b` counter-clockwise,

@@ -5,6 +5,7 @@
 #include "engine/kernel/validate.h"
 
 #include <algorithm>
+#include <optional>
 #include <charconv>
 #include <cstdint>
 #include <cmath>
@@ -369,27 +370,42 @@ void check_points_on_segments(const Pslg& g, const std::vector<char>& usable, co
 void check_hole_seeds(const Pslg& g, const std::vector<char>& usable, const std::vector<char>& proper, Reporter& rep,
                       DeadlineCheck& clock) {
   if (g.holes.empty()) return;
-  std::vector<BoxEntry> entries;
-  for (Index s = 0; s < g.segments.size(); ++s) {
-    if (proper[s]) entries.emplace_back(box_of(g.points[g.segments[s].a], g.points[g.segments[s].b]), s);
+  // Per seed: the smallest input point at the seed, else the smallest segment with the seed in
+  // its interior. With few seeds (a coastline's half dozen lakes) a scan of the points and
+  // segments, their boxes first, costs less than building two R-trees for them (it was 5 % of
+  // meshing the 50,000-vertex coastline); with many, the trees answer each seed in log time.
+  const bool scan = g.holes.size() * (g.points.size() + g.segments.size()) <= 8'000'000;
+  std::optional<bgi::rtree<BoxEntry, bgi::rstar<16>>> segments;
+  std::optional<bgi::rtree<PointEntry, bgi::rstar<16>>> points;
+  if (!scan) {
+    std::vector<BoxEntry> entries;
+    for (Index s = 0; s < g.segments.size(); ++s) {
+      if (proper[s]) entries.emplace_back(box_of(g.points[g.segments[s].a], g.points[g.segments[s].b]), s);
+    }
+    segments.emplace(entries.begin(), entries.end());
+    std::vector<PointEntry> point_entries;
+    for (Index i = 0; i < g.points.size(); ++i) {
+      if (usable[i]) point_entries.emplace_back(BPoint(g.points[i].x, g.points[i].y), i);
+    }
+    points.emplace(point_entries.begin(), point_entries.end());
   }
-  const bgi::rtree<BoxEntry, bgi::rstar<16>> segments(entries.begin(), entries.end());
-  std::vector<PointEntry> point_entries;
-  for (Index i = 0; i < g.points.size(); ++i) {
-    if (usable[i]) point_entries.emplace_back(BPoint(g.points[i].x, g.points[i].y), i);
-  }
-  const bgi::rtree<PointEntry, bgi::rstar<16>> points(point_entries.begin(), point_entries.end());
   std::vector<BoxEntry> hits;
   std::vector<PointEntry> point_hits;
   for (Index h = 0; h < g.holes.size(); ++h) {
     const Point2& seed = g.holes[h];
     if (!finite(seed)) continue;  // reported by check 3
-    const BPoint at(seed.x, seed.y);
-    point_hits.clear();
-    points.query(bgi::intersects(at), std::back_inserter(point_hits));
     Index vertex = kNoIndex;
-    for (const auto& hit : point_hits) {
-      if (g.points[hit.second] == seed) vertex = std::min(vertex, hit.second);
+    if (scan) {
+      for (Index i = 0; i < g.points.size() && vertex == kNoIndex; ++i) {
+        if (usable[i] && g.points[i] == seed) vertex = i;
+      }
+    } else {
+      const BPoint at(seed.x, seed.y);
+      point_hits.clear();
+      points->query(bgi::intersects(at), std::back_inserter(point_hits));
+      for (const auto& hit : point_hits) {
+        if (g.points[hit.second] == seed) vertex = std::min(vertex, hit.second);
+      }
     }
     if (vertex != kNoIndex) {
       rep.report(rep.hole_line(h), [&] {
@@ -399,13 +415,27 @@ void check_hole_seeds(const Pslg& g, const std::vector<char>& usable, const std:
       });
       continue;
     }
-    hits.clear();
-    segments.query(bgi::intersects(at), std::back_inserter(hits));
     Index on = kNoIndex;
-    for (const auto& hit : hits) {
+    const auto consider = [&](Index s) {
       clock.tick();
-      const Segment& sg = g.segments[hit.second];
-      if (in_segment_interior(g.points[sg.a], g.points[sg.b], seed)) on = std::min(on, hit.second);
+      const Segment& sg = g.segments[s];
+      if (in_segment_interior(g.points[sg.a], g.points[sg.b], seed)) on = std::min(on, s);
+    };
+    if (scan) {
+      for (Index s = 0; s < g.segments.size() && on == kNoIndex; ++s) {
+        if (!proper[s]) continue;
+        const Point2& a = g.points[g.segments[s].a];
+        const Point2& b = g.points[g.segments[s].b];
+        if (seed.x < std::min(a.x, b.x) || seed.x > std::max(a.x, b.x) || seed.y < std::min(a.y, b.y) ||
+            seed.y > std::max(a.y, b.y)) {
+          continue;
+        }
+        consider(s);
+      }
+    } else {
+      hits.clear();
+      segments->query(bgi::intersects(BPoint(seed.x, seed.y)), std::back_inserter(hits));
+      for (const auto& hit : hits) consider(hit.second);
     }
     if (on != kNoIndex) {
       rep.report(rep.hole_line(h), [&] {

@@ -14,7 +14,7 @@ struct MidpointSplit {
   static constexpr const char* kName = "midpoint";
   [[nodiscard]] SplitChoice choose(const state::RefineState& st, const state::Subsegment& s, const Point2& a,
                                    const Point2& b) const {
-    kernel::SegmentParam t = (s.t0 + s.t1) / 2;
+    kernel::SegmentParam t = (st.param(s.t0) + st.param(s.t1)) / 2;
     const Point2 p = st.point_on_input(s.input_segment, t);
     return {p, state::VertexKind::Midpoint, 0.5 * kernel::distance(a, b),
             static_cast<std::uint8_t>(s.stage < 2 ? s.stage + 1 : 2), false, std::move(t)};

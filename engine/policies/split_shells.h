@@ -68,7 +68,7 @@ struct ShellSplit {
     using state::VertexKind;
     const double length = kernel::distance(a, b);
     if (s.stage == 0) {
-      kernel::SegmentParam t = (s.t0 + s.t1) / 2;
+      kernel::SegmentParam t = (st.param(s.t0) + st.param(s.t1)) / 2;
       const Point2 p = st.point_on_input(s.input_segment, t);
       return {p, first_split_is_offcenter ? VertexKind::SegmentOffCenter : VertexKind::Midpoint, 0.5 * length, 1,
               first_split_is_offcenter && s.imaginary, std::move(t)};
@@ -78,11 +78,11 @@ struct ShellSplit {
       // unit == 1: exactly section 4.1's d (half / 1 and 2^k * 1 are exact).
       const double d = unit * closest_power_of_two(0.5 * length / unit);
       const kernel::SegmentParam u(d / st.input_length(s.input_segment));
-      kernel::SegmentParam t = a_input ? s.t0 + u : s.t1 - u;
+      kernel::SegmentParam t = a_input ? st.param(s.t0) + u : st.param(s.t1) - u;
       const Point2 p = st.point_on_input(s.input_segment, t);
       return {p, VertexKind::SegmentOffCenter, std::fmin(d, length - d), 2, s.imaginary, std::move(t)};
     }
-    kernel::SegmentParam t = (s.t0 + s.t1) / 2;
+    kernel::SegmentParam t = (st.param(s.t0) + st.param(s.t1)) / 2;
     const Point2 p = st.point_on_input(s.input_segment, t);
     return {p, VertexKind::Midpoint, 0.5 * length, 2, false, std::move(t)};
   }

@@ -67,6 +67,7 @@
 #include "engine/policies/encroachment.h"
 #include "engine/policies/quality.h"
 #include "engine/policies/split.h"
+#include "engine/refine/bucket_queue.h"
 #include "engine/refine/events.h"
 #include "engine/refine/observer.h"
 #include "engine/state/refine_state.h"
@@ -76,9 +77,11 @@ namespace drlab::refine {
 using state::RefineState;
 using state::Subsegment;
 
-enum class BadOrder { Fifo, Lifo, WorstFirst };
-inline constexpr EnumName<BadOrder> kBadOrderNames[] = {
-    {BadOrder::Fifo, "fifo"}, {BadOrder::Lifo, "lifo"}, {BadOrder::WorstFirst, "worst-first"}};
+enum class BadOrder { Fifo, Lifo, WorstFirst, ShortestEdge };
+inline constexpr EnumName<BadOrder> kBadOrderNames[] = {{BadOrder::Fifo, "fifo"},
+                                                        {BadOrder::Lifo, "lifo"},
+                                                        {BadOrder::WorstFirst, "worst-first"},
+                                                        {BadOrder::ShortestEdge, "shortest-edge"}};
 
 // A snapshot for progress reports on long runs (`drlab mesh --progress`).
 struct RefineProgress {
@@ -161,7 +164,7 @@ class Refiner {
         }
         if (opt_.progress && t >= next_progress) {
           opt_.progress({step_, st_.vertices.size(), encroached_.size(),
-                         opt_.order == BadOrder::WorstFirst ? bad_heap_.size() : bad_fifo_.size(),
+                         bad_size(),
                          obs_.shrink().shortest(), t});
           next_progress = t + opt_.progress_interval_s;
         }
@@ -253,7 +256,14 @@ class Refiner {
   }
 
   // --- bad triangles -----------------------------------------------------------------
-  bool bad_empty() const { return opt_.order == BadOrder::WorstFirst ? bad_heap_.empty() : bad_fifo_.empty(); }
+  std::size_t bad_size() const {
+    switch (opt_.order) {
+      case BadOrder::WorstFirst: return bad_heap_.size();
+      case BadOrder::ShortestEdge: return bad_buckets_.size();
+      default: return bad_fifo_.size();
+    }
+  }
+  bool bad_empty() const { return bad_size() == 0; }
 
   void consider_triangle(mesh::TriId t) {
     const mesh::Tri& tr = tri_.tri(t);
@@ -265,13 +275,18 @@ class Refiner {
     if (opt_.order == BadOrder::WorstFirst) {
       e.key = view.min_angle();  // only this order needs the angle itself
       bad_heap_.push(e);
+    } else if (opt_.order == BadOrder::ShortestEdge) {
+      bad_buckets_.push(e, std::min({kernel::squared_distance(p[0], p[1]), kernel::squared_distance(p[1], p[2]),
+                                     kernel::squared_distance(p[2], p[0])}));
     } else {
       bad_fifo_.push_back(e);
     }
   }
 
   bool pop_bad(BadEntry& e) {
-    if (opt_.order == BadOrder::WorstFirst) {
+    if (opt_.order == BadOrder::ShortestEdge) {
+      e = bad_buckets_.pop();
+    } else if (opt_.order == BadOrder::WorstFirst) {
       e = bad_heap_.top();
       bad_heap_.pop();
     } else if (opt_.order == BadOrder::Lifo) {
@@ -587,6 +602,7 @@ class Refiner {
   std::deque<PendingSplit> encroached_;
   std::deque<BadEntry> bad_fifo_;
   std::priority_queue<BadEntry> bad_heap_;
+  BucketQueue<BadEntry> bad_buckets_;  // --order shortest-edge (bucket_queue.h)
   std::uint64_t bad_counter_ = 0;
   std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
   std::vector<mesh::TriId> near_visit_;  // nearest_neighbour: the triangles meeting its disc

@@ -47,6 +47,8 @@ struct VertexInfo {
   int imaginary_segment = -1;
 };
 
+inline constexpr std::uint32_t kParamZero = 0, kParamOne = 1;  // RefineState::params' first two
+
 // A current segment of §2.3 ("the set of current segments, initialized as the input").
 struct Subsegment {
   Index a = kNoIndex, b = kNoIndex;
@@ -62,10 +64,14 @@ struct Subsegment {
   bool alive = true;
   // Where a and b lie on the input segment, exactly: the parameters t0 (of a) and t1 (of b)
   // of the point A + t (B - A) of its input endpoints A, B (0 and 1 for a whole input
-  // segment). A split point is computed from them and the input endpoints, never from the
-  // rounded endpoints of the subsegment, so that rounding does not accumulate with depth
-  // (kernel::point_on_segment).
-  kernel::SegmentParam t0{0}, t1{1};
+  // segment), as ids into RefineState::params (RefineState::param). A split point is computed
+  // from them and the input endpoints, never from the rounded endpoints of the subsegment, so
+  // that rounding does not accumulate with depth (kernel::point_on_segment). Ids, not the
+  // rationals themselves: every whole input segment shares the two of 0 and 1, and the two
+  // pieces of a split share their common end's, so a run keeps one GMP rational per split
+  // rather than two per subsegment (50,000 input segments were 200,000 GMP allocations and
+  // 8 MB before the first step; docs/performance.md).
+  std::uint32_t t0 = kParamZero, t1 = kParamOne;
   // The imaginary input segment (RefineState::imaginary_segments) this subsegment lies on.
   int imaginary_segment = -1;
 };
@@ -93,9 +99,12 @@ struct RefineState {
   std::vector<InputSegment> input_segments;
   std::vector<ImaginarySegment> imaginary_segments;
   std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
+  // The exact parameters of the subsegments' ends (Subsegment::t0, t1): 0 and 1 first.
+  std::vector<kernel::SegmentParam> params{kernel::SegmentParam(0), kernel::SegmentParam(1)};
   // The triangulation's vertex coordinates (set by the engine before refining).
   const std::vector<Point2>* points = nullptr;
 
+  [[nodiscard]] const kernel::SegmentParam& param(std::uint32_t id) const { return params[id]; }
   // The correctly rounded point at exact parameter t on input segment i.
   [[nodiscard]] Point2 point_on_input(int i, const kernel::SegmentParam& t) const {
     const InputSegment& in = input_segments[static_cast<std::size_t>(i)];
@@ -130,21 +139,23 @@ struct RefineState {
   }
   // Adds the current segment (a, b) on input segment `input_segment`; returns its id.
   std::uint32_t add_subsegment(Index a, Index b, int input_segment, std::uint8_t stage, bool imaginary,
-                               int imaginary_segment, const kernel::SegmentParam& t0 = kernel::SegmentParam(0),
-                               const kernel::SegmentParam& t1 = kernel::SegmentParam(1)) {
+                               int imaginary_segment, std::uint32_t t0 = kParamZero, std::uint32_t t1 = kParamOne) {
     const auto id = static_cast<std::uint32_t>(subsegments.size());
     subsegments.push_back({a, b, input_segment, stage, imaginary, true, t0, t1, imaginary_segment});
     subsegment_of_edge[edge_key(a, b)] = id;
     return id;
   }
   // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
-  // (m, b) become current segments, on the same input segment; m is at parameter t on it.
+  // (m, b) become current segments, on the same input segment; m is at parameter t on it
+  // (moved into params).
   // When the pieces stay imaginary input segments (an off-center split of an imaginary input
   // segment, §6.1), the imaginary input segment is split at m as well; otherwise they lie on
   // s's. Returns their ids.
   std::pair<std::uint32_t, std::uint32_t> split_subsegment(std::uint32_t s, Index m, std::uint8_t child_stage,
-                                                           bool children_imaginary, const kernel::SegmentParam& t) {
+                                                           bool children_imaginary, kernel::SegmentParam t) {
     const Subsegment old = subsegments[s];
+    const auto tm = static_cast<std::uint32_t>(params.size());
+    params.push_back(std::move(t));
     subsegments[s].alive = false;
     subsegment_of_edge.erase(edge_key(old.a, old.b));
     int left_imaginary = old.imaginary_segment, right_imaginary = old.imaginary_segment;
@@ -155,9 +166,9 @@ struct RefineState {
       imaginary_segments.push_back({m, old.b, old.input_segment});
     }
     const std::uint32_t left =
-        add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary, left_imaginary, old.t0, t);
+        add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary, left_imaginary, old.t0, tm);
     const std::uint32_t right =
-        add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary, right_imaginary, t, old.t1);
+        add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary, right_imaginary, tm, old.t1);
     return {left, right};
   }
   // Records what vertex v is (growing the table when v is new).
