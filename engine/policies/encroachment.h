@@ -51,6 +51,10 @@ struct EncroachedSegment {
 struct DelaunayEncroachment {
   static constexpr const char* kName = "delaunay";
   static constexpr bool kSearchAcrossSegments = true;
+  // While no current segment is encroached the triangulation is Delaunay (refiner.h's header,
+  // (2)), and a committed circumcenter encroaches nothing, so it keeps it Delaunay: the loop
+  // may then take a new vertex's nearest neighbour from its fan alone (Refiner::nearest_neighbour).
+  static constexpr bool kDelaunayWhenNoneEncroached = true;
   kernel::DiametralDisc disc = kernel::DiametralDisc::Open;
   static DelaunayEncroachment from(const PolicyParams& p) { return {p.disc}; }
 

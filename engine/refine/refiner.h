@@ -335,15 +335,20 @@ class Refiner {
   // from its triangle's corners, and rounded distances would make the choice among them a
   // rounding accident.
   //
-  // A nearest neighbour is a Delaunay neighbour, but the triangulation is only constrained
-  // Delaunay: while a subsegment is encroached (before (CONFORMALITY) has split it), and
-  // always for chew, a nearer vertex can hide behind a constrained edge, outside v's fan
-  // (verify's replay found such logs). So the fan's nearest only bounds the distance d; the
-  // search then visits every triangle that meets the closed disc of radius d about v, crossing
+  // A nearest neighbour is a Delaunay neighbour: for u nearest to v, the closed disc with
+  // diameter vu holds no other vertex (one there would be nearer than u, the angle it sees vu
+  // under being at least 90°), so vu is an edge of every Delaunay triangulation, ties included.
+  // When the triangulation is Delaunay (`delaunay`: the conforming engines after committing a
+  // circumcenter while no segment is encroached, see the policy's kDelaunayWhenNoneEncroached)
+  // the fan of v is therefore enough. Otherwise it is only constrained Delaunay: while a
+  // subsegment is encroached (before (CONFORMALITY) has split it, so after every split), and
+  // always for miller and chew, a nearer vertex can hide behind a constrained edge, outside v's
+  // fan (verify's replay found such logs). The fan's nearest then only bounds the distance d;
+  // the search visits every triangle that meets the closed disc of radius d about v, crossing
   // constrained edges too (the triangles meeting a disc form a connected set inside the hull),
-  // and takes the exact nearest of their corners. In a Delaunay triangulation that is the fan
-  // and a few triangles beyond it.
-  std::pair<Index, double> nearest_neighbour(Index v) {
+  // and takes the exact nearest of their corners. (The disc walk was a fifth of a ruppert run
+  // on the 50,000-vertex coastline when made after every insertion.)
+  std::pair<Index, double> nearest_neighbour(Index v, bool delaunay = false) {
     tri_.triangles_around(v, fan_);
     const Point2& pv = tri_.point(v);
     Index best = kNoIndex;
@@ -360,14 +365,17 @@ class Refiner {
       for (Index u : tri_.tri(t).v) consider(u);
     }
     if (best == kNoIndex) return {kNoIndex, std::numeric_limits<double>::infinity()};
-    // Candidates only (the choice above is exact): an edge is crossed when its distance from
-    // v, in doubles, is within a relative 1e-9 of d.
-    const double reach = kernel::distance(tri_.point(best), pv) * (1 + 1e-9);
+    if (delaunay) return {best, kernel::distance(tri_.point(best), pv)};
+    // Candidates only (the choice above is exact): an edge is crossed when its squared
+    // distance from v, in doubles, is within a relative 1e-8 of d² (far more than the few ulps
+    // of rounding in either).
+    const double reach2 = kernel::squared_distance(tri_.point(best), pv) * (1 + 1e-8);
     const auto edge_meets_disc = [&](const Point2& a, const Point2& b) {
       const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
       double t = len2 > 0 ? ((pv.x - a.x) * dx + (pv.y - a.y) * dy) / len2 : 0;
       t = std::clamp(t, 0.0, 1.0);
-      return std::hypot(a.x + t * dx - pv.x, a.y + t * dy - pv.y) <= reach;
+      const double ex = a.x + t * dx - pv.x, ey = a.y + t * dy - pv.y;
+      return ex * ex + ey * ey <= reach2;
     };
     near_visit_.assign(fan_.begin(), fan_.end());
     for (std::size_t k = 0; k < near_visit_.size(); ++k) {
@@ -522,7 +530,13 @@ class Refiner {
     ++step_;
     if (hidden) ++hidden_committed_;
     st_.set_vertex(r.vertex, Steiner::kKind, -1, step_);
-    const auto [nearest, nd] = nearest_neighbour(r.vertex);
+    // Delaunay before (no segment was encroached: quality_step runs only then) and after (c
+    // encroaches nothing), when the policy says so: the fan holds the nearest neighbour.
+    bool delaunay = false;
+    if constexpr (requires { Encroach::kDelaunayWhenNoneEncroached; }) {
+      delaunay = Encroach::kDelaunayWhenNoneEncroached && encroached_.empty() && found_.empty();
+    }
+    const auto [nearest, nd] = nearest_neighbour(r.vertex, delaunay);
     TrianglePointFacts committed = facts;
     committed.vertex = r.vertex;
     committed.nearest = nearest;
