@@ -2,6 +2,7 @@
 // DIR/mesh.ele, DIR/mesh.poly (output segments) and DIR/run.json (engine, parameters,
 // counts, timings, status; the context of engine/core/envelope.h); with --augment, also
 // DIR/augmented.poly, the augmented PSLG (P', S') of Chapter IV that the engine meshed.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -290,6 +291,7 @@ int run_mesh(MeshArgs& args) {
   install_interrupt_handlers();
   const auto t0 = std::chrono::steady_clock::now();
   Pslg input;
+  std::array<std::size_t, 3> input_counts{};  // points, segments, holes of the input as read
   // The PSLG the engine meshes (the domain choice applied, engine/engines/domain.h), checked
   // for an empty domain before anything is written: that is an input error, exit 2.
   engines::MeshedPslg meshed;
@@ -297,7 +299,8 @@ int run_mesh(MeshArgs& args) {
   try {
     SourceMap where;
     input = load_pslg(args.input, deadline, &where);
-    meshed = engines::meshed_pslg(input, o.domain);
+    input_counts = {input.points.size(), input.segments.size(), input.holes.size()};
+    meshed = engines::meshed_pslg(std::move(input), o.domain);  // one copy of the input, not two
     domain_check = engines::check_domain(meshed.pslg, where);
     if (!domain_check.problems.empty()) throw InputError(domain_check.problems);
     if (deadline.expired()) throw TimeBudgetExceeded("validate", deadline.elapsed_s());
@@ -397,7 +400,7 @@ int run_mesh(MeshArgs& args) {
   if (args.vtu) {
     // For ParaView / meshio: per-triangle minimum angle, per-vertex kind (engine/core/vtu.h);
     // engines without a vertex record: the input's points, then Steiner points.
-    std::vector<std::string> kinds = result.vertex_kinds;
+    std::vector<std::string> kinds(result.vertex_kinds.begin(), result.vertex_kinds.end());
     if (kinds.empty()) {
       for (std::size_t i = 0; i < result.mesh.points.size(); ++i) {
         kinds.emplace_back(i < meshed.pslg.points.size() ? "input" : "steiner");
@@ -418,9 +421,9 @@ int run_mesh(MeshArgs& args) {
       {"guarantee", guarantee_json(row, o, theta_deg, result.report)},
       {"warnings", warnings},
       {"counts",
-       {{"input_points", input.points.size()},
-        {"input_segments", input.segments.size()},
-        {"holes", input.holes.size()},
+       {{"input_points", input_counts[0]},
+        {"input_segments", input_counts[1]},
+        {"holes", input_counts[2]},
         {"output_vertices", result.mesh.points.size()},
         {"output_triangles", result.mesh.triangles.size()},
         {"output_segments", result.mesh.segments.size()}}},

@@ -809,8 +809,18 @@ class TextWriter {
     at_line_start_ = false;
     return *this;
   }
-  TextWriter& integer(long long v) { return word(std::to_string(v)); }
-  TextWriter& real(double v) { return word(format_double(v)); }
+  TextWriter& integer(long long v) {
+    char buf[24];
+    return word(std::string_view(buf, static_cast<std::size_t>(std::to_chars(buf, buf + sizeof buf, v).ptr - buf)));
+  }
+  // format_double's text without a string per number (the .node writer's 2 per vertex were
+  // most of its allocations).
+  TextWriter& real(double v) {
+    if (v == 0) v = 0.0;  // as format_double
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    return word(std::string_view(buf, static_cast<std::size_t>(res.ptr - buf)));
+  }
   void end_line() {
     buf_ += '\n';
     at_line_start_ = true;

@@ -9,8 +9,8 @@
 
 namespace drlab::engines {
 
-MeshedPslg meshed_pslg(const Pslg& input, const DomainSpec& spec) {
-  MeshedPslg out{input, nlohmann::json::object()};
+MeshedPslg meshed_pslg(Pslg input, const DomainSpec& spec) {
+  MeshedPslg out{std::move(input), nlohmann::json::object()};
   out.report["kind"] = name_of(kDomainKindNames, spec.kind);
   out.report["box_margin"] = spec.box_margin > 0 ? nlohmann::json(spec.box_margin) : nlohmann::json(nullptr);
   out.report["box_points_added"] = 0;

@@ -57,7 +57,7 @@ struct MeshedPslg {
 // The PSLG the engine meshes for this choice (the input itself, copied, for plain regions).
 // A valid input gives a valid result: the rectangle clears every point (margin > 0), and
 // the hull closure adds only edges that meet the input at their ends (kernel/hull.h).
-MeshedPslg meshed_pslg(const Pslg& input, const DomainSpec& spec);
+MeshedPslg meshed_pslg(Pslg input, const DomainSpec& spec);
 
 // What the domain of a (validated) PSLG holds, decided by the engine's own triangulation
 // (mesh::Triangulation with Triangle's flood fill, engine/mesh/triangulation.h).

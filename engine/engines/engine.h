@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/pslg.h"
@@ -80,7 +81,7 @@ struct EngineRun {
   nlohmann::json report = nlohmann::json::object();  // counts, timings, diagnostics
   // Per mesh vertex, the kind of operation that committed it (state::kVertexKindNames) for the
   // refinement engines; empty for the others (drlab mesh --vtu then writes input / steiner).
-  std::vector<std::string> vertex_kinds;
+  std::vector<std::string_view> vertex_kinds;  // views of state::kVertexKindNames' static names
 };
 
 // Runs the registry's engine options.engine.

@@ -295,15 +295,19 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   }
   const double t_refine = seconds_since(t1);
   run.status = status.status;
+  // What only the loop needed goes before the output is built beside the triangulation: the
+  // run's peak memory is here (the 50,000-vertex coastline: 3.4 MB of 29).
+  refiner.release_work();
+  s.state.release_current_segments();
   run.mesh = s.tri.to_mesh(o.whole_hull);
   run.mesh.has_segment_markers = true;
   run.mesh.first_index = input.first_index;
   // Counts by kind and the angle range over the domain's triangles.
-  std::map<std::string, std::size_t> kinds;
+  std::size_t kinds[std::size(state::kVertexKindNames)] = {};
   run.vertex_kinds.reserve(s.state.vertices.size());
   for (const auto& vi : s.state.vertices) {
-    ++kinds[std::string(state::to_string(vi.kind))];
-    run.vertex_kinds.emplace_back(state::to_string(vi.kind));
+    ++kinds[static_cast<std::size_t>(vi.kind)];
+    run.vertex_kinds.push_back(state::to_string(vi.kind));
   }
   // The running extremes are compared by filtered cosines (kernel::compare_angle) and an
   // angle's atan2 value is computed only when it may beat one, which gives the values a
@@ -318,7 +322,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
     }
   }
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& row : state::kVertexKindNames) counts[std::string(row.name)] = kinds[std::string(row.name)];
+  for (const auto& row : state::kVertexKindNames) counts[std::string(row.name)] = kinds[static_cast<std::size_t>(row.value)];
   run.report["status_detail"] = status.detail;
   if (status.status == RunStatus::PrecisionFloor) {
     // The floor as numbers, beside the input's size: a true floor has a length within a few

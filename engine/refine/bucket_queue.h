@@ -74,6 +74,16 @@ class BucketQueue {
   }
 
   [[nodiscard]] bool empty() const { return size_ == 0; }
+  // Empties the queue and frees its pool.
+  void release() {
+    std::vector<Entry>().swap(pool_);
+    std::vector<std::uint32_t>().swap(next_);
+    free_ = kNone;
+    for (int b = 0; b < kBuckets; ++b) head_[b] = tail_[b] = kNone;
+    for (auto& w : bits_) w = 0;
+    lowest_ = kBuckets - 1;
+    size_ = 0;
+  }
   [[nodiscard]] std::size_t size() const { return size_; }
 
  private:

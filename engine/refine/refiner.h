@@ -195,6 +195,17 @@ class Refiner {
     return status;
   }
 
+  // Frees the queues and scratch space of run() (the counts stay); run() must not be called again.
+  void release_work() {
+    std::deque<PendingSplit>().swap(encroached_);
+    std::deque<BadEntry>().swap(bad_fifo_);
+    std::priority_queue<BadEntry>().swap(bad_heap_);
+    bad_buckets_.release();
+    for (auto* v : {&touched_copy_, &fan_, &stack_, &visited_, &near_visit_}) std::vector<mesh::TriId>().swap(*v);
+    std::vector<std::uint32_t>().swap(found_);
+    std::vector<policies::EncroachedSegment>().swap(found_segments_);
+  }
+
   [[nodiscard]] std::uint64_t rejected_count() const { return rejected_; }
   // Rejected circumcenters by reason (indexed by RejectReason).
   [[nodiscard]] std::uint64_t rejected_count(RejectReason r) const { return rejected_by_[static_cast<int>(r)]; }

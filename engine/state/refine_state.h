@@ -171,6 +171,14 @@ struct RefineState {
         add_subsegment(m, old.b, old.input_segment, child_stage, children_imaginary, right_imaginary, tm, old.t1);
     return {left, right};
   }
+  // Frees the current segments, the imaginary input and the parameters once refinement is
+  // over (what is reported afterwards reads the vertices and the input segments only).
+  void release_current_segments() {
+    std::vector<Subsegment>().swap(subsegments);
+    std::unordered_map<std::uint64_t, std::uint32_t>().swap(subsegment_of_edge);
+    std::vector<ImaginarySegment>().swap(imaginary_segments);
+    std::vector<kernel::SegmentParam>().swap(params);
+  }
   // Records what vertex v is (growing the table when v is new).
   void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step, int imaginary_segment = -1) {
     if (vertices.size() <= v) vertices.resize(static_cast<std::size_t>(v) + 1);
