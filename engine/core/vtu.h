@@ -14,9 +14,10 @@
 
 namespace drlab {
 
-// The codes of "vertex_kind": index in this list (unknown names: -1).
-inline constexpr std::string_view kVtuKindCodes[] = {"input",           "augment",      "presplit", "midpoint",
-                                                     "segment-offcenter", "circumcenter", "steiner"};
+// The codes of "vertex_kind": index in this list (unknown names: -1). New kinds go at the end,
+// so that the codes files already written use keep their meaning.
+inline constexpr std::string_view kVtuKindCodes[] = {"input",        "augment", "presplit", "midpoint", "segment-offcenter",
+                                                     "circumcenter", "steiner", "offcenter"};
 
 // Writes `mesh` as a .vtu; `kinds` has one name per mesh point (or is empty: every code -1).
 void write_vtu(std::ostream& os, const TriMesh& mesh, const std::vector<std::string>& kinds);

@@ -19,7 +19,7 @@ namespace drlab::engines {
 
 // The engines; each one's name, and everything else about it, is its row in the registry
 // (engine/engines/registry.h), which is this enum's string table.
-enum class EngineId { Cdt, Ruppert, RuppertShells, Adaptive, AdaptiveShells, Miller, Chew, Cgal };
+enum class EngineId { Cdt, Ruppert, RuppertShells, RuppertOffCenter, Adaptive, AdaptiveShells, Miller, Chew, Cgal };
 
 struct EngineOptions {
   EngineId engine = EngineId::Cdt;
@@ -34,7 +34,10 @@ struct EngineOptions {
   double max_area = 0;            // 0: no area bound
   double max_edge = 0;            // 0: no edge-length bound
   double h = 0;                   // chew: the uniform size (0: derived from the input)
-  std::string order = "fifo";     // bad-triangle queue: fifo | lifo | worst-first
+  // The bad-triangle queue (refine/refiner.h BadOrder): shortest-edge (Triangle 1.6's buckets of
+  // the shortest edge, the default: 5 % fewer points than fifo on coastlines) | fifo | lifo |
+  // worst-first. The thesis leaves the order free (§2.3).
+  std::string order = "shortest-edge";
   bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
   // miller (§6.2): where (CONFORMALITY') splits. "shells" (the default): §6.1's off-center
   // shell splits, which integrate the augmenting that §6.2.1's Assumption 5.4.1 asks for;

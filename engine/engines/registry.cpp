@@ -17,6 +17,7 @@
 #include "engine/policies/split_none.h"
 #include "engine/policies/split_shells.h"
 #include "engine/policies/steiner_circumcenter.h"
+#include "engine/policies/steiner_offcenter.h"
 
 namespace drlab::engines {
 
@@ -52,6 +53,14 @@ EngineRow refinement_row(EngineId id, std::string_view name, std::string_view se
           guarantee};
 }
 
+// ruppert-offcenter has no event log (its row): the log option is dropped, so that a row that
+// says "no log" writes none.
+EngineRun run_ruppert_offcenter(const Pslg& input, const EngineOptions& o) {
+  EngineOptions without_log = o;
+  without_log.events = nullptr;
+  return run_refined<MidpointSplit, RuppertQuality, OffCenterPoint, DelaunayEncroachment>(input, without_log);
+}
+
 // miller's two (CONFORMALITY') split policies (EngineOptions::miller_split): the row's
 // policies name the default; run.json's engine_report.policies names the one that ran.
 EngineRun run_miller(const Pslg& input, const EngineOptions& o) {
@@ -80,6 +89,21 @@ std::vector<EngineRow> make_rows() {
           EngineId::RuppertShells, "ruppert-shells", "§4.1",
           "the same with Ruppert's concentric circular shells", Kappa, 20.7, ConformingDelaunay,
           AngleGuarantee::Ruppert),
+      // Üngör's off-centers in Ruppert's loop (steiner_offcenter.h). No event log yet: the
+      // verifier's replay re-derives circumcenters, not off-centers, so a log it could not
+      // check is not offered (drlab mesh --events refuses; the mesh is verified as ruppert's).
+      [] {
+        EngineRow row = refinement_row<MidpointSplit, RuppertQuality, OffCenterPoint, DelaunayEncroachment>(
+            EngineId::RuppertOffCenter, "ruppert-offcenter", "§2.3 with Üngör's off-centers",
+            "Ruppert's loop with Üngör's off-centers (Triangle's default point) in place of circumcenters: on the "
+            "bisector of a bad triangle's shortest edge, at the circumcenter or nearer, where the triangle it makes "
+            "with that edge has an angle a little above κ (Triangle's 0.475 cot(κ/2) from the edge); Üngör (2004) "
+            "proves Ruppert's termination bound and size optimality for it",
+            Kappa, 20.7, ConformingDelaunay, AngleGuarantee::Ruppert);
+        row.event_log = false;
+        row.run = &run_ruppert_offcenter;
+        return row;
+      }(),
       refinement_row<MidpointSplit, AdaptiveQuality, CircumcenterPoint, DelaunayEncroachment>(
           EngineId::Adaptive, "adaptive", "§5.1",
           "the Adaptive Delaunay Refinement Algorithm, (QUALITY'): skips angles opposite midpoint-midpoint edges "

@@ -39,9 +39,9 @@ ReplayResult replay_events(const Pslg& input, const std::string& path, bool whol
       }
       r = s.tri.split_edge(a, b, p);
       if (!r.inserted) log.fail("subsegment " + std::to_string(a) + "-" + std::to_string(b) + " cannot be split here");
-    } else if (k == refine::EventKind::Circumcenter) {
+    } else if (k == refine::EventKind::Circumcenter || k == refine::EventKind::OffCenter) {
       r = s.tri.insert(p);
-      if (!r.inserted) log.fail("circumcenter coincides with vertex " + std::to_string(r.vertex));
+      if (!r.inserted) log.fail(std::string(refine::to_string(*k)) + " coincides with vertex " + std::to_string(r.vertex));
     } else {
       log.fail("unknown event kind '" + kind + "'");
     }

@@ -37,19 +37,17 @@ class BucketQueue {
     std::uint32_t slot;
     if (free_ != kNone) {
       slot = free_;
-      free_ = next_[slot];
-      pool_[slot] = e;
+      free_ = pool_[slot].next;
+      pool_[slot] = {e, kNone};
     } else {
       slot = static_cast<std::uint32_t>(pool_.size());
-      pool_.push_back(e);
-      next_.push_back(kNone);
+      pool_.push_back({e, kNone});
     }
-    next_[slot] = kNone;
     if (tail_[b] == kNone) {
       head_[b] = slot;
       bits_[b >> 6] |= std::uint64_t{1} << (b & 63);
     } else {
-      next_[tail_[b]] = slot;
+      pool_[tail_[b]].next = slot;
     }
     tail_[b] = slot;
     if (b < lowest_) lowest_ = b;
@@ -61,23 +59,23 @@ class BucketQueue {
     int b = lowest_;
     if (head_[b] == kNone) b = lowest_ = first_nonempty(b);
     const std::uint32_t slot = head_[b];
-    Entry e = pool_[slot];
-    head_[b] = next_[slot];
+    const Entry e = pool_[slot].entry;
+    head_[b] = pool_[slot].next;
     if (head_[b] == kNone) {
       tail_[b] = kNone;
       bits_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
     }
-    next_[slot] = free_;
+    pool_[slot].next = free_;
     free_ = slot;
     --size_;
     return e;
   }
 
   [[nodiscard]] bool empty() const { return size_ == 0; }
+  void reserve(std::size_t n) { pool_.reserve(n); }
   // Empties the queue and frees its pool.
   void release() {
-    std::vector<Entry>().swap(pool_);
-    std::vector<std::uint32_t>().swap(next_);
+    std::vector<Node>().swap(pool_);
     free_ = kNone;
     for (int b = 0; b < kBuckets; ++b) head_[b] = tail_[b] = kNone;
     for (auto& w : bits_) w = 0;
@@ -100,8 +98,11 @@ class BucketQueue {
     return kBuckets - 1;  // unreachable while the queue is not empty
   }
 
-  std::vector<Entry> pool_;
-  std::vector<std::uint32_t> next_;
+  struct Node {
+    Entry entry;
+    std::uint32_t next;  // the next in its bucket, or in the free list
+  };
+  std::vector<Node> pool_;
   std::uint32_t free_ = kNone;
   std::uint32_t head_[kBuckets] = {};
   std::uint32_t tail_[kBuckets] = {};

@@ -53,7 +53,7 @@ void format_event(const Event& e, std::string& line) {
     }
     if (e.cause == SplitCause::Yield || e.cause == SplitCause::NoYield) o.raw(",\"yield_to_step\":").integer(e.cause_step);
   }
-  if (e.kind == EventKind::Circumcenter || e.kind == EventKind::Rejected) {
+  if (e.kind == EventKind::Circumcenter || e.kind == EventKind::OffCenter || e.kind == EventKind::Rejected) {
     o.raw(",\"triangle\":[").integer(e.tri[0]).raw(",").integer(e.tri[1]).raw(",").integer(e.tri[2]);
     o.raw("],\"circumradius\":").real(e.circumradius);
     o.raw(",\"short_edge\":").pair(e.short_a, e.short_b).raw(",\"min_angle_deg\":").real(e.min_angle_deg);

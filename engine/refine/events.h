@@ -28,7 +28,7 @@ inline constexpr const char* kEventSchema = "drlab.events/2";
 using state::VertexKind;
 
 // An operation of the log: a committed point of some kind, or a rejected candidate.
-enum class EventKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter, Rejected };
+enum class EventKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter, Rejected, OffCenter };
 inline constexpr EnumName<EventKind> kEventKindNames[] = {
     {EventKind::Input, "input"},
     {EventKind::Augment, "augment"},
@@ -37,6 +37,7 @@ inline constexpr EnumName<EventKind> kEventKindNames[] = {
     {EventKind::SegmentOffCenter, "segment-offcenter"},
     {EventKind::Circumcenter, "circumcenter"},
     {EventKind::Rejected, "rejected"},
+    {EventKind::OffCenter, "offcenter"},
 };
 constexpr std::string_view to_string(EventKind k) { return name_of(kEventKindNames, k); }
 // The event that commits a point of kind k.
@@ -48,6 +49,7 @@ constexpr EventKind event_kind(VertexKind k) {
     case VertexKind::Midpoint: return EventKind::Midpoint;
     case VertexKind::SegmentOffCenter: return EventKind::SegmentOffCenter;
     case VertexKind::Circumcenter: return EventKind::Circumcenter;
+    case VertexKind::OffCenter: return EventKind::OffCenter;
   }
   return EventKind::Input;
 }

@@ -96,7 +96,7 @@ struct RefineProgress {
 struct RefineOptions {
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
-  BadOrder order = BadOrder::Fifo;
+  BadOrder order = BadOrder::ShortestEdge;  // EngineOptions::order
   // (QUALITY): when a circumcenter encroaches several current segments, split all of them
   // (Ruppert) or only the first found.
   bool split_all_encroached = true;
@@ -199,7 +199,7 @@ class Refiner {
   void release_work() {
     std::deque<PendingSplit>().swap(encroached_);
     std::deque<BadEntry>().swap(bad_fifo_);
-    std::priority_queue<BadEntry>().swap(bad_heap_);
+    std::priority_queue<HeapEntry>().swap(bad_heap_);
     bad_buckets_.release();
     for (auto* v : {&touched_copy_, &fan_, &stack_, &visited_, &near_visit_}) std::vector<mesh::TriId>().swap(*v);
     std::vector<std::uint32_t>().swap(found_);
@@ -220,12 +220,24 @@ class Refiner {
     Index by;                 // Encroached: the encroaching vertex
     std::uint64_t cause_step; // Yield: the rejected circumcenter's step
   };
+  // A queued bad triangle: its slot and the slot's version when it was queued (8 bytes: the
+  // queue of a coarse input's refinement holds most of its triangles at once -- a million
+  // entries on the 200,000-vertex coastline). The triangulation rewrites slots (flips,
+  // splits) and reports each rewritten slot in last_touched(); after_insertion() bumps the
+  // slot's version there and queues the new triangle if it is bad, so an entry whose version
+  // is no longer the slot's is stale. (A 16-bit version wraps after 65,536 rewrites of one
+  // slot while an entry waits; the entry then names a live triangle, which quality_step
+  // assesses again before it attacks it, so the wrap can reorder the queue, never attack a
+  // good triangle.)
   struct BadEntry {
     mesh::TriId tri;
-    Index v[3];
-    double key;          // smallest angle, for worst-first
+    std::uint16_t version;
+  };
+  struct HeapEntry {  // worst-first
+    BadEntry e;
+    double key;          // smallest angle
     std::uint64_t order; // insertion order, for deterministic ties
-    bool operator<(const BadEntry& o) const {  // priority_queue: largest first
+    bool operator<(const HeapEntry& o) const {  // priority_queue: largest first
       if (key != o.key) return key > o.key;
       return order > o.order;
     }
@@ -282,10 +294,10 @@ class Refiner {
     Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
     const auto view = policies::TriangleView::make(tr.v, p);
     if (!quality_.assess(st_, view).bad) return;
-    BadEntry e{t, {tr.v[0], tr.v[1], tr.v[2]}, 0, bad_counter_++};
+    if (t >= slot_version_.size()) slot_version_.resize(std::max<std::size_t>(t + 1, tri_.tri_slots()), 0);
+    const BadEntry e{t, slot_version_[t]};
     if (opt_.order == BadOrder::WorstFirst) {
-      e.key = view.min_angle();  // only this order needs the angle itself
-      bad_heap_.push(e);
+      bad_heap_.push({e, view.min_angle(), bad_counter_++});  // only this order needs the angle itself
     } else if (opt_.order == BadOrder::ShortestEdge) {
       bad_buckets_.push(e, std::min({kernel::squared_distance(p[0], p[1]), kernel::squared_distance(p[1], p[2]),
                                      kernel::squared_distance(p[2], p[0])}));
@@ -298,7 +310,7 @@ class Refiner {
     if (opt_.order == BadOrder::ShortestEdge) {
       e = bad_buckets_.pop();
     } else if (opt_.order == BadOrder::WorstFirst) {
-      e = bad_heap_.top();
+      e = bad_heap_.top().e;
       bad_heap_.pop();
     } else if (opt_.order == BadOrder::Lifo) {
       e = bad_fifo_.back();
@@ -307,13 +319,7 @@ class Refiner {
       e = bad_fifo_.front();
       bad_fifo_.pop_front();
     }
-    const mesh::Tri& tr = tri_.tri(e.tri);
-    // Triangle slots are rewritten by flips: the entry is stale unless the same corners
-    // (in the same cyclic order) are still there.
-    for (int r = 0; r < 3; ++r) {
-      if (tr.v[0] == e.v[r] && tr.v[1] == e.v[(r + 1) % 3] && tr.v[2] == e.v[(r + 2) % 3]) return !tr.outside;
-    }
-    return false;
+    return slot_version_[e.tri] == e.version && !tri_.tri(e.tri).outside;
   }
 
   // After an insertion: re-examine what changed. A constrained edge of a touched triangle
@@ -321,6 +327,8 @@ class Refiner {
   // read off the two triangles at hand instead of looking the edge up again).
   void after_insertion() {
     touched_copy_ = tri_.last_touched();
+    if (tri_.tri_slots() > slot_version_.size()) slot_version_.resize(tri_.tri_slots(), 0);
+    for (mesh::TriId t : touched_copy_) ++slot_version_[t];  // queued entries of these slots are stale
     for (mesh::TriId t : touched_copy_) {
       const mesh::Tri& tr = tri_.tri(t);
       for (int i = 0; i < 3; ++i) {
@@ -626,9 +634,10 @@ class Refiner {
   std::chrono::steady_clock::time_point t0_;
   std::deque<PendingSplit> encroached_;
   std::deque<BadEntry> bad_fifo_;
-  std::priority_queue<BadEntry> bad_heap_;
+  std::priority_queue<HeapEntry> bad_heap_;
   BucketQueue<BadEntry> bad_buckets_;  // --order shortest-edge (bucket_queue.h)
   std::uint64_t bad_counter_ = 0;
+  std::vector<std::uint16_t> slot_version_;  // per triangle slot: bumped when the slot is rewritten
   std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
   std::vector<mesh::TriId> near_visit_;  // nearest_neighbour: the triangles meeting its disc
   std::vector<std::uint32_t> found_;

@@ -23,11 +23,12 @@ namespace drlab::state {
 // What a committed point is. §2.3 distinguishes midpoints from circumcenters; §6.1 adds
 // off-center points on segments of the imaginary input ("not to be treated as a midpoint,
 // even if it happens to be the midpoint of a segment"); Chapter IV adds augmenting points;
+// Üngör's off-centers of triangles (engine/policies/steiner_offcenter.h) are OffCenter;
 // Chew's algorithm pre-splits segments into pieces of uniform length before refining (its
 // points are neither Chapter IV's augmenting points nor midpoints). SegmentOffCenter is
 // §6.1's point on a segment, named so that "off-center" stays free for Üngör's off-centers
 // of triangles.
-enum class VertexKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter };
+enum class VertexKind : std::uint8_t { Input, Augment, Presplit, Midpoint, SegmentOffCenter, Circumcenter, OffCenter };
 
 inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
     {VertexKind::Input, "input"},
@@ -36,6 +37,7 @@ inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
     {VertexKind::Midpoint, "midpoint"},
     {VertexKind::SegmentOffCenter, "segment-offcenter"},
     {VertexKind::Circumcenter, "circumcenter"},
+    {VertexKind::OffCenter, "offcenter"},
 };
 constexpr std::string_view to_string(VertexKind k) { return name_of(kVertexKindNames, k); }
 

@@ -111,7 +111,7 @@ std::vector<GoldenCase> golden_cases(const std::vector<GoldenInput>& inputs) {
   }
   // --order: every queue for every engine of the loop (those that log events).
   for (const char* in : {"square-with-hole", "wedge-30", "spiral", "random-segments-s4", "lake-60-s5"}) {
-    for (const char* order : {"lifo", "worst-first"}) {
+    for (const char* order : {"lifo", "worst-first", "shortest-edge"}) {
       for (const auto& row : drlab::engines::engine_registry()) {
         if (row.event_log) cases.push_back({in, std::string(row.name), row.natural_min_angle_deg, order});
       }
@@ -242,7 +242,7 @@ TEST(Golden, CasesCoverEveryEngineOrderAugmenterAndStatus) {
     augments.insert(c.augment);
   }
   for (const auto& e : drlab::engines::engine_registry()) EXPECT_TRUE(engines.count(std::string(e.name))) << e.name;
-  EXPECT_EQ(orders, (std::set<std::string>{"fifo", "lifo", "worst-first"}));
+  EXPECT_EQ(orders, (std::set<std::string>{"fifo", "lifo", "worst-first", "shortest-edge"}));
   EXPECT_EQ(augments, (std::set<std::string>{"none", "bra", "bra-all", "fsa", "fsa-all"}));
   const fs::path dir = fs::path(DRLAB_SOURCE_DIR) / "tests" / "engines" / "golden";
   std::set<std::string> statuses;

@@ -287,7 +287,9 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
 
 // Circumcenter events name the triangle's smallest angle and the edge opposite it; under
 // (QUALITY') the angle that made the triangle bad may be a larger one (the smallest skipped
-// as opposite a midpoint pair), and then it is named too: below κ̂, above the smallest.
+// as opposite a midpoint pair), and then it is named too: below κ̂, not below the smallest
+// (equal to it in an isosceles triangle whose two equal smallest angles are one skipped, one
+// not: the run at the default order shortest-edge has one).
 TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTriangleBad) {
   const Pslg in = drlab::generators::generate("lake", {{"vertices", "2000"}}, 4).pslg;
   EngineOptions o;
@@ -312,7 +314,7 @@ TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTrian
     if (e.contains("bad_edge")) {
       ++with_bad;
       const double bad = e.at("bad_angle_deg");
-      EXPECT_GT(bad, smallest) << line;
+      EXPECT_GE(bad, smallest) << line;
       EXPECT_LT(bad, 26.45) << line;
       EXPECT_TRUE(in_tri(e.at("bad_edge")[0]) && in_tri(e.at("bad_edge")[1])) << line;
     } else {

@@ -40,8 +40,11 @@ TEST(Registry, NamesAreUniqueAndResolve) {
     EXPECT_EQ(&engine_row(row.id), &row);
     EXPECT_FALSE(row.section.empty()) << row.name;
     EXPECT_NE(row.run, nullptr) << row.name;
-    // An engine of the refinement loop names its four policies and writes an event log.
-    EXPECT_EQ(row.event_log, !row.policies.split.empty()) << row.name;
+    // An engine with an event log is an engine of the refinement loop (it names its four
+    // policies); one of the loop may have none when the verifier cannot replay its points yet
+    // (ruppert-offcenter, registry.cpp), and then it says so in its row.
+    if (row.event_log) EXPECT_FALSE(row.policies.split.empty()) << row.name;
+    if (!row.event_log && !row.policies.split.empty()) EXPECT_EQ(row.id, drlab::engines::EngineId::RuppertOffCenter);
   }
   EXPECT_EQ(find_engine("no-such-engine"), nullptr);
   EXPECT_THROW(engine_id("no-such-engine"), std::invalid_argument);
