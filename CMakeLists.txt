@@ -53,6 +53,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+# drlab search's derivative-free optimisers (experiments/search/): Debian's libnlopt-cxx-dev.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 # The git revision, the compiler and the flags are baked into every JSON output's context
 # (engine/core/envelope.h) so that every result names the code that made it and how it was
@@ -141,6 +143,12 @@ file(GLOB DRLAB_SUITE_SOURCES CONFIGURE_DEPENDS experiments/suite/*.cpp)
 add_library(drlab_suite STATIC ${DRLAB_SUITE_SOURCES})
 target_link_libraries(drlab_suite PUBLIC drlab_core)
 
+# drlab search (issue 23): NLopt's methods behind one interface, and searches whose evaluations
+# are suite cases run by the suite runner above; like it, it links drlab_core and nothing above.
+file(GLOB DRLAB_SEARCH_SOURCES CONFIGURE_DEPENDS experiments/search/*.cpp)
+add_library(drlab_search STATIC ${DRLAB_SEARCH_SOURCES})
+target_link_libraries(drlab_search PUBLIC drlab_suite drlab_core PkgConfig::NLOPT Threads::Threads)
+
 # The MPI launcher of suites (docs/suite.md): each rank runs one shard through drlab suite,
 # rank 0 merges. Open MPI comes from Debian (scripts/install-deps.sh); without it the
 # launcher is not built and the Slurm and shell routes remain.
@@ -163,7 +171,7 @@ endif()
 
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
-target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect drlab_suite CLI11::CLI11)
+target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect drlab_suite drlab_search CLI11::CLI11)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()

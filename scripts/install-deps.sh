@@ -16,6 +16,8 @@ packages=(
   openmpi-bin libopenmpi-dev
   # VTU export read back by meshio in the tests (drlab mesh --vtu).
   python3-meshio
+  # drlab search's optimisers (experiments/search/: CRS2, ISRES, ESCH, BOBYQA, Nelder-Mead, Sbplx).
+  libnlopt-cxx-dev
 )
 missing=()
 for p in "${packages[@]}"; do

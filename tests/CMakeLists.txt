@@ -115,3 +115,9 @@ add_test(NAME experiments.events_table COMMAND /usr/bin/python3
 set_tests_properties(experiments.events_table PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
+
+# drlab search (issue 23): the optimisers on functions with known optima, the configuration's
+# errors, and searches whose evaluations are suite cases of the drlab binary.
+file(GLOB search_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/search/*.cpp)
+drlab_test(test_search SOURCES ${search_sources} LIBS drlab_search)
+add_dependencies(test_search drlab)
