@@ -27,7 +27,7 @@ std::string stop_name(nlopt::result r) {
 }
 
 struct Call {
-  const Objective* f;
+  const ObjectiveFunction* f;
   const Box* box;
   RunResult* best;
   std::size_t max_evaluations;
@@ -61,7 +61,7 @@ double callback(unsigned n, const double* x, double* /*grad*/, void* data) {
 
 }  // namespace
 
-RunResult NloptMethod::minimise(const Objective& f, const Box& box, const std::vector<double>& start,
+RunResult NloptMethod::minimise(const ObjectiveFunction& f, const Box& box, const std::vector<double>& start,
                                 const Budget& budget, std::uint64_t seed) const {
   const unsigned n = static_cast<unsigned>(box.dimension());
   RunResult best;

@@ -14,7 +14,7 @@ class NloptMethod : public Optimizer {
       : name_(name), algorithm_(algorithm), global_(global) {}
   std::string_view name() const override { return name_; }
   bool global() const override { return global_; }
-  RunResult minimise(const Objective& f, const Box& box, const std::vector<double>& start, const Budget& budget,
+  RunResult minimise(const ObjectiveFunction& f, const Box& box, const std::vector<double>& start, const Budget& budget,
                      std::uint64_t seed) const override;
 
  protected:

@@ -36,7 +36,7 @@ struct Budget {
 
 // The objective of one run: minimised. It may block (an evaluation is a suite case) and may throw
 // (an interrupt); the exception ends the run and is rethrown by minimise.
-using Objective = std::function<double(const std::vector<double>& x)>;
+using ObjectiveFunction = std::function<double(const std::vector<double>& x)>;
 
 struct RunResult {
   std::vector<double> x;  // the best point the run evaluated (the first of equal values)
@@ -52,7 +52,7 @@ class Optimizer {
   // A global method samples the whole box (start is ignored but for its dimension); a local one
   // descends from start.
   virtual bool global() const = 0;
-  virtual RunResult minimise(const Objective& f, const Box& box, const std::vector<double>& start, const Budget& budget,
+  virtual RunResult minimise(const ObjectiveFunction& f, const Box& box, const std::vector<double>& start, const Budget& budget,
                              std::uint64_t seed) const = 0;
 };
 

@@ -155,7 +155,7 @@ void run_phase(const std::string& phase, const Phase& p, bool want_global, const
     threads.push_back(blocked_thread([&, k] {
       RunRecord& r = out.runs[first + k];
       std::size_t ordinal = 0;
-      const Objective obj = [&](const std::vector<double>& x) {
+      const ObjectiveFunction obj = [&](const std::vector<double>& x) {
         return step.evaluate(k, Request{r.run, ordinal++, 0, x});
       };
       try {

@@ -104,42 +104,6 @@ struct Flight {
   bool verified = false;
 };
 
-// The suite directory is one runner's at a time per shard (issue 26: two suites on one --out
-// ended by exit 3 and recorded a false no-run-json): an exclusive flock on DIR/.lock-I-of-N,
-// which the kernel releases when the process ends however it ends. Disjoint shards of one
-// sharding take different locks and run side by side. The holder's pid is written in the file
-// so that the refusal can name it.
-class SuiteLock {
- public:
-  SuiteLock(const fs::path& dir, const Shard& shard) {
-    path_ = dir / (".lock-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
-    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + std::strerror(errno));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      char buf[32] = {};
-      const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
-      ::close(fd_);
-      const std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "?";
-      throw OutputError("cannot use --out " + dir.string() + ": another drlab suite (pid " + holder +
-                        ") is running shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
-                        " there (it holds " + path_.string() + "); wait for it to end, or use another --out");
-    }
-    const std::string pid = std::to_string(::getpid());
-    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
-      const std::string why = std::strerror(errno);
-      ::close(fd_);
-      throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + why);
-    }
-  }
-  ~SuiteLock() { ::close(fd_); }
-  SuiteLock(const SuiteLock&) = delete;
-  SuiteLock& operator=(const SuiteLock&) = delete;
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-};
-
 class Scheduler {
  public:
   Scheduler(const Config& cfg, const RunOptions& opt, std::ostream& log) : cfg_(cfg), opt_(opt), log_(log) {}
@@ -604,6 +568,34 @@ bool trusted_case(const json& k, const Case& c, const fs::path& dir) {
 
 }  // namespace
 
+// The suite directory is one runner's at a time per shard (issue 26: two suites on one --out
+// ended by exit 3 and recorded a false no-run-json): an exclusive flock on DIR/.lock-I-of-N,
+// which the kernel releases when the process ends however it ends. Disjoint shards of one
+// sharding take different locks and run side by side. The holder's pid is written in the file
+// so that the refusal can name it.
+SuiteLock::SuiteLock(const fs::path& dir, const Shard& shard, const std::string& what) {
+  path_ = dir / (".lock-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count));
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char buf[32] = {};
+    const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
+    ::close(fd_);
+    const std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "?";
+    throw OutputError("cannot use --out " + dir.string() + ": another drlab " + what + " (pid " + holder +
+                      ") is running shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                      " there (it holds " + path_.string() + "); wait for it to end, or use another --out");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    const std::string why = std::strerror(errno);
+    ::close(fd_);
+    throw OutputError("cannot write --out " + dir.string() + ": " + path_.string() + ": " + why);
+  }
+}
+
+SuiteLock::~SuiteLock() { ::close(fd_); }
+
 std::string summary_csv(const json& summary) {
   std::vector<std::string> columns;
   std::map<std::string, std::size_t> seen;
@@ -664,6 +656,35 @@ void select_studies(Config& config, const std::vector<std::string>& studies) {
   for (std::size_t i = 0; i < config.bisections.size(); ++i) config.bisections[i].index = i;
 }
 
+std::vector<json> run_cases(const Config& config, const std::vector<Case>& cases, const RunOptions& options,
+                            std::ostream& log) {
+  RunOptions opt = options;
+  if (opt.drlab.empty()) opt.drlab = fs::read_symlink("/proc/self/exe").string();
+  const fs::path out(opt.out);
+  std::error_code ec;
+  fs::create_directories(out / "cases", ec);
+  if (ec) throw OutputError("cannot write --out " + out.string() + ": " + ec.message());
+  const auto finished = [&](const Case& c) {
+    const fs::path dir = out / "cases" / c.id;
+    const json k = read_json_or_null(dir / "case.json");
+    return trusted_case(k, c, dir) ? k : json(nullptr);
+  };
+  std::vector<const Case*> todo;
+  for (const Case& c : cases) {
+    if (std::any_of(todo.begin(), todo.end(), [&](const Case* t) { return t->id == c.id; })) {
+      throw std::logic_error("run_cases: case " + c.id + " is listed twice");
+    }
+    if (finished(c).is_null()) todo.push_back(&c);
+  }
+  if (!todo.empty()) {
+    Scheduler sched(config, opt, log);
+    sched.run(todo, cases.size() - todo.size(), cases.size());
+  }
+  std::vector<json> got;
+  for (const Case& c : cases) got.push_back(finished(c));
+  return got;
+}
+
 RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log) {
   RunOptions opt = options;
   if (opt.drlab.empty()) opt.drlab = fs::read_symlink("/proc/self/exe").string();
@@ -673,7 +694,7 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
   if (ec) throw OutputError("cannot write --out " + out.string() + ": " + ec.message());
   // --merge only reads the cases; a run holds its shard's lock until it returns.
   std::optional<SuiteLock> lock;
-  if (!opt.merge_only) lock.emplace(out, opt.shard);
+  if (!opt.merge_only) lock.emplace(out, opt.shard, "suite");
   std::vector<const Case*> mine;
   for (const Case& c : config.cases) {
     if (c.index % opt.shard.count == opt.shard.index) mine.push_back(&c);

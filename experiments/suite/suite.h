@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -129,6 +130,31 @@ struct RunTally {
 // Runs (or, with merge_only, collects) the suite and writes the summary. Returns the tally;
 // a case's failure is in its case.json and the summary, not an exception.
 RunTally run_suite(const Config& config, const RunOptions& options, std::ostream& log);
+
+// Runs those of `cases` without a trusted DIR/cases/ID/case.json, as run_suite runs a suite's
+// cases (each a chain of drlab's own steps, bounded and isolated, options.jobs at once; a
+// finished case is not run again), and returns every case's case.json in order (null for one
+// left unfinished: an environment failure ends the call by OutputError first). No summary is
+// written, no lock taken: the caller holds the directory (drlab search, experiments/search/).
+// `config` names the suite in the case.json and anchors relative file inputs. The ids of
+// `cases` must be distinct. Throws Interrupted as run_suite does.
+std::vector<nlohmann::json> run_cases(const Config& config, const std::vector<Case>& cases, const RunOptions& options,
+                                      std::ostream& log);
+
+// One runner at a time per shard of an --out directory: an exclusive flock on DIR/.lock-I-of-N,
+// released when the process ends however it ends. Throws OutputError naming the holder's pid
+// (`what`: "suite", "search", the command the refusal names).
+class SuiteLock {
+ public:
+  SuiteLock(const std::filesystem::path& dir, const Shard& shard, const std::string& what);
+  ~SuiteLock();
+  SuiteLock(const SuiteLock&) = delete;
+  SuiteLock& operator=(const SuiteLock&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
 
 // SIGINT or SIGTERM stopped the suite: the running steps were killed and their cases left
 // unfinished; the finished ones stay, so the same command resumes (the CLI exits 130).
