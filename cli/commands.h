@@ -30,5 +30,6 @@ void add_engines_command(CLI::App& app, Runner& run);
 void add_lfs_command(CLI::App& app, Runner& run);
 void add_constants_command(CLI::App& app, Runner& run);
 void add_suite_command(CLI::App& app, Runner& run);
+void add_search_command(CLI::App& app, Runner& run);
 
 }  // namespace drlab::cli

@@ -69,9 +69,9 @@ int main(int argc, char** argv) {
   CLI::App app{"drlab: a research harness for 2D Delaunay refinement (S. Pav, Delaunay Refinement Algorithms)"};
   app.set_version_flag("--version", std::string(drlab::kVersion) + " (" + drlab::kGitRevision + ")");
   app.require_subcommand(1);
-  app.footer("Exit status (each subcommand's --help has its own): 0 success; 1 a check failed (verify) or a suite "
-             "case failed; 2 bad input, option or --out (file, line and problem; nothing written); 3 internal "
-             "error; 130 interrupted by SIGINT or SIGTERM (mesh, suite). Start: README.md, Quick start.");
+  app.footer("Exit status (each subcommand's --help has its own): 0 success; 1 a check failed (verify), a suite "
+             "case failed or a search found a violation; 2 bad input, option or --out (file, line and problem; nothing written); 3 internal "
+             "error; 130 interrupted by SIGINT or SIGTERM (mesh, suite, search). Start: README.md, Quick start.");
   std::map<std::string, drlab::cli::Runner> runners;
   drlab::cli::add_info_command(app, runners["info"]);
   drlab::cli::add_mesh_command(app, runners["mesh"]);
@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
   drlab::cli::add_lfs_command(app, runners["lfs"]);
   drlab::cli::add_constants_command(app, runners["constants"]);
   drlab::cli::add_suite_command(app, runners["suite"]);
+  drlab::cli::add_search_command(app, runners["search"]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,79 @@
+// drlab search CONFIG --out DIR: hunt for the worst case of a theorem (experiments/search/search.h;
+// docs/search.md).
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "engine/core/interrupt.h"
+#include "engine/engines/registry.h"
+#include "experiments/search/search.h"
+#include "generators/registry.h"
+#include "verify/registry.h"
+
+namespace drlab::cli {
+
+namespace {
+struct SearchArgs {
+  std::string config;
+  search::RunOptions run;
+};
+}  // namespace
+
+void add_search_command(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<SearchArgs>();
+  auto* sub = app.add_subcommand(
+      "search",
+      "Search for the worst case of a theorem: maximise or minimise a check's ratio (or another value of its "
+      "report) or a run metric over generator parameters, mesh options or a seed input's vertices (schema "
+      "drlab.search-config/1, docs/search.md) with NLopt's global and local methods; every evaluation a suite case "
+      "(generate or write, mesh, verify: bounded, isolated, --jobs at once), resumable; DIR/trace.jsonl, "
+      "DIR/summary.json, DIR/best.poly");
+  sub->add_option("config", args->config, "The search configuration (JSON)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", args->run.out, "The search directory (trace.jsonl, summary.json, best.poly, cases/)")
+      ->required();
+  sub->add_option("--jobs,-j", args->run.jobs,
+                  "Evaluations at once (default: every core); the trace is the same for every value")
+      ->transform(count_in(1024));
+  sub->add_option("--grace", args->run.grace_s,
+                  "Seconds a mesh step may run past its time_limit (writing its outputs) before it is killed")
+      ->capture_default_str()
+      ->check(real_in(0, kMaxTimeLimitS));
+  sub->add_option("--drlab", args->run.drlab, "The drlab executable the steps run (default: this one)");
+  sub->add_flag("--quiet", args->run.quiet, "Print nothing but errors");
+  sub->footer(
+      "Exit status: 0 the search finished and no check FAILS at any evaluation (summary.json has the best value "
+      "and where, or none when no evaluation was feasible); 1 some evaluation's check FAILS under hypotheses that "
+      "hold (a violation: see trace.jsonl); 2 a bad configuration (file, line, JSON pointer and problem), a bad "
+      "option or an --out that cannot be written; 3 internal error; 130 interrupted by SIGINT or SIGTERM (the "
+      "finished evaluations are kept in trace.jsonl and cases/: rerun the same command to resume).");
+  run = [args]() {
+    search::Known known;
+    for (const auto& e : engines::engine_registry()) known.engines.emplace_back(e.name);
+    for (const auto& f : generators::families()) known.families.push_back(f.name);
+    for (const auto& c : verify::check_registry()) {
+      known.checks.push_back(c.name);
+      if (c.kind == verify::CheckKind::Event) known.event_checks.push_back(c.name);
+    }
+    const search::Config config = search::load_config(args->config, known);  // InputError: exit 2
+    install_interrupt_handlers();
+    search::Outcome o;
+    try {
+      o = search::run_search(config, args->run, std::cerr);
+      if (interrupt_requested()) throw suite::Interrupted("interrupted; rerun the same command to resume");
+    } catch (const suite::Interrupted& e) {
+      std::cerr << "drlab search: " << e.what() << '\n';
+      return kExitInterrupted;
+    }
+    if (!args->run.quiet) {
+      std::cout << "search " << config.name << ": " << o.evaluations << " evaluations (" << o.infeasible
+                << " infeasible, " << o.ran << " cases run), best "
+                << (o.found ? o.summary["best"]["value"].dump() : std::string("none: no feasible evaluation"))
+                << (o.violations > 0 ? ", " + std::to_string(o.violations) + " violation(s)" : std::string())
+                << " -> " << args->run.out << "/summary.json\n";
+    }
+    return o.violations > 0 ? kExitCheckFailed : kExitOk;
+  };
+}
+
+}  // namespace drlab::cli
