@@ -17,6 +17,7 @@ namespace {
 struct SearchArgs {
   std::string config;
   search::RunOptions run;
+  std::string shard = "0/1";
 };
 }  // namespace
 
@@ -39,6 +40,16 @@ void add_search_command(CLI::App& app, Runner& run) {
                   "Seconds a mesh step may run past its time_limit (writing its outputs) before it is killed")
       ->capture_default_str()
       ->check(real_in(0, kMaxTimeLimitS));
+  sub->add_option("--shard", args->shard,
+                  "Run as shard I of N (0 <= I < N): the N shards, started at the same time on one shared --out "
+                  "(mpirun -n N drlab-suite-mpi --search, or a Slurm array), replay the same plan and each runs the "
+                  "N-th part of every batch; shard 0 writes trace.jsonl, summary.json and best.poly")
+      ->capture_default_str();
+  sub->add_option("--shard-wait", args->run.shard_wait_s,
+                  "Seconds a shard waits for another shard's case before it gives up (exit 2; rerun every shard to "
+                  "resume)")
+      ->capture_default_str()
+      ->check(real_in(0, 1e7));
   sub->add_option("--drlab", args->run.drlab, "The drlab executable the steps run (default: this one)");
   sub->add_flag("--quiet", args->run.quiet, "Print nothing but errors");
   sub->footer(
@@ -55,6 +66,12 @@ void add_search_command(CLI::App& app, Runner& run) {
       known.checks.push_back(c.name);
       if (c.kind == verify::CheckKind::Event) known.event_checks.push_back(c.name);
     }
+    try {
+      args->run.shard = suite::parse_shard(args->shard);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "drlab search: " << e.what() << '\n';
+      return kExitBadInput;
+    }
     const search::Config config = search::load_config(args->config, known);  // InputError: exit 2
     install_interrupt_handlers();
     search::Outcome o;
@@ -65,7 +82,7 @@ void add_search_command(CLI::App& app, Runner& run) {
       std::cerr << "drlab search: " << e.what() << '\n';
       return kExitInterrupted;
     }
-    if (!args->run.quiet) {
+    if (!args->run.quiet && args->run.shard.index == 0) {
       std::cout << "search " << config.name << ": " << o.evaluations << " evaluations (" << o.infeasible
                 << " infeasible, " << o.ran << " cases run), best "
                 << (o.found ? o.summary["best"]["value"].dump() : std::string("none: no feasible evaluation"))

@@ -13,6 +13,7 @@
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/envelope.h"
+#include "engine/core/interrupt.h"
 #include "engine/core/json_input.h"
 #include "engine/core/io.h"
 #include "experiments/suite/suite_internal.h"
@@ -209,12 +210,19 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
   fs::create_directories(out / "inputs", ec);
   if (ec) throw OutputError("cannot write --out " + out.string() + ": " + ec.message());
   suite::SuiteLock lock(out, options.shard, "search");
+  const bool sharded = options.shard.count > 1;
+  const bool writer = options.shard.index == 0;  // shard 0 writes the trace and the results
   const fs::path trace_path = out / "trace.jsonl";
-  const TraceCache cache = read_trace(trace_path, cfg.hash);
+  const TraceCache cache = sharded ? TraceCache{} : read_trace(trace_path, cfg.hash);
   // The trace is written again from the start: the replayed plan reproduces its lines, and a
-  // line of another configuration does not stay.
-  std::ofstream trace(trace_path, std::ios::trunc);
-  if (!trace) throw OutputError("cannot write " + trace_path.string());
+  // line of another configuration does not stay. A shard other than 0 writes none.
+  std::ostringstream discard;
+  std::ofstream trace_file;
+  if (writer) {
+    trace_file.open(trace_path, std::ios::trunc);
+    if (!trace_file) throw OutputError("cannot write " + trace_path.string());
+  }
+  std::ostream& trace = writer ? static_cast<std::ostream&>(trace_file) : discard;
 
   suite::Config sc;
   sc.path = cfg.path;
@@ -252,16 +260,37 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
         cases.push_back(std::move(c));
       }
     }
-    // What an earlier run's trace already decided is not run again.
-    std::vector<suite::Case> to_run;
-    for (const suite::Case& c : cases) {
-      if (!cache.by_case.count(c.id)) to_run.push_back(c);
+    // What an earlier run's trace already decided is not run again; of the rest a shard runs
+    // its own part (the k-th distinct case of the batch is shard k mod N's).
+    std::vector<suite::Case> to_run, others;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      if (cache.by_case.count(cases[k].id)) continue;
+      (k % options.shard.count == options.shard.index ? to_run : others).push_back(cases[k]);
     }
     const std::vector<json> done = to_run.empty() ? std::vector<json>() : suite::run_cases(sc, to_run, so, log);
     res.ran += to_run.size();
-    res.cached += cases.size() - to_run.size();
+    res.cached += cases.size() - to_run.size() - others.size();
     std::map<std::string, json> finished;
     for (std::size_t i = 0; i < to_run.size(); ++i) finished[to_run[i].id] = done[i];
+    // The other shards' cases, as they finish (the shards run the same plan at the same time).
+    const auto waited_from = std::chrono::steady_clock::now();
+    for (const suite::Case& c : others) {
+      for (;;) {
+        json k = suite::finished_case(options.out, c);
+        if (!k.is_null()) {
+          finished[c.id] = std::move(k);
+          break;
+        }
+        if (interrupt_requested()) throw suite::Interrupted("interrupted while waiting for the other shards' cases");
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count() > options.shard_wait_s) {
+          throw OutputError("shard " + std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count) +
+                            " waited " + std::to_string(options.shard_wait_s) + " s for case " + c.id + " of another "
+                            "shard (" + (out / "cases" / c.id).string() + "): the shards of a search must run at the "
+                            "same time; rerun them all to resume");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
     std::vector<double> values;
     for (std::size_t i = 0; i < batch.size(); ++i) {
       const suite::Case& c = cases[which[i]];
@@ -310,16 +339,22 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
     }
     trace.flush();
     if (!trace) throw OutputError("cannot write " + trace_path.string());
-    if (!options.quiet) {
+    if (!options.quiet && writer) {
       log << "\r[search " << cfg.name << "] " << res.evaluations << " evaluations, " << res.infeasible
           << " infeasible, best " << (best ? (*best)["value"].dump() : std::string("none")) << "   " << std::flush;
     }
     return values;
   };
   const PlanResult plan = run_plan(cfg.plan, box, objective);
-  trace.close();
-  if (!options.quiet) log << '\n';
+  if (writer) trace_file.close();
+  if (!options.quiet && writer) log << '\n';
 
+  if (!writer) {
+    // A shard other than 0: its cases are in DIR/cases; shard 0 writes the results.
+    res.found = best.has_value();
+    if (best) res.best = (*best)["value"].get<double>();
+    return res;
+  }
   json summary = envelope(kSummarySchema);
   summary["search"] = {{"name", cfg.name}, {"description", cfg.description}, {"config", cfg.path},
                        {"config_hash", cfg.hash}};
@@ -378,6 +413,7 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
                           {ob.maximise ? "failing" : "terminating", other ? json(*other) : json(nullptr)},
                           {"width", other ? json(std::abs(*other - b)) : json(nullptr)}};
   }
+  summary["shards"] = options.shard.count;
   summary["cases_run"] = res.ran;
   summary["cases_cached"] = res.cached;
   summary["jobs"] = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());

@@ -102,7 +102,15 @@ struct RunOptions {
   std::string drlab;   // the executable the steps run (default: this process's)
   std::string out;
   unsigned jobs = 0;   // 0: every core
-  suite::Shard shard;  // (issue 23 (f)) not yet: only 0/1
+  // Shard I of N: each shard replays the same plan and runs the N-th part of each batch's cases
+  // (the k-th distinct case of a batch is shard k mod N's), then waits for the others' cases in
+  // DIR/cases (a shared file system) before the batch's values are read. The shards of a search
+  // must run at the same time (mpirun -n N drlab-suite-mpi --search, or a Slurm array with every
+  // task running); shard 0 writes trace.jsonl, summary.json and best.poly, the others write only
+  // cases. In a sharded search the trace is not a cache (every shard must see the same cases
+  // to run): the finished cases' case.json are.
+  suite::Shard shard;
+  double shard_wait_s = 3600;  // how long a shard waits for another's case before it gives up
   bool quiet = false;
   double grace_s = 30;
 };

@@ -656,6 +656,12 @@ void select_studies(Config& config, const std::vector<std::string>& studies) {
   for (std::size_t i = 0; i < config.bisections.size(); ++i) config.bisections[i].index = i;
 }
 
+json finished_case(const std::string& out, const Case& c) {
+  const fs::path dir = fs::path(out) / "cases" / c.id;
+  const json k = read_json_or_null(dir / "case.json");
+  return trusted_case(k, c, dir) ? k : json(nullptr);
+}
+
 std::vector<json> run_cases(const Config& config, const std::vector<Case>& cases, const RunOptions& options,
                             std::ostream& log) {
   RunOptions opt = options;

@@ -141,6 +141,11 @@ RunTally run_suite(const Config& config, const RunOptions& options, std::ostream
 std::vector<nlohmann::json> run_cases(const Config& config, const std::vector<Case>& cases, const RunOptions& options,
                                       std::ostream& log);
 
+// The case.json of a case finished under DIR (options.out of run_cases), when it can stand for
+// the case (the checks resume applies: its outcome agrees with its run.json and verify.json);
+// null otherwise. What a shard of a search polls for the cases of the other shards.
+nlohmann::json finished_case(const std::string& out, const Case& c);
+
 // One runner at a time per shard of an --out directory: an exclusive flock on DIR/.lock-I-of-N,
 // released when the process ends however it ends. Throws OutputError naming the holder's pid
 // (`what`: "suite", "search", the command the refusal names).

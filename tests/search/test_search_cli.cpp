@@ -105,3 +105,57 @@ TEST(SearchCli, SIGINTStopsASearchThatTheSameCommandResumesToTheSameTrace) {
 
 }  // namespace
 }  // namespace drlab::cli_tests
+
+namespace drlab::cli_tests {
+namespace {
+
+// Two shards started together on one --out replay the same plan, each running its part of every
+// batch: shard 0's trace and best.poly are the unsharded search's, shard 1 writes no trace, and
+// every case directory exists once. Then the same under MPI (drlab-suite-mpi --search).
+TEST(SearchCli, TwoShardsTogetherGiveTheUnshardedTrace) {
+  const fs::path d = scratch("shards");
+  write_search(d, 12);
+  const std::string config = (d / "s.json").string(), out = (d / "sharded").string();
+  ASSERT_EQ(sh(std::string(DRLAB_BINARY) + " search " + q(d / "s.json") + " --quiet --jobs 1 --out " + q(d / "whole")).status, 0);
+  std::vector<pid_t> pids;
+  for (const char* shard : {"0/2", "1/2"}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl(DRLAB_BINARY, DRLAB_BINARY, "search", config.c_str(), "--quiet", "--jobs", "1", "--shard", shard, "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    pids.push_back(pid);
+  }
+  for (const pid_t pid : pids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  }
+  EXPECT_EQ(slurp(d / "sharded" / "trace.jsonl"), slurp(d / "whole" / "trace.jsonl"));
+  EXPECT_EQ(slurp(d / "sharded" / "best.poly"), slurp(d / "whole" / "best.poly"));
+  EXPECT_TRUE(fs::exists(d / "sharded" / ".lock-1-of-2"));
+  EXPECT_EQ(read_json(d / "sharded" / "summary.json")["shards"], 2);
+  std::size_t whole = 0, sharded = 0;
+  for (const auto& e : fs::directory_iterator(d / "whole" / "cases")) whole += e.is_directory();
+  for (const auto& e : fs::directory_iterator(d / "sharded" / "cases")) sharded += e.is_directory();
+  EXPECT_EQ(whole, sharded);
+  // The Slurm route without Slurm: experiments/suite.sbatch's two array tasks (SLURM_ARRAY_TASK_ID
+  // set as sbatch would), started together.
+  const std::string script = q(fs::path(DRLAB_SOURCE_DIR) / "experiments" / "suite.sbatch");
+  const std::string env = "COMMAND=search CONFIG=" + q(d / "s.json") + " OUT=" + q(d / "slurm") +
+                          " SHARDS=2 DRLAB=" + q(DRLAB_BINARY);
+  const Result slurm = sh("(" + env + " SLURM_ARRAY_TASK_ID=0 bash " + script + " task & " + env +
+                          " SLURM_ARRAY_TASK_ID=1 bash " + script + " task & wait)");
+  EXPECT_EQ(slurm.status, 0) << slurm.out;
+  EXPECT_EQ(slurp(d / "slurm" / "trace.jsonl"), slurp(d / "whole" / "trace.jsonl"));
+  if (std::string(DRLAB_SUITE_MPI).empty()) GTEST_SKIP() << "drlab-suite-mpi not built";
+  const Result r = sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 " +
+                      std::string(DRLAB_SUITE_MPI) + " --search " + q(d / "s.json") + " --out " + q(d / "mpi") +
+                      " --jobs 1 --drlab " + q(DRLAB_BINARY));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(d / "mpi" / "trace.jsonl"), slurp(d / "whole" / "trace.jsonl"));
+}
+
+}  // namespace
+}  // namespace drlab::cli_tests

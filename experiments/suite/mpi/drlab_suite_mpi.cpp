@@ -12,6 +12,13 @@
 // Each rank runs J cases at once; by default the node's cores divided among the ranks that
 // share the node (MPI_COMM_TYPE_SHARED), at least one.
 //
+//   mpirun -n N build/drlab-suite-mpi --search CONFIG --out DIR [--jobs J] [--drlab PATH]
+//
+// runs a worst-case search (docs/search.md) instead: rank r runs `drlab search CONFIG --out DIR
+// --shard r/N --quiet`; the ranks replay the same plan and each runs its part of every batch,
+// waiting on the shared directory for the others' cases; rank 0 writes trace.jsonl, summary.json
+// and best.poly, so there is no merge.
+//
 // Exit status: the largest of the ranks' suite statuses and the merge's (0 every case finished
 // without a failure, 1 a case failed or the merge found one missing, 2 a usage problem).
 #include <mpi.h>
@@ -48,9 +55,11 @@ int run(const std::vector<std::string>& args) {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: mpirun -n N drlab-suite-mpi CONFIG --out DIR [--jobs J] [--drlab PATH] [--grace S]\n"
+               "usage: mpirun -n N drlab-suite-mpi [--search] CONFIG --out DIR [--jobs J] [--drlab PATH] [--grace S]\n"
                "Rank r runs drlab suite CONFIG --out DIR --shard r/N; after a barrier rank 0 merges "
-               "(drlab suite --merge) into DIR/summary.json. docs/suite.md.\n");
+               "(drlab suite --merge) into DIR/summary.json. docs/suite.md.\n"
+               "--search: rank r runs drlab search CONFIG --out DIR --shard r/N (no merge: rank 0 writes the "
+               "results). docs/search.md.\n");
 }
 
 }  // namespace
@@ -67,6 +76,7 @@ int main(int argc, char** argv) {
   MPI_Comm_free(&node);
 
   std::string config, out, jobs, grace;
+  bool search = false;
   // drlab beside this executable unless given.
   std::string drlab = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "drlab").string();
   int bad = 0;
@@ -87,6 +97,8 @@ int main(int argc, char** argv) {
       value(drlab);
     } else if (a == "--grace") {
       value(grace);
+    } else if (a == "--search") {
+      search = true;
     } else if (a == "--help" || a == "-h") {
       if (rank == 0) usage();
       MPI_Finalize();
@@ -106,7 +118,7 @@ int main(int argc, char** argv) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     jobs = std::to_string(std::max(1u, cores / static_cast<unsigned>(local)));
   }
-  std::vector<std::string> shard{drlab,   "suite", config, "--out", out, "--shard",
+  std::vector<std::string> shard{drlab,   search ? "search" : "suite", config, "--out", out, "--shard",
                                  std::to_string(rank) + "/" + std::to_string(size), "--jobs", jobs, "--quiet"};
   if (!grace.empty()) {
     shard.push_back("--grace");
@@ -118,7 +130,7 @@ int main(int argc, char** argv) {
   int result = worst;
   if (rank == 0) {
     // A usage problem (2) means nothing ran; otherwise merge what the ranks finished.
-    if (worst != 2) result = std::max(worst, run({drlab, "suite", config, "--out", out, "--merge"}));
+    if (worst != 2 && !search) result = std::max(worst, run({drlab, "suite", config, "--out", out, "--merge"}));
   }
   MPI_Bcast(&result, 1, MPI_INT, 0, MPI_COMM_WORLD);
   MPI_Finalize();
