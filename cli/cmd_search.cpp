@@ -64,7 +64,8 @@ void add_search_command(CLI::App& app, Runner& run) {
     for (const auto& f : generators::families()) known.families.push_back(f.name);
     for (const auto& c : verify::check_registry()) {
       known.checks.push_back(c.name);
-      if (c.kind == verify::CheckKind::Event) known.event_checks.push_back(c.name);
+      if (c.kind == verify::CheckKind::Event || c.kind == verify::CheckKind::Replay) known.event_checks.push_back(c.name);
+      if (c.kind == verify::CheckKind::Mesh) known.mesh_checks.push_back(c.name);
     }
     try {
       args->run.shard = suite::parse_shard(args->shard);

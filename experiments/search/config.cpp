@@ -343,7 +343,9 @@ class Parser {
     }
     const bool event_check = std::find(known_.event_checks.begin(), known_.event_checks.end(), c.objective.check) !=
                              known_.event_checks.end();
-    if (!c.objective.check.empty() && !event_check &&
+    const bool mesh_check = std::find(known_.mesh_checks.begin(), known_.mesh_checks.end(), c.objective.check) !=
+                            known_.mesh_checks.end();
+    if (!c.objective.check.empty() && !event_check && !mesh_check &&
         std::find(theorems.begin(), theorems.end(), json(c.objective.check)) == theorems.end()) {
       theorems.insert(theorems.begin(), c.objective.check);
     }

@@ -16,6 +16,7 @@
 #include "engine/core/interrupt.h"
 #include "engine/core/json_input.h"
 #include "engine/core/io.h"
+#include "experiments/search/minimise.h"
 #include "experiments/suite/suite_internal.h"
 
 namespace drlab::search {
@@ -202,6 +203,95 @@ json plan_json(const Plan& p) {
 
 }  // namespace
 
+namespace {
+
+// The violating evaluation's input made small (minimise.h), every candidate a file case with the
+// evaluation's engine, options and checks; written to DIR/violation.poly, DIR/violation.json and,
+// when the check writes one (the per-event checks, event-replay), the verifier's reproducer of
+// the minimised case as DIR/violation.reproducer.json (drlab verify --reproducer re-checks it).
+json minimise(const Config& cfg, const json& line, const suite::Config& sc, const suite::RunOptions& so,
+              const fs::path& out, const RunOptions& options, std::ostream& log) {
+  const std::string id = line["case"].get<std::string>();
+  const json k = suite::read_json_or_null(out / "cases" / id / "case.json");
+  if (!k.is_object()) return {{"case", id}, {"minimised", false}, {"why", "the violating case's case.json is gone"}};
+  const fs::path poly = k["input"].contains("path") ? fs::path(k["input"]["path"].get<std::string>())
+                                                    : out / "cases" / id / "input.poly";
+  const Pslg original = read_poly(poly.string());
+  const json engine = k["engine"], options_json = k["options"], checks = k["checks"];
+  std::map<std::string, std::string> case_of_input;  // the candidates' cases, by input bytes
+  const auto file_case = [&](const Pslg& g) {
+    std::ostringstream os;
+    write_poly(os, g, "a violation minimised by drlab search");
+    const std::string bytes = os.str();
+    const std::string h = suite::fnv1a_hex(bytes);
+    const fs::path file = out / "inputs" / (h + ".poly");
+    std::error_code ec;
+    if (!fs::exists(file, ec)) write_file_atomically(file.string(), bytes);
+    const json input{{"file", "inputs/" + h + ".poly"}, {"bytes_hash", h}, {"path", fs::absolute(file).string()}};
+    return suite::make_case(cfg.name, input, engine.get<std::string>(), options_json, checks, 0);
+  };
+  const ViolationTest violates = [&](const std::vector<Pslg>& gs) {
+    std::vector<suite::Case> cases, distinct;
+    for (const Pslg& g : gs) {
+      cases.push_back(file_case(g));
+      if (std::none_of(distinct.begin(), distinct.end(), [&](const suite::Case& c) { return c.id == cases.back().id; })) {
+        distinct.push_back(cases.back());
+      }
+    }
+    const std::vector<json> done = suite::run_cases(sc, distinct, so, log);
+    std::map<std::string, bool> fails;
+    for (std::size_t i = 0; i < distinct.size(); ++i) {
+      const Evaluation e = evaluate_case(cfg, done[i], (out / "cases" / distinct[i].id).string(), json::object());
+      fails[distinct[i].id] = e.feasible && e.verdict == "FAILS";
+    }
+    std::vector<bool> v;
+    for (const suite::Case& c : cases) v.push_back(fails[c.id]);
+    return v;
+  };
+  if (!options.quiet) log << "[search " << cfg.name << "] minimising the violation of " << cfg.objective.check << '\n';
+  const Minimised m = minimise_violation(original, violates, 400);
+  const suite::Case last = file_case(m.input);
+  const fs::path cdir = out / "cases" / last.id;
+  // The minimised input's own case (run already, or now when nothing was removed or rounded).
+  if (suite::finished_case(options.out, last).is_null()) suite::run_cases(sc, {last}, so, log);
+  std::ostringstream os;
+  write_poly(os, m.input, "a violation of " + cfg.objective.check + " found and minimised by drlab search");
+  write_file_atomically((out / "violation.poly").string(), os.str());
+  json v{{"check", cfg.objective.check},
+         {"evaluation", line["evaluation"]},
+         {"parameters", line["parameters"]},
+         {"case", id},
+         {"minimised_case", last.id},
+         {"minimised", true},
+         {"vertices_before", m.vertices_before},
+         {"vertices_after", m.vertices_after},
+         {"digits_before", m.digits_before},
+         {"digits_after", m.digits_after},
+         {"candidates", m.evaluations},
+         {"budget_exhausted", m.budget_exhausted},
+         {"poly", "violation.poly"},
+         {"reproducer", nullptr}};
+  const fs::path rep = cdir / ("verify." + cfg.objective.check + ".reproducer.json");
+  std::error_code ec;
+  if (fs::exists(rep, ec)) {
+    std::ifstream is(rep, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    write_file_atomically((out / "violation.reproducer.json").string(), bytes);
+    v["reproducer"] = "violation.reproducer.json";
+  } else {
+    v["reproducer_note"] = "drlab verify writes no reproducer for " + cfg.objective.check +
+                           " (only the per-event checks and event-replay have one): violation.poly and its case "
+                           "cases/" + last.id + " reproduce it";
+  }
+  json vj = envelope("drlab.search-violation/1");
+  vj["search"] = cfg.name;
+  vj["violation"] = v;
+  write_file_atomically((out / "violation.json").string(), vj.dump(1) + "\n");
+  return v;
+}
+
+}  // namespace
+
 Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& log) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -242,6 +332,7 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
   Outcome res;
   std::size_t evaluation = 0;
   std::optional<json> best;  // the best feasible trace line
+  std::optional<json> violation;  // the best trace line whose check FAILS
   std::map<std::string, suite::Case> evaluated;  // every case of the search, by id
   std::vector<json> feasible_lines, infeasible_lines;
   const std::size_t global_runs = cfg.plan.global.method.empty() ? 0 : cfg.plan.global.runs;
@@ -330,7 +421,12 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
         values.push_back(kInfeasible);
         continue;
       }
-      if (e.verdict == "FAILS") ++res.violations;
+      if (e.verdict == "FAILS") {
+        ++res.violations;
+        const bool better_violation = !violation || (cfg.objective.maximise ? e.value > (*violation)["value"].get<double>()
+                                                                            : e.value < (*violation)["value"].get<double>());
+        if (better_violation) violation = line;
+      }
       const bool better = !best || (cfg.objective.maximise ? e.value > (*best)["value"].get<double>()
                                                            : e.value < (*best)["value"].get<double>());
       if (better) best = line;
@@ -442,6 +538,7 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
                                : json(nullptr);
     write_file_atomically((out / "best.json").string(), bj.dump(1) + "\n");
   }
+  if (violation) summary["violation"] = minimise(cfg, *violation, sc, so, out, options, log);
   write_file_atomically((out / "summary.json").string(), summary.dump(1) + "\n");
   res.summary = std::move(summary);
   return res;

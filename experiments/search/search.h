@@ -74,6 +74,7 @@ struct Known {
   std::vector<std::string> families;
   std::vector<std::string> checks;        // drlab verify --list-checks
   std::vector<std::string> event_checks;  // of them, the per-event ones (need the run's log)
+  std::vector<std::string> mesh_checks;   // and those drlab verify always runs (no --theorems name)
 };
 
 struct Config {
