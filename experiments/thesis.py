@@ -1011,6 +1011,40 @@ def markdown(claims):
     return "\n".join(out) + "\n"
 
 
+def tightness_findings(suite_dir, claims):
+    """Issue 23, requirement 5: the tightness study's findings (experiments/tightness.py, run before
+    this script into SUITE_DIR/tightness/) as claims, each with its input: a constant the search came
+    within 10 % of, a violation, a bound the search leaves loose by more than 10^3."""
+    try:
+        with open(os.path.join(suite_dir, "tightness", "tightness.json")) as f:
+            t = json.load(f)
+    except (OSError, ValueError):
+        return
+    for r in t.get("rows", []):
+        best, finding = r.get("search_best"), r.get("finding", "")
+        if best is None or not any(finding.startswith(k) for k in ("tight", "violation", "loose")):
+            continue
+        where = os.path.join("tightness", r["check"], "best.poly")
+        constant = r.get("thesis_constant")
+        thesis = "ratio <= 1 (constant %s)" % ("%.4g" % constant if isinstance(constant, (int, float)) else "as stated")
+        ours = "search's worst ratio %.6g over %s evaluations (corpus %s), at %s" % (
+            best, r.get("evaluations"), "%.4g" % r["corpus_worst"] if r.get("corpus_worst") is not None else "—", where)
+        if finding.startswith("violation"):
+            why = "a violation under hypotheses that hold: %s (minimised: %s)" % (
+                r.get("violations"), (r.get("violation") or {}).get("poly"))
+            ok = False
+        elif finding.startswith("tight"):
+            why = "the search comes within 10 %% of the thesis's constant: the bound is tight (ratio %.6g)" % best
+            ok = True
+        else:
+            why = ("the search's worst is %.3g of the bound, loose by more than 10^3 on its space (%s, engine %s)" %
+                   (best, r.get("space"), r.get("engine")))
+            ok = True
+        claims.add("tightness-" + r["check"], r["check"], "the check's constant (issue 23 tightness study)", thesis,
+                   ours, ok, why, {"search_dir": r.get("search_dir"), "best_case": r.get("best_case"),
+                                   "parameters": r.get("best_parameters")})
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dir", help="the thesis suite's directory (drlab suite experiments/thesis.json --out DIR)")
@@ -1031,6 +1065,7 @@ def main():
     for f in () if args.no_curves else (figures_27_28, figure_33, figures_36_37, stated_constants):
         f(cases, figs, claims, args.drlab)
     runner_overhead(summary, cases, figs)
+    tightness_findings(args.dir, claims)
     context = summary.get("context")
     suite = summary.get("suite")
     with open(os.path.join(args.dir, "figures.json.tmp"), "w") as f:

@@ -186,6 +186,13 @@ rm -rf results/thesis
 defines=()
 if [ -n "$SUPERIOR" ]; then defines=(--define "SUPERIOR=$SUPERIOR"); fi
 "$DRLAB" suite experiments/thesis.json --out results/thesis "${defines[@]}"
+# The tightness study (issue 23, docs/search.md): a drlab search per check of a fixed budget
+# against the suite's worst (results/thesis/tightness.md and its figure); thesis.py then adds its
+# findings to the claims table.
+/usr/bin/python3 experiments/tightness.py results/thesis --drlab "$DRLAB"
+mkdir -p results/thesis/plots
+/usr/bin/python3 plots/tightness.py results/thesis/tightness/tightness.json --out results/thesis/plots/tightness
+echo "tightness: results/thesis/tightness.md (plots/tightness.png)"
 /usr/bin/python3 experiments/thesis.py results/thesis --drlab "$DRLAB" > /dev/null
 echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
 # Coverage of the theorem checks (issue 22): check x engine -> runs decided, n/a by reason,

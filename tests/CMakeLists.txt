@@ -108,6 +108,11 @@ set_tests_properties(experiments.thesis PROPERTIES
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 1500)
 
+# experiments/tightness.py (issue 23): the tightness table, its figure and its claims, on a hand-made
+# suite directory and a stand-in for drlab search.
+add_test(NAME experiments.tightness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_tightness.py -v)
+set_tests_properties(experiments.tightness PROPERTIES ENVIRONMENT "DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT 120)
+
 # experiments/events_table.py: the main job's per-engine table of the per-event checks, against
 # the verify reports of real runs (stdlib unittest on Debian's /usr/bin/python3).
 add_test(NAME experiments.events_table COMMAND /usr/bin/python3
