@@ -1022,7 +1022,7 @@ def tightness_findings(suite_dir, claims):
         return
     for r in t.get("rows", []):
         best, finding = r.get("search_best"), r.get("finding", "")
-        if best is None or not any(finding.startswith(k) for k in ("tight", "violation", "loose")):
+        if best is None or not any(finding.startswith(k) for k in ("attained", "tight", "violation", "loose")):
             continue
         where = os.path.join("tightness", r["check"], "best.poly")
         constant = r.get("thesis_constant")
@@ -1033,6 +1033,9 @@ def tightness_findings(suite_dir, claims):
             why = "a violation under hypotheses that hold: %s (minimised: %s)" % (
                 r.get("violations"), (r.get("violation") or {}).get("poly"))
             ok = False
+        elif finding.startswith("attained"):
+            why = "the search reaches the thesis's constant within 1 %%: the bound is attained (ratio %.6g)" % best
+            ok = True
         elif finding.startswith("tight"):
             why = "the search comes within 10 %% of the thesis's constant: the bound is tight (ratio %.6g)" % best
             ok = True

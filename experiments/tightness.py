@@ -27,23 +27,32 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # the check's left side over its right side: 1 is the constant), and a bound loose by more than 10^3.
 TIGHT = 0.9
 LOOSE = 1e-3
+ATTAINED = 0.99  # the supremum reached: the ratio within 1 % of the constant
 
 
-def corpus_worst(suite_dir):
-    """Per check, the largest worst ratio of the thesis suite's cases and the case that has it."""
-    path = os.path.join(suite_dir, "summary.json")
-    try:
-        with open(path) as f:
-            summary = json.load(f)
-    except (OSError, ValueError):
-        return {}, 0
-    worst = {}
-    rows = summary.get("cases") or []
-    for r in rows:
-        for check, ratio in (r.get("worst_ratios") or {}).items():
-            if isinstance(ratio, (int, float)) and math.isfinite(ratio) and (check not in worst or ratio > worst[check]["ratio"]):
-                worst[check] = {"ratio": ratio, "case": r.get("id"), "study": r.get("study"), "input": r.get("input")}
-    return worst, len(rows)
+def corpus_worst(suite_dir, checks):
+    """Per (check, field), the largest value of the field over the thesis suite's cases where the
+    check applies (case.json's metrics.checks: the scalars of the check's worst case), and the case
+    that has it; and the number of cases read."""
+    worst, n = {}, 0
+    cases = os.path.join(suite_dir, "cases")
+    for cid in sorted(os.listdir(cases)) if os.path.isdir(cases) else []:
+        try:
+            with open(os.path.join(cases, cid, "case.json")) as f:
+                k = json.load(f)
+        except (OSError, ValueError):
+            continue
+        n += 1
+        got = ((k.get("metrics") or {}).get("checks") or {})
+        for check, field in checks:
+            row = got.get(check)
+            if not isinstance(row, dict) or row.get("applicable") is not True:
+                continue
+            v = row.get(field)
+            if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and \
+                    ((check, field) not in worst or v > worst[(check, field)]["ratio"]):
+                worst[(check, field)] = {"ratio": v, "case": k.get("id"), "study": k.get("study"), "input": k.get("input")}
+    return worst, n
 
 
 def search_config(study, s, study_dir):
@@ -53,7 +62,7 @@ def search_config(study, s, study_dir):
         inp["file"] = os.path.abspath(os.path.join(study_dir, inp["file"]))
     return {"schema": "drlab.search-config/1", "name": "tightness-" + s["check"],
             "description": "tightness study: %s's worst ratio over the space %s" % (s["check"], s["space"]),
-            "objective": {"check": s["check"], "value": "/worst/ratio", "goal": "maximise"},
+            "objective": {"check": s["check"], "value": s.get("value", "/worst/ratio"), "goal": "maximise"},
             "input": inp, "engine": s["engine"],
             "options": dict({"max_steiner": 100000, "time_limit": 60}, **s.get("options", {})),
             "checks": {"time_limit_s": 600},
@@ -78,6 +87,8 @@ def classify(best, violations):
         return "violation"
     if best is None:
         return "no feasible input"
+    if best >= ATTAINED:
+        return "attained (within 1 %)"
     if best >= TIGHT:
         return "tight (within 10 %)"
     if best < LOOSE:
@@ -117,7 +128,11 @@ def markdown(rows, corpus_cases):
             out.append("- `%s`: %s" % (r["check"], r["note"]))
         out.append("")
     twice = [r for r in rows if r["factor"] is not None and r["factor"] >= 2]
-    out.append("On %d of %d checks the search's best is at least twice the corpus's worst." % (len(twice), len(rows)))
+    attained = [r for r in rows if r["search_best"] is not None and r["search_best"] >= ATTAINED]
+    out.append("On %d of %d checks the search's best is at least twice the corpus's worst (%s); on %d the supremum "
+               "is attained, the ratio within 1 %% of the constant (%s)." % (
+                   len(twice), len(rows), ", ".join("`%s`" % r["check"] for r in twice) or "none", len(attained),
+                   ", ".join("`%s`" % r["check"] for r in attained) or "none"))
     out.append("")
     return "\n".join(out)
 
@@ -135,7 +150,8 @@ def main():
     study_dir = os.path.dirname(os.path.abspath(args.config))
     out_dir = os.path.join(args.suite_dir, "tightness")
     os.makedirs(out_dir, exist_ok=True)
-    corpus, corpus_cases = corpus_worst(args.suite_dir)
+    field = lambda s: s.get("value", "/worst/ratio").rsplit("/", 1)[-1]
+    corpus, corpus_cases = corpus_worst(args.suite_dir, [(s["check"], field(s)) for s in study["searches"]])
     rows = []
     for s in study["searches"]:
         if args.only and s["check"] not in args.only:
@@ -156,8 +172,8 @@ def main():
         best = (summary.get("best") or {}).get("value")
         entry = best_check(sdir, summary, s["check"]) or {}
         w = entry.get("worst") or {}
-        cw = corpus.get(s["check"])
-        rows.append({"check": s["check"], "engine": s["engine"], "space": s["space"], "options": s.get("options", {}),
+        cw = corpus.get((s["check"], field(s)))
+        rows.append({"check": s["check"], "value": s.get("value", "/worst/ratio"), "engine": s["engine"], "space": s["space"], "options": s.get("options", {}),
                      "thesis_constant": w.get("thesis_constant"), "empirical_constant": w.get("empirical_constant"),
                      "corpus_worst": cw["ratio"] if cw else None, "corpus_case": cw,
                      "search_best": best, "best_parameters": (summary.get("best") or {}).get("parameters"),
@@ -170,6 +186,15 @@ def main():
         print("tightness %-20s best %s corpus %s (%s evaluations, %s infeasible)%s" % (
             s["check"], fmt(best), fmt(rows[-1]["corpus_worst"]), summary.get("evaluations"), summary.get("infeasible"),
             " ERROR " + error if error else ""), file=sys.stderr)
+    if args.only:
+        # The other checks' rows as an earlier run left them.
+        try:
+            with open(os.path.join(out_dir, "tightness.json")) as f:
+                kept = [r for r in json.load(f).get("rows", []) if r.get("check") not in args.only]
+        except (OSError, ValueError):
+            kept = []
+        order = [s["check"] for s in study["searches"]]
+        rows = sorted(kept + rows, key=lambda r: order.index(r["check"]) if r["check"] in order else len(order))
     doc = {"schema": "drlab.tightness/1", "study": study.get("name"), "config": os.path.relpath(args.config),
            "corpus": {"suite": os.path.join(args.suite_dir, "summary.json"), "cases": corpus_cases},
            "optimiser": study["optimiser"], "rows": rows}

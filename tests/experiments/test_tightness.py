@@ -17,7 +17,7 @@ SCRIPT = os.path.join(SOURCE, "experiments", "tightness.py")
 PLOT = os.path.join(SOURCE, "plots", "tightness.py")
 
 # What the stand-in's search finds, per check: (best ratio, violations, thesis constant).
-FOUND = {"lemma-3.3.6": (0.95, 0, 1.0), "lemma-5.4.3": (0.0005, 0, 122.4), "theorem-5.4.4": (0.2, 0, 200.0),
+FOUND = {"lemma-3.3.6": (0.95, 0, 1.0), "lemma-3.2.5": (0.995, 0, 1.0), "lemma-5.4.3": (0.0005, 0, 122.4), "theorem-5.4.4": (0.2, 0, 200.0),
          "lemma-5.3.3": (1.2, 3, 1.0)}
 
 FAKE_DRLAB = r'''#!/usr/bin/python3
@@ -43,10 +43,15 @@ class Tightness(unittest.TestCase):
         root = self.tmp.name
         self.suite = os.path.join(root, "suite")
         os.makedirs(self.suite)
-        rows = [{"id": "a", "study": "s", "worst_ratios": {"lemma-3.3.6": 0.4, "lemma-5.4.3": 0.001}},
-                {"id": "b", "study": "s", "worst_ratios": {"lemma-3.3.6": 0.5, "theorem-5.4.4": 0.05}}]
-        with open(os.path.join(self.suite, "summary.json"), "w") as f:
-            json.dump({"schema": "drlab.suite-summary/1", "cases": rows}, f)
+        # The corpus: each case's metrics.checks (the scalars of every check's worst case); a check
+        # that does not apply there (n/a) is not part of the corpus's worst, whatever its ratio.
+        cases = {"a": {"lemma-3.3.6": (True, 0.4), "lemma-5.4.3": (True, 0.001), "theorem-5.4.4": (False, 0.9)},
+                 "b": {"lemma-3.3.6": (True, 0.5), "theorem-5.4.4": (True, 0.05)}}
+        for cid, checks in cases.items():
+            os.makedirs(os.path.join(self.suite, "cases", cid))
+            with open(os.path.join(self.suite, "cases", cid, "case.json"), "w") as f:
+                json.dump({"id": cid, "study": "s", "metrics": {"checks": {
+                    name: {"applicable": a, "ratio": r} for name, (a, r) in checks.items()}}}, f)
         self.drlab = os.path.join(root, "drlab")
         with open(self.drlab, "w") as f:
             f.write(FAKE_DRLAB % json.dumps(FOUND))
@@ -71,6 +76,7 @@ class Tightness(unittest.TestCase):
     def test_each_row_has_the_constant_the_corpus_worst_and_the_search_best(self):
         self.assertEqual(self.t["schema"], "drlab.tightness/1")
         self.assertEqual(self.t["corpus"]["cases"], 2)
+        self.assertEqual(self.rows["theorem-5.4.4"]["corpus_worst"], 0.05)  # case a's 0.9 is n/a there
         r = self.rows["lemma-3.3.6"]
         self.assertEqual(r["corpus_worst"], 0.5)  # the largest over the suite's rows
         self.assertEqual(r["corpus_case"]["case"], "b")
@@ -92,10 +98,12 @@ class Tightness(unittest.TestCase):
         self.assertEqual(self.rows["lemma-5.4.3"]["finding"], "loose (> 10^3)")
         self.assertEqual(self.rows["theorem-5.4.4"]["finding"], "between")
         self.assertEqual(self.rows["lemma-5.3.3"]["finding"], "violation")
+        self.assertEqual(self.rows["lemma-3.2.5"]["finding"], "attained (within 1 %)")
         with open(os.path.join(self.suite, "tightness.md")) as f:
             md = f.read()
         self.assertIn("| `lemma-3.3.6` | 1 | 0.5 | 0.95 | 1.9 | 10 (1) | tight (within 10 %) |", md)
-        self.assertIn("On 1 of 4 checks the search's best is at least twice the corpus's worst.", md)
+        self.assertIn("On 1 of 5 checks the search's best is at least twice the corpus's worst (`theorem-5.4.4`); on 2 the "
+                      "supremum is attained, the ratio within 1 % of the constant (`lemma-3.2.5`, `lemma-5.3.3`).", md)
 
     def test_the_figure_draws_both_series_against_the_constant(self):
         out = os.path.join(self.tmp.name, "fig")
@@ -106,7 +114,7 @@ class Tightness(unittest.TestCase):
             ax = json.load(f)["axes"][0]
         self.assertEqual(ax["yscale"], "log")
         series = {s["label"]: s for s in ax["series"]}
-        self.assertEqual(series["drlab search's best"]["y"], [0.95, 0.0005, 0.2, 1.2])
+        self.assertEqual(series["drlab search's best"]["y"], [0.95, 0.995, 0.0005, 0.2, 1.2])
         self.assertEqual(series["thesis suite's worst (corpus)"]["y"], [0.5, 0.001, 0.05])
         self.assertEqual(series["the thesis's constant (ratio 1)"]["y"], [1.0, 1.0])
 
@@ -116,7 +124,8 @@ class Tightness(unittest.TestCase):
         claims = thesis.Claims()
         thesis.tightness_findings(self.suite, claims)
         by = {c["id"]: c for c in claims.rows}
-        self.assertEqual(sorted(by), ["tightness-lemma-3.3.6", "tightness-lemma-5.3.3", "tightness-lemma-5.4.3"])
+        self.assertEqual(sorted(by), ["tightness-lemma-3.2.5", "tightness-lemma-3.3.6", "tightness-lemma-5.3.3",
+                                      "tightness-lemma-5.4.3"])
         self.assertEqual(by["tightness-lemma-5.3.3"]["verdict"], "differs")  # a violation
         self.assertEqual(by["tightness-lemma-3.3.6"]["verdict"], "reproduced")
         self.assertIn(os.path.join("tightness", "lemma-5.4.3", "best.poly"), by["tightness-lemma-5.4.3"]["ours"])
