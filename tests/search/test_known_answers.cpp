@@ -66,6 +66,32 @@ TEST(KnownAnswers, Algorithm4sGammaIsFivePlusRootThirteenOverTwo) {
   EXPECT_LT(lowest, 0.9 * constant);
 }
 
+// Claim 4.2.3 against Algorithm 3 (--augment fsa), a finding of the search (docs/search.md,
+// Findings): Algorithm 3 augments only corners of at most 60 degrees, so on a triangle the piece
+// (p, q) between two augmenting points of the base S exists only when both base angles are at most
+// 60 degrees; then lfs(x) <= max{|x - a|, |x - b|} <= |S|/2 at its midpoint (the sides meet at the
+// apex: no disjoint pair nearer) and |p - q| = |S| - 2 t l, t = 2/(1 + sqrt 13), l the shorter side,
+// so gamma = 0.5 |S| / (|S| - 2 t l), largest at l = |S|, the equilateral triangle:
+// 1 / (2 (1 - 2t)) = (4 + sqrt 13)/2. Nelder-Mead from CRS2's best climbs to the equilateral apex and
+// reaches it to 6 digits within the configuration's 310 evaluations; no triangle reaches Algorithm
+// 4's (5 + sqrt 13)/2 (the corrected claim is not attained by Algorithm 3 on triangles).
+TEST(KnownAnswers, Algorithm3sGammaOnTrianglesIsFourPlusRootThirteenOverTwo) {
+  const fs::path out = fs::path(testing::TempDir()) / "known-algorithm-3";
+  const Outcome o = run_known("algorithm-3-gamma", out);
+  const double equilateral = (4 + std::sqrt(13.0)) / 2;
+  ASSERT_TRUE(o.found);
+  EXPECT_LE(o.evaluations, 310u);
+  EXPECT_NEAR(o.best / equilateral, 1.0, 5e-7) << o.best;
+  for (const json& t : trace_of(out)) {
+    if (t["feasible"].get<bool>()) {
+      EXPECT_LE(t["value"].get<double>(), equilateral + 1e-12) << t.dump();
+    }
+  }
+  const json s = cli_tests::read_json(out / "summary.json");
+  EXPECT_NEAR(s["best"]["parameters"]["vertices.2.x"].get<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(s["best"]["parameters"]["vertices.2.y"].get<double>(), std::sqrt(3.0) / 2, 1e-6);
+}
+
 // Lemma 2.5.6: |p - q| <= sqrt 2 d1(p). The supremum is the apex on the base's diametral circle
 // above its centre (a right angle at the apex, Thales): Nelder-Mead from CRS2's best reaches sqrt 2
 // to 6 digits (relative 5e-7) within the configuration's 200 evaluations, and no evaluation
