@@ -43,7 +43,7 @@ namespace {
 // The run metrics an objective may name (search.h).
 const std::vector<std::string>& metrics() {
   static const std::vector<std::string> m = {"min-angle", "max-angle", "steiner-points", "terminates-up-to",
-                                             "stops-terminating-at"};
+                                             "stops-terminating-at", "vertices-over-lower-bound"};
   return m;
 }
 
@@ -74,6 +74,21 @@ class Parser {
     objective(doc, c);
     input(doc, c);
     engine_and_options(doc, c);
+    // |P'| over the certified lower bound on |P''| of any mesh conforming to the input with no angle
+    // below alpha: the optimality check of the engine's theorem (Section 7.4 for Ruppert's
+    // algorithm, Corollary 5.7.3 for the adaptive one after an augmenter), its empirical constant.
+    if (c.objective.metric == "vertices-over-lower-bound") {
+      if (c.engine == "ruppert") {
+        c.objective.check = "section-7.4-optimality";
+      } else if (c.engine == "adaptive") {
+        c.objective.check = "corollary-5.7.3-optimality";
+      } else {
+        add(ptr("/objective/metric"), "vertices-over-lower-bound needs engine ruppert (Section 7.4) or adaptive with an "
+                                      "augmenter (Corollary 5.7.3), not " + c.engine);
+      }
+      c.objective.pointer = "/worst/empirical_constant";
+      c.objective.metric.clear();
+    }
     checks(doc, c);
     optimiser(doc, c);
     if (c.coordinates.empty() && diag_.empty()) {

@@ -56,7 +56,9 @@ struct Coordinate {
 // metric: min-angle, max-angle (the mesh's extremes, run.json), steiner-points, or a threshold:
 // terminates-up-to (the largest value of `coordinate` at which the engine still ends ok: feasible
 // when it does) and stops-terminating-at (the smallest value at which it ends budget-exhausted
-// or precision-floor: feasible when it does).
+// or precision-floor: feasible when it does). vertices-over-lower-bound is the check objective
+// |P'| over the certified lower bound on |P''| (the optimality check of the engine's theorem,
+// /worst/empirical_constant): Section 7.4's for ruppert, Corollary 5.7.3's for adaptive.
 struct Objective {
   std::string check;    // or empty, and then metric
   std::string pointer = "/worst/ratio";

@@ -124,6 +124,28 @@ TEST(SearchConfig, APerEventCheckTurnsTheEventLogOnAndRefusesItOff) {
       << errors_of(off);
 }
 
+TEST(SearchConfig, VerticesOverTheLowerBoundIsTheEnginesOptimalityCheck) {
+  Known k = known();
+  k.checks.push_back("section-7.4-optimality");
+  k.checks.push_back("corollary-5.7.3-optimality");
+  const std::string ruppert = replaced(replaced(kThreshold, R"({"metric": "terminates-up-to", "coordinate": "options.min_angle"})",
+                                                R"({"metric": "vertices-over-lower-bound", "goal": "maximise"})"),
+                                       "\"max_steiner\": 20000", "\"max_steiner\": 2000");
+  const Config c = parse_config(ruppert, "s.json", k);
+  EXPECT_EQ(c.objective.check, "section-7.4-optimality");
+  EXPECT_EQ(c.objective.pointer, "/worst/empirical_constant");
+  EXPECT_TRUE(c.objective.metric.empty());
+  EXPECT_EQ(c.checks["theorems"], nlohmann::json::array({"section-7.4-optimality"}));
+  try {
+    parse_config(replaced(ruppert, "\"engine\": \"ruppert\"", "\"engine\": \"cdt\""), "s.json", k);
+    ADD_FAILURE() << "cdt has no optimality theorem";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/objective/metric: vertices-over-lower-bound needs engine ruppert"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SearchConfig, EveryWrongFieldIsReportedWithItsLineAndPointer) {
   const std::string text = R"({
   "schema": "drlab.search-config/1",
