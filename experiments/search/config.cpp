@@ -36,14 +36,22 @@ double Coordinate::snap(double x) const {
   return low + i * step;
 }
 
+const Threshold* threshold_of(const std::string& metric) {
+  for (const Threshold& t : kThresholds) {
+    if (metric == t.metric) return &t;
+  }
+  return nullptr;
+}
+
 bool Coordinate::integral() const { return step > 0 && step == std::floor(step) && low == std::floor(low); }
 
 namespace {
 
 // The run metrics an objective may name (search.h).
 const std::vector<std::string>& metrics() {
-  static const std::vector<std::string> m = {"min-angle", "max-angle", "steiner-points", "terminates-up-to",
-                                             "stops-terminating-at", "vertices-over-lower-bound"};
+  static const std::vector<std::string> m = {"min-angle",          "max-angle",   "steiner-points",
+                                             "terminates-up-to",   "terminates-down-to", "stops-terminating-at",
+                                             "fails-up-to",        "vertices-over-lower-bound"};
   return m;
 }
 
@@ -201,7 +209,7 @@ class Parser {
         add(p / "metric", "unknown metric \"" + ob.metric + "\" (known: " + join(metrics()) + ")");
       }
       if (o.contains("value")) add(p / "value", "a metric has no value pointer (that is a check's)");
-      const bool threshold = ob.metric == "terminates-up-to" || ob.metric == "stops-terminating-at";
+      const bool threshold = threshold_of(ob.metric) != nullptr;
       if (threshold) {
         if (!o.contains("coordinate") || !o["coordinate"].is_string()) {
           add(p / "coordinate", "the coordinate whose threshold is sought (\"options.min_angle\", \"params.angle\")");
@@ -213,8 +221,8 @@ class Parser {
       }
     }
     // A threshold's goal is its own: the largest value that terminates, the smallest that does not.
-    if (ob.metric == "terminates-up-to" || ob.metric == "stops-terminating-at") {
-      const bool want = ob.metric == "terminates-up-to";
+    if (const Threshold* t = threshold_of(ob.metric)) {
+      const bool want = t->maximise;
       if (o.contains("goal") && o["goal"] != (want ? "maximise" : "minimise")) {
         add(p / "goal", std::string("the goal of ") + ob.metric + " is " + (want ? "maximise" : "minimise"));
       }

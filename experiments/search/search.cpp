@@ -132,14 +132,14 @@ Evaluation evaluate_case(const Config& cfg, const json& k, const std::string& ca
     return e;
   }
   const json& m = k.value("metrics", json::object());
-  if (ob.metric == "terminates-up-to" || ob.metric == "stops-terminating-at") {
+  if (const Threshold* t = threshold_of(ob.metric)) {
     const bool terminates = e.outcome == "ok";
     const bool does_not = e.outcome == "budget-exhausted" || e.outcome == "precision-floor";
     if (!terminates && !does_not) {
       e.why = "the run ended " + e.outcome + ", which says nothing about termination";
       return e;
     }
-    e.feasible = ob.metric == "terminates-up-to" ? terminates : does_not;
+    e.feasible = t->terminates ? terminates : does_not;
     if (!e.feasible) e.why = "the run ended " + e.outcome;
     e.value = parameters.at(ob.coordinate).get<double>();
     return e;
@@ -500,13 +500,14 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
       const json j = json::parse(s);
       if (j["feasible"].get<bool>()) continue;
       const std::string o = j.value("outcome", "");
-      const bool opposite = ob.metric == "terminates-up-to" ? (o == "budget-exhausted" || o == "precision-floor") : o == "ok";
+      const bool opposite = threshold_of(ob.metric)->terminates ? (o == "budget-exhausted" || o == "precision-floor") : o == "ok";
       if (!opposite) continue;
       const double v = j["parameters"][ob.coordinate].get<double>();
       if (ob.maximise ? v > b && (!other || v < *other) : v < b && (!other || v > *other)) other = v;
     }
-    summary["bracket"] = {{ob.maximise ? "terminating" : "failing", b},
-                          {ob.maximise ? "failing" : "terminating", other ? json(*other) : json(nullptr)},
+    const bool terminating_side = threshold_of(ob.metric)->terminates;
+    summary["bracket"] = {{terminating_side ? "terminating" : "failing", b},
+                          {terminating_side ? "failing" : "terminating", other ? json(*other) : json(nullptr)},
                           {"width", other ? json(std::abs(*other - b)) : json(nullptr)}};
   }
   summary["shards"] = options.shard.count;

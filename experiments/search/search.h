@@ -55,10 +55,26 @@ struct Coordinate {
 // evaluation is feasible when the run ended ok and the check's verdict is holds or FAILS. A run
 // metric: min-angle, max-angle (the mesh's extremes, run.json), steiner-points, or a threshold:
 // terminates-up-to (the largest value of `coordinate` at which the engine still ends ok: feasible
-// when it does) and stops-terminating-at (the smallest value at which it ends budget-exhausted
+// when it does; terminates-down-to the smallest, the smallest input angle at which it still
+// terminates), fails-up-to (the largest value at which it does not), and stops-terminating-at
+// (the smallest value at which it ends budget-exhausted
 // or precision-floor: feasible when it does). vertices-over-lower-bound is the check objective
 // |P'| over the certified lower bound on |P''| (the optimality check of the engine's theorem,
 // /worst/empirical_constant): Section 7.4's for ruppert, Corollary 5.7.3's for adaptive.
+// The threshold metrics: the coordinate's extreme value (max or min) among the evaluations whose
+// engine ends ok (`terminates`) or ends budget-exhausted / precision-floor (not).
+struct Threshold {
+  const char* metric;
+  bool terminates;
+  bool maximise;
+};
+inline constexpr Threshold kThresholds[] = {{"terminates-up-to", true, true},
+                                            {"terminates-down-to", true, false},
+                                            {"stops-terminating-at", false, false},
+                                            {"fails-up-to", false, true}};
+// The row of a threshold metric, or nullptr.
+const Threshold* threshold_of(const std::string& metric);
+
 struct Objective {
   std::string check;    // or empty, and then metric
   std::string pointer = "/worst/ratio";

@@ -19,7 +19,7 @@ using json = nlohmann::json;
 Known known() {
   Known k;
   k.engines = {"ruppert", "adaptive", "adaptive-shells", "cdt"};
-  k.families = {"recursion-1", "ping-pong"};
+  k.families = {"recursion-1", "ping-pong"};  // ping-pong: Figure 5
   k.checks = {"lemma-2.5.6", "theorem-4.2.2", "section-7.4-optimality", "lemma-5.4.3"};
   k.event_checks = {"lemma-5.4.3"};
   return k;
@@ -179,6 +179,57 @@ TEST(SearchRun, AnEvaluationWhoseHypothesesFailIsInfeasibleNotASample) {
   const json s = json::parse(slurp(dir / "out" / "summary.json"));
   EXPECT_TRUE(s["best"].is_null());
   EXPECT_FALSE(fs::exists(dir / "out" / "best.poly"));
+}
+
+}  // namespace
+}  // namespace drlab::search
+
+namespace drlab::search {
+namespace {
+
+// The input-angle threshold of Figure 5's ping-pong under ruppert at 20 degrees: the largest angle
+// on the grid at which it does not terminate (fails-up-to) and the smallest at which it does
+// (terminates-down-to) bracket one switch: each search's bracket is [a failing angle, a
+// terminating one], within two grid steps (0.5 degrees) at this budget of 60 evaluations, and the
+// two brackets overlap (the same switch seen from both sides); every evaluation on the wrong side
+// is infeasible, not a sample.
+TEST(SearchRun, ThePingPongsAngleThresholdFromBothSidesIsOneBracket) {
+  const fs::path dir = fs::path(testing::TempDir()) / "search-run-ping-pong";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Known k = known();
+  const auto run = [&](const std::string& metric) {
+    const fs::path cfg = dir / (metric + ".json");
+    std::ofstream(cfg) << R"({"schema": "drlab.search-config/1", "name": "pp",
+      "objective": {"metric": ")" << metric << R"(", "coordinate": "params.angle"},
+      "input": {"generator": "ping-pong", "params": {"angle": {"low": 5, "high": 90, "step": 0.25}}},
+      "engine": "ruppert", "options": {"min_angle": 20, "max_steiner": 3000, "time_limit": 10},
+      "optimiser": {"seed": 1, "global": {"method": "crs2", "runs": 2, "max_evaluations": 10},
+                    "local": {"method": "nelder-mead", "restarts": 1, "max_evaluations": 40, "x_tolerance": 1e-6}}})";
+    const Config c = load_config(cfg.string(), k);
+    std::ostringstream log;
+    run_search(c, options_for(dir / metric, 2), log);
+    return json::parse(slurp(dir / metric / "summary.json"));
+  };
+  const json fails = run("fails-up-to"), terminates = run("terminates-down-to");
+  ASSERT_TRUE(fails["best"].is_object());
+  ASSERT_TRUE(terminates["best"].is_object());
+  for (const json* s : {&fails, &terminates}) {
+    const json& k = (*s)["bracket"];
+    ASSERT_TRUE(k["failing"].is_number() && k["terminating"].is_number()) << s->dump();
+    EXPECT_LT(k["failing"].get<double>(), k["terminating"].get<double>());
+    EXPECT_LE(k["width"].get<double>(), 0.5);
+  }
+  // The best of each is its own side's end of its bracket.
+  EXPECT_EQ(fails["best"]["value"], fails["bracket"]["failing"]);
+  EXPECT_EQ(terminates["best"]["value"], terminates["bracket"]["terminating"]);
+  // One switch: every failing angle below every terminating one, across both searches.
+  EXPECT_LT(std::max(fails["bracket"]["failing"].get<double>(), terminates["bracket"]["failing"].get<double>()),
+            std::min(fails["bracket"]["terminating"].get<double>(), terminates["bracket"]["terminating"].get<double>()));
+  for (const json& t : lines_of(dir / "fails-up-to" / "trace.jsonl")) {
+    const std::string o = t["outcome"];
+    EXPECT_EQ(t["feasible"].get<bool>(), o == "budget-exhausted" || o == "precision-floor") << t.dump();
+  }
 }
 
 }  // namespace
