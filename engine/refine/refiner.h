@@ -385,16 +385,17 @@ class Refiner {
     }
     if (best == kNoIndex) return {kNoIndex, std::numeric_limits<double>::infinity()};
     if (delaunay) return {best, kernel::distance(tri_.point(best), pv)};
-    // Candidates only (the choice above is exact): an edge is crossed when its squared
-    // distance from v, in doubles, is within a relative 1e-8 of d² (far more than the few ulps
-    // of rounding in either).
-    const double reach2 = kernel::squared_distance(tri_.point(best), pv) * (1 + 1e-8);
+    // Candidates only (the choice above is exact): an edge is crossed when its distance from
+    // v, in doubles, is within a relative 1e-9 of d. Distances by hypot, not squares: near the
+    // precision floor (ping-pong halves down to 1e-307) squared lengths underflow to 0, and a
+    // reach of 0 that every edge meets made the walk visit the whole mesh after every split
+    // (ping-pong took 16 s instead of 0.2 s).
+    const double reach = kernel::distance(tri_.point(best), pv) * (1 + 1e-9);
     const auto edge_meets_disc = [&](const Point2& a, const Point2& b) {
       const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
       double t = len2 > 0 ? ((pv.x - a.x) * dx + (pv.y - a.y) * dy) / len2 : 0;
       t = std::clamp(t, 0.0, 1.0);
-      const double ex = a.x + t * dx - pv.x, ey = a.y + t * dy - pv.y;
-      return ex * ex + ey * ey <= reach2;
+      return std::hypot(a.x + t * dx - pv.x, a.y + t * dy - pv.y) <= reach;
     };
     near_visit_.assign(fan_.begin(), fan_.end());
     for (std::size_t k = 0; k < near_visit_.size(); ++k) {
