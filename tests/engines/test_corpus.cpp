@@ -98,9 +98,12 @@ double angle_of(const drlab::verify::Report& r, const char* which) {
 
 // The README ("The corpus test ..."): adaptive-shells, miller, chew and cgal `ok` on all 210;
 // ruppert 171 `ok`, 37 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
-// ping-pong inputs whose runs a false floor used to stop); ruppert-shells 187/14/9 (nine small-angle
-// fans whose ping-pong towards the apex at the origin a false floor stopped near 1e-100 -- an
-// underflowing circumcenter -- now need more than the 20,000 points to reach 1e-307); adaptive
+// ping-pong inputs whose runs a false floor used to stop); ruppert-offcenter the same 171/37/2
+// (off-centers change the points of the quality steps, not which inputs ping-pong);
+// ruppert-shells 187/22/1 (small-angle fans whose ping-pong towards the apex at the origin a
+// false floor stopped near 1e-100 -- an underflowing circumcenter -- needed more than the
+// 20,000 points to reach 1e-307 under the fifo queue, 187/14/9; with the default shortest-edge
+// queue, issue 25, eight of the nine reach the floor within the budget); adaptive
 // 173/35/2; plain adaptive stops only on inputs with θ* below 45°. (chew was 175/33/2 while it
 // ran Ruppert's loop after its pre-split; Chew's first algorithm never splits a segment in
 // its loop, so it cannot ping-pong.) chew's inputs that meet Chew's hypotheses after the
@@ -114,7 +117,8 @@ struct Tallies {
   int ok, floor, budget;
 };
 const std::map<std::string, Tallies> kReadmeOkFloor = {
-    {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 14, 9}}, {"adaptive", {173, 35, 2}},
+    {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 22, 1}}, {"ruppert-offcenter", {171, 37, 2}},
+    {"adaptive", {173, 35, 2}},
     {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {210, 0, 0}}, {"cgal", {210, 0, 0}},
 };
 
@@ -225,6 +229,7 @@ TEST(RefinementCorpus, EveryEngineEndsAsTheReadmeTalliesAndEveryOkOutputMeetsIts
   EXPECT_EQ(wide, 102);
   EXPECT_EQ(tally["ruppert"].bounded, 102);
   EXPECT_EQ(tally["ruppert-shells"].bounded, 102);
+  EXPECT_EQ(tally["ruppert-offcenter"].bounded, 102);
   EXPECT_EQ(tally["cgal"].bounded, 102);
 }
 

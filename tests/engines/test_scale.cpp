@@ -81,10 +81,11 @@ TEST(Scale, EveryEngineCommutesWithScalingByAPowerOfTwo) {
       }
     }
   }
-  // ruppert and adaptive on ping-pong, each scaled by both factors (measured). chew, which
+  // ruppert, ruppert-offcenter and adaptive on ping-pong, each scaled by both factors
+  // (measured; the off-center engine ping-pongs as ruppert does, its quality points aside). chew, which
   // ping-ponged too while it ran Ruppert's loop, never splits a segment after its pre-split
   // (Chew's first algorithm) and now commutes with scaling there as well.
-  EXPECT_EQ(subnormal_floors, 4);
+  EXPECT_EQ(subnormal_floors, 6);
 }
 
 // The converse, measured rather than assumed: scaling by 3 (not a power of two) moves the
