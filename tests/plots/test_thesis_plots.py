@@ -187,6 +187,21 @@ class ThesisPlots(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(d, "x.png")))
 
 
+    def test_the_tightness_figure_refuses_a_malformed_study(self):
+        # A wrong schema, text that is not JSON, a rows field of the wrong type: exit 2 naming the
+        # problem, no traceback, nothing written.
+        for text in ('{"schema": "x"}', "[1", '{"schema": "drlab.tightness/1", "rows": 7}'):
+            with tempfile.TemporaryDirectory() as d:
+                path = os.path.join(d, "tightness.json")
+                with open(path, "w") as f:
+                    f.write(text)
+                out = os.path.join(d, "fig")
+                r = subprocess.run([PYTHON, os.path.join(PLOTS, "tightness.py"), path, "--out", out],
+                                   capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2, text + ": " + r.stderr)
+                self.assertNotIn("Traceback", r.stderr)
+                self.assertFalse(any(n.startswith("fig") for n in os.listdir(d)), text)
+
     def test_every_script_refuses_a_malformed_figure_with_exit_two_and_no_traceback(self):
         # Issue 26: each figure script ended in a Python traceback when a figure's fields were
         # missing or of the wrong type. Each figure the scripts read is broken two ways (its list
@@ -195,7 +210,9 @@ class ThesisPlots(unittest.TestCase):
         # may draw them empty), and no script may print a traceback.
         with open(FIXTURE) as f:
             good = json.load(f)
-        scripts = sorted(n for n in os.listdir(PLOTS) if n.endswith(".py") and n not in ("mesh.py", "thesis_common.py", "suite_plot.py"))
+        # tightness.py reads the tightness study's tightness.json, not figures.json (its refusals:
+        # test_the_tightness_figure_refuses_a_malformed_study below).
+        scripts = sorted(n for n in os.listdir(PLOTS) if n.endswith(".py") and n not in ("mesh.py", "thesis_common.py", "suite_plot.py", "tightness.py"))
         self.assertEqual(len(scripts), 11)
 
         def wrong_types(fig):
