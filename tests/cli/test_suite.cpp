@@ -187,7 +187,7 @@ TEST_F(Suite, ShardsAreDisjointAndTheirMergeIsTheWholeSuite) {
 }
 
 // A "bisect" study: per input, the switch between a kappa at which ruppert terminates and one at
-// which its budget runs out, bracketed to the tolerance by ordinary cases. A rerun replays the
+// which it does not (its budget runs out or it reaches the precision floor), bracketed to the tolerance by ordinary cases. A rerun replays the
 // search from the finished probes and runs nothing; two shards and a merge give the same
 // brackets as one run.
 TEST_F(Suite, ABisectionBracketsTheSwitchAndResumesAndShardsReplayIt) {
@@ -233,7 +233,10 @@ TEST_F(Suite, ABisectionBracketsTheSwitchAndResumesAndShardsReplayIt) {
         EXPECT_EQ(p.at("outcome"), "ok") << v;
       } else {
         EXPECT_GE(v, hi);
-        EXPECT_EQ(p.at("outcome"), "budget-exhausted") << v;
+        // Not terminating: the Steiner budget runs out (the fifo queue's outcome) or the run
+        // reaches the precision floor first (the default shortest-edge queue's, issue 25).
+        const std::string outcome = p.at("outcome");
+        EXPECT_TRUE(outcome == "budget-exhausted" || outcome == "precision-floor") << v << " " << outcome;
       }
     }
   }
