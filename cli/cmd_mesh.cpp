@@ -505,9 +505,9 @@ void add_mesh_command(CLI::App& app, Runner& run) {
       ->check(real_in(0, std::numeric_limits<double>::max()));
   sub->add_option("--h", o.h, "chew: the uniform size h (default: the shortest input segment)")
       ->check(real_in(0, std::numeric_limits<double>::max()));
-  sub->add_option("--order", o.order, "Queue of bad triangles (the thesis leaves the order free): shortest-edge (default: Triangle 1.6's, the "
-                 "triangles with the shortest shortest edge first, by half-powers of two, first in first out within), "
-                 "fifo, lifo, worst-first (smallest angle first)")
+  sub->add_option("--order", o.order, "Queue of bad triangles (the thesis leaves the order free): fifo (default: the order they became "
+                 "bad), shortest-edge (Triangle 1.6's: the shortest shortest edge first, by half-powers of two, first "
+                 "in first out within), lifo, worst-first (smallest angle first)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fifo", "lifo", "worst-first", "shortest-edge"}));
   sub->add_flag("--split-one", o.split_one_encroached,

@@ -69,7 +69,7 @@ def main():
     rows, status = [], 0
     for area in areas:
         run_dir = os.path.join(a.out, f"square-{area:g}")
-        mesh_cmd = [a.drlab, "mesh", square, "--engine", "ruppert", "--min-angle", "20.7", "--max-area", repr(area),
+        mesh_cmd = [a.drlab, "mesh", square, "--engine", "ruppert", "--min-angle", "20.7", "--order", "shortest-edge", "--max-area", repr(area),
                     "--max-steiner", "100000000", "--time-limit", "7200", "--quiet", "--out", run_dir]
         rc, mesh_s, mesh_rss, tail = timed(mesh_cmd)
         if rc != 0:

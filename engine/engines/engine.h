@@ -34,10 +34,10 @@ struct EngineOptions {
   double max_area = 0;            // 0: no area bound
   double max_edge = 0;            // 0: no edge-length bound
   double h = 0;                   // chew: the uniform size (0: derived from the input)
-  // The bad-triangle queue (refine/refiner.h BadOrder): shortest-edge (Triangle 1.6's buckets of
-  // the shortest edge, the default: 5 % fewer points than fifo on coastlines) | fifo | lifo |
-  // worst-first. The thesis leaves the order free (§2.3).
-  std::string order = "shortest-edge";
+  // The bad-triangle queue (refine/refiner.h BadOrder): fifo (the default) | shortest-edge
+  // (Triangle 1.6's buckets of the shortest edge: 5 % fewer points than fifo on coastlines; not
+  // the default yet, docs/engines.md) | lifo | worst-first. The thesis leaves the order free (§2.3).
+  std::string order = "fifo";
   bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
   // miller (§6.2): where (CONFORMALITY') splits. "shells" (the default): §6.1's off-center
   // shell splits, which integrate the augmenting that §6.2.1's Assumption 5.4.1 asks for;

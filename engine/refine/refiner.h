@@ -96,7 +96,7 @@ struct RefineProgress {
 struct RefineOptions {
   std::uint64_t max_steiner = 1000000;
   double time_limit_s = 60;
-  BadOrder order = BadOrder::ShortestEdge;  // EngineOptions::order
+  BadOrder order = BadOrder::Fifo;  // EngineOptions::order
   // (QUALITY): when a circumcenter encroaches several current segments, split all of them
   // (Ruppert) or only the first found.
   bool split_all_encroached = true;

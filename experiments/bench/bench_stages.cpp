@@ -72,6 +72,7 @@ drlab::engines::EngineOptions ruppert() {
   o.engine = drlab::engines::EngineId::Ruppert;
   o.min_angle_deg = 20.7;
   o.time_limit_s = 600;
+  o.order = "shortest-edge";  // Triangle's queue, as docs/performance.md's table
   return o;
 }
 

@@ -100,10 +100,10 @@ double angle_of(const drlab::verify::Report& r, const char* which) {
 // ruppert 171 `ok`, 37 `precision-floor` and 2 `budget-exhausted` (the Steiner budget: two
 // ping-pong inputs whose runs a false floor used to stop); ruppert-offcenter the same 171/37/2
 // (off-centers change the points of the quality steps, not which inputs ping-pong);
-// ruppert-shells 187/22/1 (small-angle fans whose ping-pong towards the apex at the origin a
-// false floor stopped near 1e-100 -- an underflowing circumcenter -- needed more than the
-// 20,000 points to reach 1e-307 under the fifo queue, 187/14/9; with the default shortest-edge
-// queue, issue 25, eight of the nine reach the floor within the budget); adaptive
+// ruppert-shells 187/14/9 (nine small-angle fans whose ping-pong towards the apex at the origin a
+// false floor stopped near 1e-100 -- an underflowing circumcenter -- now need more than the
+// 20,000 points to reach 1e-307; with --order shortest-edge eight of the nine reach the floor
+// within the budget, 187/22/1); adaptive
 // 173/35/2; plain adaptive stops only on inputs with θ* below 45°. (chew was 175/33/2 while it
 // ran Ruppert's loop after its pre-split; Chew's first algorithm never splits a segment in
 // its loop, so it cannot ping-pong.) chew's inputs that meet Chew's hypotheses after the
@@ -117,7 +117,7 @@ struct Tallies {
   int ok, floor, budget;
 };
 const std::map<std::string, Tallies> kReadmeOkFloor = {
-    {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 22, 1}}, {"ruppert-offcenter", {171, 37, 2}},
+    {"ruppert", {171, 37, 2}}, {"ruppert-shells", {187, 14, 9}}, {"ruppert-offcenter", {171, 37, 2}},
     {"adaptive", {173, 35, 2}},
     {"adaptive-shells", {210, 0, 0}}, {"miller", {210, 0, 0}}, {"chew", {210, 0, 0}}, {"cgal", {210, 0, 0}},
 };

@@ -289,7 +289,7 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
 // (QUALITY') the angle that made the triangle bad may be a larger one (the smallest skipped
 // as opposite a midpoint pair), and then it is named too: below κ̂, not below the smallest
 // (equal to it in an isosceles triangle whose two equal smallest angles are one skipped, one
-// not: the run at the default order shortest-edge has one).
+// not: such ties occur, e.g. in the same run under --order shortest-edge).
 TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTriangleBad) {
   const Pslg in = drlab::generators::generate("lake", {{"vertices", "2000"}}, 4).pslg;
   EngineOptions o;
