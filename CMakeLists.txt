@@ -43,6 +43,21 @@ if(DRLAB_FUZZ)
   # Coverage feedback for libFuzzer in every library; only the targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# Precompiled headers (issue 25 req 5): most of the compile time of the verifier, the command
+# line and the test suites is parsing the same third-party headers (nlohmann/json, Boost's GMP
+# backend, CLI11, GoogleTest: 130,000 to 230,000 preprocessed lines a file) again in every file.
+# Each target below parses them once into its own PCH (never shared between targets, so that it
+# is made with exactly that target's flags). Only third-party and standard headers that the
+# target's files include anyway go in, never drlab's own: the objects are the same code
+# (compared object by object in the build measurements of issue 25), only made sooner.
+option(DRLAB_PCH "Precompile the third-party headers of the targets with many files (compile time only)" ON)
+set(DRLAB_PCH_STD <algorithm> <cmath> <map> <optional> <string> <unordered_map> <vector>)
+function(drlab_precompile target)
+  if(DRLAB_PCH)
+    target_precompile_headers(${target} PRIVATE ${DRLAB_PCH_STD} ${ARGN})
+  endif()
+endfunction()
+
 # Debug builds bracket every triangulation operation with the consistency self-check.
 add_compile_definitions($<$<CONFIG:Debug>:DRLAB_CHECK_CONSISTENCY>)
 
@@ -127,6 +142,7 @@ if(DRLAB_VERIFY_SOURCES)
   add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES} $<TARGET_OBJECTS:drlab_verify_cgal>)
   target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR Threads::Threads)
   target_compile_definitions(drlab_verify PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # Boost.Geometry, as for drlab_kernel
+  drlab_precompile(drlab_verify <nlohmann/json.hpp> <boost/multiprecision/gmp.hpp>)
 endif()
 
 file(GLOB DRLAB_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
@@ -135,6 +151,7 @@ if(DRLAB_GENERATOR_SOURCES)
   # Generators use the kernel only: its exact predicates and the PSLG validation drlab applies to
   # every input (README, "Layout"); nothing above it.
   target_link_libraries(drlab_generators PUBLIC drlab_core drlab_kernel)
+  drlab_precompile(drlab_generators <nlohmann/json.hpp>)
 endif()
 
 # The suite runner (drlab suite, issue #13) drives drlab's own subcommands as child processes
@@ -172,6 +189,7 @@ endif()
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
 target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect drlab_suite drlab_search CLI11::CLI11)
+drlab_precompile(drlab <filesystem> <iostream> <CLI/CLI.hpp> <nlohmann/json.hpp> <boost/multiprecision/gmp.hpp>)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()
