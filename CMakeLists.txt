@@ -170,7 +170,9 @@ target_link_libraries(drlab_search PUBLIC drlab_suite drlab_core PkgConfig::NLOP
 # rank 0 merges. Open MPI comes from Debian (scripts/install-deps.sh); without it the
 # launcher is not built and the Slurm and shell routes remain.
 find_package(MPI COMPONENTS CXX QUIET)
-if(MPI_CXX_FOUND AND NOT DRLAB_FUZZ)
+# A fuzzing-only build (scripts/fuzz.sh on its own) needs no launcher; the test command's
+# sanitizer build has the fuzz targets and the suites in one directory, and test_cli runs it.
+if(MPI_CXX_FOUND AND (DRLAB_BUILD_TESTS OR NOT DRLAB_FUZZ))
   add_executable(drlab-suite-mpi experiments/suite/mpi/drlab_suite_mpi.cpp)
   target_link_libraries(drlab-suite-mpi PRIVATE MPI::MPI_CXX)
   # Open MPI is a black box here, as CGAL's mesher is to the cgal peer: its plugins keep

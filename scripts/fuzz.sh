@@ -12,6 +12,7 @@
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      targets: fuzz_readers fuzz_mesh fuzz_verify
 #                                                         fuzz_json_readers (suite config, event logs, reproducers)
 #   FUZZ_JOBS=N  run N fuzzing processes per target (libFuzzer -fork=N; default 1)
+#   FUZZ_BUILD_DIR=DIR  the build directory (default build-fuzz; scripts/test.sh: build-asan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
@@ -23,9 +24,14 @@ BUILD_DIR=$(realpath -m "${FUZZ_BUILD_DIR:-build-fuzz}")
 JOBS=${JOBS:-$(nproc)}
 
 bash scripts/install-deps.sh
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DDRLAB_FUZZ=ON -DDRLAB_BUILD_TESTS=OFF -DDRLAB_BUILD_BENCHMARKS=OFF >/dev/null
+# A directory configured for fuzzing already is built as it is: scripts/test.sh's build-asan/
+# (FUZZ_BUILD_DIR=build-asan), where the sanitized suites and the fuzz targets share one
+# compilation of the libraries. Any other is configured for the fuzz targets alone.
+if ! grep -qsx 'DRLAB_FUZZ:BOOL=ON' "$BUILD_DIR/CMakeCache.txt"; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DDRLAB_FUZZ=ON -DDRLAB_BUILD_TESTS=OFF -DDRLAB_BUILD_BENCHMARKS=OFF >/dev/null
+fi
 cmake --build "$BUILD_DIR" -j "$JOBS" --target fuzz_targets
 
 # Seeds: regenerated every time (deterministic, milliseconds), then the committed ones.
