@@ -23,6 +23,8 @@
 # --superior adds the thesis suite's Lake Superior studies on the thesis's own data (its
 # superior-* studies, drlab suite --define SUPERIOR=PATH; ../shared/data/superior.poly where the
 # shared data is); without it they are listed as skipped in results/thesis/summary.json.
+# JOBS=N runs N of the runs above at a time and builds with N compile jobs (default: every core);
+# it builds the drlab target only, not the tests and benchmarks (scripts/test.sh builds those).
 set -euo pipefail
 SUPERIOR=
 while [ $# -gt 0 ]; do
@@ -34,8 +36,15 @@ while [ $# -gt 0 ]; do
 done
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+# Only what the job runs (drlab; the tests and benchmarks are the test command's, issue 25).
+TARGETS=drlab bash scripts/build.sh
 DRLAB=build/drlab
+# Debian's python3 (scripts/install-deps.sh), as for the plots: a python3 earlier in PATH may be
+# a wrapper (pyenv's shim costs a second a call here, and the job makes about 300 calls).
+PY=/usr/bin/python3
+# The runs of the inputs below, JOBS at a time (default: every core); each run's mesh and verify
+# stay in order, and summary.json lists the runs in the same order whatever finished first.
+JOBS=${JOBS:-$(nproc)}
 OUT=results/main
 rm -rf "$OUT"
 mkdir -p "$OUT/inputs"
@@ -50,7 +59,7 @@ for family in ping-pong spiral recursion-1 recursion-2 lake pythagorean-fans; do
 done
 
 # The engines: one line "name kappa event_log" per registry row.
-mapfile -t engines < <("$DRLAB" engines --json | python3 -c '
+mapfile -t engines < <("$DRLAB" engines --json | $PY -c '
 import json, sys
 for e in json.load(sys.stdin)["engines"]:
     print(e["name"], e["natural_min_angle_deg"], int(e["event_log"]))')
@@ -62,7 +71,7 @@ for e in json.load(sys.stdin)["engines"]:
 # double is a rounding, so they are left to the theorem checks corollary-5.5.4 and
 # corollary-5.6.1-angles, which decide the closed forms themselves exactly.
 verify_args() {  # run.json
-  python3 - "$1" <<'PY'
+  $PY - "$1" <<'PY'
 import json, os, sys
 run = json.load(open(sys.argv[1]))
 g = run["guarantee"]
@@ -95,9 +104,23 @@ print(" ".join(args))
 PY
 }
 
-failed=0
-rows=()
-run_one() {  # input engine kappa event_log [augmenter [extra mesh options [label]]]
+# Each run is a background job of its own (spawn): its output is printed when it ends, its
+# summary row is a file of $JOBS_DIR named by the run's place in the summary, and a job that
+# exits non-zero (a drlab mesh that failed, say) adds its name to $JOBS_DIR/failed, after which
+# no job starts and the job fails, as the sequential loop stopped at the first error.
+JOBS_DIR=$(mktemp -d)
+trap 'rm -rf "$JOBS_DIR"' EXIT
+spawn() {  # seq command...: runs command in the background once fewer than JOBS jobs run
+  local seq=$1; shift
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+  if [ -e "$JOBS_DIR/failed" ]; then return 0; fi
+  ( set +e; (set -e; "$@") >"$JOBS_DIR/$seq.log" 2>&1; rc=$?
+    if [ "$rc" -ne 0 ]; then echo "$seq" >>"$JOBS_DIR/failed"; fi
+    cat "$JOBS_DIR/$seq.log"; exit "$rc" ) &
+}
+
+run_one() {  # seq input engine kappa event_log [augmenter [extra mesh options [label]]]
+  local seq=$1; shift
   local poly=$1 engine=$2 kappa=$3 event_log=$4 augment=${5:-} extra=${6:-} label=${7:-}
   local name; name=$(basename "$poly" .poly)
   local aug=()
@@ -111,55 +134,96 @@ run_one() {  # input engine kappa event_log [augmenter [extra mesh options [labe
   if [ -n "$extra" ]; then read -r -a more <<<"$extra"; fi
   "$DRLAB" mesh "$poly" --engine "$engine" "${aug[@]}" "${log[@]}" "${more[@]}" --min-angle "$kappa" --time-limit 10 \
     --out "$dir"
-  local status; status=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
+  local status; status=$($PY -c "import json,sys; print(json.load(open(sys.argv[1]))['status'])" "$dir/run.json")
   local args=()
   read -r -a args <<<"$(verify_args "$dir/run.json")"
   local rc=0
   # Verified against DIR/domain.poly, the PSLG the engine meshed (the input, unless --box or
   # --domain hull changed it).
   "$DRLAB" verify "$dir/domain.poly" "$dir/mesh" "${args[@]}" --out "$dir/verify.json" >"$dir/verify.txt" || rc=$?
-  if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then failed=1; echo "   verify FAILED on an ok run: $dir ${args[*]}"; fi
+  if [ "$status" = ok ] && [ "$rc" -ne 0 ]; then touch "$JOBS_DIR/verify-failed"; echo "   verify FAILED on an ok run: $dir ${args[*]}"; fi
   local args_json="[]"
   if [ ${#args[@]} -gt 0 ]; then args_json=$(printf '"%s",' "${args[@]}"); args_json="[${args_json%,}]"; fi
-  rows+=("{\"input\": \"$poly\", \"engine\": \"$label\", \"status\": \"$status\", \"verify_args\": $args_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}")
+  echo "{\"input\": \"$poly\", \"engine\": \"$label\", \"status\": \"$status\", \"verify_args\": $args_json, \"verify_exit\": $rc, \"dir\": \"$dir\"}" \
+    >"$JOBS_DIR/$seq.row"
   case "$engine" in
     ruppert|miller)  # a picture of the mesh, vertices coloured by kind (plots/mesh.py)
       /usr/bin/python3 plots/mesh.py "$dir/mesh" --events "$dir/events.jsonl" --out "$dir/mesh.png" >/dev/null ;;
   esac
 }
 
-for poly in "${inputs[@]}"; do
+for line in "${engines[@]}"; do
+  read -r engine kappa event_log <<<"$line"
+  if [ "$engine" = cdt ]; then cdt_kappa=$kappa; fi
+  if [ "$engine" = adaptive ]; then adaptive_kappa=$kappa; fi
+done
+# Section 6.2.1's preprocessor route: miller splitting at midpoints as (CONFORMALITY') is
+# stated (--miller-split midpoint), on Algorithm 2's augmented PSLG (cdt+bra-all writes it),
+# logged: Theorem 6.2.3 per event (its hypotheses read from that PSLG, the run's input). One
+# job, cdt+bra-all then miller, since the second reads what the first wrote.
+bra_all_then_miller() {  # seq_cdt seq_miller input name
+  run_one "$1" "$3" cdt "$cdt_kappa" 0 bra-all
+  cp "$OUT/$4/cdt+bra-all/augmented.poly" "$OUT/inputs/$4+bra-all.poly"
+  run_one "$2" "$OUT/inputs/$4+bra-all.poly" miller "$adaptive_kappa" 1 "" "--miller-split midpoint" miller-midpoint
+}
+info_one() {  # input name
+  "$DRLAB" info "$1" --out "$OUT/$2/info.json" >/dev/null
+}
+
+# The inputs' runs are started largest first, so that the last to end is a short one: the
+# generated inputs, last family first (verifying the precision-floor runs of ruppert,
+# ruppert-shells and adaptive on pythagorean-fans, recursion-1 and spiral takes one to three
+# minutes each, two thirds of all the verify time), then the examples (seconds in all). The
+# order affects only when a run starts; every run and its place in the summary are the same.
+order=()
+for ((i = ${#inputs[@]} - 1; i >= 0; i--)); do case "${inputs[$i]}" in examples/*) ;; *) order+=("$i") ;; esac; done
+for i in "${!inputs[@]}"; do case "${inputs[$i]}" in examples/*) order+=("$i") ;; esac; done
+for i in "${order[@]}"; do
+  poly=${inputs[$i]}
   name=$(basename "$poly" .poly)
   mkdir -p "$OUT/$name"
-  "$DRLAB" info "$poly" --out "$OUT/$name/info.json" >/dev/null
   echo "== $name"
+  in=$(printf '%02d' "$i")
+  spawn "$in-00" info_one "$poly" "$name"
+  j=1
   for line in "${engines[@]}"; do
     read -r engine kappa event_log <<<"$line"
-    run_one "$poly" "$engine" "$kappa" "$event_log"
-    if [ "$engine" = cdt ]; then cdt_kappa=$kappa; fi
-    if [ "$engine" = adaptive ]; then adaptive_kappa=$kappa; fi
+    spawn "$in-$(printf '%02d' $j)" run_one "$in-$(printf '%02d' $j)" "$poly" "$engine" "$kappa" "$event_log"
+    j=$((j + 1))
   done
   # Section 5.7: the adaptive engine after Algorithms 2 and 4 (the augmenters meant to make
   # the input meet Assumption 5.4.1), logged: Lemmas 5.7.1 / 5.7.2 per event.
   for augment in bra-all fsa-all; do
-    run_one "$poly" adaptive "$adaptive_kappa" 1 "$augment"
+    spawn "$in-$(printf '%02d' $j)" run_one "$in-$(printf '%02d' $j)" "$poly" adaptive "$adaptive_kappa" 1 "$augment"
+    j=$((j + 1))
   done
   # Chapter IV: each augmenter in front of cdt (the cheapest mesh the verifier accepts; the
-  # checks theorem-4.1.2 and theorem-4.2.2 read DIR/augmented.poly, not the mesh).
+  # checks theorem-4.1.2 and theorem-4.2.2 read DIR/augmented.poly, not the mesh); cdt+bra-all
+  # with the miller run on its output (bra_all_then_miller), which comes last in the summary.
   for augment in bra bra-all fsa fsa-all; do
-    run_one "$poly" cdt "$cdt_kappa" 0 "$augment"
+    if [ "$augment" = bra-all ]; then
+      bra_seq=$(printf '%02d' $j)
+    else
+      spawn "$in-$(printf '%02d' $j)" run_one "$in-$(printf '%02d' $j)" "$poly" cdt "$cdt_kappa" 0 "$augment"
+    fi
+    j=$((j + 1))
   done
-  # Section 6.2.1's preprocessor route: miller splitting at midpoints as (CONFORMALITY') is
-  # stated (--miller-split midpoint), on Algorithm 2's augmented PSLG (cdt+bra-all wrote it),
-  # logged: Theorem 6.2.3 per event (its hypotheses read from that PSLG, the run's input).
-  cp "$OUT/$name/cdt+bra-all/augmented.poly" "$OUT/inputs/$name+bra-all.poly"
-  run_one "$OUT/inputs/$name+bra-all.poly" miller "$adaptive_kappa" 1 "" "--miller-split midpoint" miller-midpoint
+  spawn "$in-$bra_seq" bra_all_then_miller "$in-$bra_seq" "$in-$(printf '%02d' $j)" "$poly" "$name"
 done
+wait
+if [ -e "$JOBS_DIR/failed" ]; then
+  echo "main.sh: failed (output above): $(tr '\n' ' ' <"$JOBS_DIR/failed")" >&2
+  exit 1
+fi
+rows=()
+for f in "$JOBS_DIR"/*.row; do rows+=("$(cat "$f")"); done
+failed=0
+if [ -e "$JOBS_DIR/verify-failed" ]; then failed=1; fi
 
 # The summary carries the context (engine/core/envelope.h) of the drlab that made the runs,
 # taken from one of their run.json files.
-context=$(python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))['context']))" \
-  "$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['dir'])" "${rows[0]}")/run.json")
+context=$($PY -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))['context']))" \
+  "$($PY -c "import json,sys; print(json.loads(sys.argv[1])['dir'])" "${rows[0]}")/run.json")
 {
   echo "{\"schema\": \"drlab.main-summary/1\", \"context\": $context, \"runs\": ["
   for i in "${!rows[@]}"; do
@@ -173,11 +237,11 @@ mv "$OUT/summary.json.tmp" "$OUT/summary.json"
 echo "results under $OUT (summary: $OUT/summary.json)"
 
 # The theorem checks' table (README, "Theorem checks"), from the verify.json files.
-python3 experiments/theorems_table.py "$OUT/summary.json" > "$OUT/theorems.md"
+$PY experiments/theorems_table.py "$OUT/summary.json" > "$OUT/theorems.md"
 echo "theorem checks: $OUT/theorems.md"
 
 # The per-event checks' table per engine (issue #12; README, "Per-event checks").
-python3 experiments/events_table.py "$OUT/summary.json" --json "$OUT/events.json" > "$OUT/events.md"
+$PY experiments/events_table.py "$OUT/summary.json" --json "$OUT/events.json" > "$OUT/events.md"
 echo "per-event checks: $OUT/events.md (and events.json)"
 
 # The thesis suite (README, "The thesis suite"): every study of experiments/thesis.json through
@@ -197,7 +261,7 @@ echo "tightness: results/thesis/tightness.md (plots/tightness.png)"
 echo "thesis claims: results/thesis/claims.md (figures.json, claims.json)"
 # Coverage of the theorem checks (issue 22): check x engine -> runs decided, n/a by reason,
 # measured, events decided, worst ratio, over the main job's and the thesis suite's reports.
-python3 experiments/coverage.py --main "$OUT/summary.json" --suite results/thesis --json "$OUT/coverage.json" \
+$PY experiments/coverage.py --main "$OUT/summary.json" --suite results/thesis --json "$OUT/coverage.json" \
   > "$OUT/coverage.md"
 echo "coverage: $OUT/coverage.md (and coverage.json)"
 # The thesis's figures (plots/README.md), and Figures 1 and 30's meshes coloured by each
@@ -207,7 +271,7 @@ for f in figure_05_08 figure_07_threshold figure_22 figure_26 figure_27_28 figur
          kappa_sweep grading_ratios; do
   /usr/bin/python3 plots/$f.py results/thesis/figures.json --out "results/thesis/plots/${f//_/-}"
 done
-python3 - <<'PY' | while read -r name case; do
+$PY - <<'PY' | while read -r name case; do
 import json
 f = json.load(open("results/thesis/figures.json"))["figures"]
 for key in ("figure-1", "figure-30"):
@@ -226,6 +290,6 @@ echo "thesis figures: results/thesis/plots/"
 
 # The section 2.4 claims table (README, "The engines against the thesis's claims").
 mkdir -p results/failure-inputs
-python3 experiments/failure_inputs.py --drlab "$DRLAB" --out results/failure-inputs > results/failure-inputs/table.md
+$PY experiments/failure_inputs.py --drlab "$DRLAB" --out results/failure-inputs > results/failure-inputs/table.md
 echo "failure-input claims: results/failure-inputs/table.md"
 exit $failed
