@@ -40,7 +40,10 @@ foreach(module core kernel inspect mesh verify generators engines cli)
     endif()
     drlab_test(test_${module} SOURCES ${sources} LIBS ${libs})
     list(LENGTH sources n_sources)
-    if(n_sources GREATER 2)  # a PCH pays for itself from about three files (CMakeLists.txt, DRLAB_PCH)
+    # A PCH pays for itself from about three files (CMakeLists.txt, DRLAB_PCH). Not test_cli:
+    # with it, gcc 12 inlines test_cli.cpp's std::string concatenations differently and prints
+    # its known false -Wstringop-overflow / array-bounds warning there (twice), not printed without.
+    if(n_sources GREATER 2 AND NOT module STREQUAL "cli")
       set(pch <filesystem> <fstream> <sstream> <gtest/gtest.h> <nlohmann/json.hpp>)
       if(module MATCHES "^(verify|generators|engines)$")  # their files include the verifier's exact.h
         list(APPEND pch <boost/multiprecision/gmp.hpp>)
