@@ -11,6 +11,7 @@
 #include "tests/verify/mesh_builders.h"
 #include "verify/hypotheses/constants.h"
 #include "verify/lfs/lfs_t.h"
+#include "verify/lfs/scaled_distance.h"
 #include "verify/theorems/theorems_ch7.h"
 #include "verify/verify.h"
 
@@ -114,6 +115,37 @@ TEST(LfsT, IndexedEqualsBruteForceOnRandomTriangulations) {
     }
   }
   EXPECT_GT(compared, 500u);
+}
+
+// outward::scaled_squared_distance (the event replay's nearest-point filter) contains the exact
+// |a - b|^2 2^(2e), and at the precision floor it separates distances an unscaled square
+// cannot (both underflow to [0, 1e-323]).
+TEST(Outward, ScaledSquaredDistanceContainsTheExactValueAndSeparatesAtTheFloor) {
+  namespace outward = drlab::verify::outward;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const double s : {1.0, 0x1p-1000, 0x1p-60, 0x1p500}) {
+    for (int i = 0; i < 200; ++i) {
+      const double ax = u(rng) * s, ay = u(rng) * s, bx = u(rng) * s, by = u(rng) * s;
+      const int e = -std::ilogb(std::max(std::fabs(ax - bx), std::fabs(ay - by)) + 0x1p-1074);
+      const auto d = outward::scaled_squared_distance(ax, ay, bx, by, e);
+      const Rational dx = Rational(ax) - Rational(bx), dy = Rational(ay) - Rational(by);
+      Rational exact = dx * dx + dy * dy;
+      exact *= e >= 0 ? Rational(boost::multiprecision::mpz_int(1) << (2 * e))
+                      : Rational(1) / Rational(boost::multiprecision::mpz_int(1) << (-2 * e));
+      ASSERT_LE(Rational(d.lo), exact) << s;
+      ASSERT_GE(Rational(d.hi), exact) << s;
+    }
+  }
+  // Two points 3 and 5 ulps from x = 1 (distances about 7e-16, squares about 5e-31, fine
+  // unscaled); then the same at 2^-1000, where the unscaled squares leave the doubles.
+  for (const double s : {1.0, 0x1p-1000}) {
+    const double x = s, near = x + 3 * (std::nextafter(x, 2 * x) - x), far = x + 5 * (std::nextafter(x, 2 * x) - x);
+    const int e = -std::ilogb(far - x);
+    const auto a = outward::scaled_squared_distance(x, 0, near, 0, e);
+    const auto b = outward::scaled_squared_distance(x, 0, far, 0, e);
+    EXPECT_LT(a.hi, b.lo) << s;
+  }
 }
 
 TEST(LfsT, ExactValuesOnTheGrid) {

@@ -15,6 +15,7 @@
 #include "verify/events/replay_triangulation.h"
 #include "verify/exact.h"
 #include "verify/lfs/rounded.h"
+#include "verify/lfs/scaled_distance.h"
 #include "verify/lfs/rtree.h"
 #include "verify/mesh/angle_bound.h"
 #include "verify/mesh/verifier.h"
@@ -261,16 +262,30 @@ class Replayer {
     std::vector<std::pair<BPoint, Index>> hits;
     point_tree_.query(bgi::intersects(rtree::outward_window(p, outward::up(reach * (1 + 1e-12)))),
                       std::back_inserter(hits));
+    // The filter compares |p - v|^2 scaled by 2^(2e), e chosen so the window's half-side
+    // scales to about 1: exact scaling, so the order is the same, but at the precision floor
+    // (distances of 1e-300, whose squares underflow to [0, 1e-323]) the scaled enclosures stay
+    // 1e-16 wide and decide where the unscaled ones left every candidate to the rationals.
+    // The enclosure returned is the unscaled one, as before.
+    const int e = reach > 0 && std::isfinite(reach) ? -std::ilogb(reach) : 0;
     double best_hi = outward::kInf;
     std::vector<std::pair<Index, outward::Interval>> cand;
+    std::vector<outward::Interval> scaled;
     for (const auto& [bp, id] : hits) {
       if (!accept(id)) continue;
       const Point2& v = r_.points[id];
-      const outward::Interval d2 = outward::squared_distance(p.x, p.y, v.x, v.y);
+      const outward::Interval d2 = outward::scaled_squared_distance(p.x, p.y, v.x, v.y, e);
       best_hi = std::min(best_hi, d2.hi);
-      cand.emplace_back(id, d2);
+      cand.emplace_back(id, outward::squared_distance(p.x, p.y, v.x, v.y));
+      scaled.push_back(d2);
     }
-    std::erase_if(cand, [&](const auto& c) { return c.second.lo > best_hi; });
+    {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < cand.size(); ++i) {
+        if (!(scaled[i].lo > best_hi)) cand[k++] = cand[i];
+      }
+      cand.resize(k);
+    }
     if (cand.empty()) return {kNoIndex, {0, 0}};
     if (cand.size() == 1) return cand[0];
     Rational best, d;
