@@ -117,6 +117,59 @@ TEST(LfsT, IndexedEqualsBruteForceOnRandomTriangulations) {
   EXPECT_GT(compared, 500u);
 }
 
+// The float filter of LfsT::query: the interval of every feature's squared distance contains
+// the exact one, for points on edges (the projection's end cases included), off them, and at
+// scales where squares leave the normal doubles; and the filtered query keeps the exact value
+// where distances tie (grid cell centres, equidistant from four vertices and four edges).
+TEST(LfsT, FilteredQueryEnclosuresContainTheExactDistances) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> k(0, 256);
+  std::size_t checked = 0;
+  for (const double scale : {1.0, 0x1p-600, 0x1p-1000, 0x1p480, 3.0}) {
+    TriMesh m = grid(3);
+    for (auto& p : m.points) p = {p.x * scale, p.y * scale};
+    const drlab::verify::LfsT lfs(m);
+    for (const auto& [a, b] : lfs.edges()) {
+      for (const Rational& t : {Rational(0), Rational(1), Rational(k(rng), 256), Rational(1, 3), Rational(-1, 5),
+                                Rational(7, 5)}) {
+        const auto z = lfs.on_segment(a, b, t);
+        const double zx = drlab::verify::exact::approx(z.x), zy = drlab::verify::exact::approx(z.y);
+        const drlab::verify::LfsT::ZBox box{{std::nextafter(zx, -HUGE_VAL), std::nextafter(zx, HUGE_VAL)},
+                                            {std::nextafter(zy, -HUGE_VAL), std::nextafter(zy, HUGE_VAL)}};
+        for (Index v : lfs.vertices()) {
+          Rational d2;
+          lfs.squared_distance(z, {false, v}, d2);
+          const auto e = lfs.squared_distance_enclosure(box, {false, v});
+          ASSERT_LE(Rational(e.lo), d2);
+          ASSERT_TRUE(e.hi == HUGE_VAL || Rational(e.hi) >= d2);
+          ++checked;
+        }
+        for (Index f = 0; f < lfs.edges().size(); ++f) {
+          Rational d2;
+          lfs.squared_distance(z, {true, f}, d2);
+          const auto e = lfs.squared_distance_enclosure(box, {true, f});
+          ASSERT_LE(Rational(e.lo), d2) << "scale " << scale << " edge " << f;
+          // (+inf where |b - a|^2 underflows: the perpendicular's quotient is then unbounded)
+          ASSERT_TRUE(e.hi == HUGE_VAL || Rational(e.hi) >= d2) << "scale " << scale << " edge " << f;
+          ++checked;
+        }
+        if (t >= 0 && t <= 1) {
+          ASSERT_EQ(lfs.query(z).lfs2, drlab::verify::lfs_t_brute_force(lfs, z).lfs2);
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const drlab::verify::RationalPoint c{Rational(scale) * Rational(2 * i + 1, 2), Rational(scale) * Rational(2 * j + 1, 2)};
+        const auto fast = lfs.query(c);
+        ASSERT_EQ(fast.lfs2, drlab::verify::lfs_t_brute_force(lfs, c).lfs2);
+        ASSERT_TRUE(lfs.disjoint(fast.pair[0], fast.pair[1]));
+      }
+    }
+  }
+  EXPECT_GT(checked, 5000u);
+}
+
 // outward::scaled_squared_distance (the event replay's nearest-point filter) contains the exact
 // |a - b|^2 2^(2e), and at the precision floor it separates distances an unscaled square
 // cannot (both underflow to [0, 1e-323]).

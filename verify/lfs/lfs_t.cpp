@@ -96,6 +96,32 @@ void LfsT::squared_distance(const RationalPoint& z, const TFeature& f, Rational&
   out = c * c / len2;
 }
 
+outward::Interval LfsT::squared_distance_enclosure(const ZBox& z, const TFeature& f) const {
+  using outward::Interval;
+  using outward::point;
+  using outward::square;
+  if (!f.edge) {
+    const Point2& a = mesh_.points[f.index];
+    return square(z.x - point(a.x)) + square(z.y - point(a.y));
+  }
+  const Point2& a = mesh_.points[edges_[f.index].first];
+  const Point2& b = mesh_.points[edges_[f.index].second];
+  const Interval wx = z.x - point(a.x), wy = z.y - point(a.y);
+  const Interval ux = point(b.x) - point(a.x), uy = point(b.y) - point(a.y);
+  const Interval A = square(wx) + square(wy);
+  const Interval B = square(z.x - point(b.x)) + square(z.y - point(b.y));
+  const Interval t = wx * ux + wy * uy, len2 = square(ux) + square(uy);
+  // squared_distance's cases: t <= 0 (A), t >= |b - a|^2 (B), else the perpendicular c^2/len2.
+  if (t.hi <= 0) return A;
+  if (t.lo >= len2.hi) return B;
+  const Interval c = ux * wy - uy * wx;
+  const Interval P = outward::divide_by_positive(square(c), len2);
+  if (t.lo > 0 && t.hi < len2.lo) return {std::max(0.0, P.lo), P.hi};
+  // Case undecided: the distance to the closed edge is at least the distance to its line and
+  // at most the distance to either endpoint.
+  return {std::max(0.0, P.lo), std::min(A.hi, B.hi)};
+}
+
 bool LfsT::disjoint(const TFeature& f, const TFeature& g) const {
   const auto ends = [&](const TFeature& h, Index& a, Index& b) {
     if (h.edge) {
@@ -131,21 +157,56 @@ LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
   r = std::max(r, scale * 0x1p-40);
   std::vector<Entry> candidates;
   std::vector<std::pair<TFeature, Rational>> visited;
+  std::vector<std::pair<TFeature, outward::Interval>> enclosures;
+  std::vector<std::pair<TFeature, double>> by_hi;
+  std::vector<TFeature> near_;
+  const ZBox zbox{{zx_lo, zx_hi}, {zy_lo, zy_hi}};
   Rational d2, r2;
   for (;;) {
     const BBox window(BPoint(std::nextafter(zx_lo - r, -HUGE_VAL), std::nextafter(zy_lo - r, -HUGE_VAL)),
                       BPoint(std::nextafter(zx_hi + r, HUGE_VAL), std::nextafter(zy_hi + r, HUGE_VAL)));
     candidates.clear();
     tree_->features.query(bgi::intersects(window), std::back_inserter(candidates));
-    // Deterministic order (vertices, then edges, by index), so witnesses do not depend on the
-    // R-tree's internal order.
-    std::sort(candidates.begin(), candidates.end(), [](const Entry& a, const Entry& b) {
-      return a.second.edge != b.second.edge ? !a.second.edge : a.second.index < b.second.index;
+    // Float filter (the exact answer, fewer rationals): every candidate's d_f(z)^2 enclosed
+    // in an outward-rounded interval [lo_f, hi_f]; U, the least over disjoint pairs of the
+    // larger hi (a value: the order of ties does not change it), bounds lfs_T(z)^2 from above,
+    // so both features of the nearest disjoint pair have lo_f <= d_f <= lfs_T(z)^2 <= U. The
+    // exact search below runs on those features only, in the deterministic order (vertices,
+    // then edges, by index, so witnesses do not depend on the R-tree's internal order): the
+    // sorted prefix it scans up to its answer is the full search's (every feature before the
+    // answer has d_f <= lfs_T(z)^2), so the value, the pair and its order are the full
+    // search's, bit for bit (tests: LfsT.FilteredQuery*).
+    enclosures.clear();
+    by_hi.clear();
+    for (const Entry& e : candidates) {
+      const outward::Interval d = squared_distance_enclosure(zbox, e.second);
+      enclosures.emplace_back(e.second, d);
+      by_hi.emplace_back(e.second, std::isnan(d.hi) ? HUGE_VAL : d.hi);
+    }
+    std::sort(by_hi.begin(), by_hi.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::optional<double> U;
+    for (std::size_t i = 0; i < by_hi.size() && !U; ++i) {
+      for (std::size_t k = 0; k < i; ++k) {
+        if (disjoint(by_hi[k].first, by_hi[i].first)) {
+          U = by_hi[i].second;
+          break;
+        }
+      }
+    }
+    std::vector<TFeature>& near = near_;
+    near.clear();
+    if (U) {
+      for (const auto& [f, enc] : enclosures) {
+        if (!(enc.lo > *U)) near.push_back(f);  // (a NaN bound never excludes)
+      }
+    }
+    std::sort(near.begin(), near.end(), [](const TFeature& a, const TFeature& b) {
+      return a.edge != b.edge ? !a.edge : a.index < b.index;
     });
     visited.clear();
-    for (const Entry& e : candidates) {
-      squared_distance(z, e.second, d2);
-      visited.emplace_back(e.second, d2);
+    for (const TFeature& f : near) {
+      squared_distance(z, f, d2);
+      visited.emplace_back(f, d2);
     }
     LfsTValue v;
     std::optional<Rational> lfs2;
@@ -214,7 +275,8 @@ using outward::up;
 // ---- the integral of 1/lfs_T along an edge ------------------------------------------------
 
 EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Rational& t0, const Rational& t1,
-                                     const std::function<bool(double, double)>& stop, std::size_t max_cells) {
+                                     const std::function<bool(double, double)>& stop, std::size_t max_cells,
+                                     LfsTKnotCache* cache) {
   struct Knot {
     Rational t;
     double mu_lo, mu_hi;
@@ -229,8 +291,22 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
   double L_lo, L_hi;
   sqrt_bounds(L2, L_lo, L_hi);
   std::vector<Knot> knots;
+  const Rational one(1), half(1, 2);
   const auto knot = [&](const Rational& t, double hint) {
-    const LfsTValue v = lfs.query(lfs.on_segment(p, q, t), hint);
+    // A vertex or the edge's midpoint: the cache's exact value when it has one.
+    Index ca = kNoIndex, cb = kNoIndex;
+    if (cache != nullptr) {
+      if (t.sign() == 0) ca = cb = p;
+      else if (t == one) ca = cb = q;
+      else if (t == half) ca = p, cb = q;
+    }
+    const LfsTValue* cached = ca != kNoIndex ? cache->find(ca, cb) : nullptr;
+    LfsTValue computed;
+    if (cached == nullptr) {
+      computed = lfs.query(lfs.on_segment(p, q, t), hint);
+      if (ca != kNoIndex) cache->put(ca, cb, computed);
+    }
+    const LfsTValue& v = cached != nullptr ? *cached : computed;
     ++out.queries;
     Knot k{t, 0, kInf};
     if (v.has_lfs) sqrt_bounds(Rational(v.lfs2 / L2), k.mu_lo, k.mu_hi);

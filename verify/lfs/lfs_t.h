@@ -22,12 +22,16 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "engine/core/pslg.h"
 #include "verify/exact.h"
+#include "verify/lfs/outward.h"
 
 namespace drlab::verify {
 
@@ -66,6 +70,12 @@ class LfsT {
   [[nodiscard]] RationalPoint on_segment(Index p, Index q, const Rational& t) const;
 
   void squared_distance(const RationalPoint& z, const TFeature& f, Rational& out) const;
+  // A box of doubles that contains z, and an outward-rounded enclosure of d_f(z)^2 for every
+  // z in it (query's float filter).
+  struct ZBox {
+    outward::Interval x, y;
+  };
+  [[nodiscard]] outward::Interval squared_distance_enclosure(const ZBox& z, const TFeature& f) const;
   [[nodiscard]] bool disjoint(const TFeature& f, const TFeature& g) const;
   [[nodiscard]] const std::vector<std::pair<Index, Index>>& edges() const { return edges_; }
   [[nodiscard]] const std::vector<Index>& vertices() const { return vertices_; }
@@ -98,7 +108,30 @@ struct EdgeIntegral {
   double lo = 0, hi = 0;  // hi = +inf while some cell has no positive lower bound on mu
   std::size_t cells = 0, queries = 0;
 };
+// lfs_T at the points that integrations along many edges meet again: the vertices (t = 0 or
+// t = 1 of every edge at one) and the edges' midpoints (t = 1/2, where the half-edges (p, m)
+// and (q, m) both end). The same exact point has the same exact lfs_T(z)^2 whatever the query's
+// start radius, so a cached value changes nothing but the work (EdgeIntegral::queries still
+// counts every knot evaluated).
+class LfsTKnotCache {
+ public:
+  // The cached value at vertex v (p == q) or at the midpoint of edge pq, or null.
+  const LfsTValue* find(Index p, Index q) const {
+    const auto it = map_.find(key(p, q));
+    return it == map_.end() ? nullptr : &it->second;
+  }
+  void put(Index p, Index q, const LfsTValue& v) { map_.emplace(key(p, q), v); }
+
+ private:
+  static std::uint64_t key(Index p, Index q) {
+    if (p > q) std::swap(p, q);
+    return (static_cast<std::uint64_t>(p) << 32) | static_cast<std::uint64_t>(q);
+  }
+  std::unordered_map<std::uint64_t, LfsTValue> map_;
+};
+
 EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Rational& t0, const Rational& t1,
-                                     const std::function<bool(double lo, double hi)>& stop, std::size_t max_cells);
+                                     const std::function<bool(double lo, double hi)>& stop, std::size_t max_cells,
+                                     LfsTKnotCache* cache = nullptr);
 
 }  // namespace drlab::verify

@@ -35,6 +35,9 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(in.options.integral_seconds));
   std::size_t unchecked = 0;
+  // lfs_T at the vertices and midpoints, met by every half-edge at a vertex and by both halves
+  // of an edge: evaluated once (the same exact values: only the work changes).
+  LfsTKnotCache knots;
   for (const auto& [u, v] : lfs.edges()) {
     for (int dir = 0; dir < 2; ++dir) {
       const Index p = dir == 0 ? u : v, q = dir == 0 ? v : u;
@@ -43,7 +46,7 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
         continue;
       }
       constexpr std::size_t kMaxCells = 1 << 12;  // per half-edge: its upper end is what is bounded
-      const EdgeIntegral I = integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, kMaxCells);
+      const EdgeIntegral I = integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, kMaxCells, &knots);
       ++items;
       queries += I.queries;
       const bool fail = I.lo > B.hi, holds = I.hi <= B.lo;
