@@ -4,6 +4,7 @@
 
 #include "verify/mesh/angle_bound.h"
 #include "verify/theorems/exact_alpha.h"
+#include "verify/theorems/corner_filter.h"
 
 namespace drlab::verify {
 
@@ -13,7 +14,11 @@ double minimum_angle(const TriMesh& mesh) {
   double lo = kInf;
   for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
-      lo = std::min(lo, corner_angle(mesh.points[t.v[k]], mesh.points[t.v[(k + 1) % 3]], mesh.points[t.v[(k + 2) % 3]]));
+      const Point2 &r = mesh.points[t.v[k]], &p = mesh.points[t.v[(k + 1) % 3]], &q = mesh.points[t.v[(k + 2) % 3]];
+      // Surely above the minimum so far (verify/theorems/corner_filter.h): cannot change it.
+      double angle = 0, cosine = 0;
+      if (corner_filter::approx_corner(r, p, q, angle, cosine) && angle - corner_filter::kAngleMargin > lo) continue;
+      lo = std::min(lo, corner_angle(r, p, q));
     }
   }
   return lo;

@@ -5,6 +5,7 @@
 
 #include "verify/lfs/rounded.h"
 #include "verify/mesh/angle_bound.h"
+#include "verify/theorems/corner_filter.h"
 
 namespace drlab::verify {
 
@@ -43,7 +44,16 @@ ExactMinAngle exact_minimum_angle(const TriMesh& mesh) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       double lo = -2, hi = 2;  // no enclosure: always a candidate
-      if (rounded::cosine_enclosure(P[tri.v[k]], P[tri.v[(k + 1) % 3]], P[tri.v[(k + 2) % 3]], lo, hi)) {
+      const Point2 &r = P[tri.v[k]], &p = P[tri.v[(k + 1) % 3]], &q = P[tri.v[(k + 2) % 3]];
+      double angle = 0, cosine = 0;
+      if (corner_filter::approx_corner(r, p, q, angle, cosine)) {
+        // Plain doubles within kCosineMargin / 10 of the exact cosine (corner_filter.h): a
+        // wider enclosure than rounded::cosine_enclosure's, so at most more candidates, and
+        // the exact comparison below picks the same corner.
+        lo = cosine - corner_filter::kCosineMargin;
+        hi = cosine + corner_filter::kCosineMargin;
+        if (lo > max_lo) max_lo = lo;
+      } else if (rounded::cosine_enclosure(r, p, q, lo, hi)) {
         if (lo > max_lo) max_lo = lo;
       } else {
         lo = -2;

@@ -1,5 +1,6 @@
 #include "verify/theorems/counts_support.h"
 #include "verify/theorems/exact_alpha.h"
+#include "verify/theorems/corner_filter.h"
 
 namespace drlab::verify {
 
@@ -16,8 +17,41 @@ Mitchell11Sides mitchell_11_sides(double n, double alpha_lo, double alpha_hi) {
   return s;
 }
 
+namespace {
+
+// scan_angles(in, nullptr, nullptr)'s corners, min_deg and min_witness (all this check reads),
+// skipping the correctly rounded angle of corners that surely exceed the minimum so far
+// (verify/theorems/corner_filter.h): the same minimum and the same first witness.
+AngleScan smallest_angle(const TheoremInput& in) {
+  AngleScan s;
+  const auto& P = in.mesh.points;
+  for (std::size_t t = 0; t < in.mesh.triangles.size(); ++t) {
+    const auto& tri = in.mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const Index r = tri.v[k], p = tri.v[(k + 1) % 3], q = tri.v[(k + 2) % 3];
+      ++s.corners;
+      double angle = 0, cosine = 0;
+      if (corner_filter::approx_corner(P[r], P[p], P[q], angle, cosine) &&
+          angle * 180 / K::kPi - corner_filter::kDegreeMargin > s.min_deg) {
+        continue;
+      }
+      const double deg = rounded::corner_angle(P[r], P[p], P[q]) * 180 / K::kPi;
+      if (deg < s.min_deg) {
+        s.min_deg = deg;
+        s.min_witness = Json{{"triangle", static_cast<long long>(t) + in.mesh.first_index},
+                             {"corner", static_cast<long long>(r) + in.mesh.first_index},
+                             {"at", {P[r].x, P[r].y}},
+                             {"angle_deg", deg}};
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
 CheckResult mitchell_11(const TheoremInput& in, Check& check) {
-  const AngleScan s = scan_angles(in, nullptr, nullptr);
+  const AngleScan s = smallest_angle(in);
   if (s.corners == 0) return not_applicable(check, "a mesh with at least one triangle");
   // α enclosed rigorously: the exact minimum corner (its cos^2 a rational, compared exactly),
   // arccos sqrt(cos^2) with MPFR's directed rounding (verify/theorems/exact_alpha.h), rounded
