@@ -5,15 +5,22 @@ include(GoogleTest)
 # at ../shared/data (the public example inputs; CI has it beside the clone).
 get_filename_component(DRLAB_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+# COST (optional): ctest -j starts the tests of higher cost first. A fresh clone has no
+# CTestCostData.txt, so without it ctest runs the tests in the order they are listed and the
+# longest (the search's known answers, the suite and thesis tests: minutes under the sanitizers)
+# would start last with one core idle beside them (issue 25: the test command's time).
 function(drlab_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DRLAB_SHARED_DATA="${DRLAB_SHARED_DATA}"
     DRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     DRLAB_BINARY="$<TARGET_FILE:drlab>")
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 COST ${T_COST})
 endfunction()
 
 foreach(module core kernel inspect mesh verify generators engines cli)
@@ -38,7 +45,11 @@ foreach(module core kernel inspect mesh verify generators engines cli)
     elseif(module STREQUAL "cli")
       set(libs drlab_core nlohmann_json::nlohmann_json)
     endif()
-    drlab_test(test_${module} SOURCES ${sources} LIBS ${libs})
+    set(cost 0)
+    if(module STREQUAL "cli")  # its tests run drlab as child processes: the slowest suite
+      set(cost 20)
+    endif()
+    drlab_test(test_${module} SOURCES ${sources} LIBS ${libs} COST ${cost})
     list(LENGTH sources n_sources)
     # A PCH pays for itself from about three files (CMakeLists.txt, DRLAB_PCH). Not test_cli:
     # with it, gcc 12 inlines test_cli.cpp's std::string concatenations differently and prints
@@ -93,7 +104,7 @@ drlab_test(test_verify_golden SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/verify/test_go
 add_test(NAME plots.mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_mesh_plot.py -v)
 # README.md's quick start, every command as written (tests/docs/test_quickstart.py).
 add_test(NAME docs.quickstart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_quickstart.py -v)
-set_tests_properties(docs.quickstart PROPERTIES
+set_tests_properties(docs.quickstart PROPERTIES COST 300
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 1500)
 # plots/suite_plot.py: a metric against an option, on a hand-made summary.json.
@@ -101,8 +112,8 @@ add_test(NAME plots.suite COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/p
 set_tests_properties(plots.suite PROPERTIES ENVIRONMENT "DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" TIMEOUT 300)
 # plots/figure_*.py: the thesis figures drawn from a frozen figures.json, their content read back.
 add_test(NAME plots.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_thesis_plots.py -v)
-set_tests_properties(plots.thesis PROPERTIES TIMEOUT 300)
-set_tests_properties(plots.mesh PROPERTIES
+set_tests_properties(plots.thesis PROPERTIES COST 100 TIMEOUT 300)
+set_tests_properties(plots.mesh PROPERTIES COST 100
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
 
@@ -115,7 +126,7 @@ set_tests_properties(experiments.coverage PROPERTIES
 # directories and on a real run of the quick thesis suite (about 25 s of cases in the normal
 # build, ten times that under ASan+UBSan: hence the bound).
 add_test(NAME experiments.thesis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_thesis.py -v)
-set_tests_properties(experiments.thesis PROPERTIES
+set_tests_properties(experiments.thesis PROPERTIES COST 600
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 1500)
 
@@ -128,14 +139,14 @@ set_tests_properties(experiments.tightness PROPERTIES ENVIRONMENT "DRLAB_SOURCE_
 # the verify reports of real runs (stdlib unittest on Debian's /usr/bin/python3).
 add_test(NAME experiments.events_table COMMAND /usr/bin/python3
          ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_events_table.py -v)
-set_tests_properties(experiments.events_table PROPERTIES
+set_tests_properties(experiments.events_table PROPERTIES COST 300
   ENVIRONMENT "DRLAB=$<TARGET_FILE:drlab>;DRLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   TIMEOUT 300)
 
 # drlab search (issue 23): the optimisers on functions with known optima, the configuration's
 # errors, and searches whose evaluations are suite cases of the drlab binary.
 file(GLOB search_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/search/*.cpp)
-drlab_test(test_search SOURCES ${search_sources} LIBS drlab_search)
+drlab_test(test_search SOURCES ${search_sources} LIBS drlab_search COST 100)
 add_dependencies(test_search drlab)
 if(TARGET drlab-suite-mpi)
   add_dependencies(test_search drlab-suite-mpi)
