@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <boost/geometry.hpp>
@@ -144,10 +145,25 @@ Rotation rotation(const Pslg& g, const Usable& u) {
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
+// A spoke's direction scaled by a power of two so that its larger component is in [1, 2).
+// The scaling is exact and the angle does not depend on it; without it the products below
+// overflow for directions beyond 1e154 (a corner of 14 degrees between spokes of length 1e200
+// was measured 45 degrees, atan2 of infinities, and an adaptive run's guarantee claimed
+// min(kappa-hat, ...) = 26.45 for a mesh whose true bound is 13.25: fuzz_mesh, 2026-12-24)
+// and underflow below 1e-154.
+std::pair<double, double> unit_scaled(const Spoke& s) {
+  const double m = std::max(std::fabs(s.dx), std::fabs(s.dy));
+  if (!(m > 0) || !std::isfinite(m)) return {s.dx, s.dy};
+  const int e = std::ilogb(m);
+  return {std::scalbn(s.dx, -e), std::scalbn(s.dy, -e)};
+}
+
 // The angle between two spokes in degrees, in [0, 180]. atan2 of |cross| and dot is
 // accurate for small angles too, where acos of a normalised dot product is not.
 double angle_between(const Spoke& a, const Spoke& b) {
-  return std::atan2(std::fabs(a.dx * b.dy - a.dy * b.dx), a.dx * b.dx + a.dy * b.dy) * kDegrees;
+  const auto [ax, ay] = unit_scaled(a);
+  const auto [bx, by] = unit_scaled(b);
+  return std::atan2(std::fabs(ax * by - ay * bx), ax * bx + ay * by) * kDegrees;
 }
 
 // Sector j swept counter-clockwise, in degrees, in [0, 360]. Whether the sweep is below or

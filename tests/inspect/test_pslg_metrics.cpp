@@ -144,6 +144,27 @@ TEST(PslgInfo, SquareWithADiagonal) {
   EXPECT_EQ(near["vertex"], 2);
 }
 
+// fuzz_mesh's finding (2026-12-24): the quadrilateral (0,0) (1,0) (1,5) (0,1) scaled by 1e200
+// has its smallest corner, atan(1/4) = 14.04 degrees, at (1e200, 5e200). The rounded
+// directions' products overflowed there (1e400), atan2 of infinities gave 45 degrees, and the
+// adaptive engines' guarantee, which reads theta*, claimed 26.45 degrees for a mesh whose true
+// bound is 13.25. Scaled by powers of two from 2^-1000 to 2^1000 the corner is measured the same,
+// to the last bit, as at scale 1 (the measurement is scale-free).
+TEST(PslgInfo, ThetaStarIsTheSameAtEveryScale) {
+  const auto quad = [](double s) {
+    return in_memory({{0, 0}, {s, 0}, {s, 5 * s}, {0, s}}, {{0, 1}, {1, 2}, {2, 3}, {3, 0}});
+  };
+  const double at_one = pslg_info(quad(1.0))["min_input_angle"]["degrees"].get<double>();
+  EXPECT_NEAR(at_one, std::atan(0.25) * 180 / std::numbers::pi, 1e-12);
+  const nlohmann::json big = pslg_info(quad(1e200))["min_input_angle"];
+  EXPECT_NEAR(big["degrees"].get<double>(), at_one, 1e-12);
+  EXPECT_EQ(big["vertex"], 3);  // numbered from 1, as in the file
+  EXPECT_NEAR(pslg_min_input_angle(quad(1e200))["degrees"].get<double>(), at_one, 1e-12);
+  for (const int e : {-1000, -600, -200, 200, 600, 1000}) {
+    EXPECT_EQ(pslg_info(quad(std::ldexp(1.0, e)))["min_input_angle"]["degrees"].get<double>(), at_one) << e;
+  }
+}
+
 TEST(PslgInfo, AnglesAtAVertexUseTheClosestPairOnly) {
   // A star at the origin with rays at 0, 100, 170 and 300 degrees: the smallest angle is
   // 60 degrees, between 300 and 0 (across the wrap-around), not 70 or 100.
