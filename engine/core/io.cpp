@@ -101,10 +101,12 @@ class LineSource {
   // memory. istream::getline into a fixed buffer sets failbit when the line does not fit.
   // The buffer is allocated once per file and never cleared: resizing a string to 1 MiB per
   // line zero-filled it each time, which was most of the cost of reading a 100,000-vertex
-  // mesh.
+  // mesh. Nor is it zeroed when allocated (make_unique_for_overwrite): getline writes what is
+  // read, and only the pages a line reaches are touched. Zeroing 1 MiB per file was a fifth of
+  // a small `drlab verify` (four files: 4 MiB of memset and page faults, about 5 ms).
   bool read_line() {
     if (stopped_) return false;
-    if (!raw_) raw_ = std::make_unique<char[]>(kRawBytes);
+    if (!raw_) raw_ = std::make_unique_for_overwrite<char[]>(kRawBytes);
     in_.getline(raw_.get(), static_cast<std::streamsize>(kRawBytes));
     const auto got = static_cast<std::size_t>(in_.gcount());
     if (got == 0 && (in_.eof() || in_.fail())) {
