@@ -156,6 +156,54 @@ TEST(Lfs, D1EnclosureBracketsTheExactValueAndDefersOnlyOnFeatures) {
   EXPECT_GE(decided, 6u * 60u);  // at least the random points
 }
 
+// LfsIndex::exact_d1_squared is query()'s d1 without its lfs: the same "no d1" and the same
+// exact value everywhere -- on random points, on the input's points and segment midpoints
+// (which contain some features), an ulp off a side, and on a side named as the point's `on`.
+TEST(Lfs, ExactD1EqualsTheQuerysD1Exactly) {
+  std::mt19937_64 rng(13);
+  std::size_t compared = 0, without = 0;
+  std::uniform_real_distribution<double> t(0, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Pslg g = random_pslg(rng, 8 + 7 * trial, 3 + trial, 2 + trial);
+    const LfsIndex index(g);
+    const Index bottom = static_cast<Index>(g.segments.size() - 4);  // the square's side y = -0.5
+    std::vector<Point2> q = query_points(g, rng, 60);
+    for (const Point2& p : g.points) q.push_back(p);
+    for (int i = 0; i < 10; ++i) q.push_back({2 + t(rng), std::nextafter(-0.5, 0.0)});
+    Rational d1;
+    for (const Point2& x : q) {
+      const drlab::verify::LfsValue v = index.query(x);
+      ASSERT_EQ(index.exact_d1_squared(x, nullptr, d1), v.has_d1) << trial << " at (" << x.x << ", " << x.y << ")";
+      if (!v.has_d1) {
+        ++without;
+        continue;
+      }
+      ASSERT_EQ(d1, v.d1_2) << trial << " at (" << x.x << ", " << x.y << ")";
+      ++compared;
+    }
+    const Feature side{true, bottom};
+    for (int i = 0; i < 10; ++i) {
+      const Point2 x{2 + t(rng), -0.5};
+      const drlab::verify::LfsValue v = index.query(x, &side);
+      ASSERT_EQ(index.exact_d1_squared(x, &side, d1), v.has_d1);
+      ASSERT_TRUE(v.has_d1);
+      ASSERT_EQ(d1, v.d1_2);
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 6u * 70u);
+  // The one-point input: every feature contains its only point, neither has a d1.
+  Pslg one;
+  one.points = {{0.25, 0.5}};
+  const LfsIndex single(one);
+  Rational d1;
+  EXPECT_FALSE(single.exact_d1_squared({0.25, 0.5}, nullptr, d1));
+  EXPECT_FALSE(single.query({0.25, 0.5}).has_d1);
+  EXPECT_TRUE(single.exact_d1_squared({1, 1}, nullptr, d1));
+  EXPECT_EQ(d1, Rational(13, 16));
+  (void)without;
+}
+
 // lfs(x) <= |x - y| + lfs(y), decided exactly on the squares: with A = lfs(x)^2, B =
 // lfs(y)^2, D = |x - y|^2, it holds iff A <= B, or A + B - D <= 0, or (A + B - D)^2 <= 4AB.
 TEST(Lfs, IsOneLipschitzExactlyOnSampledPairs) {

@@ -147,6 +147,47 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
   }
 }
 
+bool LfsIndex::exact_d1_squared(const Point2& x, const Feature* on, Rational& d1_2) const {
+  thread_local std::vector<Entry> candidates;
+  thread_local std::vector<std::pair<Feature, outward::Interval>> near;
+  Rational d2, r2;
+  double r = first_window(x, 0);
+  for (;;) {
+    candidates.clear();
+    tree_->rtree.query(bgi::intersects(rtree::outward_window(x, r)), std::back_inserter(candidates));
+    // The enclosures; the features that surely contain x (on, x itself, a segment at x) are
+    // skipped, as query() skips them (distance 0); one whose enclosure reaches 0 may contain x
+    // and is decided exactly below.
+    near.clear();
+    double best_hi = outward::kInf;
+    for (const Entry& e : candidates) {
+      const Feature& f = e.second;
+      if (on != nullptr && f == *on) continue;
+      if (!f.segment && input_.points[f.index] == x) continue;
+      if (f.segment && (input_.points[input_.segments[f.index].a] == x || input_.points[input_.segments[f.index].b] == x))
+        continue;
+      const outward::Interval d = enclose_squared_distance(x, f);
+      near.emplace_back(f, d);
+      if (d.lo > 0) best_hi = std::min(best_hi, d.hi);
+    }
+    // Exactly: every feature that may be the nearest one not containing x.
+    bool found = false;
+    for (const auto& [f, d] : near) {
+      if (d.lo > best_hi) continue;
+      squared_distance(x, f, d2);
+      if (d2.sign() == 0) continue;  // f contains x
+      if (!found || d2 < d1_2) d1_2 = d2;
+      found = true;
+    }
+    const bool all_inside = candidates.size() == feature_count();
+    if (all_inside) return found;
+    r2 = Rational(r) * Rational(r);
+    if (found && d1_2 <= r2) return true;  // a feature outside the window is farther than r
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;  // the whole plane: the next window holds everything
+  }
+}
+
 namespace {
 
 using outward::Interval;

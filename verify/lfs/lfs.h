@@ -88,6 +88,14 @@ class LfsIndex {
   [[nodiscard]] D1Enclosure enclose_d1_squared(const Point2& x, const Feature* on = nullptr,
                                                double r_start = 0) const;
 
+  // d1(x)^2 exactly, the value query(x, on).d1_2 is (false: every feature contains x, query's
+  // has_d1), without lfs. For the checks that read only d1 (Lemma 2.5.6's exact ratios):
+  // query() widens its window until lfs is inside it too, which beside a long segment is far
+  // beyond d1, and computes every candidate's distance exactly; here the window stops at d1
+  // and only the features whose outward-rounded distance can be the minimum are computed
+  // exactly (a feature whose enclosure's lower end exceeds another's upper end is farther).
+  [[nodiscard]] bool exact_d1_squared(const Point2& x, const Feature* on, Rational& d1_2) const;
+
   // An enclosure of the squared distance from x to f, in outward-rounded doubles.
   [[nodiscard]] outward::Interval enclose_squared_distance(const Point2& x, const Feature& f) const;
 

@@ -109,10 +109,11 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
   const auto feature_on = [&](Index p) { return Feature{true, p < on_segment.size() ? on_segment[p] : kNoIndex}; };
   // The exact ratio of p (false: no d1 or no q).
   Index q = kNoIndex;
+  Rational d1_2;
   const auto exact_ratio = [&](Index p) {
     const Feature seg = feature_on(p);
-    const LfsValue v = lfs.query(points[p], seg.index == kNoIndex ? nullptr : &seg);
-    if (!v.has_d1 || !window(p)) return false;
+    // d1 alone (LfsIndex::exact_d1_squared: the value lfs.query gives, without lfs's window).
+    if (!lfs.exact_d1_squared(points[p], seg.index == kNoIndex ? nullptr : &seg, d1_2) || !window(p)) return false;
     q = kNoIndex;
     for (const auto& h : hits) {
       if (h.second == p) continue;
@@ -123,7 +124,7 @@ NearestNeighbourRatio lemma_2_5_6_ratios(const std::vector<Point2>& points, cons
       }
     }
     if (q == kNoIndex) return false;
-    ratio = best / (2 * v.d1_2);
+    ratio = best / (2 * d1_2);
     return true;
   };
   struct Bracket {
