@@ -335,6 +335,27 @@ TEST(Theorem722, HoldsOnTheGridAndTheSpiral) {
   }
 }
 
+// A half-edge the time budget leaves unchecked is not a pass: with a budget already spent when
+// the check starts (integral_seconds 0) every half-edge is left unchecked and the verdict is
+// undecided, not holds -- the claim is about every half-edge (at 10^6 triangles the budget
+// ended with 86 % of them unchecked, and the check said holds).
+TEST(Theorem722, HalfEdgesLeftUncheckedAtTheTimeBudgetMakeItUndecided) {
+  const TriMesh m = grid(3);
+  Options o;
+  o.constrained = true;
+  o.theorems = {"theorem-7.2.2"};
+  o.integral_seconds = 0;
+  const auto r = drlab::verify::verify_mesh(edges_as_pslg(m), m, o);
+  const auto& c = find(r, "theorem-7.2.2");
+  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  EXPECT_GT(c.details.at("unchecked_time_budget").get<int>(), 0) << c.details.dump(1);
+  EXPECT_EQ(c.details.at("failures").get<int>(), 0);
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_EQ(*c.verdict, drlab::verify::Verdict::Undecided) << c.summary;
+  EXPECT_FALSE(c.passed);
+  EXPECT_NE(c.summary.find("UNDECIDED"), std::string::npos) << c.summary;
+}
+
 // Two unit squares delta apart: minimum angle 45 degrees, but not maximal (two boundary loops),
 // and along the facing edges lfs_T = delta, so int_p^m 1/lfs_T = 1/(2 delta) = 32 far above
 // min{(18), (19)} at 45 degrees (3.71): the measurement breaks the bound, and the check, whose

@@ -90,11 +90,13 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
                   {"lfs_queries", queries}, {"alpha_slack_relative", kAlphaSlack}, {"bound_slack_relative", kBoundSlack}});
   if (!failed.empty()) details["failed"] = failed;
   r.details = details;
-  set_decided(r, fails, undecided);
+  // A half-edge left unchecked at the time budget is an integral not decided: with any such,
+  // and no failure, the verdict is undecided, never holds (holds claims every half-edge).
+  set_decided(r, fails, undecided + unchecked);
   char buf[240];
   std::snprintf(buf, sizeof buf,
                 "%s; worst int_p^m 1/lfs_T in [%.6g, %.6g] (bound %.6g at alpha = %.6g deg) over %zu half-edges%s",
-                fails > 0 ? "FAILS" : (undecided > 0 ? "UNDECIDED" : "holds"), worst.I.lo, worst.I.hi,
+                fails > 0 ? "FAILS" : (undecided + unchecked > 0 ? "UNDECIDED" : "holds"), worst.I.lo, worst.I.hi,
                 whirl_bound(alpha), constants::deg(alpha), items,
                 (std::string(undecided > 0 ? ", " + std::to_string(undecided) + " undecided" : "") +
                  (unchecked > 0 ? ", " + std::to_string(unchecked) + " left unchecked at the time budget" : ""))
