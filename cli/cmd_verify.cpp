@@ -2,7 +2,9 @@
 // which shares no geometric code with the engine. Exit 0 when every check holds, 1 when
 // one fails, 2 for unreadable or invalid input.
 #include <filesystem>
+#include <future>
 #include <iostream>
+#include <thread>
 
 #include "cli/commands.h"
 #include "cli/common.h"
@@ -128,7 +130,7 @@ void add_verify_command(CLI::App& app, Runner& run) {
                "(the reported ratios are then the tightest the gap gives; by default they are the bound at the "
                "moment of decision)");
   sub->add_option("--threads", args->options.threads,
-                  "Threads for the theorem checks (0: the hardware's); the report is the same for every value")
+                  "Threads for the basic and theorem checks (0: the hardware's); the report is the same for every value")
       ->capture_default_str()
       ->check(real_in(0, 64));  // the ranges of every --help are written [lo, hi]
   sub->add_option("--segment-ulps", args->options.segment_ulps,
@@ -170,6 +172,16 @@ void add_verify_command(CLI::App& app, Runner& run) {
     // An invalid input (crossing segments, duplicate points, ...) is a usage error, exit 2,
     // caught by the same exact validation every subcommand applies before it starts. The
     // verifier's own geometry stays independent: this check only decides whether to run it.
+    // The mesh is read on another thread while the input is read and validated (with --threads
+    // other than 1): the two largest serial parts of a verify run on a coastline, independent.
+    // Its errors surface where they did, after the input's and run.json's (mesh_reader below);
+    // when the input is refused first, the future's destructor waits for the read and drops it.
+    const unsigned threads =
+        args->options.threads == 0 ? std::thread::hardware_concurrency() : args->options.threads;
+    std::future<TriMesh> mesh_read;
+    if (threads >= 2) {
+      mesh_read = std::async(std::launch::async, [prefix = args->prefix] { return read_mesh(prefix); });
+    }
     SourceMap where;
     const Pslg input = load_pslg(args->input, Deadline{}, &where);
     if (!args->augmented.empty()) (void)load_pslg(args->augmented);  // the same validation, exit 2
@@ -319,13 +331,17 @@ void add_verify_command(CLI::App& app, Runner& run) {
     if (args->kappa > 0) args->options.kappa_deg = args->kappa;
     // An empty domain (hole seeds that remove every region, no region bounded by segments) is
     // refused as drlab mesh refuses it, by the same check at the input's lines (issue 26: the
-    // verifier's own "the input's domain is empty" named no line). After run.json's: a run that
-    // meshed another PSLG (--domain hull ignores hole seeds) is better told which one.
-    if (Diagnostics empty = engines::check_domain(input, where).problems; !empty.empty()) {
-      throw InputError(std::move(empty));
-    }
-    return verify::run_verify_command(args->input, args->prefix, args->options, args->out, std::cout, std::cerr,
-                                       args->augmented, args->events);
+    // verifier's own "the input's domain is empty" named no line). The verifier decides
+    // emptiness itself, exactly; the engines' check, which triangulates the input (a seventh of
+    // verifying a coastline), runs only to name the lines once the verifier has refused it.
+    const auto explain_refusal = [&]() -> std::string {
+      Diagnostics empty = engines::check_domain(input, where).problems;
+      return empty.empty() ? std::string() : empty.str();
+    };
+    return verify::run_verify_command(input, args->input, args->prefix, args->options, args->out, std::cout,
+                                       std::cerr, args->augmented, args->events, explain_refusal,
+                                       mesh_read.valid() ? std::function<TriMesh()>([&mesh_read] { return mesh_read.get(); })
+                                                         : std::function<TriMesh()>());
   };
 }
 

@@ -1,6 +1,7 @@
 #include "verify/verify.h"
 
 #include <chrono>
+#include <future>
 #include <memory>
 #include <cmath>
 #include <stdexcept>
@@ -83,7 +84,7 @@ void complete_unmet(CheckResult& c, const InputAssumptions& assumptions) {
 
 // =========================================================================================
 
-Report Verifier::run() {
+Report Verifier::run(std::future<InputDomain> domain) {
   if (!std::isfinite(opt_.segment_ulps) || opt_.segment_ulps < 0) {
     throw std::invalid_argument("segment_ulps must be a finite number >= 0");
   }
@@ -124,7 +125,8 @@ Report Verifier::run() {
   }
 
   // Wall-clock seconds per phase, reported in the setup (what a 10^6-triangle run
-  // spends where).
+  // spends where). Each phase is timed on the thread that runs it; with two threads or more
+  // the phases of one stage below overlap, so their sum exceeds the elapsed time.
   json timings = json::object();
   auto clock = start_;
   const auto lap = [&](const char* phase) {
@@ -132,8 +134,15 @@ Report Verifier::run() {
     timings[phase] = std::chrono::duration<double>(now - clock).count();
     clock = now;
   };
+  const auto timed = [](double& seconds, auto&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   lap("mesh_topology");
-  dom_ = build_input_domain(in_);
+  // verify_mesh started the input's domain on another thread while topo_ was built (the two
+  // largest parts of the preparation, and independent: one reads the input, one the mesh).
+  dom_ = domain.valid() ? domain.get() : build_input_domain(in_);
   lap("input_domain");
   // What the input does not define, the verifier does not judge (README "The contract"): a
   // hole seed on a segment or an input point removes an undefined side, and an empty domain
@@ -150,22 +159,54 @@ Report Verifier::run() {
     throw std::invalid_argument("the input's domain is empty (its area, computed from the input, is 0): there is "
                                 "nothing for a mesh to cover");
   }
-  compute_orientations();
-  index_vertices();
-  build_grid();
-  lap("preparation");
-  complex_local();
-  lap("complex_local");
-  CheckResult conf = conformality();
-  lap("conformality");
-  CheckResult del = delaunay();
-  lap("delaunay");
-  CheckResult ang = angles();
-  lap("angles");
-  CheckResult hol = holes();
-  lap("holes");
-  CheckResult cpx = complex_finish();
-  lap("complex_coverage");
+  // The basic checks in three stages, each of two independent halves: with two threads or
+  // more (Options::threads) the second half of a stage runs on another thread while this one
+  // runs the first. What each half writes only that half reads within the stage (verifier.h):
+  //   1. orientations and the area sum  |  the vertex index and the point grids
+  //   2. complex_local (orientations, grid, index)  |  conformality (index, domain), angles
+  //   3. delaunay (chains, orientations, grid)  |  holes, complex_finish (chains, complex parts)
+  // The report is the same for every thread count; only the timings differ.
+  const bool parallel = basic_threads_ >= 2;
+  const auto stage = [parallel](auto&& first, auto&& second) {
+    if (!parallel) {
+      first();
+      second();
+      return;
+    }
+    std::future<void> other = std::async(std::launch::async, second);
+    try {
+      first();
+    } catch (...) {
+      other.wait();  // the other half reads what this frame owns: never leave it running
+      throw;
+    }
+    other.get();
+  };
+  double t_orient = 0, t_index = 0, t_complex_local = 0, t_conformality = 0, t_delaunay = 0, t_angles = 0,
+         t_holes = 0, t_complex_finish = 0;
+  CheckResult conf, del, ang, hol, cpx;
+  stage([&] { timed(t_orient, [&] { compute_orientations(); }); },
+        [&] { timed(t_index, [&] { index_vertices(); build_grid(); }); });
+  stage([&] { timed(t_complex_local, [&] { complex_local(); }); },
+        [&] {
+          timed(t_conformality, [&] { conf = conformality(); });
+          timed(t_angles, [&] { ang = angles(); });
+        });
+  stage([&] { timed(t_delaunay, [&] { del = delaunay(); }); },
+        [&] {
+          timed(t_holes, [&] { hol = holes(); });
+          timed(t_complex_finish, [&] { cpx = complex_finish(); });
+        });
+  timings["preparation"] = t_orient + t_index;
+  timings["complex_local"] = t_complex_local;
+  timings["conformality"] = t_conformality;
+  timings["delaunay"] = t_delaunay;
+  timings["angles"] = t_angles;
+  timings["holes"] = t_holes;
+  timings["complex_coverage"] = t_complex_finish;
+  timings["basic_checks_elapsed"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+  clock = std::chrono::steady_clock::now();
 
   Report report;
   report.checks = {std::move(cpx), std::move(del), std::move(conf), std::move(ang), std::move(hol)};
@@ -280,8 +321,13 @@ Report Verifier::run() {
 }  // namespace basic
 
 Report verify_mesh(const Pslg& input, const TriMesh& mesh, const Options& options) {
-  basic::Verifier v(input, mesh, options);
-  return v.run();
+  // With two threads or more the input's exact domain (a function of the input alone) is built
+  // on another thread while the Verifier builds the mesh's topology.
+  const unsigned threads = options.threads == 0 ? std::thread::hardware_concurrency() : options.threads;
+  std::future<InputDomain> domain;
+  if (threads >= 2) domain = std::async(std::launch::async, [&input] { return build_input_domain(input); });
+  basic::Verifier v(input, mesh, options, threads);
+  return v.run(std::move(domain));
 }
 
 }  // namespace drlab::verify

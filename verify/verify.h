@@ -89,8 +89,9 @@ struct Options {
   // it reports (count / bound, integral / left side) is the bound at that moment; true refines
   // to integral_gap whatever the verdict, for the tightest ratio the gap gives.
   bool integral_to_gap = false;
-  // Threads for the theorem checks (verify/theorems/theorems.h run_theorem_checks; 0: the hardware's):
-  // the report is the same for every value, only the wall clock differs.
+  // Threads for the basic checks (two at most: verify/verify.cpp's stages) and the theorem checks
+  // (verify/theorems/theorems.h run_theorem_checks); 0: the hardware's. The report is the same
+  // for every value, only the wall clock differs.
   unsigned threads = 0;
   // Chapter IV (verify/theorems/augmentation.h): the augmented PSLG (P', S') of the input that the
   // mesh was made from (drlab verify --augmented AUG.poly; not owned, must outlive the call).

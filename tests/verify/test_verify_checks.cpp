@@ -198,6 +198,35 @@ TEST(verifyChecks, DeletedTriangleFailsAreaAndHoles) {
   EXPECT_TRUE(check(r, "conformality").passed);
 }
 
+// The basic checks run in three stages of two halves on two threads (verify/verify.cpp) and in
+// order on one: the report must be the same, here on a mesh where four checks fail at once
+// (a flipped edge, a deleted triangle, a reversed one, a Steiner point off its segment), so
+// that every half has defects and witnesses to get wrong.
+TEST(verifyChecks, OneThreadAndTwoGiveTheSameReportOnADefectiveMesh) {
+  Case c = ring_with_bar();
+  testing::flip_edge(c.mesh, vertex_at(c.mesh, 2, 0), vertex_at(c.mesh, 2, 1));
+  auto& tri = c.mesh.triangles[testing::triangle_containing(c.mesh, 5.75, 6.25)];
+  std::swap(tri.v[1], tri.v[2]);
+  c.mesh.triangles.erase(c.mesh.triangles.begin() +
+                         static_cast<std::ptrdiff_t>(testing::triangle_containing(c.mesh, 1.25, 1.75)));
+  c.mesh.points[vertex_at(c.mesh, 4, 0)].y += 0.25;  // a chain vertex of the bottom segment, off it
+  Options o;
+  o.min_angle_deg = 30;
+  o.threads = 1;
+  const Json one = verify_mesh(c.input, c.mesh, o).to_json();
+  o.threads = 2;
+  const Json two = verify_mesh(c.input, c.mesh, o).to_json();
+  ASSERT_EQ(one.at("checks").size(), 5u);
+  std::size_t failed = 0;
+  for (std::size_t i = 0; i < one.at("checks").size(); ++i) {
+    EXPECT_EQ(one.at("checks")[i].dump(), two.at("checks")[i].dump());
+    failed += !one.at("checks")[i].at("passed").get<bool>();
+  }
+  EXPECT_GE(failed, 4u) << one.dump(1);
+  EXPECT_EQ(one.at("setup").at("mesh"), two.at("setup").at("mesh"));
+  EXPECT_EQ(one.at("setup").at("input"), two.at("setup").at("input"));
+}
+
 TEST(verifyChecks, DuplicatedTriangleFailsComplex) {
   Case c = ring_with_bar();
   c.mesh.triangles.push_back(c.mesh.triangles[testing::triangle_containing(c.mesh, 6.75, 2.25)]);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <limits>
 #include <memory>
 #include <string>
@@ -90,10 +91,14 @@ struct Part {
 // Everything the checks share, built once.
 class Verifier {
  public:
-  Verifier(const Pslg& input, const TriMesh& mesh, const Options& options)
-      : in_(input), mesh_(mesh), opt_(options), start_(std::chrono::steady_clock::now()), topo_(mesh), P_(mesh.points) {}
+  // `threads`: how many the basic checks may use (Options::threads resolved; 1 runs them in
+  // order on this thread).
+  Verifier(const Pslg& input, const TriMesh& mesh, const Options& options, unsigned threads = 1)
+      : in_(input), mesh_(mesh), opt_(options), basic_threads_(threads), start_(std::chrono::steady_clock::now()),
+        topo_(mesh), P_(mesh.points) {}
 
-  Report run();
+  // `domain`, when valid, is build_input_domain(input) under way on another thread.
+  Report run(std::future<InputDomain> domain = {});
 
  private:
   // --- shared preparation ---------------------------------------------------------------
@@ -141,6 +146,7 @@ class Verifier {
   const Pslg& in_;
   const TriMesh& mesh_;
   const Options& opt_;
+  unsigned basic_threads_ = 1;
   std::chrono::steady_clock::time_point start_;  // before topo_: its construction is timed
   MeshTopology topo_;
   const std::vector<Point2>& P_;

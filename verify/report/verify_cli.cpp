@@ -59,13 +59,28 @@ void print_summary(const Report& report, std::ostream& out) {
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
                        const std::string& augmented_poly, const std::string& events_jsonl) {
-  Pslg input, augmented;
+  Pslg input;
+  try {
+    input = read_poly(input_poly);
+  } catch (const InputError& e) {
+    errors << e.what() << '\n';
+    return 2;
+  }
+  return run_verify_command(input, input_poly, mesh_prefix, options, out_json, log, errors, augmented_poly,
+                            events_jsonl);
+}
+
+int run_verify_command(const Pslg& input, const std::string& input_poly, const std::string& mesh_prefix,
+                       const Options& options, const std::string& out_json, std::ostream& log, std::ostream& errors,
+                       const std::string& augmented_poly, const std::string& events_jsonl,
+                       const std::function<std::string()>& explain_refusal,
+                       const std::function<TriMesh()>& mesh_reader) {
+  Pslg augmented;
   EventLog events;
   TriMesh mesh;
   Options opts = options;
   try {
-    input = read_poly(input_poly);
-    mesh = read_mesh(mesh_prefix);
+    mesh = mesh_reader ? mesh_reader() : read_mesh(mesh_prefix);
     if (!augmented_poly.empty()) {
       augmented = read_poly(augmented_poly);
       opts.augmented = &augmented;
@@ -89,7 +104,12 @@ int run_verify_command(const std::string& input_poly, const std::string& mesh_pr
   try {
     report = verify_mesh(input, mesh, opts);
   } catch (const std::invalid_argument& e) {
-    errors << "verify: " << e.what() << '\n';
+    const std::string explained = explain_refusal ? explain_refusal() : std::string();
+    if (!explained.empty()) {
+      errors << explained << '\n';
+    } else {
+      errors << "verify: " << e.what() << '\n';
+    }
     return 2;
   }
   std::vector<std::string> reproducers;

@@ -5,6 +5,7 @@
 // never sees half a report) and prints one line per check.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -22,6 +23,22 @@ namespace drlab::verify {
 int run_verify_command(const std::string& input_poly, const std::string& mesh_prefix, const Options& options,
                        const std::string& out_json, std::ostream& log, std::ostream& errors,
                        const std::string& augmented_poly = "", const std::string& events_jsonl = "");
+
+// The same with the input already read by the caller (`input_poly` still names it in messages):
+// drlab verify reads and validates it once, as every subcommand does, and does not read it
+// again. `explain_refusal`, when given, is asked when the verifier refuses the input (an empty
+// domain: verify_mesh's std::invalid_argument) and returns the caller's own message for it, with
+// the input file's lines (cli/cmd_verify.cpp: engines::check_domain's), or "" to keep the
+// verifier's. `mesh_reader`, when given, stands for read_mesh(mesh_prefix) (its InputError
+// is exit 2 as read_mesh's): drlab verify reads the mesh on another thread while it reads and
+// validates the input, and hands the result over here. `explain_refusal` is asked only then: drlab mesh's domain check builds a triangulation of the
+// input, a seventh of a verify run on a coastline, which the verifier's own exact domain
+// (verify/mesh/input_domain.h) makes redundant whenever the domain is not empty.
+int run_verify_command(const Pslg& input, const std::string& input_poly, const std::string& mesh_prefix,
+                       const Options& options, const std::string& out_json, std::ostream& log, std::ostream& errors,
+                       const std::string& augmented_poly = "", const std::string& events_jsonl = "",
+                       const std::function<std::string()>& explain_refusal = {},
+                       const std::function<TriMesh()>& mesh_reader = {});
 
 // `drlab verify --reproducer FILE [--out R.json]` (verify/report/reproducer.h): re-checks a
 // reproducer read by read_reproducer (a malformed one is the reader's InputError, exit 2) whose
