@@ -1,5 +1,10 @@
 // drlab: one executable, one subcommand per stage of the pipeline.
+#include <unistd.h>
+
 #include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <algorithm>
 #include <map>
@@ -59,9 +64,46 @@ void suggest_options(CLI::App& app, const std::string& message) {
   }
 }
 
+// drlab verify on transparent huge pages (issue 25, requirement 3). On a 50,000-vertex coastline
+// a quarter of the verifier's time was page faults: 13,400 first touches of its topology, index
+// and exact-arithmetic arrays in a 41 MB process (perf: the kernel's fault path, not our code).
+// glibc's malloc asks the kernel for 2 MB pages when its tunable glibc.malloc.hugetlb=1 is set
+// (glibc >= 2.35); with the kernel's THP mode "madvise" (this machine's) nothing else gets them.
+// A tunable is read only when a process starts, so verify re-executes itself once with it set:
+// 3,500 faults instead of 13,400, 0.28 s of CPU instead of 0.37 s, for 5 MB more resident memory
+// (docs/performance.md). Not drlab mesh, whose peak resident memory is measured against
+// Triangle's (36 MB against 33 MB with it), and not the sanitizer builds (their allocator is not
+// glibc's: the exec would only repeat their slow start). Left alone: an environment that sets
+// GLIBC_TUNABLES itself, DRLAB_NO_HUGE_PAGES=1, a kernel whose THP mode is not "madvise"
+// ("always" gives them already, "never" not at all), and an exec that fails (verify goes on).
+void verify_on_huge_pages(int argc, char** argv) {
+#if defined(__SANITIZE_ADDRESS__)
+  return;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return;
+#endif
+#endif
+  if (argc < 2 || std::strcmp(argv[1], "verify") != 0) return;
+  if (std::getenv("GLIBC_TUNABLES") != nullptr || std::getenv("DRLAB_NO_HUGE_PAGES") != nullptr) return;
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  if (!std::getline(thp, mode) || mode.find("[madvise]") == std::string::npos) return;
+  // The executable's own path, not /proc/self/exe itself: the process keeps its name ("drlab"
+  // in ps, perf and the kernel's messages, not "exe").
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0 || static_cast<std::size_t>(n) >= sizeof self - 1) return;
+  self[n] = '\0';
+  if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  ::execv(self, argv);
+  ::unsetenv("GLIBC_TUNABLES");  // the exec failed: go on as before
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  verify_on_huge_pages(argc, argv);
   drlab::cli::set_program_start();  // --time-limit counts from here (cli/common.h)
   // A write beyond RLIMIT_FSIZE then fails with EFBIG, which the atomic writer reports as
   // an unusable output (exit 2), instead of killing drlab with SIGXFSZ.
