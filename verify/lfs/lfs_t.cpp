@@ -137,6 +137,76 @@ bool LfsT::disjoint(const TFeature& f, const TFeature& g) const {
   return fa != ga && fa != gb && fb != ga && fb != gb;
 }
 
+std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double start_radius) const {
+  thread_local std::vector<Entry> candidates;
+  thread_local std::vector<std::pair<TFeature, outward::Interval>> enc;
+  thread_local std::vector<std::size_t> order;
+  const double zx = 0.5 * (z.x.lo + z.x.hi), zy = 0.5 * (z.y.lo + z.y.hi);
+  double r = start_radius;
+  if (!(r > 0)) {  // as query(): the second nearest vertex bounds lfs_T(z)
+    std::vector<VertexEntry> near;
+    const BPoint at(zx, zy);
+    tree_->vertices.query(bgi::nearest(at, 2), std::back_inserter(near));
+    for (const auto& e : near) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
+    r *= 1 + 0x1p-20;
+  }
+  const double scale = std::max({std::fabs(zx), std::fabs(zy), 1e-300});
+  r = std::max(r, scale * 0x1p-40);
+  // The least over disjoint pairs of max(v_f, v_g), v the lower or the upper ends, in O(k)
+  // (as LfsIndex::enclose_lfs): with f1 a feature of least v, every g disjoint from f1 gives
+  // max = v_g, so A = the least such v_g is attained; a pair below A has neither member
+  // disjoint from f1, so only the features touching f1 with v < A remain to pair up.
+  const auto least_max = [&](bool upper) -> std::optional<double> {
+    const auto v = [&](std::size_t i) { return upper ? enc[i].second.hi : enc[i].second.lo; };
+    if (enc.empty()) return std::nullopt;
+    std::size_t f1 = 0;
+    for (std::size_t i = 1; i < enc.size(); ++i) {
+      if (v(i) < v(f1)) f1 = i;
+    }
+    std::optional<double> a;
+    order.clear();
+    for (std::size_t i = 0; i < enc.size(); ++i) {
+      if (disjoint(enc[f1].first, enc[i].first)) {
+        if (!a || v(i) < *a) a = v(i);
+      } else {
+        order.push_back(i);
+      }
+    }
+    for (std::size_t i : order) {
+      if (a && !(v(i) < *a)) continue;
+      for (std::size_t k : order) {
+        if ((!a || v(k) < *a) && disjoint(enc[i].first, enc[k].first)) {
+          const double m = std::max(v(i), v(k));
+          if (!a || m < *a) a = m;
+        }
+      }
+    }
+    return a;
+  };
+  for (;;) {
+    const BBox window(BPoint(std::nextafter(z.x.lo - r, -HUGE_VAL), std::nextafter(z.y.lo - r, -HUGE_VAL)),
+                      BPoint(std::nextafter(z.x.hi + r, HUGE_VAL), std::nextafter(z.y.hi + r, HUGE_VAL)));
+    candidates.clear();
+    tree_->features.query(bgi::intersects(window), std::back_inserter(candidates));
+    enc.clear();
+    for (const Entry& e : candidates) {
+      const outward::Interval d = squared_distance_enclosure(z, e.second);
+      if (std::isnan(d.lo) || std::isnan(d.hi)) return std::nullopt;  // the caller's exact query decides
+      enc.emplace_back(e.second, d);
+    }
+    const std::optional<double> hi = least_max(true);
+    const bool all_inside = candidates.size() == feature_count();
+    // Every feature outside the window is farther than r from every point of the box: with
+    // hi <= r^2 (rounded down, so surely) no pair with such a feature is below the value.
+    if (all_inside || (hi && *hi <= outward::down(r * r))) {
+      if (!hi) return std::nullopt;
+      return outward::Interval{*least_max(false), *hi};
+    }
+    r *= 2;
+    if (!std::isfinite(r)) r = HUGE_VAL;
+  }
+}
+
 LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
   // The double box [zx_lo, zx_hi] x [zy_lo, zy_hi] contains z (one ulp either side of the
   // correctly rounded approximation); windows are that box grown by r, rounded outward.
@@ -290,6 +360,7 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
   exact::squared_distance(lfs.mesh().points[p], lfs.mesh().points[q], L2);
   double L_lo, L_hi;
   sqrt_bounds(L2, L_lo, L_hi);
+  const double L2_lo = outward::rational_down(L2), L2_hi = outward::rational_up(L2);
   std::vector<Knot> knots;
   const Rational one(1), half(1, 2);
   const auto knot = [&](const Rational& t, double hint) {
@@ -301,14 +372,46 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
       else if (t == half) ca = p, cb = q;
     }
     const LfsTValue* cached = ca != kNoIndex ? cache->find(ca, cb) : nullptr;
+    ++out.queries;
+    Knot k{t, 0, kInf};
+    // An interior knot (not shared with another integration): lfs_T(z)^2 enclosed in doubles
+    // over a box about z = p + t (q - p) (t dyadic, so a double), and mu = lfs_T(z) / L from it
+    // with outward rounding -- a tenth of the exact query's cost. Where the enclosure is wider
+    // than 1e-12 relative (z far from the origin against lfs_T, or features it cannot tell
+    // apart), the exact query below, as for the shared knots. Either way [mu_lo, mu_hi] holds mu.
+    // Skipped where it cannot be that narrow: the box about z is an ulp of |z| wide, so d^2
+    // about lfs_T(z) ~ hint is known to about ulp(|z|) / hint relative.
+    const auto narrow_enough = [&] {
+      const Point2& P = lfs.mesh().points[p];
+      const double scale = std::max({std::fabs(P.x), std::fabs(P.y), std::fabs(lfs.mesh().points[q].x),
+                                     std::fabs(lfs.mesh().points[q].y)});
+      return hint > 0 && scale * 0x1p-52 <= 1e-14 * hint;
+    };
+    if (cached == nullptr && ca == kNoIndex && narrow_enough()) {
+      const double td = exact::approx(t);
+      if (Rational(td) == t) {
+        const Point2& P = lfs.mesh().points[p];
+        const Point2& Q = lfs.mesh().points[q];
+        const outward::Interval T = outward::point(td);
+        const LfsT::ZBox box{outward::point(P.x) + T * (outward::point(Q.x) - outward::point(P.x)),
+                             outward::point(P.y) + T * (outward::point(Q.y) - outward::point(P.y))};
+        if (const auto e = lfs.enclose_squared(box, hint);
+            e && L2_lo > 0 && e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo) {
+          const outward::Interval mu2 = outward::divide_by_positive(*e, outward::Interval{L2_lo, L2_hi});
+          const outward::Interval mu = outward::sqrt(mu2);
+          k.mu_lo = mu.lo;
+          k.mu_hi = mu.hi;
+          knots.push_back(k);
+          return knots.size() - 1;
+        }
+      }
+    }
     LfsTValue computed;
     if (cached == nullptr) {
       computed = lfs.query(lfs.on_segment(p, q, t), hint);
       if (ca != kNoIndex) cache->put(ca, cb, computed);
     }
     const LfsTValue& v = cached != nullptr ? *cached : computed;
-    ++out.queries;
-    Knot k{t, 0, kInf};
     if (v.has_lfs) sqrt_bounds(Rational(v.lfs2 / L2), k.mu_lo, k.mu_hi);
     knots.push_back(k);
     return knots.size() - 1;

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -76,6 +77,12 @@ class LfsT {
     outward::Interval x, y;
   };
   [[nodiscard]] outward::Interval squared_distance_enclosure(const ZBox& z, const TFeature& f) const;
+  // An outward-rounded enclosure [lo, hi] of lfs_T(z)^2 valid for every z in the box, from the
+  // same candidate search as query() but no rational (null when T has no two disjoint
+  // features). lo is the least over disjoint pairs of the larger lower end, hi of the larger
+  // upper end: min and max are monotone, so the exact value lies between. For the integrals
+  // along edges, which need lfs_T at many interior points of a cell only within their widths.
+  [[nodiscard]] std::optional<outward::Interval> enclose_squared(const ZBox& z, double start_radius = 0) const;
   [[nodiscard]] bool disjoint(const TFeature& f, const TFeature& g) const;
   [[nodiscard]] const std::vector<std::pair<Index, Index>>& edges() const { return edges_; }
   [[nodiscard]] const std::vector<Index>& vertices() const { return vertices_; }
