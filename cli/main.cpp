@@ -1,4 +1,5 @@
 // drlab: one executable, one subcommand per stage of the pipeline.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -72,8 +73,8 @@ void suggest_options(CLI::App& app, const std::string& message) {
 // A tunable is read only when a process starts, so verify re-executes itself once with it set:
 // 3,500 faults instead of 13,400, 0.28 s of CPU instead of 0.37 s, for 5 MB more resident memory
 // (docs/performance.md). Not drlab mesh, whose peak resident memory is measured against
-// Triangle's (36 MB against 33 MB with it), and not the sanitizer builds (their allocator is not
-// glibc's: the exec would only repeat their slow start). Left alone: an environment that sets
+// Triangle's (36 MB against 33 MB with it), not a small mesh (below), and not the sanitizer
+// builds (their allocator is not glibc's: the exec would only repeat their slow start). Left alone: an environment that sets
 // GLIBC_TUNABLES itself, DRLAB_NO_HUGE_PAGES=1, a kernel whose THP mode is not "madvise"
 // ("always" gives them already, "never" not at all), and an exec that fails (verify goes on).
 void verify_on_huge_pages(int argc, char** argv) {
@@ -86,6 +87,15 @@ void verify_on_huge_pages(int argc, char** argv) {
 #endif
   if (argc < 2 || std::strcmp(argv[1], "verify") != 0) return;
   if (std::getenv("GLIBC_TUNABLES") != nullptr || std::getenv("DRLAB_NO_HUGE_PAGES") != nullptr) return;
+  // Only for a large mesh (an argument MESH whose MESH.ele exceeds 1 MB, about 30,000
+  // triangles): a small verify gains nothing from 2 MB pages and the exec costs it 5 ms, which
+  // the suites' thousands of small cases would pay.
+  bool large = false;
+  for (int i = 2; i < argc && !large; ++i) {
+    struct stat st {};
+    large = ::stat((std::string(argv[i]) + ".ele").c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > (1 << 20);
+  }
+  if (!large) return;
   std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string mode;
   if (!std::getline(thp, mode) || mode.find("[madvise]") == std::string::npos) return;

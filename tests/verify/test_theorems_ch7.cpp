@@ -121,6 +121,42 @@ TEST(LfsT, IndexedEqualsBruteForceOnRandomTriangulations) {
 // the exact one, for points on edges (the projection's end cases included), off them, and at
 // scales where squares leave the normal doubles; and the filtered query keeps the exact value
 // where distances tie (grid cell centres, equidistant from four vertices and four edges).
+// LfsT::enclose_squared (theorem-7.2.2's interior knots) contains the exact lfs_T(z)^2, on
+// the grid and the spiral at several scales and at dyadic points of every edge, and is narrow
+// where the coordinates are not far coarser than lfs_T (the integrations use it only then).
+TEST(LfsT, EnclosureContainsTheExactValue) {
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<int> k(1, 255);
+  std::size_t checked = 0, narrow = 0;
+  for (const double scale : {1.0, 0x1p-600, 0x1p480, 3.0}) {
+    for (TriMesh m : {grid(3), spiral(12)}) {
+      for (auto& p : m.points) p = {p.x * scale, p.y * scale};
+      const drlab::verify::LfsT lfs(m);
+      for (const auto& [a, b] : lfs.edges()) {
+        for (const Rational& t : {Rational(k(rng), 256), Rational(1, 8), Rational(3, 8)}) {
+          const auto z = lfs.on_segment(a, b, t);
+          const double td = drlab::verify::exact::approx(t);
+          namespace ow = drlab::verify::outward;
+          const auto& P = m.points[a];
+          const auto& Q = m.points[b];
+          const drlab::verify::LfsT::ZBox box{ow::point(P.x) + ow::point(td) * (ow::point(Q.x) - ow::point(P.x)),
+                                              ow::point(P.y) + ow::point(td) * (ow::point(Q.y) - ow::point(P.y))};
+          const auto e = lfs.enclose_squared(box);
+          const auto v = lfs.query(z);
+          ASSERT_EQ(e.has_value(), v.has_lfs);
+          if (!e) continue;
+          ASSERT_LE(Rational(e->lo), v.lfs2) << "scale " << scale;
+          ASSERT_GE(Rational(e->hi), v.lfs2) << "scale " << scale;
+          narrow += e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 300u);
+  EXPECT_GT(narrow, checked / 2);
+}
+
 TEST(LfsT, FilteredQueryEnclosuresContainTheExactDistances) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> k(0, 256);
