@@ -137,13 +137,11 @@ bool LfsT::disjoint(const TFeature& f, const TFeature& g) const {
   return fa != ga && fa != gb && fb != ga && fb != gb;
 }
 
-std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double start_radius) const {
-  thread_local std::vector<Entry> candidates;
-  thread_local std::vector<std::pair<TFeature, outward::Interval>> enc;
-  thread_local std::vector<std::size_t> order;
-  const double zx = 0.5 * (z.x.lo + z.x.hi), zy = 0.5 * (z.y.lo + z.y.hi);
+double LfsT::first_radius(double zx, double zy, double start_radius) const {
   double r = start_radius;
-  if (!(r > 0)) {  // as query(): the second nearest vertex bounds lfs_T(z)
+  if (!(r > 0)) {
+    // Two distinct vertices are disjoint features, so lfs_T(z) is at most the distance to the
+    // second nearest vertex: a first radius that usually needs no doubling.
     std::vector<VertexEntry> near;
     const BPoint at(zx, zy);
     tree_->vertices.query(bgi::nearest(at, 2), std::back_inserter(near));
@@ -151,7 +149,14 @@ std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double sta
     r *= 1 + 0x1p-20;
   }
   const double scale = std::max({std::fabs(zx), std::fabs(zy), 1e-300});
-  r = std::max(r, scale * 0x1p-40);
+  return std::max(r, scale * 0x1p-40);
+}
+
+std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double start_radius) const {
+  thread_local std::vector<Entry> candidates;
+  thread_local std::vector<std::pair<TFeature, outward::Interval>> enc;
+  thread_local std::vector<std::size_t> order;
+  double r = first_radius(0.5 * (z.x.lo + z.x.hi), 0.5 * (z.y.lo + z.y.hi), start_radius);
   // The least over disjoint pairs of max(v_f, v_g), v the lower or the upper ends, in O(k)
   // (as LfsIndex::enclose_lfs): with f1 a feature of least v, every g disjoint from f1 gives
   // max = v_g, so A = the least such v_g is attained; a pair below A has neither member
@@ -213,18 +218,7 @@ LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
   const double zx = exact::approx(z.x), zy = exact::approx(z.y);
   const double zx_lo = std::nextafter(zx, -HUGE_VAL), zx_hi = std::nextafter(zx, HUGE_VAL);
   const double zy_lo = std::nextafter(zy, -HUGE_VAL), zy_hi = std::nextafter(zy, HUGE_VAL);
-  double r = start_radius;
-  if (!(r > 0)) {
-    // Two distinct vertices are disjoint features, so lfs_T(z) is at most the distance to the
-    // second nearest vertex: a first radius that usually needs no doubling.
-    std::vector<VertexEntry> near;
-    const BPoint at(zx, zy);
-    tree_->vertices.query(bgi::nearest(at, 2), std::back_inserter(near));
-    for (const auto& e : near) r = std::max(r, std::sqrt(bg::comparable_distance(at, e.first)));
-    r *= 1 + 0x1p-20;
-  }
-  const double scale = std::max({std::fabs(zx), std::fabs(zy), 1e-300});
-  r = std::max(r, scale * 0x1p-40);
+  double r = first_radius(zx, zy, start_radius);
   std::vector<Entry> candidates;
   std::vector<std::pair<TFeature, Rational>> visited;
   std::vector<std::pair<TFeature, outward::Interval>> enclosures;

@@ -90,6 +90,9 @@ class LfsT {
   [[nodiscard]] const TriMesh& mesh() const { return mesh_; }
 
  private:
+  // The first search radius about (zx, zy): start_radius when positive, else from the two
+  // nearest vertices; never below 2^-40 of the coordinates' size.
+  [[nodiscard]] double first_radius(double zx, double zy, double start_radius) const;
   struct Tree;
   const TriMesh& mesh_;
   std::vector<Index> vertices_;                     // used vertices, increasing
