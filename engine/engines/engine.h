@@ -39,6 +39,10 @@ struct EngineOptions {
   // the default yet, docs/engines.md) | lifo | worst-first. The thesis leaves the order free (§2.3).
   std::string order = "fifo";
   bool split_one_encroached = false;  // split only one segment a rejected circumcenter encroaches
+  // The bad-triangle queue drops its stale entries, when it would grow, from this many on
+  // (refine/refiner.h Refiner::live; RefineOptions::queue_compaction_from). No output depends
+  // on it: tests run with 0 (at every chance) and SIZE_MAX (never) and compare.
+  std::size_t queue_compaction_from = 4096;
   // miller (§6.2): where (CONFORMALITY') splits. "shells" (the default): §6.1's off-center
   // shell splits, which integrate the augmenting that §6.2.1's Assumption 5.4.1 asks for;
   // "midpoint": at midpoints, as the operation is stated, for inputs that already conform to

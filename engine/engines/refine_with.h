@@ -273,6 +273,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   }
   ro.order = parse_order(o.order);
   ro.split_all_encroached = !o.split_one_encroached;
+  ro.queue_compaction_from = o.queue_compaction_from;
   if (o.progress != nullptr) {
     ro.progress_interval_s = o.progress_interval_s;
     ro.progress = [&o](const refine::RefineProgress& p) {

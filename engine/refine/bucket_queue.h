@@ -16,6 +16,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 namespace drlab::refine {
@@ -73,6 +74,52 @@ class BucketQueue {
 
   [[nodiscard]] bool empty() const { return size_ == 0; }
   void reserve(std::size_t n) { pool_.reserve(n); }
+
+  // Drops every entry keep() rejects; the others keep their order (each bucket stays first
+  // in, first out), so pop() returns the kept entries exactly as it would have. Returns how
+  // many were dropped; their slots go to the free list.
+  template <class Keep>
+  std::size_t compact(Keep keep) {
+    std::size_t dropped = 0;
+    for (int w = 0; w < static_cast<int>(std::size(bits_)); ++w) {
+      for (std::uint64_t word = bits_[w]; word != 0; word &= word - 1) {
+        const int b = (w << 6) + std::countr_zero(word);
+        std::uint32_t last = kNone;
+        for (std::uint32_t slot = head_[b]; slot != kNone;) {
+          const std::uint32_t next = pool_[slot].next;
+          if (keep(pool_[slot].entry)) {
+            last = slot;
+          } else {
+            if (last == kNone) {
+              head_[b] = next;
+            } else {
+              pool_[last].next = next;
+            }
+            pool_[slot].next = free_;
+            free_ = slot;
+            ++dropped;
+          }
+          slot = next;
+        }
+        tail_[b] = last;
+        if (last == kNone) bits_[w] &= ~(std::uint64_t{1} << (b & 63));
+      }
+    }
+    size_ -= dropped;
+    return dropped;
+  }
+  // Called before a push: when the pool is full, first drops what keep() rejects, and grows
+  // it by half (not std::vector's doubling) only when that freed less than a quarter. A
+  // queue whose entries go stale while they wait (a refinement's bad triangles, rewritten
+  // by later insertions) then holds about its live entries instead of every entry ever
+  // pushed and not yet popped; each compaction is paid for by the quarter of the pool's
+  // pushes (or the half of its growth) before the next.
+  template <class Keep>
+  void make_room(Keep keep) {
+    if (free_ != kNone || pool_.size() < pool_.capacity()) return;
+    const std::size_t n = pool_.size();
+    if (compact(keep) < n / 4) pool_.reserve(n + n / 2 + 64);
+  }
   // Empties the queue and frees its pool.
   void release() {
     std::vector<Node>().swap(pool_);

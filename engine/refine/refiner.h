@@ -54,7 +54,6 @@
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,6 +99,9 @@ struct RefineOptions {
   // (QUALITY): when a circumcenter encroaches several current segments, split all of them
   // (Ruppert) or only the first found.
   bool split_all_encroached = true;
+  // The queue of bad triangles drops entries that went stale (Refiner::live) when it would
+  // otherwise grow, once it holds this many; SIZE_MAX: never. No step depends on it.
+  std::size_t queue_compaction_from = 4096;
   // Units in the last place below which a new point is "closer to an existing point than
   // the coordinates can resolve".
   double precision_floor_ulps = 8;
@@ -143,7 +145,8 @@ class Refiner {
         steiner_(steiner),
         encroach_(encroach),
         obs_(observer),
-        opt_(options) {}
+        opt_(options),
+        fifo_compact_at_(options.queue_compaction_from) {}
 
   // Runs (CONFORMALITY) before (QUALITY) until neither applies or a budget ends the run.
   // `last_step` is the step of the last event before refinement (the input points').
@@ -199,7 +202,7 @@ class Refiner {
   void release_work() {
     std::deque<PendingSplit>().swap(encroached_);
     std::deque<BadEntry>().swap(bad_fifo_);
-    std::priority_queue<HeapEntry>().swap(bad_heap_);
+    std::vector<HeapEntry>().swap(bad_heap_);
     bad_buckets_.release();
     for (auto* v : {&touched_copy_, &fan_, &stack_, &visited_, &near_visit_}) std::vector<mesh::TriId>().swap(*v);
     std::vector<std::uint32_t>().swap(found_);
@@ -237,7 +240,7 @@ class Refiner {
     BadEntry e;
     double key;          // smallest angle
     std::uint64_t order; // insertion order, for deterministic ties
-    bool operator<(const HeapEntry& o) const {  // priority_queue: largest first
+    bool operator<(const HeapEntry& o) const {  // std::push_heap: largest first
       if (key != o.key) return key > o.key;
       return order > o.order;
     }
@@ -296,22 +299,52 @@ class Refiner {
     if (!quality_.assess(st_, view).bad) return;
     if (t >= slot_version_.size()) slot_version_.resize(std::max<std::size_t>(t + 1, tri_.tri_slots()), 0);
     const BadEntry e{t, slot_version_[t]};
+    const auto is_live = [this](const BadEntry& x) { return live(x); };
     if (opt_.order == BadOrder::WorstFirst) {
-      bad_heap_.push({e, view.min_angle(), bad_counter_++});  // only this order needs the angle itself
+      if (bad_heap_.size() == bad_heap_.capacity() && bad_heap_.size() >= opt_.queue_compaction_from) {
+        // Which entries are popped, and in which order, does not depend on the heap's layout:
+        // (key, order) is a strict total order. As BucketQueue::make_room: grown by half
+        // when the compaction freed less than a quarter, so that it is amortised.
+        const std::size_t n = bad_heap_.size();
+        std::erase_if(bad_heap_, [this](const HeapEntry& x) { return !live(x.e); });
+        std::make_heap(bad_heap_.begin(), bad_heap_.end());
+        if (bad_heap_.size() > n - n / 4) bad_heap_.reserve(n + n / 2);
+      }
+      bad_heap_.push_back({e, view.min_angle(), bad_counter_++});  // only this order needs the angle itself
+      std::push_heap(bad_heap_.begin(), bad_heap_.end());
     } else if (opt_.order == BadOrder::ShortestEdge) {
+      if (bad_buckets_.size() >= opt_.queue_compaction_from) bad_buckets_.make_room(is_live);
       bad_buckets_.push(e, std::min({kernel::squared_distance(p[0], p[1]), kernel::squared_distance(p[1], p[2]),
                                      kernel::squared_distance(p[2], p[0])}));
     } else {
+      if (bad_fifo_.size() >= fifo_compact_at_) {
+        std::erase_if(bad_fifo_, [this](const BadEntry& x) { return !live(x); });  // keeps the order
+        fifo_compact_at_ = std::max(2 * bad_fifo_.size(), opt_.queue_compaction_from);
+      }
       bad_fifo_.push_back(e);
     }
+  }
+
+  // Whether pop_bad would attack a queued entry's triangle: the slot has not been rewritten
+  // since the entry was queued (its version is the slot's) and is in the domain. An entry that
+  // is not live never becomes live again (a rewritten slot's version only grows, up to the
+  // 16-bit wrap described at BadEntry), so the queues drop such entries when they would
+  // otherwise grow (consider_triangle) rather than keep them until they are popped: on the
+  // 50,000-vertex coastline most of the entries ever queued were stale by the time they were
+  // popped (the bucket queue's pool was 4.7 MB, the largest part of the run's peak after the
+  // triangles; docs/performance.md). Dropping an entry that pop_bad would skip changes no
+  // step of the run.
+  [[nodiscard]] bool live(const BadEntry& e) const {
+    return slot_version_[e.tri] == e.version && !tri_.tri(e.tri).outside;
   }
 
   bool pop_bad(BadEntry& e) {
     if (opt_.order == BadOrder::ShortestEdge) {
       e = bad_buckets_.pop();
     } else if (opt_.order == BadOrder::WorstFirst) {
-      e = bad_heap_.top().e;
-      bad_heap_.pop();
+      std::pop_heap(bad_heap_.begin(), bad_heap_.end());
+      e = bad_heap_.back().e;
+      bad_heap_.pop_back();
     } else if (opt_.order == BadOrder::Lifo) {
       e = bad_fifo_.back();
       bad_fifo_.pop_back();
@@ -319,7 +352,7 @@ class Refiner {
       e = bad_fifo_.front();
       bad_fifo_.pop_front();
     }
-    return slot_version_[e.tri] == e.version && !tri_.tri(e.tri).outside;
+    return live(e);
   }
 
   // After an insertion: re-examine what changed. A constrained edge of a touched triangle
@@ -635,7 +668,10 @@ class Refiner {
   std::chrono::steady_clock::time_point t0_;
   std::deque<PendingSplit> encroached_;
   std::deque<BadEntry> bad_fifo_;
-  std::priority_queue<HeapEntry> bad_heap_;
+  // The fifo/lifo queue's next compaction (consider_triangle): at twice the size the last one
+  // left, and not below RefineOptions::queue_compaction_from.
+  std::size_t fifo_compact_at_ = 0;
+  std::vector<HeapEntry> bad_heap_;  // worst-first: a binary heap (std::push_heap, HeapEntry::operator<)
   BucketQueue<BadEntry> bad_buckets_;  // --order shortest-edge (bucket_queue.h)
   std::uint64_t bad_counter_ = 0;
   std::vector<std::uint16_t> slot_version_;  // per triangle slot: bumped when the slot is rewritten

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "engine/core/io.h"
@@ -142,6 +143,32 @@ TEST(Refinement, ReplayOfTheEventLogEqualsTheEngineOutputAndRerunsAreIdentical) 
     EXPECT_EQ(mesh_text(run_engine(in, quiet).mesh), mesh_text(run.mesh)) << e;
   }
   fs::remove_all(dir);
+}
+
+// The bad-triangle queues drop stale entries when they would grow (Refiner::live): the runs
+// must be step for step those of queues that keep every entry until it is popped. Compaction
+// at every chance (0) against never (SIZE_MAX), for every order and engine: a compaction that
+// dropped a live entry, or reordered the kept ones, changes the mesh or the step count.
+TEST(Refinement, CompactingTheBadTriangleQueueChangesNoStep) {
+  const Pslg in = drlab::read_poly(std::string(DRLAB_SOURCE_DIR) + "/examples/square-with-hole.poly");
+  for (const std::string& e : delaunay_refinement_engines()) {
+    for (const char* order : {"fifo", "lifo", "worst-first", "shortest-edge"}) {
+      EngineOptions o;
+      o.engine = drlab::engines::engine_id(e);
+      o.order = order;
+      o.min_angle_deg = 25;
+      o.max_area = 0.002;
+      o.queue_compaction_from = 0;
+      const auto compacted = run_engine(in, o);
+      o.queue_compaction_from = std::numeric_limits<std::size_t>::max();
+      const auto kept = run_engine(in, o);
+      EXPECT_EQ(compacted.status, kept.status) << e << " " << order;
+      EXPECT_GT(kept.mesh.triangles.size(), 500u) << e << " " << order;
+      EXPECT_EQ(mesh_text(compacted.mesh), mesh_text(kept.mesh)) << e << " " << order;
+      EXPECT_EQ(compacted.report.at("steps"), kept.report.at("steps")) << e << " " << order;
+      EXPECT_EQ(compacted.report.at("rejected_circumcenters"), kept.report.at("rejected_circumcenters")) << e << " " << order;
+    }
+  }
 }
 
 TEST(Refinement, PingPongAndSpiralEndCleanlyWithTheShrinkingCycleInTheDiagnostics) {
