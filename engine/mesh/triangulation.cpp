@@ -246,9 +246,9 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   const std::vector<Tri> saved_tris = tris_;
   const std::vector<TriId> saved_vtri = vtri_;
   const bool was_constrained = tris_[t].is_constrained(i);
-  const auto marker_it = constraint_marker_.find(edge_key(a, b));
-  const int marker = marker_it == constraint_marker_.end() ? 0 : marker_it->second;
-  const bool had_marker = marker_it != constraint_marker_.end();
+  const int* marker_it = constraint_marker_.find(a, b);
+  const int marker = marker_it == nullptr ? 0 : *marker_it;
+  const bool had_marker = marker_it != nullptr;
   const Index v = add_vertex(p);
   insert_on_edge(t, i, v);
   flip_stack_.clear();
@@ -257,9 +257,9 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
     vtri_ = saved_vtri;
     points_.pop_back();
     if (was_constrained) {
-      constraint_marker_.erase(edge_key(a, v));
-      constraint_marker_.erase(edge_key(v, b));
-      if (had_marker) constraint_marker_[edge_key(a, b)] = marker;
+      constraint_marker_.erase(a, v);
+      constraint_marker_.erase(v, b);
+      if (had_marker) constraint_marker_.set(a, b, marker);
     }
     touched_.clear();
     return {};
@@ -450,11 +450,11 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
   link_vertices(u);
   link_vertices(u2);
   if (split_constrained) {
-    const auto it = constraint_marker_.find(edge_key(a, b));
-    const int marker = it == constraint_marker_.end() ? 0 : it->second;
-    if (it != constraint_marker_.end()) constraint_marker_.erase(it);
-    constraint_marker_[edge_key(a, p)] = marker;
-    constraint_marker_[edge_key(p, b)] = marker;
+    const int* it = constraint_marker_.find(a, b);
+    const int marker = it == nullptr ? 0 : *it;
+    if (it != nullptr) constraint_marker_.erase(a, b);
+    constraint_marker_.set(a, p, marker);
+    constraint_marker_.set(p, b, marker);
   }
   flip_stack_.push_back({t, 2});
   flip_stack_.push_back({t2, 1});
@@ -663,7 +663,7 @@ bool Triangulation::triangles_beside(Index a, Index b, TriId& left, TriId& right
 }
 
 bool Triangulation::is_constrained_edge(Index a, Index b) const {
-  return constraint_marker_.count(edge_key(a, b)) != 0;
+  return constraint_marker_.contains(a, b);
 }
 
 std::size_t Triangulation::finite_triangle_count() const {
@@ -691,7 +691,7 @@ void Triangulation::insert_constraint_impl(Index a, Index b, int marker, int dep
   int i = -1;
   if (find_edge(a, b, t, i)) {
     set_constrained(t, i, true);
-    constraint_marker_[edge_key(a, b)] = marker;
+    constraint_marker_.set(a, b, marker);
     return;
   }
   const Point2& pa = points_[a];
@@ -792,7 +792,7 @@ void Triangulation::insert_constraint_impl(Index a, Index b, int marker, int dep
   }
   if (!find_edge(a, b, t, i)) throw std::logic_error("insert_constraint: edge not recovered");
   set_constrained(t, i, true);
-  constraint_marker_[edge_key(a, b)] = marker;
+  constraint_marker_.set(a, b, marker);
   // Every edge of a triangle rewritten by the recovery may have lost the Delaunay
   // property (the new edges and the rim of the region of crossed triangles alike).
   for (TriId r : touched_) {
@@ -868,11 +868,13 @@ TriMesh Triangulation::to_mesh(bool whole_hull) const {
     out.v[2] = t.v[2];
     m.triangles.push_back(out);
   }
-  std::vector<std::pair<std::uint64_t, int>> edges(constraint_marker_.begin(), constraint_marker_.end());
-  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  edges.reserve(constraint_marker_.size());
+  constraint_marker_.for_each([&](Index a, Index b, int marker) { edges.emplace_back(EdgeMap<int>::key(a, b), marker); });
+  std::sort(edges.begin(), edges.end());  // the map's order is its history's: sorted by edge
   m.has_segment_markers = true;
   for (const auto& [key, marker] : edges) {
-    const auto a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xFFFFFFFFU);
+    const Index a = EdgeMap<int>::key_from(key), b = EdgeMap<int>::key_to(key);
     if (!whole_hull) {
       // A subsegment with the domain on neither side (inside a hole, between two removed
       // regions) bounds nothing that is written: it is not an output segment (README
@@ -937,17 +939,15 @@ std::vector<std::string> Triangulation::check_consistency() const {
       fail("vertex " + std::to_string(v) + ": its triangle does not contain it");
     }
   }
-  for (const auto& [key, marker] : constraint_marker_) {
-    (void)marker;
+  constraint_marker_.for_each([&](Index a, Index b, int) {
     TriId t = kNoTri;
     int i = -1;
-    const auto a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xFFFFFFFFU);
     if (!find_edge(a, b, t, i) && !find_edge(b, a, t, i)) {
       fail("constraint " + std::to_string(a) + "-" + std::to_string(b) + " is not an edge");
     } else if (!tris_[t].is_constrained(i)) {
       fail("constraint " + std::to_string(a) + "-" + std::to_string(b) + " is not flagged");
     }
-  }
+  });
   return problems;
 }
 

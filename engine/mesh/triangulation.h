@@ -28,10 +28,10 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "engine/mesh/edge_map.h"
 
 namespace drlab::mesh {
 
@@ -174,10 +174,6 @@ class Triangulation {
   void legalize_edges(std::vector<std::pair<Index, Index>>& edges);
   void link_vertices(TriId t);
   [[nodiscard]] int neighbor_index_raw(TriId x, Index from, Index to) const;
-  [[nodiscard]] static std::uint64_t edge_key(Index a, Index b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | b;
-  }
   void insert_constraint_impl(Index a, Index b, int marker, int depth);
   void set_constrained(TriId t, int i, bool on);
   void debug_check(const char* where) const;
@@ -188,7 +184,7 @@ class Triangulation {
   std::vector<Index> pending_;       // collinear prefix waiting for a first triangle
   std::vector<std::pair<TriId, int>> flip_stack_;
   std::vector<TriId> touched_;
-  std::unordered_map<std::uint64_t, int> constraint_marker_;  // constrained edges -> marker
+  EdgeMap<int> constraint_marker_;   // constrained edges -> marker (flat: edge_map.h)
   TriId last_ = kNoTri;              // hint: a triangle near the last insertion
   mutable std::uint64_t walk_rng_ = 0x9E3779B97F4A7C15ULL;  // deterministic stochastic walk
 };

@@ -10,13 +10,13 @@
 #include <cmath>
 #include <cstdint>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
 #include "engine/kernel/constructions.h"
+#include "engine/mesh/edge_map.h"
 
 namespace drlab::state {
 
@@ -100,7 +100,7 @@ struct RefineState {
   std::vector<Subsegment> subsegments;
   std::vector<InputSegment> input_segments;
   std::vector<ImaginarySegment> imaginary_segments;
-  std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
+  mesh::EdgeMap<std::uint32_t> subsegment_of_edge;  // the current segments by edge (flat: mesh/edge_map.h)
   // The exact parameters of the subsegments' ends (Subsegment::t0, t1): 0 and 1 first.
   std::vector<kernel::SegmentParam> params{kernel::SegmentParam(0), kernel::SegmentParam(1)};
   // The triangulation's vertex coordinates (set by the engine before refining).
@@ -119,13 +119,9 @@ struct RefineState {
     return std::hypot(a.x - b.x, a.y - b.y);
   }
 
-  static std::uint64_t edge_key(Index a, Index b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | b;
-  }
   [[nodiscard]] int subsegment(Index a, Index b) const {
-    const auto it = subsegment_of_edge.find(edge_key(a, b));
-    return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
+    const std::uint32_t* it = subsegment_of_edge.find(a, b);
+    return it == nullptr ? -1 : static_cast<int>(*it);
   }
   // Makes every input segment a current segment and an imaginary input segment (§2.3: "the
   // set of current segments, initialized as the input"; §6.1: the imaginary input likewise).
@@ -133,6 +129,9 @@ struct RefineState {
     subsegments.clear();
     subsegment_of_edge.clear();
     imaginary_segments.clear();
+    subsegments.reserve(input_segments.size());
+    subsegment_of_edge.reserve(input_segments.size());
+    imaginary_segments.reserve(input_segments.size());
     for (std::size_t i = 0; i < input_segments.size(); ++i) {
       const InputSegment& in = input_segments[i];
       imaginary_segments.push_back({in.a, in.b, static_cast<int>(i)});
@@ -144,7 +143,7 @@ struct RefineState {
                                int imaginary_segment, std::uint32_t t0 = kParamZero, std::uint32_t t1 = kParamOne) {
     const auto id = static_cast<std::uint32_t>(subsegments.size());
     subsegments.push_back({a, b, input_segment, stage, imaginary, true, t0, t1, imaginary_segment});
-    subsegment_of_edge[edge_key(a, b)] = id;
+    subsegment_of_edge.set(a, b, id);
     return id;
   }
   // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
@@ -159,7 +158,7 @@ struct RefineState {
     const auto tm = static_cast<std::uint32_t>(params.size());
     params.push_back(std::move(t));
     subsegments[s].alive = false;
-    subsegment_of_edge.erase(edge_key(old.a, old.b));
+    subsegment_of_edge.erase(old.a, old.b);
     int left_imaginary = old.imaginary_segment, right_imaginary = old.imaginary_segment;
     if (children_imaginary && old.imaginary && old.imaginary_segment >= 0) {
       left_imaginary = static_cast<int>(imaginary_segments.size());
@@ -177,7 +176,7 @@ struct RefineState {
   // over (what is reported afterwards reads the vertices and the input segments only).
   void release_current_segments() {
     std::vector<Subsegment>().swap(subsegments);
-    std::unordered_map<std::uint64_t, std::uint32_t>().swap(subsegment_of_edge);
+    subsegment_of_edge.clear();
     std::vector<ImaginarySegment>().swap(imaginary_segments);
     std::vector<kernel::SegmentParam>().swap(params);
   }
