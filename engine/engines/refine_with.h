@@ -80,7 +80,7 @@ std::optional<refine::Stop> augment(RefinementSetup& s, const std::vector<Augmen
       }
       ++step;
       ++added;
-      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i), step);
+      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i));
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, static_cast<int>(i), prev,
                               in.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b)),
                               refine::SplitCause::Augment);
@@ -187,7 +187,7 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
       }
       ++step;
       ++placed;
-      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step, piece.imaginary_segment);
+      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, piece.imaginary_segment);
       cur = s.state.split_subsegment(cur, r.vertex, 2, false, t).second;
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
                               piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),

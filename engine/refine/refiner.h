@@ -499,7 +499,7 @@ class Refiner {
     }
     ++step_;
     const Index m = r.vertex;
-    st_.set_vertex(m, choice.kind, sub.input_segment, step_, sub.imaginary_segment);
+    st_.set_vertex(m, choice.kind, sub.input_segment, sub.imaginary_segment);
     st_.split_subsegment(s, m, choice.child_stage, choice.children_imaginary, choice.t);
     const auto [nearest, nd] = nearest_neighbour(m);
     const double piece = std::min(kernel::distance(a, choice.p), kernel::distance(choice.p, b));
@@ -582,7 +582,7 @@ class Refiner {
     }
     ++step_;
     if (hidden) ++hidden_committed_;
-    st_.set_vertex(r.vertex, Steiner::kKind, -1, step_);
+    st_.set_vertex(r.vertex, Steiner::kKind, -1);
     // Delaunay before (no segment was encroached: quality_step runs only then) and after (c
     // encroaches nothing), when the policy says so: the fan holds the nearest neighbour.
     bool delaunay = false;

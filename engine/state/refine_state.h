@@ -41,10 +41,12 @@ inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
 };
 constexpr std::string_view to_string(VertexKind k) { return name_of(kVertexKindNames, k); }
 
+// 12 bytes: one per vertex of the run, so the second largest per-vertex record after the
+// triangles' (the event step that committed a vertex, 8 bytes more, was kept here once and
+// read by nothing; the event log has it).
 struct VertexInfo {
   VertexKind kind = VertexKind::Input;
   int input_segment = -1;  // the input segment a segment vertex lies on
-  std::uint64_t step = 0;  // the event step that committed it
   // §6.1: the imaginary input segment a point on a segment lies on (when it was committed).
   int imaginary_segment = -1;
 };
@@ -181,9 +183,9 @@ struct RefineState {
     std::vector<kernel::SegmentParam>().swap(params);
   }
   // Records what vertex v is (growing the table when v is new).
-  void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step, int imaginary_segment = -1) {
+  void set_vertex(Index v, VertexKind kind, int input_segment, int imaginary_segment = -1) {
     if (vertices.size() <= v) vertices.resize(static_cast<std::size_t>(v) + 1);
-    vertices[v] = {kind, input_segment, step, imaginary_segment};
+    vertices[v] = {kind, input_segment, imaginary_segment};
   }
   // An endpoint of the (possibly augmented, Chapter IV) input the loop refines.
   [[nodiscard]] bool is_input_vertex(Index v) const {

@@ -33,7 +33,7 @@ struct TwoSegments {
     const Index v = static_cast<Index>(points.size());
     points.push_back(p);
     const auto& sub = st.subsegments[s];
-    st.set_vertex(v, k, sub.input_segment, v, sub.imaginary_segment);
+    st.set_vertex(v, k, sub.input_segment, sub.imaginary_segment);
     st.split_subsegment(s, v, 1, k == VertexKind::SegmentOffCenter && sub.imaginary, drlab::kernel::SegmentParam(0.5));
     return v;
   }
