@@ -296,11 +296,13 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   }
   const double t_refine = seconds_since(t1);
   run.status = status.status;
-  // What only the loop needed goes before the output is built beside the triangulation: the
-  // run's peak memory is here (the 50,000-vertex coastline: 3.4 MB of 29).
+  // What only the loop needed goes before the output is built beside the triangulation, and
+  // the output takes the triangulation's points rather than a copy (the triangulation is not
+  // used after this): the run's peak memory is near here.
   refiner.release_work();
   s.state.release_current_segments();
-  run.mesh = s.tri.to_mesh(o.whole_hull);
+  run.mesh = s.tri.release_to_mesh(o.whole_hull);
+  s.state.points = nullptr;
   run.mesh.has_segment_markers = true;
   run.mesh.first_index = input.first_index;
   // Counts by kind and the angle range over the domain's triangles.

@@ -859,9 +859,25 @@ void Triangulation::mark_domain(const std::vector<Point2>& holes, bool keep_hull
 TriMesh Triangulation::to_mesh(bool whole_hull) const {
   TriMesh m;
   m.points = points_;
+  mesh_cells(m, whole_hull);
+  return m;
+}
+
+TriMesh Triangulation::release_to_mesh(bool whole_hull) {
+  TriMesh m;
+  mesh_cells(m, whole_hull);
+  m.points = std::move(points_);
+  *this = Triangulation();
+  return m;
+}
+
+void Triangulation::mesh_cells(TriMesh& m, bool whole_hull) const {
   m.first_index = 1;
+  const auto written = [whole_hull](const Tri& t) { return !t.is_ghost() && (whole_hull || !t.outside); };
+  // Sized exactly: grown by doubling, the array would pass through twice its size.
+  m.triangles.reserve(static_cast<std::size_t>(std::count_if(tris_.begin(), tris_.end(), written)));
   for (const Tri& t : tris_) {
-    if (t.is_ghost() || (!whole_hull && t.outside)) continue;
+    if (!written(t)) continue;
     TriMesh::Triangle out;
     out.v[0] = t.v[0];
     out.v[1] = t.v[1];
@@ -873,6 +889,7 @@ TriMesh Triangulation::to_mesh(bool whole_hull) const {
   constraint_marker_.for_each([&](Index a, Index b, int marker) { edges.emplace_back(EdgeMap<int>::key(a, b), marker); });
   std::sort(edges.begin(), edges.end());  // the map's order is its history's: sorted by edge
   m.has_segment_markers = true;
+  m.segments.reserve(edges.size());
   for (const auto& [key, marker] : edges) {
     const Index a = EdgeMap<int>::key_from(key), b = EdgeMap<int>::key_to(key);
     if (!whole_hull) {
@@ -887,7 +904,6 @@ TriMesh Triangulation::to_mesh(bool whole_hull) const {
     }
     m.segments.push_back({a, b, marker});
   }
-  return m;
 }
 
 std::vector<std::string> Triangulation::check_consistency() const {

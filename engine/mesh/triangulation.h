@@ -138,6 +138,11 @@ class Triangulation {
   // Vertices (all of them, in id order), the finite triangles (inside the domain only,
   // unless whole_hull), and the constrained edges with their markers as segments.
   [[nodiscard]] TriMesh to_mesh(bool whole_hull = false) const;
+  // The same mesh, with this triangulation's points moved into it rather than copied and every
+  // other array freed: the triangulation is empty afterwards. For a run's output, built while
+  // the triangulation is the largest thing alive (the points of the 200,000-vertex coastline's
+  // mesh are 6 MB).
+  [[nodiscard]] TriMesh release_to_mesh(bool whole_hull = false);
 
   // Consistency self-check: adjacency symmetry, counter-clockwise finite triangles,
   // vertex-to-triangle links, constrained flags on both sides and every recorded
@@ -177,6 +182,7 @@ class Triangulation {
   void insert_constraint_impl(Index a, Index b, int marker, int depth);
   void set_constrained(TriId t, int i, bool on);
   void debug_check(const char* where) const;
+  void mesh_cells(TriMesh& m, bool whole_hull) const;  // to_mesh's triangles and segments
 
   std::vector<Point2> points_;
   std::vector<TriId> vtri_;          // one triangle incident to each vertex, kNoTri if none
