@@ -131,9 +131,12 @@ struct RefineState {
     subsegments.clear();
     subsegment_of_edge.clear();
     imaginary_segments.clear();
-    subsegments.reserve(input_segments.size());
-    subsegment_of_edge.reserve(input_segments.size());
-    imaginary_segments.reserve(input_segments.size());
+    // Room for the splits of a quarter of them without growing: pages never written cost
+    // nothing, and growth leaves the old array behind. The index is filled when reserved.
+    const std::size_t n = input_segments.size();
+    subsegments.reserve(n + n / 4 + 16);
+    subsegment_of_edge.reserve(n + n / 8 + 16);
+    imaginary_segments.reserve(n);
     for (std::size_t i = 0; i < input_segments.size(); ++i) {
       const InputSegment& in = input_segments[i];
       imaginary_segments.push_back({in.a, in.b, static_cast<int>(i)});
