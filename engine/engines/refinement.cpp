@@ -19,6 +19,15 @@ RefinementSetup setup_refinement(const Pslg& input, const std::shared_ptr<mesh::
       if (ids[i] != i) throw std::invalid_argument("duplicate input point " + std::to_string(i));
     }
   }
+  // A run's final vertex count is not known before it ends; room for twice the input's points
+  // is reserved now (the coastlines of docs/performance.md end at 1.88 times). Reserved room is
+  // address space, resident only once written, so a run that makes fewer points pays nothing
+  // for it, and one that makes more grows by doubling from there as before. Grown by doubling
+  // from the input's size instead, the points, vertex records and their links left their
+  // previous copies behind as holes in the heap while the loop ran.
+  const std::size_t expected_vertices = 2 * input.points.size() + 64;
+  s.tri.reserve(expected_vertices);
+  s.state.vertices.reserve(expected_vertices);
   s.state.vertices.assign(input.points.size(), state::VertexInfo{});
   for (const Segment& seg : input.segments) {
     s.state.input_segments.push_back({seg.a, seg.b, seg.marker, static_cast<int>(s.state.input_segments.size())});

@@ -166,6 +166,12 @@ InsertResult Triangulation::insert_vertex(Index v, TriId hint) {
   return {v, true};
 }
 
+void Triangulation::reserve(std::size_t vertices) {
+  points_.reserve(vertices);
+  vtri_.reserve(vertices);
+  tris_.reserve(2 * vertices + 8);
+}
+
 std::vector<Index> Triangulation::insert_points(const std::vector<Point2>& pts) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const auto base = static_cast<Index>(points_.size());

@@ -96,6 +96,8 @@ class Triangulation {
   // spatial_sort), keeping ids in input order. Returns, for each input point, its vertex
   // (the earlier vertex for a duplicate).
   std::vector<Index> insert_points(const std::vector<Point2>& points);
+  // Room for this many vertices (and their triangles, about two each) before any array grows.
+  void reserve(std::size_t vertices);
 
   // --- constraints ---------------------------------------------------------------------
   // Makes the segment between two triangulated vertices a constrained edge (split at any
@@ -125,6 +127,7 @@ class Triangulation {
   [[nodiscard]] std::size_t vertex_count() const { return points_.size(); }
   [[nodiscard]] const Tri& tri(TriId t) const { return tris_[t]; }
   [[nodiscard]] std::size_t tri_slots() const { return tris_.size(); }
+  [[nodiscard]] std::size_t tri_capacity() const { return tris_.capacity(); }
   [[nodiscard]] bool is_triangulated(Index v) const { return v < vtri_.size() && vtri_[v] != kNoTri; }
   [[nodiscard]] TriId vertex_triangle(Index v) const { return vtri_[v]; }
   [[nodiscard]] std::size_t finite_triangle_count() const;

@@ -154,6 +154,14 @@ class Refiner {
     step_ = last_step;
     t0_ = std::chrono::steady_clock::now();
     steiner_at_start_ = st_.vertices.size();
+    slot_version_.reserve(tri_.tri_capacity());  // as the triangulation's arrays (refinement.cpp)
+    // The first pass below queues every bad triangle of the starting triangulation, so the
+    // queue's array would grow through all its sizes up to about that many at once, each
+    // growth leaving the previous array behind as a hole (6 MB of holes in the heap at the
+    // end of the 200,000-vertex coastline's loop); room for one entry per slot is reserved
+    // instead (address space: what is never written is never resident).
+    if (opt_.order == BadOrder::ShortestEdge) bad_buckets_.reserve(tri_.tri_slots());
+    if (opt_.order == BadOrder::WorstFirst) bad_heap_.reserve(tri_.tri_slots());
     for (std::uint32_t s = 0; s < st_.subsegments.size(); ++s) check_subsegment(s);
     for (mesh::TriId t = 0; t < tri_.tri_slots(); ++t) consider_triangle(t);
     RefineStatus status;
