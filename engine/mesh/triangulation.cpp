@@ -35,7 +35,7 @@ TriId Triangulation::new_tri(Index a, Index b, Index c) {
   t.v[2] = c;
   t.n[0] = t.n[1] = t.n[2] = kNoTri;
   tris_.push_back(t);
-  touched_.push_back(id);
+  touch(id);
   return id;
 }
 
@@ -391,7 +391,7 @@ void Triangulation::insert_in_triangle(TriId t, Index p) {
   const Index a = old.v[0], b = old.v[1], c = old.v[2];
   const TriId t1 = new_tri(b, c, p);
   const TriId t2 = new_tri(c, a, p);
-  touched_.push_back(t);
+  touch(t);
   Tri& t0 = tris_[t];
   t0.v[0] = a;
   t0.v[1] = b;
@@ -441,8 +441,8 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
 
   const TriId t2 = new_tri(c, p, b);
   const TriId u2 = new_tri(d, p, a);
-  touched_.push_back(t);
-  touched_.push_back(u);
+  touch(t);
+  touch(u);
   rewrite(t, c, a, p, u2, t2, n_ca, split_constrained, false, c_ca);
   rewrite(t2, c, p, b, u, n_bc, t, split_constrained, c_bc, false);
   rewrite(u, d, b, p, t2, u2, n_db, split_constrained, false, c_db);
@@ -524,8 +524,8 @@ void Triangulation::flip(TriId t, int i) {
   tris_[n_bp].n[neighbor_index_raw(n_bp, p, b)] = u;
   link_vertices(t);
   link_vertices(u);
-  touched_.push_back(t);
-  touched_.push_back(u);
+  touch(t);
+  touch(u);
 }
 
 bool Triangulation::in_conflict(TriId t, Index q) const {

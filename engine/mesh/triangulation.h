@@ -48,6 +48,11 @@ struct Tri {
   TriId n[3];
   std::uint8_t constrained = 0;  // bit i: edge opposite v[i] is a constrained edge
   std::uint8_t outside = 0;      // 1: not part of the domain (exterior or a hole)
+  // How often the slot has been written as a new triangle (created, split, flipped: each time
+  // it is reported in last_touched()), modulo 2^16. A reference to a triangle kept elsewhere
+  // with its version (the refiner's queue of bad triangles) is stale once they differ. It
+  // fills what was padding: the record stays 28 bytes.
+  std::uint16_t version = 0;
   [[nodiscard]] bool is_ghost() const { return v[0] == kGhost || v[1] == kGhost || v[2] == kGhost; }
   [[nodiscard]] int index_of(Index vert) const {
     return v[0] == vert ? 0 : (v[1] == vert ? 1 : (v[2] == vert ? 2 : -1));
@@ -165,6 +170,11 @@ class Triangulation {
 
  private:
   TriId new_tri(Index a, Index b, Index c);
+  // Slot t is written as a new triangle: reported in last_touched(), its version bumped.
+  void touch(TriId t) {
+    ++tris_[t].version;
+    touched_.push_back(t);
+  }
   void set_neighbors(TriId t, int i, TriId u, int j) {
     tris_[t].n[i] = u;
     tris_[u].n[j] = t;

@@ -154,7 +154,6 @@ class Refiner {
     step_ = last_step;
     t0_ = std::chrono::steady_clock::now();
     steiner_at_start_ = st_.vertices.size();
-    slot_version_.reserve(tri_.tri_capacity());  // as the triangulation's arrays (refinement.cpp)
     // The first pass below queues every bad triangle of the starting triangulation, so the
     // queue's array would grow through all its sizes up to about that many at once, each
     // growth leaving the previous array behind as a hole (6 MB of holes in the heap at the
@@ -234,9 +233,10 @@ class Refiner {
   // A queued bad triangle: its slot and the slot's version when it was queued (8 bytes: the
   // queue of a coarse input's refinement holds most of its triangles at once -- a million
   // entries on the 200,000-vertex coastline). The triangulation rewrites slots (flips,
-  // splits) and reports each rewritten slot in last_touched(); after_insertion() bumps the
-  // slot's version there and queues the new triangle if it is bad, so an entry whose version
-  // is no longer the slot's is stale. (A 16-bit version wraps after 65,536 rewrites of one
+  // splits), bumps each rewritten slot's version (mesh::Tri::version) and reports the slot in
+  // last_touched(), where after_insertion() queues the new triangle if it is bad, so an entry
+  // whose version is no longer the slot's is stale. (The versions were a per-slot array of the
+  // refiner's, bumped there for the same slots; in the record's padding they cost nothing.) (A 16-bit version wraps after 65,536 rewrites of one
   // slot while an entry waits; the entry then names a live triangle, which quality_step
   // assesses again before it attacks it, so the wrap can reorder the queue, never attack a
   // good triangle.)
@@ -305,8 +305,7 @@ class Refiner {
     Point2 p[3] = {tri_.point(tr.v[0]), tri_.point(tr.v[1]), tri_.point(tr.v[2])};
     const auto view = policies::TriangleView::make(tr.v, p);
     if (!quality_.assess(st_, view).bad) return;
-    if (t >= slot_version_.size()) slot_version_.resize(std::max<std::size_t>(t + 1, tri_.tri_slots()), 0);
-    const BadEntry e{t, slot_version_[t]};
+    const BadEntry e{t, tr.version};
     const auto is_live = [this](const BadEntry& x) { return live(x); };
     if (opt_.order == BadOrder::WorstFirst) {
       if (bad_heap_.size() == bad_heap_.capacity() && bad_heap_.size() >= opt_.queue_compaction_from) {
@@ -343,7 +342,8 @@ class Refiner {
   // triangles; docs/performance.md). Dropping an entry that pop_bad would skip changes no
   // step of the run.
   [[nodiscard]] bool live(const BadEntry& e) const {
-    return slot_version_[e.tri] == e.version && !tri_.tri(e.tri).outside;
+    const mesh::Tri& tr = tri_.tri(e.tri);
+    return tr.version == e.version && !tr.outside;
   }
 
   bool pop_bad(BadEntry& e) {
@@ -368,8 +368,6 @@ class Refiner {
   // read off the two triangles at hand instead of looking the edge up again).
   void after_insertion() {
     touched_copy_ = tri_.last_touched();
-    if (tri_.tri_slots() > slot_version_.size()) slot_version_.resize(tri_.tri_slots(), 0);
-    for (mesh::TriId t : touched_copy_) ++slot_version_[t];  // queued entries of these slots are stale
     for (mesh::TriId t : touched_copy_) {
       const mesh::Tri& tr = tri_.tri(t);
       for (int i = 0; i < 3; ++i) {
@@ -682,7 +680,6 @@ class Refiner {
   std::vector<HeapEntry> bad_heap_;  // worst-first: a binary heap (std::push_heap, HeapEntry::operator<)
   BucketQueue<BadEntry> bad_buckets_;  // --order shortest-edge (bucket_queue.h)
   std::uint64_t bad_counter_ = 0;
-  std::vector<std::uint16_t> slot_version_;  // per triangle slot: bumped when the slot is rewritten
   std::vector<mesh::TriId> touched_copy_, fan_, stack_, visited_;
   std::vector<mesh::TriId> near_visit_;  // nearest_neighbour: the triangles meeting its disc
   std::vector<std::uint32_t> found_;
