@@ -29,6 +29,7 @@ EngineRun run_cdt(const Pslg& input, const EngineOptions& options) {
     const std::vector<Index> ids = tri.insert_points(input.points);
     t_points = seconds_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
+    tri.reserve_constraints(input.segments.size());
     for (const Segment& s : input.segments) tri.insert_constraint(ids[s.a], ids[s.b], s.marker);
     t_segments = seconds_since(t1);
     const auto t2 = std::chrono::steady_clock::now();

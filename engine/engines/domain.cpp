@@ -56,6 +56,7 @@ DomainCheck check_domain(const Pslg& pslg, const SourceMap& where) {
   c.cdt = std::make_shared<mesh::Triangulation>();
   mesh::Triangulation& tri = *c.cdt;
   const std::vector<Index> ids = tri.insert_points(pslg.points);
+  tri.reserve_constraints(pslg.segments.size());
   for (const Segment& s : pslg.segments) tri.insert_constraint(ids[s.a], ids[s.b], s.marker);
   tri.mark_domain(pslg.holes, false);
   for (mesh::TriId t = 0; t < tri.tri_slots(); ++t) {

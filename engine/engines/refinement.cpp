@@ -29,6 +29,8 @@ RefinementSetup setup_refinement(const Pslg& input, const std::shared_ptr<mesh::
   s.tri.reserve(expected_vertices);
   s.state.vertices.reserve(expected_vertices);
   s.state.vertices.assign(input.points.size(), state::VertexInfo{});
+  s.state.input_segments.reserve(input.segments.size());
+  if (!prebuilt) s.tri.reserve_constraints(input.segments.size());
   for (const Segment& seg : input.segments) {
     s.state.input_segments.push_back({seg.a, seg.b, seg.marker, static_cast<int>(s.state.input_segments.size())});
     if (!prebuilt) s.tri.insert_constraint(seg.a, seg.b, seg.marker);

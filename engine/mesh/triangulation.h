@@ -109,6 +109,9 @@ class Triangulation {
   // vertex lying exactly on it). Throws std::invalid_argument when it would cross an
   // existing constrained edge. `marker` is kept for output.
   void insert_constraint(Index a, Index b, int marker = 0);
+  // Room for about n constrained edges (and splits of an eighth of them) in the marker map,
+  // which otherwise grows by half, rehashing, while a PSLG's segments are inserted.
+  void reserve_constraints(std::size_t n) { constraint_marker_.reserve(n + n / 8 + 16); }
   [[nodiscard]] bool is_constrained_edge(Index a, Index b) const;
   [[nodiscard]] std::size_t constraint_count() const { return constraint_marker_.size(); }
 
