@@ -236,10 +236,10 @@ class Refiner {
   // splits), bumps each rewritten slot's version (mesh::Tri::version) and reports the slot in
   // last_touched(), where after_insertion() queues the new triangle if it is bad, so an entry
   // whose version is no longer the slot's is stale. (The versions were a per-slot array of the
-  // refiner's, bumped there for the same slots; in the record's padding they cost nothing.) (A 16-bit version wraps after 65,536 rewrites of one
-  // slot while an entry waits; the entry then names a live triangle, which quality_step
-  // assesses again before it attacks it, so the wrap can reorder the queue, never attack a
-  // good triangle.)
+  // refiner's, bumped there for the same slots; in the record's padding they cost nothing.)
+  // (A 16-bit version wraps after 65,536 rewrites of one slot while an entry waits; the entry
+  // then names a live triangle, which quality_step assesses again before it attacks it, so the
+  // wrap can reorder the queue, never attack a good triangle.)
   struct BadEntry {
     mesh::TriId tri;
     std::uint16_t version;
