@@ -80,7 +80,7 @@ std::optional<refine::Stop> augment(RefinementSetup& s, const std::vector<Augmen
       }
       ++step;
       ++added;
-      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i), step);
+      s.state.set_vertex(r.vertex, VertexKind::Augment, static_cast<int>(i));
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Augment, static_cast<int>(i), prev,
                               in.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(in.b)),
                               refine::SplitCause::Augment);
@@ -187,7 +187,7 @@ std::optional<refine::Stop> chew_presplit(RefinementSetup& s, const ChewPlan& pl
       }
       ++step;
       ++placed;
-      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, step, piece.imaginary_segment);
+      s.state.set_vertex(r.vertex, VertexKind::Presplit, piece.input_segment, piece.imaginary_segment);
       cur = s.state.split_subsegment(cur, r.vertex, 2, false, t).second;
       obs.preprocessing_split(step, r.vertex, s.tri.point(r.vertex), VertexKind::Presplit, piece.input_segment, prev,
                               piece.b, 0.5 * kernel::distance(s.tri.point(prev), s.tri.point(piece.b)),
@@ -273,6 +273,7 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   }
   ro.order = parse_order(o.order);
   ro.split_all_encroached = !o.split_one_encroached;
+  ro.queue_compaction_from = o.queue_compaction_from;
   if (o.progress != nullptr) {
     ro.progress_interval_s = o.progress_interval_s;
     ro.progress = [&o](const refine::RefineProgress& p) {
@@ -295,11 +296,13 @@ EngineRun refine_with(const Pslg& input, const EngineOptions& o, Split split, Qu
   }
   const double t_refine = seconds_since(t1);
   run.status = status.status;
-  // What only the loop needed goes before the output is built beside the triangulation: the
-  // run's peak memory is here (the 50,000-vertex coastline: 3.4 MB of 29).
+  // What only the loop needed goes before the output is built beside the triangulation, and
+  // the output takes the triangulation's points rather than a copy (the triangulation is not
+  // used after this): the run's peak memory is near here.
   refiner.release_work();
   s.state.release_current_segments();
-  run.mesh = s.tri.to_mesh(o.whole_hull);
+  run.mesh = s.tri.release_to_mesh(o.whole_hull);
+  s.state.points = nullptr;
   run.mesh.has_segment_markers = true;
   run.mesh.first_index = input.first_index;
   // Counts by kind and the angle range over the domain's triangles.

@@ -35,7 +35,7 @@ TriId Triangulation::new_tri(Index a, Index b, Index c) {
   t.v[2] = c;
   t.n[0] = t.n[1] = t.n[2] = kNoTri;
   tris_.push_back(t);
-  touched_.push_back(id);
+  touch(id);
   return id;
 }
 
@@ -166,6 +166,12 @@ InsertResult Triangulation::insert_vertex(Index v, TriId hint) {
   return {v, true};
 }
 
+void Triangulation::reserve(std::size_t vertices) {
+  points_.reserve(vertices);
+  vtri_.reserve(vertices);
+  tris_.reserve(2 * vertices + 8);
+}
+
 std::vector<Index> Triangulation::insert_points(const std::vector<Point2>& pts) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const auto base = static_cast<Index>(points_.size());
@@ -246,9 +252,9 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   const std::vector<Tri> saved_tris = tris_;
   const std::vector<TriId> saved_vtri = vtri_;
   const bool was_constrained = tris_[t].is_constrained(i);
-  const auto marker_it = constraint_marker_.find(edge_key(a, b));
-  const int marker = marker_it == constraint_marker_.end() ? 0 : marker_it->second;
-  const bool had_marker = marker_it != constraint_marker_.end();
+  const int* marker_it = constraint_marker_.find(a, b);
+  const int marker = marker_it == nullptr ? 0 : *marker_it;
+  const bool had_marker = marker_it != nullptr;
   const Index v = add_vertex(p);
   insert_on_edge(t, i, v);
   flip_stack_.clear();
@@ -257,9 +263,9 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
     vtri_ = saved_vtri;
     points_.pop_back();
     if (was_constrained) {
-      constraint_marker_.erase(edge_key(a, v));
-      constraint_marker_.erase(edge_key(v, b));
-      if (had_marker) constraint_marker_[edge_key(a, b)] = marker;
+      constraint_marker_.erase(a, v);
+      constraint_marker_.erase(v, b);
+      if (had_marker) constraint_marker_.set(a, b, marker);
     }
     touched_.clear();
     return {};
@@ -385,7 +391,7 @@ void Triangulation::insert_in_triangle(TriId t, Index p) {
   const Index a = old.v[0], b = old.v[1], c = old.v[2];
   const TriId t1 = new_tri(b, c, p);
   const TriId t2 = new_tri(c, a, p);
-  touched_.push_back(t);
+  touch(t);
   Tri& t0 = tris_[t];
   t0.v[0] = a;
   t0.v[1] = b;
@@ -435,8 +441,8 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
 
   const TriId t2 = new_tri(c, p, b);
   const TriId u2 = new_tri(d, p, a);
-  touched_.push_back(t);
-  touched_.push_back(u);
+  touch(t);
+  touch(u);
   rewrite(t, c, a, p, u2, t2, n_ca, split_constrained, false, c_ca);
   rewrite(t2, c, p, b, u, n_bc, t, split_constrained, c_bc, false);
   rewrite(u, d, b, p, t2, u2, n_db, split_constrained, false, c_db);
@@ -450,11 +456,11 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
   link_vertices(u);
   link_vertices(u2);
   if (split_constrained) {
-    const auto it = constraint_marker_.find(edge_key(a, b));
-    const int marker = it == constraint_marker_.end() ? 0 : it->second;
-    if (it != constraint_marker_.end()) constraint_marker_.erase(it);
-    constraint_marker_[edge_key(a, p)] = marker;
-    constraint_marker_[edge_key(p, b)] = marker;
+    const int* it = constraint_marker_.find(a, b);
+    const int marker = it == nullptr ? 0 : *it;
+    if (it != nullptr) constraint_marker_.erase(a, b);
+    constraint_marker_.set(a, p, marker);
+    constraint_marker_.set(p, b, marker);
   }
   flip_stack_.push_back({t, 2});
   flip_stack_.push_back({t2, 1});
@@ -518,8 +524,8 @@ void Triangulation::flip(TriId t, int i) {
   tris_[n_bp].n[neighbor_index_raw(n_bp, p, b)] = u;
   link_vertices(t);
   link_vertices(u);
-  touched_.push_back(t);
-  touched_.push_back(u);
+  touch(t);
+  touch(u);
 }
 
 bool Triangulation::in_conflict(TriId t, Index q) const {
@@ -663,7 +669,7 @@ bool Triangulation::triangles_beside(Index a, Index b, TriId& left, TriId& right
 }
 
 bool Triangulation::is_constrained_edge(Index a, Index b) const {
-  return constraint_marker_.count(edge_key(a, b)) != 0;
+  return constraint_marker_.contains(a, b);
 }
 
 std::size_t Triangulation::finite_triangle_count() const {
@@ -691,7 +697,7 @@ void Triangulation::insert_constraint_impl(Index a, Index b, int marker, int dep
   int i = -1;
   if (find_edge(a, b, t, i)) {
     set_constrained(t, i, true);
-    constraint_marker_[edge_key(a, b)] = marker;
+    constraint_marker_.set(a, b, marker);
     return;
   }
   const Point2& pa = points_[a];
@@ -792,7 +798,7 @@ void Triangulation::insert_constraint_impl(Index a, Index b, int marker, int dep
   }
   if (!find_edge(a, b, t, i)) throw std::logic_error("insert_constraint: edge not recovered");
   set_constrained(t, i, true);
-  constraint_marker_[edge_key(a, b)] = marker;
+  constraint_marker_.set(a, b, marker);
   // Every edge of a triangle rewritten by the recovery may have lost the Delaunay
   // property (the new edges and the rim of the region of crossed triangles alike).
   for (TriId r : touched_) {
@@ -859,20 +865,39 @@ void Triangulation::mark_domain(const std::vector<Point2>& holes, bool keep_hull
 TriMesh Triangulation::to_mesh(bool whole_hull) const {
   TriMesh m;
   m.points = points_;
+  mesh_cells(m, whole_hull);
+  return m;
+}
+
+TriMesh Triangulation::release_to_mesh(bool whole_hull) {
+  TriMesh m;
+  mesh_cells(m, whole_hull);
+  m.points = std::move(points_);
+  *this = Triangulation();
+  return m;
+}
+
+void Triangulation::mesh_cells(TriMesh& m, bool whole_hull) const {
   m.first_index = 1;
+  const auto written = [whole_hull](const Tri& t) { return !t.is_ghost() && (whole_hull || !t.outside); };
+  // Sized exactly: grown by doubling, the array would pass through twice its size.
+  m.triangles.reserve(static_cast<std::size_t>(std::count_if(tris_.begin(), tris_.end(), written)));
   for (const Tri& t : tris_) {
-    if (t.is_ghost() || (!whole_hull && t.outside)) continue;
+    if (!written(t)) continue;
     TriMesh::Triangle out;
     out.v[0] = t.v[0];
     out.v[1] = t.v[1];
     out.v[2] = t.v[2];
     m.triangles.push_back(out);
   }
-  std::vector<std::pair<std::uint64_t, int>> edges(constraint_marker_.begin(), constraint_marker_.end());
-  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  edges.reserve(constraint_marker_.size());
+  constraint_marker_.for_each([&](Index a, Index b, int marker) { edges.emplace_back(EdgeMap<int>::key(a, b), marker); });
+  std::sort(edges.begin(), edges.end());  // the map's order is its history's: sorted by edge
   m.has_segment_markers = true;
+  m.segments.reserve(edges.size());
   for (const auto& [key, marker] : edges) {
-    const auto a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xFFFFFFFFU);
+    const Index a = EdgeMap<int>::key_from(key), b = EdgeMap<int>::key_to(key);
     if (!whole_hull) {
       // A subsegment with the domain on neither side (inside a hole, between two removed
       // regions) bounds nothing that is written: it is not an output segment (README
@@ -885,7 +910,6 @@ TriMesh Triangulation::to_mesh(bool whole_hull) const {
     }
     m.segments.push_back({a, b, marker});
   }
-  return m;
 }
 
 std::vector<std::string> Triangulation::check_consistency() const {
@@ -937,17 +961,15 @@ std::vector<std::string> Triangulation::check_consistency() const {
       fail("vertex " + std::to_string(v) + ": its triangle does not contain it");
     }
   }
-  for (const auto& [key, marker] : constraint_marker_) {
-    (void)marker;
+  constraint_marker_.for_each([&](Index a, Index b, int) {
     TriId t = kNoTri;
     int i = -1;
-    const auto a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xFFFFFFFFU);
     if (!find_edge(a, b, t, i) && !find_edge(b, a, t, i)) {
       fail("constraint " + std::to_string(a) + "-" + std::to_string(b) + " is not an edge");
     } else if (!tris_[t].is_constrained(i)) {
       fail("constraint " + std::to_string(a) + "-" + std::to_string(b) + " is not flagged");
     }
-  }
+  });
   return problems;
 }
 

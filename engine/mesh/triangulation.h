@@ -28,10 +28,10 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "engine/mesh/edge_map.h"
 
 namespace drlab::mesh {
 
@@ -48,6 +48,11 @@ struct Tri {
   TriId n[3];
   std::uint8_t constrained = 0;  // bit i: edge opposite v[i] is a constrained edge
   std::uint8_t outside = 0;      // 1: not part of the domain (exterior or a hole)
+  // How often the slot has been written as a new triangle (created, split, flipped: each time
+  // it is reported in last_touched()), modulo 2^16. A reference to a triangle kept elsewhere
+  // with its version (the refiner's queue of bad triangles) is stale once they differ. It
+  // fills what was padding: the record stays 28 bytes.
+  std::uint16_t version = 0;
   [[nodiscard]] bool is_ghost() const { return v[0] == kGhost || v[1] == kGhost || v[2] == kGhost; }
   [[nodiscard]] int index_of(Index vert) const {
     return v[0] == vert ? 0 : (v[1] == vert ? 1 : (v[2] == vert ? 2 : -1));
@@ -96,12 +101,17 @@ class Triangulation {
   // spatial_sort), keeping ids in input order. Returns, for each input point, its vertex
   // (the earlier vertex for a duplicate).
   std::vector<Index> insert_points(const std::vector<Point2>& points);
+  // Room for this many vertices (and their triangles, about two each) before any array grows.
+  void reserve(std::size_t vertices);
 
   // --- constraints ---------------------------------------------------------------------
   // Makes the segment between two triangulated vertices a constrained edge (split at any
   // vertex lying exactly on it). Throws std::invalid_argument when it would cross an
   // existing constrained edge. `marker` is kept for output.
   void insert_constraint(Index a, Index b, int marker = 0);
+  // Room for about n constrained edges (and splits of an eighth of them) in the marker map,
+  // which otherwise grows by half, rehashing, while a PSLG's segments are inserted.
+  void reserve_constraints(std::size_t n) { constraint_marker_.reserve(n + n / 8 + 16); }
   [[nodiscard]] bool is_constrained_edge(Index a, Index b) const;
   [[nodiscard]] std::size_t constraint_count() const { return constraint_marker_.size(); }
 
@@ -125,6 +135,7 @@ class Triangulation {
   [[nodiscard]] std::size_t vertex_count() const { return points_.size(); }
   [[nodiscard]] const Tri& tri(TriId t) const { return tris_[t]; }
   [[nodiscard]] std::size_t tri_slots() const { return tris_.size(); }
+  [[nodiscard]] std::size_t tri_capacity() const { return tris_.capacity(); }
   [[nodiscard]] bool is_triangulated(Index v) const { return v < vtri_.size() && vtri_[v] != kNoTri; }
   [[nodiscard]] TriId vertex_triangle(Index v) const { return vtri_[v]; }
   [[nodiscard]] std::size_t finite_triangle_count() const;
@@ -138,6 +149,11 @@ class Triangulation {
   // Vertices (all of them, in id order), the finite triangles (inside the domain only,
   // unless whole_hull), and the constrained edges with their markers as segments.
   [[nodiscard]] TriMesh to_mesh(bool whole_hull = false) const;
+  // The same mesh, with this triangulation's points moved into it rather than copied and every
+  // other array freed: the triangulation is empty afterwards. For a run's output, built while
+  // the triangulation is the largest thing alive (the points of the 200,000-vertex coastline's
+  // mesh are 6 MB).
+  [[nodiscard]] TriMesh release_to_mesh(bool whole_hull = false);
 
   // Consistency self-check: adjacency symmetry, counter-clockwise finite triangles,
   // vertex-to-triangle links, constrained flags on both sides and every recorded
@@ -157,6 +173,11 @@ class Triangulation {
 
  private:
   TriId new_tri(Index a, Index b, Index c);
+  // Slot t is written as a new triangle: reported in last_touched(), its version bumped.
+  void touch(TriId t) {
+    ++tris_[t].version;
+    touched_.push_back(t);
+  }
   void set_neighbors(TriId t, int i, TriId u, int j) {
     tris_[t].n[i] = u;
     tris_[u].n[j] = t;
@@ -174,13 +195,10 @@ class Triangulation {
   void legalize_edges(std::vector<std::pair<Index, Index>>& edges);
   void link_vertices(TriId t);
   [[nodiscard]] int neighbor_index_raw(TriId x, Index from, Index to) const;
-  [[nodiscard]] static std::uint64_t edge_key(Index a, Index b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | b;
-  }
   void insert_constraint_impl(Index a, Index b, int marker, int depth);
   void set_constrained(TriId t, int i, bool on);
   void debug_check(const char* where) const;
+  void mesh_cells(TriMesh& m, bool whole_hull) const;  // to_mesh's triangles and segments
 
   std::vector<Point2> points_;
   std::vector<TriId> vtri_;          // one triangle incident to each vertex, kNoTri if none
@@ -188,7 +206,7 @@ class Triangulation {
   std::vector<Index> pending_;       // collinear prefix waiting for a first triangle
   std::vector<std::pair<TriId, int>> flip_stack_;
   std::vector<TriId> touched_;
-  std::unordered_map<std::uint64_t, int> constraint_marker_;  // constrained edges -> marker
+  EdgeMap<int> constraint_marker_;   // constrained edges -> marker (flat: edge_map.h)
   TriId last_ = kNoTri;              // hint: a triangle near the last insertion
   mutable std::uint64_t walk_rng_ = 0x9E3779B97F4A7C15ULL;  // deterministic stochastic walk
 };

@@ -10,13 +10,13 @@
 #include <cmath>
 #include <cstdint>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "engine/core/enum_table.h"
 #include "engine/core/pslg.h"
 #include "engine/kernel/constructions.h"
+#include "engine/mesh/edge_map.h"
 
 namespace drlab::state {
 
@@ -41,10 +41,12 @@ inline constexpr EnumName<VertexKind> kVertexKindNames[] = {
 };
 constexpr std::string_view to_string(VertexKind k) { return name_of(kVertexKindNames, k); }
 
+// 12 bytes: one per vertex of the run, so the second largest per-vertex record after the
+// triangles' (the event step that committed a vertex, 8 bytes more, was kept here once and
+// read by nothing; the event log has it).
 struct VertexInfo {
   VertexKind kind = VertexKind::Input;
   int input_segment = -1;  // the input segment a segment vertex lies on
-  std::uint64_t step = 0;  // the event step that committed it
   // §6.1: the imaginary input segment a point on a segment lies on (when it was committed).
   int imaginary_segment = -1;
 };
@@ -100,7 +102,7 @@ struct RefineState {
   std::vector<Subsegment> subsegments;
   std::vector<InputSegment> input_segments;
   std::vector<ImaginarySegment> imaginary_segments;
-  std::unordered_map<std::uint64_t, std::uint32_t> subsegment_of_edge;
+  mesh::EdgeMap<std::uint32_t> subsegment_of_edge;  // the current segments by edge (flat: mesh/edge_map.h)
   // The exact parameters of the subsegments' ends (Subsegment::t0, t1): 0 and 1 first.
   std::vector<kernel::SegmentParam> params{kernel::SegmentParam(0), kernel::SegmentParam(1)};
   // The triangulation's vertex coordinates (set by the engine before refining).
@@ -119,13 +121,9 @@ struct RefineState {
     return std::hypot(a.x - b.x, a.y - b.y);
   }
 
-  static std::uint64_t edge_key(Index a, Index b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | b;
-  }
   [[nodiscard]] int subsegment(Index a, Index b) const {
-    const auto it = subsegment_of_edge.find(edge_key(a, b));
-    return it == subsegment_of_edge.end() ? -1 : static_cast<int>(it->second);
+    const std::uint32_t* it = subsegment_of_edge.find(a, b);
+    return it == nullptr ? -1 : static_cast<int>(*it);
   }
   // Makes every input segment a current segment and an imaginary input segment (§2.3: "the
   // set of current segments, initialized as the input"; §6.1: the imaginary input likewise).
@@ -133,6 +131,12 @@ struct RefineState {
     subsegments.clear();
     subsegment_of_edge.clear();
     imaginary_segments.clear();
+    // Room for the splits of a quarter of them without growing: pages never written cost
+    // nothing, and growth leaves the old array behind. The index is filled when reserved.
+    const std::size_t n = input_segments.size();
+    subsegments.reserve(n + n / 4 + 16);
+    subsegment_of_edge.reserve(n + n / 8 + 16);
+    imaginary_segments.reserve(n);
     for (std::size_t i = 0; i < input_segments.size(); ++i) {
       const InputSegment& in = input_segments[i];
       imaginary_segments.push_back({in.a, in.b, static_cast<int>(i)});
@@ -144,7 +148,7 @@ struct RefineState {
                                int imaginary_segment, std::uint32_t t0 = kParamZero, std::uint32_t t1 = kParamOne) {
     const auto id = static_cast<std::uint32_t>(subsegments.size());
     subsegments.push_back({a, b, input_segment, stage, imaginary, true, t0, t1, imaginary_segment});
-    subsegment_of_edge[edge_key(a, b)] = id;
+    subsegment_of_edge.set(a, b, id);
     return id;
   }
   // §2.3's split: the current segment s = (a, b) is retired and its two pieces (a, m) and
@@ -159,7 +163,7 @@ struct RefineState {
     const auto tm = static_cast<std::uint32_t>(params.size());
     params.push_back(std::move(t));
     subsegments[s].alive = false;
-    subsegment_of_edge.erase(edge_key(old.a, old.b));
+    subsegment_of_edge.erase(old.a, old.b);
     int left_imaginary = old.imaginary_segment, right_imaginary = old.imaginary_segment;
     if (children_imaginary && old.imaginary && old.imaginary_segment >= 0) {
       left_imaginary = static_cast<int>(imaginary_segments.size());
@@ -177,14 +181,14 @@ struct RefineState {
   // over (what is reported afterwards reads the vertices and the input segments only).
   void release_current_segments() {
     std::vector<Subsegment>().swap(subsegments);
-    std::unordered_map<std::uint64_t, std::uint32_t>().swap(subsegment_of_edge);
+    subsegment_of_edge.clear();
     std::vector<ImaginarySegment>().swap(imaginary_segments);
     std::vector<kernel::SegmentParam>().swap(params);
   }
   // Records what vertex v is (growing the table when v is new).
-  void set_vertex(Index v, VertexKind kind, int input_segment, std::uint64_t step, int imaginary_segment = -1) {
+  void set_vertex(Index v, VertexKind kind, int input_segment, int imaginary_segment = -1) {
     if (vertices.size() <= v) vertices.resize(static_cast<std::size_t>(v) + 1);
-    vertices[v] = {kind, input_segment, step, imaginary_segment};
+    vertices[v] = {kind, input_segment, imaginary_segment};
   }
   // An endpoint of the (possibly augmented, Chapter IV) input the loop refines.
   [[nodiscard]] bool is_input_vertex(Index v) const {
