@@ -104,6 +104,8 @@ add_library(drlab_core STATIC ${DRLAB_CORE_SOURCES})
 target_include_directories(drlab_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(drlab_core PUBLIC nlohmann_json::nlohmann_json)
 add_dependencies(drlab_core drlab_version)
+# Four of its seven files include nlohmann/json (engine/core/envelope.h, json_input.h, ...).
+drlab_precompile(drlab_core <nlohmann/json.hpp>)
 
 file(GLOB DRLAB_KERNEL_SOURCES CONFIGURE_DEPENDS engine/kernel/*.cpp)
 add_library(drlab_kernel STATIC ${DRLAB_KERNEL_SOURCES})
@@ -129,6 +131,9 @@ add_library(drlab_engines STATIC ${DRLAB_ENGINE_SOURCES})
 # Threads: the event log formats and writes on a writer thread (engine/refine/events.h).
 find_package(Threads REQUIRED)
 target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE CGAL::CGAL)
+# Nine of its eleven files include nlohmann/json (engine.h, registry.h) and seven CGAL's Gmpq
+# (engine/kernel/constructions.h, the policies' and the refiner's segment parameters).
+drlab_precompile(drlab_engines <nlohmann/json.hpp> <CGAL/Gmpq.h>)
 
 # The verifier meets the engine only through core types: it links drlab_core and never
 # drlab_kernel or drlab_mesh, so it cannot reuse the engine's geometry by accident.
@@ -159,6 +164,7 @@ endif()
 file(GLOB DRLAB_SUITE_SOURCES CONFIGURE_DEPENDS experiments/suite/*.cpp)
 add_library(drlab_suite STATIC ${DRLAB_SUITE_SOURCES})
 target_link_libraries(drlab_suite PUBLIC drlab_core)
+drlab_precompile(drlab_suite <nlohmann/json.hpp>)  # four of its five files include it (suite.h)
 
 # drlab search (issue 23): NLopt's methods behind one interface, and searches whose evaluations
 # are suite cases run by the suite runner above; like it, it links drlab_core and nothing above.
