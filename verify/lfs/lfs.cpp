@@ -147,6 +147,13 @@ LfsValue LfsIndex::query(const Point2& x, const Feature* on) const {
   }
 }
 
+bool LfsIndex::surely_contains(const Feature& f, const Point2& x, const Feature* on) const {
+  if (on != nullptr && f == *on) return true;  // by the mesh's claim
+  if (!f.segment) return input_.points[f.index] == x;
+  const Segment& s = input_.segments[f.index];
+  return input_.points[s.a] == x || input_.points[s.b] == x;
+}
+
 bool LfsIndex::exact_d1_squared(const Point2& x, const Feature* on, Rational& d1_2) const {
   thread_local std::vector<Entry> candidates;
   thread_local std::vector<std::pair<Feature, outward::Interval>> near;
@@ -162,10 +169,7 @@ bool LfsIndex::exact_d1_squared(const Point2& x, const Feature* on, Rational& d1
     double best_hi = outward::kInf;
     for (const Entry& e : candidates) {
       const Feature& f = e.second;
-      if (on != nullptr && f == *on) continue;
-      if (!f.segment && input_.points[f.index] == x) continue;
-      if (f.segment && (input_.points[input_.segments[f.index].a] == x || input_.points[input_.segments[f.index].b] == x))
-        continue;
+      if (surely_contains(f, x, on)) continue;
       const outward::Interval d = enclose_squared_distance(x, f);
       near.emplace_back(f, d);
       if (d.lo > 0) best_hi = std::min(best_hi, d.hi);
@@ -293,13 +297,9 @@ D1Enclosure LfsIndex::enclose_d1_squared(const Point2& x, const Feature* on, dou
     e.lo2 = e.hi2 = outward::kInf;
     for (const Entry& c : candidates) {
       const Feature& f = c.second;
-      if (on != nullptr && f == *on) continue;  // contains x by the mesh's claim
-      // Whether f contains x: a point when it is x, a segment when x is an endpoint (exact
-      // double comparisons) or, with the distance not bounded away from 0, by the exact
-      // query (the caller's fallback).
-      if (!f.segment && input_.points[f.index] == x) continue;
-      if (f.segment && (input_.points[input_.segments[f.index].a] == x || input_.points[input_.segments[f.index].b] == x))
-        continue;
+      // Whether f contains x: surely_contains, or, with the distance not bounded away from 0,
+      // the exact query (the caller's fallback).
+      if (surely_contains(f, x, on)) continue;
       const Interval d = enclose_squared_distance(x, f);
       if (!(d.lo > 0)) {
         e.undecided = true;

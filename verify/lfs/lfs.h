@@ -105,6 +105,9 @@ class LfsIndex {
   [[nodiscard]] std::size_t feature_count() const { return input_.points.size() + input_.segments.size(); }
 
  private:
+  // f contains x by exact comparisons of doubles alone: f is `on`, or the point x, or a segment
+  // with x as an endpoint. (A segment with x inside it is left to the exact distance.)
+  [[nodiscard]] bool surely_contains(const Feature& f, const Point2& x, const Feature* on) const;
   // The first search radius: r_start when given, else from the 8 nearest boxes.
   [[nodiscard]] double first_window(const Point2& x, double r_start) const;
   struct Tree;
