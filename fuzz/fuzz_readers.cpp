@@ -5,7 +5,8 @@
 // least one problem, each naming the file it is in and a line (file:line); never another
 // exception, a crash, undefined behaviour or a hang. A PSLG that reads is either valid or
 // validate_pslg lists its problems (file:line again); a valid PSLG written back with
-// write_poly reads back equal, coordinates bit for bit (io.h: 17 significant digits).
+// write_poly reads back equal, coordinates bit for bit (io.h: 17 significant digits; -0 is
+// written 0).
 //
 // The input is split into in.poly / in.node / in.ele / in.edge (fuzz/fuzz_support.h), written
 // to a scratch directory, and read through every path-taking reader: read_poly (which reads
@@ -23,7 +24,12 @@ namespace {
 using namespace drlab;
 using fuzz::violated;
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// Bit for bit, but for the sign of a zero: the writer writes -0 as 0 (format_double, io.h),
+// the same coordinate. For finite doubles, == is bit equality everywhere else.
+bool same_bits(double a, double b) {
+  if (a == 0 && b == 0) return true;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 bool same_points(const std::vector<Point2>& a, const std::vector<Point2>& b) {
   if (a.size() != b.size()) return false;

@@ -54,7 +54,8 @@ void write_mesh_poly(const std::string& path, const TriMesh& m, const std::strin
 void write_mesh(const std::string& prefix, const TriMesh& m, const std::string& header_comment = "");
 
 // "%.17g": 17 significant digits, enough for every double to read back exactly
-// (0.1 prints as 0.10000000000000001).
+// (0.1 prints as 0.10000000000000001), except that -0 is written 0, as Triangle writes it:
+// the same point, and an output that does not depend on the sign of a zero.
 std::string format_double(double v);
 
 // Parses a .node from a stream as a PSLG with no segments; `name` is used in messages.

@@ -281,6 +281,28 @@ TEST(PolyRoundTrip, RandomDoublesAreExact) {
   expect_round_trip(g, dir);
 }
 
+// -0 is written 0 (io.h, format_double), as Triangle writes it: the same point, and the
+// bytes of an output do not depend on the sign of a zero. It reads back as +0, equal as a
+// coordinate (the fuzz target's round trip compares zeros by value; fuzz/seeds/fuzz_readers/
+// negative-zero-coordinate.poly is the input that found the difference).
+TEST(PolyRoundTrip, NegativeZeroIsWrittenAsZeroAndReadsBackEqual) {
+  Pslg g;
+  g.first_index = 1;
+  g.points = {{-0.0, -1}, {2, -0.0}, {1, 1}};
+  g.segments = {{0, 1}, {1, 2}, {2, 0}};
+  std::ostringstream out;
+  write_poly(out, g);
+  EXPECT_NE(out.str().find("\n1 0 -1\n2 2 0\n"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("-0"), std::string::npos) << out.str();
+  std::istringstream in(out.str());
+  const Pslg back = parse_poly(in, "negative-zero.poly");
+  ASSERT_EQ(back.points.size(), 3u);
+  EXPECT_EQ(back.points[0].x, 0.0);
+  EXPECT_FALSE(std::signbit(back.points[0].x));
+  EXPECT_FALSE(std::signbit(back.points[1].y));
+  EXPECT_EQ(back.points[0].y, -1.0);
+}
+
 TEST(PolyRoundTrip, SharedInputs) {
   DRLAB_REQUIRE_SHARED_DATA();
   for (const char* name : {"superior.poly", "A.poly", "face.poly", "la.poly"}) {
