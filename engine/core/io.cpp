@@ -720,6 +720,14 @@ Pslg to_pslg(PolyResult&& res) {
   g.has_segment_markers = res.body.has_segment_markers;
   g.holes = std::move(res.body.holes);
   g.regions = std::move(res.body.regions);
+  // Items were appended as read (nothing is reserved from a header count), so each vector
+  // holds up to twice its items; the PSLG lives as long as the run that meshes it (the output
+  // carries its labels, domain.poly is written from it), and the slack was 430 KB of the 50k
+  // coastline's peak (docs/performance.md). One copy each, while little else is allocated.
+  g.points.shrink_to_fit();
+  g.point_markers.shrink_to_fit();
+  g.point_attributes.shrink_to_fit();
+  g.segments.shrink_to_fit();
   return g;
 }
 

@@ -43,8 +43,8 @@ struct AdaptiveQuality {
     if (ja == jb || ja < 0 || jb < 0) return false;
     const Index x = st.shared_imaginary_endpoint(ja, jb);
     if (x == kNoIndex) return false;
-    const auto& sa = st.imaginary_segments[static_cast<std::size_t>(ja)];
-    const auto& sb = st.imaginary_segments[static_cast<std::size_t>(jb)];
+    const state::ImaginarySegment sa = st.imaginary_segment(ja);
+    const state::ImaginarySegment sb = st.imaginary_segment(jb);
     const Index ya = sa.a == x ? sa.b : sa.a;
     const Index yb = sb.a == x ? sb.b : sb.a;
     const Point2& px = (*points)[x];

@@ -76,7 +76,7 @@ struct Subsegment {
   // rather than two per subsegment (50,000 input segments were 200,000 GMP allocations and
   // 8 MB before the first step; docs/performance.md).
   std::uint32_t t0 = kParamZero, t1 = kParamOne;
-  // The imaginary input segment (RefineState::imaginary_segments) this subsegment lies on.
+  // The imaginary input segment (RefineState::imaginary_segment) this subsegment lies on.
   int imaginary_segment = -1;
 };
 
@@ -101,7 +101,12 @@ struct RefineState {
   std::vector<VertexInfo> vertices;
   std::vector<Subsegment> subsegments;
   std::vector<InputSegment> input_segments;
-  std::vector<ImaginarySegment> imaginary_segments;
+  // §6.1's imaginary input, segment j: the input segment j for j < input_segments.size() (the
+  // imaginary input is "initialized as the input", and they are not stored twice: 600 KB on
+  // the 50,000-segment coastline, where no engine but the off-center ones ever splits one),
+  // then the pieces off-center splits made, in split_imaginary_segments. Read through
+  // imaginary_segment(j).
+  std::vector<ImaginarySegment> split_imaginary_segments;
   mesh::EdgeMap<std::uint32_t> subsegment_of_edge;  // the current segments by edge (flat: mesh/edge_map.h)
   // The exact parameters of the subsegments' ends (Subsegment::t0, t1): 0 and 1 first.
   std::vector<kernel::SegmentParam> params{kernel::SegmentParam(0), kernel::SegmentParam(1)};
@@ -130,16 +135,14 @@ struct RefineState {
   void start_from_input_segments() {
     subsegments.clear();
     subsegment_of_edge.clear();
-    imaginary_segments.clear();
+    split_imaginary_segments.clear();
     // Room for the splits of a quarter of them without growing: pages never written cost
     // nothing, and growth leaves the old array behind. The index is filled when reserved.
     const std::size_t n = input_segments.size();
     subsegments.reserve(n + n / 4 + 16);
     subsegment_of_edge.reserve(n + n / 8 + 16);
-    imaginary_segments.reserve(n);
     for (std::size_t i = 0; i < input_segments.size(); ++i) {
       const InputSegment& in = input_segments[i];
-      imaginary_segments.push_back({in.a, in.b, static_cast<int>(i)});
       add_subsegment(in.a, in.b, static_cast<int>(i), 0, true, static_cast<int>(i));
     }
   }
@@ -166,10 +169,10 @@ struct RefineState {
     subsegment_of_edge.erase(old.a, old.b);
     int left_imaginary = old.imaginary_segment, right_imaginary = old.imaginary_segment;
     if (children_imaginary && old.imaginary && old.imaginary_segment >= 0) {
-      left_imaginary = static_cast<int>(imaginary_segments.size());
-      imaginary_segments.push_back({old.a, m, old.input_segment});
-      right_imaginary = static_cast<int>(imaginary_segments.size());
-      imaginary_segments.push_back({m, old.b, old.input_segment});
+      left_imaginary = static_cast<int>(imaginary_segment_count());
+      split_imaginary_segments.push_back({old.a, m, old.input_segment});
+      right_imaginary = static_cast<int>(imaginary_segment_count());
+      split_imaginary_segments.push_back({m, old.b, old.input_segment});
     }
     const std::uint32_t left =
         add_subsegment(old.a, m, old.input_segment, child_stage, children_imaginary, left_imaginary, old.t0, tm);
@@ -182,7 +185,7 @@ struct RefineState {
   void release_current_segments() {
     std::vector<Subsegment>().swap(subsegments);
     subsegment_of_edge.clear();
-    std::vector<ImaginarySegment>().swap(imaginary_segments);
+    std::vector<ImaginarySegment>().swap(split_imaginary_segments);
     std::vector<kernel::SegmentParam>().swap(params);
   }
   // Records what vertex v is (growing the table when v is new).
@@ -194,10 +197,19 @@ struct RefineState {
   [[nodiscard]] bool is_input_vertex(Index v) const {
     return vertices[v].kind == VertexKind::Input || vertices[v].kind == VertexKind::Augment;
   }
+  // Segment j of the imaginary input (j < imaginary_segment_count()).
+  [[nodiscard]] ImaginarySegment imaginary_segment(int j) const {
+    const auto k = static_cast<std::size_t>(j);
+    if (k < input_segments.size()) return {input_segments[k].a, input_segments[k].b, j};
+    return split_imaginary_segments[k - input_segments.size()];
+  }
+  [[nodiscard]] std::size_t imaginary_segment_count() const {
+    return input_segments.size() + split_imaginary_segments.size();
+  }
   // The endpoint imaginary input segments sa and sb share, or kNoIndex.
   [[nodiscard]] Index shared_imaginary_endpoint(int sa, int sb) const {
-    const ImaginarySegment& s = imaginary_segments[static_cast<std::size_t>(sa)];
-    const ImaginarySegment& t = imaginary_segments[static_cast<std::size_t>(sb)];
+    const ImaginarySegment s = imaginary_segment(sa);
+    const ImaginarySegment t = imaginary_segment(sb);
     if (s.a == t.a || s.a == t.b) return s.a;
     if (s.b == t.a || s.b == t.b) return s.b;
     return kNoIndex;

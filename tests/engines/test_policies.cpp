@@ -44,20 +44,20 @@ struct TwoSegments {
 
 TEST(ImaginaryInput, OffCenterSplitsTheImaginarySegmentAndAMidpointFinishesIt) {
   TwoSegments f;
-  ASSERT_EQ(f.st.imaginary_segments.size(), 2u);
+  ASSERT_EQ(f.st.imaginary_segment_count(), 2u);
   const Index o = f.split(0, {0.5, 0}, VertexKind::SegmentOffCenter);
-  ASSERT_EQ(f.st.imaginary_segments.size(), 4u);  // (x, o) and (o, y0) added
+  ASSERT_EQ(f.st.imaginary_segment_count(), 4u);  // (x, o) and (o, y0) added
   // Copies: the next split appends to subsegments, which may move them (ASan found the
   // references dangling).
   const auto left = f.st.subsegments[2];
   const auto right = f.st.subsegments[3];
   EXPECT_TRUE(left.imaginary);
-  EXPECT_EQ(f.st.imaginary_segments[static_cast<std::size_t>(left.imaginary_segment)].b, o);
-  EXPECT_EQ(f.st.imaginary_segments[static_cast<std::size_t>(right.imaginary_segment)].a, o);
+  EXPECT_EQ(f.st.imaginary_segment(left.imaginary_segment).b, o);
+  EXPECT_EQ(f.st.imaginary_segment(right.imaginary_segment).a, o);
   // A midpoint split of (o, y0): its halves lie on the finished imaginary segment (o, y0),
   // which is not split further.
   const Index m = f.split(3, {0.75, 0}, VertexKind::Midpoint);
-  EXPECT_EQ(f.st.imaginary_segments.size(), 4u);
+  EXPECT_EQ(f.st.imaginary_segment_count(), 4u);
   EXPECT_EQ(f.st.vertices[m].imaginary_segment, right.imaginary_segment);
   EXPECT_FALSE(f.st.subsegments[4].imaginary);
   EXPECT_EQ(f.st.subsegments[4].imaginary_segment, right.imaginary_segment);
@@ -89,7 +89,7 @@ TEST(ImaginaryInput, WithoutOffCentersTheTestIsSectionFiveOnes) {
   TwoSegments f;
   const Index a = f.split(0, {0.5, 0}, VertexKind::Midpoint);
   const Index b = f.split(1, {0.5 * f.points[2].x, 0.5 * f.points[2].y}, VertexKind::Midpoint);
-  EXPECT_EQ(f.st.imaginary_segments.size(), 2u);
+  EXPECT_EQ(f.st.imaginary_segment_count(), 2u);
   EXPECT_TRUE(f.quality().skipped(f.st, a, b));
 }
 
