@@ -61,6 +61,34 @@ endfunction()
 # Debug builds bracket every triangulation operation with the consistency self-check.
 add_compile_definitions($<$<CONFIG:Debug>:DRLAB_CHECK_CONSISTENCY>)
 
+# The run-time libraries linked into the executables rather than loaded beside them (issue 25
+# req 1: whole-process peak memory against Triangle). Of a 23 MB `drlab mesh` of the 50k
+# coastline, 7.7 MB were code and relocated data of shared libraries (libstdc++ 1.8 MB,
+# libm 0.7, libmpfr and libgmp 0.8, ld.so and libc), each mapped and relocated whole at start;
+# linked statically, only the objects drlab uses are in the binary: peak RSS 22.2 MB instead
+# of 23.2, the same outputs byte for byte, and 4.8 ms instead of 6.9 to start a process (the
+# suites start thousands). GMP and MPFR statically everywhere (every executable, CGAL's
+# interface too: its FindGMP and FindMPFR take these cache values); libstdc++ and libgcc
+# statically in `drlab` only, whose every dependency is then C (the test and benchmark
+# binaries link GoogleTest and Google Benchmark, which bring the shared libstdc++). Off under
+# the sanitizers, whose run-time libraries expect the shared ones, and with other compilers.
+set(DRLAB_STATIC_RUNTIME_DEFAULT OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT DRLAB_SANITIZE AND NOT DRLAB_FUZZ)
+  set(DRLAB_STATIC_RUNTIME_DEFAULT ON)
+endif()
+option(DRLAB_STATIC_RUNTIME "Link GMP and MPFR statically, and libstdc++ into drlab (gcc, unsanitized)"
+       ${DRLAB_STATIC_RUNTIME_DEFAULT})
+if(DRLAB_STATIC_RUNTIME)
+  foreach(lib gmp gmpxx mpfr)
+    string(TOUPPER ${lib} LIB)
+    find_library(DRLAB_${LIB}_STATIC NAMES lib${lib}.a)
+    if(NOT DRLAB_${LIB}_STATIC)
+      message(FATAL_ERROR "DRLAB_STATIC_RUNTIME: lib${lib}.a not found (scripts/install-deps.sh installs it); or -DDRLAB_STATIC_RUNTIME=OFF")
+    endif()
+    set(${LIB}_LIBRARIES ${DRLAB_${LIB}_STATIC} CACHE FILEPATH "lib${lib} (static: DRLAB_STATIC_RUNTIME)" FORCE)
+  endforeach()
+endif()
+
 find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -68,8 +96,15 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
-# drlab search's derivative-free optimisers (experiments/search/): Debian's libnlopt-cxx-dev.
-pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+if(DRLAB_STATIC_RUNTIME)
+  set_property(TARGET PkgConfig::GMP PROPERTY INTERFACE_LINK_LIBRARIES ${DRLAB_GMP_STATIC})
+  set_property(TARGET PkgConfig::MPFR PROPERTY INTERFACE_LINK_LIBRARIES ${DRLAB_MPFR_STATIC} ${DRLAB_GMP_STATIC})
+endif()
+# drlab search's derivative-free optimisers (experiments/search/): NLopt's C library, through
+# the inline C++ wrapper nlopt.hpp of Debian's libnlopt-cxx-dev. Its libnlopt_cxx adds only the
+# two algorithms written in C++ (StoGO, AGS), which the search does not use, and would bring
+# the shared libstdc++ back into drlab (DRLAB_STATIC_RUNTIME above).
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # The git revision, the compiler and the flags are baked into every JSON output's context
 # (engine/core/envelope.h) so that every result names the code that made it and how it was
@@ -197,6 +232,9 @@ endif()
 file(GLOB DRLAB_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(drlab ${DRLAB_CLI_SOURCES})
 target_link_libraries(drlab PRIVATE drlab_engines drlab_inspect drlab_suite drlab_search CLI11::CLI11)
+if(DRLAB_STATIC_RUNTIME)
+  target_link_options(drlab PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 drlab_precompile(drlab <filesystem> <iostream> <CLI/CLI.hpp> <nlohmann/json.hpp> <boost/multiprecision/gmp.hpp>)
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
