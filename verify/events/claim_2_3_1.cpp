@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -55,7 +56,26 @@ class ClosedDomain {
     }
     return false;
   }
-  [[nodiscard]] bool contains(const Point2& p) const { return contains(Rational(p.x), Rational(p.y)); }
+  // A double point, the attempts' case: the same closed-triangle test by the verifier's own
+  // filtered exact orientation (exact::orient: the double evaluation where its error bound
+  // certifies the sign, integers otherwise), without a rational per coordinate and per
+  // orientation, and stopping at the first triangle that holds it (the R-tree's query
+  // iterator, no vector of hits). The rational overload above stays for the centroid and the
+  // exact circumcenter, which are not doubles. 0.24 s of the 50k coastline's 47,000 attempts
+  // went to the rationals.
+  [[nodiscard]] bool contains(const Point2& p) const {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    for (auto it = tree_.qbegin(bgi::intersects(BPoint(p.x, p.y))); it != tree_.qend(); ++it) {
+      const auto& v = m_.triangles[it->second].v;
+      const Point2 &a = m_.points[v[0]], &b = m_.points[v[1]], &c = m_.points[v[2]];
+      const int s = exact::orient(a, b, c);
+      if (s == 0) continue;
+      if (exact::orient(a, b, p) * s >= 0 && exact::orient(b, c, p) * s >= 0 && exact::orient(c, a, p) * s >= 0) {
+        return true;
+      }
+    }
+    return false;
+  }
 
  private:
   using Tree = bgi::rtree<std::pair<BBox, std::size_t>, bgi::quadratic<16>>;
