@@ -882,6 +882,30 @@ TEST(EventChecks, Claim231SaysNothingAboutAnAttemptWhileASubsegmentIsEncroached)
   EXPECT_EQ(claim.details.at("attempts").at("in_the_claims_hypothesis").get<int>(), 1);  // the first, inside
 }
 
+// An attempt of a triangle whose circumcircle holds a committed point is outside the claim's
+// hypothesis (the Delaunay property), whatever its point: (0,0), (1,0), (1,1) once (0.9, 0.5)
+// is committed (0.4 from the center (0.5, 0.5), the radius 0.707). The replay decides it from
+// its own points (ReplayedEvent::delaunay); a test that took every circumcircle for empty
+// would count the attempt in the hypothesis.
+TEST(EventChecks, Claim231LeavesOutAnAttemptWhoseCircumcircleHoldsACommittedPoint) {
+  const Pslg g = unit_square();
+  std::vector<json> lines = claim_231_lines(true);
+  lines.push_back({{"step", lines.size()}, {"kind", "rejected"}, {"x", 0.5}, {"y", 0.5}, {"triangle", {0, 1, 2}},
+                   {"circumradius", std::sqrt(0.5)}, {"short_edge", {0, 1}}, {"min_angle_deg", 45.0},
+                   {"encroached", json::array()}, {"reason", "outside-domain"}});
+  TriMesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.9, 0.5}, {1, 0.5}};
+  m.triangles = {{{0, 1, 4}}, {{1, 5, 4}}, {{5, 2, 4}}, {{2, 3, 4}}, {{3, 0, 4}}};
+  m.first_index = 0;
+  const Report r = verify_log(g, m, lines, "ruppert", {"claim-2.3.1"});
+  const CheckResult claim = check(r, "claim-2.3.1");
+  ASSERT_TRUE(applicable(claim)) << claim.details.dump(1);
+  const json& attempts = claim.details.at("attempts");
+  EXPECT_EQ(attempts.at("circumcircle_not_empty").get<int>(), 1) << claim.details.dump(1);
+  EXPECT_EQ(attempts.at("in_the_claims_hypothesis").get<int>(), 2);  // the two of claim_231_lines
+  EXPECT_EQ(attempts.at("undecided").get<int>(), 0);
+}
+
 // An attempt whose triangle is degenerate (its corners collinear: (0,0), (0.5,0), (1,0)) has no
 // circumcircle the replay could test for committed points: the event is undecided, and so is the
 // check, never a pass.

@@ -221,28 +221,54 @@ class Replayer {
     }
   }
   // Does a committed point lie strictly inside the circumcircle of tri (all committed)? Empty
-  // when the corners are collinear. The circumcenter and radius are exact rationals; a box
-  // rounded outward around the disc proposes the candidates, exact incircle decides.
+  // when the corners are collinear. A box that surely holds the disc proposes the candidates,
+  // exact incircle decides; the first candidate inside ends the query (the R-tree's query
+  // iterator). The box: the circumcenter and radius in outward-rounded intervals (the corners
+  // are doubles, so the intervals contain the exact center and bound the exact radius), or,
+  // where those cannot bound it (a sliver whose orientation's interval reaches 0, overflow),
+  // the exact rationals as before -- the rationals were a twelfth of the replay's time.
   std::optional<bool> circumcircle_empty(const Index (&tri)[3]) const {
     const Point2& a = r_.points[tri[0]];
     Point2 b = r_.points[tri[1]], c = r_.points[tri[2]];
     const int o = exact::orient(a, b, c);
     if (o == 0) return std::nullopt;
     if (o < 0) std::swap(b, c);
-    Rational ox, oy, r2;
-    exact::circumcenter(a, b, c, ox, oy);
-    const Rational ux = ox - Rational(a.x), uy = oy - Rational(a.y);
-    r2 = ux * ux + uy * uy;
-    const double r_hi = outward::up(std::sqrt(outward::rational_up(r2)));
-    const BBox box(BPoint(outward::down(outward::rational_down(ox) - r_hi), outward::down(outward::rational_down(oy) - r_hi)),
-                   BPoint(outward::up(outward::rational_up(ox) + r_hi), outward::up(outward::rational_up(oy) + r_hi)));
-    std::vector<std::pair<BPoint, Index>> hits;
-    point_tree_.query(bgi::intersects(box), std::back_inserter(hits));
-    for (const auto& [bp, id] : hits) {
+    const std::optional<BBox> box = disc_box_by_intervals(a, b, c);
+    const BBox query = box ? *box : disc_box_by_rationals(a, b, c);
+    for (auto it = point_tree_.qbegin(bgi::intersects(query)); it != point_tree_.qend(); ++it) {
+      const Index id = it->second;
       if (id == tri[0] || id == tri[1] || id == tri[2]) continue;
       if (exact::incircle(a, b, c, r_.points[id]) > 0) return false;
     }
     return true;
+  }
+  // For a counter-clockwise a, b, c: u = the circumcenter - a = (c_y |b|^2 - b_y |c|^2,
+  // b_x |c|^2 - c_x |b|^2) / D, D = 2 (b x c), with b, c taken relative to a; the disc lies in
+  // a + u +- |u| for every u of the intervals.
+  static std::optional<BBox> disc_box_by_intervals(const Point2& a, const Point2& b, const Point2& c) {
+    using outward::Interval;
+    const Interval ax = outward::point(a.x), ay = outward::point(a.y);
+    const Interval bx = outward::point(b.x) - ax, by = outward::point(b.y) - ay;
+    const Interval cx = outward::point(c.x) - ax, cy = outward::point(c.y) - ay;
+    const Interval d = (bx * cy - by * cx) * outward::point(2);
+    if (!(d.lo > 0) || !std::isfinite(d.hi)) return std::nullopt;
+    const Interval b2 = outward::square(bx) + outward::square(by), c2 = outward::square(cx) + outward::square(cy);
+    const Interval ux = outward::divide_by_positive(cy * b2 - by * c2, d);
+    const Interval uy = outward::divide_by_positive(bx * c2 - cx * b2, d);
+    const double r = outward::sqrt(outward::square(ux) + outward::square(uy)).hi;
+    const double lo_x = outward::down(outward::down(a.x + ux.lo) - r), hi_x = outward::up(outward::up(a.x + ux.hi) + r);
+    const double lo_y = outward::down(outward::down(a.y + uy.lo) - r), hi_y = outward::up(outward::up(a.y + uy.hi) + r);
+    if (!std::isfinite(lo_x) || !std::isfinite(hi_x) || !std::isfinite(lo_y) || !std::isfinite(hi_y)) return std::nullopt;
+    return BBox(BPoint(lo_x, lo_y), BPoint(hi_x, hi_y));
+  }
+  static BBox disc_box_by_rationals(const Point2& a, const Point2& b, const Point2& c) {
+    Rational ox, oy;
+    exact::circumcenter(a, b, c, ox, oy);
+    const Rational ux = ox - Rational(a.x), uy = oy - Rational(a.y);
+    const Rational r2 = ux * ux + uy * uy;
+    const double r_hi = outward::up(std::sqrt(outward::rational_up(r2)));
+    return BBox(BPoint(outward::down(outward::rational_down(ox) - r_hi), outward::down(outward::rational_down(oy) - r_hi)),
+                BPoint(outward::up(outward::rational_up(ox) + r_hi), outward::up(outward::rational_up(oy) + r_hi)));
   }
   // The nearest committed point to p that `accept` admits, exact, the smaller id on ties, and
   // its squared distance's enclosure. Every admitted point lies within `reach` of p (a
