@@ -9,7 +9,7 @@
 #   experiments/checking_ratios.sh [INPUT.poly]     default: the issue's coastline, generated
 #   DRLAB=path/to/drlab (default build/drlab)  WORK=dir (default: a temporary directory)
 set -euo pipefail
-case "${1:-}" in -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 D=${DRLAB:-build/drlab}
 W=${WORK:-$(mktemp -d)}
