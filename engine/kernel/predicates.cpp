@@ -7,6 +7,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
+#include <initializer_list>
+
 namespace drlab::kernel {
 
 namespace {
@@ -22,9 +25,40 @@ PredicateCounters& predicate_counters() {
   return counters;
 }
 
+// The second stage, before the exact arithmetic: the same filter on the differences scaled by
+// a power of two. A run that reaches the precision floor near the origin (Refinement
+// Recursion (I), the fans, the spirals: points 1e-307 apart) makes every product of its
+// differences fall below kFilterFloor, where the first stage declines; the exact fallback
+// then allocated GMP rationals for most predicates of the run (4.9 million allocations in
+// 0.23 s on recursion-1 at κ = 15°, and twelve times the normal build's time under the
+// sanitizers' allocator: issue 25, the test command). Scaled so that the largest difference is
+// in [1, 2), the filter's products are far above the floor again. It decides the same sign:
+// each difference is the rounded difference of two doubles (relative error at most 2^-53; a
+// difference below the normal range is exact), multiplying it by 2^k is exact (no bits are
+// lost scaling up, and the largest result is below 2), and the determinant of the scaled
+// differences is the unscaled one times 2^(k·degree) > 0, so the filter's error analysis
+// (Shewchuk's first-stage bounds) applies to the scaled values unchanged. What the filter
+// still cannot certify (a true tie, a near-degenerate configuration) goes exact as before.
+namespace {
+// 2^-ilogb(max |v|) when the largest |v| is non-zero and below 1, else 0: only scaling up is
+// exact (scaling down could push the smallest differences below the least double), and only
+// small differences are what the first stage declines for lack of magnitude.
+double scale_for(std::initializer_list<double> values) {
+  double m = 0;
+  for (double v : values) m = std::max(m, std::fabs(v));
+  if (!(m > 0) || !(m < 1)) return 0;  // zero, NaN, or large enough already
+  return std::ldexp(1.0, -std::ilogb(m));
+}
+}  // namespace
+
 namespace detail {
 
 Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+  const double acx = a.x - c.x, acy = a.y - c.y, bcx = b.x - c.x, bcy = b.y - c.y;
+  if (const double k = scale_for({acx, acy, bcx, bcy}); k != 0) {
+    Sign s;
+    if (orient2d_filter(acx * k, acy * k, bcx * k, bcy * k, s)) return s;
+  }
 #ifdef DRLAB_COUNT_PREDICATES
   ++predicate_counters().orient_exact;
 #endif
@@ -32,6 +66,12 @@ Sign orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y, bdx = b.x - d.x, bdy = b.y - d.y;
+  const double cdx = c.x - d.x, cdy = c.y - d.y;
+  if (const double k = scale_for({adx, ady, bdx, bdy, cdx, cdy}); k != 0) {
+    Sign s;
+    if (incircle_filter(adx * k, ady * k, bdx * k, bdy * k, cdx * k, cdy * k, s)) return s;
+  }
 #ifdef DRLAB_COUNT_PREDICATES
   ++predicate_counters().incircle_exact;
 #endif
@@ -41,6 +81,11 @@ Sign incircle_exact(const Point2& a, const Point2& b, const Point2& c, const Poi
 }
 
 Sign dot_exact(const Point2& a, const Point2& p, const Point2& b) {
+  const double apx = a.x - p.x, apy = a.y - p.y, bpx = b.x - p.x, bpy = b.y - p.y;
+  if (const double k = scale_for({apx, apy, bpx, bpy}); k != 0) {
+    Sign s;
+    if (dot_filter(apx * k, apy * k, bpx * k, bpy * k, s)) return s;
+  }
 #ifdef DRLAB_COUNT_PREDICATES
   ++predicate_counters().diametral_exact;
 #endif
@@ -50,6 +95,11 @@ Sign dot_exact(const Point2& a, const Point2& p, const Point2& b) {
 }
 
 Sign distance_exact(const Point2& p, const Point2& q, const Point2& r) {
+  const double qx = q.x - p.x, qy = q.y - p.y, rx = r.x - p.x, ry = r.y - p.y;
+  if (const double k = scale_for({qx, qy, rx, ry}); k != 0) {
+    Sign s;
+    if (distance_filter(qx * k, qy * k, rx * k, ry * k, s)) return s;
+  }
   const CGAL::Comparison_result c = CGAL::compare_distance_to_point(cg(p), cg(q), cg(r));
   return c == CGAL::SMALLER ? Sign::Negative : (c == CGAL::LARGER ? Sign::Positive : Sign::Zero);
 }

@@ -7,8 +7,10 @@
 // Arithmetic and Fast Robust Geometric Predicates", 1997: ccwerrboundA, iccerrboundA);
 // when the filter cannot certify the sign (near-degenerate input, overflow to inf/NaN,
 // or magnitudes small enough that underflow could void the error analysis) the call
-// falls through to CGAL's filtered-exact predicates (interval arithmetic, then exact
-// multiprecision), so a sign is never guessed. No epsilon appears anywhere.
+// goes to a second stage, the same filter on the differences scaled up by a power of two
+// (which decides the small-magnitude cases: predicates.cpp says why it is exact), and what that
+// cannot certify falls through to CGAL's filtered-exact predicates (interval arithmetic, then
+// exact multiprecision), so a sign is never guessed. No epsilon appears anywhere.
 #pragma once
 
 #include <cmath>
@@ -51,31 +53,26 @@ inline constexpr double kDotErrBoundA = (3.0 + 16.0 * kEps) * kEps;  // same sha
 inline constexpr double kDistErrBoundA = 8.0 * kEps;
 }  // namespace detail
 
-// Sign of the area of triangle abc: Positive when a, b, c turn counter-clockwise.
-inline Sign orient2d(const Point2& a, const Point2& b, const Point2& c) {
-#ifdef DRLAB_COUNT_PREDICATES
-  ++predicate_counters().orient;
-#endif
-  const double detleft = (a.x - c.x) * (b.y - c.y);
-  const double detright = (a.y - c.y) * (b.x - c.x);
-  const double det = detleft - detright;
-  const double detsum = std::fabs(detleft) + std::fabs(detright);
-  const double errbound = detail::kCcwErrBoundA * detsum;
-  // NaN/inf make both comparisons false and fall through to the exact path.
-  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
-    return det > 0 ? Sign::Positive : Sign::Negative;
+// The filters, each a function of the differences it reads (so that the exact fallback can run
+// the same filter again on the differences scaled by a power of two, detail:: in
+// predicates.cpp). Each returns true and sets `out` when its error bound certifies the sign.
+namespace detail {
+// NaN/inf make both comparisons false: the filter then certifies nothing.
+inline bool certified(double det, double errbound, Sign& out) {
+  if ((det > errbound || -det > errbound) && errbound > kFilterFloor) {
+    out = det > 0 ? Sign::Positive : Sign::Negative;
+    return true;
   }
-  return detail::orient2d_exact(a, b, c);
+  return false;
 }
-
-// Positive when d lies strictly inside the circle through a, b, c (which must be
-// counter-clockwise; for clockwise abc the sign flips), Zero when cocircular.
-inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-#ifdef DRLAB_COUNT_PREDICATES
-  ++predicate_counters().incircle;
-#endif
-  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
-  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+// (acx, acy) = a - c, (bcx, bcy) = b - c.
+inline bool orient2d_filter(double acx, double acy, double bcx, double bcy, Sign& out) {
+  const double detleft = acx * bcy;
+  const double detright = acy * bcx;
+  return certified(detleft - detright, kCcwErrBoundA * (std::fabs(detleft) + std::fabs(detright)), out);
+}
+// a - d, b - d, c - d.
+inline bool incircle_filter(double adx, double ady, double bdx, double bdy, double cdx, double cdy, Sign& out) {
   const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
   const double alift = adx * adx + ady * ady;
   const double cdxady = cdx * ady, adxcdy = adx * cdy;
@@ -86,10 +83,40 @@ inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Po
   const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
                            (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double errbound = detail::kIccErrBoundA * permanent;
-  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
-    return det > 0 ? Sign::Positive : Sign::Negative;
-  }
+  return certified(det, kIccErrBoundA * permanent, out);
+}
+// a - p, b - p.
+inline bool dot_filter(double apx, double apy, double bpx, double bpy, Sign& out) {
+  const double t1 = apx * bpx;
+  const double t2 = apy * bpy;
+  return certified(t1 + t2, kDotErrBoundA * (std::fabs(t1) + std::fabs(t2)), out);
+}
+// q - p, r - p. Each squared distance carries a relative error below 4 eps (a rounded
+// difference, squared, summed with non-negative terms); 8 eps of their sum bounds both with room.
+inline bool distance_filter(double qx, double qy, double rx, double ry, Sign& out) {
+  const double dq = qx * qx + qy * qy, dr = rx * rx + ry * ry;
+  return certified(dq - dr, kDistErrBoundA * (dq + dr), out);
+}
+}  // namespace detail
+
+// Sign of the area of triangle abc: Positive when a, b, c turn counter-clockwise.
+inline Sign orient2d(const Point2& a, const Point2& b, const Point2& c) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().orient;
+#endif
+  Sign s;
+  if (detail::orient2d_filter(a.x - c.x, a.y - c.y, b.x - c.x, b.y - c.y, s)) return s;
+  return detail::orient2d_exact(a, b, c);
+}
+
+// Positive when d lies strictly inside the circle through a, b, c (which must be
+// counter-clockwise; for clockwise abc the sign flips), Zero when cocircular.
+inline Sign incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+#ifdef DRLAB_COUNT_PREDICATES
+  ++predicate_counters().incircle;
+#endif
+  Sign s;
+  if (detail::incircle_filter(a.x - d.x, a.y - d.y, b.x - d.x, b.y - d.y, c.x - d.x, c.y - d.y, s)) return s;
   return detail::incircle_exact(a, b, c, d);
 }
 
@@ -101,27 +128,15 @@ inline Sign diametral(const Point2& a, const Point2& p, const Point2& b) {
 #ifdef DRLAB_COUNT_PREDICATES
   ++predicate_counters().diametral;
 #endif
-  const double t1 = (a.x - p.x) * (b.x - p.x);
-  const double t2 = (a.y - p.y) * (b.y - p.y);
-  const double det = t1 + t2;
-  const double errbound = detail::kDotErrBoundA * (std::fabs(t1) + std::fabs(t2));
-  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
-    return det > 0 ? Sign::Positive : Sign::Negative;
-  }
+  Sign s;
+  if (detail::dot_filter(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y, s)) return s;
   return detail::dot_exact(a, p, b);
 }
 
 // Sign of |pq|^2 - |pr|^2: Negative when q is strictly nearer to p than r is.
 inline Sign compare_distance(const Point2& p, const Point2& q, const Point2& r) {
-  const double qx = q.x - p.x, qy = q.y - p.y, rx = r.x - p.x, ry = r.y - p.y;
-  const double dq = qx * qx + qy * qy, dr = rx * rx + ry * ry;
-  const double det = dq - dr;
-  // Each squared distance carries a relative error below 4 eps (a rounded difference,
-  // squared, summed with non-negative terms); 8 eps of their sum bounds both with room.
-  const double errbound = detail::kDistErrBoundA * (dq + dr);
-  if ((det > errbound || -det > errbound) && errbound > detail::kFilterFloor) {
-    return det > 0 ? Sign::Positive : Sign::Negative;
-  }
+  Sign s;
+  if (detail::distance_filter(q.x - p.x, q.y - p.y, r.x - p.x, r.y - p.y, s)) return s;
   return detail::distance_exact(p, q, r);
 }
 

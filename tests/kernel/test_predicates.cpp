@@ -186,6 +186,67 @@ TEST(Diametral, AgainstExactRationalsNearTheCircle) {
   }
 }
 
+// ---- the second stage: the filters on differences scaled up by a power of two ------------
+
+Sign distance_truth(const Point2& p, const Point2& q, const Point2& r) {
+  const Q qx = Q(q.x) - Q(p.x), qy = Q(q.y) - Q(p.y), rx = Q(r.x) - Q(p.x), ry = Q(r.y) - Q(p.y);
+  return sign_of(qx * qx + qy * qy - (rx * rx + ry * ry));
+}
+
+// Near-degenerate configurations (a grid of ulps around a circle and a line, every sign
+// present) moved towards the origin by 2^-e, down to differences of a few hundred least
+// doubles: the first stage declines every one of them (its products are below kFilterFloor),
+// so the second stage or the exact fallback decides each, and each sign must be the exact
+// rational one. A second stage that scaled the wrong way, paired the differences wrongly or
+// certified a tie fails here; the counts show that all three signs occur at every scale.
+TEST(ScaledStage, TinyMagnitudesAgainstExactRationals) {
+  const double u = std::ldexp(1.0, -52);
+  for (int e : {0, 600, 1000, 1020}) {  // 0.6 · 2^-1020 is still a normal double: no ulp of the grid lost
+    int signs[4][3] = {};
+    for (int i = -6; i <= 6; ++i) {
+      for (int j = -6; j <= 6; ++j) {
+        // At i = j = 0: p = (0, 1) on the unit circle through a, c, b (so incircle is zero),
+        // at a right angle over ab (Thales: the dot product is zero) and as far from o as b;
+        // q = (1/2, 1/2) on the line through b and (0, 1).
+        const Point2 a = scaled({-1, 0}, -e), b = scaled({1, 0}, -e), c = scaled({0, -1}, -e);
+        const Point2 p = scaled({i * u, 1 + j * u}, -e), o = scaled({0, 0}, -e), top = scaled({0, 1}, -e);
+        const Point2 q = scaled({0.5 + i * u, 0.5 + j * u}, -e);
+        const Sign s[4] = {orient2d(b, top, q), incircle(a, c, b, p), diametral(a, p, b), compare_distance(o, p, b)};
+        const Sign t[4] = {orient_truth(b, top, q), incircle_truth(a, c, b, p), dot_truth(a, p, b),
+                           distance_truth(o, p, b)};
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_EQ(s[k], t[k]) << "predicate " << k << " e=" << e << " i=" << i << " j=" << j;
+          ++signs[k][to_int(t[k]) + 1];
+        }
+      }
+    }
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_GT(signs[k][0], 0) << "predicate " << k << " e=" << e;
+      EXPECT_GT(signs[k][1], 0) << "predicate " << k << " e=" << e;
+      EXPECT_GT(signs[k][2], 0) << "predicate " << k << " e=" << e;
+    }
+  }
+}
+
+// Differences of very different sizes in one call: the largest scaled into [1, 2), the least
+// a subnormal that stays exact (scaling up loses no bits); and differences already large,
+// which the second stage leaves alone (scaling down could lose the small ones).
+TEST(ScaledStage, MixedMagnitudesAgainstExactRationals) {
+  const double tiny = std::ldexp(1.0, -1074);
+  const Point2 o{0, 0};
+  for (int k = 1; k <= 40; ++k) {
+    const Point2 a{std::ldexp(1.0, -900), 0}, b{0, std::ldexp(1.0, -900)};
+    const Point2 c{k * tiny, std::ldexp(1.0, -900) - k * tiny};  // just inside the line ab, or on it
+    EXPECT_EQ(orient2d(a, b, c), orient_truth(a, b, c)) << k;
+    EXPECT_EQ(diametral(a, c, b), dot_truth(a, c, b)) << k;
+    const Point2 r{k * tiny, 0}, s{0, k * tiny};
+    EXPECT_EQ(compare_distance(o, r, s), Sign::Zero) << k;
+    EXPECT_EQ(compare_distance(o, r, {0, (k + 1) * tiny}), Sign::Negative) << k;
+    const Point2 big1{1e300, k * tiny}, big2{-1e300, 0};
+    EXPECT_EQ(compare_distance(o, big1, big2), distance_truth(o, big1, big2)) << k;
+  }
+}
+
 // ---- segments ---------------------------------------------------------------------------
 
 TEST(Classify, TheFiveRelations) {
