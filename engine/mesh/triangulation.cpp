@@ -51,18 +51,23 @@ int Triangulation::neighbor_index(TriId t, int i) const {
 
 void Triangulation::link_vertices(TriId t) {
   for (Index v : tris_[t].v) {
-    if (v != kGhost) vtri_[v] = t;
+    if (v != kGhost) {
+      journal_vtri(v);
+      vtri_[v] = t;
+    }
   }
 }
 
 void Triangulation::set_constrained(TriId t, int i, bool on) {
   const auto bit = static_cast<std::uint8_t>(1U << i);
+  journal(t);
   Tri& a = tris_[t];
   a.constrained = on ? (a.constrained | bit) : (a.constrained & ~bit);
   const TriId u = a.n[i];
   if (u == kNoTri) return;
   const int j = neighbor_index(t, i);
   const auto bitj = static_cast<std::uint8_t>(1U << j);
+  journal(u);
   Tri& b = tris_[u];
   b.constrained = on ? (b.constrained | bitj) : (b.constrained & ~bitj);
 }
@@ -71,6 +76,31 @@ Index Triangulation::add_vertex(const Point2& p) {
   points_.push_back(p);
   vtri_.push_back(kNoTri);
   return static_cast<Index>(points_.size() - 1);
+}
+
+void Triangulation::open_journal() {
+  journal_open_ = true;
+  journal_tris_ = tris_.size();
+  journal_points_ = points_.size();
+  tri_journal_.clear();
+  vtri_journal_.clear();
+}
+
+void Triangulation::close_journal() {
+  journal_open_ = false;
+  tri_journal_.clear();
+  vtri_journal_.clear();
+}
+
+// Newest first, so that a slot written twice ends with the value it had when the journal
+// opened; what was appended since (triangles, vertices) is cut off.
+void Triangulation::undo_journal() {
+  for (auto it = tri_journal_.rbegin(); it != tri_journal_.rend(); ++it) tris_[it->first] = it->second;
+  for (auto it = vtri_journal_.rbegin(); it != vtri_journal_.rend(); ++it) vtri_[it->first] = it->second;
+  tris_.resize(journal_tris_);
+  vtri_.resize(journal_points_);
+  points_.resize(journal_points_);
+  close_journal();
 }
 
 InsertResult Triangulation::insert(const Point2& p, TriId hint) {
@@ -242,37 +272,44 @@ InsertResult Triangulation::split_edge(Index a, Index b, const Point2& p) {
   // on the segment by construction, up to its rounding), and the star of p is then
   // repaired by flips decided by exact orientations (repair_star); a repair that cannot
   // succeed without crossing a constrained edge is undone, and only then does the split
-  // fail. Rare, so the undo is a plain copy.
+  // fail. The undo reads the journal of what the split and the repair overwrote (journal() in
+  // triangulation.h), so a failed repair costs what the repair did.
   // Only here can p coincide with an existing vertex: in the plain case p is strictly inside
   // the cones at c and d, so it is none of a, b, c, d, and the two triangles beside ab hold no
   // other vertex. A point that rounds onto a vertex (typically c or d: an input vertex less
   // than an ulp off the segment, which is the rounded midpoint) must not become a second
   // vertex at the same place (issue 26: the run ended `ok` with an isolated duplicate). The
-  // scan is exact and as rare as the repair; the caller gets the vertex it coincides with.
-  for (Index q = 0; q < points_.size(); ++q) {
-    if (vtri_[q] != kNoTri && points_[q] == p) return {q, false};
+  // caller gets the vertex it coincides with. It is found by point location from t, exact
+  // orientations in a valid triangulation: a vertex at p is a corner of the triangle that holds
+  // p, which the walk reports as OnVertex (the scan of every vertex it replaces made each such
+  // split O(n)). The walk's random state is put back, so that the walks after it are the ones a
+  // run made before.
+  {
+    const std::uint64_t rng = walk_rng_;
+    const Location at = locate(p, t);
+    walk_rng_ = rng;
+    if (at.kind == Location::Kind::OnVertex) return {tris_[at.tri].v[at.index], false};
   }
-  const std::vector<Tri> saved_tris = tris_;
-  const std::vector<TriId> saved_vtri = vtri_;
   const bool was_constrained = tris_[t].is_constrained(i);
   const int* marker_it = constraint_marker_.find(a, b);
   const int marker = marker_it == nullptr ? 0 : *marker_it;
   const bool had_marker = marker_it != nullptr;
+  open_journal();
   const Index v = add_vertex(p);
   insert_on_edge(t, i, v);
   flip_stack_.clear();
   if (!repair_flat()) {
-    tris_ = saved_tris;
-    vtri_ = saved_vtri;
-    points_.pop_back();
+    undo_journal();
     if (was_constrained) {
       constraint_marker_.erase(a, v);
       constraint_marker_.erase(v, b);
       if (had_marker) constraint_marker_.set(a, b, marker);
     }
     touched_.clear();
+    debug_check("split_edge (undone)");
     return {};
   }
+  close_journal();
   // Only edges of triangles the split and the repair rewrote can have lost the
   // (constrained) Delaunay property: Lawson's flips over them, as after insert_constraint.
   std::vector<std::pair<Index, Index>> edges;
@@ -338,6 +375,8 @@ bool Triangulation::repair_flat() {
         flip(f, e);
         if (ghost_beyond) {
           // A hull edge flipped: both triangles are ghosts now, outside as ghosts are.
+          journal(f);
+          journal(nb);
           tris_[f].outside = ghost_flag;
           tris_[nb].outside = ghost_flag;
         }
@@ -378,6 +417,7 @@ void Triangulation::legalize_edges(std::vector<std::pair<Index, Index>>& edges) 
 
 void Triangulation::rewrite(TriId x, Index v0, Index v1, Index v2, TriId m0, TriId m1, TriId m2, bool k0, bool k1,
                             bool k2) {
+  journal(x);
   Tri& tr = tris_[x];
   tr.v[0] = v0;
   tr.v[1] = v1;
@@ -408,6 +448,8 @@ void Triangulation::insert_in_triangle(TriId t, Index p) {
   // t0 keeps nc across ab (its index 2 is unchanged).
   const int ja = neighbor_index_raw(na, c, b);
   const int jb = neighbor_index_raw(nb, a, c);
+  journal(na);
+  journal(nb);
   tris_[t1].n[2] = na;
   tris_[na].n[ja] = t1;
   tris_[t2].n[2] = nb;
@@ -452,6 +494,8 @@ void Triangulation::insert_on_edge(TriId t, int i, Index p) {
   rewrite(u2, d, p, a, t, n_ad, u, split_constrained, c_ad, false);
   tris_[t].outside = tris_[t2].outside = ot.outside;
   tris_[u].outside = tris_[u2].outside = ou.outside;
+  journal(n_bc);
+  journal(n_ad);
   tris_[n_bc].n[neighbor_index_raw(n_bc, c, b)] = t2;
   tris_[n_ad].n[neighbor_index_raw(n_ad, d, a)] = u2;
   link_vertices(t);
@@ -523,6 +567,8 @@ void Triangulation::flip(TriId t, int i) {
   // so their `outside` flags agree and stay as they are.
   rewrite(t, p, a, q, n_aq, u, n_pa, c_aq, false, c_pa);
   rewrite(u, p, q, b, n_qb, n_bp, t, c_qb, c_bp, false);
+  journal(n_aq);
+  journal(n_bp);
   tris_[n_aq].n[neighbor_index_raw(n_aq, q, a)] = t;
   tris_[n_bp].n[neighbor_index_raw(n_bp, p, b)] = u;
   link_vertices(t);

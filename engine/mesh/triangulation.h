@@ -175,13 +175,31 @@ class Triangulation {
   TriId new_tri(Index a, Index b, Index c);
   // Slot t is written as a new triangle: reported in last_touched(), its version bumped.
   void touch(TriId t) {
+    journal(t);
     ++tris_[t].version;
     touched_.push_back(t);
   }
   void set_neighbors(TriId t, int i, TriId u, int j) {
+    journal(t);
+    journal(u);
     tris_[t].n[i] = u;
     tris_[u].n[j] = t;
   }
+  // The undo journal of split_edge's repair (see there): while it is open, every write to a
+  // triangle or a vertex's incident triangle that existed when it opened first records the old
+  // value, so that a repair that fails is undone in the time it took, not by copying the
+  // whole triangulation (which made each such split O(n): 64 % of a fan run at the precision
+  // floor, where rounded split points off their segment's line are the rule). Every writer
+  // below calls these before it writes; closed, each is one untaken branch.
+  void journal(TriId t) {
+    if (journal_open_ && t < journal_tris_) tri_journal_.emplace_back(t, tris_[t]);
+  }
+  void journal_vtri(Index v) {
+    if (journal_open_ && v < journal_points_) vtri_journal_.emplace_back(v, vtri_[v]);
+  }
+  void open_journal();
+  void undo_journal();  // restores the state open_journal() saw, and closes the journal
+  void close_journal();
   [[nodiscard]] int neighbor_index(TriId t, int i) const;  // index in n[i] of the edge shared with t
   void build_first_triangle(Index a, Index b, Index c);
   // Sets triangle x's corners, neighbours and constrained flags (edge i opposite v[i]).
@@ -208,6 +226,10 @@ class Triangulation {
   std::vector<TriId> touched_;
   EdgeMap<int> constraint_marker_;   // constrained edges -> marker (flat: edge_map.h)
   TriId last_ = kNoTri;              // hint: a triangle near the last insertion
+  bool journal_open_ = false;        // the undo journal (journal(), above)
+  std::size_t journal_tris_ = 0, journal_points_ = 0;  // the sizes when it opened
+  std::vector<std::pair<TriId, Tri>> tri_journal_;
+  std::vector<std::pair<Index, TriId>> vtri_journal_;
   mutable std::uint64_t walk_rng_ = 0x9E3779B97F4A7C15ULL;  // deterministic stochastic walk
 };
 

@@ -375,9 +375,30 @@ TEST(Triangulation, SplitEdgeAcrossAnotherSegmentIsRefusedAndUndone) {
   t.insert_constraint(2, 3);
   expect_consistent(t);
   const auto before = t.to_mesh(true);
+  // Every slot as it was, field for field (the undo journal restores each write the split and
+  // its repair made, the versions the refiner's queue reads among them), and every vertex's
+  // incident triangle.
+  std::vector<drlab::mesh::Tri> slots;
+  for (drlab::mesh::TriId k = 0; k < t.tri_slots(); ++k) slots.push_back(t.tri(k));
+  std::vector<drlab::mesh::TriId> incident;
+  for (drlab::Index v = 0; v < t.vertex_count(); ++v) incident.push_back(t.vertex_triangle(v));
   const auto r = t.split_edge(0, 1, {1, 2 * below});
   EXPECT_FALSE(r.inserted);
   expect_consistent(t);
+  ASSERT_EQ(t.tri_slots(), slots.size());
+  for (drlab::mesh::TriId k = 0; k < t.tri_slots(); ++k) {
+    const auto& x = t.tri(k);
+    const auto& y = slots[k];
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(x.v[j], y.v[j]) << k;
+      EXPECT_EQ(x.n[j], y.n[j]) << k;
+    }
+    EXPECT_EQ(x.constrained, y.constrained) << k;
+    EXPECT_EQ(x.outside, y.outside) << k;
+    EXPECT_EQ(x.version, y.version) << k;
+  }
+  ASSERT_EQ(t.vertex_count(), incident.size());
+  for (drlab::Index v = 0; v < t.vertex_count(); ++v) EXPECT_EQ(t.vertex_triangle(v), incident[v]) << v;
   const auto after = t.to_mesh(true);
   EXPECT_EQ(after.points.size(), before.points.size());
   ASSERT_EQ(after.triangles.size(), before.triangles.size());
