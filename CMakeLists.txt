@@ -29,9 +29,16 @@ endif()
 option(DRLAB_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; with address and undefined-behaviour sanitizers)" OFF)
 # -fno-sanitize-recover: undefined behaviour stops the process (a failed test, a fuzzer crash
 # with its reproducer), not a line in a log nobody reads.
+# -no-pie (executables at a fixed address) in these builds only: a sanitized, coverage-instrumented
+# `drlab` is a 77 MB position-independent executable with 430,000 relative relocations (ASan's
+# global descriptors, the coverage PC table), which the dynamic loader applies, page by page, at
+# every start: 92 ms a process against 76 ms without them (`perf stat -r 10 drlab --version`,
+# leak checking on), and the test command starts thousands of them (issue 25 req 5). The
+# objects are the same (still compiled position-independent); ASan supports fixed-address
+# executables on x86-64. The release build keeps its PIE.
 if(DRLAB_SANITIZE OR DRLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 if(DRLAB_COUNT_PREDICATES)
   add_compile_definitions(DRLAB_COUNT_PREDICATES)
