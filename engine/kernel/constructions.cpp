@@ -6,16 +6,40 @@ namespace drlab::kernel {
 
 namespace {
 
+// The rationals of coordinate(), kept per thread: each Gmpq expression allocated its
+// temporaries afresh (five rationals and their handles a coordinate, 2.4 million allocations
+// in a fan's run to the precision floor, and the sanitizers' allocator is slow); GMP reuses
+// these limbs, growing them only when a number needs more.
+struct CoordinateScratch {
+  mpq_t a, b, e;
+  mpfr_t r;
+  CoordinateScratch() {
+    mpq_init(a);
+    mpq_init(b);
+    mpq_init(e);
+    mpfr_init2(r, 53);
+  }
+  ~CoordinateScratch() {
+    mpq_clear(a);
+    mpq_clear(b);
+    mpq_clear(e);
+    mpfr_clear(r);
+  }
+  CoordinateScratch(const CoordinateScratch&) = delete;
+  CoordinateScratch& operator=(const CoordinateScratch&) = delete;
+};
+
 // a + t (b - a), exactly, then rounded once to the nearest double.
 double coordinate(double a, double b, const SegmentParam& t) {
   if (a == b) return a;
-  const CGAL::Gmpq exact = CGAL::Gmpq(a) + t * (CGAL::Gmpq(b) - CGAL::Gmpq(a));
-  mpfr_t r;
-  mpfr_init2(r, 53);
-  mpfr_set_q(r, exact.mpq(), MPFR_RNDN);
-  const double out = mpfr_get_d(r, MPFR_RNDN);  // r already has 53 bits: exact
-  mpfr_clear(r);
-  return out;
+  thread_local CoordinateScratch s;
+  mpq_set_d(s.a, a);  // doubles convert exactly
+  mpq_set_d(s.b, b);
+  mpq_sub(s.e, s.b, s.a);
+  mpq_mul(s.e, s.e, t.mpq());
+  mpq_add(s.e, s.e, s.a);
+  mpfr_set_q(s.r, s.e, MPFR_RNDN);
+  return mpfr_get_d(s.r, MPFR_RNDN);  // r already has 53 bits: exact
 }
 
 }  // namespace
