@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -331,6 +332,37 @@ TEST(Assumptions, A541PowersOfTwoAtRightAngles) {
   EXPECT_FALSE(theorem(bad, "Corollary 5.6.1"));
   EXPECT_FALSE(theorem(bad, "Theorem 5.4.4"));
   EXPECT_TRUE(theorem(bad, "Theorem 3.3.8"));  // 90 degrees: case (a) of Definition 3.3.2
+}
+
+// The double filters of Assumption 5.4.1 (assumptions.cpp: approx_ratio, may_be_power_of_4,
+// approx_deviation) decide nothing themselves. A ratio an ulp from a power of four is a
+// violation, one exactly a power is not; and the largest deviation is the exact largest even
+// where the next one differs from it by 2^-40 / ln 2 (far below what the doubles' readings
+// alone would order safely, so both are decided exactly) and comes after it.
+TEST(Assumptions, A541NearPowersAndNearTiesAreDecidedExactly) {
+  const double two_ulp_up = std::nextafter(2.0, 4.0);  // 2 (1 + 2^-52)
+  const json exact_power = drlab::verify::classify_assumptions(make({{0, 0}, {1, 0}, {0, 2}}, {{0, 1}, {0, 2}}));
+  EXPECT_TRUE(holds(exact_power, "Assumption 5.4.1", "(a)")) << exact_power.dump(1);
+  const json off_by_an_ulp = drlab::verify::classify_assumptions(make({{0, 0}, {1, 0}, {0, two_ulp_up}}, {{0, 1}, {0, 2}}));
+  const json& ulp = part(off_by_an_ulp, "Assumption 5.4.1", "(a)");
+  EXPECT_FALSE(ulp.at("holds").get<bool>());
+  EXPECT_EQ(ulp.at("violations"), 1);
+  // Four spokes at the origin, counter-clockwise: A (length 1.25), B (1), C (3 (1 + 2^-40)), D (3).
+  // The pairs in order: AB (deviation log2 1.25 = 0.32), AC and AD (0.26), BC (2 - log2 3, less
+  // 2^-40 / ln 2), BD (2 - log2 3: the largest, after BC), CD (about 1.3e-12).
+  const double c = 3 * (1 + std::ldexp(1.0, -40));
+  const auto at = [](double len, double deg) {
+    const double r = deg * std::numbers::pi / 180;
+    return drlab::Point2{len * std::cos(r), len * std::sin(r)};
+  };
+  const json r = drlab::verify::classify_assumptions(
+      make({{0, 0}, at(1.25, 10), at(1, 50), at(c, 90), at(3, 130)}, {{0, 1}, {0, 2}, {0, 3}, {0, 4}}));
+  const json& a = part(r, "Assumption 5.4.1", "(a)");
+  EXPECT_EQ(a.at("pairs"), 6);
+  EXPECT_EQ(a.at("violations"), 6);
+  EXPECT_EQ(a.at("witness").at("segments"), json({1, 2}));  // AB, the first
+  EXPECT_EQ(a.at("max_deviation").at("segments"), json({2, 4})) << a.dump(1);  // BD, not BC
+  EXPECT_NEAR(a.at("max_deviation").at("deviation").get<double>(), 2 - std::log2(3.0), 1e-9);
 }
 
 TEST(Assumptions, A541StraightAnglesAreExempt) {

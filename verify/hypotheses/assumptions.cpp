@@ -53,6 +53,52 @@ Pair pair_of(const Pslg& g, Index x, const Spoke& s, const Spoke& t) {
   return p;
 }
 
+// The signs of the pair's cross and dot products, from the filtered exact predicates (no
+// rationals): what the classification asks of most pairs before, if ever, it needs their values.
+int cross_sign(const Pslg& g, Index x, const Spoke& s, const Spoke& t) {
+  return exact::orient(g.points[x], g.points[s.other], g.points[t.other]);
+}
+int dot_sign(const Pslg& g, Index x, const Spoke& s, const Spoke& t) {
+  return exact::dot_sign(g.points[x], g.points[s.other], g.points[x], g.points[t.other]);
+}
+
+// |S1|^2 / |S2|^2 in double, within a relative 2^-49 of the exact ratio, or NaN where that is not
+// guaranteed: each coordinate difference is rounded once (relative error <= 2^-53), its square
+// and the sum of two once more each, so each squared length is within (1 + 2^-53)^4 - 1 < 2^-50.8
+// of its exact value, and their quotient, rounded once more, within 2^-49.5 (underflow and
+// overflow excluded by the range tests).
+double approx_ratio(const Pslg& g, Index x, const Spoke& s, const Spoke& t) {
+  const Point2 &c = g.points[x], &p = g.points[s.other], &q = g.points[t.other];
+  const double ux = p.x - c.x, uy = p.y - c.y, vx = q.x - c.x, vy = q.y - c.y;
+  const double lu = ux * ux + uy * uy, lv = vx * vx + vy * vy;
+  if (!(lu >= 0x1p-900 && lu <= 0x1p900 && lv >= 0x1p-900 && lv <= 0x1p900)) return std::nan("");
+  const double r = lu / lv;
+  return std::isnormal(r) ? r : std::nan("");  // a quotient that overflowed or lost bits: not guaranteed
+}
+// Relative error of approx_ratio, with room.
+constexpr double kRatioError = 0x1p-48;
+// Whether r, within a relative kRatioError of an exact ratio, may be a power of 4 (the exact
+// ratio 4^k): false means surely not. 4^k lies within that error of r only if r / 4^k is in
+// [1 - 2 kRatioError, 1 + 2 kRatioError]; the nearest candidates are 4^k with k = round(log4 r).
+bool may_be_power_of_4(double r) {
+  const int e = std::ilogb(r);  // r in [2^e, 2^(e+1))
+  for (int k2 : {e - (e & 1), e + 2 - (e & 1)}) {  // the powers of 4 at or below r and above
+    const double q = std::ldexp(r, -k2);
+    if (std::fabs(q - 1) <= 2 * kRatioError) return true;
+  }
+  return false;
+}
+// Assumption 5.4.1's reading of a pair, the distance of log2(|S1|/|S2|) from the nearest integer,
+// from the approximate ratio: within 1e-12 of the one the exact ratio gives (log2 moves a
+// relative 2^-48 by 2^-48 / ln 2 < 6e-15, halved; the roundings of log2 and the sum are below
+// 1e-15), so a pair whose approximate reading plus kDevMargin is below the largest exact reading
+// so far cannot be the largest.
+constexpr long double kDevMargin = 1e-9L;
+long double approx_deviation(double r) {
+  const long double l = 0.5L * std::log2(static_cast<long double>(r));
+  return std::fabs(l - std::round(l));
+}
+
 // angle(p) >= the angle with cos^2 = 1/m (m = 2: pi/4, m = 4: pi/3), both in [0, pi].
 bool angle_at_least(const Pair& p, int m) { return p.dot <= 0 || m * p.dot * p.dot <= p.prod(); }
 
@@ -452,15 +498,19 @@ class Classifier {
         const auto& sp = vertex_[x].spokes;
         const std::size_t k = sp.size();
         if (k < 2) continue;
+        // The counter-clockwise angle from S_i to S_{i+1} is below pi/2 for every i: exact signs
+        // first (most vertices fail at once, a vertex of degree 2 always), the values only then.
         bool acute = true;
-        Rational num = 1, den = 1;  // prod (2 dot_i)^2 and (prod |u_j|^2)^2
         for (std::size_t i = 0; i < k && acute; ++i) {
+          acute = cross_sign(g_, x, sp[i], sp[(i + 1) % k]) > 0 && dot_sign(g_, x, sp[i], sp[(i + 1) % k]) > 0;
+        }
+        if (!acute) continue;
+        Rational num = 1, den = 1;  // prod (2 dot_i)^2 and (prod |u_j|^2)^2
+        for (std::size_t i = 0; i < k; ++i) {
           const Pair p = pair_of(g_, x, sp[i], sp[(i + 1) % k]);
-          acute = p.cross > 0 && p.dot > 0;  // the counter-clockwise angle from S_i to S_{i+1} is < pi/2
           num *= 4 * p.dot * p.dot;
           den *= p.lu;
         }
-        if (!acute) continue;
         ++checked;
         den *= den;
         const bool ok = num <= 4 * den;
@@ -488,8 +538,12 @@ class Classifier {
     for (Index x = 0; x < vertex_.size(); ++x) {
       for_consecutive(x, [&](const Spoke& s, const Spoke& t) {
         ++pairs;
+        // Definition 3.3.2 (a), theta >= pi/3: surely so when the double angle (within
+        // kAngleError of the exact one) exceeds pi/3 by twice that; otherwise exactly.
+        const double a = approx_angle(x, s, t);
+        if (a == a && a > std::numbers::pi / 3 + 2 * kAngleError) return;
         const Pair p = pair_of(g_, x, s, t);
-        if (angle_at_least(p, 4)) return;  // Definition 3.3.2 (a): theta >= pi/3
+        if (angle_at_least(p, 4)) return;
         const Essential e = essential(p.lu / p.lv);
         const bool ess1 = e.xi2 == 1;
         bool ok;
@@ -536,9 +590,17 @@ class Classifier {
       const auto& sp = vertex_[x].spokes;
       for (std::size_t i = 0; i < sp.size(); ++i)
         for (std::size_t j = i + 1; j < sp.size(); ++j) {
-          const Pair p = pair_of(g_, x, sp[i], sp[j]);
-          if (p.cross == 0 && p.dot < 0) { ++exempt; continue; }  // they meet at angle pi
+          // They meet at angle pi: exact signs.
+          if (cross_sign(g_, x, sp[i], sp[j]) == 0 && dot_sign(g_, x, sp[i], sp[j]) < 0) { ++exempt; continue; }
           ++pairs;
+          // |S1|/|S2| = 2^j exactly: surely not when the double ratio is not within its error
+          // of a power of 4; otherwise (and where the double is not guaranteed) exactly. The
+          // exact values are also what a reported pair shows, and the largest deviation is
+          // compared exactly among the pairs whose double reading could reach it.
+          const double r = approx_ratio(g_, x, sp[i], sp[j]);
+          const bool surely_not_power = r == r && !may_be_power_of_4(r);
+          if (surely_not_power && bad > 0 && approx_deviation(r) + kDevMargin < worst) { ++bad; continue; }
+          const Pair p = pair_of(g_, x, sp[i], sp[j]);
           const Essential e = essential(p.lu / p.lv);
           if (e.xi2 == 1) continue;  // |S1|/|S2| = 2^j exactly
           ++bad;
