@@ -47,8 +47,26 @@ if(DRLAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DRLAB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
   endif()
-  # Coverage feedback for libFuzzer in every library; only the targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# Coverage feedback for libFuzzer (-fsanitize=fuzzer-no-link) in the libraries the fuzz targets
+# link (fuzz/CMakeLists.txt) and in the targets themselves; only the targets link libFuzzer's
+# main. Not in the test suites, the CLI, the generators or the search, which no fuzz target
+# runs: the instrumentation is about a sixth of a file's compile time (engine/engines/
+# registry.cpp: 53.9 s of CPU with it, 46.1 without) and a cost at every comparison at run time,
+# and the suites are half of the sanitizer build's files (issue 25 req 5).
+function(drlab_fuzz_coverage target)
+  if(DRLAB_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+# The sanitizer build's executables are large (a sanitized drlab is 77 MB): LLVM's lld links one
+# in 0.66 s against GNU ld's 2.6 s (the same objects), for each of the build's two dozen links.
+# Used when clang is the compiler and ld.lld is installed (scripts/install-deps.sh: lld).
+if((DRLAB_SANITIZE OR DRLAB_FUZZ) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  find_program(DRLAB_LLD ld.lld)
+  if(DRLAB_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
 endif()
 # Precompiled headers (issue 25 req 5): most of the compile time of the verifier, the command
 # line and the test suites is parsing the same third-party headers (nlohmann/json, Boost's GMP
@@ -146,6 +164,7 @@ add_library(drlab_core STATIC ${DRLAB_CORE_SOURCES})
 target_include_directories(drlab_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(drlab_core PUBLIC nlohmann_json::nlohmann_json)
 add_dependencies(drlab_core drlab_version)
+drlab_fuzz_coverage(drlab_core)
 # Four of its seven files include nlohmann/json (engine/core/envelope.h, json_input.h, ...).
 drlab_precompile(drlab_core <nlohmann/json.hpp>)
 
@@ -156,6 +175,7 @@ target_link_libraries(drlab_kernel PUBLIC Boost::boost)
 # Boost 1.74's Geometry includes one of Boost's own deprecated headers (a #pragma message,
 # not our code); silence that note so that the build output shows only our diagnostics.
 target_compile_definitions(drlab_kernel PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+drlab_fuzz_coverage(drlab_kernel)
 
 # Descriptive measurements of inputs (drlab info) above the kernel, which keeps predicates and
 # constructions only.
@@ -163,16 +183,19 @@ file(GLOB DRLAB_INSPECT_SOURCES CONFIGURE_DEPENDS engine/inspect/*.cpp)
 add_library(drlab_inspect STATIC ${DRLAB_INSPECT_SOURCES})
 target_link_libraries(drlab_inspect PUBLIC drlab_kernel)
 target_compile_definitions(drlab_inspect PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # as for drlab_kernel
+drlab_fuzz_coverage(drlab_inspect)
 
 file(GLOB DRLAB_MESH_SOURCES CONFIGURE_DEPENDS engine/mesh/*.cpp)
 add_library(drlab_mesh STATIC ${DRLAB_MESH_SOURCES})
 target_link_libraries(drlab_mesh PUBLIC drlab_kernel PRIVATE CGAL::CGAL)
+drlab_fuzz_coverage(drlab_mesh)
 
 file(GLOB DRLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/engines/*.cpp engine/engines/cgal/*.cpp engine/refine/*.cpp)
 add_library(drlab_engines STATIC ${DRLAB_ENGINE_SOURCES})
 # Threads: the event log formats and writes on a writer thread (engine/refine/events.h).
 find_package(Threads REQUIRED)
 target_link_libraries(drlab_engines PUBLIC drlab_mesh Threads::Threads PRIVATE CGAL::CGAL)
+drlab_fuzz_coverage(drlab_engines)
 # Nine of its eleven files include nlohmann/json (engine.h, registry.h) and seven CGAL's Gmpq
 # (engine/kernel/constructions.h, the policies' and the refiner's segment parameters).
 drlab_precompile(drlab_engines <nlohmann/json.hpp> <CGAL/Gmpq.h>)
@@ -188,6 +211,8 @@ if(DRLAB_VERIFY_SOURCES)
   target_link_libraries(drlab_verify_cgal PRIVATE drlab_core CGAL::CGAL Boost::boost PkgConfig::GMP PkgConfig::MPFR)
   add_library(drlab_verify STATIC ${DRLAB_VERIFY_SOURCES} $<TARGET_OBJECTS:drlab_verify_cgal>)
   target_link_libraries(drlab_verify PUBLIC drlab_core Boost::boost PkgConfig::GMP PkgConfig::MPFR Threads::Threads)
+  drlab_fuzz_coverage(drlab_verify_cgal)
+  drlab_fuzz_coverage(drlab_verify)
   target_compile_definitions(drlab_verify PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)  # Boost.Geometry, as for drlab_kernel
   drlab_precompile(drlab_verify <nlohmann/json.hpp> <boost/multiprecision/gmp.hpp>)
 endif()
@@ -206,6 +231,7 @@ endif()
 file(GLOB DRLAB_SUITE_SOURCES CONFIGURE_DEPENDS experiments/suite/*.cpp)
 add_library(drlab_suite STATIC ${DRLAB_SUITE_SOURCES})
 target_link_libraries(drlab_suite PUBLIC drlab_core)
+drlab_fuzz_coverage(drlab_suite)
 drlab_precompile(drlab_suite <nlohmann/json.hpp>)  # four of its five files include it (suite.h)
 
 # drlab search (issue 23): NLopt's methods behind one interface, and searches whose evaluations

@@ -5,6 +5,7 @@ function(drlab_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  drlab_fuzz_coverage(${name})
 endfunction()
 
 drlab_fuzzer(fuzz_readers drlab_kernel)

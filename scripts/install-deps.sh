@@ -11,6 +11,8 @@ packages=(
   # The fuzz targets (scripts/fuzz.sh): clang 14, its libFuzzer and sanitizer runtimes, and
   # llvm-symbolizer (in llvm-14, only recommended by clang) for file:line in their stacks.
   clang libclang-rt-14-dev llvm-14
+  # LLVM's linker for that build's large sanitized executables (CMakeLists.txt: -fuse-ld=lld).
+  lld
   # The suite's MPI launcher (build/drlab-suite-mpi, experiments/suite/mpi_main.cpp) and the
   # test that runs it under mpirun on this machine.
   openmpi-bin libopenmpi-dev
