@@ -10,11 +10,12 @@
 #   DRLAB=path/to/drlab (default build/drlab)  WORK=dir (default: a temporary directory)
 set -euo pipefail
 case "${1:-}" in -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+P=${1:-}
+if [ -n "$P" ]; then P=$(realpath "$P"); fi  # before the cd below: a path relative to the caller
 cd "$(dirname "$0")/.."
 D=${DRLAB:-build/drlab}
 W=${WORK:-$(mktemp -d)}
 mkdir -p "$W"
-P=${1:-}
 if [ -z "$P" ]; then
   P=$W/lake50k.poly
   "$D" generate lake --set vertices=50000 --set theta=60 --set corners=0 --seed 3 --out "$P" >/dev/null
@@ -22,7 +23,10 @@ fi
 best() {  # the fastest of 3 runs of the command, in seconds
   local b=""
   for _ in 1 2 3; do
-    /usr/bin/time -f "%e" -o "$W/time" "$@" >/dev/null 2>&1
+    if ! /usr/bin/time -f "%e" -o "$W/time" "$@" >"$W/out" 2>&1; then
+      echo "checking_ratios.sh: failed: $* (output in $W/out)" >&2
+      exit 1
+    fi
     local t; t=$(tail -1 "$W/time")
     if [ -z "$b" ] || python3 -c "import sys; sys.exit(0 if $t < $b else 1)"; then b=$t; fi
   done

@@ -2,8 +2,9 @@
 # The tests: install what is missing, build, run every GoogleTest suite through ctest; then the
 # same suites built with AddressSanitizer and UndefinedBehaviorSanitizer (clang, build-asan/),
 # and each libFuzzer target of fuzz/ for a bounded time (scripts/fuzz.sh), from the same
-# build-asan/: its libraries are compiled once, with the sanitizers and libFuzzer's coverage
-# instrumentation (-fsanitize=fuzzer-no-link), for both the suites and the fuzz targets.
+# build-asan/: its libraries are compiled once, with the sanitizers (and, those the fuzz targets
+# link, libFuzzer's coverage instrumentation, -fsanitize=fuzzer-no-link), for both the suites and
+# the fuzz targets.
 # Exits non-zero on any failure, sanitizer report or fuzzer finding.
 #
 #   DRLAB_FUZZ_SECONDS=N   seconds per fuzz target (default 45; 0 skips fuzzing)

@@ -16,6 +16,13 @@ function(drlab_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # The suites' own files at -O1 in the gcc Release build (the libraries they test stay at -O3,
+  # the benchmarked code): their work is in the libraries, and their files are half of the test
+  # command's gcc build (issue 25 req 5: tests/cli/test_cli.cpp 13.3 s of CPU at -O3, 8.2 at
+  # -O1; tests/verify/test_theorems.cpp 7.1 and 5.7).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endif()
   target_compile_definitions(${name} PRIVATE
     DRLAB_SHARED_DATA="${DRLAB_SHARED_DATA}"
     DRLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
