@@ -58,7 +58,10 @@ TEST(verifyDomain, LakeSuperiorAreaMatchesShoelace) {
   DRLAB_REQUIRE_SHARED_DATA();
   // superior.poly: an outer loop and six island loops, each with a hole seed. The domain
   // is the outer loop's area minus the islands'.
-  const Pslg g = read_poly(std::string(DRLAB_SHARED_DATA) + "/superior.poly");
+  // Appended in place: gcc 12 at -O1 warns falsely (-Warray-bounds) on std::string(...) + "...".
+  std::string path = DRLAB_SHARED_DATA;
+  path += "/superior.poly";
+  const Pslg g = read_poly(path);
   const InputDomain d = build_input_domain(g);
   EXPECT_TRUE(d.problems.empty()) << d.problems.front();
   EXPECT_EQ(d.faces.size(), 7u);
