@@ -157,6 +157,44 @@ TEST(LfsT, EnclosureContainsTheExactValue) {
   EXPECT_GT(narrow, checked / 2);
 }
 
+// The same about an origin (ZBox's ox, oy: the box holds z - p, p the edge's end), as
+// theorem-7.2.2's interior knots take it: a grid of cell 2^-30 placed at (5, 3), where the
+// coordinates' ulps are 2^-50 and the box of z itself cannot be narrow against lfs_T; the box
+// about p must contain the exact lfs_T(z)^2 and be narrow (1e-12 relative) at every knot.
+TEST(LfsT, EnclosureAboutAnEdgeEndContainsTheExactValueFarFromTheOrigin) {
+  namespace ow = drlab::verify::outward;
+  TriMesh m = grid(3);
+  for (auto& p : m.points) p = {5 + p.x * 0x1p-30, 3 + p.y * 0x1p-30};
+  const drlab::verify::LfsT lfs(m);
+  std::size_t checked = 0, narrow = 0, narrow_absolute = 0;
+  for (const auto& [a, b] : lfs.edges()) {
+    for (const Rational& t : {Rational(1, 8), Rational(3, 8), Rational(5, 16), Rational(77, 256)}) {
+      const auto& P = m.points[a];
+      const auto& Q = m.points[b];
+      const double td = drlab::verify::exact::approx(t);
+      const ow::Interval T = ow::point(td);
+      const drlab::verify::LfsT::ZBox about_p{T * (ow::point(Q.x) - ow::point(P.x)),
+                                              T * (ow::point(Q.y) - ow::point(P.y)), P.x, P.y};
+      const drlab::verify::LfsT::ZBox absolute{ow::point(P.x) + T * (ow::point(Q.x) - ow::point(P.x)),
+                                               ow::point(P.y) + T * (ow::point(Q.y) - ow::point(P.y))};
+      const auto v = lfs.query(lfs.on_segment(a, b, t));
+      ASSERT_TRUE(v.has_lfs);
+      for (const auto* box : {&about_p, &absolute}) {
+        const auto e = lfs.enclose_squared(*box);
+        ASSERT_TRUE(e.has_value());
+        ASSERT_LE(Rational(e->lo), v.lfs2) << "edge " << a << "-" << b << " t " << t;
+        ASSERT_GE(Rational(e->hi), v.lfs2) << "edge " << a << "-" << b << " t " << t;
+        const bool is_narrow = e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo;
+        (box == &about_p ? narrow : narrow_absolute) += is_narrow;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100u);
+  EXPECT_EQ(narrow, checked);
+  EXPECT_EQ(narrow_absolute, 0u);  // what the origin is for
+}
+
 TEST(LfsT, FilteredQueryEnclosuresContainTheExactDistances) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> k(0, 256);

@@ -282,9 +282,32 @@ std::pair<double, double> LfsIndex::enclose_lfs(const Point2& x, double r_start)
       const outward::Interval l = outward::sqrt({lo2, hi2});
       return {l.lo, l.hi};
     }
-    r *= 2;
-    if (!std::isfinite(r)) r = HUGE_VAL;
+    r = next_window(x, r, hi2, candidates.size());
   }
+}
+
+// The next window after one too small: at least twice as wide, and at once as wide as the
+// answer needs when that is more -- the upper end hi2 of the pairs already seen bounds the
+// value, so a window of radius sqrt(hi2) (a hair more, for the rounding) is the last one; with
+// no disjoint pair yet (hi2 infinite), wide enough to hold twice as many features (the nearest
+// 2k + 8 by their boxes' distance). Before, only doubling: about x near a vertex where many
+// segments meet (all touching, so no disjoint pair among them) the windows grew from the
+// first one's |x - vertex| to the far features' distance, fifty doublings on the
+// precision-floor runs of recursion-1, where lemma-3.2.5 spent 17 s in them. It changes the
+// work, never the answer: a window is only ever grown until it holds it.
+double LfsIndex::next_window(const Point2& x, double r, double hi2, std::size_t k) const {
+  double next = 2 * r;
+  if (hi2 < outward::kInf) {
+    next = std::max(next, outward::up(std::sqrt(hi2)) * (1 + 0x1p-20));
+  } else {
+    thread_local std::vector<Entry> near;
+    near.clear();
+    const BPoint at(x.x, x.y);
+    tree_->rtree.query(bgi::nearest(at, static_cast<unsigned>(std::min<std::size_t>(2 * k + 8, feature_count()))),
+                       std::back_inserter(near));
+    for (const Entry& e : near) next = std::max(next, std::sqrt(bg::comparable_distance(at, e.first)) * (1 + 0x1p-20));
+  }
+  return std::isfinite(next) ? next : HUGE_VAL;
 }
 
 D1Enclosure LfsIndex::enclose_d1_squared(const Point2& x, const Feature* on, double r_start) const {

@@ -105,6 +105,8 @@ class LfsIndex {
   [[nodiscard]] std::size_t feature_count() const { return input_.points.size() + input_.segments.size(); }
 
  private:
+  // enclose_lfs's next search radius after r (verify/lfs/lfs.cpp).
+  [[nodiscard]] double next_window(const Point2& x, double r, double hi2, std::size_t k) const;
   // f contains x by exact comparisons of doubles alone: f is `on`, or the point x, or a segment
   // with x as an endpoint. (A segment with x inside it is left to the exact distance.)
   [[nodiscard]] bool surely_contains(const Feature& f, const Point2& x, const Feature* on) const;

@@ -96,20 +96,38 @@ void LfsT::squared_distance(const RationalPoint& z, const TFeature& f, Rational&
   out = c * c / len2;
 }
 
+namespace {
+// A coordinate a relative to the origin o, enclosed: exact when o is 0 (no rounding to widen),
+// else outward (exact too, in the value, when a and o are within a factor 2: Sterbenz).
+outward::Interval offset(double a, double o) {
+  return o == 0 ? outward::point(a) : outward::point(a) - outward::point(o);
+}
+// The window's bounds in absolute coordinates, rounded outward: o + (v -/+ r).
+double window_down(double o, double v, double r) {
+  const double w = std::nextafter(v - r, -HUGE_VAL);
+  return o == 0 ? w : outward::down(o + w);
+}
+double window_up(double o, double v, double r) {
+  const double w = std::nextafter(v + r, HUGE_VAL);
+  return o == 0 ? w : outward::up(o + w);
+}
+}  // namespace
+
 outward::Interval LfsT::squared_distance_enclosure(const ZBox& z, const TFeature& f) const {
   using outward::Interval;
   using outward::point;
   using outward::square;
   if (!f.edge) {
     const Point2& a = mesh_.points[f.index];
-    return square(z.x - point(a.x)) + square(z.y - point(a.y));
+    return square(z.x - offset(a.x, z.ox)) + square(z.y - offset(a.y, z.oy));
   }
   const Point2& a = mesh_.points[edges_[f.index].first];
   const Point2& b = mesh_.points[edges_[f.index].second];
-  const Interval wx = z.x - point(a.x), wy = z.y - point(a.y);
+  const Interval ax = offset(a.x, z.ox), ay = offset(a.y, z.oy);
+  const Interval wx = z.x - ax, wy = z.y - ay;
   const Interval ux = point(b.x) - point(a.x), uy = point(b.y) - point(a.y);
   const Interval A = square(wx) + square(wy);
-  const Interval B = square(z.x - point(b.x)) + square(z.y - point(b.y));
+  const Interval B = square(z.x - offset(b.x, z.ox)) + square(z.y - offset(b.y, z.oy));
   const Interval t = wx * ux + wy * uy, len2 = square(ux) + square(uy);
   // squared_distance's cases: t <= 0 (A), t >= |b - a|^2 (B), else the perpendicular c^2/len2.
   if (t.hi <= 0) return A;
@@ -156,7 +174,7 @@ std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double sta
   thread_local std::vector<Entry> candidates;
   thread_local std::vector<std::pair<TFeature, outward::Interval>> enc;
   thread_local std::vector<std::size_t> order;
-  double r = first_radius(0.5 * (z.x.lo + z.x.hi), 0.5 * (z.y.lo + z.y.hi), start_radius);
+  double r = first_radius(z.ox + 0.5 * (z.x.lo + z.x.hi), z.oy + 0.5 * (z.y.lo + z.y.hi), start_radius);
   // The least over disjoint pairs of max(v_f, v_g), v the lower or the upper ends, in O(k)
   // (as LfsIndex::enclose_lfs): with f1 a feature of least v, every g disjoint from f1 gives
   // max = v_g, so A = the least such v_g is attained; a pair below A has neither member
@@ -189,8 +207,8 @@ std::optional<outward::Interval> LfsT::enclose_squared(const ZBox& z, double sta
     return a;
   };
   for (;;) {
-    const BBox window(BPoint(std::nextafter(z.x.lo - r, -HUGE_VAL), std::nextafter(z.y.lo - r, -HUGE_VAL)),
-                      BPoint(std::nextafter(z.x.hi + r, HUGE_VAL), std::nextafter(z.y.hi + r, HUGE_VAL)));
+    const BBox window(BPoint(window_down(z.ox, z.x.lo, r), window_down(z.oy, z.y.lo, r)),
+                      BPoint(window_up(z.ox, z.x.hi, r), window_up(z.oy, z.y.hi, r)));
     candidates.clear();
     tree_->features.query(bgi::intersects(window), std::back_inserter(candidates));
     enc.clear();
@@ -219,11 +237,12 @@ LfsTValue LfsT::query(const RationalPoint& z, double start_radius) const {
   const double zx_lo = std::nextafter(zx, -HUGE_VAL), zx_hi = std::nextafter(zx, HUGE_VAL);
   const double zy_lo = std::nextafter(zy, -HUGE_VAL), zy_hi = std::nextafter(zy, HUGE_VAL);
   double r = first_radius(zx, zy, start_radius);
-  std::vector<Entry> candidates;
+  // Scratch reused across the calls of a thread (theorem-7.2.2 makes a million queries).
+  thread_local std::vector<Entry> candidates;
+  thread_local std::vector<std::pair<TFeature, outward::Interval>> enclosures;
+  thread_local std::vector<std::pair<TFeature, double>> by_hi;
+  thread_local std::vector<TFeature> near_;
   std::vector<std::pair<TFeature, Rational>> visited;
-  std::vector<std::pair<TFeature, outward::Interval>> enclosures;
-  std::vector<std::pair<TFeature, double>> by_hi;
-  std::vector<TFeature> near_;
   const ZBox zbox{{zx_lo, zx_hi}, {zy_lo, zy_hi}};
   Rational d2, r2;
   for (;;) {
@@ -329,6 +348,13 @@ void sqrt_bounds(const Rational& r, double& lo, double& hi) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Knuth's TwoSum: for s = fl(a + b), the exact a + b - s (round to nearest, no overflow); zero
+// exactly when the double sum is exact.
+double two_sum_error(double a, double b, double s) {
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb);
+}
 using outward::down;
 using outward::rational_down;
 using outward::rational_up;
@@ -343,6 +369,8 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
                                      LfsTKnotCache* cache) {
   struct Knot {
     Rational t;
+    double td;      // t as a double; equal to t when exact_t (dyadic t, as every knot of [0, 1/2])
+    bool exact_t;
     double mu_lo, mu_hi;
   };
   struct Cell {
@@ -357,38 +385,41 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
   const double L2_lo = outward::rational_down(L2), L2_hi = outward::rational_up(L2);
   std::vector<Knot> knots;
   const Rational one(1), half(1, 2);
-  const auto knot = [&](const Rational& t, double hint) {
+  const auto knot = [&](const Rational& t, double td, bool exact_t, double hint) {
     // A vertex or the edge's midpoint: the cache's exact value when it has one.
     Index ca = kNoIndex, cb = kNoIndex;
     if (cache != nullptr) {
-      if (t.sign() == 0) ca = cb = p;
-      else if (t == one) ca = cb = q;
-      else if (t == half) ca = p, cb = q;
+      const bool zero = exact_t ? td == 0 : t.sign() == 0, at_one = exact_t ? td == 1 : t == one,
+                 at_half = exact_t ? td == 0.5 : t == half;
+      if (zero) ca = cb = p;
+      else if (at_one) ca = cb = q;
+      else if (at_half) ca = p, cb = q;
     }
     const LfsTValue* cached = ca != kNoIndex ? cache->find(ca, cb) : nullptr;
     ++out.queries;
-    Knot k{t, 0, kInf};
+    Knot k{t, td, exact_t, 0, kInf};
     // An interior knot (not shared with another integration): lfs_T(z)^2 enclosed in doubles
     // over a box about z = p + t (q - p) (t dyadic, so a double), and mu = lfs_T(z) / L from it
-    // with outward rounding -- a tenth of the exact query's cost. Where the enclosure is wider
-    // than 1e-12 relative (z far from the origin against lfs_T, or features it cannot tell
-    // apart), the exact query below, as for the shared knots. Either way [mu_lo, mu_hi] holds mu.
-    // Skipped where it cannot be that narrow: the box about z is an ulp of |z| wide, so d^2
-    // about lfs_T(z) ~ hint is known to about ulp(|z|) / hint relative.
+    // with outward rounding -- a tenth of the exact query's cost. The box is of z - p, about p
+    // (ZBox's origin): its width and the features' offsets from p are ulps of |q - p| and of
+    // the distances to p, not of the coordinates, so the enclosure is as narrow far from (0, 0)
+    // as near it (before, on the precision-floor runs of the main job -- lfs_T near 1e-10 at
+    // coordinates near 5 -- almost every knot fell through to the exact query: theorem-7.2.2
+    // took 32 s of a 33 s verify). Where the enclosure is still wider than 1e-12 relative
+    // (features it cannot tell apart), the exact query below, as for the shared knots. Either
+    // way [mu_lo, mu_hi] holds mu. Skipped where it cannot be that narrow: d^2 about
+    // lfs_T(z) ~ hint is known to about ulp(|q - p| + hint) / hint relative.
+    const Point2& P = lfs.mesh().points[p];
+    const Point2& Q = lfs.mesh().points[q];
     const auto narrow_enough = [&] {
-      const Point2& P = lfs.mesh().points[p];
-      const double scale = std::max({std::fabs(P.x), std::fabs(P.y), std::fabs(lfs.mesh().points[q].x),
-                                     std::fabs(lfs.mesh().points[q].y)});
+      const double scale = std::max(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)) + hint;
       return hint > 0 && scale * 0x1p-52 <= 1e-14 * hint;
     };
     if (cached == nullptr && ca == kNoIndex && narrow_enough()) {
-      const double td = exact::approx(t);
-      if (Rational(td) == t) {
-        const Point2& P = lfs.mesh().points[p];
-        const Point2& Q = lfs.mesh().points[q];
+      if (exact_t) {
         const outward::Interval T = outward::point(td);
-        const LfsT::ZBox box{outward::point(P.x) + T * (outward::point(Q.x) - outward::point(P.x)),
-                             outward::point(P.y) + T * (outward::point(Q.y) - outward::point(P.y))};
+        const LfsT::ZBox box{T * (outward::point(Q.x) - outward::point(P.x)),
+                             T * (outward::point(Q.y) - outward::point(P.y)), P.x, P.y};
         if (const auto e = lfs.enclose_squared(box, hint);
             e && L2_lo > 0 && e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo) {
           const outward::Interval mu2 = outward::divide_by_positive(*e, outward::Interval{L2_lo, L2_hi});
@@ -410,25 +441,54 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
     knots.push_back(k);
     return knots.size() - 1;
   };
+  // Bounds h_lo <= t_b - t_a <= h_hi: the double difference when it is exact (TwoSum's error
+  // term zero: dyadic knots, the usual case), else from the exact rationals.
+  const auto t_width = [&](const Knot& A, const Knot& B, double& h_lo, double& h_hi) {
+    if (A.exact_t && B.exact_t) {
+      const double d = B.td - A.td;
+      if (two_sum_error(B.td, -A.td, d) == 0) {
+        h_lo = h_hi = d;
+        return;
+      }
+    }
+    const Rational h = B.t - A.t;
+    h_lo = rational_down(h);
+    h_hi = rational_up(h);
+  };
   const auto bound_cell = [&](Cell& c) {
     const Knot& A = knots[c.a];
     const Knot& B = knots[c.b];
-    const Rational h = B.t - A.t;
-    // mu >= (A- + B- - h)/2 and mu <= (A+ + B+ + h)/2 on the cell (1-Lipschitz), exactly.
-    const Rational m = (Rational(A.mu_lo) + Rational(B.mu_lo) - h) / 2;
-    const Rational M = (Rational(A.mu_hi) + Rational(B.mu_hi) + h) / 2;
-    const double h_lo = rational_down(h), h_hi = rational_up(h);
-    c.lo = std::isfinite(A.mu_hi + B.mu_hi) ? std::max(0.0, down(h_lo / rational_up(M))) : 0.0;
-    c.hi = m.sign() > 0 ? up(h_hi / rational_down(m)) : kInf;
+    double h_lo, h_hi;
+    t_width(A, B, h_lo, h_hi);
+    // mu >= (A- + B- - h)/2 and mu <= (A+ + B+ + h)/2 on the cell (1-Lipschitz), rounded
+    // outward (down for the lower bound m, up for M; halving is exact or rounded the same way).
+    const double m = down(down(down(A.mu_lo + B.mu_lo) - h_hi) * 0.5);
+    const double M = up(up(up(A.mu_hi + B.mu_hi) + h_hi) * 0.5);
+    c.lo = std::isfinite(A.mu_hi + B.mu_hi) ? std::max(0.0, down(h_lo / M)) : 0.0;
+    c.hi = m > 0 ? up(h_hi / m) : kInf;
     if (c.hi == 0) c.hi = kInf;  // m rounded to 0
+  };
+  // The first search radius of a new knot at distance h (in t) from a knot whose mu is at most
+  // mu_hi: mu is 1-Lipschitz in t, so lfs_T there is at most (mu_hi + h) L, and a window of that
+  // radius (a hair more, for the rounding of the enclosure it must contain) holds the answer at
+  // the first try, while no larger than it needs to be. (Before: twice the neighbour's lfs_T,
+  // four times the area where lfs_T varies slowly, and doublings where it grows fast; the
+  // windows of the precision-floor runs' clusters held 140 features on average.) It changes
+  // the work, never the answer: a window is only ever grown until it holds it.
+  const auto lipschitz_hint = [&](double mu_hi, double h_hi) {
+    return std::isfinite(mu_hi) ? up(up(mu_hi + h_hi) * L_hi) * (1 + 0x1p-20) : 0.0;
+  };
+  const auto rational_knot = [&](const Rational& t, double hint) {
+    const double td = exact::approx(t);
+    return knot(t, td, Rational(td) == t, hint);
   };
   constexpr int kInitial = 4;
   std::vector<Cell> cells;
-  std::size_t prev = knot(t0, 0);
+  std::size_t prev = rational_knot(t0, 0);
+  const double step_hi = rational_up(Rational(t1 - t0) / kInitial);
   for (int i = 1; i <= kInitial; ++i) {
     const Rational t = t0 + (t1 - t0) * Rational(i, kInitial);
-    const double hint = std::isfinite(knots[prev].mu_hi) ? knots[prev].mu_hi * L_hi * 2 : 0;
-    const std::size_t k = knot(t, hint);
+    const std::size_t k = rational_knot(t, lipschitz_hint(knots[prev].mu_hi, step_hi));
     Cell c{prev, k, 0, 0};
     bound_cell(c);
     cells.push_back(c);
@@ -469,9 +529,20 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
     const std::size_t batch = std::min(order.size(), max_cells - cells.size());
     for (std::size_t j = 0; j < batch; ++j) {
       Cell& c = cells[order[j]];
-      const Rational mid = (knots[c.a].t + knots[c.b].t) / 2;
-      const double hint = std::isfinite(knots[c.a].mu_hi) ? knots[c.a].mu_hi * L_hi * 1.5 : 0;
-      const std::size_t k = knot(mid, hint);
+      const Knot& A = knots[c.a];
+      const Knot& B = knots[c.b];
+      double h_lo, h_hi;
+      t_width(A, B, h_lo, h_hi);
+      const double hint = lipschitz_hint(std::min(A.mu_hi, B.mu_hi), up(h_hi * 0.5));
+      // The midpoint in doubles when the sum is exact and halving it too (no subnormal), else
+      // in rationals.
+      std::size_t k;
+      const double sum = A.td + B.td, mid = sum * 0.5;
+      if (A.exact_t && B.exact_t && two_sum_error(A.td, B.td, sum) == 0 && mid * 2 == sum) {
+        k = knot(Rational(mid), mid, true, hint);
+      } else {
+        k = rational_knot((A.t + B.t) / 2, hint);
+      }
       Cell right{k, c.b, 0, 0};
       c.b = k;
       bound_cell(c);

@@ -71,10 +71,15 @@ class LfsT {
   [[nodiscard]] RationalPoint on_segment(Index p, Index q, const Rational& t) const;
 
   void squared_distance(const RationalPoint& z, const TFeature& f, Rational& out) const;
-  // A box of doubles that contains z, and an outward-rounded enclosure of d_f(z)^2 for every
-  // z in it (query's float filter).
+  // A box of doubles that contains z - (ox, oy), and an outward-rounded enclosure of d_f(z)^2
+  // for every z in it (query's float filter). The origin (ox, oy), a double point, is where the
+  // box is taken relative to: the enclosures' widths are then ulps of the distances about the
+  // origin rather than of the coordinates, so near a vertex far from (0, 0) (a run to the
+  // precision floor: lfs_T of 1e-10 at coordinates near 5) a box of z - p, p an end of the
+  // edge being integrated, stays as narrow relative to lfs_T(z) as at the origin. Zero: z itself.
   struct ZBox {
     outward::Interval x, y;
+    double ox = 0, oy = 0;
   };
   [[nodiscard]] outward::Interval squared_distance_enclosure(const ZBox& z, const TFeature& f) const;
   // An outward-rounded enclosure [lo, hi] of lfs_T(z)^2 valid for every z in the box, from the
