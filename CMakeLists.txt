@@ -269,6 +269,14 @@ if(DRLAB_STATIC_RUNTIME)
   target_link_options(drlab PRIVATE -static-libstdc++ -static-libgcc)
 endif()
 drlab_precompile(drlab <filesystem> <iostream> <CLI/CLI.hpp> <nlohmann/json.hpp> <boost/multiprecision/gmp.hpp>)
+# The command line's own files at -O1 in the gcc Release build, as the test suites' (tests/
+# CMakeLists.txt): they parse options and call the libraries, where every stage that is timed
+# runs (reading, validation, meshing, writing, verifying: all -O3). At -O3 they were a sixth of
+# the main job's build (issue 25 req 5: 107 s of 657 s of CPU; cli/cmd_mesh.cpp 13 s, 65 % of
+# it optimisation).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(drlab PRIVATE $<$<CONFIG:Release>:-O1>)
+endif()
 if(TARGET drlab_verify)
   target_link_libraries(drlab PRIVATE drlab_verify)
 endif()
