@@ -68,6 +68,32 @@ TEST(TheoremsAugment, HoldOnTheEngineAugmentersOutputs) {
   }
 }
 
+// theorem-4.2.2's per-piece enclosure skips the exact lfs at samples whose double bound cannot
+// raise the maxima: the same two rationals as the exact lfs at every sample, on every piece of
+// the engine augmenters' outputs (whose pieces have their largest lfs at an end, inside, or
+// flat along them) at the subdivisions theorem-4.2.2 uses.
+TEST(TheoremsAugment, FeatureSizePieceSkipsOnlySamplesThatCannotRaiseItsMaxima) {
+  std::size_t pieces = 0;
+  for (const char* family : {"augment-demo", "spiral", "ping-pong", "recursion-1", "lake"}) {
+    const Pslg g = drlab::generators::generate(family, {}).pslg;
+    const LfsIndex lfs(g);
+    for (const char* name : {"fsa", "fsa-all"}) {
+      const Pslg aug = drlab::engines::augmented_pslg(g, drlab::engines::plan_augmentation(g, drlab::engines::parse_augmenter(name)));
+      for (const auto& s : aug.segments) {
+        for (int n : {8, 64}) {
+          const auto fast = drlab::verify::feature_size_piece(lfs, aug.points[s.a], aug.points[s.b], n);
+          const auto every = drlab::verify::feature_size_piece(lfs, aug.points[s.a], aug.points[s.b], n, true);
+          ASSERT_EQ(fast.first, every.first) << family << " " << name << " n " << n;
+          ASSERT_EQ(fast.second, every.second) << family << " " << name << " n " << n;
+          ASSERT_GT(every.second, 0);
+          ++pieces;
+        }
+      }
+    }
+  }
+  EXPECT_GT(pieces, 2000u);
+}
+
 // Theorem 4.1.2's X = Y case is tight: one point p at 0.18 on the unit segment gives
 // γ = 1/0.18, and at the midpoint x = 0.09 of (0, p), lfs'(x) = 0.09 (the points 0 and p)
 // while lfs(x) = 0.91 (the endpoint 1): the proof's chain lfs <= r + (γ − 1)|ab|/γ is an

@@ -10,8 +10,10 @@
 #include <random>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "verify/hypotheses/constants.h"
+#include "verify/lfs/outward.h"
 #include "verify/theorems/theorem_support.h"
 
 namespace drlab::verify {
@@ -286,13 +288,15 @@ ThetaStar theta_star(const Pslg& in) {
 // x~_k nearest x_k = u + (k/n)(v − u); for x on S' between x_k and x_k+1, the nearer of the
 // two is within h/2 (h = |S'|/n), so by the Lipschitz property (Lemma 2.5.2)
 // lfs(x) <= lfs(x~_k) + |x~_k − x_k| + h/2, and lfs(x~_k) − |x~_k − x_k| <= lfs(x_k) <= γ|S'|.
-std::pair<Rational, Rational> fsa_piece(const LfsIndex& lfs, const Point2& u, const Point2& v, int n) {
+std::pair<Rational, Rational> fsa_piece(const LfsIndex& lfs, const Point2& u, const Point2& v, int n,
+                                        bool every_sample = false) {
   Rational len2;
   exact::squared_distance(u, v, len2);
   const Rational len_lo = sqrt_lower(len2), len_hi = sqrt_upper(len2);
   Rational hi_max = 0, lo_max = 0, ex, ey, e2;
   const Rational ux(u.x), uy(u.y), dx = Rational(v.x) - ux, dy = Rational(v.y) - uy;
-  for (int k = 0; k <= n; ++k) {
+  // The exact sample k, as before: its contribution to the two maxima.
+  const auto exact_sample = [&](int k) {
     const Rational f(k, n);
     const Rational X = ux + f * dx, Y = uy + f * dy;
     const Point2 xt{exact::approx(X), exact::approx(Y)};
@@ -300,12 +304,51 @@ std::pair<Rational, Rational> fsa_piece(const LfsIndex& lfs, const Point2& u, co
     ey = Rational(xt.y) - Y;
     e2 = ex * ex + ey * ey;
     const LfsValue q = lfs.query(xt);
-    if (!q.has_lfs) continue;
+    if (!q.has_lfs) return;
     const Rational e_hi = sqrt_upper(e2);
     const Rational hi = sqrt_upper(q.lfs2) + e_hi;
     const Rational lo = sqrt_lower(q.lfs2) - e_hi;
     if (hi > hi_max) hi_max = hi;
     if (lo > lo_max) lo_max = lo;
+  };
+  // The maxima over the samples do not depend on their order, and a sample whose exact
+  // contribution is surely at most lo_max (<= hi_max) cannot raise either: so the samples go
+  // in decreasing order of a double upper bound B_k of their contribution, and the exact query
+  // runs only until B_k <= lo_max, the rest being skipped -- the same two maxima, bit for bit,
+  // from the few samples near the piece's largest lfs (before: an exact query at every one of
+  // up to 4,097 samples per piece, 8.4 s of the main job's lake/cdt+fsa-all verify).
+  // B_k: z_k = u + (k/n)(v - u) in doubles is within 3U of x_k (U the spacing of doubles at
+  // twice the largest coordinate: three roundings of at most U/2 per coordinate, times sqrt 2),
+  // and the exact sample's x~_k within U of x_k; with lfs 1-Lipschitz (Lemma 2.5.2),
+  // lfs(x~_k) <= hi(z_k) + 4U for hi(z_k) LfsIndex::enclose_lfs's rigorous upper end, so the
+  // sample's hi = sqrt_upper(lfs^2) + e_hi is at most hi(z_k) + 5U plus an ulp of the square
+  // root (sqrt_upper starts within an ulp and steps up): B_k = b + 2 ulp(2b), b = hi(z_k) + 6U,
+  // rounded up, which is more than that.
+  if (every_sample) {
+    for (int k = 0; k <= n; ++k) exact_sample(k);
+    return {lo_max / len_hi, (hi_max + len_hi / (2 * n)) / len_lo};
+  }
+  const double m = std::max({std::fabs(u.x), std::fabs(u.y), std::fabs(v.x), std::fabs(v.y)});
+  const double U = ulp_of(2 * m);
+  std::vector<std::pair<double, int>> order;
+  order.reserve(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) {
+    // k/n exact for the callers' n (powers of two); were it rounded, its error would add at
+    // most U/2 a coordinate, still within the 3U.
+    const double f = static_cast<double>(k) / n;
+    const Point2 z{u.x + f * (v.x - u.x), u.y + f * (v.y - u.y)};
+    const double hi = lfs.enclose_lfs(z).second;
+    const double b = outward::up(hi + 6 * U);
+    const double bound = std::isfinite(b) ? outward::up(b + 2 * ulp_of(2 * b)) : outward::kInf;
+    order.emplace_back(bound, k);
+  }
+  // Decreasing bound, ties by k: deterministic (the maxima are the same in any order).
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  for (const auto& [bound, k] : order) {
+    if (bound != outward::kInf && Rational(bound) <= lo_max) break;
+    exact_sample(k);
   }
   return {lo_max / len_hi, (hi_max + len_hi / (2 * n)) / len_lo};
 }
@@ -584,6 +627,11 @@ Rational bounded_reduction_gamma_squared(const Pslg& in, const Pslg& aug, const 
   }
   if (witness != nullptr) *witness = wj;
   return g2;
+}
+
+std::pair<Rational, Rational> feature_size_piece(const LfsIndex& lfs, const Point2& u, const Point2& v, int n,
+                                                 bool every_sample) {
+  return fsa_piece(lfs, u, v, n, every_sample);
 }
 
 Rational feature_size_gamma_upper(const LfsIndex& lfs, const Pslg& aug, int subdivisions) {

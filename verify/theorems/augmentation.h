@@ -54,6 +54,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/pslg.h"
@@ -91,6 +92,13 @@ Rational bounded_reduction_gamma_squared(const Pslg& input, const Pslg& augmente
 // enclosure of max over x on S' of lfs(x) / |S'| at `subdivisions` (every augmentation is a
 // γ-FSA for it); `lfs` is the input's index.
 Rational feature_size_gamma_upper(const LfsIndex& lfs, const Pslg& augmented, int subdivisions);
+// The enclosure [lower, upper] of max over x on the piece (u, v) of lfs(x) / |S'| at n
+// subdivisions, as theorem-4.2.2 takes it per piece (verify/theorems/augmentation.cpp).
+// every_sample: the exact lfs at every one of the n + 1 samples, as the definition reads (for
+// the tests); otherwise only at the samples whose double bound can still raise the maxima,
+// which gives the same two rationals.
+std::pair<Rational, Rational> feature_size_piece(const LfsIndex& lfs, const Point2& u, const Point2& v, int n,
+                                                 bool every_sample = false);
 
 // The augmenter names Options::augmenter accepts ("" = not said): bra, bra-all, fsa, fsa-all.
 bool known_augmenter(const std::string& name);
