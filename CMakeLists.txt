@@ -239,6 +239,8 @@ drlab_precompile(drlab_suite <nlohmann/json.hpp>)  # four of its five files incl
 file(GLOB DRLAB_SEARCH_SOURCES CONFIGURE_DEPENDS experiments/search/*.cpp)
 add_library(drlab_search STATIC ${DRLAB_SEARCH_SOURCES})
 target_link_libraries(drlab_search PUBLIC drlab_suite drlab_core PkgConfig::NLOPT Threads::Threads)
+# fuzz/fuzz_json_readers.cpp reads search configurations.
+drlab_fuzz_coverage(drlab_search)
 
 # The MPI launcher of suites (docs/suite.md): each rank runs one shard through drlab suite,
 # rank 0 merges. Open MPI comes from Debian (scripts/install-deps.sh); without it the

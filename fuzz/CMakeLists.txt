@@ -11,7 +11,7 @@ endfunction()
 drlab_fuzzer(fuzz_readers drlab_kernel)
 drlab_fuzzer(fuzz_mesh drlab_engines drlab_inspect drlab_verify)
 drlab_fuzzer(fuzz_verify drlab_kernel drlab_verify)
-drlab_fuzzer(fuzz_json_readers drlab_core drlab_verify drlab_suite drlab_engines)
+drlab_fuzzer(fuzz_json_readers drlab_core drlab_verify drlab_suite drlab_search drlab_engines)
 target_compile_definitions(fuzz_readers PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 
 add_executable(make_seeds make_seeds.cpp)

@@ -1,16 +1,18 @@
-// libFuzzer target: the JSON readers of issue 26 -- the suite configuration reader
-// (experiments/suite/config.cpp), the event-log reader of `drlab replay` and `drlab verify
+// libFuzzer target: the JSON readers of issue 26 -- the suite and search configuration readers
+// (experiments/suite/config.cpp, experiments/search/config.cpp), the event-log reader of `drlab replay` and `drlab verify
 // --events` (engine/core/event_log_reader.h, verify/events/event_log.h) and the reproducer reader of
 // `drlab verify --reproducer` (engine/core/json_input.h, then verify/report/reproducer.h).
 //
-// The input's first byte picks the reader (mod 3); the rest is the file's text. Contract (README,
+// The input's first byte picks the reader (mod 3: both configuration readers read the same text,
+// each refusing the other's schema); the rest is the file's text. Contract (README,
 // "The contract"): a text either loads or is refused with an InputError whose every problem names
 // the file, and a reproducer whose embedded input passes the input checks of drlab mesh
 // (engines::input_problems) is re-checked without an exception; never another exception, a
 // crash, a hang or unbounded memory.
 // Deep nesting (the suite's SIGSEGV), numbers beyond double range (its exit 3) and type-confused
-// fields (replay's exit 3, the reproducer's raw nlohmann errors) are what the seeds of
-// fuzz/seeds/fuzz_json_readers/ start from.
+// fields (replay's exit 3, the reproducer's raw nlohmann errors; a configuration's {"schema": 1},
+// which CI's fuzzing found ending the suite reader by nlohmann's type_error) are what the seeds
+// of fuzz/seeds/fuzz_json_readers/ start from.
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -22,6 +24,7 @@
 #include "engine/core/event_log_reader.h"
 #include "engine/core/json_input.h"
 #include "engine/engines/domain.h"
+#include "experiments/search/search.h"
 #include "experiments/suite/suite.h"
 #include "fuzz/fuzz_support.h"
 #include "verify/events/event_log.h"
@@ -50,6 +53,21 @@ void suite_config(const std::string& text) {
     expect_named(e, "fuzz.json", "suite");
   } catch (const std::exception& e) {
     violated("suite configuration reader threw other than InputError", e.what());
+  }
+}
+
+void search_config(const std::string& text) {
+  search::Known known;
+  known.engines = {"ruppert", "adaptive", "cdt"};
+  known.families = {"ping-pong", "recursion-1"};
+  known.checks = {"lemma-2.5.6", "lemma-5.4.3", "section-7.4-optimality"};
+  known.event_checks = {"lemma-5.4.3"};
+  try {
+    (void)search::parse_config(text, "search.json", known);
+  } catch (const InputError& e) {
+    expect_named(e, "search.json", "search");
+  } catch (const std::exception& e) {
+    violated("search configuration reader threw other than InputError", e.what());
   }
 }
 
@@ -115,7 +133,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (data[0] % 3) {
-    case 0: suite_config(text); break;
+    case 0:
+      suite_config(text);
+      search_config(text);
+      break;
     case 1: event_logs(text); break;
     default: reproducer(text); break;
   }

@@ -148,6 +148,12 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   return parse_json_bounded(read_bounded_text(path, what), path);
 }
 
+nlohmann::json field_or(const nlohmann::json& obj, const char* key, nlohmann::json absent) {
+  if (!obj.is_object()) return absent;
+  const auto it = obj.find(key);
+  return it == obj.end() ? absent : *it;
+}
+
 namespace {
 
 // The scanner of JsonLineLocator: a cursor over valid JSON that counts lines.

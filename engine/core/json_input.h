@@ -46,6 +46,14 @@ std::optional<nlohmann::json> try_parse_json_bounded(const std::string& text);
 // read_bounded_text + parse_json_bounded.
 nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
+// obj's field `key` as written, of whatever type, or `absent` when obj is not an object or has no
+// such field: for a reader that checks the type itself and reports it with the field's line.
+// Never nlohmann's value(key, default) on text drlab did not write: it converts the field to the
+// default's type, so {"schema": 1} throws type_error (an internal error, exit 3, where the
+// contract wants exit 2), and a number beyond int's range converted to int is undefined
+// behaviour (CI's fuzzing found the first, in the suite configuration reader).
+nlohmann::json field_or(const nlohmann::json& obj, const char* key, nlohmann::json absent);
+
 // The 1-based line where the value at a JSON pointer starts in `text` (0 when it is not there):
 // a small scanner over JSON already parsed (by parse_json_bounded: so its nesting is bounded), so
 // that a semantic error names a line as a syntax error does. Keeps a reference to `text`.

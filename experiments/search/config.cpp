@@ -71,14 +71,15 @@ class Parser {
     Config c;
     c.path = path_;
     if (!doc.is_object()) fail(ptr(""), "a search configuration is a JSON object");
-    if (doc.value("schema", "") != kConfigSchema) {
+    if (field_or(doc, "schema", nullptr) != kConfigSchema) {
       fail(ptr(doc.contains("schema") ? "/schema" : ""), std::string("the schema must be \"") + kConfigSchema + "\"");
     }
     known_fields(doc, ptr(""),
                  {"schema", "name", "description", "objective", "input", "engine", "options", "checks", "optimiser"});
     c.name = string_at(doc, "name", ptr(""));
     if (doc.contains("description") && !doc["description"].is_string()) add(ptr("/description"), "a string");
-    c.description = doc.value("description", json("")).is_string() ? doc.value("description", "") : "";
+    const json description = field_or(doc, "description", "");
+    c.description = description.is_string() ? description.get<std::string>() : "";
     objective(doc, c);
     input(doc, c);
     engine_and_options(doc, c);
@@ -240,7 +241,7 @@ class Parser {
       } else {
         known_fields(k, p / "constant", {"value", "what"});
         ob.constant = k["value"].get<double>();
-        ob.constant_what = k.value("what", "");
+        ob.constant_what = field_or(k, "what", "").get<std::string>();  // a string or absent (above)
       }
     }
   }
@@ -265,7 +266,7 @@ class Parser {
         if (!in["seed"].is_number_unsigned()) add(p / "seed", "a non-negative integer");
         else c.generator_seed = in["seed"].get<std::uint64_t>();
       }
-      const json params = in.value("params", json::object());
+      const json params = field_or(in, "params", json::object());
       if (!params.is_object()) fail(p / "params", "an object of generator parameters (drlab generate --list)");
       for (const auto& [k, v] : params.items()) {
         if (is_range(v)) {
@@ -336,7 +337,7 @@ class Parser {
     if (std::find(known_.engines.begin(), known_.engines.end(), c.engine) == known_.engines.end()) {
       add(ptr("/engine"), "unknown engine \"" + c.engine + "\" (known: " + join(known_.engines) + ")");
     }
-    const json options = doc.value("options", json::object());
+    const json options = field_or(doc, "options", json::object());
     if (!options.is_object()) fail(ptr("/options"), "an object of mesh options (the suite's names: min_angle, ...)");
     for (const auto& [k, v] : options.items()) {
       const ptr op = ptr("/options") / k;
@@ -355,11 +356,11 @@ class Parser {
 
   void checks(const json& doc, Config& c) {
     const ptr p("/checks");
-    const json ck = doc.value("checks", json::object());
+    const json ck = field_or(doc, "checks", json::object());
     if (!ck.is_object()) fail(p, "an object: {\"events\", \"time_limit_s\", \"verify_args\"}");
     known_fields(ck, p, {"events", "time_limit_s", "verify_args", "theorems"});
     // The objective's check is always verified; a per-event check needs the run's log.
-    json theorems = ck.value("theorems", json::array());
+    json theorems = field_or(ck, "theorems", json::array());
     if (!theorems.is_array() || !std::all_of(theorems.begin(), theorems.end(), [](const json& t) { return t.is_string(); })) {
       add(p / "theorems", "an array of further check names (drlab verify --theorems)");
       theorems = json::array();
@@ -374,9 +375,9 @@ class Parser {
     }
     c.checks = {{"verify", !c.objective.check.empty() || ck.contains("theorems")},
                 {"theorems", theorems},
-                {"events", ck.value("events", event_check)},
-                {"time_limit_s", ck.value("time_limit_s", 600.0)},
-                {"verify_args", ck.value("verify_args", json::array())}};
+                {"events", field_or(ck, "events", event_check)},  // as written: its type is checked below
+                {"time_limit_s", field_or(ck, "time_limit_s", 600.0)},
+                {"verify_args", field_or(ck, "verify_args", json::array())}};
     if (!c.checks["events"].is_boolean()) add(p / "events", "a boolean");
     if (event_check && c.checks["events"] == false) {
       add(p / "events", "the objective's check " + c.objective.check + " is a per-event check: it needs the run's log");
@@ -400,7 +401,8 @@ class Parser {
       return;
     }
     known_fields(v, p, {"method", count, "max_evaluations", "x_tolerance", "f_tolerance"});
-    ph.method = v.value("method", json("")).is_string() ? v.value("method", "") : "";
+    const json method = field_or(v, "method", "");
+    ph.method = method.is_string() ? method.get<std::string>() : "";
     const auto row = std::find_if(optimizers().begin(), optimizers().end(),
                                   [&](const OptimizerRow& r) { return r.name == ph.method; });
     if (row == optimizers().end() || row->global != global) {

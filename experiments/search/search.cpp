@@ -183,7 +183,7 @@ TraceCache read_trace(const fs::path& p, const std::string& config_hash) {
   std::ifstream is(p);
   for (std::string line; std::getline(is, line);) {
     const std::optional<json> j = try_parse_json_bounded(line);
-    if (!j || !j->is_object() || j->value("config", "") != config_hash || !j->contains("case") ||
+    if (!j || !j->is_object() || field_or(*j, "config", nullptr) != config_hash || !j->contains("case") ||
         !(*j)["case"].is_string() || !j->contains("feasible") || !(*j)["feasible"].is_boolean()) {
       continue;
     }

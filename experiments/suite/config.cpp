@@ -72,13 +72,15 @@ class Parser {
     c.path = path_;
     c.quick = quick_;
     if (!doc.is_object()) fail(json::json_pointer(""), "a suite configuration is a JSON object");
-    if (doc.value("schema", "") != kConfigSchema) {
+    if (field_or(doc, "schema", nullptr) != kConfigSchema) {
       fail(json::json_pointer(doc.contains("schema") ? "/schema" : ""),
            std::string("the schema must be \"") + kConfigSchema + "\"");
     }
     known_fields(doc, json::json_pointer(""), {"schema", "name", "description", "studies"});
     c.name = string_at(doc, "name", json::json_pointer(""));
-    c.description = doc.value("description", "");
+    const json description = field_or(doc, "description", "");
+    if (!description.is_string()) add(json::json_pointer("/description"), "a string");
+    c.description = description.is_string() ? description.get<std::string>() : "";
     const json::json_pointer sp("/studies");
     if (!doc.contains("studies") || !doc["studies"].is_array() || doc["studies"].empty()) {
       fail(sp, "\"studies\" must be a non-empty array");
@@ -177,7 +179,8 @@ class Parser {
         if (known_.defines.count(x.get<std::string>()) == 0) missing.push_back(x.get<std::string>());
       }
       if (!missing.empty()) {
-        c.skipped.push_back({{"study", given.value("name", "")},
+        const json name = field_or(given, "name", "");
+        c.skipped.push_back({{"study", name.is_string() ? name : json("")},
                              {"missing_defines", missing},
                              {"why", "drlab suite --define " + missing.front() + "=VALUE was not given"}});
         return;
@@ -246,7 +249,7 @@ class Parser {
       engines.push_back(v.get<std::string>());
     }
     // Options.
-    json options = st.value("options", json::object());
+    json options = field_or(st, "options", json::object());
     if (!options.is_object()) fail(at("options"), "\"options\" is an object of mesh options");
     for (const auto& [k, v] : options.items()) {
       const auto it = mesh_options().find(k);
@@ -268,14 +271,15 @@ class Parser {
       }
     }
     // Checks.
-    json checks = st.value("checks", json::object());
+    json checks = field_or(st, "checks", json::object());
     if (!checks.is_object()) fail(at("checks"), "\"checks\" is an object");
     known_fields(checks, at("checks"), {"verify", "theorems", "events", "time_limit_s", "verify_args"});
-    json ck{{"verify", checks.value("verify", true)},
-            {"theorems", checks.value("theorems", json::array({"output"}))},
-            {"events", checks.value("events", false)},
-            {"time_limit_s", checks.value("time_limit_s", 600.0)},
-            {"verify_args", checks.value("verify_args", json::array())}};
+    // Each field as written (field_or), its type checked below with its line.
+    json ck{{"verify", field_or(checks, "verify", true)},
+            {"theorems", field_or(checks, "theorems", json::array({"output"}))},
+            {"events", field_or(checks, "events", false)},
+            {"time_limit_s", field_or(checks, "time_limit_s", 600.0)},
+            {"verify_args", field_or(checks, "verify_args", json::array())}};
     if (!ck["verify"].is_boolean()) add(at("checks") / "verify", "a boolean");
     if (!ck["events"].is_boolean()) add(at("checks") / "events", "a boolean");
     if (!ck["time_limit_s"].is_number() || !(ck["time_limit_s"].get<double>() > 0)) {
@@ -298,7 +302,8 @@ class Parser {
       const json::json_pointer bp = at("bisect");
       if (!b.is_object()) fail(bp, "\"bisect\" is an object {option, low, high, tolerance[, max_probes]}");
       known_fields(b, bp, {"option", "low", "high", "tolerance", "max_probes"});
-      bis.option = b.value("option", "");
+      const json option = field_or(b, "option", "");
+      bis.option = option.is_string() ? option.get<std::string>() : "";
       const auto it = mesh_options().find(bis.option);
       if (it == mesh_options().end() || it->second != Kind::Number) {
         add(bp / "option", "a numeric mesh option (min_angle, max_area, max_edge, h, box, time_limit)");
@@ -315,11 +320,13 @@ class Parser {
       bis.low = b["low"].get<double>();
       bis.high = b["high"].get<double>();
       bis.tolerance = b["tolerance"].get<double>();
-      bis.max_probes = b.value("max_probes", 24);
       if (!(bis.low < bis.high)) add(bp / "high", "high must exceed low");
       if (!(bis.tolerance > 0)) add(bp / "tolerance", "a positive width");
-      if (bis.max_probes < 2 || bis.max_probes > kMaxProbes) {
-        add(bp / "max_probes", "between 2 and " + std::to_string(kMaxProbes));
+      const json probes = field_or(b, "max_probes", bis.max_probes);
+      if (!probes.is_number_integer() || probes < 2 || probes > kMaxProbes) {
+        add(bp / "max_probes", "an integer between 2 and " + std::to_string(kMaxProbes));
+      } else {
+        bis.max_probes = probes.get<std::size_t>();
       }
     }
     if (!diag_.empty()) return;
@@ -417,7 +424,7 @@ class Parser {
       add(p / "generator", "unknown generator family \"" + family + "\" (known: " + join(known_.families) + ")");
       return;
     }
-    const json params = in.value("params", json::object());
+    const json params = field_or(in, "params", json::object());
     if (!params.is_object()) fail(p / "params", "an object of generator parameters (drlab generate --list)");
     for (const auto& [k, v] : params.items()) {
       for (const json& x : axis(v)) {
