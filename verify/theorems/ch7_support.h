@@ -19,6 +19,10 @@
 #include "verify/theorems/theorem_support.h"
 #include "verify/theorems/theorems_ch7.h"
 
+namespace drlab::verify {
+struct ExactMinAngle;  // verify/theorems/exact_alpha.h
+}  // namespace drlab::verify
+
 namespace drlab::verify::chapter7 {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -28,13 +32,23 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 //  * Lemma 7.0.5 is decided exactly, with no slack (chapter7.cpp: a double filter with a proven
 //    error bound, an exact equality test for angle ef = k alpha, MPFR intervals; undecided
 //    otherwise);
-//  * kAlphaSlack, kBoundSlack (Theorems 7.2.2, 7.3.2): the minimum angle, known to ~1e-16
-//    relative, is widened to alpha (1 -+ 1e-12), the bound taken at both ends and widened by
-//    1e-9 relative. The integral's enclosure is rigorous; a claim is decided when the
-//    enclosure clears the widened bound, and "undecided" (a failure: a check never passes what
-//    it could not decide) if the cell budget runs out first.
-constexpr double kAlphaSlack = 1e-12;
-constexpr double kBoundSlack = 1e-9;
+//  * Theorems 7.2.2 and 7.3.2 compare a rigorous enclosure of the integral with a rigorous
+//    enclosure of the bound (ch7_bounds.cpp: MPFR intervals at 128 bits, at the minimum angle
+//    found and enclosed exactly, verify/theorems/exact_alpha.h): a claim holds when the one
+//    clears the other, and is "undecided" (a failure: a check never passes what it could not
+//    decide) when they overlap after the cell budget. No slack.
+struct BoundInterval {
+  double lo, hi;
+};
+// min{(18), (19)} of Theorem 7.2.2 at the mesh's minimum angle, (18) only where h_alpha > 0
+// (decided exactly: 4 cos^2 alpha > 1); [-inf, +inf] for no triangle.
+BoundInterval enclose_whirl_bound(const ExactMinAngle& a);
+// Theorem 7.3.2's two lower bounds on the spiral mesh on n (alpha = pi/n): the theorem's
+// (1 - eps_n) ln 2 (1/alpha) ln(1/alpha) and the proof's (23), (h_alpha - 5) ln(1/alpha).
+struct SpiralBoundEnclosures {
+  BoundInterval theorem, proof_23;
+};
+SpiralBoundEnclosures enclose_spiral_lower_bounds(std::size_t n);
 
 // One ulp down / up: verify/lfs/outward.h's inline bit-pattern step (the same doubles as
 // std::nextafter toward -inf / +inf, without the libm call).
@@ -107,13 +121,6 @@ inline double whirl_bound(double alpha) {
   return std::isfinite(b18) ? std::min(b18, b19) : b19;
 }
 
-struct BoundInterval {
-  double lo, hi;
-};
-inline BoundInterval widen(double (*f)(double), double alpha) {
-  const double a = f(alpha * (1 - kAlphaSlack)), b = f(alpha * (1 + kAlphaSlack));
-  return {std::min(a, b) * (1 - kBoundSlack), std::max(a, b) * (1 + kBoundSlack)};
-}
 
 // The spokes of v in counter-clockwise order, one list per fan; closed fans flagged.
 struct Fan {

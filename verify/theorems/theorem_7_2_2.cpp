@@ -1,4 +1,5 @@
 #include "verify/theorems/ch7_support.h"
+#include "verify/theorems/exact_alpha.h"
 
 namespace drlab::verify {
 
@@ -13,12 +14,13 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
   Json& details = check.details;
   details["bound"] = "min{(18), (19)} (verify/hypotheses/constants.h whirl_bound_18/19)";
   details["applicable"] = true;
-  const double alpha = minimum_angle(in.mesh);
-  const BoundInterval B = widen(&whirl_bound, alpha);
+  const double alpha = minimum_angle(in.mesh);  // for the report; the decisions use B
+  const BoundInterval B = enclose_whirl_bound(exact_minimum_angle(in.mesh));
   details["alpha_deg"] = constants::deg(alpha);
   details["bound_value"] = whirl_bound(alpha);
   details["bound_18"] = constants::h_alpha(alpha) > 0 ? Json(constants::whirl_bound_18(alpha)) : Json(nullptr);
   details["bound_19"] = constants::whirl_bound_19(alpha);
+  details["bound_enclosure"] = {B.lo, B.hi};
   const LfsT lfs(in.mesh);
   std::size_t items = 0, fails = 0, undecided = 0, queries = 0;
   struct Worst {
@@ -87,7 +89,8 @@ CheckResult theorem_7_2_2(const TheoremInput& in, Check& check) {
     r.witness = Json{{"p", vertex_json(in.mesh, worst.p)}, {"q", vertex_json(in.mesh, worst.q)}};
   }
   details.update({{"items", items}, {"failures", fails}, {"undecided", undecided}, {"unchecked_time_budget", unchecked},
-                  {"lfs_queries", queries}, {"alpha_slack_relative", kAlphaSlack}, {"bound_slack_relative", kBoundSlack}});
+                  {"lfs_queries", queries},
+                  {"bound_arithmetic", "MPFR intervals (128 bits, directed rounding) at the exact minimum angle; no slack"}});
   if (!failed.empty()) details["failed"] = failed;
   r.details = details;
   // A half-edge left unchecked at the time budget is an integral not decided: with any such,

@@ -21,9 +21,10 @@ CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
   const SpiralBounds sb = spiral_lower_bounds(s.n);
   const double alpha = sb.alpha, h = sb.h_alpha, eps_n = sb.eps_n, scale = sb.scale;
   const double b_thm = sb.theorem, b_23 = sb.proof_23;
-  // Both bounds are evaluated in double at alpha = pi/n; widened by kBoundSlack (relative).
-  const auto widen_one = [](double b) { return BoundInterval{b - std::fabs(b) * kBoundSlack, b + std::fabs(b) * kBoundSlack}; };
-  const BoundInterval Bt = widen_one(b_thm), B23 = widen_one(b_23);
+  // Both bounds enclosed with MPFR intervals at alpha = pi/n (ch7_bounds.cpp); the doubles above
+  // are for the report.
+  const SpiralBoundEnclosures enclosed = enclose_spiral_lower_bounds(s.n);
+  const BoundInterval Bt = enclosed.theorem, B23 = enclosed.proof_23;
   const double need_hi = std::max(Bt.hi, B23.hi), need_lo = std::max(Bt.lo, B23.lo);
   details["n"] = s.n;
   details["alpha_deg"] = constants::deg(alpha);
@@ -82,7 +83,9 @@ CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
   min_lo = *std::min_element(lo_of.begin(), lo_of.end());
   min_hi = hi_of[min_i];
   details.update({{"items", items}, {"failures_theorem", fails_thm}, {"failures_23", fails_23}, {"undecided", undecided},
-                  {"lfs_queries", queries}, {"bound_slack_relative", kBoundSlack}, {"spokes", spokes}});
+                  {"lfs_queries", queries},
+                  {"bound_theorem_enclosure", {Bt.lo, Bt.hi}}, {"bound_23_enclosure", {B23.lo, B23.hi}},
+                  {"bound_arithmetic", "MPFR intervals (128 bits, directed rounding); no slack"}, {"spokes", spokes}});
   r.worst = Json{{"spoke", min_i}, {"integral_lo", min_lo}, {"integral_hi", min_hi}, {"bound_theorem", b_thm},
                  {"bound_23", b_23}, {"integral_over_ln2_inv_alpha_ln_inv_alpha", min_lo / scale}};
   r.witness = Json{{"p", vertex_json(in.mesh, s.p)}, {"q_i", vertex_json(in.mesh, s.q[min_i])}, {"i", min_i}};

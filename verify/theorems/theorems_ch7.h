@@ -10,7 +10,9 @@
 //                  the proof is <= n; and the proof's (23): >= (h_alpha - 5) ln(1/alpha), n >= 10.
 //
 // lfs_T is verify/lfs/lfs_t.h's (exact). The integrals are rigorous enclosures [lo, hi] (below);
-// the bounds are transcendental, evaluated in double and widened by a documented slack.
+// the bounds are transcendental, enclosed with MPFR intervals (ch7_bounds.cpp) at the exact
+// minimum angle (7.2.2) or at alpha = pi/n (7.3.2): a claim is decided only where the two
+// enclosures are apart, with no slack.
 #pragma once
 
 #include <cstddef>
