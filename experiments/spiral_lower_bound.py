@@ -8,6 +8,9 @@ the smallest int_p^{q_i} 1/lfs_T over the spokes i <= n/2 (a rigorous enclosure 
 the theorem's bound (1 - eps_n) ln 2 (1/alpha) ln(1/alpha) with eps_n the smallest eps whose
 N(eps) of the proof is <= n, the proof's (23) (h_alpha - 5) ln(1/alpha), the ratio of the
 integral to ln 2 (1/alpha) ln(1/alpha) (the theorem says its liminf is >= 1), and the verdicts.
+Theorem 7.3.2's is `measured` on every such mesh: the spiral's points are transcendental, so the
+generator's doubles are their rounding, and the certified integrals against the bounds are a
+measurement of that rounding (docs/theorem-checks.md).
 
 Usage:
   python3 experiments/spiral_lower_bound.py [--drlab build/drlab] [--out results/spiral_lower_bound]
@@ -26,6 +29,15 @@ def run(cmd):
     if p.returncode not in (0, 1):
         sys.exit(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr}")
     return p.returncode
+
+
+def verdict_text(r):
+    """theorem-7.3.2's column: its verdict, and where measured what the measurement says."""
+    if r["verdict"] != "measured":
+        return r["verdict"] if r["verdict"] != "FAILS" else "**FAILS**"
+    if r["below_bounds"]:
+        return f"measured: **{r['below_bounds']} spoke(s) below a bound**"
+    return "measured: every spoke ≥ both bounds" + (f" ({r['undecided']} not decided)" if r["undecided"] else "")
 
 
 def check(report, name):
@@ -51,9 +63,13 @@ def main():
         report = json.load(open(vj))
         c = check(report, "theorem-7.3.2")
         det, w = c["details"], c.get("worst") or {}
-        row = {"n": n, "verify_exit": rc, "applicable": det["applicable"], "passed": c["passed"],
-               "summary": c["summary"]}
-        if det["applicable"]:
+        # Measured on every mesh of doubles (the spiral's points are transcendental); "applicable"
+        # here: the integrals were computed.
+        computed = c.get("verdict") in ("holds", "FAILS", "measured", "undecided")
+        row = {"n": n, "verify_exit": rc, "applicable": computed, "verdict": c.get("verdict"),
+               "below_bounds": det.get("failures_theorem", 0) + det.get("failures_23", 0),
+               "undecided": det.get("undecided", 0), "passed": c["passed"], "summary": c["summary"]}
+        if computed:
             row.update({"alpha_deg": det["alpha_deg"], "h_alpha": det["h_alpha"], "eps_n": det["eps_n"],
                         "smallest_spoke": w["spoke"], "integral_lo": w["integral_lo"], "integral_hi": w["integral_hi"],
                         "bound_theorem": det["bound_theorem"], "bound_23": det["bound_23"],
@@ -83,7 +99,7 @@ def main():
                   if t and t.get("worst") else "—")
             f.write(f"| {r['n']} | {r['alpha_deg']:.4f} | [{r['integral_lo']:.3f}, {r['integral_hi']:.3f}] "
                     f"({r['smallest_spoke']}) | {r['bound_theorem']:.3f} ({r['eps_n']:.3f}) | {r['bound_23']:.3f} | "
-                    f"≥ {r['ratio_lo']:.4f} | {'holds' if r['passed'] else '**FAILS**'} | {mt} | {tt} |\n")
+                    f"≥ {r['ratio_lo']:.4f} | {verdict_text(r)} | {mt} | {tt} |\n")
     print(open(os.path.join(a.out, "table.md")).read())
 
 

@@ -813,14 +813,21 @@ def figure_35(cases, figs, claims):
         lo = (metric(c, "checks") or {}).get("theorem-7.3.2") or {}
         up = (metric(c, "checks") or {}).get("theorem-7.2.2") or {}
         d = lo.get("details") or {}
-        if not lo.get("applicable"):
+        # Measured on every mesh of doubles (the spiral's points are transcendental: verify's
+        # theorem-7.3.2 row); a report without a verdict field is one from before verdicts.
+        verdict = lo.get("verdict") or ("holds" if lo.get("applicable") else "n/a")
+        if verdict not in ("holds", "FAILS", "measured"):
             continue
         a = math.radians(d["alpha_deg"])
         rows.append({"n": c["input"]["params"]["n"], "alpha_deg": d["alpha_deg"], "spoke": lo.get("spoke"),
                      "integral_lo": lo.get("integral_lo"), "integral_hi": lo.get("integral_hi"),
                      "inv_alpha_ln_inv_alpha": 1 / a * math.log(1 / a),
                      "bound_theorem": d.get("bound_theorem"), "bound_23": d.get("bound_23"), "eps_n": d.get("eps_n"),
-                     "passed": lo.get("passed"), "half_edge_bound_passed": up.get("passed"),
+                     "verdict": verdict,
+                     # every spoke certified at or above both bounds (a measurement where measured)
+                     "passed": d.get("failures_theorem", 0) == 0 and d.get("failures_23", 0) == 0
+                     and d.get("undecided", 0) == 0,
+                     "half_edge_bound_passed": up.get("passed"),
                      "worst_half_edge_over_bound": up.get("integral_over_bound")})
     rows.sort(key=lambda r: r["n"])
     figs["figure-35"] = {"what": "the spiral mesh on n: the smallest certified int_p^q_i 1/lfs_T over the spokes i <= n/2 "
@@ -831,8 +838,10 @@ def figure_35(cases, figs, claims):
     claims.add("theorem-7.3.2-spiral", "Theorem 7.3.2, Corollary 7.3.3, Figure 35", "on the spiral mesh the spoke "
                "integrals grow like (1/α) ln(1/α): at least (1 − ε) ln 2 (1/α) ln(1/α) for large n",
                "ratio to (1/α) ln(1/α) >= (1 − ε) ln 2 → ln 2 ≈ 0.693",
-               "smallest spoke integral / ((1/α) ln(1/α)) = %s for n = %s; every bound checked: %s" %
-               (", ".join("%.3f" % x for x in ratios), [r["n"] for r in rows], all(r["passed"] for r in rows)),
+               "smallest spoke integral / ((1/α) ln(1/α)) = %s for n = %s; every spoke at or above both bounds: %s "
+               "(verify: %s, the meshes being the spiral's points rounded)" %
+               (", ".join("%.3f" % x for x in ratios), [r["n"] for r in rows], all(r["passed"] for r in rows),
+                "/".join(sorted({r["verdict"] for r in rows}))),
                all(r["passed"] for r in rows) and min(ratios) >= math.log(2) * 0.5,
                "certified integrals (verify theorem-7.3.2); the theorem's (1 − ε_n) is vacuous below n ≈ 46, so the "
                "ratio itself is compared with ln 2 / 2 (Corollary 7.3.3's ε = 1/2)", {})

@@ -122,6 +122,24 @@ Hypothesis measuring(Hypothesis h) {
   return h;
 }
 
+// Definition 7.3.1's spiral mesh itself, not a rounding of it. q_1 - p is q_0 - p turned by
+// alpha = pi/n and divided by 2 cos alpha: (dx - tan(alpha) dy, tan(alpha) dx + dy)/2 for
+// q_0 - p = (dx, dy), rational for rational (dx, dy) != 0 only if tan(pi/n) is; and tan(pi/n),
+// in (0, 1) for n >= 5, is irrational (Niven: the only rational values of tan at rational
+// multiples of pi are 0 and +-1). So no mesh with double coordinates is the spiral mesh on
+// n >= 10: this hypothesis is decided exactly, by that argument, and never holds -- ch7_spiral
+// recognises the rounding within 1e-9, which classifies the input and decides no claim. The
+// check then measures its certified integrals against the bounds, with no verdict.
+Hypothesis ch7_spiral_points() {
+  return measuring(decided_by(
+      "mesh: the spiral's points", "the vertices are Definition 7.3.1's points themselves", [](const CheckContext& c) {
+        const std::size_t n = chapter7::recognise_spiral(c.mesh).n;
+        return "the spiral mesh on n = " + std::to_string(n) +
+               ": q_1 - p is (q_0 - p) turned by pi/n over 2 cos(pi/n), rational only if tan(pi/n) is, and "
+               "tan(pi/n) is irrational for n >= 5 (Niven); double coordinates are the points rounded (within 1e-9)";
+      }));
+}
+
 // Chapters V and VI state the same angle bounds -- no angle below alpha = min{kappa-hat,
 // arctan(sin theta* / (2 - cos theta*))}, none above max{pi - 2 kappa-hat, pi - 2 arcsin((sqrt 3 -
 // 1)/2)} -- in four corollaries, one per algorithm, each on its own input assumption (issue 22,
@@ -354,7 +372,7 @@ std::vector<CheckRow> build() {
   output("theorem-7.3.2", "Theorem 7.3.2",
          "on the spiral mesh on n, every spoke (p, q_i), i <= n/2, has int 1/lfs_T >= (1 - eps_n) ln 2 (1/alpha) "
          "ln(1/alpha), alpha = pi/n, and >= (h_alpha - 5) ln(1/alpha) (the proof's (23), n >= 10) (Theorem 7.3.2)",
-         {ch7_triangulation(), ch7_spiral(), ch7_spiral_n_at_least_10()},
+         {ch7_triangulation(), ch7_spiral(), ch7_spiral_n_at_least_10(), ch7_spiral_points()},
          "int_p^{q_i} 1/lfs_T per spoke (certified enclosure)", "(1 - eps_n) ln 2 (1/alpha) ln(1/alpha); (23)",
          "verify/theorems/theorem_7_3_2.cpp", &theorem_7_3_2);
   output("theorem-4.1.2", "Theorem 4.1.2",

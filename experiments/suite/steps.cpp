@@ -224,7 +224,8 @@ json case_metrics(const std::string& mesh_dir, const std::string& verify_json) {
     json th = json::object();
     for (const json& c : v.value("checks", json::array())) {
       const json& d = c.value("details", json::object());
-      json row{{"passed", c.value("passed", false)}, {"applicable", d.value("applicable", json(nullptr))}};
+      json row{{"passed", c.value("passed", false)}, {"applicable", d.value("applicable", json(nullptr))},
+               {"verdict", c.value("verdict", json(nullptr))}};
       // The worst case's scalar fields (ratio, empirical_constant, thesis_constant, case, step,
       // and a check's own: count_over_bound, ...) and the details' top-level scalars (theta*,
       // alpha, mu, the verdict): what a table or a figure plots. Nested objects stay in verify.json.

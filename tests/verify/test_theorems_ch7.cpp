@@ -448,13 +448,21 @@ TEST(Theorem722, TheMeasurementBreaksTheBoundOnANonMaximalTriangulationAndTheChe
   EXPECT_NE(c.details.at("hypothesis_not_met").get<std::string>().find("maximal"), std::string::npos);
 }
 
-TEST(Theorem732, HoldsOnTheSpiralMeshAndTheMeasurementFailsAgainstALargerN) {
+// The spiral's points are transcendental (tan(pi/n) is irrational: Niven), so a mesh of doubles
+// is their rounding and Theorem 7.3.2 is measured there, never decided: its certified integrals
+// against both bounds, with no verdict.
+TEST(Theorem732, IsMeasuredOnTheRoundedSpiralMeshAndTheMeasurementFallsBelowALargerNsBound) {
   const int n = 40;
   const TriMesh m = spiral(n);
   const auto r = verify(m, {"theorem-7.3.2"});
   const auto& c = find(r, "theorem-7.3.2");
-  ASSERT_TRUE(c.details.at("applicable").get<bool>()) << r.to_json().dump(1);
+  ASSERT_TRUE(c.verdict.has_value());
+  EXPECT_TRUE(*c.verdict == drlab::verify::Verdict::Measured) << r.to_json().dump(1);
   EXPECT_TRUE(c.passed) << c.summary;
+  EXPECT_NE(c.details.at("hypothesis_not_met").get<std::string>().find("Definition 7.3.1's points"), std::string::npos)
+      << c.details.dump(1);
+  EXPECT_EQ(c.details.at("failures_theorem"), 0) << c.summary;  // measured: every spoke above both bounds
+  EXPECT_EQ(c.details.at("failures_23"), 0) << c.summary;
   EXPECT_EQ(c.details.at("n"), n);
   EXPECT_EQ(c.details.at("items"), n / 2 + 1);
   const double smallest = c.worst.at("integral_lo").get<double>();

@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include "verify/theorems/ch7_support.h"
 
 namespace drlab::verify {
@@ -10,7 +12,9 @@ constexpr std::size_t kMaxCells732 = 1 << 15;
 // Theorem 7.3.2, the lower bound: on the spiral mesh on n (Figure 31, alpha = pi/n) the spokes
 // (p, q_i), i <= n/2, carry int 1/lfs_T of order (1/alpha) ln(1/alpha), so Theorem 7.2.2's
 // upper bound is tight up to a constant; both the theorem's bound and the proof's (23) are
-// checked per spoke, each on a certified enclosure of the integral.
+// checked per spoke, each on a certified enclosure of the integral. The spiral's points are
+// transcendental, so on any mesh drlab can read this is a measurement (`measured`), never a
+// verdict: see the end of the function.
 CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
   CheckResult r = check.result();
   Json& details = check.details;
@@ -90,14 +94,22 @@ CheckResult theorem_7_3_2(const TheoremInput& in, Check& check) {
                  {"bound_23", b_23}, {"integral_over_ln2_inv_alpha_ln_inv_alpha", min_lo / scale}};
   r.witness = Json{{"p", vertex_json(in.mesh, s.p)}, {"q_i", vertex_json(in.mesh, s.q[min_i])}, {"i", min_i}};
   r.details = details;
-  set_decided(r, fails_thm + fails_23, undecided);
   char buf[260];
   std::snprintf(buf, sizeof buf,
-                "%s; n = %zu, smallest int_p^q_i 1/lfs_T in [%.6g, %.6g] (i = %zu) vs bounds %.6g (theorem, eps_n = "
+                "n = %zu, smallest int_p^q_i 1/lfs_T in [%.6g, %.6g] (i = %zu) vs bounds %.6g (theorem, eps_n = "
                 "%.3g) and %.6g ((23)); ratio to ln2 (1/a) ln(1/a) >= %.4g",
-                (fails_thm + fails_23) > 0 ? "FAILS" : (undecided > 0 ? "UNDECIDED" : "holds"), s.n, min_lo, min_hi,
-                min_i, b_thm, eps_n, b_23, min_lo / scale);
-  r.summary = buf;
+                s.n, min_lo, min_hi, min_i, b_thm, eps_n, b_23, min_lo / scale);
+  // A mesh with double coordinates is the spiral mesh rounded, never the spiral mesh itself
+  // (registry.cpp, ch7_spiral_points: decided exactly, by Niven's theorem): the integrals are
+  // certified and compared with the bounds exactly, but they are this mesh's, so the comparison
+  // is a measurement, not a verdict on the theorem. The counts of spokes below the bounds
+  // (failures_theorem, failures_23) and not decided stay in the details.
+  if (!check.measured_only) throw std::logic_error("theorem-7.3.2 decided without its hypothesis on the spiral's points");
+  set_measured(r, *check.measured_only);
+  r.summary = std::string("measured, no verdict (the vertices are the spiral's points rounded); ") +
+              ((fails_thm + fails_23) > 0 ? "some spoke below a bound; "
+                                          : (undecided > 0 ? "some spoke not decided; " : "every spoke at or above both bounds; ")) +
+              buf;
   return r;
 }
 

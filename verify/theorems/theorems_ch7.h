@@ -8,6 +8,8 @@
 //                  per spoke (p, q_i), 0 <= i <= n/2: int_p^{q_i} 1/lfs_T >= (1 - eps_n) ln 2
 //                  (1/alpha) ln(1/alpha), alpha = pi/n, eps_n the smallest eps whose N(eps) of
 //                  the proof is <= n; and the proof's (23): >= (h_alpha - 5) ln(1/alpha), n >= 10.
+//                  Measured, never decided: the spiral's points are transcendental, so a mesh
+//                  of doubles is their rounding (registry.cpp, ch7_spiral_points).
 //
 // lfs_T is verify/lfs/lfs_t.h's (exact). The integrals are rigorous enclosures [lo, hi] (below);
 // the bounds are transcendental, enclosed with MPFR intervals (ch7_bounds.cpp) at the exact
