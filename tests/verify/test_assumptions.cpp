@@ -55,6 +55,16 @@ bool theorem(const json& r, const std::string& name) {
 
 const std::vector<drlab::Point2> kSquare = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
+// theta* >= 90 degrees is decided exactly (section-7.4-optimality's "non-acute input"): a corner
+// acute by 1e-17 radians reads as exactly 90.0 degrees in double, and is acute.
+TEST(Assumptions, NonAcuteIsDecidedExactlyNotFromTheReadingInDegrees) {
+  const json square = drlab::verify::classify_assumptions(polygon(kSquare));
+  EXPECT_TRUE(square.at("theta_star_non_acute").get<bool>());
+  const json r = drlab::verify::classify_assumptions(polygon({{0, 0}, {1, 0}, {1, 1}, {1e-17, 1}}));
+  EXPECT_EQ(r.at("theta_star_deg").get<double>(), 90.0) << r.at("theta_star").dump();  // the reading
+  EXPECT_FALSE(r.at("theta_star_non_acute").get<bool>()) << r.at("theta_star").dump();
+}
+
 TEST(Assumptions, TheSquareSatisfiesEverything) {
   const json r = drlab::verify::classify_assumptions(polygon(kSquare));
   EXPECT_DOUBLE_EQ(r.at("theta_star_deg").get<double>(), 90.0);

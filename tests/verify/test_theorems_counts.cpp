@@ -307,6 +307,22 @@ TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTh
   other.kappa_deg = 21;
   EXPECT_FALSE(find(drlab::verify::verify_mesh(grid(4).input, grid(4).mesh, other), "section-7.4-optimality")
                    .details.at("applicable").get<bool>());
+  // kappa < arcsin(1/(2 sqrt 2)) decided exactly at the limit's own doubles: the double above it
+  // is outside (n/a, naming kappa), the double below inside (a verdict or undecided, never n/a).
+  const double limit = std::asin(1 / (2 * std::sqrt(2.0))) * 180 / M_PI;
+  for (const double k : {std::nextafter(limit, 0.0), limit, std::nextafter(limit, 90.0)}) {
+    other = o;
+    other.kappa_deg = k;
+    const Report rk = drlab::verify::verify_mesh(grid(4).input, grid(4).mesh, other);
+    const auto& c = find(rk, "section-7.4-optimality");
+    ASSERT_TRUE(c.verdict.has_value());
+    if (k > limit) {
+      EXPECT_TRUE(*c.verdict == drlab::verify::Verdict::NotApplicable) << c.summary;
+      EXPECT_EQ(c.unmet.hypothesis, "kappa") << c.unmet.to_json().dump();
+    } else if (k < limit) {
+      EXPECT_FALSE(*c.verdict == drlab::verify::Verdict::NotApplicable) << c.summary;
+    }
+  }
 }
 
 // Corollary 5.7.3 with section 5.8's ζ(θ*): the square "augmented" by itself (it conforms to

@@ -251,6 +251,10 @@ class Classifier {
     }
     max_degree_ = best_degree;
     out["theta_star_deg"] = min_pair_ ? min_witness_["degrees"] : json(nullptr);
+    // theta* >= 90 degrees, decided exactly: the smallest angle's dot product is <= 0 (its
+    // degrees above are a long-double reading, which an angle within 1e-16 of 90 degrees
+    // rounds onto 90). No two segments at a vertex: no acute angle, as theta* is read as 90.
+    out["theta_star_non_acute"] = min_pair_ ? min_pair_->dot.sign() <= 0 : true;
     out["theta_star"] = min_pair_ ? min_witness_ : json(nullptr);
     out["max_degree"] = {{"degree", best_degree},
                          {"vertex", best_vertex == kNoIndex ? json(nullptr) : json(vid(best_vertex))}};

@@ -381,8 +381,8 @@ Hypothesis theta_star_defined(std::string requires_) {
 Hypothesis non_acute_input() {
   return {"theta*", "non-acute input (theta* >= 90 degrees)", [](const CheckContext& c) {
             const auto& a = c.assumptions.get();
-            if (a.at("theta_star_deg").is_null()) return fails("no input angle (theta*)");
-            if (a.at("theta_star_deg").get<double>() >= 90) return Decision{};
+            // Exactly (assumptions.cpp: the smallest angle's dot product <= 0), not the reading.
+            if (a.at("theta_star_non_acute").get<bool>()) return Decision{};
             const auto& w = a.at("theta_star");
             return fails("theta* = " + a.at("theta_star_deg").dump() + " degrees at vertex " +
                              (w.is_object() && w.contains("vertex") ? w.at("vertex").dump() : std::string("?")),

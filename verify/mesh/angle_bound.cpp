@@ -275,6 +275,24 @@ AngleBound kappa_hat_limit_bound() {
       std::asin(std::pow(2.0, -7.0 / 6.0)) * 180 / M_PI, "arcsin 2^(-7/6)");
 }
 
+AngleBound ruppert_kappa_limit_bound() {
+  return AngleBound(
+      [](mpfr_prec_t, mpfr_t lo, mpfr_t hi) {
+        // cos(arcsin(1/(2 sqrt 2))) = sqrt(7/8). Its square is rational, which the closed-form
+        // constructor excludes for comparisons with triangle angles (whose cos^2 is rational
+        // too); this bound is only compared with other bounds (compare_bounds), as kappa's:
+        // a double number of degrees has an irrational cos^2 except at Niven's angles, whose
+        // cos^2 (0, 1/4, 1/2, 3/4, 1) is not 7/8, so the brackets always separate.
+        mpfr_set_ui(lo, 7, MPFR_RNDN);
+        mpfr_div_ui(lo, lo, 8, MPFR_RNDD);  // exact: 7/8 is dyadic
+        mpfr_sqrt(lo, lo, MPFR_RNDD);
+        mpfr_set_ui(hi, 7, MPFR_RNDN);
+        mpfr_div_ui(hi, hi, 8, MPFR_RNDU);
+        mpfr_sqrt(hi, hi, MPFR_RNDU);
+      },
+      std::asin(1 / (2 * std::sqrt(2.0))) * 180 / M_PI, "arcsin(1/(2 sqrt 2))");
+}
+
 AngleBound largest_angle_bound() {
   return AngleBound(
       [](mpfr_prec_t, mpfr_t lo, mpfr_t hi) {

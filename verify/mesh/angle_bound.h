@@ -109,6 +109,9 @@ AngleBound::Order compare_bounds(const AngleBound& a, const AngleBound& b);
 //     (cos(pi - 2a) = 2 sin^2 a - 1 and sin^2 a = 1 - sqrt(3)/2).
 AngleBound kappa_hat_limit_bound();
 AngleBound largest_angle_bound();
+// arcsin(1/(2 sqrt 2)), Ruppert's largest kappa (section 7.4, Lemma 2.5.4 at rho = 1):
+// cos = sqrt(7/8). For compare_bounds only (its cos^2 is rational: see the .cpp).
+AngleBound ruppert_kappa_limit_bound();
 // 180 - 2 kappa degrees (Corollary 5.5.4's other term), exact for any double kappa in [0, 90].
 AngleBound supplement_of_twice(double kappa_deg);
 
