@@ -31,29 +31,17 @@ MpfrInterval bound_18(const MpfrInterval& h) {
 BoundInterval enclose_whirl_bound(const ExactMinAngle& a) {
   // alpha at most 60 degrees has dot > 0; anything else is no triangle's minimum angle.
   if (!a.found || a.dot.sign() <= 0) return {-kInf, kInf};
-  MpfrInterval alpha;
-  {
-    mpfr_t lo, hi;
-    mpfr_inits2(MpfrInterval::kPrecision, lo, hi, static_cast<mpfr_ptr>(nullptr));
-    enclose_alpha(a, lo, hi);
-    alpha = MpfrInterval::from_ends(lo, hi);
-    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
-  }
+  const MpfrInterval alpha = MpfrInterval::filled([&](mpfr_ptr lo, mpfr_ptr hi) { enclose_alpha(a, lo, hi); });
   // h_alpha = ln(2 cos alpha)/alpha = (1/2) ln(4c) / alpha, c = cos^2 alpha the exact rational.
   // Its sign is that of 4c - 1, decided exactly: (18) is taken only where h > 0, and h = 0
   // exactly at alpha = 60 degrees (an equilateral corner) rather than an interval about 0.
   const Rational four_c = 4 * a.cos2;
   const int sign = four_c.compare(Rational(1));
   if (sign == 0) return to_doubles(bound_19(MpfrInterval(0.0)));
-  MpfrInterval fc;
-  {
-    mpfr_t lo, hi;
-    mpfr_inits2(MpfrInterval::kPrecision, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  const MpfrInterval fc = MpfrInterval::filled([&](mpfr_ptr lo, mpfr_ptr hi) {
     mpfr_set_rational(lo, four_c, MPFR_RNDD);
     mpfr_set_rational(hi, four_c, MPFR_RNDU);
-    fc = MpfrInterval::from_ends(lo, hi);
-    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
-  }
+  });
   const MpfrInterval h = log(fc) / MpfrInterval(2.0) / alpha;
   const MpfrInterval b19 = bound_19(h);
   // h > 0 exactly, though its lower end may round to 0 at 128 bits when alpha is within ~1e-38

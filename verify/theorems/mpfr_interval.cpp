@@ -50,13 +50,6 @@ MpfrInterval MpfrInterval::whole() {
   return r;
 }
 
-MpfrInterval MpfrInterval::from_ends(mpfr_srcptr lo, mpfr_srcptr hi) {
-  MpfrInterval r;
-  mpfr_set(r.lo_, lo, MPFR_RNDD);
-  mpfr_set(r.hi_, hi, MPFR_RNDU);
-  return checked(r);
-}
-
 bool MpfrInterval::bounded() const { return mpfr_number_p(lo_) && mpfr_number_p(hi_); }
 
 MpfrInterval operator+(const MpfrInterval& a, const MpfrInterval& b) {

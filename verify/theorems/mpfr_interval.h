@@ -25,8 +25,14 @@ class MpfrInterval {
 
   static MpfrInterval pi();
   static MpfrInterval whole();  // [-inf, +inf]: nothing known
-  // [lo, hi] from two ends already rounded outward (lo <= hi is the caller's claim).
-  static MpfrInterval from_ends(mpfr_srcptr lo, mpfr_srcptr hi);
+  // The interval whose ends fill(lo, hi) sets at kPrecision, each rounded outward by fill
+  // (enclose_alpha, a rational rounded down and up); a NaN end gives whole().
+  template <class Fill>
+  static MpfrInterval filled(Fill&& fill) {
+    MpfrInterval r;
+    fill(r.lo_, r.hi_);
+    return mpfr_nan_p(r.lo_) || mpfr_nan_p(r.hi_) ? whole() : r;
+  }
 
   [[nodiscard]] mpfr_srcptr lo() const { return lo_; }
   [[nodiscard]] mpfr_srcptr hi() const { return hi_; }

@@ -19,12 +19,15 @@ CheckResult section_7_4_optimality(const TheoremInput& in, Check& check) {
   const double kappa_deg = *in.options.kappa_deg;
   if (!(kappa_deg > 0) || !(kappa_deg <= 180)) return not_applicable(check, kappa_range);
   const AngleBound::Order below = compare_bounds(AngleBound(kappa_deg), ruppert_kappa_limit_bound());
-  if (below == AngleBound::Order::Undecided) {  // brackets still overlapping at 16384 bits
+  const auto undecided = [&check](const char* why) {
     CheckResult r = check.result();
     r.details = check.details;
-    r.summary = "undecided: kappa against arcsin(1/(2 sqrt 2)) not separated at 16384 bits";
+    r.summary = std::string("undecided: ") + why;
     set_decided(r, 0, 1);
     return r;
+  };
+  if (below == AngleBound::Order::Undecided) {
+    return undecided("kappa against arcsin(1/(2 sqrt 2)) not separated at 16384 bits");
   }
   if (below != AngleBound::Order::Below) return not_applicable(check, kappa_range);
   const std::optional<double> zm = K::zeta_m_ruppert(alpha), zt = K::zeta_t_ruppert(alpha),
@@ -32,11 +35,7 @@ CheckResult section_7_4_optimality(const TheoremInput& in, Check& check) {
   if (!zm || !zt || !zp) {
     // Below the limit exactly, but the double constants' denominator 1 - 2 sqrt 2 sin kappa
     // rounds to <= 0: kappa within ~1e-16 of the limit, where zeta is beyond double range.
-    CheckResult r = check.result();
-    r.details = check.details;
-    r.summary = "undecided: kappa is below arcsin(1/(2 sqrt 2)) but too near it for zeta in double";
-    set_decided(r, 0, 1);
-    return r;
+    return undecided("kappa is below arcsin(1/(2 sqrt 2)) but too near it for zeta in double");
   }
   check.details["C_S"] = *K::ruppert_cs(alpha);
   check.details["C_T"] = *K::ruppert_ct(alpha);
