@@ -269,24 +269,25 @@ std::vector<CheckRow> build() {
          "every output vertex p has another within sqrt(2) d1(p) (Lemma 2.5.6; d1 of Definition 2.5.5)",
          {in_check("mesh: conforming mode", "empty diametral circles of the subsegments"),
           in_check("mesh: conformality", "every input segment is a union of output subsegments"),
+          measuring(H::mesh_chains_exact()),
           in_check("mesh: delaunay", "every subsegment has an empty diametral circle")},
          "|p - q| / d1(p), q the nearest other vertex", "sqrt 2", "verify/theorems/lemma_2_5_6.cpp", &lemma_2_5_6);
   output("lemma-5.5.3", "Lemma 5.5.3",
          "every angle at most kappa-hat lies opposite two midpoints on adjoining segments meeting at theta < 60 "
          "degrees and is at least arctan(sin theta / (2 - cos theta)) (Lemma 5.5.3)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming({"complex", "delaunay", "conformality"})},
+         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming({"complex", "delaunay", "conformality"}), measuring(H::mesh_chains_exact())},
          "every angle <= kappa-hat: case (b), and its angle against arctan(sin theta / (2 - cos theta))",
          "kappa-hat; arctan(sin theta / (2 - cos theta))", "verify/theorems/lemma_5_5_3.cpp", &lemma_5_5_3);
   output("corollary-5.5.4", "Corollary 5.5.4",
          "no angle above max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)} degrees (Corollary 5.5.4)",
-         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming()}, "the largest angle",
+         {H::kappa_hat_known(kKappaHatOfAdaptiveRun), H::mesh_conforming(), measuring(H::mesh_chains_exact())}, "the largest angle",
          "max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)} (137.06 deg at kappa-hat <= 21.47)",
          "verify/theorems/corollary_5_5_4.cpp", &corollary_5_5_4);
   output("corollary-5.6.1-angles", "Corollary 5.6.1 (and 5.7.3, 6.1.6, 6.2.4: the same bounds)",
          "every angle in [alpha, max{180 - 2 kappa-hat, 180 - 2 arcsin((sqrt 3 - 1)/2)}], alpha = "
          "min{kappa-hat, arctan(sin theta* / (2 - cos theta*))} (Corollary 5.6.1)",
          join(join({H::kappa_hat_known(kKappaHatOfAdaptiveRun)}, adaptive_angle_corollaries()),
-              {H::mesh_conforming(), H::theta_star_defined(),
+              {H::mesh_conforming(), measuring(H::mesh_chains_exact()), H::theta_star_defined(),
                H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")}),
          "the smallest and the largest angle", "alpha; max{180 - 2 kappa-hat, 137.06}",
          "verify/theorems/corollary_5_6_1_angles.cpp", &corollary_5_6_1_angles);
@@ -298,7 +299,7 @@ std::vector<CheckRow> build() {
           // count is measured against its constant without a verdict.
           measuring(H::engine_in({"ruppert"}, "a run of the Delaunay Refinement Algorithm (section 2.3: engine ruppert)",
                                  true)),
-          measuring(H::augmented_absent("the input itself, not augmented")), H::mesh_conforming(),
+          measuring(H::augmented_absent("the input itself, not augmented")), H::mesh_conforming(), measuring(H::mesh_chains_exact()),
           in_check("Assumption 3.2.1 or 3.3.3", "Assumption 3.2.1 or 3.3.3")},
          "|P' \\ P| against the certified integral of lfs^-2", "2(2(beta + C1) + 3)^2 / pi",
          "verify/theorems/corollary_2_5_7.cpp", &corollary_2_5_7, true);
@@ -313,14 +314,14 @@ std::vector<CheckRow> build() {
           measuring(H::engine_in({"adaptive"}, "a run of the Adaptive Delaunay Refinement Algorithm (engine adaptive)",
                                  true)),
           measuring(H::augmented_absent("the input itself, not augmented (Corollary 5.7.3 covers augmented inputs)")),
-          H::mesh_conforming(), H::theta_star_defined(), H::input_assumption("Assumption 5.4.1"),
+          H::mesh_conforming(), measuring(H::mesh_chains_exact()), H::theta_star_defined(), H::input_assumption("Assumption 5.4.1"),
           H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)")},
          "|P_m| and |P_t| against the certified integrals", "1.02(mu + 1); (2 mu + 3)^2 / pi",
          "verify/theorems/corollary_5_6_1_counts.cpp", &corollary_5_6_1_counts, true);
   output("mitchell-11", "Mitchell [31] Theorem 11",
          "|P'| (21.5 / alpha + 11.9) >= integral over the domain of lfs^-2, alpha the mesh's smallest angle "
          "in radians (Mitchell's Theorem 11, quoted in Corollary 2.5.7's proof)",
-         {H::mesh_conforming(), in_check("mesh: a triangle", "a mesh with at least one triangle")},
+         {H::mesh_conforming(), measuring(H::mesh_chains_exact()), in_check("mesh: a triangle", "a mesh with at least one triangle")},
          "the certified integral of lfs^-2 over |P'|", "21.5 / alpha + 11.9", "verify/theorems/mitchell_11.cpp",
          &mitchell_11, true);
   output("corollary-5.7.3-optimality", "Corollary 5.7.3 (section 5.8)",
@@ -342,7 +343,7 @@ std::vector<CheckRow> build() {
                                                                 : "the augmenter is not known (--augmenter)";
                        return d;
                      }},
-          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)"), H::mesh_conforming(),
+          H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6) (about 26.45 degrees)"), H::mesh_conforming(), measuring(H::mesh_chains_exact()),
           in_check("Assumption 2.2.1", "Assumption 2.2.1", true),
           in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true)},
          "|P'| over the certified lower bounds on |P''|", "zeta(theta*) = 1 + zeta_m + zeta_t (section 5.8)",
@@ -353,7 +354,7 @@ std::vector<CheckRow> build() {
          "bounds on |P''|",
          {H::engine_in({"ruppert"}, "a run of Ruppert's algorithm (engine ruppert; run.json or --engine)"),
           H::kappa_known("a known kappa (run.json or --kappa)"), H::augmented_absent("the input itself, not augmented"),
-          H::mesh_conforming(), in_check("theta*", "non-acute input (theta* >= 90 degrees)"),
+          H::mesh_conforming(), measuring(H::mesh_chains_exact()), in_check("theta*", "non-acute input (theta* >= 90 degrees)"),
           in_check("kappa", "0 < kappa < arcsin(1/(2 sqrt 2)) (about 20.7 degrees)")},
          "|P'| over the certified lower bounds on |P''|", "zeta(alpha) = 1 + zeta_m + zeta_t (section 7.4)",
          "verify/theorems/section_7_4_optimality.cpp", &section_7_4_optimality, true);
@@ -405,7 +406,7 @@ std::vector<CheckRow> build() {
         "every circumcenter attempt (committed or rejected) made while no current segment is encroached by a "
         "committed point, of a triangle with committed corners and the Delaunay Property with respect to "
         "committed points, lies in the domain (each of these decided by the replay at that step)",
-        {H::mesh_covers_domain()}, "circumcenter attempts outside the domain while nothing was encroached", "",
+        {H::mesh_covers_domain(), measuring(H::mesh_chains_exact())}, "circumcenter attempts outside the domain while nothing was encroached", "",
         "verify/events/claim_2_3_1.cpp", &per_event::claim_2_3_1);
   event("claim-3.3.4", "Claim 3.3.4",
         "under midpoint splitting every current segment (a, b) on input segment (x, y) has "
@@ -587,6 +588,26 @@ std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Ch
   return std::nullopt;
 }
 
+// A row's measure-when-unmet hypothesis that failed (check.measured_only) leaves no verdict,
+// whatever the check itself decided: here, in one place, so that no check can forget it (the
+// count checks and theorem-7.3.2 already end measured and pass through). The decision the
+// check would have reached is kept as details.verdict_if_applicable; n/a (a hypothesis the
+// check decided itself failed) stays n/a.
+namespace {
+CheckResult measured_if_unmet(CheckResult r, const Check& check) {
+  if (!check.measured_only || !r.verdict) return r;
+  const Verdict v = *r.verdict;
+  if (v == Verdict::NotApplicable || v == Verdict::Measured) return r;
+  if (!r.details.is_object()) r.details = Json::object();
+  r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
+  r.details.erase("verdict");
+  set_measured(r, *check.measured_only);
+  r.summary = "measured, no verdict (requires " + check.measured_only->requires_ + " -- " + check.measured_only->where +
+              "); " + r.summary;
+  return r;
+}
+}  // namespace
+
 Check check_of(const CheckRow& row) {
   Check c;
   c.name = row.name;
@@ -605,7 +626,7 @@ CheckResult run_check(const CheckRow& row, const TheoremInput& in) {
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, *a};
   Check check = check_of(row);
   if (auto na = gate(row, ctx, check)) return *na;
-  return row.run_output(in, check);
+  return measured_if_unmet(row.run_output(in, check), check);
 }
 
 CheckResult run_check(const CheckRow& row, const EventCheckInput& in) {
@@ -613,7 +634,7 @@ CheckResult run_check(const CheckRow& row, const EventCheckInput& in) {
   const CheckContext ctx{in.input, in.mesh, in.basic, in.options, in.assumptions, &in.log, &in.replay};
   Check check = check_of(row);
   if (auto na = gate(row, ctx, check)) return *na;
-  return row.run_event(in, check);
+  return measured_if_unmet(row.run_event(in, check), check);
 }
 
 // ---- the table --------------------------------------------------------------------------------

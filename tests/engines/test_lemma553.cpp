@@ -76,10 +76,12 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
 }
 
 // The verifier's exact check of the same lemma (verify/theorems/theorems.h, lemma-5.5.3) on the
-// adaptive outputs of the shared inputs: it applies, finds the small angles case (b), and
-// passes; Lake Superior after Algorithm 2 has one angle 1.9e-12 degrees below its tight
-// bound opposite a midpoint rounded off its segment: outside the lemma's hypothesis, counted
-// apart (details.below_bound_off_segment), never a pass and never a failure.
+// adaptive outputs of the shared inputs. Their split points are rounded off their segments
+// (these inputs' segments are not axis-parallel), so no mesh is exactly conforming: the check
+// is measured (mesh: chains exact), never a pass; its measurement finds the small angles case
+// (b) and would hold (verdict_if_applicable); Lake Superior after Algorithm 2 has one angle
+// 1.9e-12 degrees below its tight bound opposite a midpoint rounded off its segment: outside
+// the lemma's hypothesis, counted apart (details.below_bound_off_segment).
 TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {
   DRLAB_REQUIRE_SHARED_DATA();
   for (const char* name : {"superior.poly", "la.poly", "face.poly"}) {
@@ -98,8 +100,14 @@ TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {
         const auto r = drlab::verify::verify_mesh(in, run.mesh, vo);
         const auto* c = r.find("lemma-5.5.3");
         ASSERT_NE(c, nullptr);
-        EXPECT_TRUE(c->details.at("applicable").get<bool>()) << name;
-        EXPECT_TRUE(c->passed) << name << " " << c->summary;
+        ASSERT_TRUE(c->verdict.has_value());
+        if (*c->verdict == drlab::verify::Verdict::Measured) {
+          EXPECT_EQ(c->unmet.hypothesis, "mesh: chains exact") << name << " " << c->summary;
+          EXPECT_GT(c->details.at("chain_vertices_off_segment").get<int>(), 0) << name;
+          EXPECT_EQ(c->details.at("verdict_if_applicable"), "holds") << name << " " << c->summary;
+        } else {
+          EXPECT_EQ(*c->verdict, drlab::verify::Verdict::Holds) << name << " " << c->summary;
+        }
         EXPECT_LE(c->details.at("worst_deficit_off_segment_deg").get<double>(), 1e-11) << name;
       }
     }

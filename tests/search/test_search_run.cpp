@@ -39,17 +39,21 @@ std::vector<json> lines_of(const fs::path& p) {
   return v;
 }
 
-// A triangle whose apex (vertex 2) moves over [-0.5, 0.5] x [0.5, 2]: Lemma 2.5.6's
-// |p - q| / d1(p) under the engine at 20 degrees.
+// A triangle whose apex (vertex 2) moves over [-0.5, 0.5] x [y_low, 2], on a grid of 2^-10:
+// Lemma 2.5.6's |p - q| / d1(p) under the engine at 20 degrees. On the grid every midpoint of a
+// segment (and of its halves, to some forty levels) is a dyadic rational that doubles hold
+// exactly, so a midpoint-splitting engine's split points lie on their segments exactly, as the
+// lemma's hypothesis (mesh: chains exact) asks.
 fs::path write_apex_search(const std::string& name, const std::string& objective, const std::string& engine,
-                           std::size_t evaluations) {
+                           std::size_t evaluations, double y_low = 0.5) {
   const fs::path dir = fs::path(testing::TempDir()) / ("search-run-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "tri.poly") << "3 2 0 0\n1 -1 0\n2 1 0\n3 0.3 1.5\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
   std::ofstream(dir / "s.json") << R"({"schema": "drlab.search-config/1", "name": ")" << name << R"(",
     "objective": )" << objective << R"(,
-    "input": {"file": "tri.poly", "vertices": {"2": {"x": {"low": -0.5, "high": 0.5}, "y": {"low": 0.5, "high": 2}}}},
+    "input": {"file": "tri.poly", "vertices": {"2": {"x": {"low": -0.5, "high": 0.5, "step": 0.0009765625},
+                                  "y": {"low": )" << y_low << R"(, "high": 2, "step": 0.0009765625}}}},
     "engine": ")" << engine << R"(", "options": {"min_angle": 20, "max_steiner": 2000, "time_limit": 20},
     "optimiser": {"seed": 5, "global": {"method": "crs2", "runs": 2, "max_evaluations": )"
                                 << evaluations / 2 << R"(}}})";
@@ -68,7 +72,10 @@ RunOptions options_for(const fs::path& out, unsigned jobs) {
 }
 
 TEST(SearchRun, EveryEvaluationIsASuiteCaseInTheTraceAndTheBestIsWrittenWithItsCase) {
-  const fs::path dir = write_apex_search("apex", kLemma256, "adaptive-shells", 16);
+  // The apex at least 1 above the base: ruppert's midpoint splitting ping-pongs to the
+  // precision floor between the sides meeting at some smaller base angles (Figure 5; apex
+  // (0.167, 0.861), 36.4 degrees, does).
+  const fs::path dir = write_apex_search("apex", kLemma256, "ruppert", 16, 1.0);
   const Config c = load_config((dir / "s.json").string(), known());
   std::ostringstream log;
   const Outcome o = run_search(c, options_for(dir / "out", 2), log);
@@ -83,7 +90,9 @@ TEST(SearchRun, EveryEvaluationIsASuiteCaseInTheTraceAndTheBestIsWrittenWithItsC
     // A written input: its case lives under cases/ and its input under inputs/, named by its bytes.
     const std::string id = t["case"];
     EXPECT_TRUE(fs::exists(dir / "out" / "cases" / id / "verify.json")) << id;
-    ASSERT_TRUE(t["feasible"].get<bool>()) << t.dump();  // adaptive-shells terminates, and its output meets the lemma's hypotheses
+    // ruppert terminates on these triangles (no input angle below 18.4 degrees), and its output
+    // meets the lemma's hypotheses exactly (the grid: see write_apex_search).
+    ASSERT_TRUE(t["feasible"].get<bool>()) << t.dump();
     EXPECT_EQ(t["verdict"], "holds");
     const double v = t["value"];
     // The lemma: |p - q| <= sqrt 2 d1(p).
@@ -93,7 +102,7 @@ TEST(SearchRun, EveryEvaluationIsASuiteCaseInTheTraceAndTheBestIsWrittenWithItsC
     const double x = t["parameters"]["vertices.2.x"], y = t["parameters"]["vertices.2.y"];
     EXPECT_GE(x, -0.5);
     EXPECT_LE(x, 0.5);
-    EXPECT_GE(y, 0.5);
+    EXPECT_GE(y, 1.0);
     EXPECT_LE(y, 2.0);
   }
   const json s = json::parse(slurp(dir / "out" / "summary.json"));

@@ -473,7 +473,9 @@ Report verify_kite(const KiteMesh& k, const std::string& theorem, double kappa_h
 // Lemma 5.5.3 case (b): at kappa-hat = 15 degrees only the corner at r (9.53) is at most kappa-hat,
 // opposite two split points exactly on adjoining segments, and below the arctan bound: FAILS. With
 // p one ulp off its segment the same corner is outside the lemma (its proof places p and q on
-// their segments): counted in below_bound_off_segment, not a failure.
+// their segments): counted in below_bound_off_segment, not a failure; and the mesh is then not
+// exactly conforming (mesh: chains exact), so the whole check is measured, its would-be verdict
+// (holds) kept in details.verdict_if_applicable.
 TEST(EventChecksBounds, Lemma553FailsCaseBOnSegmentAndLeavesASplitPointRoundedOffItsSegmentOut) {
   const Report on = verify_kite(kite(0.5), "lemma-5.5.3", 15);
   for (const char* basic : {"complex", "delaunay", "conformality", "holes"}) {
@@ -488,7 +490,10 @@ TEST(EventChecksBounds, Lemma553FailsCaseBOnSegmentAndLeavesASplitPointRoundedOf
   const Report off = verify_kite(kite(std::nextafter(0.5, 1.0)), "lemma-5.5.3", 15);
   ASSERT_TRUE(check(off, "conformality").passed) << check(off, "conformality").summary;
   const CheckResult o = check(off, "lemma-5.5.3");
-  EXPECT_EQ(o.verdict, Verdict::Holds) << o.summary << o.details.dump(1);
+  EXPECT_EQ(o.verdict, Verdict::Measured) << o.summary << o.details.dump(1);
+  EXPECT_EQ(o.unmet.hypothesis, "mesh: chains exact");
+  EXPECT_EQ(o.details.at("chain_vertices_off_segment").get<int>(), 1);
+  EXPECT_EQ(o.details.at("verdict_if_applicable"), "holds");
   EXPECT_EQ(o.details.at("failures").get<int>(), 0);
   EXPECT_EQ(o.details.at("below_bound_off_segment").get<int>(), 1);
 }

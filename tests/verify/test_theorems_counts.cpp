@@ -169,6 +169,8 @@ drlab::verify::Report passing_basics() {
     CheckResult c;
     c.name = n;
     c.passed = true;
+    // The meshes below are their inputs' own triangles: no chain vertex, so none off a segment.
+    if (std::string(n) == "conformality") c.details = drlab::verify::Json{{"chain_vertices_off_segment", 0}};
     r.checks.push_back(c);
   }
   return r;

@@ -200,6 +200,28 @@ Hypothesis mesh_covers_domain() {
           }};
 }
 
+Hypothesis mesh_chains_exact() {
+  return {"mesh: chains exact", "every input segment exactly a union of output subsegments (no chain vertex off its segment)",
+          [](const CheckContext& c) {
+            const CheckResult* b = c.basic.find("conformality");
+            if (b == nullptr || !b->details.contains("chain_vertices_off_segment")) {
+              return fails("the conformality check did not run");
+            }
+            const auto off = b->details.at("chain_vertices_off_segment").get<std::size_t>();
+            if (off == 0) return Decision{};
+            char far[48] = "";
+            if (b->worst.is_object() && b->worst.contains("relative_distance")) {
+              std::snprintf(far, sizeof far, ", the farthest at relative distance %.3g",
+                            b->worst.at("relative_distance").get<double>());
+            }
+            Decision d = fails(std::to_string(off) +
+                                   " chain vertex(es) off their input segment (split points rounded to doubles)" + far,
+                               b->witness);
+            d.details["chain_vertices_off_segment"] = off;
+            return d;
+          }};
+}
+
 Hypothesis replay_true() {
   return {"event log", "an event log whose claims are true, replayed whole", [](const CheckContext& c) {
             if (c.replay == nullptr) return fails("no event log (--events)");

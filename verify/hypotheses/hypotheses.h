@@ -118,6 +118,14 @@ Hypothesis mesh_conforming(std::initializer_list<const char*> checks = {"complex
                                                                          "holes"});
 // complex and holes: the mesh covers exactly the domain.
 Hypothesis mesh_covers_domain();
+// Every chain vertex of every input segment lies exactly on it (the conformality check's
+// chain_vertices_off_segment is 0, an exact count). The conformality check itself accepts a
+// split point a rounding away from its segment (segment_tol, segment_ulps: the engine meant it
+// there), and so does the complex check's area part; a theorem about the algorithm's output is
+// not, on such a mesh: it conforms to a nearby input, not to this one. So the rows that rest on
+// mesh_conforming() take this one after it, measuring: on a mesh with rounded split points they
+// report their quantity without a verdict, `measured`, naming how many vertices are off.
+Hypothesis mesh_chains_exact();
 
 // ---- the run ------------------------------------------------------------------------------
 // The whole event log replayed and every claim of it true (the event-replay check).

@@ -6,7 +6,6 @@
 // a summary "not applicable: ...".
 #pragma once
 
-#include <initializer_list>
 #include <string>
 
 #include "verify/hypotheses/assumptions.h"
@@ -15,21 +14,6 @@
 #include "verify/theorems/theorems.h"
 
 namespace drlab::verify {
-
-// The hypothesis most checks share: the mesh is a conforming Delaunay triangulation of the
-// domain, as the basic checks named decide. Empty when it holds, else the hypothesis and the
-// first basic check that failed.
-inline std::string basic_not_met(const TheoremInput& in,
-                                 std::initializer_list<const char*> checks = {"complex", "delaunay", "conformality",
-                                                                              "holes"}) {
-  for (const char* name : checks) {
-    const CheckResult* c = in.basic.find(name);
-    if (c == nullptr || !c->passed) {
-      return std::string("a conforming Delaunay triangulation of the domain (the ") + name + " check failed)";
-    }
-  }
-  return {};
-}
 
 // A mesh vertex as witnesses name it: its id as in the files, and its coordinates.
 inline Json point_json(const std::vector<Point2>& pts, Index v, int first_index) {
