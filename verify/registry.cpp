@@ -379,13 +379,15 @@ std::vector<CheckRow> build() {
   output("theorem-4.1.2", "Theorem 4.1.2",
          "lfs'(x) >= sin(theta*) / (2 gamma - 1) lfs(x) for the gamma of Definition 4.1.1 (Theorem 4.1.2)",
          {in_check("augmented", "the augmented PSLG (P', S') is given"),
-          in_check("augmented: an augmentation", "(P', S') an augmentation of the input")},
+          in_check("augmented: an augmentation", "(P', S') an augmentation of the input"),
+          in_check("augmented: points exact", "every augmenting point exactly on its input segment", true)},
          "lfs'(x) / lfs(x) over sample points", "sin(theta*) / (2 gamma - 1); the augmenter's claimed gamma",
          "verify/theorems/theorem_4_1_2.cpp", &theorem_4_1_2);
   output("theorem-4.2.2", "Theorem 4.2.2",
          "lfs'(x) >= sin(theta*) / (2 gamma + 3) lfs(x) for the gamma of Definition 4.2.1 (Theorem 4.2.2)",
          {in_check("augmented", "the augmented PSLG (P', S') is given"),
-          in_check("augmented: an augmentation", "(P', S') an augmentation of the input")},
+          in_check("augmented: an augmentation", "(P', S') an augmentation of the input"),
+          in_check("augmented: points exact", "every augmenting point exactly on its input segment", true)},
          "lfs'(x) / lfs(x) over sample points", "sin(theta*) / (2 gamma + 3); the augmenter's claimed gamma",
          "verify/theorems/theorem_4_2_2.cpp", &theorem_4_2_2);
 
@@ -590,20 +592,10 @@ std::optional<CheckResult> gate(const CheckRow& row, const CheckContext& ctx, Ch
 
 // A row's measure-when-unmet hypothesis that failed (check.measured_only) leaves no verdict,
 // whatever the check itself decided: here, in one place, so that no check can forget it (the
-// count checks and theorem-7.3.2 already end measured and pass through). The decision the
-// check would have reached is kept as details.verdict_if_applicable; n/a (a hypothesis the
-// check decided itself failed) stays n/a.
+// count checks and theorem-7.3.2 already end measured and pass through; n/a stays n/a).
 namespace {
 CheckResult measured_if_unmet(CheckResult r, const Check& check) {
-  if (!check.measured_only || !r.verdict) return r;
-  const Verdict v = *r.verdict;
-  if (v == Verdict::NotApplicable || v == Verdict::Measured) return r;
-  if (!r.details.is_object()) r.details = Json::object();
-  r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
-  r.details.erase("verdict");
-  set_measured(r, *check.measured_only);
-  r.summary = "measured, no verdict (requires " + check.measured_only->requires_ + " -- " + check.measured_only->where +
-              "); " + r.summary;
+  if (check.measured_only) demote_to_measured(r, *check.measured_only);
   return r;
 }
 }  // namespace

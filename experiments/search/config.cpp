@@ -179,7 +179,7 @@ class Parser {
       fail(p, "an object: {\"check\": NAME[, \"value\": POINTER], \"goal\": \"maximise\"} or {\"metric\": NAME, ...}");
     }
     const json& o = doc["objective"];
-    known_fields(o, p, {"check", "value", "metric", "coordinate", "goal", "constant"});
+    known_fields(o, p, {"check", "value", "metric", "coordinate", "goal", "constant", "samples"});
     Objective& ob = c.objective;
     if (o.contains("check") == o.contains("metric")) {
       add(p, "exactly one of \"check\" (a verify check's value) and \"metric\" (a run metric)");
@@ -204,7 +204,18 @@ class Parser {
         }
       }
       if (o.contains("coordinate")) add(p / "coordinate", "only a threshold metric has a coordinate");
+      if (o.contains("samples")) {
+        if (o["samples"] == "decided") {
+          ob.measured_samples = false;
+        } else if (o["samples"] == "measured too") {
+          ob.measured_samples = true;
+        } else {
+          add(p / "samples", "\"decided\" (holds and FAILS, the default) or \"measured too\" (also measured: the "
+                             "check's quantity computed without a verdict)");
+        }
+      }
     } else {
+      if (o.contains("samples")) add(p / "samples", "only a check's objective has verdicts to choose samples by");
       ob.metric = string_at(o, "metric", p);
       if (std::find(metrics().begin(), metrics().end(), ob.metric) == metrics().end()) {
         add(p / "metric", "unknown metric \"" + ob.metric + "\" (known: " + join(metrics()) + ")");

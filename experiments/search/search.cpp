@@ -116,8 +116,9 @@ Evaluation evaluate_case(const Config& cfg, const json& k, const std::string& ca
       return e;
     }
     e.verdict = check->value("verdict", "");
-    // The hypotheses were decided exactly by the verifier: only holds and FAILS are samples.
-    if (e.verdict != "holds" && e.verdict != "FAILS") {
+    // The hypotheses were decided exactly by the verifier: only holds and FAILS are samples
+    // (and measured, when the objective asks for it: search.h, Objective::measured_samples).
+    if (e.verdict != "holds" && e.verdict != "FAILS" && !(ob.measured_samples && e.verdict == "measured")) {
       e.why = ob.check + " is " + e.verdict + ": " + short_unmet(*check);
       return e;
     }
@@ -459,7 +460,9 @@ Outcome run_search(const Config& cfg, const RunOptions& options, std::ostream& l
                           {"value", ob.check.empty() ? json(nullptr) : json(ob.pointer)},
                           {"metric", ob.metric.empty() ? json(nullptr) : json(ob.metric)},
                           {"coordinate", ob.coordinate.empty() ? json(nullptr) : json(ob.coordinate)},
-                          {"goal", ob.maximise ? "maximise" : "minimise"}};
+                          {"goal", ob.maximise ? "maximise" : "minimise"},
+                          {"samples", ob.check.empty() ? json(nullptr)
+                                      : json(ob.measured_samples ? "measured too" : "decided")}};
   json space = json::array();
   for (const Coordinate& k : cfg.coordinates) {
     space.push_back({{"coordinate", k.label()}, {"low", k.low}, {"high", k.high},

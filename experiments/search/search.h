@@ -81,6 +81,12 @@ struct Objective {
   std::string metric;
   std::string coordinate;  // a threshold's coordinate label
   bool maximise = true;
+  // Which of the check's verdicts are samples: holds and FAILS always (every hypothesis decided
+  // exactly); with "samples": "measured too", also measured -- the check computed its quantity
+  // without a verdict, as a γ of an augmenter's output whose points are rounded off their
+  // segments (the γ of what the engine wrote, not of the exact construction). Each trace line
+  // keeps its verdict, so a reader sees which samples were decided.
+  bool measured_samples = false;
   // The thesis's constant the value is compared with (summary.json): optional.
   std::optional<double> constant;
   std::string constant_what;

@@ -593,12 +593,15 @@ TEST_F(Cli, MeshAugmentWritesTheAugmentedPslgForLfsAndVerify) {
     }
   }
   EXPECT_EQ(seen, 2);
-  // Given the input itself as the "augmented" PSLG of another input: not an augmentation, exit 1.
+  // Given the input itself as the "augmented" PSLG of another input: not an augmentation, so the
+  // theorem says nothing (n/a, exit 0), and the report says which part of the definition fails.
   r = run("verify " + (out / "domain.poly").string() + " " + (out / "mesh").string() +
           " --constrained --theorems theorem-4.1.2 --augmented " + example("square-with-hole.poly") +
           " --out " + (dir_ / "v2.json").string());
-  EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("not an augmentation"), std::string::npos) << r.out;
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("n/a       theorem-4.1.2  requires (P', S') an augmentation of the input -- (a) input point"),
+            std::string::npos)
+      << r.out;
   // An invalid augmented file is a usage error, exit 2, naming the file.
   const auto bad = dir_ / "bad.poly";
   std::ofstream(bad) << "4 2 0 0\n1 0 0\n2 1 1\n3 0 1\n4 1 0\n2 0\n1 1 2\n2 3 4\n0\n";

@@ -98,10 +98,31 @@ TEST(ConfigFieldTypes, TheSearchReaderRefusesEachMistypedFieldWithItsLine) {
       {R"("time_limit_s": 60)", R"("time_limit_s": "q")", "s.json:7: /checks/time_limit_s: a positive"},
       {R"("verify_args": [])", R"("verify_args": {})", "s.json:7: /checks/verify_args: an array of strings"},
       {R"("method": "sbplx")", R"("method": 2)", "s.json:8: /optimiser/local/method: a local method"},
+      // A metric has no verdicts to choose samples by.
+      {R"("coordinate": "options.min_angle"})", R"("coordinate": "options.min_angle", "samples": "decided"})",
+       "s.json:3: /objective/samples: only a check's objective"},
   };
   for (const Mutation& m : cases) {
     const std::string said = outcome(parse, replaced(kSearch, m.from, m.to));
     EXPECT_NE(said.find(m.expected), std::string::npos) << m.to << "\n" << said;
+  }
+}
+
+// A check objective's "samples": "decided" (the default) or "measured too", nothing else.
+TEST(ConfigFieldTypes, TheSearchReaderTakesTheSamplesOfACheckObjective) {
+  search::Known known;
+  known.engines = {"ruppert"};
+  known.families = {"ping-pong"};
+  known.checks = {"theorem-4.2.2"};
+  const std::string base = replaced(kSearch, R"("metric": "terminates-up-to", "coordinate": "options.min_angle")",
+                                    R"("check": "theorem-4.2.2", "goal": "maximise", SAMPLES)");
+  const auto with = [&](const std::string& samples) { return replaced(base, "SAMPLES", samples); };
+  EXPECT_FALSE(search::parse_config(with(R"("samples": "decided")"), "s.json", known).objective.measured_samples);
+  EXPECT_TRUE(search::parse_config(with(R"("samples": "measured too")"), "s.json", known).objective.measured_samples);
+  for (const char* bad : {R"("samples": true)", R"("samples": "measured")"}) {
+    const std::string said = outcome([&](const std::string& t) { (void)search::parse_config(t, "s.json", known); },
+                                     with(bad));
+    EXPECT_NE(said.find("s.json:3: /objective/samples: \"decided\""), std::string::npos) << bad << "\n" << said;
   }
 }
 

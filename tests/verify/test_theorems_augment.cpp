@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/engines/augment.h"
@@ -19,6 +20,7 @@ using drlab::verify::AugmentTheorem;
 using drlab::verify::CheckResult;
 using drlab::verify::LfsIndex;
 using drlab::verify::Options;
+using drlab::verify::Verdict;
 
 CheckResult check(AugmentTheorem which, const Pslg& in, const Pslg& aug, const std::string& augmenter) {
   const LfsIndex lfs(in);
@@ -49,6 +51,7 @@ Pslg cut_unit_segment(std::initializer_list<double> xs) {
 }
 
 TEST(TheoremsAugment, HoldOnTheEngineAugmentersOutputs) {
+  std::size_t decided = 0, measured = 0;
   for (const char* family : {"augment-demo", "spiral", "ping-pong", "recursion-1"}) {
     const Pslg g = drlab::generators::generate(family, {}).pslg;
     for (const char* name : {"bra", "bra-all", "fsa", "fsa-all"}) {
@@ -56,16 +59,32 @@ TEST(TheoremsAugment, HoldOnTheEngineAugmentersOutputs) {
       ASSERT_GT(aug.points.size(), g.points.size()) << family << " " << name;
       for (AugmentTheorem t : {AugmentTheorem::BoundedReduction, AugmentTheorem::FeatureSize}) {
         const CheckResult r = check(t, g, aug, name);
-        EXPECT_TRUE(r.details.at("applicable").get<bool>());
         EXPECT_TRUE(r.details.at("augmentation").at("is_augmentation").get<bool>()) << r.summary;
-        EXPECT_TRUE(r.passed) << family << " " << name << " " << r.name << ": " << r.summary << "\n"
-                              << r.details.dump(1);
+        // Augmenting points rounded off their segments make it measured (never a verdict), with
+        // the decision it would have had; exactly placed ones, a verdict.
+        const std::size_t off = r.details.at("augmentation").at("augmenting_points_off_segment").get<std::size_t>();
+        ASSERT_TRUE(r.verdict.has_value());
+        if (off > 0) {
+          ++measured;
+          EXPECT_EQ(*r.verdict, Verdict::Measured) << r.summary;
+          EXPECT_EQ(r.unmet.hypothesis, "augmented: points exact");
+          EXPECT_EQ(r.details.at("verdict_if_applicable"), "holds") << family << " " << name << ": " << r.summary;
+        } else {
+          ++decided;
+          EXPECT_TRUE(r.details.at("applicable").get<bool>());
+          EXPECT_EQ(*r.verdict, Verdict::Holds) << family << " " << name << " " << r.name << ": " << r.summary << "\n"
+                                                << r.details.dump(1);
+        }
         EXPECT_GT(r.details.at("items").get<std::size_t>(), aug.points.size());
         // The worst ratio is a measured value beside the bound, not a vacuous pass.
         EXPECT_GE(r.worst.at("ratio").get<double>(), r.details.at("sigma").get<double>());
       }
     }
   }
+  // Both kinds occur: the generators' axis-parallel and dyadic segments place some points exactly.
+  std::printf("theorems 4.1.2/4.2.2 on the augmenters' outputs: %zu decided, %zu measured\n", decided, measured);
+  EXPECT_GT(decided, 0u);
+  EXPECT_GT(measured, 0u);
 }
 
 // theorem-4.2.2's per-piece enclosure skips the exact lfs at samples whose double bound cannot
@@ -181,28 +200,44 @@ TEST(TheoremsAugment, FeatureSizeSigmaIsTheoremFourTwoTwoAtTheCorrectedGamma) {
   EXPECT_NE(r.summary.find("finding"), std::string::npos) << r.summary;
 }
 
-TEST(TheoremsAugment, NotAnAugmentationFailsWithTheReason) {
+// Not an augmentation: the theorems say nothing of it, n/a with the reason (hypothesis
+// "augmented: an augmentation"), never FAILS; a point a rounding off its segment is an
+// augmentation of a nearby input: measured.
+TEST(TheoremsAugment, NotAnAugmentationIsNotApplicableWithTheReason) {
   const Pslg in = unit_segment();
   // A point 1e-6 off the segment: beyond the tolerance (segment_tol 1e-12 of |s|, 1 ulp).
   Pslg off = cut_unit_segment({0.5});
   off.points[2].y = 1e-6;
   CheckResult r = check(AugmentTheorem::BoundedReduction, in, off, "");
-  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.verdict, Verdict::NotApplicable) << r.summary;
+  EXPECT_EQ(r.unmet.hypothesis, "augmented: an augmentation");
   EXPECT_NE(r.summary.find("not an augmentation"), std::string::npos) << r.summary;
   EXPECT_NE(r.summary.find("(b) input segment 1"), std::string::npos) << r.summary;
   // An input point missing.
   Pslg missing = cut_unit_segment({0.5});
   missing.points[1] = {2, 0};
   r = check(AugmentTheorem::FeatureSize, in, missing, "");
-  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.verdict, Verdict::NotApplicable) << r.summary;
   EXPECT_NE(r.summary.find("(a) input point 2"), std::string::npos) << r.summary;
   // A stray augmented segment off the input.
   Pslg stray = cut_unit_segment({0.5});
   stray.points.push_back({0.5, 1});
   stray.segments.push_back({2, 3, 0});
   r = check(AugmentTheorem::BoundedReduction, in, stray, "");
-  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.verdict, Verdict::NotApplicable) << r.summary;
   EXPECT_NE(r.summary.find("(c) segment"), std::string::npos) << r.summary;
+  // A point one ulp above the segment, within the tolerance: an augmentation, measured.
+  Pslg ulp = cut_unit_segment({0.5});
+  ulp.points[2].y = 0x1p-53;  // relative distance 1.1e-16, within segment_tol
+  r = check(AugmentTheorem::BoundedReduction, in, ulp, "");
+  EXPECT_TRUE(r.details.at("augmentation").at("is_augmentation").get<bool>()) << r.summary;
+  EXPECT_EQ(r.details.at("augmentation").at("augmenting_points_off_segment"), 1);
+  EXPECT_EQ(r.verdict, Verdict::Measured) << r.summary;
+  EXPECT_EQ(r.unmet.hypothesis, "augmented: points exact");
+  EXPECT_EQ(r.details.at("verdict_if_applicable"), "holds") << r.summary;
+  // The same point on the segment: decided.
+  r = check(AugmentTheorem::BoundedReduction, in, cut_unit_segment({0.5}), "");
+  EXPECT_EQ(r.verdict, Verdict::Holds) << r.summary;
   // Without an augmented PSLG: not applicable, vacuously passed.
   const LfsIndex lfs(in);
   const CheckResult na = drlab::verify::augment_theorem_check(

@@ -445,7 +445,11 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
     check.details["measured_without_hypothesis"] = cases[0].to_measured_json();
     return measured(check, "Assumption 5.4.1 of the augmented input");
   }
-  return finish(check, cases);
+  CheckResult r = finish(check, cases);
+  // Augmenting points rounded off their segments: the log's augmentation is one of a nearby
+  // input, not of this one (verify/theorems/augmentation.h, (0)): measured.
+  if (m.points_off_segment > 0) demote_to_measured(r, rounded_augmentation(m));
+  return r;
 }
 
 // ---- Lemma 6.1.4 and Theorem 6.1.5: adaptive-shells (Section 6.1) ---------------------------

@@ -147,6 +147,17 @@ void set_measured(CheckResult& r, const Unmet& unmet) {
   r.unmet = unmet;
 }
 
+void demote_to_measured(CheckResult& r, const Unmet& unmet) {
+  if (!r.verdict) return;
+  const Verdict v = *r.verdict;
+  if (v == Verdict::NotApplicable || v == Verdict::Measured) return;
+  if (!r.details.is_object()) r.details = Json::object();
+  r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
+  r.details.erase("verdict");
+  set_measured(r, unmet);
+  r.summary = "measured, no verdict (requires " + unmet.requires_ + " -- " + unmet.where + "); " + r.summary;
+}
+
 Unmet unmet_of(const Hypothesis& h, const Decision& d) {
   return Unmet{h.name, d.requires_.empty() ? h.requires_ : d.requires_, d.where, d.witness};
 }

@@ -100,6 +100,11 @@ CheckResult measured(const Check& check);
 // `r` measured its quantity without a verdict because `unmet` (a hypothesis, or a constant the
 // thesis does not state) is missing; details.applicable = false as for n/a.
 void set_measured(CheckResult& r, const Unmet& unmet);
+// A check that reached a verdict (holds, FAILS, undecided) on a quantity whose hypothesis `unmet`
+// turned out to fail (a measure-when-unmet one): measured instead, the verdict it would have had
+// kept as details.verdict_if_applicable (and removed from details.verdict), the summary prefixed
+// with why. n/a and measured results are left as they are.
+void demote_to_measured(CheckResult& r, const Unmet& unmet);
 // The Unmet of a failed hypothesis.
 Unmet unmet_of(const Hypothesis& h, const Decision& d);
 

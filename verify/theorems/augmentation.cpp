@@ -62,6 +62,12 @@ bool known_augmenter(const std::string& name) {
 // walked from A along segments of S' whose far end lies on (A, B) (within the tolerance) and
 // strictly farther along it, taking the nearest such end: the walk reaches B exactly when the
 // segment is a union of a chain of S' (the projections increase, so it ends).
+Unmet rounded_augmentation(const AugmentationMatch& m) {
+  return Unmet{"augmented: points exact", "every augmenting point exactly on its input segment",
+               std::to_string(m.points_off_segment) + " augmenting point(s) off their input segment (rounded to doubles)",
+               nullptr};
+}
+
 AugmentationMatch match_augmentation(const Pslg& in, const Pslg& aug, double segment_tol, double segment_ulps) {
   AugmentationMatch m;
   const auto vid = [&](const Pslg& g, Index i) { return static_cast<long long>(i) + g.first_index; };
@@ -135,6 +141,7 @@ AugmentationMatch match_augmentation(const Pslg& in, const Pslg& aug, double seg
       m.piece_on[via] = s;
       if (next != B) {
         m.point_on[next] = s;
+        if (exact::orient(a, b, aug.points[next]) != 0) ++m.points_off_segment;
         t_cur = best_t;
       }
       cur = next;
@@ -386,13 +393,13 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
                                  {"augmented_points", aug->points.size()},
                                  {"augmented_segments", aug->segments.size()},
                                  {"augmenting_points", m.augmenting_points}};
+  details["augmentation"]["augmenting_points_off_segment"] = m.points_off_segment;
   if (!m.ok) {
+    // The theorems are about augmentations; of anything else they say nothing (n/a, not FAILS).
     details["augmentation"]["problem"] = m.problem;
-    r.details = details;
-    r.witness = m.witness;
-    r.passed = false;
-    r.verdict = Verdict::Fails;  // the augmenter's output is not an augmentation of its input
-    r.summary = "FAILS: not an augmentation of the input: " + m.problem;
+    set_not_applicable(r, details,
+                       Unmet{"augmented: an augmentation", "(P', S') an augmentation of the input", m.problem, m.witness},
+                       "not an augmentation of the input: " + m.problem);
     return r;
   }
   const ThetaStar th = theta_star(in);
@@ -612,6 +619,8 @@ CheckResult augment_theorem_check(AugmentTheorem which, Check check, const Pslg&
   r.summary = buf;
   if (!failures.empty()) r.summary += ": " + failures.front();
   for (const std::string& f : findings) r.summary += "; finding: " + f;
+  // Measured, never decided, on points rounded off their segments (augmentation.h, (0)).
+  if (m.points_off_segment > 0) demote_to_measured(r, rounded_augmentation(m));
   return r;
 }
 

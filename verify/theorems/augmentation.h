@@ -12,7 +12,10 @@
 //       point of P' \ P and every segment of S' on an input segment (a chain vertex may lie
 //       off its segment by the conformality check's tolerance, Options::segment_tol /
 //       segment_ulps: the augmenting points are rounded once to doubles). If not, the check
-//       FAILS saying why: the theorems say nothing, and the file is not what it claims;
+//       is n/a saying why (the hypothesis "augmented: an augmentation"): the theorems say
+//       nothing about it. If some augmenting point is off its segment at all (within that
+//       tolerance), the check measures (a) and (b) below without a verdict, `measured`
+//       ("augmented: points exact"): its hypothesis is decided exactly, and fails;
 //   (a) measures γ of Definition 4.1.1 (d) exactly (|S|^2/|S'|^2 rational), or of Definition
 //       4.2.1 (d) as a rigorous rational enclosure [lower, upper] (lfs is 1-Lipschitz: exact
 //       lfs at n + 1 points of each S', plus half their spacing and their rounding distance,
@@ -73,9 +76,17 @@ struct AugmentationMatch {
   std::vector<Index> piece_on;  // segment j of S' -> the input segment it lies on
   std::vector<Index> point_on;  // point of P' -> the input segment it is inside (kNoIndex: in P)
   std::size_t augmenting_points = 0;
+  // Augmenting points a rounding off their input segment (within the tolerance, exact count):
+  // (P', S') is then an augmentation of a nearby input, not of this one, and the theorems are
+  // measured on it, never decided.
+  std::size_t points_off_segment = 0;
 };
 AugmentationMatch match_augmentation(const Pslg& input, const Pslg& augmented, double segment_tol,
                                      double segment_ulps);
+
+// Why a check on an augmentation with points off their segments (m.points_off_segment > 0)
+// is measured: the hypothesis "augmented: points exact", where, as the reports name it.
+Unmet rounded_augmentation(const AugmentationMatch& m);
 
 enum class AugmentTheorem { BoundedReduction, FeatureSize };  // 4.1.2, 4.2.2
 
