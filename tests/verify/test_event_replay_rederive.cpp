@@ -464,6 +464,34 @@ TEST(EventReplayRederive, ACircumcenterOfAGoodTriangleFailsTheQualityTest) {
   EXPECT_TRUE(part_failed(rep.check, "quality")) << dump_failed(rep.check);
 }
 
+// The final state against a kappa a hair above the mesh's smallest angle: that triangle is bad
+// exactly, but within the engine's measuring slack of kappa, where a floating-point quality test
+// may judge it good. "Nothing left to refine" is then neither true nor false: final_state is
+// undecided (counted within_rounding), never a pass; well above the slack it FAILS.
+TEST(EventReplayRederive, ABadTriangleWithinTheMeasuringSlackOfKappaLeavesTheFinalStateUndecided) {
+  RealRun r = real_run(slit_square(), drlab::engines::EngineId::Ruppert, "ruppert", 20.7);
+  ASSERT_EQ(r.status, "ok");
+  double smallest = 180;
+  for (const auto& t : r.mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const drlab::Point2 &p = r.mesh.points[t.v[k]], &a = r.mesh.points[t.v[(k + 1) % 3]],
+                          &b = r.mesh.points[t.v[(k + 2) % 3]];
+      const double ux = a.x - p.x, uy = a.y - p.y, vx = b.x - p.x, vy = b.y - p.y;
+      smallest = std::min(smallest, std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI);
+    }
+  }
+  ASSERT_GT(smallest, 20.7);
+  r.angle = smallest + 1e-12;  // above it by far less than the slack, far more than the reading's error
+  const drlab::verify::EventReplay near = replay(r);
+  EXPECT_EQ(near.check.verdict, drlab::verify::Verdict::Undecided) << dump_failed(near.check);
+  const drlab::verify::Json fs = part(near.check, "final_state");
+  EXPECT_GE(fs.value("within_rounding", 0), 1) << fs.dump();
+  EXPECT_EQ(fs.at("count"), 0) << fs.dump();
+  EXPECT_FALSE(fs.at("passed").get<bool>());
+  r.angle = smallest + 0.01;
+  EXPECT_EQ(replay(r).check.verdict, drlab::verify::Verdict::Fails);
+}
+
 // --max-area: a triangle attacked for its size is bad without a small angle. The run's log
 // replays with the run's bound; told no bound, the replay finds circumcenters of triangles that
 // pass the angle test (and, after the last event, nothing wrong: the bound only adds bad ones).

@@ -1028,7 +1028,15 @@ class Replayer {
       }
       if (!*q.bad) return;
       if (q.corner >= 0 && near_kappa(t)) {
+        // Bad exactly, but within the engine's measuring slack of kappa: its floating-point test
+        // may have judged it good, so "nothing is left to refine" is neither shown true nor
+        // false: undecided, as the quality part does for the converse (no slack is a pass).
         f.extra["within_rounding"] = f.extra.value("within_rounding", 0) + 1;
+        ++open;
+        if (why.empty()) {
+          why = "a triangle bad exactly lies within the engine's measuring slack of kappa (within_rounding): its "
+                "floating-point test may have judged it good";
+        }
         return;
       }
       // A triangle whose circumcenter was last rejected for another reason than encroachment
