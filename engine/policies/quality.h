@@ -32,6 +32,24 @@ struct TriangleView {
   [[nodiscard]] bool angle_below(int i, const kernel::AngleBound& bound) const {
     return kernel::compare_angle(p[i], p[(i + 1) % 3], p[(i + 2) % 3], bound) < 0;
   }
+  // Sign of |edge opposite x|^2 - |edge opposite y|^2 (x != y), exactly. The two edges share
+  // the third corner m: they are (m, y) and (m, x), so this is one filtered distance
+  // comparison from m (kernel::compare_distance).
+  [[nodiscard]] kernel::Sign compare_opposite_edges(int x, int y) const {
+    const int m = 3 - x - y;
+    return kernel::compare_distance(p[m], p[y], p[x]);
+  }
+  // The corner opposite the shortest edge, decided exactly (the first of exactly equal ones):
+  // by the law of sines the corner of the smallest angle, which is what the event log names as
+  // `short_edge` and the replay re-derives with no tolerance. The atan2 values of min_corner()
+  // can misorder two edges whose lengths differ by less than their rounding.
+  [[nodiscard]] int shortest_edge_corner() const {
+    int m = 0;
+    for (int i = 1; i < 3; ++i) {
+      if (compare_opposite_edges(i, m) == kernel::Sign::Negative) m = i;
+    }
+    return m;
+  }
   // The angle at corner i.
   [[nodiscard]] double angle(int i) const { return angles()[i]; }
   // The corner of the smallest angle (the first of equal ones).

@@ -59,12 +59,16 @@ struct AdaptiveQuality {
 
   [[nodiscard]] Verdict assess(const state::RefineState& st, const TriangleView& t) const {
     if (size.too_big(t)) return {true, -1};
-    // Corners from the smallest angle up (opposite the shortest edge first), so that the
-    // corner reported is the smallest angle (QUALITY') does not skip.
-    double len2[3];
-    for (int c = 0; c < 3; ++c) len2[c] = kernel::squared_distance(t.p[(c + 1) % 3], t.p[(c + 2) % 3]);
+    // Corners from the smallest angle up (opposite the shortest edge first, the edges compared
+    // exactly, ties by corner), so that the corner reported is the smallest angle (QUALITY')
+    // does not skip -- the event log's bad_edge, which the replay re-derives exactly. Whether
+    // the triangle is bad does not depend on this order.
     int order[3] = {0, 1, 2};
-    std::sort(order, order + 3, [&](int x, int y) { return len2[x] < len2[y] || (len2[x] == len2[y] && x < y); });
+    std::sort(order, order + 3, [&](int x, int y) {
+      if (x == y) return false;
+      const kernel::Sign s = t.compare_opposite_edges(x, y);
+      return s == kernel::Sign::Negative || (s == kernel::Sign::Zero && x < y);
+    });
     for (int c : order) {
       if (!t.angle_below(c, kappa_hat)) continue;
       if (!skipped(st, t.v[(c + 1) % 3], t.v[(c + 2) % 3])) return {true, c};

@@ -156,12 +156,12 @@ class RunObserver {
   [[nodiscard]] const ShrinkTracker& shrink() const { return shrink_; }
 
  private:
-  // The event names the smallest angle and the edge opposite it, and also the angle that
-  // made the triangle bad when that is another one. Only the event log needs these angles,
+  // The event names the smallest angle and the edge opposite it (the shortest, decided
+  // exactly), and also the angle that made the triangle bad when that is another one. Only the event log needs these angles,
   // so only it pays for the atan2s.
   static Event triangle_event(const TrianglePointFacts& f, const state::RefineState& st) {
     const policies::TriangleView& view = f.view;
-    const int k = view.min_corner();
+    const int k = view.shortest_edge_corner();
     Event ev;
     ev.step = f.step;
     ev.id = f.vertex;
@@ -172,7 +172,9 @@ class RunObserver {
     ev.short_b = f.tri[(k + 2) % 3];
     ev.min_angle_deg = kernel::degrees(view.angle(k));
     const int corner = f.bad_corner;
-    if (corner >= 0 && corner != k && view.angle(corner) > view.angle(k)) {
+    // Named apart when its edge is exactly longer than the shortest (so its angle is larger: the
+    // smallest was skipped by (QUALITY')); an exact tie names an equally small angle already.
+    if (corner >= 0 && corner != k && view.compare_opposite_edges(corner, k) == kernel::Sign::Positive) {
       ev.bad_a = f.tri[(corner + 1) % 3];
       ev.bad_b = f.tri[(corner + 2) % 3];
       ev.bad_angle_deg = kernel::degrees(view.angle(corner));

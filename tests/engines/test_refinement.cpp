@@ -16,6 +16,7 @@
 #include "engine/engines/registry.h"
 #include "engine/engines/replay.h"
 #include "generators/registry.h"
+#include "verify/exact.h"
 #include "verify/verify.h"
 
 namespace {
@@ -312,11 +313,14 @@ TEST(Refinement, EventLogOfManyBatchesIsCompleteAndReplays) {
   fs::remove_all(dir);
 }
 
-// Circumcenter events name the triangle's smallest angle and the edge opposite it; under
+// Circumcenter events name the triangle's smallest angle and the edge opposite it, exactly the
+// shortest (squared lengths compared in rationals here, not by the engine's predicates); under
 // (QUALITY') the angle that made the triangle bad may be a larger one (the smallest skipped
-// as opposite a midpoint pair), and then it is named too: below κ̂, not below the smallest
-// (equal to it in an isosceles triangle whose two equal smallest angles are one skipped, one
-// not: such ties occur, e.g. in the same run under --order shortest-edge).
+// as opposite a midpoint pair), and then it is named too: below κ̂, its edge exactly longer.
+// On this lake (and on every engine golden) no event names one: each bad_edge the engines used
+// to log was a rounding tie, an isosceles-looking triangle whose shortest edge the atan2 angles
+// misordered; the smallest angle (QUALITY') skips is not, in practice, beside a larger one below
+// kappa-hat. The branch is kept and checked where it occurs.
 TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTriangleBad) {
   const Pslg in = drlab::generators::generate("lake", {{"vertices", "2000"}}, 4).pslg;
   EngineOptions o;
@@ -337,6 +341,14 @@ TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTrian
     const auto tri = e.at("triangle").get<std::vector<drlab::Index>>();
     const auto in_tri = [&](drlab::Index v) { return std::find(tri.begin(), tri.end(), v) != tri.end(); };
     EXPECT_TRUE(in_tri(e.at("short_edge")[0]) && in_tri(e.at("short_edge")[1])) << line;
+    // Exactly a shortest edge: no edge of the triangle is strictly shorter.
+    const auto len2 = [&](drlab::Index a, drlab::Index b) {
+      drlab::verify::Rational d;
+      drlab::verify::exact::squared_distance(run.mesh.points[a], run.mesh.points[b], d);
+      return d;
+    };
+    const auto short_len2 = len2(e.at("short_edge")[0], e.at("short_edge")[1]);
+    for (int k = 0; k < 3; ++k) EXPECT_GE(len2(tri[k], tri[(k + 1) % 3]), short_len2) << line;
     const double smallest = e.at("min_angle_deg");
     if (e.contains("bad_edge")) {
       ++with_bad;
@@ -344,12 +356,14 @@ TEST(Refinement, CircumcenterEventsNameTheSmallestAngleAndTheOneThatMadeTheTrian
       EXPECT_GE(bad, smallest) << line;
       EXPECT_LT(bad, 26.45) << line;
       EXPECT_TRUE(in_tri(e.at("bad_edge")[0]) && in_tri(e.at("bad_edge")[1])) << line;
+      EXPECT_GT(len2(e.at("bad_edge")[0], e.at("bad_edge")[1]), short_len2) << line;
     } else {
       EXPECT_LT(smallest, 26.45) << line;
     }
   }
   EXPECT_GT(circumcenters, 100u);
-  EXPECT_GT(with_bad, 0u);  // the adaptive test does skip angles on this input
+  // The atan2 ordering named one here (a rounding tie, step 4792); the exact one names none.
+  EXPECT_EQ(with_bad, 0u);
 }
 
 // Progress lines on a long run (here every check, so that a short run reports too); the

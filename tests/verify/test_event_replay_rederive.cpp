@@ -20,7 +20,9 @@
 #include "engine/engines/domain.h"
 #include "engine/engines/engine.h"
 #include "engine/engines/registry.h"
+#include "generators/registry.h"
 #include "verify/events/event_log.h"
+#include "verify/exact.h"
 #include "verify/events/event_replay.h"
 #include "verify/verify.h"
 #include "tests/verify/engine_runs.h"
@@ -462,6 +464,49 @@ TEST(EventReplayRederive, ACircumcenterOfAGoodTriangleFailsTheQualityTest) {
   const drlab::verify::EventReplay rep = replay(r);
   EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
   EXPECT_TRUE(part_failed(rep.check, "quality")) << dump_failed(rep.check);
+}
+
+// short_edge is an exact claim (the engines compare edges exactly): naming an edge that is
+// longer than the shortest by less than the rounding of squared lengths -- what the engines
+// logged while they ranked edges by atan2 angles, and the replay accepted within 2^-40 -- is a
+// false claim of the measures part. Ping-pong under adaptive-shells at 32 degrees has such
+// near-isosceles triangles (the old logs named the other edge at steps 122 and 229).
+TEST(EventReplayRederive, AShortEdgeLongerThanTheShortestByLessThanItsRoundingIsAFalseClaim) {
+  RealRun r = real_run(drlab::generators::generate("ping-pong", {}).pslg, drlab::engines::EngineId::AdaptiveShells,
+                       "adaptive-shells", 32);
+  ASSERT_EQ(r.status, "ok");
+  ASSERT_TRUE(replay(r).check.passed) << dump_failed(replay(r).check);
+  const auto len2 = [&](drlab::Index a, drlab::Index b) {
+    drlab::verify::Rational d;
+    drlab::verify::exact::squared_distance(r.mesh.points[a], r.mesh.points[b], d);
+    return d;
+  };
+  std::size_t i = 0;
+  drlab::Index a = 0, b = 0;
+  for (; i < r.lines.size(); ++i) {
+    const json& e = r.lines[i];
+    if (e.value("kind", "") != "circumcenter") continue;
+    const auto t = e.at("triangle").get<std::vector<drlab::Index>>();
+    const drlab::verify::Rational s = len2(e.at("short_edge")[0], e.at("short_edge")[1]);
+    bool found = false;
+    for (int k = 0; k < 3 && !found; ++k) {
+      const drlab::verify::Rational l = len2(t[k], t[(k + 1) % 3]);
+      // Longer, but within a relative 2^-40 of it (the old tie slack).
+      if (l > s && l * drlab::verify::Rational(1.0 - 0x1p-40) <= s) {
+        a = t[k];
+        b = t[(k + 1) % 3];
+        found = true;
+      }
+    }
+    if (found) break;
+  }
+  ASSERT_LT(i, r.lines.size()) << "no near-isosceles circumcenter triangle in the log";
+  r.lines[i]["short_edge"] = {a, b};
+  const drlab::verify::EventReplay rep = replay(r);
+  EXPECT_EQ(rep.check.verdict, drlab::verify::Verdict::Fails);
+  // Both claims about the edge are false: it is not the shortest (measures), and the angle
+  // opposite it is not the smallest (quality: the log names no bad_edge).
+  EXPECT_EQ(failed_parts(rep.check), (std::vector<std::string>{"measures", "quality"})) << dump_failed(rep.check);
 }
 
 // The final state against a kappa a hair above the mesh's smallest angle: that triangle is bad

@@ -63,11 +63,12 @@ constexpr double kConstructionTol = 1e-9;
 // ulps of a value at most 180: 64 ulps of 180 bound them with margin. Not a tolerance on the
 // claim, a bound on the documented computation's error.
 constexpr double kAngleTolDeg = 64 * 0x1p-45;  // 64 ulps of 180 (ulp(180) = 2^-45)
-// The engines pick a shortest edge by squared lengths computed from rounded differences:
-// within coordinate_slack over the edge (the differences) and this relative amount (three
-// roundings of the products and the sum, with margin) of each other, two edges may be taken
-// for one another.
-constexpr double kMeasureRel = 0x1p-40;
+// The shortest edge is not a measurement: the engines decide it exactly (TriangleView::
+// shortest_edge_corner, compare_opposite_edges: filtered distance comparisons), so the log's
+// short_edge and bad_edge are exact claims and the replay allows no tie but an exact one. Until
+// the engines did, they ranked edges by rounded squared lengths and the replay accepted a
+// "tie" within 2^-40 relative plus the coordinates' rounding: 13 of the main job's logs named
+// an edge that was not exactly the shortest (chew on the lake 426 times).
 
 // The quality test the run applied (§2.3's κ, §5.1's (QUALITY') with its skip condition, Chew's
 // R > h), by the engine's registry name; Unknown for another engine or none.
@@ -580,14 +581,8 @@ class Replayer {
     const double shortest = std::sqrt(exact::approx(std::min({t.len2[0], t.len2[1], t.len2[2]})));
     return kAngleTolDeg + 57.295779513082320876798154814105 * coordinate_slack(t) / shortest;
   }
-  // Are edges k and j of t equally short as the engine can tell (relative tie slack)?
-  static bool lengths_tie(const Tri& t, int k, int j) {
-    if (t.len2[k] == t.len2[j]) return true;
-    const double shortest = std::sqrt(exact::approx(std::min(t.len2[k], t.len2[j])));
-    const double rel = kMeasureRel + coordinate_slack(t) / shortest;
-    const Rational f = Rational(1 + rel) * Rational(1 + rel);
-    return t.len2[k] <= t.len2[j] * f && t.len2[j] <= t.len2[k] * f;
-  }
+  // Are edges k and j of t exactly equally long (either may be named the shortest)?
+  static bool lengths_tie(const Tri& t, int k, int j) { return t.len2[k] == t.len2[j]; }
   // (QUALITY') of §5.1 as §6.1 restates it on the imaginary input: the angle opposite edge ab
   // is skipped when a and b are midpoints (not off-center points) on distinct imaginary input
   // segments that share an imaginary input endpoint x with the angle between them at x at most
