@@ -224,6 +224,51 @@ TEST_F(Verdicts, OnlyAFailureExitsOneAndTheTheoremsThenSayWhichMeshCheckFailed) 
   EXPECT_NE(r.out.find("FAILED"), std::string::npos) << r.out;
 }
 
+// A split point moved one ulp off its segment: conformality still passes (its tolerance is for
+// the engines' rounded split points), but a theorem about a conforming mesh gets no verdict
+// (mesh: chains exact). The line shows the measurement, the decision it would have had, and
+// why there is none; on the unmoved mesh (axis-parallel segments: exact midpoints) it holds.
+TEST_F(Verdicts, ASplitPointAnUlpOffItsSegmentLeavesTheTheoremsMeasuredWithTheirMeasurement) {
+  ASSERT_EQ(run("mesh " + example("l-shape.poly") + " --engine ruppert --out " + p("run")).status, 0);
+  const std::string checks = " --engine ruppert --kappa 20.7 --theorems lemma-2.5.6,mitchell-11";
+  const Result exact = run_out("verify " + example("l-shape.poly") + " " + p("run/mesh") + checks);
+  ASSERT_EQ(exact.status, 0) << exact.out;
+  EXPECT_NE(exact.out.find("holds     mitchell-11"), std::string::npos) << exact.out;
+  EXPECT_NE(exact.out.find("holds     lemma-2.5.6"), std::string::npos) << exact.out;
+  // A split point of the bottom segment (0,0)-(2,0), one ulp below it.
+  drlab::TriMesh m = drlab::read_mesh(p("run/mesh"));
+  std::size_t moved = m.points.size();
+  for (std::size_t v = 8; v < m.points.size(); ++v) {
+    if (m.points[v].y == 0 && m.points[v].x > 0 && m.points[v].x < 2) {
+      moved = v;
+      break;
+    }
+  }
+  ASSERT_LT(moved, m.points.size());
+  m.points[moved].y = -std::nextafter(0.0, 1.0);  // below: above it breaks a cocircular tie the wrong way
+  drlab::write_mesh(p("off"), m, "a split point one ulp off its segment");
+  const Result off = run_out("verify " + example("l-shape.poly") + " " + p("off") + checks + " --out " + p("off.json"));
+  EXPECT_EQ(off.status, 0) << off.out;
+  EXPECT_NE(off.out.find("holds     conformality"), std::string::npos) << off.out;
+  for (const char* name : {"mitchell-11", "lemma-2.5.6"}) {
+    const std::size_t at = off.out.find(std::string("measured  ") + name);
+    ASSERT_NE(at, std::string::npos) << off.out;
+    const std::string line = off.out.substr(at, off.out.find('\n', at) - at);
+    EXPECT_NE(line.find("[if applicable: holds]; no verdict: requires every input segment exactly a union"),
+              std::string::npos)
+        << line;
+    EXPECT_NE(line.find("1 chain vertex(es) off their input segment"), std::string::npos) << line;
+    EXPECT_EQ(line.find("holds;"), std::string::npos) << line;  // no verdict word inside the measurement
+  }
+  const json j = json::parse(slurp(p("off.json")));
+  for (const json& c : j.at("checks")) {
+    if (c.at("name") != "mitchell-11") continue;
+    EXPECT_EQ(c.at("verdict"), "measured");
+    EXPECT_EQ(c.at("unmet").at("hypothesis"), "mesh: chains exact");
+    EXPECT_EQ(c.at("details").at("verdict_if_applicable"), "holds");
+  }
+}
+
 TEST_F(Verdicts, AHullAndBoxRunVerifiedAgainstItsInputPointsToDomainPoly) {
   ASSERT_EQ(run("mesh " + example("wedge-30.poly") + " --engine ruppert --domain hull --box 0.5 --out " + p("run")).status,
             0);

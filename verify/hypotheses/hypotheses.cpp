@@ -153,6 +153,7 @@ void demote_to_measured(CheckResult& r, const Unmet& unmet) {
   if (v == Verdict::NotApplicable || v == Verdict::Measured) return;
   if (!r.details.is_object()) r.details = Json::object();
   r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
+  r.details["summary_if_applicable"] = r.summary;  // the measurement in words (drlab verify prints it)
   r.details.erase("verdict");
   set_measured(r, unmet);
   r.summary = "measured, no verdict (requires " + unmet.requires_ + " -- " + unmet.where + "); " + r.summary;

@@ -45,6 +45,19 @@ void print_summary(const Report& report, std::ostream& out) {
         std::snprintf(buf, sizeof buf, "largest ratio %.6g over %s; ", m->at("empirical_constant").get<double>(),
                       m->contains("events") ? (m->at("events").dump() + " events").c_str() : "the items");
         out << buf;
+      } else if (c.details.is_object() && c.details.contains("summary_if_applicable") &&
+                 c.details.at("summary_if_applicable").is_string()) {
+        // A check that computed its claim and lost the verdict to a measuring hypothesis: the
+        // measurement first, with the decision it would have had.
+        std::string text = c.details.at("summary_if_applicable").get<std::string>();
+        // Its own leading verdict word would read as this line's verdict: it goes in brackets.
+        for (const char* lead : {"holds; ", "holds: ", "FAILS; ", "FAILS: ", "undecided; ", "UNDECIDED "}) {
+          if (text.rfind(lead, 0) == 0) {
+            text.erase(0, std::char_traits<char>::length(lead));
+            break;
+          }
+        }
+        out << text << " [if applicable: " << c.details.value("verdict_if_applicable", std::string("?")) << "]; ";
       }
       out << "no verdict: ";
       unmet();

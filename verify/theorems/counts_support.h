@@ -68,6 +68,7 @@ inline void finish(CheckResult& r, const Check& check, const std::vector<const c
   bool fails = false, undecided = false;
   tally(verdicts, fails, undecided);
   r.details["verdict_if_applicable"] = fails ? "fails" : undecided ? "undecided" : "holds";
+  r.details["summary_if_applicable"] = text;
   // No field of a measured check may read as a verdict: the parts' decisions are renamed too.
   r.details.erase("verdict");
   for (const char* part : {"midpoints", "circumcenters"}) {
