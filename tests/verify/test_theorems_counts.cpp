@@ -309,6 +309,34 @@ TEST(TheoremCounts, Section74CertifiesRuppertsOptimalityUpToFourZetaVerticesOnTh
   other.kappa_deg = 21;
   EXPECT_FALSE(find(drlab::verify::verify_mesh(grid(4).input, grid(4).mesh, other), "section-7.4-optimality")
                    .details.at("applicable").get<bool>());
+  // Acute input: n/a naming theta*, decided from the exact sign of the smallest angle's dot
+  // product, not from its reading in degrees. A right isosceles triangle (45 degrees), and a
+  // quadrilateral whose corner at (1e-17, 1) is acute by about 1e-17 rad, which reads as
+  // exactly 90.0 degrees (its Delaunay diagonal is (1, 0)-(1e-17, 1)).
+  {
+    Pslg t;
+    t.points = {{0, 0}, {1, 0}, {0, 1}};
+    t.segments = {{0, 1, 0}, {1, 2, 0}, {2, 0, 0}};
+    TriMesh tm;
+    tm.points = t.points;
+    tm.triangles = {{{0, 1, 2}}};
+    Pslg q;
+    q.points = {{0, 0}, {1, 0}, {1, 1}, {1e-17, 1}};
+    q.segments = {{0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 0, 0}};
+    TriMesh qm;
+    qm.points = q.points;
+    qm.triangles = {{{0, 1, 3}}, {{1, 2, 3}}};
+    for (const auto& [in, mesh] : {std::pair{t, tm}, std::pair{q, qm}}) {
+      const Report r = drlab::verify::verify_mesh(in, mesh, o);
+      for (const char* basic : {"complex", "delaunay", "conformality", "holes"}) {
+        ASSERT_TRUE(find(r, basic).passed) << basic << ": " << find(r, basic).summary;
+      }
+      const auto& c = find(r, "section-7.4-optimality");
+      ASSERT_TRUE(c.verdict.has_value());
+      EXPECT_EQ(*c.verdict, drlab::verify::Verdict::NotApplicable) << c.summary;
+      EXPECT_EQ(c.unmet.hypothesis, "theta*") << c.unmet.to_json().dump();
+    }
+  }
   // kappa < arcsin(1/(2 sqrt 2)) decided exactly at the limit's own doubles: the double above it
   // is outside (n/a, naming kappa), the double below inside (a verdict or undecided, never n/a).
   const double limit = std::asin(1 / (2 * std::sqrt(2.0))) * 180 / M_PI;
