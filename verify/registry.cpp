@@ -474,7 +474,8 @@ std::vector<CheckRow> build() {
         H::kappa_hat_at_most_limit("kappa-hat <= arcsin 2^(-7/6)"),
         in_check("augmented", "an augmented input"),
         in_check("augmented: an augmentation", "an augmentation of the input"),
-        in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true)};
+        in_check("Assumption 5.4.1", "Assumption 5.4.1 of the augmented input", true),
+        in_check("augmented: points exact", "every augmenting point exactly on its input segment", true)};
   };
   event("lemma-5.7.1", "Lemma 5.7.1",
         "lfs(p) <= mu r for every committed midpoint after a gamma-Bounded Reduction Augmenter, "

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 
 #include "engine/kernel/constructions.h"
 #include "engine/kernel/predicates.h"
@@ -36,6 +37,7 @@ struct TriangleView {
   // the third corner m: they are (m, y) and (m, x), so this is one filtered distance
   // comparison from m (kernel::compare_distance).
   [[nodiscard]] kernel::Sign compare_opposite_edges(int x, int y) const {
+    assert(x != y && x >= 0 && x < 3 && y >= 0 && y < 3);
     const int m = 3 - x - y;
     return kernel::compare_distance(p[m], p[y], p[x]);
   }
@@ -105,7 +107,7 @@ struct PolicyParams {
 struct Verdict {
   bool bad = false;
   // For a bad triangle: the corner whose angle made it bad, or -1 for "its smallest angle"
-  // (resolved with TriangleView::min_corner() only when the event log asks for it).
+  // (resolved with TriangleView::shortest_edge_corner() only when the event log asks for it).
   int corner = -1;
 };
 

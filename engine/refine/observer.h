@@ -161,7 +161,12 @@ class RunObserver {
   // so only it pays for the atan2s.
   static Event triangle_event(const TrianglePointFacts& f, const state::RefineState& st) {
     const policies::TriangleView& view = f.view;
-    const int k = view.shortest_edge_corner();
+    int k = view.shortest_edge_corner();
+    // Among exactly equal shortest edges, the one whose angle made the triangle bad: the first
+    // of a tie may be the one (QUALITY') skips, and the log must not name it as attacked.
+    if (f.bad_corner >= 0 && f.bad_corner != k && view.compare_opposite_edges(f.bad_corner, k) == kernel::Sign::Zero) {
+      k = f.bad_corner;
+    }
     Event ev;
     ev.step = f.step;
     ev.id = f.vertex;

@@ -76,10 +76,10 @@ TEST(Lemma553, LakeSuperiorSmallAnglesAreOppositeMidpointPairsAndBounded) {
 }
 
 // The verifier's exact check of the same lemma (verify/theorems/theorems.h, lemma-5.5.3) on the
-// adaptive outputs of the shared inputs. Their split points are rounded off their segments
-// (these inputs' segments are not axis-parallel), so no mesh is exactly conforming: the check
-// is measured (mesh: chains exact), never a pass; its measurement finds the small angles case
-// (b) and would hold (verdict_if_applicable); Lake Superior after Algorithm 2 has one angle
+// adaptive outputs of the shared inputs. Where a split point is rounded off its segment (these
+// inputs' segments are not axis-parallel) the mesh is not exactly conforming and the check is
+// measured (mesh: chains exact), never a pass, its measurement finding the small angles case
+// (b) and the decision it would have had (verdict_if_applicable) holds; otherwise it holds; Lake Superior after Algorithm 2 has one angle
 // 1.9e-12 degrees below its tight bound opposite a midpoint rounded off its segment: outside
 // the lemma's hypothesis, counted apart (details.below_bound_off_segment).
 TEST(Lemma553, TheVerifiersExactCheckPassesOnAdaptiveOutputsOfTheSharedInputs) {

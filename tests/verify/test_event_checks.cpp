@@ -22,6 +22,7 @@
 #include "tests/verify/hand_logs.h"
 #include "verify/events/event_checks.h"
 #include "verify/events/event_log.h"
+#include "verify/hypotheses/hypotheses.h"
 #include "verify/verify.h"
 #include "verify/report/verify_cli.h"
 #include "verify/report/reproducer.h"
@@ -358,6 +359,17 @@ TEST(EventChecks, Lemma571And572HoldAfterAnAugmentationAndFailWhenTheMidpointCre
     const drlab::verify::Recheck re =
         drlab::verify::recheck_reproducer(drlab::verify::make_reproducer(fails, corner_run(8, Prefix::Augment).input, Options{}));
     EXPECT_TRUE(re.violated) << name << re.report.dump();
+    // The same result demoted to measured (augmenting points rounded off their segments, say):
+    // its violation is no claim that the lemma failed, so no reproducer is written for it.
+    CheckResult demoted = fails;
+    drlab::verify::demote_to_measured(
+        demoted, drlab::verify::Unmet{"augmented: points exact", "every augmenting point exactly on its input segment",
+                                      "1 augmenting point(s) off their input segment", nullptr});
+    EXPECT_EQ(demoted.verdict, drlab::verify::Verdict::Measured);
+    EXPECT_EQ(demoted.details.at("verdict_if_applicable"), "fails");
+    EXPECT_FALSE(demoted.details.contains("violation"));
+    EXPECT_TRUE(demoted.details.contains("violation_if_applicable"));
+    EXPECT_TRUE(drlab::verify::make_reproducer(demoted, corner_run(8, Prefix::Augment).input, Options{}).is_null());
   }
   // Without the augmentation the same halvings are Lemma 5.4.3's business, not these lemmas'.
   EXPECT_FALSE(applicable(check(verify(corner_run(8), "adaptive"), "lemma-5.7.1")));

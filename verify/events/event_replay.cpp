@@ -66,9 +66,10 @@ constexpr double kAngleTolDeg = 64 * 0x1p-45;  // 64 ulps of 180 (ulp(180) = 2^-
 // The shortest edge is not a measurement: the engines decide it exactly (TriangleView::
 // shortest_edge_corner, compare_opposite_edges: filtered distance comparisons), so the log's
 // short_edge and bad_edge are exact claims and the replay allows no tie but an exact one. Until
-// the engines did, they ranked edges by rounded squared lengths and the replay accepted a
-// "tie" within 2^-40 relative plus the coordinates' rounding: 13 of the main job's logs named
-// an edge that was not exactly the shortest (chew on the lake 426 times).
+// 0f25a39 the log's short_edge came from the atan2 angles (and the adaptive policy's corner
+// order from rounded squared lengths), and the replay accepted a "tie" within 2^-40 relative
+// plus the coordinates' rounding: 13 of the main job's logs named an edge that was not exactly
+// the shortest (chew on the lake 426 times).
 
 // The quality test the run applied (§2.3's κ, §5.1's (QUALITY') with its skip condition, Chew's
 // R > h), by the engine's registry name; Unknown for another engine or none.
@@ -697,6 +698,18 @@ class Replayer {
     }
     return false;
   }
+  // Is every angle the run's rule does not skip either at least kappa or within the measuring
+  // slack of it (none certainly below kappa - slack)? A bad triangle of which this holds may
+  // have passed the engine's floating-point test.
+  bool bad_only_within_slack(const Tri& t) const {
+    if (!kappa_) return false;
+    const AngleBound lo(std::clamp(kappa_->degrees() - angle_slack_deg(t), 0.0, 180.0));
+    for (int c = 0; c < 3; ++c) {
+      if (rule_ == Rule::Adaptive && skipped(t.v[(c + 1) % 3], t.v[(c + 2) % 3])) continue;
+      if (angle_vs(t, c, lo) == AngleBound::Order::Below) return false;
+    }
+    return true;
+  }
   void build_triangulation() {
     if (tri_built_) return;
     tri_built_ = true;
@@ -1022,18 +1035,6 @@ class Replayer {
         return;
       }
       if (!*q.bad) return;
-      if (q.corner >= 0 && near_kappa(t)) {
-        // Bad exactly, but within the engine's measuring slack of kappa: its floating-point test
-        // may have judged it good, so "nothing is left to refine" is neither shown true nor
-        // false: undecided, as the quality part does for the converse (no slack is a pass).
-        f.extra["within_rounding"] = f.extra.value("within_rounding", 0) + 1;
-        ++open;
-        if (why.empty()) {
-          why = "a triangle bad exactly lies within the engine's measuring slack of kappa (within_rounding): its "
-                "floating-point test may have judged it good";
-        }
-        return;
-      }
       // A triangle whose circumcenter was last rejected for another reason than encroachment
       // (outside the hull or the domain, on a segment), or committed without destroying it (Chew:
       // a circumcenter hidden behind a segment, committed in the domain), is not attempted again:
@@ -1053,6 +1054,19 @@ class Replayer {
       // At a cocircular tie the run's triangulation may be another one: the mesh's triangles say.
       if (tied && !mesh_has(v)) {
         ++tied_bad;
+        return;
+      }
+      if (q.corner >= 0 && bad_only_within_slack(t)) {
+        // Bad exactly, but only by angles within the engine's measuring slack of kappa: its
+        // floating-point test may have judged it good, so "nothing is left to refine" is neither
+        // shown true nor false: undecided, as the quality part does for the converse (no slack
+        // is a pass). A triangle with an angle below kappa beyond the slack is a defect.
+        f.extra["within_rounding"] = f.extra.value("within_rounding", 0) + 1;
+        ++open;
+        if (why.empty()) {
+          why = "a triangle bad exactly lies within the engine's measuring slack of kappa (within_rounding): its "
+                "floating-point test may have judged it good";
+        }
         return;
       }
       f.add([&] {

@@ -148,13 +148,17 @@ void set_measured(CheckResult& r, const Unmet& unmet) {
 }
 
 void demote_to_measured(CheckResult& r, const Unmet& unmet) {
-  if (!r.verdict) return;
-  const Verdict v = *r.verdict;
+  const Verdict v = r.verdict.value_or(r.passed ? Verdict::Holds : Verdict::Fails);
   if (v == Verdict::NotApplicable || v == Verdict::Measured) return;
   if (!r.details.is_object()) r.details = Json::object();
   r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
   r.details["summary_if_applicable"] = r.summary;  // the measurement in words (drlab verify prints it)
   r.details.erase("verdict");
+  // A per-event violation's reproducer seed is a claim that the theorem failed: renamed.
+  if (r.details.contains("violation")) {
+    r.details["violation_if_applicable"] = r.details.at("violation");
+    r.details.erase("violation");
+  }
   set_measured(r, unmet);
   r.summary = "measured, no verdict (requires " + unmet.requires_ + " -- " + unmet.where + "); " + r.summary;
 }
@@ -218,6 +222,10 @@ Hypothesis mesh_chains_exact() {
             const CheckResult* b = c.basic.find("conformality");
             if (b == nullptr || !b->details.contains("chain_vertices_off_segment")) {
               return fails("the conformality check did not run");
+            }
+            // The count covers the chains found; a segment without one is no exact chain either.
+            if (!b->passed || b->details.value("segments_without_chain", 0) != 0) {
+              return fails("the conformality check failed: " + b->summary, b->witness);
             }
             const auto off = b->details.at("chain_vertices_off_segment").get<std::size_t>();
             if (off == 0) return Decision{};

@@ -219,7 +219,9 @@ Reproducer parse(const JsonDocument& doc) {
 }  // namespace
 
 json make_reproducer(const CheckResult& c, const Pslg& input, const Options& options) {
-  if (!c.details.contains("violation")) return nullptr;
+  // Only a violation under hypotheses that held: a measured check's would-be violation is no
+  // claim that a theorem failed (demote_to_measured renames it violation_if_applicable).
+  if (!c.details.is_object() || !c.details.contains("violation") || c.verdict != Verdict::Fails) return nullptr;
   json points = json::array(), segments = json::array();
   for (const Point2& p : input.points) points.push_back({p.x, p.y});
   for (const Segment& s : input.segments) segments.push_back({s.a, s.b});

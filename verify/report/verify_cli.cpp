@@ -51,7 +51,8 @@ void print_summary(const Report& report, std::ostream& out) {
         // measurement first, with the decision it would have had.
         std::string text = c.details.at("summary_if_applicable").get<std::string>();
         // Its own leading verdict word would read as this line's verdict: it goes in brackets.
-        for (const char* lead : {"holds; ", "holds: ", "FAILS; ", "FAILS: ", "undecided; ", "UNDECIDED "}) {
+        for (const char* lead : {"holds vacuously: ", "holds; ", "holds: ", "FAILS; ", "FAILS: ", "undecided: ",
+                                 "undecided; ", "UNDECIDED "}) {
           if (text.rfind(lead, 0) == 0) {
             text.erase(0, std::char_traits<char>::length(lead));
             break;
