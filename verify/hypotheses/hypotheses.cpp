@@ -147,12 +147,26 @@ void set_measured(CheckResult& r, const Unmet& unmet) {
   r.unmet = unmet;
 }
 
+namespace {
+// A summary without its leading verdict word: inside a measured check's summary it would read
+// as that check's verdict ("measured, no verdict (...); holds; ..."); the decision is kept in
+// details.verdict_if_applicable instead.
+std::string without_verdict_word(std::string text) {
+  for (const char* lead : {"holds vacuously: ", "holds; ", "holds: ", "FAILS; ", "FAILS: ", "undecided: ",
+                           "undecided; ", "UNDECIDED "}) {
+    if (text.rfind(lead, 0) == 0) return text.substr(std::char_traits<char>::length(lead));
+  }
+  return text;
+}
+}  // namespace
+
 void demote_to_measured(CheckResult& r, const Unmet& unmet) {
   const Verdict v = r.verdict.value_or(r.passed ? Verdict::Holds : Verdict::Fails);
   if (v == Verdict::NotApplicable || v == Verdict::Measured) return;
   if (!r.details.is_object()) r.details = Json::object();
   r.details["verdict_if_applicable"] = v == Verdict::Fails ? "fails" : v == Verdict::Undecided ? "undecided" : "holds";
-  r.details["summary_if_applicable"] = r.summary;  // the measurement in words (drlab verify prints it)
+  const std::string measurement = without_verdict_word(r.summary);
+  r.details["summary_if_applicable"] = measurement;  // the measurement in words (drlab verify prints it)
   r.details.erase("verdict");
   // A per-event violation's reproducer seed is a claim that the theorem failed: renamed.
   if (r.details.contains("violation")) {
@@ -160,7 +174,7 @@ void demote_to_measured(CheckResult& r, const Unmet& unmet) {
     r.details.erase("violation");
   }
   set_measured(r, unmet);
-  r.summary = "measured, no verdict (requires " + unmet.requires_ + " -- " + unmet.where + "); " + r.summary;
+  r.summary = "measured, no verdict (requires " + unmet.requires_ + " -- " + unmet.where + "); " + measurement;
 }
 
 Unmet unmet_of(const Hypothesis& h, const Decision& d) {

@@ -49,16 +49,9 @@ void print_summary(const Report& report, std::ostream& out) {
                  c.details.at("summary_if_applicable").is_string()) {
         // A check that computed its claim and lost the verdict to a measuring hypothesis: the
         // measurement first, with the decision it would have had.
-        std::string text = c.details.at("summary_if_applicable").get<std::string>();
-        // Its own leading verdict word would read as this line's verdict: it goes in brackets.
-        for (const char* lead : {"holds vacuously: ", "holds; ", "holds: ", "FAILS; ", "FAILS: ", "undecided: ",
-                                 "undecided; ", "UNDECIDED "}) {
-          if (text.rfind(lead, 0) == 0) {
-            text.erase(0, std::char_traits<char>::length(lead));
-            break;
-          }
-        }
-        out << text << " [if applicable: " << c.details.value("verdict_if_applicable", std::string("?")) << "]; ";
+        // (demote_to_measured has taken its leading verdict word out.)
+        out << c.details.at("summary_if_applicable").get<std::string>() << " [if applicable: "
+            << c.details.value("verdict_if_applicable", std::string("?")) << "]; ";
       }
       out << "no verdict: ";
       unmet();

@@ -59,27 +59,20 @@ inline void finish(CheckResult& r, const std::vector<const char*>& verdicts, con
 }
 
 // The same for a check whose row may have found a measure-when-unmet hypothesis false (the count
-// corollaries on an engine they are not stated for): then the count is reported against the
-// constant without a verdict, `measured`, and the decision it would have had is kept in
-// details.verdict_if_applicable.
+// corollaries on an engine they are not stated for): the decision is made as usual, and
+// run_check (verify/registry.cpp, demote_to_measured) turns it into `measured`, keeping it as
+// details.verdict_if_applicable. No field of a measured check may read as a verdict, so the
+// parts' decisions are renamed here, where their names are known.
 inline void finish(CheckResult& r, const Check& check, const std::vector<const char*>& verdicts,
                    const std::string& text) {
-  if (!check.measured_only) return finish(r, verdicts, text);
-  bool fails = false, undecided = false;
-  tally(verdicts, fails, undecided);
-  r.details["verdict_if_applicable"] = fails ? "fails" : undecided ? "undecided" : "holds";
-  r.details["summary_if_applicable"] = text;
-  // No field of a measured check may read as a verdict: the parts' decisions are renamed too.
-  r.details.erase("verdict");
+  finish(r, verdicts, text);
+  if (!check.measured_only) return;
   for (const char* part : {"midpoints", "circumcenters"}) {
     if (r.details.contains(part) && r.details[part].contains("verdict")) {
       r.details[part]["inequality_if_applicable"] = r.details[part]["verdict"];
       r.details[part].erase("verdict");
     }
   }
-  set_measured(r, *check.measured_only);
-  r.summary = "measured, no verdict (requires " + check.measured_only->requires_ + " -- " +
-              check.measured_only->where + "); " + text;
 }
 
 // The gaps the segment-integral check tries in turn, coarse first (8: the upper bound 9x the
