@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 
@@ -306,6 +307,59 @@ TEST(Theorem722, TheIntegralEnclosureContainsTheExactValue) {
   EXPECT_LE(I.lo, 32.0);
   EXPECT_GE(I.hi, 32.0);
   EXPECT_LT(I.hi - I.lo, 0.32);
+}
+
+// Theorem 7.2.2's shared knots (every vertex and every edge's midpoint) are cached as the first
+// half-edge to reach them found them, now mostly as filtered enclosures (about the vertex, or
+// about the edge's lower-numbered end for a midpoint, whichever direction asks first): every
+// cached enclosure must contain the exact lfs_T(z)^2, and the integrals with the cache must
+// meet those without it (two enclosures of one value). On random triangulations, and on a grid
+// of cell 2^-30 at (5, 3), where a box about the wrong end or of z itself would not be narrow.
+TEST(Theorem722, TheCachedKnotsContainTheExactValuesAndTheIntegralsMeetTheUncachedOnes) {
+  std::mt19937_64 rng(29);
+  std::vector<TriMesh> meshes{random_rows(rng), random_rows(rng), grid(3)};
+  for (auto& p : meshes.back().points) p = {5 + p.x * 0x1p-30, 3 + p.y * 0x1p-30};
+  const Rational zero(0), half(1, 2);
+  const auto decide = [](double lo, double hi) { return hi - lo <= 1e-2 * lo; };
+  std::size_t enclosures = 0, exact = 0, halves = 0;
+  for (const TriMesh& m : meshes) {
+    const drlab::verify::LfsT lfs(m);
+    drlab::verify::LfsTKnotCache cache;
+    std::size_t e = 0;
+    for (const auto& [u, v] : lfs.edges()) {
+      // Every other edge from its higher-numbered end first (theorem-7.2.2 takes the lower
+      // first): the midpoint's box is about the lower end whichever direction asks.
+      const bool reversed = e++ % 2 == 1;
+      for (int dir = 0; dir < 2; ++dir) {
+        const Index p = (dir == 0) != reversed ? u : v, q = (dir == 0) != reversed ? v : u;
+        const auto with = drlab::verify::integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, 1 << 10, &cache);
+        const auto without = drlab::verify::integrate_inverse_lfs_t(lfs, p, q, zero, half, decide, 1 << 10);
+        ASSERT_LE(with.lo, without.hi) << p << "-" << q;
+        ASSERT_LE(without.lo, with.hi) << p << "-" << q;
+        ++halves;
+      }
+    }
+    const auto check = [&](Index a, Index b, const drlab::verify::RationalPoint& z) {
+      const auto* k = cache.find(a, b);
+      ASSERT_NE(k, nullptr) << a << "-" << b;
+      const auto value = lfs.query(z);
+      ASSERT_EQ(k->has_lfs, value.has_lfs);
+      if (k->exact) {
+        EXPECT_EQ(k->lfs2, value.lfs2);
+        ++exact;
+        return;
+      }
+      ASSERT_LE(Rational(k->lo2), value.lfs2) << a << "-" << b;
+      ASSERT_GE(Rational(k->hi2), value.lfs2) << a << "-" << b;
+      ASSERT_LE(k->hi2 - k->lo2, 1e-12 * k->lo2);
+      ++enclosures;
+    };
+    for (const Index v : lfs.vertices()) check(v, v, lfs.on_segment(v, v, zero));
+    for (const auto& [a, b] : lfs.edges()) check(a, b, lfs.on_segment(a, b, half));
+  }
+  EXPECT_GT(halves, 300u);
+  EXPECT_GT(enclosures, 200u);  // the filtered path is the one exercised
+  std::cout << "cached knots: " << enclosures << " enclosures, " << exact << " exact, over " << halves << " half-edges\n";
 }
 
 TEST(Lemma705, HoldsOnTheGridWithEqualityAndTheMeasurementFailsAtALargerAlpha) {

@@ -126,18 +126,19 @@ outward::Interval LfsT::squared_distance_enclosure(const ZBox& z, const TFeature
   const Interval ax = offset(a.x, z.ox), ay = offset(a.y, z.oy);
   const Interval wx = z.x - ax, wy = z.y - ay;
   const Interval ux = point(b.x) - point(a.x), uy = point(b.y) - point(a.y);
-  const Interval A = square(wx) + square(wy);
-  const Interval B = square(z.x - offset(b.x, z.ox)) + square(z.y - offset(b.y, z.oy));
+  // |z - a|^2 and |z - b|^2, each computed only where its case needs it.
+  const auto A = [&] { return square(wx) + square(wy); };
+  const auto B = [&] { return square(z.x - offset(b.x, z.ox)) + square(z.y - offset(b.y, z.oy)); };
   const Interval t = wx * ux + wy * uy, len2 = square(ux) + square(uy);
   // squared_distance's cases: t <= 0 (A), t >= |b - a|^2 (B), else the perpendicular c^2/len2.
-  if (t.hi <= 0) return A;
-  if (t.lo >= len2.hi) return B;
+  if (t.hi <= 0) return A();
+  if (t.lo >= len2.hi) return B();
   const Interval c = ux * wy - uy * wx;
   const Interval P = outward::divide_by_positive(square(c), len2);
   if (t.lo > 0 && t.hi < len2.lo) return {std::max(0.0, P.lo), P.hi};
   // Case undecided: the distance to the closed edge is at least the distance to its line and
   // at most the distance to either endpoint.
-  return {std::max(0.0, P.lo), std::min(A.hi, B.hi)};
+  return {std::max(0.0, P.lo), std::min(A().hi, B().hi)};
 }
 
 bool LfsT::disjoint(const TFeature& f, const TFeature& g) const {
@@ -367,77 +368,111 @@ using outward::up;
 EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Rational& t0, const Rational& t1,
                                      const std::function<bool(double, double)>& stop, std::size_t max_cells,
                                      LfsTKnotCache* cache) {
+  // A knot's parameter t is a double when it is exactly one (dyadic: every knot of Theorem
+  // 7.2.2's [0, 1/2] and 7.3.2's [0, 1], the midpoints of dyadic knots included), else a
+  // rational kept beside the knots (`rational`, an index into `rationals`). Theorem 7.2.2 calls
+  // this for each of the millions of half-edges of a large mesh: no rational, and no
+  // allocation (the buffers are the thread's, reused), is made for a dyadic knot.
   struct Knot {
-    Rational t;
-    double td;      // t as a double; equal to t when exact_t (dyadic t, as every knot of [0, 1/2])
+    double td;      // t as a double; equal to t when exact_t
     bool exact_t;
+    std::size_t rational;  // rationals[rational] == t when !exact_t
     double mu_lo, mu_hi;
   };
   struct Cell {
     std::size_t a, b;  // knots
     double lo, hi;
   };
+  thread_local std::vector<Knot> knots;
+  thread_local std::vector<Rational> rationals;
+  thread_local std::vector<Cell> cells;
+  thread_local std::vector<std::size_t> order;
+  knots.clear();
+  rationals.clear();
+  cells.clear();
   EdgeIntegral out;
   Rational L2;
   exact::squared_distance(lfs.mesh().points[p], lfs.mesh().points[q], L2);
   double L_lo, L_hi;
   sqrt_bounds(L2, L_lo, L_hi);
   const double L2_lo = outward::rational_down(L2), L2_hi = outward::rational_up(L2);
-  std::vector<Knot> knots;
-  const Rational one(1), half(1, 2);
-  const auto knot = [&](const Rational& t, double td, bool exact_t, double hint) {
+  const auto t_of = [&](const Knot& k) { return k.exact_t ? Rational(k.td) : rationals[k.rational]; };
+  // `t` is read only when !exact_t (td then only approximates it).
+  const auto knot = [&](const Rational* t, double td, bool exact_t, double hint) {
     // A vertex or the edge's midpoint: the cache's exact value when it has one.
     Index ca = kNoIndex, cb = kNoIndex;
     if (cache != nullptr) {
-      const bool zero = exact_t ? td == 0 : t.sign() == 0, at_one = exact_t ? td == 1 : t == one,
-                 at_half = exact_t ? td == 0.5 : t == half;
+      const bool zero = exact_t ? td == 0 : t->sign() == 0, at_one = exact_t ? td == 1 : *t == 1,
+                 at_half = exact_t ? td == 0.5 : *t == Rational(1, 2);
       if (zero) ca = cb = p;
       else if (at_one) ca = cb = q;
       else if (at_half) ca = p, cb = q;
     }
-    const LfsTValue* cached = ca != kNoIndex ? cache->find(ca, cb) : nullptr;
+    const LfsTKnot* cached = ca != kNoIndex ? cache->find(ca, cb) : nullptr;
     ++out.queries;
-    Knot k{t, td, exact_t, 0, kInf};
-    // An interior knot (not shared with another integration): lfs_T(z)^2 enclosed in doubles
-    // over a box about z = p + t (q - p) (t dyadic, so a double), and mu = lfs_T(z) / L from it
-    // with outward rounding -- a tenth of the exact query's cost. The box is of z - p, about p
-    // (ZBox's origin): its width and the features' offsets from p are ulps of |q - p| and of
-    // the distances to p, not of the coordinates, so the enclosure is as narrow far from (0, 0)
-    // as near it (before, on the precision-floor runs of the main job -- lfs_T near 1e-10 at
-    // coordinates near 5 -- almost every knot fell through to the exact query: theorem-7.2.2
-    // took 32 s of a 33 s verify). Where the enclosure is still wider than 1e-12 relative
-    // (features it cannot tell apart), the exact query below, as for the shared knots. Either
+    Knot k{td, exact_t, 0, 0, kInf};
+    if (!exact_t) {
+      k.rational = rationals.size();
+      rationals.push_back(*t);
+    }
+    const auto mu_from_enclosure = [&](double lo2, double hi2) {
+      const outward::Interval mu2 = outward::divide_by_positive({lo2, hi2}, outward::Interval{L2_lo, L2_hi});
+      const outward::Interval mu = outward::sqrt(mu2);
+      k.mu_lo = mu.lo;
+      k.mu_hi = mu.hi;
+    };
+    const auto mu_from_exact = [&](const LfsTValue& v) {
+      if (v.has_lfs) sqrt_bounds(Rational(v.lfs2 / L2), k.mu_lo, k.mu_hi);
+    };
+    if (cached != nullptr) {
+      if (cached->has_lfs && cached->exact) sqrt_bounds(Rational(cached->lfs2 / L2), k.mu_lo, k.mu_hi);
+      else if (cached->has_lfs) mu_from_enclosure(cached->lo2, cached->hi2);
+      knots.push_back(k);
+      return knots.size() - 1;
+    }
+    // lfs_T(z)^2 enclosed in doubles over a box about z (LfsT::enclose_squared) -- a tenth of
+    // the exact query's cost -- and mu = lfs_T(z) / L from it with outward rounding. The box
+    // is of z - o about a vertex o (ZBox's origin): its width and the features' offsets from o
+    // are ulps of |q - p| and of the distances to o, not of the coordinates, so the enclosure
+    // is as narrow far from (0, 0) as near it (before, on the precision-floor runs of the main
+    // job -- lfs_T near 1e-10 at coordinates near 5 -- almost every knot fell through to the
+    // exact query: theorem-7.2.2 took 32 s of a 33 s verify). Where the enclosure is still
+    // wider than 1e-12 relative (features it cannot tell apart), the exact query below. Either
     // way [mu_lo, mu_hi] holds mu. Skipped where it cannot be that narrow: d^2 about
-    // lfs_T(z) ~ hint is known to about ulp(|q - p| + hint) / hint relative.
+    // lfs_T(z) ~ hint is known to about ulp(|q - p| + hint) / hint relative. A vertex (the
+    // cache's p == q) is the box's origin itself, a box of width 0; an edge's midpoint is
+    // taken about the edge's lower-numbered end, so both of its half-edges ask the same box.
     const Point2& P = lfs.mesh().points[p];
     const Point2& Q = lfs.mesh().points[q];
+    const bool vertex = ca != kNoIndex && ca == cb;
     const auto narrow_enough = [&] {
       const double scale = std::max(std::fabs(Q.x - P.x), std::fabs(Q.y - P.y)) + hint;
       return hint > 0 && scale * 0x1p-52 <= 1e-14 * hint;
     };
-    if (cached == nullptr && ca == kNoIndex && narrow_enough()) {
-      if (exact_t) {
+    if (exact_t && (vertex || narrow_enough())) {
+      LfsT::ZBox box;
+      if (vertex) {
+        const Point2& V = lfs.mesh().points[ca];
+        box = LfsT::ZBox{outward::point(0), outward::point(0), V.x, V.y};
+      } else {
+        const bool flip = ca != kNoIndex && q < p;  // a midpoint: about min(p, q), at t = 1/2 from it
+        const Point2& O = flip ? Q : P;
+        const Point2& D = flip ? P : Q;
         const outward::Interval T = outward::point(td);
-        const LfsT::ZBox box{T * (outward::point(Q.x) - outward::point(P.x)),
-                             T * (outward::point(Q.y) - outward::point(P.y)), P.x, P.y};
-        if (const auto e = lfs.enclose_squared(box, hint);
-            e && L2_lo > 0 && e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo) {
-          const outward::Interval mu2 = outward::divide_by_positive(*e, outward::Interval{L2_lo, L2_hi});
-          const outward::Interval mu = outward::sqrt(mu2);
-          k.mu_lo = mu.lo;
-          k.mu_hi = mu.hi;
-          knots.push_back(k);
-          return knots.size() - 1;
-        }
+        box = LfsT::ZBox{T * (outward::point(D.x) - outward::point(O.x)), T * (outward::point(D.y) - outward::point(O.y)),
+                         O.x, O.y};
+      }
+      if (const auto e = lfs.enclose_squared(box, hint);
+          e && L2_lo > 0 && e->lo > 0 && e->hi - e->lo <= 1e-12 * e->lo) {
+        mu_from_enclosure(e->lo, e->hi);
+        if (ca != kNoIndex) cache->put(ca, cb, LfsTKnot{true, false, Rational(), e->lo, e->hi});
+        knots.push_back(k);
+        return knots.size() - 1;
       }
     }
-    LfsTValue computed;
-    if (cached == nullptr) {
-      computed = lfs.query(lfs.on_segment(p, q, t), hint);
-      if (ca != kNoIndex) cache->put(ca, cb, computed);
-    }
-    const LfsTValue& v = cached != nullptr ? *cached : computed;
-    if (v.has_lfs) sqrt_bounds(Rational(v.lfs2 / L2), k.mu_lo, k.mu_hi);
+    const LfsTValue v = lfs.query(lfs.on_segment(p, q, exact_t ? Rational(td) : *t), hint);
+    if (ca != kNoIndex) cache->put(ca, cb, LfsTKnot{v.has_lfs, true, v.lfs2, 0, 0});
+    mu_from_exact(v);
     knots.push_back(k);
     return knots.size() - 1;
   };
@@ -451,7 +486,7 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
         return;
       }
     }
-    const Rational h = B.t - A.t;
+    const Rational h = t_of(B) - t_of(A);
     h_lo = rational_down(h);
     h_hi = rational_up(h);
   };
@@ -480,15 +515,28 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
   };
   const auto rational_knot = [&](const Rational& t, double hint) {
     const double td = exact::approx(t);
-    return knot(t, td, Rational(td) == t, hint);
+    return Rational(td) == t ? knot(nullptr, td, true, hint) : knot(&t, td, false, hint);
   };
   constexpr int kInitial = 4;
-  std::vector<Cell> cells;
-  std::size_t prev = rational_knot(t0, 0);
-  const double step_hi = rational_up(Rational(t1 - t0) / kInitial);
+  // The initial knots t0 + (t1 - t0) i / 4 in doubles when t0 and t1 are and every step is
+  // exact (the difference by TwoSum, its quarters by a power of two without underflow, each
+  // sum by TwoSum); else in rationals. The same knots either way.
+  const double t0d = exact::approx(t0), t1d = exact::approx(t1), dd = t1d - t0d;
+  bool dyadic = Rational(t0d) == t0 && Rational(t1d) == t1 && two_sum_error(t1d, -t0d, dd) == 0 &&
+                (dd == 0 || std::fabs(dd) >= 0x1p-1000);
+  double td[kInitial + 1];
+  for (int i = 0; dyadic && i <= kInitial; ++i) {
+    const double step = dd * (i / static_cast<double>(kInitial));  // i/4 and its product: exact unless 3dd rounds
+    dyadic = std::fma(dd, i / static_cast<double>(kInitial), -step) == 0;
+    td[i] = t0d + step;
+    dyadic = dyadic && two_sum_error(t0d, step, td[i]) == 0;
+  }
+  std::size_t prev = dyadic ? knot(nullptr, t0d, true, 0) : rational_knot(t0, 0);
+  const double step_hi = dyadic ? dd / kInitial : rational_up(Rational(t1 - t0) / kInitial);
   for (int i = 1; i <= kInitial; ++i) {
-    const Rational t = t0 + (t1 - t0) * Rational(i, kInitial);
-    const std::size_t k = rational_knot(t, lipschitz_hint(knots[prev].mu_hi, step_hi));
+    const double hint = lipschitz_hint(knots[prev].mu_hi, step_hi);
+    const std::size_t k =
+        dyadic ? knot(nullptr, td[i], true, hint) : rational_knot(t0 + (t1 - t0) * Rational(i, kInitial), hint);
     Cell c{prev, k, 0, 0};
     bound_cell(c);
     cells.push_back(c);
@@ -507,7 +555,7 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
     // Bisect the cells that dominate the enclosure's width: every cell with no lower bound on
     // mu yet if there is one (near a vertex whose lfs_T is tiny: one cell per halving), else
     // every cell at least as wide as the mean. Deterministic (index order).
-    std::vector<std::size_t> order;
+    order.clear();
     bool unresolved = false;
     double width = 0;
     for (const Cell& c : cells) {
@@ -528,9 +576,9 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
     }
     const std::size_t batch = std::min(order.size(), max_cells - cells.size());
     for (std::size_t j = 0; j < batch; ++j) {
-      Cell& c = cells[order[j]];
-      const Knot& A = knots[c.a];
-      const Knot& B = knots[c.b];
+      // Copies: knot() below may grow `knots`.
+      const Knot A = knots[cells[order[j]].a];
+      const Knot B = knots[cells[order[j]].b];
       double h_lo, h_hi;
       t_width(A, B, h_lo, h_hi);
       const double hint = lipschitz_hint(std::min(A.mu_hi, B.mu_hi), up(h_hi * 0.5));
@@ -539,10 +587,11 @@ EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Ra
       std::size_t k;
       const double sum = A.td + B.td, mid = sum * 0.5;
       if (A.exact_t && B.exact_t && two_sum_error(A.td, B.td, sum) == 0 && mid * 2 == sum) {
-        k = knot(Rational(mid), mid, true, hint);
+        k = knot(nullptr, mid, true, hint);
       } else {
-        k = rational_knot((A.t + B.t) / 2, hint);
+        k = rational_knot((t_of(A) + t_of(B)) / 2, hint);
       }
+      Cell& c = cells[order[j]];
       Cell right{k, c.b, 0, 0};
       c.b = k;
       bound_cell(c);

@@ -125,24 +125,32 @@ struct EdgeIntegral {
 };
 // lfs_T at the points that integrations along many edges meet again: the vertices (t = 0 or
 // t = 1 of every edge at one) and the edges' midpoints (t = 1/2, where the half-edges (p, m)
-// and (q, m) both end). The same exact point has the same exact lfs_T(z)^2 whatever the query's
-// start radius, so a cached value changes nothing but the work (EdgeIntegral::queries still
-// counts every knot evaluated).
+// and (q, m) both end). A value is kept as the integration first found it: an outward-rounded
+// enclosure of lfs_T(z)^2 (LfsT::enclose_squared, about the vertex itself or about the edge's
+// lower-numbered end, whichever half-edge asks first: the same box) or, where that is not
+// 1e-12 narrow, the exact lfs_T(z)^2. Either contains the one exact value, so a cached value
+// changes nothing but the work (EdgeIntegral::queries still counts every knot evaluated).
+struct LfsTKnot {
+  bool has_lfs = false;
+  bool exact = false;        // lfs2 is exact; else [lo2, hi2] encloses it
+  Rational lfs2;
+  double lo2 = 0, hi2 = 0;
+};
 class LfsTKnotCache {
  public:
   // The cached value at vertex v (p == q) or at the midpoint of edge pq, or null.
-  const LfsTValue* find(Index p, Index q) const {
+  const LfsTKnot* find(Index p, Index q) const {
     const auto it = map_.find(key(p, q));
     return it == map_.end() ? nullptr : &it->second;
   }
-  void put(Index p, Index q, const LfsTValue& v) { map_.emplace(key(p, q), v); }
+  void put(Index p, Index q, LfsTKnot v) { map_.emplace(key(p, q), std::move(v)); }
 
  private:
   static std::uint64_t key(Index p, Index q) {
     if (p > q) std::swap(p, q);
     return (static_cast<std::uint64_t>(p) << 32) | static_cast<std::uint64_t>(q);
   }
-  std::unordered_map<std::uint64_t, LfsTValue> map_;
+  std::unordered_map<std::uint64_t, LfsTKnot> map_;
 };
 
 EdgeIntegral integrate_inverse_lfs_t(const LfsT& lfs, Index p, Index q, const Rational& t0, const Rational& t1,

@@ -26,27 +26,31 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // binary64 encoding the next double toward +inf of a finite nonzero x is the bit pattern
 // plus one for x > 0 and minus one for x < 0 (this also takes -inf to -DBL_MAX); zero goes to
 // the least subnormal; NaN and +inf stay.
-inline double up(double x) {
+// The primitives below are forced inline (DRLAB_OUTWARD_INLINE): gcc -O3 kept square and the
+// operators out of line in LfsT's distance enclosures, a call per rounded operation, 40 % of
+// theorem-7.2.2's time on a 10^5-triangle square.
+#define DRLAB_OUTWARD_INLINE [[gnu::always_inline]] inline
+DRLAB_OUTWARD_INLINE double up(double x) {
   if (!(x < kInf)) return x;
   if (x == 0) return std::numeric_limits<double>::denorm_min();
   const auto b = std::bit_cast<std::uint64_t>(x);
   return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);
 }
-inline double down(double x) { return -up(-x); }
+DRLAB_OUTWARD_INLINE double down(double x) { return -up(-x); }
 
 // [lo, hi] with lo <= hi; lo may be -inf and hi +inf.
 struct Interval {
   double lo = 0, hi = 0;
 };
 
-inline Interval point(double x) { return {x, x}; }
-inline Interval operator+(Interval a, Interval b) { return {down(a.lo + b.lo), up(a.hi + b.hi)}; }
-inline Interval operator-(Interval a, Interval b) { return {down(a.lo - b.hi), up(a.hi - b.lo)}; }
-inline Interval operator*(Interval a, Interval b) {
+DRLAB_OUTWARD_INLINE Interval point(double x) { return {x, x}; }
+DRLAB_OUTWARD_INLINE Interval operator+(Interval a, Interval b) { return {down(a.lo + b.lo), up(a.hi + b.hi)}; }
+DRLAB_OUTWARD_INLINE Interval operator-(Interval a, Interval b) { return {down(a.lo - b.hi), up(a.hi - b.lo)}; }
+DRLAB_OUTWARD_INLINE Interval operator*(Interval a, Interval b) {
   const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
   return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
 }
-inline Interval square(Interval a) {
+DRLAB_OUTWARD_INLINE Interval square(Interval a) {
   if (a.lo >= 0) return {std::max(0.0, down(a.lo * a.lo)), up(a.hi * a.hi)};
   if (a.hi <= 0) return {std::max(0.0, down(a.hi * a.hi)), up(a.lo * a.lo)};
   return {0, up(std::max(a.lo * a.lo, a.hi * a.hi))};
