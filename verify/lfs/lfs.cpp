@@ -208,17 +208,17 @@ outward::Interval LfsIndex::enclose_squared_distance(const Point2& x, const Feat
   if (!f.segment) return point_d2(x, input_.points[f.index]);
   const Point2& a = input_.points[input_.segments[f.index].a];
   const Point2& b = input_.points[input_.segments[f.index].b];
-  const Interval da = point_d2(x, a), db = point_d2(x, b);
   const Interval ux = Interval{b.x, b.x} - Interval{a.x, a.x}, uy = Interval{b.y, b.y} - Interval{a.y, a.y};
   const Interval vx = Interval{x.x, x.x} - Interval{a.x, a.x}, vy = Interval{x.y, x.y} - Interval{a.y, a.y};
   const Interval t = ux * vx + uy * vy;
   const Interval len2 = outward::square(ux) + outward::square(uy);
-  if (t.hi <= 0) return da;
-  if (t.lo >= len2.hi) return db;
+  // The endpoints' distances only where a case reads them.
+  if (t.hi <= 0) return point_d2(x, a);
+  if (t.lo >= len2.hi) return point_d2(x, b);
   const Interval c = ux * vy - uy * vx;
   const Interval line = outward::divide_by_positive(outward::square(c), len2);
   if (t.lo > 0 && t.hi < len2.lo) return {std::max(0.0, line.lo), line.hi};
-  return {std::max(0.0, line.lo), std::min(da.hi, db.hi)};
+  return {std::max(0.0, line.lo), std::min(point_d2(x, a).hi, point_d2(x, b).hi)};
 }
 
 double LfsIndex::first_window(const Point2& x, double r_start) const {

@@ -56,18 +56,18 @@ DRLAB_OUTWARD_INLINE Interval square(Interval a) {
   return {0, up(std::max(a.lo * a.lo, a.hi * a.hi))};
 }
 // a / b for b > 0 (b.lo > 0; otherwise the quotient is unbounded above).
-inline Interval divide_by_positive(Interval a, Interval b) {
+DRLAB_OUTWARD_INLINE Interval divide_by_positive(Interval a, Interval b) {
   if (b.lo <= 0) return {-kInf, kInf};
   const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
   return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
 }
 // sqrt of a nonnegative interval (IEEE sqrt is correctly rounded).
-inline Interval sqrt(Interval a) {
+DRLAB_OUTWARD_INLINE Interval sqrt(Interval a) {
   return {a.lo > 0 ? std::max(0.0, down(std::sqrt(a.lo))) : 0.0, up(std::sqrt(std::max(0.0, a.hi)))};
 }
 
 // |a - b|^2 for the exact points a, b.
-inline Interval squared_distance(double ax, double ay, double bx, double by) {
+DRLAB_OUTWARD_INLINE Interval squared_distance(double ax, double ay, double bx, double by) {
   return square(Interval{ax, ax} - Interval{bx, bx}) + square(Interval{ay, ay} - Interval{by, by});
 }
 
