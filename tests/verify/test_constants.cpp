@@ -9,10 +9,15 @@
 
 #include <gtest/gtest.h>
 
+#include <mpfr.h>
+
 #include <cmath>
 #include <set>
 
 #include "engine/core/guarantees.h"
+#include "verify/events/support.h"
+#include "verify/hypotheses/constants_enclosed.h"
+#include "verify/lfs/lfs.h"
 
 namespace c = drlab::verify::constants;
 using c::deg;
@@ -422,4 +427,182 @@ TEST(Constants, Solvers) {
   EXPECT_NEAR(*r, kSqrt2, 1e-12);
   EXPECT_FALSE(c::bisect([](double x) { return x * x + 1; }, -1, 1));
   EXPECT_NEAR(c::golden_min([](double x) { return (x - 0.3) * (x - 0.3); }, 0, 1), 0.3, 1e-8);
+}
+
+// ---- The enclosures the per-event checks decide against (constants_enclosed.h) -------------
+// Each enclosure must contain the formula evaluated at 256 bits (MPFR, round to nearest: a
+// reference ~1e-77 from the true value, far inside any enclosure's width) at the exact angles
+// the doubles stand for (κ = deg × π/180 with deg the given double; θ* the same from its
+// reading), contain the plain double formula's value too, and be narrow (1e-13 relative): the
+// checks would otherwise say undecided where they decide today.
+namespace {
+
+namespace ce = drlab::verify::constants::enclosed;
+
+struct Big {
+  mpfr_t v;
+  Big() { mpfr_init2(v, 256); }
+  explicit Big(double x) : Big() { mpfr_set_d(v, x, MPFR_RNDN); }
+  Big(const Big& o) : Big() { mpfr_set(v, o.v, MPFR_RNDN); }
+  Big& operator=(const Big& o) {
+    mpfr_set(v, o.v, MPFR_RNDN);
+    return *this;
+  }
+  ~Big() { mpfr_clear(v); }
+};
+Big op(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t), const Big& a, const Big& b) {
+  Big r;
+  f(r.v, a.v, b.v, MPFR_RNDN);
+  return r;
+}
+Big operator+(const Big& a, const Big& b) { return op(mpfr_add, a, b); }
+Big operator-(const Big& a, const Big& b) { return op(mpfr_sub, a, b); }
+Big operator*(const Big& a, const Big& b) { return op(mpfr_mul, a, b); }
+Big operator/(const Big& a, const Big& b) { return op(mpfr_div, a, b); }
+Big fn(int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t), const Big& a) {
+  Big r;
+  f(r.v, a.v, MPFR_RNDN);
+  return r;
+}
+Big radians(double deg) {
+  Big pi;
+  mpfr_const_pi(pi.v, MPFR_RNDN);
+  return Big(deg) * pi / Big(180);
+}
+Big bmin(const Big& a, const Big& b) { return mpfr_cmp(a.v, b.v) <= 0 ? a : b; }
+Big bmax(const Big& a, const Big& b) { return mpfr_cmp(a.v, b.v) >= 0 ? a : b; }
+
+// `rel`: the width allowed, relative (C₂ and C₁ below are taken where their denominator is
+// >= 1e-3, which amplifies the enclosure's few ulps up to a thousandfold).
+void expect_encloses(const char* what, ce::Interval e, const Big& ref, double reading, double deg_a, double deg_b,
+                     double rel = 1e-13) {
+  SCOPED_TRACE(std::string(what) + " at " + std::to_string(deg_a) + ", " + std::to_string(deg_b));
+  ASSERT_TRUE(ce::bounded(e));
+  EXPECT_LE(mpfr_cmp_d(ref.v, e.hi), 0) << "above the enclosure's upper end " << e.hi;
+  EXPECT_GE(mpfr_cmp_d(ref.v, e.lo), 0) << "below the enclosure's lower end " << e.lo;
+  EXPECT_LE(e.lo, reading);
+  EXPECT_GE(e.hi, reading);
+  EXPECT_LE(e.hi - e.lo, rel * std::fabs(e.hi));
+}
+
+}  // namespace
+
+TEST(ConstantsEnclosed, EveryEnclosureHoldsTheFormulaAt256BitsAndTheDoubleAndIsNarrow) {
+  std::size_t checked = 0;
+  for (const double theta_deg : {5.0, 20.7, 37.0, 44.99999999, 60.0, 75.0, 90.0}) {
+    for (const double kappa_deg : {1.0, 10.0, 20.7, 25.0, 26.9}) {
+      const double theta = rad(theta_deg), kappa = rad(kappa_deg);
+      const ce::Interval te = ce::theta_star_from_degrees(theta_deg), ke = ce::from_degrees(kappa_deg);
+      const Big T = radians(theta_deg), Kp = radians(kappa_deg);
+      Big pi3;
+      mpfr_const_pi(pi3.v, MPFR_RNDN);
+      pi3 = pi3 / Big(3);
+      const Big Tc = bmin(T, pi3), one(1), two(2), s2 = fn(mpfr_sqrt, Big(2)), sk = fn(mpfr_sin, Kp);
+      // η, μ (Lemma 5.4.3), μ augmented at γ = 3 and (5 + √13)/2, C of 5.4.4 and 6.2.3, the first case.
+      const Big eta = one + s2 / (one - two * sk);
+      const Big mu = Big(4) * eta * (one + one / fn(mpfr_sin, T));
+      expect_encloses("eta", ce::eta(ke), eta, c::eta(kappa).value(), theta_deg, kappa_deg);
+      expect_encloses("mu 5.4.3", ce::mu_5_4_3(te, ke), mu, c::mu_5_4_3(theta, kappa).value(), theta_deg, kappa_deg);
+      for (const double gamma : {3.0, c::gamma_algorithms_3_4()}) {
+        const Big mua = (two * Big(gamma) + one) * (eta + Big(3) * eta / fn(mpfr_sin, T));
+        expect_encloses("mu augmented", ce::mu_augmented(te, ke, ce::Interval{gamma, gamma}), mua,
+                        c::mu_augmented(theta, kappa, gamma).value(), theta_deg, kappa_deg);
+      }
+      const ce::Interval mue = ce::mu_5_4_3(te, ke);
+      const double muv = c::mu_5_4_3(theta, kappa).value();
+      expect_encloses("C 5.4.4", ce::c_5_4_4(ke, mue), bmax(one / (one - two * sk), one + two * sk * (one + mu)),
+                      c::c_5_4_4(kappa, muv), theta_deg, kappa_deg);
+      expect_encloses("C 6.2.3", ce::c_6_2_3(ke, mue), one + two * sk * (one + mu), 1 + 2 * std::sin(kappa) * (1 + muv),
+                      theta_deg, kappa_deg);
+      expect_encloses("1 + mu/(2 sin(theta/2))", ce::adjoining_5_4_4(te, mue),
+                      one + mu / (two * fn(mpfr_sin, T / two)), 1 + muv / (2 * std::sin(theta / 2)), theta_deg,
+                      kappa_deg);
+      // Chapter III's ρ, β and Lemma 2.5.4's C₂, C₁ where κ is below the limit.
+      for (const int d : {1, 2, 3, 5}) {
+        Big rho = one;
+        for (int i = 1; i < d; ++i) rho = rho * two * fn(mpfr_cos, Tc);
+        const double rhov = c::rho_cosines(theta, d);
+        expect_encloses("rho cosines", ce::rho_cosines(te, d), rho, rhov, theta_deg, d);
+        const Big beta = Big(3) + two * rho;
+        const Big den = one - two * rho * s2 * sk;
+        if (mpfr_cmp_d(den.v, 1e-3) < 0) continue;
+        const Big c2 = (one + two * (beta + rho) * sk) / den, c1 = rho * (one + s2 * c2);
+        const ce::Interval re = ce::rho_cosines(te, d), be = ce::Interval{3, 3} + ce::Interval{2, 2} * re;
+        expect_encloses("C2", ce::c2_generic(be, re, ke), c2, c::c2_generic(3 + 2 * rhov, rhov, kappa).value(),
+                        theta_deg, kappa_deg, 1e-11);
+        expect_encloses("C1", ce::c1_generic(be, re, ke), c1, c::c1_generic(3 + 2 * rhov, rhov, kappa).value(),
+                        theta_deg, kappa_deg, 1e-11);
+        ++checked;
+      }
+      const Big rl = one / (two * fn(mpfr_sin, Tc / two)), bl = one + rl * (one + Big(4) / fn(mpfr_sin, Tc));
+      expect_encloses("rho lengths", ce::rho_lengths(te), rl, c::rho_lengths(theta), theta_deg, kappa_deg);
+      expect_encloses("beta lengths", ce::beta_lengths(te), bl, c::beta_lengths(theta), theta_deg, kappa_deg);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60u);
+}
+
+// Where C₂'s denominator is within rounding of 0 the enclosure is unbounded, never a finite
+// interval that misses the truth: κ at the limit arcsin(1/(2ρ√2)) for ρ = 1 is 20.7048...°.
+TEST(ConstantsEnclosed, ADenominatorWithinRoundingOfZeroGivesNoFiniteEnclosure) {
+  const double limit_deg = deg(std::asin(1 / (2 * kSqrt2)));
+  const ce::Interval one{1, 1}, five{5, 5};
+  EXPECT_TRUE(ce::bounded(ce::c2_generic(five, one, ce::from_degrees(limit_deg - 1e-6))));
+  EXPECT_FALSE(ce::bounded(ce::c2_generic(five, one, ce::from_degrees(limit_deg))));
+  EXPECT_FALSE(ce::bounded(ce::c1_generic(five, one, ce::from_degrees(limit_deg + 1e-6))));
+}
+
+// The elementary enclosures on wide arguments (the formulas' are a few ulps wide, where a
+// swapped end would hide inside the widening): sin on [0, π/2] and cos on [0, π] hold the
+// function at both ends and inside, at 256 bits.
+TEST(ConstantsEnclosed, SinAndCosHoldTheirImageOverAWideArgument) {
+  std::size_t checked = 0;
+  for (double a = 0; a < 1.5; a += 0.125) {
+    for (double b = a; b < 1.5; b += 0.25) {
+      const ce::Interval s = ce::sin({a, b}), co = ce::cos({a, 2 * b});
+      ASSERT_LE(s.lo, s.hi);
+      ASSERT_LE(co.lo, co.hi);
+      for (const double t : {a, (a + b) / 2, b}) {
+        const Big st = fn(mpfr_sin, Big(t));
+        EXPECT_GE(mpfr_cmp_d(st.v, s.lo), 0) << "sin " << t;
+        EXPECT_LE(mpfr_cmp_d(st.v, s.hi), 0) << "sin " << t;
+      }
+      for (const double t : {a, a + b, 2 * b}) {
+        const Big ct = fn(mpfr_cos, Big(t));
+        EXPECT_GE(mpfr_cmp_d(ct.v, co.lo), 0) << "cos " << t;
+        EXPECT_LE(mpfr_cmp_d(ct.v, co.hi), 0) << "cos " << t;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 30u);
+}
+
+// A per-event case decides against its constant's enclosure: lfs(p) / |p - q| = 2 exactly at the
+// unit square's center p = (1/2, 1/2) with q = (1/2, 3/4) (lfs(p) = 1/2: the left and right sides
+// are disjoint). It holds against [2, 2] (equality, decided exactly) and against [2.0000001, 3], fails
+// against [1.9, 1.95], and is undecided against [2 - 1e-15, 2 + 1e-15]: a constant known only
+// that well cannot decide an event that sits inside it.
+TEST(ConstantsEnclosed, AnEventInsideItsConstantsEnclosureIsUndecidedNeverPassed) {
+  drlab::Pslg square;
+  square.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  square.segments = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  const drlab::verify::LfsIndex index(square);
+  drlab::verify::LoggedEvent e;
+  e.p = {0.5, 0.5};
+  const drlab::Point2 q{0.5, 0.75};
+  const auto lfs = index.enclose_lfs(e.p);
+  namespace pe = drlab::verify::per_event;
+  const auto run = [&](ce::Interval bound) {
+    pe::Case c("center", "lfs(p) <= C |p - q|", 0.5 * (bound.lo + bound.hi), bound);
+    c.observe(e, {lfs.first, lfs.second}, drlab::verify::outward::length(e.p.x, e.p.y, q.x, q.y),
+              pe::RhsSpec{e.p, q}, index, [] { return drlab::verify::Json::object(); });
+    EXPECT_EQ(c.items, 1u);
+    return std::pair<std::size_t, std::size_t>{c.violations, c.undecided};
+  };
+  EXPECT_EQ(run({2, 2}), (std::pair<std::size_t, std::size_t>{0, 0}));
+  EXPECT_EQ(run({2.0000001, 3}), (std::pair<std::size_t, std::size_t>{0, 0}));
+  EXPECT_EQ(run({1.9, 1.95}), (std::pair<std::size_t, std::size_t>{1, 0}));
+  EXPECT_EQ(run({2 - 1e-15, 2 + 1e-15}), (std::pair<std::size_t, std::size_t>{0, 1}));
 }

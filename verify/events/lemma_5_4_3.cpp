@@ -12,9 +12,9 @@
 namespace drlab::verify::per_event {
 
 CheckResult lemma_5_4_3(const EventCheckInput& in, Check& check) {
-  const double mu = chapter5_constants(in, check.details).mu;
+  const Chapter5 k = chapter5_constants(in, check.details);
   std::vector<Case> cases(1);
-  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = 4 eta (1 + 1/sin theta*)", mu};
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = 4 eta (1 + 1/sin theta*)", k.mu, k.mu_e};
   observe_committed_midpoints(in, cases[0]);
   // When only the input's assumption fails (the row's gate says so), the ratios are still
   // measured and reported under `measured_without_hypothesis` (no verdict): how lfs(m)/r behaves

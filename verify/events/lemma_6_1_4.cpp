@@ -15,8 +15,8 @@ CheckResult lemma_6_1_4(const EventCheckInput& in, Check& check) {
   const Section61 k = section_6_1_constants(in, check.details);
   const double mu = k.mu;
   std::vector<Case> cases(2);
-  cases[0] = {"committed midpoint", "lfs(p) <= mu r", mu};
-  cases[1] = {"committed off-center point", "lfs(p) <= mu r (r the shorter piece)", mu};
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r", mu, k.mu_e};
+  cases[1] = {"committed off-center point", "lfs(p) <= mu r (r the shorter piece)", mu, k.mu_e};
   for (const LoggedEvent& e : in.log.events) {
     if (e.kind != LoggedKind::Midpoint && e.kind != LoggedKind::SegmentOffCenter) continue;
     observe_split(in, cases[e.kind == LoggedKind::Midpoint ? 0 : 1], e);

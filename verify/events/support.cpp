@@ -120,6 +120,7 @@ CheckResult finish(Check check, const std::vector<Case>& cases, std::vector<Part
   for (const Case& c : cases) {
     items += c.items;
     violations += c.violations;
+    undecided = undecided || c.undecided > 0;  // an event between its constant's enclosure's ends
     cj.push_back(c.to_json());
     if (c.items > 0 && c.empirical / c.constant > worst) {
       worst = c.empirical / c.constant;
@@ -355,6 +356,8 @@ Chapter5 run_angles(const EventCheckInput& in, Json& details) {
   Chapter5 k;
   k.theta = K::rad(in.assumptions.get().at("theta_star_deg").get<double>());
   k.kappa_hat = K::rad(*in.options.kappa_hat_deg);
+  k.theta_e = K::enclosed::theta_star_from_degrees(in.assumptions.get().at("theta_star_deg").get<double>());
+  k.kappa_hat_e = K::enclosed::from_degrees(*in.options.kappa_hat_deg);
   details["kappa_hat_deg"] = *in.options.kappa_hat_deg;
   details["theta_star_deg"] = K::deg(k.theta);
   details["kappa_hat_max_deg"] = K::deg(std::asin(std::pow(2.0, -7.0 / 6.0)));
@@ -367,6 +370,8 @@ Chapter5 chapter5_constants(const EventCheckInput& in, Json& details) {
   const std::optional<double> m = K::mu_5_4_3(k.theta, k.kappa_hat);
   if (!m) throw std::logic_error("mu of Lemma 5.4.3 infinite at kappa-hat <= arcsin 2^(-7/6)");
   k.mu = *m;
+  k.mu_e = K::enclosed::mu_5_4_3(k.theta_e, k.kappa_hat_e);
+  if (!K::enclosed::bounded(k.mu_e)) throw std::logic_error("mu of Lemma 5.4.3 not enclosed at kappa-hat <= arcsin 2^(-7/6)");
   details["mu"] = k.mu;
   return k;
 }
@@ -433,13 +438,17 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
   }
   if (!measure_only) check.details["gamma"] = gj;
   std::optional<double> mu = 1.0;  // measure_only: a placeholder, never reported
+  outward::Interval mu_e = outward::point(1);
   if (!measure_only) {
     mu = K::mu_augmented(run.theta, run.kappa_hat, gamma);
-    if (!mu) throw std::logic_error("mu of Lemma 5.7.x infinite at kappa-hat <= arcsin 2^(-7/6)");
+    mu_e = K::enclosed::mu_augmented(run.theta_e, run.kappa_hat_e, outward::point(gamma));
+    if (!mu || !K::enclosed::bounded(mu_e)) {
+      throw std::logic_error("mu of Lemma 5.7.x infinite at kappa-hat <= arcsin 2^(-7/6)");
+    }
     check.details["mu"] = *mu;
   }
   std::vector<Case> cases(1);
-  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu};
+  cases[0] = {"committed midpoint", "lfs(p) <= mu r, mu = (2 gamma + 1)(eta + 3 eta/sin theta*)", *mu, mu_e};
   observe_committed_midpoints(in, cases[0]);
   if (measure_only) {
     check.details["measured_without_hypothesis"] = cases[0].to_measured_json();
@@ -471,6 +480,8 @@ Section61 section_6_1_constants(const EventCheckInput& in, Json& details) {
   Section61 k;
   k.theta = angles.theta;
   k.kappa_hat = angles.kappa_hat;
+  k.theta_e = angles.theta_e;
+  k.kappa_hat_e = angles.kappa_hat_e;
   std::size_t points = 0;
   const Pslg imaginary = input_with_split_points(
       in, [](const LoggedEvent& e) { return e.kind == LoggedKind::SegmentOffCenter && e.imaginary; }, points);
@@ -494,6 +505,9 @@ Section61 section_6_1_constants(const EventCheckInput& in, Json& details) {
   if (!m) throw std::logic_error("mu of Lemma 6.1.4 infinite at kappa-hat <= arcsin 2^(-7/6)");
   k.mu = *m;
   k.c = K::c_5_4_4(k.kappa_hat, k.mu);
+  k.mu_e = K::enclosed::mu_augmented(k.theta_e, k.kappa_hat_e, outward::point(gamma));
+  k.c_e = K::enclosed::c_5_4_4(k.kappa_hat_e, k.mu_e);
+  if (!K::enclosed::bounded(k.c_e)) throw std::logic_error("mu of Lemma 6.1.4 not enclosed at kappa-hat <= arcsin 2^(-7/6)");
   details["mu"] = k.mu;
   details["C"] = k.c;
   return k;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/core/pslg.h"
+#include "verify/hypotheses/constants_enclosed.h"
 #include "verify/events/event_checks.h"
 #include "verify/exact.h"
 #include "verify/lfs/outward.h"
@@ -39,11 +40,21 @@ struct RhsSpec {
 // One case of an inequality lfs(p) <= C * rhs(p), observed at each event it covers.
 struct Case {
   Case() = default;
-  Case(std::string n, std::string c, double k) : name(std::move(n)), claim(std::move(c)), constant(k) {}
+  Case(std::string n, std::string c, double k) : name(std::move(n)), claim(std::move(c)), constant(k), bound{k, k} {}
+  // A constant known only by an enclosure (verify/hypotheses/constants_enclosed.h): `k` is the
+  // double formula's value (the reading the report and the ratios show), `enclosure` what
+  // observe() decides against.
+  Case(std::string n, std::string c, double k, outward::Interval enclosure)
+      : name(std::move(n)), claim(std::move(c)), constant(k), bound(enclosure) {}
   std::string name;      // "midpoint provoked by an adjoining midpoint"
   std::string claim;     // "lfs(p) <= (beta + C1) |p - q|"
-  double constant = 0;   // the thesis's C
-  std::size_t items = 0, violations = 0, exact_decisions = 0;
+  double constant = 0;   // the thesis's C, as the double formula gives it (a reading)
+  // The true C lies in [bound.lo, bound.hi]: an event holds when lfs(p) <= bound.lo rhs(p) and
+  // fails when lfs(p) > bound.hi rhs(p), both decided exactly; between the two it is undecided
+  // (`undecided`), and the check with it (finish). Exact constants (1, a stated gamma) have
+  // bound.lo == bound.hi == constant.
+  outward::Interval bound{0, 0};
+  std::size_t items = 0, violations = 0, exact_decisions = 0, undecided = 0;
   double empirical = -1;  // the largest lfs(p) / rhs(p) seen (a lower end of its enclosure)
   std::uint64_t worst_step = 0;
   Json worst_witness;
@@ -83,16 +94,23 @@ struct Case {
     ++items;
     const outward::Interval ratio = rhs.lo > 0 ? outward::divide_by_positive(lfs, rhs) : outward::Interval{lfs.lo > 0 ? outward::kInf : 0, outward::kInf};
     bool violated = false;
-    if (ratio.hi <= constant) {
+    if (ratio.hi <= bound.lo) {
       violated = false;
-    } else if (ratio.lo > constant) {
+    } else if (ratio.lo > bound.hi) {
       violated = true;
     } else {
       ++exact_decisions;
       Rational r2;
       exact::squared_distance(spec.a, spec.b, r2);
       if (spec.half) r2 /= 4;
-      violated = index.query(e.p).lfs2 > Rational(constant) * Rational(constant) * r2;
+      const Rational lfs2 = index.query(e.p).lfs2;
+      if (bound.lo > 0 && lfs2 <= Rational(bound.lo) * Rational(bound.lo) * r2) {
+        violated = false;
+      } else if (std::isfinite(bound.hi) && lfs2 > Rational(bound.hi) * Rational(bound.hi) * r2) {
+        violated = true;
+      } else {
+        ++undecided;  // between the constant's enclosure's ends (or an unbounded one)
+      }
     }
     count_ratio(ratio.lo / constant);
     if (ratio.lo > empirical) {
@@ -104,7 +122,9 @@ struct Case {
       ++violations;
       if (witnesses.size() < basic::kMaxListed) witnesses.push_back(witness());
       if (seed.is_null()) {
-        seed = Json{{"form", "lfs"}, {"case", name},     {"claim", claim},       {"constant", constant}, {"step", e.step},
+        // The enclosure's upper end: lfs(p) exceeds it, so the true constant too (the reproducer
+        // re-decides lfs(p) > constant rhs(p) exactly).
+        seed = Json{{"form", "lfs"}, {"case", name},     {"claim", claim},       {"constant", bound.hi}, {"step", e.step},
                     {"line", e.line},   {"kind", to_string(e.kind)}, {"p", {e.p.x, e.p.y}},
                     {"rhs", {{"a", {spec.a.x, spec.a.y}}, {"b", {spec.b.x, spec.b.y}}, {"half", spec.half}}},
                     {"lfs", lfs.lo},    {"rhs_value", rhs.lo}};
@@ -140,7 +160,10 @@ struct Case {
   // (or the constant itself) is missing -- the ratios seen, no violations, no constant.
   [[nodiscard]] Json to_measured_json() const {
     Json j = to_json();
-    for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "ratio_histogram"}) j.erase(f);
+    for (const char* f : {"violations", "violation_witnesses", "worst_ratio", "ratio_histogram", "thesis_constant_enclosure",
+                          "undecided_events"}) {
+      j.erase(f);
+    }
     j["thesis_constant"] = nullptr;
     return j;
   }
@@ -153,6 +176,8 @@ struct Case {
     j["worst_step"] = items > 0 ? Json(worst_step) : Json(nullptr);
     if (items > 0) j["worst"] = worst_witness;
     j["exact_decisions"] = exact_decisions;
+    if (bound.lo != bound.hi) j["thesis_constant_enclosure"] = {bound.lo, bound.hi};
+    if (undecided > 0) j["undecided_events"] = undecided;
     if (!witnesses.empty()) j["violation_witnesses"] = witnesses;
     if (items > 0) j["ratio_histogram"] = histogram_json();
     return j;
@@ -317,7 +342,9 @@ outward::Interval sin_quality_angle(const EventCheckInput& in);
 // check whose row's gate has decided θ* defined and κ̂ <= arcsin 2^(-7/6) (so κ̂ < 30°: η and μ
 // are finite): θ*, κ̂ (radians) and μ = 4η(1 + 1/sin θ*), reported in `details`.
 struct Chapter5 {
-  double theta = 0, kappa_hat = 0, mu = 0;
+  double theta = 0, kappa_hat = 0, mu = 0;  // the double formulas' readings
+  // Their enclosures (verify/hypotheses/constants_enclosed.h): what the cases decide against.
+  outward::Interval theta_e, kappa_hat_e, mu_e;
 };
 Chapter5 chapter5_constants(const EventCheckInput& in, Json& details);
 
@@ -357,6 +384,7 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
 // not computed). θ* defined and κ̂ <= arcsin 2^(-7/6) are their rows' gate's.
 struct Section61 {
   double theta = 0, kappa_hat = 0, mu = 0, c = 0;
+  outward::Interval theta_e, kappa_hat_e, mu_e, c_e;  // enclosures, as Chapter5's
   std::string unmet;  // "Assumption 6.1.1 (...)" when it is not decided; empty when it holds
 };
 Section61 section_6_1_constants(const EventCheckInput& in, Json& details);

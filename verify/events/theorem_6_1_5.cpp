@@ -16,11 +16,13 @@ CheckResult theorem_6_1_5(const EventCheckInput& in, Check& check) {
   if (!k.unmet.empty()) return not_applicable(check, k.unmet);
   const double theta = k.theta, mu = k.mu, c = k.c;
   std::vector<Case> cases(4);
-  cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu};
+  cases[0] = {"off-center point, q its nearest predecessor", "lfs(p) <= mu |p - q|", mu, k.mu_e};
   cases[1] = {"midpoint, q an adjoining midpoint or off-center point that encroached its subsegment (the nearest)",
-              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
-  cases[2] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
-  cases[3] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2)),
+              constants::enclosed::adjoining_5_4_4(k.theta_e, k.mu_e)};
+  cases[2] = {"midpoint, any other q (the nearest such q)", "lfs(p) <= mu |p - q|", mu, k.mu_e};
+  cases[3] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c,
+              k.c_e};
   const EventReplay& r = in.replay;
   for (std::size_t i = 0; i < in.log.events.size(); ++i) {
     const LoggedEvent& e = in.log.events[i];

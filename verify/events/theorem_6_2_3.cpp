@@ -31,10 +31,13 @@ CheckResult theorem_6_2_3(const EventCheckInput& in, Check& check) {
       {"1 + C <= mu", 1 + c <= mu},
       {"1 + 2 sin(kappa_hat) max(1 + mu, C) <= C", 1 + 2 * std::sin(kappa_hat) * std::max(1 + mu, c) <= c}};
   std::vector<Case> cases(3);
+  namespace E = constants::enclosed;
   cases[0] = {"midpoint, q a visible adjoining midpoint that encroached its subsegment (the nearest such q)",
-              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2))};
-  cases[1] = {"midpoint, any other visible q (the nearest such q)", "lfs(p) <= mu |p - q|", mu};
-  cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c};
+              "lfs(p) <= (1 + mu/(2 sin(theta*/2))) |p - q|", 1 + mu / (2 * std::sin(theta / 2)),
+              E::adjoining_5_4_4(k.theta_e, k.mu_e)};
+  cases[1] = {"midpoint, any other visible q (the nearest such q)", "lfs(p) <= mu |p - q|", mu, k.mu_e};
+  cases[2] = {"circumcenter of circumradius r (committed, or rejected because it encroaches)", "lfs(p) <= C r", c,
+              E::c_6_2_3(k.kappa_hat_e, k.mu_e)};
   // `hidden_nearest`: the midpoints whose nearest committed point is hidden behind an input
   // segment (where visibility changes what is checked).
   const std::size_t hidden = observe_good_grading(in, cases, true);

@@ -2,8 +2,10 @@
 // the input's angle bound θ*, the angle parameter κ (κ̂ for the adaptive algorithm), the
 // largest input degree d (§3.2) and the augmenter's γ (Chapter IV) — `drlab constants`.
 //
-// Plain double arithmetic with <cmath>: these are constants of theorems, not geometric
-// predicates, so no exactness is at stake. Where the thesis defines a number by an equation
+// Plain double arithmetic with <cmath>: the values `drlab constants` prints and the reports
+// read. A check that decides against a constant takes its enclosure instead
+// (verify/hypotheses/constants_enclosed.h: the per-event grading checks), so that no verdict
+// rests on libm's rounding (docs/exactness.md says which constants are enclosed so far). Where the thesis defines a number by an equation
 // or an extremum rather than a closed form (the 36.53° threshold of §5.2, the 21.47° crossover
 // of Corollary 5.5.4, the 37.59° trade-off of Theorem 7.2.2, Figure 33's minimum, the
 // maxima of §7.1) it is solved here by bisection or golden-section search (kSolveTol below)
