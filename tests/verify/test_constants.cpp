@@ -489,7 +489,7 @@ void expect_encloses(const char* what, ce::Interval e, const Big& ref, double re
 
 TEST(ConstantsEnclosed, EveryEnclosureHoldsTheFormulaAt256BitsAndTheDoubleAndIsNarrow) {
   std::size_t checked = 0;
-  for (const double theta_deg : {5.0, 20.7, 37.0, 44.99999999, 60.0, 75.0, 90.0}) {
+  for (const double theta_deg : {5.0, 20.7, 37.0, 44.99999999, 60.0, 75.0, 90.0, 95.0, 108.0, 120.0, 126.87, 140.5}) {
     for (const double kappa_deg : {1.0, 10.0, 20.7, 25.0, 26.9}) {
       const double theta = rad(theta_deg), kappa = rad(kappa_deg);
       const ce::Interval te = ce::theta_star_from_degrees(theta_deg), ke = ce::from_degrees(kappa_deg);
@@ -554,16 +554,17 @@ TEST(ConstantsEnclosed, ADenominatorWithinRoundingOfZeroGivesNoFiniteEnclosure) 
 }
 
 // The elementary enclosures on wide arguments (the formulas' are a few ulps wide, where a
-// swapped end would hide inside the widening): sin on [0, π/2] and cos on [0, π] hold the
-// function at both ends and inside, at 256 bits.
+// swapped end would hide inside the widening): sin and cos on [0, π] hold the
+// function at both ends, inside and at π/2 where that is inside, at 256 bits (on [0, π]: sin
+// increases, then decreases; obtuse θ* reach the second half).
 TEST(ConstantsEnclosed, SinAndCosHoldTheirImageOverAWideArgument) {
   std::size_t checked = 0;
   for (double a = 0; a < 1.5; a += 0.125) {
     for (double b = a; b < 1.5; b += 0.25) {
-      const ce::Interval s = ce::sin({a, b}), co = ce::cos({a, 2 * b});
+      const ce::Interval s = ce::sin({a, 2 * b}), co = ce::cos({a, 2 * b});
       ASSERT_LE(s.lo, s.hi);
       ASSERT_LE(co.lo, co.hi);
-      for (const double t : {a, (a + b) / 2, b}) {
+      for (const double t : {a, a + b, 2 * b, std::clamp(1.5707963267948966, a, 2 * b)}) {
         const Big st = fn(mpfr_sin, Big(t));
         EXPECT_GE(mpfr_cmp_d(st.v, s.lo), 0) << "sin " << t;
         EXPECT_LE(mpfr_cmp_d(st.v, s.hi), 0) << "sin " << t;

@@ -370,8 +370,9 @@ Chapter5 chapter5_constants(const EventCheckInput& in, Json& details) {
   const std::optional<double> m = K::mu_5_4_3(k.theta, k.kappa_hat);
   if (!m) throw std::logic_error("mu of Lemma 5.4.3 infinite at kappa-hat <= arcsin 2^(-7/6)");
   k.mu = *m;
+  // Unbounded only where theta*'s enclosure reaches 0 (a reading of a few subnormal degrees):
+  // every event is then undecided against it (Case::observe), never a throw.
   k.mu_e = K::enclosed::mu_5_4_3(k.theta_e, k.kappa_hat_e);
-  if (!K::enclosed::bounded(k.mu_e)) throw std::logic_error("mu of Lemma 5.4.3 not enclosed at kappa-hat <= arcsin 2^(-7/6)");
   details["mu"] = k.mu;
   return k;
 }
@@ -441,10 +442,8 @@ CheckResult augmented_midpoint_lemma(const EventCheckInput& in, Check& check, bo
   outward::Interval mu_e = outward::point(1);
   if (!measure_only) {
     mu = K::mu_augmented(run.theta, run.kappa_hat, gamma);
-    mu_e = K::enclosed::mu_augmented(run.theta_e, run.kappa_hat_e, outward::point(gamma));
-    if (!mu || !K::enclosed::bounded(mu_e)) {
-      throw std::logic_error("mu of Lemma 5.7.x infinite at kappa-hat <= arcsin 2^(-7/6)");
-    }
+    mu_e = K::enclosed::mu_augmented(run.theta_e, run.kappa_hat_e, outward::point(gamma));  // as chapter5_constants'
+    if (!mu) throw std::logic_error("mu of Lemma 5.7.x infinite at kappa-hat <= arcsin 2^(-7/6)");
     check.details["mu"] = *mu;
   }
   std::vector<Case> cases(1);
@@ -506,8 +505,7 @@ Section61 section_6_1_constants(const EventCheckInput& in, Json& details) {
   k.mu = *m;
   k.c = K::c_5_4_4(k.kappa_hat, k.mu);
   k.mu_e = K::enclosed::mu_augmented(k.theta_e, k.kappa_hat_e, outward::point(gamma));
-  k.c_e = K::enclosed::c_5_4_4(k.kappa_hat_e, k.mu_e);
-  if (!K::enclosed::bounded(k.c_e)) throw std::logic_error("mu of Lemma 6.1.4 not enclosed at kappa-hat <= arcsin 2^(-7/6)");
+  k.c_e = K::enclosed::c_5_4_4(k.kappa_hat_e, k.mu_e);  // unbounded: as chapter5_constants' mu_e
   details["mu"] = k.mu;
   details["C"] = k.c;
   return k;

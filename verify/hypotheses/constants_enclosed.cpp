@@ -27,11 +27,19 @@ Interval from_degrees(double deg) { return divide(point(deg) * pi(), point(180))
 
 Interval theta_star_from_degrees(double deg) {
   double lo = deg, hi = deg;
-  for (int i = 0; i < 4; ++i) lo = down(lo), hi = up(hi);
+  for (int i = 0; i < 8; ++i) lo = down(lo), hi = up(hi);
   return divide(Interval{std::max(0.0, lo), hi} * pi(), point(180));
 }
 
-Interval sin(Interval x) { return {std::max(-1.0, widen_down(std::sin(x.lo))), std::min(1.0, widen_up(std::sin(x.hi)))}; }
+// sin on [0, π]: increasing up to π/2, decreasing after it, 1 at its top (θ* reaches beyond π/2
+// on inputs whose smallest angle is obtuse; κ never does).
+Interval sin(Interval x) {
+  const double half_pi_lo = down(pi().lo * 0.5), half_pi_hi = up(pi().hi * 0.5);
+  const double a = std::sin(x.lo), b = std::sin(x.hi);
+  if (x.hi <= half_pi_lo) return {std::max(-1.0, widen_down(a)), std::min(1.0, widen_up(b))};
+  if (x.lo >= half_pi_hi) return {std::max(-1.0, widen_down(b)), std::min(1.0, widen_up(a))};
+  return {std::max(-1.0, std::min(widen_down(a), widen_down(b))), 1.0};
+}
 Interval cos(Interval x) { return {std::max(-1.0, widen_down(std::cos(x.hi))), std::min(1.0, widen_up(std::cos(x.lo)))}; }
 Interval min(Interval a, Interval b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 Interval max(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
@@ -96,6 +104,20 @@ Interval c_6_2_3(Interval kappa_hat, Interval mu) { return point(1) + point(2) *
 
 Interval adjoining_5_4_4(Interval theta_star, Interval mu) {
   return point(1) + divide(mu, point(2) * sin(divide(theta_star, point(2))));
+}
+
+Interval cardinality_2_5_7(Interval beta, Interval rho, Interval kappa) {
+  const Interval c1 = c1_generic(beta, rho, kappa);
+  if (!bounded(c1)) return kWhole;
+  const Interval k = point(2) * (beta + c1) + point(3);
+  return divide(point(2) * outward::square(k), pi());
+}
+
+// 1.02 is the decimal the thesis states: the double nearest it is within half an ulp.
+Interval midpoint_packing_5_6_1(Interval mu) { return Interval{down(1.02), up(1.02)} * (mu + point(1)); }
+
+Interval circumcenter_packing_5_6_1(Interval mu) {
+  return divide(outward::square(point(2) * mu + point(3)), pi());
 }
 
 }  // namespace drlab::verify::constants::enclosed

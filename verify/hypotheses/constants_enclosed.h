@@ -9,13 +9,15 @@
 // ulp outward). The elementary functions are glibc's, whose manual documents at most 1 ulp of
 // error for sin, cos and sqrt on x86_64 (sqrt is correctly rounded): each result is widened by
 // two ulps each way, as verify/events/support.cpp's sin_enclosure and the integrals' log1p do,
-// and taken on an interval's ends where the function is monotone there (sin on [0, π/2], cos on
+// and taken on an interval's ends where the function is monotone there (sin on each half of [0, π], cos on
 // [0, π]: the ranges the formulas use). Angles come in degrees, as the options and the input's
 // assumptions state them:
 //  * κ, κ̂ as the user gave them (a double, exact): κ = deg × π / 180 with π enclosed;
-//  * θ* from the assumptions' `theta_star_deg`, a long-double atan2 of the exact dot and cross of
-//    the smallest input angle (verify/hypotheses/assumptions.cpp) rounded to double: within one
-//    ulp of the exact degrees; enclosed as ±4 ulps of it before the conversion.
+//  * θ* from the assumptions' `theta_star_deg`: the exact dot and cross of the smallest input
+//    angle (verify/hypotheses/assumptions.cpp) each rounded to double, their long-double atan2
+//    in degrees, rounded to double. The two roundings move the angle by at most 2^-53 |sin 2θ|
+//    rad (2^-52 relative), the last by half an ulp: within 2.5 ulps of the exact degrees (4.5
+//    were a conversion to truncate); enclosed as ±8 ulps of it before the conversion.
 // A denominator whose enclosure reaches 0 (κ within rounding of the limit where the thesis's
 // bound becomes infinite) gives an unbounded interval: the caller says undecided there.
 // constants_enclosed.cpp; tests/verify/test_constants.cpp compares every enclosure with the
@@ -32,7 +34,7 @@ using outward::Interval;
 Interval pi();
 Interval from_degrees(double deg);           // deg exact
 Interval theta_star_from_degrees(double deg);  // the assumptions' reading, within an ulp
-Interval sin(Interval x);                      // x within [0, π/2]
+Interval sin(Interval x);                      // x within [0, π]
 Interval cos(Interval x);                      // x within [0, π]
 Interval min(Interval a, Interval b);
 Interval max(Interval a, Interval b);
@@ -52,5 +54,10 @@ Interval mu_augmented(Interval theta_star, Interval kappa_hat, Interval gamma); 
 Interval c_5_4_4(Interval kappa_hat, Interval mu);  // max{1/(1 − 2 sin κ̂), 1 + 2 sin κ̂ (1 + μ)}
 Interval c_6_2_3(Interval kappa_hat, Interval mu);  // 1 + 2 sin κ̂ (1 + μ), as Theorem 6.2.3 states it
 Interval adjoining_5_4_4(Interval theta_star, Interval mu);  // 1 + μ/(2 sin(θ*/2)), Theorem 5.4.4's first case
+// The count checks' factors: Corollary 2.5.7 (1) 2(2(β + C₁) + 3)²/π, Corollary 5.6.1 (7) 1.02(μ + 1)
+// and (8) (2μ + 3)²/π.
+Interval cardinality_2_5_7(Interval beta, Interval rho, Interval kappa);
+Interval midpoint_packing_5_6_1(Interval mu);
+Interval circumcenter_packing_5_6_1(Interval mu);
 
 }  // namespace drlab::verify::constants::enclosed

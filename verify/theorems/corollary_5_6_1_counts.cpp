@@ -13,6 +13,14 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check) {
   const std::optional<double> mu = K::mu_5_4_3(std::min(k.theta, K::kPi / 3), k.kappa_hat);
   if (!mu) throw std::logic_error("mu of Lemma 5.4.3 infinite at kappa-hat <= arcsin 2^(-7/6)");
   const double fm = K::midpoint_packing_5_6_1(*mu), ft = K::circumcenter_packing_5_6_1(*mu);
+  // Decided against the factors' enclosures (verify/hypotheses/constants_enclosed.h).
+  namespace E = K::enclosed;
+  const outward::Interval mu_e = E::mu_5_4_3(
+      E::min(E::theta_star_from_degrees(input_assumptions(in).at("theta_star_deg").get<double>()),
+             E::divide(E::pi(), outward::point(3))),
+      E::from_degrees(*in.options.kappa_hat_deg));
+  // Unbounded only where theta*'s enclosure reaches 0: decide_at_most is then undecided.
+  const outward::Interval fm_e = E::midpoint_packing_5_6_1(mu_e), ft_e = E::circumcenter_packing_5_6_1(mu_e);
   const SteinerCounts c = steiner_counts(in);
   const CertifiedIntegral* sp = nullptr;
   const CertifiedIntegral* ap = nullptr;
@@ -20,13 +28,13 @@ CheckResult corollary_5_6_1_counts(const TheoremInput& in, Check& check) {
   const char* vt = "undecided";
   for (double g : gap_ladder(in)) {
     sp = &in.integrals.segments(g).total;
-    vm = decide_at_most(static_cast<double>(c.midpoints), fm, *sp);
+    vm = decide_at_most(static_cast<double>(c.midpoints), fm_e, *sp);
     if (std::string_view(vm) != "undecided" || !sp->converged()) break;
   }
   ap = &in.integrals.area_until([&](const CertifiedIntegral& i) {
-    return std::string_view(decide_at_most(static_cast<double>(c.circumcenters), ft, i)) != "undecided";
+    return std::string_view(decide_at_most(static_cast<double>(c.circumcenters), ft_e, i)) != "undecided";
   });
-  vt = decide_at_most(static_cast<double>(c.circumcenters), ft, *ap);
+  vt = decide_at_most(static_cast<double>(c.circumcenters), ft_e, *ap);
   const CertifiedIntegral& seg = *sp;
   const CertifiedIntegral& area = *ap;
   check.details["applicable"] = true;

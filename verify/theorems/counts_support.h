@@ -11,6 +11,7 @@
 #include "verify/mesh/angle_bound.h"
 #include "verify/hypotheses/assumptions.h"
 #include "verify/hypotheses/constants.h"
+#include "verify/hypotheses/constants_enclosed.h"
 #include "verify/lfs/outward.h"
 #include "verify/lfs/rounded.h"
 #include "verify/theorems/theorem_support.h"
@@ -35,9 +36,11 @@ inline Json integral_json(const CertifiedIntegral& r) {
 
 // count <= factor × I for I in [lo, hi]: "holds" when count <= factor × lo (rounded down),
 // "fails" when count > factor × hi (rounded up), otherwise "undecided".
-inline const char* decide_at_most(double count, double factor, const CertifiedIntegral& i) {
-  if (count <= outward::down(factor * i.lower)) return "holds";
-  if (std::isfinite(i.upper) && count > outward::up(factor * i.upper)) return "fails";
+// `factor` an enclosure of the thesis's factor (verify/hypotheses/constants_enclosed.h): holds
+// against its lower end and the integral's lower end, fails against both upper ends.
+inline const char* decide_at_most(double count, outward::Interval factor, const CertifiedIntegral& i) {
+  if (factor.lo >= 0 && count <= outward::down(factor.lo * i.lower)) return "holds";
+  if (std::isfinite(i.upper) && std::isfinite(factor.hi) && count > outward::up(factor.hi * i.upper)) return "fails";
   return "undecided";
 }
 
