@@ -315,3 +315,34 @@ TEST_F(Verdicts, ListChecksIsTheRegistryAndNamesEveryCheckOfAFullReport) {
 }
 
 }  // namespace
+
+// Lemma 2.5.4's hypothesis kappa < arcsin(1/(2 rho sqrt 2)), decided on the enclosure of C2's
+// denominator (verify/hypotheses/constants_enclosed.h): on an equilateral triangle (rho = 1 by
+// both routes, Assumptions 3.2.1 and 3.3.3 hold) at kappa the double nearest the limit
+// 20.7048...°, it is within the rounding, and lemma-2.5.4 and corollary-2.5.7 are undecided
+// (the double formulas gave them a verdict there); 6e-12 degrees below, both hold.
+TEST_F(Verdicts, KappaWithinRoundingOfLemma254sLimitIsUndecidedAndBelowItHolds) {
+  {
+    std::ofstream o(p("tri.poly"));
+    o << "3 2 0 0\n1 0 0\n2 1 0\n3 0.5 0.8660254037844386\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n";
+  }
+  for (const auto& [kappa, verdict] : {std::pair<const char*, const char*>{"20.704811054635424", "undecided"},
+                                       std::pair<const char*, const char*>{"20.70481105463", "holds"}}) {
+    SCOPED_TRACE(kappa);
+    const std::string dir = p(std::string("run-") + verdict);
+    ASSERT_EQ(run("mesh " + p("tri.poly") + " --engine ruppert --min-angle " + kappa + " --events --out " + dir).status, 0);
+    const Result v = run_out("verify " + dir + "/domain.poly " + dir + "/mesh --events " + dir +
+                             "/events.jsonl --theorems lemma-2.5.4,corollary-2.5.7 --out " + dir + "/v.json");
+    ASSERT_EQ(v.status, 0) << v.out;  // no check FAILS
+    const json j = json::parse(slurp(dir + "/v.json"));
+    std::size_t seen = 0;
+    for (const json& c : j.at("checks")) {
+      if (c.at("name") != "lemma-2.5.4" && c.at("name") != "corollary-2.5.7") continue;
+      ++seen;
+      EXPECT_EQ(c.at("verdict"), verdict) << c.dump(1);
+      EXPECT_EQ(c.at("details").contains("hypothesis_undecided"), std::string(verdict) == "undecided") << c.dump(1);
+      for (const json& r : c.at("details").at("routes")) EXPECT_TRUE(r.at("assumption_holds").get<bool>());
+    }
+    EXPECT_EQ(seen, 2u);
+  }
+}

@@ -38,8 +38,7 @@ CheckResult lemma_2_5_4(const EventCheckInput& in, Check& check) {
                          outward::Interval beta_e) {
     const bool holds = assumption_holds(a, assumption);
     const std::optional<double> c1 = K::c1_generic(beta, rho, kappa), c2 = K::c2_generic(beta, rho, kappa);
-    const outward::Interval den =
-        outward::point(1) - outward::point(2) * rho_e * outward::sqrt(outward::point(2)) * E::sin(kappa_e);
+    const outward::Interval den = E::c2_denominator(rho_e, kappa_e);
     const bool below_limit = den.lo > 0, above_limit = den.hi <= 0;
     Json j{{"theorem", theorem}, {"assumption", assumption}, {"assumption_holds", holds}, {"rho", rho}, {"beta", beta}};
     j["kappa_max_deg"] = std::isfinite(K::kappa_max_generic(rho)) ? Json(K::deg(K::kappa_max_generic(rho))) : Json(nullptr);
@@ -71,13 +70,7 @@ CheckResult lemma_2_5_4(const EventCheckInput& in, Check& check) {
         E::beta_lengths(theta_e));
   check.details["routes"] = routes;
   if (!c_provoked && limit_undecided) {
-    CheckResult r = check.result();
-    r.details = check.details;
-    r.passed = false;
-    r.verdict = Verdict::Undecided;
-    r.summary = "UNDECIDED: whether kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence Bound Hypothesis) is "
-                "within the rounding of the constants' enclosures";
-    return r;
+    return undecided_hypothesis(check, "kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence Bound Hypothesis)");
   }
   if (!c_provoked) {
     return not_applicable(check,

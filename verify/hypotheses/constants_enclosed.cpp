@@ -70,9 +70,10 @@ Interval beta_lengths(Interval theta_star) {
   return point(1) + rho_lengths(theta_star) * (point(1) + divide(point(4), sin(capped(theta_star))));
 }
 
+Interval c2_denominator(Interval rho, Interval kappa) { return point(1) - point(2) * rho * sqrt2() * sin(kappa); }
+
 Interval c2_generic(Interval beta, Interval rho, Interval kappa) {
-  const Interval s = sin(kappa);
-  return divide(point(1) + point(2) * (beta + rho) * s, point(1) - point(2) * rho * sqrt2() * s);
+  return divide(point(1) + point(2) * (beta + rho) * sin(kappa), c2_denominator(rho, kappa));
 }
 
 Interval c1_generic(Interval beta, Interval rho, Interval kappa) {

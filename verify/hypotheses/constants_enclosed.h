@@ -47,6 +47,8 @@ Interval rho_cosines(Interval theta_star, int degree);  // (2 cos(θ* ∧ π/3))
 Interval rho_lengths(Interval theta_star);              // 1/(2 sin((θ* ∧ π/3)/2))
 Interval beta_lengths(Interval theta_star);             // 1 + ρ(1 + 4/sin(θ* ∧ π/3))
 Interval c2_generic(Interval beta, Interval rho, Interval kappa);  // (1 + 2(β+ρ) sin κ)/(1 − 2ρ√2 sin κ)
+// 1 − 2ρ√2 sin κ: positive exactly when κ < arcsin(1/(2ρ√2)), Lemma 2.5.4's hypothesis.
+Interval c2_denominator(Interval rho, Interval kappa);
 Interval c1_generic(Interval beta, Interval rho, Interval kappa);  // ρ(1 + √2 C₂)
 Interval eta(Interval kappa_hat);                                 // 1 + √2/(1 − 2 sin κ̂)
 Interval mu_5_4_3(Interval theta_star, Interval kappa_hat);       // 4η(1 + 1/sin θ*)

@@ -139,6 +139,16 @@ CheckResult measured(const Check& check) {
   return r;
 }
 
+CheckResult undecided_hypothesis(const Check& check, const std::string& hypothesis) {
+  CheckResult r = check.result();
+  r.details = check.details;
+  r.details["hypothesis_undecided"] = hypothesis;
+  r.passed = false;
+  r.verdict = Verdict::Undecided;
+  r.summary = "UNDECIDED: whether " + hypothesis + " holds is within the rounding of the constants' enclosures";
+  return r;
+}
+
 void set_measured(CheckResult& r, const Unmet& unmet) {
   r.details["applicable"] = false;
   r.details["hypothesis_not_met"] = unmet.requires_;

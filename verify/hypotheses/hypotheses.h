@@ -97,6 +97,9 @@ CheckResult measured(std::string name, std::string what, Json details, const std
 CheckResult measured(const Check& check, const std::string& requires_);
 // ... because check.measured_only failed (gate() found it), with its where and witness.
 CheckResult measured(const Check& check);
+// Undecided because whether `hypothesis` holds is within the rounding of the enclosures that
+// decide it (a constant's limit: verify/hypotheses/constants_enclosed.h): no verdict either way.
+CheckResult undecided_hypothesis(const Check& check, const std::string& hypothesis);
 // `r` measured its quantity without a verdict because `unmet` (a hypothesis, or a constant the
 // thesis does not state) is missing; details.applicable = false as for n/a.
 void set_measured(CheckResult& r, const Unmet& unmet);

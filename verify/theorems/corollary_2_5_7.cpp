@@ -24,8 +24,7 @@ CheckResult corollary_2_5_7(const TheoremInput& in, Check& check) {
   const auto route = [&](const char* theorem, const char* assumption, double rho, double beta, outward::Interval rho_e,
                          outward::Interval beta_e) {
     const bool holds = assumption_holds(a, assumption);
-    const outward::Interval den =
-        outward::point(1) - outward::point(2) * rho_e * outward::sqrt(outward::point(2)) * E::sin(kappa_e);
+    const outward::Interval den = E::c2_denominator(rho_e, kappa_e);
     const bool below_limit = den.lo > 0, above_limit = den.hi <= 0;
     limit_undecided = limit_undecided || (holds && !below_limit && !above_limit);
     const std::optional<double> f0 = holds && below_limit ? K::cardinality_2_5_7(beta, rho, kappa) : std::nullopt;
@@ -53,13 +52,7 @@ CheckResult corollary_2_5_7(const TheoremInput& in, Check& check) {
   check.details["kappa_deg"] = *in.options.kappa_deg;
   check.details["theta_star_deg"] = K::deg(theta);
   if (!factor && limit_undecided) {
-    CheckResult r = check.result();
-    r.details = check.details;
-    r.passed = false;
-    r.verdict = Verdict::Undecided;
-    r.summary = "UNDECIDED: whether kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence Bound Hypothesis) is "
-                "within the rounding of the constants' enclosures";
-    return r;
+    return undecided_hypothesis(check, "kappa < arcsin(1/(2 rho sqrt 2)) (the Encroachment Sequence Bound Hypothesis)");
   }
   if (!factor) {
     return not_applicable(check,
