@@ -346,3 +346,42 @@ TEST_F(Verdicts, KappaWithinRoundingOfLemma254sLimitIsUndecidedAndBelowItHolds) 
     EXPECT_EQ(seen, 2u);
   }
 }
+
+// corollary-5.6.1-counts says n/a, naming the hypothesis and where it fails, on a ruppert mesh
+// (no kappa-hat anywhere) and on an adaptive run of the L-shape (Assumption 5.4.1 fails: its
+// convex hull's boundary is not a union of segments); on the unit square's adaptive run (where
+// every hypothesis holds) it decides, and holds.
+TEST_F(Verdicts, Corollary561CountsIsNotApplicableNamingItsHypothesisAndDecidesWhereTheyHold) {
+  {
+    std::ofstream o(p("square.poly"));
+    o << "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n";
+  }
+  struct Case {
+    std::string input, engine, options, verdict, hypothesis;
+  };
+  for (const Case& c : {Case{example("l-shape.poly"), "ruppert", "", "n/a", "kappa-hat"},
+                        Case{example("l-shape.poly"), "adaptive", "", "n/a", "Assumption 5.4.1"},
+                        Case{p("square.poly"), "adaptive", " --max-area 0.01", "holds", ""}}) {
+    SCOPED_TRACE(c.engine + " on " + c.input);
+    const std::string dir = p("run-" + c.engine + "-" + std::to_string(c.input.size()));
+    ASSERT_EQ(run("mesh " + c.input + " --engine " + c.engine + c.options + " --out " + dir).status, 0);
+    const Result v =
+        run_out("verify " + c.input + " " + dir + "/mesh --theorems corollary-5.6.1-counts --out " + dir + "/v.json");
+    ASSERT_EQ(v.status, 0) << v.out;
+    const json j = json::parse(slurp(dir + "/v.json"));
+    bool seen = false;
+    for (const json& k : j.at("checks")) {
+      if (k.at("name") != "corollary-5.6.1-counts") continue;
+      seen = true;
+      EXPECT_EQ(k.at("verdict"), c.verdict) << k.dump(1);
+      if (c.verdict == "n/a") {
+        EXPECT_EQ(k.at("unmet").at("hypothesis"), c.hypothesis) << k.dump(1);
+        EXPECT_FALSE(k.at("unmet").at("where").get<std::string>().empty());
+      } else {
+        EXPECT_FALSE(k.contains("unmet") && !k.at("unmet").is_null()) << k.dump(1);
+        EXPECT_EQ(k.at("details").at("midpoints").at("verdict"), "holds");
+      }
+    }
+    EXPECT_TRUE(seen);
+  }
+}
